@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every build, test and demo dependency of Unfurl from Debian 12 packages.
+# Idempotent: safe to run twice. Needs root (or sudo). Non-interactive.
+set -euo pipefail
+PKGS=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth python3-glad
+  libcgal-demo assimp-testmodels
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PKGS[@]} packages already installed"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"

@@ -1,0 +1,14 @@
+target_sources(unfurl_core PRIVATE
+  parametric_surface.cpp
+  surface_normal.cpp
+  fundamental_forms.cpp
+  param_checks.cpp
+  revolution_surface.cpp
+  cylinder.cpp
+  cone.cpp
+  sphere.cpp
+  torus.cpp
+  landscape.cpp
+  shoe_last.cpp
+  sampled_grid.cpp
+  builtin_surfaces.cpp)

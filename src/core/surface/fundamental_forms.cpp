@@ -1,0 +1,62 @@
+#include "core/surface/fundamental_forms.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/surface/surface_normal.h"
+
+namespace unfurl {
+
+FundamentalForms fundamental_forms(const SurfaceDerivatives& d) {
+  const Eigen::Vector3d n = d.xu.cross(d.xv).normalized();
+  FundamentalForms f;
+  f.E = d.xu.dot(d.xu);
+  f.F = d.xu.dot(d.xv);
+  f.G = d.xv.dot(d.xv);
+  f.L = d.xuu.dot(n);
+  f.M = d.xuv.dot(n);
+  f.N = d.xvv.dot(n);
+  return f;
+}
+
+FundamentalForms fundamental_forms(const ParametricSurface& s, double u, double v) {
+  const Eigen::Vector2d q = regular_parameter(s, u, v);
+  return fundamental_forms(s.derivatives(q.x(), q.y()));
+}
+
+double gaussian_curvature(const FundamentalForms& f) {
+  return (f.L * f.N - f.M * f.M) / (f.E * f.G - f.F * f.F);
+}
+
+double mean_curvature(const FundamentalForms& f) {
+  return (f.E * f.N + f.G * f.L - 2 * f.F * f.M) / (2 * (f.E * f.G - f.F * f.F));
+}
+
+Eigen::Vector2d principal_curvatures(const FundamentalForms& f) {
+  const double H = mean_curvature(f);
+  const double K = gaussian_curvature(f);
+  const double disc = std::sqrt(std::max(0.0, H * H - K));
+  return {H + disc, H - disc};
+}
+
+PointClass classify_point(const FundamentalForms& f, double tol) {
+  const double second = f.L * f.L + f.M * f.M + f.N * f.N;
+  const double first = (f.E + f.G) * (f.E + f.G);
+  if (second <= tol * tol * first) return PointClass::Flat;
+  const double delta = f.L * f.N - f.M * f.M;
+  if (std::abs(delta) <= tol * second) return PointClass::Parabolic;
+  return delta > 0 ? PointClass::Elliptic : PointClass::Hyperbolic;
+}
+
+const char* to_string(PointClass c) {
+  switch (c) {
+    case PointClass::Elliptic: return "elliptic";
+    case PointClass::Hyperbolic: return "hyperbolic";
+    case PointClass::Parabolic: return "parabolic";
+    case PointClass::Flat: return "flat";
+  }
+  return "?";
+}
+
+}  // namespace unfurl
