@@ -1,1 +1,1 @@
-target_sources(unfurl_core PRIVATE)
+target_sources(unfurl_core PRIVATE affine_distortion.cpp distortion.cpp)

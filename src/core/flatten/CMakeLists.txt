@@ -1,1 +1,1 @@
-target_sources(unfurl_core PRIVATE)
+target_sources(unfurl_core PRIVATE catmull.cpp)

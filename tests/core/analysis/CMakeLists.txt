@@ -1,1 +1,1 @@
-target_sources(unfurl_tests PRIVATE)
+target_sources(unfurl_tests PRIVATE distortion_test.cpp)

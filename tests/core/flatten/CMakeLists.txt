@@ -1,1 +1,1 @@
-target_sources(unfurl_tests PRIVATE)
+target_sources(unfurl_tests PRIVATE catmull_test.cpp)

@@ -1,0 +1,25 @@
+#pragma once
+/// The result every flattening method returns: the 3D mesh with flat coordinates as per-corner
+/// texture coordinates, the piece each triangle belongs to, and the method's own convergence
+/// figures. Flat coordinates are in millimetres for distance-preserving methods, so a checkerboard
+/// of square size s is laid by uv / s; `uv_scale_is_physical` is false where they are not.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/mesh/tri_mesh.h"
+
+namespace unfurl {
+
+struct Flattening {
+  std::string method;
+  TriMesh mesh;             ///< V (3D, mm), F, UV (flat, mm), FUV; seams are split UVs
+  Eigen::VectorXi piece;    ///< #F piece index of each triangle, 0..num_pieces-1
+  int num_pieces = 0;
+  bool uv_scale_is_physical = true;
+  int iterations = 0;       ///< iterative methods: iterations done (0 otherwise)
+  bool converged = true;    ///< iterative methods: stopping rule met
+  std::vector<std::string> notes;  ///< method remarks for the report (e.g. "diverged, best iterate kept")
+};
+
+}  // namespace unfurl
