@@ -1,1 +1,1 @@
-target_sources(unfurl_core PRIVATE catmull.cpp)
+target_sources(unfurl_core PRIVATE catmull.cpp methods.cpp)

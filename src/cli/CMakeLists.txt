@@ -1,0 +1,17 @@
+# The `unfurl` command-line tool: a thin layer over unfurl_core, at build/unfurl.
+add_library(unfurl_cli_lib STATIC
+  cli_args.cpp
+  input_source.cpp
+  report_json.cpp
+  cmd_sample.cpp
+  cmd_flatten.cpp
+  cmd_info.cpp
+  cmd_surfaces.cpp
+  cmd_demo.cpp)
+target_link_libraries(unfurl_cli_lib PUBLIC unfurl_core nlohmann_json::nlohmann_json)
+target_compile_options(unfurl_cli_lib PRIVATE ${UNFURL_WARNINGS})
+
+add_executable(unfurl main.cpp)
+target_link_libraries(unfurl PRIVATE unfurl_cli_lib)
+target_compile_options(unfurl PRIVATE ${UNFURL_WARNINGS})
+set_target_properties(unfurl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,40 @@
+#include <iomanip>
+#include <iostream>
+
+#include "cli/cli_args.h"
+#include "cli/commands.h"
+#include "core/flatten/methods.h"
+#include "core/surface/builtin_surfaces.h"
+
+namespace unfurl::cli {
+
+const char* const kSurfacesHelp =
+    "usage: unfurl surfaces\n"
+    "\n"
+    "Lists the built-in surfaces with their parameters (name, default, unit) and default grids,\n"
+    "and the flattening methods.\n";
+
+int cmd_surfaces(const Args& args) {
+  const ParsedArgs a = parse_args(args, {}, "surfaces");
+  if (a.help || !a.positional.empty()) {
+    if (!a.help) throw UsageError("surfaces: takes no arguments");
+    std::cout << kSurfacesHelp;
+    return 0;
+  }
+  std::cout << "Built-in surfaces (lengths in mm, angles in degrees):\n";
+  for (const std::string& name : builtin_surface_names()) {
+    const auto [nu, nv] = builtin_default_grid(name);
+    std::cout << "\n  " << name << " - " << builtin_surface_doc(name) << " (default grid " << nu << "x" << nv
+              << ")\n";
+    for (const SurfaceParamInfo& p : builtin_surface_params(name)) {
+      std::cout << "    " << std::left << std::setw(14) << p.name << std::right << std::setw(8) << p.default_value
+                << " " << std::left << std::setw(4) << p.unit << p.doc << "\n";
+    }
+  }
+  std::cout << "\nFlattening methods:\n";
+  for (const MethodInfo& m : flatten_methods())
+    std::cout << "  " << std::left << std::setw(12) << m.name << m.doc << "\n";
+  return 0;
+}
+
+}  // namespace unfurl::cli

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Command-line contract of `unfurl`: exit codes (0 ok, 1 runtime/input error, 2 usage error), one-line
+# errors on stderr naming the file or option, and the files each command writes.
+# usage: cli_test.sh <path-to-unfurl> <scratch-dir>
+set -u
+UNFURL="$1"
+TMP="$2"
+rm -rf "$TMP" && mkdir -p "$TMP"
+fails=0
+passes=0
+
+# expect <code> <stderr-substring or -> <args...>
+expect() {
+  local want="$1" needle="$2"
+  shift 2
+  "$UNFURL" "$@" >"$TMP/out" 2>"$TMP/err"
+  local got=$?
+  local lines
+  lines=$(wc -l <"$TMP/err")
+  if [ "$got" != "$want" ]; then
+    echo "FAIL: unfurl $* -> exit $got, want $want; stderr: $(cat "$TMP/err")"
+    fails=$((fails + 1))
+  elif [ "$needle" != "-" ] && ! grep -qF -- "$needle" "$TMP/err"; then
+    echo "FAIL: unfurl $* -> stderr lacks '$needle': $(cat "$TMP/err")"
+    fails=$((fails + 1))
+  elif [ "$want" != 0 ] && [ "$lines" != 1 ]; then
+    echo "FAIL: unfurl $* -> error is not one line: $(cat "$TMP/err")"
+    fails=$((fails + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+
+# Help and usage
+expect 0 - --help
+for c in sample flatten info surfaces demo; do expect 0 - "$c" --help; done
+expect 2 "no command" 
+expect 2 "unknown command 'frobnicate'" frobnicate
+expect 2 "unknown option --bogus" sample cone --bogus --out "$TMP/x.obj"
+expect 2 "--out FILE is required" sample cone
+expect 2 "unknown surface 'teapot'" sample teapot --out "$TMP/x.obj"
+expect 2 "--grid" sample cone --grid 1x5 --out "$TMP/x.obj"
+expect 2 "--grid" sample cone --grid abc --out "$TMP/x.obj"
+expect 2 "--param" sample cone --param half_angle --out "$TMP/x.obj"
+expect 2 "not a finite number" sample cone --param half_angle=nan --out "$TMP/x.obj"
+expect 2 "needs a value" sample cone --out
+expect 2 "unknown method" flatten cone --method nonsense --out "$TMP/x.obj"
+expect 2 "--grid applies to built-in surfaces only" flatten "$TMP/none.obj" --grid 4x4 --out "$TMP/x.obj"
+
+# Runtime and input errors (exit 1) name the file or parameter
+expect 1 "unknown parameter 'radius'" sample cone --param radius=3 --out "$TMP/x.obj"
+expect 1 "half_angle" sample cone --param half_angle=95 --out "$TMP/x.obj"
+expect 1 "$TMP/missing.obj" info "$TMP/missing.obj"
+expect 1 "$TMP/missing.obj" flatten "$TMP/missing.obj" --out "$TMP/x.obj"
+printf '' >"$TMP/empty.off"
+expect 1 "$TMP/empty.off" info "$TMP/empty.off"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' >"$TMP/badindex.obj"
+expect 1 "$TMP/badindex.obj" info "$TMP/badindex.obj"
+printf 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/nan.obj"
+expect 1 "$TMP/nan.obj" info "$TMP/nan.obj"
+printf 'this is not a glb' >"$TMP/bad.glb"
+expect 1 "$TMP/bad.glb" info "$TMP/bad.glb"
+expect 1 "unknown" sample cone --out "$TMP/x.xyz"
+expect 1 "$TMP/nodir/x.obj" sample cone --out "$TMP/nodir/x.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/nouv.obj"
+expect 1 "texture coordinates" flatten "$TMP/nouv.obj" --method catmull --out "$TMP/x.obj"
+
+# Successful runs write what they say
+for s in cylinder cone hemisphere sphere torus landscape shoe-last; do
+  expect 0 - sample "$s" --grid 9x7 --out "$TMP/$s.obj"
+  [ -s "$TMP/$s.obj" ] || { echo "FAIL: sample $s wrote nothing"; fails=$((fails + 1)); }
+done
+expect 0 - sample sphere --grid 9x7 --out "$TMP/sphere.glb"
+expect 0 - sample torus --out "$TMP/torus.gltf"
+expect 0 - sample cone --param half_angle=45 --param height=50 --out "$TMP/cone.off"
+expect 0 - info "$TMP/sphere.glb"
+grep -q "Euler" "$TMP/out" || { echo "FAIL: info prints no Euler characteristic"; fails=$((fails + 1)); }
+expect 0 - flatten cone --method catmull --grid 17x9 --out "$TMP/flat.obj" --report "$TMP/flat.json"
+grep -q '^vt ' "$TMP/flat.obj" || { echo "FAIL: flatten wrote no vt"; fails=$((fails + 1)); }
+for key in '"method"' '"vertices"' '"triangles"' '"pieces"' '"time_ms"' '"distortion"' '"homogeneity"'; do
+  grep -q "$key" "$TMP/flat.json" || { echo "FAIL: report lacks $key"; fails=$((fails + 1)); }
+done
+expect 0 - flatten "$TMP/flat.obj" --method catmull --out "$TMP/flat2.obj"
+expect 0 - surfaces
+expect 0 - demo --out "$TMP/demo"
+[ -s "$TMP/demo/shoe-last_catmull.json" ] || { echo "FAIL: demo wrote no reports"; fails=$((fails + 1)); }
+
+echo "$passes passed, $fails failed"
+[ "$fails" = 0 ]
