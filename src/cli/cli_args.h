@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/flatten/grid_piece.h"
+
 namespace unfurl::cli {
 
 struct UsageError : std::runtime_error {
@@ -41,6 +43,10 @@ ParsedArgs parse_args(const std::vector<std::string>& args, const OptionSpec& sp
 std::pair<int, int> parse_grid(const std::string& text, const std::string& flag = "--grid");
 /// A finite decimal number; throws UsageError naming the option otherwise.
 double parse_number(const std::string& text, const std::string& flag);
+/// An initial curve "u=I", "v=J", optionally with an index range "v=J:FROM-TO"; throws UsageError.
+/// Returns false for "auto".
+bool parse_curve(const std::string& text, InitialCurve& out);
+
 /// "k=v" pairs of --param into a map of numbers.
 std::map<std::string, double> parse_params(const std::vector<std::string>& items);
 

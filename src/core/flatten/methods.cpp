@@ -2,12 +2,17 @@
 
 #include "core/error.h"
 #include "core/flatten/catmull.h"
+#include "core/flatten/geodesic.h"
+#include "core/flatten/revolution.h"
 
 namespace unfurl {
 
 const std::vector<MethodInfo>& flatten_methods() {
   static const std::vector<MethodInfo> kMethods = {
-      {"catmull", "parameter-space mapping onto a rectangle (Catmull), the baseline", true, true},
+      {"catmull", "parameter-space mapping onto a rectangle (Catmull), the baseline", true, true, false},
+      {"revolution", "Bennis 2.2: initial curve and its transversals onto orthogonal straight lines", true, false,
+       true},
+      {"geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", true, false, true},
   };
   return kMethods;
 }
@@ -20,13 +25,28 @@ const MethodInfo& find_method(const std::string& name) {
   throw InvalidInput(error_message("--method " + name, "unknown method (methods: " + list + ")"));
 }
 
-Flattening flatten_grid(const SampledGrid& g, const std::string& method) {
-  find_method(method);
-  return flatten_catmull(g);
+DevelopFn develop_function(const std::string& method) {
+  const MethodInfo& info = find_method(method);
+  if (!info.pieces) throw InvalidInput(error_message(method, "is not a piecewise grid method"));
+  if (method == "revolution")
+    return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+      return develop_revolution(g, c, m, o);
+    };
+  return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+    return develop_geodesic(g, c, m, o);
+  };
+}
+
+Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
+  const MethodInfo& info = find_method(method);
+  if (method == "catmull") return flatten_catmull(g);
+  if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
+  return assemble_flattening(g, flatten_pieces(g, develop_function(method), opts.pieces), method);
 }
 
 Flattening flatten_mesh(const TriMesh& m, const std::string& method) {
-  find_method(method);
+  const MethodInfo& info = find_method(method);
+  if (!info.meshes) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
   if (!m.has_uv())
     throw InvalidInput(error_message("catmull", "needs a parametric surface or a mesh with texture coordinates (vt)"));
   Flattening out;

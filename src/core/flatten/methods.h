@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/flatten/flattening.h"
+#include "core/flatten/pieces.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -15,6 +16,7 @@ struct MethodInfo {
   std::string doc;
   bool grids = false;   ///< works on sampled parametric surfaces
   bool meshes = false;  ///< works on triangle meshes
+  bool pieces = false;  ///< grows pieces around initial curves (takes curves and thresholds)
 };
 
 /// Every method the core has, in a stable order.
@@ -22,10 +24,19 @@ const std::vector<MethodInfo>& flatten_methods();
 /// Throws InvalidInput naming the method and listing the known ones if `name` is unknown.
 const MethodInfo& find_method(const std::string& name);
 
-/// Flattens a sampled surface with the named method.
-Flattening flatten_grid(const SampledGrid& g, const std::string& method);
+/// Options of flatten_grid: the piece driver's (curves, thresholds, automatic rule, part).
+struct FlattenOptions {
+  PiecesOptions pieces;
+};
+
+/// The piece developer of a grid method (revolution, geodesic, relax); InvalidInput otherwise.
+DevelopFn develop_function(const std::string& method);
+
+/// Flattens a sampled surface with the named method (catmull ignores the piece options).
+Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});
 /// Flattens a triangle mesh with the named method. `catmull` on a mesh takes the mesh's own texture
-/// coordinates as its parameter space (InvalidInput if it has none).
+/// coordinates as its parameter space (InvalidInput if it has none); grid-only methods throw
+/// InvalidInput naming the method.
 Flattening flatten_mesh(const TriMesh& m, const std::string& method);
 
 }  // namespace unfurl

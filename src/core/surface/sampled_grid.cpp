@@ -46,6 +46,18 @@ SampledGrid sample_grid(const ParametricSurface& s, int nu, int nv) {
       g.N.row(k) = n.transpose();
     }
   }
+  // Samples that coincide up to rounding (poles, periodic seams, collapsed ends) are made
+  // bit-identical, so that zero-length chords are exactly zero downstream.
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  std::vector<int> first(static_cast<size_t>(weld.maxCoeff() + 1), -1);
+  for (int k = 0; k < weld.size(); ++k) {
+    int& f = first[static_cast<size_t>(weld[k])];
+    if (f < 0) {
+      f = k;
+    } else {
+      g.M.row(k) = g.M.row(f);
+    }
+  }
   return g;
 }
 

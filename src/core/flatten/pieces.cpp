@@ -1,0 +1,238 @@
+#include "core/flatten/pieces.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.h"
+#include "core/flatten/piece_growth.h"
+
+namespace unfurl {
+
+namespace {
+using Family = InitialCurve::Family;
+
+// The longest run [from, to] along the u-family curve i whose quads on one side are all free.
+std::optional<InitialCurve> free_run(const QuadMask& mask, int i) {
+  std::optional<InitialCurve> best;
+  for (int side : {i, i + 1}) {  // quad columns left (i) and right (i+1) of the curve
+    if (side < 1 || side >= mask.nu) continue;
+    int j = 1;
+    while (j < mask.nv) {
+      if (!mask.is_free(side, j)) {
+        ++j;
+        continue;
+      }
+      const int start = j;
+      while (j < mask.nv && mask.is_free(side, j)) ++j;
+      const int from = start - 1, to = j - 1;
+      if (!best || to - from > best->to - best->from) best = InitialCurve{Family::U, i, from, to};
+    }
+  }
+  return best;
+}
+
+QuadMask masked_part(const QuadMask& m, const std::optional<IndexRect>& part) {
+  QuadMask out = m;
+  if (!part) return out;
+  for (int i = 1; i < m.nu; ++i)
+    for (int j = 1; j < m.nv; ++j)
+      if (!(part->contains(i - 1, j - 1) && part->contains(i, j))) out.take(i, j);
+  return out;
+}
+
+void take_piece(QuadMask& mask, const GridPiece& p) {
+  for (int i = p.rect.i0 + 1; i <= p.rect.i1; ++i)
+    for (int j = p.rect.j0 + 1; j <= p.rect.j1; ++j) mask.take(i, j);
+}
+
+// Develops around c (either family) on g and returns the piece expressed on g.
+GridPiece develop_any(const SampledGrid& g, const SampledGrid& gt, const InitialCurve& c, const QuadMask& mask,
+                      const DevelopFn& develop, const GrowOptions& grow) {
+  if (c.family == Family::U) return develop(g, c, mask, grow);
+  InitialCurve ct = c;
+  ct.family = Family::U;
+  return transpose_piece(develop(gt, ct, transpose_mask(mask), grow));
+}
+
+int quads(const GridPiece& p) { return (p.rect.ni() - 1) * (p.rect.nj() - 1); }
+
+bool same_point(const SampledGrid& g, int a, int b, double tol) { return (g.M.row(a) - g.M.row(b)).norm() <= tol; }
+}  // namespace
+
+double mean_geodesic_curvature(const SampledGrid& g, int i, int j0, int j1) {
+  double sum = 0;
+  int count = 0;
+  for (int j = j0 + 1; j < j1; ++j) {
+    const Eigen::Vector3d a = g.M.row(g.index(i, j - 1)), b = g.M.row(g.index(i, j)), c = g.M.row(g.index(i, j + 1));
+    const Eigen::Vector3d n = g.N.row(g.index(i, j));
+    Eigen::Vector3d t1 = b - a, t2 = c - b;
+    const double l = 0.5 * (t1.norm() + t2.norm());
+    t1 -= t1.dot(n) * n;
+    t2 -= t2.dot(n) * n;
+    if (!(t1.norm() > 0) || !(t2.norm() > 0) || !(l > 0)) continue;
+    const double angle = std::atan2(t1.cross(t2).dot(n), t1.dot(t2));
+    sum += std::abs(angle) / l;
+    ++count;
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const QuadMask& mask, const DevelopFn& develop,
+                                                 const PiecesOptions& opts) {
+  const SampledGrid gt = transpose_grid(g);
+  const QuadMask mt = transpose_mask(mask);
+  std::vector<InitialCurve> candidates;
+  for (int i = 0; i < g.nu; ++i)
+    if (auto r = free_run(mask, i)) candidates.push_back(*r);
+  for (int j = 0; j < g.nv; ++j)
+    if (auto r = free_run(mt, j)) candidates.push_back({Family::V, r->index, r->from, r->to});
+  if (candidates.empty()) return std::nullopt;
+
+  if (opts.rule == AutoRule::LeastGeodesicCurvature) {
+    double best = INFINITY;
+    size_t best_len = 0;
+    std::optional<InitialCurve> pick;
+    for (const InitialCurve& c : candidates) {
+      const double k = c.family == Family::U ? mean_geodesic_curvature(g, c.index, c.from, c.to)
+                                             : mean_geodesic_curvature(gt, c.index, c.from, c.to);
+      const size_t len = static_cast<size_t>(c.to - c.from);
+      // Ties (several geodesics) go to the longest run, then to the first found.
+      if (k < best - 1e-12 || (std::abs(k - best) <= 1e-12 && len > best_len)) {
+        best = k;
+        best_len = len;
+        pick = c;
+      }
+    }
+    return pick;
+  }
+  // LargestPiece: an evenly spaced subset of each family's candidates.
+  std::optional<InitialCurve> pick;
+  int best_quads = -1;
+  for (Family fam : {Family::U, Family::V}) {
+    std::vector<InitialCurve> fc;
+    for (const InitialCurve& c : candidates)
+      if (c.family == fam) fc.push_back(c);
+    const size_t n = fc.size(), step = std::max<size_t>(1, n / static_cast<size_t>(std::max(1, opts.max_candidates)));
+    for (size_t k = 0; k < n; k += step) {
+      const int q = quads(develop_any(g, gt, fc[k], mask, develop, opts.grow));
+      if (q > best_quads) {
+        best_quads = q;
+        pick = fc[k];
+      }
+    }
+  }
+  return pick;
+}
+
+std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts) {
+  QuadMask mask = masked_part(QuadMask::all_free(g.nu, g.nv), opts.part);
+  const SampledGrid gt = transpose_grid(g);
+  std::vector<GridPiece> pieces;
+  auto add = [&](const InitialCurve& c) {
+    GridPiece p = develop_any(g, gt, c, mask, develop, opts.grow);
+    if (quads(p) == 0) return false;
+    take_piece(mask, p);
+    pieces.push_back(std::move(p));
+    return true;
+  };
+  for (const InitialCurve& c : opts.curves) {
+    const InitialCurve r = resolve_curve(g, c);
+    if (!add(r)) {
+      const std::string name = std::string(r.family == Family::U ? "u=" : "v=") + std::to_string(r.index);
+      throw InvalidInput(error_message("curve " + name, "has no free quad next to it (already flattened or outside the part)"));
+    }
+  }
+  if (opts.auto_cover) {
+    while (mask.free_count() > 0) {
+      const auto c = choose_initial_curve(g, mask, develop, opts);
+      if (!c || !add(*c)) throw SolverError(error_message("pieces", "automatic cover made no progress"));
+    }
+  }
+  return pieces;
+}
+
+std::vector<Eigen::Vector2d> layout_pieces(const std::vector<GridPiece>& pieces) {
+  struct Box {
+    Eigen::Vector2d lo, size;
+  };
+  std::vector<Box> boxes;
+  double total = 0, widest = 0;
+  for (const GridPiece& p : pieces) {
+    const Eigen::Vector2d lo = p.P.colwise().minCoeff().transpose(), hi = p.P.colwise().maxCoeff().transpose();
+    boxes.push_back({lo, hi - lo});
+    total += (hi - lo).prod();
+    widest = std::max(widest, (hi - lo).x());
+  }
+  double max_dim = 0;
+  for (const Box& b : boxes) max_dim = std::max(max_dim, b.size.maxCoeff());
+  const double margin = std::max(1.0, 0.03 * max_dim);
+  const double row_width = std::max(widest, 1.5 * std::sqrt(std::max(total, 0.0)));
+  std::vector<size_t> order(pieces.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return boxes[a].size.y() > boxes[b].size.y(); });
+  std::vector<Eigen::Vector2d> offsets(pieces.size(), Eigen::Vector2d::Zero());
+  double x = 0, y = 0, row_h = 0;
+  for (size_t k : order) {
+    if (x > 0 && x + boxes[k].size.x() > row_width) {
+      x = 0;
+      y += row_h + margin;
+      row_h = 0;
+    }
+    offsets[k] = Eigen::Vector2d(x, y) - boxes[k].lo;
+    x += boxes[k].size.x() + margin;
+    row_h = std::max(row_h, boxes[k].size.y());
+  }
+  return offsets;
+}
+
+Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece>& pieces, const std::string& method) {
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  const std::vector<Eigen::Vector2d> offsets = layout_pieces(pieces);
+  const Eigen::Vector3d ext = (g.M.colwise().maxCoeff() - g.M.colwise().minCoeff()).transpose();
+  const double tol = 1e-9 * std::max(1.0, ext.norm());
+  Flattening out;
+  out.method = method;
+  out.num_pieces = static_cast<int>(pieces.size());
+  out.mesh.V.resize(weld.maxCoeff() + 1, 3);
+  for (int k = 0; k < weld.size(); ++k) out.mesh.V.row(weld[k]) = g.M.row(k);
+  Eigen::Index n_uv = 0, n_f = 0;
+  for (const GridPiece& p : pieces) {
+    n_uv += p.P.rows();
+    n_f += 2L * (p.rect.ni() - 1) * (p.rect.nj() - 1);
+  }
+  out.mesh.UV.resize(n_uv, 2);
+  out.mesh.F.resize(n_f, 3);
+  out.mesh.FUV.resize(n_f, 3);
+  out.piece.resize(n_f);
+  Eigen::Index uv_base = 0, f = 0;
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const GridPiece& p = pieces[k];
+    for (Eigen::Index r = 0; r < p.P.rows(); ++r) out.mesh.UV.row(uv_base + r) = p.P.row(r) + offsets[k].transpose();
+    auto emit = [&](int i1, int j1, int i2, int j2, int i3, int j3) {
+      const int a = g.index(i1, j1), b = g.index(i2, j2), c = g.index(i3, j3);
+      if (same_point(g, a, b, tol) || same_point(g, b, c, tol) || same_point(g, a, c, tol)) return;
+      out.mesh.F.row(f) << weld[a], weld[b], weld[c];
+      out.mesh.FUV.row(f) << static_cast<int>(uv_base + p.local(i1, j1)), static_cast<int>(uv_base + p.local(i2, j2)),
+          static_cast<int>(uv_base + p.local(i3, j3));
+      out.piece[f] = static_cast<int>(k);
+      ++f;
+    };
+    for (int i = p.rect.i0 + 1; i <= p.rect.i1; ++i)
+      for (int j = p.rect.j0 + 1; j <= p.rect.j1; ++j) {
+        emit(i - 1, j - 1, i, j - 1, i - 1, j);
+        emit(i - 1, j, i, j - 1, i, j);
+      }
+    uv_base += p.P.rows();
+    for (const std::string& note : p.notes) out.notes.push_back("piece " + std::to_string(k) + ": " + note);
+    out.iterations = std::max(out.iterations, p.iterations);
+    out.converged = out.converged && p.converged;
+  }
+  out.mesh.F.conservativeResize(f, 3);
+  out.mesh.FUV.conservativeResize(f, 3);
+  out.piece.conservativeResize(f);
+  return out;
+}
+
+}  // namespace unfurl

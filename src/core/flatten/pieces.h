@@ -1,0 +1,59 @@
+#pragma once
+/// The piece driver (000_90d0bafb10e25640.txt, section 2.1 step I): flatten a piece around an
+/// initial curve, then repeat on the unprocessed region until the whole surface, or a requested
+/// part, is covered; then lay the pieces out without overlap in one texture space and build the
+/// textured mesh (step II), with vertices on a seam split (one texture coordinate per piece).
+///
+/// Automatic choice of the initial curve, which the paper leaves to future work, by one of two rules:
+/// - LeastGeodesicCurvature: the isoparametric (of either family) with the smallest mean |k_g| over
+///   its free range. A curve with k_g = 0 is a geodesic and flattens to a straight line with no
+///   error (section 3.1), so growth around it starts with the least distortion and reaches furthest.
+/// - LargestPiece: grow a piece around every candidate (or an evenly spaced subset) and keep the
+///   one covering the most free quads: a greedy approach to the fewest pieces.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/flatten/grid_piece.h"
+
+namespace unfurl {
+
+/// A grid method: develops one piece around a u-family curve within the free quads.
+using DevelopFn = std::function<GridPiece(const SampledGrid&, const InitialCurve&, const QuadMask&, const GrowOptions&)>;
+
+enum class AutoRule { LeastGeodesicCurvature, LargestPiece };
+
+struct PiecesOptions {
+  std::vector<InitialCurve> curves;  ///< explicit initial curves, flattened in order
+  bool auto_cover = true;            ///< afterwards, cover every free quad with automatic curves
+  AutoRule rule = AutoRule::LeastGeodesicCurvature;
+  GrowOptions grow;
+  std::optional<IndexRect> part;     ///< only flatten quads inside this index rectangle
+  int max_candidates = 24;           ///< LargestPiece: candidates tried per family and piece
+};
+
+/// Pieces covering the free quads, in the order they were made, each expressed on g itself
+/// (v-family pieces transposed back). Throws InvalidInput for curves outside the grid.
+std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts = {});
+
+/// The initial curve the rule picks among the free quads of mask (nullopt when none is free).
+std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const QuadMask& mask, const DevelopFn& develop,
+                                                 const PiecesOptions& opts);
+
+/// Mean |geodesic curvature| (1/mm) of the curve C_i. over j in [j0, j1]: the discrete turning
+/// angle at each interior point between its chords projected onto the tangent plane, divided by
+/// the mean length of the two chords (the Lemma of section 3.1).
+double mean_geodesic_curvature(const SampledGrid& g, int i, int j0, int j1);
+
+/// Places the pieces side by side (shelf packing, margin between them) and returns one offset per
+/// piece so that their bounding boxes do not overlap.
+std::vector<Eigen::Vector2d> layout_pieces(const std::vector<GridPiece>& pieces);
+
+/// The textured mesh of the pieces: V = welded grid points, F = the two triangles of each quad of
+/// each piece (section 2.1), UV = the piece's flat points moved by its layout offset, FUV per corner,
+/// piece = index of the piece of each triangle.
+Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece>& pieces, const std::string& method);
+
+}  // namespace unfurl
