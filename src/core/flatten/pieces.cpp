@@ -76,7 +76,8 @@ double mean_geodesic_curvature(const SampledGrid& g, int i, int j0, int j1) {
     sum += std::abs(angle) / l;
     ++count;
   }
-  return count > 0 ? sum / count : 0.0;
+  // A curve collapsed to a point (a pole row) has no direction to develop along.
+  return count > 0 ? sum / count : INFINITY;
 }
 
 std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const QuadMask& mask, const DevelopFn& develop,
@@ -98,6 +99,7 @@ std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const Qua
       const double k = c.family == Family::U ? mean_geodesic_curvature(g, c.index, c.from, c.to)
                                              : mean_geodesic_curvature(gt, c.index, c.from, c.to);
       const size_t len = static_cast<size_t>(c.to - c.from);
+      if (!std::isfinite(k)) continue;
       // Ties (several geodesics) go to the longest run, then to the first found.
       if (k < best - 1e-12 || (std::abs(k - best) <= 1e-12 && len > best_len)) {
         best = k;
@@ -105,7 +107,8 @@ std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const Qua
         pick = c;
       }
     }
-    return pick;
+    if (pick) return pick;
+    return candidates.front();  // only collapsed curves are left: any of them borders the free quads
   }
   // LargestPiece: an evenly spaced subset of each family's candidates.
   std::optional<InitialCurve> pick;

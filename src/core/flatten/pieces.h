@@ -28,7 +28,7 @@ enum class AutoRule { LeastGeodesicCurvature, LargestPiece };
 struct PiecesOptions {
   std::vector<InitialCurve> curves;  ///< explicit initial curves, flattened in order
   bool auto_cover = true;            ///< afterwards, cover every free quad with automatic curves
-  AutoRule rule = AutoRule::LeastGeodesicCurvature;
+  AutoRule rule = AutoRule::LargestPiece;  ///< fewest pieces in practice (bench/README.md)
   GrowOptions grow;
   std::optional<IndexRect> part;     ///< only flatten quads inside this index rectangle
   int max_candidates = 24;           ///< LargestPiece: candidates tried per family and piece
@@ -44,7 +44,8 @@ std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const Qua
 
 /// Mean |geodesic curvature| (1/mm) of the curve C_i. over j in [j0, j1]: the discrete turning
 /// angle at each interior point between its chords projected onto the tangent plane, divided by
-/// the mean length of the two chords (the Lemma of section 3.1).
+/// the mean length of the two chords (the Lemma of section 3.1). Infinite for a curve collapsed to
+/// a point (no chord of positive length), which cannot serve as an initial curve.
 double mean_geodesic_curvature(const SampledGrid& g, int i, int j0, int j1);
 
 /// Places the pieces side by side (shelf packing, margin between them) and returns one offset per
