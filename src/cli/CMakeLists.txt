@@ -7,8 +7,11 @@ add_library(unfurl_cli_lib STATIC
   cmd_flatten.cpp
   cmd_info.cpp
   cmd_surfaces.cpp
-  cmd_demo.cpp)
-target_link_libraries(unfurl_cli_lib PUBLIC unfurl_core nlohmann_json::nlohmann_json)
+  cmd_demo.cpp
+  cmd_render.cpp
+  flatten_run.cpp
+  render_views.cpp)
+target_link_libraries(unfurl_cli_lib PUBLIC unfurl_core unfurl_render nlohmann_json::nlohmann_json)
 target_compile_options(unfurl_cli_lib PRIVATE ${UNFURL_WARNINGS})
 
 add_executable(unfurl main.cpp)

@@ -5,7 +5,10 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/render_views.h"
 #include "cli/report_json.h"
+#include "core/flatten/catmull.h"
+#include "core/flatten/last_regions.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/methods.h"
 #include "core/io/mesh_file.h"
@@ -14,21 +17,22 @@
 namespace unfurl::cli {
 
 const char* const kDemoHelp =
-    "usage: unfurl demo [--out DIR]\n"
+    "usage: unfurl demo [--out DIR] [--no-images]\n"
     "\n"
-    "Flattens the cone, the hemisphere and the shoe last with every method and prints what was\n"
-    "flattened and its distortion. With --out, also writes each result (OBJ with vt) and its JSON\n"
-    "report into DIR.\n";
+    "Flattens the cone, the hemisphere and the shoe last with every grid method and prints what was\n"
+    "flattened and its distortion, then renders a gallery offscreen (Catmull vs flattened, heat map,\n"
+    "pattern) as PNGs into DIR (default ./gallery), with each result (OBJ with vt) and its report.\n";
 
 int cmd_demo(const Args& args) {
-  const ParsedArgs a = parse_args(args, {{"--out"}, {}, {}}, "demo");
+  const ParsedArgs a = parse_args(args, {{"--out"}, {}, {"--no-images"}}, "demo");
   if (a.help) {
     std::cout << kDemoHelp;
     return 0;
   }
   if (!a.positional.empty()) throw UsageError("demo: takes no positional arguments");
-  const auto out_dir = a.value("--out");
-  if (out_dir) std::filesystem::create_directories(*out_dir);
+  const std::optional<std::string> out_dir = a.value("--out").value_or("gallery");
+  std::filesystem::create_directories(*out_dir);
+  const bool images = !a.has("--no-images");
 
   std::printf("Unfurl demo: the first seed's surfaces, flattened by every method the core has.\n");
   std::printf("Distortion per triangle from the affine map f (Azariadis eqs. 25-37): conformal = d_p/d_q,\n");
@@ -48,14 +52,54 @@ int cmd_demo(const Args& args) {
       std::printf("%-11s %-8s %-9s %6d %6d %9.4f %9.4f %9.4f %9.4f %7.4f %7.4f %9.2f\n", name, grid.c_str(),
                   m.name.c_str(), f.num_pieces, f.mesh.num_faces(), s.conformal.mean, s.conformal.max, s.area.max,
                   s.edge_length_error.mean, s.homogeneity, s.aspect_ratio, ms);
-      if (out_dir) {
+      {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
         write_mesh(stem + ".obj", f.mesh);
         write_json(stem + ".json", flatten_report(f, name, ms, s));
       }
     }
   }
-  if (out_dir) std::printf("\nwrote meshes (OBJ with vt) and reports (JSON) to %s\n", out_dir->c_str());
+  if (images) {
+    std::printf("\nGallery (offscreen OpenGL through OSMesa, 10 mm checker):\n");
+    struct Shot {
+      const char* surface;
+      const char* method;
+      bool energy;
+      bool last_regions;
+      const char* view;
+      const char* file;
+    };
+    const Shot shots[] = {
+        {"cone", "geodesic", false, false, "split", "cone_split.png"},
+        {"cone", "geodesic", false, false, "pattern", "cone_pattern.png"},
+        {"hemisphere", "relax", true, false, "split", "hemisphere_split.png"},
+        {"hemisphere", "relax", true, false, "heat", "hemisphere_heat_conformal.png"},
+        {"shoe-last", "relax", true, true, "split", "shoe_last_split.png"},
+        {"shoe-last", "relax", true, true, "pattern", "shoe_last_pattern.png"},
+        {"shoe-last", "relax", true, true, "heat", "shoe_last_heat_area.png"},
+    };
+    for (const Shot& s : shots) {
+      const auto [nu, nv] = builtin_default_grid(s.surface);
+      const SurfacePtr surf = make_builtin_surface(s.surface);
+      const SampledGrid g = sample_grid(*surf, nu, nv);
+      FlattenOptions o;
+      if (s.energy) o.relax.relaxation = RelaxOptions::Relaxation::Energy;
+      const Flattening f = s.last_regions ? flatten_last_regions(g, s.method, o) : flatten_grid(g, s.method, o);
+      RenderRequest req;
+      req.view = s.view;
+      req.field = std::string(s.file).find("area") != std::string::npos ? "area" : "conformal";
+      if (std::string(s.surface) == "shoe-last") {  // from the lateral side, a little above the sole
+        req.yaw = -120;
+        req.pitch = 18;
+      }
+      const std::string path = *out_dir + "/" + s.file;
+      render_png(f, flatten_catmull(g).mesh, &g, surf.get(), req, path);
+      std::printf("  %-44s %s, %s%s, view %s\n", path.c_str(), s.surface, s.method, s.energy ? " (energy)" : "",
+                  s.view);
+    }
+  }
+  std::printf("\nwrote meshes (OBJ with vt), reports (JSON)%s to %s\n", images ? " and images (PNG)" : "",
+              out_dir->c_str());
   return 0;
 }
 

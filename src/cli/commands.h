@@ -13,6 +13,7 @@ int cmd_flatten(const Args& args);
 int cmd_info(const Args& args);
 int cmd_surfaces(const Args& args);
 int cmd_demo(const Args& args);
+int cmd_render(const Args& args);
 
 /// Help texts, printed by `unfurl <command> --help` and collected into the README's reference.
 extern const char* const kSampleHelp;
@@ -20,5 +21,6 @@ extern const char* const kFlattenHelp;
 extern const char* const kInfoHelp;
 extern const char* const kSurfacesHelp;
 extern const char* const kDemoHelp;
+extern const char* const kRenderHelp;
 
 }  // namespace unfurl::cli

@@ -12,9 +12,9 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
   InputSource in;
   in.label = what;
   if (is_builtin_surface(what)) {
-    const SurfacePtr s = make_builtin_surface(what, params);
+    in.surface = make_builtin_surface(what, params);
     const auto [nu, nv] = grid ? *grid : builtin_default_grid(what);
-    in.grid = sample_grid(*s, nu, nv);
+    in.grid = sample_grid(*in.surface, nu, nv);
     return in;
   }
   if (grid) throw UsageError("--grid applies to built-in surfaces only, not to the mesh file " + what);

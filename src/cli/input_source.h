@@ -12,6 +12,7 @@ namespace unfurl::cli {
 struct InputSource {
   std::string label;                  ///< surface name or file path
   std::optional<SampledGrid> grid;    ///< set for built-in surfaces
+  SurfacePtr surface;                 ///< the built-in surface (null for mesh files)
   std::optional<TriMesh> mesh;        ///< set for mesh files
 };
 

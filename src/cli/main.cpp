@@ -21,7 +21,8 @@ const char* const kHelp =
     "  flatten   flatten a built-in surface or a mesh file, write OBJ with vt and a JSON report\n"
     "  info      print the validation report of a mesh file\n"
     "  surfaces  list built-in surfaces, their parameters, and the flattening methods\n"
-    "  demo      flatten the cone, hemisphere and shoe last and print their distortion\n"
+    "  render    flatten and render offscreen to PNG (split, pattern, heat-map views)\n"
+    "  demo      flatten the cone, hemisphere and shoe last, print their distortion, write a gallery\n"
     "\n"
     "exit codes: 0 ok, 1 runtime or input error, 2 usage error\n";
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (cmd == "info") return cmd_info(rest);
     if (cmd == "surfaces") return cmd_surfaces(rest);
     if (cmd == "demo") return cmd_demo(rest);
+    if (cmd == "render") return cmd_render(rest);
     throw UsageError("unknown command '" + cmd + "' (try unfurl --help)");
   } catch (const UsageError& e) {
     std::cerr << "unfurl: " << e.what() << "\n";

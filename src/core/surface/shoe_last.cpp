@@ -11,18 +11,27 @@ namespace unfurl {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kThetaMax = 0.6 * kPi;  // cross-section half-angle: sides lean in above the ball
-constexpr double kFlat = 0.6;            // flatness of the sole in the cross-section
+constexpr double kFlat = 0.6;     // flatness of the sole in the cross-section
+constexpr double kThetaA = 1.85;  // slope of theta(v) at the sole centre: the sole band is |theta| <~ 45 deg
 
-// Cross-section height shape Z(theta): 0 at the sole centre, flat there (quartic), rising on the sides.
+// Cross-section height shape Z(theta) in [0, 1]: 0 at the sole centre, flat there (quartic), 1 at the
+// top centre line (theta = pi).
 Jet section_z(const Jet& c) {
   const Jet a = 1.0 - c;
-  return kFlat * a * a + (1 - kFlat) * a;
+  return (kFlat * a * a + (1 - kFlat) * a) * (1.0 / (4 * kFlat + 2 * (1 - kFlat)));
 }
-double section_z_max() {
-  const double a = 1 - std::cos(kThetaMax);
-  return kFlat * a * a + (1 - kFlat) * a;
+
+// C2 quintic smoothstep of (u - a) / (b - a), clamped to [0, 1].
+Jet smoothstep5(const Jet& u, double a, double b) {
+  if (u.f <= a) return Jet(0.0);
+  if (u.f >= b) return Jet(1.0);
+  const Jet t = (u - a) * (1.0 / (b - a));
+  return t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
 }
+
+// Half-angle reached by the cross-section: an open top line (the ankle opening) over the heel,
+// closing over the forefoot until the two sides nearly meet along the top centre line.
+Jet theta_max(const Jet& u) { return 0.6 * kPi + (0.37 * kPi) * smoothstep5(u, 0.3, 0.58); }
 
 // Cubic ramp ((t - t0)/(t1 - t0))^3 beyond t0, zero before: C2 at t0.
 Jet ramp3(const Jet& u, double t0, double t1) {
@@ -60,7 +69,10 @@ ShoeLast::ShoeLast(const ShoeLastParams& p) : p_(p) {
 
 JetPoint ShoeLast::eval(const Jet& u, const Jet& v) const {
   const double L = p_.length;
-  const Jet theta = kThetaMax * v;
+  // theta(v) = a v + (theta_max - a) v^5: monotone, the sole band |v| <= sole_v stays at about 45 deg.
+  const Jet tm = theta_max(u);
+  const Jet v2 = v * v;
+  const Jet theta = kThetaA * v + (tm - kThetaA) * (v2 * v2 * v);
   const Jet s = sin(theta), c = cos(theta);
   // Half width, wider on the medial side (s < 0 maps to +y).
   const Jet w = (0.5 * p_.width_ratio * L * width_norm_) * width_shape(u);
@@ -69,7 +81,9 @@ JetPoint ShoeLast::eval(const Jet& u, const Jet& v) const {
   const Jet y_spine = (0.035 * L) * u * square(sin(kPi * u)) * u;
   // Sole line: heel seat lifted, flat tread around the ball, toe spring.
   const Jet z_sole = (p_.heel_lift * L) * ramp3(u, 0.6, 0.0) + (p_.toe_spring * L) * ramp3(u, 0.72, 1.0);
-  const Jet h = (L / section_z_max()) * top_height(u);
+  // top_height is the height of the cross-section's edge (theta = theta_max): the top line of the
+  // opening over the heel, the top of the vamp over the forefoot.
+  const Jet h = L * top_height(u) / section_z(cos(tm));
   const Jet z = z_sole + h * section_z(c);
   // Heel curve: the back of the heel bulges backwards at mid height.
   const Jet x = L * station(u) - (0.02 * L) * pow(1.0 - u, 4) * s * s;

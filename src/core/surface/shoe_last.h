@@ -1,7 +1,9 @@
 #pragma once
 /// A shoe last (a right foot's form, toe towards +x, z up, medial side towards +y): a C2 surface
-/// lofted from U-shaped cross-sections along a curved spine, open at the top line, closed and
-/// rounded at the heel and the toe (000_90d0bafb10e25640.txt, section 5 and Figure 14).
+/// lofted from cross-sections along a curved spine, closed and rounded at the heel and the toe
+/// (000_90d0bafb10e25640.txt, section 5 and Figure 14). Over the heel the cross-sections are U-shaped
+/// and end at the top line of the ankle opening; towards the forefoot they close over the vamp until
+/// the two sides nearly meet along the top centre line (where the two side pieces of Figure 14 meet).
 ///
 /// u in [0, 1] runs heel to toe, v in [-1, 1] round each cross-section from the medial top line
 /// (v = -1) through the sole (v = 0) to the lateral top line (v = +1). So the C_i. curves

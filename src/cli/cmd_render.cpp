@@ -1,0 +1,80 @@
+#include <iostream>
+
+#include "cli/cli_args.h"
+#include "cli/commands.h"
+#include "cli/flatten_run.h"
+#include "cli/render_views.h"
+#include "core/surface/builtin_surfaces.h"
+
+namespace unfurl::cli {
+
+const char* const kRenderHelp =
+    "usage: unfurl render <surface-or-mesh-file> [--method M] [--view V] [--texture T]\n"
+    "                     [--size WxH] [--camera yaw,pitch,dist] [flatten options] --out FILE.png\n"
+    "\n"
+    "Flattens (as `unfurl flatten`) and renders offscreen (OSMesa, OpenGL 3.3 core) to a PNG.\n"
+    "\n"
+    "  --view V          split (Catmull left, flattened right; default), catmull, flat,\n"
+    "                    pattern (the flat pieces in 2D with a scale bar), heat:<field>\n"
+    "  --texture T       checker:<mm> (default checker:10), stripes:<mm>, grid:<mm>, or an image\n"
+    "                    file (PNG/JPEG) tiled every 10 mm, or FILE.png:<mm>\n"
+    "  --size WxH        image size in pixels, each 16..4096 (default 960x540)\n"
+    "  --camera y,p,d    yaw and pitch in degrees, distance in mm (default: framing the mesh)\n"
+    "  --method M        default geodesic for built-in surfaces, catmull for meshes\n";
+
+namespace {
+void parse_texture(const std::string& t, RenderRequest& r) {
+  const auto colon = t.rfind(':');
+  std::string kind = t;
+  if (colon != std::string::npos && colon + 1 < t.size() &&
+      t.find_first_not_of("0123456789.", colon + 1) == std::string::npos) {
+    kind = t.substr(0, colon);
+    r.square_mm = parse_number(t.substr(colon + 1), "--texture");
+    if (!(r.square_mm > 0)) throw UsageError("--texture: the square size must be positive");
+  }
+  r.texture = kind;
+}
+}  // namespace
+
+int cmd_render(const Args& args) {
+  std::vector<std::string> valued = flatten_valued_flags();
+  valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "render");
+  if (a.help) {
+    std::cout << kRenderHelp << kFlattenOptionsHelp << "\n" << kHeatFieldHelp << "\n";
+    return 0;
+  }
+  const auto out = a.value("--out");
+  if (!out) throw UsageError("render: --out FILE.png is required");
+  RenderRequest req;
+  if (auto v = a.value("--view")) {
+    req.view = *v;
+    if (v->rfind("heat:", 0) == 0) {
+      req.view = "heat";
+      req.field = v->substr(5);
+    }
+  }
+  if (auto t = a.value("--texture")) parse_texture(*t, req);
+  if (auto s = a.value("--size")) {
+    const auto [w, h] = parse_grid(*s, "--size");
+    if (w < 16 || h < 16 || w > 4096 || h > 4096) throw UsageError("--size: each side must be from 16 to 4096");
+    req.width = w;
+    req.height = h;
+  }
+  if (auto c = a.value("--camera")) {
+    const auto c1 = c->find(','), c2 = c1 == std::string::npos ? c1 : c->find(',', c1 + 1);
+    if (c2 == std::string::npos) throw UsageError("--camera: '" + *c + "' is not yaw,pitch,dist");
+    req.yaw = parse_number(c->substr(0, c1), "--camera yaw");
+    req.pitch = parse_number(c->substr(c1 + 1, c2 - c1 - 1), "--camera pitch");
+    req.distance = parse_number(c->substr(c2 + 1), "--camera dist");
+    if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
+  }
+  const bool builtin = !a.positional.empty() && is_builtin_surface(a.positional[0]);
+  const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
+  render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get(), req, *out);
+  std::cout << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
+            << (req.view == "heat" ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
+  return 0;
+}
+
+}  // namespace unfurl::cli

@@ -1,0 +1,31 @@
+#pragma once
+/// The part of `unfurl flatten` that `unfurl render` shares: the flattening options on the command
+/// line, loading the input and running the method, timed.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/cli_args.h"
+#include "cli/input_source.h"
+#include "core/flatten/flattening.h"
+#include "core/flatten/methods.h"
+
+namespace unfurl::cli {
+
+/// Valued and repeated flags of the flattening (method, grid, curves, thresholds, ...).
+std::vector<std::string> flatten_valued_flags();
+std::vector<std::string> flatten_repeated_flags();
+/// Help lines for those flags.
+extern const char* const kFlattenOptionsHelp;
+
+struct FlattenRun {
+  InputSource in;
+  Flattening result;
+  double time_ms = 0;
+  std::optional<TriMesh> catmull;  ///< Catmull's mapping (mm) of the same grid, for comparison views
+};
+
+/// Loads positional[0] and flattens it as the flags say (default method `default_method`).
+FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method);
+
+}  // namespace unfurl::cli
