@@ -30,3 +30,29 @@ void BM_SummarizeDistortion(benchmark::State& state) {
 BENCHMARK(BM_SummarizeDistortion)->Arg(100)->Arg(708)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+#include "core/mesh/topology.h"
+#include "core/mesh/validate.h"
+
+namespace {
+
+// Edges, boundary loops and components of the grid's mesh (1.0M triangles at 708 x 708).
+void BM_EdgeTopology(benchmark::State& state) {
+  const unfurl::TriMesh m = catmull_mesh(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const unfurl::EdgeTopology t = unfurl::edge_topology(m);
+    benchmark::DoNotOptimize(unfurl::boundary_loops(m, t));
+    benchmark::DoNotOptimize(unfurl::connected_components(m, t));
+  }
+  state.counters["triangles"] = double(m.num_faces());
+}
+BENCHMARK(BM_EdgeTopology)->Arg(100)->Arg(708)->Unit(benchmark::kMillisecond);
+
+void BM_Validate(benchmark::State& state) {
+  const unfurl::TriMesh m = catmull_mesh(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(unfurl::validate(m));
+  state.counters["triangles"] = double(m.num_faces());
+}
+BENCHMARK(BM_Validate)->Arg(100)->Arg(708)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,1133 @@
+#include "core/io/gltf.h"
+
+#include <tiny_gltf.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <vector>
+
+#include "core/error.h"
+#include "core/io/mesh_file.h"
+
+namespace unfurl {
+
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "glTF buffers are little-endian");
+
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+constexpr int kU8 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kU16 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
+constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+constexpr double kMaxExactFloatInt = 16777216.0;                       // 2^24
+constexpr std::size_t kMaxElementsWithoutData = std::size_t{1} << 24;  // zero-filled accessors
+
+const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
+
+std::uint32_t read_u32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+int component_size(int type) {
+  switch (type) {
+    case kI8:
+    case kU8:
+      return 1;
+    case kI16:
+    case kU16:
+      return 2;
+    case kU32:
+    case kFloat:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+const char* component_name(int type) {
+  switch (type) {
+    case kI8:
+      return "BYTE";
+    case kU8:
+      return "UNSIGNED_BYTE";
+    case kI16:
+      return "SHORT";
+    case kU16:
+      return "UNSIGNED_SHORT";
+    case kU32:
+      return "UNSIGNED_INT";
+    case kFloat:
+      return "FLOAT";
+    default:
+      return "unknown component type";
+  }
+}
+
+int component_count(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    default:
+      return 0;  // matrices: never read here
+  }
+}
+
+const char* type_name(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+      return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+      return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
+    default:
+      return "unknown type";
+  }
+}
+
+const char* mode_name(int mode) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS:
+      return "POINTS";
+    case TINYGLTF_MODE_LINE:
+      return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP:
+      return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP:
+      return "LINE_STRIP";
+    default:
+      return "unknown";
+  }
+}
+
+double decode_component(const unsigned char* p, int type, bool normalized) {
+  switch (type) {
+    case kFloat: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+    case kU8:
+      return normalized ? p[0] / 255.0 : p[0];
+    case kI8: {
+      const auto v = static_cast<std::int8_t>(p[0]);
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case kU16: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case kI16: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case kU32: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return normalized ? v / 4294967295.0 : v;
+    }
+    default:
+      return 0;
+  }
+}
+
+/// One primitive instance to read: mesh, primitive and the world transform of its node.
+struct Instance {
+  int mesh = 0;
+  int primitive = 0;
+  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
+};
+
+/// A decoded primitive in world space, indices local to it.
+struct Piece {
+  std::vector<double> P;   // 3n positions
+  std::vector<double> uv;  // 2n (v flipped) or empty
+  std::vector<int> vid;    // _UNFURL_VERTEX per glTF vertex or empty
+  std::vector<int> uvid;   // _UNFURL_UV per glTF vertex or empty
+  std::vector<int> tri;    // 3t local indices
+  int n = 0;               // glTF vertices
+};
+
+/// Ids 0..count-1 for n items, equal items (per less) sharing an id, numbered by first occurrence.
+template <class Less>
+std::vector<int> first_occurrence_ids(int n, Less less, int& count) {
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (less(a, b)) {
+      return true;
+    }
+    if (less(b, a)) {
+      return false;
+    }
+    return a < b;
+  });
+  std::vector<int> rep(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    rep[order[i]] = (i == 0 || less(order[i - 1], order[i])) ? order[i] : rep[order[i - 1]];
+  }
+  std::vector<int> id(static_cast<std::size_t>(n));
+  count = 0;
+  for (int g = 0; g < n; ++g) {
+    id[g] = rep[g] == g ? count++ : id[rep[g]];
+  }
+  return id;
+}
+
+class GltfReader {
+ public:
+  GltfReader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
+
+  TriMesh read(const GltfReadOptions& opts) {
+    if (opts.primitive < -1) {
+      invalid("primitive selection " + std::to_string(opts.primitive) + " is invalid (-1 merges, k >= 0 selects)");
+    }
+    std::vector<Instance> instances = collect_instances();
+    if (instances.empty()) {
+      invalid("no triangle primitives (the file has no mesh primitives)");
+    }
+    if (opts.primitive >= 0) {
+      if (static_cast<std::size_t>(opts.primitive) >= instances.size()) {
+        invalid("primitive " + std::to_string(opts.primitive) + " requested but the file has " +
+                std::to_string(instances.size()) + " primitive instance" + (instances.size() == 1 ? "" : "s"));
+      }
+      instances = {instances[static_cast<std::size_t>(opts.primitive)]};
+    }
+    std::vector<Piece> pieces;
+    pieces.reserve(instances.size());
+    for (const Instance& inst : instances) {
+      pieces.push_back(decode(inst));
+    }
+    return merge(pieces, opts);
+  }
+
+ private:
+  [[noreturn]] void io_fail(const std::string& reason) const { throw IoError(error_message(path_, reason)); }
+  [[noreturn]] void invalid(const std::string& reason) const { throw InvalidInput(error_message(path_, reason)); }
+
+  Eigen::Matrix4d local_transform(int n) const {
+    const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(n)];
+    const std::string where = "node " + std::to_string(n);
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    if (!node.matrix.empty()) {
+      if (node.matrix.size() != 16) {
+        invalid(where + ": matrix needs 16 numbers");
+      }
+      for (int i = 0; i < 16; ++i) {
+        M(i % 4, i / 4) = node.matrix[static_cast<std::size_t>(i)];  // column-major
+      }
+    } else {
+      if (!node.translation.empty() && node.translation.size() != 3) {
+        invalid(where + ": translation needs 3 numbers");
+      }
+      if (!node.rotation.empty() && node.rotation.size() != 4) {
+        invalid(where + ": rotation needs 4 numbers");
+      }
+      if (!node.scale.empty() && node.scale.size() != 3) {
+        invalid(where + ": scale needs 3 numbers");
+      }
+      Eigen::Affine3d A = Eigen::Affine3d::Identity();
+      if (!node.translation.empty()) {
+        A.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
+      }
+      if (!node.rotation.empty()) {
+        Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        if (!(q.norm() > 0) || !std::isfinite(q.norm())) {
+          invalid(where + ": rotation is not a unit quaternion");
+        }
+        A.rotate(q.normalized());
+      }
+      if (!node.scale.empty()) {
+        A.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
+      }
+      M = A.matrix();
+    }
+    if (!M.allFinite()) {
+      invalid(where + " has a non-finite transform");
+    }
+    return M;
+  }
+
+  void add_mesh_instances(int mesh, const Eigen::Matrix4d& world, std::vector<Instance>& out) const {
+    const auto& prims = model_.meshes[static_cast<std::size_t>(mesh)].primitives;
+    for (std::size_t p = 0; p < prims.size(); ++p) {
+      out.push_back({mesh, static_cast<int>(p), world});
+    }
+  }
+
+  std::vector<Instance> collect_instances() const {
+    std::vector<Instance> out;
+    const int num_nodes = static_cast<int>(model_.nodes.size());
+    const int num_meshes = static_cast<int>(model_.meshes.size());
+    if (!model_.scenes.empty()) {
+      const int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (scene >= static_cast<int>(model_.scenes.size())) {
+        invalid("scene " + std::to_string(scene) + " does not exist (" + std::to_string(model_.scenes.size()) +
+                " scenes)");
+      }
+      // Iterative depth-first traversal; a node reached twice is a cycle or a second parent.
+      std::vector<char> state(static_cast<std::size_t>(num_nodes), 0);  // 0 new, 1 on the path, 2 done
+      struct Frame {
+        int node;
+        Eigen::Matrix4d world;
+        std::size_t next_child;
+      };
+      std::vector<Frame> stack;
+      auto enter = [&](int n, const Eigen::Matrix4d& parent, const std::string& from) {
+        if (n < 0 || n >= num_nodes) {
+          invalid(from + " refers to node " + std::to_string(n) + ", which does not exist");
+        }
+        if (state[n] == 1) {
+          invalid("node hierarchy has a cycle through node " + std::to_string(n));
+        }
+        if (state[n] == 2) {
+          invalid("node " + std::to_string(n) + " is reached twice (a glTF node has at most one parent)");
+        }
+        state[n] = 1;
+        const Eigen::Matrix4d world = parent * local_transform(n);
+        const int mesh = model_.nodes[static_cast<std::size_t>(n)].mesh;
+        if (mesh >= num_meshes) {
+          invalid("node " + std::to_string(n) + " refers to mesh " + std::to_string(mesh) + ", which does not exist");
+        }
+        if (mesh >= 0) {
+          add_mesh_instances(mesh, world, out);
+        }
+        stack.push_back({n, world, 0});
+      };
+      for (const int root : model_.scenes[static_cast<std::size_t>(scene)].nodes) {
+        enter(root, Eigen::Matrix4d::Identity(), "scene " + std::to_string(scene));
+        while (!stack.empty()) {
+          Frame& top = stack.back();
+          const auto& children = model_.nodes[static_cast<std::size_t>(top.node)].children;
+          if (top.next_child < children.size()) {
+            const int child = children[top.next_child++];
+            const Eigen::Matrix4d parent = top.world;  // copy: enter may reallocate the stack
+            enter(child, parent, "node " + std::to_string(top.node));
+          } else {
+            state[top.node] = 2;
+            stack.pop_back();
+          }
+        }
+      }
+    }
+    if (out.empty()) {
+      for (int m = 0; m < num_meshes; ++m) {
+        add_mesh_instances(m, Eigen::Matrix4d::Identity(), out);
+      }
+    }
+    return out;
+  }
+
+  /// Reads accessor `index` as count x components doubles after checking its type with `accept` and
+  /// its bytes against the bufferView and buffer.
+  std::vector<double> read_accessor(int index, const std::string& what, std::size_t& count, int& components) const {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size()) {
+      io_fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
+    }
+    const tinygltf::Accessor& acc = model_.accessors[static_cast<std::size_t>(index)];
+    const std::string where = what + " (accessor " + std::to_string(index) + ")";
+    const int csize = component_size(acc.componentType);
+    components = component_count(acc.type);
+    if (csize == 0) {
+      invalid(where + " has unknown component type " + std::to_string(acc.componentType));
+    }
+    if (components == 0) {
+      invalid(where + " has unsupported type " + type_name(acc.type));
+    }
+    count = acc.count;
+    const std::size_t elem = static_cast<std::size_t>(csize) * static_cast<std::size_t>(components);
+    if (count > std::numeric_limits<int>::max() / 4) {
+      invalid(where + " has too many elements (" + std::to_string(count) + ")");
+    }
+    if (acc.bufferView < 0 && count > kMaxElementsWithoutData) {
+      invalid(where + " has " + std::to_string(count) + " elements but no bufferView");
+    }
+
+    auto view_bytes = [&](int view_index, std::size_t offset, std::size_t stride, std::size_t n, std::size_t esize,
+                          const std::string& role) -> const unsigned char* {
+      if (view_index < 0 || static_cast<std::size_t>(view_index) >= model_.bufferViews.size()) {
+        io_fail(where + ": " + role + "bufferView " + std::to_string(view_index) + " does not exist");
+      }
+      const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(view_index)];
+      const std::string vname = "bufferView " + std::to_string(view_index);
+      if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size()) {
+        io_fail(vname + " refers to buffer " + std::to_string(view.buffer) + ", which does not exist");
+      }
+      const std::size_t bsize = model_.buffers[static_cast<std::size_t>(view.buffer)].data.size();
+      if (view.byteOffset > bsize || view.byteLength > bsize - view.byteOffset) {
+        io_fail("truncated buffer: " + vname + " (bytes " + std::to_string(view.byteOffset) + "+" +
+                std::to_string(view.byteLength) + ") exceeds buffer " + std::to_string(view.buffer) + " (" +
+                std::to_string(bsize) + " bytes)");
+      }
+      if (n == 0) {
+        return nullptr;
+      }
+      if (stride < esize) {
+        invalid(where + ": " + vname + " byteStride " + std::to_string(stride) + " is smaller than an element (" +
+                std::to_string(esize) + " bytes)");
+      }
+      const std::size_t len = view.byteLength;
+      if (offset > len || len - offset < esize || (n - 1) > (len - offset - esize) / stride) {
+        io_fail("truncated buffer: " + where + " (" + role + std::to_string(n) + " elements of " +
+                std::to_string(esize) + " bytes, stride " + std::to_string(stride) + ", from byte " +
+                std::to_string(offset) + ") exceeds " + vname + " (" + std::to_string(len) + " bytes)");
+      }
+      return model_.buffers[static_cast<std::size_t>(view.buffer)].data.data() + view.byteOffset + offset;
+    };
+
+    // Bounds first, then allocation: a huge count over a short buffer is rejected before any memory use.
+    const unsigned char* base = nullptr;
+    std::size_t stride = elem;
+    if (acc.bufferView >= 0) {
+      if (static_cast<std::size_t>(acc.bufferView) < model_.bufferViews.size()) {
+        const std::size_t s = model_.bufferViews[static_cast<std::size_t>(acc.bufferView)].byteStride;
+        if (s != 0) {
+          stride = s;
+        }
+      }
+      base = view_bytes(acc.bufferView, acc.byteOffset, stride, count, elem, "");
+    }
+    std::vector<double> out(count * static_cast<std::size_t>(components), 0.0);
+    if (base != nullptr) {
+      for (std::size_t i = 0; i < count; ++i) {
+        const unsigned char* p = base + i * stride;
+        for (int c = 0; c < components; ++c) {
+          out[i * components + c] =
+              decode_component(p + static_cast<std::size_t>(c) * csize, acc.componentType, acc.normalized);
+        }
+      }
+    }
+    if (acc.sparse.isSparse) {
+      const auto& sp = acc.sparse;
+      if (sp.count < 0 || static_cast<std::size_t>(sp.count) > count) {
+        invalid(where + ": sparse count " + std::to_string(sp.count) + " exceeds the accessor count");
+      }
+      const int isize = component_size(sp.indices.componentType);
+      if (sp.indices.componentType != kU8 && sp.indices.componentType != kU16 && sp.indices.componentType != kU32) {
+        invalid(where + ": sparse indices must be unsigned integers");
+      }
+      if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) {
+        invalid(where + ": negative sparse byteOffset");
+      }
+      const std::size_t n = static_cast<std::size_t>(sp.count);
+      const unsigned char* ip =
+          view_bytes(sp.indices.bufferView, static_cast<std::size_t>(sp.indices.byteOffset),
+                     static_cast<std::size_t>(isize), n, static_cast<std::size_t>(isize), "sparse indices ");
+      const unsigned char* vp = view_bytes(sp.values.bufferView, static_cast<std::size_t>(sp.values.byteOffset), elem,
+                                           n, elem, "sparse values ");
+      for (std::size_t j = 0; j < n; ++j) {
+        const double di = decode_component(ip + j * static_cast<std::size_t>(isize), sp.indices.componentType, false);
+        if (di >= static_cast<double>(count)) {
+          invalid(where + ": sparse index " + std::to_string(static_cast<long long>(di)) + " out of range (" +
+                  std::to_string(count) + " elements)");
+        }
+        const std::size_t i = static_cast<std::size_t>(di);
+        for (int c = 0; c < components; ++c) {
+          out[i * components + c] =
+              decode_component(vp + j * elem + static_cast<std::size_t>(c) * csize, acc.componentType, acc.normalized);
+        }
+      }
+    }
+    return out;
+  }
+
+  const tinygltf::Accessor& accessor(int index) const { return model_.accessors[static_cast<std::size_t>(index)]; }
+
+  /// Reads an integer id attribute (_UNFURL_VERTEX / _UNFURL_UV): values in [0, n).
+  std::vector<int> read_ids(int index, const std::string& what, int n) const {
+    std::size_t count = 0;
+    int comps = 0;
+    std::vector<double> raw = read_accessor(index, what, count, comps);
+    const tinygltf::Accessor& acc = accessor(index);
+    if (comps != 1 || acc.normalized ||
+        (acc.componentType != kFloat && acc.componentType != kU8 && acc.componentType != kU16 &&
+         acc.componentType != kU32)) {
+      invalid(what + " must be an unnormalized SCALAR of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT");
+    }
+    if (count != static_cast<std::size_t>(n)) {
+      invalid(what + " has " + std::to_string(count) + " elements but POSITION has " + std::to_string(n));
+    }
+    std::vector<int> ids(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const double x = raw[i];
+      if (!(x >= 0) || x >= n || x != std::floor(x)) {
+        invalid(what + " value " + std::to_string(x) + " at vertex " + std::to_string(i) + " is not an index below " +
+                std::to_string(n));
+      }
+      ids[i] = static_cast<int>(x);
+    }
+    return ids;
+  }
+
+  Piece decode(const Instance& inst) const {
+    const tinygltf::Primitive& prim =
+        model_.meshes[static_cast<std::size_t>(inst.mesh)].primitives[static_cast<std::size_t>(inst.primitive)];
+    const std::string where = "mesh " + std::to_string(inst.mesh) + " primitive " + std::to_string(inst.primitive);
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      invalid(where + ": non-triangle primitive (mode " + std::to_string(mode) + ", " + mode_name(mode) + ")");
+    }
+    const auto pos_it = prim.attributes.find("POSITION");
+    if (pos_it == prim.attributes.end()) {
+      invalid(where + " has no POSITION attribute");
+    }
+
+    Piece piece;
+    std::size_t count = 0;
+    int comps = 0;
+    std::vector<double> P = read_accessor(pos_it->second, where + " POSITION", count, comps);
+    {
+      const tinygltf::Accessor& acc = accessor(pos_it->second);
+      if (acc.componentType != kFloat || comps != 3) {
+        invalid(where + " POSITION must be FLOAT VEC3, not " + component_name(acc.componentType) + " " +
+                type_name(acc.type));
+      }
+    }
+    const int n = static_cast<int>(count);
+    piece.n = n;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!std::isfinite(P[i])) {
+        invalid(where + ": vertex " + std::to_string(i / 3) + " has a non-finite coordinate (" + non_finite_name(P[i]) +
+                ")");
+      }
+    }
+    piece.P.resize(P.size());
+    const Eigen::Matrix4d& W = inst.world;
+    for (int i = 0; i < n; ++i) {
+      const std::size_t o = 3 * static_cast<std::size_t>(i);
+      const Eigen::Vector4d p = W * Eigen::Vector4d(P[o], P[o + 1], P[o + 2], 1.0);
+      const double w = std::abs(p.w() - 1.0) < 1e-12 ? 1.0 : p.w();
+      for (int c = 0; c < 3; ++c) {
+        const double x = p[c] / w;
+        if (!std::isfinite(x)) {
+          invalid(where + ": vertex " + std::to_string(i) + " has a non-finite coordinate after its node transform");
+        }
+        piece.P[o + c] = x;
+      }
+    }
+
+    // Indices.
+    std::vector<std::uint32_t> idx;
+    if (prim.indices >= 0) {
+      std::vector<double> raw = read_accessor(prim.indices, where + " indices", count, comps);
+      const tinygltf::Accessor& acc = accessor(prim.indices);
+      if (comps != 1 || acc.normalized ||
+          (acc.componentType != kU8 && acc.componentType != kU16 && acc.componentType != kU32)) {
+        invalid(where + " indices must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not " +
+                component_name(acc.componentType) + " " + type_name(acc.type));
+      }
+      idx.resize(raw.size());
+      for (std::size_t i = 0; i < raw.size(); ++i) {
+        if (raw[i] >= n) {
+          invalid(where + ": index " + std::to_string(static_cast<long long>(raw[i])) + " out of range (" +
+                  std::to_string(n) + " vertices)");
+        }
+        idx[i] = static_cast<std::uint32_t>(raw[i]);
+      }
+    } else {
+      idx.resize(static_cast<std::size_t>(n));
+      std::iota(idx.begin(), idx.end(), 0u);
+    }
+    const std::size_t m = idx.size();
+    const bool flip = W.topLeftCorner<3, 3>().determinant() < 0;
+    auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      if (flip) {
+        std::swap(b, c);
+      }
+      piece.tri.insert(piece.tri.end(), {static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
+    };
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (m % 3 != 0) {
+        invalid(where + ": " + std::to_string(m) + " vertices for TRIANGLES is not a multiple of 3");
+      }
+      piece.tri.reserve(m);
+      for (std::size_t i = 0; i < m; i += 3) {
+        emit(idx[i], idx[i + 1], idx[i + 2]);
+      }
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (std::size_t i = 0; i + 2 < m; ++i) {
+        const std::uint32_t a = idx[i], b = idx[i + 1 + i % 2], c = idx[i + 2 - i % 2];
+        if (a != b && b != c && a != c) {
+          emit(a, b, c);
+        }
+      }
+    } else {
+      for (std::size_t i = 1; i + 1 < m; ++i) {
+        const std::uint32_t a = idx[i], b = idx[i + 1], c = idx[0];
+        if (a != b && b != c && a != c) {
+          emit(a, b, c);
+        }
+      }
+    }
+
+    // Texture coordinates.
+    const auto uv_it = prim.attributes.find("TEXCOORD_0");
+    if (uv_it != prim.attributes.end()) {
+      std::vector<double> T = read_accessor(uv_it->second, where + " TEXCOORD_0", count, comps);
+      const tinygltf::Accessor& acc = accessor(uv_it->second);
+      const bool ok_type =
+          acc.componentType == kFloat || ((acc.componentType == kU8 || acc.componentType == kU16) && acc.normalized);
+      if (comps != 2 || !ok_type) {
+        invalid(where + " TEXCOORD_0 must be VEC2 of FLOAT or normalized UNSIGNED_BYTE / UNSIGNED_SHORT");
+      }
+      if (count != static_cast<std::size_t>(n)) {
+        invalid(where + " TEXCOORD_0 has " + std::to_string(count) + " elements but POSITION has " + std::to_string(n));
+      }
+      for (std::size_t i = 0; i < T.size(); ++i) {
+        if (!std::isfinite(T[i])) {
+          invalid(where + ": texture coordinate " + std::to_string(i / 2) + " is not finite (" + non_finite_name(T[i]) +
+                  ")");
+        }
+        if (i % 2 == 1) {
+          T[i] = 1.0 - T[i];
+        }
+      }
+      piece.uv = std::move(T);
+    }
+    const auto vid_it = prim.attributes.find("_UNFURL_VERTEX");
+    if (vid_it != prim.attributes.end()) {
+      piece.vid = read_ids(vid_it->second, where + " _UNFURL_VERTEX", n);
+    }
+    const auto uvid_it = prim.attributes.find("_UNFURL_UV");
+    if (uvid_it != prim.attributes.end() && !piece.uv.empty()) {
+      piece.uvid = read_ids(uvid_it->second, where + " _UNFURL_UV", n);
+    }
+    return piece;
+  }
+
+  /// Fills rows 0..rows-1 of a table from (id, value) pairs; every row must be covered.
+  template <int Cols>
+  Eigen::Matrix<double, Eigen::Dynamic, Cols, Eigen::RowMajor> gather(const std::vector<Piece>& pieces, bool uv,
+                                                                      const char* what, int& total) const {
+    std::vector<int> base;
+    total = 0;
+    for (const Piece& pc : pieces) {
+      base.push_back(total);
+      const std::vector<int>& ids = uv ? pc.uvid : pc.vid;
+      int mx = -1;
+      for (const int id : ids) {
+        mx = std::max(mx, id);
+      }
+      total += mx + 1;
+    }
+    Eigen::Matrix<double, Eigen::Dynamic, Cols, Eigen::RowMajor> out(total, Cols);
+    std::vector<char> seen(static_cast<std::size_t>(total), 0);
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const Piece& pc = pieces[p];
+      const std::vector<int>& ids = uv ? pc.uvid : pc.vid;
+      const std::vector<double>& val = uv ? pc.uv : pc.P;
+      for (int i = 0; i < pc.n; ++i) {
+        const int row = base[p] + ids[i];
+        if (seen[row]) {
+          continue;
+        }
+        seen[row] = 1;
+        for (int c = 0; c < Cols; ++c) {
+          out(row, c) = val[static_cast<std::size_t>(i) * Cols + c];
+        }
+      }
+    }
+    for (int r = 0; r < total; ++r) {
+      if (!seen[r]) {
+        invalid(std::string(what) + " does not cover index " + std::to_string(r));
+      }
+    }
+    return out;
+  }
+
+  TriMesh merge(const std::vector<Piece>& pieces, const GltfReadOptions& opts) const {
+    const bool all_uv = std::all_of(pieces.begin(), pieces.end(), [](const Piece& p) { return !p.uv.empty(); });
+    const bool all_vid =
+        std::all_of(pieces.begin(), pieces.end(), [](const Piece& p) { return !p.vid.empty() || p.n == 0; });
+    const bool all_uvid =
+        all_uv && std::all_of(pieces.begin(), pieces.end(), [](const Piece& p) { return !p.uvid.empty() || p.n == 0; });
+    long long total_long = 0, faces_long = 0;
+    for (const Piece& p : pieces) {
+      total_long += p.n;
+      faces_long += static_cast<long long>(p.tri.size() / 3);
+    }
+    if (total_long > std::numeric_limits<int>::max() / 4 || faces_long > std::numeric_limits<int>::max() / 4) {
+      invalid("too many vertices or faces");
+    }
+    const int total = static_cast<int>(total_long);
+    const int nf = static_cast<int>(faces_long);
+
+    // Global glTF vertex numbering: piece p's vertex i is gbase[p] + i.
+    std::vector<int> gbase;
+    std::vector<double> P, UVraw;
+    P.reserve(3 * static_cast<std::size_t>(total));
+    for (const Piece& p : pieces) {
+      gbase.push_back(static_cast<int>(P.size() / 3));
+      P.insert(P.end(), p.P.begin(), p.P.end());
+      if (all_uv) {
+        UVraw.insert(UVraw.end(), p.uv.begin(), p.uv.end());
+      }
+    }
+    // vertex_of[g]: TriMesh vertex of glTF vertex g.
+    std::vector<int> vertex_of(static_cast<std::size_t>(total));
+    TriMesh mesh;
+    if (all_vid) {
+      int nv = 0;
+      mesh.V = gather<3>(pieces, false, "_UNFURL_VERTEX", nv);
+      int vb = 0;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        int mx = -1;
+        for (int i = 0; i < pieces[p].n; ++i) {
+          vertex_of[gbase[p] + i] = vb + pieces[p].vid[i];
+          mx = std::max(mx, pieces[p].vid[i]);
+        }
+        vb += mx + 1;
+      }
+    } else if (opts.weld_by_position) {
+      int nv = 0;
+      vertex_of = first_occurrence_ids(
+          total,
+          [&](int a, int b) {
+            const double* pa = &P[3 * static_cast<std::size_t>(a)];
+            const double* pb = &P[3 * static_cast<std::size_t>(b)];
+            return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+          },
+          nv);
+      mesh.V.resize(nv, 3);
+      for (int g = total - 1; g >= 0; --g) {
+        for (int c = 0; c < 3; ++c) {
+          mesh.V(vertex_of[g], c) = P[3 * static_cast<std::size_t>(g) + c];
+        }
+      }
+    } else {
+      std::iota(vertex_of.begin(), vertex_of.end(), 0);
+      mesh.V = Eigen::Map<const MatrixX3d>(P.data(), total, 3);
+    }
+
+    mesh.F.resize(nf, 3);
+    {
+      int f = 0;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const auto& tri = pieces[p].tri;
+        for (std::size_t i = 0; i < tri.size(); i += 3, ++f) {
+          for (int k = 0; k < 3; ++k) {
+            mesh.F(f, k) = vertex_of[gbase[p] + tri[i + k]];
+          }
+        }
+      }
+    }
+    if (!all_uv) {
+      return mesh;
+    }
+
+    std::vector<int> uv_of(static_cast<std::size_t>(total));
+    if (all_uvid) {
+      int nuv = 0;
+      mesh.UV = gather<2>(pieces, true, "_UNFURL_UV", nuv);
+      int ub = 0;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        int mx = -1;
+        for (int i = 0; i < pieces[p].n; ++i) {
+          uv_of[gbase[p] + i] = ub + pieces[p].uvid[i];
+          mx = std::max(mx, pieces[p].uvid[i]);
+        }
+        ub += mx + 1;
+      }
+    } else if (all_vid || opts.weld_by_position) {
+      // One UV entry per (vertex, u, v).
+      int nuv = 0;
+      uv_of = first_occurrence_ids(
+          total,
+          [&](int a, int b) {
+            if (vertex_of[a] != vertex_of[b]) {
+              return vertex_of[a] < vertex_of[b];
+            }
+            const double* ta = &UVraw[2 * static_cast<std::size_t>(a)];
+            const double* tb = &UVraw[2 * static_cast<std::size_t>(b)];
+            return std::lexicographical_compare(ta, ta + 2, tb, tb + 2);
+          },
+          nuv);
+      mesh.UV.resize(nuv, 2);
+      for (int g = total - 1; g >= 0; --g) {
+        for (int c = 0; c < 2; ++c) {
+          mesh.UV(uv_of[g], c) = UVraw[2 * static_cast<std::size_t>(g) + c];
+        }
+      }
+    } else {
+      std::iota(uv_of.begin(), uv_of.end(), 0);
+      mesh.UV = Eigen::Map<const MatrixX2d>(UVraw.data(), total, 2);
+    }
+    mesh.FUV.resize(nf, 3);
+    int f = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const auto& tri = pieces[p].tri;
+      for (std::size_t i = 0; i < tri.size(); i += 3, ++f) {
+        for (int k = 0; k < 3; ++k) {
+          mesh.FUV(f, k) = uv_of[gbase[p] + tri[i + k]];
+        }
+      }
+    }
+    return mesh;
+  }
+
+  const std::string& path_;
+  const tinygltf::Model& model_;
+};
+
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;  // geometry only: images are not decoded
+}
+
+std::string first_line(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '\n' || c == '\r') {
+      if (!out.empty()) {
+        break;
+      }
+      continue;
+    }
+    out += c;
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == '.')) {
+    out.pop_back();
+  }
+  return out.empty() ? std::string("unknown error") : out;
+}
+
+/// Checks the GLB container before tinygltf sees it; returns the byte length to hand over.
+std::size_t check_glb(const std::string& path, const std::string& bytes) {
+  auto fail = [&](const std::string& reason) { throw IoError(error_message(path, reason)); };
+  if (bytes.size() < 12) {
+    fail("truncated glTF binary (" + std::to_string(bytes.size()) + " bytes, header needs 12)");
+  }
+  const std::uint32_t version = read_u32(bytes, 4), length = read_u32(bytes, 8);
+  if (version != 2) {
+    fail("unsupported glTF binary version " + std::to_string(version) + " (expected 2)");
+  }
+  if (length > bytes.size()) {
+    fail("truncated glTF binary (header says " + std::to_string(length) + " bytes, file has " +
+         std::to_string(bytes.size()) + ")");
+  }
+  if (length < 20) {
+    fail("truncated glTF binary (no JSON chunk)");
+  }
+  const std::uint32_t json_len = read_u32(bytes, 12), json_type = read_u32(bytes, 16);
+  if (json_type != kChunkJson) {
+    fail("first chunk of the glTF binary is not JSON");
+  }
+  if (json_len == 0 || json_len > length - 20) {
+    fail("truncated glTF binary (JSON chunk of " + std::to_string(json_len) + " bytes)");
+  }
+  const std::size_t after = 20 + static_cast<std::size_t>(json_len);
+  if (after < length) {
+    if (length - after < 8) {
+      fail("truncated glTF binary (incomplete BIN chunk header)");
+    }
+    const std::uint32_t bin_len = read_u32(bytes, after), bin_type = read_u32(bytes, after + 4);
+    if (bin_type != kChunkBin) {
+      fail("second chunk of the glTF binary is not BIN");
+    }
+    if (bin_len > length - after - 8) {
+      fail("truncated glTF binary (BIN chunk of " + std::to_string(bin_len) + " bytes, " +
+           std::to_string(length - after - 8) + " present)");
+    }
+    if (bin_len < 4 || bin_len % 4 != 0) {
+      fail("malformed glTF binary (BIN chunk length " + std::to_string(bin_len) + " is not a positive multiple of 4)");
+    }
+  }
+  return length;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+void append_bytes(std::string& buf, const void* data, std::size_t n) { buf.append(static_cast<const char*>(data), n); }
+
+void pad4(std::string& buf, char fill) {
+  while (buf.size() % 4 != 0) {
+    buf += fill;
+  }
+}
+
+std::string base64(const std::string& in) {
+  static constexpr char table[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const std::uint32_t v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+                            static_cast<unsigned char>(in[i + 2]);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += table[(v >> 6) & 63];
+    out += table[v & 63];
+  }
+  if (i < in.size()) {
+    std::uint32_t v = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) {
+      v |= static_cast<unsigned char>(in[i + 1]) << 8;
+    }
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < in.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
+  const std::string bytes = read_file_bytes(path);
+  if (bytes.empty()) {
+    throw IoError(error_message(path, "empty file"));
+  }
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    throw IoError(error_message(path, "file too large (4 GiB or more)"));
+  }
+  const bool binary = bytes.size() >= 4 && read_u32(bytes, 0) == kGlbMagic;
+  if (!binary && mesh_file_extension(path) == ".glb") {
+    throw IoError(error_message(path, "not a glTF binary (bad magic)"));
+  }
+
+  std::string base_dir = std::filesystem::path(path).parent_path().string();
+  if (base_dir.empty()) {
+    base_dir = ".";
+  }
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  if (binary) {
+    const std::size_t length = check_glb(path, bytes);
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                     static_cast<unsigned int>(length), base_dir);
+  } else {
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                    base_dir);
+  }
+  if (!ok) {
+    const bool draco = bytes.find("KHR_draco_mesh_compression") != std::string::npos;
+    throw IoError(error_message(
+        path, "cannot load glTF: " + first_line(err) + (draco ? " (Draco-compressed meshes are not supported)" : "")));
+  }
+  for (const std::string& ext : model.extensionsRequired) {
+    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_mesh_quantization") {
+      throw InvalidInput(error_message(path, "requires unsupported extension " + ext));
+    }
+  }
+  return GltfReader(path, model).read(opts);
+}
+
+void write_gltf(const std::string& path, const TriMesh& mesh) {
+  require_writable(mesh, path);
+  const int nv = mesh.num_vertices();
+  const int nf = mesh.num_faces();
+  if (nf == 0) {
+    throw InvalidInput(error_message(path, "cannot write a mesh without faces to glTF"));
+  }
+  const bool uv = mesh.has_uv();
+  const int nt = uv ? static_cast<int>(mesh.UV.rows()) : 0;
+  if (nv > kMaxExactFloatInt || nt > kMaxExactFloatInt) {
+    throw InvalidInput(error_message(path, "too many vertices or UVs for glTF (at most 2^24 = 16777216)"));
+  }
+
+  // glTF vertices: distinct (vertex, UV) pairs of the corners in corner order, then unreferenced
+  // vertices and UVs so that read_gltf gets every row back. Without UVs, glTF vertex i is vertex i.
+  std::vector<int> gv, gt;  // TriMesh vertex and UV of each glTF vertex
+  std::vector<std::uint32_t> indices(3 * static_cast<std::size_t>(nf));
+  if (!uv) {
+    gv.resize(static_cast<std::size_t>(nv));
+    std::iota(gv.begin(), gv.end(), 0);
+    for (int f = 0; f < nf; ++f) {
+      for (int k = 0; k < 3; ++k) {
+        indices[3 * static_cast<std::size_t>(f) + k] = static_cast<std::uint32_t>(mesh.F(f, k));
+      }
+    }
+  } else {
+    const int nc = 3 * nf;
+    auto key = [&](int c) { return static_cast<long long>(mesh.F(c / 3, c % 3)) * nt + mesh.FUV(c / 3, c % 3); };
+    int ng = 0;
+    const std::vector<int> gid = first_occurrence_ids(
+        nc, [&](int a, int b) { return key(a) < key(b); }, ng);
+    gv.resize(static_cast<std::size_t>(ng));
+    gt.resize(static_cast<std::size_t>(ng));
+    std::vector<char> vused(static_cast<std::size_t>(nv), 0), tused(static_cast<std::size_t>(nt), 0);
+    for (int c = 0; c < nc; ++c) {
+      const int v = mesh.F(c / 3, c % 3), t = mesh.FUV(c / 3, c % 3);
+      gv[gid[c]] = v;
+      gt[gid[c]] = t;
+      vused[v] = tused[t] = 1;
+      indices[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(gid[c]);
+    }
+    for (int v = 0; v < nv; ++v) {
+      if (!vused[v]) {
+        gv.push_back(v);
+        gt.push_back(0);
+      }
+    }
+    for (int t = 0; t < nt; ++t) {
+      if (!tused[t]) {
+        gv.push_back(mesh.F(0, 0));
+        gt.push_back(t);
+      }
+    }
+  }
+  const std::size_t ng = gv.size();
+
+  std::string bin;
+  nlohmann::ordered_json views = nlohmann::ordered_json::array();
+  nlohmann::ordered_json accessors = nlohmann::ordered_json::array();
+  auto add_view = [&](const std::string& data, int target) {
+    pad4(bin, '\0');
+    views.push_back(nlohmann::ordered_json::object(
+        {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size()}, {"target", target}}));
+    bin += data;
+    return static_cast<int>(views.size()) - 1;
+  };
+
+  // Indices: u16 when the largest index stays below the u16 restart value 65535.
+  {
+    std::string data;
+    const bool small = ng <= 65535;
+    for (const std::uint32_t i : indices) {
+      if (small) {
+        const auto s = static_cast<std::uint16_t>(i);
+        append_bytes(data, &s, 2);
+      } else {
+        append_bytes(data, &i, 4);
+      }
+    }
+    const int view = add_view(data, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    accessors.push_back(nlohmann::ordered_json::object(
+        {{"bufferView", view}, {"componentType", small ? kU16 : kU32}, {"count", indices.size()}, {"type", "SCALAR"}}));
+  }
+  nlohmann::ordered_json attributes = nlohmann::ordered_json::object();
+  {
+    std::string data;
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (std::size_t g = 0; g < ng; ++g) {
+      for (int c = 0; c < 3; ++c) {
+        const float x = static_cast<float>(mesh.V(gv[g], c));
+        if (!std::isfinite(x)) {
+          throw InvalidInput(
+              error_message(path, "vertex " + std::to_string(gv[g]) + " coordinate exceeds the float range"));
+        }
+        lo[c] = std::min(lo[c], x);
+        hi[c] = std::max(hi[c], x);
+        append_bytes(data, &x, 4);
+      }
+    }
+    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
+    attributes["POSITION"] = static_cast<int>(accessors.size());
+    accessors.push_back(nlohmann::ordered_json::object(
+        {{"bufferView", view},
+         {"componentType", kFloat},
+         {"count", ng},
+         {"type", "VEC3"},
+         {"min", nlohmann::ordered_json::array(
+                     {static_cast<double>(lo[0]), static_cast<double>(lo[1]), static_cast<double>(lo[2])})},
+         {"max", nlohmann::ordered_json::array(
+                     {static_cast<double>(hi[0]), static_cast<double>(hi[1]), static_cast<double>(hi[2])})}}));
+  }
+  if (uv) {
+    std::string data;
+    for (std::size_t g = 0; g < ng; ++g) {
+      const float t[2] = {static_cast<float>(mesh.UV(gt[g], 0)), static_cast<float>(1.0 - mesh.UV(gt[g], 1))};
+      if (!std::isfinite(t[0]) || !std::isfinite(t[1])) {
+        throw InvalidInput(error_message(path, "UV " + std::to_string(gt[g]) + " exceeds the float range"));
+      }
+      append_bytes(data, t, 8);
+    }
+    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
+    attributes["TEXCOORD_0"] = static_cast<int>(accessors.size());
+    accessors.push_back(nlohmann::ordered_json::object(
+        {{"bufferView", view}, {"componentType", kFloat}, {"count", ng}, {"type", "VEC2"}}));
+  }
+  auto add_ids = [&](const std::vector<int>& ids, const char* name) {
+    std::string data;
+    for (const int id : ids) {
+      const float x = static_cast<float>(id);
+      append_bytes(data, &x, 4);
+    }
+    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
+    attributes[name] = static_cast<int>(accessors.size());
+    accessors.push_back(nlohmann::ordered_json::object(
+        {{"bufferView", view}, {"componentType", kFloat}, {"count", ids.size()}, {"type", "SCALAR"}}));
+  };
+  add_ids(gv, "_UNFURL_VERTEX");
+  if (uv) {
+    add_ids(gt, "_UNFURL_UV");
+  }
+  pad4(bin, '\0');
+
+  const bool glb = mesh_file_extension(path) == ".glb";
+  nlohmann::ordered_json buffer = nlohmann::ordered_json::object({{"byteLength", bin.size()}});
+  if (!glb) {
+    buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  }
+  using Json = nlohmann::ordered_json;
+  Json primitive = Json::object();
+  primitive["attributes"] = attributes;
+  primitive["indices"] = 0;
+  primitive["mode"] = TINYGLTF_MODE_TRIANGLES;
+  Json doc = Json::object();
+  doc["asset"] = Json::object({{"version", "2.0"}, {"generator", "unfurl"}});
+  doc["scene"] = 0;
+  doc["scenes"] = Json::array({Json::object({{"nodes", Json::array({0})}})});
+  doc["nodes"] = Json::array({Json::object({{"mesh", 0}})});
+  doc["meshes"] = Json::array({Json::object({{"primitives", Json::array({primitive})}})});
+  doc["accessors"] = accessors;
+  doc["bufferViews"] = views;
+  doc["buffers"] = Json::array({buffer});
+  if (!glb) {
+    write_file_bytes(path, doc.dump(1) + "\n");
+    return;
+  }
+  std::string json = doc.dump();
+  pad4(json, ' ');
+  std::string out;
+  const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
+  if (12 + 8 + json.size() + 8 + bin.size() > std::numeric_limits<std::uint32_t>::max()) {
+    throw InvalidInput(error_message(path, "mesh too large for a glTF binary (4 GiB)"));
+  }
+  const std::uint32_t header[3] = {kGlbMagic, 2, total};
+  append_bytes(out, header, 12);
+  const std::uint32_t jh[2] = {static_cast<std::uint32_t>(json.size()), kChunkJson};
+  append_bytes(out, jh, 8);
+  out += json;
+  const std::uint32_t bh[2] = {static_cast<std::uint32_t>(bin.size()), kChunkBin};
+  append_bytes(out, bh, 8);
+  out += bin;
+  write_file_bytes(path, out);
+}
+
+}  // namespace unfurl

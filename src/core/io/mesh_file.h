@@ -1,0 +1,42 @@
+#pragma once
+/// Reading and writing meshes by file extension (.obj, .off, .gltf, .glb; case-insensitive), plus the
+/// whole-file helpers the format readers share. Every failure is one line "<path>: <reason>".
+#include <string>
+#include <string_view>
+
+#include "core/io/gltf.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace unfurl {
+
+/// Tunables of read_mesh, per format.
+struct MeshReadOptions {
+  GltfReadOptions gltf;  ///< used for .gltf and .glb
+};
+
+/// Reads an OBJ, OFF, glTF or GLB file, chosen by extension (see read_obj, read_off, read_gltf).
+/// Throws IoError for an unknown extension or an unreadable / malformed file, InvalidInput for bad
+/// content (indices out of range, non-finite coordinates, non-triangle primitives).
+TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});
+
+/// Writes mesh as OBJ, OFF, glTF or GLB, chosen by extension (see write_obj, write_off, write_gltf).
+/// Throws IoError for an unknown extension or a file that cannot be written, InvalidInput for a mesh
+/// that cannot be stored (see require_writable).
+void write_mesh(const std::string& path, const TriMesh& mesh);
+
+/// The extension of path in lower case with its dot (".obj"), or "" when there is none.
+std::string mesh_file_extension(const std::string& path);
+
+/// The whole content of a file. Throws IoError "<path>: cannot open (No such file or directory)",
+/// "<path>: is a directory" or "<path>: read error (...)".
+std::string read_file_bytes(const std::string& path);
+
+/// Replaces the file at path with bytes. Throws IoError "<path>: cannot open for writing (...)" or
+/// "<path>: write error (...)".
+void write_file_bytes(const std::string& path, std::string_view bytes);
+
+/// Throws InvalidInput "<path>: ..." unless mesh can be written: every index in range
+/// (require_valid_indices) and every coordinate of V and UV finite.
+void require_writable(const TriMesh& mesh, const std::string& path);
+
+}  // namespace unfurl

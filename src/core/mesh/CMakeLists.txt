@@ -1,0 +1,3 @@
+target_sources(unfurl_core PRIVATE
+  topology.cpp
+  validate.cpp)

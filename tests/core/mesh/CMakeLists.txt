@@ -1,0 +1,3 @@
+target_sources(unfurl_tests PRIVATE
+  topology_test.cpp
+  validate_test.cpp)
