@@ -1,0 +1,46 @@
+#pragma once
+/// An offscreen framebuffer object (RGBA8 colour + 24/8 depth-stencil renderbuffers), multisampled or
+/// not. render_scene draws into a multisampled one and resolves it into the target (OSMesa has no
+/// multisampled default framebuffer).
+#include <glad/gl.h>
+
+#include "render/gl_context.h"
+
+namespace unfurl::render {
+
+/// A width x height framebuffer with `samples` samples per pixel (0 or 1: single-sampled).
+/// Needs a current context; move-only.
+class Framebuffer {
+ public:
+  /// Throws InvalidInput for sizes < 1 or samples < 0, GlError if the framebuffer is incomplete
+  /// (samples above GL_MAX_SAMPLES included).
+  Framebuffer(int width, int height, int samples);
+  Framebuffer(Framebuffer&& other) noexcept;
+  Framebuffer& operator=(Framebuffer&& other) noexcept;
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  ~Framebuffer();
+
+  GLuint id() const { return fbo_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+  RenderTarget target() const { return RenderTarget{fbo_, width_, height_}; }
+
+  /// Copies (and for a multisampled buffer resolves) the colour buffer into `destination`, which
+  /// must have the same size. Leaves `destination` bound as GL_DRAW_FRAMEBUFFER.
+  void resolve_to(const RenderTarget& destination) const;
+
+ private:
+  GLuint fbo_ = 0;
+  GLuint color_ = 0;
+  GLuint depth_ = 0;
+  int width_ = 0;
+  int height_ = 0;
+  int samples_ = 0;
+};
+
+/// GL_MAX_SAMPLES of the current context.
+int max_samples();
+
+}  // namespace unfurl::render

@@ -1,0 +1,91 @@
+#pragma once
+/// Heads-up display drawn with GL (not ImGui): colour-map legends with numbers, a millimetre scale bar
+/// and text labels in the built-in 5x7 font. Layout is computed on the CPU into a HudBatch of quads in
+/// pixel coordinates (origin at the top left, y down) and drawn in one call by HudRenderer.
+#include <glad/gl.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/bitmap_font.h"
+#include "render/colormap.h"
+#include "render/shader_program.h"
+
+namespace unfurl::render {
+
+/// Quads to draw over a viewport, in pixels.
+class HudBatch {
+ public:
+  /// A filled rectangle with top-left corner (x, y).
+  void rect(float x, float y, float w, float h, const Eigen::Vector4f& rgba);
+  /// A rectangle filled with the colour map: t = 0 at the bottom (vertical) or left edge, 1 at the
+  /// top or right edge.
+  void gradient(float x, float y, float w, float h, bool vertical);
+  /// Text with its top-left corner at (x, y), each font pixel drawn as scale x scale pixels.
+  void text(float x, float y, std::string_view s, int scale, const Eigen::Vector4f& rgba);
+
+  bool empty() const { return vertices_.empty(); }
+  /// Interleaved vertices: x, y, s, t, r, g, b, a, mode (see shaders/overlay.vert), 6 per quad.
+  const std::vector<float>& vertices() const { return vertices_; }
+  static constexpr int kFloatsPerVertex = 9;
+
+ private:
+  void quad(float x, float y, float w, float h, float s0, float t0, float s1, float t1, const Eigen::Vector4f& rgba,
+            float mode);
+  std::vector<float> vertices_;
+};
+
+/// Draws HudBatches: owns the overlay program, the font atlas and a streaming vertex buffer.
+/// Needs a current context; not copyable.
+class HudRenderer {
+ public:
+  /// Compiles shaders/overlay.vert + overlay.frag. Throws GlError on failure.
+  HudRenderer();
+  HudRenderer(const HudRenderer&) = delete;
+  HudRenderer& operator=(const HudRenderer&) = delete;
+  ~HudRenderer();
+
+  /// Draws `batch` over the current viewport of `viewport_width` x `viewport_height` pixels with
+  /// alpha blending and no depth test; gradient quads sample `colormap`.
+  void draw(const HudBatch& batch, const ColormapTexture& colormap, int viewport_width, int viewport_height);
+  const FontTexture& font() const { return font_; }
+
+ private:
+  ShaderProgram program_;
+  FontTexture font_;
+  GLuint vao_ = 0;
+  GLuint vbo_ = 0;
+};
+
+/// The longest "nice" length (1, 2 or 5 times a power of ten) not longer than max_length; 0 if
+/// max_length is not positive and finite.
+double nice_length(double max_length);
+
+/// A number for a legend or scale bar: up to 3 significant digits, no trailing zeros ("%.3g").
+std::string format_number(double value);
+
+/// What a legend shows.
+struct LegendSpec {
+  std::string title;  ///< drawn above the bar (may be empty)
+  double min = 0.0;   ///< value at the bottom of the bar
+  double max = 1.0;   ///< value at the top
+  int ticks = 5;      ///< labelled values, evenly spaced, both ends included (>= 2)
+};
+
+/// Text scale for a viewport: 2 from 600 pixels high, else 1.
+int hud_text_scale(int viewport_height);
+
+/// Adds a vertical colour-map legend at the right edge of a viewport: the bar, tick marks, numbers
+/// and title on a translucent panel of `panel` colour, text in `ink`.
+void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, int viewport_height,
+                const Eigen::Vector3f& ink, const Eigen::Vector3f& panel);
+
+/// Adds a scale bar at the bottom left: a bar of nice_length(25% of the width) millimetres with end
+/// ticks and its label ("20 mm"), for a view showing `mm_per_pixel` millimetres per pixel.
+/// Returns the bar length in mm (0 if none fits).
+double add_scale_bar(HudBatch& batch, double mm_per_pixel, int viewport_width, int viewport_height,
+                     const Eigen::Vector3f& ink);
+
+}  // namespace unfurl::render

@@ -1,0 +1,118 @@
+#pragma once
+/// A TriMesh on the GPU, uploaded once: one GL vertex per face corner (3 #F, unindexed), so that
+/// per-corner UVs, per-face scalars and the barycentric wireframe need no extra machinery. Attributes:
+/// 0 position, 1 smooth normal (area weighted over the 3D vertex), 2 uv, 3 per-vertex scalar,
+/// 4 per-face scalar, 5 piece id (int). Ranges of vertices, UVs and scalars can be updated later.
+#include <glad/gl.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "core/mesh/tri_mesh.h"
+#include "render/line_buffers.h"
+
+namespace unfurl::render {
+
+/// Optional fields drawn with a mesh.
+struct MeshFields {
+  Eigen::VectorXd vertex_scalar;  ///< #V values (empty: none). NaN is drawn in the NaN colour.
+  Eigen::VectorXd face_scalar;    ///< #F values (empty: none). NaN is drawn in the NaN colour.
+  Eigen::VectorXi piece;          ///< #F piece ids >= 0 (empty: uv_islands(mesh))
+};
+
+/// Smallest and largest finite value of a scalar field.
+struct ScalarRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// GPU buffers of one mesh. Needs a current context; move-only; keeps a CPU copy of what it needs to
+/// apply updates (positions, faces, adjacency, attribute mirrors).
+class MeshBuffers {
+ public:
+  /// Uploads `mesh` and `fields`. Throws InvalidInput (naming the element) for an empty mesh, face
+  /// indices outside V or UV, non-finite positions or UVs, fields of the wrong length or negative
+  /// piece ids. A mesh without UVs gets UV = 0 at every corner.
+  explicit MeshBuffers(const TriMesh& mesh, const MeshFields& fields = {});
+  MeshBuffers(MeshBuffers&& other) noexcept;
+  MeshBuffers& operator=(MeshBuffers&& other) noexcept;
+  MeshBuffers(const MeshBuffers&) = delete;
+  MeshBuffers& operator=(const MeshBuffers&) = delete;
+  ~MeshBuffers();
+
+  /// Replaces V rows [first_vertex, first_vertex + positions.rows()) and recomputes the normals of the
+  /// vertices around them; uploads only the span of corners touched. Throws InvalidInput if the range
+  /// leaves 0..#V-1 or a position is not finite.
+  void update_positions(int first_vertex, const MatrixX3d& positions);
+  /// Replaces UV rows [first_uv, first_uv + uv.rows()) and rebuilds the pattern outline. Throws
+  /// InvalidInput if the mesh has no UVs, the range leaves 0..#UV-1 or a value is not finite.
+  void update_uv(int first_uv, const MatrixX2d& uv);
+  /// Replaces per-vertex scalars [first_vertex, first_vertex + values.size()) (creating the field,
+  /// zero elsewhere, if the mesh had none). Throws InvalidInput if the range leaves 0..#V-1.
+  void update_vertex_scalar(int first_vertex, const Eigen::VectorXd& values);
+  /// Replaces per-face scalars [first_face, first_face + values.size()) (creating the field if
+  /// needed). Throws InvalidInput if the range leaves 0..#F-1.
+  void update_face_scalar(int first_face, const Eigen::VectorXd& values);
+
+  /// Issues the triangle draw call (the mesh program must be in use).
+  void draw() const;
+
+  int num_vertices() const { return static_cast<int>(V_.rows()); }
+  int num_faces() const { return static_cast<int>(F_.rows()); }
+  int num_gl_vertices() const { return 3 * num_faces(); }
+  int num_pieces() const { return num_pieces_; }
+  bool has_uv() const { return has_uv_; }
+  bool has_vertex_scalar() const { return vertex_scalar_.size() > 0; }
+  bool has_face_scalar() const { return face_scalar_.size() > 0; }
+  /// Bounds of the 3D positions and of the UVs (the UV box is the point 0 without UVs).
+  const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+  const Eigen::AlignedBox2d& uv_bounds() const { return uv_bounds_; }
+  /// Finite range of the scalar fields (nullopt if absent or all NaN).
+  std::optional<ScalarRange> vertex_scalar_range() const;
+  std::optional<ScalarRange> face_scalar_range() const;
+  /// The edges of the UV layout used by one face only (piece boundaries and cuts), as segments at
+  /// (u, v, 0): the outline of the flat pattern. Empty without UVs.
+  const LineBuffers& uv_outline() const { return *uv_outline_; }
+
+ private:
+  enum Attribute { kPosition, kNormal, kUv, kVertexScalar, kFaceScalar, kPiece, kAttributeCount };
+
+  void compute_bounds();
+  void rebuild_uv_outline();
+  Eigen::Vector3d vertex_normal(int v) const;
+  void upload_span(Attribute a, const std::vector<float>& mirror, int components, int first_corner, int last_corner);
+
+  MatrixX3d V_;
+  MatrixX3i F_;
+  MatrixX2d UV_;
+  MatrixX3i FUV_;
+  bool has_uv_ = false;
+  Eigen::VectorXd vertex_scalar_;
+  Eigen::VectorXd face_scalar_;
+  int num_pieces_ = 0;
+  // Vertex -> incident faces, compressed rows.
+  std::vector<int> vf_start_;
+  std::vector<int> vf_faces_;
+  // UV index -> corners (3 f + k) using it, compressed rows.
+  std::vector<int> uvc_start_;
+  std::vector<int> uvc_corners_;
+  // Boundary edges of the UV layout as pairs of UV indices.
+  std::vector<std::array<int, 2>> uv_boundary_;
+  // CPU mirrors of the per-corner attributes that updates rewrite in spans.
+  std::vector<float> positions_;
+  std::vector<float> normals_;
+  std::vector<float> uvs_;
+  std::vector<float> vertex_scalars_;
+  std::vector<float> face_scalars_;
+
+  Eigen::AlignedBox3d bounds_;
+  Eigen::AlignedBox2d uv_bounds_;
+  std::optional<LineBuffers> uv_outline_;
+  GLuint vao_ = 0;
+  GLuint vbo_[kAttributeCount] = {};
+};
+
+}  // namespace unfurl::render

@@ -1,0 +1,321 @@
+#include "render/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "render/hud.h"
+
+namespace unfurl::render {
+
+namespace {
+
+// A viewport inside the target, in GL's convention (x, y of the bottom-left corner).
+struct Viewport {
+  int x = 0;
+  int y = 0;
+  int width = 1;
+  int height = 1;
+  double aspect() const { return static_cast<double>(width) / std::max(height, 1); }
+};
+
+const MeshBuffers& require_mesh(const MeshBuffers* mesh, const char* role, ViewMode mode) {
+  if (!mesh) {
+    throw InvalidInput(
+        error_message("render_scene", std::string("view '") + view_mode_name(mode) + "' needs Scene::" + role));
+  }
+  return *mesh;
+}
+
+Eigen::Vector3f ink_for(const Eigen::Vector3f& background) {
+  const float luma = 0.2126f * background.x() + 0.7152f * background.y() + 0.0722f * background.z();
+  return luma > 0.5f ? Eigen::Vector3f(0.08f, 0.08f, 0.1f) : Eigen::Vector3f(0.95f, 0.95f, 0.95f);
+}
+
+// How the surface of one mesh is coloured in one viewport.
+struct SurfacePass {
+  const MeshBuffers* mesh = nullptr;
+  Eigen::Matrix4f model_view = Eigen::Matrix4f::Identity();
+  Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
+  bool layout_2d = false;
+  bool heat = false;
+  double square = 10.0;
+};
+
+void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pass) {
+  const ShaderProgram& p = renderer.mesh_program();
+  p.use();
+  p.set("u_model_view", pass.model_view);
+  p.set("u_projection", pass.projection);
+  p.set("u_layout_2d", pass.layout_2d ? 1 : 0);
+  p.set("u_color_source", pass.heat ? 1 : 0);
+
+  const TextureStyle& t = scene.texture;
+  int kind = 0;
+  switch (t.kind) {
+    case TextureKind::plain:
+      kind = 0;
+      break;
+    case TextureKind::checker:
+      kind = 1;
+      break;
+    case TextureKind::stripes:
+      kind = 2;
+      break;
+    case TextureKind::grid:
+      kind = 3;
+      break;
+    case TextureKind::image:
+      kind = 4;
+      break;
+  }
+  if (!pass.heat && t.kind == TextureKind::image && !t.image) {
+    throw InvalidInput(error_message("render_scene", "TextureKind::image without TextureStyle::image"));
+  }
+  if (!(pass.square > 0.0) || !std::isfinite(pass.square)) {
+    throw InvalidInput(
+        error_message("render_scene", "texture square must be positive, got " + std::to_string(pass.square)));
+  }
+  p.set("u_texture_kind", kind);
+  p.set("u_square", static_cast<float>(pass.square));
+  p.set("u_grid_line", std::clamp(t.grid_line, 0.0f, 1.0f));
+  p.set("u_color_a", t.color_a);
+  p.set("u_color_b", t.color_b);
+  p.set("u_image", 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, (t.kind == TextureKind::image && t.image) ? t.image->id() : 0);
+
+  const HeatStyle& h = scene.heat;
+  p.set("u_scalar_location", h.location == ScalarLocation::vertex ? 0 : 1);
+  if (pass.heat) {
+    const ScalarRange r = heat_range(*pass.mesh, h);
+    p.set("u_range", Eigen::Vector2f(static_cast<float>(r.min), static_cast<float>(r.max)));
+  }
+  const ColormapTexture& cmap = renderer.colormap(h.colormap);
+  p.set("u_colormap", 1);
+  p.set("u_colormap_size", cmap.size());
+  p.set("u_nan_color", h.nan_color);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_1D, cmap.id());
+  glActiveTexture(GL_TEXTURE0);
+
+  const SurfaceStyle& s = scene.surface;
+  p.set("u_piece_tint", s.color_pieces ? 1 : 0);
+  p.set("u_lighting", (s.lighting && !pass.layout_2d) ? 1 : 0);
+  p.set("u_flat_shading", s.flat_shading ? 1 : 0);
+  p.set("u_wireframe", s.wireframe ? 1 : 0);
+  p.set("u_wire_width", std::max(s.wire_width, 0.0f));
+  p.set("u_wire_color", s.wire_color);
+  pass.mesh->draw();
+}
+
+void draw_lines(Renderer& renderer, const LineBuffers& lines, const Eigen::Matrix4f& model_view,
+                const Eigen::Matrix4f& projection, const Viewport& vp, const Eigen::Vector3f& color, float width,
+                float depth_bias) {
+  if (lines.num_segments() == 0) return;
+  const ShaderProgram& p = renderer.line_program();
+  p.use();
+  p.set("u_model_view", model_view);
+  p.set("u_projection", projection);
+  p.set("u_depth_bias", depth_bias);
+  p.set("u_viewport_size", Eigen::Vector2f(static_cast<float>(vp.width), static_cast<float>(vp.height)));
+  p.set("u_width", std::max(width, 0.5f));
+  p.set("u_color", color);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  lines.draw();
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+// One 3D view of `mesh` in `vp`, with seams.
+void draw_3d(Renderer& renderer, const Scene& scene, const MeshBuffers& mesh, const Viewport& vp, bool heat,
+             double square) {
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  SurfacePass pass;
+  pass.mesh = &mesh;
+  pass.model_view = scene.camera.view_matrix();
+  pass.projection = scene.camera.projection_matrix(vp.aspect());
+  pass.heat = heat;
+  pass.square = square;
+  draw_surface(renderer, scene, pass);
+  if (scene.seams) {
+    draw_lines(renderer, *scene.seams, pass.model_view, pass.projection, vp, scene.lines.seam_color,
+               scene.lines.seam_width, 2e-3f);
+  }
+}
+
+void add_heat_legend(HudBatch& hud, const Scene& scene, const MeshBuffers& mesh, const Viewport& vp) {
+  if (!scene.heat.legend) return;
+  const ScalarRange r = heat_range(mesh, scene.heat);
+  LegendSpec spec;
+  spec.title = scene.heat.title;
+  spec.min = r.min;
+  spec.max = r.max;
+  spec.ticks = scene.heat.legend_ticks;
+  add_legend(hud, spec, vp.width, vp.height, ink_for(scene.background), scene.background);
+}
+
+}  // namespace
+
+const char* view_mode_name(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::catmull:
+      return "catmull";
+    case ViewMode::flat:
+      return "flat";
+    case ViewMode::split:
+      return "split";
+    case ViewMode::pattern:
+      return "pattern";
+    case ViewMode::heat:
+      return "heat";
+  }
+  return "flat";
+}
+
+ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) {
+  const bool vertex = heat.location == ScalarLocation::vertex;
+  if (vertex ? !mesh.has_vertex_scalar() : !mesh.has_face_scalar()) {
+    throw InvalidInput(error_message(
+        "heat map", std::string("the mesh has no per-") + (vertex ? "vertex" : "face") + " scalar field"));
+  }
+  if (!heat.auto_range) {
+    if (!(heat.min < heat.max)) {
+      throw InvalidInput(error_message("heat map", "fixed range needs min < max, got [" + std::to_string(heat.min) +
+                                                       ", " + std::to_string(heat.max) + "]"));
+    }
+    return ScalarRange{heat.min, heat.max};
+  }
+  const std::optional<ScalarRange> found = vertex ? mesh.vertex_scalar_range() : mesh.face_scalar_range();
+  if (!found) return ScalarRange{0.0, 1.0};
+  ScalarRange r = *found;
+  if (heat.center_zero) {
+    const double m = std::max(std::abs(r.min), std::abs(r.max));
+    r = m > 0.0 ? ScalarRange{-m, m} : ScalarRange{-1.0, 1.0};
+  }
+  // A constant field (up to rounding noise) gets a unit-wide range around its value.
+  if (!(r.max - r.min > 1e-12 * std::max({1.0, std::abs(r.min), std::abs(r.max)}))) {
+    const double mid = 0.5 * (r.min + r.max);
+    r = ScalarRange{mid - 0.5, mid + 0.5};
+  }
+  return r;
+}
+
+void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& target) {
+  if (target.width < 1 || target.height < 1) {
+    throw InvalidInput(error_message(
+        "render_scene", "target size " + std::to_string(target.width) + "x" + std::to_string(target.height)));
+  }
+  // Check the inputs before touching GL state.
+  switch (scene.mode) {
+    case ViewMode::catmull:
+      require_mesh(scene.catmull, "catmull", scene.mode);
+      break;
+    case ViewMode::split:
+      require_mesh(scene.catmull, "catmull", scene.mode);
+      require_mesh(scene.flat, "flat", scene.mode);
+      break;
+    case ViewMode::heat:
+      heat_range(require_mesh(scene.flat, "flat", scene.mode), scene.heat);
+      break;
+    case ViewMode::pattern:
+      if (scene.pattern_heat) {
+        heat_range(require_mesh(scene.flat, "flat", scene.mode), scene.heat);
+      } else {
+        require_mesh(scene.flat, "flat", scene.mode);
+      }
+      break;
+    case ViewMode::flat:
+      require_mesh(scene.flat, "flat", scene.mode);
+      break;
+  }
+
+  Framebuffer* msaa = renderer.msaa_framebuffer(target.width, target.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa->id() : target.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearColor(scene.background.x(), scene.background.y(), scene.background.z(), 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const Viewport full{0, 0, target.width, target.height};
+  const Eigen::Vector3f ink = ink_for(scene.background);
+  const Eigen::Vector4f ink4(ink.x(), ink.y(), ink.z(), 1.0f);
+  HudBatch hud;
+  const int text_scale = hud_text_scale(target.height);
+
+  switch (scene.mode) {
+    case ViewMode::catmull:
+      draw_3d(renderer, scene, *scene.catmull, full, false, scene.catmull_square);
+      break;
+    case ViewMode::flat:
+      draw_3d(renderer, scene, *scene.flat, full, false, scene.texture.square);
+      break;
+    case ViewMode::heat:
+      draw_3d(renderer, scene, *scene.flat, full, true, scene.texture.square);
+      add_heat_legend(hud, scene, *scene.flat, full);
+      break;
+    case ViewMode::split: {
+      const int left_w = target.width / 2;
+      const Viewport left{0, 0, left_w, target.height};
+      const Viewport right{left_w, 0, target.width - left_w, target.height};
+      draw_3d(renderer, scene, *scene.catmull, left, false, scene.catmull_square);
+      draw_3d(renderer, scene, *scene.flat, right, false, scene.texture.square);
+      glViewport(0, 0, target.width, target.height);
+      hud.rect(static_cast<float>(left_w - text_scale), 0.0f, static_cast<float>(text_scale),
+               static_cast<float>(target.height), ink4);
+      if (scene.labels) {
+        const float m = 6.0f * text_scale;
+        hud.text(m, m, scene.catmull_label, text_scale, ink4);
+        hud.text(static_cast<float>(left_w) + m, m, scene.flat_label, text_scale, ink4);
+      }
+      break;
+    }
+    case ViewMode::pattern: {
+      glViewport(full.x, full.y, full.width, full.height);
+      glDisable(GL_DEPTH_TEST);  // the layout is planar: draw order decides overlaps
+      SurfacePass pass;
+      pass.mesh = scene.flat;
+      pass.projection = scene.pattern_camera.matrix(full.aspect());
+      pass.layout_2d = true;
+      pass.heat = scene.pattern_heat;
+      pass.square = scene.texture.square;
+      draw_surface(renderer, scene, pass);
+      if (scene.pattern_outline) {
+        draw_lines(renderer, scene.flat->uv_outline(), Eigen::Matrix4f::Identity(), pass.projection, full,
+                   scene.lines.outline_color, scene.lines.outline_width, 0.0f);
+      }
+      glEnable(GL_DEPTH_TEST);
+      if (scene.scale_bar)
+        add_scale_bar(hud, scene.pattern_camera.mm_per_pixel(full.height), full.width, full.height, ink);
+      if (scene.pattern_heat) add_heat_legend(hud, scene, *scene.flat, full);
+      break;
+    }
+  }
+
+  glViewport(0, 0, target.width, target.height);
+  renderer.hud().draw(hud, renderer.colormap(scene.heat.colormap), target.width, target.height);
+
+  if (msaa) msaa->resolve_to(target);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glUseProgram(0);
+  check_gl_error(std::string("render_scene(") + view_mode_name(scene.mode) + ")");
+}
+
+Image render_to_image(GlContext& context, Renderer& renderer, const Scene& scene) {
+  context.make_current();
+  render_scene(renderer, scene, context.target());
+  return context.read_pixels();
+}
+
+}  // namespace unfurl::render

@@ -1,0 +1,101 @@
+#pragma once
+/// What to draw, as a plain value (Scene), and render_scene(), which draws it into the current
+/// context. Views: `catmull` (the mesh with Catmull parameter UVs), `flat` (the same 3D mesh with
+/// flattened UVs), `split` (both from the same camera, Catmull left, flattened right), `pattern` (the
+/// flat pieces laid out in 2D from their UVs, with a scale bar in mm) and `heat` (a scalar field on the
+/// 3D mesh through a colour map, with a legend). Meshes, seams and textures live on the GPU
+/// (MeshBuffers, LineBuffers, ImageTexture) and are referenced, not owned.
+#include <Eigen/Core>
+#include <string>
+
+#include "render/camera.h"
+#include "render/colormap.h"
+#include "render/gl_context.h"
+#include "render/line_buffers.h"
+#include "render/mesh_buffers.h"
+#include "render/renderer.h"
+#include "render/texture.h"
+
+namespace unfurl::render {
+
+enum class ViewMode { catmull, flat, split, pattern, heat };
+
+/// Lower-case name of a view ("catmull", "flat", "split", "pattern", "heat").
+const char* view_mode_name(ViewMode mode);
+
+/// Where a heat-map scalar lives.
+enum class ScalarLocation { vertex, face };
+
+/// Heat-map settings.
+struct HeatStyle {
+  ColormapKind colormap = ColormapKind::viridis;
+  ScalarLocation location = ScalarLocation::face;
+  bool auto_range = true;    ///< range from the field's finite values (else [min, max] below)
+  bool center_zero = false;  ///< with auto_range: make the range symmetric about 0 (diverging maps)
+  double min = 0.0;
+  double max = 1.0;
+  std::string title;  ///< legend title, e.g. "log2 area ratio"
+  bool legend = true;
+  int legend_ticks = 5;
+  Eigen::Vector3f nan_color{0.55f, 0.55f, 0.55f};
+};
+
+/// How surfaces are shaded and decorated.
+struct SurfaceStyle {
+  bool lighting = true;       ///< Blinn-Phong with a headlight (3D views)
+  bool flat_shading = false;  ///< face normals instead of the smooth vertex normals
+  bool color_pieces = false;  ///< tint each piece id with its own colour
+  bool wireframe = false;     ///< triangle edges, from barycentric coordinates in the shader
+  float wire_width = 1.0f;    ///< pixels
+  Eigen::Vector3f wire_color{0.1f, 0.1f, 0.12f};
+};
+
+/// Seams and pattern outlines.
+struct LineStyle {
+  Eigen::Vector3f seam_color{0.86f, 0.12f, 0.1f};
+  float seam_width = 2.5f;  ///< pixels
+  Eigen::Vector3f outline_color{0.1f, 0.1f, 0.12f};
+  float outline_width = 1.5f;  ///< pixels
+};
+
+/// Everything render_scene needs. Which mesh each view uses:
+///   catmull -> catmull; flat, heat, pattern -> flat; split -> catmull (left) and flat (right).
+struct Scene {
+  ViewMode mode = ViewMode::flat;
+  const MeshBuffers* catmull = nullptr;  ///< 3D mesh whose UVs are Catmull's parameter coordinates
+  const MeshBuffers* flat = nullptr;     ///< 3D mesh whose UVs are the flattening, in mm
+  const LineBuffers* seams = nullptr;    ///< 3D seam segments drawn over the 3D views (optional)
+
+  OrbitCamera camera;            ///< catmull, flat, split, heat
+  PatternCamera pattern_camera;  ///< pattern
+  TextureStyle texture;          ///< texture through the flattened UVs (square in mm)
+  double catmull_square = 0.05;  ///< texture.square for the Catmull UVs, in parameter units
+  SurfaceStyle surface;
+  LineStyle lines;
+  HeatStyle heat;
+  bool pattern_heat = false;    ///< colour the pattern with the heat map instead of the texture
+  bool pattern_outline = true;  ///< draw the piece outlines in the pattern view
+  bool scale_bar = true;        ///< scale bar in mm in the pattern view
+  bool labels = true;           ///< labels over the two halves of the split view
+  std::string catmull_label = "Catmull";
+  std::string flat_label = "flattened";
+  Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
+};
+
+/// The range a heat map uses for `mesh`: [min, max] of HeatStyle, or with auto_range the finite range
+/// of the chosen field (made symmetric about 0 with center_zero; widened to [v - 0.5, v + 0.5] for a
+/// field constant up to a relative 1e-12; [0, 1] if the field has no finite value). Throws InvalidInput if the mesh
+/// lacks the field or a fixed range has min >= max.
+ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
+
+/// Draws `scene` into `target` (framebuffer and size) of the current context: clears it to the
+/// background, draws the view (through the renderer's multisampled framebuffer, resolved into the
+/// target, when multisampling is on), then the heads-up display. Leaves `target` bound.
+/// Throws InvalidInput if the view's mesh is missing, it has no field for a heat map, or an image
+/// texture is asked for without an image; GlError on a GL failure.
+void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& target);
+
+/// Renders `scene` into the default framebuffer of `context` (made current) and reads it back.
+Image render_to_image(GlContext& context, Renderer& renderer, const Scene& scene);
+
+}  // namespace unfurl::render

@@ -1,0 +1,53 @@
+#pragma once
+/// GLSL program objects: compile and link vertex / geometry / fragment stages, set uniforms by name.
+#include <glad/gl.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace unfurl::render {
+
+/// One shader stage: the file name it came from (used in error messages; the stage is taken from its
+/// extension: .vert, .geom, .frag) and its GLSL source.
+struct ShaderSource {
+  std::string name;  ///< e.g. "mesh.frag"
+  std::string code;
+};
+
+/// A linked GLSL program. Move-only; deletes the program when destroyed (the context must be current).
+class ShaderProgram {
+ public:
+  /// Compiles and links the given stages. Throws GlError whose message names the shader file
+  /// ("shaders/mesh.frag: GLSL compile failed: 0:12(3): error: ...", the info log on one line) on a
+  /// compile error, names all files on a link error, and InvalidInput for an unknown extension.
+  explicit ShaderProgram(const std::vector<ShaderSource>& stages);
+  /// Compiles and links embedded shader files by name, e.g. from_embedded({"mesh.vert", "mesh.frag"}).
+  static ShaderProgram from_embedded(const std::vector<std::string_view>& names);
+
+  ShaderProgram(ShaderProgram&& other) noexcept;
+  ShaderProgram& operator=(ShaderProgram&& other) noexcept;
+  ShaderProgram(const ShaderProgram&) = delete;
+  ShaderProgram& operator=(const ShaderProgram&) = delete;
+  ~ShaderProgram();
+
+  GLuint id() const { return program_; }
+  /// Makes this the current program.
+  void use() const;
+  /// Uniform location, -1 if the program has no active uniform of that name (setting it is a no-op).
+  GLint location(const char* name) const;
+
+  /// Set a uniform of the current program (call use() first).
+  void set(const char* name, int value) const;
+  void set(const char* name, float value) const;
+  void set(const char* name, const Eigen::Vector2f& value) const;
+  void set(const char* name, const Eigen::Vector3f& value) const;
+  void set(const char* name, const Eigen::Vector4f& value) const;
+  void set(const char* name, const Eigen::Matrix4f& value) const;
+
+ private:
+  GLuint program_ = 0;
+};
+
+}  // namespace unfurl::render

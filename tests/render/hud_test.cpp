@@ -1,0 +1,110 @@
+#include "render/hud.h"
+
+#include <gtest/gtest.h>
+
+#include "gl_fixture.h"
+#include "render/bitmap_font.h"
+
+namespace unfurl::render {
+namespace {
+
+TEST(Hud, NiceLengthIsTheLongestOneTwoOrFiveTimesAPowerOfTen) {
+  EXPECT_DOUBLE_EQ(nice_length(25.0), 20.0);
+  EXPECT_DOUBLE_EQ(nice_length(7.0), 5.0);
+  EXPECT_DOUBLE_EQ(nice_length(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(nice_length(0.3), 0.2);
+  EXPECT_DOUBLE_EQ(nice_length(999.0), 500.0);
+  EXPECT_DOUBLE_EQ(nice_length(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(nice_length(-4.0), 0.0);
+}
+
+TEST(Hud, NumbersHaveThreeSignificantDigits) {
+  EXPECT_EQ(format_number(0.25), "0.25");
+  EXPECT_EQ(format_number(-1.5), "-1.5");
+  EXPECT_EQ(format_number(1e-17), "0");
+  EXPECT_EQ(format_number(20.0), "20");
+  EXPECT_EQ(format_number(12345.0), "1.23e+04");
+}
+
+TEST(BitmapFont, GlyphsHaveTheExpectedShapes) {
+  // '1' has its stem in the middle column, full height; '-' is one row in the middle; ' ' is empty.
+  for (int y = 0; y < kGlyphHeight; ++y) EXPECT_TRUE(glyph_pixel('1', 2, y)) << y;
+  for (int x = 0; x < kGlyphWidth; ++x) {
+    for (int y = 0; y < kGlyphHeight; ++y) {
+      EXPECT_EQ(glyph_pixel('-', x, y), y == 3) << x << "," << y;
+      EXPECT_FALSE(glyph_pixel(' ', x, y));
+    }
+  }
+  EXPECT_EQ(glyph_columns('\x01'), glyph_columns('?'));
+  EXPECT_FALSE(glyph_pixel('A', 5, 0));
+  EXPECT_EQ(text_width("10 mm", 1), 29);
+  EXPECT_EQ(text_width("10 mm", 2), 58);
+  EXPECT_EQ(text_width("", 3), 0);
+}
+
+// The HUD pipeline draws each font pixel exactly where the font data has it, upright.
+TEST(HudRenderer, TextPixelsMatchTheFontData) {
+  test::GlTestContext gl(64, 32, 0);
+  HudBatch batch;
+  batch.text(4, 6, "2G", 2, Eigen::Vector4f(0, 0, 0, 1));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, 64, 32);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  gl.renderer.hud().draw(batch, gl.renderer.colormap(ColormapKind::viridis), 64, 32);
+  const Image image = gl.context.read_pixels();
+  int mismatches = 0;
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      bool expected = false;
+      for (int g = 0; g < 2; ++g) {
+        const int gx = (x - 4 - g * kGlyphAdvance * 2), gy = y - 6;
+        if (gx >= 0 && gy >= 0) expected |= glyph_pixel("2G"[g], gx / 2, gy / 2);
+      }
+      const bool dark = image.at(x, y)[0] < 128;
+      if (dark != expected) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+// The legend's colour bar shows the colour map bottom (t = 0) to top (t = 1).
+TEST(HudRenderer, LegendBarRunsFromLowAtTheBottomToHighAtTheTop) {
+  test::GlTestContext gl(200, 200, 0);
+  HudBatch batch;
+  add_legend(batch, LegendSpec{"", 0.0, 1.0, 3}, 200, 200, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, 200, 200);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  gl.renderer.hud().draw(batch, gl.renderer.colormap(ColormapKind::turbo), 200, 200);
+  const Image image = gl.context.read_pixels();
+  // The bar is the column of coloured (neither white nor black) pixels; sample its top, middle, bottom.
+  int bar_x = -1;
+  for (int x = 199; x >= 100 && bar_x < 0; --x) {
+    const Rgba8 p = image.at(x, 100);
+    if (test::rgb_distance(p, {255, 255, 255, 255}) > 40 && test::rgb_distance(p, {0, 0, 0, 255}) > 40) bar_x = x - 2;
+  }
+  ASSERT_GE(bar_x, 100) << "no colour bar found";
+  int top = -1, bottom = -1;
+  for (int y = 0; y < 200; ++y) {
+    const Rgba8 p = image.at(bar_x, y);
+    if (test::rgb_distance(p, {255, 255, 255, 255}) > 40 && test::rgb_distance(p, {0, 0, 0, 255}) > 40) {
+      if (top < 0) top = y;
+      bottom = y;
+    }
+  }
+  ASSERT_GT(bottom - top, 80) << "bar at least 80 px tall";
+  const auto expect_colour = [&](int y, double t) {
+    EXPECT_LE(test::rgb_distance(image.at(bar_x, y), test::to_rgba8(colormap_color(ColormapKind::turbo, t))), 3)
+        << "y " << y << " t " << t;
+  };
+  const double h = bottom - top + 1;
+  expect_colour(top, 1.0 - 0.5 / h);
+  expect_colour(bottom, 0.5 / h);
+  const int mid = (top + bottom) / 2;
+  expect_colour(mid, 1.0 - (mid - top + 0.5) / h);
+}
+
+}  // namespace
+}  // namespace unfurl::render

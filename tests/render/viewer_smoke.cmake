@@ -1,0 +1,43 @@
+# Runs unfurl-viewer under Xvfb for a few frames, saves a screenshot and checks that it is not blank.
+#   cmake -DXVFB_RUN=... -DVIEWER=... -DCHECK=... -DOUT=... [-DOBJ=path] -P viewer_smoke.cmake
+# With OBJ set, first writes a small mesh with texture coordinates there (a wavy 20 x 12 grid) and
+# shows it instead of the built-in demo.
+set(args --frames 5 --screenshot ${OUT})
+if(OBJ)
+  set(obj "# wavy grid with vt, written by viewer_smoke.cmake\n")
+  foreach(j RANGE 0 12)
+    foreach(i RANGE 0 20)
+      math(EXPR x "${i} * 10")
+      math(EXPR y "${j} * 10")
+      # z: a coarse integer bump pattern (CMake has no floating point).
+      math(EXPR z "((${i} % 4) * (${j} % 3)) * 2")
+      string(APPEND obj "v ${x} ${y} ${z}\nvt ${x} ${y}\n")
+    endforeach()
+  endforeach()
+  foreach(j RANGE 0 11)
+    foreach(i RANGE 0 19)
+      math(EXPR a "${i} + 21 * ${j} + 1")
+      math(EXPR b "${a} + 1")
+      math(EXPR c "${a} + 22")
+      math(EXPR d "${a} + 21")
+      string(APPEND obj "f ${a}/${a} ${b}/${b} ${c}/${c}\nf ${a}/${a} ${c}/${c} ${d}/${d}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${OBJ}" "${obj}")
+  list(PREPEND args ${OBJ})
+endif()
+file(REMOVE "${OUT}")
+execute_process(
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" ${VIEWER} ${args}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "unfurl-viewer exited with ${rc}")
+endif()
+if(NOT EXISTS "${OUT}")
+  message(FATAL_ERROR "no screenshot at ${OUT}")
+endif()
+execute_process(COMMAND ${CHECK} ${OUT} 64 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the screenshot ${OUT} looks blank")
+endif()
