@@ -24,7 +24,7 @@ Flattening flatten_last_regions(const SampledGrid& g, const std::string& method,
     o.pieces.grow = {1e300, 1e300};
     o.pieces.auto_cover = false;
     o.pieces.curves = {{InitialCurve::Family::V, (part.j0 + part.j1) / 2, 0, -1}};
-    std::vector<GridPiece> p = flatten_pieces(g, develop_function(method), o.pieces);
+    std::vector<GridPiece> p = flatten_pieces(g, develop_function(method, opts.relax), o.pieces);
     pieces.insert(pieces.end(), p.begin(), p.end());
   }
   Flattening f = assemble_flattening(g, pieces, method);

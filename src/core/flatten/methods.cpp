@@ -13,6 +13,8 @@ const std::vector<MethodInfo>& flatten_methods() {
       {"revolution", "Bennis 2.2: initial curve and its transversals onto orthogonal straight lines", true, false,
        true},
       {"geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", true, false, true},
+      {"relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", true, false,
+       true},
   };
   return kMethods;
 }
@@ -25,9 +27,13 @@ const MethodInfo& find_method(const std::string& name) {
   throw InvalidInput(error_message("--method " + name, "unknown method (methods: " + list + ")"));
 }
 
-DevelopFn develop_function(const std::string& method) {
+DevelopFn develop_function(const std::string& method, const RelaxOptions& relax) {
   const MethodInfo& info = find_method(method);
   if (!info.pieces) throw InvalidInput(error_message(method, "is not a piecewise grid method"));
+  if (method == "relax")
+    return [relax](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+      return develop_relax(g, c, m, o, relax);
+    };
   if (method == "revolution")
     return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
       return develop_revolution(g, c, m, o);
@@ -37,11 +43,19 @@ DevelopFn develop_function(const std::string& method) {
   };
 }
 
+DevelopFn probe_function(const std::string& method) {
+  if (method == "relax")
+    return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+      return develop_centroid(g, c, m, o);
+    };
+  return develop_function(method);
+}
+
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
   const MethodInfo& info = find_method(method);
   if (method == "catmull") return flatten_catmull(g);
   if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
-  return assemble_flattening(g, flatten_pieces(g, develop_function(method), opts.pieces), method);
+  return assemble_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)), method);
 }
 
 Flattening flatten_mesh(const TriMesh& m, const std::string& method) {

@@ -6,6 +6,7 @@
 
 #include "core/flatten/flattening.h"
 #include "core/flatten/pieces.h"
+#include "core/flatten/relax.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -24,13 +25,17 @@ const std::vector<MethodInfo>& flatten_methods();
 /// Throws InvalidInput naming the method and listing the known ones if `name` is unknown.
 const MethodInfo& find_method(const std::string& name);
 
-/// Options of flatten_grid: the piece driver's (curves, thresholds, automatic rule, part).
+/// Options of flatten_grid: the piece driver's (curves, thresholds, automatic rule, part) and the
+/// relaxation's (method relax only).
 struct FlattenOptions {
   PiecesOptions pieces;
+  RelaxOptions relax;
 };
 
 /// The piece developer of a grid method (revolution, geodesic, relax); InvalidInput otherwise.
-DevelopFn develop_function(const std::string& method);
+DevelopFn develop_function(const std::string& method, const RelaxOptions& relax = {});
+/// A cheaper developer growing the same pieces (relax: its development without relaxation).
+DevelopFn probe_function(const std::string& method);
 
 /// Flattens a sampled surface with the named method (catmull ignores the piece options).
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});

@@ -129,7 +129,8 @@ std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const Qua
   return pick;
 }
 
-std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts) {
+std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts,
+                                      const DevelopFn& probe) {
   QuadMask mask = masked_part(QuadMask::all_free(g.nu, g.nv), opts.part);
   const SampledGrid gt = transpose_grid(g);
   std::vector<GridPiece> pieces;
@@ -149,7 +150,7 @@ std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& dev
   }
   if (opts.auto_cover) {
     while (mask.free_count() > 0) {
-      const auto c = choose_initial_curve(g, mask, develop, opts);
+      const auto c = choose_initial_curve(g, mask, probe ? probe : develop, opts);
       if (!c || !add(*c)) throw SolverError(error_message("pieces", "automatic cover made no progress"));
     }
   }

@@ -35,10 +35,14 @@ struct PiecesOptions {
 };
 
 /// Pieces covering the free quads, in the order they were made, each expressed on g itself
-/// (v-family pieces transposed back). Throws InvalidInput for curves outside the grid.
-std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts = {});
+/// (v-family pieces transposed back). `probe`, when given, is a cheaper developer that grows the same
+/// rectangle as `develop` (e.g. the development without its relaxation); LargestPiece sizes its
+/// candidates with it. Throws InvalidInput for curves outside the grid or already flattened.
+std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts = {},
+                                      const DevelopFn& probe = {});
 
-/// The initial curve the rule picks among the free quads of mask (nullopt when none is free).
+/// The initial curve the rule picks among the free quads of mask (nullopt when none is free);
+/// `develop` sizes the candidates of LargestPiece.
 std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const QuadMask& mask, const DevelopFn& develop,
                                                  const PiecesOptions& opts);
 
