@@ -19,8 +19,8 @@ target_compile_definitions(unfurl_render_tests PRIVATE
   UNFURL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
 
 # Mesa's llvmpipe keeps some allocations until exit; LeakSanitizer reports them in sanitizer builds.
-# They are suppressed by library (see lsan.supp); leaks in our code are still reported.
-set(render_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+# They are suppressed by library (see tests/support/lsan.supp); leaks in our code are still reported.
+set(render_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 include(GoogleTest)
 gtest_discover_tests(unfurl_render_tests
   DISCOVERY_TIMEOUT 60

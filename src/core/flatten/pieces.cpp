@@ -194,8 +194,7 @@ std::vector<Eigen::Vector2d> layout_pieces(const std::vector<GridPiece>& pieces)
 Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece>& pieces, const std::string& method) {
   const Eigen::VectorXi weld = grid_weld_map(g);
   const std::vector<Eigen::Vector2d> offsets = layout_pieces(pieces);
-  const Eigen::Vector3d ext = (g.M.colwise().maxCoeff() - g.M.colwise().minCoeff()).transpose();
-  const double tol = 1e-9 * std::max(1.0, ext.norm());
+  const double tol = coincidence_tolerance(g);
   Flattening out;
   out.method = method;
   out.num_pieces = static_cast<int>(pieces.size());

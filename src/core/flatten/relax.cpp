@@ -16,13 +16,6 @@ namespace unfurl {
 
 namespace {
 
-double grid_tolerance(const SampledGrid& g) {
-  if (g.M.rows() == 0) return 1e-9;
-  const Eigen::Vector3d lo = g.M.colwise().minCoeff().transpose();
-  const Eigen::Vector3d hi = g.M.colwise().maxCoeff().transpose();
-  return 1e-9 * std::max(1.0, (hi - lo).norm());
-}
-
 // Coordinates of M_ij in the angle-preserver frame at M_kl with reference M_r (angle_preserver.h,
 // steps 1-3), or false when the reference direction is degenerate. A chord M_kl M_ij of zero length
 // gives x = 0 whatever the reference.
@@ -158,7 +151,7 @@ double metric_c(const SampledGrid& g, const MatrixX2d& P, int i, int i0, int j1,
 
 PieceEdges piece_edges(const SampledGrid& g, const IndexRect& rect) {
   PieceEdges e;
-  const double tol = grid_tolerance(g);
+  const double tol = coincidence_tolerance(g);
   const int ni = rect.ni(), nj = rect.nj();
   auto M = [&](int p) { return g.M.row(g.index(rect.i0 + p / nj, rect.j0 + p % nj)); };
   auto same = [&](int x, int y) { return (M(x) - M(y)).norm() <= tol; };
@@ -201,7 +194,7 @@ CentroidStencil centroid_stencil(const SampledGrid& g, const IndexRect& rect) {
   CentroidStencil s;
   s.ni = rect.ni();
   s.nj = rect.nj();
-  s.tolerance = grid_tolerance(g);
+  s.tolerance = coincidence_tolerance(g);
   const int n = s.ni * s.nj;
   s.start.assign(static_cast<size_t>(n) + 1, 0);
   s.cand.reserve(static_cast<size_t>(n) * 12);
@@ -297,7 +290,7 @@ TriMesh piece_mesh(const SampledGrid& g, const GridPiece& piece) {
   check_piece(g, piece);
   const IndexRect& r = piece.rect;
   const int ni = r.ni(), nj = r.nj();
-  const double tol = grid_tolerance(g);
+  const double tol = coincidence_tolerance(g);
   TriMesh m;
   m.V.resize(static_cast<Eigen::Index>(ni) * nj, 3);
   for (int a = 0; a < ni; ++a)
@@ -326,7 +319,7 @@ GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& curve, cons
     throw InvalidInput(error_message("threshold", "must be a non-negative number"));
   const InitialCurve c = resolve_curve(g, curve);
   const int i0 = c.index, j1 = c.from, j2 = c.to, nj = j2 - j1 + 1;
-  const double tol = grid_tolerance(g);
+  const double tol = coincidence_tolerance(g);
   MatrixX2d P = MatrixX2d::Zero(g.M.rows(), 2);
   develop_curve_geodesic(g, i0, j1, j2, P);
 

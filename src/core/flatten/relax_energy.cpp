@@ -13,13 +13,6 @@ namespace unfurl {
 
 namespace {
 
-double grid_tolerance(const SampledGrid& g) {
-  if (g.M.rows() == 0) return 1e-9;
-  const Eigen::Vector3d lo = g.M.colwise().minCoeff().transpose();
-  const Eigen::Vector3d hi = g.M.colwise().maxCoeff().transpose();
-  return 1e-9 * std::max(1.0, (hi - lo).norm());
-}
-
 // Directed edges i -> k of the piece (each grid edge twice), CSR by i, with e_ik.
 struct EnergyStencil {
   int n = 0;
@@ -34,7 +27,7 @@ EnergyStencil energy_stencil(const SampledGrid& g, const IndexRect& rect) {
   const int ni = rect.ni(), nj = rect.nj();
   s.n = ni * nj;
   s.start.assign(static_cast<size_t>(s.n) + 1, 0);
-  const double tol = grid_tolerance(g);
+  const double tol = coincidence_tolerance(g);
   static constexpr int di[4] = {-1, 0, 1, 0}, dj[4] = {0, 1, 0, -1};
   double len_sum = 0;
   int len_count = 0;

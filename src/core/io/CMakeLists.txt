@@ -1,5 +1,6 @@
 target_sources(unfurl_core PRIVATE
   obj.cpp
+  text_tokens.cpp
   off.cpp
   gltf.cpp
   mesh_file.cpp)

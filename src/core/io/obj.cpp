@@ -8,46 +8,17 @@
 
 #include "core/error.h"
 #include "core/io/mesh_file.h"
+#include "core/io/text_tokens.h"
 
 namespace unfurl {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
+using text::is_space;
+using text::next_token;
+using text::parse_double;
+using text::parse_integer;
 
-/// Next whitespace-separated token of [p, end); empty at the end of the line.
-std::string_view next_token(const char*& p, const char* end) {
-  while (p < end && is_space(*p)) {
-    ++p;
-  }
-  const char* b = p;
-  while (p < end && !is_space(*p)) {
-    ++p;
-  }
-  return {b, static_cast<std::size_t>(p - b)};
-}
-
-bool parse_double(std::string_view t, double& out) {
-  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
-    t.remove_prefix(1);
-  }
-  if (t.empty()) {
-    return false;
-  }
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
-
-bool parse_integer(std::string_view t, long long& out) {
-  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
-    t.remove_prefix(1);
-  }
-  if (t.empty()) {
-    return false;
-  }
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
 
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
 

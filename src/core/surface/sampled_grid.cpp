@@ -61,12 +61,14 @@ SampledGrid sample_grid(const ParametricSurface& s, int nu, int nv) {
   return g;
 }
 
-namespace {
 double coincidence_tolerance(const SampledGrid& g) {
+  if (g.M.rows() == 0) return 1e-9;
   const Eigen::Vector3d lo = g.M.colwise().minCoeff().transpose();
   const Eigen::Vector3d hi = g.M.colwise().maxCoeff().transpose();
   return 1e-9 * std::max(1.0, (hi - lo).norm());
 }
+
+namespace {
 
 // Union-find root with path halving.
 int find_root(std::vector<int>& parent, int a) {

@@ -28,6 +28,10 @@ struct SampledGrid {
 /// Throws InvalidInput if nu or nv < 2 or above 20000, or if a sample is not finite.
 SampledGrid sample_grid(const ParametricSurface& s, int nu, int nv);
 
+/// Distance below which two samples count as the same point: 1e-9 of the grid's bounding-box
+/// diagonal (at least 1e-9 mm). Used for welding, collapsed rows and zero-length chords.
+double coincidence_tolerance(const SampledGrid& g);
+
 /// Triangles of the grid, section 2.1 of the first seed: each quad {M_i-1j-1, M_i-1j, M_ij-1, M_ij}
 /// splits into {M_i-1j-1, M_ij-1, M_i-1j} and {M_i-1j, M_ij-1, M_ij}, indices into the grid rows.
 /// Orientation follows x_u x x_v. Triangles with two coincident corners (a row collapsed onto a

@@ -1,0 +1,42 @@
+#include "core/io/text_tokens.h"
+
+#include <charconv>
+
+namespace unfurl::text {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
+
+std::string_view next_token(const char*& p, const char* end) {
+  while (p < end && is_space(*p)) {
+    ++p;
+  }
+  const char* b = p;
+  while (p < end && !is_space(*p)) {
+    ++p;
+  }
+  return {b, static_cast<std::size_t>(p - b)};
+}
+
+bool parse_double(std::string_view t, double& out) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
+    t.remove_prefix(1);
+  }
+  if (t.empty()) {
+    return false;
+  }
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+bool parse_integer(std::string_view t, long long& out) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
+    t.remove_prefix(1);
+  }
+  if (t.empty()) {
+    return false;
+  }
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+}  // namespace unfurl::text

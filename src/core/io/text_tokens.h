@@ -1,0 +1,16 @@
+#pragma once
+/// Tokenising helpers shared by the line-based mesh readers (obj.cpp, off.cpp).
+#include <string_view>
+
+namespace unfurl::text {
+
+/// Blank but not newline: space, tab, form feed, vertical tab.
+bool is_space(char c);
+/// Next whitespace-separated token of [p, end), advancing p; empty at the end of the line.
+std::string_view next_token(const char*& p, const char* end);
+/// The whole token as a double (a leading '+' allowed); false if it is not exactly one number.
+bool parse_double(std::string_view t, double& out);
+/// The whole token as an integer (a leading '+' allowed); false if it is not exactly one integer.
+bool parse_integer(std::string_view t, long long& out);
+
+}  // namespace unfurl::text
