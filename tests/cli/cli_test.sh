@@ -85,5 +85,38 @@ expect 0 - surfaces
 expect 0 - demo --out "$TMP/demo"
 [ -s "$TMP/demo/shoe-last_catmull.json" ] || { echo "FAIL: demo wrote no reports"; fails=$((fails + 1)); }
 
+# Piecewise methods, curves and thresholds
+expect 0 - flatten hemisphere --method geodesic --curve u=16 --threshold 1 --out "$TMP/g.obj" --report "$TMP/g.json"
+grep -q '"pieces": 1' "$TMP/g.json" || { echo "FAIL: one curve, no limit: not one piece"; fails=$((fails + 1)); }
+expect 0 - flatten sphere --method revolution --curve v=16:0-40 --curve auto --threshold-left 0.02 --threshold-right 0.04 --out "$TMP/s.obj"
+expect 0 - flatten hemisphere --method relax --update gauss-seidel --out "$TMP/r.obj"
+expect 0 - flatten hemisphere --method relax --relaxation energy --auto-rule least-kg --out "$TMP/r.obj"
+expect 0 - flatten shoe-last --method geodesic --cut last-regions --out "$TMP/l.obj" --report "$TMP/l.json"
+grep -q '"pieces": 3' "$TMP/l.json" || { echo "FAIL: last regions are not three pieces"; fails=$((fails + 1)); }
+expect 2 "--curve" flatten cone --method geodesic --curve x=3 --out "$TMP/x.obj"
+expect 2 "--curve" flatten cone --method geodesic --curve u=3:9 --out "$TMP/x.obj"
+expect 1 "curve u=999" flatten cone --method geodesic --curve u=999 --out "$TMP/x.obj"
+expect 2 "--threshold" flatten cone --method geodesic --threshold -1 --out "$TMP/x.obj"
+expect 2 "not a finite number" flatten cone --method geodesic --threshold abc --out "$TMP/x.obj"
+expect 2 "--auto-rule" flatten cone --method geodesic --auto-rule best --out "$TMP/x.obj"
+expect 2 "--update" flatten cone --method relax --update fast --out "$TMP/x.obj"
+expect 2 "shoe-last only" flatten cone --method geodesic --cut last-regions --out "$TMP/x.obj"
+expect 1 "works on parametric surfaces only" flatten "$TMP/flat.obj" --method geodesic --out "$TMP/x.obj"
+
+# Offscreen rendering
+expect 0 - render cone --method geodesic --grid 17x9 --size 160x90 --out "$TMP/cone.png"
+expect 0 - render hemisphere --method relax --view heat:conformal --size 160x90 --out "$TMP/heat.png"
+expect 0 - render shoe-last --cut last-regions --view pattern --texture stripes:5 --size 160x90 --out "$TMP/pat.png"
+expect 0 - render sphere --view heat:gauss --camera 30,20,400 --size 160x90 --out "$TMP/k.png"
+for f in cone heat pat k; do
+  head -c 8 "$TMP/$f.png" | od -An -c | grep -q "P   N   G" || { echo "FAIL: $f.png is not a PNG"; fails=$((fails + 1)); }
+done
+expect 2 "--view" render cone --view sideways --out "$TMP/x.png"
+expect 2 "unknown field" render cone --view heat:beauty --size 64x64 --out "$TMP/x.png"
+expect 2 "--size" render cone --size 8x8 --out "$TMP/x.png"
+expect 2 "--camera" render cone --camera 1,2 --out "$TMP/x.png"
+expect 1 "$TMP/no-such-texture.png" render cone --texture "$TMP/no-such-texture.png" --size 64x64 --out "$TMP/x.png"
+expect 2 "needs Catmull" render "$TMP/flat.obj" --view split --size 64x64 --out "$TMP/x.png"
+
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

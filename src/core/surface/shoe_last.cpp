@@ -40,6 +40,13 @@ Jet ramp3(const Jet& u, double t0, double t1) {
   return s * s * s;
 }
 
+// 1 along the body, falling linearly to 0 at the heel (u < 0.18) and the toe (u > 0.88): C2 joins.
+Jet end_rounding(const Jet& u) {
+  if (u.f < 0.18) return 1.0 - pow(1.0 - u * (1 / 0.18), 3);
+  if (u.f > 0.88) return 1.0 - pow(1.0 - (1.0 - u) * (1 / 0.12), 3);
+  return Jet(1.0);
+}
+
 // Station along the length, heel (0) to toe (1): zero slope at both ends so the ends round off.
 Jet station(const Jet& u) {
   const double alpha = 0.25;
@@ -80,13 +87,15 @@ JetPoint ShoeLast::eval(const Jet& u, const Jet& v) const {
   // Spine: inflare of the toe towards the medial side.
   const Jet y_spine = (0.035 * L) * u * square(sin(kPi * u)) * u;
   // Sole line: heel seat lifted, flat tread around the ball, toe spring.
-  const Jet z_sole = (p_.heel_lift * L) * ramp3(u, 0.6, 0.0) + (p_.toe_spring * L) * ramp3(u, 0.72, 1.0);
+  const Jet z_sole = (p_.heel_lift * L) * (1.0 - smoothstep5(u, 0.18, 0.6)) + (p_.toe_spring * L) * smoothstep5(u, 0.62, 0.9);
   // top_height is the height of the cross-section's edge (theta = theta_max): the top line of the
   // opening over the heel, the top of the vamp over the forefoot.
-  const Jet h = L * top_height(u) / section_z(cos(tm));
-  const Jet z = z_sole + h * section_z(c);
-  // Heel curve: the back of the heel bulges backwards at mid height.
-  const Jet x = L * station(u) - (0.02 * L) * pow(1.0 - u, 4) * s * s;
+  // The depth of the cross-section below the rim shrinks to 0 at both ends (linearly in u), so the
+  // sole rounds up into the heel curve and into the toe tip and each end closes at a single point.
+  const Jet depth = L * top_height(u) * end_rounding(u);
+  const Jet z_rim = z_sole + L * top_height(u);
+  const Jet z = z_rim - depth * (1.0 - section_z(c) / section_z(cos(tm)));
+  const Jet x = L * station(u);
   return {x, y_spine + y_section, z};
 }
 

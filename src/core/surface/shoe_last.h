@@ -8,8 +8,8 @@
 /// u in [0, 1] runs heel to toe, v in [-1, 1] round each cross-section from the medial top line
 /// (v = -1) through the sole (v = 0) to the lateral top line (v = +1). So the C_i. curves
 /// (u = u_i) are the cross-sections and the C_.j curves (v = v_j) run from heel to toe.
-/// Features: heel seat lifted by `heel_lift`, toe spring rising towards the tip, heel curve bulging
-/// backwards at mid height, instep higher than heel and toe, ball width `width_ratio * length` at
+/// Features: heel seat lifted by `heel_lift`, toe spring rising towards the tip, the sole rounding up
+/// into the heel curve and into the toe tip (each end closes at one point, like an ellipsoid's), instep higher than heel and toe, ball width `width_ratio * length` at
 /// about 70% of the length, a wider medial side and a toe swinging medially (inflare).
 /// Regions: |v| <= sole_v is the sole, v < -sole_v the interior (medial) side, v > sole_v the
 /// exterior (lateral) side, as the three pieces of Figure 14.

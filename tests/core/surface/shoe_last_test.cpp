@@ -12,7 +12,7 @@ Eigen::Vector3d extent(const SampledGrid& g) { return (g.M.colwise().maxCoeff() 
 TEST(ShoeLast, IsAbout270By100MillimetresAndScalesWithLength) {
   const SampledGrid g = sample_grid(ShoeLast({}), 161, 81);
   const Eigen::Vector3d e = extent(g);
-  EXPECT_NEAR(e.x(), 270, 270 * 0.03);  // heel bulge adds a few millimetres behind the heel
+  EXPECT_NEAR(e.x(), 270, 1e-9);        // the ends close at single points at x = 0 and x = L
   EXPECT_NEAR(e.y(), 100, 100 * 0.08);  // plus the inflare of the toe
   EXPECT_GT(e.z(), 60);
   EXPECT_LT(e.z(), 120);
@@ -50,16 +50,21 @@ TEST(ShoeLast, SoleFacesDownAndTheSidesFaceMedialAndLateral) {
 
 TEST(ShoeLast, HasToeSpringHeelLiftAndAHigherInstep) {
   const ShoeLast last({});
-  const double tread = last.position(0.7, 0).z();
-  EXPECT_NEAR(last.position(0.99, 0).z() - tread, 0.055 * 270, 2.0);
-  EXPECT_NEAR(last.position(0.01, 0).z() - tread, 0.075 * 270, 2.0);
+  const double tread = last.position(0.61, 0).z();
+  // Where the sole is flat across (before it rounds up into the heel curve and the toe tip).
+  EXPECT_NEAR(last.position(0.9, 0).z() - tread, 0.055 * 270, 1.0);
+  EXPECT_NEAR(last.position(0.18, 0).z() - tread, 0.075 * 270, 1e-9);
+  // The sole rounds up into the heel curve and the toe: the ends are single points on the rim.
+  EXPECT_LT((last.position(0, -0.5) - last.position(0, 0.7)).norm(), 1e-9);
+  EXPECT_LT((last.position(1, -0.5) - last.position(1, 0.7)).norm(), 1e-9);
+  EXPECT_GT(last.position(0.02, 0).z(), last.position(0.18, 0).z() + 20);
   const double instep_top = last.position(0.35, 1).z(), toe_top = last.position(0.9, 1).z();
   EXPECT_GT(instep_top, toe_top + 20);
 }
 
 TEST(ShoeLast, IsC2AcrossThePiecewiseJoins) {
   const ShoeLast last({});
-  for (double u0 : {0.6, 0.72, 0.82}) {
+  for (double u0 : {0.18, 0.3, 0.58, 0.6, 0.62, 0.82, 0.88, 0.9}) {
     for (double v : {-0.8, 0.0, 0.5}) {
       const SurfaceDerivatives a = last.derivatives(u0 - 1e-9, v), b = last.derivatives(u0 + 1e-9, v);
       EXPECT_LT((a.x - b.x).norm(), 1e-5);
