@@ -56,7 +56,7 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
       else if (name == "isometric") x = std::max(p, 1 / q);
       else if (name == "dp") x = p;
       else if (name == "dq") x = q;
-      else throw UsageError("--view heat:" + name + ": unknown field (" + std::string(kHeatFieldHelp) + ")");
+      else throw UsageError("--view heat:" + name + ": unknown field (conformal, area, isometric, dp, dq, gauss)");
     }
     v[t] = x;
   }
