@@ -1,0 +1,153 @@
+// The scenes of the first seed rendered from real flattenings (core methods, not meshes built for
+// the test): golden images of the cone split view (Fig. 9), the hemisphere relaxed vs Catmull
+// (Fig. 12-13), the textured shoe last and its pattern (Fig. 14), and pixel-meaning checks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "core/flatten/catmull.h"
+#include "core/flatten/last_regions.h"
+#include "core/flatten/methods.h"
+#include "core/surface/builtin_surfaces.h"
+#include "core/surface/cone.h"
+#include "gl_fixture.h"
+#include "golden.h"
+#include "render/scene.h"
+
+namespace unfurl::render {
+namespace {
+
+constexpr test::GoldenTolerance kShaded{16, 0.005};  // as golden_test.cpp: 3D shaded views
+constexpr test::GoldenTolerance kFlat{8, 0.002};     // unlit 2D patterns and HUD
+
+#define SKIP_UNLESS_GOLDEN_RENDERER()                      \
+  do {                                                     \
+    const std::string reason = test::golden_skip_reason(); \
+    if (!reason.empty()) GTEST_SKIP() << reason;           \
+  } while (0)
+
+void expect_golden(const Image& image, const std::string& name, const test::GoldenTolerance& tol) {
+  const test::GoldenResult r = test::compare_to_golden(image, name, tol);
+  EXPECT_TRUE(r.passed) << r.message;
+}
+
+Flattening one_piece(const SampledGrid& g, const std::string& method, RelaxOptions::Relaxation r = {}) {
+  FlattenOptions o;
+  o.pieces.curves = {{InitialCurve::Family::U, g.nu / 2, 0, -1}};
+  o.pieces.auto_cover = false;
+  o.pieces.grow = {1e300, 1e300};
+  o.relax.relaxation = r;
+  return flatten_grid(g, method, o);
+}
+
+Image render_split(test::GlTestContext& gl, const TriMesh& catmull, const Flattening& flat, double yaw,
+                   double pitch, int w, int h) {
+  const MeshBuffers cat(catmull), fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece});
+  Scene s;
+  s.mode = ViewMode::split;
+  s.catmull = &cat;
+  s.flat = &fl;
+  s.camera = OrbitCamera::framing(fl.bounds(), 0.5 * w / h, yaw, pitch);
+  s.texture.square = 10;
+  s.catmull_square = 10;
+  s.flat_label = flat.method;
+  return render_to_image(gl.context, gl.renderer, s);
+}
+
+TEST(FlatteningViews, ConeSplitCatmullVersusGeodesic) {
+  test::GlTestContext gl(384, 192);
+  SKIP_UNLESS_GOLDEN_RENDERER();
+  const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 65, 21);
+  expect_golden(render_split(gl, flatten_catmull(g).mesh, one_piece(g, "geodesic"), -0.9, 0.45, 384, 192),
+                "cone_split_geodesic", kShaded);
+}
+
+TEST(FlatteningViews, HemisphereRelaxedVersusCatmull) {
+  test::GlTestContext gl(384, 192);
+  SKIP_UNLESS_GOLDEN_RENDERER();
+  const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 33, 33);
+  const Flattening f = one_piece(g, "relax", RelaxOptions::Relaxation::Energy);
+  expect_golden(render_split(gl, flatten_catmull(g).mesh, f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed",
+                kShaded);
+}
+
+TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
+  test::GlTestContext gl(320, 192);
+  SKIP_UNLESS_GOLDEN_RENDERER();
+  const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 61, 31);
+  const Flattening f = flatten_last_regions(g, "geodesic");
+  const MeshBuffers fl(f.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece});
+  Scene s;
+  s.mode = ViewMode::flat;
+  s.flat = &fl;
+  s.camera = OrbitCamera::framing(fl.bounds(), 320.0 / 192, -2.1, 0.3);
+  s.texture.square = 10;
+  expect_golden(render_to_image(gl.context, gl.renderer, s), "shoe_last_textured", kShaded);
+  s.mode = ViewMode::pattern;
+  s.pattern_camera = PatternCamera::framing(fl.uv_bounds(), 320.0 / 192, 0.05);
+  expect_golden(render_to_image(gl.context, gl.renderer, s), "shoe_last_pattern", kFlat);
+}
+
+// Dark/light transitions of the checker along image row y, inside the object (non-background).
+int checker_transitions(const Image& img, int y, int x0, int x1) {
+  int count = 0, prev = -1;
+  for (int x = x0; x < x1; ++x) {
+    const Rgba8 p = img.at(x, y);
+    const int lum = (p[0] + p[1] + p[2]) / 3;
+    if (p[0] > 250 && p[1] > 250 && p[2] > 250) continue;  // background
+    const int cls = lum > 128 ? 1 : 0;
+    if (prev >= 0 && cls != prev) ++count;
+    prev = cls;
+  }
+  return count;
+}
+
+TEST(FlatteningViews, DevelopedConeKeepsCheckerSizeWhileCatmullShrinksItTowardsTheTip) {
+  // Seen from the side, each image row crosses one circle of the cone. With the development (an
+  // isometry) the number of squares across a circle grows with its radius; with Catmull's mapping
+  // every circle holds the same number of squares, so they shrink towards the tip.
+  const int W = 480, H = 480;
+  test::GlTestContext gl(W, H);
+  const ConeParams cp{100, 30, 0.35, 360};
+  const SampledGrid g = sample_grid(*make_cone(cp), 129, 33);
+  const Flattening dev = one_piece(g, "geodesic");
+  const TriMesh cat = flatten_catmull(g).mesh;
+  auto transitions_at = [&](const TriMesh& m, double& ratio) {
+    const MeshBuffers buf(m);
+    Scene s;
+    s.mode = ViewMode::flat;
+    s.flat = &buf;
+    s.surface.lighting = false;
+    s.seams = nullptr;
+    s.camera = OrbitCamera::framing(buf.bounds(), 1.0, -1.3, 0.0);
+    s.texture.square = 4;
+    const Image img = render_to_image(gl.context, gl.renderer, s);
+    // Rows a tenth of the cone's image height below its top and above its bottom.
+    int top = H, bottom = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const Rgba8 p = img.at(x, y);
+        if (!(p[0] > 250 && p[1] > 250 && p[2] > 250)) {
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+      }
+    const int h = bottom - top;
+    const int n_tip = checker_transitions(img, top + h / 10, 0, W);
+    const int n_base = checker_transitions(img, bottom - h / 10, 0, W);
+    ratio = double(n_tip) / n_base;
+    return n_base;
+  };
+  double r_dev = 0, r_cat = 0;
+  ASSERT_GT(transitions_at(dev.mesh, r_dev), 10);
+  ASSERT_GT(transitions_at(cat, r_cat), 10);
+  // Radii of the two circles crossed: the cone's radius is linear in height.
+  const double t_tip = cp.apex_cut + 0.1 * (1 - cp.apex_cut), t_base = 1 - 0.1 * (1 - cp.apex_cut);
+  const double radius_ratio = t_tip / t_base;
+  EXPECT_NEAR(r_dev, radius_ratio, 0.25 * radius_ratio) << "developed: squares keep their size";
+  EXPECT_NEAR(r_cat, 1.0, 0.25) << "Catmull: the same number of squares on every circle";
+}
+
+}  // namespace
+}  // namespace unfurl::render
