@@ -17,7 +17,8 @@ namespace unfurl::cli {
 const char* const kHeatFieldHelp =
     "heat fields (per triangle unless noted): conformal = d_p/d_q, area = log2(d_p d_q) (diverging,\n"
     "0 = area kept), isometric = max(d_p, 1/d_q), dp, dq (Azariadis eqs. 33-34), gauss = Gaussian\n"
-    "curvature K in 1/mm^2 per vertex (built-in surfaces, exact from the fundamental forms)";
+    "curvature K in 1/mm^2 per vertex (built-in surfaces, exact from the fundamental forms), cr = Bennis'\n"
+    "per-curve error (Cr, eq. 1, or C(C_i.) for relax) of the curve closing each strip";
 
 namespace {
 using namespace unfurl::render;
@@ -45,6 +46,14 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
     h.title = "K 1/mm2";
     return out;
   }
+  if (name == "cr") {
+    if (f.curve_error.size() != f.mesh.num_faces())
+      throw UsageError("--view heat:cr needs a piecewise grid method (revolution, geodesic, relax)");
+    out.fields.face_scalar = f.curve_error;
+    h.location = ScalarLocation::face;
+    h.title = "curve err";
+    return out;
+  }
   const AffineDistortion d = affine_distortion(f.mesh);
   Eigen::VectorXd v(f.mesh.num_faces());
   for (int t = 0; t < f.mesh.num_faces(); ++t) {
@@ -56,7 +65,7 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
       else if (name == "isometric") x = std::max(p, 1 / q);
       else if (name == "dp") x = p;
       else if (name == "dq") x = q;
-      else throw UsageError("--view heat:" + name + ": unknown field (conformal, area, isometric, dp, dq, gauss)");
+      else throw UsageError("--view heat:" + name + ": unknown field (conformal, area, isometric, dp, dq, gauss, cr)");
     }
     v[t] = x;
   }

@@ -107,6 +107,8 @@ expect 1 "works on parametric surfaces only" flatten "$TMP/flat.obj" --method ge
 expect 0 - render cone --method geodesic --grid 17x9 --size 160x90 --out "$TMP/cone.png"
 expect 0 - render hemisphere --method relax --view heat:conformal --size 160x90 --out "$TMP/heat.png"
 expect 0 - render shoe-last --cut last-regions --view pattern --texture stripes:5 --size 160x90 --out "$TMP/pat.png"
+expect 0 - render hemisphere --method revolution --view heat:cr --size 160x90 --out "$TMP/cr.png"
+expect 2 "piecewise grid method" render hemisphere --method catmull --view heat:cr --size 64x64 --out "$TMP/x.png"
 expect 0 - render sphere --view heat:gauss --camera 30,20,400 --size 160x90 --out "$TMP/k.png"
 for f in cone heat pat k; do
   head -c 8 "$TMP/$f.png" | od -An -c | grep -q "P   N   G" || { echo "FAIL: $f.png is not a PNG"; fails=$((fails + 1)); }

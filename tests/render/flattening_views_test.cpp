@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/analysis/affine_distortion.h"
 #include "core/flatten/catmull.h"
 #include "core/flatten/last_regions.h"
 #include "core/flatten/methods.h"
@@ -13,6 +14,7 @@
 #include "core/surface/cone.h"
 #include "gl_fixture.h"
 #include "golden.h"
+#include "render/colormap.h"
 #include "render/scene.h"
 
 namespace unfurl::render {
@@ -87,6 +89,40 @@ TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
   s.mode = ViewMode::pattern;
   s.pattern_camera = PatternCamera::framing(fl.uv_bounds(), 320.0 / 192, 0.05);
   expect_golden(render_to_image(gl.context, gl.renderer, s), "shoe_last_pattern", kFlat);
+}
+
+TEST(FlatteningViews, HeatMapOfADevelopableSurfaceIsUniform) {
+  // The cone developed by `geodesic` is an isometry up to the chord approximation: d_p/d_q = 1
+  // everywhere, so its heat map, on a fixed range, is one colour.
+  const int W = 200, H = 200;
+  test::GlTestContext gl(W, H);
+  const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 65, 21);
+  const Flattening f = one_piece(g, "geodesic");
+  const AffineDistortion d = affine_distortion(f.mesh);
+  Eigen::VectorXd conformal(f.mesh.num_faces());
+  for (int t = 0; t < f.mesh.num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
+  const MeshBuffers buf(f.mesh, {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}});
+  Scene s;
+  s.mode = ViewMode::heat;
+  s.flat = &buf;
+  s.surface.lighting = false;
+  s.heat.auto_range = false;
+  s.heat.min = 1.0;
+  s.heat.max = 2.0;
+  s.heat.legend = false;
+  s.camera = OrbitCamera::framing(buf.bounds(), 1.0, -0.9, 0.45);
+  const Image img = render_to_image(gl.context, gl.renderer, s);
+  const Rgba8 expected = test::to_rgba8(colormap_color(ColormapKind::viridis, 0.0));
+  int object = 0, off = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const Rgba8 p = img.at(x, y);
+      if (p[0] > 250 && p[1] > 250 && p[2] > 250) continue;  // background
+      ++object;
+      off += test::rgb_distance(p, expected) > 24;  // antialiased silhouette pixels blend with white
+    }
+  ASSERT_GT(object, 2000);
+  EXPECT_LT(double(off) / object, 0.08) << off << " of " << object << " object pixels off the colour of d_p/d_q = 1";
 }
 
 // Dark/light transitions of the checker along image row y, inside the object (non-background).

@@ -15,6 +15,10 @@ struct Flattening {
   std::string method;
   TriMesh mesh;             ///< V (3D, mm), F, UV (flat, mm), FUV; seams are split UVs
   Eigen::VectorXi piece;    ///< #F piece index of each triangle, 0..num_pieces-1
+  /// #F, grid methods only (else empty): the method's own metric of the curve parallel to the initial
+  /// one that closes the triangle's strip, on the side away from the initial curve (Cr, eq. 1 of
+  /// 000_90d0bafb10e25640.txt, or C(C_i.) of section 4.1 for relax): Bennis' per-curve error.
+  Eigen::VectorXd curve_error;
   int num_pieces = 0;
   bool uv_scale_is_physical = true;
   int iterations = 0;       ///< iterative methods: iterations done (0 otherwise)

@@ -209,10 +209,12 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
   out.mesh.F.resize(n_f, 3);
   out.mesh.FUV.resize(n_f, 3);
   out.piece.resize(n_f);
+  out.curve_error.resize(n_f);
   Eigen::Index uv_base = 0, f = 0;
   for (size_t k = 0; k < pieces.size(); ++k) {
     const GridPiece& p = pieces[k];
     for (Eigen::Index r = 0; r < p.P.rows(); ++r) out.mesh.UV.row(uv_base + r) = p.P.row(r) + offsets[k].transpose();
+    double strip_metric = 0;  // set per strip below, read by emit
     auto emit = [&](int i1, int j1, int i2, int j2, int i3, int j3) {
       const int a = g.index(i1, j1), b = g.index(i2, j2), c = g.index(i3, j3);
       if (same_point(g, a, b, tol) || same_point(g, b, c, tol) || same_point(g, a, c, tol)) return;
@@ -220,10 +222,21 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
       out.mesh.FUV.row(f) << static_cast<int>(uv_base + p.local(i1, j1)), static_cast<int>(uv_base + p.local(i2, j2)),
           static_cast<int>(uv_base + p.local(i3, j3));
       out.piece[f] = static_cast<int>(k);
+      out.curve_error[f] = strip_metric;
       ++f;
+    };
+    // The metric of the curve bounding each strip on the far side from the initial curve; curves are
+    // C_i. for u-family pieces, C_.j for v-family ones (curve_metric runs along that family).
+    const bool u_family = p.curve.family == InitialCurve::Family::U;
+    const int c0 = u_family ? p.rect.i0 : p.rect.j0, ic = p.curve.index;
+    auto metric_of_strip = [&](int a) {  // strip between curves a-1 and a
+      const int far = a - 1 < ic ? a - 1 : a;
+      const size_t k2 = static_cast<size_t>(far - c0);
+      return k2 < p.curve_metric.size() ? p.curve_metric[k2] : 0.0;
     };
     for (int i = p.rect.i0 + 1; i <= p.rect.i1; ++i)
       for (int j = p.rect.j0 + 1; j <= p.rect.j1; ++j) {
+        strip_metric = metric_of_strip(u_family ? i : j);
         emit(i - 1, j - 1, i, j - 1, i - 1, j);
         emit(i - 1, j, i, j - 1, i, j);
       }
@@ -235,6 +248,7 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
   out.mesh.F.conservativeResize(f, 3);
   out.mesh.FUV.conservativeResize(f, 3);
   out.piece.conservativeResize(f);
+  out.curve_error.conservativeResize(f);
   return out;
 }
 

@@ -67,6 +67,24 @@ TEST(Pieces, WholeSphereIsCoveredByPiecesUnderTheThreshold) {
   }
 }
 
+TEST(Pieces, EachTriangleCarriesTheErrorOfTheCurveClosingItsStrip) {
+  const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 33, 33);
+  PiecesOptions o;
+  o.curves = {{Family::U, 16, 0, -1}};
+  o.auto_cover = false;
+  o.grow = {1e9, 1e9};
+  const DevelopFn revolution = [](const SampledGrid& gg, const InitialCurve& c, const QuadMask& m,
+                                  const GrowOptions& go) { return develop_revolution(gg, c, m, go); };
+  const std::vector<GridPiece> p = flatten_pieces(g, revolution, o);
+  const Flattening f = assemble_flattening(g, p, "revolution");
+  ASSERT_EQ(f.curve_error.size(), f.mesh.num_faces());
+  // Triangles next to the initial meridian carry the metric of its neighbour C_15. or C_17.;
+  // the outermost strips carry those of C_0. and C_32., the largest.
+  EXPECT_NEAR(f.curve_error.maxCoeff(), std::max(p[0].curve_metric.front(), p[0].curve_metric.back()), 1e-15);
+  EXPECT_NEAR(f.curve_error.minCoeff(), std::min(p[0].curve_metric[15], p[0].curve_metric[17]), 1e-15);
+  EXPECT_GT(f.curve_error.minCoeff(), 0);
+}
+
 TEST(Pieces, LayoutKeepsPieceBoundingBoxesApart) {
   const SampledGrid g = sample_grid(*make_builtin_surface("sphere"), 33, 17);
   PiecesOptions o;
