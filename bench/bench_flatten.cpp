@@ -29,6 +29,13 @@ BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_revolution, "hemisphere", "revo
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_geodesic, "hemisphere", "geodesic")
     UNFURL_GRIDS->Unit(benchmark::kMillisecond);
 
+// The whole section 4 method (development + centroid relaxation under the paper's rule) on the
+// paper's grids and up to 300 x 300; the per-sweep cost on 1000 x 1000 is BM_RelaxSweep.
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_relax, "hemisphere", "relax")
+    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_relax, "cone", "relax")
+    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+
 // Automatic cover of the shoe last with a 0.03 threshold, by each rule.
 void BM_AutoCover(benchmark::State& state, unfurl::AutoRule rule) {
   const unfurl::SampledGrid g = unfurl::sample_grid(*unfurl::make_builtin_surface("shoe-last"), 81, 41);

@@ -37,6 +37,7 @@ void BM_RelaxSweep(benchmark::State& state, int n) {
 }
 BENCHMARK_CAPTURE(BM_RelaxSweep, 100x100, 100)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RelaxSweep, 300x300, 300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RelaxSweep, 1000x1000, 1000)->Unit(benchmark::kMillisecond);
 
 // develop_relax around the central meridian of the whole n x n hemisphere (latitudes to 60 degrees).
 void BM_DevelopRelax(benchmark::State& state) {

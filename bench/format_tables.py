@@ -32,7 +32,7 @@ out.append("|---|---|---:|---|---:|---:|---:|")
 for surface in ["cone", "hemisphere"]:
     for grid in ["61/21", "17/17", "100/100", "300/300", "1000/1000"]:
         base = rows.get(f"BM_FlattenOnePiece/cone_catmull/{grid}")
-        for method in ["catmull", "revolution", "geodesic"]:
+        for method in ["catmull", "revolution", "geodesic", "relax"]:
             b = rows.get(f"BM_FlattenOnePiece/{surface}_{method}/{grid}")
             if not b or (surface == "hemisphere" and method == "catmull"):
                 continue
