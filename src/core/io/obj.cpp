@@ -40,18 +40,9 @@ class ObjParser {
     const char* p = text.data();
     const char* end = p + text.size();
     bool any_content = false;
-    while (p < end) {
-      const char* b = p;
-      while (p < end && *p != '\n' && *p != '\r') {
-        ++p;
-      }
-      const char* e = p;
-      if (p < end) {
-        if (*p == '\r' && p + 1 < end && p[1] == '\n') {
-          ++p;
-        }
-        ++p;
-      }
+    const char* b = nullptr;
+    const char* e = nullptr;
+    while (unfurl::text::next_line(p, end, b, e)) {
       ++line_;
       const char* q = b;
       while (q < e && is_space(*q)) {

@@ -37,18 +37,9 @@ class LineReader {
   explicit LineReader(const std::string& text) : p_(text.data()), end_(text.data() + text.size()) {}
   /// Next non-blank line content in [b, e); false at the end of the text.
   bool next(const char*& b, const char*& e) {
-    while (p_ < end_) {
-      const char* lb = p_;
-      while (p_ < end_ && *p_ != '\n' && *p_ != '\r') {
-        ++p_;
-      }
-      const char* le = p_;
-      if (p_ < end_) {
-        if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') {
-          ++p_;
-        }
-        ++p_;
-      }
+    const char* lb = nullptr;
+    const char* le = nullptr;
+    while (unfurl::text::next_line(p_, end_, lb, le)) {
       ++line_;
       le = std::find(lb, le, '#');
       while (lb < le && is_space(*lb)) {

@@ -17,7 +17,10 @@ std::string_view next_token(const char*& p, const char* end) {
   return {b, static_cast<std::size_t>(p - b)};
 }
 
-bool parse_double(std::string_view t, double& out) {
+namespace {
+// The whole token as one number of type T (a leading '+' allowed, as strtod would).
+template <typename T>
+bool parse_whole(std::string_view t, T& out) {
   if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
     t.remove_prefix(1);
   }
@@ -27,16 +30,26 @@ bool parse_double(std::string_view t, double& out) {
   const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
   return r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
+}  // namespace
 
-bool parse_integer(std::string_view t, long long& out) {
-  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') {
-    t.remove_prefix(1);
+bool parse_double(std::string_view t, double& out) { return parse_whole(t, out); }
+
+bool parse_integer(std::string_view t, long long& out) { return parse_whole(t, out); }
+
+bool next_line(const char*& p, const char* end, const char*& b, const char*& e) {
+  if (p >= end) return false;
+  b = p;
+  while (p < end && *p != '\n' && *p != '\r') {
+    ++p;
   }
-  if (t.empty()) {
-    return false;
+  e = p;
+  if (p < end) {
+    if (*p == '\r' && p + 1 < end && p[1] == '\n') {
+      ++p;
+    }
+    ++p;
   }
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+  return true;
 }
 
 }  // namespace unfurl::text

@@ -13,4 +13,8 @@ bool parse_double(std::string_view t, double& out);
 /// The whole token as an integer (a leading '+' allowed); false if it is not exactly one integer.
 bool parse_integer(std::string_view t, long long& out);
 
+/// The next line of [p, end) as [b, e) without its terminator (LF, CR or CRLF), advancing p past it;
+/// false when p is at the end.
+bool next_line(const char*& p, const char* end, const char*& b, const char*& e);
+
 }  // namespace unfurl::text
