@@ -1,5 +1,7 @@
 #include "cli/report_json.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "core/error.h"
@@ -33,6 +35,39 @@ nlohmann::json distortion_json(const DistortionSummary& s) {
           {"edge_length_error", mean_max(s.edge_length_error)}};
 }
 
+nlohmann::json curve_metric_json(const PieceFigures& p) {
+  double sum = 0, max = 0;
+  int n = 0;
+  for (double v : p.curve_metric) {
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    max = std::max(max, v);
+    ++n;
+  }
+  return {{"name", p.metric}, {"per_curve", p.curve_metric}, {"mean", n > 0 ? sum / n : 0.0}, {"max", max}};
+}
+
+nlohmann::json piece_details_json(const Flattening& f) {
+  const std::vector<DistortionSummary> per_piece =
+      summarize_pieces(f.mesh, f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < f.num_pieces; ++k) {
+    nlohmann::json j = {{"index", k}, {"triangles", per_piece[static_cast<size_t>(k)].triangles}};
+    if (static_cast<size_t>(k) < f.piece_figures.size()) {
+      const PieceFigures& p = f.piece_figures[static_cast<size_t>(k)];
+      j["initial_curve"] = p.initial_curve;
+      j["grid_rect"] = {{"i", {p.i0, p.i1}}, {"j", {p.j0, p.j1}}};
+      j["curve_metric"] = curve_metric_json(p);
+      if (!p.dispersion.empty()) j["dispersion_mm2"] = p.dispersion;
+      j["iterations"] = p.iterations;
+      j["converged"] = p.converged;
+    }
+    j["distortion"] = distortion_json(per_piece[static_cast<size_t>(k)]);
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
                               const DistortionSummary& s) {
   return {{"method", f.method},
@@ -46,7 +81,8 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, dou
           {"iterations", f.iterations},
           {"converged", f.converged},
           {"notes", f.notes},
-          {"distortion", distortion_json(s)}};
+          {"distortion", distortion_json(s)},
+          {"piece_details", piece_details_json(f)}};
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {

@@ -11,7 +11,16 @@ namespace unfurl::cli {
 /// The distortion figures as a JSON object (names as in DistortionSummary).
 nlohmann::json distortion_json(const DistortionSummary& s);
 
-/// The whole report: method, input, counts, pieces, time, convergence, distortion.
+/// Bennis' metric of the curves of one piece (Cr of eq. 1 or C(C_i.) of section 4.1 of
+/// 000_90d0bafb10e25640.txt): its name, one value per curve, their mean and maximum.
+nlohmann::json curve_metric_json(const PieceFigures& p);
+
+/// One object per piece: triangles and distortion of the piece alone (same global UV scale as the
+/// whole), and for grid piece methods the initial curve, grid rectangle, per-curve metric,
+/// dispersion per relaxation iterate, iterations and convergence.
+nlohmann::json piece_details_json(const Flattening& f);
+
+/// The whole report: method, input, counts, pieces, time, convergence, distortion, piece details.
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
                               const DistortionSummary& s);
 

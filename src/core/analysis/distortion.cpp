@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/error.h"
 
@@ -107,6 +108,50 @@ DistortionSummary summarize_distortion(const TriMesh& m, const AffineDistortion&
   }
   s.edge_length_error = {edges > 0 ? err_sum / edges : 0, err_max};
   return s;
+}
+
+std::vector<DistortionSummary> summarize_pieces(const TriMesh& m, const Eigen::VectorXi& piece, int num_pieces,
+                                                const DistortionOptions& opts) {
+  if (piece.size() != m.num_faces())
+    throw InvalidInput(error_message("summarize_pieces", "need one piece index per triangle"));
+  if (num_pieces < 0 || (piece.size() > 0 && (piece.minCoeff() < 0 || piece.maxCoeff() >= num_pieces)))
+    throw InvalidInput(error_message("summarize_pieces", "piece index outside [0, " + std::to_string(num_pieces) + ")"));
+  const double scale = opts.normalise_area ? area_normalising_scale(m) : 1.0;
+  const AffineDistortion d = affine_distortion(m, scale);
+  std::vector<std::vector<int>> faces(static_cast<size_t>(num_pieces));
+  for (int t = 0; t < m.num_faces(); ++t) faces[static_cast<size_t>(piece[t])].push_back(t);
+  std::vector<DistortionSummary> out;
+  out.reserve(faces.size());
+  for (const std::vector<int>& fs : faces) {
+    TriMesh sub;
+    sub.V = m.V;
+    sub.UV = m.UV;
+    sub.F.resize(static_cast<Eigen::Index>(fs.size()), 3);
+    sub.FUV.resize(static_cast<Eigen::Index>(fs.size()), 3);
+    AffineDistortion sd;
+    const auto n = static_cast<Eigen::Index>(fs.size());
+    sd.dp.resize(n);
+    sd.dq.resize(n);
+    sd.phi.resize(n);
+    sd.det.resize(n);
+    sd.area3d.resize(n);
+    sd.flag.resize(n);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const int t = fs[static_cast<size_t>(r)];
+      sub.F.row(r) = m.F.row(t);
+      sub.FUV.row(r) = m.FUV.row(t);
+      sd.dp[r] = d.dp[t];
+      sd.dq[r] = d.dq[t];
+      sd.phi[r] = d.phi[t];
+      sd.det[r] = d.det[t];
+      sd.area3d[r] = d.area3d[t];
+      sd.flag[r] = d.flag[t];
+    }
+    DistortionSummary s = summarize_distortion(sub, sd, scale);
+    s.scale_rule = opts.normalise_area ? "area-normalised" : "physical (mm)";
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace unfurl

@@ -4,6 +4,7 @@
 /// degenerate counts, area-weighted means and maxima of the usual distortion energies, and the
 /// relative edge-length error. Degenerate triangles are counted and left out of every statistic.
 #include <string>
+#include <vector>
 
 #include "core/analysis/affine_distortion.h"
 #include "core/mesh/tri_mesh.h"
@@ -43,6 +44,12 @@ struct DistortionOptions {
 DistortionSummary summarize_distortion(const TriMesh& mesh, const DistortionOptions& opts = {});
 /// Same, from per-triangle fields already computed with affine_distortion(mesh, scale).
 DistortionSummary summarize_distortion(const TriMesh& mesh, const AffineDistortion& d, double uv_scale);
+
+/// One summary per piece k in [0, num_pieces): the triangles f with piece[f] == k, measured against
+/// the UVs scaled by the one global factor of `opts` (so pieces of one flattening stay comparable).
+/// Throws InvalidInput if piece has not one entry per triangle or an entry outside [0, num_pieces).
+std::vector<DistortionSummary> summarize_pieces(const TriMesh& mesh, const Eigen::VectorXi& piece, int num_pieces,
+                                                const DistortionOptions& opts = {});
 
 /// The factor sqrt(3D area / flat area) that makes the flat area equal the surface area.
 double area_normalising_scale(const TriMesh& mesh);

@@ -11,6 +11,21 @@
 
 namespace unfurl {
 
+/// What a piece-growing grid method reports about one of its pieces, in the terms of
+/// 000_90d0bafb10e25640.txt: the initial curve and grid rectangle it grew to, the method's metric of
+/// every curve of the piece parallel to the initial one (Cr of eq. 1, or C(C_i.) of section 4.1 for
+/// relax), and the mean dispersion Dsp of each relaxation iterate (section 4.2, relax only).
+struct PieceFigures {
+  std::string initial_curve;          ///< e.g. "u=12 j=0-40" (family, index, range along it)
+  int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  ///< grid rectangle, inclusive
+  std::string metric;                 ///< "Cr" or "C(C_i.)"
+  std::vector<double> curve_metric;   ///< one per curve of the initial curve's family, in index order
+  std::vector<double> dispersion;     ///< Dsp of iterates 0..iterations, mm^2 (relax only)
+  int iterations = 0;
+  bool converged = true;
+  int triangles = 0;                  ///< triangles of the piece in Flattening::mesh
+};
+
 struct Flattening {
   std::string method;
   TriMesh mesh;             ///< V (3D, mm), F, UV (flat, mm), FUV; seams are split UVs
@@ -23,6 +38,7 @@ struct Flattening {
   bool uv_scale_is_physical = true;
   int iterations = 0;       ///< iterative methods: iterations done (0 otherwise)
   bool converged = true;    ///< iterative methods: stopping rule met
+  std::vector<PieceFigures> piece_figures;  ///< grid piece methods: one per piece (else empty)
   std::vector<std::string> notes;  ///< method remarks for the report (e.g. "diverged, best iterate kept")
 };
 

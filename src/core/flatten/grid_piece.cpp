@@ -55,6 +55,18 @@ SampledGrid transpose_grid(const SampledGrid& g) {
   return t;
 }
 
+std::string describe_curve(const InitialCurve& c) {
+  std::string s(c.family == InitialCurve::Family::U ? "u=" : "v=");
+  s.append(std::to_string(c.index));
+  if (c.from != 0 || c.to != -1) {
+    s.push_back(':');
+    s.append(std::to_string(c.from));
+    s.push_back('-');
+    s.append(c.to < 0 ? std::string("end") : std::to_string(c.to));
+  }
+  return s;
+}
+
 GridPiece transpose_piece(const GridPiece& p) {
   GridPiece t = p;
   t.curve.family = p.curve.family == InitialCurve::Family::U ? InitialCurve::Family::V : InitialCurve::Family::U;

@@ -23,6 +23,10 @@ struct InitialCurve {
   int from = 0, to = -1;  ///< inclusive index range along the curve; to = -1 means "to the end"
 };
 
+/// The curve in the command line's syntax: "u=I" or "v=J", with ":FROM-TO" when it has a range
+/// (to = -1 printed as "end").
+std::string describe_curve(const InitialCurve& c);
+
 /// Rectangle of grid indices, inclusive: i in [i0, i1], j in [j0, j1].
 struct IndexRect {
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
@@ -60,6 +64,9 @@ struct GridPiece {
   MatrixX2d P;                   ///< flat points, mm
   std::vector<double> curve_metric;  ///< metric of each curve C_i. of rect, i0..i1 (0 for the initial one)
   int iterations = 0;            ///< relaxation iterations (relax only)
+  /// relax only: mean dispersion Dsp (section 4.2 of 000_90d0bafb10e25640.txt, mm^2) of each
+  /// iterate 0..iterations (entry 0 is the development before relaxation); empty for other methods.
+  std::vector<double> dispersion;
   bool converged = true;
   std::vector<std::string> notes;
 

@@ -213,6 +213,7 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
   Eigen::Index uv_base = 0, f = 0;
   for (size_t k = 0; k < pieces.size(); ++k) {
     const GridPiece& p = pieces[k];
+    const Eigen::Index first_face = f;
     for (Eigen::Index r = 0; r < p.P.rows(); ++r) out.mesh.UV.row(uv_base + r) = p.P.row(r) + offsets[k].transpose();
     double strip_metric = 0;  // set per strip below, read by emit
     auto emit = [&](int i1, int j1, int i2, int j2, int i3, int j3) {
@@ -241,6 +242,19 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
         emit(i - 1, j, i, j - 1, i, j);
       }
     uv_base += p.P.rows();
+    PieceFigures fig;
+    fig.initial_curve = describe_curve(p.curve);
+    fig.i0 = p.rect.i0;
+    fig.i1 = p.rect.i1;
+    fig.j0 = p.rect.j0;
+    fig.j1 = p.rect.j1;
+    fig.metric = method == "relax" ? "C(C_i.)" : "Cr";
+    fig.curve_metric = p.curve_metric;
+    fig.dispersion = p.dispersion;
+    fig.iterations = p.iterations;
+    fig.converged = p.converged;
+    fig.triangles = static_cast<int>(f - first_face);
+    out.piece_figures.push_back(std::move(fig));
     for (const std::string& note : p.notes) out.notes.push_back("piece " + std::to_string(k) + ": " + note);
     out.iterations = std::max(out.iterations, p.iterations);
     out.converged = out.converged && p.converged;

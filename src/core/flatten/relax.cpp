@@ -454,6 +454,7 @@ RelaxResult relax_piece(const SampledGrid& g, const GridPiece& piece, const Rela
   double best_d = std::numeric_limits<double>::infinity();
   int rises = 0;
   for (int m = 0;; ++m) {
+    check_cancel(opts.progress, "relax");
     const double d = step(P, Q);
     res.dispersion.push_back(d);
     res.edge_error.push_back(piece_edge_error(edges, P));
@@ -509,7 +510,9 @@ RelaxResult relax_piece(const SampledGrid& g, const GridPiece& piece, const Rela
 
 GridPiece develop_relax(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask, const GrowOptions& grow,
                         const RelaxOptions& opts) {
-  return relax_piece(g, develop_centroid(g, c, mask, grow), opts).piece;
+  RelaxResult r = relax_piece(g, develop_centroid(g, c, mask, grow), opts);
+  r.piece.dispersion = std::move(r.dispersion);
+  return std::move(r.piece);
 }
 
 }  // namespace unfurl

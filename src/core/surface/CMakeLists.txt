@@ -4,6 +4,7 @@ target_sources(unfurl_core PRIVATE
   fundamental_forms.cpp
   param_checks.cpp
   revolution_surface.cpp
+  ruled_surface.cpp
   cylinder.cpp
   cone.cpp
   sphere.cpp

@@ -132,5 +132,39 @@ TEST(Distortion, MeshWithoutUvIsRejected) {
   EXPECT_THROW(summarize_distortion(m), InvalidInput);
 }
 
+// Two pieces of one plane: piece 0 keeps its size, piece 1 (its own texture coordinates) is
+// doubled. Each piece's summary sees only its own triangles; the whole sees both.
+TEST(Distortion, EachPieceIsSummarisedAlone) {
+  TriMesh m = planar_grid(Eigen::Matrix2d::Identity());
+  const Eigen::Index nuv = m.UV.rows();
+  m.UV.conservativeResize(2 * nuv, 2);
+  m.UV.bottomRows(nuv) = 2.0 * m.UV.topRows(nuv);
+  Eigen::VectorXi piece(m.num_faces());
+  for (int t = 0; t < m.num_faces(); ++t) {
+    piece[t] = t % 3 == 0 ? 1 : 0;
+    if (piece[t] == 1) m.FUV.row(t).array() += static_cast<int>(nuv);
+  }
+  const std::vector<DistortionSummary> s = summarize_pieces(m, piece, 2);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].triangles + s[1].triangles, m.num_faces());
+  EXPECT_EQ(s[1].triangles, (m.num_faces() + 2) / 3);
+  EXPECT_NEAR(s[0].max_dp, 1, 1e-12);
+  EXPECT_NEAR(s[0].min_dq, 1, 1e-12);
+  EXPECT_NEAR(s[1].min_dp, 2, 1e-12);
+  EXPECT_NEAR(s[1].max_dq, 2, 1e-12);
+  EXPECT_NEAR(s[1].area.mean, 4, 1e-12);
+  const DistortionSummary whole = summarize_distortion(m);
+  EXPECT_NEAR(whole.homogeneity, 0.25, 1e-12);
+  // One global area-normalising scale for all pieces: their ratio stays 2.
+  const std::vector<DistortionSummary> n = summarize_pieces(m, piece, 2, {.normalise_area = true});
+  EXPECT_NEAR(n[1].max_dp / n[0].max_dp, 2, 1e-12);
+  EXPECT_EQ(n[0].uv_scale, n[1].uv_scale);
+  EXPECT_NE(n[0].uv_scale, 1.0);
+  // A piece with no triangle has an empty summary; bad piece vectors are rejected.
+  EXPECT_EQ(summarize_pieces(m, piece, 3)[2].triangles, 0);
+  EXPECT_THROW(summarize_pieces(m, piece, 1), InvalidInput);
+  EXPECT_THROW(summarize_pieces(m, Eigen::VectorXi::Zero(3), 1), InvalidInput);
+}
+
 }  // namespace
 }  // namespace unfurl

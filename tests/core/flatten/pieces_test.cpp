@@ -162,5 +162,43 @@ TEST(Pieces, ShoeLastCutIntoSoleAndTwoSidesAsFigure14) {
   EXPECT_TRUE(f.mesh.UV.allFinite());
 }
 
+// The report of each piece: the curve it grew around, its rectangle, the per-curve metric and, for
+// relax, the dispersion of every iterate; the pieces' triangles add up to the mesh.
+TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
+  const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 17, 17);
+  FlattenOptions o;
+  o.pieces.curves = {{Family::U, 8, 0, -1}};
+  o.pieces.grow = {0.02, 0.02};
+  for (const char* method : {"geodesic", "relax"}) {
+    const Flattening f = flatten_grid(g, method, o);
+    ASSERT_EQ(f.piece_figures.size(), static_cast<size_t>(f.num_pieces)) << method;
+    int triangles = 0;
+    for (size_t k = 0; k < f.piece_figures.size(); ++k) {
+      const PieceFigures& p = f.piece_figures[k];
+      triangles += p.triangles;
+      EXPECT_EQ(p.triangles, (f.piece.array() == static_cast<int>(k)).count()) << method << " piece " << k;
+      const int curves = p.initial_curve[0] == 'u' ? p.i1 - p.i0 + 1 : p.j1 - p.j0 + 1;
+      EXPECT_EQ(p.curve_metric.size(), static_cast<size_t>(curves)) << method;
+      if (std::string(method) == "relax") {
+        EXPECT_EQ(p.metric, "C(C_i.)");
+        EXPECT_EQ(p.dispersion.size(), static_cast<size_t>(p.iterations) + 1);
+        EXPECT_GT(p.dispersion.front(), 0);
+      } else {
+        EXPECT_EQ(p.metric, "Cr");
+        EXPECT_TRUE(p.dispersion.empty());
+      }
+    }
+    EXPECT_EQ(triangles, f.mesh.num_faces()) << method;
+    EXPECT_EQ(f.piece_figures[0].initial_curve, "u=8");
+    EXPECT_GT(f.num_pieces, 1) << method;  // 0.02 cannot hold the whole hemisphere
+  }
+}
+
+TEST(Pieces, CurvesAreDescribedInTheCommandLineSyntax) {
+  EXPECT_EQ(describe_curve({Family::U, 12, 0, -1}), "u=12");
+  EXPECT_EQ(describe_curve({Family::V, 5, 10, 40}), "v=5:10-40");
+  EXPECT_EQ(describe_curve({Family::V, 5, 3, -1}), "v=5:3-end");
+}
+
 }  // namespace
 }  // namespace unfurl

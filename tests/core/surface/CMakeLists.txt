@@ -3,6 +3,7 @@ target_sources(unfurl_tests PRIVATE
   parametric_surface_test.cpp
   fundamental_forms_test.cpp
   revolution_surface_test.cpp
+  ruled_surface_test.cpp
   sampled_grid_test.cpp
   builtin_surfaces_test.cpp
   shoe_last_test.cpp)
