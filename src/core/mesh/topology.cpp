@@ -6,42 +6,13 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/mesh/validate.h"
 
 namespace unfurl {
 
 namespace {
 
-/// Union-find with path halving and union by size.
-class DisjointSets {
- public:
-  explicit DisjointSets(int n) : parent_(static_cast<std::size_t>(n)), size_(static_cast<std::size_t>(n), 1) {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  int find(int x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) {
-      return;
-    }
-    if (size_[a] < size_[b]) {
-      std::swap(a, b);
-    }
-    parent_[b] = a;
-    size_[a] += size_[b];
-  }
-
- private:
-  std::vector<int> parent_;
-  std::vector<int> size_;
-};
 
 /// Relabels roots to 0..count-1 in order of first appearance.
 ComponentsResult label_components(const std::vector<int>& root_of_face, int num_labels_hint) {

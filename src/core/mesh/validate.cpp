@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/mesh/topology.h"
 
 namespace unfurl {
@@ -120,27 +121,6 @@ class OrientationSets {
   std::vector<char> parity_;
 };
 
-class CornerSets {
- public:
-  explicit CornerSets(int n) : parent_(static_cast<std::size_t>(n)) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int find(int x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) {
-      parent_[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
- private:
-  std::vector<int> parent_;
-};
 
 void check_topology(const TriMesh& mesh, const ValidateOptions& opts, ValidationReport& r) {
   const int nv = mesh.num_vertices();
@@ -181,7 +161,7 @@ void check_topology(const TriMesh& mesh, const ValidateOptions& opts, Validation
 
   const EdgeTopology topo = edge_topology(mesh);
   r.num_edges = topo.num_edges();
-  CornerSets fans(3 * nf);
+  DisjointSets fans(3 * nf);
   OrientationSets orient(nf);
   r.orientable = true;
   for (int e = 0; e < topo.num_edges(); ++e) {

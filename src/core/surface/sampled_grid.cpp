@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/surface/surface_normal.h"
 
 namespace unfurl {
@@ -68,28 +69,15 @@ double coincidence_tolerance(const SampledGrid& g) {
   return 1e-9 * std::max(1.0, (hi - lo).norm());
 }
 
-namespace {
-
-// Union-find root with path halving.
-int find_root(std::vector<int>& parent, int a) {
-  while (parent[a] != a) {
-    parent[a] = parent[parent[a]];
-    a = parent[a];
-  }
-  return a;
-}
-}  // namespace
-
 Eigen::VectorXi grid_weld_map(const SampledGrid& g) {
   // Coincident samples can only be grid neighbours along a collapsed row/column, or the two ends of
   // a periodic direction; union them with a tolerance relative to the grid's size.
   const double tol = coincidence_tolerance(g);
   const int n = g.nu * g.nv;
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(n);
   auto same = [&](int a, int b) { return (g.M.row(a) - g.M.row(b)).norm() <= tol; };
   auto unite = [&](int a, int b) {
-    if (same(a, b)) parent[find_root(parent, a)] = find_root(parent, b);
+    if (same(a, b)) sets.unite(a, b);
   };
   for (int i = 0; i < g.nu; ++i) {
     for (int j = 0; j < g.nv; ++j) {
@@ -103,7 +91,7 @@ Eigen::VectorXi grid_weld_map(const SampledGrid& g) {
   std::vector<int> compact(n, -1);
   int next = 0;
   for (int k = 0; k < n; ++k) {
-    const int r = find_root(parent, k);
+    const int r = sets.find(k);
     if (compact[r] < 0) compact[r] = next++;
     map[k] = compact[r];
   }

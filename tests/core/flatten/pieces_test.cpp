@@ -189,7 +189,7 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
       }
     }
     EXPECT_EQ(triangles, f.mesh.num_faces()) << method;
-    EXPECT_EQ(f.piece_figures[0].initial_curve, "u=8");
+    EXPECT_EQ(f.piece_figures[0].initial_curve, "u=8:0-16");  // resolved to its whole range
     EXPECT_GT(f.num_pieces, 1) << method;  // 0.02 cannot hold the whole hemisphere
   }
 }
