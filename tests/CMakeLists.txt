@@ -12,6 +12,7 @@ add_subdirectory(core/mesh)
 add_subdirectory(core/io)
 add_subdirectory(core/flatten)
 add_subdirectory(core/analysis)
+add_subdirectory(core/geometry)
 include(GoogleTest)
 gtest_discover_tests(unfurl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 

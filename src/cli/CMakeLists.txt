@@ -9,6 +9,8 @@ add_library(unfurl_cli_lib STATIC
   cmd_surfaces.cpp
   cmd_demo.cpp
   cmd_render.cpp
+  cmd_analyze.cpp
+  field_export.cpp
   flatten_run.cpp
   render_views.cpp)
 target_link_libraries(unfurl_cli_lib PUBLIC unfurl_core unfurl_render nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/field_export.h"
 #include "cli/flatten_run.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
@@ -22,11 +23,13 @@ const char* const kFlattenHelp =
 int cmd_flatten(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--report"});
+  for (const std::string& f : field_export_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << kFlattenOptionsHelp
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt)\n"
-                 "  --report FILE     JSON report (fields in README.md)\n";
+                 "  --report FILE     JSON report (fields in README.md)\n"
+              << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
@@ -36,6 +39,8 @@ int cmd_flatten(const Args& args) {
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
   write_mesh(*out, f.mesh);
   if (auto rep = a.value("--report")) write_json(*rep, flatten_report(f, run.in.label, run.time_ms, s));
+  const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
+  for (const std::string& line : export_fields(a, fields)) std::cout << line << "\n";
   std::cout << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << " -> " << *out << "\n";

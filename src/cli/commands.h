@@ -14,6 +14,7 @@ int cmd_info(const Args& args);
 int cmd_surfaces(const Args& args);
 int cmd_demo(const Args& args);
 int cmd_render(const Args& args);
+int cmd_analyze(const Args& args);
 
 /// Help texts, printed by `unfurl <command> --help` and collected into the README's reference.
 extern const char* const kSampleHelp;
@@ -22,5 +23,6 @@ extern const char* const kInfoHelp;
 extern const char* const kSurfacesHelp;
 extern const char* const kDemoHelp;
 extern const char* const kRenderHelp;
+extern const char* const kAnalyzeHelp;
 
 }  // namespace unfurl::cli

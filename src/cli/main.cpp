@@ -20,6 +20,7 @@ const char* const kHelp =
     "  sample    sample a built-in surface into a mesh file (OBJ, OFF, glTF, GLB)\n"
     "  flatten   flatten a built-in surface or a mesh file, write OBJ with vt and a JSON report\n"
     "  info      print the validation report of a mesh file\n"
+    "  analyze   measure the distortion of any mesh's texture coordinates (table or JSON)\n"
     "  surfaces  list built-in surfaces, their parameters, and the flattening methods\n"
     "  render    flatten and render offscreen to PNG (split, pattern, heat-map views)\n"
     "  demo      flatten the cone, hemisphere and shoe last, print their distortion, write a gallery\n"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (cmd == "surfaces") return cmd_surfaces(rest);
     if (cmd == "demo") return cmd_demo(rest);
     if (cmd == "render") return cmd_render(rest);
+    if (cmd == "analyze") return cmd_analyze(rest);
     throw UsageError("unknown command '" + cmd + "' (try unfurl --help)");
   } catch (const UsageError& e) {
     std::cerr << "unfurl: " << e.what() << "\n";

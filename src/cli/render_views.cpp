@@ -1,10 +1,11 @@
 #include "cli/render_views.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "cli/cli_args.h"
-#include "core/analysis/affine_distortion.h"
+#include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/mesh/topology.h"
 #include "core/surface/fundamental_forms.h"
@@ -15,10 +16,12 @@
 namespace unfurl::cli {
 
 const char* const kHeatFieldHelp =
-    "heat fields (per triangle unless noted): conformal = d_p/d_q, area = log2(d_p d_q) (diverging,\n"
-    "0 = area kept), isometric = max(d_p, 1/d_q), dp, dq (Azariadis eqs. 33-34), gauss = Gaussian\n"
-    "curvature K in 1/mm^2 per vertex (built-in surfaces, exact from the fundamental forms), cr = Bennis'\n"
-    "per-curve error (Cr, eq. 1, or C(C_i.) for relax) of the curve closing each strip";
+    "heat fields (README.md, \"Fields\"): per triangle conformal = d_p/d_q, area = log2(d_p d_q)\n"
+    "(diverging, 0 = area kept), isometric = max(d_p, 1/d_q), dp, dq (Azariadis eqs. 33-34),\n"
+    "symmetric_dirichlet, edge_error, flipped, piece, cr = Bennis' per-curve error (Cr, eq. 1, or\n"
+    "C(C_i.) for relax) of the curve closing each strip; per vertex (built-in surfaces, exact from the\n"
+    "fundamental forms) gauss = K in 1/mm^2, mean = H in 1/mm, point_class (-1 hyperbolic, 0 parabolic\n"
+    "or flat, 1 elliptic)";
 
 namespace {
 using namespace unfurl::render;
@@ -30,50 +33,40 @@ struct Field {
 
 Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricSurface* surface,
                  const std::string& name) {
+  const FieldInfo* info = nullptr;
+  for (const FieldInfo& fi : scalar_fields())
+    if (fi.name == name) info = &fi;
+  if (!info) {
+    std::string known;
+    for (const FieldInfo& fi : scalar_fields()) known += (known.empty() ? "" : ", ") + fi.name;
+    throw UsageError("--view heat:" + name + ": unknown field (" + known + ")");
+  }
+  const FieldSource src{&f, grid, surface};
+  const std::vector<std::string> ok = available_fields(src, info->location);
+  if (std::find(ok.begin(), ok.end(), name) == ok.end()) {
+    if (name == "cr") throw UsageError("--view heat:cr needs a piecewise grid method (revolution, geodesic, relax)");
+    if (info->location == FieldLocation::vertex) throw UsageError("--view heat:" + name + " needs a built-in surface");
+    throw UsageError("--view heat:" + name + " needs texture coordinates");
+  }
   Field out;
+  const Eigen::VectorXd v = compute_field(name, src);
   HeatStyle& h = out.style;
-  if (name == "gauss") {
-    if (!grid || !surface) throw UsageError("--view heat:gauss needs a built-in surface");
-    const Eigen::VectorXi weld = grid_weld_map(*grid);
-    Eigen::VectorXd K(f.mesh.num_vertices());
-    for (int i = 0; i < grid->nu; ++i)
-      for (int j = 0; j < grid->nv; ++j)
-        K[weld[grid->index(i, j)]] = gaussian_curvature(fundamental_forms(*surface, grid->u[i], grid->v[j]));
-    out.fields.vertex_scalar = K;
+  if (info->location == FieldLocation::vertex) {
+    out.fields.vertex_scalar = v;
     h.location = ScalarLocation::vertex;
-    h.colormap = ColormapKind::diverging;
-    h.center_zero = true;
-    h.title = "K 1/mm2";
-    return out;
-  }
-  if (name == "cr") {
-    if (f.curve_error.size() != f.mesh.num_faces())
-      throw UsageError("--view heat:cr needs a piecewise grid method (revolution, geodesic, relax)");
-    out.fields.face_scalar = f.curve_error;
+  } else {
+    out.fields.face_scalar = v;
     h.location = ScalarLocation::face;
-    h.title = "curve err";
-    return out;
   }
-  const AffineDistortion d = affine_distortion(f.mesh);
-  Eigen::VectorXd v(f.mesh.num_faces());
-  for (int t = 0; t < f.mesh.num_faces(); ++t) {
-    const double p = d.dp[t], q = d.dq[t];
-    double x = NAN;
-    if (d.flag[t] != 2) {
-      if (name == "conformal") x = p / q;
-      else if (name == "area") x = std::log2(p * q);
-      else if (name == "isometric") x = std::max(p, 1 / q);
-      else if (name == "dp") x = p;
-      else if (name == "dq") x = q;
-      else throw UsageError("--view heat:" + name + ": unknown field (conformal, area, isometric, dp, dq, gauss, cr)");
-    }
-    v[t] = x;
+  const bool diverging = info->colormap == "diverging";
+  h.colormap = diverging ? ColormapKind::diverging : ColormapKind::viridis;
+  h.center_zero = diverging;
+  if (info->fixed_range) {
+    h.auto_range = false;
+    h.min = info->fixed_range->first;
+    h.max = info->fixed_range->second;
   }
-  out.fields.face_scalar = v;
-  h.location = ScalarLocation::face;
-  h.colormap = name == "area" ? ColormapKind::diverging : ColormapKind::viridis;
-  h.center_zero = name == "area";
-  h.title = name == "area" ? "log2 area" : name;
+  h.title = info->legend;
   return out;
 }
 

@@ -33,7 +33,7 @@ expect() {
 
 # Help and usage
 expect 0 - --help
-for c in sample flatten info surfaces demo; do expect 0 - "$c" --help; done
+for c in sample flatten info surfaces demo render analyze; do expect 0 - "$c" --help; done
 expect 2 "no command" 
 expect 2 "unknown command 'frobnicate'" frobnicate
 expect 2 "unknown option --bogus" sample cone --bogus --out "$TMP/x.obj"
@@ -119,6 +119,44 @@ expect 2 "--size" render cone --size 8x8 --out "$TMP/x.png"
 expect 2 "--camera" render cone --camera 1,2 --out "$TMP/x.png"
 expect 1 "$TMP/no-such-texture.png" render cone --texture "$TMP/no-such-texture.png" --size 64x64 --out "$TMP/x.png"
 expect 2 "needs Catmull" render "$TMP/flat.obj" --view split --size 64x64 --out "$TMP/x.png"
+
+# Per-piece figures in the report, field export, and analyze
+expect 0 - flatten hemisphere --method relax --grid 17x17 --threshold 0.02 --out "$TMP/hr.obj" --report "$TMP/hr.json" \
+  --face-fields "$TMP/hr.faces.csv" --vertex-fields "$TMP/hr.vertices.csv"
+for key in '"piece_details"' '"initial_curve"' '"curve_metric"' '"C(C_i.)"' '"per_curve"' '"dispersion_mm2"'; do
+  grep -q "$key" "$TMP/hr.json" || { echo "FAIL: report lacks $key"; fails=$((fails + 1)); }
+done
+head -1 "$TMP/hr.faces.csv" | grep -q '^face,conformal,area,isometric,dp,dq,' || { echo "FAIL: face fields header"; fails=$((fails + 1)); }
+head -1 "$TMP/hr.vertices.csv" | grep -q '^vertex,gauss,mean,k1,k2,point_class$' || { echo "FAIL: vertex fields header"; fails=$((fails + 1)); }
+faces=$(grep -c . "$TMP/hr.faces.csv")
+tris=$(grep -c '^f ' "$TMP/hr.obj")
+[ "$faces" = $((tris + 1)) ] || { echo "FAIL: face fields have $faces lines for $tris triangles"; fails=$((fails + 1)); }
+expect 0 - analyze "$TMP/hr.obj" --scale physical
+grep -q '^all ' "$TMP/out" || { echo "FAIL: analyze prints no 'all' row"; fails=$((fails + 1)); }
+# analyze measures what flatten reported, with the same code: the conformal mean agrees to 1e-9.
+expect 0 - analyze "$TMP/hr.obj" --scale physical --json --face-fields "$TMP/an.faces.csv"
+python3 - "$TMP/hr.json" "$TMP/out" <<'PY' || { echo "FAIL: analyze disagrees with the flatten report"; fails=$((fails + 1)); }
+import json, sys
+r, a = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert a["charts"] == r["pieces"], (a["charts"], r["pieces"])
+for k in ("homogeneity", "aspect_ratio"):
+    assert abs(a["distortion"][k] - r["distortion"][k]) < 1e-9, k
+assert abs(a["distortion"]["conformal"]["mean"] - r["distortion"]["conformal"]["mean"]) < 1e-9
+PY
+[ -s "$TMP/an.faces.csv" ] || { echo "FAIL: analyze wrote no face fields"; fails=$((fails + 1)); }
+expect 1 "$TMP/badindex.obj" analyze "$TMP/badindex.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/novt.obj"
+expect 1 "$TMP/novt.obj: has no texture coordinates" analyze "$TMP/novt.obj"
+expect 1 "$TMP/nan.obj" analyze "$TMP/nan.obj"
+expect 1 "$TMP/missing.obj" analyze "$TMP/missing.obj"
+expect 2 "--scale" analyze "$TMP/hr.obj" --scale huge
+expect 2 "--charts" analyze "$TMP/hr.obj" --charts -3
+expect 2 "expected one mesh file" analyze
+expect 1 "$TMP/no-dir/f.csv" flatten cone --out "$TMP/x.obj" --face-fields "$TMP/no-dir/f.csv"
+expect 0 - render sphere --view heat:point_class --size 160x90 --out "$TMP/pc.png"
+expect 0 - render "$TMP/flat.obj" --view heat:gauss --size 64x64 --out "$TMP/x.png"
+expect 0 - analyze "$TMP/hr.obj" --vertex-fields "$TMP/an.vertices.csv"
+head -1 "$TMP/an.vertices.csv" | grep -q '^vertex,gauss,mean,k1,k2,point_class$' || { echo "FAIL: analyze vertex fields"; fails=$((fails + 1)); }
 
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

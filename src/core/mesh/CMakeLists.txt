@@ -1,3 +1,4 @@
 target_sources(unfurl_core PRIVATE
   topology.cpp
-  validate.cpp)
+  validate.cpp
+  uv_charts.cpp)

@@ -41,12 +41,11 @@ Eigen::Vector2d principal_curvatures(const FundamentalForms& f) {
 }
 
 PointClass classify_point(const FundamentalForms& f, double tol) {
-  const double second = f.L * f.L + f.M * f.M + f.N * f.N;
-  const double first = (f.E + f.G) * (f.E + f.G);
-  if (second <= tol * tol * first) return PointClass::Flat;
-  const double delta = f.L * f.N - f.M * f.M;
-  if (std::abs(delta) <= tol * second) return PointClass::Parabolic;
-  return delta > 0 ? PointClass::Elliptic : PointClass::Hyperbolic;
+  const Eigen::Vector2d k = principal_curvatures(f);
+  const double kmax = std::max(std::abs(k[0]), std::abs(k[1])), kmin = std::min(std::abs(k[0]), std::abs(k[1]));
+  if (!(kmax > tol)) return PointClass::Flat;
+  if (kmin <= tol * kmax) return PointClass::Parabolic;
+  return gaussian_curvature(f) > 0 ? PointClass::Elliptic : PointClass::Hyperbolic;
 }
 
 const char* to_string(PointClass c) {

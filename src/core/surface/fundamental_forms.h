@@ -28,8 +28,9 @@ Eigen::Vector2d principal_curvatures(const FundamentalForms& f);
 
 enum class PointClass { Elliptic, Hyperbolic, Parabolic, Flat };
 /// Elliptic (LN - M^2 > 0), hyperbolic (< 0), parabolic (= 0, second form not zero) or flat
-/// (L = M = N = 0), section 2.1. `tol` is relative: |LN - M^2| <= tol * (L^2 + M^2 + N^2) counts
-/// as zero, and the form is zero when L^2 + M^2 + N^2 <= tol^2 * (E + G)^2 / mm^2.
+/// (L = M = N = 0), section 2.1, decided on the principal curvatures so that the answer does not
+/// depend on the parameterisation (it stays right where x_u or x_v nearly vanishes, as at a pole):
+/// flat when max |kappa| <= tol (1/mm), parabolic when min |kappa| <= tol * max |kappa|.
 PointClass classify_point(const FundamentalForms& f, double tol = 1e-9);
 const char* to_string(PointClass c);
 

@@ -1,3 +1,4 @@
 target_sources(unfurl_tests PRIVATE
   topology_test.cpp
-  validate_test.cpp)
+  validate_test.cpp
+  uv_charts_test.cpp)

@@ -93,6 +93,20 @@ TEST(FundamentalForms, LandscapeCurvatureMatchesTheMongePatchFormula) {
   }
 }
 
+// At the poles of the hemisphere x_u nearly vanishes (E ~ 1e-29 mm^2 while G = R^2): a test on
+// L, M, N against E, G would call the point parabolic; the principal curvatures say elliptic.
+TEST(FundamentalForms, PointClassDoesNotDependOnTheParameterisation) {
+  const SurfacePtr s = make_builtin_surface("hemisphere");
+  const ParamDomain d = s->domain();
+  for (double v : {d.v0, d.v1, 0.5 * (d.v0 + d.v1)})
+    EXPECT_EQ(classify_point(fundamental_forms(*s, d.u0, v)), PointClass::Elliptic) << v;
+  FundamentalForms f;  // a cylinder of radius 10 with u scaled by 1e6: E = 1e12 R^2
+  f.E = 1e12 * 100;
+  f.G = 1;
+  f.L = -1e12 * 10;
+  EXPECT_EQ(classify_point(f), PointClass::Parabolic);
+}
+
 TEST(FundamentalForms, PlaneIsFlat) {
   FundamentalForms f;
   f.E = 1;

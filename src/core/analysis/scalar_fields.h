@@ -1,0 +1,53 @@
+#pragma once
+/// The named scalar fields of a flattening, one value per triangle or per vertex of its mesh: what
+/// heat maps show (`unfurl render --view heat:<field>`, the viewer) and what `--face-fields` /
+/// `--vertex-fields` export. Each has a documented name, location, range and colour scale, listed
+/// by scalar_fields() and in README.md. Undefined values (degenerate triangles) are NaN.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/surface/parametric_surface.h"
+#include "core/surface/sampled_grid.h"
+
+namespace unfurl {
+
+enum class FieldLocation { face, vertex };
+
+struct FieldInfo {
+  std::string name;        ///< "conformal", ...
+  FieldLocation location = FieldLocation::face;
+  std::string range;       ///< the values it takes and what is ideal, e.g. "[1, inf), 1 = angles kept"
+  std::string colormap;    ///< "viridis" (sequential) or "diverging" (signed, centred on 0)
+  std::string legend;      ///< short title for a legend
+  std::string doc;         ///< one line, with the equation it comes from
+  std::optional<std::pair<double, double>> fixed_range;  ///< colour range for categorical fields
+};
+
+/// Every field, in a stable order.
+const std::vector<FieldInfo>& scalar_fields();
+/// The field called `name`; InvalidInput listing the known names otherwise.
+const FieldInfo& find_field(const std::string& name);
+
+/// Where a field's values come from: the flattening, and, for the exact curvature fields, the
+/// sampled parametric surface it was assembled from (mesh V = the grid's welded points).
+struct FieldSource {
+  const Flattening* flat = nullptr;
+  const SampledGrid* grid = nullptr;
+  const ParametricSurface* surface = nullptr;
+};
+
+/// The values of field `name` on src.flat's mesh: #F values for face fields, #V for vertex fields.
+/// Throws InvalidInput naming the field when what it needs is missing (UVs, a per-curve error), and
+/// what the discrete curvature estimates throw on a mesh they cannot measure (degenerate triangles).
+Eigen::VectorXd compute_field(const std::string& name, const FieldSource& src);
+
+/// The names of the fields at `location` that src can give (in scalar_fields() order): distortion
+/// fields need UVs, cr a per-curve error; vertex fields are exact with a grid and its surface and
+/// discrete estimates otherwise.
+std::vector<std::string> available_fields(const FieldSource& src, FieldLocation location);
+
+}  // namespace unfurl

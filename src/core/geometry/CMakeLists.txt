@@ -1,0 +1,9 @@
+target_sources(unfurl_core PRIVATE
+  mesh_checks.cpp
+  voronoi_area.cpp
+  vertex_normals.cpp
+  mesh_curvature.cpp
+  shape_operator.cpp
+  mesh_gradient.cpp
+  laplace_beltrami.cpp
+  isolines.cpp)

@@ -1,0 +1,7 @@
+target_sources(unfurl_tests PRIVATE
+  sampled_mesh.cpp
+  mesh_curvature_test.cpp
+  laplace_beltrami_test.cpp
+  shape_operator_test.cpp
+  mesh_gradient_test.cpp
+  isolines_test.cpp)
