@@ -3,10 +3,98 @@
 
 usage: format_tables.py BENCH.json BUILD_DIR README.md
 Replaces everything between '<!-- speed:begin -->' and '<!-- speed:end -->' in README.md.
+
+usage: format_tables.py --render BENCH.json README.md
+From unfurl_render_bench run with repetitions (aggregates), replaces the section "Frame time (offscreen
+llvmpipe)" between '<!-- frametime:begin -->' and '<!-- frametime:end -->'.
 """
 import json
 import subprocess
 import sys
+
+
+def replace_section(readme, begin, end, heading, out):
+    import os
+    text = open(readme).read() if os.path.exists(readme) else "# Benchmarks\n"
+    block = begin + "\n" + "\n".join(out) + "\n" + end
+    if begin in text:
+        text = text[: text.index(begin)] + block + text[text.index(end) + len(end):]
+    else:
+        text = text.rstrip() + "\n\n" + heading + "\n\n" + block + "\n"
+    open(readme, "w").write(text)
+
+
+def render_tables(bench_json, readme):
+    """Frame time, upload and piece-update tables of unfurl_render_bench (medians of the repetitions)."""
+    data = json.load(open(bench_json))
+    ctx = data["context"]
+    med, cv, mins = {}, {}, {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") != "aggregate":
+            continue
+        t = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
+        name = b["run_name"].removesuffix("/real_time")
+        if b["aggregate_name"] == "median":
+            med[name] = (t, b)
+        elif b["aggregate_name"] == "min":
+            mins[name] = t
+        elif b["aggregate_name"] == "cv":
+            cv[name] = b["real_time"]  # a fraction for the cv aggregate
+    reps = next((b.get("repetitions") for b in data["benchmarks"] if "repetitions" in b), "?")
+
+    def t(name):
+        return med[name][0] if name in med else float("nan")
+
+    def spread(name):  # "min, cv" of the repetitions
+        lo = f"{mins[name]:.3g}, " if name in mins else ""
+        return lo + (f"{100 * cv[name]:.0f}%" if name in cv else "?")
+
+    sides = sorted({int(n.split("/")[-1]) for n in med if n.startswith("BM_Frame/")})
+    tris = {n: int(med[f"BM_Frame/heat/{n}"][1]["triangles"]) for n in sides if f"BM_Frame/heat/{n}" in med}
+    load = ", ".join(f"{x:.2f}" for x in ctx.get("load_avg", []))
+    out = []
+    out.append(f"Measured {ctx.get('date', '?')} on {ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz "
+               f"(a VM shared with other engineers' builds; load average at the start {load}), "
+               f"GL_RENDERER `{ctx.get('gl_renderer', '?')}`, GL_VERSION `{ctx.get('gl_version', '?')}`, "
+               f"LP_NUM_THREADS {ctx.get('LP_NUM_THREADS', '?')}, {ctx.get('viewport', '?')}, "
+               f"{ctx.get('msaa_samples', '?')}x MSAA (the `unfurl render` default). Wall time (llvmpipe draws on "
+               f"its own threads), median of {reps} repetitions, in brackets the fastest repetition and the coefficient of variation. "
+               "Meshes: the built-in torus on an n x n grid, Catmull UVs in mm, a per-face heat field "
+               "(d_p / d_q), 8 pieces (bands of grid rows); no seam lines drawn. Ratios are against the "
+               "baseline measured in the same run.\n")
+    out.append("#### (a) One frame, buffers already on the GPU (render_scene + glFinish)\n")
+    out.append("| mesh | triangles | split ms (min, cv) | heat ms (min, cv) | split fps | heat fps | split x baseline | heat x baseline |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+    bs, bh = t("BM_FrameBaseline/split"), t("BM_FrameBaseline/heat")
+    out.append(f"| baseline: 2-triangle square | 2 | {bs:.2f} ({spread('BM_FrameBaseline/split')}) | "
+               f"{bh:.2f} ({spread('BM_FrameBaseline/heat')}) | {1000 / bs:.0f} | {1000 / bh:.0f} | 1.00 | 1.00 |")
+    for n in sides:
+        s_, h_ = t(f"BM_Frame/split/{n}"), t(f"BM_Frame/heat/{n}")
+        out.append(f"| torus {n}x{n} | {tris.get(n, '?')} | {s_:.2f} ({spread(f'BM_Frame/split/{n}')}) | "
+                   f"{h_:.2f} ({spread(f'BM_Frame/heat/{n}')}) | {1000 / s_:.1f} | {1000 / h_:.1f} | "
+                   f"{s_ / bs:.1f} | {h_ / bh:.1f} |")
+    out.append("")
+    out.append("#### (b) One-time upload and (c) re-flattening one piece\n")
+    out.append("Upload: `MeshBuffers(mesh, fields)` + glFinish (CPU mirrors, vertex adjacency, normals, UV "
+               "outline, 6 vertex buffers of 3 #F corners). One piece: `update_uv` of its UV rows + "
+               "`update_face_scalar` of its faces (1/8 of the mesh) + glFinish; all pieces: the same calls "
+               "over the whole mesh.\n")
+    out.append("| mesh | triangles | upload ms (min, cv) | upload / heat frame | one piece ms (min, cv) | all pieces ms (min, cv) "
+               "| one piece / all pieces | one piece / upload |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for n in sides:
+        up, one, al, h_ = t(f"BM_Upload/{n}"), t(f"BM_UpdatePiece/{n}"), t(f"BM_UpdateAll/{n}"), t(f"BM_Frame/heat/{n}")
+        out.append(f"| torus {n}x{n} | {tris.get(n, '?')} | {up:.2f} ({spread(f'BM_Upload/{n}')}) | {up / h_:.2f} | "
+                   f"{one:.3f} ({spread(f'BM_UpdatePiece/{n}')}) | {al:.2f} ({spread(f'BM_UpdateAll/{n}')}) | "
+                   f"{one / al:.3f} | {one / up:.4f} |")
+    out.append("")
+    replace_section(readme, "<!-- frametime:begin -->", "<!-- frametime:end -->",
+                    "## Frame time (offscreen llvmpipe)\n\nRegenerate with `bench/run_benchmarks.sh build render`.", out)
+
+
+if len(sys.argv) > 1 and sys.argv[1] == "--render":
+    render_tables(sys.argv[2], sys.argv[3])
+    sys.exit(0)
 
 bench_json, build_dir, readme = sys.argv[1], sys.argv[2], sys.argv[3]
 data = json.load(open(bench_json))
