@@ -6,4 +6,5 @@ target_sources(unfurl_core PRIVATE
   shape_operator.cpp
   mesh_gradient.cpp
   laplace_beltrami.cpp
-  isolines.cpp)
+  isolines.cpp
+  polyline_curvature.cpp)

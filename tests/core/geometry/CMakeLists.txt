@@ -4,4 +4,5 @@ target_sources(unfurl_tests PRIVATE
   laplace_beltrami_test.cpp
   shape_operator_test.cpp
   mesh_gradient_test.cpp
-  isolines_test.cpp)
+  isolines_test.cpp
+  polyline_curvature_test.cpp)
