@@ -3,6 +3,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "core/analysis/scalar_fields.h"
 #include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 
@@ -12,7 +13,7 @@ const char* const kSurfacesHelp =
     "usage: unfurl surfaces\n"
     "\n"
     "Lists the built-in surfaces with their parameters (name, default, unit) and default grids,\n"
-    "and the flattening methods.\n";
+    "the flattening methods, and the scalar fields of heat maps and field export.\n";
 
 int cmd_surfaces(const Args& args) {
   const ParsedArgs a = parse_args(args, {}, "surfaces");
@@ -34,6 +35,11 @@ int cmd_surfaces(const Args& args) {
   std::cout << "\nFlattening methods:\n";
   for (const MethodInfo& m : flatten_methods())
     std::cout << "  " << std::left << std::setw(12) << m.name << m.doc << "\n";
+  std::cout << "\nFields (heat:<field>, --face-fields, --vertex-fields; name, location, range, colour scale):\n";
+  for (const FieldInfo& f : scalar_fields())
+    std::cout << "  " << std::left << std::setw(20) << f.name << std::setw(7)
+              << (f.location == FieldLocation::face ? "face" : "vertex") << f.range << "; " << f.colormap << "\n"
+              << "      " << f.doc << "\n";
   return 0;
 }
 

@@ -5,3 +5,12 @@ add_test(NAME cli_contract
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli)
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# README.md's command-line reference and field table are generated from the programs
+# (docs/update_readme.py); this fails when they drift apart.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME readme_reference
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/update_readme.py ${PROJECT_BINARY_DIR} --check)
+  set_tests_properties(readme_reference PROPERTIES LABELS cli)
+endif()
