@@ -235,6 +235,10 @@ Eigen::Vector3d MeshBuffers::vertex_normal(int v) const {
 void MeshBuffers::compute_bounds() {
   bounds_.setEmpty();
   for (Eigen::Index v = 0; v < V_.rows(); ++v) bounds_.extend(Eigen::Vector3d(V_.row(v).transpose()));
+  compute_uv_bounds();
+}
+
+void MeshBuffers::compute_uv_bounds() {
   uv_bounds_.setEmpty();
   if (!has_uv_) {
     uv_bounds_.extend(Eigen::Vector2d::Zero());
@@ -328,7 +332,7 @@ void MeshBuffers::update_uv(int first_uv, const MatrixX2d& uv) {
     }
   }
   upload_span(kUv, uvs_, 2, lo, hi);
-  compute_bounds();
+  compute_uv_bounds();  // 3D positions did not move
   rebuild_uv_outline();
   check_gl_error("MeshBuffers::update_uv");
 }

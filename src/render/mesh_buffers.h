@@ -80,7 +80,8 @@ class MeshBuffers {
  private:
   enum Attribute { kPosition, kNormal, kUv, kVertexScalar, kFaceScalar, kPiece, kAttributeCount };
 
-  void compute_bounds();
+  void compute_bounds();     ///< 3D and UV bounds
+  void compute_uv_bounds();  ///< UV bounds only
   void rebuild_uv_outline();
   Eigen::Vector3d vertex_normal(int v) const;
   void upload_span(Attribute a, const std::vector<float>& mirror, int components, int first_corner, int last_corner);
