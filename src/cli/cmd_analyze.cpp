@@ -42,6 +42,12 @@ void print_table(std::ostream& out, const std::string& file, const TriMesh& m, c
                 "h_q", "h", "r", "conf.mean", "conf.max", "area.mean", "area.max", "edge.err", "flipped", "degen");
   out << line;
   auto row = [&](const std::string& name, const DistortionSummary& d) {
+    if (d.triangles == d.degenerate) {  // nothing measurable: no index is defined
+      std::snprintf(line, sizeof line, "%-8s %7d %8s %8s %8s %8s %9s %9s %9s %9s %9s %7d %5d\n", name.c_str(),
+                    d.triangles, "-", "-", "-", "-", "-", "-", "-", "-", "-", d.flipped, d.degenerate);
+      out << line;
+      return;
+    }
     std::snprintf(line, sizeof line, "%-8s %7d %8.4f %8.4f %8.4f %8.4f %9.4f %9.4f %9.4f %9.4f %9.4f %7d %5d\n",
                   name.c_str(), d.triangles, d.homogeneity_p, d.homogeneity_q, d.homogeneity, d.aspect_ratio,
                   d.conformal.mean, d.conformal.max, d.area.mean, d.area.max, d.edge_length_error.mean, d.flipped,

@@ -147,6 +147,15 @@ PY
 expect 1 "$TMP/badindex.obj" analyze "$TMP/badindex.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/novt.obj"
 expect 1 "$TMP/novt.obj: has no texture coordinates" analyze "$TMP/novt.obj"
+# Another tool's UV atlas (assimp-testmodels, installed by setup.sh): mirrored and degenerate charts
+# are counted, charts without a measurable triangle print "-".
+SPIDER=/usr/share/assimp/models/OBJ/spider.obj
+if [ -f "$SPIDER" ]; then
+  expect 0 - analyze "$SPIDER" --charts 200
+  grep -q '^all  *1368 ' "$TMP/out" || { echo "FAIL: spider: no 'all' row of 1368 triangles"; fails=$((fails + 1)); }
+  grep -q '149 chart(s)' "$TMP/out" || { echo "FAIL: spider: not 149 charts"; fails=$((fails + 1)); }
+  grep -qE '^[0-9]+ +1 +- ' "$TMP/out" || { echo "FAIL: spider: degenerate chart not shown as -"; fails=$((fails + 1)); }
+fi
 expect 1 "$TMP/nan.obj" analyze "$TMP/nan.obj"
 expect 1 "$TMP/missing.obj" analyze "$TMP/missing.obj"
 expect 2 "--scale" analyze "$TMP/hr.obj" --scale huge
