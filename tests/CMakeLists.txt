@@ -18,3 +18,4 @@ gtest_discover_tests(unfurl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(viewer)

@@ -26,6 +26,11 @@ struct GlError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A long computation stopped because its caller raised Progress::cancel (core/flatten/progress.h).
+struct Cancelled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Joins a location and a reason into the one-line message format used by every error.
 std::string error_message(const std::string& where, const std::string& reason);
 

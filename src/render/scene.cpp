@@ -147,6 +147,10 @@ void draw_3d(Renderer& renderer, const Scene& scene, const MeshBuffers& mesh, co
     draw_lines(renderer, *scene.seams, pass.model_view, pass.projection, vp, scene.lines.seam_color,
                scene.lines.seam_width, 2e-3f);
   }
+  if (scene.highlight) {
+    draw_lines(renderer, *scene.highlight, pass.model_view, pass.projection, vp, scene.lines.highlight_color,
+               scene.lines.highlight_width, 3e-3f);
+  }
 }
 
 void add_heat_legend(HudBatch& hud, const Scene& scene, const MeshBuffers& mesh, const Viewport& vp) {

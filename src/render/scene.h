@@ -56,6 +56,9 @@ struct LineStyle {
   float seam_width = 2.5f;  ///< pixels
   Eigen::Vector3f outline_color{0.1f, 0.1f, 0.12f};
   float outline_width = 1.5f;  ///< pixels
+  /// Colour and width (pixels) of Scene::highlight, e.g. the curve under the cursor.
+  Eigen::Vector3f highlight_color{0.1f, 0.45f, 0.95f};
+  float highlight_width = 4.0f;
 };
 
 /// Everything render_scene needs. Which mesh each view uses:
@@ -65,6 +68,8 @@ struct Scene {
   const MeshBuffers* catmull = nullptr;  ///< 3D mesh whose UVs are Catmull's parameter coordinates
   const MeshBuffers* flat = nullptr;     ///< 3D mesh whose UVs are the flattening, in mm
   const LineBuffers* seams = nullptr;    ///< 3D seam segments drawn over the 3D views (optional)
+  /// 3D segments drawn over the seams in lines.highlight_color (optional).
+  const LineBuffers* highlight = nullptr;
 
   OrbitCamera camera;            ///< catmull, flat, split, heat
   PatternCamera pattern_camera;  ///< pattern

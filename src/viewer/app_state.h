@@ -1,15 +1,18 @@
 #pragma once
-/// All of the viewer's state in one value (DESIGN.md, convention 5): what is loaded, its GPU copies,
-/// the scene being shown, mouse interaction, timing, and the last error. Panels and input handlers
-/// are free functions that take an AppState&.
+/// All of the viewer's state in one value (DESIGN.md, convention 5): what the user asked for (source,
+/// method, pieces), the worker computing it, the last result and its GPU copies, the scene being
+/// shown, picking, mouse interaction, timing, and the last error. Panels and input handlers are free
+/// functions that take an AppState&.
+#include <memory>
 #include <optional>
 #include <string>
 
-#include "demo_mesh.h"
+#include "flatten_worker.h"
 #include "heat_fields.h"
 #include "render/line_buffers.h"
 #include "render/mesh_buffers.h"
 #include "render/scene.h"
+#include "render/texture.h"
 
 namespace unfurl::viewer {
 
@@ -18,6 +21,8 @@ struct MouseState {
   bool panning = false;   ///< right or middle button held over the scene
   double last_x = 0.0;
   double last_y = 0.0;
+  double press_x = 0.0, press_y = 0.0;  ///< where the left button went down (a click moves < 4 px)
+  bool left_was_down = false;
   double pending_scroll = 0.0;  ///< wheel steps since the last frame (from the scroll callback)
 };
 
@@ -27,32 +32,76 @@ struct FrameStats {
   long long frames = 0;      ///< frames drawn so far
 };
 
+/// The isoparametric under the cursor and the GPU line that shows it.
+struct HoverState {
+  std::optional<InitialCurve> curve;  ///< under the cursor (3D views of a built-in surface)
+  std::optional<InitialCurve> shown;  ///< what highlight_gpu holds
+  double x = -1.0, y = -1.0;          ///< cursor (window units) the hover was computed at
+};
+
 struct AppState {
-  MeshPair meshes;                                 ///< CPU meshes (Catmull and flattened UVs)
-  std::optional<render::MeshBuffers> catmull_gpu;  ///< uploaded once
+  // What is asked for.
+  bool use_mesh = false;  ///< mesh file instead of a built-in surface
+  SurfaceSpec surface;    ///< built-in surface, parameters and grid (0 = default grid)
+  std::string mesh_path;
+  std::string method = "geodesic";
+  RelaxOptions relax;
+  PieceList pieces;
+
+  // Computing it.
+  FlattenWorker worker;
+  std::optional<FlattenOutput> result;  ///< last finished computation
+  std::string status;                   ///< one line about the last job ("12 pieces in 35 ms", "cancelled")
+  std::string pending_drop;             ///< a path dropped on the window, loaded next frame
+
+  // Its GPU copies.
+  std::optional<render::MeshBuffers> catmull_gpu;
   std::optional<render::MeshBuffers> flat_gpu;
   std::optional<render::LineBuffers> seams_gpu;
-  render::Scene scene;  ///< view mode, cameras, styles (mesh pointers set per frame)
-  HeatField heat_field = HeatField::catmull_area;
-  std::optional<HeatField> uploaded_heat_field;  ///< which field flat_gpu currently holds
+  std::optional<render::LineBuffers> highlight_gpu;
+  std::shared_ptr<const LoadedSource> uploaded_source;  ///< what catmull_gpu shows
+  std::string last_upload;  ///< how the last result reached the GPU ("full", "UV rows a..b", "unchanged")
+  bool frame_on_next_result = true;
+
+  // The scene.
+  render::Scene scene;
+  std::string heat_field = "area";  ///< a name of scalar_fields()
+  bool heat_dirty = true;  ///< flat_gpu's scalar field must be recomputed
   bool show_seams = true;
+  double fixed_square = 0;  ///< texture square in mm kept on new results (0: chosen from the surface's size)
+  std::optional<render::ImageTexture> image;
+  std::string image_path;
+  int selected_piece = -1;
+  HoverState hover;
+  std::string export_path = "unfurl_result.gltf";
+  std::string screenshot_path = "unfurl_screenshot.png";  ///< the panel's screenshot path
+  bool screenshot_requested = false;
+
+  // Interaction and bookkeeping.
   MouseState mouse;
   FrameStats stats;
   std::string gl_renderer;
-  std::string error;            ///< last error, shown in the panel
-  int max_frames = 0;           ///< --frames N (0: run until closed)
-  std::string screenshot_path;  ///< --screenshot PATH, written after the last frame
+  std::string error;  ///< last error, shown in the stats panel
 };
 
-/// Uploads state.meshes to the GPU, frames both cameras and picks texture sizes from the UV extent.
-/// Needs a current context. Throws what MeshBuffers throws.
-void upload_meshes(AppState& state, double aspect);
+/// Sends what `state` asks for to the worker (cancelling a running computation).
+void request_flatten(AppState& state);
 
-/// Makes scene's mesh pointers point at the uploaded buffers and uploads the chosen heat field when it
-/// changed. Call once per frame before render_scene.
+/// Takes a finished computation from the worker, if any, and uploads it: the Catmull mesh when the
+/// source changed, the flattening through plan_buffer_update (only the changed UV rows when the
+/// triangles stayed the same). Errors go to state.error. Needs a current context. Returns true when
+/// an outcome arrived.
+bool apply_worker_result(AppState& state, double aspect);
+
+/// Makes the scene's pointers point at the uploaded buffers, uploads the heat field when it changed
+/// and the highlighted curve when it moved. Call once per frame before render_scene.
 void prepare_scene(AppState& state);
 
 /// Frames the 3D and pattern cameras on the meshes again.
 void reset_cameras(AppState& state, double aspect);
+
+/// Picks `curve` as a new piece with the automatic thresholds and recomputes; false (with
+/// state.error set) when it is already picked or the method does not grow pieces.
+bool pick_curve(AppState& state, const InitialCurve& curve);
 
 }  // namespace unfurl::viewer

@@ -1,21 +1,19 @@
 #include "heat_fields.h"
 
-#include <cmath>
-#include <limits>
-
-#include "core/analysis/affine_distortion.h"
-#include "core/analysis/distortion.h"
+#include "core/analysis/scalar_fields.h"
 
 namespace unfurl::viewer {
 
-Eigen::VectorXd log_area_ratio(const TriMesh& mesh) {
-  // d_p d_q of the affine map (Azariadis, Remark 3) after the area-normalising scale is the ratio of
-  // a face's share of the flat area to its share of the surface area.
-  const AffineDistortion d = affine_distortion(mesh, area_normalising_scale(mesh));
-  Eigen::VectorXd r(mesh.num_faces());
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    r[f] = d.flag[f] == 2 ? std::numeric_limits<double>::quiet_NaN() : std::log2(d.dp[f] * d.dq[f]);
-  return r;
+HeatValues compute_heat_field(const std::string& name, const Flattening& flat, const SampledGrid* grid,
+                              const ParametricSurface* surface) {
+  const FieldInfo& info = find_field(name);
+  HeatValues out;
+  out.values = compute_field(name, FieldSource{&flat, grid, surface});
+  out.per_vertex = info.location == FieldLocation::vertex;
+  out.diverging = info.colormap == "diverging";
+  out.title = info.legend;
+  out.fixed_range = info.fixed_range;
+  return out;
 }
 
 }  // namespace unfurl::viewer

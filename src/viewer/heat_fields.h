@@ -1,19 +1,33 @@
 #pragma once
-/// Scalar fields the viewer can show as heat maps, computed with the core's analysis/.
+/// The heat-map fields of the viewer: exactly the core's named scalar fields
+/// (src/core/analysis/scalar_fields.h, the same set as `unfurl render --view heat:<field>`), with
+/// what the heat style needs to show each one.
 #include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <utility>
 
-#include "core/mesh/tri_mesh.h"
+#include "core/flatten/flattening.h"
+#include "core/surface/parametric_surface.h"
+#include "core/surface/sampled_grid.h"
 
 namespace unfurl::viewer {
 
-enum class HeatField {
-  flat_area,     ///< log2 area ratio of the flattened UVs (0 = area preserved)
-  catmull_area,  ///< log2 area ratio of the Catmull UVs, normalised by total area
-  height,        ///< z coordinate, per vertex (mm)
+/// A computed field: one value per face or per vertex of the flattening's mesh, NaN where undefined,
+/// with its legend title, whether a diverging map centred on 0 suits it, and a fixed colour range
+/// for categorical fields (point_class, flipped).
+struct HeatValues {
+  Eigen::VectorXd values;
+  bool per_vertex = false;
+  bool diverging = false;
+  std::string title;
+  std::optional<std::pair<double, double>> fixed_range;
 };
 
-/// Per-face log2((A_uv / sum A_uv) / (A_3d / sum A_3d)): 0 where a face keeps its share of the area.
-/// Degenerate faces give NaN. `mesh` must have UVs.
-Eigen::VectorXd log_area_ratio(const TriMesh& mesh);
+/// Computes field `name` (scalar_fields()) on `flat`; grid and surface, when given, make the
+/// curvature fields exact. Throws InvalidInput naming the field when it is unknown or what it needs
+/// is missing.
+HeatValues compute_heat_field(const std::string& name, const Flattening& flat, const SampledGrid* grid,
+                              const ParametricSurface* surface);
 
 }  // namespace unfurl::viewer

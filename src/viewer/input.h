@@ -1,17 +1,24 @@
 #pragma once
 /// Mouse interaction: left drag orbits (pans in the pattern view), right or middle drag pans, the wheel
-/// zooms; R frames the meshes again. Ignored while ImGui wants the mouse or keyboard.
+/// zooms; R frames the meshes again. Hovering a built-in surface highlights the isoparametric under
+/// the cursor; a left click (press and release within 4 px) picks it as a new piece. Files dropped
+/// on the window are loaded. Ignored while ImGui wants the mouse or keyboard.
 #include "app_state.h"
 
 struct GLFWwindow;
 
 namespace unfurl::viewer {
 
-/// Installs the scroll callback (before ImGui's, which chains to it) with `state` as the window's
-/// user pointer.
+/// Installs the scroll and drop callbacks (before ImGui's, which chains to them) with `state` as the
+/// window's user pointer.
 void install_input_callbacks(GLFWwindow* window, AppState& state);
 
-/// Applies this frame's mouse motion, buttons and wheel to the cameras.
+/// The isoparametric under window position (x, y) (window units, top-left origin) of a window
+/// win_w x win_h showing state's scene, or nullopt (pattern view, a mesh file, or a miss).
+std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, int win_w, int win_h);
+
+/// Applies this frame's mouse motion, buttons and wheel to the cameras, updates the hovered curve
+/// and picks it on a click.
 void handle_input(AppState& state, GLFWwindow* window);
 
 }  // namespace unfurl::viewer

@@ -1,7 +1,5 @@
-// unfurl-viewer: shows a surface with Catmull's parameter-space checkerboard next to the flattened one.
-//   unfurl-viewer [mesh.obj] [--view catmull|flat|split|pattern|heat] [--frames N] [--screenshot out.png]
-//                 [--size WxH]
-// Without a mesh it shows a built-in demo (a conical lampshade and its exact development).
+// unfurl-viewer: flattens a built-in surface or a mesh piece by piece and shows it, Catmull's
+// parameter-space checkerboard next to the flattening. See viewer_usage() (viewer_options.cpp).
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -9,98 +7,163 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "app_state.h"
-#include "demo_mesh.h"
+#include "core/flatten/methods.h"
+#include "export.h"
 #include "glfw_context.h"
 #include "input.h"
 #include "keep_libraries_loaded.h"
-#include "mesh_pair.h"
 #include "panels/panels.h"
 #include "render/renderer.h"
 #include "render/scene.h"
+#include "viewer_options.h"
 
 namespace {
 
-struct Options {
-  std::string mesh_path;
-  std::string view = "split";
-  std::string screenshot;
-  int frames = 0;
-  int width = 1280;
-  int height = 800;
-};
+using namespace unfurl;
 
-void usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: unfurl-viewer [mesh.obj] [--view catmull|flat|split|pattern|heat] [--frames N]\n"
-               "                     [--screenshot out.png] [--size WxH]\n"
-               "Without a mesh, shows the built-in demo. --frames N renders N frames and exits 0;\n"
-               "--screenshot saves the last frame as PNG.\n");
+void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
+  state.use_mesh = !opt.mesh_path.empty();
+  state.mesh_path = opt.mesh_path;
+  state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv};
+  state.method = !opt.method.empty() ? opt.method : (state.use_mesh ? "catmull" : "geodesic");
+  if (opt.threshold) state.pieces.auto_grow = GrowOptions{*opt.threshold, *opt.threshold};
+  for (const InitialCurve& c : opt.picks) viewer::add_piece(state.pieces, c, state.pieces.auto_grow);
+  state.pieces.auto_cover = opt.auto_cover;
+  state.scene.mode = opt.view;
+  if (opt.heat) state.heat_field = *opt.heat;
 }
 
-bool parse_view(const std::string& name, unfurl::render::ViewMode& mode) {
-  using unfurl::render::ViewMode;
-  for (ViewMode m : {ViewMode::catmull, ViewMode::flat, ViewMode::split, ViewMode::pattern, ViewMode::heat}) {
-    if (name == unfurl::render::view_mode_name(m)) {
-      mode = m;
-      return true;
+// --texture KIND or an image file (throws IoError naming a file that cannot be read) and --square.
+void apply_texture_option(viewer::AppState& state, const viewer::ViewerOptions& opt) {
+  using render::TextureKind;
+  state.fixed_square = opt.square;
+  const std::pair<const char*, TextureKind> kinds[] = {{"plain", TextureKind::plain},
+                                                       {"checker", TextureKind::checker},
+                                                       {"stripes", TextureKind::stripes},
+                                                       {"grid", TextureKind::grid}};
+  if (opt.texture.empty()) return;
+  for (const auto& [name, kind] : kinds) {
+    if (opt.texture == name) {
+      state.scene.texture.kind = kind;
+      return;
     }
   }
-  return false;
+  state.image.emplace(render::ImageTexture::load(opt.texture));
+  state.image_path = opt.texture;
+  state.scene.texture.kind = TextureKind::image;
 }
 
-int run(const Options& opt) {
-  using namespace unfurl;
+// High-DPI: ImGui sizes and fonts follow the monitor's content scale (the framebuffer may also be
+// larger than the window; rendering uses the framebuffer size, input the window size).
+void scale_ui(GLFWwindow* window) {
+  float xs = 1.0f, ys = 1.0f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  const float s = std::max(xs, ys);
+  if (s > 1.0f) {
+    ImGui::GetStyle().ScaleAllSizes(s);
+    ImGui::GetIO().FontGlobalScale = s;
+  }
+}
+
+int run(const viewer::ViewerOptions& opt) {
   viewer::GlfwContext context(opt.width, opt.height, "Unfurl viewer");
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
+  const bool scripted = opt.frames > 0;
   int exit_code = 0;
   {
     viewer::AppState state;
-    state.max_frames = opt.frames;
-    state.screenshot_path = opt.screenshot;
+    configure(state, opt);
     state.gl_renderer = render::gl_info().renderer;
-    if (!parse_view(opt.view, state.scene.mode)) {
-      std::fprintf(stderr, "unknown view '%s'\n", opt.view.c_str());
-      return 2;
-    }
-    state.meshes = opt.mesh_path.empty() ? viewer::make_demo_cone() : viewer::mesh_pair_from_obj(opt.mesh_path);
     render::Renderer renderer;
-    const double aspect = static_cast<double>(context.width()) / std::max(context.height(), 1);
-    viewer::upload_meshes(state, aspect);
+    apply_texture_option(state, opt);
 
-    viewer::install_input_callbacks(context.window(), state);  // before ImGui, which chains to it
+    viewer::install_input_callbacks(context.window(), state);  // before ImGui, which chains to them
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the binary
     ImGui::StyleColorsLight();
+    scale_ui(context.window());
     ImGui_ImplGlfw_InitForOpenGL(context.window(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     viewer::keep_libraries_loaded();  // sanitizer builds only: see keep_libraries_loaded.h
 
+    viewer::request_flatten(state);
+    bool click_pending = opt.click.has_value();
+    bool reflatten_pending = opt.reflatten_threshold.has_value() || opt.reflatten_iterations.has_value();
+    long long frames_with_result = 0;
     double last_time = glfwGetTime();
     while (!context.should_close()) {
       glfwPollEvents();
+      if (!state.pending_drop.empty()) {
+        state.use_mesh = true;
+        state.mesh_path = state.pending_drop;
+        state.pending_drop.clear();
+        state.pieces.specs.clear();
+        state.selected_piece = -1;
+        if (!find_method(state.method).meshes) state.method = "catmull";
+        viewer::request_flatten(state);
+      }
+      const int w = context.width(), h = context.height();
+      int win_w = 1, win_h = 1;
+      glfwGetWindowSize(context.window(), &win_w, &win_h);
+      if (viewer::apply_worker_result(state, static_cast<double>(w) / std::max(h, 1)) && scripted &&
+          state.status == "failed") {
+        std::fprintf(stderr, "unfurl-viewer: %s\n", state.error.c_str());
+        exit_code = 1;
+        break;
+      }
+      if (click_pending && state.result && !state.worker.busy()) {
+        click_pending = false;
+        const std::optional<InitialCurve> c =
+            viewer::curve_under(state, (*opt.click)[0], (*opt.click)[1], win_w, win_h);
+        if (!c) {
+          std::fprintf(stderr, "unfurl-viewer: --click %g,%g: no isoparametric under that point\n", (*opt.click)[0],
+                       (*opt.click)[1]);
+          exit_code = 1;
+          break;
+        }
+        std::printf("picked %s\n", describe_curve(*c).c_str());
+        viewer::pick_curve(state, *c);
+        glfwSetCursorPos(context.window(), (*opt.click)[0], (*opt.click)[1]);  // keeps it highlighted
+      }
+
+      if (reflatten_pending && !click_pending && state.result && !state.worker.busy()) {
+        reflatten_pending = false;
+        if (opt.reflatten_threshold && !state.pieces.specs.empty())
+          state.pieces.specs[0].grow = GrowOptions{*opt.reflatten_threshold, *opt.reflatten_threshold};
+        if (opt.reflatten_iterations) state.relax.max_iterations = *opt.reflatten_iterations;
+        std::printf("first: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
+        viewer::request_flatten(state);
+      }
+
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       viewer::handle_input(state, context.window());
-      viewer::draw_view_panel(state);
-      viewer::draw_stats_panel(state);
+      if (!opt.hide_panels) {
+        viewer::draw_surface_panel(state);
+        viewer::draw_method_panel(state);
+        viewer::draw_pieces_panel(state);
+        viewer::draw_view_panel(state);
+        viewer::draw_texture_panel(state);
+        viewer::draw_stats_panel(state);
+      }
       ImGui::Render();
 
-      const int w = context.width(), h = context.height();
       if (w > 0 && h > 0) {
         try {
           viewer::prepare_scene(state);
+          if (!state.scene.flat) throw InvalidInput("nothing loaded yet");
           render::render_scene(renderer, state.scene, render::RenderTarget{0, w, h});
         } catch (const std::exception& e) {
-          state.error = e.what();  // shown in the stats panel; keep running
+          if (state.result) state.error = e.what();  // shown in the stats panel; keep running
           glBindFramebuffer(GL_FRAMEBUFFER, 0);
           glViewport(0, 0, w, h);
           glClearColor(0.8f, 0.8f, 0.8f, 1.0f);
@@ -109,14 +172,34 @@ int run(const Options& opt) {
       }
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-      ++state.stats.frames;
-      const bool last = state.max_frames > 0 && state.stats.frames >= state.max_frames;
-      if (last && !state.screenshot_path.empty()) {
+      if (state.screenshot_requested) {
+        state.screenshot_requested = false;
         try {
           render::write_png(context.read_pixels(), state.screenshot_path);
-          std::printf("wrote %s (%dx%d)\n", state.screenshot_path.c_str(), w, h);
+          state.status = "wrote " + state.screenshot_path;
         } catch (const std::exception& e) {
-          std::fprintf(stderr, "%s\n", e.what());
+          state.error = e.what();
+        }
+      }
+      ++state.stats.frames;
+      const bool ready = state.result && !state.worker.busy() && !click_pending && !reflatten_pending;
+      if (ready) ++frames_with_result;
+      const bool last = scripted && ready && frames_with_result >= opt.frames;
+      if (last && !opt.screenshot.empty()) {
+        try {
+          render::write_png(context.read_pixels(), opt.screenshot);
+          std::printf("wrote %s (%dx%d)\n", opt.screenshot.c_str(), w, h);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
+          exit_code = 1;
+        }
+      }
+      if (last && !opt.export_path.empty()) {
+        try {
+          viewer::export_flattening(state.result->flat, opt.export_path);
+          std::printf("wrote %s\n", opt.export_path.c_str());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
           exit_code = 1;
         }
       }
@@ -126,16 +209,19 @@ int run(const Options& opt) {
       state.stats.smoothed_ms =
           state.stats.frames == 1 ? state.stats.last_ms : 0.9 * state.stats.smoothed_ms + 0.1 * state.stats.last_ms;
       last_time = now;
-      if (last) break;
+      if (last) {
+        std::printf("%s; %s\n", state.status.c_str(), state.last_upload.c_str());
+        break;
+      }
     }
-    if (state.max_frames > 0) {
+    if (scripted) {
       std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s\n", state.stats.frames,
                   state.stats.smoothed_ms, state.gl_renderer.c_str());
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
-    // state's GPU buffers and the renderer go before the context (end of this block).
+    // state's worker (joined), GPU buffers and the renderer go before the context (end of this block).
   }
   return exit_code;
 }
@@ -143,38 +229,16 @@ int run(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", name);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      usage(stdout);
-      return 0;
-    } else if (a == "--frames") {
-      opt.frames = std::atoi(value("--frames").c_str());
-    } else if (a == "--screenshot") {
-      opt.screenshot = value("--screenshot");
-    } else if (a == "--view") {
-      opt.view = value("--view");
-    } else if (a == "--size") {
-      const std::string s = value("--size");
-      if (std::sscanf(s.c_str(), "%dx%d", &opt.width, &opt.height) != 2 || opt.width < 1 || opt.height < 1) {
-        std::fprintf(stderr, "bad --size '%s' (expected WxH)\n", s.c_str());
-        return 2;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      usage(stderr);
-      return 2;
-    } else {
-      opt.mesh_path = a;
-    }
+  unfurl::viewer::ViewerOptions opt;
+  try {
+    opt = unfurl::viewer::parse_viewer_options(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
+    return 2;
+  }
+  if (opt.help) {
+    std::fputs(unfurl::viewer::viewer_usage(), stdout);
+    return 0;
   }
   try {
     return run(opt);

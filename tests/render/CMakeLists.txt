@@ -45,20 +45,76 @@ target_compile_options(unfurl_png_check PRIVATE ${UNFURL_WARNINGS})
 if(TARGET unfurl-viewer)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
-    foreach(mode demo obj)
-      set(obj_arg "")
-      if(mode STREQUAL "obj")
-        set(obj_arg -DOBJ=${CMAKE_CURRENT_BINARY_DIR}/test_output/viewer_grid.obj)
-      endif()
-      add_test(NAME viewer.${mode}_screenshot_under_xvfb
+    set(viewer_out ${CMAKE_CURRENT_BINARY_DIR}/test_output)
+    file(MAKE_DIRECTORY ${viewer_out})
+    set(viewer_bad_obj ${viewer_out}/viewer_bad.obj)
+    set(viewer_image ${PROJECT_SOURCE_DIR}/tests/golden/cone_split_geodesic.png)
+    file(WRITE ${viewer_bad_obj} "v 0 0 0\nv 1 0 0\nf 1 2 7\n")
+    # Cases "name~arguments ('|' separated)~png check arguments~expected stdout (regex)". The
+    # split-view cases hide the panels so that the middle of each half shows the surface only.
+    set(viewer_cases
+      "default_cone_with_panels~--size|1280x800~64~geodesic: 1 pieces"
+      "click_picks_a_piece~--surface|sphere|--no-auto|--click|750,300|--size|1000x600|--hide-panels~16|--textured-halves~picked u="
+      "pick_flag_with_relax~--surface|torus|--method|relax|--pick|u=10|--size|1000x600|--hide-panels~16|--textured-halves~relax: [0-9]+ pieces"
+      "reflatten_uploads_uv_rows_only~--surface|sphere|--method|relax|--pick|u=8|--reflatten-iterations|0|--size|1000x600|--hide-panels~16|--textured-halves~UV rows [0-9]+[.][.][0-9]+ of"
+      "reflatten_threshold_grows_the_clicked_piece~--surface|sphere|--no-auto|--click|750,300|--reflatten-threshold|0.2|--size|1000x600|--hide-panels~16|--textured-halves~picked u=55.*geodesic: 1 pieces, 496 triangles.*geodesic: 1 pieces, 1116 triangles"
+      "stripes_texture~--surface|cylinder|--texture|stripes|--square|20|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: 1 pieces"
+      "image_texture~--surface|cylinder|--texture|${viewer_image}|--square|20|--size|1000x600|--hide-panels~64~geodesic: 1 pieces"
+      "cone_revolution~--surface|cone|--method|revolution|--size|1000x600|--hide-panels~16|--textured-halves~revolution: [0-9]+ pieces")
+    foreach(surface cylinder cone hemisphere sphere torus landscape shoe-last)
+      list(APPEND viewer_cases
+        "${surface}_split_textured~--surface|${surface}|--method|geodesic|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: [0-9]+ pieces")
+    endforeach()
+    foreach(case IN LISTS viewer_cases)
+      string(REPLACE "~" ";" fields "${case}")
+      list(GET fields 0 name)
+      list(GET fields 1 args)
+      list(GET fields 2 check)
+      list(GET fields 3 expect)
+      add_test(NAME viewer.${name}_under_xvfb
         COMMAND ${CMAKE_COMMAND}
           -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/test_output/viewer_${mode}.png ${obj_arg}
+          -DOUT=${viewer_out}/viewer_${name}.png -DARGS=${args} -DCHECK_ARGS=${check} -DEXPECT_OUTPUT=${expect}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-      set_tests_properties(viewer.${mode}_screenshot_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120
+      set_tests_properties(viewer.${name}_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120
         ENVIRONMENT "${render_test_env}")
     endforeach()
+    add_test(NAME viewer.obj_mesh_file_screenshot_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        -DOUT=${viewer_out}/viewer_obj.png -DOBJ=${viewer_out}/viewer_grid.obj -DEXPECT_OUTPUT=catmull:
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    add_test(NAME viewer.export_gltf_reopens_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
+        -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    add_test(NAME viewer.missing_mesh_file_fails_with_one_line_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    add_test(NAME viewer.malformed_mesh_file_fails_with_one_line_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=${viewer_bad_obj}|--frames|2" -DEXPECT_FAIL=ON
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    add_test(NAME viewer.bad_flag_fails_with_one_line_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    add_test(NAME viewer.missing_texture_image_fails_with_one_line_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2" -DEXPECT_FAIL=ON
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    set_tests_properties(viewer.missing_texture_image_fails_with_one_line_under_xvfb viewer.obj_mesh_file_screenshot_under_xvfb viewer.export_gltf_reopens_under_xvfb
+      viewer.missing_mesh_file_fails_with_one_line_under_xvfb viewer.malformed_mesh_file_fails_with_one_line_under_xvfb
+      viewer.bad_flag_fails_with_one_line_under_xvfb
+      PROPERTIES LABELS viewer TIMEOUT 120 ENVIRONMENT "${render_test_env}")
   else()
-    message(STATUS "xvfb-run not found: the viewer screenshot test is not registered")
+    message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")
   endif()
 endif()

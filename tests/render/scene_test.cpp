@@ -145,6 +145,26 @@ TEST(RenderScene, PerspectiveTopViewShowsTheSameTenSquares) {
   for (std::size_t i = 1; i + 1 < r.size(); ++i) EXPECT_NEAR(r[i].second, 16, 1) << i;
 }
 
+TEST(RenderScene, HighlightSegmentsAreDrawnOverTheSurfaceInTheHighlightColour) {
+  GlTestContext gl(200, 200);
+  const MeshBuffers mesh(make_plane(100, 100, 4, 4));
+  const LineBuffers line({Segment3{Eigen::Vector3d(50, 0, 0), Eigen::Vector3d(50, 100, 0)}});
+  Scene s = top_view_scene(mesh, 125.0);
+  s.texture.kind = TextureKind::plain;
+  const Image plain = render_to_image(gl.context, gl.renderer, s);
+  s.highlight = &line;
+  s.lines.highlight_color = {1.0f, 0.0f, 0.0f};
+  s.lines.highlight_width = 5.0f;
+  const Image lit = render_to_image(gl.context, gl.renderer, s);
+  const Rgba8 red = to_rgba8(s.lines.highlight_color);
+  const Rgba8 white = to_rgba8(s.texture.color_a);
+  // x = 50 mm is the middle column; the line is 5 px wide there and absent 20 px to the side.
+  EXPECT_LE(rgb_distance(plain.at(100, 100), white), 2);
+  EXPECT_LE(rgb_distance(lit.at(100, 100), red), 8);
+  EXPECT_LE(rgb_distance(lit.at(99, 60), red), 8);
+  EXPECT_LE(rgb_distance(lit.at(120, 100), white), 2);
+}
+
 TEST(RenderScene, BackgroundWhereNothingIsDrawn) {
   GlTestContext gl(120, 80);
   const MeshBuffers mesh(make_plane(100, 100, 2, 2));

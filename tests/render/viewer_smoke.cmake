@@ -1,8 +1,17 @@
-# Runs unfurl-viewer under Xvfb for a few frames, saves a screenshot and checks that it is not blank.
-#   cmake -DXVFB_RUN=... -DVIEWER=... -DCHECK=... -DOUT=... [-DOBJ=path] -P viewer_smoke.cmake
+# Runs unfurl-viewer under Xvfb and checks what it did.
+#   cmake -DXVFB_RUN=... -DVIEWER=... -DCHECK=... [-DOUT=shot.png] [-DOBJ=path] [-DARGS=a|b|c]
+#         [-DCHECK_ARGS=a|b] [-DEXPECT_FAIL=ON] [-DEXPECT_OUTPUT=regex] [-DREOPEN=file] -P viewer_smoke.cmake
+# ARGS: the viewer's arguments ('|' separated; default none). With OUT, adds --frames 5 --screenshot
+# OUT and checks the screenshot with CHECK (unfurl_png_check OUT CHECK_ARGS, default "64": not blank).
 # With OBJ set, first writes a small mesh with texture coordinates there (a wavy 20 x 12 grid) and
-# shows it instead of the built-in demo.
-set(args --frames 5 --screenshot ${OUT})
+# shows it. EXPECT_FAIL: the viewer must exit non-zero with exactly one line on stderr starting
+# "unfurl-viewer: ". EXPECT_OUTPUT: a regex stdout must match. REOPEN: afterwards, open that file (a
+# mesh the first run exported) in the viewer for 2 frames; it must exit 0.
+string(REPLACE "|" ";" args "${ARGS}")
+if(OUT)
+  list(APPEND args --frames 5 --screenshot ${OUT})
+  file(REMOVE "${OUT}")
+endif()
 if(OBJ)
   set(obj "# wavy grid with vt, written by viewer_smoke.cmake\n")
   foreach(j RANGE 0 12)
@@ -26,18 +35,49 @@ if(OBJ)
   file(WRITE "${OBJ}" "${obj}")
   list(PREPEND args ${OBJ})
 endif()
-file(REMOVE "${OUT}")
 execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" ${VIEWER} ${args}
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${VIEWER} ${args}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
 message("${out}${err}")
+if(EXPECT_FAIL)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "unfurl-viewer exited 0; expected a failure")
+  endif()
+  string(REGEX MATCHALL "unfurl-viewer: [^\n]*\n" lines "${err}")
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH lines n_lines)
+  list(LENGTH newlines n_newlines)
+  if(NOT n_lines EQUAL 1 OR NOT n_newlines EQUAL 1)
+    message(FATAL_ERROR "expected one line 'unfurl-viewer: ...' on stderr, got:\n${err}")
+  endif()
+  return()
+endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "unfurl-viewer exited with ${rc}")
 endif()
-if(NOT EXISTS "${OUT}")
-  message(FATAL_ERROR "no screenshot at ${OUT}")
+if(EXPECT_OUTPUT AND NOT out MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_OUTPUT}'")
 endif()
-execute_process(COMMAND ${CHECK} ${OUT} 64 RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the screenshot ${OUT} looks blank")
+if(OUT)
+  if(NOT EXISTS "${OUT}")
+    message(FATAL_ERROR "no screenshot at ${OUT}")
+  endif()
+  if(NOT CHECK_ARGS)
+    set(CHECK_ARGS 64)
+  endif()
+  string(REPLACE "|" ";" check_args "${CHECK_ARGS}")
+  execute_process(COMMAND ${CHECK} ${OUT} ${check_args} RESULT_VARIABLE rc OUTPUT_VARIABLE check_out)
+  message("${check_out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the screenshot ${OUT} does not show what it should (${CHECK_ARGS})")
+  endif()
+endif()
+if(REOPEN)
+  execute_process(
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${VIEWER} ${REOPEN} --frames 2
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "unfurl-viewer could not open its own export ${REOPEN} (exit ${rc})")
+  endif()
 endif()

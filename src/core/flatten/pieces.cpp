@@ -131,29 +131,36 @@ std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const Qua
 
 std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts,
                                       const DevelopFn& probe) {
+  if (!opts.curve_grow.empty() && opts.curve_grow.size() != opts.curves.size())
+    throw InvalidInput(error_message("curve_grow", "needs one entry per explicit curve"));
   QuadMask mask = masked_part(QuadMask::all_free(g.nu, g.nv), opts.part);
   const SampledGrid gt = transpose_grid(g);
+  const int free_at_start = std::max(mask.free_count(), 1);
   std::vector<GridPiece> pieces;
-  auto add = [&](const InitialCurve& c) {
-    GridPiece p = develop_any(g, gt, c, mask, develop, opts.grow);
+  auto add = [&](const InitialCurve& c, const GrowOptions& grow) {
+    check_cancel(opts.progress, "pieces");
+    GridPiece p = develop_any(g, gt, c, mask, develop, grow);
     if (quads(p) == 0) return false;
     take_piece(mask, p);
     pieces.push_back(std::move(p));
+    if (opts.progress) opts.progress->fraction = 1.0 - static_cast<double>(mask.free_count()) / free_at_start;
     return true;
   };
-  for (const InitialCurve& c : opts.curves) {
-    const InitialCurve r = resolve_curve(g, c);
-    if (!add(r)) {
+  for (size_t k = 0; k < opts.curves.size(); ++k) {
+    const InitialCurve r = resolve_curve(g, opts.curves[k]);
+    if (!add(r, opts.curve_grow.empty() ? opts.grow : opts.curve_grow[k])) {
       const std::string name = std::string(r.family == Family::U ? "u=" : "v=") + std::to_string(r.index);
       throw InvalidInput(error_message("curve " + name, "has no free quad next to it (already flattened or outside the part)"));
     }
   }
   if (opts.auto_cover) {
     while (mask.free_count() > 0) {
+      check_cancel(opts.progress, "pieces");
       const auto c = choose_initial_curve(g, mask, probe ? probe : develop, opts);
-      if (!c || !add(*c)) throw SolverError(error_message("pieces", "automatic cover made no progress"));
+      if (!c || !add(*c, opts.grow)) throw SolverError(error_message("pieces", "automatic cover made no progress"));
     }
   }
+  if (opts.progress) opts.progress->fraction = 1.0;
   return pieces;
 }
 

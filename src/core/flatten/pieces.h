@@ -17,6 +17,7 @@
 
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid_piece.h"
+#include "core/flatten/progress.h"
 
 namespace unfurl {
 
@@ -32,12 +33,19 @@ struct PiecesOptions {
   GrowOptions grow;
   std::optional<IndexRect> part;     ///< only flatten quads inside this index rectangle
   int max_candidates = 24;           ///< LargestPiece: candidates tried per family and piece
+  /// Growth limits of each explicit curve, same length as `curves` (empty: `grow` for every one);
+  /// automatic curves use `grow`.
+  std::vector<GrowOptions> curve_grow;
+  /// Optional hook: checked before each piece (throws Cancelled), fraction = share of quads covered
+  /// (of the free quads at the start), 1 on return. Not owned.
+  Progress* progress = nullptr;
 };
 
 /// Pieces covering the free quads, in the order they were made, each expressed on g itself
 /// (v-family pieces transposed back). `probe`, when given, is a cheaper developer that grows the same
 /// rectangle as `develop` (e.g. the development without its relaxation); LargestPiece sizes its
-/// candidates with it. Throws InvalidInput for curves outside the grid or already flattened.
+/// candidates with it. Throws InvalidInput for curves outside the grid or already flattened, or for
+/// curve_grow of another length than curves; Cancelled when opts.progress is cancelled.
 std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts = {},
                                       const DevelopFn& probe = {});
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/flatten/grid_piece.h"
+#include "core/flatten/progress.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -55,6 +56,8 @@ struct RelaxOptions {
   int divergence_patience = 5;
   /// Energy stopping rule: stop when (E_(n-1) - E_n) <= energy_tolerance * E_n.
   double energy_tolerance = 1e-6;
+  /// Optional hook, checked before every centroid iteration (throws Cancelled). Not owned.
+  const Progress* progress = nullptr;
 };
 
 /// Outcome of relax_piece. Histories have one entry per iterate 0..piece.iterations of the returned

@@ -172,6 +172,7 @@ RelaxResult relax_piece_energy(const SampledGrid& g, const GridPiece& piece, con
   Eigen::MatrixXd rhs(n - 1, 2), X(n - 1, 2);
   const Eigen::Vector2d Ppin = P.row(pin).transpose();
   for (int it = 1;; ++it) {
+    check_cancel(opts.progress, "relax energy");
     // Global step: gradient of sum |P_k - P_i - R_i e_ik|^2 in P set to zero.
     rhs.setZero();
     for (int i = 0; i < n; ++i)

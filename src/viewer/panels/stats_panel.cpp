@@ -1,20 +1,62 @@
 #include <imgui.h>
 
+#include <array>
+#include <cstring>
+
+#include "../export.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
 
+namespace {
+
+// A path field; returns true when Enter was pressed in it.
+bool path_field(const char* label, std::string& path) {
+  std::array<char, 1024> buf{};
+  std::strncpy(buf.data(), path.c_str(), buf.size() - 1);
+  const bool enter = ImGui::InputText(label, buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+  path = buf.data();
+  return enter;
+}
+
+}  // namespace
+
 void draw_stats_panel(AppState& state) {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, 44), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, io.DisplaySize.y - 300), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("Stats");
   ImGui::Text("frame %.2f ms (%.0f fps)", state.stats.smoothed_ms,
               state.stats.smoothed_ms > 0 ? 1000.0 / state.stats.smoothed_ms : 0.0);
-  ImGui::Text("%s", state.meshes.source.c_str());
-  ImGui::Text("%d vertices, %d faces", state.meshes.flat.num_vertices(), state.meshes.flat.num_faces());
-  if (state.flat_gpu) ImGui::Text("%d pieces", state.flat_gpu->num_pieces());
+  if (state.worker.busy()) {
+    ImGui::ProgressBar(static_cast<float>(state.worker.fraction()), ImVec2(-80, 0));
+    ImGui::SameLine();
+    if (ImGui::Button("cancel")) state.worker.cancel();
+  }
+  ImGui::TextWrapped("%s", state.status.c_str());
+  if (state.result) {
+    const TriMesh& m = state.result->flat.mesh;
+    ImGui::Text("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(), state.result->flat.num_pieces);
+    ImGui::Text("GPU: %s", state.last_upload.c_str());
+  }
   ImGui::TextWrapped("GL: %s", state.gl_renderer.c_str());
+
+  ImGui::Separator();
+  const bool enter = path_field("##export", state.export_path);
+  ImGui::SameLine();
+  if ((ImGui::Button("export") || enter) && state.result) {
+    try {
+      export_flattening(state.result->flat, state.export_path);
+      state.status = "wrote " + state.export_path;
+    } catch (const std::exception& e) {
+      state.error = e.what();
+    }
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip(".gltf / .glb (with texture coordinates), .obj, .off");
+  const bool shot_enter = path_field("##shot", state.screenshot_path);
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot") || shot_enter) state.screenshot_requested = true;
+
   if (!state.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.2f, 1.0f));
     ImGui::TextWrapped("%s", state.error.c_str());

@@ -1,38 +1,38 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <vector>
 
+#include "core/analysis/scalar_fields.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
 
 void draw_view_panel(AppState& state) {
   render::Scene& s = state.scene;
-  ImGui::SetNextWindowPos(ImVec2(10, 44), ImGuiCond_FirstUseEver);  // below the split view's label
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, 44), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("View");
 
   const char* modes[] = {"catmull", "flat", "split", "pattern", "heat"};
   int mode = static_cast<int>(s.mode);
   if (ImGui::Combo("view", &mode, modes, IM_ARRAYSIZE(modes))) s.mode = static_cast<render::ViewMode>(mode);
 
-  const char* textures[] = {"plain", "checker", "stripes", "grid"};
-  int texture = std::min(static_cast<int>(s.texture.kind), 3);
-  if (ImGui::Combo("texture", &texture, textures, IM_ARRAYSIZE(textures))) {
-    s.texture.kind = static_cast<render::TextureKind>(texture);
+  const std::vector<FieldInfo>& all = scalar_fields();
+  if (ImGui::BeginCombo("heat field", state.heat_field.c_str())) {
+    for (const FieldInfo& f : all) {
+      const bool chosen = f.name == state.heat_field;
+      if (ImGui::Selectable(f.name.c_str(), chosen)) {
+        state.heat_field = f.name;
+        state.heat_dirty = true;
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s (%s)\n%s", f.name.c_str(), f.range.c_str(), f.doc.c_str());
+      if (chosen) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
   }
-  float square = static_cast<float>(s.texture.square);
-  if (ImGui::DragFloat("square (mm)", &square, 0.1f, 0.1f, 1000.0f, "%.1f")) s.texture.square = std::max(square, 0.01f);
-  float catmull_square = static_cast<float>(s.catmull_square);
-  if (ImGui::DragFloat("Catmull square", &catmull_square, 0.001f, 0.001f, 10.0f, "%.3f")) {
-    s.catmull_square = std::max(catmull_square, 1e-4f);
-  }
-
-  ImGui::Separator();
-  const char* fields[] = {"area distortion (flat)", "area distortion (Catmull)", "height z"};
-  int field = static_cast<int>(state.heat_field);
-  if (ImGui::Combo("heat field", &field, fields, IM_ARRAYSIZE(fields)))
-    state.heat_field = static_cast<HeatField>(field);
   const char* maps[] = {"viridis", "turbo", "diverging"};
   int map = static_cast<int>(s.heat.colormap);
   if (ImGui::Combo("colour map", &map, maps, IM_ARRAYSIZE(maps)))
@@ -42,10 +42,10 @@ void draw_view_panel(AppState& state) {
     ImGui::SameLine();
     ImGui::Checkbox("centre 0", &s.heat.center_zero);
   } else {
-    float range[2] = {static_cast<float>(s.heat.min), static_cast<float>(s.heat.max)};
-    if (ImGui::DragFloat2("range", range, 0.01f)) {
+    double range[2] = {s.heat.min, s.heat.max};
+    if (ImGui::DragScalarN("range", ImGuiDataType_Double, range, 2, 0.01f)) {
       s.heat.min = range[0];
-      s.heat.max = std::max(range[1], range[0] + 1e-6f);
+      s.heat.max = std::max(range[1], range[0] + 1e-6);
     }
   }
   ImGui::Checkbox("pattern as heat map", &s.pattern_heat);
@@ -62,11 +62,8 @@ void draw_view_panel(AppState& state) {
   ImGui::Checkbox("outline", &s.pattern_outline);
   ImGui::SameLine();
   ImGui::Checkbox("scale bar", &s.scale_bar);
-  if (ImGui::Button("reset camera (R)")) {
-    const ImGuiIO& io = ImGui::GetIO();
-    reset_cameras(state, io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f));
-  }
-  ImGui::TextDisabled("left drag: orbit  right drag: pan  wheel: zoom");
+  if (ImGui::Button("reset view (R)")) reset_cameras(state, io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f));
+  ImGui::TextDisabled("left drag: orbit  right drag: pan  wheel: zoom\nclick a curve: new piece around it");
   ImGui::End();
 }
 

@@ -1,0 +1,86 @@
+#pragma once
+/// One viewer computation as a plain function from values to values (no GL, no ImGui): load the
+/// source (sample a built-in surface or read a mesh file), flatten it with the chosen method and the
+/// picked pieces, and measure every piece. flatten_worker.h runs it off the UI thread.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/analysis/distortion.h"
+#include "core/flatten/flattening.h"
+#include "core/flatten/progress.h"
+#include "core/flatten/relax.h"
+#include "core/surface/parametric_surface.h"
+#include "core/surface/sampled_grid.h"
+#include "piece_list.h"
+
+namespace unfurl::viewer {
+
+/// A built-in surface with parameter overrides and its grid size.
+struct SurfaceSpec {
+  std::string name = "cone";
+  std::map<std::string, double> params;
+  int nu = 0, nv = 0;  ///< 0: builtin_default_grid
+  bool operator==(const SurfaceSpec&) const = default;
+};
+
+/// What is being flattened, loaded once and shared (read-only) by the jobs that reuse it.
+struct LoadedSource {
+  std::optional<SurfaceSpec> spec;       ///< set for a built-in surface (grid size filled in)
+  std::optional<SurfaceSpec> requested;  ///< the spec as asked for (grid 0 = default), for reuse
+  std::string mesh_path;                 ///< set for a mesh file
+  SurfacePtr surface;                    ///< built-in only
+  std::optional<SampledGrid> grid;       ///< built-in only
+  TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
+  std::string catmull_label;
+  std::optional<TriMesh> mesh;  ///< mesh file only
+  std::string description;      ///< for the panels, e.g. "cone 61 x 41"
+};
+
+/// Everything a job needs, copied in.
+struct FlattenInput {
+  std::optional<SurfaceSpec> surface;         ///< a built-in surface, or
+  std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB)
+  std::shared_ptr<const LoadedSource> reuse;  ///< the previous source, kept if it is the same one
+  std::string method = "geodesic";
+  RelaxOptions relax;
+  PieceList pieces;
+};
+
+/// Figures of one piece (grid piece methods).
+struct PieceStats {
+  std::string curve;  ///< "u=12", describe_curve
+  IndexRect rect;
+  bool automatic = false;                  ///< placed by the automatic rule, not picked
+  double metric_max = 0, metric_mean = 0;  ///< Bennis' metric of the piece's curves (GridPiece::curve_metric)
+  DistortionSummary distortion;            ///< Azariadis indices of the piece's triangles
+  int iterations = 0;
+  bool converged = true;
+  double ms = 0;                   ///< time of its development (and relaxation)
+  std::vector<double> dispersion;  ///< relax: Dsp of each iterate
+};
+
+struct FlattenOutput {
+  std::shared_ptr<const LoadedSource> source;
+  Flattening flat;                ///< may have no faces when no piece is picked and auto cover is off
+  std::vector<GridPiece> pieces;  ///< grid piece methods
+  std::vector<PieceStats> stats;  ///< one per piece
+  double ms = 0;                  ///< whole flattening
+  std::string warning;            ///< e.g. a mesh without UVs shown with a projection
+  PieceList list;                 ///< the piece list this was computed from
+  std::string method;             ///< and the method
+};
+
+/// Loads `in`'s source (or keeps in.reuse when it is the same surface spec or path). Throws what
+/// make_builtin_surface, sample_grid and read_mesh throw (InvalidInput, IoError).
+std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
+
+/// Loads and flattens. Grid piece methods run flatten_pieces with pieces_options(in.pieces) and
+/// assemble_flattening; catmull runs flatten_catmull / flatten_mesh. `progress` (may be null) is
+/// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
+/// bad input and Cancelled when cancelled.
+FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);
+
+}  // namespace unfurl::viewer

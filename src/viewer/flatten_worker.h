@@ -1,0 +1,52 @@
+#pragma once
+/// Runs flatten jobs (flatten_job.h) on a worker thread so that the UI never waits: one job at a
+/// time, each owning copies of its inputs; a newer request cancels the running one (through the
+/// core's Progress hook) and starts when it has stopped. No GL, no ImGui.
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "flatten_job.h"
+
+namespace unfurl::viewer {
+
+/// What a finished job gives back: its output, or the one-line error, or that it was cancelled.
+struct FlattenOutcome {
+  std::optional<FlattenOutput> output;
+  std::string error;
+  bool cancelled = false;
+};
+
+class FlattenWorker {
+ public:
+  FlattenWorker() = default;
+  FlattenWorker(const FlattenWorker&) = delete;
+  FlattenWorker& operator=(const FlattenWorker&) = delete;
+  /// Cancels a running job and waits for it.
+  ~FlattenWorker();
+
+  /// Starts `input` now, or, while a job runs, cancels that one and queues `input` (replacing any
+  /// input queued before).
+  void request(FlattenInput input);
+  /// Cancels the running job and drops the queued one; poll() then reports the cancellation.
+  void cancel();
+  /// Non-blocking: the outcome of the latest finished job that was not superseded, if one finished
+  /// since the last call; starts the queued input when the running job has stopped.
+  std::optional<FlattenOutcome> poll();
+  /// Blocks until no job is running or queued and returns the last outcome (tests, scripted runs).
+  std::optional<FlattenOutcome> wait();
+  /// True while a job runs or waits in the queue.
+  bool busy() const { return running_.valid() || queued_.has_value(); }
+  /// Share of the running job done, 0..1 (0 when idle).
+  double fraction() const { return progress_ ? progress_->fraction.load() : 0.0; }
+
+ private:
+  void launch(FlattenInput input);
+  std::future<FlattenOutcome> running_;
+  std::shared_ptr<Progress> progress_;
+  std::optional<FlattenInput> queued_;
+  bool superseded_ = false;  ///< the running job was cancelled for a queued one: drop its outcome
+};
+
+}  // namespace unfurl::viewer

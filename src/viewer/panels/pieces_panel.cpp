@@ -1,0 +1,114 @@
+#include <imgui.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "panels.h"
+
+namespace unfurl::viewer {
+
+namespace {
+
+float dispersion_at(void* data, int i) {
+  const auto* d = static_cast<const std::vector<double>*>(data);
+  return static_cast<float>((*d)[static_cast<size_t>(i)]);
+}
+
+void piece_details(AppState& state, int k) {
+  const FlattenOutput& r = *state.result;
+  const PieceStats& st = r.stats[static_cast<size_t>(k)];
+  ImGui::Separator();
+  ImGui::Text("piece %d: %s %s, rows i %d..%d, j %d..%d", k, st.curve.c_str(),
+              st.automatic ? "(automatic)" : "(picked)", st.rect.i0, st.rect.i1, st.rect.j0, st.rect.j1);
+  ImGui::Text("Bennis' metric: max %.4g, mean %.4g", st.metric_max, st.metric_mean);
+  const DistortionSummary& d = st.distortion;
+  ImGui::Text("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
+              d.homogeneity_q);
+  ImGui::Text("%d triangles, %d flipped, edge error mean %.3g", d.triangles, d.flipped, d.edge_length_error.mean);
+  ImGui::Text("%d iterations%s, %.2f ms", st.iterations, st.converged ? "" : " (not converged)", st.ms);
+  if (!st.dispersion.empty()) {
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "Dsp %.3g -> %.3g mm2", st.dispersion.front(), st.dispersion.back());
+    ImGui::PlotLines("dispersion", dispersion_at, const_cast<std::vector<double>*>(&st.dispersion),
+                     static_cast<int>(st.dispersion.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 60));
+  }
+  if (k < static_cast<int>(r.pieces.size()))
+    for (const std::string& note : r.pieces[static_cast<size_t>(k)].notes) ImGui::TextWrapped("note: %s", note.c_str());
+  const bool picked = k < static_cast<int>(state.pieces.specs.size()) && !st.automatic;
+  if (picked) {
+    GrowOptions& g = state.pieces.specs[static_cast<size_t>(k)].grow;
+    double t[2] = {g.threshold_left, g.threshold_right};
+    const double lo = 0.0, hi = 0.5;
+    if (ImGui::SliderScalarN("thresholds L/R", ImGuiDataType_Double, t, 2, &lo, &hi, "%.4f")) {
+      g.threshold_left = t[0];
+      g.threshold_right = t[1];
+      request_flatten(state);  // live: the worker cancels the previous run
+    }
+    if (ImGui::Button("re-flatten")) request_flatten(state);
+    ImGui::SameLine();
+    if (ImGui::Button("delete")) {
+      remove_piece(state.pieces, k);
+      state.selected_piece = -1;
+      request_flatten(state);
+    }
+  } else if (ImGui::Button("pin (edit its thresholds)")) {
+    if (pin_piece(state.pieces, r.pieces, k)) {
+      // The pinned curve is flattened among the picked ones, i.e. at index specs.size() - 1.
+      state.selected_piece = static_cast<int>(state.pieces.specs.size()) - 1;
+      request_flatten(state);
+    }
+  }
+}
+
+}  // namespace
+
+void draw_pieces_panel(AppState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(10, io.DisplaySize.y - 10), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Pieces");
+  if (!state.result || state.result->stats.empty()) {
+    ImGui::TextWrapped(state.result && state.result->source->grid
+                           ? "Hover the surface and click an isoparametric: a piece grows around it up to the "
+                             "thresholds. 'automatic placement' covers the rest."
+                           : "Pieces exist for the grid methods (revolution, geodesic, relax) on built-in surfaces.");
+    ImGui::End();
+    return;
+  }
+  const FlattenOutput& r = *state.result;
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+  if (ImGui::BeginTable("pieces", 7, flags, ImVec2(0, 140))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    for (const char* h : {"#", "curve", "C max", "C mean", "h", "r", "ms"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (size_t k = 0; k < r.stats.size(); ++k) {
+      const PieceStats& st = r.stats[k];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      char id[32];
+      std::snprintf(id, sizeof id, "%zu%s", k, st.automatic ? "" : "*");
+      if (ImGui::Selectable(id, state.selected_piece == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
+        state.selected_piece = state.selected_piece == static_cast<int>(k) ? -1 : static_cast<int>(k);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(st.curve.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3g", st.metric_max);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3g", st.metric_mean);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", st.distortion.homogeneity);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", st.distortion.aspect_ratio);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", st.ms);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TextDisabled("* picked; select a row for its figures and thresholds");
+  if (state.selected_piece >= 0 && state.selected_piece < static_cast<int>(r.stats.size()))
+    piece_details(state, state.selected_piece);
+  ImGui::End();
+}
+
+}  // namespace unfurl::viewer

@@ -1,0 +1,86 @@
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "core/surface/builtin_surfaces.h"
+#include "panels.h"
+
+namespace unfurl::viewer {
+
+namespace {
+
+// A new source invalidates the picked curves (their indices refer to the old grid).
+void change_source(AppState& state) {
+  state.pieces.specs.clear();
+  state.selected_piece = -1;
+  request_flatten(state);
+}
+
+}  // namespace
+
+void draw_surface_panel(AppState& state) {
+  ImGui::SetNextWindowPos(ImVec2(10, 44), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Surface");
+  int source = state.use_mesh ? 1 : 0;
+  bool switched = ImGui::RadioButton("built-in", &source, 0);
+  ImGui::SameLine();
+  switched |= ImGui::RadioButton("mesh file", &source, 1);
+  if (switched) {
+    const bool mesh = source == 1;
+    if (mesh != state.use_mesh && (!mesh || !state.mesh_path.empty())) {
+      state.use_mesh = mesh;
+      change_source(state);
+    } else if (mesh) {
+      state.use_mesh = true;  // wait for a path
+    }
+  }
+  if (!state.use_mesh) {
+    const std::vector<std::string>& names = builtin_surface_names();
+    if (ImGui::BeginCombo("surface", state.surface.name.c_str())) {
+      for (const std::string& n : names) {
+        if (ImGui::Selectable(n.c_str(), n == state.surface.name) && n != state.surface.name) {
+          state.surface = SurfaceSpec{n, {}, 0, 0};
+          change_source(state);
+        }
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::TextWrapped("%s", builtin_surface_doc(state.surface.name).c_str());
+    for (const SurfaceParamInfo& p : builtin_surface_params(state.surface.name)) {
+      const auto it = state.surface.params.find(p.name);
+      double v = it != state.surface.params.end() ? it->second : p.default_value;
+      const std::string label = p.unit.empty() ? p.name : p.name + " (" + p.unit + ")";
+      ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &v, 0.01f * std::max(std::abs(p.default_value), 0.1));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.doc.c_str());
+      if (ImGui::IsItemEdited()) state.surface.params[p.name] = v;
+      if (ImGui::IsItemDeactivatedAfterEdit()) change_source(state);
+    }
+    auto [dnu, dnv] = builtin_default_grid(state.surface.name);
+    int grid[2] = {state.surface.nu > 0 ? state.surface.nu : dnu, state.surface.nv > 0 ? state.surface.nv : dnv};
+    ImGui::InputInt2("grid nu x nv", grid);
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      state.surface.nu = std::clamp(grid[0], 2, 20000);
+      state.surface.nv = std::clamp(grid[1], 2, 20000);
+      change_source(state);
+    }
+    if (ImGui::Button("default grid and parameters")) {
+      state.surface = SurfaceSpec{state.surface.name, {}, 0, 0};
+      change_source(state);
+    }
+  } else {
+    std::array<char, 1024> buf{};
+    std::strncpy(buf.data(), state.mesh_path.c_str(), buf.size() - 1);
+    const bool enter = ImGui::InputText("path", buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    state.mesh_path = buf.data();
+    if ((ImGui::Button("load") || enter) && !state.mesh_path.empty()) change_source(state);
+    ImGui::TextDisabled("OBJ, OFF, glTF, GLB; or drop a file on the window");
+  }
+  if (state.result) ImGui::Text("showing: %s", state.result->source->description.c_str());
+  ImGui::End();
+}
+
+}  // namespace unfurl::viewer

@@ -1,0 +1,47 @@
+#pragma once
+/// The viewer's command line, parsed into a plain value (no GL, no ImGui), so that scripted runs
+/// (tests, screenshots) can set up what a user would click.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/flatten/grid_piece.h"
+#include "heat_fields.h"
+#include "render/scene.h"
+
+namespace unfurl::viewer {
+
+struct ViewerOptions {
+  std::string mesh_path;                            ///< positional: a mesh file instead of a built-in surface
+  std::string surface = "cone";                     ///< --surface NAME
+  std::map<std::string, double> params;             ///< --param k=v (repeatable)
+  int nu = 0, nv = 0;                               ///< --grid NUxNV (0: the surface's default)
+  std::string method;                               ///< --method M ("" : geodesic for surfaces, catmull for meshes)
+  std::vector<InitialCurve> picks;                  ///< --pick u=I | v=J (repeatable): picked initial curves, in order
+  bool auto_cover = true;                           ///< --no-auto: only the picked curves
+  std::optional<double> threshold;                  ///< --threshold T: left and right thresholds of every piece
+  render::ViewMode view = render::ViewMode::split;  ///< --view
+  std::optional<std::string> heat;                   ///< --heat FIELD (implies --view heat unless --view is given)
+  std::optional<std::array<double, 2>> click;       ///< --click X,Y: a scripted click at window position (X, Y)
+  std::optional<double> reflatten_threshold;  ///< --reflatten-threshold T: then re-flatten piece 0 with T both sides
+  std::optional<int> reflatten_iterations;  ///< --reflatten-iterations N: then re-flatten with N relaxation iterations
+  int frames = 0;                           ///< --frames N: render N frames after the result is ready, then exit
+  std::string screenshot;                   ///< --screenshot out.png: the last frame
+  std::string export_path;                  ///< --export out.gltf: the result, before exiting
+  int width = 1280, height = 800;           ///< --size WxH (window units)
+  std::string texture;                      ///< --texture plain|checker|stripes|grid or an image file ("" : checker)
+  double square = 0;                        ///< --square MM: texture square size (0: chosen from the surface's size)
+  bool hide_panels = false;                 ///< --hide-panels: no ImGui windows (clean screenshots)
+  bool help = false;                        ///< --help
+};
+
+/// The usage text.
+const char* viewer_usage();
+
+/// Parses argv. Throws InvalidInput with a one-line message naming the flag for an unknown flag, a
+/// missing or malformed value, an unknown surface, method, view or heat field.
+ViewerOptions parse_viewer_options(int argc, const char* const* argv);
+
+}  // namespace unfurl::viewer

@@ -1,0 +1,18 @@
+# Unit tests of the viewer's logic without ImGui or a window (src/viewer, target unfurl_viewer_logic):
+# picking, the piece list, flatten jobs and the worker, heat fields, buffer-update planning, options.
+if(TARGET unfurl_viewer_logic)
+  add_executable(unfurl_viewer_tests
+    app_state_test.cpp
+    buffer_update_test.cpp
+    flatten_job_test.cpp
+    heat_fields_test.cpp
+    piece_list_test.cpp
+    picking_test.cpp
+    viewer_options_test.cpp)
+  target_link_libraries(unfurl_viewer_tests PRIVATE unfurl_viewer_logic GTest::gtest GTest::gtest_main)
+  target_compile_options(unfurl_viewer_tests PRIVATE ${UNFURL_WARNINGS})
+  include(GoogleTest)
+  # Mesa's llvmpipe keeps allocations until exit (see tests/render/CMakeLists.txt).
+  gtest_discover_tests(unfurl_viewer_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer. PROPERTIES LABELS viewer
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+endif()

@@ -1,0 +1,75 @@
+#include "piece_list.h"
+
+#include <gtest/gtest.h>
+
+namespace unfurl::viewer {
+namespace {
+
+using Family = InitialCurve::Family;
+
+TEST(PieceList, AddingACurveTwiceIsRefusedAndRemovalKeepsTheOrder) {
+  PieceList l;
+  EXPECT_EQ(add_piece(l, {Family::U, 3, 0, -1}, {0.01, 0.02}), 0);
+  EXPECT_EQ(add_piece(l, {Family::V, 3, 0, -1}, {0.03, 0.04}), 1);  // same index, other family
+  EXPECT_EQ(add_piece(l, {Family::U, 9, 0, -1}, {}), 2);
+  EXPECT_EQ(add_piece(l, {Family::U, 3, 2, 5}, {}), -1);  // the same isoparametric, another range
+  ASSERT_EQ(l.specs.size(), 3u);
+  EXPECT_TRUE(remove_piece(l, 1));
+  EXPECT_FALSE(remove_piece(l, 2));
+  EXPECT_FALSE(remove_piece(l, -1));
+  ASSERT_EQ(l.specs.size(), 2u);
+  EXPECT_EQ(l.specs[0].curve.index, 3);
+  EXPECT_EQ(l.specs[1].curve.index, 9);
+}
+
+TEST(PieceList, OptionsCarryEachCurveWithItsOwnThresholdsInOrder) {
+  PieceList l;
+  l.auto_cover = false;
+  l.rule = AutoRule::LeastGeodesicCurvature;
+  l.auto_grow = {0.1, 0.2};
+  add_piece(l, {Family::V, 4, 0, -1}, {0.01, 0.02});
+  add_piece(l, {Family::U, 7, 0, -1}, {0.03, 0.04});
+  Progress p;
+  const PiecesOptions o = pieces_options(l, &p);
+  ASSERT_EQ(o.curves.size(), 2u);
+  ASSERT_EQ(o.curve_grow.size(), 2u);
+  EXPECT_EQ(o.curves[0].family, Family::V);
+  EXPECT_EQ(o.curves[1].index, 7);
+  EXPECT_EQ(o.curve_grow[0].threshold_right, 0.02);
+  EXPECT_EQ(o.curve_grow[1].threshold_left, 0.03);
+  EXPECT_FALSE(o.auto_cover);
+  EXPECT_EQ(o.rule, AutoRule::LeastGeodesicCurvature);
+  EXPECT_EQ(o.grow.threshold_right, 0.2);
+  EXPECT_EQ(o.progress, &p);
+}
+
+TEST(PieceList, PinningMakesOnlyAnAutomaticPieceExplicitWithTheAutomaticThresholds) {
+  PieceList l;
+  l.auto_grow = {0.07, 0.08};
+  add_piece(l, {Family::U, 1, 0, -1}, {});
+  std::vector<GridPiece> result(3);
+  result[0].curve = {Family::U, 1, 0, -1};
+  result[1].curve = {Family::V, 5, 0, 12};
+  result[2].curve = {Family::U, 8, 0, -1};
+  EXPECT_FALSE(pin_piece(l, result, 0));  // already explicit
+  EXPECT_FALSE(pin_piece(l, result, 3));
+  EXPECT_TRUE(pin_piece(l, result, 1));
+  ASSERT_EQ(l.specs.size(), 2u);
+  EXPECT_EQ(l.specs[1].curve.family, Family::V);
+  EXPECT_EQ(l.specs[1].curve.to, 12);
+  EXPECT_EQ(l.specs[1].grow.threshold_left, 0.07);
+}
+
+TEST(ParseCurveName, AcceptsUAndVWithAnIndexOnly) {
+  InitialCurve c;
+  ASSERT_TRUE(parse_curve_name("v=12", c));
+  EXPECT_EQ(c.family, Family::V);
+  EXPECT_EQ(c.index, 12);
+  EXPECT_EQ(c.to, -1);
+  ASSERT_TRUE(parse_curve_name("u=0", c));
+  EXPECT_EQ(c.family, Family::U);
+  for (const char* bad : {"", "u=", "w=3", "u=-1", "u=3x", "u3", "U=3"}) EXPECT_FALSE(parse_curve_name(bad, c)) << bad;
+}
+
+}  // namespace
+}  // namespace unfurl::viewer

@@ -1,0 +1,90 @@
+#include "viewer_options.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "core/error.h"
+
+namespace unfurl::viewer {
+namespace {
+
+ViewerOptions parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "unfurl-viewer");
+  return parse_viewer_options(static_cast<int>(args.size()), args.data());
+}
+
+std::string error_of(std::vector<const char*> args) {
+  try {
+    parse(std::move(args));
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ViewerOptions, ScriptedRunFlagsAreParsed) {
+  const ViewerOptions o = parse({"--surface", "torus",
+                                 "--param",   "tube=15",
+                                 "--grid",    "40x20",
+                                 "--method",  "relax",
+                                 "--pick",    "u=3",
+                                 "--pick",    "v=7",
+                                 "--no-auto", "--threshold",
+                                 "0.02",      "--heat",
+                                 "gauss",     "--click",
+                                 "100,200.5", "--frames",
+                                 "4",         "--screenshot",
+                                 "a.png",     "--export",
+                                 "b.gltf",    "--size",
+                                 "640x480",   "--texture",
+                                 "stripes",   "--square",
+                                 "12.5",      "--reflatten-threshold",
+                                 "0.1",       "--reflatten-iterations",
+                                 "7",         "--hide-panels"});
+  EXPECT_EQ(o.surface, "torus");
+  EXPECT_EQ(o.params.at("tube"), 15.0);
+  EXPECT_EQ(o.nu, 40);
+  EXPECT_EQ(o.nv, 20);
+  EXPECT_EQ(o.method, "relax");
+  ASSERT_EQ(o.picks.size(), 2u);
+  EXPECT_EQ(o.picks[1].family, InitialCurve::Family::V);
+  EXPECT_FALSE(o.auto_cover);
+  EXPECT_EQ(*o.threshold, 0.02);
+  EXPECT_EQ(o.view, render::ViewMode::heat);  // --heat implies the heat view
+  EXPECT_EQ(*o.heat, "gauss");
+  EXPECT_EQ((*o.click)[1], 200.5);
+  EXPECT_EQ(o.frames, 4);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_TRUE(o.hide_panels);
+  EXPECT_EQ(o.texture, "stripes");
+  EXPECT_EQ(o.square, 12.5);
+  EXPECT_EQ(*o.reflatten_threshold, 0.1);
+  EXPECT_EQ(*o.reflatten_iterations, 7);
+  EXPECT_EQ(parse({"mesh.obj", "--view", "pattern"}).mesh_path, "mesh.obj");
+}
+
+TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
+  for (const auto& args : std::vector<std::vector<const char*>>{{"--bogus"},
+                                                                {"--surface", "teapot"},
+                                                                {"--method", "magic"},
+                                                                {"--grid", "10"},
+                                                                {"--grid", "1x10"},
+                                                                {"--frames", "many"},
+                                                                {"--pick", "w=3"},
+                                                                {"--view", "sideways"},
+                                                                {"--heat", "cold"},
+                                                                {"--threshold", "-1"},
+                                                                {"--click", "3"},
+                                                                {"--screenshot"},
+                                                                {"a.obj", "b.obj"}}) {
+    const std::string e = error_of(args);
+    EXPECT_FALSE(e.empty()) << args[0];
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of({"--surface", "teapot"}).find("teapot"), std::string::npos);
+  EXPECT_NE(error_of({"--bogus"}).find("--bogus"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace unfurl::viewer
