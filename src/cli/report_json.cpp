@@ -59,6 +59,7 @@ nlohmann::json piece_details_json(const Flattening& f) {
       j["grid_rect"] = {{"i", {p.i0, p.i1}}, {"j", {p.j0, p.j1}}};
       j["curve_metric"] = curve_metric_json(p);
       if (!p.dispersion.empty()) j["dispersion_mm2"] = p.dispersion;
+      if (!p.curve_dispersion.empty()) j["curve_dispersion_mm2"] = p.curve_dispersion;
       j["iterations"] = p.iterations;
       j["converged"] = p.converged;
     }

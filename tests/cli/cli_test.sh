@@ -123,7 +123,7 @@ expect 2 "needs Catmull" render "$TMP/flat.obj" --view split --size 64x64 --out 
 # Per-piece figures in the report, field export, and analyze
 expect 0 - flatten hemisphere --method relax --grid 17x17 --threshold 0.02 --out "$TMP/hr.obj" --report "$TMP/hr.json" \
   --face-fields "$TMP/hr.faces.csv" --vertex-fields "$TMP/hr.vertices.csv"
-for key in '"piece_details"' '"initial_curve"' '"curve_metric"' '"C(C_i.)"' '"per_curve"' '"dispersion_mm2"'; do
+for key in '"piece_details"' '"initial_curve"' '"curve_metric"' '"C(C_i.)"' '"per_curve"' '"dispersion_mm2"' '"curve_dispersion_mm2"'; do
   grep -q "$key" "$TMP/hr.json" || { echo "FAIL: report lacks $key"; fails=$((fails + 1)); }
 done
 head -1 "$TMP/hr.faces.csv" | grep -q '^face,conformal,area,isometric,dp,dq,' || { echo "FAIL: face fields header"; fails=$((fails + 1)); }

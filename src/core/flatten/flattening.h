@@ -21,6 +21,7 @@ struct PieceFigures {
   std::string metric;                 ///< "Cr" or "C(C_i.)"
   std::vector<double> curve_metric;   ///< one per curve of the initial curve's family, in index order
   std::vector<double> dispersion;     ///< Dsp of iterates 0..iterations, mm^2 (relax only)
+  std::vector<double> curve_dispersion;  ///< final Dsp along each curve, as curve_metric (relax only)
   int iterations = 0;
   bool converged = true;
   int triangles = 0;                  ///< triangles of the piece in Flattening::mesh

@@ -67,6 +67,8 @@ struct GridPiece {
   /// relax only: mean dispersion Dsp (section 4.2 of 000_90d0bafb10e25640.txt, mm^2) of each
   /// iterate 0..iterations (entry 0 is the development before relaxation); empty for other methods.
   std::vector<double> dispersion;
+  /// relax only: Dsp of the final iterate averaged along each curve C_i. of rect (i0..i1), mm^2.
+  std::vector<double> curve_dispersion;
   bool converged = true;
   std::vector<std::string> notes;
 

@@ -258,6 +258,7 @@ Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece
     fig.metric = method == "relax" ? "C(C_i.)" : "Cr";
     fig.curve_metric = p.curve_metric;
     fig.dispersion = p.dispersion;
+    fig.curve_dispersion = p.curve_dispersion;
     fig.iterations = p.iterations;
     fig.converged = p.converged;
     fig.triangles = static_cast<int>(f - first_face);

@@ -281,6 +281,34 @@ double mean_dispersion(const SampledGrid& g, const GridPiece& piece) {
   return centroid_sweep(s, piece.P, Q, 1.0);
 }
 
+Eigen::VectorXd point_dispersion(const SampledGrid& g, const GridPiece& piece) {
+  check_piece(g, piece);
+  const CentroidStencil s = centroid_stencil(g, piece.rect);
+  const int n = s.ni * s.nj;
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
+  if (n == 0) return out;
+  CentroidScratch scratch;
+  prepare_scratch(s, scratch);
+  all_directions(s, piece.P.data(), scratch.dir.data());
+  for (int p = 0; p < n; ++p) {
+    double cx, cy, d;
+    if (point_cluster(s, piece.P.data(), scratch.dir.data(), p, cx, cy, d)) out[p] = d;
+  }
+  return out;
+}
+
+std::vector<double> curve_dispersion(const SampledGrid& g, const GridPiece& piece) {
+  const Eigen::VectorXd d = point_dispersion(g, piece);
+  const IndexRect& r = piece.rect;
+  std::vector<double> out(static_cast<size_t>(r.ni()), 0.0);
+  for (int i = r.i0; i <= r.i1; ++i) {
+    double sum = 0;
+    for (int j = r.j0; j <= r.j1; ++j) sum += d[piece.local(i, j)];
+    out[static_cast<size_t>(i - r.i0)] = sum / r.nj();
+  }
+  return out;
+}
+
 double piece_edge_error(const SampledGrid& g, const GridPiece& piece) {
   check_piece(g, piece);
   return piece_edge_error(piece_edges(g, piece.rect), piece.P);
@@ -512,6 +540,7 @@ GridPiece develop_relax(const SampledGrid& g, const InitialCurve& c, const QuadM
                         const RelaxOptions& opts) {
   RelaxResult r = relax_piece(g, develop_centroid(g, c, mask, grow), opts);
   r.piece.dispersion = std::move(r.dispersion);
+  r.piece.curve_dispersion = curve_dispersion(g, r.piece);
   return std::move(r.piece);
 }
 

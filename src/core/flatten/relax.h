@@ -111,6 +111,15 @@ GridPiece develop_relax(const SampledGrid& g, const InitialCurve& c, const QuadM
 /// candidate count 0 but are counted in N. mm^2.
 double mean_dispersion(const SampledGrid& g, const GridPiece& piece);
 
+/// Dsp(P_ij) of section 4.2 at every point of the piece (local rows, as piece.P), mm^2: the mean
+/// squared distance of M_ij's candidates to their centroid; 0 where the point has no candidate. Its
+/// mean is mean_dispersion.
+Eigen::VectorXd point_dispersion(const SampledGrid& g, const GridPiece& piece);
+
+/// Per curve C_i. of the piece (i0..i1), the mean of point_dispersion along it, mm^2: where in the
+/// piece the relaxation left its angle constraints most in conflict.
+std::vector<double> curve_dispersion(const SampledGrid& g, const GridPiece& piece);
+
 /// Mean relative edge-length error |d(P_a, P_b) - d(M_a, M_b)| / d(M_a, M_b) over the sides of the
 /// triangles of piece_mesh, interior edges counted from both sides: the edge_length_error.mean of
 /// summarize_distortion(piece_mesh(g, piece)) while no flat triangle degenerates. A one-row piece

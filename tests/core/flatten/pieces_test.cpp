@@ -182,10 +182,12 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
       if (std::string(method) == "relax") {
         EXPECT_EQ(p.metric, "C(C_i.)");
         EXPECT_EQ(p.dispersion.size(), static_cast<size_t>(p.iterations) + 1);
+        EXPECT_EQ(p.curve_dispersion.size(), p.curve_metric.size());
         EXPECT_GT(p.dispersion.front(), 0);
       } else {
         EXPECT_EQ(p.metric, "Cr");
         EXPECT_TRUE(p.dispersion.empty());
+        EXPECT_TRUE(p.curve_dispersion.empty());
       }
     }
     EXPECT_EQ(triangles, f.mesh.num_faces()) << method;
