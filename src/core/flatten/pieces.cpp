@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/flatten/piece_growth.h"
+#include "core/geometry/polyline_curvature.h"
 
 namespace unfurl {
 
@@ -62,22 +63,16 @@ bool same_point(const SampledGrid& g, int a, int b, double tol) { return (g.M.ro
 }  // namespace
 
 double mean_geodesic_curvature(const SampledGrid& g, int i, int j0, int j1) {
-  double sum = 0;
-  int count = 0;
-  for (int j = j0 + 1; j < j1; ++j) {
-    const Eigen::Vector3d a = g.M.row(g.index(i, j - 1)), b = g.M.row(g.index(i, j)), c = g.M.row(g.index(i, j + 1));
-    const Eigen::Vector3d n = g.N.row(g.index(i, j));
-    Eigen::Vector3d t1 = b - a, t2 = c - b;
-    const double l = 0.5 * (t1.norm() + t2.norm());
-    t1 -= t1.dot(n) * n;
-    t2 -= t2.dot(n) * n;
-    if (!(t1.norm() > 0) || !(t2.norm() > 0) || !(l > 0)) continue;
-    const double angle = std::atan2(t1.cross(t2).dot(n), t1.dot(t2));
-    sum += std::abs(angle) / l;
-    ++count;
+  const int n = j1 - j0 + 1;
+  if (n < 3) return INFINITY;
+  MatrixX3d P(n, 3), N(n, 3);
+  for (int j = j0; j <= j1; ++j) {
+    P.row(j - j0) = g.M.row(g.index(i, j));
+    N.row(j - j0) = g.N.row(g.index(i, j));
   }
+  const PolylineCurvature c = polyline_geodesic_curvature(P, N, false);
   // A curve collapsed to a point (a pole row) has no direction to develop along.
-  return count > 0 ? sum / count : INFINITY;
+  return c.kg.array().isFinite().any() ? c.mean_abs_kg : INFINITY;
 }
 
 std::optional<InitialCurve> choose_initial_curve(const SampledGrid& g, const QuadMask& mask, const DevelopFn& develop,
