@@ -341,31 +341,32 @@ TriMesh piece_mesh(const SampledGrid& g, const GridPiece& piece) {
 
 GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& curve, const QuadMask& mask,
                            const GrowOptions& grow) {
-  if (curve.family != InitialCurve::Family::U)
-    throw InvalidInput(error_message("develop_relax", "expects a u-family curve (transpose the grid for v curves)"));
-  if (!(grow.threshold_left >= 0) || !(grow.threshold_right >= 0))
-    throw InvalidInput(error_message("threshold", "must be a non-negative number"));
-  const InitialCurve c = resolve_curve(g, curve);
-  const int i0 = c.index, j1 = c.from, j2 = c.to, nj = j2 - j1 + 1;
   const double tol = coincidence_tolerance(g);
-  MatrixX2d P = MatrixX2d::Zero(g.M.rows(), 2);
-  develop_curve_geodesic(g, i0, j1, j2, P);
-
-  // The current curve C_cur. is scanned from j_c to j2, then from j_c to j1; while M_cur,jcur is being
-  // processed, only the points of the curve between j_c and jcur count as processed, so both halves
-  // are treated alike (a symmetric surface gives a symmetric development).
-  int lo = i0, hi = i0, cur = -1, jcur = 0;
-  const int jc = (j1 + j2) / 2;
+  // The processed curves are lo..hi (grow_piece grows the left side fully, then the right, so a
+  // call for curve i on side dir tells where the processed range ends). The current curve C_cur. is
+  // scanned from j_c to j2, then from j_c to j1; while M_cur,jcur is being processed, only the
+  // points of the curve between j_c and jcur count as processed, so both halves are treated alike
+  // (a symmetric surface gives a symmetric development).
+  int i_init = 0, lo = 0, hi = -1, cur = -1, jcur = 0, j1 = 0, j2 = -1, jc = 0;
+  std::vector<int> order;
   auto avail = [&](int i, int j) {
     if (j < j1 || j > j2 || i < 0 || i >= g.nu) return false;
     if (i >= lo && i <= hi) return true;
     return i == cur && (jcur >= jc ? (j >= jc && j < jcur) : (j <= jc && j > jcur));
   };
-  std::vector<int> order;
-  order.reserve(static_cast<size_t>(nj));
-  for (int j = jc; j <= j2; ++j) order.push_back(j);
-  for (int j = jc - 1; j >= j1; --j) order.push_back(j);
-  auto develop_curve = [&](int i, int dir) {
+  GrowthSteps steps;
+  steps.initial = [&](int i0, int from, int to, MatrixX2d& P) {
+    i_init = lo = hi = i0;
+    j1 = from;
+    j2 = to;
+    jc = (j1 + j2) / 2;
+    order.clear();
+    for (int j = jc; j <= j2; ++j) order.push_back(j);
+    for (int j = jc - 1; j >= j1; --j) order.push_back(j);
+    develop_curve_geodesic(g, i0, j1, j2, P);
+  };
+  steps.next = [&](int i, int dir, int, int, int, MatrixX2d& P) {
+    (dir < 0 ? lo : hi) = i - dir;
     cur = i;
     for (int j : order) {
       jcur = j;
@@ -398,50 +399,8 @@ GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& curve, cons
     }
     cur = -1;
   };
-
-  GridPiece piece;
-  piece.curve = c;
-  std::vector<double> left, right;
-  auto try_side = [&](int dir, double threshold, std::vector<double>& metrics, bool force) {
-    const int i = dir < 0 ? lo - 1 : hi + 1;
-    const int strip = dir < 0 ? lo : hi + 1;
-    if (i < 0 || i >= g.nu || !mask.strip_free(strip, j1, j2)) return false;
-    develop_curve(i, dir);
-    const double m = metric_c(g, P, i, i0, j1, j2, tol);
-    if (!std::isfinite(m) || (!force && m > threshold)) return false;
-    metrics.push_back(m);
-    (dir < 0 ? lo : hi) = i;
-    return true;
-  };
-  while (try_side(-1, grow.threshold_left, left, false)) {
-  }
-  while (try_side(+1, grow.threshold_right, right, false)) {
-  }
-  if (lo == hi) {
-    double ml = INFINITY, mr = INFINITY;
-    if (i0 - 1 >= 0 && mask.strip_free(i0, j1, j2)) {
-      develop_curve(i0 - 1, -1);
-      ml = metric_c(g, P, i0 - 1, i0, j1, j2, tol);
-    }
-    if (i0 + 1 < g.nu && mask.strip_free(i0 + 1, j1, j2)) {
-      develop_curve(i0 + 1, +1);
-      mr = metric_c(g, P, i0 + 1, i0, j1, j2, tol);
-    }
-    if (std::isfinite(ml) || std::isfinite(mr)) {
-      const bool go_left = ml <= mr;
-      try_side(go_left ? -1 : +1, 0, go_left ? left : right, true);
-      std::ostringstream os;
-      os << "minimum strip kept although its metric " << (go_left ? ml : mr) << " exceeds the threshold";
-      piece.notes.push_back(os.str());
-    }
-  }
-  piece.rect = {lo, hi, j1, j2};
-  piece.P.resize(static_cast<Eigen::Index>(piece.rect.ni()) * nj, 2);
-  for (int i = lo; i <= hi; ++i)
-    for (int j = j1; j <= j2; ++j) piece.P.row(piece.local(i, j)) = P.row(g.index(i, j));
-  piece.curve_metric.assign(static_cast<size_t>(piece.rect.ni()), 0.0);
-  for (size_t k = 0; k < left.size(); ++k) piece.curve_metric[static_cast<size_t>(i0 - 1 - static_cast<int>(k) - lo)] = left[k];
-  for (size_t k = 0; k < right.size(); ++k) piece.curve_metric[static_cast<size_t>(i0 + 1 + static_cast<int>(k) - lo)] = right[k];
+  steps.metric = [&](int i, int, int, const MatrixX2d& P) { return metric_c(g, P, i, i_init, j1, j2, tol); };
+  GridPiece piece = grow_piece(g, curve, mask, grow, steps);
   piece.iterations = 0;
   piece.converged = true;
   return piece;
