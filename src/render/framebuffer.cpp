@@ -89,10 +89,14 @@ void Framebuffer::resolve_to(const RenderTarget& destination) const {
                                                                     ", framebuffer " + std::to_string(width_) + "x" +
                                                                     std::to_string(height_)));
   }
+  const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+  glDisable(GL_SCISSOR_TEST);  // the blit is scissored too
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination.framebuffer);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const int x = destination.x, y = destination.y;
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
 }  // namespace unfurl::render

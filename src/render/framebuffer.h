@@ -27,8 +27,10 @@ class Framebuffer {
   int samples() const { return samples_; }
   RenderTarget target() const { return RenderTarget{fbo_, width_, height_}; }
 
-  /// Copies (and for a multisampled buffer resolves) the colour buffer into `destination`, which
-  /// must have the same size. Leaves `destination` bound as GL_DRAW_FRAMEBUFFER.
+  /// Copies (and for a multisampled buffer resolves) the colour buffer into the region of
+  /// `destination` (its x, y, width, height), which must have this framebuffer's size; throws
+  /// InvalidInput otherwise. The scissor test is off during the copy and restored afterwards.
+  /// Leaves `destination` bound as GL_DRAW_FRAMEBUFFER.
   void resolve_to(const RenderTarget& destination) const;
 
  private:

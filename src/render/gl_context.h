@@ -11,12 +11,16 @@
 
 namespace unfurl::render {
 
-/// A framebuffer region to draw into: the framebuffer object (0 = the context's default framebuffer)
-/// and its size in pixels. render_scene covers the whole of it.
+/// A framebuffer region to draw into: the framebuffer object (0 = the context's default framebuffer),
+/// the region's size in pixels and its bottom-left corner (x, y) in the framebuffer (GL's convention,
+/// y up; default 0, 0). render_scene covers exactly the region and leaves the rest of the framebuffer
+/// as it was; the region must lie inside the framebuffer.
 struct RenderTarget {
   GLuint framebuffer = 0;
   int width = 0;
   int height = 0;
+  int x = 0;
+  int y = 0;
 };
 
 /// Strings that identify the OpenGL implementation (used to key golden images to a renderer).

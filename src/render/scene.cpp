@@ -239,10 +239,21 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       break;
   }
 
+  if (target.x < 0 || target.y < 0) {
+    throw InvalidInput(error_message(
+        "render_scene", "target origin " + std::to_string(target.x) + "," + std::to_string(target.y) + " is negative"));
+  }
+
+  // The multisampled framebuffer has the region's size and is drawn at its origin, then resolved into
+  // the region; without it, everything is drawn straight into the region of the target.
   Framebuffer* msaa = renderer.msaa_framebuffer(target.width, target.height);
+  const int ox = msaa ? 0 : target.x;
+  const int oy = msaa ? 0 : target.y;
+  const Viewport full{ox, oy, target.width, target.height};
   glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa->id() : target.framebuffer);
-  glViewport(0, 0, target.width, target.height);
-  glDisable(GL_SCISSOR_TEST);
+  glViewport(full.x, full.y, full.width, full.height);
+  glEnable(GL_SCISSOR_TEST);  // clear (and draw) only the region
+  glScissor(full.x, full.y, full.width, full.height);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
@@ -252,7 +263,6 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  const Viewport full{0, 0, target.width, target.height};
   const Eigen::Vector3f ink = ink_for(scene.background);
   const Eigen::Vector4f ink4(ink.x(), ink.y(), ink.z(), 1.0f);
   HudBatch hud;
@@ -271,11 +281,11 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       break;
     case ViewMode::split: {
       const int left_w = target.width / 2;
-      const Viewport left{0, 0, left_w, target.height};
-      const Viewport right{left_w, 0, target.width - left_w, target.height};
+      const Viewport left{full.x, full.y, left_w, target.height};
+      const Viewport right{full.x + left_w, full.y, target.width - left_w, target.height};
       draw_3d(renderer, scene, *scene.catmull, left, false, scene.catmull_square);
       draw_3d(renderer, scene, *scene.flat, right, false, scene.texture.square);
-      glViewport(0, 0, target.width, target.height);
+      glViewport(full.x, full.y, full.width, full.height);
       hud.rect(static_cast<float>(left_w - text_scale), 0.0f, static_cast<float>(text_scale),
                static_cast<float>(target.height), ink4);
       if (scene.labels) {
@@ -307,8 +317,10 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
     }
   }
 
-  glViewport(0, 0, target.width, target.height);
+  // HUD quads are in pixels of the region (top-left origin), mapped through its viewport.
+  glViewport(full.x, full.y, full.width, full.height);
   renderer.hud().draw(hud, renderer.colormap(scene.heat.colormap), target.width, target.height);
+  glDisable(GL_SCISSOR_TEST);
 
   if (msaa) msaa->resolve_to(target);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);

@@ -93,11 +93,14 @@ struct Scene {
 /// lacks the field or a fixed range has min >= max.
 ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
 
-/// Draws `scene` into `target` (framebuffer and size) of the current context: clears it to the
-/// background, draws the view (through the renderer's multisampled framebuffer, resolved into the
-/// target, when multisampling is on), then the heads-up display. Leaves `target` bound.
-/// Throws InvalidInput if the view's mesh is missing, it has no field for a heat map, or an image
-/// texture is asked for without an image; GlError on a GL failure.
+/// Draws `scene` into the region of `target` (framebuffer, size, bottom-left origin x, y) of the
+/// current context: clears the region (only it) to the background, draws the view into viewports
+/// inside it (through the renderer's multisampled framebuffer of the region's size, resolved into the
+/// region, when multisampling is on), then the heads-up display laid out in the region. Pixels
+/// outside the region are left unchanged. Leaves `target` bound and the scissor test off.
+/// Throws InvalidInput if the region is empty or has a negative origin, the view's mesh is missing,
+/// it has no field for a heat map, or an image texture is asked for without an image; GlError on a
+/// GL failure (a region reaching outside the framebuffer is clipped by GL, not detected).
 void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& target);
 
 /// Renders `scene` into the default framebuffer of `context` (made current) and reads it back.

@@ -14,6 +14,7 @@ add_library(unfurl_viewer_logic STATIC
   flatten_job.cpp
   flatten_worker.cpp
   heat_fields.cpp
+  layout.cpp
   piece_list.cpp
   picking.cpp
   planar_projection.cpp
@@ -29,6 +30,7 @@ add_executable(unfurl-viewer
   main.cpp
   panels/method_panel.cpp
   panels/pieces_panel.cpp
+  panels/sidebar.cpp
   panels/stats_panel.cpp
   panels/surface_panel.cpp
   panels/texture_panel.cpp

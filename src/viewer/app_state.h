@@ -9,6 +9,7 @@
 
 #include "flatten_worker.h"
 #include "heat_fields.h"
+#include "layout.h"
 #include "render/line_buffers.h"
 #include "render/mesh_buffers.h"
 #include "render/scene.h"
@@ -23,6 +24,7 @@ struct MouseState {
   double last_y = 0.0;
   double press_x = 0.0, press_y = 0.0;  ///< where the left button went down (a click moves < 4 px)
   bool left_was_down = false;
+  bool right_was_down = false;  ///< right or middle button, last frame
   double pending_scroll = 0.0;  ///< wheel steps since the last frame (from the scroll callback)
 };
 
@@ -66,7 +68,7 @@ struct AppState {
   // The scene.
   render::Scene scene;
   std::string heat_field = "area";  ///< a name of scalar_fields()
-  bool heat_dirty = true;  ///< flat_gpu's scalar field must be recomputed
+  bool heat_dirty = true;           ///< flat_gpu's scalar field must be recomputed
   bool show_seams = true;
   double fixed_square = 0;  ///< texture square in mm kept on new results (0: chosen from the surface's size)
   std::optional<render::ImageTexture> image;
@@ -78,6 +80,7 @@ struct AppState {
   bool screenshot_requested = false;
 
   // Interaction and bookkeeping.
+  ViewerLayout layout;  ///< sidebar and scene rectangles of this frame (main sets it before input)
   MouseState mouse;
   FrameStats stats;
   std::string gl_renderer;

@@ -30,18 +30,20 @@ void install_input_callbacks(GLFWwindow* window, AppState& state) {
   glfwSetDropCallback(window, on_drop);
 }
 
-std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, int win_w, int win_h) {
+std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, const WindowRect& scene) {
   if (!state.result || !state.result->source->grid) return std::nullopt;
   const render::ViewMode mode = state.scene.mode;
-  if (mode == render::ViewMode::pattern || win_w <= 0 || win_h <= 0) return std::nullopt;
-  double vx = x, vw = win_w;
+  if (mode == render::ViewMode::pattern || scene.width <= 0 || scene.height <= 0 || !scene.contains(x, y))
+    return std::nullopt;
+  double vx = x - scene.x, vw = scene.width;
+  const double vy = y - scene.y;
   if (mode == render::ViewMode::split) {
-    const double half = std::floor(win_w / 2.0);
-    vw = x < half ? half : win_w - half;
-    if (x >= half) vx = x - half;
+    const double half = std::floor(scene.width / 2.0);
+    vw = vx < half ? half : scene.width - half;
+    if (vx >= half) vx -= half;
   }
   const SampledGrid& g = *state.result->source->grid;
-  const std::optional<GridHit> hit = pick_grid(g, camera_ray(state.scene.camera, vx, y, vw, win_h));
+  const std::optional<GridHit> hit = pick_grid(g, camera_ray(state.scene.camera, vx, vy, vw, scene.height));
   if (!hit) return std::nullopt;
   return nearest_isoparametric(*hit, g);
 }
@@ -51,8 +53,8 @@ void handle_input(AppState& state, GLFWwindow* window) {
   MouseState& m = state.mouse;
   double x = 0.0, y = 0.0;
   glfwGetCursorPos(window, &x, &y);
-  int win_w = 1, win_h = 1;
-  glfwGetWindowSize(window, &win_w, &win_h);
+  const WindowRect& scene = state.layout.scene;
+  const bool over_scene = scene.contains(x, y) && !io.WantCaptureMouse;
   const double dx = x - m.last_x, dy = y - m.last_y;
   m.last_x = x;
   m.last_y = y;
@@ -60,7 +62,7 @@ void handle_input(AppState& state, GLFWwindow* window) {
   const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
                      glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-  // A drag belongs to the scene only if it started outside ImGui's windows.
+  // A drag belongs to the scene only if it started over the scene (not the sidebar or a popup).
   const bool pressed = left && !m.left_was_down;
   const bool released = !left && m.left_was_down;
   m.left_was_down = left;
@@ -71,21 +73,23 @@ void handle_input(AppState& state, GLFWwindow* window) {
   const bool click = released && m.rotating && std::hypot(x - m.press_x, y - m.press_y) < 4.0;
   if (!left) m.rotating = false;
   if (!right) m.panning = false;
-  if (!io.WantCaptureMouse) {
+  const bool right_pressed = right && !m.right_was_down;
+  m.right_was_down = right;
+  if (over_scene) {
     if (pressed) m.rotating = true;
-    if (right && !m.panning) m.panning = true;
+    if (right_pressed) m.panning = true;
   }
   const bool pattern = state.scene.mode == render::ViewMode::pattern;
   if ((m.rotating && pattern) || m.panning) {
     if (pattern) {
-      state.scene.pattern_camera.pan(dx, dy, win_h);
+      state.scene.pattern_camera.pan(dx, dy, scene.height);
     } else {
-      state.scene.camera.pan(dx, dy, win_h);
+      state.scene.camera.pan(dx, dy, scene.height);
     }
   } else if (m.rotating) {
     state.scene.camera.orbit(-dx * 0.008, dy * 0.008);
   }
-  if (m.pending_scroll != 0.0 && !io.WantCaptureMouse) {
+  if (m.pending_scroll != 0.0 && over_scene) {
     const double factor = std::pow(0.9, m.pending_scroll);
     if (pattern) {
       state.scene.pattern_camera.zoom(factor);
@@ -97,17 +101,17 @@ void handle_input(AppState& state, GLFWwindow* window) {
   // Hover: recomputed when the cursor, the camera or the result changed (hover.x = -1 forces it).
   const bool scrolled = m.pending_scroll != 0.0;
   m.pending_scroll = 0.0;
-  if (io.WantCaptureMouse || m.panning) {
+  if (!over_scene || m.panning) {
     state.hover.curve.reset();
     state.hover.x = -1.0;
   } else if (x != state.hover.x || y != state.hover.y || dx != 0.0 || dy != 0.0 || scrolled) {
-    state.hover.curve = curve_under(state, x, y, win_w, win_h);
+    state.hover.curve = curve_under(state, x, y, scene);
     state.hover.x = x;
     state.hover.y = y;
   }
-  if (click && !io.WantCaptureMouse && state.hover.curve) pick_curve(state, *state.hover.curve);
+  if (click && over_scene && state.hover.curve) pick_curve(state, *state.hover.curve);
   if (!io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS) {
-    reset_cameras(state, static_cast<double>(win_w) / std::max(win_h, 1));
+    reset_cameras(state, static_cast<double>(state.layout.target.width) / std::max(state.layout.target.height, 1));
   }
 }
 

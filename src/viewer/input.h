@@ -2,7 +2,8 @@
 /// Mouse interaction: left drag orbits (pans in the pattern view), right or middle drag pans, the wheel
 /// zooms; R frames the meshes again. Hovering a built-in surface highlights the isoparametric under
 /// the cursor; a left click (press and release within 4 px) picks it as a new piece. Files dropped
-/// on the window are loaded. Ignored while ImGui wants the mouse or keyboard.
+/// on the window are loaded. Ignored while ImGui wants the mouse or keyboard, or the cursor is outside
+/// the scene region (over the sidebar).
 #include "app_state.h"
 
 struct GLFWwindow;
@@ -13,12 +14,14 @@ namespace unfurl::viewer {
 /// window's user pointer.
 void install_input_callbacks(GLFWwindow* window, AppState& state);
 
-/// The isoparametric under window position (x, y) (window units, top-left origin) of a window
-/// win_w x win_h showing state's scene, or nullopt (pattern view, a mesh file, or a miss).
-std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, int win_w, int win_h);
+/// The isoparametric under window position (x, y) (window units, top-left origin) when the scene
+/// occupies `scene` (window units) of the window, or nullopt (outside the scene, pattern view, a mesh
+/// file, or a miss).
+std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, const WindowRect& scene);
 
 /// Applies this frame's mouse motion, buttons and wheel to the cameras, updates the hovered curve
-/// and picks it on a click.
+/// and picks it on a click. Only what happens over the scene (state.layout.scene) counts: a drag
+/// or wheel that starts over the sidebar moves nothing; pans and the R key use the scene's size.
 void handle_input(AppState& state, GLFWwindow* window);
 
 }  // namespace unfurl::viewer

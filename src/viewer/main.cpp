@@ -19,6 +19,7 @@
 #include "glfw_context.h"
 #include "input.h"
 #include "keep_libraries_loaded.h"
+#include "layout.h"
 #include "panels/panels.h"
 #include "render/renderer.h"
 #include "render/scene.h"
@@ -60,12 +61,17 @@ void apply_texture_option(viewer::AppState& state, const viewer::ViewerOptions& 
   state.scene.texture.kind = TextureKind::image;
 }
 
+// The monitor's content scale (1 on an ordinary screen, e.g. 2 on a high-DPI one).
+float content_scale(GLFWwindow* window) {
+  float xs = 1.0f, ys = 1.0f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  return std::max({xs, ys, 1.0f});
+}
+
 // High-DPI: ImGui sizes and fonts follow the monitor's content scale (the framebuffer may also be
 // larger than the window; rendering uses the framebuffer size, input the window size).
 void scale_ui(GLFWwindow* window) {
-  float xs = 1.0f, ys = 1.0f;
-  glfwGetWindowContentScale(window, &xs, &ys);
-  const float s = std::max(xs, ys);
+  const float s = content_scale(window);
   if (s > 1.0f) {
     ImGui::GetStyle().ScaleAllSizes(s);
     ImGui::GetIO().FontGlobalScale = s;
@@ -113,8 +119,10 @@ int run(const viewer::ViewerOptions& opt) {
       const int w = context.width(), h = context.height();
       int win_w = 1, win_h = 1;
       glfwGetWindowSize(context.window(), &win_w, &win_h);
-      if (viewer::apply_worker_result(state, static_cast<double>(w) / std::max(h, 1)) && scripted &&
-          state.status == "failed") {
+      state.layout = viewer::viewer_layout(win_w, win_h, w, h, content_scale(context.window()), !opt.hide_panels);
+      const render::RenderTarget& target = state.layout.target;
+      if (viewer::apply_worker_result(state, static_cast<double>(target.width) / std::max(target.height, 1)) &&
+          scripted && state.status == "failed") {
         std::fprintf(stderr, "unfurl-viewer: %s\n", state.error.c_str());
         exit_code = 1;
         break;
@@ -122,7 +130,7 @@ int run(const viewer::ViewerOptions& opt) {
       if (click_pending && state.result && !state.worker.busy()) {
         click_pending = false;
         const std::optional<InitialCurve> c =
-            viewer::curve_under(state, (*opt.click)[0], (*opt.click)[1], win_w, win_h);
+            viewer::curve_under(state, (*opt.click)[0], (*opt.click)[1], state.layout.scene);
         if (!c) {
           std::fprintf(stderr, "unfurl-viewer: --click %g,%g: no isoparametric under that point\n", (*opt.click)[0],
                        (*opt.click)[1]);
@@ -147,28 +155,31 @@ int run(const viewer::ViewerOptions& opt) {
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       viewer::handle_input(state, context.window());
-      if (!opt.hide_panels) {
-        viewer::draw_surface_panel(state);
-        viewer::draw_method_panel(state);
-        viewer::draw_pieces_panel(state);
-        viewer::draw_view_panel(state);
-        viewer::draw_texture_panel(state);
-        viewer::draw_stats_panel(state);
-      }
+      if (!opt.hide_panels) viewer::draw_sidebar(state);
       ImGui::Render();
 
       if (w > 0 && h > 0) {
-        try {
-          viewer::prepare_scene(state);
-          if (!state.scene.flat) throw InvalidInput("nothing loaded yet");
-          render::render_scene(renderer, state.scene, render::RenderTarget{0, w, h});
-        } catch (const std::exception& e) {
-          if (state.result) state.error = e.what();  // shown in the stats panel; keep running
-          glBindFramebuffer(GL_FRAMEBUFFER, 0);
-          glViewport(0, 0, w, h);
-          glClearColor(0.8f, 0.8f, 0.8f, 1.0f);
-          glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // The whole window first (under the sidebar), then the scene in its region.
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glDisable(GL_SCISSOR_TEST);
+        glViewport(0, 0, w, h);
+        glClearColor(0.8f, 0.8f, 0.8f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (target.width > 0 && target.height > 0) {
+          try {
+            viewer::prepare_scene(state);
+            if (!state.scene.flat) throw InvalidInput("nothing loaded yet");
+            render::render_scene(renderer, state.scene, target);
+          } catch (const std::exception& e) {
+            if (state.result) state.error = e.what();  // shown in the stats panel; keep running
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glDisable(GL_SCISSOR_TEST);
+            glViewport(0, 0, w, h);
+            glClearColor(0.8f, 0.8f, 0.8f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+          }
         }
+        glViewport(0, 0, w, h);
       }
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -189,6 +200,9 @@ int run(const viewer::ViewerOptions& opt) {
         try {
           render::write_png(context.read_pixels(), opt.screenshot);
           std::printf("wrote %s (%dx%d)\n", opt.screenshot.c_str(), w, h);
+          // The scene's rectangle in the screenshot (top-left origin), for the tests' checks.
+          std::printf("scene region %d,%d %dx%d\n", target.x, h - target.y - target.height, target.width,
+                      target.height);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
           exit_code = 1;

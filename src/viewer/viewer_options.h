@@ -23,7 +23,7 @@ struct ViewerOptions {
   bool auto_cover = true;                           ///< --no-auto: only the picked curves
   std::optional<double> threshold;                  ///< --threshold T: left and right thresholds of every piece
   render::ViewMode view = render::ViewMode::split;  ///< --view
-  std::optional<std::string> heat;                   ///< --heat FIELD (implies --view heat unless --view is given)
+  std::optional<std::string> heat;                  ///< --heat FIELD (implies --view heat unless --view is given)
   std::optional<std::array<double, 2>> click;       ///< --click X,Y: a scripted click at window position (X, Y)
   std::optional<double> reflatten_threshold;  ///< --reflatten-threshold T: then re-flatten piece 0 with T both sides
   std::optional<int> reflatten_iterations;  ///< --reflatten-iterations N: then re-flatten with N relaxation iterations
@@ -33,7 +33,7 @@ struct ViewerOptions {
   int width = 1280, height = 800;           ///< --size WxH (window units)
   std::string texture;                      ///< --texture plain|checker|stripes|grid or an image file ("" : checker)
   double square = 0;                        ///< --square MM: texture square size (0: chosen from the surface's size)
-  bool hide_panels = false;                 ///< --hide-panels: no ImGui windows (clean screenshots)
+  bool hide_panels = false;                 ///< --hide-panels: no sidebar; the scene gets the whole window
   bool help = false;                        ///< --help
 };
 

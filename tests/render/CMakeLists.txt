@@ -8,6 +8,7 @@ add_executable(unfurl_render_tests
   hud_test.cpp
   image_test.cpp
   mesh_buffers_test.cpp
+  render_region_test.cpp
   scene_test.cpp
   shader_program_test.cpp
   test_meshes.cpp
@@ -50,11 +51,16 @@ if(TARGET unfurl-viewer)
     set(viewer_bad_obj ${viewer_out}/viewer_bad.obj)
     set(viewer_image ${PROJECT_SOURCE_DIR}/tests/golden/cone_split_geodesic.png)
     file(WRITE ${viewer_bad_obj} "v 0 0 0\nv 1 0 0\nf 1 2 7\n")
-    # Cases "name~arguments ('|' separated)~png check arguments~expected stdout (regex)". The
-    # split-view cases hide the panels so that the middle of each half shows the surface only.
+    # Cases "name~arguments ('|' separated)~png check arguments~expected stdout (regex)". The png
+    # checks look at the scene region right of the sidebar (viewer_smoke.cmake passes --region); most
+    # cases hide the panels, which gives the whole window to the scene.
     set(viewer_cases
-      "default_cone_with_panels~--size|1280x800~64~geodesic: 1 pieces"
-      "click_picks_a_piece~--surface|sphere|--no-auto|--click|750,300|--size|1000x600|--hide-panels~16|--textured-halves~picked u="
+      "default_cone_with_panels~--size|1280x800~64|--textured-halves|--sidebar~scene region 360,0 920x800.*geodesic: 1 pieces"
+      "split_beside_sidebar~--surface|shoe-last|--method|relax|--size|1280x800~16|--textured-halves|--sidebar~relax: [0-9]+ pieces"
+      "heat_legend_in_scene_region~--surface|hemisphere|--heat|gauss|--size|1280x800~64|--legend|diverging|--sidebar~scene region 360,0 920x800"
+      "click_beside_sidebar_picks_a_piece~--surface|sphere|--no-auto|--click|840,300|--size|1000x600~16|--textured-halves|--sidebar~picked u="
+      "click_at_300_300_without_panels_picks~--surface|sphere|--no-auto|--click|300,300|--size|1000x600|--hide-panels~16|--textured-halves~picked [uv]="
+      "click_picks_a_piece~--surface|sphere|--no-auto|--click|750,300|--size|1000x600|--hide-panels~16|--textured-halves~picked [uv]="
       "pick_flag_with_relax~--surface|torus|--method|relax|--pick|u=10|--size|1000x600|--hide-panels~16|--textured-halves~relax: [0-9]+ pieces"
       "reflatten_uploads_uv_rows_only~--surface|sphere|--method|relax|--pick|u=8|--reflatten-iterations|0|--size|1000x600|--hide-panels~16|--textured-halves~UV rows [0-9]+[.][.][0-9]+ of"
       "reflatten_threshold_grows_the_clicked_piece~--surface|sphere|--no-auto|--click|750,300|--reflatten-threshold|0.2|--size|1000x600|--hide-panels~16|--textured-halves~picked u=55.*geodesic: 1 pieces, 496 triangles.*geodesic: 1 pieces, 1116 triangles"
@@ -100,6 +106,12 @@ if(TARGET unfurl-viewer)
         -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
         "-DARGS=${viewer_bad_obj}|--frames|2" -DEXPECT_FAIL=ON
         -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    # The same point as click_at_300_300_without_panels_picks, over the sidebar: no pick.
+    add_test(NAME viewer.click_in_sidebar_picks_nothing_under_xvfb
+      COMMAND ${CMAKE_COMMAND}
+        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+        "-DARGS=--surface|sphere|--no-auto|--click|300,300|--size|1000x600|--frames|5" -DEXPECT_FAIL=ON
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
     add_test(NAME viewer.bad_flag_fails_with_one_line_under_xvfb
       COMMAND ${CMAKE_COMMAND}
         -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
@@ -112,7 +124,7 @@ if(TARGET unfurl-viewer)
         -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
     set_tests_properties(viewer.missing_texture_image_fails_with_one_line_under_xvfb viewer.obj_mesh_file_screenshot_under_xvfb viewer.export_gltf_reopens_under_xvfb
       viewer.missing_mesh_file_fails_with_one_line_under_xvfb viewer.malformed_mesh_file_fails_with_one_line_under_xvfb
-      viewer.bad_flag_fails_with_one_line_under_xvfb
+      viewer.bad_flag_fails_with_one_line_under_xvfb viewer.click_in_sidebar_picks_nothing_under_xvfb
       PROPERTIES LABELS viewer TIMEOUT 120 ENVIRONMENT "${render_test_env}")
   else()
     message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")

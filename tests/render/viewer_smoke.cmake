@@ -2,7 +2,8 @@
 #   cmake -DXVFB_RUN=... -DVIEWER=... -DCHECK=... [-DOUT=shot.png] [-DOBJ=path] [-DARGS=a|b|c]
 #         [-DCHECK_ARGS=a|b] [-DEXPECT_FAIL=ON] [-DEXPECT_OUTPUT=regex] [-DREOPEN=file] -P viewer_smoke.cmake
 # ARGS: the viewer's arguments ('|' separated; default none). With OUT, adds --frames 5 --screenshot
-# OUT and checks the screenshot with CHECK (unfurl_png_check OUT CHECK_ARGS, default "64": not blank).
+# OUT and checks the screenshot with CHECK (unfurl_png_check OUT CHECK_ARGS, default "64": not blank),
+# restricted to the scene region the viewer prints ("scene region X,Y WxH": --region X,Y,W,H).
 # With OBJ set, first writes a small mesh with texture coordinates there (a wavy 20 x 12 grid) and
 # shows it. EXPECT_FAIL: the viewer must exit non-zero with exactly one line on stderr starting
 # "unfurl-viewer: ". EXPECT_OUTPUT: a regex stdout must match. REOPEN: afterwards, open that file (a
@@ -66,6 +67,11 @@ if(OUT)
     set(CHECK_ARGS 64)
   endif()
   string(REPLACE "|" ";" check_args "${CHECK_ARGS}")
+  # The checks look at the scene's part of the screenshot, which the viewer prints (right of the
+  # sidebar; the whole window with --hide-panels).
+  if(out MATCHES "scene region ([0-9]+),([0-9]+) ([0-9]+)x([0-9]+)")
+    list(PREPEND check_args --region "${CMAKE_MATCH_1},${CMAKE_MATCH_2},${CMAKE_MATCH_3},${CMAKE_MATCH_4}")
+  endif()
   execute_process(COMMAND ${CHECK} ${OUT} ${check_args} RESULT_VARIABLE rc OUTPUT_VARIABLE check_out)
   message("${check_out}")
   if(NOT rc EQUAL 0)

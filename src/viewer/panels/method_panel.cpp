@@ -58,9 +58,6 @@ bool relax_options(RelaxOptions& r) {
 }  // namespace
 
 void draw_method_panel(AppState& state) {
-  ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Method");
   bool changed = false;
   if (ImGui::BeginCombo("method", state.method.c_str())) {
     for (const MethodInfo& m : flatten_methods()) {
@@ -104,7 +101,6 @@ void draw_method_panel(AppState& state) {
     changed |= relax_options(state.relax);
   }
   if (changed) request_flatten(state);
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

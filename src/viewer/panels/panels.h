@@ -1,9 +1,15 @@
 #pragma once
-/// ImGui panels of the viewer, one free function each (DESIGN.md, convention 5). Each reads and edits
-/// the AppState and asks for a new computation (request_flatten) when what it edits changes the result.
+/// ImGui panels of the viewer, one free function each (DESIGN.md, convention 5). Each draws its
+/// contents into the current ImGui window (the sidebar's section for it), reads and edits the
+/// AppState and asks for a new computation (request_flatten) when what it edits changes the result.
 #include "../app_state.h"
 
 namespace unfurl::viewer {
+
+/// The fixed sidebar: a window at the top left of state.layout.sidebar_width x the window height
+/// (no move, no resize, its own vertical scrollbar) with one collapsing header per panel, in this
+/// order: Surface, Method, Pieces, View, Texture, Stats (Surface, Method and View open at first).
+void draw_sidebar(AppState& state);
 
 /// Built-in surface with its parameters and grid size, or a mesh file (OBJ, OFF, glTF, GLB).
 void draw_surface_panel(AppState& state);

@@ -63,16 +63,11 @@ void piece_details(AppState& state, int k) {
 }  // namespace
 
 void draw_pieces_panel(AppState& state) {
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(10, io.DisplaySize.y - 10), ImGuiCond_FirstUseEver, ImVec2(0, 1));
-  ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Pieces");
   if (!state.result || state.result->stats.empty()) {
     ImGui::TextWrapped(state.result && state.result->source->grid
                            ? "Hover the surface and click an isoparametric: a piece grows around it up to the "
                              "thresholds. 'automatic placement' covers the rest."
                            : "Pieces exist for the grid methods (revolution, geodesic, relax) on built-in surfaces.");
-    ImGui::End();
     return;
   }
   const FlattenOutput& r = *state.result;
@@ -105,10 +100,11 @@ void draw_pieces_panel(AppState& state) {
     }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("* picked; select a row for its figures and thresholds");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("* picked; select a row for its figures and thresholds");
+  ImGui::PopStyleColor();
   if (state.selected_piece >= 0 && state.selected_piece < static_cast<int>(r.stats.size()))
     piece_details(state, state.selected_piece);
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

@@ -22,10 +22,6 @@ bool path_field(const char* label, std::string& path) {
 }  // namespace
 
 void draw_stats_panel(AppState& state) {
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, io.DisplaySize.y - 300), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Stats");
   ImGui::Text("frame %.2f ms (%.0f fps)", state.stats.smoothed_ms,
               state.stats.smoothed_ms > 0 ? 1000.0 / state.stats.smoothed_ms : 0.0);
   if (state.worker.busy()) {
@@ -63,7 +59,6 @@ void draw_stats_panel(AppState& state) {
     ImGui::PopStyleColor();
     if (ImGui::Button("dismiss")) state.error.clear();
   }
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

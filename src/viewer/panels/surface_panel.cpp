@@ -22,9 +22,6 @@ void change_source(AppState& state) {
 }  // namespace
 
 void draw_surface_panel(AppState& state) {
-  ImGui::SetNextWindowPos(ImVec2(10, 44), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Surface");
   int source = state.use_mesh ? 1 : 0;
   bool switched = ImGui::RadioButton("built-in", &source, 0);
   ImGui::SameLine();
@@ -80,7 +77,6 @@ void draw_surface_panel(AppState& state) {
     ImGui::TextDisabled("OBJ, OFF, glTF, GLB; or drop a file on the window");
   }
   if (state.result) ImGui::Text("showing: %s", state.result->source->description.c_str());
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

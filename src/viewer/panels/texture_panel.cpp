@@ -10,10 +10,6 @@ namespace unfurl::viewer {
 
 void draw_texture_panel(AppState& state) {
   render::TextureStyle& t = state.scene.texture;
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, 330), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Texture");
   const char* kinds[] = {"plain", "checker", "stripes", "grid", "image"};
   int kind = static_cast<int>(t.kind);
   if (ImGui::Combo("pattern", &kind, kinds, IM_ARRAYSIZE(kinds))) {
@@ -42,7 +38,6 @@ void draw_texture_panel(AppState& state) {
       state.error = e.what();
     }
   }
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

@@ -10,10 +10,6 @@ namespace unfurl::viewer {
 
 void draw_view_panel(AppState& state) {
   render::Scene& s = state.scene;
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 330, 44), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("View");
 
   const char* modes[] = {"catmull", "flat", "split", "pattern", "heat"};
   int mode = static_cast<int>(s.mode);
@@ -27,8 +23,7 @@ void draw_view_panel(AppState& state) {
         state.heat_field = f.name;
         state.heat_dirty = true;
       }
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s (%s)\n%s", f.name.c_str(), f.range.c_str(), f.doc.c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)\n%s", f.name.c_str(), f.range.c_str(), f.doc.c_str());
       if (chosen) ImGui::SetItemDefaultFocus();
     }
     ImGui::EndCombo();
@@ -62,9 +57,9 @@ void draw_view_panel(AppState& state) {
   ImGui::Checkbox("outline", &s.pattern_outline);
   ImGui::SameLine();
   ImGui::Checkbox("scale bar", &s.scale_bar);
-  if (ImGui::Button("reset view (R)")) reset_cameras(state, io.DisplaySize.x / std::max(io.DisplaySize.y, 1.0f));
+  if (ImGui::Button("reset view (R)"))
+    reset_cameras(state, static_cast<double>(state.layout.target.width) / std::max(state.layout.target.height, 1));
   ImGui::TextDisabled("left drag: orbit  right drag: pan  wheel: zoom\nclick a curve: new piece around it");
-  ImGui::End();
 }
 
 }  // namespace unfurl::viewer

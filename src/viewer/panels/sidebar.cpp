@@ -1,0 +1,38 @@
+#include <imgui.h>
+
+#include "panels.h"
+
+namespace unfurl::viewer {
+
+void draw_sidebar(AppState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(state.layout.sidebar_width), io.DisplaySize.y), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("Unfurl", nullptr, flags)) {
+    // Widgets take the width left of their labels (about 12 characters).
+    ImGui::PushItemWidth(-12.0f * ImGui::GetFontSize());
+    struct Section {
+      const char* title;
+      void (*draw)(AppState&);
+      bool open;
+    };
+    const Section sections[] = {{"Surface", draw_surface_panel, true},  {"Method", draw_method_panel, true},
+                                {"Pieces", draw_pieces_panel, false},   {"View", draw_view_panel, true},
+                                {"Texture", draw_texture_panel, false}, {"Stats", draw_stats_panel, false}};
+    for (const Section& s : sections) {
+      if (ImGui::CollapsingHeader(s.title, s.open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        ImGui::PushID(s.title);
+        s.draw(state);
+        ImGui::PopID();
+        ImGui::Spacing();
+      }
+    }
+    ImGui::PopItemWidth();
+  }
+  ImGui::End();
+}
+
+}  // namespace unfurl::viewer
