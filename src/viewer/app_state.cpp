@@ -191,6 +191,15 @@ void prepare_scene(AppState& state) {
   }
 }
 
+void open_mesh_file(AppState& state, const std::string& path) {
+  state.use_mesh = true;
+  state.mesh_path = path;
+  state.pieces.specs.clear();
+  state.selected_piece = -1;
+  if (!find_method(state.method).meshes) state.method = "catmull";
+  request_flatten(state);
+}
+
 bool pick_curve(AppState& state, const InitialCurve& curve) {
   if (!find_method(state.method).pieces) {
     state.error = state.method + ": picking a curve needs a piecewise method (revolution, geodesic, relax)";

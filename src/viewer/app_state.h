@@ -103,6 +103,10 @@ void prepare_scene(AppState& state);
 /// Frames the 3D and pattern cameras on the meshes again.
 void reset_cameras(AppState& state, double aspect);
 
+/// A file dropped on the window (or opened): shows that mesh, forgets the picked pieces, keeps the
+/// method if it works on meshes (else catmull, which uses the file's own UVs), and recomputes.
+void open_mesh_file(AppState& state, const std::string& path);
+
 /// Picks `curve` as a new piece with the automatic thresholds and recomputes; false (with
 /// state.error set) when it is already picked or the method does not grow pieces.
 bool pick_curve(AppState& state, const InitialCurve& curve);

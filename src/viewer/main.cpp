@@ -108,13 +108,8 @@ int run(const viewer::ViewerOptions& opt) {
     while (!context.should_close()) {
       glfwPollEvents();
       if (!state.pending_drop.empty()) {
-        state.use_mesh = true;
-        state.mesh_path = state.pending_drop;
+        viewer::open_mesh_file(state, state.pending_drop);
         state.pending_drop.clear();
-        state.pieces.specs.clear();
-        state.selected_piece = -1;
-        if (!find_method(state.method).meshes) state.method = "catmull";
-        viewer::request_flatten(state);
       }
       const int w = context.width(), h = context.height();
       int win_w = 1, win_h = 1;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <thread>
 
@@ -53,6 +54,35 @@ TEST(AppState, FirstResultIsUploadedWholeAndReRelaxingRewritesOnlyUvRows) {
   request_flatten(state);  // nothing changed
   apply_next(state);
   EXPECT_EQ(state.last_upload, "unchanged");
+}
+
+// What a file dropped on the window does: the mesh replaces the surface, the picks go, a grid-only
+// method falls back to catmull (the file's own UVs), and a bad file is reported, not fatal.
+TEST(AppState, ADroppedMeshFileReplacesTheSurfaceAndItsPicks) {
+  render::OsmesaContext gl(64, 64);
+  AppState state;
+  sphere_relax(state);
+  request_flatten(state);
+  apply_next(state);
+  ASSERT_TRUE(state.result);
+  const std::string path = ::testing::TempDir() + "/dropped.obj";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_TRUE(f);
+    std::fputs("v 0 0 0\nv 10 0 0\nv 10 10 0\nv 0 10 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n", f);
+    std::fclose(f);
+  }
+  open_mesh_file(state, path);
+  EXPECT_TRUE(state.pieces.specs.empty());
+  EXPECT_EQ(state.method, "catmull");
+  apply_next(state);
+  ASSERT_TRUE(state.result);
+  EXPECT_EQ(state.result->flat.mesh.num_faces(), 2);
+  EXPECT_TRUE(state.error.empty()) << state.error;
+  open_mesh_file(state, ::testing::TempDir() + "/no-such-file.obj");
+  apply_next(state);
+  EXPECT_NE(state.error.find("no-such-file.obj"), std::string::npos) << state.error;
+  EXPECT_EQ(state.error.find('\n'), std::string::npos);
 }
 
 TEST(AppState, AClashingPickIsReportedAndUndone) {
