@@ -84,7 +84,7 @@ struct AppState {
   MouseState mouse;
   FrameStats stats;
   std::string gl_renderer;
-  std::string error;  ///< last error, shown in the stats panel
+  std::string error;  ///< last error, shown in the sidebar status line
 };
 
 /// Sends what `state` asks for to the worker (cancelling a running computation).

@@ -166,7 +166,7 @@ int run(const viewer::ViewerOptions& opt) {
             if (!state.scene.flat) throw InvalidInput("nothing loaded yet");
             render::render_scene(renderer, state.scene, target);
           } catch (const std::exception& e) {
-            if (state.result) state.error = e.what();  // shown in the stats panel; keep running
+            if (state.result) state.error = e.what();  // shown in the sidebar status line; keep running
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glDisable(GL_SCISSOR_TEST);
             glViewport(0, 0, w, h);

@@ -26,7 +26,11 @@ void draw_view_panel(AppState& state);
 /// Texture through the UVs: checker, stripes or grid of a size in mm, or an image file.
 void draw_texture_panel(AppState& state);
 
-/// Frame time, progress and cancel, mesh sizes, export and screenshot, GL renderer, the last error.
+/// Mesh sizes, what the last upload rewrote, the GL renderer, export and screenshot.
 void draw_stats_panel(AppState& state);
+
+/// Always shown at the top of the sidebar: frame time, the running computation's progress bar with
+/// its cancel button, the status line and the last error (with a dismiss button).
+void draw_status_line(AppState& state);
 
 }  // namespace unfurl::viewer

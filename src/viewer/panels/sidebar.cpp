@@ -14,13 +14,15 @@ void draw_sidebar(AppState& state) {
   if (ImGui::Begin("Unfurl", nullptr, flags)) {
     // Widgets take the width left of their labels (about 12 characters).
     ImGui::PushItemWidth(-12.0f * ImGui::GetFontSize());
+    draw_status_line(state);
+    ImGui::Separator();
     struct Section {
       const char* title;
       void (*draw)(AppState&);
       bool open;
     };
     const Section sections[] = {{"Surface", draw_surface_panel, true},  {"Method", draw_method_panel, true},
-                                {"Pieces", draw_pieces_panel, false},   {"View", draw_view_panel, true},
+                                {"Pieces", draw_pieces_panel, true},   {"View", draw_view_panel, true},
                                 {"Texture", draw_texture_panel, false}, {"Stats", draw_stats_panel, false}};
     for (const Section& s : sections) {
       if (ImGui::CollapsingHeader(s.title, s.open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {

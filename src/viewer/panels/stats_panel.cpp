@@ -21,7 +21,7 @@ bool path_field(const char* label, std::string& path) {
 
 }  // namespace
 
-void draw_stats_panel(AppState& state) {
+void draw_status_line(AppState& state) {
   ImGui::Text("frame %.2f ms (%.0f fps)", state.stats.smoothed_ms,
               state.stats.smoothed_ms > 0 ? 1000.0 / state.stats.smoothed_ms : 0.0);
   if (state.worker.busy()) {
@@ -30,6 +30,15 @@ void draw_stats_panel(AppState& state) {
     if (ImGui::Button("cancel")) state.worker.cancel();
   }
   ImGui::TextWrapped("%s", state.status.c_str());
+  if (!state.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.2f, 1.0f));
+    ImGui::TextWrapped("%s", state.error.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("dismiss")) state.error.clear();
+  }
+}
+
+void draw_stats_panel(AppState& state) {
   if (state.result) {
     const TriMesh& m = state.result->flat.mesh;
     ImGui::Text("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(), state.result->flat.num_pieces);
@@ -52,13 +61,6 @@ void draw_stats_panel(AppState& state) {
   const bool shot_enter = path_field("##shot", state.screenshot_path);
   ImGui::SameLine();
   if (ImGui::Button("screenshot") || shot_enter) state.screenshot_requested = true;
-
-  if (!state.error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.2f, 1.0f));
-    ImGui::TextWrapped("%s", state.error.c_str());
-    ImGui::PopStyleColor();
-    if (ImGui::Button("dismiss")) state.error.clear();
-  }
 }
 
 }  // namespace unfurl::viewer
