@@ -1,10 +1,9 @@
 #include "cli/report_json.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
 
 #include "core/error.h"
+#include "core/flatten/grid_piece.h"
 
 namespace unfurl::cli {
 
@@ -36,15 +35,8 @@ nlohmann::json distortion_json(const DistortionSummary& s) {
 }
 
 nlohmann::json curve_metric_json(const PieceFigures& p) {
-  double sum = 0, max = 0;
-  int n = 0;
-  for (double v : p.curve_metric) {
-    if (!std::isfinite(v)) continue;
-    sum += v;
-    max = std::max(max, v);
-    ++n;
-  }
-  return {{"name", p.metric}, {"per_curve", p.curve_metric}, {"mean", n > 0 ? sum / n : 0.0}, {"max", max}};
+  const CurveMetricSummary s = summarize_curve_metric(p.curve_metric);
+  return {{"name", p.metric}, {"per_curve", p.curve_metric}, {"mean", s.mean}, {"max", s.max}};
 }
 
 nlohmann::json piece_details_json(const Flattening& f) {

@@ -1,8 +1,6 @@
 #include "flatten_job.h"
 
-#include <algorithm>
 #include <chrono>
-#include <numeric>
 
 #include "core/error.h"
 #include "core/flatten/catmull.h"
@@ -95,11 +93,9 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
       st.curve = describe_curve(p.curve);
       st.rect = p.rect;
       st.automatic = k >= in.pieces.specs.size();
-      if (!p.curve_metric.empty()) {
-        st.metric_max = *std::max_element(p.curve_metric.begin(), p.curve_metric.end());
-        st.metric_mean = std::accumulate(p.curve_metric.begin(), p.curve_metric.end(), 0.0) /
-                         static_cast<double>(p.curve_metric.size());
-      }
+      const CurveMetricSummary metric = summarize_curve_metric(p.curve_metric);
+      st.metric_max = metric.max;
+      st.metric_mean = metric.mean;
       if (k < summaries.size()) st.distortion = summaries[k];
       st.iterations = p.iterations;
       st.converged = p.converged;

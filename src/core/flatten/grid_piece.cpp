@@ -55,6 +55,19 @@ SampledGrid transpose_grid(const SampledGrid& g) {
   return t;
 }
 
+CurveMetricSummary summarize_curve_metric(const std::vector<double>& metric) {
+  CurveMetricSummary s;
+  int n = 0;
+  for (double v : metric) {
+    if (!std::isfinite(v)) continue;
+    s.mean += v;
+    s.max = std::max(s.max, v);
+    ++n;
+  }
+  if (n > 0) s.mean /= n;
+  return s;
+}
+
 std::string describe_curve(const InitialCurve& c) {
   std::string s(c.family == InitialCurve::Family::U ? "u=" : "v=");
   s.append(std::to_string(c.index));

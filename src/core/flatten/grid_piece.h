@@ -76,6 +76,13 @@ struct GridPiece {
   Eigen::Vector2d p(int i, int j) const { return P.row(local(i, j)).transpose(); }
 };
 
+/// Mean and maximum of a piece's per-curve metric (GridPiece::curve_metric, the initial curve's 0
+/// included) over its finite entries; both 0 when there is none.
+struct CurveMetricSummary {
+  double mean = 0, max = 0;
+};
+CurveMetricSummary summarize_curve_metric(const std::vector<double>& metric);
+
 /// Cr(C_i.) of equation (1): mean relative chord-length error along the curve C_i. over j in
 /// [j0, j1], sum_j |d(M_ij, M_ij+1) - d(P_ij, P_ij+1)| / d(M_ij, M_ij+1) / (N - 1), with P given for
 /// the whole grid (nu*nv x 2). Zero-length chords (collapsed rows) are left out of sum and count.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "core/analysis/distortion.h"
@@ -194,6 +195,13 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
     EXPECT_EQ(f.piece_figures[0].initial_curve, "u=8:0-16");  // resolved to its whole range
     EXPECT_GT(f.num_pieces, 1) << method;  // 0.02 cannot hold the whole hemisphere
   }
+}
+
+TEST(Pieces, CurveMetricSummaryKeepsFiniteEntriesOnly) {
+  const CurveMetricSummary s = summarize_curve_metric({0.0, 0.1, 0.3, NAN, INFINITY});
+  EXPECT_NEAR(s.mean, 0.4 / 3, 1e-15);
+  EXPECT_EQ(s.max, 0.3);
+  EXPECT_EQ(summarize_curve_metric({}).mean, 0);
 }
 
 TEST(Pieces, CurvesAreDescribedInTheCommandLineSyntax) {
