@@ -36,9 +36,22 @@ if(OBJ)
   file(WRITE "${OBJ}" "${obj}")
   list(PREPEND args ${OBJ})
 endif()
-execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${VIEWER} ${args}
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+# Runs the viewer with `viewer_args` under Xvfb into rc, out, err. It gives xvfb-run an X authority
+# file of our own: without -f, xvfb-run makes a temporary directory, and when removing it fails at
+# exit (seen under parallel ASan runs) it prints its own error line into the viewer's stderr and
+# exits 5.
+macro(run_viewer)
+  string(RANDOM LENGTH 12 auth_tag)
+  set(auth_dir "/tmp/unfurl-viewer-xauth-${auth_tag}")
+  file(MAKE_DIRECTORY "${auth_dir}")
+  file(TOUCH "${auth_dir}/Xauthority")
+  execute_process(
+    COMMAND ${XVFB_RUN} -a -f "${auth_dir}/Xauthority" -s "-screen 0 1600x1000x24" ${VIEWER} ${viewer_args}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+  file(REMOVE_RECURSE "${auth_dir}")
+endmacro()
+set(viewer_args ${args})
+run_viewer()
 message("${out}${err}")
 if(EXPECT_FAIL)
   if(rc EQUAL 0)
@@ -79,9 +92,8 @@ if(OUT)
   endif()
 endif()
 if(REOPEN)
-  execute_process(
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${VIEWER} ${REOPEN} --frames 2
-    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
+  set(viewer_args ${REOPEN} --frames 2)
+  run_viewer()
   message("${out}${err}")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "unfurl-viewer could not open its own export ${REOPEN} (exit ${rc})")
