@@ -123,30 +123,12 @@ std::vector<DistortionSummary> summarize_pieces(const TriMesh& m, const Eigen::V
   std::vector<DistortionSummary> out;
   out.reserve(faces.size());
   for (const std::vector<int>& fs : faces) {
-    TriMesh sub;
+    TriMesh sub;  // the piece's triangles over the whole V and UV
     sub.V = m.V;
     sub.UV = m.UV;
-    sub.F.resize(static_cast<Eigen::Index>(fs.size()), 3);
-    sub.FUV.resize(static_cast<Eigen::Index>(fs.size()), 3);
-    AffineDistortion sd;
-    const auto n = static_cast<Eigen::Index>(fs.size());
-    sd.dp.resize(n);
-    sd.dq.resize(n);
-    sd.phi.resize(n);
-    sd.det.resize(n);
-    sd.area3d.resize(n);
-    sd.flag.resize(n);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const int t = fs[static_cast<size_t>(r)];
-      sub.F.row(r) = m.F.row(t);
-      sub.FUV.row(r) = m.FUV.row(t);
-      sd.dp[r] = d.dp[t];
-      sd.dq[r] = d.dq[t];
-      sd.phi[r] = d.phi[t];
-      sd.det[r] = d.det[t];
-      sd.area3d[r] = d.area3d[t];
-      sd.flag[r] = d.flag[t];
-    }
+    sub.F = m.F(fs, Eigen::all);
+    sub.FUV = m.FUV(fs, Eigen::all);
+    const AffineDistortion sd{d.dp(fs), d.dq(fs), d.phi(fs), d.det(fs), d.area3d(fs), d.flag(fs)};
     DistortionSummary s = summarize_distortion(sub, sd, scale);
     s.scale_rule = opts.normalise_area ? "area-normalised" : "physical (mm)";
     out.push_back(std::move(s));
