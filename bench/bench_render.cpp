@@ -5,7 +5,10 @@
 //     against a frame of a 2-triangle mesh (the fixed cost: clear, MSAA resolve, HUD),
 // (b) the one-time upload of a mesh (MeshBuffers construction + glFinish),
 // (c) re-flattening one piece: MeshBuffers::update_uv + update_face_scalar on its range, against the
-//     same updates over the whole mesh and against a fresh upload.
+//     same updates over the whole mesh and against a fresh upload,
+// (d) the viewer's way (one MeshBuffers per piece): a frame drawing the 8 piece buffers, against the
+//     frame of one buffer, and the upload of one piece whose triangles changed (a new MeshBuffers of
+//     its own mesh), against the upload of the whole mesh.
 // Wall time (UseRealTime): llvmpipe rasterises on its own threads. Tables: bench/run_benchmarks.sh.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
@@ -22,6 +25,7 @@
 
 #include "core/analysis/affine_distortion.h"
 #include "core/flatten/catmull.h"
+#include "core/flatten/piece_meshes.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
 #include "render/osmesa_context.h"
@@ -72,13 +76,40 @@ Scene make_scene(ViewMode mode, const MeshBuffers& catmull, const MeshBuffers& f
   Scene s;
   s.mode = mode;
   s.catmull = &catmull;
-  s.flat = &flat;
+  s.flat = {PlacedMesh{&flat}};
   s.texture.square = 10;
   s.catmull_square = 10;
   s.heat.title = "d_p / d_q";
   const double aspect = mode == ViewMode::split ? 0.5 * kWidth / kHeight : double(kWidth) / kHeight;
   s.camera = OrbitCamera::framing(flat.bounds(), aspect, -0.9, 0.45);
   return s;
+}
+
+// The test mesh's pieces as the viewer holds them: one mesh and one MeshFields each, with the whole
+// mesh's normals.
+struct TestPieces {
+  std::vector<PieceMesh> parts;
+  std::vector<MeshFields> fields;
+};
+
+TestPieces make_test_pieces(const TestMesh& t) {
+  Flattening flat;
+  flat.mesh = t.mesh;
+  flat.piece = t.fields.piece;
+  flat.num_pieces = kPieces;
+  TestPieces out;
+  out.parts = split_pieces(flat);
+  const MatrixX3d normals = area_weighted_normals(t.mesh);
+  for (const PieceMesh& p : out.parts) {
+    MeshFields f;
+    f.piece = Eigen::VectorXi::Constant(p.mesh.num_faces(), p.piece);
+    f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
+    for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = t.fields.face_scalar[p.faces[i]];
+    f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
+    for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+    out.fields.push_back(std::move(f));
+  }
+  return out;
 }
 
 void set_counters(benchmark::State& state, const TriMesh& m) {
@@ -159,6 +190,45 @@ void update(benchmark::State& state, int n, bool all) {
   state.counters["faces_updated"] = f1 - f0;
 }
 
+// (d) One frame of the 8 piece buffers, as the viewer draws a flattening.
+void frame_pieces(benchmark::State& state, OsmesaContext& ctx, Renderer& renderer, ViewMode mode, int n) {
+  const TestMesh t = make_test_mesh(n);
+  const TestPieces tp = make_test_pieces(t);
+  const MeshBuffers catmull(t.mesh);
+  std::vector<std::unique_ptr<MeshBuffers>> bufs;
+  for (size_t k = 0; k < tp.parts.size(); ++k) bufs.push_back(std::make_unique<MeshBuffers>(tp.parts[k].mesh, tp.fields[k]));
+  Scene s = make_scene(mode, catmull, *bufs[0]);
+  s.flat.clear();
+  for (size_t k = 0; k < bufs.size(); ++k) s.flat.push_back({bufs[k].get(), Eigen::Vector2d::Zero(), static_cast<int>(k)});
+  s.camera = OrbitCamera::framing(bounds(s.flat), mode == ViewMode::split ? 0.5 * kWidth / kHeight : double(kWidth) / kHeight,
+                                  -0.9, 0.45);
+  render_scene(renderer, s, ctx.target());
+  glFinish();
+  for (auto _ : state) {
+    render_scene(renderer, s, ctx.target());
+    glFinish();
+  }
+  set_counters(state, t.mesh);
+}
+
+// (d) Upload of one piece whose triangles changed: a new MeshBuffers of its own mesh.
+void upload_piece(benchmark::State& state, int n) {
+  const TestMesh t = make_test_mesh(n);
+  const TestPieces tp = make_test_pieces(t);
+  const size_t p = kPieces / 2;
+  std::optional<MeshBuffers> buf;
+  for (auto _ : state) {
+    state.PauseTiming();
+    buf.reset();
+    glFinish();
+    state.ResumeTiming();
+    buf.emplace(tp.parts[p].mesh, tp.fields[p]);
+    glFinish();
+  }
+  set_counters(state, t.mesh);
+  state.counters["faces_uploaded"] = tp.parts[p].mesh.num_faces();
+}
+
 }  // namespace
 
 // Large blocks are otherwise mmap'd fresh and returned at every free (see bench_main.cpp).
@@ -188,14 +258,18 @@ int main(int argc, char** argv) {
   for (const ViewMode mode : {ViewMode::split, ViewMode::heat}) {
     const std::string v = view_mode_name(mode);
     reg("BM_FrameBaseline/" + v, [&ctx, &renderer, mode](benchmark::State& s) { frame_baseline(s, ctx, renderer, mode); });
-    for (const int n : kSides)
+    for (const int n : kSides) {
       reg("BM_Frame/" + v + "/" + std::to_string(n),
           [&ctx, &renderer, mode, n](benchmark::State& s) { frame(s, ctx, renderer, mode, n); });
+      reg("BM_FramePieces/" + v + "/" + std::to_string(n),
+          [&ctx, &renderer, mode, n](benchmark::State& s) { frame_pieces(s, ctx, renderer, mode, n); });
+    }
   }
   for (const int n : kSides) {
     reg("BM_Upload/" + std::to_string(n), [n](benchmark::State& s) { upload(s, n); });
     reg("BM_UpdatePiece/" + std::to_string(n), [n](benchmark::State& s) { update(s, n, false); });
     reg("BM_UpdateAll/" + std::to_string(n), [n](benchmark::State& s) { update(s, n, true); });
+    reg("BM_UploadPiece/" + std::to_string(n), [n](benchmark::State& s) { upload_piece(s, n); });
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

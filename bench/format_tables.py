@@ -63,8 +63,9 @@ def render_tables(bench_json, readme):
                "(d_p / d_q), 8 pieces (bands of grid rows); no seam lines drawn. Ratios are against the "
                "baseline measured in the same run.\n")
     out.append("#### (a) One frame, buffers already on the GPU (render_scene + glFinish)\n")
-    out.append("| mesh | triangles | split ms (min, cv) | heat ms (min, cv) | split fps | heat fps | split x baseline | heat x baseline |")
-    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+    out.append("| mesh | triangles | split ms (min, cv) | heat ms (min, cv) | split fps | heat fps | split x baseline | heat x baseline "
+               "| split, 8 piece buffers, x one buffer | heat, 8 piece buffers, x one buffer |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     bs, bh = t("BM_FrameBaseline/split"), t("BM_FrameBaseline/heat")
     out.append(f"| baseline: 2-triangle square | 2 | {bs:.2f} ({spread('BM_FrameBaseline/split')}) | "
                f"{bh:.2f} ({spread('BM_FrameBaseline/heat')}) | {1000 / bs:.0f} | {1000 / bh:.0f} | 1.00 | 1.00 |")
@@ -72,21 +73,24 @@ def render_tables(bench_json, readme):
         s_, h_ = t(f"BM_Frame/split/{n}"), t(f"BM_Frame/heat/{n}")
         out.append(f"| torus {n}x{n} | {tris.get(n, '?')} | {s_:.2f} ({spread(f'BM_Frame/split/{n}')}) | "
                    f"{h_:.2f} ({spread(f'BM_Frame/heat/{n}')}) | {1000 / s_:.1f} | {1000 / h_:.1f} | "
-                   f"{s_ / bs:.1f} | {h_ / bh:.1f} |")
+                   f"{s_ / bs:.1f} | {h_ / bh:.1f} | {t(f'BM_FramePieces/split/{n}') / s_:.2f} | "
+                   f"{t(f'BM_FramePieces/heat/{n}') / h_:.2f} |")
     out.append("")
     out.append("#### (b) One-time upload and (c) re-flattening one piece\n")
     out.append("Upload: `MeshBuffers(mesh, fields)` + glFinish (CPU mirrors, vertex adjacency, normals, UV "
                "outline, 6 vertex buffers of 3 #F corners). One piece: `update_uv` of its UV rows + "
                "`update_face_scalar` of its faces (1/8 of the mesh) + glFinish; all pieces: the same calls "
-               "over the whole mesh.\n")
+               "over the whole mesh. New triangles: the viewer's upload of one piece whose triangles changed, "
+               "a `MeshBuffers` of that piece's own mesh (1/8 of the triangles) + glFinish.\n")
     out.append("| mesh | triangles | upload ms (min, cv) | upload / heat frame | one piece ms (min, cv) | all pieces ms (min, cv) "
-               "| one piece / all pieces | one piece / upload |")
-    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+               "| one piece / all pieces | one piece / upload | new triangles, one piece ms (min, cv) | new triangles / upload |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n in sides:
         up, one, al, h_ = t(f"BM_Upload/{n}"), t(f"BM_UpdatePiece/{n}"), t(f"BM_UpdateAll/{n}"), t(f"BM_Frame/heat/{n}")
         out.append(f"| torus {n}x{n} | {tris.get(n, '?')} | {up:.2f} ({spread(f'BM_Upload/{n}')}) | {up / h_:.2f} | "
                    f"{one:.3f} ({spread(f'BM_UpdatePiece/{n}')}) | {al:.2f} ({spread(f'BM_UpdateAll/{n}')}) | "
-                   f"{one / al:.3f} | {one / up:.4f} |")
+                   f"{one / al:.3f} | {one / up:.4f} | {t(f'BM_UploadPiece/{n}'):.2f} ({spread(f'BM_UploadPiece/{n}')}) | "
+                   f"{t(f'BM_UploadPiece/{n}') / up:.3f} |")
     out.append("")
     replace_section(readme, "<!-- frametime:begin -->", "<!-- frametime:end -->",
                     "## Frame time (offscreen llvmpipe)\n\nRegenerate with `bench/run_benchmarks.sh build render`.", out)

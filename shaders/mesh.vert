@@ -12,6 +12,8 @@ layout(location = 5) in int a_piece;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform bool u_layout_2d;  // place each corner at (u, v, 0) instead of its 3D position
+uniform vec2 u_uv_offset;  // added to every UV: a piece moved in the layout without re-uploading it
+uniform int u_piece;       // >= 0: the piece id of every triangle drawn (else the a_piece attribute)
 
 out vec3 v_view_position;
 out vec3 v_normal;
@@ -22,16 +24,17 @@ flat out float v_face_scalar;
 flat out int v_piece;
 
 void main() {
-  vec3 p = u_layout_2d ? vec3(a_uv, 0.0) : a_position;
+  vec2 uv = a_uv + u_uv_offset;
+  vec3 p = u_layout_2d ? vec3(uv, 0.0) : a_position;
   vec3 n = u_layout_2d ? vec3(0.0, 0.0, 1.0) : a_normal;
   vec4 view = u_model_view * vec4(p, 1.0);
   v_view_position = view.xyz;
   v_normal = mat3(u_model_view) * n;  // the model-view matrix is a rigid motion
-  v_uv = a_uv;
+  v_uv = uv;
   int corner = gl_VertexID % 3;
   v_barycentric = vec3(corner == 0, corner == 1, corner == 2);
   v_vertex_scalar = a_vertex_scalar;
   v_face_scalar = a_face_scalar;
-  v_piece = a_piece;
+  v_piece = u_piece >= 0 ? u_piece : a_piece;
   gl_Position = u_projection * view;
 }

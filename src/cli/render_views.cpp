@@ -108,7 +108,7 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
 
   Scene scene;
   scene.mode = mode;
-  scene.flat = &flat_buf;
+  scene.flat = {PlacedMesh{&flat_buf}};
   scene.catmull = cat_buf ? &*cat_buf : nullptr;
   scene.seams = seam_buf ? &*seam_buf : nullptr;
   scene.texture.square = req.square_mm;

@@ -35,6 +35,7 @@ add_library(unfurl_render STATIC
   image.cpp
   line_buffers.cpp
   mesh_buffers.cpp
+  placed_mesh.cpp
   osmesa_context.cpp
   renderer.cpp
   scene.cpp

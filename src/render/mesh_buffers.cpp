@@ -44,6 +44,32 @@ std::optional<ScalarRange> finite_range(const Eigen::VectorXd& x) {
 
 }  // namespace
 
+MatrixX3d area_weighted_normals(const TriMesh& mesh) {
+  const Eigen::Index nv = mesh.V.rows();
+  MatrixX3d n = MatrixX3d::Zero(nv, 3);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const int ia = mesh.F(f, 0), ib = mesh.F(f, 1), ic = mesh.F(f, 2);
+    if (ia < 0 || ib < 0 || ic < 0 || ia >= nv || ib >= nv || ic >= nv) {
+      throw InvalidInput(error_message("area_weighted_normals", "face " + std::to_string(f) + " leaves 0.." +
+                                                                    std::to_string(nv - 1)));
+    }
+    const Eigen::Vector3d a = mesh.V.row(ia), b = mesh.V.row(ib), c = mesh.V.row(ic);
+    const Eigen::RowVector3d w = (b - a).cross(c - a).transpose();
+    n.row(ia) += w;
+    n.row(ib) += w;
+    n.row(ic) += w;
+  }
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    const double len = n.row(v).norm();
+    if (len > 0.0) {
+      n.row(v) /= len;
+    } else {
+      n.row(v) = Eigen::RowVector3d(0.0, 0.0, 1.0);
+    }
+  }
+  return n;
+}
+
 MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
     : V_(mesh.V), F_(mesh.F), has_uv_(mesh.has_uv()) {
   const int nv = mesh.num_vertices();
@@ -94,6 +120,12 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
     piece = uv_islands(mesh);
   }
   num_pieces_ = piece.maxCoeff() + 1;
+  if (fields.vertex_normal.rows() > 0) {
+    require(fields.vertex_normal.rows() == nv, "vertex_normal has " + std::to_string(fields.vertex_normal.rows()) +
+                                                   " rows for " + idx(nv) + " vertices");
+    for (int v = 0; v < nv; ++v)
+      require(fields.vertex_normal.row(v).allFinite(), "vertex_normal " + idx(v) + " is not finite");
+  }
 
   // Adjacency: vertex -> faces and UV index -> corners.
   vf_start_.assign(static_cast<std::size_t>(nv) + 1, 0);
@@ -139,15 +171,14 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   vertex_scalars_.assign(nc, 0.0f);
   face_scalars_.assign(nc, 0.0f);
   std::vector<int> pieces(nc);
-  std::vector<Eigen::Vector3d> vertex_normals(static_cast<std::size_t>(nv));
-  for (int v = 0; v < nv; ++v) vertex_normals[v] = vertex_normal(v);
+  const MatrixX3d vertex_normals = fields.vertex_normal.rows() > 0 ? fields.vertex_normal : area_weighted_normals(mesh);
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const std::size_t c = static_cast<std::size_t>(3) * f + k;
       const int v = F_(f, k);
       for (int d = 0; d < 3; ++d) {
         positions_[3 * c + d] = static_cast<float>(V_(v, d));
-        normals_[3 * c + d] = static_cast<float>(vertex_normals[v][d]);
+        normals_[3 * c + d] = static_cast<float>(vertex_normals(v, d));
       }
       uvs_[2 * c] = static_cast<float>(UV_(FUV_(f, k), 0));
       uvs_[2 * c + 1] = static_cast<float>(UV_(FUV_(f, k), 1));
@@ -163,6 +194,7 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   auto upload_float = [&](Attribute a, const std::vector<float>& data, int components) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo_[a]);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+    bytes_uploaded_ += data.size() * sizeof(float);
     glEnableVertexAttribArray(a);
     glVertexAttribPointer(a, components, GL_FLOAT, GL_FALSE, components * static_cast<GLsizei>(sizeof(float)), nullptr);
   };
@@ -173,6 +205,7 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   upload_float(kFaceScalar, face_scalars_, 1);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_[kPiece]);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pieces.size() * sizeof(int)), pieces.data(), GL_STATIC_DRAW);
+  bytes_uploaded_ += pieces.size() * sizeof(int);
   glEnableVertexAttribArray(kPiece);
   glVertexAttribIPointer(kPiece, 1, GL_INT, sizeof(int), nullptr);
   glBindVertexArray(0);
@@ -207,6 +240,7 @@ MeshBuffers& MeshBuffers::operator=(MeshBuffers&& other) noexcept {
   uvs_ = std::move(other.uvs_);
   vertex_scalars_ = std::move(other.vertex_scalars_);
   face_scalars_ = std::move(other.face_scalars_);
+  bytes_uploaded_ = other.bytes_uploaded_;
   bounds_ = other.bounds_;
   uv_bounds_ = other.uv_bounds_;
   uv_outline_ = std::move(other.uv_outline_);
@@ -264,6 +298,7 @@ void MeshBuffers::upload_span(Attribute a, const std::vector<float>& mirror, int
   glBindBuffer(GL_ARRAY_BUFFER, vbo_[a]);
   glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * sizeof(float)),
                   static_cast<GLsizeiptr>(count * sizeof(float)), mirror.data() + offset);
+  bytes_uploaded_ += count * sizeof(float);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 

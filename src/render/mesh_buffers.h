@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -21,7 +22,14 @@ struct MeshFields {
   Eigen::VectorXd vertex_scalar;  ///< #V values (empty: none). NaN is drawn in the NaN colour.
   Eigen::VectorXd face_scalar;    ///< #F values (empty: none). NaN is drawn in the NaN colour.
   Eigen::VectorXi piece;          ///< #F piece ids >= 0 (empty: uv_islands(mesh))
+  /// #V x 3 smooth normals to shade with (empty: area_weighted_normals(mesh)). A piece cut from a
+  /// larger mesh passes the whole mesh's normals, so that its seams shade like the whole.
+  MatrixX3d vertex_normal;
 };
+
+/// Smooth vertex normals: the sum over incident faces of (b - a) x (c - a) (twice the area times the
+/// unit normal), normalised; (0, 0, 1) where that sum vanishes. What MeshBuffers shades with.
+MatrixX3d area_weighted_normals(const TriMesh& mesh);
 
 /// Smallest and largest finite value of a scalar field.
 struct ScalarRange {
@@ -44,7 +52,8 @@ class MeshBuffers {
   ~MeshBuffers();
 
   /// Replaces V rows [first_vertex, first_vertex + positions.rows()) and recomputes the normals of the
-  /// vertices around them; uploads only the span of corners touched. Throws InvalidInput if the range
+  /// vertices around them (from this buffer's own faces, replacing given normals there); uploads only
+  /// the span of corners touched. Throws InvalidInput if the range
   /// leaves 0..#V-1 or a position is not finite.
   void update_positions(int first_vertex, const MatrixX3d& positions);
   /// Replaces UV rows [first_uv, first_uv + uv.rows()) and rebuilds the pattern outline. Throws
@@ -67,6 +76,12 @@ class MeshBuffers {
   bool has_uv() const { return has_uv_; }
   bool has_vertex_scalar() const { return vertex_scalar_.size() > 0; }
   bool has_face_scalar() const { return face_scalar_.size() > 0; }
+  /// The scalar fields as last uploaded (empty if absent).
+  const Eigen::VectorXd& vertex_scalar() const { return vertex_scalar_; }
+  const Eigen::VectorXd& face_scalar() const { return face_scalar_; }
+  /// Bytes sent to GL buffers by the constructor and every update so far (vertex attributes only,
+  /// not the outline): what a caller can check to see that an update touched only its range.
+  std::size_t bytes_uploaded() const { return bytes_uploaded_; }
   /// Bounds of the 3D positions and of the UVs (the UV box is the point 0 without UVs).
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
   const Eigen::AlignedBox2d& uv_bounds() const { return uv_bounds_; }
@@ -109,6 +124,7 @@ class MeshBuffers {
   std::vector<float> vertex_scalars_;
   std::vector<float> face_scalars_;
 
+  std::size_t bytes_uploaded_ = 0;
   Eigen::AlignedBox3d bounds_;
   Eigen::AlignedBox2d uv_bounds_;
   std::optional<LineBuffers> uv_outline_;

@@ -28,14 +28,25 @@ const MeshBuffers& require_mesh(const MeshBuffers* mesh, const char* role, ViewM
   return *mesh;
 }
 
+const std::vector<PlacedMesh>& require_flat(const std::vector<PlacedMesh>& flat, ViewMode mode) {
+  if (flat.empty()) require_mesh(nullptr, "flat", mode);
+  for (const PlacedMesh& m : flat) {
+    require_mesh(m.mesh, "flat", mode);
+    if (!m.uv_offset.allFinite()) {
+      throw InvalidInput(error_message("render_scene", "Scene::flat has a non-finite uv_offset"));
+    }
+  }
+  return flat;
+}
+
 Eigen::Vector3f ink_for(const Eigen::Vector3f& background) {
   const float luma = 0.2126f * background.x() + 0.7152f * background.y() + 0.0722f * background.z();
   return luma > 0.5f ? Eigen::Vector3f(0.08f, 0.08f, 0.1f) : Eigen::Vector3f(0.95f, 0.95f, 0.95f);
 }
 
-// How the surface of one mesh is coloured in one viewport.
+// How the surface of some meshes is coloured in one viewport.
 struct SurfacePass {
-  const MeshBuffers* mesh = nullptr;
+  std::vector<PlacedMesh> meshes;
   Eigen::Matrix4f model_view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   bool layout_2d = false;
@@ -89,7 +100,7 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   const HeatStyle& h = scene.heat;
   p.set("u_scalar_location", h.location == ScalarLocation::vertex ? 0 : 1);
   if (pass.heat) {
-    const ScalarRange r = heat_range(*pass.mesh, h);
+    const ScalarRange r = heat_range(pass.meshes, h);
     p.set("u_range", Eigen::Vector2f(static_cast<float>(r.min), static_cast<float>(r.max)));
   }
   const ColormapTexture& cmap = renderer.colormap(h.colormap);
@@ -107,7 +118,11 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   p.set("u_wireframe", s.wireframe ? 1 : 0);
   p.set("u_wire_width", std::max(s.wire_width, 0.0f));
   p.set("u_wire_color", s.wire_color);
-  pass.mesh->draw();
+  for (const PlacedMesh& m : pass.meshes) {
+    p.set("u_uv_offset", Eigen::Vector2f(m.uv_offset.cast<float>()));
+    p.set("u_piece", m.piece);
+    m.mesh->draw();
+  }
 }
 
 void draw_lines(Renderer& renderer, const LineBuffers& lines, const Eigen::Matrix4f& model_view,
@@ -130,14 +145,14 @@ void draw_lines(Renderer& renderer, const LineBuffers& lines, const Eigen::Matri
   glDisable(GL_BLEND);
 }
 
-// One 3D view of `mesh` in `vp`, with seams.
-void draw_3d(Renderer& renderer, const Scene& scene, const MeshBuffers& mesh, const Viewport& vp, bool heat,
-             double square) {
+// One 3D view of `meshes` in `vp`, with seams.
+void draw_3d(Renderer& renderer, const Scene& scene, const std::vector<PlacedMesh>& meshes, const Viewport& vp,
+             bool heat, double square) {
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   SurfacePass pass;
-  pass.mesh = &mesh;
+  pass.meshes = meshes;
   pass.model_view = scene.camera.view_matrix();
   pass.projection = scene.camera.projection_matrix(vp.aspect());
   pass.heat = heat;
@@ -153,9 +168,9 @@ void draw_3d(Renderer& renderer, const Scene& scene, const MeshBuffers& mesh, co
   }
 }
 
-void add_heat_legend(HudBatch& hud, const Scene& scene, const MeshBuffers& mesh, const Viewport& vp) {
+void add_heat_legend(HudBatch& hud, const Scene& scene, const Viewport& vp) {
   if (!scene.heat.legend) return;
-  const ScalarRange r = heat_range(mesh, scene.heat);
+  const ScalarRange r = heat_range(scene.flat, scene.heat);
   LegendSpec spec;
   spec.title = scene.heat.title;
   spec.min = r.min;
@@ -182,11 +197,16 @@ const char* view_mode_name(ViewMode mode) {
   return "flat";
 }
 
-ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) {
+ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) { return heat_range({PlacedMesh{&mesh}}, heat); }
+
+ScalarRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat) {
   const bool vertex = heat.location == ScalarLocation::vertex;
-  if (vertex ? !mesh.has_vertex_scalar() : !mesh.has_face_scalar()) {
-    throw InvalidInput(error_message(
-        "heat map", std::string("the mesh has no per-") + (vertex ? "vertex" : "face") + " scalar field"));
+  if (meshes.empty()) throw InvalidInput(error_message("heat map", "no mesh to colour"));
+  for (const PlacedMesh& m : meshes) {
+    if (!m.mesh || (vertex ? !m.mesh->has_vertex_scalar() : !m.mesh->has_face_scalar())) {
+      throw InvalidInput(error_message(
+          "heat map", std::string("the mesh has no per-") + (vertex ? "vertex" : "face") + " scalar field"));
+    }
   }
   if (!heat.auto_range) {
     if (!(heat.min < heat.max)) {
@@ -195,7 +215,7 @@ ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) {
     }
     return ScalarRange{heat.min, heat.max};
   }
-  const std::optional<ScalarRange> found = vertex ? mesh.vertex_scalar_range() : mesh.face_scalar_range();
+  const std::optional<ScalarRange> found = scalar_range(meshes, vertex);
   if (!found) return ScalarRange{0.0, 1.0};
   ScalarRange r = *found;
   if (heat.center_zero) {
@@ -222,20 +242,20 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       break;
     case ViewMode::split:
       require_mesh(scene.catmull, "catmull", scene.mode);
-      require_mesh(scene.flat, "flat", scene.mode);
+      require_flat(scene.flat, scene.mode);
       break;
     case ViewMode::heat:
-      heat_range(require_mesh(scene.flat, "flat", scene.mode), scene.heat);
+      heat_range(require_flat(scene.flat, scene.mode), scene.heat);
       break;
     case ViewMode::pattern:
       if (scene.pattern_heat) {
-        heat_range(require_mesh(scene.flat, "flat", scene.mode), scene.heat);
+        heat_range(require_flat(scene.flat, scene.mode), scene.heat);
       } else {
-        require_mesh(scene.flat, "flat", scene.mode);
+        require_flat(scene.flat, scene.mode);
       }
       break;
     case ViewMode::flat:
-      require_mesh(scene.flat, "flat", scene.mode);
+      require_flat(scene.flat, scene.mode);
       break;
   }
 
@@ -270,21 +290,21 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
 
   switch (scene.mode) {
     case ViewMode::catmull:
-      draw_3d(renderer, scene, *scene.catmull, full, false, scene.catmull_square);
+      draw_3d(renderer, scene, {PlacedMesh{scene.catmull}}, full, false, scene.catmull_square);
       break;
     case ViewMode::flat:
-      draw_3d(renderer, scene, *scene.flat, full, false, scene.texture.square);
+      draw_3d(renderer, scene, scene.flat, full, false, scene.texture.square);
       break;
     case ViewMode::heat:
-      draw_3d(renderer, scene, *scene.flat, full, true, scene.texture.square);
-      add_heat_legend(hud, scene, *scene.flat, full);
+      draw_3d(renderer, scene, scene.flat, full, true, scene.texture.square);
+      add_heat_legend(hud, scene, full);
       break;
     case ViewMode::split: {
       const int left_w = target.width / 2;
       const Viewport left{full.x, full.y, left_w, target.height};
       const Viewport right{full.x + left_w, full.y, target.width - left_w, target.height};
-      draw_3d(renderer, scene, *scene.catmull, left, false, scene.catmull_square);
-      draw_3d(renderer, scene, *scene.flat, right, false, scene.texture.square);
+      draw_3d(renderer, scene, {PlacedMesh{scene.catmull}}, left, false, scene.catmull_square);
+      draw_3d(renderer, scene, scene.flat, right, false, scene.texture.square);
       glViewport(full.x, full.y, full.width, full.height);
       hud.rect(static_cast<float>(left_w - text_scale), 0.0f, static_cast<float>(text_scale),
                static_cast<float>(target.height), ink4);
@@ -299,20 +319,24 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       glViewport(full.x, full.y, full.width, full.height);
       glDisable(GL_DEPTH_TEST);  // the layout is planar: draw order decides overlaps
       SurfacePass pass;
-      pass.mesh = scene.flat;
+      pass.meshes = scene.flat;
       pass.projection = scene.pattern_camera.matrix(full.aspect());
       pass.layout_2d = true;
       pass.heat = scene.pattern_heat;
       pass.square = scene.texture.square;
       draw_surface(renderer, scene, pass);
       if (scene.pattern_outline) {
-        draw_lines(renderer, scene.flat->uv_outline(), Eigen::Matrix4f::Identity(), pass.projection, full,
-                   scene.lines.outline_color, scene.lines.outline_width, 0.0f);
+        for (const PlacedMesh& m : scene.flat) {
+          Eigen::Matrix4f shift = Eigen::Matrix4f::Identity();
+          shift.block<2, 1>(0, 3) = m.uv_offset.cast<float>();
+          draw_lines(renderer, m.mesh->uv_outline(), shift, pass.projection, full, scene.lines.outline_color,
+                     scene.lines.outline_width, 0.0f);
+        }
       }
       glEnable(GL_DEPTH_TEST);
       if (scene.scale_bar)
         add_scale_bar(hud, scene.pattern_camera.mm_per_pixel(full.height), full.width, full.height, ink);
-      if (scene.pattern_heat) add_heat_legend(hud, scene, *scene.flat, full);
+      if (scene.pattern_heat) add_heat_legend(hud, scene, full);
       break;
     }
   }

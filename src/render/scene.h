@@ -7,12 +7,14 @@
 /// (MeshBuffers, LineBuffers, ImageTexture) and are referenced, not owned.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/colormap.h"
 #include "render/gl_context.h"
 #include "render/line_buffers.h"
 #include "render/mesh_buffers.h"
+#include "render/placed_mesh.h"
 #include "render/renderer.h"
 #include "render/texture.h"
 
@@ -66,7 +68,9 @@ struct LineStyle {
 struct Scene {
   ViewMode mode = ViewMode::flat;
   const MeshBuffers* catmull = nullptr;  ///< 3D mesh whose UVs are Catmull's parameter coordinates
-  const MeshBuffers* flat = nullptr;     ///< 3D mesh whose UVs are the flattening, in mm
+  /// The flattened surface: 3D meshes whose UVs are the flattening, in mm. One entry for a whole
+  /// mesh ({&buffers}), or one per piece, each with its layout shift; drawn in order.
+  std::vector<PlacedMesh> flat;
   const LineBuffers* seams = nullptr;    ///< 3D seam segments drawn over the 3D views (optional)
   /// 3D segments drawn over the seams in lines.highlight_color (optional).
   const LineBuffers* highlight = nullptr;
@@ -87,10 +91,13 @@ struct Scene {
   Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
 };
 
-/// The range a heat map uses for `mesh`: [min, max] of HeatStyle, or with auto_range the finite range
-/// of the chosen field (made symmetric about 0 with center_zero; widened to [v - 0.5, v + 0.5] for a
-/// field constant up to a relative 1e-12; [0, 1] if the field has no finite value). Throws InvalidInput if the mesh
-/// lacks the field or a fixed range has min >= max.
+/// The range a heat map uses for `meshes`: [min, max] of HeatStyle, or with auto_range the finite
+/// range of the chosen field over all of them (made symmetric about 0 with center_zero; widened to
+/// [v - 0.5, v + 0.5] for a field constant up to a relative 1e-12; [0, 1] if the field has no finite
+/// value). Throws InvalidInput if the list is empty, a mesh lacks the field or a fixed range has
+/// min >= max.
+ScalarRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat);
+/// heat_range of one mesh.
 ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
 
 /// Draws `scene` into the region of `target` (framebuffer, size, bottom-left origin x, y) of the

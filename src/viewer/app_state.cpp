@@ -1,6 +1,7 @@
 #include "app_state.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "buffer_update.h"
@@ -27,27 +28,97 @@ std::vector<render::Segment3> seam_segments(const TriMesh& m) {
   return s;
 }
 
-const render::MeshBuffers* shown_flat(const AppState& state) {
-  if (state.flat_gpu) return &*state.flat_gpu;
-  return state.catmull_gpu ? &*state.catmull_gpu : nullptr;
+// What the scene shows as the flattened surface: the pieces, or the Catmull mesh before any piece.
+std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
+  std::vector<render::PlacedMesh> out;
+  for (size_t k = 0; k < state.flat_gpu.size(); ++k) {
+    const FlatPieceGpu& p = *state.flat_gpu[k];
+    out.push_back({&p.buffers, p.shift, p.held.piece});
+  }
+  if (out.empty() && state.catmull_gpu) out.push_back({&*state.catmull_gpu});
+  return out;
 }
 
-void upload_full(AppState& state, const Flattening& flat) {
-  render::MeshFields fields;
-  fields.piece = flat.piece;
-  state.flat_gpu.emplace(flat.mesh, fields);
+// Normals of the whole source surface when the flattening shares its vertices (every built-in
+// surface and mesh file), so pieces shade across seams like the whole; else the flattening's own.
+const MatrixX3d& normals_for(AppState& state, const Flattening& flat) {
+  const TriMesh& src = state.uploaded_source->catmull;
+  const bool shared = src.V.rows() == flat.mesh.V.rows() && src.V == flat.mesh.V;
+  if (!shared) {
+    state.source_normals.resize(0, 3);  // not cached: the flattening's faces may change
+    state.flat_normals = render::area_weighted_normals(flat.mesh);
+    return state.flat_normals;
+  }
+  if (state.source_normals.rows() != src.V.rows()) state.source_normals = render::area_weighted_normals(src);
+  return state.source_normals;
+}
+
+render::MeshFields piece_fields(const PieceMesh& p, const MatrixX3d& normals) {
+  render::MeshFields f;
+  f.piece = Eigen::VectorXi::Constant(p.mesh.num_faces(), p.piece);
+  f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
+  for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+  return f;
+}
+
+// Uploads `flat` piece by piece, reusing what the GPU already holds.
+void upload_pieces(AppState& state, const Flattening& flat, bool reuse) {
+  std::vector<PieceMesh> parts = split_pieces(flat);
+  std::vector<const PieceMesh*> held;
+  if (reuse)
+    for (const auto& p : state.flat_gpu) held.push_back(&p->held);
+  const std::vector<PieceUpload> plan = plan_piece_uploads(held, parts, translation_tolerance(parts));
+  state.last_upload = describe_uploads(plan, parts);
+  const MatrixX3d& normals = normals_for(state, flat);
+  std::vector<std::unique_ptr<FlatPieceGpu>> next;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    PieceMesh& part = parts[k];
+    if (part.mesh.num_faces() == 0) continue;
+    const PieceUpload& u = plan[k];
+    if (u.kind == PieceUpload::Kind::upload) {
+      next.push_back(std::make_unique<FlatPieceGpu>(part, piece_fields(part, normals)));
+      continue;
+    }
+    std::unique_ptr<FlatPieceGpu> gpu = std::move(state.flat_gpu[static_cast<size_t>(u.held)]);
+    if (u.kind == PieceUpload::Kind::rewrite_uv) {
+      gpu->buffers.update_uv(0, part.mesh.UV);
+      gpu->shift.setZero();
+    } else {
+      part.mesh.UV = std::move(gpu->held.mesh.UV);  // the buffers keep the UVs they hold
+      gpu->shift = u.shift;
+    }
+    gpu->held = std::move(part);
+    next.push_back(std::move(gpu));
+  }
+  state.flat_gpu = std::move(next);  // buffers not taken over are freed here
   state.seams_gpu.emplace(seam_segments(flat.mesh));
-  state.last_upload = "full upload (" + std::to_string(flat.mesh.num_faces()) + " faces)";
+}
+
+// Equal up to a relative 1e-9, far below the float the GPU holds (a piece the layout moved gets its
+// values back up to the rounding of the move), with NaN equal to NaN (NaN curvature on mesh
+// boundaries) and infinities equal to themselves.
+bool same_values(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double x = a[i], y = b[i];
+    if (std::isnan(x) || std::isnan(y)) {
+      if (std::isnan(x) != std::isnan(y)) return false;
+      continue;
+    }
+    if (x == y) continue;  // equal, infinities included
+    if (!(std::abs(x - y) <= 1e-9 * std::max({1.0, std::abs(x), std::abs(y)}))) return false;
+  }
+  return true;
 }
 
 }  // namespace
 
 void reset_cameras(AppState& state, double aspect) {
-  const render::MeshBuffers* m = shown_flat(state);
-  if (!m) return;
+  const std::vector<render::PlacedMesh> m = shown_flat(state);
+  if (m.empty()) return;
   const double half_aspect = state.scene.mode == render::ViewMode::split ? 0.5 * aspect : aspect;
-  state.scene.camera = render::OrbitCamera::framing(m->bounds(), std::max(half_aspect, 0.1), -0.9, 0.45);
-  state.scene.pattern_camera = render::PatternCamera::framing(m->uv_bounds(), std::max(aspect, 0.1), 0.06);
+  state.scene.camera = render::OrbitCamera::framing(render::bounds(m), std::max(half_aspect, 0.1), -0.9, 0.45);
+  state.scene.pattern_camera = render::PatternCamera::framing(render::uv_bounds(m), std::max(aspect, 0.1), 0.06);
 }
 
 void request_flatten(AppState& state) {
@@ -93,28 +164,16 @@ bool apply_worker_result(AppState& state, double aspect) {
     if (new_source) {
       state.catmull_gpu.emplace(out.source->catmull);
       state.uploaded_source = out.source;
+      state.source_normals.resize(0, 3);
       state.hover = HoverState{};
       state.frame_on_next_result = true;
     }
     if (out.flat.mesh.num_faces() == 0) {
-      state.flat_gpu.reset();
+      state.flat_gpu.clear();
       state.seams_gpu.reset();
       state.last_upload = "no pieces";
-    } else if (!state.flat_gpu || !state.result || new_source) {
-      upload_full(state, out.flat);
     } else {
-      const BufferUpdate plan =
-          plan_buffer_update(state.result->flat.mesh, state.result->flat.piece, out.flat.mesh, out.flat.piece);
-      if (plan.kind == BufferUpdate::Kind::full) {
-        upload_full(state, out.flat);
-      } else if (plan.kind == BufferUpdate::Kind::uv_span) {
-        state.flat_gpu->update_uv(plan.first_uv, out.flat.mesh.UV.middleRows(plan.first_uv, plan.count));
-        state.last_upload = "UV rows " + std::to_string(plan.first_uv) + ".." +
-                            std::to_string(plan.first_uv + plan.count - 1) + " of " +
-                            std::to_string(out.flat.mesh.UV.rows());
-      } else {
-        state.last_upload = "unchanged";
-      }
+      upload_pieces(state, out.flat, state.result && !new_source);
     }
   } catch (const std::exception& e) {
     state.error = e.what();
@@ -133,8 +192,8 @@ bool apply_worker_result(AppState& state, double aspect) {
     reset_cameras(state, aspect);
     if (state.fixed_square > 0) {
       state.scene.texture.square = state.fixed_square;
-    } else if (const render::MeshBuffers* m = shown_flat(state)) {
-      state.scene.texture.square = nice_square(m->bounds());
+    } else if (const std::vector<render::PlacedMesh> m = shown_flat(state); !m.empty()) {
+      state.scene.texture.square = nice_square(render::bounds(m));
     }
     state.frame_on_next_result = false;
   }
@@ -150,7 +209,7 @@ void prepare_scene(AppState& state) {
   s.texture.image = state.image ? &*state.image : nullptr;
   if (state.result) {
     s.catmull_label = state.result->source->catmull_label;
-    s.flat_label = state.flat_gpu ? state.result->flat.method : "no piece yet";
+    s.flat_label = !state.flat_gpu.empty() ? state.result->flat.method : "no piece yet";
   }
   // The highlighted curve: the one under the cursor, else the selected piece's initial curve.
   std::optional<InitialCurve> want = state.hover.curve;
@@ -169,18 +228,28 @@ void prepare_scene(AppState& state) {
   }
   s.highlight = state.highlight_gpu ? &*state.highlight_gpu : nullptr;
 
-  if (!state.flat_gpu || !state.result || !state.heat_dirty) return;
+  if (state.flat_gpu.empty() || !state.result || !state.heat_dirty) return;
   state.heat_dirty = false;
   const LoadedSource& src = *state.result->source;
   const HeatValues h =
       compute_heat_field(state.heat_field, state.result->flat, src.grid ? &*src.grid : nullptr, src.surface.get());
-  if (h.per_vertex) {
-    state.flat_gpu->update_vertex_scalar(0, h.values);
-    s.heat.location = render::ScalarLocation::vertex;
-  } else {
-    state.flat_gpu->update_face_scalar(0, h.values);
-    s.heat.location = render::ScalarLocation::face;
+  // Each piece gets its rows of the field, uploaded only when they differ from what it holds.
+  int rewritten = 0;
+  for (const auto& p : state.flat_gpu) {
+    const std::vector<int>& rows = h.per_vertex ? p->held.vertices : p->held.faces;
+    Eigen::VectorXd v(static_cast<Eigen::Index>(rows.size()));
+    for (size_t i = 0; i < rows.size(); ++i) v[static_cast<Eigen::Index>(i)] = h.values[rows[i]];
+    const Eigen::VectorXd& has = h.per_vertex ? p->buffers.vertex_scalar() : p->buffers.face_scalar();
+    if (same_values(v, has)) continue;
+    ++rewritten;
+    if (h.per_vertex) {
+      p->buffers.update_vertex_scalar(0, v);
+    } else {
+      p->buffers.update_face_scalar(0, v);
+    }
   }
+  state.last_heat_upload = std::to_string(rewritten) + " of " + std::to_string(state.flat_gpu.size()) + " pieces";
+  s.heat.location = h.per_vertex ? render::ScalarLocation::vertex : render::ScalarLocation::face;
   s.heat.colormap = h.diverging ? render::ColormapKind::diverging : render::ColormapKind::viridis;
   s.heat.center_zero = h.diverging;
   s.heat.title = h.title;

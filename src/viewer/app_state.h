@@ -6,7 +6,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "core/flatten/piece_meshes.h"
 #include "flatten_worker.h"
 #include "heat_fields.h"
 #include "layout.h"
@@ -41,6 +44,16 @@ struct HoverState {
   double x = -1.0, y = -1.0;          ///< cursor (window units) the hover was computed at
 };
 
+/// One piece of the flattening on the GPU (issue 5: re-flattening a piece uploads only its buffers).
+struct FlatPieceGpu {
+  FlatPieceGpu(PieceMesh piece, const render::MeshFields& fields) : held(std::move(piece)), buffers(held.mesh, fields) {}
+  /// The piece as its buffers hold it: triangles and UVs as uploaded; the index maps (faces, uvs,
+  /// vertices) are those of the shown flattening.
+  PieceMesh held;
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();  ///< added to the held UVs to reach the shown layout
+  render::MeshBuffers buffers;
+};
+
 struct AppState {
   // What is asked for.
   bool use_mesh = false;  ///< mesh file instead of a built-in surface
@@ -58,17 +71,20 @@ struct AppState {
 
   // Its GPU copies.
   std::optional<render::MeshBuffers> catmull_gpu;
-  std::optional<render::MeshBuffers> flat_gpu;
+  std::vector<std::unique_ptr<FlatPieceGpu>> flat_gpu;  ///< one per piece with faces, in piece order
+  MatrixX3d source_normals;  ///< smooth normals of the whole source surface, shared by every piece
+  MatrixX3d flat_normals;    ///< the flattening's own, when it does not share the source's vertices
   std::optional<render::LineBuffers> seams_gpu;
   std::optional<render::LineBuffers> highlight_gpu;
   std::shared_ptr<const LoadedSource> uploaded_source;  ///< what catmull_gpu shows
-  std::string last_upload;  ///< how the last result reached the GPU ("full", "UV rows a..b", "unchanged")
+  std::string last_upload;  ///< how the last result reached the GPU (describe_uploads)
+  std::string last_heat_upload;  ///< which pieces the last heat field refresh rewrote ("2 of 5 pieces")
   bool frame_on_next_result = true;
 
   // The scene.
   render::Scene scene;
   std::string heat_field = "area";  ///< a name of scalar_fields()
-  bool heat_dirty = true;           ///< flat_gpu's scalar field must be recomputed
+  bool heat_dirty = true;           ///< the pieces' scalar field must be recomputed
   bool show_seams = true;
   double fixed_square = 0;  ///< texture square in mm kept on new results (0: chosen from the surface's size)
   std::optional<render::ImageTexture> image;
@@ -91,13 +107,15 @@ struct AppState {
 void request_flatten(AppState& state);
 
 /// Takes a finished computation from the worker, if any, and uploads it: the Catmull mesh when the
-/// source changed, the flattening through plan_buffer_update (only the changed UV rows when the
-/// triangles stayed the same). Errors go to state.error. Needs a current context. Returns true when
-/// an outcome arrived.
+/// source changed, the flattening piece by piece through plan_piece_uploads (a piece the layout only
+/// moved keeps its buffers and gets a new shift; one with the same triangles gets its UVs rewritten;
+/// only new triangles are uploaded). Errors go to state.error. Needs a current context. Returns true
+/// when an outcome arrived.
 bool apply_worker_result(AppState& state, double aspect);
 
 /// Makes the scene's pointers point at the uploaded buffers, uploads the heat field when it changed
-/// and the highlighted curve when it moved. Call once per frame before render_scene.
+/// (only to the pieces whose values changed) and the highlighted curve when it moved. Call once per
+/// frame before render_scene.
 void prepare_scene(AppState& state);
 
 /// Frames the 3D and pattern cameras on the meshes again.

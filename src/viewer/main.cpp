@@ -163,7 +163,7 @@ int run(const viewer::ViewerOptions& opt) {
         if (target.width > 0 && target.height > 0) {
           try {
             viewer::prepare_scene(state);
-            if (!state.scene.flat) throw InvalidInput("nothing loaded yet");
+            if (state.scene.flat.empty()) throw InvalidInput("nothing loaded yet");
             render::render_scene(renderer, state.scene, target);
           } catch (const std::exception& e) {
             if (state.result) state.error = e.what();  // shown in the sidebar status line; keep running

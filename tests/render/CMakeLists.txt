@@ -8,6 +8,7 @@ add_executable(unfurl_render_tests
   hud_test.cpp
   image_test.cpp
   mesh_buffers_test.cpp
+  placed_mesh_test.cpp
   render_region_test.cpp
   scene_test.cpp
   shader_program_test.cpp
@@ -62,7 +63,7 @@ if(TARGET unfurl-viewer)
       "click_at_300_300_without_panels_picks~--surface|sphere|--no-auto|--click|300,300|--size|1000x600|--hide-panels~16|--textured-halves~picked [uv]="
       "click_picks_a_piece~--surface|sphere|--no-auto|--click|750,300|--size|1000x600|--hide-panels~16|--textured-halves~picked [uv]="
       "pick_flag_with_relax~--surface|torus|--method|relax|--pick|u=10|--size|1000x600|--hide-panels~16|--textured-halves~relax: [0-9]+ pieces"
-      "reflatten_uploads_uv_rows_only~--surface|sphere|--method|relax|--pick|u=8|--reflatten-iterations|0|--size|1000x600|--hide-panels~16|--textured-halves~UV rows [0-9]+[.][.][0-9]+ of"
+      "reflatten_rewrites_only_uvs~--surface|sphere|--method|relax|--pick|u=8|--reflatten-iterations|0|--size|1000x600|--hide-panels~16|--textured-halves~uploaded 0 of [0-9]+ pieces [(]0 faces[)], UVs rewritten [1-9]"
       "reflatten_threshold_grows_the_clicked_piece~--surface|sphere|--no-auto|--click|750,300|--reflatten-threshold|0.2|--size|1000x600|--hide-panels~16|--textured-halves~picked u=55.*geodesic: 1 pieces, 496 triangles.*geodesic: 1 pieces, 1116 triangles"
       "stripes_texture~--surface|cylinder|--texture|stripes|--square|20|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: 1 pieces"
       "image_texture~--surface|cylinder|--texture|${viewer_image}|--square|20|--size|1000x600|--hide-panels~64~geodesic: 1 pieces"

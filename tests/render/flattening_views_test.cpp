@@ -45,11 +45,11 @@ Flattening one_piece(const SampledGrid& g, const std::string& method, RelaxOptio
 
 Image render_split(test::GlTestContext& gl, const TriMesh& catmull, const Flattening& flat, double yaw,
                    double pitch, int w, int h) {
-  const MeshBuffers cat(catmull), fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece});
+  const MeshBuffers cat(catmull), fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::split;
   s.catmull = &cat;
-  s.flat = &fl;
+  s.flat = {PlacedMesh{&fl}};
   s.camera = OrbitCamera::framing(fl.bounds(), 0.5 * w / h, yaw, pitch);
   s.texture.square = 10;
   s.catmull_square = 10;
@@ -79,10 +79,10 @@ TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 61, 31);
   const Flattening f = flatten_last_regions(g, "geodesic");
-  const MeshBuffers fl(f.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece});
+  const MeshBuffers fl(f.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::flat;
-  s.flat = &fl;
+  s.flat = {PlacedMesh{&fl}};
   s.camera = OrbitCamera::framing(fl.bounds(), 320.0 / 192, -2.1, 0.3);
   s.texture.square = 10;
   expect_golden(render_to_image(gl.context, gl.renderer, s), "shoe_last_textured", kShaded);
@@ -101,10 +101,10 @@ TEST(FlatteningViews, HeatMapOfADevelopableSurfaceIsUniform) {
   const AffineDistortion d = affine_distortion(f.mesh);
   Eigen::VectorXd conformal(f.mesh.num_faces());
   for (int t = 0; t < f.mesh.num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
-  const MeshBuffers buf(f.mesh, {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}});
+  const MeshBuffers buf(f.mesh, {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::heat;
-  s.flat = &buf;
+  s.flat = {PlacedMesh{&buf}};
   s.surface.lighting = false;
   s.heat.auto_range = false;
   s.heat.min = 1.0;
@@ -153,7 +153,7 @@ TEST(FlatteningViews, DevelopedConeKeepsCheckerSizeWhileCatmullShrinksItTowardsT
     const MeshBuffers buf(m);
     Scene s;
     s.mode = ViewMode::flat;
-    s.flat = &buf;
+    s.flat = {PlacedMesh{&buf}};
     s.surface.lighting = false;
     s.seams = nullptr;
     s.camera = OrbitCamera::framing(buf.bounds(), 1.0, -1.3, 0.0);

@@ -54,7 +54,7 @@ TEST(Golden, FlatPatternOfTwoPiecesWithOutlineAndScaleBar) {
   const MeshBuffers pieces(test::make_two_pieces(60.0, 80.0, 3, 4, 15.0));
   Scene s;
   s.mode = ViewMode::pattern;
-  s.flat = &pieces;
+  s.flat = {PlacedMesh{&pieces}};
   s.pattern_camera = PatternCamera::framing(pieces.uv_bounds(), 256.0 / 192.0, 0.08);
   s.texture.square = 10.0;
   s.surface.color_pieces = true;
@@ -70,7 +70,7 @@ TEST(Golden, HeatMapOfHeightOnASphereWithLegend) {
   const MeshBuffers sphere(mesh, fields);
   Scene s;
   s.mode = ViewMode::heat;
-  s.flat = &sphere;
+  s.flat = {PlacedMesh{&sphere}};
   s.camera = OrbitCamera::framing(sphere.bounds(), 320.0 / 240.0, -0.6, 0.3);
   s.camera.target.y() += 18.0;  // make room for the legend on the right
   s.heat.location = ScalarLocation::vertex;
@@ -90,7 +90,7 @@ TEST(Golden, SplitViewOfACylinderCatmullVersusDeveloped) {
   Scene s;
   s.mode = ViewMode::split;
   s.catmull = &catmull;
-  s.flat = &flat;
+  s.flat = {PlacedMesh{&flat}};
   s.camera = OrbitCamera::framing(flat.bounds(), 192.0 / 192.0, 1.2, 0.35);
   s.catmull_square = 1.0 / 8.0;
   s.texture.square = 10.0;

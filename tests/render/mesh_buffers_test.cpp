@@ -86,7 +86,7 @@ class MeshBufferUpdates : public ::testing::Test {
 
   Scene top_view(const MeshBuffers& mesh) const {
     Scene s;
-    s.flat = &mesh;
+    s.flat = {PlacedMesh{&mesh}};
     s.camera.target = {50, 50, 0};
     s.camera.yaw = -kPi / 2;
     s.camera.pitch = kPi / 2;

@@ -30,7 +30,7 @@ const Rgba8 kFill{255, 0, 255, 255};            // what the framebuffer holds be
 Scene region_scene(ViewMode mode, const MeshBuffers& flat, const MeshBuffers& catmull) {
   Scene s;
   s.mode = mode;
-  s.flat = &flat;
+  s.flat = {PlacedMesh{&flat}};
   s.catmull = &catmull;
   s.camera.target = {50, 50, 0};
   s.camera.yaw = -std::numbers::pi / 2;
@@ -136,7 +136,7 @@ TEST(RenderRegionOrigin, NegativeOriginIsInvalidInput) {
   GlTestContext gl(16, 16);
   const MeshBuffers mesh(make_plane(10, 10, 1, 1));
   Scene s;
-  s.flat = &mesh;
+  s.flat = {PlacedMesh{&mesh}};
   EXPECT_THROW(render_scene(gl.renderer, s, RenderTarget{0, 8, 8, -1, 0}), InvalidInput);
   EXPECT_THROW(render_scene(gl.renderer, s, RenderTarget{0, 8, 8, 0, -2}), InvalidInput);
 }

@@ -42,7 +42,7 @@ int dark_light(const Rgba8& p) { return p[0] < 128 ? 1 : 0; }
 Scene top_view_scene(const MeshBuffers& mesh, double visible_mm) {
   Scene s;
   s.mode = ViewMode::flat;
-  s.flat = &mesh;
+  s.flat = {PlacedMesh{&mesh}};
   s.camera.target = {50, 50, 0};
   s.camera.yaw = -kPi / 2;
   s.camera.pitch = kPi / 2;
@@ -59,7 +59,7 @@ Scene top_view_scene(const MeshBuffers& mesh, double visible_mm) {
 Scene pattern_scene(const MeshBuffers& mesh) {
   Scene s;
   s.mode = ViewMode::pattern;
-  s.flat = &mesh;
+  s.flat = {PlacedMesh{&mesh}};
   s.pattern_camera.center = {50, 50};
   s.pattern_camera.height = 100;
   s.pattern_outline = false;
@@ -327,7 +327,7 @@ TEST(RenderScene, MultisamplingBlendsTriangleEdges) {
     const MeshBuffers mesh(tri);
     Scene s;
     s.mode = ViewMode::flat;  // the triangle has no UVs: a plain top view
-    s.flat = &mesh;
+    s.flat = {PlacedMesh{&mesh}};
     s.camera.target = {50, 50, 0};
     s.camera.yaw = -kPi / 2;
     s.camera.pitch = kPi / 2;
@@ -408,7 +408,7 @@ TEST(RenderScene, MissingMeshOrFieldIsInvalidInput) {
   s.mode = ViewMode::catmull;
   EXPECT_THROW(render_scene(gl.renderer, s, gl.context.target()), InvalidInput);
   s.mode = ViewMode::heat;
-  s.flat = &mesh;
+  s.flat = {PlacedMesh{&mesh}};
   EXPECT_THROW(render_scene(gl.renderer, s, gl.context.target()), InvalidInput);  // no scalar field
   s.mode = ViewMode::flat;
   s.texture.kind = TextureKind::image;

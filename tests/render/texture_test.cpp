@@ -64,7 +64,7 @@ TEST(ImageTexture, AppearsUprightThroughTheUvs) {
   const MeshBuffers mesh(test::make_plane(100, 100, 1, 1));
   Scene s;
   s.mode = ViewMode::pattern;
-  s.flat = &mesh;
+  s.flat = {PlacedMesh{&mesh}};
   s.pattern_camera.center = {50, 50};
   s.pattern_camera.height = 100;
   s.pattern_outline = false;

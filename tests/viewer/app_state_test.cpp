@@ -31,29 +31,91 @@ void sphere_relax(AppState& state) {
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-TEST(AppState, FirstResultIsUploadedWholeAndReRelaxingRewritesOnlyUvRows) {
+TEST(AppState, FirstResultIsUploadedPerPieceAndReRelaxingRewritesOnlyUvs) {
   render::OsmesaContext gl(64, 64);
   AppState state;
   sphere_relax(state);
   request_flatten(state);
   apply_next(state);
   ASSERT_TRUE(state.result);
-  ASSERT_TRUE(state.flat_gpu && state.catmull_gpu);
-  EXPECT_TRUE(starts_with(state.last_upload, "full upload")) << state.last_upload;
-  EXPECT_EQ(state.flat_gpu->num_faces(), state.result->flat.mesh.num_faces());
-  const render::MeshBuffers* flat_before = &*state.flat_gpu;
-  const Eigen::AlignedBox2d uv_before = state.flat_gpu->uv_bounds();
+  ASSERT_EQ(state.flat_gpu.size(), 1u);
+  ASSERT_TRUE(state.catmull_gpu);
+  EXPECT_TRUE(starts_with(state.last_upload, "uploaded 1 of 1 pieces")) << state.last_upload;
+  EXPECT_EQ(state.flat_gpu[0]->buffers.num_faces(), state.result->flat.mesh.num_faces());
+  const FlatPieceGpu* flat_before = state.flat_gpu[0].get();
+  const Eigen::AlignedBox2d uv_before = flat_before->buffers.uv_bounds();
+  const std::size_t bytes_before = flat_before->buffers.bytes_uploaded();
 
   state.relax.max_iterations = 0;  // same rectangle, other flat points
   request_flatten(state);
   apply_next(state);
-  EXPECT_TRUE(starts_with(state.last_upload, "UV rows")) << state.last_upload;
-  EXPECT_EQ(&*state.flat_gpu, flat_before);
-  EXPECT_FALSE(state.flat_gpu->uv_bounds().isApprox(uv_before));
+  EXPECT_NE(state.last_upload.find("UVs rewritten 1"), std::string::npos) << state.last_upload;
+  ASSERT_EQ(state.flat_gpu.size(), 1u);
+  EXPECT_EQ(state.flat_gpu[0].get(), flat_before);
+  EXPECT_FALSE(flat_before->buffers.uv_bounds().isApprox(uv_before));
+  // Exactly the UV attribute again: 2 floats per corner.
+  EXPECT_EQ(flat_before->buffers.bytes_uploaded() - bytes_before,
+            sizeof(float) * 2 * static_cast<std::size_t>(flat_before->buffers.num_gl_vertices()));
 
   request_flatten(state);  // nothing changed
   apply_next(state);
   EXPECT_EQ(state.last_upload, "unchanged");
+}
+
+// Issue 5, the slider drag of the pieces panel: a new threshold for piece 1 of three changes its
+// triangles, so its buffers are uploaded again; the other pieces keep theirs (bytes unchanged), at
+// most moved by a shift, and the heat refresh rewrites only the pieces whose values changed.
+TEST(AppState, AThresholdDragUploadsOnlyThatPiece) {
+  render::OsmesaContext gl(64, 64);
+  AppState state;
+  state.surface = SurfaceSpec{"sphere", {}, 33, 17};
+  state.method = "geodesic";
+  state.pieces.auto_cover = false;
+  add_piece(state.pieces, {Family::U, 4, 0, -1}, {0.05, 0.05});
+  add_piece(state.pieces, {Family::U, 14, 0, -1}, {0.05, 0.05});
+  add_piece(state.pieces, {Family::U, 26, 0, -1}, {0.05, 0.05});
+  state.heat_field = "isometric";
+  request_flatten(state);
+  apply_next(state);
+  prepare_scene(state);
+  ASSERT_EQ(state.flat_gpu.size(), 3u);
+  EXPECT_EQ(state.last_heat_upload, "3 of 3 pieces");
+  std::vector<const FlatPieceGpu*> before;
+  std::vector<std::size_t> bytes;
+  for (const auto& p : state.flat_gpu) {
+    before.push_back(p.get());
+    bytes.push_back(p->buffers.bytes_uploaded());
+  }
+  const int faces_before = state.flat_gpu[1]->buffers.num_faces();
+
+  state.pieces.specs[1].grow = GrowOptions{0.3, 0.3};
+  request_flatten(state);
+  apply_next(state);
+  ASSERT_EQ(state.flat_gpu.size(), 3u);
+  EXPECT_TRUE(starts_with(state.last_upload, "uploaded 1 of 3 pieces")) << state.last_upload;
+  EXPECT_GT(state.flat_gpu[1]->buffers.num_faces(), faces_before);
+  EXPECT_NE(state.flat_gpu[1].get(), before[1]);
+  for (size_t k : {size_t{0}, size_t{2}}) {
+    EXPECT_EQ(state.flat_gpu[k].get(), before[k]) << k;
+    EXPECT_EQ(state.flat_gpu[k]->buffers.bytes_uploaded(), bytes[k]) << k;
+  }
+  // What the scene draws is the new layout: every piece's UVs plus its shift are the new UVs.
+  prepare_scene(state);
+  ASSERT_EQ(state.scene.flat.size(), 3u);
+  const std::vector<PieceMesh> now = split_pieces(state.result->flat);
+  for (size_t k = 0; k < 3; ++k) {
+    const render::PlacedMesh& m = state.scene.flat[k];
+    EXPECT_EQ(m.mesh, &state.flat_gpu[k]->buffers);
+    EXPECT_EQ(m.piece, static_cast<int>(k));
+    const Eigen::AlignedBox2d shown(m.mesh->uv_bounds().min() + m.uv_offset, m.mesh->uv_bounds().max() + m.uv_offset);
+    const Eigen::Vector2d lo = now[k].mesh.UV.colwise().minCoeff().transpose();
+    const Eigen::Vector2d hi = now[k].mesh.UV.colwise().maxCoeff().transpose();
+    EXPECT_NEAR((shown.min() - lo).norm(), 0.0, 1e-9) << k;
+    EXPECT_NEAR((shown.max() - hi).norm(), 0.0, 1e-9) << k;
+  }
+  // Isometric distortion is per triangle: the two kept pieces' values did not change.
+  EXPECT_EQ(state.last_heat_upload, "1 of 3 pieces");
+  for (size_t k : {size_t{0}, size_t{2}}) EXPECT_EQ(state.flat_gpu[k]->buffers.bytes_uploaded(), bytes[k]) << k;
 }
 
 // What a file dropped on the window does: the mesh replaces the surface, the picks go, a grid-only
@@ -91,14 +153,14 @@ TEST(AppState, AClashingPickIsReportedAndUndone) {
   sphere_relax(state);
   request_flatten(state);
   apply_next(state);
-  const int faces = state.flat_gpu->num_faces();
+  const int faces = state.flat_gpu[0]->buffers.num_faces();
   ASSERT_TRUE(pick_curve(state, InitialCurve{Family::U, 8 + 1, 0, -1}));  // inside the first piece
   EXPECT_EQ(state.pieces.specs.size(), 2u);
   apply_next(state);
   EXPECT_EQ(state.status, "failed");
   EXPECT_NE(state.error.find("u=9"), std::string::npos) << state.error;
   EXPECT_EQ(state.pieces.specs.size(), 1u);
-  EXPECT_EQ(state.flat_gpu->num_faces(), faces);
+  EXPECT_EQ(state.flat_gpu[0]->buffers.num_faces(), faces);
   EXPECT_FALSE(pick_curve(state, InitialCurve{Family::U, 8, 0, -1}));  // already picked
 }
 
@@ -115,7 +177,8 @@ TEST(AppState, SelectedPieceIsHighlightedAlongItsInitialCurve) {
   ASSERT_NE(state.scene.highlight, nullptr);
   const auto expected = curve_segments(*state.result->source->grid, state.result->pieces[0].curve);
   EXPECT_EQ(state.scene.highlight->num_segments(), static_cast<int>(expected.size()));
-  EXPECT_EQ(state.scene.flat, &*state.flat_gpu);
+  ASSERT_EQ(state.scene.flat.size(), 1u);
+  EXPECT_EQ(state.scene.flat[0].mesh, &state.flat_gpu[0]->buffers);
   state.hover.curve = InitialCurve{Family::V, 8, 0, -1};  // the hovered curve wins
   prepare_scene(state);
   EXPECT_EQ(state.scene.highlight->num_segments(), 32);  // the equator, 32 chords

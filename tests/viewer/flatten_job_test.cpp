@@ -75,7 +75,7 @@ TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
 
 TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   // Issue 5: new relaxation options re-flatten the piece over the same rectangle; the GPU update is
-  // then a span of UV rows, not a new mesh.
+  // then a rewrite of that piece's UVs, not a new mesh.
   FlattenInput in = sphere_input("relax");
   in.pieces.auto_cover = false;
   add_piece(in.pieces, {Family::U, 8, 0, -1}, {0.05, 0.05});
@@ -86,10 +86,11 @@ TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   in.reuse = a.source;
   const FlattenOutput b = run_flatten_job(in, nullptr);
   EXPECT_EQ(b.source, a.source);  // same surface and grid: not sampled again
-  const BufferUpdate u = plan_buffer_update(a.flat.mesh, a.flat.piece, b.flat.mesh, b.flat.piece);
-  EXPECT_EQ(u.kind, BufferUpdate::Kind::uv_span);
-  EXPECT_GT(u.count, 0);
-  EXPECT_LE(u.first_uv + u.count, b.flat.mesh.UV.rows());
+  const std::vector<PieceMesh> pa = split_pieces(a.flat), pb = split_pieces(b.flat);
+  const std::vector<PieceUpload> u = plan_piece_uploads({&pa[0]}, pb, translation_tolerance(pb));
+  ASSERT_EQ(u.size(), 1u);
+  EXPECT_EQ(u[0].kind, PieceUpload::Kind::rewrite_uv);
+  EXPECT_EQ(u[0].held, 0);
 }
 
 TEST(FlattenJob, SourceIsReusedOnlyForTheSameSpec) {

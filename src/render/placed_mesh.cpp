@@ -1,0 +1,43 @@
+#include "render/placed_mesh.h"
+
+#include <algorithm>
+
+namespace unfurl::render {
+
+Eigen::AlignedBox3d bounds(const std::vector<PlacedMesh>& meshes) {
+  Eigen::AlignedBox3d b;
+  b.setEmpty();
+  for (const PlacedMesh& m : meshes)
+    if (m.mesh) b.extend(m.mesh->bounds());
+  return b;
+}
+
+Eigen::AlignedBox2d uv_bounds(const std::vector<PlacedMesh>& meshes) {
+  Eigen::AlignedBox2d b;
+  b.setEmpty();
+  for (const PlacedMesh& m : meshes) {
+    if (!m.mesh) continue;
+    const Eigen::AlignedBox2d& u = m.mesh->uv_bounds();
+    b.extend(u.min() + m.uv_offset);
+    b.extend(u.max() + m.uv_offset);
+  }
+  return b;
+}
+
+std::optional<ScalarRange> scalar_range(const std::vector<PlacedMesh>& meshes, bool vertex) {
+  std::optional<ScalarRange> r;
+  for (const PlacedMesh& m : meshes) {
+    if (!m.mesh) continue;
+    const std::optional<ScalarRange> q = vertex ? m.mesh->vertex_scalar_range() : m.mesh->face_scalar_range();
+    if (!q) continue;
+    if (!r) {
+      r = q;
+    } else {
+      r->min = std::min(r->min, q->min);
+      r->max = std::max(r->max, q->max);
+    }
+  }
+  return r;
+}
+
+}  // namespace unfurl::render

@@ -1,0 +1,170 @@
+// One MeshBuffers per piece (placed_mesh.h, issue 5): a flattening drawn piece by piece, with the
+// whole mesh's normals, gives the same image as the whole mesh in every view; a piece moved by
+// uv_offset instead of re-uploaded lands where its moved UVs would; and the scene's checks and
+// bounds cover the list.
+#include "render/placed_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/analysis/scalar_fields.h"
+#include "core/error.h"
+#include "core/flatten/methods.h"
+#include "core/flatten/piece_meshes.h"
+#include "core/surface/builtin_surfaces.h"
+#include "gl_fixture.h"
+#include "golden.h"
+#include "render/scene.h"
+
+namespace unfurl::render {
+namespace {
+
+struct Flattened {
+  SampledGrid grid;
+  SurfacePtr surface;
+  Flattening flat;
+  TriMesh catmull;
+};
+
+Flattened sphere() {
+  Flattened f{sample_grid(*make_builtin_surface("sphere"), 25, 13), make_builtin_surface("sphere"), {}, {}};
+  f.flat = flatten_grid(f.grid, "geodesic");
+  f.catmull = flatten_grid(f.grid, "catmull").mesh;
+  return f;
+}
+
+// The pieces of `flat` as buffers; each piece's UVs moved by -shift[k] (the offset puts them back).
+std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, const Eigen::VectorXd& face_field,
+                                                        const std::vector<Eigen::Vector2d>& shift = {}) {
+  const MatrixX3d normals = area_weighted_normals(flat.mesh);
+  std::vector<std::unique_ptr<MeshBuffers>> out;
+  for (PieceMesh& p : split_pieces(flat)) {
+    MeshFields f;
+    f.piece = Eigen::VectorXi::Zero(p.mesh.num_faces());  // the scene's PlacedMesh::piece sets the id
+    f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
+    for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+    f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
+    for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = face_field[p.faces[i]];
+    if (!shift.empty()) p.mesh.UV.rowwise() -= shift[static_cast<size_t>(p.piece)].transpose();
+    out.push_back(std::make_unique<MeshBuffers>(p.mesh, f));
+  }
+  return out;
+}
+
+std::vector<PlacedMesh> placed(const std::vector<std::unique_ptr<MeshBuffers>>& b,
+                               const std::vector<Eigen::Vector2d>& shift = {}) {
+  std::vector<PlacedMesh> out;
+  for (size_t k = 0; k < b.size(); ++k)
+    out.push_back({b[k].get(), shift.empty() ? Eigen::Vector2d::Zero() : shift[k], static_cast<int>(k)});
+  return out;
+}
+
+Scene scene_for(ViewMode mode, const MeshBuffers& catmull, const std::vector<PlacedMesh>& flat, int w, int h) {
+  Scene s;
+  s.mode = mode;
+  s.catmull = &catmull;
+  s.flat = flat;
+  s.camera = OrbitCamera::framing(bounds(flat), mode == ViewMode::split ? 0.5 * w / h : double(w) / h, -0.9, 0.45);
+  s.pattern_camera = PatternCamera::framing(uv_bounds(flat), double(w) / h, 0.06);
+  s.texture.square = 8;
+  s.catmull_square = 8;
+  s.surface.color_pieces = true;
+  s.heat.title = "area";
+  return s;
+}
+
+TEST(PlacedMesh, PiecesDrawnOneByOneLookLikeTheWholeMeshInEveryView) {
+  const Flattened f = sphere();
+  ASSERT_GT(f.flat.num_pieces, 2);
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  constexpr int w = 320, h = 200;
+  test::GlTestContext gl(w, h);
+  MeshFields whole_fields;
+  whole_fields.piece = f.flat.piece;
+  whole_fields.face_scalar = area;
+  const MeshBuffers whole(f.flat.mesh, whole_fields), catmull(f.catmull);
+  const auto parts = piece_buffers(f.flat, area);
+  for (ViewMode mode : {ViewMode::flat, ViewMode::split, ViewMode::heat, ViewMode::pattern}) {
+    const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, {PlacedMesh{&whole}}, w, h));
+    const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(parts), w, h));
+    // Same vertex data, same draw order, same normals: the same pixels.
+    const test::GoldenResult r = test::compare_images(b, a, {0, 0.0}, test::test_output_dir(std::string("placed_") + view_mode_name(mode)));
+    EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
+  }
+}
+
+TEST(PlacedMesh, APieceMovedByItsOffsetIsDrawnWhereItsMovedUvsWouldBe) {
+  const Flattened f = sphere();
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  constexpr int w = 320, h = 200;
+  test::GlTestContext gl(w, h);
+  const MeshBuffers catmull(f.catmull);
+  std::vector<Eigen::Vector2d> shift;
+  for (int k = 0; k < f.flat.num_pieces; ++k) shift.push_back(Eigen::Vector2d(37.25 * (k + 1), -11.5 * k));
+  const auto baked = piece_buffers(f.flat, area);
+  const auto moved = piece_buffers(f.flat, area, shift);  // UVs moved back by -shift, offset +shift
+  for (ViewMode mode : {ViewMode::flat, ViewMode::pattern}) {
+    const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(baked), w, h));
+    const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(moved, shift), w, h));
+    // float(u - t) + float(t) differs from float(u) by rounding only: a few pixels on square edges.
+    const test::GoldenResult r =
+        test::compare_images(b, a, {8, 0.002}, test::test_output_dir(std::string("placed_moved_") + view_mode_name(mode)));
+    EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
+  }
+  // Without the offsets the pieces are somewhere else: the check above can fail.
+  const Image wrong = render_to_image(gl.context, gl.renderer, scene_for(ViewMode::flat, catmull, placed(moved), w, h));
+  const Image right = render_to_image(gl.context, gl.renderer, scene_for(ViewMode::flat, catmull, placed(baked), w, h));
+  EXPECT_FALSE(test::compare_images(wrong, right, {8, 0.002}, test::test_output_dir("placed_unmoved")).passed);
+}
+
+TEST(PlacedMesh, BoundsAndRangesCoverEveryPieceWithItsOffset) {
+  const Flattened f = sphere();
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  test::GlTestContext gl(16, 16);
+  std::vector<Eigen::Vector2d> shift(static_cast<size_t>(f.flat.num_pieces), Eigen::Vector2d::Zero());
+  shift.back() = Eigen::Vector2d(1000, 0);
+  const auto parts = piece_buffers(f.flat, area);
+  const std::vector<PlacedMesh> list = placed(parts, shift);
+  Eigen::AlignedBox2d expect;
+  expect.setEmpty();
+  for (size_t k = 0; k < parts.size(); ++k) {
+    expect.extend(parts[k]->uv_bounds().min() + shift[k]);
+    expect.extend(parts[k]->uv_bounds().max() + shift[k]);
+  }
+  EXPECT_TRUE(uv_bounds(list).isApprox(expect));
+  EXPECT_GT(uv_bounds(list).max().x(), 1000.0);
+  Eigen::AlignedBox3d b3;
+  b3.setEmpty();
+  for (Eigen::Index v = 0; v < f.flat.mesh.V.rows(); ++v) b3.extend(Eigen::Vector3d(f.flat.mesh.V.row(v).transpose()));
+  EXPECT_TRUE(bounds(list).isApprox(b3));
+  const std::optional<ScalarRange> r = scalar_range(list, false);
+  ASSERT_TRUE(r);
+  EXPECT_DOUBLE_EQ(r->min, area.minCoeff());
+  EXPECT_DOUBLE_EQ(r->max, area.maxCoeff());
+  EXPECT_FALSE(scalar_range(list, true));  // no vertex field
+  EXPECT_TRUE(uv_bounds({}).isEmpty());
+}
+
+TEST(PlacedMesh, AnEmptyListOrABadOffsetIsRefusedBeforeDrawing) {
+  const Flattened f = sphere();
+  test::GlTestContext gl(16, 16);
+  const MeshBuffers whole(f.flat.mesh);
+  Scene s;
+  s.mode = ViewMode::flat;
+  try {
+    render_to_image(gl.context, gl.renderer, s);
+    ADD_FAILURE() << "an empty Scene::flat was drawn";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("Scene::flat"), std::string::npos) << e.what();
+  }
+  s.flat = {PlacedMesh{&whole, Eigen::Vector2d(std::nan(""), 0.0)}};
+  EXPECT_THROW(render_to_image(gl.context, gl.renderer, s), InvalidInput);
+  MeshFields bad;
+  bad.vertex_normal = MatrixX3d::Zero(3, 3);
+  EXPECT_THROW(MeshBuffers(f.flat.mesh, bad), InvalidInput);
+}
+
+}  // namespace
+}  // namespace unfurl::render
