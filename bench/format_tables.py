@@ -54,7 +54,7 @@ def render_tables(bench_json, readme):
     load = ", ".join(f"{x:.2f}" for x in ctx.get("load_avg", []))
     out = []
     out.append(f"Measured {ctx.get('date', '?')} on {ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz "
-               f"(a VM shared with other engineers' builds; load average at the start {load}), "
+               f"(load average at the start {load}), "
                f"GL_RENDERER `{ctx.get('gl_renderer', '?')}`, GL_VERSION `{ctx.get('gl_version', '?')}`, "
                f"LP_NUM_THREADS {ctx.get('LP_NUM_THREADS', '?')}, {ctx.get('viewport', '?')}, "
                f"{ctx.get('msaa_samples', '?')}x MSAA (the `unfurl render` default). Wall time (llvmpipe draws on "

@@ -90,17 +90,11 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     for (size_t k = 0; k < out.pieces.size(); ++k) {
       const GridPiece& p = out.pieces[k];
       PieceStats st;
-      st.curve = describe_curve(p.curve);
-      st.rect = p.rect;
+      st.figures = out.flat.piece_figures[k];
+      st.metric = summarize_curve_metric(p.curve_metric);
       st.automatic = k >= in.pieces.specs.size();
-      const CurveMetricSummary metric = summarize_curve_metric(p.curve_metric);
-      st.metric_max = metric.max;
-      st.metric_mean = metric.mean;
       if (k < summaries.size()) st.distortion = summaries[k];
-      st.iterations = p.iterations;
-      st.converged = p.converged;
       st.ms = k < times.size() ? times[k] : 0.0;
-      st.dispersion = p.dispersion;
       out.stats.push_back(std::move(st));
     }
   }

@@ -49,17 +49,14 @@ struct FlattenInput {
   PieceList pieces;
 };
 
-/// Figures of one piece (grid piece methods).
+/// Figures of one piece (grid piece methods): the core's PieceFigures (initial curve, rectangle,
+/// Bennis' metric per curve, dispersion, iterations) and what only the viewer adds.
 struct PieceStats {
-  std::string curve;  ///< "u=12", describe_curve
-  IndexRect rect;
-  bool automatic = false;                  ///< placed by the automatic rule, not picked
-  double metric_max = 0, metric_mean = 0;  ///< Bennis' metric of the piece's curves (GridPiece::curve_metric)
-  DistortionSummary distortion;            ///< Azariadis indices of the piece's triangles
-  int iterations = 0;
-  bool converged = true;
-  double ms = 0;                   ///< time of its development (and relaxation)
-  std::vector<double> dispersion;  ///< relax: Dsp of each iterate
+  PieceFigures figures;          ///< Flattening::piece_figures of the piece
+  CurveMetricSummary metric;     ///< max and mean of figures.curve_metric
+  bool automatic = false;        ///< placed by the automatic rule, not picked
+  DistortionSummary distortion;  ///< Azariadis indices of the piece's triangles
+  double ms = 0;                 ///< time of its development (and relaxation)
 };
 
 struct FlattenOutput {

@@ -72,61 +72,37 @@ if(TARGET unfurl-viewer)
       list(APPEND viewer_cases
         "${surface}_split_textured~--surface|${surface}|--method|geodesic|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: [0-9]+ pieces")
     endforeach()
+    # One Xvfb run of unfurl-viewer through viewer_smoke.cmake; extra arguments are -D definitions
+    # (ARGS, CHECK_ARGS, EXPECT_OUTPUT, EXPECT_FAIL, OUT, OBJ, REOPEN).
+    function(viewer_test name)
+      add_test(NAME viewer.${name}_under_xvfb
+        COMMAND ${CMAKE_COMMAND}
+          -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
+          ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+      set_tests_properties(viewer.${name}_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120
+        ENVIRONMENT "${render_test_env}")
+    endfunction()
     foreach(case IN LISTS viewer_cases)
       string(REPLACE "~" ";" fields "${case}")
       list(GET fields 0 name)
       list(GET fields 1 args)
       list(GET fields 2 check)
       list(GET fields 3 expect)
-      add_test(NAME viewer.${name}_under_xvfb
-        COMMAND ${CMAKE_COMMAND}
-          -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-          -DOUT=${viewer_out}/viewer_${name}.png -DARGS=${args} -DCHECK_ARGS=${check} -DEXPECT_OUTPUT=${expect}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-      set_tests_properties(viewer.${name}_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120
-        ENVIRONMENT "${render_test_env}")
+      viewer_test(${name} -DOUT=${viewer_out}/viewer_${name}.png -DARGS=${args} -DCHECK_ARGS=${check}
+        -DEXPECT_OUTPUT=${expect})
     endforeach()
-    add_test(NAME viewer.obj_mesh_file_screenshot_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        -DOUT=${viewer_out}/viewer_obj.png -DOBJ=${viewer_out}/viewer_grid.obj -DEXPECT_OUTPUT=catmull:
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    add_test(NAME viewer.export_gltf_reopens_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
-        -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    add_test(NAME viewer.missing_mesh_file_fails_with_one_line_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    add_test(NAME viewer.malformed_mesh_file_fails_with_one_line_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=${viewer_bad_obj}|--frames|2" -DEXPECT_FAIL=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
+    viewer_test(obj_mesh_file_screenshot -DOUT=${viewer_out}/viewer_obj.png -DOBJ=${viewer_out}/viewer_grid.obj
+      -DEXPECT_OUTPUT=catmull:)
+    viewer_test(export_gltf_reopens "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
+      -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf)
+    viewer_test(missing_mesh_file_fails_with_one_line "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON)
+    viewer_test(malformed_mesh_file_fails_with_one_line "-DARGS=${viewer_bad_obj}|--frames|2" -DEXPECT_FAIL=ON)
     # The same point as click_at_300_300_without_panels_picks, over the sidebar: no pick.
-    add_test(NAME viewer.click_in_sidebar_picks_nothing_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=--surface|sphere|--no-auto|--click|300,300|--size|1000x600|--frames|5" -DEXPECT_FAIL=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    add_test(NAME viewer.bad_flag_fails_with_one_line_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    add_test(NAME viewer.missing_texture_image_fails_with_one_line_under_xvfb
-      COMMAND ${CMAKE_COMMAND}
-        -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
-        "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2" -DEXPECT_FAIL=ON
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-    set_tests_properties(viewer.missing_texture_image_fails_with_one_line_under_xvfb viewer.obj_mesh_file_screenshot_under_xvfb viewer.export_gltf_reopens_under_xvfb
-      viewer.missing_mesh_file_fails_with_one_line_under_xvfb viewer.malformed_mesh_file_fails_with_one_line_under_xvfb
-      viewer.bad_flag_fails_with_one_line_under_xvfb viewer.click_in_sidebar_picks_nothing_under_xvfb
-      PROPERTIES LABELS viewer TIMEOUT 120 ENVIRONMENT "${render_test_env}")
+    viewer_test(click_in_sidebar_picks_nothing "-DARGS=--surface|sphere|--no-auto|--click|300,300|--size|1000x600|--frames|5"
+      -DEXPECT_FAIL=ON)
+    viewer_test(bad_flag_fails_with_one_line "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON)
+    viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"
+      -DEXPECT_FAIL=ON)
   else()
     message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")
   endif()

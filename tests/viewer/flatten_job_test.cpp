@@ -25,7 +25,7 @@ TEST(FlattenJob, APickedCurveComesFirstAndTheAutomaticRuleCoversTheRest) {
   add_piece(in.pieces, {Family::U, 10, 0, -1}, {0.01, 0.01});
   const FlattenOutput out = run_flatten_job(in, nullptr);
   ASSERT_GE(out.stats.size(), 2u);
-  EXPECT_EQ(out.stats[0].curve, "u=10:0-16");  // resolved to the whole curve
+  EXPECT_EQ(out.stats[0].figures.initial_curve, "u=10:0-16");  // resolved to the whole curve
   EXPECT_FALSE(out.stats[0].automatic);
   for (size_t k = 1; k < out.stats.size(); ++k) EXPECT_TRUE(out.stats[k].automatic);
   EXPECT_TRUE(out.pieces[0].rect.contains(10, 0));
@@ -36,10 +36,10 @@ TEST(FlattenJob, APickedCurveComesFirstAndTheAutomaticRuleCoversTheRest) {
   EXPECT_EQ(out.flat.num_pieces, static_cast<int>(out.stats.size()));
   // Bennis' metric stays under the piece's thresholds except for the one minimum strip.
   if (out.pieces[0].rect.ni() > 2) {
-    EXPECT_LE(out.stats[0].metric_max, 0.01);
+    EXPECT_LE(out.stats[0].metric.max, 0.01);
   }
-  EXPECT_GE(out.stats[0].metric_max, out.stats[0].metric_mean);
-  EXPECT_GT(out.stats[0].metric_max, 0.0);  // a sphere is not developable
+  EXPECT_GE(out.stats[0].metric.max, out.stats[0].metric.mean);
+  EXPECT_GT(out.stats[0].metric.max, 0.0);  // a sphere is not developable
 }
 
 TEST(FlattenJob, WithoutAutomaticCoverOnlyThePickedPiecesAreFlattened) {
@@ -65,8 +65,10 @@ TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
   const FlattenOutput out = run_flatten_job(in, nullptr);
   ASSERT_EQ(out.stats.size(), 1u);
   const PieceStats& s = out.stats[0];
-  EXPECT_EQ(s.dispersion.size(), static_cast<size_t>(s.iterations) + 1);
-  EXPECT_GE(s.iterations, 1);
+  EXPECT_EQ(s.figures.dispersion.size(), static_cast<size_t>(s.figures.iterations) + 1);
+  EXPECT_GE(s.figures.iterations, 1);
+  EXPECT_EQ(s.figures.metric, "C(C_i.)");
+  EXPECT_EQ(s.figures.triangles, out.flat.mesh.num_faces());
   EXPECT_GE(s.ms, 0.0);
   EXPECT_GT(s.distortion.triangles, 0);
   EXPECT_GT(s.distortion.homogeneity, 0.0);

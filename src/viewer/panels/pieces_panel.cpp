@@ -18,19 +18,20 @@ void piece_details(AppState& state, int k) {
   const FlattenOutput& r = *state.result;
   const PieceStats& st = r.stats[static_cast<size_t>(k)];
   ImGui::Separator();
-  ImGui::Text("piece %d: %s %s, rows i %d..%d, j %d..%d", k, st.curve.c_str(),
-              st.automatic ? "(automatic)" : "(picked)", st.rect.i0, st.rect.i1, st.rect.j0, st.rect.j1);
-  ImGui::Text("Bennis' metric: max %.4g, mean %.4g", st.metric_max, st.metric_mean);
+  const PieceFigures& fig = st.figures;
+  ImGui::Text("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
+              st.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
+  ImGui::Text("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), st.metric.max, st.metric.mean);
   const DistortionSummary& d = st.distortion;
   ImGui::Text("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
               d.homogeneity_q);
   ImGui::Text("%d triangles, %d flipped, edge error mean %.3g", d.triangles, d.flipped, d.edge_length_error.mean);
-  ImGui::Text("%d iterations%s, %.2f ms", st.iterations, st.converged ? "" : " (not converged)", st.ms);
-  if (!st.dispersion.empty()) {
+  ImGui::Text("%d iterations%s, %.2f ms", fig.iterations, fig.converged ? "" : " (not converged)", st.ms);
+  if (!fig.dispersion.empty()) {
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "Dsp %.3g -> %.3g mm2", st.dispersion.front(), st.dispersion.back());
-    ImGui::PlotLines("dispersion", dispersion_at, const_cast<std::vector<double>*>(&st.dispersion),
-                     static_cast<int>(st.dispersion.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 60));
+    std::snprintf(overlay, sizeof overlay, "Dsp %.3g -> %.3g mm2", fig.dispersion.front(), fig.dispersion.back());
+    ImGui::PlotLines("dispersion", dispersion_at, const_cast<std::vector<double>*>(&fig.dispersion),
+                     static_cast<int>(fig.dispersion.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 60));
   }
   if (k < static_cast<int>(r.pieces.size()))
     for (const std::string& note : r.pieces[static_cast<size_t>(k)].notes) ImGui::TextWrapped("note: %s", note.c_str());
@@ -86,11 +87,11 @@ void draw_pieces_panel(AppState& state) {
       if (ImGui::Selectable(id, state.selected_piece == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
         state.selected_piece = state.selected_piece == static_cast<int>(k) ? -1 : static_cast<int>(k);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(st.curve.c_str());
+      ImGui::TextUnformatted(st.figures.initial_curve.c_str());
       ImGui::TableNextColumn();
-      ImGui::Text("%.3g", st.metric_max);
+      ImGui::Text("%.3g", st.metric.max);
       ImGui::TableNextColumn();
-      ImGui::Text("%.3g", st.metric_mean);
+      ImGui::Text("%.3g", st.metric.mean);
       ImGui::TableNextColumn();
       ImGui::Text("%.3f", st.distortion.homogeneity);
       ImGui::TableNextColumn();
