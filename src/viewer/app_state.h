@@ -100,6 +100,7 @@ struct AppState {
   MouseState mouse;
   FrameStats stats;
   std::string gl_renderer;
+  int msaa_samples = 0;  ///< samples per pixel the renderer uses (<= 1: none)
   std::string error;  ///< last error, shown in the sidebar status line
 };
 

@@ -87,7 +87,8 @@ int run(const viewer::ViewerOptions& opt) {
     viewer::AppState state;
     configure(state, opt);
     state.gl_renderer = render::gl_info().renderer;
-    render::Renderer renderer;
+    render::Renderer renderer(render::RendererOptions{opt.msaa});
+    state.msaa_samples = renderer.msaa_samples();
     apply_texture_option(state, opt);
 
     viewer::install_input_callbacks(context.window(), state);  // before ImGui, which chains to them
@@ -224,8 +225,8 @@ int run(const viewer::ViewerOptions& opt) {
       }
     }
     if (scripted) {
-      std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s\n", state.stats.frames,
-                  state.stats.smoothed_ms, state.gl_renderer.c_str());
+      std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s, msaa %d\n", state.stats.frames,
+                  state.stats.smoothed_ms, state.gl_renderer.c_str(), state.msaa_samples);
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
@@ -246,7 +247,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (opt.help) {
-    std::fputs(unfurl::viewer::viewer_usage(), stdout);
+    std::fputs(unfurl::viewer::viewer_usage().c_str(), stdout);
     return 0;
   }
   try {

@@ -32,21 +32,26 @@ int integer(const std::string& flag, const std::string& text, int lo, int hi) {
 
 }  // namespace
 
-const char* viewer_usage() {
+std::string viewer_usage() {
+  std::string fields;
+  for (const FieldInfo& f : scalar_fields()) fields += (fields.empty() ? "" : ", ") + f.name;
   return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb] [--surface NAME] [--param k=v] [--grid NUxNV]\n"
          "                     [--method M] [--pick u=I|v=J]... [--no-auto] [--threshold T]\n"
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
+         "                     [--msaa N]\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. --pick grows a\n"
          "piece around an isoparametric (as clicking it does); the rest is covered automatically unless\n"
          "--no-auto. --click X,Y clicks window position (X, Y) once the first result is ready; then\n"
          "--reflatten-* changes the first piece's thresholds or the relaxation's iterations and\n"
          "re-flattens (as dragging a slider does), printing how the GPU buffers were updated. --frames N\n"
          "renders N frames after the result is ready and exits 0 (1 if loading or flattening failed);\n"
-         "--screenshot saves the last frame as PNG, --export writes the flattened mesh.\n"
-         "Heat fields: conformal, area, isometric, dp, dq, gauss, cr.\n";
+         "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
+         "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
+         "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
+         "Heat fields: " + fields + ".\n";
 }
 
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
@@ -140,6 +145,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       if (!(o.square > 0)) bad(a, "must be positive");
     } else if (a == "--hide-panels") {
       o.hide_panels = true;
+    } else if (a == "--msaa") {
+      o.msaa = integer(a, value(), 0, 16);
     } else if (!a.empty() && a[0] == '-') {
       bad(a, "unknown option (see --help)");
     } else if (o.mesh_path.empty()) {

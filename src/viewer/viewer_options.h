@@ -34,11 +34,12 @@ struct ViewerOptions {
   std::string texture;                      ///< --texture plain|checker|stripes|grid or an image file ("" : checker)
   double square = 0;                        ///< --square MM: texture square size (0: chosen from the surface's size)
   bool hide_panels = false;                 ///< --hide-panels: no sidebar; the scene gets the whole window
+  int msaa = 4;                             ///< --msaa N: samples per pixel, 0..16 (0 or 1: no multisampling)
   bool help = false;                        ///< --help
 };
 
-/// The usage text.
-const char* viewer_usage();
+/// The usage text (the heat fields listed from scalar_fields()).
+std::string viewer_usage();
 
 /// Parses argv. Throws InvalidInput with a one-line message naming the flag for an unknown flag, a
 /// missing or malformed value, an unknown surface, method, view or heat field.

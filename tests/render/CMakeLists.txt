@@ -56,7 +56,7 @@ if(TARGET unfurl-viewer)
     # checks look at the scene region right of the sidebar (viewer_smoke.cmake passes --region); most
     # cases hide the panels, which gives the whole window to the scene.
     set(viewer_cases
-      "default_cone_with_panels~--size|1280x800~64|--textured-halves|--sidebar~scene region 360,0 920x800.*geodesic: 1 pieces"
+      "default_cone_with_panels~--size|1280x800~64|--textured-halves|--sidebar~scene region 360,0 920x800.*geodesic: 1 pieces.*msaa 4"
       "split_beside_sidebar~--surface|shoe-last|--method|relax|--size|1280x800~16|--textured-halves|--sidebar~relax: [0-9]+ pieces"
       "heat_legend_in_scene_region~--surface|hemisphere|--heat|gauss|--size|1280x800~64|--legend|diverging|--sidebar~scene region 360,0 920x800"
       "click_beside_sidebar_picks_a_piece~--surface|sphere|--no-auto|--click|840,300|--size|1000x600~16|--textured-halves|--sidebar~picked u="
@@ -67,6 +67,7 @@ if(TARGET unfurl-viewer)
       "reflatten_threshold_grows_the_clicked_piece~--surface|sphere|--no-auto|--click|750,300|--reflatten-threshold|0.2|--size|1000x600|--hide-panels~16|--textured-halves~picked u=55.*geodesic: 1 pieces, 496 triangles.*geodesic: 1 pieces, 1116 triangles"
       "stripes_texture~--surface|cylinder|--texture|stripes|--square|20|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: 1 pieces"
       "image_texture~--surface|cylinder|--texture|${viewer_image}|--square|20|--size|1000x600|--hide-panels~64~geodesic: 1 pieces"
+      "msaa_off_still_textured~--surface|cone|--msaa|0|--size|1000x600|--hide-panels~16|--textured-halves~GL_RENDERER .*, msaa 0"
       "cone_revolution~--surface|cone|--method|revolution|--size|1000x600|--hide-panels~16|--textured-halves~revolution: [0-9]+ pieces")
     foreach(surface cylinder cone hemisphere sphere torus landscape shoe-last)
       list(APPEND viewer_cases

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 
 namespace unfurl::viewer {
@@ -77,6 +78,9 @@ TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
                                                                 {"--threshold", "-1"},
                                                                 {"--click", "3"},
                                                                 {"--screenshot"},
+                                                                {"--msaa", "17"},
+                                                                {"--msaa", "-1"},
+                                                                {"--msaa", "four"},
                                                                 {"a.obj", "b.obj"}}) {
     const std::string e = error_of(args);
     EXPECT_FALSE(e.empty()) << args[0];
@@ -84,6 +88,27 @@ TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
   }
   EXPECT_NE(error_of({"--surface", "teapot"}).find("teapot"), std::string::npos);
   EXPECT_NE(error_of({"--bogus"}).find("--bogus"), std::string::npos);
+  EXPECT_NE(error_of({"--msaa", "17"}).find("--msaa"), std::string::npos);
+}
+
+TEST(ViewerOptions, MsaaDefaultsToFourAndTakesZeroToSixteen) {
+  const char* none[] = {"unfurl-viewer"};
+  EXPECT_EQ(parse_viewer_options(1, none).msaa, 4);
+  const char* off[] = {"unfurl-viewer", "--msaa", "0"};
+  EXPECT_EQ(parse_viewer_options(3, off).msaa, 0);
+  const char* many[] = {"unfurl-viewer", "--msaa", "16"};
+  EXPECT_EQ(parse_viewer_options(3, many).msaa, 16);
+}
+
+TEST(ViewerOptions, UsageListsEveryHeatField) {
+  const std::string u = viewer_usage();
+  const size_t at = u.find("Heat fields: ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string line = u.substr(at + 13, u.find('\n', at) - at - 13);
+  std::string expect;
+  for (const FieldInfo& f : scalar_fields()) expect += (expect.empty() ? "" : ", ") + f.name;
+  EXPECT_EQ(line, expect + ".");
+  EXPECT_NE(u.find("--msaa"), std::string::npos);
 }
 
 }  // namespace

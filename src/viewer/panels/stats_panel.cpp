@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstring>
+#include <string>
 
 #include "../export.h"
 #include "panels.h"
@@ -44,7 +45,8 @@ void draw_stats_panel(AppState& state) {
     ImGui::Text("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(), state.result->flat.num_pieces);
     ImGui::Text("GPU: %s", state.last_upload.c_str());
   }
-  ImGui::TextWrapped("GL: %s", state.gl_renderer.c_str());
+  ImGui::TextWrapped("GL: %s, %s", state.gl_renderer.c_str(),
+                     state.msaa_samples > 1 ? (std::to_string(state.msaa_samples) + "x MSAA").c_str() : "no MSAA");
 
   ImGui::Separator();
   const bool enter = path_field("##export", state.export_path);
