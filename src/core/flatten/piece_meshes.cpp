@@ -34,25 +34,22 @@ std::vector<PieceMesh> split_pieces(const Flattening& flat) {
     }
     out[static_cast<size_t>(k)].faces.push_back(f);
   }
+  // Local numbers in ascending global order: each piece's rows sorted, then numbered through one
+  // shared map (reset after the piece), so the cost is that of the piece, not of the whole mesh.
   std::vector<int> v_local(static_cast<size_t>(nv), -1), uv_local(static_cast<size_t>(nuv), -1);
   for (PieceMesh& p : out) {
     for (int f : p.faces) {
       for (int c = 0; c < 3; ++c) {
-        v_local[static_cast<size_t>(m.F(f, c))] = 0;
-        if (uv) uv_local[static_cast<size_t>(m.FUV(f, c))] = 0;
+        p.vertices.push_back(m.F(f, c));
+        if (uv) p.uvs.push_back(m.FUV(f, c));
       }
     }
-    // Ascending global order: number the marked rows, then clear the marks for the next piece.
-    for (int v = 0; v < nv; ++v) {
-      if (v_local[static_cast<size_t>(v)] < 0) continue;
-      v_local[static_cast<size_t>(v)] = static_cast<int>(p.vertices.size());
-      p.vertices.push_back(v);
+    for (std::vector<int>* rows : {&p.vertices, &p.uvs}) {
+      std::sort(rows->begin(), rows->end());
+      rows->erase(std::unique(rows->begin(), rows->end()), rows->end());
     }
-    for (int t = 0; uv && t < nuv; ++t) {
-      if (uv_local[static_cast<size_t>(t)] < 0) continue;
-      uv_local[static_cast<size_t>(t)] = static_cast<int>(p.uvs.size());
-      p.uvs.push_back(t);
-    }
+    for (size_t i = 0; i < p.vertices.size(); ++i) v_local[static_cast<size_t>(p.vertices[i])] = static_cast<int>(i);
+    for (size_t i = 0; i < p.uvs.size(); ++i) uv_local[static_cast<size_t>(p.uvs[i])] = static_cast<int>(i);
     const int pf = static_cast<int>(p.faces.size());
     p.mesh.V.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
     for (size_t i = 0; i < p.vertices.size(); ++i) p.mesh.V.row(static_cast<Eigen::Index>(i)) = m.V.row(p.vertices[i]);
