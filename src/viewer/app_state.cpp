@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "buffer_update.h"
+#include "core/error.h"
 #include "core/flatten/methods.h"
 #include "core/mesh/topology.h"
 #include "picking.h"
@@ -70,18 +71,35 @@ void upload_pieces(AppState& state, const Flattening& flat, bool reuse) {
   const std::vector<PieceUpload> plan = plan_piece_uploads(held, parts, translation_tolerance(parts));
   state.last_upload = describe_uploads(plan, parts);
   const MatrixX3d& normals = normals_for(state, flat);
+  // First everything that can throw (new buffers, UV checks), so that a failure leaves the shown
+  // pieces as they were; then the moves, which cannot.
+  std::vector<std::unique_ptr<FlatPieceGpu>> fresh(parts.size());
+  for (size_t k = 0; k < parts.size(); ++k) {
+    if (parts[k].mesh.num_faces() == 0) continue;
+    if (plan[k].kind == PieceUpload::Kind::upload) {
+      fresh[k] = std::make_unique<FlatPieceGpu>(parts[k], piece_fields(parts[k], normals));
+    } else if (plan[k].kind == PieceUpload::Kind::rewrite_uv && !parts[k].mesh.UV.allFinite()) {
+      throw InvalidInput(error_message("viewer", "piece " + std::to_string(k) + " has non-finite UVs"));
+    }
+  }
   std::vector<std::unique_ptr<FlatPieceGpu>> next;
   for (size_t k = 0; k < parts.size(); ++k) {
     PieceMesh& part = parts[k];
     if (part.mesh.num_faces() == 0) continue;
     const PieceUpload& u = plan[k];
     if (u.kind == PieceUpload::Kind::upload) {
-      next.push_back(std::make_unique<FlatPieceGpu>(part, piece_fields(part, normals)));
+      next.push_back(std::move(fresh[k]));
       continue;
     }
     std::unique_ptr<FlatPieceGpu> gpu = std::move(state.flat_gpu[static_cast<size_t>(u.held)]);
     if (u.kind == PieceUpload::Kind::rewrite_uv) {
-      gpu->buffers.update_uv(0, part.mesh.UV);
+      try {
+        gpu->buffers.update_uv(0, part.mesh.UV);
+      } catch (...) {  // a GL error: drop every piece, so that the next result uploads them afresh
+        state.flat_gpu.clear();
+        state.seams_gpu.reset();
+        throw;
+      }
       gpu->shift.setZero();
     } else {
       part.mesh.UV = std::move(gpu->held.mesh.UV);  // the buffers keep the UVs they hold
