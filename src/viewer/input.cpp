@@ -26,6 +26,11 @@ void on_drop(GLFWwindow* window, int count, const char** paths) {
 
 void install_input_callbacks(GLFWwindow* window, AppState& state) {
   glfwSetWindowUserPointer(window, &state);
+  // Buttons and keys are polled once per frame; a click or key tap shorter than a frame (likely on
+  // a software renderer) would otherwise be lost. Sticky input reports the press in the next frame
+  // and the release in the one after. (ImGui has its own callbacks and is not affected.)
+  glfwSetInputMode(window, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
+  glfwSetInputMode(window, GLFW_STICKY_KEYS, GLFW_TRUE);
   glfwSetScrollCallback(window, on_scroll);
   glfwSetDropCallback(window, on_drop);
 }
@@ -80,7 +85,11 @@ void handle_input(AppState& state, GLFWwindow* window) {
     if (right_pressed) m.panning = true;
   }
   const bool pattern = state.scene.mode == render::ViewMode::pattern;
-  if ((m.rotating && pattern) || m.panning) {
+  // A drag moves the camera from where its button went down: the cursor's travel before the press
+  // (in the same frame) is not part of it.
+  if (pressed || right_pressed) {
+    // nothing to apply yet
+  } else if ((m.rotating && pattern) || m.panning) {
     if (pattern) {
       state.scene.pattern_camera.pan(dx, dy, scene.height);
     } else {
@@ -110,7 +119,10 @@ void handle_input(AppState& state, GLFWwindow* window) {
     state.hover.y = y;
   }
   if (click && over_scene && state.hover.curve) pick_curve(state, *state.hover.curve);
-  if (!io.WantCaptureKeyboard && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS) {
+  const bool ctrl = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                    glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+  if (ctrl && glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  if (!io.WantCaptureKeyboard && !ctrl && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS) {
     reset_cameras(state, static_cast<double>(state.layout.target.width) / std::max(state.layout.target.height, 1));
   }
 }

@@ -118,10 +118,14 @@ int run(const viewer::ViewerOptions& opt) {
       state.layout = viewer::viewer_layout(win_w, win_h, w, h, content_scale(context.window()), !opt.hide_panels);
       const render::RenderTarget& target = state.layout.target;
       if (viewer::apply_worker_result(state, static_cast<double>(target.width) / std::max(target.height, 1)) &&
-          scripted && state.status == "failed") {
-        std::fprintf(stderr, "unfurl-viewer: %s\n", state.error.c_str());
-        exit_code = 1;
-        break;
+          scripted) {
+        if (state.status == "failed") {
+          std::fprintf(stderr, "unfurl-viewer: %s\n", state.error.c_str());
+          exit_code = 1;
+          break;
+        }
+        std::printf("result: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
+        std::fflush(stdout);  // scripts driving the window wait for this line
       }
       if (click_pending && state.result && !state.worker.busy()) {
         click_pending = false;
@@ -225,6 +229,8 @@ int run(const viewer::ViewerOptions& opt) {
       }
     }
     if (scripted) {
+      std::printf("final: %s; camera yaw %.3f pitch %.3f distance %.1f\n", state.status.c_str(),
+                  state.scene.camera.yaw, state.scene.camera.pitch, state.scene.camera.distance);
       std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s, msaa %d\n", state.stats.frames,
                   state.stats.smoothed_ms, state.gl_renderer.c_str(), state.msaa_samples);
     }

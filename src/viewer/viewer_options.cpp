@@ -51,6 +51,8 @@ std::string viewer_usage() {
          "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
          "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
+         "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
+         "a click picks the isoparametric under the cursor, R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " + fields + ".\n";
 }
 

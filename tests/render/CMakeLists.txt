@@ -104,6 +104,18 @@ if(TARGET unfurl-viewer)
     viewer_test(bad_flag_fails_with_one_line "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"
       -DEXPECT_FAIL=ON)
+    # Real X events (xdotool, installed by setup.sh): hover and a quick click pick, a drag orbits,
+    # Ctrl+Q closes.
+    find_program(XDOTOOL xdotool)
+    if(XDOTOOL)
+      add_test(NAME viewer.real_mouse_and_keyboard_under_xvfb
+        COMMAND ${XVFB_RUN} -a -f ${viewer_out}/real_input.xauth -s "-screen 0 1280x800x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/viewer_real_input.sh $<TARGET_FILE:unfurl-viewer> ${viewer_out})
+      set_tests_properties(viewer.real_mouse_and_keyboard_under_xvfb PROPERTIES LABELS viewer TIMEOUT 300
+        ENVIRONMENT "${render_test_env}")
+    else()
+      message(STATUS "xdotool not found (setup.sh installs it): the real-input viewer test is not registered")
+    endif()
   else()
     message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")
   endif()
