@@ -7,7 +7,7 @@ PKGS=(
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth xdotool python3-glad
+  xvfb xauth xdotool x11-xserver-utils python3-glad
   libcgal-demo assimp-testmodels
 )
 missing=()

@@ -104,6 +104,15 @@ if(TARGET unfurl-viewer)
     viewer_test(bad_flag_fails_with_one_line "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"
       -DEXPECT_FAIL=ON)
+    # High DPI: Xft.dpi 192 gives content scale 2, so the sidebar is 2 x 360 window units wide.
+    find_program(XRDB xrdb)
+    if(XRDB)
+      viewer_test(high_dpi_doubles_the_sidebar -DDPI=192 -DOUT=${viewer_out}/viewer_high_dpi.png
+        "-DARGS=--surface|cone|--size|1600x900" "-DCHECK_ARGS=16|--textured-halves|--sidebar"
+        "-DEXPECT_OUTPUT=scene region 720,0 880x900")
+    else()
+      message(STATUS "xrdb not found (setup.sh installs it): the high-DPI viewer test is not registered")
+    endif()
     # Real X events (xdotool, installed by setup.sh): hover and a quick click pick, a drag orbits,
     # Ctrl+Q closes.
     find_program(XDOTOOL xdotool)

@@ -7,7 +7,9 @@
 # With OBJ set, first writes a small mesh with texture coordinates there (a wavy 20 x 12 grid) and
 # shows it. EXPECT_FAIL: the viewer must exit non-zero with exactly one line on stderr starting
 # "unfurl-viewer: ". EXPECT_OUTPUT: a regex stdout must match. REOPEN: afterwards, open that file (a
-# mesh the first run exported) in the viewer for 2 frames; it must exit 0.
+# mesh the first run exported) in the viewer for 2 frames; it must exit 0. DPI: the X resource
+# Xft.dpi is set to it (xrdb) before the viewer starts, which GLFW reads as the monitor's content
+# scale (DPI / 96): the high-DPI path on a virtual screen.
 string(REPLACE "|" ";" args "${ARGS}")
 if(OUT)
   list(APPEND args --frames 5 --screenshot ${OUT})
@@ -45,8 +47,15 @@ macro(run_viewer)
   set(auth_dir "/tmp/unfurl-viewer-xauth-${auth_tag}")
   file(MAKE_DIRECTORY "${auth_dir}")
   file(TOUCH "${auth_dir}/Xauthority")
+  set(launch ${VIEWER})
+  set(server "-screen 0 1600x1000x24")
+  if(DPI)
+    # -noreset: the server would otherwise reset, dropping the resource, when xrdb disconnects.
+    set(server "${server} -noreset")
+    set(launch sh -c "echo \"Xft.dpi: $0\" | xrdb -nocpp -merge && exec \"$@\"" ${DPI} ${VIEWER})
+  endif()
   execute_process(
-    COMMAND ${XVFB_RUN} -a -f "${auth_dir}/Xauthority" -s "-screen 0 1600x1000x24" ${VIEWER} ${viewer_args}
+    COMMAND ${XVFB_RUN} -a -f "${auth_dir}/Xauthority" -s "${server}" ${launch} ${viewer_args}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 100)
   file(REMOVE_RECURSE "${auth_dir}")
 endmacro()
