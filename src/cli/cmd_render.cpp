@@ -16,8 +16,10 @@ const char* const kRenderHelp =
     "\n"
     "  --view V          split (Catmull left, flattened right; default), catmull, flat,\n"
     "                    pattern (the flat pieces in 2D with a scale bar), heat:<field>\n"
-    "  --texture T       checker:<mm> (default checker:10), stripes:<mm>, grid:<mm>, or an image\n"
-    "                    file (PNG/JPEG) tiled every 10 mm, or FILE.png:<mm>\n"
+    "  --texture T       checker:<mm>, stripes:<mm>, grid:<mm>, or an image file (PNG/JPEG),\n"
+    "                    FILE.png:<mm> for its tile size. Without <mm>: about 12 squares across\n"
+    "                    the surface, a round length (1, 2 or 5 x 10^k mm; of the UV layout\n"
+    "                    when the flat coordinates are not in mm)\n"
     "  --size WxH        image size in pixels, each 16..4096 (default 960x540)\n"
     "  --camera y,p,d    yaw and pitch in degrees, distance in mm (default: framing the mesh)\n"
     "  --method M        default geodesic for built-in surfaces, catmull for meshes\n";

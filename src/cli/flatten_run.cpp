@@ -103,7 +103,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   if (run.in.grid) {
     run.result = cut_last ? flatten_last_regions(*run.in.grid, method, opts) : flatten_grid(*run.in.grid, method, opts);
   } else {
-    run.result = flatten_mesh(*run.in.mesh, method);
+    try {
+      run.result = flatten_mesh(*run.in.mesh, method);
+    } catch (const InvalidInput& e) {  // the method refuses this mesh: say which file
+      throw InvalidInput(error_message(run.in.label, e.what()));
+    }
   }
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (run.in.grid) run.catmull = flatten_catmull(*run.in.grid).mesh;

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/mesh/topology.h"
 #include "core/surface/fundamental_forms.h"
+#include "render/hud.h"
 #include "render/image.h"
 #include "render/osmesa_context.h"
 #include "render/scene.h"
@@ -111,8 +112,15 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
   scene.flat = {PlacedMesh{&flat_buf}};
   scene.catmull = cat_buf ? &*cat_buf : nullptr;
   scene.seams = seam_buf ? &*seam_buf : nullptr;
-  scene.texture.square = req.square_mm;
-  scene.catmull_square = req.square_mm;
+  // By default about 12 squares across the surface (mm), or across the UV layout when the flat
+  // coordinates are not in mm (a mesh's own texture coordinates); the same square on both halves.
+  double square = req.square_mm;
+  if (!(square > 0)) {
+    square = default_square(flat.uv_scale_is_physical ? flat_buf.bounds().sizes().maxCoeff()
+                                                      : flat_buf.uv_bounds().sizes().maxCoeff());
+  }
+  scene.texture.square = square;
+  scene.catmull_square = square;
   if (req.texture == "checker") {
     scene.texture.kind = TextureKind::checker;
   } else if (req.texture == "stripes") {

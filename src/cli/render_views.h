@@ -17,7 +17,7 @@ struct RenderRequest {
   std::string view = "split";
   std::string field = "conformal";
   std::string texture = "checker";  ///< checker, stripes, grid, or an image file (PNG/JPEG)
-  double square_mm = 10;            ///< texture square size in mm
+  double square_mm = 0;             ///< texture square size in mm (0: render::default_square of the surface)
   int width = 960, height = 540;
   std::optional<double> yaw, pitch, distance;  ///< degrees, degrees, mm; the mesh is framed from (yaw, pitch)
                                                ///< (default -51.6, 25.8 degrees) unless distance is given

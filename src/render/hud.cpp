@@ -114,6 +114,11 @@ double nice_length(double max_length) {
   return p;
 }
 
+double default_square(double extent) {
+  const double s = nice_length(extent / 12.0);
+  return s > 0.0 ? s : 1.0;
+}
+
 std::string format_number(double value) {
   if (std::abs(value) < 1e-12) value = 0.0;  // avoid "-0" and "1e-17" at a zero tick
   char buf[32];

@@ -63,6 +63,10 @@ class HudRenderer {
 /// max_length is not positive and finite.
 double nice_length(double max_length);
 
+/// The default texture square for a surface whose largest extent is `extent` (mm): about 12 squares
+/// across it, nice_length(extent / 12); 1 when that is 0 (an empty or flat-to-a-point extent).
+double default_square(double extent);
+
 /// A number for a legend or scale bar: up to 3 significant digits, no trailing zeros ("%.3g").
 std::string format_number(double value);
 

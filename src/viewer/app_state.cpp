@@ -15,13 +15,6 @@ namespace unfurl::viewer {
 
 namespace {
 
-// About 12 squares across the largest side of the surface, rounded to a nice length (mm).
-double nice_square(const Eigen::AlignedBox3d& box) {
-  const double extent = box.sizes().maxCoeff();
-  const double s = render::nice_length(extent / 12.0);
-  return s > 0.0 ? s : 1.0;
-}
-
 std::vector<render::Segment3> seam_segments(const TriMesh& m) {
   std::vector<render::Segment3> s;
   const MatrixX2i E = seam_edges(m);
@@ -211,7 +204,7 @@ bool apply_worker_result(AppState& state, double aspect) {
     if (state.fixed_square > 0) {
       state.scene.texture.square = state.fixed_square;
     } else if (const std::vector<render::PlacedMesh> m = shown_flat(state); !m.empty()) {
-      state.scene.texture.square = nice_square(render::bounds(m));
+      state.scene.texture.square = render::default_square(render::bounds(m).sizes().maxCoeff());
     }
     state.frame_on_next_result = false;
   }

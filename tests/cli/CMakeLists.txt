@@ -2,7 +2,8 @@
 # contexts, whose driver-internal allocations LeakSanitizer reports; they are suppressed by library
 # (tests/support/lsan.supp), leaks in our code are still reported.
 add_test(NAME cli_contract
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli
+                 $<TARGET_FILE:unfurl_png_check>)
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 

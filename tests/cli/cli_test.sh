@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Command-line contract of `unfurl`: exit codes (0 ok, 1 runtime/input error, 2 usage error), one-line
 # errors on stderr naming the file or option, and the files each command writes.
-# usage: cli_test.sh <path-to-unfurl> <scratch-dir>
+# usage: cli_test.sh <path-to-unfurl> <scratch-dir> [<path-to-unfurl_png_check>]
 set -u
 UNFURL="$1"
 TMP="$2"
+PNG_CHECK="${3:-}"
 rm -rf "$TMP" && mkdir -p "$TMP"
 fails=0
 passes=0
@@ -166,6 +167,30 @@ expect 0 - render sphere --view heat:point_class --size 160x90 --out "$TMP/pc.pn
 expect 0 - render "$TMP/flat.obj" --view heat:gauss --size 64x64 --out "$TMP/x.png"
 expect 0 - analyze "$TMP/hr.obj" --vertex-fields "$TMP/an.vertices.csv"
 head -1 "$TMP/an.vertices.csv" | grep -q '^vertex,gauss,mean,k1,k2,point_class$' || { echo "FAIL: analyze vertex fields"; fails=$((fails + 1)); }
+
+# LSCM on meshes: a disc flattens, a tube and a closed surface are refused naming the file and the
+# reason; rendered without a square size, a 10 mm hemisphere still shows its checker (about 12
+# squares across the surface, not a fixed 10 mm that would leave it blank).
+expect 0 - sample hemisphere --param radius=5 --grid 17x17 --out "$TMP/small.obj"
+expect 0 - flatten "$TMP/small.obj" --method lscm --out "$TMP/small_lscm.obj" --report "$TMP/small_lscm.json"
+grep -q '"method": *"lscm"' "$TMP/small_lscm.json" || { echo "FAIL: lscm report"; fails=$((fails + 1)); }
+expect 0 - sample cylinder --grid 17x5 --out "$TMP/tube.obj"
+expect 1 "$TMP/tube.obj: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method lscm --out "$TMP/x.obj"
+expect 0 - sample sphere --grid 17x9 --out "$TMP/ball.obj"
+expect 1 "is closed" flatten "$TMP/ball.obj" --method lscm --out "$TMP/x.obj"
+expect 0 - flatten sphere --method lscm --grid 17x9 --out "$TMP/x.obj"
+expect 0 - render "$TMP/small.obj" --method lscm --view pattern --size 320x180 --out "$TMP/small_pattern.png"
+expect 0 - render "$TMP/small.obj" --method lscm --view flat --size 320x180 --out "$TMP/small_flat.png"
+if [ -n "$PNG_CHECK" ]; then
+  for png in small_pattern small_flat; do
+    if "$PNG_CHECK" "$TMP/$png.png" 8 --region 80,30,160,120 --textured-halves >"$TMP/out" 2>&1; then
+      passes=$((passes + 1))
+    else
+      echo "FAIL: $png.png shows no checker: $(cat "$TMP/out")"
+      fails=$((fails + 1))
+    fi
+  done
+fi
 
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

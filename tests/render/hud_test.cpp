@@ -8,6 +8,18 @@
 namespace unfurl::render {
 namespace {
 
+TEST(Hud, DefaultSquareGivesAboutTwelveSquaresAcrossAnySize) {
+  EXPECT_DOUBLE_EQ(default_square(270.0), 20.0);  // the shoe last: 13.5 squares
+  EXPECT_DOUBLE_EQ(default_square(115.0), 5.0);   // the cone
+  EXPECT_DOUBLE_EQ(default_square(10.0), 0.5);    // a 10 mm part: 20 squares, not a blank 10 mm one
+  for (double extent : {0.01, 3.0, 77.0, 4000.0}) {
+    const double n = extent / default_square(extent);
+    EXPECT_GE(n, 12.0) << extent;
+    EXPECT_LE(n, 12.0 * 5.0 / 2.0 + 1e-9) << extent;  // the nice-length steps are at most 2.5x
+  }
+  EXPECT_DOUBLE_EQ(default_square(0.0), 1.0);
+}
+
 TEST(Hud, NiceLengthIsTheLongestOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_DOUBLE_EQ(nice_length(25.0), 20.0);
   EXPECT_DOUBLE_EQ(nice_length(7.0), 5.0);

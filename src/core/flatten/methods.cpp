@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/flatten/catmull.h"
 #include "core/flatten/geodesic.h"
+#include "core/flatten/lscm.h"
 #include "core/flatten/revolution.h"
 
 namespace unfurl {
@@ -15,6 +16,8 @@ const std::vector<MethodInfo>& flatten_methods() {
       {"geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", true, false, true},
       {"relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", true, false,
        true},
+      {"lscm", "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part",
+       true, true, false},
   };
   return kMethods;
 }
@@ -54,6 +57,7 @@ DevelopFn probe_function(const std::string& method) {
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
   const MethodInfo& info = find_method(method);
   if (method == "catmull") return flatten_catmull(g);
+  if (method == "lscm") return flatten_lscm(g);
   if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
   return assemble_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)), method);
 }
@@ -61,6 +65,7 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
 Flattening flatten_mesh(const TriMesh& m, const std::string& method) {
   const MethodInfo& info = find_method(method);
   if (!info.meshes) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
+  if (method == "lscm") return flatten_lscm(m);
   if (!m.has_uv())
     throw InvalidInput(error_message("catmull", "needs a parametric surface or a mesh with texture coordinates (vt)"));
   Flattening out;

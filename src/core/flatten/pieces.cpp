@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/flatten/piece_growth.h"
+#include "core/flatten/shelf_layout.h"
 #include "core/geometry/polyline_curvature.h"
 
 namespace unfurl {
@@ -160,37 +161,11 @@ std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& dev
 }
 
 std::vector<Eigen::Vector2d> layout_pieces(const std::vector<GridPiece>& pieces) {
-  struct Box {
-    Eigen::Vector2d lo, size;
-  };
-  std::vector<Box> boxes;
-  double total = 0, widest = 0;
+  std::vector<Eigen::AlignedBox2d> boxes;
   for (const GridPiece& p : pieces) {
-    const Eigen::Vector2d lo = p.P.colwise().minCoeff().transpose(), hi = p.P.colwise().maxCoeff().transpose();
-    boxes.push_back({lo, hi - lo});
-    total += (hi - lo).prod();
-    widest = std::max(widest, (hi - lo).x());
+    boxes.emplace_back(p.P.colwise().minCoeff().transpose(), p.P.colwise().maxCoeff().transpose());
   }
-  double max_dim = 0;
-  for (const Box& b : boxes) max_dim = std::max(max_dim, b.size.maxCoeff());
-  const double margin = std::max(1.0, 0.03 * max_dim);
-  const double row_width = std::max(widest, 1.5 * std::sqrt(std::max(total, 0.0)));
-  std::vector<size_t> order(pieces.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return boxes[a].size.y() > boxes[b].size.y(); });
-  std::vector<Eigen::Vector2d> offsets(pieces.size(), Eigen::Vector2d::Zero());
-  double x = 0, y = 0, row_h = 0;
-  for (size_t k : order) {
-    if (x > 0 && x + boxes[k].size.x() > row_width) {
-      x = 0;
-      y += row_h + margin;
-      row_h = 0;
-    }
-    offsets[k] = Eigen::Vector2d(x, y) - boxes[k].lo;
-    x += boxes[k].size.x() + margin;
-    row_h = std::max(row_h, boxes[k].size.y());
-  }
-  return offsets;
+  return shelf_layout(boxes);
 }
 
 Flattening assemble_flattening(const SampledGrid& g, const std::vector<GridPiece>& pieces, const std::string& method) {

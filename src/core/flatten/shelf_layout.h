@@ -1,0 +1,14 @@
+#pragma once
+/// Lays flat pieces out side by side in one texture space, without overlap: shelf packing of their
+/// bounding boxes (the step II layout of 000_90d0bafb10e25640.txt, section 2.1, for any method).
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace unfurl {
+
+/// One translation per box so that the moved boxes do not overlap: boxes sorted by height (stable),
+/// placed left to right in rows of width max(widest box, 1.5 sqrt(total area)), with a margin of
+/// max(1, 3 % of the largest box side) between them. An empty box gets a zero translation.
+std::vector<Eigen::Vector2d> shelf_layout(const std::vector<Eigen::AlignedBox2d>& boxes);
+
+}  // namespace unfurl
