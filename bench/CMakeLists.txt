@@ -30,3 +30,15 @@ add_executable(unfurl_render_bench bench_render.cpp)
 target_include_directories(unfurl_render_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_render_bench PRIVATE unfurl_render unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_render_bench PRIVATE ${UNFURL_WARNINGS})
+
+# LSCM against CGAL's (bench/README.md, "LSCM against CGAL"): off by default, CGAL is heavy to
+# compile. bench/run_cgal_compare.sh configures build-cgal with it on.
+option(UNFURL_BUILD_CGAL_COMPARE "Build bench/cgal_compare.cpp against CGAL (slow to compile)" OFF)
+if(UNFURL_BUILD_CGAL_COMPARE)
+  find_package(CGAL REQUIRED)
+  add_executable(unfurl_cgal_compare cgal_compare.cpp)
+  target_include_directories(unfurl_cgal_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(unfurl_cgal_compare PRIVATE unfurl_core CGAL::CGAL)
+  # Our warnings, not -Werror: CGAL's headers are not ours.
+  target_compile_options(unfurl_cgal_compare PRIVATE -Wall)
+endif()

@@ -68,6 +68,7 @@ if(TARGET unfurl-viewer)
       "stripes_texture~--surface|cylinder|--texture|stripes|--square|20|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: 1 pieces"
       "image_texture~--surface|cylinder|--texture|${viewer_image}|--square|20|--size|1000x600|--hide-panels~64~geodesic: 1 pieces"
       "msaa_off_still_textured~--surface|cone|--msaa|0|--size|1000x600|--hide-panels~16|--textured-halves~GL_RENDERER .*, msaa 0"
+      "lscm_hemisphere_textured~--surface|hemisphere|--method|lscm|--size|1000x600|--hide-panels~16|--textured-halves~lscm: 1 pieces"
       "cone_revolution~--surface|cone|--method|revolution|--size|1000x600|--hide-panels~16|--textured-halves~revolution: [0-9]+ pieces")
     foreach(surface cylinder cone hemisphere sphere torus landscape shoe-last)
       list(APPEND viewer_cases

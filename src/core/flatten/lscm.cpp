@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -91,7 +92,7 @@ double lscm_energy(const TriMesh& mesh, const MatrixX2d& uv) {
   return e;
 }
 
-Flattening flatten_lscm(const TriMesh& mesh) {
+LscmResult lscm_solve(const TriMesh& mesh) {
   check_mesh(mesh);
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   std::vector<double> area(static_cast<size_t>(nf));
@@ -273,21 +274,32 @@ Flattening flatten_lscm(const TriMesh& mesh) {
     if (c >= 0) uv.row(v) += offsets[static_cast<size_t>(c)].transpose();
   }
 
+  LscmResult r;
+  r.uv = std::move(uv);
+  r.piece = std::move(piece);
+  r.num_pieces = nc;
+  r.pins = std::move(pins);
+  r.dropped = dropped;
+  return r;
+}
+
+Flattening flatten_lscm(const TriMesh& mesh) {
+  LscmResult r = lscm_solve(mesh);
   Flattening out;
   out.method = "lscm";
   out.mesh.V = mesh.V;
   out.mesh.F = mesh.F;
-  out.mesh.UV = uv;
+  out.mesh.UV = std::move(r.uv);
   out.mesh.FUV = mesh.F;
-  out.piece = piece;
-  out.num_pieces = nc;
+  out.piece = std::move(r.piece);
+  out.num_pieces = r.num_pieces;
   out.uv_scale_is_physical = true;
   out.notes.push_back("lscm (Levy et al. 2002): each piece scaled so that its flat area equals its surface area");
-  for (int c = 0; c < nc; ++c) {
-    out.notes.push_back("lscm piece " + std::to_string(c) + ": vertices " + std::to_string(pins[static_cast<size_t>(c)][0]) +
-                        " and " + std::to_string(pins[static_cast<size_t>(c)][1]) + " pinned");
+  for (int c = 0; c < r.num_pieces; ++c) {
+    out.notes.push_back("lscm piece " + std::to_string(c) + ": vertices " + std::to_string(r.pins[static_cast<size_t>(c)][0]) +
+                        " and " + std::to_string(r.pins[static_cast<size_t>(c)][1]) + " pinned");
   }
-  if (dropped > 0) out.notes.push_back("lscm: " + std::to_string(dropped) + " zero-area triangles left out of the energy");
+  if (r.dropped > 0) out.notes.push_back("lscm: " + std::to_string(r.dropped) + " zero-area triangles left out of the energy");
   return out;
 }
 

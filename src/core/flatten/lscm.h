@@ -17,7 +17,22 @@
 #include "core/flatten/flattening.h"
 #include "core/surface/sampled_grid.h"
 
+#include <array>
+#include <vector>
+
 namespace unfurl {
+
+/// What flatten_lscm computes before it builds the Flattening.
+struct LscmResult {
+  MatrixX2d uv;                          ///< #V x 2, scaled and laid out (0 for unused vertices)
+  Eigen::VectorXi piece;                 ///< #F component of each triangle
+  int num_pieces = 0;
+  std::vector<std::array<int, 2>> pins;  ///< per piece, the two pinned vertices
+  int dropped = 0;                       ///< zero-area triangles left out of the energy
+};
+
+/// The LSCM solve of flatten_lscm (same preconditions and errors), for callers that need the pins.
+LscmResult lscm_solve(const TriMesh& mesh);
 
 /// LSCM of `mesh`, one piece per connected component (triangles sharing a vertex), the pieces laid
 /// out with shelf_layout. Result: mesh.V and mesh.F as given, one UV per vertex (FUV = F; a vertex
