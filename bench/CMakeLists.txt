@@ -36,9 +36,10 @@ target_compile_options(unfurl_render_bench PRIVATE ${UNFURL_WARNINGS})
 option(UNFURL_BUILD_CGAL_COMPARE "Build bench/cgal_compare.cpp against CGAL (slow to compile)" OFF)
 if(UNFURL_BUILD_CGAL_COMPARE)
   find_package(CGAL REQUIRED)
+  include(CGAL_Eigen3_support)  # ARAP_parameterizer_3 solves with Eigen
   add_executable(unfurl_cgal_compare cgal_compare.cpp)
   target_include_directories(unfurl_cgal_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(unfurl_cgal_compare PRIVATE unfurl_core CGAL::CGAL)
+  target_link_libraries(unfurl_cgal_compare PRIVATE unfurl_core CGAL::CGAL CGAL::Eigen3_support)
   # Our warnings, not -Werror: CGAL's headers are not ours.
   target_compile_options(unfurl_cgal_compare PRIVATE -Wall)
 endif()

@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
+#include "core/flatten/arap.h"
 #include "core/flatten/lscm.h"
 #include "core/io/mesh_file.h"
 
@@ -40,17 +42,18 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-// CGAL's LSCM of the OFF file: one UV per vertex in file order, and the time of the parameterization.
-unfurl::MatrixX2d cgal_lscm(const std::string& path, double& ms) {
+// CGAL's parameterization P of the OFF file: one UV per vertex in file order, and its time.
+template <typename P>
+unfurl::MatrixX2d cgal_parameterize(const std::string& path, double& ms, const P& parameterizer) {
   SurfaceMesh sm;
   std::ifstream in(path);
   if (!(in >> sm)) throw std::runtime_error(path + ": CGAL cannot read it");
   const halfedge_descriptor border = CGAL::Polygon_mesh_processing::longest_border(sm).first;
   auto uv = sm.add_property_map<vertex_descriptor, Kernel::Point_2>("v:uv").first;
   const auto t = std::chrono::steady_clock::now();
-  const SMP::Error_code err = SMP::parameterize(sm, SMP::LSCM_parameterizer_3<SurfaceMesh>(), border, uv);
+  const SMP::Error_code err = SMP::parameterize(sm, parameterizer, border, uv);
   ms = ms_since(t);
-  if (err != SMP::OK) throw std::runtime_error(path + ": CGAL LSCM failed: " + SMP::get_error_message(err));
+  if (err != SMP::OK) throw std::runtime_error(path + ": CGAL failed: " + SMP::get_error_message(err));
   unfurl::MatrixX2d out(static_cast<Eigen::Index>(sm.number_of_vertices()), 2);
   for (vertex_descriptor v : sm.vertices()) out.row(static_cast<Eigen::Index>(v.idx())) << uv[v].x(), uv[v].y();
   return out;
@@ -74,7 +77,7 @@ int main(int argc, char** argv) {
     ours.mesh.UV = r.uv;
     ours.mesh.FUV = m.F;
     double cgal_ms = 0;
-    const MatrixX2d theirs = cgal_lscm(path, cgal_ms);
+    const MatrixX2d theirs = cgal_parameterize(path, cgal_ms, SMP::LSCM_parameterizer_3<SurfaceMesh>());
     // Best similarity z -> c0 z + c1 from our UVs to CGAL's (complex linear least squares).
     const Eigen::Index n = m.V.rows();
     Eigen::MatrixXcd A(n, 2);
@@ -106,6 +109,27 @@ int main(int argc, char** argv) {
                 std::filesystem::path(path).stem().string().c_str(), static_cast<long long>(n),
                 static_cast<long long>(m.F.rows()), rms / (hi - lo).norm(), e_ratio, so.flipped, sc.flipped,
                 so.conformal.mean, sc.conformal.mean, ours_ms, cgal_ms, ours_ms / cgal_ms);
+  }
+  // ARAP: ours (from our LSCM, up to 100 iterations, tolerance 1e-6) against CGAL's
+  // ARAP_parameterizer_3 with its defaults (lambda 1000, 50 iterations, tolerance 1e-6).
+  std::printf("\n| mesh | isometric mean (ours, CGAL) | area mean (ours, CGAL) | flipped (ours, CGAL) | ours iterations | "
+              "ours ms | CGAL ms | ours / CGAL time |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int a = 1; a < argc; ++a) {
+    const std::string path = argv[a];
+    const TriMesh m = read_mesh(path);
+    const auto t = std::chrono::steady_clock::now();
+    const Flattening ours = flatten_arap(m);
+    const double ours_ms = ms_since(t);
+    double cgal_ms = 0;
+    TriMesh cm = m;
+    cm.UV = cgal_parameterize(path, cgal_ms, SMP::ARAP_parameterizer_3<SurfaceMesh>());
+    cm.FUV = m.F;
+    const DistortionSummary so = summarize_distortion(ours.mesh), sc = summarize_distortion(cm, {.normalise_area = true});
+    std::printf("| %s | %.4f, %.4f | %.4f, %.4f | %d, %d | %d%s | %.1f | %.1f | %.2f |\n",
+                std::filesystem::path(path).stem().string().c_str(), so.isometric.mean, sc.isometric.mean,
+                so.area.mean, sc.area.mean, so.flipped, sc.flipped, ours.iterations, ours.converged ? "" : " (cap)",
+                ours_ms, cgal_ms, ours_ms / cgal_ms);
   }
   return 0;
 }

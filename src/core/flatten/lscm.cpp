@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/flatten/open_grid.h"
 #include "core/flatten/shelf_layout.h"
+#include "core/flatten/triangle_frame.h"
 #include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
@@ -20,30 +22,10 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// The corners of triangle f in an orthonormal frame of its plane, counter-clockwise: z_0 = 0,
-// z_1 on the positive real axis.
+// The corners of triangle f in its plane as complex numbers (triangle_frame.h).
 std::array<Complex, 3> local_frame(const TriMesh& m, int f) {
-  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-  const Eigen::Vector3d e1 = (b - a).normalized();
-  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  const Eigen::Vector3d e2 = n.cross(e1);
-  return {Complex(0, 0), Complex((b - a).norm(), 0), Complex((c - a).dot(e1), (c - a).dot(e2))};
-}
-
-double triangle_area(const TriMesh& m, int f) {
-  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-  return 0.5 * (b - a).cross(c - a).norm();
-}
-
-// Triangles with positive area (above 1e-12 of the mean).
-std::vector<bool> kept_faces(const TriMesh& m, const std::vector<double>& area) {
-  double mean = 0;
-  for (double a : area) mean += a;
-  mean /= std::max<size_t>(area.size(), 1);
-  std::vector<bool> keep(area.size());
-  for (size_t f = 0; f < area.size(); ++f) keep[f] = area[f] > 1e-12 * mean && std::isfinite(area[f]);
-  (void)m;
-  return keep;
+  const std::array<Eigen::Vector2d, 3> p = triangle_local_frame(m, f);
+  return {Complex(p[0].x(), p[0].y()), Complex(p[1].x(), p[1].y()), Complex(p[2].x(), p[2].y())};
 }
 
 void check_mesh(const TriMesh& m) {
@@ -75,9 +57,8 @@ double lscm_energy(const TriMesh& mesh, const MatrixX2d& uv) {
     throw InvalidInput(error_message("lscm_energy", "uv has " + std::to_string(uv.rows()) + " rows for " +
                                                         std::to_string(mesh.V.rows()) + " vertices"));
   }
-  std::vector<double> area(static_cast<size_t>(mesh.num_faces()));
-  for (int f = 0; f < mesh.num_faces(); ++f) area[static_cast<size_t>(f)] = triangle_area(mesh, f);
-  const std::vector<bool> keep = kept_faces(mesh, area);
+  const std::vector<double> area = triangle_areas(mesh);
+  const std::vector<bool> keep = faces_with_area(area);
   double e = 0;
   for (int f = 0; f < mesh.num_faces(); ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
@@ -95,9 +76,8 @@ double lscm_energy(const TriMesh& mesh, const MatrixX2d& uv) {
 LscmResult lscm_solve(const TriMesh& mesh) {
   check_mesh(mesh);
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
-  std::vector<double> area(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) area[static_cast<size_t>(f)] = triangle_area(mesh, f);
-  const std::vector<bool> keep = kept_faces(mesh, area);
+  const std::vector<double> area = triangle_areas(mesh);
+  const std::vector<bool> keep = faces_with_area(area);
   int dropped = 0;
   for (bool k : keep) dropped += !k;
 
@@ -303,19 +283,6 @@ Flattening flatten_lscm(const TriMesh& mesh) {
   return out;
 }
 
-Flattening flatten_lscm(const SampledGrid& g) {
-  TriMesh open;
-  open.V = g.M;
-  open.F = triangulate_grid(g);
-  Flattening grid = flatten_lscm(open);
-  const Eigen::VectorXi weld = grid_weld_map(g);
-  Flattening out = grid;
-  out.mesh.V.resize(weld.maxCoeff() + 1, 3);
-  for (Eigen::Index k = 0; k < weld.size(); ++k) out.mesh.V.row(weld[k]) = g.M.row(k);
-  for (Eigen::Index f = 0; f < open.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) out.mesh.F(f, k) = weld[open.F(f, k)];
-  out.mesh.FUV = open.F;  // UV row = grid sample
-  return out;
-}
+Flattening flatten_lscm(const SampledGrid& g) { return weld_grid_flattening(g, flatten_lscm(open_grid_mesh(g))); }
 
 }  // namespace unfurl

@@ -46,10 +46,8 @@ LscmResult lscm_solve(const TriMesh& mesh);
 /// SolverError when the sparse system cannot be factored.
 Flattening flatten_lscm(const TriMesh& mesh);
 
-/// LSCM of a sampled surface: the grid's triangles (triangulate_grid) on its samples, without welding,
-/// so periodic seams and poles open into the boundary; the result is then expressed on the welded
-/// vertices of grid_to_mesh with one UV per grid sample (seams split the UVs, as for every grid
-/// method). Throws as flatten_lscm.
+/// LSCM of a sampled surface: of open_grid_mesh(g) (seams and poles opened), expressed on the welded
+/// vertices by weld_grid_flattening (open_grid.h). Throws as flatten_lscm.
 Flattening flatten_lscm(const SampledGrid& g);
 
 /// E above for flat coordinates `uv` (#V x 2, one per vertex of mesh.F), triangles of zero area left

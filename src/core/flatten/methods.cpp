@@ -1,6 +1,7 @@
 #include "core/flatten/methods.h"
 
 #include "core/error.h"
+#include "core/flatten/arap.h"
 #include "core/flatten/catmull.h"
 #include "core/flatten/geodesic.h"
 #include "core/flatten/lscm.h"
@@ -18,6 +19,8 @@ const std::vector<MethodInfo>& flatten_methods() {
        true},
       {"lscm", "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part",
        true, true, false},
+      {"arap", "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm", true, true,
+       false},
   };
   return kMethods;
 }
@@ -58,6 +61,7 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
   const MethodInfo& info = find_method(method);
   if (method == "catmull") return flatten_catmull(g);
   if (method == "lscm") return flatten_lscm(g);
+  if (method == "arap") return flatten_arap(g);
   if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
   return assemble_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)), method);
 }
@@ -66,6 +70,7 @@ Flattening flatten_mesh(const TriMesh& m, const std::string& method) {
   const MethodInfo& info = find_method(method);
   if (!info.meshes) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
   if (method == "lscm") return flatten_lscm(m);
+  if (method == "arap") return flatten_arap(m);
   if (!m.has_uv())
     throw InvalidInput(error_message("catmull", "needs a parametric surface or a mesh with texture coordinates (vt)"));
   Flattening out;
