@@ -179,6 +179,9 @@ expect 1 "$TMP/tube.obj: lscm: piece 0 is not a topological disc" flatten "$TMP/
 expect 0 - sample sphere --grid 17x9 --out "$TMP/ball.obj"
 expect 1 "is closed" flatten "$TMP/ball.obj" --method lscm --out "$TMP/x.obj"
 expect 0 - flatten sphere --method lscm --grid 17x9 --out "$TMP/x.obj"
+expect 0 - flatten "$TMP/small.obj" --method arap --out "$TMP/small_arap.obj" --report "$TMP/small_arap.json"
+grep -q '"converged": *true' "$TMP/small_arap.json" || { echo "FAIL: arap report"; fails=$((fails + 1)); }
+expect 1 "$TMP/tube.obj: arap: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method arap --out "$TMP/x.obj"
 expect 0 - render "$TMP/small.obj" --method lscm --view pattern --size 320x180 --out "$TMP/small_pattern.png"
 expect 0 - render "$TMP/small.obj" --method lscm --view flat --size 320x180 --out "$TMP/small_flat.png"
 if [ -n "$PNG_CHECK" ]; then

@@ -60,7 +60,12 @@ double fit_rotations(const std::vector<ArapTriangle>& tris, const MatrixX2d& uv,
 ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   if (opts.max_iterations < 0) throw InvalidInput(error_message("arap", "max_iterations must be >= 0"));
   if (!(opts.energy_tolerance >= 0)) throw InvalidInput(error_message("arap", "energy_tolerance must be >= 0"));
-  const LscmResult start = lscm_solve(mesh);  // validates the mesh and refuses non-discs
+  LscmResult start;
+  try {
+    start = lscm_solve(mesh);  // validates the mesh and refuses non-discs
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message("arap", e.what()));
+  }
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   const std::vector<double> area = triangle_areas(mesh);
   const std::vector<bool> keep = faces_with_area(area);
