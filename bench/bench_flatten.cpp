@@ -36,6 +36,15 @@ BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_relax, "hemisphere", "relax")
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_relax, "cone", "relax")
     ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
 
+// The mesh methods (lscm.h, arap.h) on the same grids, as one piece each (they take no piece
+// options), up to 300 x 300: LSCM is one sparse solve of 2 #V unknowns, ARAP iterates from it.
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_lscm, "cone", "lscm")
+    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_lscm, "hemisphere", "lscm")
+    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_arap, "hemisphere", "arap")
+    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+
 // Automatic cover of the shoe last with a 0.03 threshold, by each rule.
 void BM_AutoCover(benchmark::State& state, unfurl::AutoRule rule) {
   const unfurl::SampledGrid g = unfurl::sample_grid(*unfurl::make_builtin_surface("shoe-last"), 81, 41);

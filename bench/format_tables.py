@@ -118,13 +118,13 @@ out.append(f"Measured on {ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} 
            "Ratios are against the baseline measured in the same run.\n")
 
 # Grid methods: one piece covering the grid, points per second, ratio to Catmull's mapping.
-out.append("### Grid methods, one piece over the whole grid (points/s; ratio = time / catmull time)\n")
+out.append("### Grid and mesh methods, one piece over the whole grid (points/s; ratio = time / catmull time)\n")
 out.append("| surface | grid | points | method | time ms | points/s | x catmull |")
 out.append("|---|---|---:|---|---:|---:|---:|")
 for surface in ["cone", "hemisphere"]:
     for grid in ["61/21", "17/17", "100/100", "300/300", "1000/1000"]:
         base = rows.get(f"BM_FlattenOnePiece/cone_catmull/{grid}")
-        for method in ["catmull", "revolution", "geodesic", "relax"]:
+        for method in ["catmull", "revolution", "geodesic", "relax", "lscm", "arap"]:
             b = rows.get(f"BM_FlattenOnePiece/{surface}_{method}/{grid}")
             if not b or (surface == "hemisphere" and method == "catmull"):
                 continue
