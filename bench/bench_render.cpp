@@ -153,17 +153,22 @@ void frame_baseline(benchmark::State& state, OsmesaContext& ctx, Renderer& rende
 }
 
 // (b) One-time upload of the flat mesh with its fields (CPU mirrors, adjacency, normals, outline, GL).
-void upload(benchmark::State& state, int n) {
-  const TestMesh t = make_test_mesh(n);
+// Times MeshBuffers(mesh, fields) + glFinish, the previous buffers freed outside the timing.
+void time_uploads(benchmark::State& state, const TriMesh& mesh, const MeshFields& fields) {
   std::optional<MeshBuffers> buf;
   for (auto _ : state) {
     state.PauseTiming();
     buf.reset();
     glFinish();
     state.ResumeTiming();
-    buf.emplace(t.mesh, t.fields);
+    buf.emplace(mesh, fields);
     glFinish();
   }
+}
+
+void upload(benchmark::State& state, int n) {
+  const TestMesh t = make_test_mesh(n);
+  time_uploads(state, t.mesh, t.fields);
   set_counters(state, t.mesh);
 }
 
@@ -216,15 +221,7 @@ void upload_piece(benchmark::State& state, int n) {
   const TestMesh t = make_test_mesh(n);
   const TestPieces tp = make_test_pieces(t);
   const size_t p = kPieces / 2;
-  std::optional<MeshBuffers> buf;
-  for (auto _ : state) {
-    state.PauseTiming();
-    buf.reset();
-    glFinish();
-    state.ResumeTiming();
-    buf.emplace(tp.parts[p].mesh, tp.fields[p]);
-    glFinish();
-  }
+  time_uploads(state, tp.parts[p].mesh, tp.fields[p]);
   set_counters(state, t.mesh);
   state.counters["faces_uploaded"] = tp.parts[p].mesh.num_faces();
 }

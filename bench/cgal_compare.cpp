@@ -59,77 +59,81 @@ unfurl::MatrixX2d cgal_parameterize(const std::string& path, double& ms, const P
   return out;
 }
 
+// `m` with one UV per vertex.
+unfurl::TriMesh with_uv(const unfurl::TriMesh& m, const unfurl::MatrixX2d& uv) {
+  unfurl::TriMesh out = m;
+  out.UV = uv;
+  out.FUV = m.F;
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace unfurl;
-  std::printf("| mesh | vertices | triangles | RMS residual after similarity / diameter | E ours / E CGAL at our pins "
-              "| flipped (ours, CGAL) | conformal mean (ours, CGAL) | ours ms | CGAL ms | ours / CGAL time |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  using C = std::complex<double>;
+  auto z = [](const MatrixX2d& uv, Eigen::Index v) { return C(uv(v, 0), uv(v, 1)); };
+  std::vector<std::string> lscm_rows, arap_rows;
+  char line[512];
   for (int a = 1; a < argc; ++a) {
     const std::string path = argv[a];
+    const std::string name = std::filesystem::path(path).stem().string();
     const TriMesh m = read_mesh(path);
+    const Eigen::Index n = m.V.rows();
+
+    // LSCM.
     auto t = std::chrono::steady_clock::now();
     const LscmResult r = lscm_solve(m);
-    const double ours_ms = ms_since(t);
-    Flattening ours;
-    ours.mesh = m;
-    ours.mesh.UV = r.uv;
-    ours.mesh.FUV = m.F;
-    double cgal_ms = 0;
+    double ours_ms = ms_since(t), cgal_ms = 0;
     const MatrixX2d theirs = cgal_parameterize(path, cgal_ms, SMP::LSCM_parameterizer_3<SurfaceMesh>());
     // Best similarity z -> c0 z + c1 from our UVs to CGAL's (complex linear least squares).
-    const Eigen::Index n = m.V.rows();
     Eigen::MatrixXcd A(n, 2);
     Eigen::VectorXcd b(n);
     for (Eigen::Index v = 0; v < n; ++v) {
-      A(v, 0) = std::complex<double>(ours.mesh.UV(v, 0), ours.mesh.UV(v, 1));
+      A(v, 0) = z(r.uv, v);
       A(v, 1) = 1.0;
-      b[v] = std::complex<double>(theirs(v, 0), theirs(v, 1));
+      b[v] = z(theirs, v);
     }
     const Eigen::VectorXcd c = A.colPivHouseholderQr().solve(b);
     const double rms = std::sqrt((A * c - b).squaredNorm() / static_cast<double>(n));
     const Eigen::Vector2d lo = theirs.colwise().minCoeff().transpose(), hi = theirs.colwise().maxCoeff().transpose();
-    TriMesh cm = m;
-    cm.UV = theirs;
-    cm.FUV = m.F;
-    const DistortionSummary so = summarize_distortion(ours.mesh), sc = summarize_distortion(cm, {.normalise_area = true});
+    DistortionSummary so = summarize_distortion(with_uv(m, r.uv));
+    DistortionSummary sc = summarize_distortion(with_uv(m, theirs), {.normalise_area = true});
     // CGAL's map moved by the similarity that puts our two pins where ours are.
     const auto [p0, p1] = r.pins[0];
-    using C = std::complex<double>;
-    auto z = [](const MatrixX2d& uv, int v) { return C(uv(v, 0), uv(v, 1)); };
     const C s = (z(r.uv, p1) - z(r.uv, p0)) / (z(theirs, p1) - z(theirs, p0)), t0 = z(r.uv, p0) - s * z(theirs, p0);
     MatrixX2d aligned(n, 2);
     for (Eigen::Index v = 0; v < n; ++v) {
-      const C w = s * z(theirs, static_cast<int>(v)) + t0;
+      const C w = s * z(theirs, v) + t0;
       aligned.row(v) << w.real(), w.imag();
     }
     const double e_ratio = lscm_energy(m, r.uv) / lscm_energy(m, aligned);
-    std::printf("| %s | %lld | %lld | %.2e | %.4f | %d, %d | %.4f, %.4f | %.1f | %.1f | %.2f |\n",
-                std::filesystem::path(path).stem().string().c_str(), static_cast<long long>(n),
-                static_cast<long long>(m.F.rows()), rms / (hi - lo).norm(), e_ratio, so.flipped, sc.flipped,
-                so.conformal.mean, sc.conformal.mean, ours_ms, cgal_ms, ours_ms / cgal_ms);
+    std::snprintf(line, sizeof line, "| %s | %lld | %lld | %.2e | %.4f | %d, %d | %.4f, %.4f | %.1f | %.1f | %.2f |",
+                  name.c_str(), static_cast<long long>(n), static_cast<long long>(m.F.rows()), rms / (hi - lo).norm(),
+                  e_ratio, so.flipped, sc.flipped, so.conformal.mean, sc.conformal.mean, ours_ms, cgal_ms,
+                  ours_ms / cgal_ms);
+    lscm_rows.emplace_back(line);
+
+    // ARAP: ours (from our LSCM, up to 100 iterations, tolerance 1e-6) against CGAL's
+    // ARAP_parameterizer_3 with its defaults (lambda 1000, 50 iterations, tolerance 1e-6).
+    t = std::chrono::steady_clock::now();
+    const Flattening ours = flatten_arap(m);
+    ours_ms = ms_since(t);
+    const MatrixX2d theirs_arap = cgal_parameterize(path, cgal_ms, SMP::ARAP_parameterizer_3<SurfaceMesh>());
+    so = summarize_distortion(ours.mesh);
+    sc = summarize_distortion(with_uv(m, theirs_arap), {.normalise_area = true});
+    std::snprintf(line, sizeof line, "| %s | %.4f, %.4f | %.4f, %.4f | %d, %d | %d%s | %.1f | %.1f | %.2f |",
+                  name.c_str(), so.isometric.mean, sc.isometric.mean, so.area.mean, sc.area.mean, so.flipped,
+                  sc.flipped, ours.iterations, ours.converged ? "" : " (cap)", ours_ms, cgal_ms, ours_ms / cgal_ms);
+    arap_rows.emplace_back(line);
   }
-  // ARAP: ours (from our LSCM, up to 100 iterations, tolerance 1e-6) against CGAL's
-  // ARAP_parameterizer_3 with its defaults (lambda 1000, 50 iterations, tolerance 1e-6).
+  std::printf("| mesh | vertices | triangles | RMS residual after similarity / diameter | E ours / E CGAL at our pins "
+              "| flipped (ours, CGAL) | conformal mean (ours, CGAL) | ours ms | CGAL ms | ours / CGAL time |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const std::string& row : lscm_rows) std::printf("%s\n", row.c_str());
   std::printf("\n| mesh | isometric mean (ours, CGAL) | area mean (ours, CGAL) | flipped (ours, CGAL) | ours iterations | "
               "ours ms | CGAL ms | ours / CGAL time |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (int a = 1; a < argc; ++a) {
-    const std::string path = argv[a];
-    const TriMesh m = read_mesh(path);
-    const auto t = std::chrono::steady_clock::now();
-    const Flattening ours = flatten_arap(m);
-    const double ours_ms = ms_since(t);
-    double cgal_ms = 0;
-    TriMesh cm = m;
-    cm.UV = cgal_parameterize(path, cgal_ms, SMP::ARAP_parameterizer_3<SurfaceMesh>());
-    cm.FUV = m.F;
-    const DistortionSummary so = summarize_distortion(ours.mesh), sc = summarize_distortion(cm, {.normalise_area = true});
-    std::printf("| %s | %.4f, %.4f | %.4f, %.4f | %d, %d | %d%s | %.1f | %.1f | %.2f |\n",
-                std::filesystem::path(path).stem().string().c_str(), so.isometric.mean, sc.isometric.mean,
-                so.area.mean, sc.area.mean, so.flipped, sc.flipped, ours.iterations, ours.converged ? "" : " (cap)",
-                ours_ms, cgal_ms, ours_ms / cgal_ms);
-  }
+  for (const std::string& row : arap_rows) std::printf("%s\n", row.c_str());
   return 0;
 }

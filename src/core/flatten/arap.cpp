@@ -71,14 +71,12 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   const std::vector<bool> keep = faces_with_area(area);
   double total_area = 0;
   std::vector<ArapTriangle> tris;
-  std::vector<bool> used(static_cast<size_t>(nv), false);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
     ArapTriangle t;
     t.x = triangle_local_frame(mesh, f);
     for (int k = 0; k < 3; ++k) {
       t.v[static_cast<size_t>(k)] = mesh.F(f, k);
-      used[static_cast<size_t>(mesh.F(f, k))] = true;
       t.cot[static_cast<size_t>(k)] = cotangent(t.x[static_cast<size_t>((k + 1) % 3)] - t.x[static_cast<size_t>(k)],
                                                 t.x[static_cast<size_t>((k + 2) % 3)] - t.x[static_cast<size_t>(k)]);
     }
@@ -92,7 +90,7 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   std::vector<int> var(static_cast<size_t>(nv), -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
-    if (used[static_cast<size_t>(v)] && !held[static_cast<size_t>(v)]) var[static_cast<size_t>(v)] = n++;
+    if (start.vertex_piece[static_cast<size_t>(v)] >= 0 && !held[static_cast<size_t>(v)]) var[static_cast<size_t>(v)] = n++;
 
   // Cotangent Laplacian over the unknowns, factored once.
   std::vector<Eigen::Triplet<double>> trip;
@@ -162,31 +160,13 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
     if (E <= floor || E_prev - E <= opts.energy_tolerance * E) res.converged = true;
   }
 
-  // Lay the pieces out again: ARAP changed their shapes.
-  std::vector<Eigen::AlignedBox2d> boxes(static_cast<size_t>(res.num_pieces));
-  std::vector<int> comp(static_cast<size_t>(nv), -1);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (used[static_cast<size_t>(mesh.F(f, k))]) comp[static_cast<size_t>(mesh.F(f, k))] = res.piece[f];
-  for (int v = 0; v < nv; ++v)
-    if (comp[static_cast<size_t>(v)] >= 0) boxes[static_cast<size_t>(comp[static_cast<size_t>(v)])].extend(Eigen::Vector2d(res.uv.row(v).transpose()));
-  const std::vector<Eigen::Vector2d> offsets = shelf_layout(boxes);
-  for (int v = 0; v < nv; ++v)
-    if (comp[static_cast<size_t>(v)] >= 0) res.uv.row(v) += offsets[static_cast<size_t>(comp[static_cast<size_t>(v)])].transpose();
+  layout_vertex_pieces(start.vertex_piece, res.num_pieces, res.uv);  // again: ARAP changed their shapes
   return res;
 }
 
 Flattening flatten_arap(const TriMesh& mesh, const ArapOptions& opts) {
   ArapResult r = arap_solve(mesh, opts);
-  Flattening out;
-  out.method = "arap";
-  out.mesh.V = mesh.V;
-  out.mesh.F = mesh.F;
-  out.mesh.UV = std::move(r.uv);
-  out.mesh.FUV = mesh.F;
-  out.piece = std::move(r.piece);
-  out.num_pieces = r.num_pieces;
-  out.uv_scale_is_physical = true;
+  Flattening out = vertex_uv_flattening("arap", mesh, std::move(r.uv), std::move(r.piece), r.num_pieces);
   out.iterations = r.iterations;
   out.converged = r.converged;
   char line[160];

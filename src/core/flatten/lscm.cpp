@@ -234,7 +234,6 @@ LscmResult lscm_solve(const TriMesh& mesh) {
     area2[static_cast<size_t>(piece[f])] += 0.5 * (e.x() * g.y() - e.y() * g.x());
     area3[static_cast<size_t>(piece[f])] += area[static_cast<size_t>(f)];
   }
-  std::vector<Eigen::AlignedBox2d> boxes(static_cast<size_t>(nc));
   std::vector<double> scale(static_cast<size_t>(nc));
   for (int c = 0; c < nc; ++c) {
     if (!(area2[static_cast<size_t>(c)] > 0)) {
@@ -244,36 +243,37 @@ LscmResult lscm_solve(const TriMesh& mesh) {
   }
   for (int v = 0; v < nv; ++v) {
     const int c = comp[static_cast<size_t>(v)];
-    if (c < 0) continue;
-    uv.row(v) *= scale[static_cast<size_t>(c)];
-    boxes[static_cast<size_t>(c)].extend(Eigen::Vector2d(uv.row(v).transpose()));
+    if (c >= 0) uv.row(v) *= scale[static_cast<size_t>(c)];
   }
-  const std::vector<Eigen::Vector2d> offsets = shelf_layout(boxes);
-  for (int v = 0; v < nv; ++v) {
-    const int c = comp[static_cast<size_t>(v)];
-    if (c >= 0) uv.row(v) += offsets[static_cast<size_t>(c)].transpose();
-  }
+  layout_vertex_pieces(comp, nc, uv);
 
   LscmResult r;
   r.uv = std::move(uv);
   r.piece = std::move(piece);
+  r.vertex_piece = std::move(comp);
   r.num_pieces = nc;
   r.pins = std::move(pins);
   r.dropped = dropped;
   return r;
 }
 
-Flattening flatten_lscm(const TriMesh& mesh) {
-  LscmResult r = lscm_solve(mesh);
+Flattening vertex_uv_flattening(const std::string& method, const TriMesh& mesh, MatrixX2d uv, Eigen::VectorXi piece,
+                                int num_pieces) {
   Flattening out;
-  out.method = "lscm";
+  out.method = method;
   out.mesh.V = mesh.V;
   out.mesh.F = mesh.F;
-  out.mesh.UV = std::move(r.uv);
+  out.mesh.UV = std::move(uv);
   out.mesh.FUV = mesh.F;
-  out.piece = std::move(r.piece);
-  out.num_pieces = r.num_pieces;
+  out.piece = std::move(piece);
+  out.num_pieces = num_pieces;
   out.uv_scale_is_physical = true;
+  return out;
+}
+
+Flattening flatten_lscm(const TriMesh& mesh) {
+  LscmResult r = lscm_solve(mesh);
+  Flattening out = vertex_uv_flattening("lscm", mesh, std::move(r.uv), std::move(r.piece), r.num_pieces);
   out.notes.push_back("lscm (Levy et al. 2002): each piece scaled so that its flat area equals its surface area");
   for (int c = 0; c < r.num_pieces; ++c) {
     out.notes.push_back("lscm piece " + std::to_string(c) + ": vertices " + std::to_string(r.pins[static_cast<size_t>(c)][0]) +

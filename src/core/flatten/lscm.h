@@ -18,6 +18,7 @@
 #include "core/surface/sampled_grid.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace unfurl {
@@ -26,6 +27,7 @@ namespace unfurl {
 struct LscmResult {
   MatrixX2d uv;                          ///< #V x 2, scaled and laid out (0 for unused vertices)
   Eigen::VectorXi piece;                 ///< #F component of each triangle
+  std::vector<int> vertex_piece;         ///< #V component of each vertex (-1: in no triangle of positive area)
   int num_pieces = 0;
   std::vector<std::array<int, 2>> pins;  ///< per piece, the two pinned vertices
   int dropped = 0;                       ///< zero-area triangles left out of the energy
@@ -33,6 +35,11 @@ struct LscmResult {
 
 /// The LSCM solve of flatten_lscm (same preconditions and errors), for callers that need the pins.
 LscmResult lscm_solve(const TriMesh& mesh);
+
+/// The Flattening of a mesh method with one UV per vertex: V and F of `mesh`, UV = `uv` (#V x 2),
+/// FUV = F, the pieces, uv_scale_is_physical; no notes.
+Flattening vertex_uv_flattening(const std::string& method, const TriMesh& mesh, MatrixX2d uv, Eigen::VectorXi piece,
+                                int num_pieces);
 
 /// LSCM of `mesh`, one piece per connected component (triangles sharing a vertex), the pieces laid
 /// out with shelf_layout. Result: mesh.V and mesh.F as given, one UV per vertex (FUV = F; a vertex

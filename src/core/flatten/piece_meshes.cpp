@@ -35,7 +35,8 @@ std::vector<PieceMesh> split_pieces(const Flattening& flat) {
     out[static_cast<size_t>(k)].faces.push_back(f);
   }
   // Local numbers in ascending global order: each piece's rows sorted, then numbered through one
-  // shared map (reset after the piece), so the cost is that of the piece, not of the whole mesh.
+  // shared map; a piece writes the entries of all its rows before it reads any, so the map needs no
+  // reset and the cost is that of the piece, not of the whole mesh.
   std::vector<int> v_local(static_cast<size_t>(nv), -1), uv_local(static_cast<size_t>(nuv), -1);
   for (PieceMesh& p : out) {
     for (int f : p.faces) {
@@ -66,8 +67,6 @@ std::vector<PieceMesh> split_pieces(const Flattening& flat) {
         if (uv) p.mesh.FUV(lf, c) = uv_local[static_cast<size_t>(m.FUV(f, c))];
       }
     }
-    for (int v : p.vertices) v_local[static_cast<size_t>(v)] = -1;
-    for (int t : p.uvs) uv_local[static_cast<size_t>(t)] = -1;
   }
   return out;
 }

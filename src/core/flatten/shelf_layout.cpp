@@ -45,4 +45,17 @@ std::vector<Eigen::Vector2d> shelf_layout(const std::vector<Eigen::AlignedBox2d>
   return offsets;
 }
 
+void layout_vertex_pieces(const std::vector<int>& vertex_piece, int num_pieces, MatrixX2d& uv) {
+  std::vector<Eigen::AlignedBox2d> boxes(static_cast<size_t>(num_pieces));
+  for (Eigen::Index v = 0; v < uv.rows(); ++v) {
+    const int c = vertex_piece[static_cast<size_t>(v)];
+    if (c >= 0) boxes[static_cast<size_t>(c)].extend(Eigen::Vector2d(uv.row(v).transpose()));
+  }
+  const std::vector<Eigen::Vector2d> offsets = shelf_layout(boxes);
+  for (Eigen::Index v = 0; v < uv.rows(); ++v) {
+    const int c = vertex_piece[static_cast<size_t>(v)];
+    if (c >= 0) uv.row(v) += offsets[static_cast<size_t>(c)].transpose();
+  }
+}
+
 }  // namespace unfurl
