@@ -46,7 +46,7 @@ Eigen::Vector3f ink_for(const Eigen::Vector3f& background) {
 
 // How the surface of some meshes is coloured in one viewport.
 struct SurfacePass {
-  std::vector<PlacedMesh> meshes;
+  const std::vector<PlacedMesh>* meshes = nullptr;
   Eigen::Matrix4f model_view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   bool layout_2d = false;
@@ -100,7 +100,7 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   const HeatStyle& h = scene.heat;
   p.set("u_scalar_location", h.location == ScalarLocation::vertex ? 0 : 1);
   if (pass.heat) {
-    const ScalarRange r = heat_range(pass.meshes, h);
+    const ScalarRange r = heat_range(*pass.meshes, h);
     p.set("u_range", Eigen::Vector2f(static_cast<float>(r.min), static_cast<float>(r.max)));
   }
   const ColormapTexture& cmap = renderer.colormap(h.colormap);
@@ -118,7 +118,7 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   p.set("u_wireframe", s.wireframe ? 1 : 0);
   p.set("u_wire_width", std::max(s.wire_width, 0.0f));
   p.set("u_wire_color", s.wire_color);
-  for (const PlacedMesh& m : pass.meshes) {
+  for (const PlacedMesh& m : *pass.meshes) {
     p.set("u_uv_offset", Eigen::Vector2f(m.uv_offset.cast<float>()));
     p.set("u_piece", m.piece);
     m.mesh->draw();
@@ -152,7 +152,7 @@ void draw_3d(Renderer& renderer, const Scene& scene, const std::vector<PlacedMes
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   SurfacePass pass;
-  pass.meshes = meshes;
+  pass.meshes = &meshes;
   pass.model_view = scene.camera.view_matrix();
   pass.projection = scene.camera.projection_matrix(vp.aspect());
   pass.heat = heat;
@@ -319,7 +319,7 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       glViewport(full.x, full.y, full.width, full.height);
       glDisable(GL_DEPTH_TEST);  // the layout is planar: draw order decides overlaps
       SurfacePass pass;
-      pass.meshes = scene.flat;
+      pass.meshes = &scene.flat;
       pass.projection = scene.pattern_camera.matrix(full.aspect());
       pass.layout_2d = true;
       pass.heat = scene.pattern_heat;

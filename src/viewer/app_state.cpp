@@ -35,14 +35,12 @@ std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
 
 // Normals of the whole source surface when the flattening shares its vertices (every built-in
 // surface and mesh file), so pieces shade across seams like the whole; else the flattening's own.
-const MatrixX3d& normals_for(AppState& state, const Flattening& flat) {
+// The source's normals are cached in state.source_normals; the flattening's own are not (its faces
+// may change with every result).
+MatrixX3d normals_for(AppState& state, const Flattening& flat) {
   const TriMesh& src = state.uploaded_source->catmull;
   const bool shared = src.V.rows() == flat.mesh.V.rows() && src.V == flat.mesh.V;
-  if (!shared) {
-    state.source_normals.resize(0, 3);  // not cached: the flattening's faces may change
-    state.flat_normals = render::area_weighted_normals(flat.mesh);
-    return state.flat_normals;
-  }
+  if (!shared) return render::area_weighted_normals(flat.mesh);
   if (state.source_normals.rows() != src.V.rows()) state.source_normals = render::area_weighted_normals(src);
   return state.source_normals;
 }
@@ -63,7 +61,7 @@ void upload_pieces(AppState& state, const Flattening& flat, bool reuse) {
     for (const auto& p : state.flat_gpu) held.push_back(&p->held);
   const std::vector<PieceUpload> plan = plan_piece_uploads(held, parts, translation_tolerance(parts));
   state.last_upload = describe_uploads(plan, parts);
-  const MatrixX3d& normals = normals_for(state, flat);
+  const MatrixX3d normals = normals_for(state, flat);
   // First everything that can throw (new buffers, UV checks), so that a failure leaves the shown
   // pieces as they were; then the moves, which cannot.
   std::vector<std::unique_ptr<FlatPieceGpu>> fresh(parts.size());

@@ -73,7 +73,6 @@ struct AppState {
   std::optional<render::MeshBuffers> catmull_gpu;
   std::vector<std::unique_ptr<FlatPieceGpu>> flat_gpu;  ///< one per piece with faces, in piece order
   MatrixX3d source_normals;  ///< smooth normals of the whole source surface, shared by every piece
-  MatrixX3d flat_normals;    ///< the flattening's own, when it does not share the source's vertices
   std::optional<render::LineBuffers> seams_gpu;
   std::optional<render::LineBuffers> highlight_gpu;
   std::shared_ptr<const LoadedSource> uploaded_source;  ///< what catmull_gpu shows
