@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/analysis/distortion.h"
-#include "core/flatten/catmull.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include <limits>
 
-#include "core/flatten/geodesic.h"
-#include "core/flatten/relax.h"
+#include "core/flatten/grid/geodesic.h"
+#include "core/flatten/grid/relax.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {

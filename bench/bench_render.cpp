@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "core/analysis/affine_distortion.h"
-#include "core/flatten/catmull.h"
-#include "core/flatten/piece_meshes.h"
+#include "core/flatten/grid/catmull.h"
+#include "core/flatten/charts/piece_meshes.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
 #include "render/osmesa_context.h"

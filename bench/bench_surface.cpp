@@ -1,7 +1,7 @@
 // Sampling built-in surfaces and building meshes from grids: points per second.
 #include <benchmark/benchmark.h>
 
-#include "core/flatten/catmull.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
 

@@ -1,4 +1,4 @@
-// Our LSCM (src/core/flatten/lscm.h) beside CGAL 5.5's LSCM_parameterizer_3 on the real disc meshes of
+// Our LSCM (src/core/flatten/mesh/lscm.h) beside CGAL 5.5's LSCM_parameterizer_3 on the real disc meshes of
 // libcgal-demo (nefertiti, mushroom, three_peaks). Both minimise the LSCM energy E with two pinned
 // vertices, but pick other pins (ours: the two farthest-apart boundary vertices; CGAL's
 // Two_vertices_parameterizer_3: the extremes along the longest bounding-box axis), and LSCM depends
@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
-#include "core/flatten/arap.h"
-#include "core/flatten/lscm.h"
+#include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/lscm.h"
 #include "core/io/mesh_file.h"
 
 namespace {

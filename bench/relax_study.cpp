@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
-#include "core/flatten/geodesic.h"
-#include "core/flatten/relax.h"
-#include "core/flatten/relax_energy.h"
+#include "core/flatten/grid/geodesic.h"
+#include "core/flatten/grid/relax.h"
+#include "core/flatten/energy/relax_energy.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {

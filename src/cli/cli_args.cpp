@@ -1,5 +1,7 @@
 #include "cli/cli_args.h"
 
+#include "core/error.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -92,30 +94,13 @@ std::pair<int, int> parse_grid(const std::string& text, const std::string& flag)
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
-namespace {
-int parse_index(const std::string& s, const std::string& text) {
-  if (s.empty() || s.size() > 6 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-    throw UsageError("--curve: '" + text + "' is not of the form u=I, v=J, v=J:FROM-TO or auto");
-  return std::stoi(s);
-}
-}  // namespace
 
 bool parse_curve(const std::string& text, InitialCurve& out) {
   if (text == "auto") return false;
-  if (text.size() < 3 || (text[0] != 'u' && text[0] != 'v') || text[1] != '=')
-    throw UsageError("--curve: '" + text + "' is not of the form u=I, v=J, v=J:FROM-TO or auto");
-  out = InitialCurve{};
-  out.family = text[0] == 'u' ? InitialCurve::Family::U : InitialCurve::Family::V;
-  const std::string rest = text.substr(2);
-  const auto colon = rest.find(':');
-  out.index = parse_index(rest.substr(0, colon), text);
-  if (colon != std::string::npos) {
-    const std::string range = rest.substr(colon + 1);
-    const auto dash = range.find('-');
-    if (dash == std::string::npos)
-      throw UsageError("--curve: '" + text + "': the range must be FROM-TO, e.g. v=5:10-40");
-    out.from = parse_index(range.substr(0, dash), text);
-    out.to = parse_index(range.substr(dash + 1), text);
+  try {
+    out = parse_initial_curve(text);
+  } catch (const InvalidInput& e) {
+    throw UsageError(std::string("--curve: ") + e.what() + " (or auto)");
   }
   return true;
 }

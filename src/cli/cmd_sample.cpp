@@ -2,7 +2,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "core/flatten/catmull.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
 

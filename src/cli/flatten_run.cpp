@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "core/error.h"
-#include "core/flatten/catmull.h"
-#include "core/flatten/last_regions.h"
+#include "core/flatten/grid/catmull.h"
+#include "core/flatten/grid/last_regions.h"
 
 namespace unfurl::cli {
 

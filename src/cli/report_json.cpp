@@ -3,7 +3,8 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "core/flatten/grid_piece.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/grid/grid_piece.h"
 
 namespace unfurl::cli {
 
@@ -34,19 +35,17 @@ nlohmann::json distortion_json(const DistortionSummary& s) {
           {"edge_length_error", mean_max(s.edge_length_error)}};
 }
 
-nlohmann::json curve_metric_json(const PieceFigures& p) {
+nlohmann::json curve_metric_json(const ChartFigures& p) {
   const CurveMetricSummary s = summarize_curve_metric(p.curve_metric);
   return {{"name", p.metric}, {"per_curve", p.curve_metric}, {"mean", s.mean}, {"max", s.max}};
 }
 
 nlohmann::json piece_details_json(const Flattening& f) {
-  const std::vector<DistortionSummary> per_piece =
-      summarize_pieces(f.mesh, f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
   nlohmann::json out = nlohmann::json::array();
   for (int k = 0; k < f.num_pieces; ++k) {
-    nlohmann::json j = {{"index", k}, {"triangles", per_piece[static_cast<size_t>(k)].triangles}};
-    if (static_cast<size_t>(k) < f.piece_figures.size()) {
-      const PieceFigures& p = f.piece_figures[static_cast<size_t>(k)];
+    const ChartFigures& p = f.charts[static_cast<size_t>(k)].figures;
+    nlohmann::json j = {{"index", k}, {"triangles", p.distortion.triangles}};
+    if (!p.metric.empty()) {
       j["initial_curve"] = p.initial_curve;
       j["grid_rect"] = {{"i", {p.i0, p.i1}}, {"j", {p.j0, p.j1}}};
       j["curve_metric"] = curve_metric_json(p);
@@ -55,7 +54,7 @@ nlohmann::json piece_details_json(const Flattening& f) {
       j["iterations"] = p.iterations;
       j["converged"] = p.converged;
     }
-    j["distortion"] = distortion_json(per_piece[static_cast<size_t>(k)]);
+    j["distortion"] = distortion_json(p.distortion);
     out.push_back(std::move(j));
   }
   return out;
@@ -73,7 +72,7 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, dou
           {"time_ms", time_ms},
           {"iterations", f.iterations},
           {"converged", f.converged},
-          {"notes", f.notes},
+          {"notes", all_notes(f)},
           {"distortion", distortion_json(s)},
           {"piece_details", piece_details_json(f)}};
 }

@@ -25,10 +25,7 @@ std::vector<render::Segment3> seam_segments(const TriMesh& m) {
 // What the scene shows as the flattened surface: the pieces, or the Catmull mesh before any piece.
 std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
   std::vector<render::PlacedMesh> out;
-  for (size_t k = 0; k < state.flat_gpu.size(); ++k) {
-    const FlatPieceGpu& p = *state.flat_gpu[k];
-    out.push_back({&p.buffers, p.shift, p.held.piece});
-  }
+  for (const auto& p : state.flat_gpu) out.push_back({&p->buffers, p->held.translation, p->chart});
   if (out.empty() && state.catmull_gpu) out.push_back({&*state.catmull_gpu});
   return out;
 }
@@ -45,58 +42,56 @@ MatrixX3d normals_for(AppState& state, const Flattening& flat) {
   return state.source_normals;
 }
 
-render::MeshFields piece_fields(const PieceMesh& p, const MatrixX3d& normals) {
+render::MeshFields chart_fields(const Chart& c, int k, const MatrixX3d& normals) {
   render::MeshFields f;
-  f.piece = Eigen::VectorXi::Constant(p.mesh.num_faces(), p.piece);
-  f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
-  for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+  f.piece = Eigen::VectorXi::Constant(c.mesh.num_faces(), k);
+  f.vertex_normal.resize(c.mesh.num_vertices(), 3);
+  for (size_t i = 0; i < c.source_vertex.size(); ++i)
+    f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(c.source_vertex[i]);
   return f;
 }
 
-// Uploads `flat` piece by piece, reusing what the GPU already holds.
-void upload_pieces(AppState& state, const Flattening& flat, bool reuse) {
-  std::vector<PieceMesh> parts = split_pieces(flat);
-  std::vector<const PieceMesh*> held;
+// Uploads `flat` chart by chart, reusing what the GPU already holds.
+void upload_charts(AppState& state, const Flattening& flat, bool reuse) {
+  std::vector<HeldChart> held;
   if (reuse)
-    for (const auto& p : state.flat_gpu) held.push_back(&p->held);
-  const std::vector<PieceUpload> plan = plan_piece_uploads(held, parts, translation_tolerance(parts));
-  state.last_upload = describe_uploads(plan, parts);
+    for (const auto& p : state.flat_gpu) held.push_back(p->held);
+  const std::vector<ChartUpload> plan = plan_chart_uploads(held, flat.charts);
+  state.last_upload = describe_uploads(plan, held, flat.charts);
   const MatrixX3d normals = normals_for(state, flat);
-  // First everything that can throw (new buffers, UV checks), so that a failure leaves the shown
-  // pieces as they were; then the moves, which cannot.
-  std::vector<std::unique_ptr<FlatPieceGpu>> fresh(parts.size());
-  for (size_t k = 0; k < parts.size(); ++k) {
-    if (parts[k].mesh.num_faces() == 0) continue;
-    if (plan[k].kind == PieceUpload::Kind::upload) {
-      fresh[k] = std::make_unique<FlatPieceGpu>(parts[k], piece_fields(parts[k], normals));
-    } else if (plan[k].kind == PieceUpload::Kind::rewrite_uv && !parts[k].mesh.UV.allFinite()) {
-      throw InvalidInput(error_message("viewer", "piece " + std::to_string(k) + " has non-finite UVs"));
+  // First everything that can throw (new buffers, checks), so that a failure leaves the shown charts
+  // as they were; then the moves, which cannot.
+  std::vector<std::unique_ptr<FlatChartGpu>> fresh(flat.charts.size());
+  for (size_t k = 0; k < flat.charts.size(); ++k) {
+    const Chart& c = flat.charts[k];
+    if (c.mesh.num_faces() == 0) continue;
+    if (c.placement.rotation != 0 || !c.placement.translation.allFinite())
+      throw InvalidInput(error_message("viewer", "chart " + std::to_string(k) +
+                                                     " has a rotated or non-finite placement (the renderer moves charts by translation only)"));
+    if (plan[k].kind == ChartUpload::Kind::upload) {
+      fresh[k] = std::make_unique<FlatChartGpu>(c, chart_fields(c, static_cast<int>(k), normals));
+    } else if (plan[k].kind == ChartUpload::Kind::rewrite_uv && !c.mesh.UV.allFinite()) {
+      throw InvalidInput(error_message("viewer", "chart " + std::to_string(k) + " has non-finite UVs"));
     }
   }
-  std::vector<std::unique_ptr<FlatPieceGpu>> next;
-  for (size_t k = 0; k < parts.size(); ++k) {
-    PieceMesh& part = parts[k];
-    if (part.mesh.num_faces() == 0) continue;
-    const PieceUpload& u = plan[k];
-    if (u.kind == PieceUpload::Kind::upload) {
-      next.push_back(std::move(fresh[k]));
-      continue;
-    }
-    std::unique_ptr<FlatPieceGpu> gpu = std::move(state.flat_gpu[static_cast<size_t>(u.held)]);
-    if (u.kind == PieceUpload::Kind::rewrite_uv) {
+  std::vector<std::unique_ptr<FlatChartGpu>> next;
+  for (size_t k = 0; k < flat.charts.size(); ++k) {
+    const Chart& c = flat.charts[k];
+    if (c.mesh.num_faces() == 0) continue;
+    std::unique_ptr<FlatChartGpu> gpu = plan[k].kind == ChartUpload::Kind::upload
+                                            ? std::move(fresh[k])
+                                            : std::move(state.flat_gpu[static_cast<size_t>(plan[k].held)]);
+    if (plan[k].kind == ChartUpload::Kind::rewrite_uv) {
       try {
-        gpu->buffers.update_uv(0, part.mesh.UV);
-      } catch (...) {  // a GL error: drop every piece, so that the next result uploads them afresh
+        gpu->buffers.update_uv(0, c.mesh.UV);
+      } catch (...) {  // a GL error: drop every chart, so that the next result uploads them afresh
         state.flat_gpu.clear();
         state.seams_gpu.reset();
         throw;
       }
-      gpu->shift.setZero();
-    } else {
-      part.mesh.UV = std::move(gpu->held.mesh.UV);  // the buffers keep the UVs they hold
-      gpu->shift = u.shift;
     }
-    gpu->held = std::move(part);
+    gpu->held = {c.id, c.faces_id, c.placement.translation};
+    gpu->chart = static_cast<int>(k);
     next.push_back(std::move(gpu));
   }
   state.flat_gpu = std::move(next);  // buffers not taken over are freed here
@@ -182,7 +177,7 @@ bool apply_worker_result(AppState& state, double aspect) {
       state.seams_gpu.reset();
       state.last_upload = "no pieces";
     } else {
-      upload_pieces(state, out.flat, state.result && !new_source);
+      upload_charts(state, out.flat, state.result && !new_source);
     }
   } catch (const std::exception& e) {
     state.error = e.what();
@@ -195,7 +190,7 @@ bool apply_worker_result(AppState& state, double aspect) {
   state.status = line;
   if (!out.warning.empty()) state.error = out.warning;
   state.heat_dirty = true;
-  if (state.selected_piece >= static_cast<int>(out.stats.size())) state.selected_piece = -1;
+  if (state.selected_piece >= static_cast<int>(out.flat.charts.size())) state.selected_piece = -1;
   state.result = std::move(out);
   if (state.frame_on_next_result) {
     reset_cameras(state, aspect);
@@ -223,8 +218,10 @@ void prepare_scene(AppState& state) {
   // The highlighted curve: the one under the cursor, else the selected piece's initial curve.
   std::optional<InitialCurve> want = state.hover.curve;
   if (!want && state.result && state.selected_piece >= 0 &&
-      state.selected_piece < static_cast<int>(state.result->pieces.size()))
-    want = state.result->pieces[static_cast<size_t>(state.selected_piece)].curve;
+      state.selected_piece < static_cast<int>(state.result->flat.charts.size())) {
+    const std::string& c = state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve;
+    if (!c.empty()) want = parse_initial_curve(c);
+  }
   const bool same = want && state.hover.shown && want->family == state.hover.shown->family &&
                     want->index == state.hover.shown->index && want->from == state.hover.shown->from &&
                     want->to == state.hover.shown->to;
@@ -242,12 +239,21 @@ void prepare_scene(AppState& state) {
   const LoadedSource& src = *state.result->source;
   const HeatValues h =
       compute_heat_field(state.heat_field, state.result->flat, src.grid ? &*src.grid : nullptr, src.surface.get());
-  // Each piece gets its rows of the field, uploaded only when they differ from what it holds.
+  // Each chart gets its rows of the field (its source vertices, or its run of the whole mesh's
+  // faces), uploaded only when they differ from what it holds.
+  const std::vector<Chart>& charts = state.result->flat.charts;
+  std::vector<Eigen::Index> first_face(charts.size() + 1, 0);
+  for (size_t k = 0; k < charts.size(); ++k) first_face[k + 1] = first_face[k] + charts[k].mesh.num_faces();
   int rewritten = 0;
   for (const auto& p : state.flat_gpu) {
-    const std::vector<int>& rows = h.per_vertex ? p->held.vertices : p->held.faces;
-    Eigen::VectorXd v(static_cast<Eigen::Index>(rows.size()));
-    for (size_t i = 0; i < rows.size(); ++i) v[static_cast<Eigen::Index>(i)] = h.values[rows[i]];
+    const Chart& c = charts[static_cast<size_t>(p->chart)];
+    Eigen::VectorXd v;
+    if (h.per_vertex) {
+      v.resize(static_cast<Eigen::Index>(c.source_vertex.size()));
+      for (size_t i = 0; i < c.source_vertex.size(); ++i) v[static_cast<Eigen::Index>(i)] = h.values[c.source_vertex[i]];
+    } else {
+      v = h.values.segment(first_face[static_cast<size_t>(p->chart)], c.mesh.num_faces());
+    }
     const Eigen::VectorXd& has = h.per_vertex ? p->buffers.vertex_scalar() : p->buffers.face_scalar();
     if (same_values(v, has)) continue;
     ++rewritten;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/flatten/piece_meshes.h"
+#include "buffer_update.h"
 #include "flatten_worker.h"
 #include "heat_fields.h"
 #include "layout.h"
@@ -44,13 +44,13 @@ struct HoverState {
   double x = -1.0, y = -1.0;          ///< cursor (window units) the hover was computed at
 };
 
-/// One piece of the flattening on the GPU (issue 5: re-flattening a piece uploads only its buffers).
-struct FlatPieceGpu {
-  FlatPieceGpu(PieceMesh piece, const render::MeshFields& fields) : held(std::move(piece)), buffers(held.mesh, fields) {}
-  /// The piece as its buffers hold it: triangles and UVs as uploaded; the index maps (faces, uvs,
-  /// vertices) are those of the shown flattening.
-  PieceMesh held;
-  Eigen::Vector2d shift = Eigen::Vector2d::Zero();  ///< added to the held UVs to reach the shown layout
+/// One chart of the shown flattening on the GPU: re-flattening a piece uploads only its buffers; the
+/// chart's mesh itself lives once, in AppState::result.
+struct FlatChartGpu {
+  FlatChartGpu(const Chart& chart, const render::MeshFields& fields)
+      : held{chart.id, chart.faces_id, chart.placement.translation}, buffers(chart.mesh, fields) {}
+  HeldChart held;  ///< the identities of what the buffers hold, and where it was last shown
+  int chart = 0;   ///< index of the chart in result->flat.charts
   render::MeshBuffers buffers;
 };
 
@@ -71,7 +71,7 @@ struct AppState {
 
   // Its GPU copies.
   std::optional<render::MeshBuffers> catmull_gpu;
-  std::vector<std::unique_ptr<FlatPieceGpu>> flat_gpu;  ///< one per piece with faces, in piece order
+  std::vector<std::unique_ptr<FlatChartGpu>> flat_gpu;  ///< one per chart with faces, in chart order
   MatrixX3d source_normals;  ///< smooth normals of the whole source surface, shared by every piece
   std::optional<render::LineBuffers> seams_gpu;
   std::optional<render::LineBuffers> highlight_gpu;
@@ -107,9 +107,9 @@ struct AppState {
 void request_flatten(AppState& state);
 
 /// Takes a finished computation from the worker, if any, and uploads it: the Catmull mesh when the
-/// source changed, the flattening piece by piece through plan_piece_uploads (a piece the layout only
-/// moved keeps its buffers and gets a new shift; one with the same triangles gets its UVs rewritten;
-/// only new triangles are uploaded). Errors go to state.error. Needs a current context. Returns true
+/// source changed, the flattening chart by chart through plan_chart_uploads (a chart already held
+/// keeps its buffers and is shown at its new placement; one with the same triangles gets its UVs
+/// rewritten; only new triangles are uploaded). Errors go to state.error. Needs a current context. Returns true
 /// when an outcome arrived.
 bool apply_worker_result(AppState& state, double aspect);
 

@@ -1,55 +1,43 @@
 #include "buffer_update.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace unfurl::viewer {
 
-std::vector<PieceUpload> plan_piece_uploads(const std::vector<const PieceMesh*>& held,
-                                            const std::vector<PieceMesh>& next, double tol) {
-  std::vector<PieceUpload> plan(next.size());
+std::vector<ChartUpload> plan_chart_uploads(const std::vector<HeldChart>& held, const std::vector<Chart>& next) {
+  std::vector<ChartUpload> plan(next.size());
   std::vector<bool> used(held.size(), false);
-  for (size_t k = 0; k < next.size(); ++k) {
-    const PieceMesh& n = next[k];
-    if (n.mesh.num_faces() == 0) continue;  // an empty piece is uploaded as nothing
+  auto take = [&](size_t k, ChartUpload::Kind kind, auto same) {
     for (size_t h = 0; h < held.size(); ++h) {
-      if (used[h] || !held[h] || !same_triangles(*held[h], n)) continue;
-      // Pieces are disjoint, so at most one held piece has these triangles.
+      if (used[h] || !same(held[h])) continue;
       used[h] = true;
-      plan[k].held = static_cast<int>(h);
-      Eigen::Vector2d t;
-      if (translated_copy(*held[h], n, tol, t)) {
-        plan[k].kind = PieceUpload::Kind::keep;
-        plan[k].shift = t;
-      } else {
-        plan[k].kind = PieceUpload::Kind::rewrite_uv;
-      }
-      break;
+      plan[k] = {kind, static_cast<int>(h)};
+      return true;
     }
-  }
+    return false;
+  };
+  // First every exact match, so that a chart whose faces match another's id-matched buffer cannot
+  // take it away.
+  for (size_t k = 0; k < next.size(); ++k)
+    take(k, ChartUpload::Kind::keep, [&](const HeldChart& h) { return h.id == next[k].id; });
+  for (size_t k = 0; k < next.size(); ++k)
+    if (plan[k].held < 0)
+      take(k, ChartUpload::Kind::rewrite_uv, [&](const HeldChart& h) { return h.faces_id == next[k].faces_id; });
   return plan;
 }
 
-double translation_tolerance(const std::vector<PieceMesh>& next) {
-  double m = 1.0;
-  for (const PieceMesh& p : next)
-    if (p.mesh.UV.size() > 0) m = std::max(m, p.mesh.UV.cwiseAbs().maxCoeff());
-  return 1e-9 * m;
-}
-
-std::string describe_uploads(const std::vector<PieceUpload>& plan, const std::vector<PieceMesh>& next) {
+std::string describe_uploads(const std::vector<ChartUpload>& plan, const std::vector<HeldChart>& held,
+                             const std::vector<Chart>& next) {
   int uploaded = 0, rewritten = 0, moved = 0, unchanged = 0, faces = 0;
   for (size_t k = 0; k < plan.size(); ++k) {
     switch (plan[k].kind) {
-      case PieceUpload::Kind::upload:
+      case ChartUpload::Kind::upload:
         ++uploaded;
         faces += next[k].mesh.num_faces();
         break;
-      case PieceUpload::Kind::rewrite_uv:
+      case ChartUpload::Kind::rewrite_uv:
         ++rewritten;
         break;
-      case PieceUpload::Kind::keep:
-        ++(plan[k].shift.isZero(0.0) ? unchanged : moved);
+      case ChartUpload::Kind::keep:
+        ++(held[static_cast<size_t>(plan[k].held)].translation == next[k].placement.translation ? unchanged : moved);
         break;
     }
   }

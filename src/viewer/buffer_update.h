@@ -1,39 +1,42 @@
 #pragma once
-/// Issue 5: re-flattening one piece should upload only that piece. The viewer keeps one GPU buffer
-/// per piece (render::PlacedMesh); this decides, CPU side and without GL, what each piece of a new
-/// flattening needs, given the pieces the GPU holds.
-#include <Eigen/Core>
+/// Re-flattening one piece uploads only that piece. The viewer keeps one GPU buffer per chart
+/// (render::PlacedMesh); this decides, CPU side and without GL, what each chart of a new flattening
+/// needs, from the identities (charts/chart.h) of the charts the GPU holds: no splitting of a merged
+/// mesh, no comparison of coordinates.
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include "core/flatten/piece_meshes.h"
+#include <Eigen/Core>
+
+#include "core/flatten/charts/chart.h"
 
 namespace unfurl::viewer {
 
-struct PieceUpload {
+/// What the GPU holds of one chart: its identities and the translation it was last shown at.
+struct HeldChart {
+  std::uint64_t id = 0, faces_id = 0;
+  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
+};
+
+struct ChartUpload {
   enum class Kind {
-    keep,        ///< a held buffer has these triangles and these UVs up to a translation: reuse, moved by shift
-    rewrite_uv,  ///< a held buffer has these triangles with other UVs: rewrite its UVs in place
+    keep,        ///< a held buffer holds this chart (same id): reuse it, shown at the chart's placement
+    rewrite_uv,  ///< a held buffer has these triangles (same faces_id) with other UVs: rewrite its UVs
     upload,      ///< no held buffer has these triangles: upload a new one
   };
   Kind kind = Kind::upload;
-  int held = -1;                                       ///< keep, rewrite_uv: index into `held`
-  Eigen::Vector2d shift = Eigen::Vector2d::Zero();     ///< keep: next UVs = held UVs + shift
+  int held = -1;  ///< keep, rewrite_uv: index into `held`
 };
 
-/// One entry per piece of `next`: keep when some held piece is a translated copy of it (within
-/// `tol`, mm), else rewrite_uv when one has the same triangles, else upload. Each held piece serves at
-/// most one new piece. Pieces are matched by content, not by index, so deleting a piece keeps the
-/// buffers of the others.
-std::vector<PieceUpload> plan_piece_uploads(const std::vector<const PieceMesh*>& held,
-                                            const std::vector<PieceMesh>& next, double tol);
-
-/// The translation tolerance the viewer uses: 1e-9 times the larger of 1 and the largest |UV|
-/// coordinate of `next` (mm), far below a pixel and above the rounding of a layout offset.
-double translation_tolerance(const std::vector<PieceMesh>& next);
+/// One entry per chart of `next`: keep when a held chart has its id, else rewrite_uv when one has its
+/// faces_id, else upload. Each held chart serves at most one new chart, so deleting a piece keeps
+/// the buffers of the others.
+std::vector<ChartUpload> plan_chart_uploads(const std::vector<HeldChart>& held, const std::vector<Chart>& next);
 
 /// One line for the status panel, e.g. "uploaded 1 of 3 pieces (496 faces), UVs rewritten 0, moved
-/// 2, unchanged 0", or "unchanged" when every piece is kept where it was.
-std::string describe_uploads(const std::vector<PieceUpload>& plan, const std::vector<PieceMesh>& next);
+/// 2, unchanged 0", or "unchanged" when every chart is kept where it was.
+std::string describe_uploads(const std::vector<ChartUpload>& plan, const std::vector<HeldChart>& held,
+                             const std::vector<Chart>& next);
 
 }  // namespace unfurl::viewer

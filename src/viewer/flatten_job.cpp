@@ -3,7 +3,8 @@
 #include <chrono>
 
 #include "core/error.h"
-#include "core/flatten/catmull.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/flatten/methods.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
@@ -56,7 +57,6 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   out.method = in.method;
   out.source = load_source(in);
   const LoadedSource& src = *out.source;
-  const MethodInfo& info = find_method(in.method);
   const auto t0 = std::chrono::steady_clock::now();
   if (!src.grid) {
     try {
@@ -64,39 +64,14 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     } catch (const InvalidInput& e) {
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
       out.warning = e.what();
-      out.flat.method = "projection";
-      out.flat.mesh = src.catmull;
-      out.flat.piece = Eigen::VectorXi::Zero(src.catmull.num_faces());
-      out.flat.num_pieces = 1;
+      out.flat = single_chart_flattening("projection", src.catmull, false);
     }
-  } else if (!info.pieces) {
-    out.flat = flatten_grid(*src.grid, in.method);
   } else {
-    RelaxOptions relax = in.relax;
-    relax.progress = progress;
-    const DevelopFn develop = develop_function(in.method, relax);
-    std::vector<double> times;  // one per develop call = one per piece (the probe sizes candidates)
-    const DevelopFn timed = [&](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
-      const auto t = std::chrono::steady_clock::now();
-      GridPiece p = develop(g, c, m, o);
-      times.push_back(ms_since(t));
-      return p;
-    };
-    out.pieces = flatten_pieces(*src.grid, timed, pieces_options(in.pieces, progress), probe_function(in.method));
-    out.flat = assemble_flattening(*src.grid, out.pieces, in.method);
-    const std::vector<DistortionSummary> summaries =
-        out.flat.num_pieces > 0 ? summarize_pieces(out.flat.mesh, out.flat.piece, out.flat.num_pieces)
-                                : std::vector<DistortionSummary>{};
-    for (size_t k = 0; k < out.pieces.size(); ++k) {
-      const GridPiece& p = out.pieces[k];
-      PieceStats st;
-      st.figures = out.flat.piece_figures[k];
-      st.metric = summarize_curve_metric(p.curve_metric);
-      st.automatic = k >= in.pieces.specs.size();
-      if (k < summaries.size()) st.distortion = summaries[k];
-      st.ms = k < times.size() ? times[k] : 0.0;
-      out.stats.push_back(std::move(st));
-    }
+    FlattenOptions opts;
+    opts.pieces = pieces_options(in.pieces, progress);
+    opts.relax = in.relax;
+    opts.relax.progress = progress;
+    out.flat = flatten_grid(*src.grid, in.method, opts);
   }
   out.ms = ms_since(t0);
   if (progress) progress->fraction = 1.0;

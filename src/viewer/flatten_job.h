@@ -11,7 +11,7 @@
 #include "core/analysis/distortion.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/progress.h"
-#include "core/flatten/relax.h"
+#include "core/flatten/grid/relax.h"
 #include "core/surface/parametric_surface.h"
 #include "core/surface/sampled_grid.h"
 #include "piece_list.h"
@@ -49,21 +49,9 @@ struct FlattenInput {
   PieceList pieces;
 };
 
-/// Figures of one piece (grid piece methods): the core's PieceFigures (initial curve, rectangle,
-/// Bennis' metric per curve, dispersion, iterations) and what only the viewer adds.
-struct PieceStats {
-  PieceFigures figures;          ///< Flattening::piece_figures of the piece
-  CurveMetricSummary metric;     ///< max and mean of figures.curve_metric
-  bool automatic = false;        ///< placed by the automatic rule, not picked
-  DistortionSummary distortion;  ///< Azariadis indices of the piece's triangles
-  double ms = 0;                 ///< time of its development (and relaxation)
-};
-
 struct FlattenOutput {
   std::shared_ptr<const LoadedSource> source;
-  Flattening flat;                ///< may have no faces when no piece is picked and auto cover is off
-  std::vector<GridPiece> pieces;  ///< grid piece methods
-  std::vector<PieceStats> stats;  ///< one per piece
+  Flattening flat;                ///< its charts carry every piece's figures; no chart when none is picked and auto cover is off
   double ms = 0;                  ///< whole flattening
   std::string warning;            ///< e.g. a mesh without UVs shown with a projection
   PieceList list;                 ///< the piece list this was computed from
@@ -74,8 +62,8 @@ struct FlattenOutput {
 /// make_builtin_surface, sample_grid and read_mesh throw (InvalidInput, IoError).
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 
-/// Loads and flattens. Grid piece methods run flatten_pieces with pieces_options(in.pieces) and
-/// assemble_flattening; catmull runs flatten_catmull / flatten_mesh. `progress` (may be null) is
+/// Loads and flattens: built-in surfaces with flatten_grid (piece methods with pieces_options(in.pieces)
+/// and in.relax), mesh files with flatten_mesh. `progress` (may be null) is
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
 /// bad input and Cancelled when cancelled.
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/flatten/grid_piece.h"
+#include "core/flatten/grid/grid_piece.h"
 #include "core/surface/sampled_grid.h"
 #include "render/camera.h"
 

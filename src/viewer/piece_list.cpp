@@ -1,18 +1,18 @@
 #include "piece_list.h"
 
-#include <cstdlib>
+#include "core/error.h"
 
 namespace unfurl::viewer {
 
 bool parse_curve_name(const std::string& text, InitialCurve& out) {
-  if (text.size() < 3 || (text[0] != 'u' && text[0] != 'v') || text[1] != '=') return false;
-  const char* begin = text.c_str() + 2;
-  char* end = nullptr;
-  const long index = std::strtol(begin, &end, 10);
-  if (end == begin || *end != '\0' || index < 0 || index > 1000000) return false;
-  out =
-      InitialCurve{text[0] == 'u' ? InitialCurve::Family::U : InitialCurve::Family::V, static_cast<int>(index), 0, -1};
-  return true;
+  try {
+    const InitialCurve c = parse_initial_curve(text);
+    if (c.from != 0 || c.to != -1) return false;
+    out = c;
+    return true;
+  } catch (const InvalidInput&) {
+    return false;
+  }
 }
 
 bool same_curve(const InitialCurve& a, const InitialCurve& b) { return a.family == b.family && a.index == b.index; }
@@ -30,9 +30,11 @@ bool remove_piece(PieceList& list, int k) {
   return true;
 }
 
-bool pin_piece(PieceList& list, const std::vector<GridPiece>& pieces, int k) {
-  if (k < static_cast<int>(list.specs.size()) || k >= static_cast<int>(pieces.size())) return false;
-  return add_piece(list, pieces[static_cast<size_t>(k)].curve, list.auto_grow) >= 0;
+bool pin_piece(PieceList& list, const Flattening& flat, int k) {
+  if (k < static_cast<int>(list.specs.size()) || k >= static_cast<int>(flat.charts.size())) return false;
+  const ChartFigures& fig = flat.charts[static_cast<size_t>(k)].figures;
+  if (!fig.automatic || fig.initial_curve.empty()) return false;
+  return add_piece(list, parse_initial_curve(fig.initial_curve), list.auto_grow) >= 0;
 }
 
 PiecesOptions pieces_options(const PieceList& list, Progress* progress) {

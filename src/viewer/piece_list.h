@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/flatten/pieces.h"
+#include "core/flatten/flattening.h"
+#include "core/flatten/grid/pieces.h"
 
 namespace unfurl::viewer {
 
@@ -35,9 +36,9 @@ int add_piece(PieceList& list, const InitialCurve& curve, const GrowOptions& gro
 /// Removes piece k; false (no change) when k is out of range.
 bool remove_piece(PieceList& list, int k);
 
-/// Makes automatic piece k of a result (k >= specs.size(), from `pieces`) an explicit one with the
+/// Makes automatic piece k of a result (k >= specs.size(), chart k of `flat`) an explicit one with the
 /// automatic thresholds, so it can be edited; false when k is not an automatic piece.
-bool pin_piece(PieceList& list, const std::vector<GridPiece>& pieces, int k);
+bool pin_piece(PieceList& list, const Flattening& flat, int k);
 
 /// The options of flatten_pieces for the list: curves and per-curve thresholds in order, auto_cover,
 /// rule and the automatic thresholds; `progress` (may be null) is passed through.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/flatten/grid_piece.h"
+#include "core/flatten/grid/grid_piece.h"
 #include "heat_fields.h"
 #include "render/scene.h"
 

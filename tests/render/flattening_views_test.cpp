@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/analysis/affine_distortion.h"
-#include "core/flatten/catmull.h"
-#include "core/flatten/last_regions.h"
+#include "core/flatten/grid/catmull.h"
+#include "core/flatten/grid/last_regions.h"
 #include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"

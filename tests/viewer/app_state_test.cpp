@@ -42,7 +42,7 @@ TEST(AppState, FirstResultIsUploadedPerPieceAndReRelaxingRewritesOnlyUvs) {
   ASSERT_TRUE(state.catmull_gpu);
   EXPECT_TRUE(starts_with(state.last_upload, "uploaded 1 of 1 pieces")) << state.last_upload;
   EXPECT_EQ(state.flat_gpu[0]->buffers.num_faces(), state.result->flat.mesh.num_faces());
-  const FlatPieceGpu* flat_before = state.flat_gpu[0].get();
+  const FlatChartGpu* flat_before = state.flat_gpu[0].get();
   const Eigen::AlignedBox2d uv_before = flat_before->buffers.uv_bounds();
   const std::size_t bytes_before = flat_before->buffers.bytes_uploaded();
 
@@ -80,7 +80,7 @@ TEST(AppState, AThresholdDragUploadsOnlyThatPiece) {
   prepare_scene(state);
   ASSERT_EQ(state.flat_gpu.size(), 3u);
   EXPECT_EQ(state.last_heat_upload, "3 of 3 pieces");
-  std::vector<const FlatPieceGpu*> before;
+  std::vector<const FlatChartGpu*> before;
   std::vector<std::size_t> bytes;
   for (const auto& p : state.flat_gpu) {
     before.push_back(p.get());
@@ -102,14 +102,16 @@ TEST(AppState, AThresholdDragUploadsOnlyThatPiece) {
   // What the scene draws is the new layout: every piece's UVs plus its shift are the new UVs.
   prepare_scene(state);
   ASSERT_EQ(state.scene.flat.size(), 3u);
-  const std::vector<PieceMesh> now = split_pieces(state.result->flat);
+  const std::vector<Chart>& now = state.result->flat.charts;
+  ASSERT_EQ(now.size(), 3u);
   for (size_t k = 0; k < 3; ++k) {
     const render::PlacedMesh& m = state.scene.flat[k];
     EXPECT_EQ(m.mesh, &state.flat_gpu[k]->buffers);
     EXPECT_EQ(m.piece, static_cast<int>(k));
     const Eigen::AlignedBox2d shown(m.mesh->uv_bounds().min() + m.uv_offset, m.mesh->uv_bounds().max() + m.uv_offset);
-    const Eigen::Vector2d lo = now[k].mesh.UV.colwise().minCoeff().transpose();
-    const Eigen::Vector2d hi = now[k].mesh.UV.colwise().maxCoeff().transpose();
+    const MatrixX2d placed = now[k].placement.apply(now[k].mesh.UV);
+    const Eigen::Vector2d lo = placed.colwise().minCoeff().transpose();
+    const Eigen::Vector2d hi = placed.colwise().maxCoeff().transpose();
     EXPECT_NEAR((shown.min() - lo).norm(), 0.0, 1e-9) << k;
     EXPECT_NEAR((shown.max() - hi).norm(), 0.0, 1e-9) << k;
   }
@@ -175,7 +177,7 @@ TEST(AppState, SelectedPieceIsHighlightedAlongItsInitialCurve) {
   state.selected_piece = 0;
   prepare_scene(state);
   ASSERT_NE(state.scene.highlight, nullptr);
-  const auto expected = curve_segments(*state.result->source->grid, state.result->pieces[0].curve);
+  const auto expected = curve_segments(*state.result->source->grid, parse_initial_curve(state.result->flat.charts[0].figures.initial_curve));
   EXPECT_EQ(state.scene.highlight->num_segments(), static_cast<int>(expected.size()));
   ASSERT_EQ(state.scene.flat.size(), 1u);
   EXPECT_EQ(state.scene.flat[0].mesh, &state.flat_gpu[0]->buffers);

@@ -24,22 +24,25 @@ TEST(FlattenJob, APickedCurveComesFirstAndTheAutomaticRuleCoversTheRest) {
   FlattenInput in = sphere_input();
   add_piece(in.pieces, {Family::U, 10, 0, -1}, {0.01, 0.01});
   const FlattenOutput out = run_flatten_job(in, nullptr);
-  ASSERT_GE(out.stats.size(), 2u);
-  EXPECT_EQ(out.stats[0].figures.initial_curve, "u=10:0-16");  // resolved to the whole curve
-  EXPECT_FALSE(out.stats[0].automatic);
-  for (size_t k = 1; k < out.stats.size(); ++k) EXPECT_TRUE(out.stats[k].automatic);
-  EXPECT_TRUE(out.pieces[0].rect.contains(10, 0));
+  const std::vector<Chart>& charts = out.flat.charts;
+  ASSERT_GE(charts.size(), 2u);
+  EXPECT_EQ(charts[0].figures.initial_curve, "u=10:0-16");  // resolved to the whole curve
+  EXPECT_FALSE(charts[0].figures.automatic);
+  for (size_t k = 1; k < charts.size(); ++k) EXPECT_TRUE(charts[k].figures.automatic);
+  EXPECT_LE(charts[0].figures.i0, 10);
+  EXPECT_GE(charts[0].figures.i1, 10);
   // Every quad is covered once: the pieces' triangles add up to the grid's (less the collapsed ones).
   int triangles = 0;
-  for (const PieceStats& s : out.stats) triangles += s.distortion.triangles + s.distortion.degenerate;
+  for (const Chart& c : charts) triangles += c.figures.distortion.triangles + c.figures.distortion.degenerate;
   EXPECT_EQ(triangles, out.flat.mesh.num_faces());
-  EXPECT_EQ(out.flat.num_pieces, static_cast<int>(out.stats.size()));
+  EXPECT_EQ(out.flat.num_pieces, static_cast<int>(charts.size()));
   // Bennis' metric stays under the piece's thresholds except for the one minimum strip.
-  if (out.pieces[0].rect.ni() > 2) {
-    EXPECT_LE(out.stats[0].metric.max, 0.01);
+  const CurveMetricSummary m = summarize_curve_metric(charts[0].figures.curve_metric);
+  if (charts[0].figures.i1 - charts[0].figures.i0 + 1 > 2) {
+    EXPECT_LE(m.max, 0.01);
   }
-  EXPECT_GE(out.stats[0].metric.max, out.stats[0].metric.mean);
-  EXPECT_GT(out.stats[0].metric.max, 0.0);  // a sphere is not developable
+  EXPECT_GE(m.max, m.mean);
+  EXPECT_GT(m.max, 0.0);  // a sphere is not developable
 }
 
 TEST(FlattenJob, WithoutAutomaticCoverOnlyThePickedPiecesAreFlattened) {
@@ -47,13 +50,14 @@ TEST(FlattenJob, WithoutAutomaticCoverOnlyThePickedPiecesAreFlattened) {
   in.pieces.auto_cover = false;
   FlattenOutput none = run_flatten_job(in, nullptr);
   EXPECT_EQ(none.flat.mesh.num_faces(), 0);
-  EXPECT_TRUE(none.stats.empty());
+  EXPECT_TRUE(none.flat.charts.empty());
   add_piece(in.pieces, {Family::U, 4, 0, -1}, {0.02, 0.02});
   add_piece(in.pieces, {Family::U, 20, 0, -1}, {0.0, 0.0});
   const FlattenOutput two = run_flatten_job(in, nullptr);
-  ASSERT_EQ(two.stats.size(), 2u);
-  EXPECT_LE(two.pieces[1].rect.ni(), 2);  // zero thresholds: the one minimum strip
-  EXPECT_GT(two.pieces[0].rect.ni(), two.pieces[1].rect.ni());
+  ASSERT_EQ(two.flat.charts.size(), 2u);
+  auto ni = [&](size_t k) { return two.flat.charts[k].figures.i1 - two.flat.charts[k].figures.i0 + 1; };
+  EXPECT_LE(ni(1), 2);  // zero thresholds: the one minimum strip
+  EXPECT_GT(ni(0), ni(1));
 }
 
 TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
@@ -63,13 +67,13 @@ TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
   in.pieces.auto_cover = false;
   add_piece(in.pieces, {Family::U, 8, 0, -1}, {0.05, 0.05});
   const FlattenOutput out = run_flatten_job(in, nullptr);
-  ASSERT_EQ(out.stats.size(), 1u);
-  const PieceStats& s = out.stats[0];
-  EXPECT_EQ(s.figures.dispersion.size(), static_cast<size_t>(s.figures.iterations) + 1);
-  EXPECT_GE(s.figures.iterations, 1);
-  EXPECT_EQ(s.figures.metric, "C(C_i.)");
-  EXPECT_EQ(s.figures.triangles, out.flat.mesh.num_faces());
-  EXPECT_GE(s.ms, 0.0);
+  ASSERT_EQ(out.flat.charts.size(), 1u);
+  const ChartFigures& s = out.flat.charts[0].figures;
+  EXPECT_EQ(s.dispersion.size(), static_cast<size_t>(s.iterations) + 1);
+  EXPECT_GE(s.iterations, 1);
+  EXPECT_EQ(s.metric, "C(C_i.)");
+  EXPECT_EQ(out.flat.charts[0].mesh.num_faces(), out.flat.mesh.num_faces());
+  EXPECT_GT(s.ms, 0.0);
   EXPECT_GT(s.distortion.triangles, 0);
   EXPECT_GT(s.distortion.homogeneity, 0.0);
   EXPECT_LE(s.distortion.homogeneity, 1.0);
@@ -88,10 +92,10 @@ TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   in.reuse = a.source;
   const FlattenOutput b = run_flatten_job(in, nullptr);
   EXPECT_EQ(b.source, a.source);  // same surface and grid: not sampled again
-  const std::vector<PieceMesh> pa = split_pieces(a.flat), pb = split_pieces(b.flat);
-  const std::vector<PieceUpload> u = plan_piece_uploads({&pa[0]}, pb, translation_tolerance(pb));
+  const Chart& ca = a.flat.charts.at(0);
+  const std::vector<ChartUpload> u = plan_chart_uploads({{ca.id, ca.faces_id, ca.placement.translation}}, b.flat.charts);
   ASSERT_EQ(u.size(), 1u);
-  EXPECT_EQ(u[0].kind, PieceUpload::Kind::rewrite_uv);
+  EXPECT_EQ(u[0].kind, ChartUpload::Kind::rewrite_uv);
   EXPECT_EQ(u[0].held, 0);
 }
 

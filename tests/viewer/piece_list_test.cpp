@@ -47,10 +47,12 @@ TEST(PieceList, PinningMakesOnlyAnAutomaticPieceExplicitWithTheAutomaticThreshol
   PieceList l;
   l.auto_grow = {0.07, 0.08};
   add_piece(l, {Family::U, 1, 0, -1}, {});
-  std::vector<GridPiece> result(3);
-  result[0].curve = {Family::U, 1, 0, -1};
-  result[1].curve = {Family::V, 5, 0, 12};
-  result[2].curve = {Family::U, 8, 0, -1};
+  Flattening result;
+  result.charts.resize(3);
+  result.charts[0].figures.initial_curve = describe_curve({Family::U, 1, 0, -1});
+  result.charts[1].figures.initial_curve = describe_curve({Family::V, 5, 0, 12});
+  result.charts[2].figures.initial_curve = describe_curve({Family::U, 8, 0, -1});
+  result.charts[1].figures.automatic = result.charts[2].figures.automatic = true;
   EXPECT_FALSE(pin_piece(l, result, 0));  // already explicit
   EXPECT_FALSE(pin_piece(l, result, 3));
   EXPECT_TRUE(pin_piece(l, result, 1));

@@ -1,1 +1,6 @@
-target_sources(unfurl_core PRIVATE catmull.cpp methods.cpp angle_preserver.cpp grid_piece.cpp piece_growth.cpp revolution.cpp geodesic.cpp pieces.cpp last_regions.cpp relax.cpp relax_energy.cpp piece_meshes.cpp shelf_layout.cpp lscm.cpp open_grid.cpp arap.cpp triangle_frame.cpp)
+# Flattening: the result type and the method table here; the methods and their parts in rooms.
+target_sources(unfurl_core PRIVATE methods.cpp)
+add_subdirectory(grid)
+add_subdirectory(mesh)
+add_subdirectory(energy)
+add_subdirectory(charts)

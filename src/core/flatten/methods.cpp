@@ -1,11 +1,13 @@
 #include "core/flatten/methods.h"
 
 #include "core/error.h"
-#include "core/flatten/arap.h"
-#include "core/flatten/catmull.h"
-#include "core/flatten/geodesic.h"
-#include "core/flatten/lscm.h"
-#include "core/flatten/revolution.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/identity.h"
+#include "core/flatten/mesh/arap.h"
+#include "core/flatten/grid/catmull.h"
+#include "core/flatten/grid/geodesic.h"
+#include "core/flatten/mesh/lscm.h"
+#include "core/flatten/grid/revolution.h"
 
 namespace unfurl {
 
@@ -31,6 +33,20 @@ const MethodInfo& find_method(const std::string& name) {
   std::string list;
   for (const MethodInfo& m : flatten_methods()) list += (list.empty() ? "" : ", ") + m.name;
   throw InvalidInput(error_message("--method " + name, "unknown method (methods: " + list + ")"));
+}
+
+std::uint64_t options_identity(const FlattenOptions& opts) {
+  const RelaxOptions& r = opts.relax;
+  return IdentityHash()
+      .add(static_cast<int>(r.relaxation))
+      .add(static_cast<int>(r.update))
+      .add(r.omega)
+      .add(r.variation_threshold)
+      .add(r.max_iterations)
+      .add(r.divergence_factor)
+      .add(r.divergence_patience)
+      .add(r.energy_tolerance)
+      .value();
 }
 
 DevelopFn develop_function(const std::string& method, const RelaxOptions& relax) {
@@ -63,7 +79,8 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
   if (method == "lscm") return flatten_lscm(g);
   if (method == "arap") return flatten_arap(g);
   if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
-  return assemble_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)), method);
+  return grid_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)),
+                         method, options_identity(opts));
 }
 
 Flattening flatten_mesh(const TriMesh& m, const std::string& method) {
@@ -73,14 +90,8 @@ Flattening flatten_mesh(const TriMesh& m, const std::string& method) {
   if (method == "arap") return flatten_arap(m);
   if (!m.has_uv())
     throw InvalidInput(error_message("catmull", "needs a parametric surface or a mesh with texture coordinates (vt)"));
-  Flattening out;
-  out.method = method;
-  out.mesh = m;
-  out.piece = Eigen::VectorXi::Zero(m.num_faces());
-  out.num_pieces = 1;
-  out.uv_scale_is_physical = false;
-  out.notes.push_back("catmull on a mesh uses the mesh's own texture coordinates as its parameter space");
-  return out;
+  return single_chart_flattening(method, m, false,
+                                 {"catmull on a mesh uses the mesh's own texture coordinates as its parameter space"});
 }
 
 }  // namespace unfurl

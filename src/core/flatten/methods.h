@@ -1,12 +1,13 @@
 #pragma once
 /// The flattening methods by name, for the command line and the viewer: one entry point for a
 /// sampled grid and one for a triangle mesh, each dispatching to the method's own function.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/flatten/flattening.h"
-#include "core/flatten/pieces.h"
-#include "core/flatten/relax.h"
+#include "core/flatten/grid/pieces.h"
+#include "core/flatten/grid/relax.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -31,6 +32,9 @@ struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
 };
+
+/// The identity of the options that change a grid method's charts (the relaxation's), for chart ids.
+std::uint64_t options_identity(const FlattenOptions& opts);
 
 /// The piece developer of a grid method (revolution, geodesic, relax); InvalidInput otherwise.
 DevelopFn develop_function(const std::string& method, const RelaxOptions& relax = {});

@@ -16,26 +16,25 @@ float dispersion_at(void* data, int i) {
 
 void piece_details(AppState& state, int k) {
   const FlattenOutput& r = *state.result;
-  const PieceStats& st = r.stats[static_cast<size_t>(k)];
+  const ChartFigures& fig = r.flat.charts[static_cast<size_t>(k)].figures;
+  const CurveMetricSummary metric = summarize_curve_metric(fig.curve_metric);
   ImGui::Separator();
-  const PieceFigures& fig = st.figures;
   ImGui::Text("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
-              st.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
-  ImGui::Text("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), st.metric.max, st.metric.mean);
-  const DistortionSummary& d = st.distortion;
+              fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
+  ImGui::Text("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), metric.max, metric.mean);
+  const DistortionSummary& d = fig.distortion;
   ImGui::Text("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
               d.homogeneity_q);
   ImGui::Text("%d triangles, %d flipped, edge error mean %.3g", d.triangles, d.flipped, d.edge_length_error.mean);
-  ImGui::Text("%d iterations%s, %.2f ms", fig.iterations, fig.converged ? "" : " (not converged)", st.ms);
+  ImGui::Text("%d iterations%s, %.2f ms", fig.iterations, fig.converged ? "" : " (not converged)", fig.ms);
   if (!fig.dispersion.empty()) {
     char overlay[64];
     std::snprintf(overlay, sizeof overlay, "Dsp %.3g -> %.3g mm2", fig.dispersion.front(), fig.dispersion.back());
     ImGui::PlotLines("dispersion", dispersion_at, const_cast<std::vector<double>*>(&fig.dispersion),
                      static_cast<int>(fig.dispersion.size()), 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 60));
   }
-  if (k < static_cast<int>(r.pieces.size()))
-    for (const std::string& note : r.pieces[static_cast<size_t>(k)].notes) ImGui::TextWrapped("note: %s", note.c_str());
-  const bool picked = k < static_cast<int>(state.pieces.specs.size()) && !st.automatic;
+  for (const std::string& note : fig.notes) ImGui::TextWrapped("note: %s", note.c_str());
+  const bool picked = k < static_cast<int>(state.pieces.specs.size()) && !fig.automatic;
   if (picked) {
     GrowOptions& g = state.pieces.specs[static_cast<size_t>(k)].grow;
     double t[2] = {g.threshold_left, g.threshold_right};
@@ -53,7 +52,7 @@ void piece_details(AppState& state, int k) {
       request_flatten(state);
     }
   } else if (ImGui::Button("pin (edit its thresholds)")) {
-    if (pin_piece(state.pieces, r.pieces, k)) {
+    if (pin_piece(state.pieces, r.flat, k)) {
       // The pinned curve is flattened among the picked ones, i.e. at index specs.size() - 1.
       state.selected_piece = static_cast<int>(state.pieces.specs.size()) - 1;
       request_flatten(state);
@@ -64,7 +63,7 @@ void piece_details(AppState& state, int k) {
 }  // namespace
 
 void draw_pieces_panel(AppState& state) {
-  if (!state.result || state.result->stats.empty()) {
+  if (!state.result || state.result->flat.charts.empty() || state.result->flat.charts[0].figures.metric.empty()) {
     ImGui::TextWrapped(state.result && state.result->source->grid
                            ? "Hover the surface and click an isoparametric: a piece grows around it up to the "
                              "thresholds. 'automatic placement' covers the rest."
@@ -78,33 +77,34 @@ void draw_pieces_panel(AppState& state) {
     ImGui::TableSetupScrollFreeze(0, 1);
     for (const char* h : {"#", "curve", "C max", "C mean", "h", "r", "ms"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
-    for (size_t k = 0; k < r.stats.size(); ++k) {
-      const PieceStats& st = r.stats[k];
+    for (size_t k = 0; k < r.flat.charts.size(); ++k) {
+      const ChartFigures& fig = r.flat.charts[k].figures;
+      const CurveMetricSummary metric = summarize_curve_metric(fig.curve_metric);
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       char id[32];
-      std::snprintf(id, sizeof id, "%zu%s", k, st.automatic ? "" : "*");
+      std::snprintf(id, sizeof id, "%zu%s", k, fig.automatic ? "" : "*");
       if (ImGui::Selectable(id, state.selected_piece == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
         state.selected_piece = state.selected_piece == static_cast<int>(k) ? -1 : static_cast<int>(k);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(st.figures.initial_curve.c_str());
+      ImGui::TextUnformatted(fig.initial_curve.c_str());
       ImGui::TableNextColumn();
-      ImGui::Text("%.3g", st.metric.max);
+      ImGui::Text("%.3g", metric.max);
       ImGui::TableNextColumn();
-      ImGui::Text("%.3g", st.metric.mean);
+      ImGui::Text("%.3g", metric.mean);
       ImGui::TableNextColumn();
-      ImGui::Text("%.3f", st.distortion.homogeneity);
+      ImGui::Text("%.3f", fig.distortion.homogeneity);
       ImGui::TableNextColumn();
-      ImGui::Text("%.3f", st.distortion.aspect_ratio);
+      ImGui::Text("%.3f", fig.distortion.aspect_ratio);
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", st.ms);
+      ImGui::Text("%.2f", fig.ms);
     }
     ImGui::EndTable();
   }
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextWrapped("* picked; select a row for its figures and thresholds");
   ImGui::PopStyleColor();
-  if (state.selected_piece >= 0 && state.selected_piece < static_cast<int>(r.stats.size()))
+  if (state.selected_piece >= 0 && state.selected_piece < static_cast<int>(r.flat.charts.size()))
     piece_details(state, state.selected_piece);
 }
 

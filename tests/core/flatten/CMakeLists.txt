@@ -1,1 +1,5 @@
-target_sources(unfurl_tests PRIVATE catmull_test.cpp angle_preserver_test.cpp geodesic_test.cpp revolution_test.cpp pieces_test.cpp methods_test.cpp relax_test.cpp progress_test.cpp piece_meshes_test.cpp lscm_test.cpp arap_test.cpp)
+target_sources(unfurl_tests PRIVATE methods_test.cpp progress_test.cpp)
+add_subdirectory(grid)
+add_subdirectory(mesh)
+add_subdirectory(energy)
+add_subdirectory(charts)

@@ -4,7 +4,7 @@
 
 #include "core/analysis/distortion.h"
 #include "core/error.h"
-#include "core/flatten/last_regions.h"
+#include "core/flatten/grid/last_regions.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

@@ -4,8 +4,8 @@
 
 #include "core/error.h"
 #include "core/flatten/methods.h"
-#include "core/flatten/pieces.h"
-#include "core/flatten/relax.h"
+#include "core/flatten/grid/pieces.h"
+#include "core/flatten/grid/relax.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

@@ -1,0 +1,34 @@
+#pragma once
+/// From charts to the Flattening every consumer reads (flattening.h): one function, so every method
+/// builds its result the same way.
+#include <string>
+#include <vector>
+
+#include "core/flatten/flattening.h"
+
+namespace unfurl {
+
+/// The Flattening of placed `charts` over a source with vertices `source_V` (#V x 3, mm).
+/// The whole mesh: V = source_V; F = each chart's F through its source_vertex, in chart order;
+/// UV = each chart's UVs moved by its placement, FUV accordingly. When the charts share no source
+/// vertex and each has one UV per vertex (FUV = F: a mesh method's result), UV has one row per
+/// source vertex and FUV = F (a vertex in no chart gets UV 0); otherwise the charts' UV rows are
+/// concatenated, so vertices on a seam get one UV per chart. piece = chart index, curve_error as
+/// the charts' (empty unless every chart has one), num_pieces, iterations (max) and converged (all)
+/// from the charts' figures; notes = `notes` (the method's own; each chart keeps its own).
+/// Each chart's figures.distortion is set from the whole mesh (summarize_pieces, area-normalised by
+/// one factor when !uv_scale_is_physical). Throws InvalidInput when a chart's source_vertex leaves
+/// source_V or has not one entry per chart vertex.
+Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, std::vector<Chart> charts,
+                               bool uv_scale_is_physical, std::vector<std::string> notes = {});
+
+/// Every note of a flattening for a report: each chart's as "piece k: ...", in chart order, then the
+/// method's.
+std::vector<std::string> all_notes(const Flattening& f);
+
+/// One chart holding `mesh` as it is (its own UVs, identity placement, source_vertex = identity):
+/// catmull on a mesh with texture coordinates, or a projection shown in place of a result.
+Flattening single_chart_flattening(const std::string& method, const TriMesh& mesh, bool uv_scale_is_physical,
+                                   std::vector<std::string> notes = {});
+
+}  // namespace unfurl

@@ -1,0 +1,133 @@
+#include "core/flatten/energy/local_global.h"
+
+#include <Eigen/Sparse>
+#include <cmath>
+#include <utility>
+
+#include "core/mesh/disjoint_sets.h"
+
+namespace unfurl {
+
+double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R) {
+  double E = 0;
+  const int ng = terms.num_groups();
+  if (R) R->resize(static_cast<size_t>(std::max(ng, 0)));
+  for (int g = 0; g < ng; ++g) {
+    const int t0 = terms.group_start[static_cast<size_t>(g)], t1 = terms.group_start[static_cast<size_t>(g) + 1];
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for (int t = t0; t < t1; ++t) {
+      const size_t k = static_cast<size_t>(t);
+      S += terms.w[k] * (U.row(terms.a[k]) - U.row(terms.b[k])).transpose() * terms.e[k].transpose();
+    }
+    // argmax_R tr(R^T S) over SO(2): R = rot(theta), theta = atan2(S10 - S01, S00 + S11).
+    const double p = S(0, 0) + S(1, 1), q = S(1, 0) - S(0, 1);
+    const double r = std::hypot(p, q);
+    Eigen::Matrix2d Rg = Eigen::Matrix2d::Identity();
+    if (r > 0) Rg << p / r, -q / r, q / r, p / r;
+    if (R) (*R)[static_cast<size_t>(g)] = Rg;
+    for (int t = t0; t < t1; ++t) {
+      const size_t k = static_cast<size_t>(t);
+      E += terms.w[k] * ((U.row(terms.a[k]) - U.row(terms.b[k])).transpose() - Rg * terms.e[k]).squaredNorm();
+    }
+  }
+  return E;
+}
+
+LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, const std::vector<bool>& free)
+    : terms_(std::move(terms)), num_points_(num_points), var_(static_cast<size_t>(num_points), -1) {
+  for (int p = 0; p < num_points; ++p)
+    if (free[static_cast<size_t>(p)]) var_[static_cast<size_t>(p)] = n_free_++;
+  // Term |u_a - u_b - R e|^2 adds w to (a,a), (b,b) and -w to (a,b), (b,a).
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<size_t>(terms_.num_terms()) * 4);
+  for (int t = 0; t < terms_.num_terms(); ++t) {
+    const size_t k = static_cast<size_t>(t);
+    const int ia = var_[static_cast<size_t>(terms_.a[k])], ib = var_[static_cast<size_t>(terms_.b[k])];
+    const double w = terms_.w[k];
+    if (ia >= 0) trip.emplace_back(ia, ia, w);
+    if (ib >= 0) trip.emplace_back(ib, ib, w);
+    if (ia >= 0 && ib >= 0) {
+      trip.emplace_back(ia, ib, -w);
+      trip.emplace_back(ib, ia, -w);
+    }
+  }
+  if (n_free_ == 0) {
+    factored_ = true;
+    return;
+  }
+  // Structural check first (a rounding-level pivot can hide a singular L from the factorisation):
+  // every part of the term graph with a free point must reach a fixed point.
+  DisjointSets parts(num_points + 1);  // num_points: every fixed point
+  for (int t = 0; t < terms_.num_terms(); ++t) {
+    const int a = terms_.a[static_cast<size_t>(t)], b = terms_.b[static_cast<size_t>(t)];
+    parts.unite(var_[static_cast<size_t>(a)] < 0 ? num_points : a, var_[static_cast<size_t>(b)] < 0 ? num_points : b);
+  }
+  for (int p = 0; p < num_points; ++p)
+    if (var_[static_cast<size_t>(p)] >= 0 && parts.find(p) != parts.find(num_points)) return;
+  Eigen::SparseMatrix<double> L(n_free_, n_free_);
+  L.setFromTriplets(trip.begin(), trip.end());
+  ldlt_.compute(L);
+  factored_ = ldlt_.info() == Eigen::Success;
+}
+
+LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGlobalOptions& opts) const {
+  LocalGlobalResult res;
+  res.U = U0;
+  std::vector<Eigen::Matrix2d> R;
+  double E = local_global_energy(terms_, res.U, &R);
+  res.energy.push_back(E);
+  if (opts.max_iterations == 0 || E <= opts.energy_floor || n_free_ == 0) return res;
+  if (!factored_) {
+    res.stop = LocalGlobalResult::Stop::SolveFailed;
+    return res;
+  }
+  Eigen::MatrixXd rhs(n_free_, 2), X(n_free_, 2);
+  MatrixX2d U = res.U;
+  for (int it = 1;; ++it) {
+    if (opts.before_iterate) opts.before_iterate(it);
+    // Global step: the gradient of E in the free points set to zero, fixed points on the right.
+    rhs.setZero();
+    for (int g = 0; g < terms_.num_groups(); ++g)
+      for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1]; ++t) {
+        const size_t k = static_cast<size_t>(t);
+        const int a = terms_.a[k], b = terms_.b[k];
+        const double w = terms_.w[k];
+        const Eigen::Vector2d re = w * (R[static_cast<size_t>(g)] * terms_.e[k]);
+        const int ia = var_[static_cast<size_t>(a)], ib = var_[static_cast<size_t>(b)];
+        if (ia >= 0) {
+          rhs.row(ia) += re.transpose();
+          if (ib < 0) rhs.row(ia) += w * U.row(b);
+        }
+        if (ib >= 0) {
+          rhs.row(ib) -= re.transpose();
+          if (ia < 0) rhs.row(ib) += w * U.row(a);
+        }
+      }
+    X = ldlt_.solve(rhs);
+    if (ldlt_.info() != Eigen::Success || !X.allFinite()) {
+      res.stop = LocalGlobalResult::Stop::SolveFailed;
+      return res;
+    }
+    for (int p = 0; p < num_points_; ++p) {
+      const int c = var_[static_cast<size_t>(p)];
+      if (c >= 0) U.row(p) = X.row(c);
+    }
+    const double E_prev = E;
+    E = local_global_energy(terms_, U, &R);
+    res.energy.push_back(E);
+    if (opts.on_iterate) opts.on_iterate(it, U, E);
+    if (!std::isfinite(E)) {
+      res.stop = LocalGlobalResult::Stop::NonFinite;
+      return res;
+    }
+    res.U = U;
+    res.iterations = it;
+    if (E <= opts.energy_floor || E_prev - E <= opts.energy_tolerance * E) return res;
+    if (it == opts.max_iterations) {
+      res.stop = LocalGlobalResult::Stop::MaxIterations;
+      return res;
+    }
+  }
+}
+
+}  // namespace unfurl

@@ -1,0 +1,91 @@
+#pragma once
+/// One local/global solver for every energy of the as-rigid-as-possible family (Sorkine and Alexa
+/// 2007; Liu, Zhang, Xu, Gotsman and Gortler 2008, section 3): flat points u_v and one rotation R_g in
+/// SO(2) per group g of terms,
+///
+///   E(U) = min over R_g of  sum_g sum_{t in g} w_t | (u_{a_t} - u_{b_t}) - R_g e_t |^2,
+///
+/// with e_t the term's target edge in the group's own frame. ARAP (mesh/arap.h) has one group per
+/// triangle and one term per side (w = cot of the opposite angle, e = the side in the triangle's
+/// plane); the energy relaxation of a grid piece (energy/relax_energy.h) one group per grid point and
+/// one term per grid neighbour (w = 1 / chord^2, e = the angle preserver's tangent-plane chord).
+/// The local step fits every R_g in closed form (the rotation nearest the 2x2 cross-covariance
+/// S_g = sum_t w_t (u_a - u_b) e_t^T); the global step solves the Laplacian system of E in the free
+/// points with the R_g fixed. Each step minimises E exactly in its own variables, so E never increases.
+///
+/// As libigl's arap_precomputation / arap_solve and geometry-central's BFF object: the constructor
+/// assembles and factors the Laplacian once (Eigen::SimplicialLDLT), `solve` re-uses the factor for
+/// every iteration and for every later call (new start, new fixed values, other stopping rule).
+/// Other energies with rotation-invariant local fits (the length-area energy, symmetric Dirichlet
+/// by reweighting) plug in as new term sets.
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <functional>
+#include <vector>
+
+#include "core/mesh/tri_mesh.h"
+
+namespace unfurl {
+
+/// The terms of E, grouped: terms group_start[g] .. group_start[g+1]-1 share the rotation R_g.
+struct LocalGlobalTerms {
+  std::vector<int> group_start;     ///< #groups + 1, ascending, group_start[0] = 0
+  std::vector<int> a, b;            ///< points of each term (rows of U)
+  std::vector<double> w;            ///< weight of each term, >= 0
+  std::vector<Eigen::Vector2d> e;   ///< target edge of each term in its group's frame
+  int num_groups() const { return static_cast<int>(group_start.size()) - 1; }
+  int num_terms() const { return static_cast<int>(a.size()); }
+};
+
+/// Stopping rule of LocalGlobalSolver::solve.
+struct LocalGlobalOptions {
+  int max_iterations = 100;        ///< 0: the start is returned (Converged), E evaluated
+  double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
+  double energy_floor = 0;         ///< stop (converged) when E_n <= energy_floor
+  /// Called before iteration n >= 1 starts; may throw (cancellation). Empty: nothing.
+  std::function<void(int)> before_iterate = {};
+  /// Called after every iterate n >= 1 with (n, U_n, E_n), before its stopping test. Empty: nothing.
+  std::function<void(int, const MatrixX2d&, double)> on_iterate = {};
+};
+
+struct LocalGlobalResult {
+  enum class Stop { Converged, MaxIterations, NonFinite, SolveFailed };
+  MatrixX2d U;                 ///< #points x 2: the last finite iterate (the start when none)
+  std::vector<double> energy;  ///< E of the start and of every iterate done (as E(U) above)
+  int iterations = 0;          ///< iterates done
+  Stop stop = Stop::Converged;
+  bool converged() const { return stop == Stop::Converged; }
+};
+
+/// E(U) of `terms` with the best rotations (the local step), without a factorisation; fills `R`
+/// (#groups) when given. A group whose cross-covariance vanishes gets the identity.
+double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R = nullptr);
+
+class LocalGlobalSolver {
+ public:
+  /// Precomputation: the Laplacian L of E over the free points (those with free[p] true; the others
+  /// keep their values in U during solve) assembled from `terms` and factored. num_points = #rows of
+  /// U. factored() is false when L is singular: a free point in no term, or a connected part of the
+  /// term graph without a fixed point (checked on the graph, then by the factorisation).
+  LocalGlobalSolver(LocalGlobalTerms terms, int num_points, const std::vector<bool>& free);
+
+  bool factored() const { return factored_; }
+  int num_free() const { return n_free_; }
+  const LocalGlobalTerms& terms() const { return terms_; }
+
+  /// Alternates global and local steps from U0 (fixed points keep their U0 rows) until opts' rule
+  /// stops it: E_0 <= energy_floor, max_iterations 0 or no free point return the start as Converged.
+  /// Needs factored() (else Stop::SolveFailed at once). Stop::NonFinite when an iterate's E is not finite (U is then the
+  /// last finite iterate); Stop::SolveFailed when the solve fails or gives non-finite points.
+  LocalGlobalResult solve(const MatrixX2d& U0, const LocalGlobalOptions& opts = {}) const;
+
+ private:
+  LocalGlobalTerms terms_;
+  int num_points_ = 0;
+  int n_free_ = 0;
+  std::vector<int> var_;  ///< #points: column of a free point, -1 for a fixed one
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  bool factored_ = false;
+};
+
+}  // namespace unfurl

@@ -1,0 +1,2 @@
+# Mesh methods: LSCM, ARAP and what they share (triangle frames, the opened grid).
+target_sources(unfurl_core PRIVATE lscm.cpp open_grid.cpp arap.cpp triangle_frame.cpp vertex_uv_flattening.cpp)

@@ -1,0 +1,48 @@
+#pragma once
+/// As-rigid-as-possible parameterization (Liu, Zhang, Xu, Gotsman and Gortler, "A local/global
+/// approach to mesh parameterization", SGP 2008), the method of CGAL's ARAP_parameterizer_3 and
+/// libigl's arap, for comparison with Bennis' methods: with x_i^t the corners of triangle t in its own
+/// plane (triangle_frame.h) and theta_k^t its angles,
+///
+///   E(U) = min over R_t in SO(2) of  1/2 sum_t sum_k cot(theta_k^t) |(u_a - u_b) - R_t (x_a - x_b)|^2
+///
+/// (a, b the corners of the edge opposite corner k), the squared distance of every triangle's
+/// Jacobian from the nearest rotation, area weighted. Minimised by local/global alternation from the
+/// LSCM map (lscm.h): the local step fits each R_t in closed form, the global step solves the
+/// cotangent Laplacian system (factored once) with one vertex of each piece held. E never increases.
+/// ARAP keeps lengths where it can, so the UVs are in mm without rescaling; E = 0 for a developable
+/// mesh (its exact development).
+#include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/surface/sampled_grid.h"
+
+namespace unfurl {
+
+struct ArapOptions {
+  int max_iterations = 100;        ///< 0: the LSCM start, unchanged
+  double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
+};
+
+struct ArapResult {
+  MatrixX2d uv;                ///< #V x 2, where the iteration left each piece (flatten_arap lays them out; 0 for unused vertices)
+  Eigen::VectorXi piece;       ///< #F component of each triangle
+  int num_pieces = 0;
+  std::vector<double> energy;  ///< E / surface area (dimensionless) of the start and every iterate
+  int iterations = 0;
+  bool converged = false;      ///< the tolerance was met (false: stopped at max_iterations)
+};
+
+/// Local/global ARAP of `mesh` from its LSCM map; one piece per connected component, laid out as
+/// charts by flatten_arap. Preconditions and errors as flatten_lscm (a closed surface or a
+/// non-disc is refused); InvalidInput for max_iterations < 0 or a negative tolerance.
+ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts = {});
+
+/// arap_solve as a Flattening (V, F as given, FUV = F, uv_scale_is_physical, iterations, converged,
+/// notes with the energy).
+Flattening flatten_arap(const TriMesh& mesh, const ArapOptions& opts = {});
+
+/// ARAP of a sampled surface: of open_grid_mesh(g), expressed on the welded vertices (open_grid.h).
+Flattening flatten_arap(const SampledGrid& g, const ArapOptions& opts = {});
+
+}  // namespace unfurl

@@ -1,0 +1,18 @@
+#pragma once
+/// Mesh methods on a sampled surface: the grid's triangles (triangulate_grid) on its samples without
+/// welding, so periodic seams and poles open into the boundary and the grid is one topological disc;
+/// and the way back, the result expressed on the welded vertices of grid_to_mesh with one UV per grid
+/// sample (seams split the UVs, as for every grid method).
+#include "core/flatten/flattening.h"
+#include "core/surface/sampled_grid.h"
+
+namespace unfurl {
+
+/// V = the grid samples (#nu*nv), F = triangulate_grid(g); no UVs.
+TriMesh open_grid_mesh(const SampledGrid& g);
+
+/// `open` (a flattening of open_grid_mesh(g)) on the welded mesh: each chart's source vertices
+/// through the weld (grid_weld_map), reassembled over the welded V (seams split the UVs).
+Flattening weld_grid_flattening(const SampledGrid& g, Flattening open);
+
+}  // namespace unfurl

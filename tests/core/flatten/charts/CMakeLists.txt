@@ -1,0 +1,1 @@
+target_sources(unfurl_tests PRIVATE piece_meshes_test.cpp)

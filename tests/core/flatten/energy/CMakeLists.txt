@@ -1,0 +1,1 @@
+target_sources(unfurl_tests PRIVATE local_global_test.cpp)

@@ -1,0 +1,149 @@
+#include "core/flatten/energy/local_global.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace unfurl {
+namespace {
+
+// ARAP-style terms of a planar triangle fan: a regular hexagon around a centre, one group per
+// triangle, one term per side with unit weight and e = the side in the plane (an exact target).
+struct Fan {
+  MatrixX2d X;  // the exact positions
+  LocalGlobalTerms terms;
+};
+
+Fan hexagon_fan() {
+  Fan f;
+  f.X.resize(7, 2);
+  f.X.row(0) << 0, 0;
+  for (int k = 0; k < 6; ++k) f.X.row(k + 1) << std::cos(k * M_PI / 3), std::sin(k * M_PI / 3);
+  f.terms.group_start.push_back(0);
+  for (int k = 0; k < 6; ++k) {
+    const int v[3] = {0, 1 + k, 1 + (k + 1) % 6};
+    for (int s = 0; s < 3; ++s) {
+      const int a = v[(s + 1) % 3], b = v[(s + 2) % 3];
+      f.terms.a.push_back(a);
+      f.terms.b.push_back(b);
+      f.terms.w.push_back(1.0);
+      f.terms.e.push_back((f.X.row(a) - f.X.row(b)).transpose());
+    }
+    f.terms.group_start.push_back(f.terms.num_terms());
+  }
+  return f;
+}
+
+TEST(LocalGlobal, EnergyIsZeroForAnyRigidMotionOfTheTarget) {
+  const Fan f = hexagon_fan();
+  Eigen::Matrix2d R;
+  const double t = 0.7;
+  R << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+  MatrixX2d U = (f.X * R.transpose()).rowwise() + Eigen::RowVector2d(3, -2);
+  std::vector<Eigen::Matrix2d> rot;
+  EXPECT_NEAR(local_global_energy(f.terms, U, &rot), 0, 1e-24);
+  ASSERT_EQ(rot.size(), 6u);
+  for (const Eigen::Matrix2d& r : rot) EXPECT_LT((r - R).norm(), 1e-12);
+  // A stretch costs: E = sum of squared side errors at the best rotation.
+  EXPECT_GT(local_global_energy(f.terms, 1.1 * f.X), 1e-3);
+}
+
+TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
+  const Fan f = hexagon_fan();
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.15);
+  MatrixX2d U0 = f.X;
+  for (Eigen::Index i = 1; i < U0.rows(); ++i) U0.row(i) += Eigen::RowVector2d(noise(rng), noise(rng));
+  std::vector<bool> free(7, true);
+  free[0] = false;  // the centre holds the translation
+  const LocalGlobalSolver solver(f.terms, 7, free);
+  ASSERT_TRUE(solver.factored());
+  EXPECT_EQ(solver.num_free(), 6);
+  const LocalGlobalResult r = solver.solve(U0, {.max_iterations = 500, .energy_tolerance = 1e-14, .energy_floor = 1e-20});
+  ASSERT_TRUE(r.converged());
+  ASSERT_GE(r.energy.size(), 2u);
+  for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LE(r.energy[k], r.energy[k - 1] * (1 + 1e-12)) << k;
+  EXPECT_LT(r.energy.back(), 1e-10);
+  EXPECT_EQ(r.U.row(0), U0.row(0));  // the fixed point kept its value
+  // The result is a rigid motion of the target: every side length is kept.
+  for (int t = 0; t < f.terms.num_terms(); ++t)
+    EXPECT_NEAR((r.U.row(f.terms.a[t]) - r.U.row(f.terms.b[t])).norm(), f.terms.e[t].norm(), 1e-5);
+}
+
+TEST(LocalGlobal, TheFactorIsReusedForANewStartAndAnotherRule) {
+  const Fan f = hexagon_fan();
+  std::vector<bool> free(7, true);
+  free[0] = false;
+  const LocalGlobalSolver solver(f.terms, 7, free);
+  MatrixX2d U0 = f.X;
+  U0.row(2) += Eigen::RowVector2d(0.3, -0.2);
+  U0.row(5) += Eigen::RowVector2d(-0.25, 0.1);
+  const LocalGlobalResult one = solver.solve(U0, {.max_iterations = 3, .energy_tolerance = 0});
+  EXPECT_EQ(one.iterations, 3);
+  EXPECT_EQ(one.stop, LocalGlobalResult::Stop::MaxIterations);
+  const LocalGlobalResult two = solver.solve(one.U, {.max_iterations = 200, .energy_tolerance = 1e-12, .energy_floor = 1e-20});
+  EXPECT_TRUE(two.converged());
+  EXPECT_DOUBLE_EQ(two.energy.front(), one.energy.back());  // continues where the first stopped
+  EXPECT_LT(two.energy.back(), one.energy.back());
+}
+
+TEST(LocalGlobal, HooksSeeEveryIterateAndMayCancel) {
+  const Fan f = hexagon_fan();
+  std::vector<bool> free(7, true);
+  free[0] = false;
+  const LocalGlobalSolver solver(f.terms, 7, free);
+  int before = 0, after = 0;
+  LocalGlobalOptions o{.max_iterations = 4, .energy_tolerance = 0};
+  o.before_iterate = [&](int n) { EXPECT_EQ(n, ++before); };
+  o.on_iterate = [&](int n, const MatrixX2d& U, double E) {
+    EXPECT_EQ(n, ++after);
+    EXPECT_DOUBLE_EQ(local_global_energy(f.terms, U), E);
+  };
+  MatrixX2d U0 = f.X;
+  U0.row(3) += Eigen::RowVector2d(0.2, 0.2);
+  const LocalGlobalResult r = solver.solve(U0, o);
+  EXPECT_EQ(r.iterations, 4);
+  EXPECT_EQ(before, r.iterations);
+  EXPECT_EQ(after, r.iterations);
+  o.on_iterate = {};
+  o.before_iterate = [](int n) {
+    if (n == 2) throw std::runtime_error("cancelled");
+  };
+  EXPECT_THROW(solver.solve(U0, o), std::runtime_error);
+}
+
+TEST(LocalGlobal, ASingularSystemIsReportedNotSolved) {
+  const Fan f = hexagon_fan();
+  // Every point free: nothing fixes the translation, the Laplacian is singular.
+  const std::vector<bool> all(7, true);
+  // A point in no term that is free makes a zero row.
+  LocalGlobalTerms t = f.terms;
+  std::vector<bool> free(8, true);
+  free[0] = false;
+  const LocalGlobalSolver lonely(t, 8, free);
+  EXPECT_FALSE(lonely.factored());
+  MatrixX2d U = MatrixX2d::Zero(8, 2);
+  U.topRows(7) = 1.2 * f.X;
+  EXPECT_EQ(lonely.solve(U).stop, LocalGlobalResult::Stop::SolveFailed);
+  const LocalGlobalSolver floating(f.terms, 7, all);
+  EXPECT_FALSE(floating.factored());
+}
+
+TEST(LocalGlobal, NothingToMoveOrAMetFloorReturnsTheStart) {
+  const Fan f = hexagon_fan();
+  const LocalGlobalSolver fixed(f.terms, 7, std::vector<bool>(7, false));
+  const LocalGlobalResult r = fixed.solve(1.5 * f.X);
+  EXPECT_TRUE(r.converged());
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.U, 1.5 * f.X);
+  std::vector<bool> free(7, true);
+  free[0] = false;
+  const LocalGlobalSolver s(f.terms, 7, free);
+  const LocalGlobalResult exact = s.solve(f.X, {.energy_floor = 1e-20});
+  EXPECT_EQ(exact.iterations, 0);
+  EXPECT_TRUE(exact.converged());
+}
+
+}  // namespace
+}  // namespace unfurl
