@@ -2,8 +2,10 @@ target_sources(unfurl_core PRIVATE
   obj.cpp
   text_tokens.cpp
   off.cpp
-  gltf.cpp
+  gltf_read.cpp
+  glb_container.cpp
+  gltf_write.cpp
   mesh_file.cpp
   field_csv.cpp)
-# tinygltf lives only in io/ (DESIGN.md); nlohmann json writes the glTF documents.
-target_link_libraries(unfurl_core PRIVATE nlohmann_json::nlohmann_json)
+# tinygltf (linked by src/core/CMakeLists.txt) is used only in io/ (DESIGN.md). Its implementation is
+# Debian's libtinygltf.so: no source here defines TINYGLTF_IMPLEMENTATION.

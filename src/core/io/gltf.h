@@ -1,5 +1,16 @@
 #pragma once
-/// glTF 2.0 reading (.gltf with embedded or external buffers, .glb) through tinygltf, and writing.
+/// glTF 2.0 reading (.gltf with embedded or external buffers, .glb) and writing, both through tinygltf
+/// (gltf_read.cpp, gltf_write.cpp; the GLB container check in glb_container.h).
+///
+/// What tinygltf 2.7 (Debian's libtinygltf) does not do, and how this module makes up for it:
+/// - Its GLB loader accepts a BIN chunk whose length overruns the file by less than the 8-byte chunk
+///   header; detail::check_glb_container checks the container first.
+/// - TinyGLTF::WriteGltfSceneToFile reports success for a .glb it could not open and checks no write
+///   error, and WriteBinaryGltfStream stores 32-bit lengths without an overflow check. write_gltf
+///   serialises with WriteGltfSceneToStream in memory, rejects a .glb of 4 GiB or more, and writes the
+///   bytes itself, so every write failure is an IoError naming the file.
+/// Nothing the writer needs (buffers, views, accessors with min/max, custom attributes, nodes, meshes,
+/// and for later materials and per-piece nodes) is beyond tinygltf's Model.
 #include <string>
 
 #include "core/mesh/tri_mesh.h"
@@ -40,15 +51,16 @@ struct GltfReadOptions {
 /// unsupported accessor types, a node cycle, no triangle primitive, or a bad primitive selection.
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts = {});
 
-/// Writes mesh as glTF 2.0: binary .glb when path ends in .glb (any case), otherwise JSON .gltf with the
-/// buffer embedded as a base64 data URI (one self-contained file). One node, one mesh, one TRIANGLES
-/// primitive; glTF vertices are the distinct (vertex, UV index) pairs of the corners (plus unreferenced
+/// Writes mesh as glTF 2.0 through tinygltf's writer: binary .glb when path ends in .glb (any case),
+/// otherwise JSON .gltf with the buffer embedded as a base64 data URI (one self-contained file). One node, one mesh,
+/// one TRIANGLES primitive; glTF vertices are the distinct (vertex, UV index) pairs of the corners (plus unreferenced
 /// vertices and UVs), with POSITION (float VEC3, with min/max), TEXCOORD_0 (float VEC2, v flipped) when the
 /// mesh has UVs, `_UNFURL_VERTEX` and `_UNFURL_UV` (float SCALAR: custom attributes must start with "_"
 /// and may not be UNSIGNED_INT; float is exact below 2^24), and u16 or u32 indices. read_gltf rebuilds V,
 /// F, UV and FUV exactly up to float32 rounding of the coordinates.
 /// Throws InvalidInput for an index out of range, a non-finite coordinate, a mesh without faces, or more
-/// than 2^24 vertices or UVs; IoError when the file cannot be written.
+/// than 2^24 vertices or UVs, or a .glb of 4 GiB or more; IoError "<path>: cannot open for writing (...)"
+/// or "<path>: write error (...)" when the file cannot be written (see write_file_bytes).
 void write_gltf(const std::string& path, const TriMesh& mesh);
 
 }  // namespace unfurl

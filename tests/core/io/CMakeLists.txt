@@ -2,6 +2,8 @@ target_sources(unfurl_tests PRIVATE
   obj_test.cpp
   off_test.cpp
   gltf_test.cpp
+  glb_container_test.cpp
+  first_occurrence_ids_test.cpp
   mesh_file_test.cpp
   field_csv_test.cpp)
 # The glTF tests check our files with tinygltf's own loader and build test files with nlohmann json.

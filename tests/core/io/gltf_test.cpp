@@ -228,6 +228,62 @@ TEST(Gltf, WrittenFilesLoadInTinygltfWithoutErrorsOrWarnings) {
   }
 }
 
+TEST(Gltf, WrittenGltfAndGlbReadBackIdentically) {
+  TriMesh m = test::cube_with_seams();
+  m.V.row(3) << -0.3, 1.0 / 7.0, 2.5;
+  m.UV.row(2) << 0.7, 1.0 / 3.0;
+  const std::string dir = test::scratch_dir("gltf");
+  write_gltf(dir + "/same.gltf", m);
+  write_gltf(dir + "/same.GLB", m);  // extension in any case
+  const TriMesh from_gltf = read_gltf(dir + "/same.gltf");
+  const TriMesh from_glb = read_gltf(dir + "/same.GLB");
+  expect_same_mesh(from_glb, from_gltf, 0.0);
+  expect_same_mesh(from_gltf, m, kFloatTol);
+  EXPECT_EQ(from_gltf.V(3, 1), static_cast<double>(static_cast<float>(1.0 / 7.0)));
+  EXPECT_EQ(from_gltf.UV(2, 1), 1.0 - static_cast<double>(static_cast<float>(1.0 - 1.0 / 3.0)));
+
+  // One scene, node, mesh and primitive; the .glb keeps its buffer in the BIN chunk, the .gltf in a data URI.
+  for (const std::string name : {"same.gltf", "same.GLB"}) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool glb = name == "same.GLB";
+    ASSERT_TRUE(glb ? loader.LoadBinaryFromFile(&model, &err, &warn, dir + "/" + name)
+                    : loader.LoadASCIIFromFile(&model, &err, &warn, dir + "/" + name))
+        << err;
+    EXPECT_EQ(model.defaultScene, 0) << name;
+    ASSERT_EQ(model.scenes.size(), 1u) << name;
+    EXPECT_EQ(model.scenes[0].nodes, std::vector<int>{0}) << name;
+    ASSERT_EQ(model.nodes.size(), 1u) << name;
+    EXPECT_EQ(model.nodes[0].mesh, 0) << name;
+    ASSERT_EQ(model.meshes.size(), 1u) << name;
+    EXPECT_EQ(model.meshes[0].primitives.size(), 1u) << name;
+    EXPECT_TRUE(model.materials.empty()) << name;
+    ASSERT_EQ(model.buffers.size(), 1u) << name;
+    EXPECT_EQ(model.buffers[0].uri.empty(), glb) << name;
+    EXPECT_EQ(model.buffers[0].data.size() % 4, 0u) << name;
+    for (const tinygltf::BufferView& view : model.bufferViews) {
+      EXPECT_EQ(view.byteOffset % 4, 0u) << name;
+      EXPECT_EQ(view.byteStride, 0u) << name;
+    }
+    EXPECT_EQ(model.asset.version, "2.0");
+    EXPECT_EQ(model.asset.generator, "unfurl");
+  }
+}
+
+TEST(Gltf, WriteFailuresAreIoErrorsNamingTheFile) {
+  const std::string dir = test::scratch_dir("gltf");
+  for (const std::string name : {"x.gltf", "x.glb"}) {
+    const std::string path = dir + "/missing/dir/" + name;
+    EXPECT_ONE_LINE_ERROR(thrown_message<IoError>([&] { write_gltf(path, test::unit_square()); }), path,
+                          "cannot open for writing");
+  }
+  // A directory in the file's place.
+  std::filesystem::create_directories(dir + "/taken.glb");
+  EXPECT_ONE_LINE_ERROR(thrown_message<IoError>([&] { write_gltf(dir + "/taken.glb", test::unit_square()); }),
+                        "taken.glb", "cannot open for writing");
+}
+
 TEST(Gltf, WriteRejectsMeshesGltfCannotHold) {
   const std::string dir = test::scratch_dir("gltf");
   EXPECT_ONE_LINE_ERROR(thrown_message<InvalidInput>([&] { write_gltf(dir + "/empty.glb", TriMesh{}); }), "empty.glb",

@@ -1,5 +1,3 @@
-#include "core/io/gltf.h"
-
 #include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
@@ -10,11 +8,13 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <numeric>
 #include <vector>
 
 #include "core/error.h"
+#include "core/io/first_occurrence_ids.h"
+#include "core/io/glb_container.h"
+#include "core/io/gltf.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl {
@@ -29,19 +29,9 @@ constexpr int kU16 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
-constexpr std::uint32_t kChunkJson = 0x4E4F534A;
-constexpr std::uint32_t kChunkBin = 0x004E4942;
-constexpr double kMaxExactFloatInt = 16777216.0;                       // 2^24
 constexpr std::size_t kMaxElementsWithoutData = std::size_t{1} << 24;  // zero-filled accessors
 
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
-
-std::uint32_t read_u32(const std::string& b, std::size_t at) {
-  std::uint32_t v = 0;
-  std::memcpy(&v, b.data() + at, 4);
-  return v;
-}
 
 int component_size(int type) {
   switch (type) {
@@ -178,32 +168,6 @@ struct Piece {
   std::vector<int> tri;    // 3t local indices
   int n = 0;               // glTF vertices
 };
-
-/// Ids 0..count-1 for n items, equal items (per less) sharing an id, numbered by first occurrence.
-template <class Less>
-std::vector<int> first_occurrence_ids(int n, Less less, int& count) {
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    if (less(a, b)) {
-      return true;
-    }
-    if (less(b, a)) {
-      return false;
-    }
-    return a < b;
-  });
-  std::vector<int> rep(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    rep[order[i]] = (i == 0 || less(order[i - 1], order[i])) ? order[i] : rep[order[i - 1]];
-  }
-  std::vector<int> id(static_cast<std::size_t>(n));
-  count = 0;
-  for (int g = 0; g < n; ++g) {
-    id[g] = rep[g] == g ? count++ : id[rep[g]];
-  }
-  return id;
-}
 
 class GltfReader {
  public:
@@ -711,7 +675,7 @@ class GltfReader {
       }
     } else if (opts.weld_by_position) {
       int nv = 0;
-      vertex_of = first_occurrence_ids(
+      vertex_of = detail::first_occurrence_ids(
           total,
           [&](int a, int b) {
             const double* pa = &P[3 * static_cast<std::size_t>(a)];
@@ -762,7 +726,7 @@ class GltfReader {
     } else if (all_vid || opts.weld_by_position) {
       // One UV entry per (vertex, u, v).
       int nuv = 0;
-      uv_of = first_occurrence_ids(
+      uv_of = detail::first_occurrence_ids(
           total,
           [&](int a, int b) {
             if (vertex_of[a] != vertex_of[b]) {
@@ -821,87 +785,6 @@ std::string first_line(const std::string& s) {
   return out.empty() ? std::string("unknown error") : out;
 }
 
-/// Checks the GLB container before tinygltf sees it; returns the byte length to hand over.
-std::size_t check_glb(const std::string& path, const std::string& bytes) {
-  auto fail = [&](const std::string& reason) { throw IoError(error_message(path, reason)); };
-  if (bytes.size() < 12) {
-    fail("truncated glTF binary (" + std::to_string(bytes.size()) + " bytes, header needs 12)");
-  }
-  const std::uint32_t version = read_u32(bytes, 4), length = read_u32(bytes, 8);
-  if (version != 2) {
-    fail("unsupported glTF binary version " + std::to_string(version) + " (expected 2)");
-  }
-  if (length > bytes.size()) {
-    fail("truncated glTF binary (header says " + std::to_string(length) + " bytes, file has " +
-         std::to_string(bytes.size()) + ")");
-  }
-  if (length < 20) {
-    fail("truncated glTF binary (no JSON chunk)");
-  }
-  const std::uint32_t json_len = read_u32(bytes, 12), json_type = read_u32(bytes, 16);
-  if (json_type != kChunkJson) {
-    fail("first chunk of the glTF binary is not JSON");
-  }
-  if (json_len == 0 || json_len > length - 20) {
-    fail("truncated glTF binary (JSON chunk of " + std::to_string(json_len) + " bytes)");
-  }
-  const std::size_t after = 20 + static_cast<std::size_t>(json_len);
-  if (after < length) {
-    if (length - after < 8) {
-      fail("truncated glTF binary (incomplete BIN chunk header)");
-    }
-    const std::uint32_t bin_len = read_u32(bytes, after), bin_type = read_u32(bytes, after + 4);
-    if (bin_type != kChunkBin) {
-      fail("second chunk of the glTF binary is not BIN");
-    }
-    if (bin_len > length - after - 8) {
-      fail("truncated glTF binary (BIN chunk of " + std::to_string(bin_len) + " bytes, " +
-           std::to_string(length - after - 8) + " present)");
-    }
-    if (bin_len < 4 || bin_len % 4 != 0) {
-      fail("malformed glTF binary (BIN chunk length " + std::to_string(bin_len) + " is not a positive multiple of 4)");
-    }
-  }
-  return length;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Writing
-
-void append_bytes(std::string& buf, const void* data, std::size_t n) { buf.append(static_cast<const char*>(data), n); }
-
-void pad4(std::string& buf, char fill) {
-  while (buf.size() % 4 != 0) {
-    buf += fill;
-  }
-}
-
-std::string base64(const std::string& in) {
-  static constexpr char table[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const std::uint32_t v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
-                            static_cast<unsigned char>(in[i + 2]);
-    out += table[(v >> 18) & 63];
-    out += table[(v >> 12) & 63];
-    out += table[(v >> 6) & 63];
-    out += table[v & 63];
-  }
-  if (i < in.size()) {
-    std::uint32_t v = static_cast<unsigned char>(in[i]) << 16;
-    if (i + 1 < in.size()) {
-      v |= static_cast<unsigned char>(in[i + 1]) << 8;
-    }
-    out += table[(v >> 18) & 63];
-    out += table[(v >> 12) & 63];
-    out += i + 1 < in.size() ? table[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
 }  // namespace
 
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
@@ -912,7 +795,7 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
     throw IoError(error_message(path, "file too large (4 GiB or more)"));
   }
-  const bool binary = bytes.size() >= 4 && read_u32(bytes, 0) == kGlbMagic;
+  const bool binary = detail::has_glb_magic(bytes);
   if (!binary && mesh_file_extension(path) == ".glb") {
     throw IoError(error_message(path, "not a glTF binary (bad magic)"));
   }
@@ -927,7 +810,7 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
   std::string err, warn;
   bool ok = false;
   if (binary) {
-    const std::size_t length = check_glb(path, bytes);
+    const std::size_t length = detail::check_glb_container(path, bytes);
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                      static_cast<unsigned int>(length), base_dir);
   } else {
@@ -945,189 +828,6 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
     }
   }
   return GltfReader(path, model).read(opts);
-}
-
-void write_gltf(const std::string& path, const TriMesh& mesh) {
-  require_writable(mesh, path);
-  const int nv = mesh.num_vertices();
-  const int nf = mesh.num_faces();
-  if (nf == 0) {
-    throw InvalidInput(error_message(path, "cannot write a mesh without faces to glTF"));
-  }
-  const bool uv = mesh.has_uv();
-  const int nt = uv ? static_cast<int>(mesh.UV.rows()) : 0;
-  if (nv > kMaxExactFloatInt || nt > kMaxExactFloatInt) {
-    throw InvalidInput(error_message(path, "too many vertices or UVs for glTF (at most 2^24 = 16777216)"));
-  }
-
-  // glTF vertices: distinct (vertex, UV) pairs of the corners in corner order, then unreferenced
-  // vertices and UVs so that read_gltf gets every row back. Without UVs, glTF vertex i is vertex i.
-  std::vector<int> gv, gt;  // TriMesh vertex and UV of each glTF vertex
-  std::vector<std::uint32_t> indices(3 * static_cast<std::size_t>(nf));
-  if (!uv) {
-    gv.resize(static_cast<std::size_t>(nv));
-    std::iota(gv.begin(), gv.end(), 0);
-    for (int f = 0; f < nf; ++f) {
-      for (int k = 0; k < 3; ++k) {
-        indices[3 * static_cast<std::size_t>(f) + k] = static_cast<std::uint32_t>(mesh.F(f, k));
-      }
-    }
-  } else {
-    const int nc = 3 * nf;
-    auto key = [&](int c) { return static_cast<long long>(mesh.F(c / 3, c % 3)) * nt + mesh.FUV(c / 3, c % 3); };
-    int ng = 0;
-    const std::vector<int> gid = first_occurrence_ids(
-        nc, [&](int a, int b) { return key(a) < key(b); }, ng);
-    gv.resize(static_cast<std::size_t>(ng));
-    gt.resize(static_cast<std::size_t>(ng));
-    std::vector<char> vused(static_cast<std::size_t>(nv), 0), tused(static_cast<std::size_t>(nt), 0);
-    for (int c = 0; c < nc; ++c) {
-      const int v = mesh.F(c / 3, c % 3), t = mesh.FUV(c / 3, c % 3);
-      gv[gid[c]] = v;
-      gt[gid[c]] = t;
-      vused[v] = tused[t] = 1;
-      indices[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(gid[c]);
-    }
-    for (int v = 0; v < nv; ++v) {
-      if (!vused[v]) {
-        gv.push_back(v);
-        gt.push_back(0);
-      }
-    }
-    for (int t = 0; t < nt; ++t) {
-      if (!tused[t]) {
-        gv.push_back(mesh.F(0, 0));
-        gt.push_back(t);
-      }
-    }
-  }
-  const std::size_t ng = gv.size();
-
-  std::string bin;
-  nlohmann::ordered_json views = nlohmann::ordered_json::array();
-  nlohmann::ordered_json accessors = nlohmann::ordered_json::array();
-  auto add_view = [&](const std::string& data, int target) {
-    pad4(bin, '\0');
-    views.push_back(nlohmann::ordered_json::object(
-        {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size()}, {"target", target}}));
-    bin += data;
-    return static_cast<int>(views.size()) - 1;
-  };
-
-  // Indices: u16 when the largest index stays below the u16 restart value 65535.
-  {
-    std::string data;
-    const bool small = ng <= 65535;
-    for (const std::uint32_t i : indices) {
-      if (small) {
-        const auto s = static_cast<std::uint16_t>(i);
-        append_bytes(data, &s, 2);
-      } else {
-        append_bytes(data, &i, 4);
-      }
-    }
-    const int view = add_view(data, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    accessors.push_back(nlohmann::ordered_json::object(
-        {{"bufferView", view}, {"componentType", small ? kU16 : kU32}, {"count", indices.size()}, {"type", "SCALAR"}}));
-  }
-  nlohmann::ordered_json attributes = nlohmann::ordered_json::object();
-  {
-    std::string data;
-    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (std::size_t g = 0; g < ng; ++g) {
-      for (int c = 0; c < 3; ++c) {
-        const float x = static_cast<float>(mesh.V(gv[g], c));
-        if (!std::isfinite(x)) {
-          throw InvalidInput(
-              error_message(path, "vertex " + std::to_string(gv[g]) + " coordinate exceeds the float range"));
-        }
-        lo[c] = std::min(lo[c], x);
-        hi[c] = std::max(hi[c], x);
-        append_bytes(data, &x, 4);
-      }
-    }
-    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
-    attributes["POSITION"] = static_cast<int>(accessors.size());
-    accessors.push_back(nlohmann::ordered_json::object(
-        {{"bufferView", view},
-         {"componentType", kFloat},
-         {"count", ng},
-         {"type", "VEC3"},
-         {"min", nlohmann::ordered_json::array(
-                     {static_cast<double>(lo[0]), static_cast<double>(lo[1]), static_cast<double>(lo[2])})},
-         {"max", nlohmann::ordered_json::array(
-                     {static_cast<double>(hi[0]), static_cast<double>(hi[1]), static_cast<double>(hi[2])})}}));
-  }
-  if (uv) {
-    std::string data;
-    for (std::size_t g = 0; g < ng; ++g) {
-      const float t[2] = {static_cast<float>(mesh.UV(gt[g], 0)), static_cast<float>(1.0 - mesh.UV(gt[g], 1))};
-      if (!std::isfinite(t[0]) || !std::isfinite(t[1])) {
-        throw InvalidInput(error_message(path, "UV " + std::to_string(gt[g]) + " exceeds the float range"));
-      }
-      append_bytes(data, t, 8);
-    }
-    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
-    attributes["TEXCOORD_0"] = static_cast<int>(accessors.size());
-    accessors.push_back(nlohmann::ordered_json::object(
-        {{"bufferView", view}, {"componentType", kFloat}, {"count", ng}, {"type", "VEC2"}}));
-  }
-  auto add_ids = [&](const std::vector<int>& ids, const char* name) {
-    std::string data;
-    for (const int id : ids) {
-      const float x = static_cast<float>(id);
-      append_bytes(data, &x, 4);
-    }
-    const int view = add_view(data, TINYGLTF_TARGET_ARRAY_BUFFER);
-    attributes[name] = static_cast<int>(accessors.size());
-    accessors.push_back(nlohmann::ordered_json::object(
-        {{"bufferView", view}, {"componentType", kFloat}, {"count", ids.size()}, {"type", "SCALAR"}}));
-  };
-  add_ids(gv, "_UNFURL_VERTEX");
-  if (uv) {
-    add_ids(gt, "_UNFURL_UV");
-  }
-  pad4(bin, '\0');
-
-  const bool glb = mesh_file_extension(path) == ".glb";
-  nlohmann::ordered_json buffer = nlohmann::ordered_json::object({{"byteLength", bin.size()}});
-  if (!glb) {
-    buffer["uri"] = "data:application/octet-stream;base64," + base64(bin);
-  }
-  using Json = nlohmann::ordered_json;
-  Json primitive = Json::object();
-  primitive["attributes"] = attributes;
-  primitive["indices"] = 0;
-  primitive["mode"] = TINYGLTF_MODE_TRIANGLES;
-  Json doc = Json::object();
-  doc["asset"] = Json::object({{"version", "2.0"}, {"generator", "unfurl"}});
-  doc["scene"] = 0;
-  doc["scenes"] = Json::array({Json::object({{"nodes", Json::array({0})}})});
-  doc["nodes"] = Json::array({Json::object({{"mesh", 0}})});
-  doc["meshes"] = Json::array({Json::object({{"primitives", Json::array({primitive})}})});
-  doc["accessors"] = accessors;
-  doc["bufferViews"] = views;
-  doc["buffers"] = Json::array({buffer});
-  if (!glb) {
-    write_file_bytes(path, doc.dump(1) + "\n");
-    return;
-  }
-  std::string json = doc.dump();
-  pad4(json, ' ');
-  std::string out;
-  const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
-  if (12 + 8 + json.size() + 8 + bin.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw InvalidInput(error_message(path, "mesh too large for a glTF binary (4 GiB)"));
-  }
-  const std::uint32_t header[3] = {kGlbMagic, 2, total};
-  append_bytes(out, header, 12);
-  const std::uint32_t jh[2] = {static_cast<std::uint32_t>(json.size()), kChunkJson};
-  append_bytes(out, jh, 8);
-  out += json;
-  const std::uint32_t bh[2] = {static_cast<std::uint32_t>(bin.size()), kChunkBin};
-  append_bytes(out, bh, 8);
-  out += bin;
-  write_file_bytes(path, out);
 }
 
 }  // namespace unfurl
