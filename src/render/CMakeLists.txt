@@ -31,6 +31,7 @@ add_library(unfurl_render STATIC
   colormap.cpp
   framebuffer.cpp
   gl_context.cpp
+  gl_name.cpp
   hud.cpp
   image.cpp
   line_buffers.cpp

@@ -1,6 +1,5 @@
 #include "render/bitmap_font.h"
 
-#include <utility>
 #include <vector>
 
 #include "render/gl_context.h"
@@ -141,8 +140,8 @@ FontTexture::FontTexture() {
       }
     }
   }
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_2D, texture_);
+  texture_ = GlTexture::create();
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // Row 0 of `texels` (the top of the glyphs) is uploaded first, so it sits at t = 0.
   glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kAtlasWidth, kAtlasHeight, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
@@ -152,20 +151,6 @@ FontTexture::FontTexture() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
   check_gl_error("FontTexture");
-}
-
-FontTexture::FontTexture(FontTexture&& other) noexcept : texture_(std::exchange(other.texture_, 0)) {}
-
-FontTexture& FontTexture::operator=(FontTexture&& other) noexcept {
-  if (this != &other) {
-    if (texture_) glDeleteTextures(1, &texture_);
-    texture_ = std::exchange(other.texture_, 0);
-  }
-  return *this;
-}
-
-FontTexture::~FontTexture() {
-  if (texture_) glDeleteTextures(1, &texture_);
 }
 
 Eigen::Vector4f FontTexture::glyph_box(char c) const {

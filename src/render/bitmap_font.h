@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "render/gl_name.h"
+
 namespace unfurl::render {
 
 constexpr int kGlyphWidth = 5;  ///< pixels of a glyph, at scale 1
@@ -32,13 +34,8 @@ int text_width(std::string_view text, int scale);
 class FontTexture {
  public:
   FontTexture();
-  FontTexture(FontTexture&& other) noexcept;
-  FontTexture& operator=(FontTexture&& other) noexcept;
-  FontTexture(const FontTexture&) = delete;
-  FontTexture& operator=(const FontTexture&) = delete;
-  ~FontTexture();
 
-  GLuint id() const { return texture_; }
+  GLuint id() const { return texture_.get(); }
   /// Texture coordinates (s0, t0, s1, t1) of the glyph's 5x7 box, t0 at its top row.
   Eigen::Vector4f glyph_box(char c) const;
 
@@ -46,7 +43,7 @@ class FontTexture {
   static constexpr int kAtlasHeight = 8;
 
  private:
-  GLuint texture_ = 0;
+  GlTexture texture_;
 };
 
 }  // namespace unfurl::render

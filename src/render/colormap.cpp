@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 #include "render/gl_context.h"
 
@@ -73,8 +72,8 @@ Eigen::Vector3f colormap_color(ColormapKind kind, double t) {
 ColormapTexture::ColormapTexture(ColormapKind kind) : kind_(kind) {
   const std::span<const Rgb8> table = colormap_table(kind);
   size_ = static_cast<int>(table.size());
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_1D, texture_);
+  texture_ = GlTexture::create();
+  glBindTexture(GL_TEXTURE_1D, texture_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, size_, 0, GL_RGB, GL_UNSIGNED_BYTE, table.data());
   glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -82,23 +81,6 @@ ColormapTexture::ColormapTexture(ColormapKind kind) : kind_(kind) {
   glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_1D, 0);
   check_gl_error("ColormapTexture(" + std::string(colormap_name(kind)) + ")");
-}
-
-ColormapTexture::ColormapTexture(ColormapTexture&& other) noexcept
-    : texture_(std::exchange(other.texture_, 0)), size_(other.size_), kind_(other.kind_) {}
-
-ColormapTexture& ColormapTexture::operator=(ColormapTexture&& other) noexcept {
-  if (this != &other) {
-    if (texture_) glDeleteTextures(1, &texture_);
-    texture_ = std::exchange(other.texture_, 0);
-    size_ = other.size_;
-    kind_ = other.kind_;
-  }
-  return *this;
-}
-
-ColormapTexture::~ColormapTexture() {
-  if (texture_) glDeleteTextures(1, &texture_);
 }
 
 }  // namespace unfurl::render

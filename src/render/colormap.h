@@ -10,6 +10,8 @@
 #include <span>
 #include <string_view>
 
+#include "render/gl_name.h"
+
 namespace unfurl::render {
 
 /// viridis: matplotlib's (van der Walt, Smith, Firing; CC0), 16 samples of its 256-entry table.
@@ -34,18 +36,13 @@ Eigen::Vector3f colormap_color(ColormapKind kind, double t);
 class ColormapTexture {
  public:
   explicit ColormapTexture(ColormapKind kind);
-  ColormapTexture(ColormapTexture&& other) noexcept;
-  ColormapTexture& operator=(ColormapTexture&& other) noexcept;
-  ColormapTexture(const ColormapTexture&) = delete;
-  ColormapTexture& operator=(const ColormapTexture&) = delete;
-  ~ColormapTexture();
 
-  GLuint id() const { return texture_; }
+  GLuint id() const { return texture_.get(); }
   int size() const { return size_; }
   ColormapKind kind() const { return kind_; }
 
  private:
-  GLuint texture_ = 0;
+  GlTexture texture_;
   int size_ = 0;
   ColormapKind kind_ = ColormapKind::viridis;
 };

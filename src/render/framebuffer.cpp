@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <string>
-#include <utility>
 
 #include "core/error.h"
 
@@ -19,67 +18,35 @@ Framebuffer::Framebuffer(int width, int height, int samples) : width_(width), he
     throw InvalidInput(error_message("Framebuffer", "bad size " + std::to_string(width) + "x" + std::to_string(height) +
                                                         " or samples " + std::to_string(samples)));
   }
-  glGenFramebuffers(1, &fbo_);
-  glGenRenderbuffers(1, &color_);
-  glGenRenderbuffers(1, &depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  fbo_ = GlFramebuffer::create();
+  color_ = GlRenderbuffer::create();
+  depth_ = GlRenderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, color_.get());
   if (samples > 1) {
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
   } else {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
   if (samples > 1) {
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
   } else {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
   }
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   const GLenum error = glGetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteRenderbuffers(1, &color_);
-    glDeleteRenderbuffers(1, &depth_);
     char code[64];
     std::snprintf(code, sizeof code, "status 0x%04X, error 0x%04X", status, error);
     throw GlError(error_message("Framebuffer(" + std::to_string(width) + "x" + std::to_string(height) + ", " +
                                     std::to_string(samples) + " samples)",
                                 std::string("incomplete framebuffer: ") + code));
   }
-}
-
-Framebuffer::Framebuffer(Framebuffer&& other) noexcept
-    : fbo_(std::exchange(other.fbo_, 0)),
-      color_(std::exchange(other.color_, 0)),
-      depth_(std::exchange(other.depth_, 0)),
-      width_(other.width_),
-      height_(other.height_),
-      samples_(other.samples_) {}
-
-Framebuffer& Framebuffer::operator=(Framebuffer&& other) noexcept {
-  if (this != &other) {
-    if (fbo_) glDeleteFramebuffers(1, &fbo_);
-    if (color_) glDeleteRenderbuffers(1, &color_);
-    if (depth_) glDeleteRenderbuffers(1, &depth_);
-    fbo_ = std::exchange(other.fbo_, 0);
-    color_ = std::exchange(other.color_, 0);
-    depth_ = std::exchange(other.depth_, 0);
-    width_ = other.width_;
-    height_ = other.height_;
-    samples_ = other.samples_;
-  }
-  return *this;
-}
-
-Framebuffer::~Framebuffer() {
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (color_) glDeleteRenderbuffers(1, &color_);
-  if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
 void Framebuffer::resolve_to(const RenderTarget& destination) const {
@@ -91,7 +58,7 @@ void Framebuffer::resolve_to(const RenderTarget& destination) const {
   }
   const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
   glDisable(GL_SCISSOR_TEST);  // the blit is scissored too
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, destination.framebuffer);
   const int x = destination.x, y = destination.y;
   glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

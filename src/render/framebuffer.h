@@ -5,6 +5,7 @@
 #include <glad/gl.h>
 
 #include "render/gl_context.h"
+#include "render/gl_name.h"
 
 namespace unfurl::render {
 
@@ -15,17 +16,12 @@ class Framebuffer {
   /// Throws InvalidInput for sizes < 1 or samples < 0, GlError if the framebuffer is incomplete
   /// (samples above GL_MAX_SAMPLES included).
   Framebuffer(int width, int height, int samples);
-  Framebuffer(Framebuffer&& other) noexcept;
-  Framebuffer& operator=(Framebuffer&& other) noexcept;
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
-  ~Framebuffer();
 
-  GLuint id() const { return fbo_; }
+  GLuint id() const { return fbo_.get(); }
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
-  RenderTarget target() const { return RenderTarget{fbo_, width_, height_}; }
+  RenderTarget target() const { return RenderTarget{fbo_.get(), width_, height_}; }
 
   /// Copies (and for a multisampled buffer resolves) the colour buffer into the region of
   /// `destination` (its x, y, width, height), which must have this framebuffer's size; throws
@@ -34,9 +30,9 @@ class Framebuffer {
   void resolve_to(const RenderTarget& destination) const;
 
  private:
-  GLuint fbo_ = 0;
-  GLuint color_ = 0;
-  GLuint depth_ = 0;
+  GlFramebuffer fbo_;
+  GlRenderbuffer color_;
+  GlRenderbuffer depth_;
   int width_ = 0;
   int height_ = 0;
   int samples_ = 0;

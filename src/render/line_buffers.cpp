@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include "core/error.h"
 #include "render/gl_context.h"
@@ -20,10 +19,10 @@ LineBuffers::LineBuffers(const std::vector<Segment3>& segments) : num_segments_(
       for (int k = 0; k < 3; ++k) xyz.push_back(static_cast<float>(p[k]));
     }
   }
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  vao_ = GlVertexArray::create();
+  vbo_ = GlBuffer::create();
+  glBindVertexArray(vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(xyz.size() * sizeof(float)), xyz.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
@@ -32,28 +31,9 @@ LineBuffers::LineBuffers(const std::vector<Segment3>& segments) : num_segments_(
   check_gl_error("LineBuffers");
 }
 
-LineBuffers::LineBuffers(LineBuffers&& other) noexcept
-    : vao_(std::exchange(other.vao_, 0)), vbo_(std::exchange(other.vbo_, 0)), num_segments_(other.num_segments_) {}
-
-LineBuffers& LineBuffers::operator=(LineBuffers&& other) noexcept {
-  if (this != &other) {
-    if (vao_) glDeleteVertexArrays(1, &vao_);
-    if (vbo_) glDeleteBuffers(1, &vbo_);
-    vao_ = std::exchange(other.vao_, 0);
-    vbo_ = std::exchange(other.vbo_, 0);
-    num_segments_ = other.num_segments_;
-  }
-  return *this;
-}
-
-LineBuffers::~LineBuffers() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (vbo_) glDeleteBuffers(1, &vbo_);
-}
-
 void LineBuffers::draw() const {
   if (num_segments_ == 0) return;
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.get());
   glDrawArrays(GL_LINES, 0, 2 * num_segments_);
   glBindVertexArray(0);
 }

@@ -7,6 +7,8 @@
 #include <array>
 #include <vector>
 
+#include "render/gl_name.h"
+
 namespace unfurl::render {
 
 /// One segment, two endpoints (mm).
@@ -17,19 +19,14 @@ class LineBuffers {
  public:
   /// Uploads the segments. Throws InvalidInput for a non-finite coordinate (naming the segment).
   explicit LineBuffers(const std::vector<Segment3>& segments);
-  LineBuffers(LineBuffers&& other) noexcept;
-  LineBuffers& operator=(LineBuffers&& other) noexcept;
-  LineBuffers(const LineBuffers&) = delete;
-  LineBuffers& operator=(const LineBuffers&) = delete;
-  ~LineBuffers();
 
   int num_segments() const { return num_segments_; }
   /// Issues the draw call (the line program must be in use).
   void draw() const;
 
  private:
-  GLuint vao_ = 0;
-  GLuint vbo_ = 0;
+  GlVertexArray vao_;
+  GlBuffer vbo_;
   int num_segments_ = 0;
 };
 

@@ -44,48 +44,31 @@ std::string program_log(GLuint program) {
 
 ShaderProgram::ShaderProgram(const std::vector<ShaderSource>& stages) {
   if (stages.empty()) throw InvalidInput(error_message("ShaderProgram", "no shader stages"));
-  std::vector<GLuint> shaders;
+  std::vector<GlShader> shaders;  // deleted on every exit; a throw deletes program_ too
   std::string names;
-  auto cleanup = [&] {
-    for (GLuint s : shaders) glDeleteShader(s);
-    if (program_) glDeleteProgram(program_);
-    program_ = 0;
-  };
   for (const ShaderSource& stage : stages) {
     const GLenum type = stage_of(stage.name);
     names += (names.empty() ? "" : "+") + stage.name;
-    const GLuint shader = glCreateShader(type);
-    if (shader == 0) {
-      cleanup();
-      throw GlError(error_message("shaders/" + stage.name, "glCreateShader failed (no current context?)"));
-    }
-    shaders.push_back(shader);
+    GlShader shader(glCreateShader(type));
+    if (!shader) throw GlError(error_message("shaders/" + stage.name, "glCreateShader failed (no current context?)"));
     const char* code = stage.code.c_str();
     const GLint length = static_cast<GLint>(stage.code.size());
-    glShaderSource(shader, 1, &code, &length);
-    glCompileShader(shader);
+    glShaderSource(shader.get(), 1, &code, &length);
+    glCompileShader(shader.get());
     GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      const std::string log = shader_log(shader);
-      cleanup();
-      throw GlError(error_message("shaders/" + stage.name, "GLSL compile failed: " + log));
-    }
+    glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE)
+      throw GlError(error_message("shaders/" + stage.name, "GLSL compile failed: " + shader_log(shader.get())));
+    shaders.push_back(std::move(shader));
   }
-  program_ = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(program_, s);
-  glLinkProgram(program_);
+  program_ = GlProgram::create();
+  for (const GlShader& s : shaders) glAttachShader(program_.get(), s.get());
+  glLinkProgram(program_.get());
   GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    const std::string log = program_log(program_);
-    cleanup();
-    throw GlError(error_message("shaders/" + names, "GLSL link failed: " + log));
-  }
-  for (GLuint s : shaders) {
-    glDetachShader(program_, s);
-    glDeleteShader(s);
-  }
+  glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE)
+    throw GlError(error_message("shaders/" + names, "GLSL link failed: " + program_log(program_.get())));
+  for (const GlShader& s : shaders) glDetachShader(program_.get(), s.get());
 }
 
 ShaderProgram ShaderProgram::from_embedded(const std::vector<std::string_view>& names) {
@@ -95,23 +78,9 @@ ShaderProgram ShaderProgram::from_embedded(const std::vector<std::string_view>& 
   return ShaderProgram(stages);
 }
 
-ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept : program_(std::exchange(other.program_, 0)) {}
+void ShaderProgram::use() const { glUseProgram(program_.get()); }
 
-ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
-  if (this != &other) {
-    if (program_) glDeleteProgram(program_);
-    program_ = std::exchange(other.program_, 0);
-  }
-  return *this;
-}
-
-ShaderProgram::~ShaderProgram() {
-  if (program_) glDeleteProgram(program_);
-}
-
-void ShaderProgram::use() const { glUseProgram(program_); }
-
-GLint ShaderProgram::location(const char* name) const { return glGetUniformLocation(program_, name); }
+GLint ShaderProgram::location(const char* name) const { return glGetUniformLocation(program_.get(), name); }
 
 void ShaderProgram::set(const char* name, int value) const { glUniform1i(location(name), value); }
 void ShaderProgram::set(const char* name, float value) const { glUniform1f(location(name), value); }

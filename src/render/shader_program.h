@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "render/gl_name.h"
+
 namespace unfurl::render {
 
 /// One shader stage: the file name it came from (used in error messages; the stage is taken from its
@@ -26,13 +28,7 @@ class ShaderProgram {
   /// Compiles and links embedded shader files by name, e.g. from_embedded({"mesh.vert", "mesh.frag"}).
   static ShaderProgram from_embedded(const std::vector<std::string_view>& names);
 
-  ShaderProgram(ShaderProgram&& other) noexcept;
-  ShaderProgram& operator=(ShaderProgram&& other) noexcept;
-  ShaderProgram(const ShaderProgram&) = delete;
-  ShaderProgram& operator=(const ShaderProgram&) = delete;
-  ~ShaderProgram();
-
-  GLuint id() const { return program_; }
+  GLuint id() const { return program_.get(); }
   /// Makes this the current program.
   void use() const;
   /// Uniform location, -1 if the program has no active uniform of that name (setting it is a no-op).
@@ -47,7 +43,7 @@ class ShaderProgram {
   void set(const char* name, const Eigen::Matrix4f& value) const;
 
  private:
-  GLuint program_ = 0;
+  GlProgram program_;
 };
 
 }  // namespace unfurl::render

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -26,8 +25,8 @@ ImageTexture::ImageTexture(const Image& image) : width_(image.width), height_(im
   for (int r = 0; r < image.height; ++r) {
     std::memcpy(bottom_up.data() + row * r, image.rgba.data() + row * (image.height - 1 - r), row);
   }
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_2D, texture_);
+  texture_ = GlTexture::create();
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   glGenerateMipmap(GL_TEXTURE_2D);
@@ -49,27 +48,6 @@ ImageTexture ImageTexture::load(const std::string& path) {
   } catch (const std::exception& e) {
     throw IoError(error_message(path, e.what()));
   }
-}
-
-ImageTexture::ImageTexture(ImageTexture&& other) noexcept
-    : texture_(std::exchange(other.texture_, 0)),
-      width_(other.width_),
-      height_(other.height_),
-      anisotropy_(other.anisotropy_) {}
-
-ImageTexture& ImageTexture::operator=(ImageTexture&& other) noexcept {
-  if (this != &other) {
-    if (texture_) glDeleteTextures(1, &texture_);
-    texture_ = std::exchange(other.texture_, 0);
-    width_ = other.width_;
-    height_ = other.height_;
-    anisotropy_ = other.anisotropy_;
-  }
-  return *this;
-}
-
-ImageTexture::~ImageTexture() {
-  if (texture_) glDeleteTextures(1, &texture_);
 }
 
 }  // namespace unfurl::render

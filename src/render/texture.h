@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "render/gl_name.h"
 #include "render/image.h"
 
 namespace unfurl::render {
@@ -47,20 +48,14 @@ class ImageTexture {
   /// Loads an image file with stb_image. Throws IoError naming `path` if it is missing or unreadable.
   static ImageTexture load(const std::string& path);
 
-  ImageTexture(ImageTexture&& other) noexcept;
-  ImageTexture& operator=(ImageTexture&& other) noexcept;
-  ImageTexture(const ImageTexture&) = delete;
-  ImageTexture& operator=(const ImageTexture&) = delete;
-  ~ImageTexture();
-
-  GLuint id() const { return texture_; }
+  GLuint id() const { return texture_.get(); }
   int width() const { return width_; }
   int height() const { return height_; }
   /// The anisotropy set on the texture (1 when the extension is absent).
   float anisotropy() const { return anisotropy_; }
 
  private:
-  GLuint texture_ = 0;
+  GlTexture texture_;
   int width_ = 0;
   int height_ = 0;
   float anisotropy_ = 1.0f;

@@ -3,6 +3,7 @@ add_executable(unfurl_render_tests
   camera_test.cpp
   colormap_test.cpp
   flattening_views_test.cpp
+  gl_name_test.cpp
   golden.cpp
   golden_test.cpp
   hud_test.cpp
