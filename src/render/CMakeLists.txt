@@ -42,7 +42,6 @@ add_library(unfurl_render STATIC
   scene.cpp
   shader_program.cpp
   texture.cpp
-  uv_islands.cpp
   ${embedded_cpp})
 target_include_directories(unfurl_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_render

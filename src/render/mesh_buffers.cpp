@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
+#include <span>
 #include <string>
-#include <utility>
 
 #include "core/error.h"
+#include "core/mesh/uv_charts.h"
+#include "core/mesh/uv_outline.h"
 #include "render/gl_context.h"
-#include "render/uv_islands.h"
 
 namespace unfurl::render {
 
@@ -26,6 +26,8 @@ void require_range(const char* what, int first, long long count, long long size)
                                                                  std::to_string(first + count) + ") outside 0.." +
                                                                  std::to_string(size));
 }
+
+const VertexNormalsOptions kShadingNormals{NormalWeighting::area, Eigen::Vector3d(0.0, 0.0, 1.0)};
 
 std::optional<ScalarRange> finite_range(const Eigen::VectorXd& x) {
   std::optional<ScalarRange> r;
@@ -44,61 +46,36 @@ std::optional<ScalarRange> finite_range(const Eigen::VectorXd& x) {
 
 }  // namespace
 
-MatrixX3d area_weighted_normals(const TriMesh& mesh) {
-  const Eigen::Index nv = mesh.V.rows();
-  MatrixX3d n = MatrixX3d::Zero(nv, 3);
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const int ia = mesh.F(f, 0), ib = mesh.F(f, 1), ic = mesh.F(f, 2);
-    if (ia < 0 || ib < 0 || ic < 0 || ia >= nv || ib >= nv || ic >= nv) {
-      throw InvalidInput(error_message("area_weighted_normals", "face " + std::to_string(f) + " leaves 0.." +
-                                                                    std::to_string(nv - 1)));
-    }
-    const Eigen::Vector3d a = mesh.V.row(ia), b = mesh.V.row(ib), c = mesh.V.row(ic);
-    const Eigen::RowVector3d w = (b - a).cross(c - a).transpose();
-    n.row(ia) += w;
-    n.row(ib) += w;
-    n.row(ic) += w;
-  }
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    const double len = n.row(v).norm();
-    if (len > 0.0) {
-      n.row(v) /= len;
-    } else {
-      n.row(v) = Eigen::RowVector3d(0.0, 0.0, 1.0);
-    }
-  }
-  return n;
-}
+MatrixX3d area_weighted_normals(const TriMesh& mesh) { return vertex_normals(mesh, kShadingNormals); }
 
 MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
-    : V_(mesh.V), F_(mesh.F), has_uv_(mesh.has_uv()) {
+    : mesh_{mesh.V, mesh.F, MatrixX2d(0, 2), MatrixX3i(0, 3)} {
   const int nv = mesh.num_vertices();
   const int nf = mesh.num_faces();
   require(nv > 0 && nf > 0, "empty mesh (" + idx(nv) + " vertices, " + idx(nf) + " faces)");
-  for (int v = 0; v < nv; ++v) require(V_.row(v).allFinite(), "vertex " + idx(v) + " is not finite");
+  const MatrixX3d& V = mesh_.V;
+  const MatrixX3i& F = mesh_.F;
+  for (int v = 0; v < nv; ++v) require(V.row(v).allFinite(), "vertex " + idx(v) + " is not finite");
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
-      require(F_(f, k) >= 0 && F_(f, k) < nv,
-              "F(" + idx(f) + ", " + idx(k) + ") = " + idx(F_(f, k)) + " outside 0.." + idx(nv - 1));
+      require(F(f, k) >= 0 && F(f, k) < nv,
+              "F(" + idx(f) + ", " + idx(k) + ") = " + idx(F(f, k)) + " outside 0.." + idx(nv - 1));
     }
   }
-  if (mesh.UV.rows() > 0 && !has_uv_) {
+  if (mesh.UV.rows() > 0 && !mesh.has_uv()) {
     require(false, "FUV has " + std::to_string(mesh.FUV.rows()) + " rows, F has " + idx(nf));
   }
-  if (has_uv_) {
-    UV_ = mesh.UV;
-    FUV_ = mesh.FUV;
-    const int nuv = static_cast<int>(UV_.rows());
-    for (int t = 0; t < nuv; ++t) require(UV_.row(t).allFinite(), "UV " + idx(t) + " is not finite");
+  if (mesh.has_uv()) {
+    mesh_.UV = mesh.UV;
+    mesh_.FUV = mesh.FUV;
+    const int nuv = static_cast<int>(mesh_.UV.rows());
+    for (int t = 0; t < nuv; ++t) require(mesh_.UV.row(t).allFinite(), "UV " + idx(t) + " is not finite");
     for (int f = 0; f < nf; ++f) {
       for (int k = 0; k < 3; ++k) {
-        require(FUV_(f, k) >= 0 && FUV_(f, k) < nuv,
-                "FUV(" + idx(f) + ", " + idx(k) + ") = " + idx(FUV_(f, k)) + " outside 0.." + idx(nuv - 1));
+        require(mesh_.FUV(f, k) >= 0 && mesh_.FUV(f, k) < nuv,
+                "FUV(" + idx(f) + ", " + idx(k) + ") = " + idx(mesh_.FUV(f, k)) + " outside 0.." + idx(nuv - 1));
       }
     }
-  } else {
-    UV_ = MatrixX2d::Zero(1, 2);
-    FUV_ = MatrixX3i::Zero(nf, 3);
   }
   if (fields.vertex_scalar.size() > 0) {
     require(fields.vertex_scalar.size() == nv, "vertex_scalar has " + std::to_string(fields.vertex_scalar.size()) +
@@ -116,13 +93,15 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
             "piece has " + std::to_string(fields.piece.size()) + " values for " + idx(nf) + " faces");
     require(fields.piece.minCoeff() >= 0, "negative piece id");
     piece = fields.piece;
+  } else if (has_uv()) {
+    piece = uv_charts(mesh_).chart;
   } else {
-    piece = uv_islands(mesh);
+    piece = Eigen::VectorXi::Zero(nf);
   }
   num_pieces_ = piece.maxCoeff() + 1;
   if (fields.vertex_normal.rows() > 0) {
-    require(fields.vertex_normal.rows() == nv, "vertex_normal has " + std::to_string(fields.vertex_normal.rows()) +
-                                                   " rows for " + idx(nv) + " vertices");
+    require(fields.vertex_normal.rows() == nv,
+            "vertex_normal has " + std::to_string(fields.vertex_normal.rows()) + " rows for " + idx(nv) + " vertices");
     for (int v = 0; v < nv; ++v)
       require(fields.vertex_normal.row(v).allFinite(), "vertex_normal " + idx(v) + " is not finite");
   }
@@ -130,69 +109,59 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   // Adjacency: vertex -> faces and UV index -> corners.
   vf_start_.assign(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) ++vf_start_[F_(f, k) + 1];
+    for (int k = 0; k < 3; ++k) ++vf_start_[F(f, k) + 1];
   for (int v = 0; v < nv; ++v) vf_start_[v + 1] += vf_start_[v];
   vf_faces_.resize(static_cast<std::size_t>(3) * nf);
   {
     std::vector<int> fill(vf_start_.begin(), vf_start_.end() - 1);
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) vf_faces_[fill[F_(f, k)]++] = f;
+      for (int k = 0; k < 3; ++k) vf_faces_[fill[F(f, k)]++] = f;
   }
-  const int nuv = static_cast<int>(UV_.rows());
-  uvc_start_.assign(static_cast<std::size_t>(nuv) + 1, 0);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) ++uvc_start_[FUV_(f, k) + 1];
-  for (int t = 0; t < nuv; ++t) uvc_start_[t + 1] += uvc_start_[t];
-  uvc_corners_.resize(static_cast<std::size_t>(3) * nf);
-  {
+  if (has_uv()) {
+    const int nuv = static_cast<int>(mesh_.UV.rows());
+    uvc_start_.assign(static_cast<std::size_t>(nuv) + 1, 0);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) ++uvc_start_[mesh_.FUV(f, k) + 1];
+    for (int t = 0; t < nuv; ++t) uvc_start_[t + 1] += uvc_start_[t];
+    uvc_corners_.resize(static_cast<std::size_t>(3) * nf);
     std::vector<int> fill(uvc_start_.begin(), uvc_start_.end() - 1);
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) uvc_corners_[fill[FUV_(f, k)]++] = 3 * f + k;
+      for (int k = 0; k < 3; ++k) uvc_corners_[fill[mesh_.FUV(f, k)]++] = 3 * f + k;
   }
-  if (has_uv_) {
-    // An undirected UV edge used by exactly one face is on the outline of the pattern.
-    std::map<std::pair<int, int>, int> count;
-    for (int f = 0; f < nf; ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const int a = FUV_(f, k), b = FUV_(f, (k + 1) % 3);
-        ++count[{std::min(a, b), std::max(a, b)}];
-      }
-    }
-    for (const auto& [edge, n] : count) {
-      if (n == 1) uv_boundary_.push_back({edge.first, edge.second});
-    }
-  }
+  uv_boundary_ = unfurl::uv_outline(mesh_);
 
   // Per-corner attribute arrays.
   const std::size_t nc = static_cast<std::size_t>(3) * nf;
   positions_.resize(3 * nc);
   normals_.resize(3 * nc);
-  uvs_.resize(2 * nc);
+  uvs_.assign(2 * nc, 0.0f);  // UV = 0 at every corner of a mesh without UVs
   vertex_scalars_.assign(nc, 0.0f);
   face_scalars_.assign(nc, 0.0f);
   std::vector<int> pieces(nc);
-  const MatrixX3d vertex_normals = fields.vertex_normal.rows() > 0 ? fields.vertex_normal : area_weighted_normals(mesh);
+  const MatrixX3d normals = fields.vertex_normal.rows() > 0 ? fields.vertex_normal : area_weighted_normals(mesh_);
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const std::size_t c = static_cast<std::size_t>(3) * f + k;
-      const int v = F_(f, k);
+      const int v = F(f, k);
       for (int d = 0; d < 3; ++d) {
-        positions_[3 * c + d] = static_cast<float>(V_(v, d));
-        normals_[3 * c + d] = static_cast<float>(vertex_normals(v, d));
+        positions_[3 * c + d] = static_cast<float>(V(v, d));
+        normals_[3 * c + d] = static_cast<float>(normals(v, d));
       }
-      uvs_[2 * c] = static_cast<float>(UV_(FUV_(f, k), 0));
-      uvs_[2 * c + 1] = static_cast<float>(UV_(FUV_(f, k), 1));
+      if (has_uv()) {
+        uvs_[2 * c] = static_cast<float>(mesh_.UV(mesh_.FUV(f, k), 0));
+        uvs_[2 * c + 1] = static_cast<float>(mesh_.UV(mesh_.FUV(f, k), 1));
+      }
       if (has_vertex_scalar()) vertex_scalars_[c] = static_cast<float>(vertex_scalar_[v]);
       if (has_face_scalar()) face_scalars_[c] = static_cast<float>(face_scalar_[f]);
       pieces[c] = piece[f];
     }
   }
 
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(kAttributeCount, vbo_);
-  glBindVertexArray(vao_);
+  vao_ = GlVertexArray::create();
+  for (GlBuffer& b : vbo_) b = GlBuffer::create();
+  glBindVertexArray(vao_.get());
   auto upload_float = [&](Attribute a, const std::vector<float>& data, int components) {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_[a]);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[a].get());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
     bytes_uploaded_ += data.size() * sizeof(float);
     glEnableVertexAttribArray(a);
@@ -203,7 +172,7 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   upload_float(kUv, uvs_, 2);
   upload_float(kVertexScalar, vertex_scalars_, 1);
   upload_float(kFaceScalar, face_scalars_, 1);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_[kPiece]);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_[kPiece].get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pieces.size() * sizeof(int)), pieces.data(), GL_STATIC_DRAW);
   bytes_uploaded_ += pieces.size() * sizeof(int);
   glEnableVertexAttribArray(kPiece);
@@ -216,76 +185,28 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   rebuild_uv_outline();
 }
 
-MeshBuffers::MeshBuffers(MeshBuffers&& other) noexcept { *this = std::move(other); }
-
-MeshBuffers& MeshBuffers::operator=(MeshBuffers&& other) noexcept {
-  if (this == &other) return *this;
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (vbo_[0]) glDeleteBuffers(kAttributeCount, vbo_);
-  V_ = std::move(other.V_);
-  F_ = std::move(other.F_);
-  UV_ = std::move(other.UV_);
-  FUV_ = std::move(other.FUV_);
-  has_uv_ = other.has_uv_;
-  vertex_scalar_ = std::move(other.vertex_scalar_);
-  face_scalar_ = std::move(other.face_scalar_);
-  num_pieces_ = other.num_pieces_;
-  vf_start_ = std::move(other.vf_start_);
-  vf_faces_ = std::move(other.vf_faces_);
-  uvc_start_ = std::move(other.uvc_start_);
-  uvc_corners_ = std::move(other.uvc_corners_);
-  uv_boundary_ = std::move(other.uv_boundary_);
-  positions_ = std::move(other.positions_);
-  normals_ = std::move(other.normals_);
-  uvs_ = std::move(other.uvs_);
-  vertex_scalars_ = std::move(other.vertex_scalars_);
-  face_scalars_ = std::move(other.face_scalars_);
-  bytes_uploaded_ = other.bytes_uploaded_;
-  bounds_ = other.bounds_;
-  uv_bounds_ = other.uv_bounds_;
-  uv_outline_ = std::move(other.uv_outline_);
-  other.uv_outline_.reset();
-  vao_ = std::exchange(other.vao_, 0);
-  for (int a = 0; a < kAttributeCount; ++a) vbo_[a] = std::exchange(other.vbo_[a], 0);
-  return *this;
-}
-
-MeshBuffers::~MeshBuffers() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (vbo_[0]) glDeleteBuffers(kAttributeCount, vbo_);
-}
-
-Eigen::Vector3d MeshBuffers::vertex_normal(int v) const {
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
-    const int f = vf_faces_[i];
-    const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
-    n += (b - a).cross(c - a);  // twice the area times the unit normal
-  }
-  const double len = n.norm();
-  return len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(0.0, 0.0, 1.0);
-}
-
 void MeshBuffers::compute_bounds() {
   bounds_.setEmpty();
-  for (Eigen::Index v = 0; v < V_.rows(); ++v) bounds_.extend(Eigen::Vector3d(V_.row(v).transpose()));
+  for (Eigen::Index v = 0; v < mesh_.V.rows(); ++v) bounds_.extend(Eigen::Vector3d(mesh_.V.row(v).transpose()));
   compute_uv_bounds();
 }
 
 void MeshBuffers::compute_uv_bounds() {
   uv_bounds_.setEmpty();
-  if (!has_uv_) {
+  if (!has_uv()) {
     uv_bounds_.extend(Eigen::Vector2d::Zero());
     return;
   }
-  for (Eigen::Index t = 0; t < UV_.rows(); ++t) uv_bounds_.extend(Eigen::Vector2d(UV_.row(t).transpose()));
+  for (Eigen::Index t = 0; t < mesh_.UV.rows(); ++t) uv_bounds_.extend(Eigen::Vector2d(mesh_.UV.row(t).transpose()));
 }
 
 void MeshBuffers::rebuild_uv_outline() {
   std::vector<Segment3> segments;
-  segments.reserve(uv_boundary_.size());
-  for (const auto& [a, b] : uv_boundary_) {
-    segments.push_back({Eigen::Vector3d(UV_(a, 0), UV_(a, 1), 0.0), Eigen::Vector3d(UV_(b, 0), UV_(b, 1), 0.0)});
+  segments.reserve(static_cast<std::size_t>(uv_boundary_.rows()));
+  for (Eigen::Index e = 0; e < uv_boundary_.rows(); ++e) {
+    const int a = uv_boundary_(e, 0), b = uv_boundary_(e, 1);
+    segments.push_back(
+        {Eigen::Vector3d(mesh_.UV(a, 0), mesh_.UV(a, 1), 0.0), Eigen::Vector3d(mesh_.UV(b, 0), mesh_.UV(b, 1), 0.0)});
   }
   uv_outline_.emplace(segments);
 }
@@ -295,7 +216,7 @@ void MeshBuffers::upload_span(Attribute a, const std::vector<float>& mirror, int
   if (last_corner < first_corner) return;
   const std::size_t offset = static_cast<std::size_t>(first_corner) * components;
   const std::size_t count = static_cast<std::size_t>(last_corner - first_corner + 1) * components;
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_[a]);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_[a].get());
   glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * sizeof(float)),
                   static_cast<GLsizeiptr>(count * sizeof(float)), mirror.data() + offset);
   bytes_uploaded_ += count * sizeof(float);
@@ -303,21 +224,21 @@ void MeshBuffers::upload_span(Attribute a, const std::vector<float>& mirror, int
 }
 
 void MeshBuffers::update_positions(int first_vertex, const MatrixX3d& positions) {
-  require_range("update_positions: vertex", first_vertex, positions.rows(), V_.rows());
+  require_range("update_positions: vertex", first_vertex, positions.rows(), mesh_.V.rows());
   for (Eigen::Index i = 0; i < positions.rows(); ++i) {
     require(positions.row(i).allFinite(),
             "update_positions: vertex " + idx(first_vertex + static_cast<int>(i)) + " is not finite");
   }
   if (positions.rows() == 0) return;
   const int last_vertex = first_vertex + static_cast<int>(positions.rows());
-  V_.middleRows(first_vertex, positions.rows()) = positions;
+  mesh_.V.middleRows(first_vertex, positions.rows()) = positions;
 
   // Normals change at every vertex of a face that touches a moved vertex.
   std::vector<int> touched;
   for (int v = first_vertex; v < last_vertex; ++v) {
     for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
       const int f = vf_faces_[i];
-      for (int k = 0; k < 3; ++k) touched.push_back(F_(f, k));
+      for (int k = 0; k < 3; ++k) touched.push_back(mesh_.F(f, k));
     }
   }
   std::sort(touched.begin(), touched.end());
@@ -325,16 +246,17 @@ void MeshBuffers::update_positions(int first_vertex, const MatrixX3d& positions)
 
   int lo = std::numeric_limits<int>::max(), hi = -1;
   for (int v : touched) {
-    const Eigen::Vector3d n = vertex_normal(v);
+    const std::span<const int> faces(vf_faces_.data() + vf_start_[v], vf_faces_.data() + vf_start_[v + 1]);
+    const Eigen::Vector3d n = vertex_normal(mesh_, v, faces, kShadingNormals);
     const bool moved = v >= first_vertex && v < last_vertex;
     for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
       const int f = vf_faces_[i];
       for (int k = 0; k < 3; ++k) {
-        if (F_(f, k) != v) continue;
+        if (mesh_.F(f, k) != v) continue;
         const int c = 3 * f + k;
         for (int d = 0; d < 3; ++d) {
           normals_[3 * c + d] = static_cast<float>(n[d]);
-          if (moved) positions_[3 * c + d] = static_cast<float>(V_(v, d));
+          if (moved) positions_[3 * c + d] = static_cast<float>(mesh_.V(v, d));
         }
         lo = std::min(lo, c);
         hi = std::max(hi, c);
@@ -348,20 +270,20 @@ void MeshBuffers::update_positions(int first_vertex, const MatrixX3d& positions)
 }
 
 void MeshBuffers::update_uv(int first_uv, const MatrixX2d& uv) {
-  require(has_uv_, "update_uv: the mesh has no UVs");
-  require_range("update_uv: UV", first_uv, uv.rows(), UV_.rows());
+  require(has_uv(), "update_uv: the mesh has no UVs");
+  require_range("update_uv: UV", first_uv, uv.rows(), mesh_.UV.rows());
   for (Eigen::Index i = 0; i < uv.rows(); ++i) {
     require(uv.row(i).allFinite(), "update_uv: UV " + idx(first_uv + static_cast<int>(i)) + " is not finite");
   }
   if (uv.rows() == 0) return;
-  UV_.middleRows(first_uv, uv.rows()) = uv;
+  mesh_.UV.middleRows(first_uv, uv.rows()) = uv;
   int lo = std::numeric_limits<int>::max(), hi = -1;
   const int last_uv = first_uv + static_cast<int>(uv.rows());
   for (int t = first_uv; t < last_uv; ++t) {
     for (int i = uvc_start_[t]; i < uvc_start_[t + 1]; ++i) {
       const int c = uvc_corners_[i];
-      uvs_[2 * c] = static_cast<float>(UV_(t, 0));
-      uvs_[2 * c + 1] = static_cast<float>(UV_(t, 1));
+      uvs_[2 * c] = static_cast<float>(mesh_.UV(t, 0));
+      uvs_[2 * c + 1] = static_cast<float>(mesh_.UV(t, 1));
       lo = std::min(lo, c);
       hi = std::max(hi, c);
     }
@@ -373,8 +295,8 @@ void MeshBuffers::update_uv(int first_uv, const MatrixX2d& uv) {
 }
 
 void MeshBuffers::update_vertex_scalar(int first_vertex, const Eigen::VectorXd& values) {
-  require_range("update_vertex_scalar: vertex", first_vertex, values.size(), V_.rows());
-  if (!has_vertex_scalar()) vertex_scalar_ = Eigen::VectorXd::Zero(V_.rows());
+  require_range("update_vertex_scalar: vertex", first_vertex, values.size(), mesh_.V.rows());
+  if (!has_vertex_scalar()) vertex_scalar_ = Eigen::VectorXd::Zero(mesh_.V.rows());
   if (values.size() == 0) return;
   vertex_scalar_.segment(first_vertex, values.size()) = values;
   int lo = std::numeric_limits<int>::max(), hi = -1;
@@ -383,7 +305,7 @@ void MeshBuffers::update_vertex_scalar(int first_vertex, const Eigen::VectorXd& 
     for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
       const int f = vf_faces_[i];
       for (int k = 0; k < 3; ++k) {
-        if (F_(f, k) != v) continue;
+        if (mesh_.F(f, k) != v) continue;
         const int c = 3 * f + k;
         vertex_scalars_[c] = static_cast<float>(vertex_scalar_[v]);
         lo = std::min(lo, c);
@@ -396,8 +318,8 @@ void MeshBuffers::update_vertex_scalar(int first_vertex, const Eigen::VectorXd& 
 }
 
 void MeshBuffers::update_face_scalar(int first_face, const Eigen::VectorXd& values) {
-  require_range("update_face_scalar: face", first_face, values.size(), F_.rows());
-  if (!has_face_scalar()) face_scalar_ = Eigen::VectorXd::Zero(F_.rows());
+  require_range("update_face_scalar: face", first_face, values.size(), mesh_.F.rows());
+  if (!has_face_scalar()) face_scalar_ = Eigen::VectorXd::Zero(mesh_.F.rows());
   if (values.size() == 0) return;
   face_scalar_.segment(first_face, values.size()) = values;
   const int last_face = first_face + static_cast<int>(values.size());
@@ -413,7 +335,7 @@ std::optional<ScalarRange> MeshBuffers::vertex_scalar_range() const { return fin
 std::optional<ScalarRange> MeshBuffers::face_scalar_range() const { return finite_range(face_scalar_); }
 
 void MeshBuffers::draw() const {
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, num_gl_vertices());
   glBindVertexArray(0);
 }

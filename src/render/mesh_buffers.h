@@ -12,7 +12,10 @@
 #include <optional>
 #include <vector>
 
+#include "core/geometry/vertex_normals.h"
+#include "core/mesh/topology.h"
 #include "core/mesh/tri_mesh.h"
+#include "render/gl_name.h"
 #include "render/line_buffers.h"
 
 namespace unfurl::render {
@@ -21,14 +24,15 @@ namespace unfurl::render {
 struct MeshFields {
   Eigen::VectorXd vertex_scalar;  ///< #V values (empty: none). NaN is drawn in the NaN colour.
   Eigen::VectorXd face_scalar;    ///< #F values (empty: none). NaN is drawn in the NaN colour.
-  Eigen::VectorXi piece;          ///< #F piece ids >= 0 (empty: uv_islands(mesh))
+  Eigen::VectorXi piece;          ///< #F piece ids >= 0 (empty: uv_charts(mesh), or all 0 without UVs)
   /// #V x 3 smooth normals to shade with (empty: area_weighted_normals(mesh)). A piece cut from a
   /// larger mesh passes the whole mesh's normals, so that its seams shade like the whole.
   MatrixX3d vertex_normal;
 };
 
-/// Smooth vertex normals: the sum over incident faces of (b - a) x (c - a) (twice the area times the
-/// unit normal), normalised; (0, 0, 1) where that sum vanishes. What MeshBuffers shades with.
+/// Smooth vertex normals as MeshBuffers shades with them: core vertex_normals with area weights (each
+/// face adds (b - a) x (c - a), twice its area times its unit normal) and (0, 0, 1) where that sum
+/// vanishes. Throws InvalidInput for a face index out of range or a non-finite vertex.
 MatrixX3d area_weighted_normals(const TriMesh& mesh);
 
 /// Smallest and largest finite value of a scalar field.
@@ -45,11 +49,9 @@ class MeshBuffers {
   /// indices outside V or UV, non-finite positions or UVs, fields of the wrong length or negative
   /// piece ids. A mesh without UVs gets UV = 0 at every corner.
   explicit MeshBuffers(const TriMesh& mesh, const MeshFields& fields = {});
-  MeshBuffers(MeshBuffers&& other) noexcept;
-  MeshBuffers& operator=(MeshBuffers&& other) noexcept;
-  MeshBuffers(const MeshBuffers&) = delete;
-  MeshBuffers& operator=(const MeshBuffers&) = delete;
-  ~MeshBuffers();
+  // Eigen's fixed-size copies (the bounds) are not declared noexcept; none of the members throws on a move.
+  MeshBuffers(MeshBuffers&&) noexcept = default;
+  MeshBuffers& operator=(MeshBuffers&&) noexcept = default;
 
   /// Replaces V rows [first_vertex, first_vertex + positions.rows()) and recomputes the normals of the
   /// vertices around them (from this buffer's own faces, replacing given normals there); uploads only
@@ -69,11 +71,11 @@ class MeshBuffers {
   /// Issues the triangle draw call (the mesh program must be in use).
   void draw() const;
 
-  int num_vertices() const { return static_cast<int>(V_.rows()); }
-  int num_faces() const { return static_cast<int>(F_.rows()); }
+  int num_vertices() const { return mesh_.num_vertices(); }
+  int num_faces() const { return mesh_.num_faces(); }
   int num_gl_vertices() const { return 3 * num_faces(); }
   int num_pieces() const { return num_pieces_; }
-  bool has_uv() const { return has_uv_; }
+  bool has_uv() const { return mesh_.has_uv(); }
   bool has_vertex_scalar() const { return vertex_scalar_.size() > 0; }
   bool has_face_scalar() const { return face_scalar_.size() > 0; }
   /// The scalar fields as last uploaded (empty if absent).
@@ -88,8 +90,8 @@ class MeshBuffers {
   /// Finite range of the scalar fields (nullopt if absent or all NaN).
   std::optional<ScalarRange> vertex_scalar_range() const;
   std::optional<ScalarRange> face_scalar_range() const;
-  /// The edges of the UV layout used by one face only (piece boundaries and cuts), as segments at
-  /// (u, v, 0): the outline of the flat pattern. Empty without UVs.
+  /// The outline of the flat pattern (core uv_outline: piece boundaries and cuts) as segments at
+  /// (u, v, 0). Empty without UVs.
   const LineBuffers& uv_outline() const { return *uv_outline_; }
 
  private:
@@ -98,14 +100,9 @@ class MeshBuffers {
   void compute_bounds();     ///< 3D and UV bounds
   void compute_uv_bounds();  ///< UV bounds only
   void rebuild_uv_outline();
-  Eigen::Vector3d vertex_normal(int v) const;
   void upload_span(Attribute a, const std::vector<float>& mirror, int components, int first_corner, int last_corner);
 
-  MatrixX3d V_;
-  MatrixX3i F_;
-  MatrixX2d UV_;
-  MatrixX3i FUV_;
-  bool has_uv_ = false;
+  TriMesh mesh_;  // positions and UVs as last updated
   Eigen::VectorXd vertex_scalar_;
   Eigen::VectorXd face_scalar_;
   int num_pieces_ = 0;
@@ -115,8 +112,8 @@ class MeshBuffers {
   // UV index -> corners (3 f + k) using it, compressed rows.
   std::vector<int> uvc_start_;
   std::vector<int> uvc_corners_;
-  // Boundary edges of the UV layout as pairs of UV indices.
-  std::vector<std::array<int, 2>> uv_boundary_;
+  // uv_outline(mesh_): pairs of UV indices.
+  MatrixX2i uv_boundary_;
   // CPU mirrors of the per-corner attributes that updates rewrite in spans.
   std::vector<float> positions_;
   std::vector<float> normals_;
@@ -128,8 +125,8 @@ class MeshBuffers {
   Eigen::AlignedBox3d bounds_;
   Eigen::AlignedBox2d uv_bounds_;
   std::optional<LineBuffers> uv_outline_;
-  GLuint vao_ = 0;
-  GLuint vbo_[kAttributeCount] = {};
+  GlVertexArray vao_;
+  std::array<GlBuffer, kAttributeCount> vbo_;
 };
 
 }  // namespace unfurl::render

@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <type_traits>
 
 #include "core/error.h"
+#include "core/mesh/uv_charts.h"
 #include "gl_fixture.h"
 #include "render/scene.h"
-#include "render/uv_islands.h"
 #include "test_meshes.h"
 
 namespace unfurl::render {
@@ -16,6 +17,12 @@ namespace {
 using test::make_plane;
 
 constexpr double kPi = std::numbers::pi;
+
+// The GL classes hold their names in GlName handles: their defaulted moves are noexcept, so that
+// containers move rather than copy them.
+static_assert(std::is_nothrow_move_constructible_v<MeshBuffers> && std::is_nothrow_move_assignable_v<MeshBuffers>);
+static_assert(std::is_nothrow_move_constructible_v<LineBuffers> && !std::is_copy_constructible_v<LineBuffers>);
+static_assert(!std::is_copy_constructible_v<MeshBuffers> && !std::is_copy_assignable_v<MeshBuffers>);
 
 TEST(MeshBuffers, SplitsEveryCornerIntoItsOwnGlVertex) {
   test::GlTestContext gl(8, 8);
@@ -70,13 +77,38 @@ TEST(MeshBuffers, RejectsBadInputNamingTheElement) {
   EXPECT_THROW(const_cast<MeshBuffers&>(ok).update_face_scalar(1, Eigen::VectorXd::Zero(2)), InvalidInput);
 }
 
-TEST(UvIslands, FacesSharingUvIndicesFormOnePiece) {
-  const Eigen::VectorXi one = uv_islands(make_plane(10, 10, 3, 3));
-  EXPECT_EQ(one.maxCoeff(), 0);
+TEST(MeshBuffers, DefaultPiecesAreTheUvCharts) {
+  test::GlTestContext gl(8, 8);
+  const TriMesh plane = make_plane(10, 10, 3, 3);
+  EXPECT_EQ(uv_charts(plane).chart.maxCoeff(), 0);
+  EXPECT_EQ(MeshBuffers(plane).num_pieces(), 1);
   const TriMesh two = test::make_two_pieces(10, 10, 2, 2, 1.0);
-  const Eigen::VectorXi ids = uv_islands(two);
+  const Eigen::VectorXi ids = uv_charts(two).chart;
   EXPECT_EQ(ids.head(8), Eigen::VectorXi::Zero(8));
   EXPECT_EQ(ids.tail(8), Eigen::VectorXi::Ones(8));
+  EXPECT_EQ(MeshBuffers(two).num_pieces(), 2);
+  // Without UVs the whole mesh is one piece.
+  TriMesh no_uv = plane;
+  no_uv.UV.resize(0, 2);
+  no_uv.FUV.resize(0, 3);
+  EXPECT_EQ(MeshBuffers(no_uv).num_pieces(), 1);
+}
+
+TEST(MeshBuffers, ShadesWithTheCoreAreaWeightedNormals) {
+  // Two faces of very different areas around vertex 0: area weights tilt its normal to the large one.
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 10, 0, 0, 0, 10, 0, 0, -1, 1;
+  m.F.resize(2, 3);
+  m.F << 0, 1, 2, 0, 3, 1;
+  const MatrixX3d n = area_weighted_normals(m);
+  const Eigen::Vector3d big(0, 0, 100), small = Eigen::Vector3d(0, -1, 1).cross(Eigen::Vector3d(10, 0, 0));
+  EXPECT_TRUE(n.row(0).transpose().isApprox((big + small).normalized(), 1e-12));
+  EXPECT_EQ(n.row(2), Eigen::RowVector3d(0, 0, 1));
+  // A vertex in no face gets (0, 0, 1), a unit vector the shader can use.
+  m.V.conservativeResize(5, 3);
+  m.V.row(4) << 5, 5, 5;
+  EXPECT_EQ(area_weighted_normals(m).row(4), Eigen::RowVector3d(0, 0, 1));
 }
 
 // Updates of a vertex, UV or scalar range show up in the next frame.

@@ -5,4 +5,5 @@ target_sources(unfurl_tests PRIVATE
   shape_operator_test.cpp
   mesh_gradient_test.cpp
   isolines_test.cpp
-  polyline_curvature_test.cpp)
+  polyline_curvature_test.cpp
+  vertex_normals_test.cpp)
