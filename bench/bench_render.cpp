@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "core/analysis/affine_distortion.h"
-#include "core/flatten/grid/catmull.h"
 #include "core/flatten/charts/piece_meshes.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
 #include "render/osmesa_context.h"
@@ -104,17 +104,17 @@ TestPieces make_test_pieces(const TestMesh& t) {
     MeshFields f;
     f.piece = Eigen::VectorXi::Constant(p.mesh.num_faces(), p.piece);
     f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
-    for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = t.fields.face_scalar[p.faces[i]];
+    for (size_t i = 0; i < p.faces.size(); ++i)
+      f.face_scalar[static_cast<Eigen::Index>(i)] = t.fields.face_scalar[p.faces[i]];
     f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
-    for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+    for (size_t i = 0; i < p.vertices.size(); ++i)
+      f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
     out.fields.push_back(std::move(f));
   }
   return out;
 }
 
-void set_counters(benchmark::State& state, const TriMesh& m) {
-  state.counters["triangles"] = m.num_faces();
-}
+void set_counters(benchmark::State& state, const TriMesh& m) { state.counters["triangles"] = m.num_faces(); }
 
 // (a) One frame with everything on the GPU.
 void frame(benchmark::State& state, OsmesaContext& ctx, Renderer& renderer, ViewMode mode, int n) {
@@ -201,12 +201,14 @@ void frame_pieces(benchmark::State& state, OsmesaContext& ctx, Renderer& rendere
   const TestPieces tp = make_test_pieces(t);
   const MeshBuffers catmull(t.mesh);
   std::vector<std::unique_ptr<MeshBuffers>> bufs;
-  for (size_t k = 0; k < tp.parts.size(); ++k) bufs.push_back(std::make_unique<MeshBuffers>(tp.parts[k].mesh, tp.fields[k]));
+  for (size_t k = 0; k < tp.parts.size(); ++k)
+    bufs.push_back(std::make_unique<MeshBuffers>(tp.parts[k].mesh, tp.fields[k]));
   Scene s = make_scene(mode, catmull, *bufs[0]);
   s.flat.clear();
-  for (size_t k = 0; k < bufs.size(); ++k) s.flat.push_back({bufs[k].get(), Eigen::Vector2d::Zero(), static_cast<int>(k)});
-  s.camera = OrbitCamera::framing(bounds(s.flat), mode == ViewMode::split ? 0.5 * kWidth / kHeight : double(kWidth) / kHeight,
-                                  -0.9, 0.45);
+  for (size_t k = 0; k < bufs.size(); ++k)
+    s.flat.push_back({bufs[k].get(), Eigen::Vector2d::Zero(), static_cast<int>(k)});
+  s.camera = OrbitCamera::framing(
+      bounds(s.flat), mode == ViewMode::split ? 0.5 * kWidth / kHeight : double(kWidth) / kHeight, -0.9, 0.45);
   render_scene(renderer, s, ctx.target());
   glFinish();
   for (auto _ : state) {
@@ -254,7 +256,8 @@ int main(int argc, char** argv) {
   };
   for (const ViewMode mode : {ViewMode::split, ViewMode::heat}) {
     const std::string v = view_mode_name(mode);
-    reg("BM_FrameBaseline/" + v, [&ctx, &renderer, mode](benchmark::State& s) { frame_baseline(s, ctx, renderer, mode); });
+    reg("BM_FrameBaseline/" + v,
+        [&ctx, &renderer, mode](benchmark::State& s) { frame_baseline(s, ctx, renderer, mode); });
     for (const int n : kSides) {
       reg("BM_Frame/" + v + "/" + std::to_string(n),
           [&ctx, &renderer, mode, n](benchmark::State& s) { frame(s, ctx, renderer, mode, n); });

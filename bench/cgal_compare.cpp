@@ -5,9 +5,9 @@
 // on the pins. Prints the Markdown table of bench/README.md, section "LSCM against CGAL": the residual
 // after the best similarity (complex least squares), E of ours against E of CGAL's map moved by the
 // similarity that puts our pins where ours are (<= 1 if ours is the minimiser for our pins), flipped
-// triangles and conformal distortion of both, and the time ratio measured in the same run. Built only with -DUNFURL_BUILD_CGAL_COMPARE=ON (CGAL is heavy to compile);
-// bench/run_cgal_compare.sh builds, runs and updates the table.
-// usage: unfurl_cgal_compare MESH.off...
+// triangles and conformal distortion of both, and the time ratio measured in the same run. Built only with
+// -DUNFURL_BUILD_CGAL_COMPARE=ON (CGAL is heavy to compile); bench/run_cgal_compare.sh builds, runs and updates the
+// table. usage: unfurl_cgal_compare MESH.off...
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -127,12 +127,14 @@ int main(int argc, char** argv) {
                   sc.flipped, ours.iterations, ours.converged ? "" : " (cap)", ours_ms, cgal_ms, ours_ms / cgal_ms);
     arap_rows.emplace_back(line);
   }
-  std::printf("| mesh | vertices | triangles | RMS residual after similarity / diameter | E ours / E CGAL at our pins "
-              "| flipped (ours, CGAL) | conformal mean (ours, CGAL) | ours ms | CGAL ms | ours / CGAL time |\n");
+  std::printf(
+      "| mesh | vertices | triangles | RMS residual after similarity / diameter | E ours / E CGAL at our pins "
+      "| flipped (ours, CGAL) | conformal mean (ours, CGAL) | ours ms | CGAL ms | ours / CGAL time |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& row : lscm_rows) std::printf("%s\n", row.c_str());
-  std::printf("\n| mesh | isometric mean (ours, CGAL) | area mean (ours, CGAL) | flipped (ours, CGAL) | ours iterations | "
-              "ours ms | CGAL ms | ours / CGAL time |\n");
+  std::printf(
+      "\n| mesh | isometric mean (ours, CGAL) | area mean (ours, CGAL) | flipped (ours, CGAL) | ours iterations | "
+      "ours ms | CGAL ms | ours / CGAL time |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& row : arap_rows) std::printf("%s\n", row.c_str());
   return 0;

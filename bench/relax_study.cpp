@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
+#include "core/flatten/energy/relax_energy.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/relax.h"
-#include "core/flatten/energy/relax_energy.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {
@@ -50,9 +50,12 @@ double rigid_rms(const MatrixX2d& A, const MatrixX2d& B) {
 
 const char* rule_name(RelaxOptions::Update u) {
   switch (u) {
-    case RelaxOptions::Update::Jacobi: return "Jacobi";
-    case RelaxOptions::Update::Damped: return "damped 0.5";
-    case RelaxOptions::Update::GaussSeidel: return "Gauss-Seidel";
+    case RelaxOptions::Update::Jacobi:
+      return "Jacobi";
+    case RelaxOptions::Update::Damped:
+      return "damped 0.5";
+    case RelaxOptions::Update::GaussSeidel:
+      return "Gauss-Seidel";
   }
   return "?";
 }
@@ -74,12 +77,14 @@ int main(int argc, char** argv) {
   const RelaxOptions::Update rules[3] = {RelaxOptions::Update::Jacobi, RelaxOptions::Update::Damped,
                                          RelaxOptions::Update::GaussSeidel};
 
-  std::printf("Centroid relaxation (section 4.2) of the section 4.1 development of the whole grid. Paper's rule: "
-              "variation threshold 1e-3, divergence test (2 x best, or 5 rises in a row). Long runs: no stopping "
-              "rule, no divergence test.\n\n");
-  std::printf("| lat | grid | start | rule | iters, paper's rule (paper: 6 mer., 16 eq.) | diverged | "
-              "Dsp start -> end (mm^2) | edge err start -> end | conformal start -> end | "
-              "edge err / conformal @200 | edge err / conformal @1000 | Dsp @1000 | min edge err (iter) |\n");
+  std::printf(
+      "Centroid relaxation (section 4.2) of the section 4.1 development of the whole grid. Paper's rule: "
+      "variation threshold 1e-3, divergence test (2 x best, or 5 rises in a row). Long runs: no stopping "
+      "rule, no divergence test.\n\n");
+  std::printf(
+      "| lat | grid | start | rule | iters, paper's rule (paper: 6 mer., 16 eq.) | diverged | "
+      "Dsp start -> end (mm^2) | edge err start -> end | conformal start -> end | "
+      "edge err / conformal @200 | edge err / conformal @1000 | Dsp @1000 | min edge err (iter) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> energy_rows, same_rows;
   for (double lat : lats)
@@ -112,9 +117,9 @@ int main(int argc, char** argv) {
           std::string d = r.diverged ? "yes (it. " + std::to_string(r.piece.iterations) + "), best it. " +
                                            std::to_string(r.best_iteration) + " kept"
                                      : "no";
-          std::printf("| %g | %dx%d | %s | %s | %d%s | %s | %.3g -> %.3g | %.4f -> %.4f | %.4f -> %.4f | ", lat, n,
-                      n, sname, rule_name(rule), r.best_iteration, r.piece.converged ? "" : " (not conv.)",
-                      d.c_str(), f0.dsp, f1.dsp, f0.edge, f1.edge, f0.conformal, f1.conformal);
+          std::printf("| %g | %dx%d | %s | %s | %d%s | %s | %.3g -> %.3g | %.4f -> %.4f | %.4f -> %.4f | ", lat, n, n,
+                      sname, rule_name(rule), r.best_iteration, r.piece.converged ? "" : " (not conv.)", d.c_str(),
+                      f0.dsp, f1.dsp, f0.edge, f1.edge, f0.conformal, f1.conformal);
           for (const RelaxResult* rr : {&r200, &r1000}) {
             if (rr->piece.P.allFinite()) {
               const Figures f = figures(gg, rr->piece);
@@ -144,8 +149,8 @@ int main(int argc, char** argv) {
                       "| %g | %dx%d | %s | %.4f / %.4f / %.4f | %.4f / %.4f / %.4f | %d%s, %.0f ms | "
                       "%.4f / %.4f / %.4f | %.4g -> %.4g |",
                       lat, n, n, sname, fg.edge, fg.conformal, fg.area, f0.edge, f0.conformal, f0.area,
-                      er.piece.iterations, er.piece.converged ? "" : " (not conv.)", ms, fe.edge, fe.conformal,
-                      fe.area, er.energy.front(), er.energy.back());
+                      er.piece.iterations, er.piece.converged ? "" : " (not conv.)", ms, fe.edge, fe.conformal, fe.area,
+                      er.energy.front(), er.energy.back());
         energy_rows.push_back(buf);
       }
       // Meridian and equator starts compared on g's own indices.
@@ -159,25 +164,31 @@ int main(int argc, char** argv) {
                     rms(cases[0].relaxed[2], cases[1].relaxed[2]), rms(cases[0].energy, cases[1].energy));
       same_rows.push_back(buf);
     }
-  std::printf("\nEnergy relaxation (relax_energy.h, tolerance 1e-9) of the section 4.1 development, against the "
-              "developments of the same piece; edge err / conformal / area (means of summarize_distortion):\n\n");
-  std::printf("| lat | grid | start | geodesic (sec. 3) | sec. 4.1 development | energy iters, time | "
-              "energy relaxed | E start -> end |\n");
+  std::printf(
+      "\nEnergy relaxation (relax_energy.h, tolerance 1e-9) of the section 4.1 development, against the "
+      "developments of the same piece; edge err / conformal / area (means of summarize_distortion):\n\n");
+  std::printf(
+      "| lat | grid | start | geodesic (sec. 3) | sec. 4.1 development | energy iters, time | "
+      "energy relaxed | E start -> end |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const auto& row : energy_rows) std::printf("%s\n", row.c_str());
-  std::printf("\nMeridian start against equator start: RMS distance (mm) of the flat points after the best rigid "
-              "motion, on the grid's own indices (hemisphere radius 50 mm):\n\n");
-  std::printf("| lat | grid | geodesic | sec. 4.1 development | Jacobi (paper's rule) | damped | Gauss-Seidel | "
-              "energy |\n");
+  std::printf(
+      "\nMeridian start against equator start: RMS distance (mm) of the flat points after the best rigid "
+      "motion, on the grid's own indices (hemisphere radius 50 mm):\n\n");
+  std::printf(
+      "| lat | grid | geodesic | sec. 4.1 development | Jacobi (paper's rule) | damped | Gauss-Seidel | "
+      "energy |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const auto& row : same_rows) std::printf("%s\n", row.c_str());
 
   // A developable surface: the section 4.1 development against the exact (chord) development.
-  std::printf("\nCone (height 100 mm, half-angle 30 deg, sweep 120 deg, whole grid around the middle generatrix): "
-              "the section 4.1 development against the geodesic one (exact for a developable surface up to the "
-              "chord approximation), before and after the energy relaxation:\n\n");
-  std::printf("| grid | Dsp of the development (mm^2) | max edge err | RMS gap to geodesic (mm) | "
-              "after energy: max edge err | after energy: RMS gap (mm) |\n");
+  std::printf(
+      "\nCone (height 100 mm, half-angle 30 deg, sweep 120 deg, whole grid around the middle generatrix): "
+      "the section 4.1 development against the geodesic one (exact for a developable surface up to the "
+      "chord approximation), before and after the energy relaxation:\n\n");
+  std::printf(
+      "| grid | Dsp of the development (mm^2) | max edge err | RMS gap to geodesic (mm) | "
+      "after energy: max edge err | after energy: RMS gap (mm) |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (int n : {17, 33, 65, 129}) {
     const SampledGrid g = sample_grid(*make_builtin_surface("cone", {{"sweep", 120}}), n, n);

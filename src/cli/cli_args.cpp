@@ -1,11 +1,11 @@
 #include "cli/cli_args.h"
 
-#include "core/error.h"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+
+#include "core/error.h"
 
 namespace unfurl::cli {
 
@@ -94,7 +94,6 @@ std::pair<int, int> parse_grid(const std::string& text, const std::string& flag)
   return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
-
 bool parse_curve(const std::string& text, InitialCurve& out) {
   if (text == "auto") return false;
   try {
@@ -109,8 +108,7 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
   std::map<std::string, double> out;
   for (const std::string& item : items) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw UsageError("--param: '" + item + "' is not of the form name=value");
+    if (eq == std::string::npos || eq == 0) throw UsageError("--param: '" + item + "' is not of the form name=value");
     const std::string key = item.substr(0, eq);
     if (out.count(key)) throw UsageError("--param: " + key + " given twice");
     out[key] = parse_number(item.substr(eq + 1), "--param " + key);

@@ -7,9 +7,9 @@
 #include "cli/commands.h"
 #include "cli/render_views.h"
 #include "cli/report_json.h"
+#include "core/analysis/distortion.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
-#include "core/analysis/distortion.h"
 #include "core/flatten/methods.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
@@ -37,8 +37,8 @@ int cmd_demo(const Args& args) {
   std::printf("Unfurl demo: the first seed's surfaces, flattened by every method the core has.\n");
   std::printf("Distortion per triangle from the affine map f (Azariadis eqs. 25-37): conformal = d_p/d_q,\n");
   std::printf("area = max(d_p d_q, 1/(d_p d_q)); h = homogeneity (eq. 36), r = aspect ratio (eq. 37).\n\n");
-  std::printf("%-11s %-8s %-9s %6s %6s %9s %9s %9s %9s %7s %7s %9s\n", "surface", "grid", "method", "pieces",
-              "tris", "conf.mean", "conf.max", "area.max", "edge.err", "h", "r", "time ms");
+  std::printf("%-11s %-8s %-9s %6s %6s %9s %9s %9s %9s %7s %7s %9s\n", "surface", "grid", "method", "pieces", "tris",
+              "conf.mean", "conf.max", "area.max", "edge.err", "h", "r", "time ms");
   for (const char* name : {"cone", "hemisphere", "shoe-last"}) {
     const auto [nu, nv] = builtin_default_grid(name);
     const SampledGrid g = sample_grid(*make_builtin_surface(name), nu, nv);

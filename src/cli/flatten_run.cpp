@@ -25,8 +25,8 @@ const char* const kFlattenOptionsHelp =
     "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n";
 
 std::vector<std::string> flatten_valued_flags() {
-  return {"--method", "--grid", "--threshold", "--threshold-left", "--threshold-right",
-          "--auto-rule", "--cut", "--relaxation", "--update"};
+  return {"--method",    "--grid", "--threshold",  "--threshold-left", "--threshold-right",
+          "--auto-rule", "--cut",  "--relaxation", "--update"};
 }
 std::vector<std::string> flatten_repeated_flags() { return {"--param", "--curve"}; }
 
@@ -35,7 +35,8 @@ FlattenOptions flatten_options(const ParsedArgs& a) {
   FlattenOptions o;
   PiecesOptions& p = o.pieces;
   const double both = a.value("--threshold") ? parse_number(*a.value("--threshold"), "--threshold") : 0.05;
-  p.grow.threshold_left = a.value("--threshold-left") ? parse_number(*a.value("--threshold-left"), "--threshold-left") : both;
+  p.grow.threshold_left =
+      a.value("--threshold-left") ? parse_number(*a.value("--threshold-left"), "--threshold-left") : both;
   p.grow.threshold_right =
       a.value("--threshold-right") ? parse_number(*a.value("--threshold-right"), "--threshold-right") : both;
   if (p.grow.threshold_left < 0 || p.grow.threshold_right < 0) throw UsageError("--threshold: must not be negative");

@@ -66,8 +66,9 @@ void upload_charts(AppState& state, const Flattening& flat, bool reuse) {
     const Chart& c = flat.charts[k];
     if (c.mesh.num_faces() == 0) continue;
     if (c.placement.rotation != 0 || !c.placement.translation.allFinite())
-      throw InvalidInput(error_message("viewer", "chart " + std::to_string(k) +
-                                                     " has a rotated or non-finite placement (the renderer moves charts by translation only)"));
+      throw InvalidInput(error_message(
+          "viewer", "chart " + std::to_string(k) +
+                        " has a rotated or non-finite placement (the renderer moves charts by translation only)"));
     if (plan[k].kind == ChartUpload::Kind::upload) {
       fresh[k] = std::make_unique<FlatChartGpu>(c, chart_fields(c, static_cast<int>(k), normals));
     } else if (plan[k].kind == ChartUpload::Kind::rewrite_uv && !c.mesh.UV.allFinite()) {
@@ -250,7 +251,8 @@ void prepare_scene(AppState& state) {
     Eigen::VectorXd v;
     if (h.per_vertex) {
       v.resize(static_cast<Eigen::Index>(c.source_vertex.size()));
-      for (size_t i = 0; i < c.source_vertex.size(); ++i) v[static_cast<Eigen::Index>(i)] = h.values[c.source_vertex[i]];
+      for (size_t i = 0; i < c.source_vertex.size(); ++i)
+        v[static_cast<Eigen::Index>(i)] = h.values[c.source_vertex[i]];
     } else {
       v = h.values.segment(first_face[static_cast<size_t>(p->chart)], c.mesh.num_faces());
     }

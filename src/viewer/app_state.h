@@ -76,7 +76,7 @@ struct AppState {
   std::optional<render::LineBuffers> seams_gpu;
   std::optional<render::LineBuffers> highlight_gpu;
   std::shared_ptr<const LoadedSource> uploaded_source;  ///< what catmull_gpu shows
-  std::string last_upload;  ///< how the last result reached the GPU (describe_uploads)
+  std::string last_upload;                              ///< how the last result reached the GPU (describe_uploads)
   std::string last_heat_upload;  ///< which pieces the last heat field refresh rewrote ("2 of 5 pieces")
   bool frame_on_next_result = true;
 
@@ -100,7 +100,7 @@ struct AppState {
   FrameStats stats;
   std::string gl_renderer;
   int msaa_samples = 0;  ///< samples per pixel the renderer uses (<= 1: none)
-  std::string error;  ///< last error, shown in the sidebar status line
+  std::string error;     ///< last error, shown in the sidebar status line
 };
 
 /// Sends what `state` asks for to the worker (cancelling a running computation).

@@ -3,11 +3,10 @@
 /// (render::PlacedMesh); this decides, CPU side and without GL, what each chart of a new flattening
 /// needs, from the identities (charts/chart.h) of the charts the GPU holds: no splitting of a merged
 /// mesh, no comparison of coordinates.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/flatten/charts/chart.h"
 

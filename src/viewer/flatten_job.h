@@ -10,8 +10,8 @@
 
 #include "core/analysis/distortion.h"
 #include "core/flatten/flattening.h"
-#include "core/flatten/progress.h"
 #include "core/flatten/grid/relax.h"
+#include "core/flatten/progress.h"
 #include "core/surface/parametric_surface.h"
 #include "core/surface/sampled_grid.h"
 #include "piece_list.h"
@@ -51,11 +51,11 @@ struct FlattenInput {
 
 struct FlattenOutput {
   std::shared_ptr<const LoadedSource> source;
-  Flattening flat;                ///< its charts carry every piece's figures; no chart when none is picked and auto cover is off
-  double ms = 0;                  ///< whole flattening
-  std::string warning;            ///< e.g. a mesh without UVs shown with a projection
-  PieceList list;                 ///< the piece list this was computed from
-  std::string method;             ///< and the method
+  Flattening flat;      ///< its charts carry every piece's figures; no chart when none is picked and auto cover is off
+  double ms = 0;        ///< whole flattening
+  std::string warning;  ///< e.g. a mesh without UVs shown with a projection
+  PieceList list;       ///< the piece list this was computed from
+  std::string method;   ///< and the method
 };
 
 /// Loads `in`'s source (or keeps in.reuse when it is the same surface spec or path). Throws what

@@ -43,9 +43,10 @@ Flattening one_piece(const SampledGrid& g, const std::string& method, RelaxOptio
   return flatten_grid(g, method, o);
 }
 
-Image render_split(test::GlTestContext& gl, const TriMesh& catmull, const Flattening& flat, double yaw,
-                   double pitch, int w, int h) {
-  const MeshBuffers cat(catmull), fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece, .vertex_normal = {}});
+Image render_split(test::GlTestContext& gl, const TriMesh& catmull, const Flattening& flat, double yaw, double pitch,
+                   int w, int h) {
+  const MeshBuffers cat(catmull),
+      fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::split;
   s.catmull = &cat;
@@ -70,8 +71,7 @@ TEST(FlatteningViews, HemisphereRelaxedVersusCatmull) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 33, 33);
   const Flattening f = one_piece(g, "relax", RelaxOptions::Relaxation::Energy);
-  expect_golden(render_split(gl, flatten_catmull(g).mesh, f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed",
-                kShaded);
+  expect_golden(render_split(gl, flatten_catmull(g).mesh, f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed", kShaded);
 }
 
 TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {

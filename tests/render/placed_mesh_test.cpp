@@ -11,8 +11,8 @@
 
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
-#include "core/flatten/methods.h"
 #include "core/flatten/charts/piece_meshes.h"
+#include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 #include "gl_fixture.h"
 #include "golden.h"
@@ -44,7 +44,8 @@ std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, 
     MeshFields f;
     f.piece = Eigen::VectorXi::Zero(p.mesh.num_faces());  // the scene's PlacedMesh::piece sets the id
     f.vertex_normal.resize(static_cast<Eigen::Index>(p.vertices.size()), 3);
-    for (size_t i = 0; i < p.vertices.size(); ++i) f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
+    for (size_t i = 0; i < p.vertices.size(); ++i)
+      f.vertex_normal.row(static_cast<Eigen::Index>(i)) = normals.row(p.vertices[i]);
     f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
     for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = face_field[p.faces[i]];
     if (!shift.empty()) p.mesh.UV.rowwise() -= shift[static_cast<size_t>(p.piece)].transpose();
@@ -90,7 +91,8 @@ TEST(PlacedMesh, PiecesDrawnOneByOneLookLikeTheWholeMeshInEveryView) {
     const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, {PlacedMesh{&whole}}, w, h));
     const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(parts), w, h));
     // Same vertex data, same draw order, same normals: the same pixels.
-    const test::GoldenResult r = test::compare_images(b, a, {0, 0.0}, test::test_output_dir(std::string("placed_") + view_mode_name(mode)));
+    const test::GoldenResult r =
+        test::compare_images(b, a, {0, 0.0}, test::test_output_dir(std::string("placed_") + view_mode_name(mode)));
     EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
   }
 }
@@ -109,8 +111,8 @@ TEST(PlacedMesh, APieceMovedByItsOffsetIsDrawnWhereItsMovedUvsWouldBe) {
     const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(baked), w, h));
     const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, placed(moved, shift), w, h));
     // float(u - t) + float(t) differs from float(u) by rounding only: a few pixels on square edges.
-    const test::GoldenResult r =
-        test::compare_images(b, a, {8, 0.002}, test::test_output_dir(std::string("placed_moved_") + view_mode_name(mode)));
+    const test::GoldenResult r = test::compare_images(
+        b, a, {8, 0.002}, test::test_output_dir(std::string("placed_moved_") + view_mode_name(mode)));
     EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
   }
   // Without the offsets the pieces are somewhere else: the check above can fail.

@@ -133,7 +133,8 @@ TEST(AppState, ADroppedMeshFileReplacesTheSurfaceAndItsPicks) {
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_TRUE(f);
-    std::fputs("v 0 0 0\nv 10 0 0\nv 10 10 0\nv 0 10 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n", f);
+    std::fputs("v 0 0 0\nv 10 0 0\nv 10 10 0\nv 0 10 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n",
+               f);
     std::fclose(f);
   }
   open_mesh_file(state, path);
@@ -177,7 +178,8 @@ TEST(AppState, SelectedPieceIsHighlightedAlongItsInitialCurve) {
   state.selected_piece = 0;
   prepare_scene(state);
   ASSERT_NE(state.scene.highlight, nullptr);
-  const auto expected = curve_segments(*state.result->source->grid, parse_initial_curve(state.result->flat.charts[0].figures.initial_curve));
+  const auto expected = curve_segments(*state.result->source->grid,
+                                       parse_initial_curve(state.result->flat.charts[0].figures.initial_curve));
   EXPECT_EQ(state.scene.highlight->num_segments(), static_cast<int>(expected.size()));
   ASSERT_EQ(state.scene.flat.size(), 1u);
   EXPECT_EQ(state.scene.flat[0].mesh, &state.flat_gpu[0]->buffers);

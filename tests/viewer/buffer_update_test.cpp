@@ -58,8 +58,7 @@ TEST(PlanChartUploads, AThresholdChangeOfOnePieceUploadsOnlyThatPiece) {
   EXPECT_EQ(b[0].mesh.UV, a[0].mesh.UV);  // in its own frame it did not change: only its placement did
   EXPECT_EQ(p[1].kind, Kind::upload);
   const std::string line = describe_uploads(p, held_of(a), b);
-  EXPECT_EQ(line.rfind("uploaded 1 of 2 pieces (" + std::to_string(b[1].mesh.num_faces()) + " faces)", 0), 0u)
-      << line;
+  EXPECT_EQ(line.rfind("uploaded 1 of 2 pieces (" + std::to_string(b[1].mesh.num_faces()) + " faces)", 0), 0u) << line;
 }
 
 TEST(PlanChartUploads, DeletingAPieceKeepsTheBuffersOfTheOthers) {

@@ -22,13 +22,13 @@ struct Flattening {
   std::vector<std::string> notes;  ///< the method's remarks (each chart has its own: all_notes joins them)
 
   // Derived from `charts` by assemble_flattening; nothing else writes them.
-  TriMesh mesh;             ///< V (3D, mm: the source's vertices), F, UV (placed), FUV; seams are split UVs
-  Eigen::VectorXi piece;    ///< #F chart index of each triangle, 0..num_pieces-1
+  TriMesh mesh;           ///< V (3D, mm: the source's vertices), F, UV (placed), FUV; seams are split UVs
+  Eigen::VectorXi piece;  ///< #F chart index of each triangle, 0..num_pieces-1
   /// #F, grid piece methods only (else empty): each chart's curve_error, in chart order.
   Eigen::VectorXd curve_error;
-  int num_pieces = 0;       ///< charts.size()
-  int iterations = 0;       ///< the most iterations of any chart
-  bool converged = true;    ///< every chart met its stopping rule
+  int num_pieces = 0;     ///< charts.size()
+  int iterations = 0;     ///< the most iterations of any chart
+  bool converged = true;  ///< every chart met its stopping rule
 };
 
 }  // namespace unfurl

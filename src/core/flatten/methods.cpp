@@ -3,11 +3,11 @@
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
-#include "core/flatten/mesh/arap.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/geodesic.h"
-#include "core/flatten/mesh/lscm.h"
 #include "core/flatten/grid/revolution.h"
+#include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/lscm.h"
 
 namespace unfurl {
 
@@ -17,12 +17,10 @@ const std::vector<MethodInfo>& flatten_methods() {
       {"revolution", "Bennis 2.2: initial curve and its transversals onto orthogonal straight lines", true, false,
        true},
       {"geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", true, false, true},
-      {"relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", true, false,
-       true},
-      {"lscm", "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part",
-       true, true, false},
-      {"arap", "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm", true, true,
-       false},
+      {"relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", true, false, true},
+      {"lscm", "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part", true,
+       true, false},
+      {"arap", "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm", true, true, false},
   };
   return kMethods;
 }
@@ -79,7 +77,8 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
   if (method == "lscm") return flatten_lscm(g);
   if (method == "arap") return flatten_arap(g);
   if (!info.grids) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
-  return grid_flattening(g, flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)),
+  return grid_flattening(g,
+                         flatten_pieces(g, develop_function(method, opts.relax), opts.pieces, probe_function(method)),
                          method, options_identity(opts));
 }
 

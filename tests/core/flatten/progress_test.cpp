@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "core/flatten/methods.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
+#include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

@@ -77,7 +77,8 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
       out.piece[f0 + f] = static_cast<int>(k);
     }
     if (per_vertex) {
-      for (Eigen::Index v = 0; v < placed.rows(); ++v) out.mesh.UV.row(c.source_vertex[static_cast<size_t>(v)]) = placed.row(v);
+      for (Eigen::Index v = 0; v < placed.rows(); ++v)
+        out.mesh.UV.row(c.source_vertex[static_cast<size_t>(v)]) = placed.row(v);
     } else {
       out.mesh.UV.middleRows(uv0, placed.rows()) = placed;
     }

@@ -18,8 +18,9 @@ Eigen::Vector2d ChartPlacement::apply(const Eigen::Vector2d& p) const {
 
 Eigen::AlignedBox2d own_bounds(const Chart& c) {
   Eigen::AlignedBox2d b;
-  if (c.mesh.UV.rows() > 0) b.extend(Eigen::AlignedBox2d(c.mesh.UV.colwise().minCoeff().transpose(),
-                                                        c.mesh.UV.colwise().maxCoeff().transpose()));
+  if (c.mesh.UV.rows() > 0)
+    b.extend(
+        Eigen::AlignedBox2d(c.mesh.UV.colwise().minCoeff().transpose(), c.mesh.UV.colwise().maxCoeff().transpose()));
   return b;
 }
 

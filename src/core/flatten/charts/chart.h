@@ -58,7 +58,8 @@ struct Chart {
   /// V (#local vertices x 3, mm, positions on the source), F (local), UV (own frame), FUV (local).
   TriMesh mesh;
   std::vector<int> source_vertex;  ///< local vertex -> vertex row of the source (its welded vertex)
-  Eigen::VectorXd curve_error;     ///< #F: Bennis' per-curve error of each triangle's strip (grid piece methods; else empty)
+  Eigen::VectorXd
+      curve_error;  ///< #F: Bennis' per-curve error of each triangle's strip (grid piece methods; else empty)
   ChartPlacement placement;
   ChartFigures figures;
 };

@@ -14,8 +14,8 @@ std::vector<PieceMesh> split_pieces(const Flattening& flat) {
   const bool uv = m.has_uv();
   const int nuv = static_cast<int>(m.UV.rows());
   if (flat.piece.size() != nf) {
-    throw InvalidInput(error_message("split_pieces", "piece has " + std::to_string(flat.piece.size()) +
-                                                         " ids for " + std::to_string(nf) + " faces"));
+    throw InvalidInput(error_message("split_pieces", "piece has " + std::to_string(flat.piece.size()) + " ids for " +
+                                                         std::to_string(nf) + " faces"));
   }
   std::vector<PieceMesh> out(static_cast<size_t>(std::max(np, 0)));
   for (int k = 0; k < np; ++k) out[static_cast<size_t>(k)].piece = k;

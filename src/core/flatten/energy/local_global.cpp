@@ -88,7 +88,8 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
     // Global step: the gradient of E in the free points set to zero, fixed points on the right.
     rhs.setZero();
     for (int g = 0; g < terms_.num_groups(); ++g)
-      for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1]; ++t) {
+      for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1];
+           ++t) {
         const size_t k = static_cast<size_t>(t);
         const int a = terms_.a[k], b = terms_.b[k];
         const double w = terms_.w[k];

@@ -29,10 +29,10 @@ namespace unfurl {
 
 /// The terms of E, grouped: terms group_start[g] .. group_start[g+1]-1 share the rotation R_g.
 struct LocalGlobalTerms {
-  std::vector<int> group_start;     ///< #groups + 1, ascending, group_start[0] = 0
-  std::vector<int> a, b;            ///< points of each term (rows of U)
-  std::vector<double> w;            ///< weight of each term, >= 0
-  std::vector<Eigen::Vector2d> e;   ///< target edge of each term in its group's frame
+  std::vector<int> group_start;    ///< #groups + 1, ascending, group_start[0] = 0
+  std::vector<int> a, b;           ///< points of each term (rows of U)
+  std::vector<double> w;           ///< weight of each term, >= 0
+  std::vector<Eigen::Vector2d> e;  ///< target edge of each term in its group's frame
   int num_groups() const { return static_cast<int>(group_start.size()) - 1; }
   int num_terms() const { return static_cast<int>(a.size()); }
 };
@@ -59,7 +59,8 @@ struct LocalGlobalResult {
 
 /// E(U) of `terms` with the best rotations (the local step), without a factorisation; fills `R`
 /// (#groups) when given. A group whose cross-covariance vanishes gets the identity.
-double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R = nullptr);
+double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U,
+                           std::vector<Eigen::Matrix2d>* R = nullptr);
 
 class LocalGlobalSolver {
  public:
@@ -75,8 +76,8 @@ class LocalGlobalSolver {
 
   /// Alternates global and local steps from U0 (fixed points keep their U0 rows) until opts' rule
   /// stops it: E_0 <= energy_floor, max_iterations 0 or no free point return the start as Converged.
-  /// Needs factored() (else Stop::SolveFailed at once). Stop::NonFinite when an iterate's E is not finite (U is then the
-  /// last finite iterate); Stop::SolveFailed when the solve fails or gives non-finite points.
+  /// Needs factored() (else Stop::SolveFailed at once). Stop::NonFinite when an iterate's E is not finite (U is then
+  /// the last finite iterate); Stop::SolveFailed when the solve fails or gives non-finite points.
   LocalGlobalResult solve(const MatrixX2d& U0, const LocalGlobalOptions& opts = {}) const;
 
  private:

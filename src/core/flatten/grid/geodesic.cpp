@@ -15,8 +15,7 @@ void develop_curve_geodesic(const SampledGrid& g, int i, int j0, int j1, MatrixX
   }
 }
 
-GridPiece develop_geodesic(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask,
-                           const GrowOptions& opts) {
+GridPiece develop_geodesic(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask, const GrowOptions& opts) {
   GrowthSteps steps;
   steps.initial = [&](int i, int j0, int j1, MatrixX2d& P) { develop_curve_geodesic(g, i, j0, j1, P); };
   steps.next = [&](int i, int dir, int i0, int j0, int j1, MatrixX2d& P) {

@@ -47,11 +47,11 @@ struct GrowOptions {
 
 /// A flattened piece: P has one row per grid point of `rect`, local row (i - i0) * nj + (j - j0).
 struct GridPiece {
-  InitialCurve curve;            ///< the initial curve, in the grid the piece was computed on
+  InitialCurve curve;  ///< the initial curve, in the grid the piece was computed on
   IndexRect rect;
-  MatrixX2d P;                   ///< flat points, mm
+  MatrixX2d P;                       ///< flat points, mm
   std::vector<double> curve_metric;  ///< metric of each curve C_i. of rect, i0..i1 (0 for the initial one)
-  int iterations = 0;            ///< relaxation iterations (relax only)
+  int iterations = 0;                ///< relaxation iterations (relax only)
   /// relax only: mean dispersion Dsp (section 4.2 of 000_90d0bafb10e25640.txt, mm^2) of each
   /// iterate 0..iterations (entry 0 is the development before relaxation); empty for other methods.
   std::vector<double> dispersion;

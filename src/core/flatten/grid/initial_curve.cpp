@@ -39,8 +39,7 @@ InitialCurve parse_initial_curve(const std::string& text) {
   if (colon != std::string::npos) {
     const std::string range = rest.substr(colon + 1);
     const auto dash = range.find('-');
-    if (dash == std::string::npos)
-      throw InvalidInput(error_message(text, "the range must be FROM-TO, e.g. v=5:10-40"));
+    if (dash == std::string::npos) throw InvalidInput(error_message(text, "the range must be FROM-TO, e.g. v=5:10-40"));
     out.from = parse_index(range.substr(0, dash), text);
     const std::string to = range.substr(dash + 1);
     out.to = to == "end" ? -1 : parse_index(to, text);

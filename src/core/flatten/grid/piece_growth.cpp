@@ -15,9 +15,11 @@ InitialCurve resolve_curve(const SampledGrid& g, const InitialCurve& c) {
   std::ostringstream os;
   os << (u ? "u=" : "v=") << c.index << ":" << c.from << "-" << r.to;
   if (c.index < 0 || c.index >= n_index)
-    throw InvalidInput(error_message("curve " + os.str(), "index outside the grid (0.." + std::to_string(n_index - 1) + ")"));
+    throw InvalidInput(
+        error_message("curve " + os.str(), "index outside the grid (0.." + std::to_string(n_index - 1) + ")"));
   if (r.from < 0 || r.to >= n_along || r.from >= r.to)
-    throw InvalidInput(error_message("curve " + os.str(), "range must satisfy 0 <= from < to <= " + std::to_string(n_along - 1)));
+    throw InvalidInput(
+        error_message("curve " + os.str(), "range must satisfy 0 <= from < to <= " + std::to_string(n_along - 1)));
   return r;
 }
 
@@ -76,8 +78,10 @@ GridPiece grow_piece(const SampledGrid& g, const InitialCurve& curve, const Quad
   for (int i = lo; i <= hi; ++i)
     for (int j = j0; j <= j1; ++j) piece.P.row(piece.local(i, j)) = P.row(g.index(i, j));
   piece.curve_metric.assign(static_cast<size_t>(piece.rect.ni()), 0.0);
-  for (size_t k = 0; k < left.size(); ++k) piece.curve_metric[static_cast<size_t>(i0 - 1 - static_cast<int>(k) - lo)] = left[k];
-  for (size_t k = 0; k < right.size(); ++k) piece.curve_metric[static_cast<size_t>(i0 + 1 + static_cast<int>(k) - lo)] = right[k];
+  for (size_t k = 0; k < left.size(); ++k)
+    piece.curve_metric[static_cast<size_t>(i0 - 1 - static_cast<int>(k) - lo)] = left[k];
+  for (size_t k = 0; k < right.size(); ++k)
+    piece.curve_metric[static_cast<size_t>(i0 + 1 + static_cast<int>(k) - lo)] = right[k];
   return piece;
 }
 

@@ -7,10 +7,10 @@
 #include <numeric>
 
 #include "core/error.h"
-#include "core/flatten/grid/piece_growth.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
+#include "core/flatten/grid/piece_growth.h"
 #include "core/geometry/polyline_curvature.h"
 
 namespace unfurl {
@@ -152,14 +152,16 @@ std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& dev
     const InitialCurve r = resolve_curve(g, opts.curves[k]);
     if (!add(r, opts.curve_grow.empty() ? opts.grow : opts.curve_grow[k], false)) {
       const std::string name = std::string(r.family == Family::U ? "u=" : "v=") + std::to_string(r.index);
-      throw InvalidInput(error_message("curve " + name, "has no free quad next to it (already flattened or outside the part)"));
+      throw InvalidInput(
+          error_message("curve " + name, "has no free quad next to it (already flattened or outside the part)"));
     }
   }
   if (opts.auto_cover) {
     while (mask.free_count() > 0) {
       check_cancel(opts.progress, "pieces");
       const auto c = choose_initial_curve(g, mask, probe ? probe : develop, opts);
-      if (!c || !add(*c, opts.grow, true)) throw SolverError(error_message("pieces", "automatic cover made no progress"));
+      if (!c || !add(*c, opts.grow, true))
+        throw SolverError(error_message("pieces", "automatic cover made no progress"));
     }
   }
   if (opts.progress) opts.progress->fraction = 1.0;

@@ -23,17 +23,18 @@
 namespace unfurl {
 
 /// A grid method: develops one piece around a u-family curve within the free quads.
-using DevelopFn = std::function<GridPiece(const SampledGrid&, const InitialCurve&, const QuadMask&, const GrowOptions&)>;
+using DevelopFn =
+    std::function<GridPiece(const SampledGrid&, const InitialCurve&, const QuadMask&, const GrowOptions&)>;
 
 enum class AutoRule { LeastGeodesicCurvature, LargestPiece };
 
 struct PiecesOptions {
-  std::vector<InitialCurve> curves;  ///< explicit initial curves, flattened in order
-  bool auto_cover = true;            ///< afterwards, cover every free quad with automatic curves
+  std::vector<InitialCurve> curves;        ///< explicit initial curves, flattened in order
+  bool auto_cover = true;                  ///< afterwards, cover every free quad with automatic curves
   AutoRule rule = AutoRule::LargestPiece;  ///< fewest pieces in practice (bench/README.md)
   GrowOptions grow;
-  std::optional<IndexRect> part;     ///< only flatten quads inside this index rectangle
-  int max_candidates = 24;           ///< LargestPiece: candidates tried per family and piece
+  std::optional<IndexRect> part;  ///< only flatten quads inside this index rectangle
+  int max_candidates = 24;        ///< LargestPiece: candidates tried per family and piece
   /// Growth limits of each explicit curve, same length as `curves` (empty: `grow` for every one);
   /// automatic curves use `grow`.
   std::vector<GrowOptions> curve_grow;

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/flatten/energy/relax_energy.h"
 #include "core/flatten/grid/angle_preserver.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/piece_growth.h"
-#include "core/flatten/energy/relax_energy.h"
 
 namespace unfurl {
 
@@ -50,9 +50,7 @@ void for_each_candidate(int i, int j, const Avail& avail, const F& f) {
   for (int s = 0; s < 4; ++s) {
     const int ki = i + di[s], kj = j + dj[s];
     if (!avail(ki, kj)) continue;
-    const int refs[3][2] = {{ki + di[s], kj + dj[s]},
-                            {ki + dj[s], kj + di[s]},
-                            {ki - dj[s], kj - di[s]}};
+    const int refs[3][2] = {{ki + di[s], kj + dj[s]}, {ki + dj[s], kj + di[s]}, {ki - dj[s], kj - di[s]}};
     for (const auto& r : refs)
       if (avail(r[0], r[1])) f(ki, kj, r[0], r[1]);
   }
@@ -481,7 +479,8 @@ RelaxResult relax_piece(const SampledGrid& g, const GridPiece& piece, const Rela
     }
     if (m == opts.max_iterations) {
       res.best_iteration = m;
-      if (m > 0) res.piece.notes.push_back("max iterations reached (" + std::to_string(m) + ") before the stopping rule");
+      if (m > 0)
+        res.piece.notes.push_back("max iterations reached (" + std::to_string(m) + ") before the stopping rule");
       return finish(P, m, m == 0);
     }
     // Iteration n = m + 1 just produced P^n from clusters of dispersion Dsp_n = D(P^m).

@@ -39,12 +39,12 @@ struct RelaxOptions {
 
   Relaxation relaxation = Relaxation::Centroid;
   Update update = Update::Jacobi;
-  double omega = 0.5;                 ///< Damped only, in (0, 1]
+  double omega = 0.5;  ///< Damped only, in (0, 1]
   /// Centroid stopping rule of section 4.2: stop after iteration n >= 2 when
   /// |Dsp_n - Dsp_(n-1)| / Dsp_n < variation_threshold, Dsp_n the mean dispersion of the clusters
   /// that gave iterate n (so Dsp_n = RelaxResult::dispersion[n-1]). 0 never stops early.
   double variation_threshold = 1e-3;
-  int max_iterations = 100;           ///< 0: return the piece unrelaxed (histories still filled)
+  int max_iterations = 100;  ///< 0: return the piece unrelaxed (histories still filled)
   /// Centroid divergence rule: iteration n diverges when the dispersion of iterate n is not finite or
   /// exceeds divergence_factor times the lowest dispersion seen so far, or when the dispersion has
   /// risen divergence_patience iterations in a row (0 disables the latter). The best iterate (lowest
@@ -68,7 +68,7 @@ struct RelaxResult {
   std::vector<double> edge_error;  ///< mean relative edge-length error of each iterate (piece_edge_error)
   std::vector<double> energy;      ///< Energy only: E of relax_energy.h of each iterate (dimensionless)
   bool diverged = false;
-  int best_iteration = 0;          ///< iterate returned (== piece.iterations unless diverged)
+  int best_iteration = 0;  ///< iterate returned (== piece.iterations unless diverged)
 };
 
 /// The section 4.1 development only, no relaxation: the initial curve C_i0. over j in [from, to] with
@@ -88,8 +88,7 @@ struct RelaxResult {
 /// grow_piece, when neither first strip passes, the one with the smaller metric is kept with a note.
 /// curve_metric holds C(C_i.) per curve. Throws InvalidInput for a v-family curve, a curve outside the
 /// grid, an empty range, or negative/NaN thresholds.
-GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask,
-                           const GrowOptions& grow);
+GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask, const GrowOptions& grow);
 
 /// Relaxes the flat points of a piece of g (section 4.2, or the energy of relax_energy.h when
 /// opts.relaxation is Energy). Centroid: iteration n replaces every P_ij by the centroid of its (up to
@@ -103,8 +102,8 @@ GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& c, const Qu
 RelaxResult relax_piece(const SampledGrid& g, const GridPiece& piece, const RelaxOptions& opts = {});
 
 /// Section 4 in full: develop_centroid followed by relax_piece (RelaxResult::piece).
-GridPiece develop_relax(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask,
-                        const GrowOptions& grow, const RelaxOptions& opts = {});
+GridPiece develop_relax(const SampledGrid& g, const InitialCurve& c, const QuadMask& mask, const GrowOptions& grow,
+                        const RelaxOptions& opts = {});
 
 /// Mean dispersion of section 4.2: Dsp = (1/N) sum_ij Dsp(P_ij), Dsp(P_ij) = (1/m) sum_k |c_k - c|^2
 /// over the m candidates c_k of M_ij inside the piece and their centroid c; points without a

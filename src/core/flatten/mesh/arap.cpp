@@ -7,13 +7,13 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/flatten/energy/local_global.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/shelf_layout.h"
+#include "core/flatten/energy/local_global.h"
 #include "core/flatten/mesh/lscm.h"
-#include "core/flatten/mesh/vertex_uv_flattening.h"
 #include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/mesh/triangle_frame.h"
+#include "core/flatten/mesh/vertex_uv_flattening.h"
 
 namespace unfurl {
 

@@ -25,12 +25,12 @@ struct ArapOptions {
 };
 
 struct ArapResult {
-  MatrixX2d uv;                ///< #V x 2, where the iteration left each piece (flatten_arap lays them out; 0 for unused vertices)
-  Eigen::VectorXi piece;       ///< #F component of each triangle
+  MatrixX2d uv;  ///< #V x 2, where the iteration left each piece (flatten_arap lays them out; 0 for unused vertices)
+  Eigen::VectorXi piece;  ///< #F component of each triangle
   int num_pieces = 0;
   std::vector<double> energy;  ///< E / surface area (dimensionless) of the start and every iterate
   int iterations = 0;
-  bool converged = false;      ///< the tolerance was met (false: stopped at max_iterations)
+  bool converged = false;  ///< the tolerance was met (false: stopped at max_iterations)
 };
 
 /// Local/global ARAP of `mesh` from its LSCM map; one piece per connected component, laid out as

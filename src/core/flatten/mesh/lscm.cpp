@@ -12,8 +12,8 @@
 
 #include "core/error.h"
 #include "core/flatten/mesh/open_grid.h"
-#include "core/flatten/mesh/vertex_uv_flattening.h"
 #include "core/flatten/mesh/triangle_frame.h"
+#include "core/flatten/mesh/vertex_uv_flattening.h"
 #include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
@@ -31,8 +31,8 @@ std::array<Complex, 3> local_frame(const TriMesh& m, int f) {
 void check_mesh(const TriMesh& m) {
   const int nv = m.num_vertices(), nf = m.num_faces();
   if (nv == 0 || nf == 0) {
-    throw InvalidInput(error_message("lscm", "empty mesh (" + std::to_string(nv) + " vertices, " +
-                                                 std::to_string(nf) + " faces)"));
+    throw InvalidInput(
+        error_message("lscm", "empty mesh (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)"));
   }
   for (int v = 0; v < nv; ++v) {
     if (!m.V.row(v).allFinite())
@@ -103,8 +103,8 @@ LscmResult lscm_solve(const TriMesh& mesh) {
     int c = -1;
     for (int k = 0; k < 3 && c < 0; ++k) c = comp[static_cast<size_t>(mesh.F(f, k))];
     if (c < 0) {
-      throw InvalidInput(error_message("lscm", "face " + std::to_string(f) +
-                                                   " belongs to no triangle of positive area (a degenerate component)"));
+      throw InvalidInput(error_message(
+          "lscm", "face " + std::to_string(f) + " belongs to no triangle of positive area (a degenerate component)"));
     }
     piece[f] = c;
   }
@@ -260,10 +260,12 @@ Flattening flatten_lscm(const TriMesh& mesh) {
   std::vector<std::string> notes;
   notes.push_back("lscm (Levy et al. 2002): each piece scaled so that its flat area equals its surface area");
   for (int c = 0; c < r.num_pieces; ++c) {
-    notes.push_back("lscm piece " + std::to_string(c) + ": vertices " + std::to_string(r.pins[static_cast<size_t>(c)][0]) +
-                        " and " + std::to_string(r.pins[static_cast<size_t>(c)][1]) + " pinned");
+    notes.push_back("lscm piece " + std::to_string(c) + ": vertices " +
+                    std::to_string(r.pins[static_cast<size_t>(c)][0]) + " and " +
+                    std::to_string(r.pins[static_cast<size_t>(c)][1]) + " pinned");
   }
-  if (r.dropped > 0) notes.push_back("lscm: " + std::to_string(r.dropped) + " zero-area triangles left out of the energy");
+  if (r.dropped > 0)
+    notes.push_back("lscm: " + std::to_string(r.dropped) + " zero-area triangles left out of the energy");
   return vertex_uv_flattening("lscm", mesh, r.uv, r.piece, r.num_pieces, 0, 0, true, std::move(notes));
 }
 

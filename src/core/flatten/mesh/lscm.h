@@ -14,20 +14,20 @@
 /// through the pins, so each piece is then scaled to make its flat area equal to its surface area: the
 /// UVs are in mm on average, and an isometric piece (a developable mesh: a cylinder or cone strip of
 /// planar quads) comes out isometric.
-#include "core/flatten/flattening.h"
-#include "core/surface/sampled_grid.h"
-
 #include <array>
 #include <string>
 #include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/surface/sampled_grid.h"
 
 namespace unfurl {
 
 /// What flatten_lscm computes before it builds the Flattening.
 struct LscmResult {
-  MatrixX2d uv;                          ///< #V x 2, scaled, each piece in its own frame (0 for unused vertices)
-  Eigen::VectorXi piece;                 ///< #F component of each triangle
-  std::vector<int> vertex_piece;         ///< #V component of each vertex (-1: in no triangle of positive area)
+  MatrixX2d uv;                   ///< #V x 2, scaled, each piece in its own frame (0 for unused vertices)
+  Eigen::VectorXi piece;          ///< #F component of each triangle
+  std::vector<int> vertex_piece;  ///< #V component of each vertex (-1: in no triangle of positive area)
   int num_pieces = 0;
   std::vector<std::array<int, 2>> pins;  ///< per piece, the two pinned vertices
   int dropped = 0;                       ///< zero-area triangles left out of the energy

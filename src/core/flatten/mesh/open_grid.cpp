@@ -1,8 +1,8 @@
 #include "core/flatten/mesh/open_grid.h"
 
-#include "core/flatten/charts/assemble_flattening.h"
-
 #include <utility>
+
+#include "core/flatten/charts/assemble_flattening.h"
 
 namespace unfurl {
 

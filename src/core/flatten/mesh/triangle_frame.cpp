@@ -11,7 +11,8 @@ std::array<Eigen::Vector2d, 3> triangle_local_frame(const TriMesh& m, int f) {
   const Eigen::Vector3d e1 = (b - a).normalized();
   const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d e2 = n.cross(e1);
-  return {Eigen::Vector2d::Zero(), Eigen::Vector2d((b - a).norm(), 0), Eigen::Vector2d((c - a).dot(e1), (c - a).dot(e2))};
+  return {Eigen::Vector2d::Zero(), Eigen::Vector2d((b - a).norm(), 0),
+          Eigen::Vector2d((c - a).dot(e1), (c - a).dot(e2))};
 }
 
 std::vector<double> triangle_areas(const TriMesh& m) {

@@ -19,7 +19,8 @@ Flattening vertex_uv_flattening(const std::string& method, const TriMesh& mesh, 
     throw InvalidInput(error_message(method, "needs one piece per face and one UV per vertex"));
   std::vector<std::vector<int>> faces(static_cast<size_t>(std::max(num_pieces, 0)));
   for (int f = 0; f < nf; ++f) {
-    if (piece[f] < 0 || piece[f] >= num_pieces) throw InvalidInput(error_message(method, "piece id outside the pieces"));
+    if (piece[f] < 0 || piece[f] >= num_pieces)
+      throw InvalidInput(error_message(method, "piece id outside the pieces"));
     faces[static_cast<size_t>(piece[f])].push_back(f);
   }
   const std::uint64_t mesh_id = mesh_identity(mesh);
@@ -43,7 +44,8 @@ Flattening vertex_uv_flattening(const std::string& method, const TriMesh& mesh, 
     }
     c.mesh.F.resize(static_cast<Eigen::Index>(faces[k].size()), 3);
     for (size_t i = 0; i < faces[k].size(); ++i)
-      for (int j = 0; j < 3; ++j) c.mesh.F(static_cast<Eigen::Index>(i), j) = local[static_cast<size_t>(mesh.F(faces[k][i], j))];
+      for (int j = 0; j < 3; ++j)
+        c.mesh.F(static_cast<Eigen::Index>(i), j) = local[static_cast<size_t>(mesh.F(faces[k][i], j))];
     c.mesh.FUV = c.mesh.F;
     for (int v : c.source_vertex) local[static_cast<size_t>(v)] = -1;
     c.figures.method = method;

@@ -60,7 +60,8 @@ TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
   const LocalGlobalSolver solver(f.terms, 7, free);
   ASSERT_TRUE(solver.factored());
   EXPECT_EQ(solver.num_free(), 6);
-  const LocalGlobalResult r = solver.solve(U0, {.max_iterations = 500, .energy_tolerance = 1e-14, .energy_floor = 1e-20});
+  const LocalGlobalResult r =
+      solver.solve(U0, {.max_iterations = 500, .energy_tolerance = 1e-14, .energy_floor = 1e-20});
   ASSERT_TRUE(r.converged());
   ASSERT_GE(r.energy.size(), 2u);
   for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LE(r.energy[k], r.energy[k - 1] * (1 + 1e-12)) << k;
@@ -82,7 +83,8 @@ TEST(LocalGlobal, TheFactorIsReusedForANewStartAndAnotherRule) {
   const LocalGlobalResult one = solver.solve(U0, {.max_iterations = 3, .energy_tolerance = 0});
   EXPECT_EQ(one.iterations, 3);
   EXPECT_EQ(one.stop, LocalGlobalResult::Stop::MaxIterations);
-  const LocalGlobalResult two = solver.solve(one.U, {.max_iterations = 200, .energy_tolerance = 1e-12, .energy_floor = 1e-20});
+  const LocalGlobalResult two =
+      solver.solve(one.U, {.max_iterations = 200, .energy_tolerance = 1e-12, .energy_floor = 1e-20});
   EXPECT_TRUE(two.converged());
   EXPECT_DOUBLE_EQ(two.energy.front(), one.energy.back());  // continues where the first stopped
   EXPECT_LT(two.energy.back(), one.energy.back());

@@ -23,7 +23,10 @@ TEST(AnglePreserver, ReproducesATiltedPlaneUpToTheRigidMotion) {
   // The plane through the origin with normal n; its points written in an orthonormal frame (a, b).
   const Eigen::Vector3d n = Eigen::Vector3d(1, 2, 3).normalized();
   const Eigen::Vector3d a = n.unitOrthogonal(), b = n.cross(a);
-  auto in_plane = [&](double x, double y) { Eigen::Vector3d p = x * a + y * b; return p; };
+  auto in_plane = [&](double x, double y) {
+    Eigen::Vector3d p = x * a + y * b;
+    return p;
+  };
   const Eigen::Vector3d M1 = in_plane(0, 0), M2 = in_plane(3, 1), M3 = in_plane(4, 5);
   const Eigen::Vector2d P = angle_preserver(M1, M2, M3, n, {0, 0}, {3, 1});
   EXPECT_LT((P - Eigen::Vector2d(4, 5)).norm(), 1e-12);
@@ -54,7 +57,8 @@ TEST(AnglePreserver, MapsACylinderCircleOntoAStraightLineWithChordsKept) {
   auto C = [&](double t) { return Eigen::Vector3d(R * std::cos(t), R * std::sin(t), 2); };
   const Eigen::Vector3d M1 = C(0), M2 = C(d), M3 = C(2 * d);
   const double chord = (M2 - M1).norm();
-  const Eigen::Vector2d P = angle_preserver(M1, M2, M3, Eigen::Vector3d(std::cos(d), std::sin(d), 0), {0, 0}, {0, chord});
+  const Eigen::Vector2d P =
+      angle_preserver(M1, M2, M3, Eigen::Vector3d(std::cos(d), std::sin(d), 0), {0, 0}, {0, chord});
   EXPECT_LT((P - Eigen::Vector2d(0, 2 * chord)).norm(), 1e-12);  // a circle of a cylinder is a geodesic
 }
 

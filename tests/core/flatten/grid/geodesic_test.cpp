@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "core/analysis/distortion.h"
-#include "core/flatten/methods.h"
 #include "core/flatten/grid/pieces.h"
+#include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
 #include "core/surface/cylinder.h"
@@ -47,7 +47,8 @@ struct SectorErrors {
 SectorErrors cone_errors(int n, Family family) {
   const ConeParams cp{100, 30, 0.2, 360};
   const SampledGrid g = sample_grid(*make_cone(cp), 2 * n + 1, n + 1);
-  const InitialCurve c = family == Family::U ? InitialCurve{Family::U, n, 0, -1} : InitialCurve{Family::V, n / 2, 0, -1};
+  const InitialCurve c =
+      family == Family::U ? InitialCurve{Family::U, n, 0, -1} : InitialCurve{Family::V, n / 2, 0, -1};
   const GridPiece p = one_piece(g, c, kGeodesic);
   EXPECT_EQ(p.rect.ni(), g.nu);
   EXPECT_EQ(p.rect.nj(), g.nv);

@@ -8,8 +8,8 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/grid/geodesic.h"
-#include "core/flatten/methods.h"
 #include "core/flatten/grid/revolution.h"
+#include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/shoe_last.h"
 
@@ -120,8 +120,8 @@ TEST(Pieces, SeamVerticesAreSplitIntoOneTextureCoordinatePerPiece) {
   EXPECT_EQ(f.num_pieces, static_cast<int>(pieces.size()));
   Eigen::Index uv = 0;
   for (const GridPiece& p : pieces) uv += p.P.rows();
-  EXPECT_EQ(f.mesh.UV.rows(), uv);                 // one texture coordinate per piece and grid point
-  EXPECT_EQ(f.mesh.num_vertices(), 32 * 15 + 2);   // positions welded: seam column and poles once
+  EXPECT_EQ(f.mesh.UV.rows(), uv);                // one texture coordinate per piece and grid point
+  EXPECT_EQ(f.mesh.num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
   // Along a seam, the two sides' texture coordinates of the same 3D vertex differ.
   std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(f.mesh.num_vertices()));
   for (int t = 0; t < f.mesh.num_faces(); ++t)
@@ -204,7 +204,7 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
     }
     EXPECT_EQ(triangles, f.mesh.num_faces()) << method;
     EXPECT_EQ(f.charts[0].figures.initial_curve, "u=8:0-16");  // resolved to its whole range
-    EXPECT_GT(f.num_pieces, 1) << method;  // 0.02 cannot hold the whole hemisphere
+    EXPECT_GT(f.num_pieces, 1) << method;                      // 0.02 cannot hold the whole hemisphere
   }
 }
 

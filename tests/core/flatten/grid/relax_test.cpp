@@ -10,9 +10,9 @@
 
 #include "core/analysis/distortion.h"
 #include "core/error.h"
+#include "core/flatten/energy/relax_energy.h"
 #include "core/flatten/grid/angle_preserver.h"
 #include "core/flatten/grid/geodesic.h"
-#include "core/flatten/energy/relax_energy.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
 #include "core/surface/cylinder.h"
@@ -239,8 +239,7 @@ TEST(RelaxDevelopment, PoleRowsGiveNoNaN) {
   for (const SampledGrid* gg : {&g, &gt}) {
     const GridPiece dev = whole_development(*gg);
     ASSERT_TRUE(dev.P.allFinite());
-    for (auto rule :
-         {RelaxOptions::Update::Jacobi, RelaxOptions::Update::Damped, RelaxOptions::Update::GaussSeidel}) {
+    for (auto rule : {RelaxOptions::Update::Jacobi, RelaxOptions::Update::Damped, RelaxOptions::Update::GaussSeidel}) {
       const RelaxResult r = relax_piece(*gg, dev, with_update(rule));
       EXPECT_TRUE(all_finite(r));
       const DistortionSummary s = summarize_distortion(piece_mesh(*gg, r.piece));

@@ -13,8 +13,9 @@ namespace {
 
 using Family = InitialCurve::Family;
 
-const DevelopFn kRevolution = [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
-                                 const GrowOptions& o) { return develop_revolution(g, c, m, o); };
+const DevelopFn kRevolution = [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+  return develop_revolution(g, c, m, o);
+};
 
 TEST(Revolution, HemisphereAroundItsCentralMeridianIsSansonsProjection) {
   const double R = 50;

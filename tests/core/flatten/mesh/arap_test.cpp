@@ -11,8 +11,8 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/mesh/lscm.h"
-#include "core/flatten/methods.h"
 #include "core/flatten/mesh/open_grid.h"
+#include "core/flatten/methods.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {
