@@ -2,7 +2,7 @@
 // points per second, with Catmull's mapping as the baseline measured in the same run.
 #include <benchmark/benchmark.h>
 
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {
@@ -22,28 +22,49 @@ void BM_FlattenOnePiece(benchmark::State& state, const char* surface, const char
 // The paper's cone has 1281 points (61 x 21), its hemisphere about 300 (17 x 17).
 #define UNFURL_GRIDS ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Args({1000, 1000})
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_catmull, "cone", "catmull") UNFURL_GRIDS->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_revolution, "cone", "revolution") UNFURL_GRIDS->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_revolution, "cone", "revolution")
+UNFURL_GRIDS->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_geodesic, "cone", "geodesic") UNFURL_GRIDS->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_revolution, "hemisphere", "revolution")
-    UNFURL_GRIDS->Unit(benchmark::kMillisecond);
+UNFURL_GRIDS->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_geodesic, "hemisphere", "geodesic")
-    UNFURL_GRIDS->Unit(benchmark::kMillisecond);
+UNFURL_GRIDS->Unit(benchmark::kMillisecond);
 
 // The whole section 4 method (development + centroid relaxation under the paper's rule) on the
 // paper's grids and up to 300 x 300; the per-sweep cost on 1000 x 1000 is BM_RelaxSweep.
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_relax, "hemisphere", "relax")
-    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+    ->Args({61, 21})
+    ->Args({17, 17})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_relax, "cone", "relax")
-    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+    ->Args({61, 21})
+    ->Args({17, 17})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Unit(benchmark::kMillisecond);
 
 // The mesh methods (lscm.h, arap.h) on the same grids, as one piece each (they take no piece
 // options), up to 300 x 300: LSCM is one sparse solve of 2 #V unknowns, ARAP iterates from it.
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, cone_lscm, "cone", "lscm")
-    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+    ->Args({61, 21})
+    ->Args({17, 17})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_lscm, "hemisphere", "lscm")
-    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+    ->Args({61, 21})
+    ->Args({17, 17})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlattenOnePiece, hemisphere_arap, "hemisphere", "arap")
-    ->Args({61, 21})->Args({17, 17})->Args({100, 100})->Args({300, 300})->Unit(benchmark::kMillisecond);
+    ->Args({61, 21})
+    ->Args({17, 17})
+    ->Args({100, 100})
+    ->Args({300, 300})
+    ->Unit(benchmark::kMillisecond);
 
 // Automatic cover of the shoe last with a 0.03 threshold, by each rule.
 void BM_AutoCover(benchmark::State& state, unfurl::AutoRule rule) {

@@ -10,7 +10,7 @@
 #include "core/analysis/distortion.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
 

@@ -26,7 +26,7 @@ int cmd_flatten(const Args& args) {
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "flatten");
   if (a.help) {
-    std::cout << kFlattenHelp << kFlattenOptionsHelp
+    std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt)\n"
                  "  --report FILE     JSON report (fields in README.md)\n"
               << kFieldExportHelp;

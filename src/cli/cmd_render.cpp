@@ -43,7 +43,7 @@ int cmd_render(const Args& args) {
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "render");
   if (a.help) {
-    std::cout << kRenderHelp << kFlattenOptionsHelp << "\n" << kHeatFieldHelp << "\n";
+    std::cout << kRenderHelp << flatten_options_help() << "\n" << kHeatFieldHelp << "\n";
     return 0;
   }
   const auto out = a.value("--out");

@@ -4,7 +4,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "core/analysis/scalar_fields.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl::cli {
@@ -25,8 +25,7 @@ int cmd_surfaces(const Args& args) {
   std::cout << "Built-in surfaces (lengths in mm, angles in degrees):\n";
   for (const std::string& name : builtin_surface_names()) {
     const auto [nu, nv] = builtin_default_grid(name);
-    std::cout << "\n  " << name << " - " << builtin_surface_doc(name) << " (default grid " << nu << "x" << nv
-              << ")\n";
+    std::cout << "\n  " << name << " - " << builtin_surface_doc(name) << " (default grid " << nu << "x" << nv << ")\n";
     for (const SurfaceParamInfo& p : builtin_surface_params(name)) {
       std::cout << "    " << std::left << std::setw(14) << p.name << std::right << std::setw(8) << p.default_value
                 << " " << std::left << std::setw(4) << p.unit << p.doc << "\n";

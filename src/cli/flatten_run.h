@@ -8,15 +8,15 @@
 #include "cli/cli_args.h"
 #include "cli/input_source.h"
 #include "core/flatten/flattening.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 
 namespace unfurl::cli {
 
 /// Valued and repeated flags of the flattening (method, grid, curves, thresholds, ...).
 std::vector<std::string> flatten_valued_flags();
 std::vector<std::string> flatten_repeated_flags();
-/// Help lines for those flags.
-extern const char* const kFlattenOptionsHelp;
+/// Help lines for those flags, the method options generated from the registry.
+std::string flatten_options_help();
 
 struct FlattenRun {
   InputSource in;

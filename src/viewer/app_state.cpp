@@ -6,7 +6,7 @@
 
 #include "buffer_update.h"
 #include "core/error.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/mesh/topology.h"
 #include "picking.h"
 #include "render/hud.h"
@@ -135,7 +135,7 @@ void request_flatten(AppState& state) {
   }
   in.reuse = state.result ? state.result->source : nullptr;
   in.method = state.method;
-  in.relax = state.relax;
+  in.options = state.options;
   in.pieces = state.pieces;
   state.worker.request(std::move(in));
   state.status = "computing";
@@ -288,7 +288,10 @@ void open_mesh_file(AppState& state, const std::string& path) {
 
 bool pick_curve(AppState& state, const InitialCurve& curve) {
   if (!find_method(state.method).pieces) {
-    state.error = state.method + ": picking a curve needs a piecewise method (revolution, geodesic, relax)";
+    std::string list;
+    for (const MethodInfo& m : flatten_methods())
+      if (m.pieces) list += (list.empty() ? "" : ", ") + m.name;
+    state.error = state.method + ": picking a curve needs a piecewise method (" + list + ")";
     return false;
   }
   const int k = add_piece(state.pieces, curve, state.pieces.auto_grow);

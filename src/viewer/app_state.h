@@ -60,7 +60,7 @@ struct AppState {
   SurfaceSpec surface;    ///< built-in surface, parameters and grid (0 = default grid)
   std::string mesh_path;
   std::string method = "geodesic";
-  RelaxOptions relax;
+  FlattenOptions options;  ///< the method options (registry); the pieces come from `pieces`
   PieceList pieces;
 
   // Computing it.

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/catmull.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
 #include "planar_projection.h"
@@ -60,16 +60,15 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!src.grid) {
     try {
-      out.flat = flatten_mesh(*src.mesh, in.method);
+      out.flat = flatten_mesh(*src.mesh, in.method, in.options);
     } catch (const InvalidInput& e) {
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
       out.warning = e.what();
       out.flat = single_chart_flattening("projection", src.catmull, false);
     }
   } else {
-    FlattenOptions opts;
+    FlattenOptions opts = in.options;
     opts.pieces = pieces_options(in.pieces, progress);
-    opts.relax = in.relax;
     opts.relax.progress = progress;
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }

@@ -10,8 +10,8 @@
 
 #include "core/analysis/distortion.h"
 #include "core/flatten/flattening.h"
-#include "core/flatten/grid/relax.h"
 #include "core/flatten/progress.h"
+#include "core/flatten/registry.h"
 #include "core/surface/parametric_surface.h"
 #include "core/surface/sampled_grid.h"
 #include "piece_list.h"
@@ -45,7 +45,7 @@ struct FlattenInput {
   std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB)
   std::shared_ptr<const LoadedSource> reuse;  ///< the previous source, kept if it is the same one
   std::string method = "geodesic";
-  RelaxOptions relax;
+  FlattenOptions options;  ///< the method options (registry); options.pieces is replaced by `pieces`
   PieceList pieces;
 };
 
@@ -63,7 +63,7 @@ struct FlattenOutput {
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 
 /// Loads and flattens: built-in surfaces with flatten_grid (piece methods with pieces_options(in.pieces)
-/// and in.relax), mesh files with flatten_mesh. `progress` (may be null) is
+/// and in.options), mesh files with flatten_mesh. `progress` (may be null) is
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
 /// bad input and Cancelled when cancelled.
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);

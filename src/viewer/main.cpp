@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "app_state.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "export.h"
 #include "glfw_context.h"
 #include "input.h"
@@ -146,7 +146,7 @@ int run(const viewer::ViewerOptions& opt) {
         reflatten_pending = false;
         if (opt.reflatten_threshold && !state.pieces.specs.empty())
           state.pieces.specs[0].grow = GrowOptions{*opt.reflatten_threshold, *opt.reflatten_threshold};
-        if (opt.reflatten_iterations) state.relax.max_iterations = *opt.reflatten_iterations;
+        if (opt.reflatten_iterations) state.options.relax.max_iterations = *opt.reflatten_iterations;
         std::printf("first: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
         viewer::request_flatten(state);
       }
@@ -229,8 +229,8 @@ int run(const viewer::ViewerOptions& opt) {
       }
     }
     if (scripted) {
-      std::printf("final: %s; camera yaw %.3f pitch %.3f distance %.1f\n", state.status.c_str(),
-                  state.scene.camera.yaw, state.scene.camera.pitch, state.scene.camera.distance);
+      std::printf("final: %s; camera yaw %.3f pitch %.3f distance %.1f\n", state.status.c_str(), state.scene.camera.yaw,
+                  state.scene.camera.pitch, state.scene.camera.distance);
       std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s, msaa %d\n", state.stats.frames,
                   state.stats.smoothed_ms, state.gl_renderer.c_str(), state.msaa_samples);
     }

@@ -1,11 +1,10 @@
 #include "viewer_options.h"
 
-#include "core/analysis/scalar_fields.h"
-
 #include <cstdlib>
 
+#include "core/analysis/scalar_fields.h"
 #include "core/error.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "piece_list.h"
 
@@ -53,7 +52,8 @@ std::string viewer_usage() {
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
          "a click picks the isoparametric under the cursor, R resets the view, Ctrl+Q quits.\n"
-         "Heat fields: " + fields + ".\n";
+         "Heat fields: " +
+         fields + ".\n";
 }
 
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {

@@ -102,6 +102,19 @@ expect 2 "not a finite number" flatten cone --method geodesic --threshold abc --
 expect 2 "--auto-rule" flatten cone --method geodesic --auto-rule best --out "$TMP/x.obj"
 expect 2 "--update" flatten cone --method relax --update fast --out "$TMP/x.obj"
 expect 2 "shoe-last only" flatten cone --method geodesic --cut last-regions --out "$TMP/x.obj"
+# Options come from the method registry: one the chosen method does not read is an error naming both
+expect 2 "--relaxation: not an option of method geodesic" flatten cone --method geodesic --relaxation energy --out "$TMP/x.obj"
+expect 2 "--curve: method lscm grows no pieces" flatten cone --method lscm --curve u=999 --out "$TMP/x.obj"
+expect 2 "--threshold-left: not an option of method arap" flatten cone --method arap --threshold 0.1 --out "$TMP/x.obj"
+expect 2 "--max-iterations: '-1' is not an integer in [0, 1000000]" flatten cone --method relax --max-iterations -1 --out "$TMP/x.obj"
+expect 2 "--omega: '0' is not a number in (0, 1]" flatten cone --method relax --update damped --omega 0 --out "$TMP/x.obj"
+expect 2 "--max-iterations: '2.5' is not an integer" flatten cone --method arap --max-iterations 2.5 --out "$TMP/x.obj"
+expect 2 "--energy-tolerance: not an option of method catmull (it takes none)" flatten cone --energy-tolerance 1 --out "$TMP/x.obj"
+# ARAP's options reach the solver: no iteration leaves the lscm start
+expect 0 - flatten hemisphere --method arap --max-iterations 0 --out "$TMP/a0.obj" --report "$TMP/a0.json"
+grep -q '"iterations": 0' "$TMP/a0.json" || { echo "FAIL: arap --max-iterations 0 did iterate"; fails=$((fails + 1)); }
+expect 0 - flatten hemisphere --method relax --relaxation energy --max-iterations 3 --energy-tolerance 0 --divergence-factor inf --out "$TMP/r3.obj" --report "$TMP/r3.json"
+grep -q '"iterations": 3' "$TMP/r3.json" || { echo "FAIL: relax --max-iterations 3 not honoured"; fails=$((fails + 1)); }
 expect 1 "works on parametric surfaces only" flatten "$TMP/flat.obj" --method geodesic --out "$TMP/x.obj"
 
 # Offscreen rendering

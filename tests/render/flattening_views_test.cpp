@@ -9,7 +9,7 @@
 #include "core/analysis/affine_distortion.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
 #include "gl_fixture.h"

@@ -12,7 +12,7 @@
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/charts/piece_meshes.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "gl_fixture.h"
 #include "golden.h"

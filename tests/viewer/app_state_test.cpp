@@ -46,7 +46,7 @@ TEST(AppState, FirstResultIsUploadedPerPieceAndReRelaxingRewritesOnlyUvs) {
   const Eigen::AlignedBox2d uv_before = flat_before->buffers.uv_bounds();
   const std::size_t bytes_before = flat_before->buffers.bytes_uploaded();
 
-  state.relax.max_iterations = 0;  // same rectangle, other flat points
+  state.options.relax.max_iterations = 0;  // same rectangle, other flat points
   request_flatten(state);
   apply_next(state);
   EXPECT_NE(state.last_upload.find("UVs rewritten 1"), std::string::npos) << state.last_upload;

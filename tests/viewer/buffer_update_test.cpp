@@ -75,10 +75,10 @@ TEST(PlanChartUploads, DeletingAPieceKeepsTheBuffersOfTheOthers) {
 
 TEST(PlanChartUploads, ReRelaxingKeepsTheTrianglesAndRewritesOnlyTheUvs) {
   FlattenInput in = two_pieces("relax");
-  in.relax.max_iterations = 0;
+  in.options.relax.max_iterations = 0;
   const FlattenOutput before = run_flatten_job(in, nullptr);
-  in.relax.max_iterations = 3;
-  in.relax.variation_threshold = 0;
+  in.options.relax.max_iterations = 3;
+  in.options.relax.variation_threshold = 0;
   in.reuse = before.source;
   const FlattenOutput after = run_flatten_job(in, nullptr);
   const std::vector<ChartUpload> p = plan_chart_uploads(held_of(before.flat.charts), after.flat.charts);

@@ -62,8 +62,8 @@ TEST(FlattenJob, WithoutAutomaticCoverOnlyThePickedPiecesAreFlattened) {
 
 TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
   FlattenInput in = sphere_input("relax");
-  in.relax.max_iterations = 4;
-  in.relax.variation_threshold = 0;
+  in.options.relax.max_iterations = 4;
+  in.options.relax.variation_threshold = 0;
   in.pieces.auto_cover = false;
   add_piece(in.pieces, {Family::U, 8, 0, -1}, {0.05, 0.05});
   const FlattenOutput out = run_flatten_job(in, nullptr);
@@ -85,10 +85,10 @@ TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   FlattenInput in = sphere_input("relax");
   in.pieces.auto_cover = false;
   add_piece(in.pieces, {Family::U, 8, 0, -1}, {0.05, 0.05});
-  in.relax.max_iterations = 0;
+  in.options.relax.max_iterations = 0;
   const FlattenOutput a = run_flatten_job(in, nullptr);
-  in.relax.max_iterations = 3;
-  in.relax.variation_threshold = 0;
+  in.options.relax.max_iterations = 3;
+  in.options.relax.variation_threshold = 0;
   in.reuse = a.source;
   const FlattenOutput b = run_flatten_job(in, nullptr);
   EXPECT_EQ(b.source, a.source);  // same surface and grid: not sampled again

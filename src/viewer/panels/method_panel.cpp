@@ -1,6 +1,8 @@
 #include <imgui.h>
 
-#include "core/flatten/methods.h"
+#include <algorithm>
+
+#include "core/flatten/registry.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
@@ -20,38 +22,42 @@ bool threshold_pair(const char* label, GrowOptions& grow) {
   return changed;
 }
 
-bool relax_options(RelaxOptions& r) {
+// One widget per option of the method (registry.h), piece options left to the pieces section: a
+// combo for a choice, an integer or number field otherwise. A value outside the option's range is
+// not applied; the field shows the range and the option's help as its tooltip.
+bool method_options(const MethodInfo& m, FlattenOptions& opts) {
   bool changed = false;
-  const char* relaxations[] = {"centroid (Bennis 4.2)", "energy (local/global)"};
-  int rel = static_cast<int>(r.relaxation);
-  if (ImGui::Combo("relaxation", &rel, relaxations, IM_ARRAYSIZE(relaxations))) {
-    r.relaxation = static_cast<RelaxOptions::Relaxation>(rel);
-    changed = true;
-  }
-  if (r.relaxation == RelaxOptions::Relaxation::Centroid) {
-    const char* updates[] = {"Jacobi (paper)", "damped", "Gauss-Seidel"};
-    int up = static_cast<int>(r.update);
-    if (ImGui::Combo("update", &up, updates, IM_ARRAYSIZE(updates))) {
-      r.update = static_cast<RelaxOptions::Update>(up);
-      changed = true;
+  for (const MethodOption& o : m.options) {
+    if (o.piece) continue;
+    ImGui::PushID(o.name.c_str());
+    double v = o.get(opts);
+    if (o.kind == MethodOption::Kind::Choice) {
+      int k = static_cast<int>(v);
+      if (ImGui::BeginCombo(o.name.c_str(), o.choices[static_cast<size_t>(k)].c_str())) {
+        for (size_t c = 0; c < o.choices.size(); ++c)
+          if (ImGui::Selectable(o.choices[c].c_str(), static_cast<int>(c) == k) && static_cast<int>(c) != k) {
+            o.set(opts, static_cast<double>(c));
+            changed = true;
+          }
+        ImGui::EndCombo();
+      }
+    } else if (o.kind == MethodOption::Kind::Integer) {
+      int k = static_cast<int>(v);
+      ImGui::InputInt(o.name.c_str(), &k);
+      if (ImGui::IsItemDeactivatedAfterEdit() && o.allows(k)) {
+        o.set(opts, k);
+        changed = true;
+      }
+    } else {
+      ImGui::InputDouble(o.name.c_str(), &v, 0, 0, "%.4g");
+      if (ImGui::IsItemDeactivatedAfterEdit() && o.allows(v)) {
+        o.set(opts, v);
+        changed = true;
+      }
     }
-    if (r.update == RelaxOptions::Update::Damped) {
-      const double lo = 0.01, hi = 1.0;
-      ImGui::SliderScalar("omega", ImGuiDataType_Double, &r.omega, &lo, &hi, "%.2f");
-      changed |= ImGui::IsItemDeactivatedAfterEdit();
-    }
-    ImGui::InputDouble("variation threshold", &r.variation_threshold, 0, 0, "%.2e");
-    changed |= ImGui::IsItemDeactivatedAfterEdit();
-    ImGui::InputDouble("divergence factor", &r.divergence_factor, 0, 0, "%.2f");
-    changed |= ImGui::IsItemDeactivatedAfterEdit();
-    ImGui::InputInt("divergence patience", &r.divergence_patience);
-    changed |= ImGui::IsItemDeactivatedAfterEdit();
-  } else {
-    ImGui::InputDouble("energy tolerance", &r.energy_tolerance, 0, 0, "%.2e");
-    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s %s", o.range_text().c_str(), o.help.c_str());
+    ImGui::PopID();
   }
-  ImGui::InputInt("max iterations", &r.max_iterations);
-  changed |= ImGui::IsItemDeactivatedAfterEdit();
   return changed;
 }
 
@@ -95,10 +101,10 @@ void draw_method_panel(AppState& state) {
       changed = true;
     }
   }
-  if (state.method == "relax") {
+  if (std::any_of(info.options.begin(), info.options.end(), [](const MethodOption& o) { return !o.piece; })) {
     ImGui::Separator();
-    ImGui::TextDisabled("relaxation");
-    changed |= relax_options(state.relax);
+    ImGui::TextDisabled("%s options", info.name.c_str());
+    changed |= method_options(info, state.options);
   }
   if (changed) request_flatten(state);
 }

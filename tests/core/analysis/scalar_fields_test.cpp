@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/torus.h"
 

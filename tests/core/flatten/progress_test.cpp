@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

@@ -24,10 +24,10 @@ Flattening flatten_last_regions(const SampledGrid& g, const std::string& method,
     o.pieces.grow = {1e300, 1e300};
     o.pieces.auto_cover = false;
     o.pieces.curves = {{InitialCurve::Family::V, (part.j0 + part.j1) / 2, 0, -1}};
-    std::vector<GridPiece> p = flatten_pieces(g, develop_function(method, opts.relax), o.pieces);
+    std::vector<GridPiece> p = flatten_pieces(g, develop_function(method, opts), o.pieces);
     pieces.insert(pieces.end(), p.begin(), p.end());
   }
-  Flattening f = grid_flattening(g, pieces, method, options_identity(opts));
+  Flattening f = grid_flattening(g, pieces, method, find_method(method).options_identity(opts));
   f.notes.push_back("shoe last cut into sole, interior side and exterior side (Bennis Fig. 14)");
   return f;
 }

@@ -4,7 +4,7 @@
 /// (running heel to toe), the growth bounded by the region instead of a threshold.
 #include <array>
 
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 
 namespace unfurl {
 

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "core/error.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

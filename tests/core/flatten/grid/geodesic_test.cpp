@@ -7,7 +7,7 @@
 
 #include "core/analysis/distortion.h"
 #include "core/flatten/grid/pieces.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
 #include "core/surface/cylinder.h"

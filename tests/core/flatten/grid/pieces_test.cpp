@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/shoe_last.h"
 

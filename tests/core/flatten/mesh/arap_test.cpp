@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/flatten/mesh/lscm.h"
 #include "core/flatten/mesh/open_grid.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl {

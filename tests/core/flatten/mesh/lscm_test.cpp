@@ -18,7 +18,7 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/grid/catmull.h"
-#include "core/flatten/methods.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
 

@@ -1,0 +1,334 @@
+#include "core/flatten/registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/identity.h"
+#include "core/flatten/grid/catmull.h"
+#include "core/flatten/grid/geodesic.h"
+#include "core/flatten/grid/revolution.h"
+#include "core/flatten/mesh/lscm.h"
+
+namespace unfurl {
+
+namespace {
+
+using Kind = MethodOption::Kind;
+constexpr double kInf = INFINITY;
+
+MethodOption number(std::string name, std::string help, double lo, double hi, bool lo_open,
+                    std::function<double(const FlattenOptions&)> get,
+                    std::function<void(FlattenOptions&, double)> set) {
+  MethodOption o;
+  o.name = std::move(name);
+  o.help = std::move(help);
+  o.min = lo;
+  o.max = hi;
+  o.min_open = lo_open;
+  o.get = std::move(get);
+  o.set = std::move(set);
+  return o;
+}
+
+MethodOption integer(std::string name, std::string help, int lo, int hi,
+                     std::function<double(const FlattenOptions&)> get,
+                     std::function<void(FlattenOptions&, double)> set) {
+  MethodOption o = number(std::move(name), std::move(help), lo, hi, false, std::move(get), std::move(set));
+  o.kind = Kind::Integer;
+  return o;
+}
+
+MethodOption choice(std::string name, std::string help, std::vector<std::string> choices,
+                    std::function<double(const FlattenOptions&)> get,
+                    std::function<void(FlattenOptions&, double)> set) {
+  MethodOption o = number(std::move(name), std::move(help), 0, static_cast<double>(choices.size()) - 1, false,
+                          std::move(get), std::move(set));
+  o.kind = Kind::Choice;
+  o.choices = std::move(choices);
+  return o;
+}
+
+std::vector<MethodOption> piece_options() {
+  std::vector<MethodOption> o = {
+      number(
+          "threshold-left", "growth threshold on the left of the initial curve (Bennis' metric)", 0, kInf, false,
+          [](const FlattenOptions& f) { return f.pieces.grow.threshold_left; },
+          [](FlattenOptions& f, double v) { f.pieces.grow.threshold_left = v; }),
+      number(
+          "threshold-right", "growth threshold on the right of the initial curve", 0, kInf, false,
+          [](const FlattenOptions& f) { return f.pieces.grow.threshold_right; },
+          [](FlattenOptions& f, double v) { f.pieces.grow.threshold_right = v; }),
+      choice(
+          "auto-rule", "automatic initial curves: least mean geodesic curvature, or the largest piece",
+          {"least-kg", "largest-piece"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.rule); },
+          [](FlattenOptions& f, double v) { f.pieces.rule = static_cast<AutoRule>(static_cast<int>(v)); }),
+  };
+  for (MethodOption& m : o) m.piece = true;
+  return o;
+}
+
+std::vector<MethodOption> relax_options() {
+  using R = RelaxOptions;
+  return {
+      choice(
+          "relaxation", "centroid: Bennis 4.2 (the paper's rule); energy: local/global minimisation of a stated energy",
+          {"centroid", "energy"}, [](const FlattenOptions& f) { return static_cast<double>(f.relax.relaxation); },
+          [](FlattenOptions& f, double v) { f.relax.relaxation = static_cast<R::Relaxation>(static_cast<int>(v)); }),
+      choice(
+          "update", "centroid update: jacobi (the paper's), damped, gauss-seidel", {"jacobi", "damped", "gauss-seidel"},
+          [](const FlattenOptions& f) { return static_cast<double>(f.relax.update); },
+          [](FlattenOptions& f, double v) { f.relax.update = static_cast<R::Update>(static_cast<int>(v)); }),
+      number(
+          "omega", "damped update: weight of the new centroid", 0, 1, true,
+          [](const FlattenOptions& f) { return f.relax.omega; },
+          [](FlattenOptions& f, double v) { f.relax.omega = v; }),
+      number(
+          "variation-threshold", "centroid: stop when the dispersion changes by less than this share (4.2)", 0, kInf,
+          false, [](const FlattenOptions& f) { return f.relax.variation_threshold; },
+          [](FlattenOptions& f, double v) { f.relax.variation_threshold = v; }),
+      integer(
+          "max-iterations", "relaxation iterations at most (0: the development unrelaxed)", 0, 1000000,
+          [](const FlattenOptions& f) { return f.relax.max_iterations; },
+          [](FlattenOptions& f, double v) { f.relax.max_iterations = static_cast<int>(v); }),
+      [] {
+        MethodOption o = number(
+            "divergence-factor", "centroid: diverged when the dispersion exceeds this times its lowest (inf: never)", 1,
+            kInf, true, [](const FlattenOptions& f) { return f.relax.divergence_factor; },
+            [](FlattenOptions& f, double v) { f.relax.divergence_factor = v; });
+        o.infinity = true;
+        return o;
+      }(),
+      integer(
+          "divergence-patience", "centroid: diverged after this many rises in a row (0: never)", 0, 1000000,
+          [](const FlattenOptions& f) { return f.relax.divergence_patience; },
+          [](FlattenOptions& f, double v) { f.relax.divergence_patience = static_cast<int>(v); }),
+      number(
+          "energy-tolerance", "energy: stop when the energy falls by less than this share", 0, kInf, false,
+          [](const FlattenOptions& f) { return f.relax.energy_tolerance; },
+          [](FlattenOptions& f, double v) { f.relax.energy_tolerance = v; }),
+  };
+}
+
+std::vector<MethodOption> arap_options() {
+  return {
+      integer(
+          "max-iterations", "local/global iterations at most (0: the lscm start)", 0, 1000000,
+          [](const FlattenOptions& f) { return f.arap.max_iterations; },
+          [](FlattenOptions& f, double v) { f.arap.max_iterations = static_cast<int>(v); }),
+      number(
+          "energy-tolerance", "stop when the energy falls by less than this share", 0, kInf, false,
+          [](const FlattenOptions& f) { return f.arap.energy_tolerance; },
+          [](FlattenOptions& f, double v) { f.arap.energy_tolerance = v; }),
+  };
+}
+
+template <typename... Lists>
+std::vector<MethodOption> join(Lists... lists) {
+  std::vector<MethodOption> out;
+  (out.insert(out.end(), lists.begin(), lists.end()), ...);
+  return out;
+}
+
+// A piece method: the piece driver over its developer, laid out and assembled as charts.
+MethodInfo piece_method(std::string name, std::string doc, std::vector<MethodOption> options,
+                        std::function<DevelopFn(const FlattenOptions&)> develop,
+                        std::function<DevelopFn(const FlattenOptions&)> probe) {
+  MethodInfo m;
+  m.name = std::move(name);
+  m.doc = std::move(doc);
+  m.grids = true;
+  m.pieces = true;
+  m.options = join(piece_options(), std::move(options));
+  m.develop = develop;
+  m.probe = probe ? probe : develop;
+  m.on_grid = [name = m.name, develop, probe = m.probe](const SampledGrid& g, const FlattenOptions& o) {
+    return grid_flattening(g, flatten_pieces(g, develop(o), o.pieces, probe(o)), name,
+                           find_method(name).options_identity(o));
+  };
+  return m;
+}
+
+std::vector<MethodInfo> make_methods() {
+  std::vector<MethodInfo> all;
+  {
+    MethodInfo m;
+    m.name = "catmull";
+    m.doc = "parameter-space mapping onto a rectangle (Catmull), the baseline";
+    m.grids = m.meshes = true;
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_catmull(g); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions&) {
+      if (!mesh.has_uv())
+        throw InvalidInput(
+            error_message("catmull", "needs a parametric surface or a mesh with texture coordinates (vt)"));
+      return single_chart_flattening(
+          "catmull", mesh, false, {"catmull on a mesh uses the mesh's own texture coordinates as its parameter space"});
+    };
+    all.push_back(std::move(m));
+  }
+  all.push_back(piece_method("revolution",
+                             "Bennis 2.2: initial curve and its transversals onto orthogonal straight lines", {},
+                             [](const FlattenOptions&) -> DevelopFn {
+                               return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
+                                         const GrowOptions& o) { return develop_revolution(g, c, m, o); };
+                             },
+                             {}));
+  all.push_back(piece_method("geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right",
+                             {},
+                             [](const FlattenOptions&) -> DevelopFn {
+                               return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
+                                         const GrowOptions& o) { return develop_geodesic(g, c, m, o); };
+                             },
+                             {}));
+  all.push_back(piece_method(
+      "relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", relax_options(),
+      [](const FlattenOptions& f) -> DevelopFn {
+        return [relax = f.relax](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+          return develop_relax(g, c, m, o, relax);
+        };
+      },
+      [](const FlattenOptions&) -> DevelopFn {
+        return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+          return develop_centroid(g, c, m, o);
+        };
+      }));
+  {
+    MethodInfo m;
+    m.name = "lscm";
+    m.doc = "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part";
+    m.grids = m.meshes = true;
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_lscm(g); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions&) { return flatten_lscm(mesh); };
+    all.push_back(std::move(m));
+  }
+  {
+    MethodInfo m;
+    m.name = "arap";
+    m.doc = "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm";
+    m.grids = m.meshes = true;
+    m.options = arap_options();
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_arap(mesh, o.arap); };
+    all.push_back(std::move(m));
+  }
+  return all;
+}
+
+std::string number_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string MethodOption::format(const FlattenOptions& opts) const {
+  const double v = get(opts);
+  if (kind == Kind::Choice) return choices.at(static_cast<size_t>(v));
+  return number_text(v);
+}
+
+std::string MethodOption::range_text() const {
+  if (kind == Kind::Choice) {
+    std::string s;
+    for (const std::string& c : choices) s += (s.empty() ? "" : "|") + c;
+    return s;
+  }
+  return std::string(min_open ? "(" : "[") + number_text(min) + ", " + number_text(max) +
+         (std::isinf(max) && !infinity ? ")" : "]");
+}
+
+bool MethodOption::allows(double v) const {
+  if (std::isnan(v)) return false;
+  if (kind != Kind::Number && v != std::floor(v)) return false;
+  if (min_open ? !(v > min) : !(v >= min)) return false;
+  return std::isinf(max) ? v < kInf || infinity : v <= max;
+}
+
+const MethodOption* MethodInfo::option(const std::string& n) const {
+  for (const MethodOption& o : options)
+    if (o.name == n) return &o;
+  return nullptr;
+}
+
+std::uint64_t MethodInfo::options_identity(const FlattenOptions& opts) const {
+  IdentityHash h;
+  for (const MethodOption& o : options)
+    if (!o.piece) h.add(o.name).add(o.get(opts));  // piece options change the rectangle, already in the id
+  return h.value();
+}
+
+const std::vector<MethodInfo>& flatten_methods() {
+  static const std::vector<MethodInfo> kMethods = make_methods();
+  return kMethods;
+}
+
+const MethodInfo& find_method(const std::string& name) {
+  for (const MethodInfo& m : flatten_methods())
+    if (m.name == name) return m;
+  std::string list;
+  for (const MethodInfo& m : flatten_methods()) list += (list.empty() ? "" : ", ") + m.name;
+  throw InvalidInput(error_message("--method " + name, "unknown method (methods: " + list + ")"));
+}
+
+std::vector<std::string> all_option_names() {
+  std::vector<std::string> out;
+  for (const MethodInfo& m : flatten_methods())
+    for (const MethodOption& o : m.options)
+      if (std::find(out.begin(), out.end(), o.name) == out.end()) out.push_back(o.name);
+  return out;
+}
+
+void set_method_option(const MethodInfo& method, const std::string& name, const std::string& text,
+                       FlattenOptions& opts) {
+  const MethodOption* o = method.option(name);
+  if (!o) {
+    std::string list;
+    for (const MethodOption& m : method.options) list += (list.empty() ? "--" : ", --") + m.name;
+    throw InvalidInput(
+        error_message("--" + name, "not an option of method " + method.name + " (" +
+                                       (list.empty() ? std::string("it takes none") : "its options: " + list) + ")"));
+  }
+  double v = NAN;
+  if (o->kind == Kind::Choice) {
+    for (size_t k = 0; k < o->choices.size(); ++k)
+      if (o->choices[k] == text) v = static_cast<double>(k);
+    if (std::isnan(v))
+      throw InvalidInput(error_message("--" + name, "'" + text + "' is not one of " + o->range_text()));
+  } else {
+    char* end = nullptr;
+    v = std::strtod(text.c_str(), &end);
+    const bool inf_ok = o->infinity && text == "inf";
+    if (text.empty() || end != text.c_str() + text.size() || (!std::isfinite(v) && !inf_ok))
+      throw InvalidInput(error_message("--" + name, "'" + text + "' is not a finite number"));
+    if (!o->allows(v))
+      throw InvalidInput(error_message("--" + name, "'" + text + "' is not " +
+                                                        (o->kind == Kind::Integer ? "an integer" : "a number") +
+                                                        " in " + o->range_text()));
+  }
+  o->set(opts, v);
+}
+
+DevelopFn develop_function(const std::string& method, const FlattenOptions& opts) {
+  const MethodInfo& info = find_method(method);
+  if (!info.develop) throw InvalidInput(error_message(method, "is not a piecewise grid method"));
+  return info.develop(opts);
+}
+
+Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
+  const MethodInfo& info = find_method(method);
+  if (!info.on_grid) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
+  return info.on_grid(g, opts);
+}
+
+Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts) {
+  const MethodInfo& info = find_method(method);
+  if (!info.on_mesh) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
+  return info.on_mesh(m, opts);
+}
+
+}  // namespace unfurl

@@ -1,0 +1,95 @@
+#pragma once
+/// The flattening methods, each with its functions and its typed options: the one table the command
+/// line (flags and help), the viewer (widgets) and the README reference are generated from. No code
+/// outside this file tests a method's name.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/flatten/grid/pieces.h"
+#include "core/flatten/grid/relax.h"
+#include "core/flatten/mesh/arap.h"
+#include "core/mesh/tri_mesh.h"
+#include "core/surface/sampled_grid.h"
+
+namespace unfurl {
+
+/// The options of every method, typed: the piece driver's (curves, thresholds, automatic rule, part:
+/// the piece methods), the relaxation's (relax) and ARAP's (arap). Each method reads only its own.
+struct FlattenOptions {
+  PiecesOptions pieces;
+  RelaxOptions relax;
+  ArapOptions arap;
+};
+
+/// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are
+/// numbers; a Choice's value is the index of its choice. get/set read and write the typed field of
+/// FlattenOptions it stands for.
+struct MethodOption {
+  enum class Kind { Number, Integer, Choice };
+  std::string name;  ///< flag without "--" and viewer label, e.g. "max-iterations"
+  Kind kind = Kind::Number;
+  std::string help;
+  double min = 0, max = 0;           ///< Number, Integer: allowed range (max may be infinite)
+  bool min_open = false;             ///< the range excludes min: (min, max]
+  bool infinity = false;             ///< Number with max = inf: inf itself is allowed (written "inf")
+  std::vector<std::string> choices;  ///< Choice: the names, in the order of the enum they stand for
+  bool piece = false;                ///< an option of the piece driver, shared by every piece method
+  std::function<double(const FlattenOptions&)> get;
+  std::function<void(FlattenOptions&, double)> set;
+
+  /// The value of `opts` as text: a choice's name, an integer without decimals, else %g ("inf").
+  std::string format(const FlattenOptions& opts) const;
+  /// The allowed values as text: "centroid|energy", "[0, 1000000]", "(0, 1]", "[0, inf)".
+  std::string range_text() const;
+  /// Whether `value` is allowed: inside the range (an integer for Integer, a valid index for Choice).
+  bool allows(double value) const;
+};
+
+struct MethodInfo {
+  std::string name;
+  std::string doc;
+  bool grids = false;                 ///< works on sampled parametric surfaces
+  bool meshes = false;                ///< works on triangle meshes
+  bool pieces = false;                ///< grows pieces around initial curves (takes curves and thresholds)
+  std::vector<MethodOption> options;  ///< every option it reads, piece options included
+  /// Flattens a sampled surface (grids) / a mesh (meshes); empty where the method does not apply.
+  std::function<Flattening(const SampledGrid&, const FlattenOptions&)> on_grid;
+  std::function<Flattening(const TriMesh&, const FlattenOptions&)> on_mesh;
+  /// Piece methods: the developer of one piece, and a cheaper one growing the same pieces (the
+  /// candidates of the automatic rule are sized with it).
+  std::function<DevelopFn(const FlattenOptions&)> develop, probe;
+
+  /// The option called `name`, or nullptr when the method has none of that name.
+  const MethodOption* option(const std::string& name) const;
+  /// The identity of the option values of `opts` that this method reads (for chart ids).
+  std::uint64_t options_identity(const FlattenOptions& opts) const;
+};
+
+/// Every method the core has, in a stable order.
+const std::vector<MethodInfo>& flatten_methods();
+/// Throws InvalidInput naming the method and listing the known ones if `name` is unknown.
+const MethodInfo& find_method(const std::string& name);
+/// The names of every option of every method, each once, in table order.
+std::vector<std::string> all_option_names();
+
+/// Parses `text` as the value of option `name` of `method` and sets it in `opts`. Throws InvalidInput
+/// "--NAME: ..." when the method has no such option (naming the method and its options) or the value
+/// is not a number in range / not one of the choices.
+void set_method_option(const MethodInfo& method, const std::string& name, const std::string& text,
+                       FlattenOptions& opts);
+
+/// The piece developer of a piece method (InvalidInput for the others).
+DevelopFn develop_function(const std::string& method, const FlattenOptions& opts = {});
+
+/// Flattens a sampled surface with the named method and its options. Throws InvalidInput for an
+/// unknown method or one that does not work on sampled surfaces.
+Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});
+/// Flattens a triangle mesh with the named method. `catmull` on a mesh takes the mesh's own texture
+/// coordinates as its parameter space (InvalidInput if it has none); grid-only methods throw
+/// InvalidInput naming the method.
+Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts = {});
+
+}  // namespace unfurl
