@@ -37,7 +37,8 @@ int cmd_surfaces(const Args& args) {
   std::cout << "\nFields (heat:<field>, --face-fields, --vertex-fields; name, location, range, colour scale):\n";
   for (const FieldInfo& f : scalar_fields())
     std::cout << "  " << std::left << std::setw(20) << f.name << std::setw(7)
-              << (f.location == FieldLocation::face ? "face" : "vertex") << f.range << "; " << f.colormap << "\n"
+              << (f.location == FieldLocation::face ? "face" : "vertex") << f.range << "; " << colormap_name(f.colormap)
+              << "\n"
               << "      " << f.doc << "\n";
   return 0;
 }

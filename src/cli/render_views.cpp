@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/mesh/topology.h"
 #include "core/surface/fundamental_forms.h"
+#include "render/field_style.h"
 #include "render/hud.h"
 #include "render/image.h"
 #include "render/osmesa_context.h"
@@ -59,24 +60,8 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
     out.fields.face_scalar = v;
     h.location = ScalarLocation::face;
   }
-  const bool diverging = info->colormap == "diverging";
-  h.colormap = diverging ? ColormapKind::diverging : ColormapKind::viridis;
-  h.center_zero = diverging;
-  if (info->fixed_range) {
-    h.auto_range = false;
-    h.min = info->fixed_range->first;
-    h.max = info->fixed_range->second;
-  }
-  h.title = info->legend;
+  apply_field_style(*info, h);
   return out;
-}
-
-std::vector<Segment3> seam_segments(const TriMesh& m) {
-  std::vector<Segment3> s;
-  const MatrixX2i E = seam_edges(m);
-  for (Eigen::Index e = 0; e < E.rows(); ++e)
-    s.push_back({m.V.row(E(e, 0)).transpose(), m.V.row(E(e, 1)).transpose()});
-  return s;
 }
 
 ViewMode parse_view(const std::string& v) {

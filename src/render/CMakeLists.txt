@@ -29,6 +29,7 @@ add_library(unfurl_render STATIC
   bitmap_font.cpp
   camera.cpp
   colormap.cpp
+  field_style.cpp
   framebuffer.cpp
   gl_context.cpp
   gl_name.cpp

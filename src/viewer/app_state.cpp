@@ -9,18 +9,12 @@
 #include "core/flatten/registry.h"
 #include "core/mesh/topology.h"
 #include "picking.h"
+#include "render/field_style.h"
 #include "render/hud.h"
 
 namespace unfurl::viewer {
 
 namespace {
-
-std::vector<render::Segment3> seam_segments(const TriMesh& m) {
-  std::vector<render::Segment3> s;
-  const MatrixX2i E = seam_edges(m);
-  for (Eigen::Index e = 0; e < E.rows(); ++e) s.push_back({m.V.row(E(e, 0)).transpose(), m.V.row(E(e, 1)).transpose()});
-  return s;
-}
 
 // What the scene shows as the flattened surface: the pieces, or the Catmull mesh before any piece.
 std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
@@ -96,7 +90,7 @@ void upload_charts(AppState& state, const Flattening& flat, bool reuse) {
     next.push_back(std::move(gpu));
   }
   state.flat_gpu = std::move(next);  // buffers not taken over are freed here
-  state.seams_gpu.emplace(seam_segments(flat.mesh));
+  state.seams_gpu.emplace(render::seam_segments(flat.mesh));
 }
 
 // Equal up to a relative 1e-9, far below the float the GPU holds (a piece the layout moved gets its
@@ -267,14 +261,7 @@ void prepare_scene(AppState& state) {
   }
   state.last_heat_upload = std::to_string(rewritten) + " of " + std::to_string(state.flat_gpu.size()) + " pieces";
   s.heat.location = h.per_vertex ? render::ScalarLocation::vertex : render::ScalarLocation::face;
-  s.heat.colormap = h.diverging ? render::ColormapKind::diverging : render::ColormapKind::viridis;
-  s.heat.center_zero = h.diverging;
-  s.heat.title = h.title;
-  if (h.fixed_range) {  // categorical fields keep their range; others follow the panel's choice
-    s.heat.auto_range = false;
-    s.heat.min = h.fixed_range->first;
-    s.heat.max = h.fixed_range->second;
-  }
+  render::apply_field_style(*h.info, s.heat);  // categorical fields keep their range; others follow the panel
 }
 
 void open_mesh_file(AppState& state, const std::string& path) {

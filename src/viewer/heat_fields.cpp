@@ -10,9 +10,7 @@ HeatValues compute_heat_field(const std::string& name, const Flattening& flat, c
   HeatValues out;
   out.values = compute_field(name, FieldSource{&flat, grid, surface});
   out.per_vertex = info.location == FieldLocation::vertex;
-  out.diverging = info.colormap == "diverging";
-  out.title = info.legend;
-  out.fixed_range = info.fixed_range;
+  out.info = &info;
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "core/analysis/scalar_fields.h"
 #include "core/flatten/flattening.h"
 #include "core/surface/parametric_surface.h"
 #include "core/surface/sampled_grid.h"
@@ -14,14 +15,11 @@
 namespace unfurl::viewer {
 
 /// A computed field: one value per face or per vertex of the flattening's mesh, NaN where undefined,
-/// with its legend title, whether a diverging map centred on 0 suits it, and a fixed colour range
-/// for categorical fields (point_class, flipped).
+/// and the field's description (colour scale, legend, fixed range: render::apply_field_style).
 struct HeatValues {
   Eigen::VectorXd values;
   bool per_vertex = false;
-  bool diverging = false;
-  std::string title;
-  std::optional<std::pair<double, double>> fixed_range;
+  const FieldInfo* info = nullptr;  ///< into scalar_fields()
 };
 
 /// Computes field `name` (scalar_fields()) on `flat`; grid and surface, when given, make the

@@ -2,6 +2,7 @@
 add_executable(unfurl_render_tests
   camera_test.cpp
   colormap_test.cpp
+  field_style_test.cpp
   flattening_views_test.cpp
   gl_name_test.cpp
   golden.cpp

@@ -18,7 +18,7 @@ TEST(HeatFields, ADevelopedCylinderKeepsAreaAndAnglesEverywhere) {
   const HeatValues area = compute_heat_field("area", f, &g, s.get());
   ASSERT_EQ(area.values.size(), f.mesh.num_faces());
   EXPECT_FALSE(area.per_vertex);
-  EXPECT_TRUE(area.diverging);
+  EXPECT_EQ(area.info->colormap, FieldColormap::diverging);
   EXPECT_LT(area.values.cwiseAbs().maxCoeff(), 1e-6);
   const HeatValues conf = compute_heat_field("conformal", f, &g, s.get());
   EXPECT_LT((conf.values.array() - 1.0).abs().maxCoeff(), 1e-6);
@@ -48,8 +48,8 @@ TEST(HeatFields, MissingInputsThrowNamingTheField) {
   EXPECT_THROW(compute_heat_field("cr", catmull, &g, nullptr), InvalidInput);
   EXPECT_THROW(compute_heat_field("beauty", catmull, &g, nullptr), InvalidInput);
   const HeatValues pc = compute_heat_field("point_class", catmull, &g, make_builtin_surface("cone").get());
-  ASSERT_TRUE(pc.fixed_range);  // categorical: a fixed [-1, 1] range
-  EXPECT_EQ(pc.fixed_range->first, -1);
+  ASSERT_TRUE(pc.info->fixed_range);  // categorical: a fixed [-1, 1] range
+  EXPECT_EQ(pc.info->fixed_range->first, -1);
   EXPECT_TRUE(pc.per_vertex);
 }
 

@@ -40,10 +40,13 @@ Eigen::VectorXd per_grid_vertex(const FieldSource& src, const std::string& name,
 
 double class_value(PointClass c) {
   switch (c) {
-    case PointClass::Elliptic: return 1;
-    case PointClass::Hyperbolic: return -1;
+    case PointClass::Elliptic:
+      return 1;
+    case PointClass::Hyperbolic:
+      return -1;
     case PointClass::Parabolic:
-    case PointClass::Flat: return 0;
+    case PointClass::Flat:
+      return 0;
   }
   return kNaN;
 }
@@ -55,10 +58,13 @@ constexpr double kMeshParabolicTolerance = 0.05;
 // sampled surface, else the discrete estimates of src/core/geometry (NaN on boundary vertices).
 Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
   if (src.grid && src.surface) {
-    if (name == "gauss") return per_grid_vertex(src, name, [](const FundamentalForms& f) { return gaussian_curvature(f); });
+    if (name == "gauss")
+      return per_grid_vertex(src, name, [](const FundamentalForms& f) { return gaussian_curvature(f); });
     if (name == "mean") return per_grid_vertex(src, name, [](const FundamentalForms& f) { return mean_curvature(f); });
-    if (name == "k1") return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[0]; });
-    if (name == "k2") return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[1]; });
+    if (name == "k1")
+      return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[0]; });
+    if (name == "k2")
+      return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[1]; });
     return per_grid_vertex(src, name, [](const FundamentalForms& f) { return class_value(classify_point(f)); });
   }
   const TriMesh& m = src.flat->mesh;
@@ -74,8 +80,10 @@ Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
     out.resize(m.num_vertices());
     for (int v = 0; v < m.num_vertices(); ++v) {
       const double k1 = c.k1[v], k2 = c.k2[v];
-      if (name == "k1") out[v] = k1;
-      else if (name == "k2") out[v] = k2;
+      if (name == "k1")
+        out[v] = k1;
+      else if (name == "k2")
+        out[v] = k2;
       else {
         const double kmax = std::max(std::abs(k1), std::abs(k2)), kmin = std::min(std::abs(k1), std::abs(k2));
         out[v] = !(kmax > 0) || kmin <= kMeshParabolicTolerance * kmax ? 0.0 : (k1 * k2 > 0 ? 1.0 : -1.0);
@@ -88,36 +96,80 @@ Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
 }
 }  // namespace
 
+const char* colormap_name(FieldColormap c) { return c == FieldColormap::diverging ? "diverging" : "viridis"; }
+
 const std::vector<FieldInfo>& scalar_fields() {
   using L = FieldLocation;
+  using C = FieldColormap;
   static const std::vector<FieldInfo> fields = {
-      {"conformal", L::face, "[1, inf), 1 = angles kept", "viridis", "conformal",
-       "d_p / d_q of the triangle's affine map (Azariadis eqs. 33-34)", {}},
-      {"area", L::face, "(-inf, inf), 0 = area kept", "diverging", "log2 area",
-       "log2(d_p d_q): flat area over surface area, in octaves", {}},
-      {"isometric", L::face, "[1, inf), 1 = isometry", "viridis", "isometric", "max(d_p, 1 / d_q)", {}},
-      {"dp", L::face, "(0, inf), 1 = no stretch", "viridis", "dp", "largest singular value d_p (eq. 33)", {}},
-      {"dq", L::face, "(0, inf), 1 = no shrink", "viridis", "dq", "smallest singular value d_q (eq. 34)", {}},
-      {"symmetric_dirichlet", L::face, "[4, inf), 4 = isometry", "viridis", "sym. Dirichlet",
-       "d_p^2 + d_q^2 + d_p^-2 + d_q^-2", {}},
-      {"edge_error", L::face, "[0, inf), 0 = lengths kept", "viridis", "edge error",
-       "largest relative length error | |ab| - |AB| | / |AB| of the triangle's three edges", {}},
-      {"flipped", L::face, "0 or 1", "viridis", "flipped", "1 where the flat triangle is mirrored (det < 0)",
+      {"conformal",
+       L::face,
+       "[1, inf), 1 = angles kept",
+       C::viridis,
+       "conformal",
+       "d_p / d_q of the triangle's affine map (Azariadis eqs. 33-34)",
+       {}},
+      {"area",
+       L::face,
+       "(-inf, inf), 0 = area kept",
+       C::diverging,
+       "log2 area",
+       "log2(d_p d_q): flat area over surface area, in octaves",
+       {}},
+      {"isometric", L::face, "[1, inf), 1 = isometry", C::viridis, "isometric", "max(d_p, 1 / d_q)", {}},
+      {"dp", L::face, "(0, inf), 1 = no stretch", C::viridis, "dp", "largest singular value d_p (eq. 33)", {}},
+      {"dq", L::face, "(0, inf), 1 = no shrink", C::viridis, "dq", "smallest singular value d_q (eq. 34)", {}},
+      {"symmetric_dirichlet",
+       L::face,
+       "[4, inf), 4 = isometry",
+       C::viridis,
+       "sym. Dirichlet",
+       "d_p^2 + d_q^2 + d_p^-2 + d_q^-2",
+       {}},
+      {"edge_error",
+       L::face,
+       "[0, inf), 0 = lengths kept",
+       C::viridis,
+       "edge error",
+       "largest relative length error | |ab| - |AB| | / |AB| of the triangle's three edges",
+       {}},
+      {"flipped", L::face, "0 or 1", C::viridis, "flipped", "1 where the flat triangle is mirrored (det < 0)",
        std::pair{0.0, 1.0}},
-      {"piece", L::face, "0 .. pieces - 1", "viridis", "piece", "index of the flat piece holding the triangle", {}},
-      {"cr", L::face, "[0, inf), 0 = curve kept", "viridis", "curve err",
-       "Bennis' error of the curve closing the triangle's strip: Cr (eq. 1) or C(C_i.) (relax, section 4.1)", {}},
-      {"gauss", L::vertex, "(-inf, inf) 1/mm^2, 0 = developable", "diverging", "K 1/mm2",
+      {"piece", L::face, "0 .. pieces - 1", C::viridis, "piece", "index of the flat piece holding the triangle", {}},
+      {"cr",
+       L::face,
+       "[0, inf), 0 = curve kept",
+       C::viridis,
+       "curve err",
+       "Bennis' error of the curve closing the triangle's strip: Cr (eq. 1) or C(C_i.) (relax, section 4.1)",
+       {}},
+      {"gauss",
+       L::vertex,
+       "(-inf, inf) 1/mm^2, 0 = developable",
+       C::diverging,
+       "K 1/mm2",
        "Gaussian curvature: exact K = (LN - M^2) / (EG - F^2) (Azariadis eq. 8) on a built-in surface, "
-       "else the angle defect over the mixed Voronoi area (Lawonn 2.5); NaN on a mesh boundary", {}},
-      {"mean", L::vertex, "(-inf, inf) 1/mm", "diverging", "H 1/mm",
-       "mean curvature: exact H = (EN + GL - 2FM) / (2(EG - F^2)) (eq. 7), else from the cotangent Laplacian", {}},
-      {"k1", L::vertex, "(-inf, inf) 1/mm", "diverging", "k1 1/mm",
-       "larger principal curvature: exact (eq. 6), else Algorithm 1 of Lawonn (shape operator)", {}},
-      {"k2", L::vertex, "(-inf, inf) 1/mm", "diverging", "k2 1/mm", "smaller principal curvature, as k1", {}},
-      {"point_class", L::vertex, "-1 hyperbolic, 0 parabolic or flat, 1 elliptic", "diverging", "point class",
+       "else the angle defect over the mixed Voronoi area (Lawonn 2.5); NaN on a mesh boundary",
+       {}},
+      {"mean",
+       L::vertex,
+       "(-inf, inf) 1/mm",
+       C::diverging,
+       "H 1/mm",
+       "mean curvature: exact H = (EN + GL - 2FM) / (2(EG - F^2)) (eq. 7), else from the cotangent Laplacian",
+       {}},
+      {"k1",
+       L::vertex,
+       "(-inf, inf) 1/mm",
+       C::diverging,
+       "k1 1/mm",
+       "larger principal curvature: exact (eq. 6), else Algorithm 1 of Lawonn (shape operator)",
+       {}},
+      {"k2", L::vertex, "(-inf, inf) 1/mm", C::diverging, "k2 1/mm", "smaller principal curvature, as k1", {}},
+      {"point_class", L::vertex, "-1 hyperbolic, 0 parabolic or flat, 1 elliptic", C::diverging, "point class",
        "the sign of LN - M^2 (section 2.1; Theorem 1: developable iff 0 everywhere); on a mesh from "
-       "Algorithm 1's k1, k2 with min |k| <= 0.05 max |k| counted as parabolic", std::pair{-1.0, 1.0}},
+       "Algorithm 1's k1, k2 with min |k| <= 0.05 max |k| counted as parabolic",
+       std::pair{-1.0, 1.0}},
   };
   return fields;
 }
@@ -139,10 +191,14 @@ std::vector<std::string> available_fields(const FieldSource& src, FieldLocation 
     if (info.location != location) continue;
     const std::string& n = info.name;
     bool ok = false;
-    if (info.location == FieldLocation::vertex) ok = (src.grid && src.surface) || f.mesh.num_faces() > 0;
-    else if (n == "cr") ok = f.curve_error.size() == f.mesh.num_faces() && f.mesh.num_faces() > 0;
-    else if (n == "piece") ok = true;
-    else ok = f.mesh.has_uv();
+    if (info.location == FieldLocation::vertex)
+      ok = (src.grid && src.surface) || f.mesh.num_faces() > 0;
+    else if (n == "cr")
+      ok = f.curve_error.size() == f.mesh.num_faces() && f.mesh.num_faces() > 0;
+    else if (n == "piece")
+      ok = true;
+    else
+      ok = f.mesh.has_uv();
     if (ok) out.push_back(n);
   }
   return out;

@@ -16,14 +16,18 @@
 namespace unfurl {
 
 enum class FieldLocation { face, vertex };
+/// The colour scale a field wants: sequential, or diverging (signed, centred on 0).
+enum class FieldColormap { viridis, diverging };
+/// "viridis" or "diverging".
+const char* colormap_name(FieldColormap c);
 
 struct FieldInfo {
-  std::string name;        ///< "conformal", ...
+  std::string name;  ///< "conformal", ...
   FieldLocation location = FieldLocation::face;
-  std::string range;       ///< the values it takes and what is ideal, e.g. "[1, inf), 1 = angles kept"
-  std::string colormap;    ///< "viridis" (sequential) or "diverging" (signed, centred on 0)
-  std::string legend;      ///< short title for a legend
-  std::string doc;         ///< one line, with the equation it comes from
+  std::string range;  ///< the values it takes and what is ideal, e.g. "[1, inf), 1 = angles kept"
+  FieldColormap colormap = FieldColormap::viridis;
+  std::string legend;                                    ///< short title for a legend
+  std::string doc;                                       ///< one line, with the equation it comes from
   std::optional<std::pair<double, double>> fixed_range;  ///< colour range for categorical fields
 };
 

@@ -101,7 +101,9 @@ TEST(ScalarFields, EveryFieldIsDocumentedAndMissingInputsAreNamed) {
   for (const FieldInfo& f : scalar_fields()) {
     EXPECT_FALSE(f.range.empty()) << f.name;
     EXPECT_FALSE(f.doc.empty()) << f.name;
-    EXPECT_TRUE(f.colormap == "viridis" || f.colormap == "diverging") << f.name;
+    EXPECT_TRUE(std::string(colormap_name(f.colormap)) ==
+                (f.colormap == FieldColormap::diverging ? "diverging" : "viridis"))
+        << f.name;
     EXPECT_EQ(&find_field(f.name), &f);
   }
   EXPECT_THROW(find_field("beauty"), InvalidInput);
