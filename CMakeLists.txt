@@ -21,6 +21,7 @@ if(UNFURL_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED CONFIG)  # the GL side's algebra (cameras, picking rays, uniforms)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -45,6 +45,6 @@ add_library(unfurl_render STATIC
   ${embedded_cpp})
 target_include_directories(unfurl_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_render
-  PUBLIC unfurl_core glad
+  PUBLIC unfurl_core glad glm::glm
   PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 target_compile_options(unfurl_render PRIVATE ${UNFURL_WARNINGS})

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 
 #include "core/error.h"
+#include "render/glm_eigen.h"
 
 namespace unfurl::render {
 
@@ -24,7 +26,7 @@ OrbitCamera OrbitCamera::framing(const Eigen::AlignedBox3d& box, double aspect, 
   require_aspect(aspect, "OrbitCamera::framing");
   if (box.isEmpty()) throw InvalidInput(error_message("OrbitCamera::framing", "empty bounding box"));
   OrbitCamera c;
-  c.target = box.center();
+  c.target = to_glm(Eigen::Vector3d(box.center()));
   c.yaw = yaw;
   c.pitch = std::clamp(pitch, -kHalfPi, kHalfPi);
   const double radius = std::max(0.5 * box.diagonal().norm(), 1e-9);
@@ -37,45 +39,48 @@ OrbitCamera OrbitCamera::framing(const Eigen::AlignedBox3d& box, double aspect, 
   return c;
 }
 
-Eigen::Vector3d OrbitCamera::eye() const {
+glm::dvec3 OrbitCamera::eye() const {
   const double cp = std::cos(pitch);
-  return target + distance * Eigen::Vector3d(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
+  return target + distance * glm::dvec3(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
 }
 
-Eigen::Vector3d OrbitCamera::forward() const {
+glm::dvec3 OrbitCamera::forward() const {
   const double cp = std::cos(pitch);
-  return -Eigen::Vector3d(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
+  return -glm::dvec3(cp * std::cos(yaw), cp * std::sin(yaw), std::sin(pitch));
 }
 
-Eigen::Vector3d OrbitCamera::right() const { return Eigen::Vector3d(-std::sin(yaw), std::cos(yaw), 0.0); }
+glm::dvec3 OrbitCamera::right() const { return glm::dvec3(-std::sin(yaw), std::cos(yaw), 0.0); }
 
-Eigen::Vector3d OrbitCamera::up() const { return right().cross(forward()); }
+glm::dvec3 OrbitCamera::up() const { return glm::cross(right(), forward()); }
 
-Eigen::Matrix4f OrbitCamera::view_matrix() const {
-  const Eigen::Vector3d r = right(), u = up(), f = forward(), e = eye();
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = r.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -r.dot(e);
-  m(1, 3) = -u.dot(e);
-  m(2, 3) = f.dot(e);
-  return m.cast<float>();
+// GLM matrices are indexed m[column][row].
+glm::mat4 OrbitCamera::view_matrix() const {
+  const glm::dvec3 r = right(), u = up(), f = forward(), e = eye();
+  glm::dmat4 m(1.0);
+  for (int k = 0; k < 3; ++k) {
+    m[k][0] = r[k];
+    m[k][1] = u[k];
+    m[k][2] = -f[k];
+  }
+  m[3][0] = -glm::dot(r, e);
+  m[3][1] = -glm::dot(u, e);
+  m[3][2] = glm::dot(f, e);
+  return glm::mat4(m);
 }
 
-Eigen::Matrix4f OrbitCamera::projection_matrix(double aspect) const {
+glm::mat4 OrbitCamera::projection_matrix(double aspect) const {
   require_aspect(aspect, "OrbitCamera::projection_matrix");
   const double r = std::max(scene_radius, 1e-9);
   const double far_plane = distance + 1.5 * r;
   const double near_plane = std::max(distance - 1.5 * r, far_plane * 1e-4);
   const double t = 1.0 / std::tan(0.5 * fov_y);
-  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
-  p(0, 0) = t / aspect;
-  p(1, 1) = t;
-  p(2, 2) = -(far_plane + near_plane) / (far_plane - near_plane);
-  p(2, 3) = -2.0 * far_plane * near_plane / (far_plane - near_plane);
-  p(3, 2) = -1.0;
-  return p.cast<float>();
+  glm::dmat4 p(0.0);
+  p[0][0] = t / aspect;
+  p[1][1] = t;
+  p[2][2] = -(far_plane + near_plane) / (far_plane - near_plane);
+  p[3][2] = -2.0 * far_plane * near_plane / (far_plane - near_plane);
+  p[2][3] = -1.0;
+  return glm::mat4(p);
 }
 
 void OrbitCamera::orbit(double dyaw, double dpitch) {
@@ -97,29 +102,29 @@ PatternCamera PatternCamera::framing(const Eigen::AlignedBox2d& box, double aspe
   require_aspect(aspect, "PatternCamera::framing");
   if (box.isEmpty()) throw InvalidInput(error_message("PatternCamera::framing", "empty UV bounding box"));
   PatternCamera c;
-  c.center = box.center();
-  const Eigen::Vector2d size = box.sizes() * (1.0 + 2.0 * margin);
-  c.height = std::max({size.y(), size.x() / aspect, 1e-9});
+  c.center = to_glm(Eigen::Vector2d(box.center()));
+  const glm::dvec2 size = to_glm(Eigen::Vector2d(box.sizes())) * (1.0 + 2.0 * margin);
+  c.height = std::max({size.y, size.x / aspect, 1e-9});
   return c;
 }
 
-Eigen::Matrix4f PatternCamera::matrix(double aspect) const {
+glm::mat4 PatternCamera::matrix(double aspect) const {
   require_aspect(aspect, "PatternCamera::matrix");
   const double half_h = 0.5 * height;
   const double half_w = half_h * aspect;
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m(0, 0) = 1.0 / half_w;
-  m(1, 1) = 1.0 / half_h;
-  m(2, 2) = -1.0;
-  m(0, 3) = -center.x() / half_w;
-  m(1, 3) = -center.y() / half_h;
-  return m.cast<float>();
+  glm::dmat4 m(1.0);
+  m[0][0] = 1.0 / half_w;
+  m[1][1] = 1.0 / half_h;
+  m[2][2] = -1.0;
+  m[3][0] = -center.x / half_w;
+  m[3][1] = -center.y / half_h;
+  return glm::mat4(m);
 }
 
 void PatternCamera::pan(double dx, double dy, double viewport_height) {
   if (!(viewport_height > 0.0)) return;
   const double s = mm_per_pixel(viewport_height);
-  center += Eigen::Vector2d(-dx * s, dy * s);
+  center += glm::dvec2(-dx * s, dy * s);
 }
 
 void PatternCamera::zoom(double factor) {

@@ -1,9 +1,13 @@
 #pragma once
 /// Cameras: an orbit camera (perspective, around a target, z up) for the 3D views and an orthographic
 /// 2D camera in millimetres for flat patterns. Plain values: the viewer changes them through the
-/// methods below; render_scene reads their matrices.
-#include <Eigen/Core>
+/// methods below; render_scene reads their matrices. Positions and frames are glm::dvec3 / dvec2,
+/// matrices glm::mat4 (column-major, as GL takes them); only framing() reads core data (Eigen bounding
+/// boxes), converted through render/glm_eigen.h.
 #include <Eigen/Geometry>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 namespace unfurl::render {
 
@@ -12,7 +16,7 @@ namespace unfurl::render {
 /// yaw = -pi/2, pitch = pi/2 looks straight down -z with +x to the right and +y up on screen.
 /// Units are those of the mesh (mm); angles in radians.
 struct OrbitCamera {
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  glm::dvec3 target{0.0, 0.0, 0.0};
   double distance = 3.0;
   double yaw = -0.9;
   double pitch = 0.45;        ///< clamped to [-pi/2, pi/2]
@@ -25,16 +29,16 @@ struct OrbitCamera {
                              double pitch = 0.45);
 
   /// Eye position in world coordinates.
-  Eigen::Vector3d eye() const;
+  glm::dvec3 eye() const;
   /// Unit vectors of the camera frame in world coordinates (right, up on screen, forward = view direction).
-  Eigen::Vector3d right() const;
-  Eigen::Vector3d up() const;
-  Eigen::Vector3d forward() const;
+  glm::dvec3 right() const;
+  glm::dvec3 up() const;
+  glm::dvec3 forward() const;
   /// World-to-view rigid transform (right-handed, looking down -z).
-  Eigen::Matrix4f view_matrix() const;
+  glm::mat4 view_matrix() const;
   /// OpenGL perspective projection for width / height = aspect; near and far planes bracket the scene
   /// sphere (scene_radius around target).
-  Eigen::Matrix4f projection_matrix(double aspect) const;
+  glm::mat4 projection_matrix(double aspect) const;
 
   /// Rotates around the target by (dyaw, dpitch) radians; pitch stays within [-pi/2, pi/2].
   void orbit(double dyaw, double dpitch);
@@ -48,7 +52,7 @@ struct OrbitCamera {
 /// Orthographic 2D camera for flat patterns: shows the rectangle centered at `center` (mm, in UV
 /// space) that is `height` mm high and height * aspect wide, +u to the right and +v up.
 struct PatternCamera {
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  glm::dvec2 center{0.0, 0.0};
   double height = 100.0;  ///< visible height in mm
 
   /// A camera that shows `box` (UV bounds) whole at aspect `aspect`, with `margin` as a share of the
@@ -56,7 +60,7 @@ struct PatternCamera {
   static PatternCamera framing(const Eigen::AlignedBox2d& box, double aspect = 1.0, double margin = 0.05);
 
   /// View-projection matrix taking (u, v, 0) to clip space; z is kept in [-1, 1] for |z| <= 1.
-  Eigen::Matrix4f matrix(double aspect) const;
+  glm::mat4 matrix(double aspect) const;
   /// Millimetres per pixel for a viewport `viewport_height` pixels high.
   double mm_per_pixel(double viewport_height) const { return height / viewport_height; }
   /// Moves the view by (dx, dy) pixels (dy > 0 moves the pattern down).

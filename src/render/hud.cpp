@@ -83,8 +83,7 @@ void HudRenderer::draw(const HudBatch& batch, const ColormapTexture& colormap, i
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   program_.use();
-  program_.set("u_viewport_size",
-               Eigen::Vector2f(static_cast<float>(viewport_width), static_cast<float>(viewport_height)));
+  program_.set("u_viewport_size", glm::vec2(static_cast<float>(viewport_width), static_cast<float>(viewport_height)));
   program_.set("u_colormap", 1);
   program_.set("u_colormap_size", colormap.size());
   program_.set("u_font", 2);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <string>
 
 #include "core/error.h"
+#include "render/glm_eigen.h"
 #include "render/hud.h"
 
 namespace unfurl::render {
@@ -47,8 +50,8 @@ Eigen::Vector3f ink_for(const Eigen::Vector3f& background) {
 // How the surface of some meshes is coloured in one viewport.
 struct SurfacePass {
   const std::vector<PlacedMesh>* meshes = nullptr;
-  Eigen::Matrix4f model_view = Eigen::Matrix4f::Identity();
-  Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
+  glm::mat4 model_view{1.0f};
+  glm::mat4 projection{1.0f};
   bool layout_2d = false;
   bool heat = false;
   double square = 10.0;
@@ -101,7 +104,7 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   p.set("u_scalar_location", h.location == ScalarLocation::vertex ? 0 : 1);
   if (pass.heat) {
     const ScalarRange r = heat_range(*pass.meshes, h);
-    p.set("u_range", Eigen::Vector2f(static_cast<float>(r.min), static_cast<float>(r.max)));
+    p.set("u_range", glm::vec2(static_cast<float>(r.min), static_cast<float>(r.max)));
   }
   const ColormapTexture& cmap = renderer.colormap(h.colormap);
   p.set("u_colormap", 1);
@@ -119,22 +122,21 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   p.set("u_wire_width", std::max(s.wire_width, 0.0f));
   p.set("u_wire_color", s.wire_color);
   for (const PlacedMesh& m : *pass.meshes) {
-    p.set("u_uv_offset", Eigen::Vector2f(m.uv_offset.cast<float>()));
+    p.set("u_uv_offset", glm::vec2(to_glm(m.uv_offset)));
     p.set("u_piece", m.piece);
     m.mesh->draw();
   }
 }
 
-void draw_lines(Renderer& renderer, const LineBuffers& lines, const Eigen::Matrix4f& model_view,
-                const Eigen::Matrix4f& projection, const Viewport& vp, const Eigen::Vector3f& color, float width,
-                float depth_bias) {
+void draw_lines(Renderer& renderer, const LineBuffers& lines, const glm::mat4& model_view, const glm::mat4& projection,
+                const Viewport& vp, const Eigen::Vector3f& color, float width, float depth_bias) {
   if (lines.num_segments() == 0) return;
   const ShaderProgram& p = renderer.line_program();
   p.use();
   p.set("u_model_view", model_view);
   p.set("u_projection", projection);
   p.set("u_depth_bias", depth_bias);
-  p.set("u_viewport_size", Eigen::Vector2f(static_cast<float>(vp.width), static_cast<float>(vp.height)));
+  p.set("u_viewport_size", glm::vec2(static_cast<float>(vp.width), static_cast<float>(vp.height)));
   p.set("u_width", std::max(width, 0.5f));
   p.set("u_color", color);
   glEnable(GL_BLEND);
@@ -327,8 +329,10 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       draw_surface(renderer, scene, pass);
       if (scene.pattern_outline) {
         for (const PlacedMesh& m : scene.flat) {
-          Eigen::Matrix4f shift = Eigen::Matrix4f::Identity();
-          shift.block<2, 1>(0, 3) = m.uv_offset.cast<float>();
+          glm::mat4 shift{1.0f};
+          const glm::vec2 offset(to_glm(m.uv_offset));
+          shift[3][0] = offset.x;
+          shift[3][1] = offset.y;
           draw_lines(renderer, m.mesh->uv_outline(), shift, pass.projection, full, scene.lines.outline_color,
                      scene.lines.outline_width, 0.0f);
         }

@@ -1,5 +1,6 @@
 #include "render/shader_program.h"
 
+#include <glm/gtc/type_ptr.hpp>
 #include <utility>
 
 #include "core/error.h"
@@ -84,16 +85,15 @@ GLint ShaderProgram::location(const char* name) const { return glGetUniformLocat
 
 void ShaderProgram::set(const char* name, int value) const { glUniform1i(location(name), value); }
 void ShaderProgram::set(const char* name, float value) const { glUniform1f(location(name), value); }
-void ShaderProgram::set(const char* name, const Eigen::Vector2f& v) const { glUniform2f(location(name), v.x(), v.y()); }
+void ShaderProgram::set(const char* name, const glm::vec2& v) const { glUniform2f(location(name), v.x, v.y); }
+void ShaderProgram::set(const char* name, const glm::mat4& m) const {
+  glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
 void ShaderProgram::set(const char* name, const Eigen::Vector3f& v) const {
   glUniform3f(location(name), v.x(), v.y(), v.z());
 }
 void ShaderProgram::set(const char* name, const Eigen::Vector4f& v) const {
   glUniform4f(location(name), v.x(), v.y(), v.z(), v.w());
-}
-void ShaderProgram::set(const char* name, const Eigen::Matrix4f& m) const {
-  // Eigen's default storage is column-major, as GL expects.
-  glUniformMatrix4fv(location(name), 1, GL_FALSE, m.data());
 }
 
 }  // namespace unfurl::render

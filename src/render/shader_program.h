@@ -3,6 +3,8 @@
 #include <glad/gl.h>
 
 #include <Eigen/Core>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,13 +36,14 @@ class ShaderProgram {
   /// Uniform location, -1 if the program has no active uniform of that name (setting it is a no-op).
   GLint location(const char* name) const;
 
-  /// Set a uniform of the current program (call use() first).
+  /// Set a uniform of the current program (call use() first). Matrices and positions come as GLM
+  /// (the GL side's algebra); colours as the Eigen values the scene styles hold.
   void set(const char* name, int value) const;
   void set(const char* name, float value) const;
-  void set(const char* name, const Eigen::Vector2f& value) const;
+  void set(const char* name, const glm::vec2& value) const;
+  void set(const char* name, const glm::mat4& value) const;
   void set(const char* name, const Eigen::Vector3f& value) const;
   void set(const char* name, const Eigen::Vector4f& value) const;
-  void set(const char* name, const Eigen::Matrix4f& value) const;
 
  private:
   GlProgram program_;

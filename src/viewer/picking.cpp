@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "render/glm_eigen.h"
 
 namespace unfurl::viewer {
 
@@ -11,25 +13,24 @@ Ray camera_ray(const render::OrbitCamera& camera, double x, double y, double wid
   const double h = std::max(height, 1.0), w = std::max(width, 1.0);
   const double ndc_x = 2.0 * x / w - 1.0, ndc_y = 1.0 - 2.0 * y / h;
   const double tan_half = std::tan(0.5 * camera.fov_y);
-  const Eigen::Vector3d d =
-      camera.forward() + ndc_x * tan_half * (w / h) * camera.right() + ndc_y * tan_half * camera.up();
-  return Ray{camera.eye(), d.normalized()};
+  const glm::dvec3 d = camera.forward() + ndc_x * tan_half * (w / h) * camera.right() + ndc_y * tan_half * camera.up();
+  return Ray{camera.eye(), d / std::sqrt(glm::dot(d, d))};
 }
 
-std::optional<std::array<double, 3>> intersect_triangle(const Ray& ray, const Eigen::Vector3d& a,
-                                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d e1 = b - a, e2 = c - a;
-  const Eigen::Vector3d p = ray.dir.cross(e2);
-  const double det = e1.dot(p);
-  const double scale = e1.norm() * e2.norm();
+std::optional<std::array<double, 3>> intersect_triangle(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                                        const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a, e2 = c - a;
+  const glm::dvec3 p = glm::cross(ray.dir, e2);
+  const double det = glm::dot(e1, p);
+  const double scale = glm::length(e1) * glm::length(e2);
   if (!(std::abs(det) > 1e-12 * scale)) return std::nullopt;
-  const Eigen::Vector3d s = ray.origin - a;
-  const double beta = s.dot(p) / det;
+  const glm::dvec3 s = ray.origin - a;
+  const double beta = glm::dot(s, p) / det;
   if (beta < 0.0 || beta > 1.0) return std::nullopt;
-  const Eigen::Vector3d q = s.cross(e1);
-  const double gamma = ray.dir.dot(q) / det;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double gamma = glm::dot(ray.dir, q) / det;
   if (gamma < 0.0 || beta + gamma > 1.0) return std::nullopt;
-  const double t = e2.dot(q) / det;
+  const double t = glm::dot(e2, q) / det;
   if (t < 0.0) return std::nullopt;
   return std::array<double, 3>{t, beta, gamma};
 }
@@ -38,7 +39,8 @@ std::optional<GridHit> pick_grid(const SampledGrid& g, const Ray& ray) {
   std::optional<GridHit> best;
   // The two triangles of quad (i, j) as in triangulate_grid; each corner carries its (i, j).
   auto test = [&](int ia, int ja, int ib, int jb, int ic, int jc) {
-    const auto r = intersect_triangle(ray, g.point(ia, ja), g.point(ib, jb), g.point(ic, jc));
+    const auto r = intersect_triangle(ray, render::to_glm(g.point(ia, ja)), render::to_glm(g.point(ib, jb)),
+                                      render::to_glm(g.point(ic, jc)));
     if (!r || (best && (*r)[0] >= best->t)) return;
     const double wb = (*r)[1], wc = (*r)[2], wa = 1.0 - wb - wc;
     best = GridHit{(*r)[0], wa * ia + wb * ib + wc * ic, wa * ja + wb * jb + wc * jc};

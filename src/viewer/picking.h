@@ -1,9 +1,11 @@
 #pragma once
 /// Picking an initial curve on the 3D view (000_90d0bafb10e25640.txt, section 2.1: the user chooses
 /// the isoparametric a piece grows around): the ray from the camera through the cursor, the grid
-/// triangle it hits first, and the u or v isoparametric nearest to the hit. Pure geometry, no GL.
+/// triangle it hits first, and the u or v isoparametric nearest to the hit. Pure geometry, no GL; rays
+/// and triangles are GLM (glm::dvec3), grid points enter through render/glm_eigen.h.
 #include <Eigen/Core>
 #include <array>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <vector>
 
@@ -15,8 +17,8 @@ namespace unfurl::viewer {
 
 /// A half-line origin + t dir, t >= 0; dir has unit length.
 struct Ray {
-  Eigen::Vector3d origin;
-  Eigen::Vector3d dir;
+  glm::dvec3 origin;
+  glm::dvec3 dir;
 };
 
 /// The ray from the camera's eye through pixel (x, y) of a viewport width x height pixels (origin
@@ -32,8 +34,8 @@ struct GridHit {
 
 /// Ray-triangle distance (Moeller-Trumbore) with barycentric weights of b and c; nullopt when the
 /// ray misses (either side of the triangle counts).
-std::optional<std::array<double, 3>> intersect_triangle(const Ray& ray, const Eigen::Vector3d& a,
-                                                        const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+std::optional<std::array<double, 3>> intersect_triangle(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                                        const glm::dvec3& c);
 
 /// The nearest hit of `ray` on the triangles of triangulate_grid(g); nullopt when it misses.
 std::optional<GridHit> pick_grid(const SampledGrid& g, const Ray& ray);
@@ -44,7 +46,8 @@ std::optional<GridHit> pick_grid(const SampledGrid& g, const Ray& ray);
 InitialCurve nearest_isoparametric(const GridHit& hit, const SampledGrid& g);
 
 /// The polyline of an isoparametric on g, as segments between consecutive grid points (mm),
-/// zero-length ones (collapsed rows) left out. Throws InvalidInput for an index outside g.
+/// zero-length ones (collapsed rows) left out, in the core's Eigen points that LineBuffers uploads.
+/// Throws InvalidInput for an index outside g.
 std::vector<std::array<Eigen::Vector3d, 2>> curve_segments(const SampledGrid& g, const InitialCurve& c);
 
 }  // namespace unfurl::viewer

@@ -72,7 +72,7 @@ TEST(Golden, HeatMapOfHeightOnASphereWithLegend) {
   s.mode = ViewMode::heat;
   s.flat = {PlacedMesh{&sphere}};
   s.camera = OrbitCamera::framing(sphere.bounds(), 320.0 / 240.0, -0.6, 0.3);
-  s.camera.target.y() += 18.0;  // make room for the legend on the right
+  s.camera.target.y += 18.0;  // make room for the legend on the right
   s.heat.location = ScalarLocation::vertex;
   s.heat.colormap = ColormapKind::turbo;
   s.heat.title = "z mm";

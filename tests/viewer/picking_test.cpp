@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 #include <numbers>
 
 #include "core/error.h"
@@ -30,7 +32,7 @@ SampledGrid plane_grid(int nu, int nv) {
   return g;
 }
 
-Ray down_at(double x, double y) { return Ray{Eigen::Vector3d(x, y, 100.0), Eigen::Vector3d(0, 0, -1)}; }
+Ray down_at(double x, double y) { return Ray{glm::dvec3(x, y, 100.0), glm::dvec3(0, 0, -1)}; }
 
 TEST(CameraRay, CentrePixelLooksAlongTheViewDirectionAndTopEdgeAtHalfTheFieldOfView) {
   render::OrbitCamera cam;
@@ -39,13 +41,13 @@ TEST(CameraRay, CentrePixelLooksAlongTheViewDirectionAndTopEdgeAtHalfTheFieldOfV
   cam.yaw = 0.3;
   cam.pitch = 0.2;
   const Ray centre = camera_ray(cam, 320, 240, 640, 480);
-  EXPECT_NEAR((centre.origin - cam.eye()).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(centre.dir.dot(cam.forward()), 1.0, 1e-12);
+  EXPECT_NEAR(glm::length(centre.origin - cam.eye()), 0.0, 1e-12);
+  EXPECT_NEAR(glm::dot(centre.dir, cam.forward()), 1.0, 1e-12);
   const Ray top = camera_ray(cam, 320, 0, 640, 480);
-  EXPECT_NEAR(std::acos(top.dir.dot(cam.forward())), 0.5 * cam.fov_y, 1e-9);
-  EXPECT_GT(top.dir.dot(cam.up()), 0.0);  // y = 0 is the top of the viewport
+  EXPECT_NEAR(std::acos(glm::dot(top.dir, cam.forward())), 0.5 * cam.fov_y, 1e-9);
+  EXPECT_GT(glm::dot(top.dir, cam.up()), 0.0);  // y = 0 is the top of the viewport
   const Ray right = camera_ray(cam, 640, 240, 640, 480);
-  EXPECT_GT(right.dir.dot(cam.right()), 0.0);
+  EXPECT_GT(glm::dot(right.dir, cam.right()), 0.0);
 }
 
 TEST(CameraRay, RayThroughTheProjectedPixelOfAPointPassesThroughThePoint) {
@@ -55,26 +57,26 @@ TEST(CameraRay, RayThroughTheProjectedPixelOfAPointPassesThroughThePoint) {
   cam.yaw = -0.9;
   cam.pitch = 0.45;
   const double w = 800, h = 500;
-  const Eigen::Vector3d p(12, -7, 20);
-  const Eigen::Vector4f clip = cam.projection_matrix(w / h) * cam.view_matrix() * Eigen::Vector4f(12, -7, 20, 1);
-  const double ndc_x = clip.x() / clip.w(), ndc_y = clip.y() / clip.w();
+  const glm::dvec3 p(12, -7, 20);
+  const glm::vec4 clip = cam.projection_matrix(w / h) * cam.view_matrix() * glm::vec4(12, -7, 20, 1);
+  const double ndc_x = clip.x / clip.w, ndc_y = clip.y / clip.w;
   const double px = (ndc_x + 1) * 0.5 * w, py = (1 - ndc_y) * 0.5 * h;
   const Ray r = camera_ray(cam, px, py, w, h);
-  const Eigen::Vector3d to_p = p - r.origin;
-  const double off_ray = (to_p - to_p.dot(r.dir) * r.dir).norm();
+  const glm::dvec3 to_p = p - r.origin;
+  const double off_ray = glm::length(to_p - glm::dot(to_p, r.dir) * r.dir);
   EXPECT_LT(off_ray, 1e-3);  // float matrices of the renderer
 }
 
 TEST(IntersectTriangle, GivesDistanceAndBarycentricsAndMissesOutside) {
-  const Eigen::Vector3d a(0, 0, 0), b(10, 0, 0), c(0, 10, 0);
+  const glm::dvec3 a(0, 0, 0), b(10, 0, 0), c(0, 10, 0);
   const auto hit = intersect_triangle(down_at(2, 3), a, b, c);
   ASSERT_TRUE(hit);
   EXPECT_NEAR((*hit)[0], 100.0, 1e-12);
   EXPECT_NEAR((*hit)[1], 0.2, 1e-12);
   EXPECT_NEAR((*hit)[2], 0.3, 1e-12);
   EXPECT_FALSE(intersect_triangle(down_at(6, 6), a, b, c));
-  EXPECT_FALSE(intersect_triangle(Ray{Eigen::Vector3d(2, 3, 100), Eigen::Vector3d(0, 0, 1)}, a, b, c));  // behind
-  EXPECT_FALSE(intersect_triangle(Ray{Eigen::Vector3d(-5, 1, 0), Eigen::Vector3d(1, 0, 0)}, a, b, c));   // in plane
+  EXPECT_FALSE(intersect_triangle(Ray{glm::dvec3(2, 3, 100), glm::dvec3(0, 0, 1)}, a, b, c));  // behind
+  EXPECT_FALSE(intersect_triangle(Ray{glm::dvec3(-5, 1, 0), glm::dvec3(1, 0, 0)}, a, b, c));   // in plane
 }
 
 TEST(PickGrid, HitGivesFractionalIndicesAndTheNearerIsoparametric) {
@@ -94,7 +96,7 @@ TEST(PickGrid, HitGivesFractionalIndicesAndTheNearerIsoparametric) {
 
 TEST(PickGrid, TakesTheNearestOfTheTwoSidesOfASphere) {
   const SampledGrid g = sample_grid(*make_builtin_surface("sphere", {{"radius", 50}}), 33, 17);
-  const Ray r{Eigen::Vector3d(200, 0.3, 0.2), Eigen::Vector3d(-1, 0, 0)};
+  const Ray r{glm::dvec3(200, 0.3, 0.2), glm::dvec3(-1, 0, 0)};
   const auto hit = pick_grid(g, r);
   ASSERT_TRUE(hit);
   EXPECT_NEAR(hit->t, 150.0, 1.0);  // the front at x ~ 50 (chords are inside the sphere), not the back at -50
