@@ -131,3 +131,11 @@ if(TARGET unfurl-viewer)
     message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")
   endif()
 endif()
+
+# Not a test: renders the HUD text with the bitmap font and with stb_easy_font side by side
+# (docs/images/font_*.png; see src/render/bitmap_font.h for the choice).
+#   build/tests/render/unfurl_font_comparison docs/images
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_executable(unfurl_font_comparison font_comparison.cpp)
+target_link_libraries(unfurl_font_comparison PRIVATE unfurl_render PkgConfig::STB)
+target_compile_options(unfurl_font_comparison PRIVATE ${UNFURL_WARNINGS})
