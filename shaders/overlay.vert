@@ -2,9 +2,9 @@
 // Heads-up display (legend, scale bar, labels) in pixel coordinates, origin at the top left.
 
 layout(location = 0) in vec2 a_position;  // pixels
-layout(location = 1) in vec2 a_uv;        // font atlas coordinates, or colour-map parameter in x
+layout(location = 1) in vec2 a_uv;        // colour-map parameter in x (mode 1)
 layout(location = 2) in vec4 a_color;
-layout(location = 3) in float a_mode;     // 0 = solid, 1 = colour map at a_uv.x, 2 = glyph
+layout(location = 3) in float a_mode;     // 0 = solid, 1 = colour map at a_uv.x
 
 uniform vec2 u_viewport_size;
 

@@ -26,13 +26,13 @@ add_custom_command(
   VERBATIM)
 
 add_library(unfurl_render STATIC
-  bitmap_font.cpp
   camera.cpp
   colormap.cpp
   framebuffer.cpp
   gl_context.cpp
   gl_name.cpp
   hud.cpp
+  hud_font.cpp
   image.cpp
   line_buffers.cpp
   mesh_buffers.cpp

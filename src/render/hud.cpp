@@ -35,19 +35,7 @@ void HudBatch::gradient(float x, float y, float w, float h, bool vertical) {
 }
 
 void HudBatch::text(float x, float y, std::string_view s, int scale, const Eigen::Vector4f& rgba) {
-  const float gw = static_cast<float>(kGlyphWidth * scale);
-  const float gh = static_cast<float>(kGlyphHeight * scale);
-  float pen = x;
-  for (char c : s) {
-    if (c != ' ') {
-      const int g = (c < kFirstGlyph || c > kLastGlyph) ? '?' - kFirstGlyph : c - kFirstGlyph;
-      const float s0 = static_cast<float>(g * kGlyphAdvance) / FontTexture::kAtlasWidth;
-      const float s1 = static_cast<float>(g * kGlyphAdvance + kGlyphWidth) / FontTexture::kAtlasWidth;
-      const float t1 = static_cast<float>(kGlyphHeight) / FontTexture::kAtlasHeight;
-      quad(pen, y, gw, gh, s0, 0.0f, s1, t1, rgba, 2.0f);
-    }
-    pen += static_cast<float>(kGlyphAdvance * scale);
-  }
+  for (const GlyphRect& r : text_rects(s, scale)) rect(x + r.x, y + r.y, r.w, r.h, rgba);
 }
 
 HudRenderer::HudRenderer() : program_(ShaderProgram::from_embedded({"overlay.vert", "overlay.frag"})) {
@@ -86,11 +74,8 @@ void HudRenderer::draw(const HudBatch& batch, const ColormapTexture& colormap, i
   program_.set("u_viewport_size", glm::vec2(static_cast<float>(viewport_width), static_cast<float>(viewport_height)));
   program_.set("u_colormap", 1);
   program_.set("u_colormap_size", colormap.size());
-  program_.set("u_font", 2);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_1D, colormap.id());
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, font_.id());
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);

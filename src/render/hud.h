@@ -1,7 +1,7 @@
 #pragma once
 /// Heads-up display drawn with GL (not ImGui): colour-map legends with numbers, a millimetre scale bar
-/// and text labels in the built-in 5x7 font. Layout is computed on the CPU into a HudBatch of quads in
-/// pixel coordinates (origin at the top left, y down) and drawn in one call by HudRenderer.
+/// and text labels in the HUD font (render/hud_font.h). Layout is computed on the CPU into a HudBatch of
+/// quads in pixel coordinates (origin at the top left, y down) and drawn in one call by HudRenderer.
 #include <glad/gl.h>
 
 #include <Eigen/Core>
@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "render/bitmap_font.h"
 #include "render/colormap.h"
+#include "render/hud_font.h"
 #include "render/shader_program.h"
 
 namespace unfurl::render {
@@ -23,11 +23,13 @@ class HudBatch {
   /// A rectangle filled with the colour map: t = 0 at the bottom (vertical) or left edge, 1 at the
   /// top or right edge.
   void gradient(float x, float y, float w, float h, bool vertical);
-  /// Text with its top-left corner at (x, y), each font pixel drawn as scale x scale pixels.
+  /// Text with the top-left corner of its capitals at (x, y), each font pixel drawn as scale x scale
+  /// pixels (text_rects).
   void text(float x, float y, std::string_view s, int scale, const Eigen::Vector4f& rgba);
 
   bool empty() const { return vertices_.empty(); }
-  /// Interleaved vertices: x, y, s, t, r, g, b, a, mode (see shaders/overlay.vert), 6 per quad.
+  /// Interleaved vertices: x, y, s, t, r, g, b, a, mode (0 flat, 1 colour map; see shaders/overlay.vert),
+  /// 6 per quad.
   const std::vector<float>& vertices() const { return vertices_; }
   static constexpr int kFloatsPerVertex = 9;
 
@@ -37,7 +39,7 @@ class HudBatch {
   std::vector<float> vertices_;
 };
 
-/// Draws HudBatches: owns the overlay program, the font atlas and a streaming vertex buffer.
+/// Draws HudBatches: owns the overlay program and a streaming vertex buffer.
 /// Needs a current context; not copyable.
 class HudRenderer {
  public:
@@ -50,11 +52,9 @@ class HudRenderer {
   /// Draws `batch` over the current viewport of `viewport_width` x `viewport_height` pixels with
   /// alpha blending and no depth test; gradient quads sample `colormap`.
   void draw(const HudBatch& batch, const ColormapTexture& colormap, int viewport_width, int viewport_height);
-  const FontTexture& font() const { return font_; }
 
  private:
   ShaderProgram program_;
-  FontTexture font_;
   GLuint vao_ = 0;
   GLuint vbo_ = 0;
 };

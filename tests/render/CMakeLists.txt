@@ -30,11 +30,12 @@ gtest_discover_tests(unfurl_render_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
 
-# The one command that regenerates the golden images in tests/golden (after an intended change):
+# The one command that regenerates the golden images in tests/golden (after an intended change); the
+# goldens are compared in golden_test.cpp (Golden.*) and flattening_views_test.cpp (FlatteningViews.*):
 #   cmake --build build --target update_goldens
 add_custom_target(update_goldens
   COMMAND ${CMAKE_COMMAND} -E env UNFURL_UPDATE_GOLDENS=1 "${render_test_env}"
-          $<TARGET_FILE:unfurl_render_tests> --gtest_filter=Golden.*
+          $<TARGET_FILE:unfurl_render_tests> --gtest_filter=Golden.*:FlatteningViews.*
   DEPENDS unfurl_render_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Regenerating tests/golden/*.png with llvmpipe"
@@ -131,11 +132,3 @@ if(TARGET unfurl-viewer)
     message(STATUS "xvfb-run not found: the viewer screenshot tests are not registered")
   endif()
 endif()
-
-# Not a test: renders the HUD text with the bitmap font and with stb_easy_font side by side
-# (docs/images/font_*.png; see src/render/bitmap_font.h for the choice).
-#   build/tests/render/unfurl_font_comparison docs/images
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-add_executable(unfurl_font_comparison font_comparison.cpp)
-target_link_libraries(unfurl_font_comparison PRIVATE unfurl_render PkgConfig::STB)
-target_compile_options(unfurl_font_comparison PRIVATE ${UNFURL_WARNINGS})

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_fixture.h"
-#include "render/bitmap_font.h"
+#include "render/hud_font.h"
 
 namespace unfurl::render {
 namespace {
@@ -38,20 +38,46 @@ TEST(Hud, NumbersHaveThreeSignificantDigits) {
   EXPECT_EQ(format_number(12345.0), "1.23e+04");
 }
 
-TEST(BitmapFont, GlyphsHaveTheExpectedShapes) {
+// Whether the pixel with centre (x + 0.5, y + 0.5) is inked by `text` drawn at the origin.
+bool text_pixel(std::string_view text, int scale, int x, int y) {
+  for (const GlyphRect& r : text_rects(text, scale)) {
+    if (x + 0.5f > r.x && x + 0.5f < r.x + r.w && y + 0.5f > r.y && y + 0.5f < r.y + r.h) return true;
+  }
+  return false;
+}
+
+TEST(HudFont, GlyphsHaveTheExpectedShapes) {
   // '1' has its stem in the middle column, full height; '-' is one row in the middle; ' ' is empty.
-  for (int y = 0; y < kGlyphHeight; ++y) EXPECT_TRUE(glyph_pixel('1', 2, y)) << y;
-  for (int x = 0; x < kGlyphWidth; ++x) {
-    for (int y = 0; y < kGlyphHeight; ++y) {
-      EXPECT_EQ(glyph_pixel('-', x, y), y == 3) << x << "," << y;
-      EXPECT_FALSE(glyph_pixel(' ', x, y));
+  for (int y = 0; y < kGlyphHeight; ++y) EXPECT_TRUE(text_pixel("1", 1, 2, y)) << y;
+  for (int x = 0; x < 6; ++x) {
+    for (int y = 0; y < kGlyphHeight + kGlyphDescent; ++y) {
+      EXPECT_EQ(text_pixel("-", 1, x, y), y == 3 && x < 4) << x << "," << y;
+      EXPECT_FALSE(text_pixel(" ", 1, x, y));
     }
   }
-  EXPECT_EQ(glyph_columns('\x01'), glyph_columns('?'));
-  EXPECT_FALSE(glyph_pixel('A', 5, 0));
-  EXPECT_EQ(text_width("10 mm", 1), 29);
-  EXPECT_EQ(text_width("10 mm", 2), 58);
+  // Capitals fill the 7 rows from the top, g descends below them; unknown characters are '?'.
+  bool a_top = false, a_below = false, g_below = false;
+  for (int x = 0; x < 6; ++x) {
+    a_top |= text_pixel("A", 1, x, 0);
+    for (int y = kGlyphHeight; y < kGlyphHeight + kGlyphDescent + 2; ++y) a_below |= text_pixel("A", 1, x, y);
+    g_below |= text_pixel("g", 1, x, kGlyphHeight + kGlyphDescent - 1);
+  }
+  EXPECT_TRUE(a_top);
+  EXPECT_FALSE(a_below);
+  EXPECT_TRUE(g_below);
+  const auto unknown = text_rects("\x01", 1), question = text_rects("?", 1);
+  ASSERT_EQ(unknown.size(), question.size());
+  for (std::size_t i = 0; i < unknown.size(); ++i) {
+    EXPECT_EQ(unknown[i].x, question[i].x);
+    EXPECT_EQ(unknown[i].y, question[i].y);
+    EXPECT_EQ(unknown[i].w, question[i].w);
+    EXPECT_EQ(unknown[i].h, question[i].h);
+  }
+  // Advances 6 ('1', '0', ' ') and 7 ('m'), plus the last 'm' (5 wide).
+  EXPECT_EQ(text_width("10 mm", 1), 30);
+  EXPECT_EQ(text_width("10 mm", 2), 60);
   EXPECT_EQ(text_width("", 3), 0);
+  EXPECT_EQ(text_width("   ", 1), 0);
 }
 
 // The HUD pipeline draws each font pixel exactly where the font data has it, upright.
@@ -65,18 +91,16 @@ TEST(HudRenderer, TextPixelsMatchTheFontData) {
   glClear(GL_COLOR_BUFFER_BIT);
   gl.renderer.hud().draw(batch, gl.renderer.colormap(ColormapKind::viridis), 64, 32);
   const Image image = gl.context.read_pixels();
-  int mismatches = 0;
+  int mismatches = 0, inked = 0;
   for (int y = 0; y < 32; ++y) {
     for (int x = 0; x < 64; ++x) {
-      bool expected = false;
-      for (int g = 0; g < 2; ++g) {
-        const int gx = (x - 4 - g * kGlyphAdvance * 2), gy = y - 6;
-        if (gx >= 0 && gy >= 0) expected |= glyph_pixel("2G"[g], gx / 2, gy / 2);
-      }
+      const bool expected = text_pixel("2G", 2, x - 4, y - 6);
       const bool dark = image.at(x, y)[0] < 128;
       if (dark != expected) ++mismatches;
+      inked += expected;
     }
   }
+  EXPECT_GT(inked, 40);
   EXPECT_EQ(mismatches, 0);
 }
 
