@@ -26,7 +26,6 @@ add_custom_command(
   VERBATIM)
 
 add_library(unfurl_render STATIC
-  bitmap_font.cpp
   camera.cpp
   colormap.cpp
   field_style.cpp
@@ -34,6 +33,7 @@ add_library(unfurl_render STATIC
   gl_context.cpp
   gl_name.cpp
   hud.cpp
+  hud_font.cpp
   image.cpp
   line_buffers.cpp
   mesh_buffers.cpp
@@ -46,6 +46,6 @@ add_library(unfurl_render STATIC
   ${embedded_cpp})
 target_include_directories(unfurl_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_render
-  PUBLIC unfurl_core glad
+  PUBLIC unfurl_core glad glm::glm
   PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 target_compile_options(unfurl_render PRIVATE ${UNFURL_WARNINGS})

@@ -31,11 +31,12 @@ gtest_discover_tests(unfurl_render_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
 
-# The one command that regenerates the golden images in tests/golden (after an intended change):
+# The one command that regenerates the golden images in tests/golden (after an intended change); the
+# goldens are compared in golden_test.cpp (Golden.*) and flattening_views_test.cpp (FlatteningViews.*):
 #   cmake --build build --target update_goldens
 add_custom_target(update_goldens
   COMMAND ${CMAKE_COMMAND} -E env UNFURL_UPDATE_GOLDENS=1 "${render_test_env}"
-          $<TARGET_FILE:unfurl_render_tests> --gtest_filter=Golden.*
+          $<TARGET_FILE:unfurl_render_tests> --gtest_filter=Golden.*:FlatteningViews.*
   DEPENDS unfurl_render_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "Regenerating tests/golden/*.png with llvmpipe"
