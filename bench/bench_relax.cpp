@@ -1,4 +1,4 @@
-// Relaxation (000_90d0bafb10e25640.txt, section 4): one centroid sweep over a piece covering the
+// Relaxation (Bennis et al. 1991, section 4): one centroid sweep over a piece covering the
 // grid, and the whole develop_relax (development + relaxation under the paper's stopping rule).
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Relaxation study (issue 3): prints the markdown table of bench/README.md, section "Relaxation
 // study (issue 3)". Usage: relax_study [max_latitude ...] (default 60 85). Each case develops the
-// whole hemisphere grid with the section 4.1 development (000_90d0bafb10e25640.txt) around the
+// whole hemisphere grid with the section 4.1 development (Bennis et al. 1991) around the
 // central meridian or the equator, then relaxes it (section 4.2) with each update rule under the
 // paper's stopping rule (variation threshold 1e-3), and again for 200 iterations without stopping
 // rule or divergence test; and with the energy relaxation of relax_energy.h.

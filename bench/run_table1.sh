@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the section "Table 1 of the second seed" of bench/README.md (issue 4): the homogeneity
-# indices and aspect ratio of 001_705abc6b2664f4a1.txt for every flattening method on the landscape
+# indices and aspect ratio of Azariadis and Sapidis 2005 for every flattening method on the landscape
 # and the shoe last, printed by bench/table1.cpp, between <!-- table1:begin --> and <!-- table1:end -->.
 # usage: bench/run_table1.sh [build-dir]   (default build)
 set -euo pipefail

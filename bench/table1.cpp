@@ -1,4 +1,4 @@
-// Table 1 of 001_705abc6b2664f4a1.txt redone (issue 4): prints the Markdown table of bench/README.md,
+// Table 1 of Azariadis and Sapidis 2005 redone (issue 4): prints the Markdown table of bench/README.md,
 // section "Table 1 of the second seed". For the built-in `landscape` and `shoe-last` on their default
 // grids and every grid method of flatten_methods() (relax three times: centroid rule, energy
 // relaxation with the default iteration cap and energy relaxation run to convergence), the homogeneity indices min d_p
@@ -32,7 +32,7 @@ struct PaperRow {
   double hp, hq, h, r;
 };
 
-// Table 1 of 001_705abc6b2664f4a1.txt (elapsed times left out: another machine, another mesh).
+// Table 1 of Azariadis and Sapidis 2005 (elapsed times left out: another machine, another mesh).
 const PaperRow kPaperLandscape[] = {{"LAE", 0.216880, 0.266572, 0.344655, 0.578145},
                                     {"FEA", 0.253818, 0.209432, 0.183896, 0.485494}};
 const PaperRow kPaperLast[] = {{"LAE", 0.687047, 0.628918, 0.708005, 0.871228},

@@ -12,7 +12,7 @@ namespace unfurl::cli {
 nlohmann::json distortion_json(const DistortionSummary& s);
 
 /// Bennis' metric of the curves of one piece (Cr of eq. 1 or C(C_i.) of section 4.1 of
-/// 000_90d0bafb10e25640.txt): its name, one value per curve, their mean and maximum.
+/// Bennis et al. 1991): its name, one value per curve, their mean and maximum.
 nlohmann::json curve_metric_json(const ChartFigures& p);
 
 /// One object per piece: triangles and distortion of the piece alone (same global UV scale as the

@@ -1,5 +1,5 @@
 #pragma once
-/// Picking an initial curve on the 3D view (000_90d0bafb10e25640.txt, section 2.1: the user chooses
+/// Picking an initial curve on the 3D view (Bennis et al. 1991, section 2.1: the user chooses
 /// the isoparametric a piece grows around): the ray from the camera through the cursor, the grid
 /// triangle it hits first, and the u or v isoparametric nearest to the hit. Pure geometry, no GL; rays
 /// and triangles are GLM (glm::dvec3), grid points enter through render/glm_eigen.h.

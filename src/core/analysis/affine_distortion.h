@@ -1,5 +1,5 @@
 #pragma once
-/// Per-triangle affine distortion of a flattening (001_705abc6b2664f4a1.txt, section 3.1-3.2).
+/// Per-triangle affine distortion of a flattening (Azariadis and Sapidis 2005, section 3.1-3.2).
 /// For each triangle, f maps the 3D triangle, written in its Gram-Schmidt frame L (eqs. 21, 23),
 /// onto its flat image (eq. 25); the singular values d_p >= d_q of f are the half axes of the
 /// ellipse a unit circle becomes (Theorem 6, Remark 1), computed by a closed-form 2x2 SVD.

@@ -1,6 +1,6 @@
 #pragma once
 /// Distortion figures of a whole flattening, from the per-triangle d_p, d_q of affine_distortion.h:
-/// the homogeneity indices and aspect ratio of 001_705abc6b2664f4a1.txt (eqs. 36, 37), flipped and
+/// the homogeneity indices and aspect ratio of Azariadis and Sapidis 2005 (eqs. 36, 37), flipped and
 /// degenerate counts, area-weighted means and maxima of the usual distortion energies, and the
 /// relative edge-length error. Degenerate triangles are counted and left out of every statistic.
 #include <string>

@@ -15,7 +15,7 @@ namespace unfurl {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Per-triangle values from d_p, d_q (001_705abc6b2664f4a1.txt, eqs. 33-34), NaN where degenerate.
+// Per-triangle values from d_p, d_q (Azariadis and Sapidis 2005, eqs. 33-34), NaN where degenerate.
 template <class F>
 Eigen::VectorXd per_triangle(const AffineDistortion& d, F value) {
   Eigen::VectorXd out(d.dp.size());

@@ -1,6 +1,6 @@
 #pragma once
 /// The rotation of a tangent frame between two normals used by Algorithm 1 and the vertex gradients
-/// (002_4737586061e84f8e.txt, eq. 11; internal to geometry/).
+/// (Lawonn 2014, eq. 11; internal to geometry/).
 #include <Eigen/Core>
 
 namespace unfurl::geometry_detail {

@@ -1,6 +1,6 @@
 #pragma once
 /// Isolines of a per-vertex scalar field by linear zero crossings on the edges
-/// (002_4737586061e84f8e.txt, section 2.5.5).
+/// (Lawonn 2014, section 2.5.5).
 #include <Eigen/Core>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The discrete Laplace-Beltrami operators of 002_4737586061e84f8e.txt, section 2.5.4:
+/// The discrete Laplace-Beltrami operators of Lawonn 2014, section 2.5.4:
 /// combinatorial, uniform (Taubin), Floater's mean value, cotangent (MacNeal) and Belkin's.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

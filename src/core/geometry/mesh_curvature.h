@@ -1,6 +1,6 @@
 #pragma once
 /// Per-vertex Gaussian curvature by angle defect and mean curvature from the cotangent Laplacian of
-/// the positions, over mixed Voronoi areas (002_4737586061e84f8e.txt, section 2.5, curvature; Meyer, Desbrun,
+/// the positions, over mixed Voronoi areas (Lawonn 2014, section 2.5, curvature; Meyer, Desbrun,
 /// Schroeder and Barr 2003).
 #include <Eigen/Core>
 #include <vector>

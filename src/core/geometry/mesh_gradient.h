@@ -1,6 +1,6 @@
 #pragma once
 /// Gradients of piecewise-linear scalar fields on triangle meshes, per triangle and per vertex
-/// (002_4737586061e84f8e.txt, section 2.5.3).
+/// (Lawonn 2014, section 2.5.3).
 #include <Eigen/Core>
 
 #include "core/mesh/tri_mesh.h"

@@ -1,9 +1,9 @@
 #pragma once
 /// Geodesic curvature of a polyline lying on a surface: the discrete turning angle of the polyline
 /// in the surface's tangent plane at each of its points, over the mean length of the two chords
-/// there (the Lemma of 000_90d0bafb10e25640.txt, section 3.1: a curve with k_g = 0 is a geodesic
+/// there (the Lemma of Bennis et al. 1991, section 3.1: a curve with k_g = 0 is a geodesic
 /// and develops into a straight line). Used to choose initial curves and to smooth curves drawn on
-/// meshes (002_4737586061e84f8e.txt).
+/// meshes (Lawonn 2014).
 #include <Eigen/Core>
 
 #include "core/mesh/tri_mesh.h"

@@ -1,6 +1,6 @@
 #pragma once
 /// Per-vertex principal curvatures and directions from per-triangle shape operators (Algorithm 1 of
-/// 002_4737586061e84f8e.txt, section 2.5, after Rusinkiewicz 2004: the stored seed text begins at
+/// Lawonn 2014, section 2.5, after Rusinkiewicz 2004: the stored seed text begins at
 /// Algorithm 1, so eqs. 9-11 follow Rusinkiewicz's paper), and the derivative of the shape
 /// operator (its equation 12).
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 /// Mixed Voronoi areas of Meyer, Desbrun, Schroeder and Barr (2003), the vertex areas used by the
-/// curvature estimates and the weights of Algorithm 1 (002_4737586061e84f8e.txt, section 2.5).
+/// curvature estimates and the weights of Algorithm 1 (Lawonn 2014, section 2.5).
 #include <Eigen/Core>
 
 #include "core/mesh/tri_mesh.h"

@@ -3,7 +3,7 @@
 /// the profile r = t sin(alpha), z = H - t cos(alpha), t the distance from the apex along a
 /// generatrix (C_i. are generatrices, C_.j circles). t runs from t_min = apex_cut * slant to the
 /// slant length H / cos(alpha), so the apex singularity is never sampled. Its exact development is
-/// a disc sector of radius slant and angle 2 pi sin(alpha) (000_90d0bafb10e25640.txt, Fig. 8).
+/// a disc sector of radius slant and angle 2 pi sin(alpha) (Bennis et al. 1991, Fig. 8).
 #include "core/surface/revolution_surface.h"
 
 namespace unfurl {

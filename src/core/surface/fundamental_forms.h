@@ -1,6 +1,6 @@
 #pragma once
 /// First and second fundamental forms, Gaussian and mean curvature, principal curvatures and the
-/// classification of surface points (001_705abc6b2664f4a1.txt, equations 1-8).
+/// classification of surface points (Azariadis and Sapidis 2005, equations 1-8).
 #include <Eigen/Core>
 
 #include "core/surface/parametric_surface.h"

@@ -2,7 +2,7 @@
 /// Second-order forward-mode automatic differentiation in two variables (u, v).
 /// A Jet holds f, its gradient (f_u, f_v) and its Hessian (f_uu, f_uv, f_vv) at one point, so a
 /// surface written once as a formula x(u,v) yields the exact first and second derivatives that the
-/// fundamental forms need (001_705abc6b2664f4a1.txt, equations 2 and 5), without finite differences.
+/// fundamental forms need (Azariadis and Sapidis 2005, equations 2 and 5), without finite differences.
 #include <cmath>
 
 namespace unfurl {

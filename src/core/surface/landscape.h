@@ -1,7 +1,7 @@
 #pragma once
 /// A landscape height field x(u,v) = (u, v, h(u,v)) over a square of side `size`, with a gentle
 /// undulation and several sharp Gaussian peaks of different heights and widths: a high-curvature
-/// free-form test surface like the landscape of 001_705abc6b2664f4a1.txt, Fig. 4.
+/// free-form test surface like the landscape of Azariadis and Sapidis 2005, Fig. 4.
 #include "core/surface/parametric_surface.h"
 
 namespace unfurl {

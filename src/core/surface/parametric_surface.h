@@ -1,5 +1,5 @@
 #pragma once
-/// The parametric surface x(u,v) of the Bennis domain (000_90d0bafb10e25640.txt, section 2: C2,
+/// The parametric surface x(u,v) of the Bennis domain (Bennis et al. 1991, section 2: C2,
 /// isoparametrics nowhere tangent) and its local differential geometry.
 /// Conventions: millimetres; the curves C_i. are u = u_i (index j runs along them), C_.j are v = v_j.
 /// For surfaces of revolution u is the angle around the axis (C_i. are meridians) and v runs along

@@ -1,7 +1,7 @@
 #pragma once
 /// Surface of revolution about the z axis from a meridian profile (r(t), z(t)):
 /// x(u,v) = (r(v) cos u, r(v) sin u, z(v)), u the angle (C_i. are meridians), v = t the profile
-/// parameter (C_.j are parallels). 001_705abc6b2664f4a1.txt eq. 13 with the roles of u and v swapped
+/// parameter (C_.j are parallels). Azariadis and Sapidis 2005 eq. 13 with the roles of u and v swapped
 /// to follow the Bennis grid convention.
 #include <functional>
 #include <string>
@@ -24,7 +24,7 @@ struct ProfileDerivatives {
 ProfileDerivatives profile_derivatives(const Profile& p, double t);
 
 /// Second derivative of r with respect to the meridian's arc length s: the revolved surface is
-/// developable iff it vanishes (001_705abc6b2664f4a1.txt, Theorem 3), and K = -r_ss / r (eq. 18).
+/// developable iff it vanishes (Azariadis and Sapidis 2005, Theorem 3), and K = -r_ss / r (eq. 18).
 double revolution_developability_residual(const Profile& p, double t);
 
 class RevolutionSurface : public ParametricSurface {

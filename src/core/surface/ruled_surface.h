@@ -1,5 +1,5 @@
 #pragma once
-/// Ruled surface x(u,v) = n(u) + v q(u) (001_705abc6b2664f4a1.txt, eq. 10): a directrix n(u) and
+/// Ruled surface x(u,v) = n(u) + v q(u) (Azariadis and Sapidis 2005, eq. 10): a directrix n(u) and
 /// a generatrix direction q(u), both C2, written over jets so the derivatives are exact; and the
 /// developability test of Theorem 2, [n', q, q'] = 0 along each ruling.
 #include <functional>

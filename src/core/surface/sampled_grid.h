@@ -1,5 +1,5 @@
 #pragma once
-/// The regular grid M_ij of surface samples along isoparametrics (000_90d0bafb10e25640.txt,
+/// The regular grid M_ij of surface samples along isoparametrics (Bennis et al. 1991,
 /// section 2): i indexes u (the curves C_i.), j indexes v (the curves C_.j). Points and normals are
 /// stored row-major in contiguous arrays, row k = i * nv + j. Both ends of each parameter range are
 /// sampled, so a periodic surface repeats its seam (row i = nu-1 coincides with row 0).

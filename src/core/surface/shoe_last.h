@@ -1,7 +1,7 @@
 #pragma once
 /// A shoe last (a right foot's form, toe towards +x, z up, medial side towards +y): a C2 surface
 /// lofted from cross-sections along a curved spine, closed and rounded at the heel and the toe
-/// (000_90d0bafb10e25640.txt, section 5 and Figure 14). Over the heel the cross-sections are U-shaped
+/// (Bennis et al. 1991, section 5 and Figure 14). Over the heel the cross-sections are U-shaped
 /// and end at the top line of the ankle opening; towards the forefoot they close over the vamp until
 /// the two sides nearly meet along the top centre line (where the two side pieces of Figure 14 meet).
 ///

@@ -2,7 +2,7 @@
 /// Sphere of radius R and the hemisphere of the first seed, as revolution surfaces with the profile
 /// r = R cos(v), z = R sin(v): u is the longitude, v the latitude (C_i. meridians, C_.j parallels).
 /// The hemisphere is the half bounded by two meridians, longitudes [-90, 90] degrees, whose
-/// revolution development is Sanson's projection (000_90d0bafb10e25640.txt, Fig. 2).
+/// revolution development is Sanson's projection (Bennis et al. 1991, Fig. 2).
 /// Latitudes span [-max_latitude, max_latitude]; at 90 degrees a row of samples meets each pole.
 /// K = 1/R^2 everywhere.
 #include "core/surface/revolution_surface.h"

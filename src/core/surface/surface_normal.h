@@ -1,5 +1,5 @@
 #pragma once
-/// The unit normal N = (x_u x x_v) / |x_u x x_v| (001_705abc6b2664f4a1.txt, section 2.1).
+/// The unit normal N = (x_u x x_v) / |x_u x x_v| (Azariadis and Sapidis 2005, section 2.1).
 #include <Eigen/Core>
 
 #include "core/surface/parametric_surface.h"

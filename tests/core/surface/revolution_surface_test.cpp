@@ -16,7 +16,7 @@ namespace {
 
 const RevolutionSurface& as_revolution(const SurfacePtr& s) { return dynamic_cast<const RevolutionSurface&>(*s); }
 
-// Theorem 3 of 001_705abc6b2664f4a1.txt: a revolved surface is developable iff r'' = 0 (arc length).
+// Theorem 3 of Azariadis and Sapidis 2005: a revolved surface is developable iff r'' = 0 (arc length).
 TEST(RevolutionCriterion, ConeAndCylinderHaveZeroResidual) {
   for (const SurfacePtr& s : {make_cone({100, 40, 0.1, 360}), make_cylinder({30, 50, 360})}) {
     const Profile& p = as_revolution(s).profile();

@@ -1,6 +1,6 @@
 #pragma once
 /// Lays flat pieces out side by side in one texture space, without overlap: shelf packing of their
-/// bounding boxes (the step II layout of 000_90d0bafb10e25640.txt, section 2.1, for any method).
+/// bounding boxes (the step II layout of Bennis et al. 1991, section 2.1, for any method).
 #include <Eigen/Geometry>
 #include <vector>
 

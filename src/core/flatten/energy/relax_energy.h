@@ -1,6 +1,6 @@
 #pragma once
 /// Energy-based relaxation of a grid piece, an alternative to the centroid rule of
-/// 000_90d0bafb10e25640.txt, section 4.2, built from the same tangent-plane data the angle preserver
+/// Bennis et al. 1991, section 4.2, built from the same tangent-plane data the angle preserver
 /// keeps (section 3.3): for every point M_i of the piece and every grid neighbour M_k of it inside the
 /// piece, e_ik in R^2 is M_k projected onto the tangent plane at M_i and dilated about M_i back to the
 /// chord length d(M_i, M_k) (steps 1-2 of the angle preserver), in an orthonormal frame (t1, n_i x t1)

@@ -1,5 +1,5 @@
 #pragma once
-/// The angle preserver operator P of 000_90d0bafb10e25640.txt, section 3.3, steps 1-3.
+/// The angle preserver operator P of Bennis et al. 1991, section 3.3, steps 1-3.
 /// Given three neighbouring surface points (M1, M2, M3), the unit normal n2 at M2, and the flat
 /// images (P1, P2) of M1 and M2, it returns the point P3 of the plane that keeps the chord length
 /// d(M2, M3) and the angle at M2 between M1 and M3 projected onto the tangent plane at M2:

@@ -1,6 +1,6 @@
 #pragma once
 /// Catmull's mapping: the parameter rectangle [u0,u1] x [v0,v1] stretched linearly onto the texture
-/// rectangle, the baseline of 000_90d0bafb10e25640.txt (section 1, [8]) that every other method is
+/// rectangle, the baseline of Bennis et al. 1991 (section 1, [8]) that every other method is
 /// judged against. It preserves neither distances nor angles.
 #include "core/flatten/flattening.h"
 #include "core/surface/sampled_grid.h"

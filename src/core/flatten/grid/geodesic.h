@@ -1,5 +1,5 @@
 #pragma once
-/// Geodesic-curvature-preserving flattening (000_90d0bafb10e25640.txt, section 3): the initial
+/// Geodesic-curvature-preserving flattening (Bennis et al. 1991, section 3): the initial
 /// curve C_i0. is mapped with its geodesic curvature and chord lengths kept (the angle preserver
 /// applied along it, section 3.3); each transversal curve C_.j starts by keeping the cross angle
 /// with the initial curve (section 3.4) and continues with its own geodesic curvature kept.

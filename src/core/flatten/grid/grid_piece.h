@@ -1,5 +1,5 @@
 #pragma once
-/// One flattened piece of a sampled grid, the unit the grid methods of 000_90d0bafb10e25640.txt
+/// One flattened piece of a sampled grid, the unit the grid methods of Bennis et al. 1991
 /// work in: a rectangle of grid indices grown around an initial curve, with a flat point P_ij for
 /// every grid point in it, and the distortion metric of each curve it contains.
 ///
@@ -52,7 +52,7 @@ struct GridPiece {
   MatrixX2d P;                       ///< flat points, mm
   std::vector<double> curve_metric;  ///< metric of each curve C_i. of rect, i0..i1 (0 for the initial one)
   int iterations = 0;                ///< relaxation iterations (relax only)
-  /// relax only: mean dispersion Dsp (section 4.2 of 000_90d0bafb10e25640.txt, mm^2) of each
+  /// relax only: mean dispersion Dsp (section 4.2 of Bennis et al. 1991, mm^2) of each
   /// iterate 0..iterations (entry 0 is the development before relaxation); empty for other methods.
   std::vector<double> dispersion;
   /// relax only: Dsp of the final iterate averaged along each curve C_i. of rect (i0..i1), mm^2.

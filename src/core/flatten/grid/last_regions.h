@@ -1,5 +1,5 @@
 #pragma once
-/// The shoe last cut as in Figure 14 of 000_90d0bafb10e25640.txt: the sole, the interior (medial)
+/// The shoe last cut as in Figure 14 of Bennis et al. 1991: the sole, the interior (medial)
 /// side and the exterior (lateral) side, each flattened as one piece around its middle curve C_.j
 /// (running heel to toe), the growth bounded by the region instead of a threshold.
 #include <array>

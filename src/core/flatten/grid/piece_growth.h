@@ -1,5 +1,5 @@
 #pragma once
-/// The growth loop shared by the grid methods (000_90d0bafb10e25640.txt, section 2.1 step I):
+/// The growth loop shared by the grid methods (Bennis et al. 1991, section 2.1 step I):
 /// develop the initial curve, then curves to the left (i < index) one by one until the curve's
 /// metric passes the left threshold or the next strip of quads is already taken, then the same to
 /// the right. A method supplies how to develop the initial curve, how to develop curve i from its

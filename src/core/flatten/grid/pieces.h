@@ -1,5 +1,5 @@
 #pragma once
-/// The piece driver (000_90d0bafb10e25640.txt, section 2.1 step I): flatten a piece around an
+/// The piece driver (Bennis et al. 1991, section 2.1 step I): flatten a piece around an
 /// initial curve, then repeat on the unprocessed region until the whole surface, or a requested
 /// part, is covered; then lay the pieces out without overlap in one texture space and build the
 /// textured mesh (step II), with vertices on a seam split (one texture coordinate per piece).

@@ -1,5 +1,5 @@
 #pragma once
-/// The earlier revolution-surface flattening (000_90d0bafb10e25640.txt, section 2.2, [3]): the
+/// The earlier revolution-surface flattening (Bennis et al. 1991, section 2.2, [3]): the
 /// initial meridian C_i0. goes onto a straight line with its chord lengths kept, and each parallel
 /// C_.j onto the straight line orthogonal to it through P_i0j, again with chord lengths kept.
 /// On the hemisphere around its central meridian this is Sanson's sinusoidal projection.
