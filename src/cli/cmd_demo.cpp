@@ -8,6 +8,7 @@
 #include "cli/render_views.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
 #include "core/flatten/registry.h"
@@ -45,7 +46,7 @@ int cmd_demo(const Args& args) {
     for (const MethodInfo& m : flatten_methods()) {
       if (!m.grids) continue;
       const auto t0 = std::chrono::steady_clock::now();
-      const Flattening f = flatten_grid(g, m.name);
+      Flattening f = flatten_grid(g, m.name);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
       const std::string grid = std::to_string(nu) + "x" + std::to_string(nv);
@@ -55,6 +56,7 @@ int cmd_demo(const Args& args) {
       {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
         write_mesh(stem + ".obj", f.mesh);
+        measure_charts(f);
         write_json(stem + ".json", flatten_report(f, name, ms, s));
       }
     }

@@ -6,6 +6,7 @@
 #include "cli/flatten_run.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl::cli {
@@ -34,7 +35,8 @@ int cmd_flatten(const Args& args) {
   }
   const auto out = a.value("--out");
   if (!out) throw UsageError("flatten: --out FILE is required");
-  const FlattenRun run = run_flatten(a, "flatten", "catmull");
+  FlattenRun run = run_flatten(a, "flatten", "catmull");
+  if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
   write_mesh(*out, f.mesh);

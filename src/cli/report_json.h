@@ -21,6 +21,7 @@ nlohmann::json curve_metric_json(const ChartFigures& p);
 nlohmann::json piece_details_json(const Flattening& f);
 
 /// The whole report: method, input, counts, pieces, time, convergence, distortion, piece details.
+/// Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f) first.
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
                               const DistortionSummary& s);
 

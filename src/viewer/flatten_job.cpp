@@ -72,6 +72,7 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     opts.relax.progress = progress;
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }
+  measure_charts(out.flat);  // the pieces panel shows each piece's indices
   out.ms = ms_since(t0);
   if (progress) progress->fraction = 1.0;
   return out;

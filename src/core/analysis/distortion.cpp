@@ -115,19 +115,39 @@ std::vector<DistortionSummary> summarize_pieces(const TriMesh& m, const Eigen::V
   if (piece.size() != m.num_faces())
     throw InvalidInput(error_message("summarize_pieces", "need one piece index per triangle"));
   if (num_pieces < 0 || (piece.size() > 0 && (piece.minCoeff() < 0 || piece.maxCoeff() >= num_pieces)))
-    throw InvalidInput(error_message("summarize_pieces", "piece index outside [0, " + std::to_string(num_pieces) + ")"));
+    throw InvalidInput(
+        error_message("summarize_pieces", "piece index outside [0, " + std::to_string(num_pieces) + ")"));
   const double scale = opts.normalise_area ? area_normalising_scale(m) : 1.0;
   const AffineDistortion d = affine_distortion(m, scale);
   std::vector<std::vector<int>> faces(static_cast<size_t>(num_pieces));
   for (int t = 0; t < m.num_faces(); ++t) faces[static_cast<size_t>(piece[t])].push_back(t);
   std::vector<DistortionSummary> out;
   out.reserve(faces.size());
+  // Each piece's triangles over its own rows of V and UV (the same values), so that the cost is the
+  // piece's size, not the whole mesh's per piece.
+  std::vector<int> vmap(static_cast<size_t>(m.V.rows()), -1), uvmap(static_cast<size_t>(m.UV.rows()), -1);
+  auto local = [](std::vector<int>& map, std::vector<int>& rows, int r) {
+    int& l = map[static_cast<size_t>(r)];
+    if (l < 0) {
+      l = static_cast<int>(rows.size());
+      rows.push_back(r);
+    }
+    return l;
+  };
   for (const std::vector<int>& fs : faces) {
-    TriMesh sub;  // the piece's triangles over the whole V and UV
-    sub.V = m.V;
-    sub.UV = m.UV;
-    sub.F = m.F(fs, Eigen::all);
-    sub.FUV = m.FUV(fs, Eigen::all);
+    TriMesh sub;
+    std::vector<int> vs, us;
+    sub.F.resize(static_cast<Eigen::Index>(fs.size()), 3);
+    sub.FUV.resize(static_cast<Eigen::Index>(fs.size()), 3);
+    for (size_t i = 0; i < fs.size(); ++i)
+      for (int c = 0; c < 3; ++c) {
+        sub.F(static_cast<Eigen::Index>(i), c) = local(vmap, vs, m.F(fs[i], c));
+        sub.FUV(static_cast<Eigen::Index>(i), c) = local(uvmap, us, m.FUV(fs[i], c));
+      }
+    sub.V = m.V(vs, Eigen::all);
+    sub.UV = m.UV(us, Eigen::all);
+    for (int v : vs) vmap[static_cast<size_t>(v)] = -1;
+    for (int u : us) uvmap[static_cast<size_t>(u)] = -1;
     const AffineDistortion sd{d.dp(fs), d.dq(fs), d.phi(fs), d.det(fs), d.area3d(fs), d.flag(fs)};
     DistortionSummary s = summarize_distortion(sub, sd, scale);
     s.scale_rule = opts.normalise_area ? "area-normalised" : "physical (mm)";

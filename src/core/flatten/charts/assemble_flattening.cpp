@@ -89,13 +89,15 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
     out.converged = out.converged && c.figures.converged;
   }
   out.notes = std::move(notes);
-  if (nf > 0) {
-    const std::vector<DistortionSummary> s =
-        summarize_pieces(out.mesh, out.piece, out.num_pieces, {.normalise_area = !uv_scale_is_physical});
-    for (size_t k = 0; k < charts.size(); ++k) charts[k].figures.distortion = s[k];
-  }
   out.charts = std::move(charts);
   return out;
+}
+
+void measure_charts(Flattening& f) {
+  if (f.mesh.num_faces() == 0) return;
+  const std::vector<DistortionSummary> s =
+      summarize_pieces(f.mesh, f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
+  for (size_t k = 0; k < f.charts.size(); ++k) f.charts[k].figures.distortion = s[k];
 }
 
 Flattening single_chart_flattening(const std::string& method, const TriMesh& mesh, bool uv_scale_is_physical,

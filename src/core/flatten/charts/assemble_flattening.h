@@ -16,11 +16,16 @@ namespace unfurl {
 /// concatenated, so vertices on a seam get one UV per chart. piece = chart index, curve_error as
 /// the charts' (empty unless every chart has one), num_pieces, iterations (max) and converged (all)
 /// from the charts' figures; notes = `notes` (the method's own; each chart keeps its own).
-/// Each chart's figures.distortion is set from the whole mesh (summarize_pieces, area-normalised by
-/// one factor when !uv_scale_is_physical). Throws InvalidInput when a chart's source_vertex leaves
+/// Throws InvalidInput when a chart's source_vertex leaves
 /// source_V or has not one entry per chart vertex.
 Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, std::vector<Chart> charts,
                                bool uv_scale_is_physical, std::vector<std::string> notes = {});
+
+/// Sets each chart's figures.distortion (Azariadis and Sapidis 2005 indices of its triangles) from the
+/// whole mesh: summarize_pieces, area-normalised by one factor when !uv_scale_is_physical. An
+/// analysis step of its own, for the callers that show or report per-piece figures (its cost is a
+/// pass over every triangle).
+void measure_charts(Flattening& f);
 
 /// Every note of a flattening for a report: each chart's as "piece k: ...", in chart order, then the
 /// method's.

@@ -43,7 +43,7 @@ struct ChartFigures {
   double ms = 0;                         ///< time the method spent on this chart (0: not measured)
   std::vector<std::string> notes;        ///< the method's remarks on this chart
   /// Azariadis and Sapidis 2005 indices of the chart's triangles, measured in the layout's units
-  /// (area-normalised methods: with the whole flattening's one factor); set by assemble_flattening.
+  /// (area-normalised methods: with the whole flattening's one factor); set by measure_charts.
   DistortionSummary distortion;
 };
 

@@ -7,6 +7,7 @@
 
 #include "core/analysis/distortion.h"
 #include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
 #include "core/flatten/registry.h"
@@ -178,7 +179,8 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
   o.pieces.curves = {{Family::U, 8, 0, -1}};
   o.pieces.grow = {0.02, 0.02};
   for (const char* method : {"geodesic", "relax"}) {
-    const Flattening f = flatten_grid(g, method, o);
+    Flattening f = flatten_grid(g, method, o);
+    measure_charts(f);
     ASSERT_EQ(f.charts.size(), static_cast<size_t>(f.num_pieces)) << method;
     int triangles = 0;
     for (size_t k = 0; k < f.charts.size(); ++k) {
