@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "core/analysis/distortion.h"
 #include "core/error.h"
@@ -155,7 +154,20 @@ TEST(Registry, ChartIdsDependOnlyOnTheOptionsTheMethodReads) {
 
 // DESIGN.md convention 13: no string tests on method names outside the registry.
 TEST(Registry, NoCodeOutsideTheRegistryTestsAMethodName) {
-  const std::regex test(R"(method[\w.>()-]*\s*(==|!=)\s*"(catmull|revolution|geodesic|relax|lscm|arap)\")");
+  // A comparison `method... == "name"` (or !=): the operator, a quoted method name, and the word
+  // "method" in the 40 characters before it. (No std::regex: GCC 12 warns inside it under ASan.)
+  auto tests_a_name = [](const std::string& text) {
+    for (const char* name : {"catmull", "revolution", "geodesic", "relax", "lscm", "arap"})
+      for (const char* op : {"==", "!="})
+        for (const char* gap : {" ", ""}) {
+          const std::string needle = std::string(op) + gap + "\"" + name + "\"";
+          for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) {
+            const size_t from = at > 40 ? at - 40 : 0;
+            if (text.substr(from, at - from).find("method") != std::string::npos) return true;
+          }
+        }
+    return false;
+  };
   int files = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(UNFURL_SOURCE_DIR) + "/src")) {
     const std::string p = e.path().string();
@@ -164,7 +176,7 @@ TEST(Registry, NoCodeOutsideTheRegistryTestsAMethodName) {
     std::ifstream in(p);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ++files;
-    EXPECT_FALSE(std::regex_search(text, test)) << p;
+    EXPECT_FALSE(tests_a_name(text)) << p;
   }
   EXPECT_GT(files, 100);
 }
