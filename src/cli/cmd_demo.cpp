@@ -9,6 +9,7 @@
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
 #include "core/flatten/registry.h"
@@ -38,8 +39,9 @@ int cmd_demo(const Args& args) {
   std::printf("Unfurl demo: the first seed's surfaces, flattened by every method the core has.\n");
   std::printf("Distortion per triangle from the affine map f (Azariadis eqs. 25-37): conformal = d_p/d_q,\n");
   std::printf("area = max(d_p d_q, 1/(d_p d_q)); h = homogeneity (eq. 36), r = aspect ratio (eq. 37).\n\n");
-  std::printf("%-11s %-8s %-9s %6s %6s %9s %9s %9s %9s %7s %7s %9s\n", "surface", "grid", "method", "pieces", "tris",
-              "conf.mean", "conf.max", "area.max", "edge.err", "h", "r", "time ms");
+  std::printf("%-11s %-8s %-9s %6s %6s %9s %9s %9s %9s %7s %7s %9s %8s\n", "surface", "grid", "method", "pieces", "tris",
+              "conf.mean", "conf.max", "area.max", "edge.err", "h", "r", "time ms", "problems");
+  int total_problems = 0;
   for (const char* name : {"cone", "hemisphere", "shoe-last"}) {
     const auto [nu, nv] = builtin_default_grid(name);
     const SampledGrid g = sample_grid(*make_builtin_surface(name), nu, nv);
@@ -50,14 +52,17 @@ int cmd_demo(const Args& args) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
       const std::string grid = std::to_string(nu) + "x" + std::to_string(nv);
-      std::printf("%-11s %-8s %-9s %6d %6d %9.4f %9.4f %9.4f %9.4f %7.4f %7.4f %9.2f\n", name, grid.c_str(),
+      const std::vector<Problem> problems = check_flattening(f);
+      std::printf("%-11s %-8s %-9s %6d %6d %9.4f %9.4f %9.4f %9.4f %7.4f %7.4f %9.2f %8zu\n", name, grid.c_str(),
                   m.name.c_str(), f.num_pieces, f.mesh.num_faces(), s.conformal.mean, s.conformal.max, s.area.max,
-                  s.edge_length_error.mean, s.homogeneity, s.aspect_ratio, ms);
+                  s.edge_length_error.mean, s.homogeneity, s.aspect_ratio, ms, problems.size());
+      for (const Problem& p : problems) std::printf("    problem: %s\n", p.text().c_str());
+      total_problems += static_cast<int>(problems.size());
       {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
         write_mesh(stem + ".obj", f.mesh);
         measure_charts(f);
-        write_json(stem + ".json", flatten_report(f, name, ms, s));
+        write_json(stem + ".json", flatten_report(f, name, ms, s, problems));
       }
     }
   }
@@ -66,27 +71,24 @@ int cmd_demo(const Args& args) {
     struct Shot {
       const char* surface;
       const char* method;
-      bool energy;
       bool last_regions;
       const char* view;
       const char* file;
     };
     const Shot shots[] = {
-        {"cone", "geodesic", false, false, "split", "cone_split.png"},
-        {"cone", "geodesic", false, false, "pattern", "cone_pattern.png"},
-        {"hemisphere", "relax", true, false, "split", "hemisphere_split.png"},
-        {"hemisphere", "relax", true, false, "heat", "hemisphere_heat_conformal.png"},
-        {"shoe-last", "relax", true, true, "split", "shoe_last_split.png"},
-        {"shoe-last", "relax", true, true, "pattern", "shoe_last_pattern.png"},
-        {"shoe-last", "relax", true, true, "heat", "shoe_last_heat_area.png"},
+        {"cone", "geodesic", false, "split", "cone_split.png"},
+        {"cone", "geodesic", false, "pattern", "cone_pattern.png"},
+        {"hemisphere", "relax", false, "split", "hemisphere_split.png"},
+        {"hemisphere", "relax", false, "heat", "hemisphere_heat_conformal.png"},
+        {"shoe-last", "relax", true, "split", "shoe_last_split.png"},
+        {"shoe-last", "relax", true, "pattern", "shoe_last_pattern.png"},
+        {"shoe-last", "relax", true, "heat", "shoe_last_heat_area.png"},
     };
     for (const Shot& s : shots) {
       const auto [nu, nv] = builtin_default_grid(s.surface);
       const SurfacePtr surf = make_builtin_surface(s.surface);
       const SampledGrid g = sample_grid(*surf, nu, nv);
-      FlattenOptions o;
-      if (s.energy) o.relax.relaxation = RelaxOptions::Relaxation::Energy;
-      const Flattening f = s.last_regions ? flatten_last_regions(g, s.method, o) : flatten_grid(g, s.method, o);
+      const Flattening f = s.last_regions ? flatten_last_regions(g, s.method) : flatten_grid(g, s.method);
       RenderRequest req;
       req.view = s.view;
       req.field = std::string(s.file).find("area") != std::string::npos ? "area" : "conformal";
@@ -96,12 +98,13 @@ int cmd_demo(const Args& args) {
       }
       const std::string path = *out_dir + "/" + s.file;
       render_png(f, flatten_catmull(g).mesh, &g, surf.get(), req, path);
-      std::printf("  %-44s %s, %s%s, view %s\n", path.c_str(), s.surface, s.method, s.energy ? " (energy)" : "",
-                  s.view);
+      std::printf("  %-44s %s, %s, view %s\n", path.c_str(), s.surface, s.method, s.view);
     }
   }
   std::printf("\nwrote meshes (OBJ with vt), reports (JSON)%s to %s\n", images ? " and images (PNG)" : "",
               out_dir->c_str());
+  std::printf("%d problem(s) found in the results above%s\n", total_problems,
+              total_problems ? " (listed under their rows; the report of each lists them too)" : "");
   return 0;
 }
 

@@ -25,12 +25,12 @@ int cmd_flatten(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "flatten");
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {"--strict"}}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt)\n"
                  "  --report FILE     JSON report (fields in README.md)\n"
-              << kFieldExportHelp;
+              << kStrictHelp << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
@@ -39,14 +39,18 @@ int cmd_flatten(const Args& args) {
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+  warn_problems(run);
   write_mesh(*out, f.mesh);
-  if (auto rep = a.value("--report")) write_json(*rep, flatten_report(f, run.in.label, run.time_ms, s));
+  if (auto rep = a.value("--report"))
+    write_json(*rep, flatten_report(f, run.in.label, run.time_ms, s, run.problems));
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
   for (const std::string& line : export_fields(a, fields)) std::cout << line << "\n";
   std::cout << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
-            << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << " -> " << *out << "\n";
-  return 0;
+            << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "
+            << (run.problems.empty() ? std::string("no problem found") : std::to_string(run.problems.size()) + " problem(s)")
+            << " -> " << *out << "\n";
+  return result_exit_code(run, a.has("--strict"));
 }
 
 }  // namespace unfurl::cli

@@ -41,9 +41,9 @@ void parse_texture(const std::string& t, RenderRequest& r) {
 int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "render");
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {"--strict"}}, "render");
   if (a.help) {
-    std::cout << kRenderHelp << flatten_options_help() << "\n" << kHeatFieldHelp << "\n";
+    std::cout << kRenderHelp << flatten_options_help() << kStrictHelp << "\n" << kHeatFieldHelp << "\n";
     return 0;
   }
   const auto out = a.value("--out");
@@ -73,10 +73,11 @@ int cmd_render(const Args& args) {
   }
   const bool builtin = !a.positional.empty() && is_builtin_surface(a.positional[0]);
   const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
+  warn_problems(run);
   render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get(), req, *out);
   std::cout << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
             << (req.view == "heat" ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
-  return 0;
+  return result_exit_code(run, a.has("--strict"));
 }
 
 }  // namespace unfurl::cli

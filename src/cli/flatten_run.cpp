@@ -1,6 +1,7 @@
 #include "cli/flatten_run.h"
 
 #include <chrono>
+#include <iostream>
 
 #include "core/error.h"
 #include "core/flatten/grid/catmull.h"
@@ -111,7 +112,22 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   }
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (run.in.grid) run.catmull = flatten_catmull(*run.in.grid).mesh;
+  run.problems = check_flattening(run.result);
+  for (const Problem& p : run.problems)
+    if (p.kind == Problem::Kind::Empty)
+      throw InvalidInput(error_message(run.in.label, method + " gave an empty result (no triangles): nothing to write"));
   return run;
 }
+
+const char* const kStrictHelp =
+    "  --strict          exit with code 3 when the result has a problem (flipped or degenerate\n"
+    "                    triangles, overlapping pieces, a relaxation that diverged or did not\n"
+    "                    converge, ...); the outputs are written all the same\n";
+
+void warn_problems(const FlattenRun& run) {
+  for (const Problem& p : run.problems) std::cerr << "unfurl: warning: " << run.in.label << ": " << p.text() << "\n";
+}
+
+int result_exit_code(const FlattenRun& run, bool strict) { return strict && !run.problems.empty() ? 3 : 0; }
 
 }  // namespace unfurl::cli

@@ -7,6 +7,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/input_source.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/registry.h"
 
@@ -23,9 +24,22 @@ struct FlattenRun {
   Flattening result;
   double time_ms = 0;
   std::optional<TriMesh> catmull;  ///< Catmull's mapping (mm) of the same grid, for comparison views
+  std::vector<Problem> problems;   ///< what check_flattening found wrong with the result
 };
 
-/// Loads positional[0] and flattens it as the flags say (default method `default_method`).
+/// Loads positional[0] and flattens it as the flags say (default method `default_method`), then
+/// checks the result (check_flattening). An empty result is an InvalidInput naming the input: there
+/// is nothing to write.
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method);
+
+/// One warning line on stderr per problem of the run: "unfurl: warning: INPUT: piece K: WHAT".
+void warn_problems(const FlattenRun& run);
+
+/// The exit code of a command that wrote its outputs: 3 when `strict` and the result has a problem
+/// (--strict), else 0.
+int result_exit_code(const FlattenRun& run, bool strict);
+
+/// Help line of --strict.
+extern const char* const kStrictHelp;
 
 }  // namespace unfurl::cli

@@ -60,8 +60,18 @@ nlohmann::json piece_details_json(const Flattening& f) {
   return out;
 }
 
+nlohmann::json problems_json(const std::vector<Problem>& problems) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Problem& p : problems)
+    out.push_back({{"kind", problem_kind_name(p.kind)},
+                   {"piece", p.piece < 0 ? nlohmann::json(nullptr) : nlohmann::json(p.piece)},
+                   {"count", p.count},
+                   {"message", p.text()}});
+  return out;
+}
+
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
-                              const DistortionSummary& s) {
+                              const DistortionSummary& s, const std::vector<Problem>& problems) {
   return {{"method", f.method},
           {"input", input},
           {"vertices", f.mesh.num_vertices()},
@@ -72,6 +82,7 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, dou
           {"time_ms", time_ms},
           {"iterations", f.iterations},
           {"converged", f.converged},
+          {"problems", problems_json(problems)},
           {"notes", all_notes(f)},
           {"distortion", distortion_json(s)},
           {"piece_details", piece_details_json(f)}};

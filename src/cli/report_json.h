@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 
 namespace unfurl::cli {
@@ -20,10 +21,15 @@ nlohmann::json curve_metric_json(const ChartFigures& p);
 /// dispersion per relaxation iterate, iterations and convergence.
 nlohmann::json piece_details_json(const Flattening& f);
 
-/// The whole report: method, input, counts, pieces, time, convergence, distortion, piece details.
-/// Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f) first.
+/// The problems check_flattening found: one object each, {kind, piece (null: the whole result),
+/// count, message}; an empty array for a result that passed.
+nlohmann::json problems_json(const std::vector<Problem>& problems);
+
+/// The whole report: method, input, counts, pieces, time, convergence, problems, distortion, piece
+/// details. Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f)
+/// first.
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
-                              const DistortionSummary& s);
+                              const DistortionSummary& s, const std::vector<Problem>& problems);
 
 /// Writes `j` to `path` (IoError naming the file on failure).
 void write_json(const std::string& path, const nlohmann::json& j);

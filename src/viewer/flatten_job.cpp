@@ -73,9 +73,18 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }
   measure_charts(out.flat);  // the pieces panel shows each piece's indices
+  if (out.warning.empty() && !out.flat.charts.empty()) out.problems = check_flattening(out.flat);
   out.ms = ms_since(t0);
   if (progress) progress->fraction = 1.0;
   return out;
+}
+
+std::vector<std::string> problem_lines(const FlattenOutput& out) {
+  std::vector<std::string> lines;
+  if (out.problems.empty()) return lines;
+  lines.push_back(std::to_string(out.problems.size()) + " problem(s) in this result:");
+  for (const Problem& p : out.problems) lines.push_back("  " + p.text());
+  return lines;
 }
 
 }  // namespace unfurl::viewer

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/progress.h"
 #include "core/flatten/registry.h"
@@ -54,6 +55,9 @@ struct FlattenOutput {
   Flattening flat;      ///< its charts carry every piece's figures; no chart when none is picked and auto cover is off
   double ms = 0;        ///< whole flattening
   std::string warning;  ///< e.g. a mesh without UVs shown with a projection
+  /// What check_flattening found wrong with `flat` (shown in red beside the status); empty for a
+  /// result that passed, for the projection shown in place of a result, and for no piece at all.
+  std::vector<Problem> problems;
   PieceList list;       ///< the piece list this was computed from
   std::string method;   ///< and the method
 };
@@ -67,5 +71,8 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
 /// bad input and Cancelled when cancelled.
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);
+
+/// The red note of the status line: "N problem(s) in this result:" and one line per problem.
+std::vector<std::string> problem_lines(const FlattenOutput& out);
 
 }  // namespace unfurl::viewer

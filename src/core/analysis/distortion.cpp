@@ -17,7 +17,11 @@ struct Accumulator {
     weighted += w * value;
     max = std::max(max, value);
   }
-  MeanMax result(double total_w) const { return {total_w > 0 ? weighted / total_w : 0, max}; }
+  // NaN when no triangle was measured: no value is better than one outside the measure's range.
+  MeanMax result(double total_w) const {
+    if (!(total_w > 0)) return {std::nan(""), std::nan("")};
+    return {weighted / total_w, max};
+  }
 };
 
 double flat_area(const TriMesh& m, int t) {
@@ -75,7 +79,10 @@ DistortionSummary summarize_distortion(const TriMesh& m, const AffineDistortion&
     iso.add(std::max(p, 1 / q), w);
     sd.add(p * p + q * q + 1 / (p * p) + 1 / (q * q), w);
   }
-  if (max_dp > 0) {
+  if (!(max_dp > 0)) {
+    s.min_dp = s.max_dp = s.min_dq = s.max_dq = std::nan("");
+    s.homogeneity_p = s.homogeneity_q = s.homogeneity = s.aspect_ratio = std::nan("");
+  } else {
     s.min_dp = min_dp;
     s.max_dp = max_dp;
     s.min_dq = min_dq;
@@ -106,7 +113,7 @@ DistortionSummary summarize_distortion(const TriMesh& m, const AffineDistortion&
       ++edges;
     }
   }
-  s.edge_length_error = {edges > 0 ? err_sum / edges : 0, err_max};
+  s.edge_length_error = edges > 0 ? MeanMax{err_sum / edges, err_max} : MeanMax{std::nan(""), std::nan("")};
   return s;
 }
 

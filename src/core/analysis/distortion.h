@@ -2,7 +2,9 @@
 /// Distortion figures of a whole flattening, from the per-triangle d_p, d_q of affine_distortion.h:
 /// the homogeneity indices and aspect ratio of Azariadis and Sapidis 2005 (eqs. 36, 37), flipped and
 /// degenerate counts, area-weighted means and maxima of the usual distortion energies, and the
-/// relative edge-length error. Degenerate triangles are counted and left out of every statistic.
+/// relative edge-length error. Degenerate triangles are counted and left out of every statistic; a
+/// statistic with no triangle (or edge) to measure is NaN (null in JSON reports), never a value that
+/// looks like a result (a conformal distortion of 0 is outside its range [1, inf)).
 #include <string>
 #include <vector>
 

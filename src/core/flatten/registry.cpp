@@ -75,7 +75,9 @@ std::vector<MethodOption> relax_options() {
   using R = RelaxOptions;
   return {
       choice(
-          "relaxation", "centroid: Bennis 4.2 (the paper's rule); energy: local/global minimisation of a stated energy",
+          "relaxation",
+          "energy: local/global minimisation of a stated energy, converges; centroid: Bennis 4.2, the paper's rule, "
+          "which diverges on curved pieces (docs/paper_notes.md)",
           {"centroid", "energy"}, [](const FlattenOptions& f) { return static_cast<double>(f.relax.relaxation); },
           [](FlattenOptions& f, double v) { f.relax.relaxation = static_cast<R::Relaxation>(static_cast<int>(v)); }),
       choice(

@@ -31,6 +31,12 @@ void draw_status_line(AppState& state) {
     if (ImGui::Button("cancel")) state.worker.cancel();
   }
   ImGui::TextWrapped("%s", state.status.c_str());
+  if (state.result && !state.result->problems.empty()) {
+    // The result's self-check: what is wrong with what is shown, in red, until the next result.
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.2f, 1.0f));
+    for (const std::string& line : problem_lines(*state.result)) ImGui::TextWrapped("%s", line.c_str());
+    ImGui::PopStyleColor();
+  }
   if (!state.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.2f, 1.0f));
     ImGui::TextWrapped("%s", state.error.c_str());

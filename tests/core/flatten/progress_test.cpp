@@ -66,6 +66,7 @@ TEST(Progress, RelaxationChecksCancelBetweenIterations) {
   const GridPiece piece = develop_centroid(g, InitialCurve{Family::U, 16, 0, -1}, QuadMask::all_free(g.nu, g.nv), {});
   Progress progress;
   RelaxOptions o;
+  o.relaxation = RelaxOptions::Relaxation::Centroid;
   o.progress = &progress;
   o.max_iterations = 3;
   o.variation_threshold = 0;

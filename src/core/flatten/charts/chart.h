@@ -40,6 +40,8 @@ struct ChartFigures {
   std::vector<double> curve_dispersion;  ///< final Dsp along each curve, as curve_metric (relax only)
   int iterations = 0;                    ///< iterative methods: iterations done
   bool converged = true;                 ///< iterative methods: stopping rule met
+  bool diverged = false;                 ///< iterative methods: diverged (the best iterate was kept)
+  bool over_threshold = false;           ///< grid piece methods: the piece's one strip is above its threshold
   double ms = 0;                         ///< time the method spent on this chart (0: not measured)
   std::vector<std::string> notes;        ///< the method's remarks on this chart
   /// Azariadis and Sapidis 2005 indices of the chart's triangles, measured in the layout's units

@@ -1,6 +1,8 @@
 #include "core/flatten/energy/local_global.h"
 
+#include <Eigen/QR>
 #include <Eigen/Sparse>
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -70,10 +72,40 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
   factored_ = ldlt_.info() == Eigen::Success;
 }
 
+void LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R,
+                                    Eigen::MatrixXd& rhs, Eigen::MatrixXd& X) const {
+  // The gradient of E in the free points set to zero with the R_g fixed; fixed points on the right.
+  rhs.setZero(n_free_, 2);
+  for (int g = 0; g < terms_.num_groups(); ++g)
+    for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1]; ++t) {
+      const size_t k = static_cast<size_t>(t);
+      const int a = terms_.a[k], b = terms_.b[k];
+      const double w = terms_.w[k];
+      const Eigen::Vector2d re = w * (R[static_cast<size_t>(g)] * terms_.e[k]);
+      const int ia = var_[static_cast<size_t>(a)], ib = var_[static_cast<size_t>(b)];
+      if (ia >= 0) {
+        rhs.row(ia) += re.transpose();
+        if (ib < 0) rhs.row(ia) += w * U.row(b);
+      }
+      if (ib >= 0) {
+        rhs.row(ib) -= re.transpose();
+        if (ia < 0) rhs.row(ib) += w * U.row(a);
+      }
+    }
+  X = ldlt_.solve(rhs);
+}
+
+void LocalGlobalSolver::scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const {
+  for (int p = 0; p < num_points_; ++p) {
+    const int c = var_[static_cast<size_t>(p)];
+    if (c >= 0) U.row(p) = X.row(c);
+  }
+}
+
 LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGlobalOptions& opts) const {
   LocalGlobalResult res;
   res.U = U0;
-  std::vector<Eigen::Matrix2d> R;
+  std::vector<Eigen::Matrix2d> R, R_try;
   double E = local_global_energy(terms_, res.U, &R);
   res.energy.push_back(E);
   if (opts.max_iterations == 0 || E <= opts.energy_floor || n_free_ == 0) return res;
@@ -81,49 +113,88 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
     res.stop = LocalGlobalResult::Stop::SolveFailed;
     return res;
   }
-  Eigen::MatrixXd rhs(n_free_, 2), X(n_free_, 2);
-  MatrixX2d U = res.U;
+  const Eigen::Index nx = 2 * static_cast<Eigen::Index>(n_free_);
+  const int window = std::max(0, opts.anderson_window);
+  Eigen::MatrixXd rhs, G(n_free_, 2), Xk(n_free_, 2);
+  for (int p = 0; p < num_points_; ++p)
+    if (const int c = var_[static_cast<size_t>(p)]; c >= 0) Xk.row(c) = U0.row(p);
+  // Anderson history: columns are differences of successive f = G(X) - X and of successive G(X).
+  Eigen::MatrixXd dF(nx, window), dG(nx, window);
+  int hist = 0, next_col = 0;
+  Eigen::VectorXd f_prev, g_prev;
+  MatrixX2d U = res.U, U_try = res.U;
+  auto as_vector = [](const Eigen::MatrixXd& M) { return Eigen::Map<const Eigen::VectorXd>(M.data(), M.size()); };
+  // E of the free values X (fixed rows of U as given), with the best rotations in Rout.
+  auto energy_of = [&](const Eigen::MatrixXd& X, MatrixX2d& Uout, std::vector<Eigen::Matrix2d>& Rout) {
+    scatter(X, Uout);
+    return local_global_energy(terms_, Uout, &Rout);
+  };
   for (int it = 1;; ++it) {
     if (opts.before_iterate) opts.before_iterate(it);
-    // Global step: the gradient of E in the free points set to zero, fixed points on the right.
-    rhs.setZero();
-    for (int g = 0; g < terms_.num_groups(); ++g)
-      for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1];
-           ++t) {
-        const size_t k = static_cast<size_t>(t);
-        const int a = terms_.a[k], b = terms_.b[k];
-        const double w = terms_.w[k];
-        const Eigen::Vector2d re = w * (R[static_cast<size_t>(g)] * terms_.e[k]);
-        const int ia = var_[static_cast<size_t>(a)], ib = var_[static_cast<size_t>(b)];
-        if (ia >= 0) {
-          rhs.row(ia) += re.transpose();
-          if (ib < 0) rhs.row(ia) += w * U.row(b);
-        }
-        if (ib >= 0) {
-          rhs.row(ib) -= re.transpose();
-          if (ia < 0) rhs.row(ib) += w * U.row(a);
-        }
-      }
-    X = ldlt_.solve(rhs);
-    if (ldlt_.info() != Eigen::Success || !X.allFinite()) {
+    global_step(U, R, rhs, G);  // the plain local/global step from X_k
+    if (ldlt_.info() != Eigen::Success || !G.allFinite()) {
       res.stop = LocalGlobalResult::Stop::SolveFailed;
       return res;
     }
-    for (int p = 0; p < num_points_; ++p) {
-      const int c = var_[static_cast<size_t>(p)];
-      if (c >= 0) U.row(p) = X.row(c);
+    const Eigen::VectorXd g = as_vector(G), f = g - as_vector(Xk);
+    if (window > 0 && f_prev.size() == nx) {
+      dF.col(next_col) = f - f_prev;
+      dG.col(next_col) = g - g_prev;
+      next_col = (next_col + 1) % window;
+      hist = std::min(hist + 1, window);
     }
+    f_prev = f;
+    g_prev = g;
+    // Candidate: the Anderson mix when there is history, else the plain step.
+    Eigen::MatrixXd X_try = G;
+    bool accelerated = false;
+    if (hist > 0) {
+      const Eigen::VectorXd theta = dF.leftCols(hist).colPivHouseholderQr().solve(f);
+      if (theta.allFinite()) {
+        const Eigen::VectorXd x = g - dG.leftCols(hist) * theta;
+        X_try = Eigen::Map<const Eigen::MatrixXd>(x.data(), n_free_, 2);
+        accelerated = true;
+      }
+    }
+    double E_try = energy_of(X_try, U_try, R_try);
     const double E_prev = E;
-    E = local_global_energy(terms_, U, &R);
-    res.energy.push_back(E);
-    if (opts.on_iterate) opts.on_iterate(it, U, E);
-    if (!std::isfinite(E)) {
+    auto take_plain = [&]() {
+      X_try = G;
+      E_try = energy_of(X_try, U_try, R_try);
+      hist = 0;  // restart the history from the current pair
+      next_col = 0;
+      accelerated = false;
+    };
+    if (accelerated && !(E_try < E_prev)) take_plain();  // the mix did not lower E: the plain step
+    bool small = E_prev - E_try <= opts.energy_tolerance * E_try;
+    if (small && accelerated) {
+      // The stopping rule is the plain step's: test it, and keep whichever is lower.
+      const Eigen::MatrixXd X_acc = X_try;
+      const MatrixX2d U_acc = U_try;
+      const std::vector<Eigen::Matrix2d> R_acc = R_try;
+      const double E_acc = E_try;
+      take_plain();
+      small = E_prev - E_try <= opts.energy_tolerance * E_try;
+      if (E_acc < E_try) {
+        X_try = X_acc;
+        U_try = U_acc;
+        R_try = R_acc;
+        E_try = E_acc;
+      }
+    }
+    res.energy.push_back(E_try);
+    if (opts.on_iterate) opts.on_iterate(it, U_try, E_try);
+    if (!std::isfinite(E_try)) {
       res.stop = LocalGlobalResult::Stop::NonFinite;
       return res;
     }
+    Xk = X_try;
+    U = U_try;
+    std::swap(R, R_try);
+    E = E_try;
     res.U = U;
     res.iterations = it;
-    if (E <= opts.energy_floor || E_prev - E <= opts.energy_tolerance * E) return res;
+    if (E <= opts.energy_floor || small) return res;
     if (it == opts.max_iterations) {
       res.stop = LocalGlobalResult::Stop::MaxIterations;
       return res;

@@ -18,6 +18,14 @@
 /// every iteration and for every later call (new start, new fixed values, other stopping rule).
 /// Other energies with rotation-invariant local fits (the length-area energy, symmetric Dirichlet
 /// by reweighting) plug in as new term sets.
+///
+/// Plain alternation converges linearly and slowly on long thin pieces (thousands of iterations).
+/// `solve` therefore accelerates it by Anderson's mixing (Walker and Ni 2011; for local/global
+/// solvers Peng, Deng, Zhang and Liu 2018): with G the global step after the local fit and
+/// f = G(X) - X, the next iterate is G(X_k) - dG theta, theta the least-squares fit of f_k by the
+/// last m differences dF of f. An accelerated iterate is kept only if it lowers E; otherwise the plain
+/// step G(X_k) is taken and the history restarts, so E still never increases and the fixed points
+/// (the minimisers) are the plain alternation's.
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <functional>
@@ -42,6 +50,9 @@ struct LocalGlobalOptions {
   int max_iterations = 100;        ///< 0: the start is returned (Converged), E evaluated
   double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
   double energy_floor = 0;         ///< stop (converged) when E_n <= energy_floor
+  /// Anderson window m (previous differences mixed); 0: plain alternation. The stopping rule is
+  /// always tested on a plain step, so acceleration changes how fast, not where, it stops.
+  int anderson_window = 6;
   /// Called before iteration n >= 1 starts; may throw (cancellation). Empty: nothing.
   std::function<void(int)> before_iterate = {};
   /// Called after every iterate n >= 1 with (n, U_n, E_n), before its stopping test. Empty: nothing.
@@ -81,6 +92,12 @@ class LocalGlobalSolver {
   LocalGlobalResult solve(const MatrixX2d& U0, const LocalGlobalOptions& opts = {}) const;
 
  private:
+  /// X (#free x 2) = the global step's solution for the rotations R, from U's fixed rows.
+  void global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R, Eigen::MatrixXd& rhs,
+                   Eigen::MatrixXd& X) const;
+  /// Writes the free values X into their rows of U.
+  void scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const;
+
   LocalGlobalTerms terms_;
   int num_points_ = 0;
   int n_free_ = 0;

@@ -137,6 +137,7 @@ RelaxResult relax_piece_energy(const SampledGrid& g, const GridPiece& piece, con
       break;
   }
   res.piece.notes.push_back("energy relaxation: non-finite energy at iteration " + std::to_string(lr.iterations + 1));
+  res.diverged = res.piece.diverged = true;
   return finish(piece.P, 0, false);
 }
 

@@ -14,23 +14,56 @@ namespace unfurl {
 
 namespace {
 
-// Section 4.1 metric C(C_i.).
-double metric_c(const SampledGrid& g, const MatrixX2d& P, int i, int i0, int j1, int j2, double tol) {
-  double sum = 0;
-  int count = 0;
-  auto chord = [&](int a, int b) {
-    const double d3 = (g.M.row(a) - g.M.row(b)).norm();
-    if (!(d3 > tol)) return;
-    sum += std::abs(d3 - (P.row(a) - P.row(b)).norm()) / d3;
-    ++count;
-  };
-  for (int k = j1; k < j2; ++k) chord(g.index(i, k), g.index(i, k + 1));
-  for (int k = std::min(i, i0); k < std::max(i, i0); ++k) {
-    chord(g.index(k, j1), g.index(k + 1, j1));
-    chord(g.index(k, j2), g.index(k + 1, j2));
+// Section 4.1 metric C(C_i.): the mean relative chord error over the boundary of the region between
+// the initial curve C_i0. and C_i.: the chords of C_i. and those of the two transversals C_.j1, C_.j2
+// from i0 to i. Growth adds one curve at a time on each side and never changes an accepted curve, so
+// the transversal sums up to the previous curve are kept per side: each call costs the length of one
+// curve, not the size of the piece.
+class CurveMetricC {
+ public:
+  CurveMetricC(const SampledGrid& g, double tol) : g_(g), tol_(tol) {}
+  void reset(int i0, int j1, int j2) {
+    i0_ = i0;
+    j1_ = j1;
+    j2_ = j2;
+    side_[0] = side_[1] = Sum{i0, 0, 0};
   }
-  return count > 0 ? sum / count : 0.0;
-}
+  double operator()(const MatrixX2d& P, int i) {
+    Sum cur;
+    if (i != i0_) {
+      const int dir = i < i0_ ? -1 : 1;
+      Sum& s = side_[dir < 0 ? 0 : 1];
+      // The kept sum must end at a curve between i0 and i - dir; otherwise start again from i0.
+      if ((s.upto - (i - dir)) * dir > 0) s = Sum{i0_, 0, 0};
+      for (; s.upto != i - dir; s.upto += dir) transversal(P, s.upto, s.upto + dir, s);
+      cur = s;
+      transversal(P, i - dir, i, cur);  // the newest strip, not kept: curve i may still be refused
+    }
+    for (int k = j1_; k < j2_; ++k) chord(P, g_.index(i, k), g_.index(i, k + 1), cur);
+    return cur.count > 0 ? cur.sum / cur.count : 0.0;
+  }
+
+ private:
+  struct Sum {
+    int upto = 0;  // the transversal chords from i0 to `upto` are in sum
+    double sum = 0;
+    int count = 0;
+  };
+  void chord(const MatrixX2d& P, int a, int b, Sum& s) const {
+    const double d3 = (g_.M.row(a) - g_.M.row(b)).norm();
+    if (!(d3 > tol_)) return;
+    s.sum += std::abs(d3 - (P.row(a) - P.row(b)).norm()) / d3;
+    ++s.count;
+  }
+  void transversal(const MatrixX2d& P, int ia, int ib, Sum& s) const {
+    chord(P, g_.index(ia, j1_), g_.index(ib, j1_), s);
+    chord(P, g_.index(ia, j2_), g_.index(ib, j2_), s);
+  }
+  const SampledGrid& g_;
+  double tol_;
+  int i0_ = 0, j1_ = 0, j2_ = -1;
+  Sum side_[2];
+};
 
 }  // namespace
 
@@ -42,16 +75,18 @@ GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& curve, cons
   // scanned from j_c to j2, then from j_c to j1; while M_cur,jcur is being processed, only the
   // points of the curve between j_c and jcur count as processed, so both halves are treated alike
   // (a symmetric surface gives a symmetric development).
-  int i_init = 0, lo = 0, hi = -1, cur = -1, jcur = 0, j1 = 0, j2 = -1, jc = 0;
+  int lo = 0, hi = -1, cur = -1, jcur = 0, j1 = 0, j2 = -1, jc = 0;
   std::vector<int> order;
   auto avail = [&](int i, int j) {
     if (j < j1 || j > j2 || i < 0 || i >= g.nu) return false;
     if (i >= lo && i <= hi) return true;
     return i == cur && (jcur >= jc ? (j >= jc && j < jcur) : (j <= jc && j > jcur));
   };
+  CurveMetricC metric(g, tol);
   GrowthSteps steps;
   steps.initial = [&](int i0, int from, int to, MatrixX2d& P) {
-    i_init = lo = hi = i0;
+    lo = hi = i0;
+    metric.reset(i0, from, to);
     j1 = from;
     j2 = to;
     jc = (j1 + j2) / 2;
@@ -94,7 +129,7 @@ GridPiece develop_centroid(const SampledGrid& g, const InitialCurve& curve, cons
     }
     cur = -1;
   };
-  steps.metric = [&](int i, int, int, const MatrixX2d& P) { return metric_c(g, P, i, i_init, j1, j2, tol); };
+  steps.metric = [&](int i, int, int, const MatrixX2d& P) { return metric(P, i); };
   GridPiece piece = grow_piece(g, curve, mask, grow, steps);
   piece.iterations = 0;
   piece.converged = true;

@@ -58,6 +58,8 @@ struct GridPiece {
   /// relax only: Dsp of the final iterate averaged along each curve C_i. of rect (i0..i1), mm^2.
   std::vector<double> curve_dispersion;
   bool converged = true;
+  bool diverged = false;        ///< relax only: the relaxation diverged (the best iterate was kept)
+  bool over_threshold = false;  ///< no strip met its threshold: the minimum strip was kept above it
   std::vector<std::string> notes;
   std::string metric = "Cr";  ///< name of curve_metric: "Cr" (eq. 1) or "C(C_i.)" (section 4.1, relax)
   bool automatic = false;     ///< the initial curve was chosen by the automatic rule (set by flatten_pieces)

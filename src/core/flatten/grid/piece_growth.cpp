@@ -70,6 +70,7 @@ GridPiece grow_piece(const SampledGrid& g, const InitialCurve& curve, const Quad
       try_side(go_left ? -1 : +1, 0, go_left ? left : right, true);
       std::ostringstream os;
       os << "minimum strip kept although its metric " << (go_left ? ml : mr) << " exceeds the threshold";
+      piece.over_threshold = true;
       piece.notes.push_back(os.str());
     }
   }

@@ -12,6 +12,7 @@
 #include "core/flatten/charts/layout_charts.h"
 #include "core/flatten/grid/piece_growth.h"
 #include "core/geometry/polyline_curvature.h"
+#include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
 
@@ -191,7 +192,6 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
       c.mesh.V.row(l) = g.M.row(g.index(i, j));
       c.source_vertex[static_cast<size_t>(l)] = weld[g.index(i, j)];
     }
-  c.mesh.UV = p.P;
   c.mesh.F.resize(max_f, 3);
   c.curve_error.resize(max_f);
   Eigen::Index f = 0;
@@ -219,8 +219,40 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
       emit(i - 1, j, i, j - 1, i, j);
     }
   c.mesh.F.conservativeResize(f, 3);
-  c.mesh.FUV = c.mesh.F;
   c.curve_error.conservativeResize(f);
+  // A row collapsed onto a pole holds several grid points at one surface point. The development
+  // gives them nearby but distinct flat points, and the fan of triangles around the pole would then
+  // zigzag over itself (an overlap, however small). They are one point of the surface, so they are
+  // one flat point of the chart: the mean of theirs. Only runs of neighbours are merged, so the two
+  // sides of a periodic seam inside a piece stay apart.
+  DisjointSets runs(static_cast<int>(n));
+  for (int i = p.rect.i0; i <= p.rect.i1; ++i)
+    for (int j = p.rect.j0; j <= p.rect.j1; ++j) {
+      if (j > p.rect.j0 && same_point(g, g.index(i, j - 1), g.index(i, j), tol)) runs.unite(p.local(i, j - 1), p.local(i, j));
+      if (i > p.rect.i0 && same_point(g, g.index(i - 1, j), g.index(i, j), tol)) runs.unite(p.local(i - 1, j), p.local(i, j));
+    }
+  std::vector<int> rep_row(static_cast<size_t>(n), -1), uv_row(static_cast<size_t>(n));
+  int rows = 0;
+  for (int l = 0; l < n; ++l) {
+    int& r = rep_row[static_cast<size_t>(runs.find(l))];
+    if (r < 0) r = rows++;
+    uv_row[static_cast<size_t>(l)] = r;
+  }
+  if (rows == n) {
+    c.mesh.UV = p.P;
+    c.mesh.FUV = c.mesh.F;
+  } else {
+    c.mesh.UV = MatrixX2d::Zero(rows, 2);
+    Eigen::VectorXd count = Eigen::VectorXd::Zero(rows);
+    for (int l = 0; l < n; ++l) {
+      c.mesh.UV.row(uv_row[static_cast<size_t>(l)]) += p.P.row(l);
+      count[uv_row[static_cast<size_t>(l)]] += 1;
+    }
+    for (int r = 0; r < rows; ++r) c.mesh.UV.row(r) /= count[r];
+    c.mesh.FUV.resize(f, 3);
+    for (Eigen::Index t = 0; t < f; ++t)
+      for (int k = 0; k < 3; ++k) c.mesh.FUV(t, k) = uv_row[static_cast<size_t>(c.mesh.F(t, k))];
+  }
 
   ChartFigures& fig = c.figures;
   fig.method = method;
@@ -236,6 +268,8 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
   fig.curve_dispersion = p.curve_dispersion;
   fig.iterations = p.iterations;
   fig.converged = p.converged;
+  fig.diverged = p.diverged;
+  fig.over_threshold = p.over_threshold;
   fig.ms = p.ms;
   fig.notes = p.notes;
   c.faces_id = IdentityHash().add(grid_id).add(p.rect.i0).add(p.rect.i1).add(p.rect.j0).add(p.rect.j1).value();

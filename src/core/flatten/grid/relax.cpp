@@ -59,6 +59,7 @@ RelaxResult relax_piece(const SampledGrid& g, const GridPiece& piece, const Rela
     const bool blown = !std::isfinite(d) || (m >= 1 && d > opts.divergence_factor * best_d);
     if (blown || (opts.divergence_patience > 0 && rises >= opts.divergence_patience)) {
       res.diverged = true;
+      res.piece.diverged = true;
       res.best_iteration = 0;
       std::ostringstream os;
       os << "diverged at iteration " << m << ": dispersion " << d << " mm^2";

@@ -25,6 +25,9 @@ namespace unfurl {
 /// Options of relax_piece: which relaxation, its update rule, and its stopping and divergence rules.
 struct RelaxOptions {
   /// Centroid: the paper's rule (section 4.2). Energy: the local/global minimisation of relax_energy.h.
+  /// Energy is the default: it lowers a stated energy at every iteration and converges (Anderson-
+  /// accelerated, energy/local_global.h). The paper's centroid rule has no stable fixed point and
+  /// diverges on curved pieces (see the comment at divergence_factor); it stays available by name.
   enum class Relaxation { Centroid, Energy };
   /// How the centroid rule updates the points of iteration n:
   /// Jacobi (the paper's): P^n_ij = c_ij(P^(n-1)), every candidate from iteration n-1;
@@ -32,14 +35,14 @@ struct RelaxOptions {
   /// GaussSeidel: in place, row by row (local row order), each centroid from the newest points.
   enum class Update { Jacobi, Damped, GaussSeidel };
 
-  Relaxation relaxation = Relaxation::Centroid;
+  Relaxation relaxation = Relaxation::Energy;
   Update update = Update::Jacobi;
   double omega = 0.5;  ///< Damped only, in (0, 1]
   /// Centroid stopping rule of section 4.2: stop after iteration n >= 2 when
   /// |Dsp_n - Dsp_(n-1)| / Dsp_n < variation_threshold, Dsp_n the mean dispersion of the clusters
   /// that gave iterate n (so Dsp_n = RelaxResult::dispersion[n-1]). 0 never stops early.
   double variation_threshold = 1e-3;
-  int max_iterations = 100;  ///< 0: return the piece unrelaxed (histories still filled)
+  int max_iterations = 1000;  ///< 0: return the piece unrelaxed (histories still filled)
   /// Centroid divergence rule: iteration n diverges when the dispersion of iterate n is not finite or
   /// exceeds divergence_factor times the lowest dispersion seen so far, or when the dispersion has
   /// risen divergence_patience iterations in a row (0 disables the latter). The best iterate (lowest

@@ -20,7 +20,7 @@
 namespace unfurl {
 
 struct ArapOptions {
-  int max_iterations = 100;        ///< 0: the LSCM start, unchanged
+  int max_iterations = 1000;       ///< 0: the LSCM start, unchanged
   double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
 };
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <set>
 
@@ -96,7 +98,34 @@ TEST(Pieces, LayoutKeepsPieceBoundingBoxesApart) {
   ASSERT_EQ(f.charts.size(), pieces.size());
   std::vector<Eigen::Vector2d> off;
   for (size_t k = 0; k < pieces.size(); ++k) {
-    EXPECT_EQ(f.charts[k].mesh.UV, pieces[k].P);  // each chart keeps its own frame, moved by its placement
+    // Each chart keeps its own frame (the piece's P), moved by its placement; grid points at one
+    // pole share one flat point, the mean of theirs.
+    const Chart& c = f.charts[k];
+    std::vector<std::vector<int>> points_of_row(static_cast<size_t>(c.mesh.UV.rows()));
+    for (int t = 0; t < c.mesh.num_faces(); ++t)
+      for (int q = 0; q < 3; ++q) {
+        std::vector<int>& v = points_of_row[static_cast<size_t>(c.mesh.FUV(t, q))];
+        if (std::find(v.begin(), v.end(), c.mesh.F(t, q)) == v.end()) v.push_back(c.mesh.F(t, q));
+      }
+    for (Eigen::Index r = 0; r < c.mesh.UV.rows(); ++r) {
+      const std::vector<int>& v = points_of_row[static_cast<size_t>(r)];
+      if (v.empty()) continue;
+      // The run of a pole: every grid point of the piece at that surface point.
+      Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
+      int run = 0;
+      for (Eigen::Index l = 0; l < c.mesh.V.rows(); ++l)
+        if (c.mesh.V.row(l) == c.mesh.V.row(v[0])) {
+          mean += pieces[k].P.row(l);
+          ++run;
+        }
+      mean /= run;
+      if (v.size() == 1) {
+        EXPECT_EQ(c.mesh.UV.row(r), pieces[k].P.row(v[0]));
+      } else {
+        for (int l : v) EXPECT_EQ(c.mesh.V.row(l), c.mesh.V.row(v[0])) << "only coincident points share a UV";
+        EXPECT_NEAR((c.mesh.UV.row(r) - mean).norm(), 0, 1e-12);
+      }
+    }
     EXPECT_EQ(f.charts[k].placement.rotation, 0);
     off.push_back(f.charts[k].placement.translation);
   }
@@ -119,9 +148,12 @@ TEST(Pieces, SeamVerticesAreSplitIntoOneTextureCoordinatePerPiece) {
   ASSERT_GE(pieces.size(), 2u);
   const Flattening f = grid_flattening(g, pieces, "geodesic");
   EXPECT_EQ(f.num_pieces, static_cast<int>(pieces.size()));
+  // One texture coordinate per piece and grid point, the points of a pole (latitude +-90 deg: the
+  // first and last grid column) once per piece.
   Eigen::Index uv = 0;
-  for (const GridPiece& p : pieces) uv += p.P.rows();
-  EXPECT_EQ(f.mesh.UV.rows(), uv);                // one texture coordinate per piece and grid point
+  for (const GridPiece& p : pieces)
+    uv += p.P.rows() - (p.rect.j0 == 0 ? p.rect.ni() - 1 : 0) - (p.rect.j1 == g.nv - 1 ? p.rect.ni() - 1 : 0);
+  EXPECT_EQ(f.mesh.UV.rows(), uv);
   EXPECT_EQ(f.mesh.num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
   // Along a seam, the two sides' texture coordinates of the same 3D vertex differ.
   std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(f.mesh.num_vertices()));

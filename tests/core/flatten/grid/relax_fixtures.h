@@ -39,8 +39,16 @@ inline bool all_finite(const RelaxResult& r) {
   return true;
 }
 
-inline RelaxOptions with_update(RelaxOptions::Update u) {
+/// The paper's centroid relaxation (section 4.2) with the 100-iteration cap these tests were made with.
+inline RelaxOptions centroid_options() {
   RelaxOptions o;
+  o.relaxation = RelaxOptions::Relaxation::Centroid;
+  o.max_iterations = 100;
+  return o;
+}
+
+inline RelaxOptions with_update(RelaxOptions::Update u) {
+  RelaxOptions o = centroid_options();
   o.update = u;
   return o;
 }

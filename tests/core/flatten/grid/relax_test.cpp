@@ -19,6 +19,7 @@ namespace unfurl {
 namespace {
 
 using test::all_finite;
+using test::centroid_options;
 using test::energy_options;
 using test::hemisphere;
 using test::kInf;
@@ -59,7 +60,7 @@ TEST(RelaxCentroid, JacobiStopsInBoundedIterationsUnderThePapersRule) {
 TEST(RelaxCentroid, JacobiDivergesAroundTheEquatorOn33x33AndKeepsTheBestIterate) {
   const SampledGrid g = transpose_grid(hemisphere(33));
   const GridPiece dev = whole_development(g);
-  const RelaxResult r = relax_piece(g, dev);
+  const RelaxResult r = relax_piece(g, dev, centroid_options());
   EXPECT_TRUE(r.diverged);
   EXPECT_FALSE(r.piece.converged);
   ASSERT_FALSE(r.piece.notes.empty());
@@ -150,7 +151,7 @@ TEST(RelaxCentroid, IteratingPastThePapersStopMakesEdgeLengthsWorse) {
 TEST(RelaxCentroid, DivergenceOnARunawayJacobiReturnsTheBestIterate) {
   const SampledGrid g = hemisphere(17, 85);
   const GridPiece dev = whole_development(g);
-  RelaxOptions o;
+  RelaxOptions o = centroid_options();
   o.variation_threshold = 0;  // never stop by the paper's rule
   o.divergence_patience = 0;  // only the factor test
   o.max_iterations = 1000;
@@ -220,8 +221,8 @@ TEST(RelaxEnergy, MeridianAndEquatorStartsReachTheSameFlattening) {
     EXPECT_GT(gap[0] / gap[1], 100) << lat;
     EXPECT_LT(gap[1], 2e-6) << lat;  // mm, on a radius of 50 mm
     // The centroid relaxation does not reach a common flattening: millimetres apart.
-    const RelaxResult mc = relax_piece(g, dm);
-    const RelaxResult ec = relax_piece(gt, de);
+    const RelaxResult mc = relax_piece(g, dm, centroid_options());
+    const RelaxResult ec = relax_piece(gt, de, centroid_options());
     EXPECT_GT(test::rigid_rms(points(mc.piece.P), points(transpose_piece(ec.piece).P)), 1.0) << lat;
   }
 }
