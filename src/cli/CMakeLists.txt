@@ -1,6 +1,10 @@
 # The `unfurl` command-line tool: a thin layer over unfurl_core, at build/unfurl.
+add_subdirectory(parse)
 add_library(unfurl_cli_lib STATIC
   cli_args.cpp
+  memory_check.cpp
+  output_file.cpp
+  progress_bar.cpp
   input_source.cpp
   report_json.cpp
   cmd_sample.cpp
@@ -13,7 +17,9 @@ add_library(unfurl_cli_lib STATIC
   field_export.cpp
   flatten_run.cpp
   render_views.cpp)
-target_link_libraries(unfurl_cli_lib PUBLIC unfurl_core unfurl_render nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(unfurl_cli_lib PUBLIC unfurl_cli_parse unfurl_core unfurl_render nlohmann_json::nlohmann_json
+                      Threads::Threads)
 target_compile_options(unfurl_cli_lib PRIVATE ${UNFURL_WARNINGS})
 
 add_executable(unfurl main.cpp)

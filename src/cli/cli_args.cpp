@@ -1,11 +1,8 @@
 #include "cli/cli_args.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 
-#include "core/error.h"
+#include "cli/parse/did_you_mean.h"
 
 namespace unfurl::cli {
 
@@ -53,7 +50,11 @@ ParsedArgs parse_args(const std::vector<std::string>& args, const OptionSpec& sp
       continue;
     }
     const bool repeated = contains(spec.repeated, a);
-    if (!repeated && !contains(spec.valued, a)) throw UsageError(command + ": unknown option " + a);
+    if (!repeated && !contains(spec.valued, a)) {
+      std::vector<std::string> known = {"--help"};
+      for (const auto* list : {&spec.valued, &spec.repeated, &spec.switches}) known.insert(known.end(), list->begin(), list->end());
+      throw UsageError(command + ": unknown option " + a + did_you_mean(a, known));
+    }
     std::string value;
     if (inline_value) {
       value = *inline_value;
@@ -67,51 +68,6 @@ ParsedArgs parse_args(const std::vector<std::string>& args, const OptionSpec& sp
       if (out.values.count(a)) throw UsageError(command + ": option " + a + " given twice");
       out.values[a] = value;
     }
-  }
-  return out;
-}
-
-double parse_number(const std::string& text, const std::string& flag) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v))
-    throw UsageError(flag + ": '" + text + "' is not a finite number");
-  return v;
-}
-
-std::pair<int, int> parse_grid(const std::string& text, const std::string& flag) {
-  const auto x = text.find_first_of("xX");
-  auto side = [&](const std::string& s) {
-    if (s.empty() || s.size() > 6 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      throw UsageError(flag + ": '" + text + "' is not of the form NUxNV (e.g. 33x17)");
-    const int n = std::stoi(s);
-    if (n < 2 || n > 20000) throw UsageError(flag + ": '" + text + "': each side must be from 2 to 20000");
-    return n;
-  };
-  if (x == std::string::npos) throw UsageError(flag + ": '" + text + "' is not of the form NUxNV (e.g. 33x17)");
-  return {side(text.substr(0, x)), side(text.substr(x + 1))};
-}
-
-bool parse_curve(const std::string& text, InitialCurve& out) {
-  if (text == "auto") return false;
-  try {
-    out = parse_initial_curve(text);
-  } catch (const InvalidInput& e) {
-    throw UsageError(std::string("--curve: ") + e.what() + " (or auto)");
-  }
-  return true;
-}
-
-std::map<std::string, double> parse_params(const std::vector<std::string>& items) {
-  std::map<std::string, double> out;
-  for (const std::string& item : items) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--param: '" + item + "' is not of the form name=value");
-    const std::string key = item.substr(0, eq);
-    if (out.count(key)) throw UsageError("--param: " + key + " given twice");
-    out[key] = parse_number(item.substr(eq + 1), "--param " + key);
   }
   return out;
 }

@@ -7,13 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "core/flatten/grid/grid_piece.h"
+#include "cli/parse/usage_error.h"
+#include "cli/parse/values.h"
 
 namespace unfurl::cli {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 /// Options of one subcommand: which flags take a value, which may repeat, which are switches.
 struct OptionSpec {
@@ -36,18 +33,8 @@ struct ParsedArgs {
 };
 
 /// Parses `args` (without the program and command names). `--help`/`-h` sets help.
-/// Throws UsageError for unknown flags, missing values or a flag given twice.
+/// Throws UsageError for unknown flags (suggesting the nearest known one), missing values or a flag
+/// given twice. Numbers, grids, parameters and curves: cli/parse/values.h (shared with the viewer).
 ParsedArgs parse_args(const std::vector<std::string>& args, const OptionSpec& spec, const std::string& command);
-
-/// "NUxNV" with each side in [2, 20000]; throws UsageError naming the option otherwise.
-std::pair<int, int> parse_grid(const std::string& text, const std::string& flag = "--grid");
-/// A finite decimal number; throws UsageError naming the option otherwise.
-double parse_number(const std::string& text, const std::string& flag);
-/// An initial curve "u=I", "v=J", optionally with an index range "v=J:FROM-TO"; throws UsageError.
-/// Returns false for "auto".
-bool parse_curve(const std::string& text, InitialCurve& out);
-
-/// "k=v" pairs of --param into a map of numbers.
-std::map<std::string, double> parse_params(const std::vector<std::string>& items);
 
 }  // namespace unfurl::cli

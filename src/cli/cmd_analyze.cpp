@@ -5,6 +5,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/field_export.h"
+#include "cli/output_file.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/error.h"
@@ -84,6 +85,10 @@ int cmd_analyze(const Args& args) {
     max_charts = static_cast<int>(v);
   }
   const std::string& file = a.positional[0];
+  OutputSet outputs;
+  declare_field_outputs(a, outputs);
+  if (a.has("--json") && outputs.uses_stdout())
+    throw UsageError("analyze: --json prints to standard output; give the field files a name");
   TriMesh m = read_mesh(file);
   require_valid_indices(m, file);
   if (!m.has_uv()) throw InvalidInput(error_message(file, "has no texture coordinates to measure (OBJ vt, glTF TEXCOORD_0)"));
@@ -99,7 +104,8 @@ int cmd_analyze(const Args& args) {
   f.piece = charts.chart;
   f.num_pieces = charts.count;
   f.uv_scale_is_physical = scale == "physical";
-  const std::vector<std::string> written = export_fields(a, FieldSource{&f, nullptr, nullptr});
+  const std::vector<std::string> written = export_fields(a, FieldSource{&f, nullptr, nullptr}, outputs);
+  outputs.commit();
   if (a.has("--json")) {
     nlohmann::json j = {{"input", file},
                         {"vertices", m.num_vertices()},
@@ -114,8 +120,9 @@ int cmd_analyze(const Args& args) {
     std::cout << j.dump(2) << "\n";
     for (const std::string& line : written) std::cerr << line << "\n";
   } else {
-    print_table(std::cout, file, m, s, per_chart, max_charts);
-    for (const std::string& line : written) std::cout << line << "\n";
+    std::ostream& msg = message_stream(outputs);
+    print_table(msg, file, m, s, per_chart, max_charts);
+    for (const std::string& line : written) msg << line << "\n";
   }
   return 0;
 }

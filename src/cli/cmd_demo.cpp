@@ -5,6 +5,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/render_views.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
@@ -34,6 +35,11 @@ int cmd_demo(const Args& args) {
   const std::optional<std::string> out_dir = a.value("--out").value_or("gallery");
   std::filesystem::create_directories(*out_dir);
   const bool images = !a.has("--no-images");
+  OutputSet outputs;  // committed at the end: a failed demo replaces none of an earlier gallery
+  auto write = [&](const std::string& path, OutputKind kind, const std::string& bytes) {
+    outputs.declare("--out", path, kind);
+    outputs.write(path, bytes);
+  };
 
   std::printf("Unfurl demo: the first seed's surfaces, flattened by every method the core has.\n");
   std::printf("Distortion per triangle from the affine map f (Azariadis eqs. 25-37): conformal = d_p/d_q,\n");
@@ -55,9 +61,9 @@ int cmd_demo(const Args& args) {
                   s.edge_length_error.mean, s.homogeneity, s.aspect_ratio, ms);
       {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
-        write_mesh(stem + ".obj", f.mesh);
+        write(stem + ".obj", OutputKind::mesh, encode_mesh(f.mesh, stem + ".obj"));
         measure_charts(f);
-        write_json(stem + ".json", flatten_report(f, name, ms, s));
+        write(stem + ".json", OutputKind::json, flatten_report(f, name, ms, s).dump(2) + "\n");
       }
     }
   }
@@ -95,11 +101,12 @@ int cmd_demo(const Args& args) {
         req.pitch = 18;
       }
       const std::string path = *out_dir + "/" + s.file;
-      render_png(f, flatten_catmull(g).mesh, &g, surf.get(), req, path);
+      write(path, OutputKind::png, render_png(f, flatten_catmull(g).mesh, &g, surf.get(), req, path));
       std::printf("  %-44s %s, %s%s, view %s\n", path.c_str(), s.surface, s.method, s.energy ? " (energy)" : "",
                   s.view);
     }
   }
+  outputs.commit();
   std::printf("\nwrote meshes (OBJ with vt), reports (JSON)%s to %s\n", images ? " and images (PNG)" : "",
               out_dir->c_str());
   return 0;

@@ -25,25 +25,33 @@ int cmd_flatten(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "flatten");
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
-              << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt)\n"
-                 "  --report FILE     JSON report (fields in README.md)\n"
+              << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
+                 "                    - : OBJ on standard output)\n"
+                 "  --report FILE     JSON report (fields in README.md; - : standard output)\n"
               << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
   if (!out) throw UsageError("flatten: --out FILE is required");
+  OutputSet outputs;  // every output checked before the work, committed together after it
+  outputs.declare("--out", *out, OutputKind::mesh);
+  if (auto rep = a.value("--report")) outputs.declare("--report", *rep, OutputKind::json);
+  declare_field_outputs(a, outputs);
   FlattenRun run = run_flatten(a, "flatten", "catmull");
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
-  write_mesh(*out, f.mesh);
-  if (auto rep = a.value("--report")) write_json(*rep, flatten_report(f, run.in.label, run.time_ms, s));
+  outputs.write(*out, mesh_output_bytes(f.mesh, *out));
+  if (auto rep = a.value("--report")) write_json(outputs, *rep, flatten_report(f, run.in.label, run.time_ms, s));
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
-  for (const std::string& line : export_fields(a, fields)) std::cout << line << "\n";
-  std::cout << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
+  const std::vector<std::string> written = export_fields(a, fields, outputs);
+  outputs.commit();
+  std::ostream& msg = message_stream(outputs);
+  for (const std::string& line : written) msg << line << "\n";
+  msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << " -> " << *out << "\n";
   return 0;

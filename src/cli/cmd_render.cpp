@@ -3,6 +3,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/flatten_run.h"
+#include "cli/output_file.h"
 #include "cli/render_views.h"
 #include "core/surface/builtin_surfaces.h"
 
@@ -22,7 +23,8 @@ const char* const kRenderHelp =
     "                    when the flat coordinates are not in mm)\n"
     "  --size WxH        image size in pixels, each 16..4096 (default 960x540)\n"
     "  --camera y,p,d    yaw and pitch in degrees, distance in mm (default: framing the mesh)\n"
-    "  --method M        default geodesic for built-in surfaces, catmull for meshes\n";
+    "  --method M        default geodesic for built-in surfaces, catmull for meshes\n"
+    "  --out FILE.png    the image (- : PNG on standard output)\n";
 
 namespace {
 void parse_texture(const std::string& t, RenderRequest& r) {
@@ -41,13 +43,15 @@ void parse_texture(const std::string& t, RenderRequest& r) {
 int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "render");
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "render");
   if (a.help) {
     std::cout << kRenderHelp << flatten_options_help() << "\n" << kHeatFieldHelp << "\n";
     return 0;
   }
   const auto out = a.value("--out");
   if (!out) throw UsageError("render: --out FILE.png is required");
+  OutputSet outputs;
+  outputs.declare("--out", *out, OutputKind::png);
   RenderRequest req;
   if (auto v = a.value("--view")) {
     req.view = *v;
@@ -56,6 +60,7 @@ int cmd_render(const Args& args) {
       req.field = v->substr(5);
     }
   }
+  check_view_names(req.view, req.field);
   if (auto t = a.value("--texture")) parse_texture(*t, req);
   if (auto s = a.value("--size")) {
     const auto [w, h] = parse_grid(*s, "--size");
@@ -73,8 +78,10 @@ int cmd_render(const Args& args) {
   }
   const bool builtin = !a.positional.empty() && is_builtin_surface(a.positional[0]);
   const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
-  render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get(), req, *out);
-  std::cout << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
+  outputs.write(*out, render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr,
+                                 run.in.surface.get(), req, *out));
+  outputs.commit();
+  message_stream(outputs) << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
             << (req.view == "heat" ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
   return 0;
 }

@@ -2,6 +2,10 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/memory_check.h"
+#include "cli/output_file.h"
+#include "cli/parse/did_you_mean.h"
+#include "core/flatten/memory_estimate.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
@@ -19,7 +23,7 @@ const char* const kSampleHelp =
     "  <surface>         cylinder, cone, hemisphere, sphere, torus, landscape, shoe-last\n"
     "  --grid NUxNV      samples along u and v, each 2..20000 (default: per surface)\n"
     "  --param k=v       surface parameter, repeatable; `unfurl surfaces` lists them\n"
-    "  --out FILE        output mesh file\n";
+    "  --out FILE        output mesh file (- : OBJ on standard output)\n";
 
 int cmd_sample(const Args& args) {
   const ParsedArgs a = parse_args(args, {{"--grid", "--out"}, {"--param"}, {}}, "sample");
@@ -29,16 +33,23 @@ int cmd_sample(const Args& args) {
   }
   if (a.positional.size() != 1) throw UsageError("sample: expected one surface name (see unfurl sample --help)");
   const std::string name = a.positional[0];
-  if (!is_builtin_surface(name)) throw UsageError("sample: unknown surface '" + name + "' (see unfurl surfaces)");
+  if (!is_builtin_surface(name))
+    throw UsageError("sample: unknown surface '" + name + "'" + did_you_mean(name, builtin_surface_names()) +
+                     " (see unfurl surfaces)");
   const auto out = a.value("--out");
   if (!out) throw UsageError("sample: --out FILE is required");
+  OutputSet outputs;
+  outputs.declare("--out", *out, OutputKind::mesh);
   const auto params = parse_params(a.list("--param"));
   const auto [nu, nv] = a.value("--grid") ? parse_grid(*a.value("--grid")) : builtin_default_grid(name);
+  require_memory(estimate_sample_bytes(nu, nv),
+                 "sample: " + name + " on a " + std::to_string(nu) + "x" + std::to_string(nv) + " grid");
   const SurfacePtr s = make_builtin_surface(name, params);
   const SampledGrid g = sample_grid(*s, nu, nv);
   const TriMesh m = grid_to_mesh(g, catmull_uv(g, {.physical_scale = false}));
-  write_mesh(*out, m);
-  std::cout << "sampled " << name << " on a " << nu << "x" << nv << " grid: " << m.num_vertices() << " vertices, "
+  outputs.write(*out, mesh_output_bytes(m, *out));
+  outputs.commit();
+  message_stream(outputs) << "sampled " << name << " on a " << nu << "x" << nv << " grid: " << m.num_vertices() << " vertices, "
             << m.num_faces() << " triangles -> " << *out << "\n";
   return 0;
 }

@@ -11,7 +11,12 @@ const char* const kFieldExportHelp =
     "  --vertex-fields F CSV of the per-vertex fields (gauss, mean, k1, k2, point_class: exact on\n"
     "                    built-in surfaces, discrete estimates on meshes, nan on mesh boundaries)\n";
 
-std::vector<std::string> export_fields(const ParsedArgs& a, const FieldSource& src) {
+void declare_field_outputs(const ParsedArgs& a, OutputSet& outputs) {
+  for (const std::string& flag : field_export_flags())
+    if (auto path = a.value(flag)) outputs.declare(flag, *path, OutputKind::csv);
+}
+
+std::vector<std::string> export_fields(const ParsedArgs& a, const FieldSource& src, OutputSet& outputs) {
   std::vector<std::string> lines;
   auto one = [&](const char* flag, FieldLocation loc, const char* index_name) {
     const auto path = a.value(flag);
@@ -19,7 +24,7 @@ std::vector<std::string> export_fields(const ParsedArgs& a, const FieldSource& s
     const std::vector<std::string> names = available_fields(src, loc);
     std::vector<Eigen::VectorXd> columns;
     for (const std::string& n : names) columns.push_back(compute_field(n, src));
-    write_fields_csv(*path, index_name, names, columns);
+    outputs.write(*path, fields_csv_text(*path, index_name, names, columns));
     std::string line = "wrote " + *path + ":";
     for (const std::string& n : names) line += " " + n;
     if (names.empty()) line += " (no field available at this location)";

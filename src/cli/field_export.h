@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/cli_args.h"
+#include "cli/output_file.h"
 #include "core/analysis/scalar_fields.h"
 
 namespace unfurl::cli {
@@ -14,8 +15,11 @@ std::vector<std::string> field_export_flags();
 /// Help lines for them.
 extern const char* const kFieldExportHelp;
 
-/// Writes the files the flags ask for; returns one line per file written ("wrote F: fields ...").
-/// Throws IoError naming a file that cannot be written.
-std::vector<std::string> export_fields(const ParsedArgs& a, const FieldSource& src);
+/// Declares the files the flags ask for (.csv or -) in `outputs`.
+void declare_field_outputs(const ParsedArgs& a, OutputSet& outputs);
+
+/// Writes the files the flags ask for into `outputs` (declared first); returns one line per file
+/// ("wrote F: fields ..."). Throws IoError naming a file that cannot be written.
+std::vector<std::string> export_fields(const ParsedArgs& a, const FieldSource& src, OutputSet& outputs);
 
 }  // namespace unfurl::cli

@@ -1,10 +1,17 @@
 #include "cli/flatten_run.h"
 
+#include <unistd.h>
+
 #include <chrono>
 
+#include "cli/memory_check.h"
+#include "cli/parse/did_you_mean.h"
+#include "cli/progress_bar.h"
 #include "core/error.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
+#include "core/flatten/memory_estimate.h"
+#include "core/surface/builtin_surfaces.h"
 
 namespace unfurl::cli {
 
@@ -18,6 +25,8 @@ std::string flatten_options_help() {
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
       "  --threshold T     piece methods: --threshold-left and --threshold-right both T\n"
       "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n"
+      "  --quiet           no progress bar (otherwise drawn on stderr, when it is a terminal, for\n"
+      "                    flattenings of over a second)\n"
       "Method options (an option the chosen method does not read is an error):\n";
   const FlattenOptions defaults;
   auto lines = [&](const MethodOption& o) {
@@ -47,6 +56,7 @@ std::vector<std::string> flatten_valued_flags() {
   return v;
 }
 std::vector<std::string> flatten_repeated_flags() { return {"--param", "--curve"}; }
+std::vector<std::string> flatten_switches() { return {"--quiet"}; }
 
 namespace {
 FlattenOptions flatten_options(const ParsedArgs& a, const MethodInfo& m) {
@@ -85,6 +95,9 @@ FlattenOptions flatten_options(const ParsedArgs& a, const MethodInfo& m) {
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method) {
   if (a.positional.size() != 1) throw UsageError(command + ": expected one surface name or mesh file");
   const std::string method = a.value("--method").value_or(default_method);
+  std::vector<std::string> names;
+  for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
+  require_known("--method", "method", method, names);
   const MethodInfo* info = nullptr;
   try {
     info = &find_method(method);
@@ -93,12 +106,25 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   }
   std::optional<std::pair<int, int>> grid;
   if (auto g = a.value("--grid")) grid = parse_grid(*g);
-  const FlattenOptions opts = flatten_options(a, *info);
+  FlattenOptions opts = flatten_options(a, *info);
+  const auto params = parse_params(a.list("--param"));
   FlattenRun run;
-  run.in = load_input(a.positional[0], grid, parse_params(a.list("--param")));
+  if (is_builtin_surface(a.positional[0])) {  // refused before sampling when it cannot fit
+    const auto [nu, nv] = grid ? *grid : builtin_default_grid(a.positional[0]);
+    require_memory(estimate_flatten_bytes(static_cast<long long>(nu) * nv, *info),
+                   command + ": " + a.positional[0] + " on a " + std::to_string(nu) + "x" + std::to_string(nv) +
+                       " grid with " + method);
+  }
+  run.in = load_input(a.positional[0], grid, params);
+  if (run.in.mesh)
+    require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
   const bool cut_last = a.value("--cut").has_value();
   if (cut_last && (!run.in.grid || run.in.grid->surface_name != "shoe-last"))
     throw UsageError(command + ": --cut last-regions applies to the shoe-last only");
+  ProgressBar bar(command + " " + method, progress_wanted(::isatty(STDERR_FILENO) == 1, a.has("--quiet")));
+  opts.pieces.progress = bar.progress();
+  opts.relax.progress = bar.progress();
+  opts.arap.progress = bar.progress();
   const auto t0 = std::chrono::steady_clock::now();
   if (run.in.grid) {
     run.result = cut_last ? flatten_last_regions(*run.in.grid, method, opts) : flatten_grid(*run.in.grid, method, opts);
@@ -107,8 +133,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
       run.result = flatten_mesh(*run.in.mesh, method, opts);
     } catch (const InvalidInput& e) {  // the method refuses this mesh: say which file
       throw InvalidInput(error_message(run.in.label, e.what()));
+    } catch (const SolverError& e) {
+      throw SolverError(error_message(run.in.label, e.what()));
     }
   }
+  bar.finish();
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (run.in.grid) run.catmull = flatten_catmull(*run.in.grid).mesh;
   return run;

@@ -15,6 +15,8 @@ namespace unfurl::cli {
 /// Valued and repeated flags of the flattening (method, grid, curves, thresholds, ...).
 std::vector<std::string> flatten_valued_flags();
 std::vector<std::string> flatten_repeated_flags();
+/// Switches of the flattening: --quiet (no progress bar).
+std::vector<std::string> flatten_switches();
 /// Help lines for those flags, the method options generated from the registry.
 std::string flatten_options_help();
 
@@ -25,7 +27,9 @@ struct FlattenRun {
   std::optional<TriMesh> catmull;  ///< Catmull's mapping (mm) of the same grid, for comparison views
 };
 
-/// Loads positional[0] and flattens it as the flags say (default method `default_method`).
+/// Loads positional[0] and flattens it as the flags say (default method `default_method`), with a
+/// progress bar on stderr (progress_bar.h). Refuses (InvalidInput) a run whose memory estimate
+/// exceeds the available memory, before sampling.
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method);
 
 }  // namespace unfurl::cli

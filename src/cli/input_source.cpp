@@ -1,6 +1,9 @@
 #include "cli/input_source.h"
 
+#include <filesystem>
+
 #include "cli/cli_args.h"
+#include "cli/parse/did_you_mean.h"
 #include "core/io/mesh_file.h"
 #include "core/mesh/validate.h"
 #include "core/surface/builtin_surfaces.h"
@@ -17,6 +20,10 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
     in.grid = sample_grid(*in.surface, nu, nv);
     return in;
   }
+  std::error_code ec;
+  if (mesh_file_extension(what).empty() && !std::filesystem::exists(what, ec))
+    throw UsageError("unknown surface or mesh file '" + what + "'" + did_you_mean(what, builtin_surface_names()) +
+                     " (surfaces: see unfurl surfaces; mesh files: .obj, .off, .gltf, .glb)");
   if (grid) throw UsageError("--grid applies to built-in surfaces only, not to the mesh file " + what);
   if (!params.empty()) throw UsageError("--param applies to built-in surfaces only, not to the mesh file " + what);
   in.mesh = read_mesh(what);

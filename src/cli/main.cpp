@@ -8,13 +8,17 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
+#include "cli/parse/did_you_mean.h"
+#include "cli/parse/version.h"
 
 namespace {
 
 const char* const kHelp =
     "unfurl - flatten curved surfaces piece by piece for undistorted texture mapping\n"
     "\n"
-    "usage: unfurl <command> [options]        unfurl <command> --help for details\n"
+    "usage: unfurl <command> [options]        unfurl help <command> (or <command> --help) for details\n"
+    "       unfurl --version\n"
     "\n"
     "commands:\n"
     "  sample    sample a built-in surface into a mesh file (OBJ, OFF, glTF, GLB)\n"
@@ -25,36 +29,48 @@ const char* const kHelp =
     "  render    flatten and render offscreen to PNG (split, pattern, heat-map views)\n"
     "  demo      flatten the cone, hemisphere and shoe last, print their distortion, write a gallery\n"
     "\n"
-    "exit codes: 0 ok, 1 runtime or input error, 2 usage error\n";
+    "exit codes: 0 ok, 1 runtime or input error, 2 usage error\n"
+    "conventions: --out - writes a single output to standard output; outputs are written to a\n"
+    "temporary file and renamed, all at once, when every one succeeded; --quiet (flatten, render)\n"
+    "hides the progress bar drawn on a terminal's stderr for work over a second\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace unfurl::cli;
   const std::vector<std::string> all(argv + 1, argv + argc);
+  const std::vector<std::pair<std::string, int (*)(const Args&)>> commands = {
+      {"sample", cmd_sample},   {"flatten", cmd_flatten}, {"info", cmd_info},      {"surfaces", cmd_surfaces},
+      {"demo", cmd_demo},       {"render", cmd_render},   {"analyze", cmd_analyze}};
+  std::vector<std::string> names;
+  for (const auto& c : commands) names.push_back(c.first);
   try {
     if (all.empty()) {
       std::cerr << "unfurl: no command given (try unfurl --help)\n";
       return 2;
     }
-    const std::string cmd = all[0];
-    const Args rest(all.begin() + 1, all.end());
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::string cmd = all[0];
+    Args rest(all.begin() + 1, all.end());
+    int code = -1;
+    if (cmd == "--help" || cmd == "-h" || (cmd == "help" && rest.empty())) {
       std::cout << kHelp;
-      return 0;
+      code = 0;
+    } else if (cmd == "--version" || cmd == "-V") {
+      if (!rest.empty()) throw UsageError("--version takes no arguments");
+      std::cout << "unfurl " << kVersion << "\n";
+      code = 0;
+    } else if (cmd == "help") {  // help CMD: the same text as CMD --help
+      if (rest.size() != 1) throw UsageError("help: expected one command name (unfurl help flatten)");
+      cmd = rest[0];
+      rest = {"--help"};
     }
-    if (cmd == "--version") {
-      std::cout << "unfurl 0.1.0\n";
-      return 0;
+    if (code < 0) {
+      for (const auto& c : commands)
+        if (c.first == cmd) code = c.second(rest);
+      if (code < 0) throw UsageError("unknown command '" + cmd + "'" + did_you_mean(cmd, names) + " (try unfurl --help)");
     }
-    if (cmd == "sample") return cmd_sample(rest);
-    if (cmd == "flatten") return cmd_flatten(rest);
-    if (cmd == "info") return cmd_info(rest);
-    if (cmd == "surfaces") return cmd_surfaces(rest);
-    if (cmd == "demo") return cmd_demo(rest);
-    if (cmd == "render") return cmd_render(rest);
-    if (cmd == "analyze") return cmd_analyze(rest);
-    throw UsageError("unknown command '" + cmd + "' (try unfurl --help)");
+    check_stdout();  // a full disk or a closed pipe on standard output is an error, not a success
+    return code;
   } catch (const UsageError& e) {
     std::cerr << "unfurl: " << e.what() << "\n";
     return 2;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "cli/cli_args.h"
+#include "cli/parse/did_you_mean.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/mesh/topology.h"
@@ -40,8 +41,12 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
     if (fi.name == name) info = &fi;
   if (!info) {
     std::string known;
-    for (const FieldInfo& fi : scalar_fields()) known += (known.empty() ? "" : ", ") + fi.name;
-    throw UsageError("--view heat:" + name + ": unknown field (" + known + ")");
+    std::vector<std::string> names;
+    for (const FieldInfo& fi : scalar_fields()) {
+      known += (known.empty() ? "" : ", ") + fi.name;
+      names.push_back(fi.name);
+    }
+    throw UsageError("--view heat:" + name + ": unknown field" + did_you_mean(name, names) + " (" + known + ")");
   }
   const FieldSource src{&f, grid, surface};
   const std::vector<std::string> ok = available_fields(src, info->location);
@@ -74,8 +79,8 @@ ViewMode parse_view(const std::string& v) {
 }
 }  // namespace
 
-void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
-                const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png) {
+std::string render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
+                       const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png) {
   const ViewMode mode = parse_view(req.view);
   if ((mode == ViewMode::catmull || mode == ViewMode::split) && !catmull)
     throw UsageError("--view " + req.view + " needs Catmull's parameter coordinates (a built-in surface)");
@@ -125,7 +130,15 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
   if (req.distance) scene.camera.distance = *req.distance;
   scene.pattern_camera = PatternCamera::framing(flat_buf.uv_bounds(), double(req.width) / req.height);
   scene.flat_label = flat.method;
-  write_png(render_to_image(ctx, renderer, scene), out_png);
+  return png_bytes(render_to_image(ctx, renderer, scene), out_png);
+}
+
+void check_view_names(const std::string& view, const std::string& field) {
+  require_known("--view", "view", view, {"split", "catmull", "flat", "pattern", "heat"});
+  if (view != "heat") return;
+  std::vector<std::string> names;
+  for (const FieldInfo& fi : scalar_fields()) names.push_back(fi.name);
+  require_known("--view heat:" + field, "field", field, names);
 }
 
 }  // namespace unfurl::cli

@@ -3,6 +3,7 @@
 /// as the viewer (unfurl_render), through an OSMesa context.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/flatten/flattening.h"
 #include "core/mesh/tri_mesh.h"
@@ -27,9 +28,14 @@ struct RenderRequest {
 extern const char* const kHeatFieldHelp;
 
 /// Renders `flat` (and, for catmull/split views, `catmull`, a mesh with the same V and F whose UVs are
-/// Catmull's, in mm) to a PNG. `surface`/`grid` give exact Gaussian curvature for the gauss field.
-/// Throws UsageError for an unknown view, field or texture; IoError/GlError/InvalidInput otherwise.
-void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
-                const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png);
+/// Catmull's, in mm) and returns the PNG's bytes; `name` (the output) appears in errors.
+/// `surface`/`grid` give exact Gaussian curvature for the gauss field. Throws UsageError for an
+/// unknown view, field or texture; IoError/GlError/InvalidInput otherwise.
+std::string render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
+                       const ParametricSurface* surface, const RenderRequest& req, const std::string& name);
+
+/// Throws UsageError (with a did-you-mean) unless `view` is a view name and, for heat, `field` a field
+/// name: checked before the flattening, so that a typo costs no time.
+void check_view_names(const std::string& view, const std::string& field);
 
 }  // namespace unfurl::cli

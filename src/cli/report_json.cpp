@@ -1,7 +1,5 @@
 #include "cli/report_json.h"
 
-#include <fstream>
-
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/grid_piece.h"
@@ -77,11 +75,8 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, dou
           {"piece_details", piece_details_json(f)}};
 }
 
-void write_json(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  if (!out) throw IoError(error_message(path, "cannot open for writing"));
-  out << j.dump(2) << "\n";
-  if (!out) throw IoError(error_message(path, "write failed"));
+void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j) {
+  outputs.write(path, j.dump(2) + "\n");
 }
 
 }  // namespace unfurl::cli

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/output_file.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/flattening.h"
 
@@ -25,7 +26,7 @@ nlohmann::json piece_details_json(const Flattening& f);
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
                               const DistortionSummary& s);
 
-/// Writes `j` to `path` (IoError naming the file on failure).
-void write_json(const std::string& path, const nlohmann::json& j);
+/// Writes `j` to the declared output `path` of `outputs` (IoError naming the file on failure).
+void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j);
 
 }  // namespace unfurl::cli

@@ -31,6 +31,23 @@ void Image::set(int x, int y, Rgba8 value) {
   std::memcpy(&rgba[i], value.data(), 4);
 }
 
+namespace {
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+}
+}  // namespace
+
+std::string png_bytes(const Image& image, const std::string& path) {
+  if (image.empty() || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw InvalidInput(error_message(path, "png: empty image or buffer size does not match " +
+                                               std::to_string(image.width) + "x" + std::to_string(image.height)));
+  }
+  std::string out;
+  if (!stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+    throw InvalidInput(error_message(path, "png: the image could not be encoded"));
+  return out;
+}
+
 void write_png(const Image& image, const std::string& path) {
   if (image.empty() || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw InvalidInput(error_message(path, "write_png: empty image or buffer size does not match " +

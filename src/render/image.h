@@ -31,6 +31,10 @@ struct Image {
 /// InvalidInput if the image is empty or its buffer does not match its size.
 void write_png(const Image& image, const std::string& path);
 
+/// The PNG bytes of `image` in memory (what write_png writes); `name` appears in the errors.
+/// Throws InvalidInput as write_png.
+std::string png_bytes(const Image& image, const std::string& name);
+
 /// Reads a PNG (or any format stb_image reads) as RGBA8, top row first. Throws IoError naming `path`
 /// and stb_image's reason if the file is missing or not an image.
 Image read_png(const std::string& path);

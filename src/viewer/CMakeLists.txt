@@ -20,7 +20,7 @@ add_library(unfurl_viewer_logic STATIC
   planar_projection.cpp
   viewer_options.cpp)
 target_include_directories(unfurl_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_render Threads::Threads)
+target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cli_parse unfurl_render Threads::Threads)
 target_compile_options(unfurl_viewer_logic PRIVATE ${UNFURL_WARNINGS})
 
 add_executable(unfurl-viewer

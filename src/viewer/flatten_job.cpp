@@ -60,7 +60,9 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!src.grid) {
     try {
-      out.flat = flatten_mesh(*src.mesh, in.method, in.options);
+      FlattenOptions opts = in.options;
+      opts.arap.progress = progress;  // the bar follows ARAP's iterations
+      out.flat = flatten_mesh(*src.mesh, in.method, opts);
     } catch (const InvalidInput& e) {
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
       out.warning = e.what();
@@ -70,6 +72,7 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     FlattenOptions opts = in.options;
     opts.pieces = pieces_options(in.pieces, progress);
     opts.relax.progress = progress;
+    opts.arap.progress = progress;
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }
   measure_charts(out.flat);  // the pieces panel shows each piece's indices

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "app_state.h"
+#include "cli/parse/version.h"
 #include "core/flatten/registry.h"
 #include "export.h"
 #include "glfw_context.h"
@@ -254,6 +255,10 @@ int main(int argc, char** argv) {
   }
   if (opt.help) {
     std::fputs(unfurl::viewer::viewer_usage().c_str(), stdout);
+    return 0;
+  }
+  if (opt.version) {
+    std::printf("unfurl-viewer %s\n", unfurl::cli::kVersion);
     return 0;
   }
   try {

@@ -1,12 +1,13 @@
 #include "viewer_options.h"
 
-#include <cstdlib>
+#include <tuple>
 
+#include "cli/parse/did_you_mean.h"
+#include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
-#include "piece_list.h"
 
 namespace unfurl::viewer {
 
@@ -14,19 +15,17 @@ namespace {
 
 [[noreturn]] void bad(const std::string& flag, const std::string& why) { throw InvalidInput(error_message(flag, why)); }
 
-double number(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') bad(flag, "'" + text + "' is not a number");
-  return v;
-}
+// The shared parsers (cli/parse, as `unfurl` uses), with the viewer's own ranges.
+double number(const std::string& flag, const std::string& text) { return cli::parse_number(text, flag); }
 
 int integer(const std::string& flag, const std::string& text, int lo, int hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < lo || v > hi)
-    bad(flag, "'" + text + "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(v);
+  return cli::parse_integer(text, flag, lo, hi);
+}
+
+std::vector<std::string> known_flags() {
+  return {"--help",  "--version", "--frames", "--screenshot", "--export", "--surface", "--param", "--grid",
+          "--method", "--pick",   "--no-auto", "--threshold", "--view", "--heat", "--click", "--size",
+          "--reflatten-threshold", "--reflatten-iterations", "--texture", "--square", "--hide-panels", "--msaa"};
 }
 
 }  // namespace
@@ -40,7 +39,7 @@ std::string viewer_usage() {
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
-         "                     [--msaa N]\n"
+         "                     [--msaa N] [--version]\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. --pick grows a\n"
          "piece around an isoparametric (as clicking it does); the rest is covered automatically unless\n"
          "--no-auto. --click X,Y clicks window position (X, Y) once the first result is ready; then\n"
@@ -59,6 +58,7 @@ std::string viewer_usage() {
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   ViewerOptions o;
   bool view_given = false;
+  std::vector<std::string> params;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -67,6 +67,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     };
     if (a == "--help" || a == "-h") {
       o.help = true;
+    } else if (a == "--version") {
+      o.version = true;
     } else if (a == "--frames") {
       o.frames = integer(a, value(), 0, 1000000);
     } else if (a == "--screenshot") {
@@ -75,29 +77,21 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.export_path = value();
     } else if (a == "--surface") {
       o.surface = value();
-      if (!is_builtin_surface(o.surface)) {
-        std::string list;
-        for (const std::string& n : builtin_surface_names()) list += (list.empty() ? "" : ", ") + n;
-        bad(a, "unknown surface '" + o.surface + "' (surfaces: " + list + ")");
-      }
+      cli::require_known(a, "surface", o.surface, builtin_surface_names());
     } else if (a == "--param") {
-      const std::string kv = value();
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) bad(a, "'" + kv + "' is not k=v");
-      o.params[kv.substr(0, eq)] = number(a, kv.substr(eq + 1));
+      params.push_back(value());
+      o.params = cli::parse_params(params);  // as `unfurl --param`: decimal and finite, each name once
     } else if (a == "--grid") {
-      const std::string s = value();
-      const size_t x = s.find('x');
-      if (x == std::string::npos) bad(a, "'" + s + "' is not NUxNV");
-      o.nu = integer(a, s.substr(0, x), 2, 20000);
-      o.nv = integer(a, s.substr(x + 1), 2, 20000);
+      std::tie(o.nu, o.nv) = cli::parse_grid(value(), a);
     } else if (a == "--method") {
       o.method = value();
-      find_method(o.method);  // throws InvalidInput listing the methods
+      std::vector<std::string> names;
+      for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
+      cli::require_known(a, "method", o.method, names);
     } else if (a == "--pick") {
       InitialCurve c;
       const std::string s = value();
-      if (!parse_curve_name(s, c)) bad(a, "'" + s + "' is not u=I or v=J");
+      if (!cli::parse_curve(s, c, a) || c.from != 0 || c.to != -1) bad(a, "'" + s + "' is not u=I or v=J");
       o.picks.push_back(c);
     } else if (a == "--no-auto") {
       o.auto_cover = false;
@@ -114,27 +108,19 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
           found = true;
         }
       }
-      if (!found) bad(a, "'" + v + "' is not catmull, flat, split, pattern or heat");
+      if (!found) cli::require_known(a, "view", v, {"catmull", "flat", "split", "pattern", "heat"});
       view_given = true;
     } else if (a == "--heat") {
       const std::string v = value();
-      std::string known;
-      for (const FieldInfo& f : scalar_fields()) {
-        if (v == f.name) o.heat = v;
-        known += (known.empty() ? "" : ", ") + f.name;
-      }
-      if (!o.heat) bad(a, "'" + v + "' is not a field (" + known + ")");
+      std::vector<std::string> names;
+      for (const FieldInfo& f : scalar_fields()) names.push_back(f.name);
+      cli::require_known(a, "field", v, names);
+      o.heat = v;
     } else if (a == "--click") {
-      const std::string s = value();
-      const size_t comma = s.find(',');
-      if (comma == std::string::npos) bad(a, "'" + s + "' is not X,Y");
-      o.click = std::array<double, 2>{number(a, s.substr(0, comma)), number(a, s.substr(comma + 1))};
+      const auto [x, y] = cli::parse_number_pair(value(), a);
+      o.click = std::array<double, 2>{x, y};
     } else if (a == "--size") {
-      const std::string s = value();
-      const size_t x = s.find('x');
-      if (x == std::string::npos) bad(a, "'" + s + "' is not WxH");
-      o.width = integer(a, s.substr(0, x), 1, 16384);
-      o.height = integer(a, s.substr(x + 1), 1, 16384);
+      std::tie(o.width, o.height) = cli::parse_size(value(), a, 1, 16384);
     } else if (a == "--reflatten-threshold") {
       o.reflatten_threshold = number(a, value());
       if (!(*o.reflatten_threshold >= 0)) bad(a, "must not be negative");
@@ -150,7 +136,7 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     } else if (a == "--msaa") {
       o.msaa = integer(a, value(), 0, 16);
     } else if (!a.empty() && a[0] == '-') {
-      bad(a, "unknown option (see --help)");
+      bad(a, "unknown option" + cli::did_you_mean(a, known_flags()) + " (see --help)");
     } else if (o.mesh_path.empty()) {
       o.mesh_path = a;
     } else {

@@ -36,13 +36,16 @@ struct ViewerOptions {
   bool hide_panels = false;                 ///< --hide-panels: no sidebar; the scene gets the whole window
   int msaa = 4;                             ///< --msaa N: samples per pixel, 0..16 (0 or 1: no multisampling)
   bool help = false;                        ///< --help
+  bool version = false;                     ///< --version
 };
 
 /// The usage text (the heat fields listed from scalar_fields()).
 std::string viewer_usage();
 
-/// Parses argv. Throws InvalidInput with a one-line message naming the flag for an unknown flag, a
-/// missing or malformed value, an unknown surface, method, view or heat field.
+/// Parses argv with the parsers `unfurl` uses (cli/parse: numbers, grids, parameters, curves), so that
+/// both refuse the same texts. Throws cli::UsageError or InvalidInput with a one-line message naming
+/// the flag for an unknown flag (with a did-you-mean), a missing or malformed value, an unknown
+/// surface, method, view or heat field.
 ViewerOptions parse_viewer_options(int argc, const char* const* argv);
 
 }  // namespace unfurl::viewer

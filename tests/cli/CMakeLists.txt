@@ -15,3 +15,25 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/update_readme.py ${PROJECT_BINARY_DIR} --check)
   set_tests_properties(readme_reference PROPERTIES LABELS cli)
 endif()
+
+# Unit tests of the command line's own parts (tests mirror src/cli): the parsers shared with the
+# viewer (cli/parse), the output set, the progress bar, the memory check.
+add_executable(unfurl_cli_tests
+  parse/did_you_mean_test.cpp
+  parse/values_test.cpp
+  memory_check_test.cpp
+  output_file_test.cpp
+  progress_bar_test.cpp)
+target_link_libraries(unfurl_cli_tests PRIVATE unfurl_cli_lib GTest::gtest GTest::gtest_main)
+target_compile_options(unfurl_cli_tests PRIVATE ${UNFURL_WARNINGS})
+target_compile_definitions(unfurl_cli_tests PRIVATE UNFURL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+include(GoogleTest)
+gtest_discover_tests(unfurl_cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX cli. PROPERTIES LABELS cli)
+
+# The command-line conventions (issue 12, item 5): --version, help CMD, did-you-mean, `-` for
+# standard output, output extensions, the memory estimate, the progress bar (through a pseudo-terminal,
+# script(1)), write errors, outputs committed together, distinct outputs, decimal numbers.
+add_test(NAME cli_conventions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/conventions)
+set_tests_properties(cli_conventions PROPERTIES LABELS cli TIMEOUT 600
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")

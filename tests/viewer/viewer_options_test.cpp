@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 
@@ -18,7 +19,7 @@ ViewerOptions parse(std::vector<const char*> args) {
 std::string error_of(std::vector<const char*> args) {
   try {
     parse(std::move(args));
-  } catch (const InvalidInput& e) {
+  } catch (const std::exception& e) {  // InvalidInput, or cli::UsageError from the shared parsers
     return e.what();
   }
   return "";
@@ -109,6 +110,37 @@ TEST(ViewerOptions, UsageListsEveryHeatField) {
   for (const FieldInfo& f : scalar_fields()) expect += (expect.empty() ? "" : ", ") + f.name;
   EXPECT_EQ(line, expect + ".");
   EXPECT_NE(u.find("--msaa"), std::string::npos);
+}
+
+// The viewer and `unfurl` share one parser (cli/parse): every value the command line refuses, the
+// viewer refuses too (the viewer once took --param k=nan and --grid 0x10x10).
+TEST(ViewerOptions, RefusesEveryValueTheCommandLineRefuses) {
+  const std::vector<std::string> bad_numbers = {"nan", "inf", "-inf", "0x10", "1e999", "", "1,5", " 3", "3 ", "1.5.2", "e3"};
+  for (const std::string& t : bad_numbers) {
+    EXPECT_THROW(cli::parse_number(t, "--threshold"), std::exception) << t;
+    const std::string kv = "radius=" + t;
+    EXPECT_NE(error_of({"--param", kv.c_str()}), "") << kv;
+    EXPECT_NE(error_of({"--threshold", t.c_str()}), "") << t;
+    EXPECT_NE(error_of({"--square", t.c_str()}), "") << t;
+  }
+  const std::vector<std::string> bad_grids = {"1x10", "10", "10x", "x10", "0x10x10", "20001x4", "-3x4", "4x+4", "axb"};
+  for (const std::string& g : bad_grids) {
+    EXPECT_THROW(cli::parse_grid(g), std::exception) << g;
+    EXPECT_NE(error_of({"--grid", g.c_str()}), "") << g;
+  }
+  EXPECT_NE(error_of({"--param", "radius", "--surface", "sphere"}), "");
+  EXPECT_NE(error_of({"--param", "radius=1", "--param", "radius=2"}).find("given twice"), std::string::npos);
+  EXPECT_NE(error_of({"--param", "radius=nan"}).find("not a finite number"), std::string::npos);
+  EXPECT_THROW(cli::parse_params({"radius=0x10"}), std::exception);
+  for (const char* c : {"w=3", "u=", "u=3:9", "auto"}) EXPECT_NE(error_of({"--pick", c}), "") << c;
+}
+
+TEST(ViewerOptions, SuggestsTheNearestNameAndPrintsItsVersion) {
+  EXPECT_NE(error_of({"--surface", "con"}).find("did you mean cone?"), std::string::npos);
+  EXPECT_NE(error_of({"--method", "geodesc"}).find("did you mean geodesic?"), std::string::npos);
+  EXPECT_NE(error_of({"--heat", "gaus"}).find("did you mean gauss?"), std::string::npos);
+  EXPECT_NE(error_of({"--screenshoot", "a.png"}).find("did you mean --screenshot?"), std::string::npos);
+  EXPECT_TRUE(parse({"--version"}).version);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/io/text_tokens.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/grid/catmull.h"
@@ -198,6 +199,7 @@ std::vector<MethodInfo> make_methods() {
   {
     MethodInfo m;
     m.name = "lscm";
+    m.bytes_per_vertex = 4500;  // the sparse least-squares system and its factorisation
     m.doc = "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part";
     m.grids = m.meshes = true;
     m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_lscm(g); };
@@ -207,6 +209,7 @@ std::vector<MethodInfo> make_methods() {
   {
     MethodInfo m;
     m.name = "arap";
+    m.bytes_per_vertex = 4500;  // the factored cotangent Laplacian and the LSCM start
     m.doc = "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm";
     m.grids = m.meshes = true;
     m.options = arap_options();
@@ -300,10 +303,10 @@ void set_method_option(const MethodInfo& method, const std::string& name, const 
     if (std::isnan(v))
       throw InvalidInput(error_message("--" + name, "'" + text + "' is not one of " + o->range_text()));
   } else {
-    char* end = nullptr;
-    v = std::strtod(text.c_str(), &end);
+    // Decimal only (from_chars takes no "0x"); "inf" where the option allows it, never nan.
     const bool inf_ok = o->infinity && text == "inf";
-    if (text.empty() || end != text.c_str() + text.size() || (!std::isfinite(v) && !inf_ok))
+    if (inf_ok) v = INFINITY;
+    if (!inf_ok && (!text::parse_double(text, v) || !std::isfinite(v)))
       throw InvalidInput(error_message("--" + name, "'" + text + "' is not a finite number"));
     if (!o->allows(v))
       throw InvalidInput(error_message("--" + name, "'" + text + "' is not " +

@@ -55,6 +55,9 @@ struct MethodInfo {
   bool meshes = false;                ///< works on triangle meshes
   bool pieces = false;                ///< grows pieces around initial curves (takes curves and thresholds)
   std::vector<MethodOption> options;  ///< every option it reads, piece options included
+  /// Peak memory per vertex of a flattening, sampling and output included, in bytes (measured with
+  /// /usr/bin/time -v on hemispheres of 40k to 1M vertices; see memory_estimate.h).
+  double bytes_per_vertex = 1000;
   /// Flattens a sampled surface (grids) / a mesh (meshes); empty where the method does not apply.
   std::function<Flattening(const SampledGrid&, const FlattenOptions&)> on_grid;
   std::function<Flattening(const TriMesh&, const FlattenOptions&)> on_mesh;

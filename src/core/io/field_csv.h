@@ -14,4 +14,8 @@ namespace unfurl {
 void write_fields_csv(const std::string& path, const std::string& index_name, const std::vector<std::string>& names,
                       const std::vector<Eigen::VectorXd>& columns);
 
+/// The text write_fields_csv writes, in memory; `name` (the file or "-") appears in the errors.
+std::string fields_csv_text(const std::string& name, const std::string& index_name,
+                            const std::vector<std::string>& names, const std::vector<Eigen::VectorXd>& columns);
+
 }  // namespace unfurl

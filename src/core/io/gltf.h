@@ -63,4 +63,7 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts = {});
 /// or "<path>: write error (...)" when the file cannot be written (see write_file_bytes).
 void write_gltf(const std::string& path, const TriMesh& mesh);
 
+/// The bytes write_gltf writes, in memory: GLB when `binary`, else JSON glTF; `name` appears in the errors.
+std::string gltf_bytes(const TriMesh& mesh, bool binary, const std::string& name);
+
 }  // namespace unfurl

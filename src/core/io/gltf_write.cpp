@@ -50,6 +50,10 @@ std::vector<float> as_floats(const std::vector<int>& ids) { return {ids.begin(),
 }  // namespace
 
 void write_gltf(const std::string& path, const TriMesh& mesh) {
+  write_file_bytes(path, gltf_bytes(mesh, mesh_file_extension(path) == ".glb", path));
+}
+
+std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
   require_writable(mesh, path);
   const int nv = mesh.num_vertices();
   const int nf = mesh.num_faces();
@@ -173,7 +177,6 @@ void write_gltf(const std::string& path, const TriMesh& mesh) {
 
   // Serialised in memory and written by write_file_bytes: tinygltf 2.7's WriteGltfSceneToFile reports
   // success for a .glb it could not open and checks no write error (see gltf.h).
-  const bool glb = mesh_file_extension(path) == ".glb";
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/true, /*writeBinary=*/glb) || !out) {
@@ -183,7 +186,7 @@ void write_gltf(const std::string& path, const TriMesh& mesh) {
   if (glb && bytes.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw InvalidInput(error_message(path, "mesh too large for a glTF binary (4 GiB)"));
   }
-  write_file_bytes(path, bytes);
+  return bytes;
 }
 
 }  // namespace unfurl

@@ -118,18 +118,24 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
   unknown_extension(path);
 }
 
-void write_mesh(const std::string& path, const TriMesh& mesh) {
-  const std::string ext = mesh_file_extension(path);
+void write_mesh(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, encode_mesh(mesh, path)); }
+
+bool is_mesh_write_extension(const std::string& ext) {
+  return ext == ".obj" || ext == ".off" || ext == ".gltf" || ext == ".glb";
+}
+
+std::string encode_mesh(const TriMesh& mesh, const std::string& name, const std::string& format) {
+  const std::string ext = format.empty() ? mesh_file_extension(name) : format;
   if (ext == ".obj") {
-    return write_obj(path, mesh);
+    return obj_text(mesh, name);
   }
   if (ext == ".off") {
-    return write_off(path, mesh);
+    return off_text(mesh, name);
   }
   if (ext == ".gltf" || ext == ".glb") {
-    return write_gltf(path, mesh);
+    return gltf_bytes(mesh, ext == ".glb", name);
   }
-  unknown_extension(path);
+  unknown_extension(name);
 }
 
 }  // namespace unfurl

@@ -264,7 +264,9 @@ TriMesh read_obj(const std::string& path) {
   return ObjParser(path).parse(text);
 }
 
-void write_obj(const std::string& path, const TriMesh& mesh) {
+void write_obj(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, obj_text(mesh, path)); }
+
+std::string obj_text(const TriMesh& mesh, const std::string& path) {
   require_writable(mesh, path);
   const bool uv = mesh.has_uv();
   std::string out;
@@ -301,7 +303,7 @@ void write_obj(const std::string& path, const TriMesh& mesh) {
     }
     out += '\n';
   }
-  write_file_bytes(path, out);
+  return out;
 }
 
 }  // namespace unfurl

@@ -24,4 +24,7 @@ TriMesh read_obj(const std::string& path);
 /// of range or a non-finite coordinate (require_writable), IoError when the file cannot be written.
 void write_obj(const std::string& path, const TriMesh& mesh);
 
+/// The bytes write_obj writes, in memory; `name` (the file or "-") appears in the errors.
+std::string obj_text(const TriMesh& mesh, const std::string& name);
+
 }  // namespace unfurl

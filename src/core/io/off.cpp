@@ -240,7 +240,9 @@ TriMesh read_off(const std::string& path) {
   return OffParser(path, text).parse();
 }
 
-void write_off(const std::string& path, const TriMesh& mesh) {
+void write_off(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, off_text(mesh, path)); }
+
+std::string off_text(const TriMesh& mesh, const std::string& path) {
   require_writable(mesh, path);
   std::string out;
   out.reserve(static_cast<std::size_t>(mesh.num_vertices()) * 40 + static_cast<std::size_t>(mesh.num_faces()) * 24 +
@@ -259,7 +261,7 @@ void write_off(const std::string& path, const TriMesh& mesh) {
     out += "3 " + std::to_string(mesh.F(f, 0)) + " " + std::to_string(mesh.F(f, 1)) + " " +
            std::to_string(mesh.F(f, 2)) + "\n";
   }
-  write_file_bytes(path, out);
+  return out;
 }
 
 }  // namespace unfurl

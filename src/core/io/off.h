@@ -25,4 +25,7 @@ TriMesh read_off(const std::string& path);
 /// non-finite coordinate (require_writable), IoError when the file cannot be written.
 void write_off(const std::string& path, const TriMesh& mesh);
 
+/// The bytes write_off writes, in memory; `name` (the file or "-") appears in the errors.
+std::string off_text(const TriMesh& mesh, const std::string& name);
+
 }  // namespace unfurl

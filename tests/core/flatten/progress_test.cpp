@@ -5,6 +5,8 @@
 #include "core/error.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
+#include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
@@ -98,6 +100,21 @@ TEST(PiecesCurveGrow, EachExplicitCurveGrowsToItsOwnThresholds) {
   EXPECT_EQ(p[1].rect.i1, w[0].rect.i1);
   o.curve_grow.pop_back();
   EXPECT_THROW(flatten_pieces(g, develop_function("geodesic"), o), InvalidInput);
+}
+
+// ARAP reports its iterations (the viewer's bar and the command line's once stayed at 0 during arap).
+TEST(Progress, ArapAdvancesWithItsIterationsAndHonoursCancel) {
+  const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 17, 17);
+  Progress progress;
+  ArapOptions o;
+  o.max_iterations = 4;
+  o.energy_tolerance = 0;
+  o.progress = &progress;
+  const ArapResult r = arap_solve(open_grid_mesh(g), o);
+  EXPECT_EQ(r.iterations, 4);
+  EXPECT_DOUBLE_EQ(progress.fraction.load(), 1.0);
+  progress.cancel = true;
+  EXPECT_THROW(arap_solve(open_grid_mesh(g), o), Cancelled);
 }
 
 }  // namespace

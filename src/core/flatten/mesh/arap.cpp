@@ -70,6 +70,13 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   lg.max_iterations = opts.max_iterations;
   lg.energy_tolerance = opts.energy_tolerance;
   lg.energy_floor = 2 * 1e-24 * std::max(total_area, 1e-300);
+  if (opts.progress) {
+    opts.progress->fraction = 0.1;
+    lg.before_iterate = [&](int) { check_cancel(opts.progress, "arap"); };
+    lg.on_iterate = [&](int n, const MatrixX2d&, double) {
+      opts.progress->fraction = 0.1 + 0.9 * std::min(1.0, static_cast<double>(n) / std::max(1, opts.max_iterations));
+    };
+  }
   // The start as earlier releases laid it out (LSCM's pieces side by side), so that results stay
   // bit-identical: ARAP's energy does not depend on where a piece lies.
   MatrixX2d uv = start.uv;

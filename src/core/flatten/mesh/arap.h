@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/flatten/flattening.h"
+#include "core/flatten/progress.h"
 #include "core/surface/sampled_grid.h"
 
 namespace unfurl {
@@ -22,6 +23,9 @@ namespace unfurl {
 struct ArapOptions {
   int max_iterations = 100;        ///< 0: the LSCM start, unchanged
   double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
+  /// Progress and cancellation (optional): fraction 0.1 once the LSCM start is solved and the
+  /// Laplacian factored, then 0.1 + 0.9 n / max_iterations after iterate n; Cancelled when raised.
+  Progress* progress = nullptr;
 };
 
 struct ArapResult {
