@@ -16,6 +16,8 @@ namespace unfurl::cli {
 /// Valued and repeated flags of the flattening (method, grid, curves, thresholds, ...).
 std::vector<std::string> flatten_valued_flags();
 std::vector<std::string> flatten_repeated_flags();
+/// Switches of the flattening: --quiet (no progress bar).
+std::vector<std::string> flatten_switches();
 /// Help lines for those flags, the method options generated from the registry.
 std::string flatten_options_help();
 
@@ -27,9 +29,10 @@ struct FlattenRun {
   std::vector<Problem> problems;   ///< what check_flattening found wrong with the result
 };
 
-/// Loads positional[0] and flattens it as the flags say (default method `default_method`), then
-/// checks the result (check_flattening). An empty result is an InvalidInput naming the input: there
-/// is nothing to write.
+/// Loads positional[0] and flattens it as the flags say (default method `default_method`), with a
+/// progress bar on stderr (progress_bar.h), then checks the result (check_flattening). Refuses
+/// (InvalidInput) a run whose memory estimate exceeds the available memory, before sampling, and an
+/// empty result, naming the input: there is nothing to write.
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method);
 
 /// One warning line on stderr per problem of the run: "unfurl: warning: INPUT: piece K: WHAT".
