@@ -21,6 +21,12 @@ enum class FieldColormap { viridis, diverging };
 /// "viridis" or "diverging".
 const char* colormap_name(FieldColormap c);
 
+/// One value of a categorical field and its name, for a discrete legend.
+struct FieldClass {
+  double value = 0.0;
+  std::string name;  ///< "elliptic", ...
+};
+
 struct FieldInfo {
   std::string name;  ///< "conformal", ...
   FieldLocation location = FieldLocation::face;
@@ -29,6 +35,9 @@ struct FieldInfo {
   std::string legend;                                    ///< short title for a legend
   std::string doc;                                       ///< one line, with the equation it comes from
   std::optional<std::pair<double, double>> fixed_range;  ///< colour range for categorical fields
+  std::optional<double> lower_bound;  ///< physical minimum, where its colour range starts (1 for conformal)
+  bool categorical = false;           ///< counts or classes: coloured over their whole range, never clipped
+  std::vector<FieldClass> classes;    ///< named values (point_class, flipped): a discrete legend
 };
 
 /// Every field, in a stable order.

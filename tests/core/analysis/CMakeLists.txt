@@ -1,1 +1,1 @@
-target_sources(unfurl_tests PRIVATE distortion_test.cpp scalar_fields_test.cpp)
+target_sources(unfurl_tests PRIVATE distortion_test.cpp field_range_test.cpp scalar_fields_test.cpp)
