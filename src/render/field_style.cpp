@@ -7,8 +7,9 @@ namespace unfurl::render {
 void apply_field_style(const FieldInfo& info, HeatStyle& style) {
   const bool diverging = info.colormap == FieldColormap::diverging;
   style.colormap = diverging ? ColormapKind::diverging : ColormapKind::viridis;
-  style.center_zero = diverging;
+  style.rule = default_range_rule(info);
   style.title = info.legend;
+  style.classes = info.classes;
   if (info.fixed_range) {
     style.auto_range = false;
     style.min = info.fixed_range->first;

@@ -10,9 +10,11 @@
 
 namespace unfurl::render {
 
-/// Sets the colour map (diverging, centred on 0, for signed fields; viridis otherwise), the legend
-/// title and, for categorical fields, the fixed range of `style` from the field's description; the
-/// location and any range the user chose for other fields are left as they are.
+/// Sets the colour map (diverging for signed fields; viridis otherwise), the automatic range rule
+/// (core default_range_rule: symmetric for signed fields, from the physical minimum, never clipping
+/// categorical fields), the legend title and classes and, for categorical fields, the fixed range of
+/// `style` from the field's description; the location, auto_range and a manual range the user chose
+/// for other fields are left as they are.
 void apply_field_style(const FieldInfo& info, HeatStyle& style);
 
 /// The seam edges of `mesh` (core seam_edges: edges whose two sides have different UVs) as 3D

@@ -34,6 +34,10 @@ void HudBatch::gradient(float x, float y, float w, float h, bool vertical) {
   }
 }
 
+void HudBatch::swatch(float x, float y, float w, float h, float t) {
+  quad(x, y, w, h, t, 0.0f, t, 0.0f, Eigen::Vector4f(1.0f, 1.0f, 1.0f, 1.0f), 1.0f);
+}
+
 void HudBatch::text(float x, float y, std::string_view s, int scale, const Eigen::Vector4f& rgba) {
   for (const GlyphRect& r : text_rects(s, scale)) rect(x + r.x, y + r.y, r.w, r.h, rgba);
 }
@@ -112,8 +116,55 @@ std::string format_number(double value) {
 
 int hud_text_scale(int viewport_height) { return viewport_height >= 600 ? 2 : 1; }
 
+namespace {
+
+// The discrete legend of add_legend: a swatch and a name per class, highest t on top.
+void add_class_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, int viewport_height,
+                      const Eigen::Vector4f& ink4, const Eigen::Vector3f& panel) {
+  const int scale = hud_text_scale(viewport_height);
+  const float margin = 8.0f * scale;
+  const float gap = 3.0f * scale;
+  const float text_h = static_cast<float>(kGlyphHeight * scale);
+  const float box = text_h + 2.0f * scale;
+  std::vector<LegendClass> rows = legend.classes;
+  std::stable_sort(rows.begin(), rows.end(), [](const LegendClass& a, const LegendClass& b) { return a.t > b.t; });
+  int name_w = 0;
+  for (const LegendClass& c : rows) name_w = std::max(name_w, text_width(c.name, scale));
+  const int title_w = text_width(legend.title, scale);
+  const float title_h = legend.title.empty() ? 0.0f : text_h + 2.0f * gap;
+  const float rows_h = static_cast<float>(rows.size()) * (box + gap) - gap;
+  const float panel_w = std::max(box + gap + static_cast<float>(name_w), static_cast<float>(title_w)) + 2 * margin;
+  const float panel_h = title_h + rows_h + 2 * margin;
+  const float panel_x = static_cast<float>(viewport_width) - panel_w - margin;
+  const float panel_y = std::round(0.5f * (static_cast<float>(viewport_height) - panel_h));
+  batch.rect(panel_x, panel_y, panel_w, panel_h, Eigen::Vector4f(panel.x(), panel.y(), panel.z(), 0.8f));
+  const float x = panel_x + margin;
+  if (!legend.title.empty()) batch.text(x, panel_y + margin, legend.title, scale, ink4);
+  float y = panel_y + margin + title_h;
+  for (const LegendClass& c : rows) {
+    batch.rect(x - 1, y - 1, box + 2, box + 2, ink4);  // frame
+    batch.swatch(x, y, box, box, static_cast<float>(c.t));
+    batch.text(x + box + gap, std::round(y + 0.5f * (box - text_h)), c.name, scale, ink4);
+    y += box + gap;
+  }
+}
+
+}  // namespace
+
+std::string format_share(double share) {
+  if (share < 1e-4) return "<0.01%";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g%%", 100.0 * share);
+  return buf;
+}
+
 void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, int viewport_height,
                 const Eigen::Vector3f& ink, const Eigen::Vector3f& panel) {
+  const Eigen::Vector4f ink4(ink.x(), ink.y(), ink.z(), 1.0f);
+  if (!legend.classes.empty()) {
+    add_class_legend(batch, legend, viewport_width, viewport_height, ink4, panel);
+    return;
+  }
   const int scale = hud_text_scale(viewport_height);
   const int ticks = std::max(legend.ticks, 2);
   const float margin = 8.0f * scale;
@@ -124,19 +175,26 @@ void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, i
   int label_w = 0;
   for (int i = 0; i < ticks; ++i) {
     const double v = legend.min + (legend.max - legend.min) * i / (ticks - 1);
-    labels.push_back(format_number(v));
+    std::string label = format_number(v);
+    if (i == 0 && legend.below > 0) label = "<" + label;
+    if (i == ticks - 1 && legend.above > 0) label = ">" + label;
+    labels.push_back(label);
     label_w = std::max(label_w, text_width(labels.back(), scale));
   }
+  std::vector<std::string> notes;  // what is clipped, under the bar
+  if (legend.above > 0) notes.push_back(format_share(legend.above) + " above");
+  if (legend.below > 0) notes.push_back(format_share(legend.below) + " below");
   const float gap = 3.0f * scale;
   const float tick_len = 3.0f * scale;
-  const float content_w = bar_w + tick_len + gap + static_cast<float>(label_w);
+  float content_w = bar_w + tick_len + gap + static_cast<float>(label_w);
+  for (const std::string& n : notes) content_w = std::max(content_w, static_cast<float>(text_width(n, scale)));
   const int title_w = text_width(legend.title, scale);
   const float panel_w = std::max(content_w, static_cast<float>(title_w)) + 2 * margin;
   const float title_h = legend.title.empty() ? 0.0f : text_h + 2.0f * gap;
-  const float panel_h = bar_h + title_h + text_h + 2 * margin;
+  const float notes_h = static_cast<float>(notes.size()) * (text_h + gap);
+  const float panel_h = bar_h + title_h + text_h + notes_h + 2 * margin;
   const float panel_x = static_cast<float>(viewport_width) - panel_w - margin;
   const float panel_y = std::round(0.5f * (static_cast<float>(viewport_height) - panel_h));
-  const Eigen::Vector4f ink4(ink.x(), ink.y(), ink.z(), 1.0f);
   batch.rect(panel_x, panel_y, panel_w, panel_h, Eigen::Vector4f(panel.x(), panel.y(), panel.z(), 0.8f));
   const float x = panel_x + margin;
   if (!legend.title.empty()) batch.text(x, panel_y + margin, legend.title, scale, ink4);
@@ -147,6 +205,11 @@ void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, i
     const float y = bar_y + bar_h * (1.0f - static_cast<float>(i) / (ticks - 1));
     batch.rect(x + bar_w, std::round(y - 0.5f * scale), tick_len, static_cast<float>(scale), ink4);
     batch.text(x + bar_w + tick_len + gap, std::round(y - 0.5f * text_h), labels[i], scale, ink4);
+  }
+  float note_y = bar_y + bar_h + 0.5f * text_h + gap;
+  for (const std::string& n : notes) {
+    batch.text(x, std::round(note_y), n, scale, ink4);
+    note_y += text_h + gap;
   }
 }
 

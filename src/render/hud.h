@@ -26,6 +26,8 @@ class HudBatch {
   /// Text with the top-left corner of its capitals at (x, y), each font pixel drawn as scale x scale
   /// pixels (text_rects).
   void text(float x, float y, std::string_view s, int scale, const Eigen::Vector4f& rgba);
+  /// A rectangle of one colour-map colour, at t in [0, 1].
+  void swatch(float x, float y, float w, float h, float t);
 
   bool empty() const { return vertices_.empty(); }
   /// Interleaved vertices: x, y, s, t, r, g, b, a, mode (0 flat, 1 colour map; see shaders/overlay.vert),
@@ -70,19 +72,34 @@ double default_square(double extent);
 /// A number for a legend or scale bar: up to 3 significant digits, no trailing zeros ("%.3g").
 std::string format_number(double value);
 
+/// One swatch of a discrete legend.
+struct LegendClass {
+  double t = 0.0;    ///< position in the colour map, [0, 1]
+  std::string name;  ///< "elliptic", ...
+};
+
 /// What a legend shows.
 struct LegendSpec {
-  std::string title;  ///< drawn above the bar (may be empty)
-  double min = 0.0;   ///< value at the bottom of the bar
-  double max = 1.0;   ///< value at the top
-  int ticks = 5;      ///< labelled values, evenly spaced, both ends included (>= 2)
+  std::string title;   ///< drawn above the bar (may be empty)
+  double min = 0.0;    ///< value at the bottom of the bar
+  double max = 1.0;    ///< value at the top
+  int ticks = 5;       ///< labelled values, evenly spaced, both ends included (>= 2)
+  double below = 0.0;  ///< share of the values under min (shown in the colour of min), [0, 1]
+  double above = 0.0;  ///< share of the values over max
+  /// Non-empty: a discrete legend, one swatch and name per class (highest t on top), no bar.
+  std::vector<LegendClass> classes;
 };
+
+/// A clipped share as legend text: "1.2%", "0.05%", "<0.01%" for a share under 1e-4.
+std::string format_share(double share);
 
 /// Text scale for a viewport: 2 from 600 pixels high, else 1.
 int hud_text_scale(int viewport_height);
 
 /// Adds a vertical colour-map legend at the right edge of a viewport: the bar, tick marks, numbers
-/// and title on a translucent panel of `panel` colour, text in `ink`.
+/// and title on a translucent panel of `panel` colour, text in `ink`. A clipped end has its number
+/// prefixed with ">" (top) or "<" (bottom) and a line under the bar says how much is clipped
+/// ("1.2% above", "0.3% below"). With classes: a swatch and a name per class instead.
 void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, int viewport_height,
                 const Eigen::Vector3f& ink, const Eigen::Vector3f& panel);
 

@@ -86,6 +86,8 @@ class MeshBuffers {
   std::size_t bytes_uploaded() const { return bytes_uploaded_; }
   /// Bounds of the 3D positions and of the UVs (the UV box is the point 0 without UVs).
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+  /// The mesh as last updated (positions, UVs).
+  const TriMesh& mesh() const { return mesh_; }
   const Eigen::AlignedBox2d& uv_bounds() const { return uv_bounds_; }
   /// Finite range of the scalar fields (nullopt if absent or all NaN).
   std::optional<ScalarRange> vertex_scalar_range() const;

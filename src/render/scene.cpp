@@ -103,7 +103,7 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   const HeatStyle& h = scene.heat;
   p.set("u_scalar_location", h.location == ScalarLocation::vertex ? 0 : 1);
   if (pass.heat) {
-    const ScalarRange r = heat_range(*pass.meshes, h);
+    const FieldRange r = heat_range(*pass.meshes, h);
     p.set("u_range", glm::vec2(static_cast<float>(r.min), static_cast<float>(r.max)));
   }
   const ColormapTexture& cmap = renderer.colormap(h.colormap);
@@ -172,12 +172,15 @@ void draw_3d(Renderer& renderer, const Scene& scene, const std::vector<PlacedMes
 
 void add_heat_legend(HudBatch& hud, const Scene& scene, const Viewport& vp) {
   if (!scene.heat.legend) return;
-  const ScalarRange r = heat_range(scene.flat, scene.heat);
+  const FieldRange r = heat_range(scene.flat, scene.heat);
   LegendSpec spec;
   spec.title = scene.heat.title;
   spec.min = r.min;
   spec.max = r.max;
+  spec.below = r.below;
+  spec.above = r.above;
   spec.ticks = scene.heat.legend_ticks;
+  for (const FieldClass& c : scene.heat.classes) spec.classes.push_back({(c.value - r.min) / (r.max - r.min), c.name});
   add_legend(hud, spec, vp.width, vp.height, ink_for(scene.background), scene.background);
 }
 
@@ -199,37 +202,33 @@ const char* view_mode_name(ViewMode mode) {
   return "flat";
 }
 
-ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) { return heat_range({PlacedMesh{&mesh}}, heat); }
+FieldRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) { return heat_range({PlacedMesh{&mesh}}, heat); }
 
-ScalarRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat) {
+FieldRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat) {
   const bool vertex = heat.location == ScalarLocation::vertex;
   if (meshes.empty()) throw InvalidInput(error_message("heat map", "no mesh to colour"));
+  Eigen::Index n = 0;
   for (const PlacedMesh& m : meshes) {
     if (!m.mesh || (vertex ? !m.mesh->has_vertex_scalar() : !m.mesh->has_face_scalar())) {
       throw InvalidInput(error_message(
           "heat map", std::string("the mesh has no per-") + (vertex ? "vertex" : "face") + " scalar field"));
     }
+    n += (vertex ? m.mesh->vertex_scalar() : m.mesh->face_scalar()).size();
   }
-  if (!heat.auto_range) {
-    if (!(heat.min < heat.max)) {
-      throw InvalidInput(error_message("heat map", "fixed range needs min < max, got [" + std::to_string(heat.min) +
-                                                       ", " + std::to_string(heat.max) + "]"));
-    }
-    return ScalarRange{heat.min, heat.max};
+  if (!heat.auto_range && !(heat.min < heat.max)) {
+    throw InvalidInput(error_message("heat map", "fixed range needs min < max, got [" + std::to_string(heat.min) +
+                                                     ", " + std::to_string(heat.max) + "]"));
   }
-  const std::optional<ScalarRange> found = scalar_range(meshes, vertex);
-  if (!found) return ScalarRange{0.0, 1.0};
-  ScalarRange r = *found;
-  if (heat.center_zero) {
-    const double m = std::max(std::abs(r.min), std::abs(r.max));
-    r = m > 0.0 ? ScalarRange{-m, m} : ScalarRange{-1.0, 1.0};
+  // Values and their share of the surface, over all meshes.
+  Eigen::VectorXd values(n), weights(n);
+  Eigen::Index at = 0;
+  for (const PlacedMesh& m : meshes) {
+    const Eigen::VectorXd& v = vertex ? m.mesh->vertex_scalar() : m.mesh->face_scalar();
+    values.segment(at, v.size()) = v;
+    weights.segment(at, v.size()) = field_weights(m.mesh->mesh(), vertex ? FieldLocation::vertex : FieldLocation::face);
+    at += v.size();
   }
-  // A constant field (up to rounding noise) gets a unit-wide range around its value.
-  if (!(r.max - r.min > 1e-12 * std::max({1.0, std::abs(r.min), std::abs(r.max)}))) {
-    const double mid = 0.5 * (r.min + r.max);
-    r = ScalarRange{mid - 0.5, mid + 0.5};
-  }
-  return r;
+  return heat.auto_range ? robust_range(values, weights, heat.rule) : clip_shares(values, weights, heat.min, heat.max);
 }
 
 void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& target) {

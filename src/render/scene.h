@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/field_range.h"
+#include "core/analysis/scalar_fields.h"
 #include "render/camera.h"
 #include "render/colormap.h"
 #include "render/gl_context.h"
@@ -32,11 +34,15 @@ enum class ScalarLocation { vertex, face };
 struct HeatStyle {
   ColormapKind colormap = ColormapKind::viridis;
   ScalarLocation location = ScalarLocation::face;
-  bool auto_range = true;    ///< range from the field's finite values (else [min, max] below)
-  bool center_zero = false;  ///< with auto_range: make the range symmetric about 0 (diverging maps)
+  bool auto_range = true;  ///< range from the field's values by `rule` (else [min, max] below)
+  /// With auto_range: how the range follows the values (core robust_range: Tukey's fences, symmetric
+  /// about 0 for diverging maps, from a physical minimum); rule.symmetric is the viewer's "centre 0".
+  RangeRule rule;
   double min = 0.0;
   double max = 1.0;
   std::string title;  ///< legend title, e.g. "log2 area ratio"
+  /// Named values of a categorical field: the legend shows one swatch per class instead of a bar.
+  std::vector<FieldClass> classes;
   bool legend = true;
   int legend_ticks = 5;
   Eigen::Vector3f nan_color{0.55f, 0.55f, 0.55f};
@@ -71,7 +77,7 @@ struct Scene {
   /// The flattened surface: 3D meshes whose UVs are the flattening, in mm. One entry for a whole
   /// mesh ({&buffers}), or one per piece, each with its layout shift; drawn in order.
   std::vector<PlacedMesh> flat;
-  const LineBuffers* seams = nullptr;    ///< 3D seam segments drawn over the 3D views (optional)
+  const LineBuffers* seams = nullptr;  ///< 3D seam segments drawn over the 3D views (optional)
   /// 3D segments drawn over the seams in lines.highlight_color (optional).
   const LineBuffers* highlight = nullptr;
 
@@ -91,14 +97,14 @@ struct Scene {
   Eigen::Vector3f background{1.0f, 1.0f, 1.0f};
 };
 
-/// The range a heat map uses for `meshes`: [min, max] of HeatStyle, or with auto_range the finite
-/// range of the chosen field over all of them (made symmetric about 0 with center_zero; widened to
-/// [v - 0.5, v + 0.5] for a field constant up to a relative 1e-12; [0, 1] if the field has no finite
-/// value). Throws InvalidInput if the list is empty, a mesh lacks the field or a fixed range has
-/// min >= max.
-ScalarRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat);
+/// The range a heat map uses for `meshes` and the shares of the field's finite values it clips:
+/// [min, max] of HeatStyle, or with auto_range core robust_range(values of all of them, rule) with
+/// the values weighted by their share of the surface (field_weights), which leaves out outliers
+/// ([0, 1] if the field has no finite value). Throws InvalidInput
+/// if the list is empty, a mesh lacks the field or a fixed range has min >= max.
+FieldRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat);
 /// heat_range of one mesh.
-ScalarRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
+FieldRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
 
 /// Draws `scene` into the region of `target` (framebuffer, size, bottom-left origin x, y) of the
 /// current context: clears the region (only it) to the background, draws the view into viewports

@@ -16,17 +16,21 @@ TEST(FieldStyle, SignedFieldsDivergeAboutZeroCategoricalOnesKeepTheirRange) {
   s.auto_range = true;
   apply_field_style(find_field("area"), s);
   EXPECT_EQ(s.colormap, ColormapKind::diverging);
-  EXPECT_TRUE(s.center_zero);
+  EXPECT_TRUE(s.rule.symmetric);
   EXPECT_TRUE(s.auto_range);
   EXPECT_EQ(s.title, find_field("area").legend);
   apply_field_style(find_field("conformal"), s);
   EXPECT_EQ(s.colormap, ColormapKind::viridis);
-  EXPECT_FALSE(s.center_zero);
+  EXPECT_FALSE(s.rule.symmetric);
+  EXPECT_EQ(s.rule.lower_bound, 1.0);  // conformal distortion starts at its physical minimum
+  EXPECT_TRUE(s.classes.empty());
   EXPECT_TRUE(s.auto_range);  // a user's range choice for a continuous field stays
   apply_field_style(find_field("point_class"), s);
   EXPECT_FALSE(s.auto_range);
   EXPECT_EQ(s.min, -1);
   EXPECT_EQ(s.max, 1);
+  ASSERT_EQ(s.classes.size(), 3u);  // a discrete legend: hyperbolic, parabolic/planar, elliptic
+  EXPECT_EQ(s.classes[0].name, "hyperbolic");
 }
 
 TEST(FieldStyle, SeamSegmentsAreTheSeamEdgesInThreeD) {

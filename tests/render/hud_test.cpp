@@ -104,11 +104,50 @@ TEST(HudRenderer, TextPixelsMatchTheFontData) {
   EXPECT_EQ(mismatches, 0);
 }
 
+TEST(Hud, ClippedSharesReadAsPercentages) {
+  EXPECT_EQ(format_share(0.012), "1.2%");
+  EXPECT_EQ(format_share(0.0005), "0.05%");
+  EXPECT_EQ(format_share(0.25), "25%");
+  EXPECT_EQ(format_share(1e-6), "<0.01%");
+}
+
+// A clipped legend says so: the clipped end's number gets ">" and a line under the bar the share.
+TEST(Hud, ClippedLegendMarksItsEndAndSaysHowMuch) {
+  LegendSpec spec;
+  spec.min = 1.0;
+  spec.max = 3.0;
+  HudBatch plain, clipped;
+  add_legend(plain, spec, 320, 240, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  spec.above = 0.012;
+  add_legend(clipped, spec, 320, 240, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  HudBatch expected_extra;
+  expected_extra.text(0, 0, ">", 1, Eigen::Vector4f::Ones());
+  expected_extra.text(0, 0, "1.2% above", 1, Eigen::Vector4f::Ones());
+  EXPECT_EQ(clipped.vertices().size(), plain.vertices().size() + expected_extra.vertices().size());
+}
+
+// A discrete legend has a swatch of the class colour per class, and no bar.
+TEST(Hud, ClassLegendHasOneSwatchPerClass) {
+  LegendSpec spec;
+  spec.title = "point class";
+  spec.classes = {{0.0, "hyperbolic"}, {0.5, "parabolic/planar"}, {1.0, "elliptic"}};
+  HudBatch batch;
+  add_legend(batch, spec, 320, 240, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  const std::vector<float>& v = batch.vertices();
+  std::vector<float> swatch_t;  // colour-map quads (mode 1), one t each
+  for (std::size_t i = 0; i < v.size(); i += 6 * HudBatch::kFloatsPerVertex) {
+    if (v[i + 8] > 0.5f) swatch_t.push_back(v[i + 2]);
+  }
+  EXPECT_EQ(swatch_t, (std::vector<float>{1.0f, 0.5f, 0.0f}));  // highest class on top
+}
+
 // The legend's colour bar shows the colour map bottom (t = 0) to top (t = 1).
 TEST(HudRenderer, LegendBarRunsFromLowAtTheBottomToHighAtTheTop) {
   test::GlTestContext gl(200, 200, 0);
   HudBatch batch;
-  add_legend(batch, LegendSpec{"", 0.0, 1.0, 3}, 200, 200, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  LegendSpec spec;
+  spec.ticks = 3;
+  add_legend(batch, spec, 200, 200, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, 200, 200);
   glClearColor(1, 1, 1, 1);

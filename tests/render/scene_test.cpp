@@ -233,10 +233,11 @@ TEST(RenderScene, AutoRangeSpansTheFieldAndCenterZeroMakesItSymmetric) {
   const MeshBuffers mesh(plane, fields);
   HeatStyle h;
   h.location = ScalarLocation::vertex;
-  ScalarRange r = heat_range(mesh, h);
+  FieldRange r = heat_range(mesh, h);
   EXPECT_DOUBLE_EQ(r.min, -1.0);
   EXPECT_DOUBLE_EQ(r.max, 3.0);
-  h.center_zero = true;
+  EXPECT_EQ(r.above, 0.0);
+  h.rule.symmetric = true;
   r = heat_range(mesh, h);
   EXPECT_DOUBLE_EQ(r.min, -3.0);
   EXPECT_DOUBLE_EQ(r.max, 3.0);
