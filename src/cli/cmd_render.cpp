@@ -16,6 +16,12 @@ const char* const kRenderHelp =
     "\n"
     "  --view V          split (Catmull left, flattened right; default), catmull, flat,\n"
     "                    pattern (the flat pieces in 2D with a scale bar), heat:<field>\n"
+    "  --heat FIELD      the heat field: of the heat view (--heat F alone is --view heat:F), or\n"
+    "                    on the flat pieces with --view pattern\n"
+    "  --range LO:HI     colour range of the heat map (default: from the values, leaving out\n"
+    "                    outliers beyond Tukey's fences, symmetric about 0 for signed fields,\n"
+    "                    from the physical minimum for conformal, isometric, ...; the legend\n"
+    "                    marks a clipped end and says how much of the surface is clipped)\n"
     "  --texture T       checker:<mm>, stripes:<mm>, grid:<mm>, or an image file (PNG/JPEG),\n"
     "                    FILE.png:<mm> for its tile size. Without <mm>: about 12 squares across\n"
     "                    the surface, a round length (1, 2 or 5 x 10^k mm; of the UV layout\n"
@@ -36,11 +42,33 @@ void parse_texture(const std::string& t, RenderRequest& r) {
   }
   r.texture = kind;
 }
+
+// --heat FIELD (the heat view's field, or the pattern's with --view pattern) and --range LO:HI.
+void parse_heat_options(const ParsedArgs& a, RenderRequest& r) {
+  if (auto h = a.value("--heat")) {
+    if (!a.value("--view")) r.view = "heat";
+    if (a.value("--view") && a.value("--view")->rfind("heat:", 0) == 0 && r.field != *h)
+      throw UsageError("--heat " + *h + " contradicts --view " + *a.value("--view"));
+    if (r.view != "heat" && r.view != "pattern")
+      throw UsageError("--heat colours the heat or pattern view, not --view " + r.view);
+    r.field = *h;
+    r.pattern_heat = r.view == "pattern";
+  }
+  if (auto g = a.value("--range")) {
+    const auto colon = g->find(':', 1);
+    if (colon == std::string::npos) throw UsageError("--range: '" + *g + "' is not LO:HI");
+    const double lo = parse_number(g->substr(0, colon), "--range LO");
+    const double hi = parse_number(g->substr(colon + 1), "--range HI");
+    if (!(lo < hi)) throw UsageError("--range: LO must be less than HI, got '" + *g + "'");
+    if (r.view != "heat" && !r.pattern_heat) throw UsageError("--range needs a heat map (--view heat:F or --heat F)");
+    r.range = std::pair{lo, hi};
+  }
+}
 }  // namespace
 
 int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
-  valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
+  valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera", "--heat", "--range"});
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), {}}, "render");
   if (a.help) {
     std::cout << kRenderHelp << flatten_options_help() << "\n" << kHeatFieldHelp << "\n";
@@ -56,6 +84,7 @@ int cmd_render(const Args& args) {
       req.field = v->substr(5);
     }
   }
+  parse_heat_options(a, req);
   if (auto t = a.value("--texture")) parse_texture(*t, req);
   if (auto s = a.value("--size")) {
     const auto [w, h] = parse_grid(*s, "--size");
@@ -75,7 +104,7 @@ int cmd_render(const Args& args) {
   const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
   render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get(), req, *out);
   std::cout << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
-            << (req.view == "heat" ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
+            << (req.view == "heat" || req.pattern_heat ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
   return 0;
 }
 

@@ -82,7 +82,12 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
   OsmesaContext ctx(req.width, req.height);
   Renderer renderer;
   Field field;
-  if (mode == ViewMode::heat) field = heat_field(flat, grid, surface, req.field);
+  if (mode == ViewMode::heat || req.pattern_heat) field = heat_field(flat, grid, surface, req.field);
+  if (req.range) {
+    field.style.auto_range = false;
+    field.style.min = req.range->first;
+    field.style.max = req.range->second;
+  }
   field.fields.piece = flat.piece;
   MeshBuffers flat_buf(flat.mesh, field.fields);
   std::optional<MeshBuffers> cat_buf;
@@ -118,6 +123,7 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
     scene.texture.image = &*image;
   }
   scene.heat = field.style;
+  scene.pattern_heat = req.pattern_heat;
   const double aspect = mode == ViewMode::split ? 0.5 * req.width / req.height : double(req.width) / req.height;
   const double deg = std::numbers::pi / 180;
   scene.camera = OrbitCamera::framing(flat_buf.bounds(), aspect, req.yaw.value_or(-0.9 / deg) * deg,

@@ -3,6 +3,7 @@
 /// as the viewer (unfurl_render), through an OSMesa context.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/flatten/flattening.h"
 #include "core/mesh/tri_mesh.h"
@@ -16,8 +17,10 @@ namespace unfurl::cli {
 struct RenderRequest {
   std::string view = "split";
   std::string field = "conformal";
-  std::string texture = "checker";  ///< checker, stripes, grid, or an image file (PNG/JPEG)
-  double square_mm = 0;             ///< texture square size in mm (0: render::default_square of the surface)
+  bool pattern_heat = false;                       ///< pattern view coloured by `field`
+  std::optional<std::pair<double, double>> range;  ///< heat colour range (default: robust, from the values)
+  std::string texture = "checker";                 ///< checker, stripes, grid, or an image file (PNG/JPEG)
+  double square_mm = 0;  ///< texture square size in mm (0: render::default_square of the surface)
   int width = 960, height = 540;
   std::optional<double> yaw, pitch, distance;  ///< degrees, degrees, mm; the mesh is framed from (yaw, pitch)
                                                ///< (default -51.6, 25.8 degrees) unless distance is given

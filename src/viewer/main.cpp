@@ -39,6 +39,7 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.pieces.auto_cover = opt.auto_cover;
   state.scene.mode = opt.view;
   if (opt.heat) state.heat_field = *opt.heat;
+  state.scene.pattern_heat = opt.heat && opt.view == render::ViewMode::pattern;  // the field on the flat pieces
 }
 
 // --texture KIND or an image file (throws IoError naming a file that cannot be read) and --square.

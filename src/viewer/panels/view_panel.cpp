@@ -1,12 +1,29 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <exception>
 #include <vector>
 
 #include "core/analysis/scalar_fields.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
+
+namespace {
+// A manual range starts from the automatic one the map showed (robust, so without its outliers).
+void start_manual_range(render::Scene& s) {
+  render::HeatStyle automatic = s.heat;
+  automatic.auto_range = true;
+  try {
+    const FieldRange r = render::heat_range(s.flat, automatic);
+    s.heat.min = r.min;
+    s.heat.max = r.max;
+  } catch (const std::exception&) {
+    // No field on the pieces yet: keep the last manual range.
+  }
+}
+}  // namespace
 
 void draw_view_panel(AppState& state) {
   render::Scene& s = state.scene;
@@ -32,15 +49,16 @@ void draw_view_panel(AppState& state) {
   int map = static_cast<int>(s.heat.colormap);
   if (ImGui::Combo("colour map", &map, maps, IM_ARRAYSIZE(maps)))
     s.heat.colormap = static_cast<render::ColormapKind>(map);
-  ImGui::Checkbox("automatic range", &s.heat.auto_range);
+  if (ImGui::Checkbox("automatic range", &s.heat.auto_range) && !s.heat.auto_range) start_manual_range(s);
   if (s.heat.auto_range) {
     ImGui::SameLine();
-    ImGui::Checkbox("centre 0", &s.heat.center_zero);
+    ImGui::Checkbox("centre 0", &s.heat.rule.symmetric);
   } else {
     double range[2] = {s.heat.min, s.heat.max};
-    if (ImGui::DragScalarN("range", ImGuiDataType_Double, range, 2, 0.01f)) {
+    const float speed = static_cast<float>(std::max(1e-9, (s.heat.max - s.heat.min) / 200.0));
+    if (ImGui::DragScalarN("range", ImGuiDataType_Double, range, 2, speed, nullptr, nullptr, "%.4g")) {
       s.heat.min = range[0];
-      s.heat.max = std::max(range[1], range[0] + 1e-6);
+      s.heat.max = std::max(range[1], range[0] + 1e-6 * std::max(1.0, std::abs(range[0])));
     }
   }
   ImGui::Checkbox("pattern as heat map", &s.pattern_heat);
