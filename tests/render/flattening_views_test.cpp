@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <vector>
 
 #include "core/analysis/affine_distortion.h"
+#include "core/analysis/scalar_fields.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
 #include "core/flatten/registry.h"
@@ -15,13 +17,14 @@
 #include "gl_fixture.h"
 #include "golden.h"
 #include "render/colormap.h"
+#include "render/field_style.h"
 #include "render/scene.h"
 
 namespace unfurl::render {
 namespace {
 
-constexpr test::GoldenTolerance kShaded{16, 0.005};  // as golden_test.cpp: 3D shaded views
-constexpr test::GoldenTolerance kFlat{8, 0.002};     // unlit 2D patterns and HUD
+constexpr test::GoldenTolerance kShaded = test::kShadedTolerance;
+constexpr test::GoldenTolerance kFlat = test::kFlatTolerance;
 
 #define SKIP_UNLESS_GOLDEN_RENDERER()                      \
   do {                                                     \
@@ -32,6 +35,7 @@ constexpr test::GoldenTolerance kFlat{8, 0.002};     // unlit 2D patterns and HU
 void expect_golden(const Image& image, const std::string& name, const test::GoldenTolerance& tol) {
   const test::GoldenResult r = test::compare_to_golden(image, name, tol);
   EXPECT_TRUE(r.passed) << r.message;
+  if (r.passed) std::cout << "[ golden   ] " << r.message << "\n";
 }
 
 Flattening one_piece(const SampledGrid& g, const std::string& method, RelaxOptions::Relaxation r = {}) {
@@ -123,6 +127,51 @@ TEST(FlatteningViews, HeatMapOfADevelopableSurfaceIsUniform) {
     }
   ASSERT_GT(object, 2000);
   EXPECT_LT(double(off) / object, 0.08) << off << " of " << object << " object pixels off the colour of d_p/d_q = 1";
+}
+
+// A core field of Catmull's flattening of a built-in surface as a heat map with its legend, styled as
+// the command line and the viewer style it (apply_field_style).
+Image render_field(test::GlTestContext& gl, const std::string& surface, const std::string& field, double yaw,
+                   double pitch, FieldRange* range = nullptr) {
+  const SurfacePtr x = make_builtin_surface(surface);
+  const SampledGrid g = sample_grid(*x, 49, 25);
+  const Flattening f = flatten_catmull(g);
+  const FieldInfo& info = find_field(field);
+  const Eigen::VectorXd v = compute_field(field, FieldSource{&f, &g, x.get()});
+  MeshFields fields;
+  (info.location == FieldLocation::vertex ? fields.vertex_scalar : fields.face_scalar) = v;
+  const MeshBuffers buf(f.mesh, fields);
+  Scene s;
+  s.mode = ViewMode::heat;
+  s.flat = {PlacedMesh{&buf}};
+  s.heat.location = info.location == FieldLocation::vertex ? ScalarLocation::vertex : ScalarLocation::face;
+  apply_field_style(info, s.heat);
+  s.camera = OrbitCamera::framing(buf.bounds(), 320.0 / 240.0, yaw, pitch);
+  s.camera.target.y += 0.15 * buf.bounds().sizes().maxCoeff();  // room for the legend on the right
+  if (range) *range = heat_range(s.flat, s.heat);
+  return render_to_image(gl.context, gl.renderer, s);
+}
+
+// Catmull's conformal distortion of the sphere grows without bound towards the poles; the robust
+// range leaves the poles out (clipped, and the legend says so), so the rest shows its gradient.
+TEST(FlatteningViews, CatmullConformalHeatOfTheSphereShowsItsGradient) {
+  test::GlTestContext gl(320, 240);
+  SKIP_UNLESS_GOLDEN_RENDERER();
+  FieldRange r;
+  const Image img = render_field(gl, "sphere", "conformal", -0.6, 0.5, &r);
+  EXPECT_DOUBLE_EQ(r.min, 1.0);  // the physical minimum
+  EXPECT_GT(r.above, 0.0);
+  EXPECT_LT(r.above, 0.1);
+  EXPECT_LT(r.max, 3.0);
+  expect_golden(img, "sphere_catmull_conformal_heat", kShaded);
+}
+
+// point_class of the torus: elliptic outside, hyperbolic inside, parabolic on the two circles
+// between, with a discrete legend of one swatch per class.
+TEST(FlatteningViews, PointClassOfTheTorusHasADiscreteLegend) {
+  test::GlTestContext gl(320, 240);
+  SKIP_UNLESS_GOLDEN_RENDERER();
+  expect_golden(render_field(gl, "torus", "point_class", -0.6, 0.7), "torus_point_class", kShaded);
 }
 
 // Dark/light transitions of the checker along image row y, inside the object (non-background).

@@ -59,12 +59,15 @@ GoldenResult compare_images(const Image& actual, const Image& expected, const Go
   }
   Image diff(actual.width, actual.height, {0, 0, 0, 255});
   long long differing = 0;
+  double sum = 0.0;
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       const Rgba8 a = actual.at(x, y), e = expected.at(x, y);
       int d = 0;
       for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a[c]) - int(e[c])));
       result.largest_diff = std::max(result.largest_diff, d);
+      sum += d;
+      result.changed += d > 0 ? 1 : 0;
       const auto grey = static_cast<std::uint8_t>((int(e[0]) + int(e[1]) + int(e[2])) / 12);
       if (d > tol.max_channel_diff) {
         ++differing;
@@ -76,10 +79,13 @@ GoldenResult compare_images(const Image& actual, const Image& expected, const Go
       }
     }
   }
-  result.fraction = static_cast<double>(differing) / (static_cast<double>(actual.width) * actual.height);
+  const double pixels = static_cast<double>(actual.width) * actual.height;
+  result.fraction = static_cast<double>(differing) / pixels;
+  result.mean_diff = sum / pixels;
   std::ostringstream msg;
   msg << differing << " pixels (" << 100.0 * result.fraction << "%) differ by more than " << tol.max_channel_diff
-      << " (allowed " << 100.0 * tol.max_fraction << "%), largest difference " << result.largest_diff;
+      << " (allowed " << 100.0 * tol.max_fraction << "%), largest difference " << result.largest_diff << ", "
+      << result.changed << " pixels changed at all, mean difference " << result.mean_diff;
   result.passed = result.fraction <= tol.max_fraction;
   if (!result.passed) {
     write_failure_files(&diff);

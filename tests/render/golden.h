@@ -19,13 +19,23 @@ struct GoldenTolerance {
   double max_fraction = 0.002;
 };
 
+/// The tolerances of the golden tests (tests/golden/README.md gives each golden's). llvmpipe renders
+/// every golden byte for byte (largest difference 0, measured), so they allow a drift of a few levels
+/// and at most 0.002% of the pixels beyond it (1 pixel of 256 x 256): a seam drawn 30% short (about
+/// 230 pixels) or one wrong digit of a legend (3 pixels or more at text scale 1) fails
+/// (golden_breakage_test.cpp).
+inline constexpr GoldenTolerance kShadedTolerance{4, 0.00002};  ///< 3D shaded views
+inline constexpr GoldenTolerance kFlatTolerance{2, 0.00002};    ///< unlit 2D patterns and HUD
+
 /// Outcome of a comparison, for the test's message.
 struct GoldenResult {
   bool passed = false;
-  bool updated = false;   ///< UNFURL_UPDATE_GOLDENS=1: the golden was (re)written instead
-  int largest_diff = 0;   ///< largest channel difference seen
-  double fraction = 0.0;  ///< share of pixels differing by more than the tolerance
-  std::string message;    ///< what happened, with paths
+  bool updated = false;    ///< UNFURL_UPDATE_GOLDENS=1: the golden was (re)written instead
+  int largest_diff = 0;    ///< largest channel difference seen
+  double fraction = 0.0;   ///< share of pixels differing by more than the tolerance
+  long long changed = 0;   ///< pixels differing at all
+  double mean_diff = 0.0;  ///< mean over the pixels of their largest channel difference
+  std::string message;     ///< what happened, with paths
 };
 
 /// Empty when goldens apply to the current context, else the reason to skip (GL_RENDERER is not

@@ -27,10 +27,10 @@ void expect_golden(const Image& image, const std::string& name, const test::Gold
     if (!reason.empty()) GTEST_SKIP() << reason;           \
   } while (0)
 
-// Tolerance: llvmpipe frames are byte-identical run to run (PLATFORM.md); allow small drift across
-// LLVM / Mesa builds, mostly along antialiased edges.
-constexpr test::GoldenTolerance kShaded{16, 0.005};  // 3D shaded views
-constexpr test::GoldenTolerance kFlat{8, 0.002};     // unlit 2D patterns and HUD
+// Tolerances (golden.h): llvmpipe frames are byte-identical run to run (PLATFORM.md); a few levels of
+// drift, almost no pixels beyond.
+constexpr test::GoldenTolerance kShaded = test::kShadedTolerance;
+constexpr test::GoldenTolerance kFlat = test::kFlatTolerance;
 
 TEST(Golden, SphereWithCatmullCheckerAndSeam) {
   test::GlTestContext gl(256, 256);
