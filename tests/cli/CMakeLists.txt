@@ -7,6 +7,14 @@ add_test(NAME cli_contract
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 
+# What each view of `unfurl render` draws, checked in the PNGs with unfurl_png_check (split halves,
+# heat-map colours and legends, pattern pieces).
+add_test(NAME cli_render_content
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_content_test.sh $<TARGET_FILE:unfurl>
+                 ${PROJECT_BINARY_DIR}/test_scratch/render_content $<TARGET_FILE:unfurl_png_check>)
+set_tests_properties(cli_render_content PROPERTIES LABELS "cli;render" TIMEOUT 600
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
 # README.md's command-line reference and field table are generated from the programs
 # (docs/update_readme.py); this fails when they drift apart.
 find_package(Python3 COMPONENTS Interpreter)

@@ -6,6 +6,7 @@ add_executable(unfurl_render_tests
   flattening_views_test.cpp
   gl_name_test.cpp
   golden.cpp
+  golden_breakage_test.cpp
   golden_test.cpp
   hud_test.cpp
   image_test.cpp
@@ -43,7 +44,7 @@ add_custom_target(update_goldens
   VERBATIM)
 
 # A PNG checker for the viewer's smoke test (is the screenshot more than one flat colour?).
-add_executable(unfurl_png_check png_check.cpp)
+add_executable(unfurl_png_check png_check.cpp png_content.cpp)
 target_link_libraries(unfurl_png_check PRIVATE unfurl_render)
 target_compile_options(unfurl_png_check PRIVATE ${UNFURL_WARNINGS})
 
@@ -72,7 +73,8 @@ if(TARGET unfurl-viewer)
       "image_texture~--surface|cylinder|--texture|${viewer_image}|--square|20|--size|1000x600|--hide-panels~64~geodesic: 1 pieces"
       "msaa_off_still_textured~--surface|cone|--msaa|0|--size|1000x600|--hide-panels~16|--textured-halves~GL_RENDERER .*, msaa 0"
       "lscm_hemisphere_textured~--surface|hemisphere|--method|lscm|--size|1000x600|--hide-panels~16|--textured-halves~lscm: 1 pieces"
-      "cone_revolution~--surface|cone|--method|revolution|--size|1000x600|--hide-panels~16|--textured-halves~revolution: [0-9]+ pieces")
+      "cone_revolution~--surface|cone|--method|revolution|--size|1000x600|--hide-panels~16|--textured-halves~revolution: [0-9]+ pieces"
+      "pattern_heat~--surface|shoe-last|--method|relax|--view|pattern|--heat|conformal|--size|1000x600|--hide-panels~16|--legend|viridis~relax: [0-9]+ pieces")
     foreach(surface cylinder cone hemisphere sphere torus landscape shoe-last)
       list(APPEND viewer_cases
         "${surface}_split_textured~--surface|${surface}|--method|geodesic|--size|1000x600|--hide-panels~16|--textured-halves~geodesic: [0-9]+ pieces")

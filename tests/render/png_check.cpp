@@ -1,4 +1,5 @@
-// unfurl_png_check FILE [MIN_COLOURS] [--region X,Y,W,H] [--textured-halves] [--legend MAP] [--sidebar]:
+// unfurl_png_check FILE [MIN_COLOURS] [--region X,Y,W,H] [--textured-halves] [--legend MAP] [--sidebar]
+//                  [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N]:
 // exits 0 if FILE is a readable image with at least MIN_COLOURS (default 8) distinct RGB colours, i.e.
 // not blank, and every asked-for check holds; prints what it found.
 // --region: the scene's rectangle in the image (top-left corner X, Y and size, pixels; default the
@@ -10,6 +11,12 @@
 //   one column with a vertical run, at least 30% of the region's height long, of pixels within 8
 //   levels of MAP's colours, going from the map's high end (top) to its low end (bottom), spanning at
 //   least 80% of the map.
+// --content: print the region's background (its most common colour), the share of other pixels and
+//   its dominant colours. --min-content F: that share is at least F.
+// --halves F: each half of the region (the split view's two sides) has a content share of at least F.
+// --heat-bins MAP N: the left 75% of the region (the surface, not the legend) shows at least N of the
+//   10 equal parts of colour map MAP, each on at least 1% of its content (shades of lit surfaces count).
+// --pieces N: the region holds at least N separate shapes (4-connected content covering >= 0.5% each).
 // --sidebar: the image left of the region (the viewer's sidebar) is not the scene: its most common
 //   colour covers at least 40% of it and differs from the region's most common colour (the scene's
 //   background) by more than 8 levels, and it holds no legend bar.
@@ -25,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "png_content.h"
 #include "render/colormap.h"
 #include "render/image.h"
 
@@ -126,17 +134,65 @@ Bar find_bar(const Image& image, const std::vector<unsigned>& samples, int x0, i
   return best;
 }
 
+// The --content checks (see the top of the file); prints what it measured.
+bool check_content(const Image& image, const Rect& r, double min_content, double halves_content,
+                   const std::string& heat_map, int heat_bins, int pieces) {
+  namespace t = unfurl::render::test;
+  const t::PixelRect all{r.x, r.y, r.w, r.h};
+  const unsigned bg = t::background_colour(image, all);
+  const double share = t::content_share(image, all, bg);
+  std::printf("  background %06X, content %.1f%% of the region, dominant colours:", bg, 100 * share);
+  for (const auto& [c, k] : t::dominant_colours(image, all, 5)) std::printf(" %06X %.1f%%", c, 100 * k);
+  std::printf("\n");
+  bool ok = share >= min_content;
+  if (min_content >= 0)
+    std::printf("  content: %.1f%% (needs %.1f%%): %s\n", 100 * share, 100 * min_content, ok ? "ok" : "TOO LITTLE");
+  if (halves_content >= 0) {
+    const int half = r.w / 2;
+    for (int k = 0; k < 2; ++k) {
+      const double h = t::content_share(image, t::PixelRect{r.x + k * half, r.y, half, r.h}, bg);
+      const bool filled = h >= halves_content;
+      std::printf("  %s half: content %.1f%% (needs %.1f%%): %s\n", k == 0 ? "left" : "right", 100 * h,
+                  100 * halves_content, filled ? "ok" : "EMPTY");
+      ok = ok && filled;
+    }
+  }
+  if (!heat_map.empty()) {
+    using unfurl::render::ColormapKind;
+    std::optional<ColormapKind> kind;
+    for (ColormapKind k : {ColormapKind::viridis, ColormapKind::turbo, ColormapKind::diverging})
+      if (heat_map == unfurl::render::colormap_name(k)) kind = k;
+    if (!kind) {
+      std::printf("  unknown colour map '%s'\n", heat_map.c_str());
+      return false;
+    }
+    const int n = t::colormap_bins(image, t::PixelRect{r.x, r.y, r.w * 3 / 4, r.h}, bg, *kind, 10, 0.01);
+    std::printf("  %s: %d of 10 parts of the map shown (needs %d): %s\n", heat_map.c_str(), n, heat_bins,
+                n >= heat_bins ? "ok" : "TOO FEW");
+    ok = ok && n >= heat_bins;
+  }
+  if (pieces > 0) {
+    const int n = t::content_components(image, all, bg, 0.005);
+    std::printf("  %d separate shapes (needs %d): %s\n", n, pieces, n >= pieces ? "ok" : "TOO FEW");
+    ok = ok && n >= pieces;
+  }
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: unfurl_png_check FILE [MIN_COLOURS] [--region X,Y,W,H] [--textured-halves] [--legend MAP] "
-                 "[--sidebar]\n");
+                 "[--sidebar] [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N]\n");
     return 2;
   }
   int min_colours = 8;
-  bool halves = false, sidebar = false;
+  bool halves = false, sidebar = false, content = false;
+  double min_content = -1, halves_content = -1;
+  std::string heat_map;
+  int heat_bins = 0, pieces = 0;
   std::optional<Rect> region;
   std::string legend;
   for (int i = 2; i < argc; ++i) {
@@ -151,6 +207,21 @@ int main(int argc, char** argv) {
         return 2;
       }
       region = r;
+    } else if (std::strcmp(argv[i], "--content") == 0) {
+      content = true;
+    } else if (std::strcmp(argv[i], "--min-content") == 0 && i + 1 < argc) {
+      min_content = std::atof(argv[++i]);
+      content = true;
+    } else if (std::strcmp(argv[i], "--halves") == 0 && i + 1 < argc) {
+      halves_content = std::atof(argv[++i]);
+      content = true;
+    } else if (std::strcmp(argv[i], "--heat-bins") == 0 && i + 2 < argc) {
+      heat_map = argv[++i];
+      heat_bins = std::atoi(argv[++i]);
+      content = true;
+    } else if (std::strcmp(argv[i], "--pieces") == 0 && i + 1 < argc) {
+      pieces = std::atoi(argv[++i]);
+      content = true;
     } else if (std::strcmp(argv[i], "--legend") == 0 && i + 1 < argc) {
       legend = argv[++i];
     } else {
@@ -179,6 +250,7 @@ int main(int argc, char** argv) {
         ok = ok && textured;
       }
     }
+    if (content) ok = check_content(image, r, min_content, halves_content, heat_map, heat_bins, pieces) && ok;
     std::vector<unsigned> samples;
     if (!legend.empty() || sidebar) {
       using unfurl::render::ColormapKind;
