@@ -17,6 +17,12 @@ const char* const kRenderHelp =
     "\n"
     "  --view V          split (Catmull left, flattened right; default), catmull, flat,\n"
     "                    pattern (the flat pieces in 2D with a scale bar), heat:<field>\n"
+    "  --heat FIELD      the heat field: of the heat view (--heat F alone is --view heat:F), or\n"
+    "                    on the flat pieces with --view pattern\n"
+    "  --range LO:HI     colour range of the heat map (default: from the values, leaving out\n"
+    "                    outliers beyond Tukey's fences, symmetric about 0 for signed fields,\n"
+    "                    from the physical minimum for conformal, isometric, ...; the legend\n"
+    "                    marks a clipped end and says how much of the surface is clipped)\n"
     "  --texture T       checker:<mm>, stripes:<mm>, grid:<mm>, or an image file (PNG/JPEG),\n"
     "                    FILE.png:<mm> for its tile size. Without <mm>: about 12 squares across\n"
     "                    the surface, a round length (1, 2 or 5 x 10^k mm; of the UV layout\n"
@@ -38,11 +44,33 @@ void parse_texture(const std::string& t, RenderRequest& r) {
   }
   r.texture = kind;
 }
+
+// --heat FIELD (the heat view's field, or the pattern's with --view pattern) and --range LO:HI.
+void parse_heat_options(const ParsedArgs& a, RenderRequest& r) {
+  if (auto h = a.value("--heat")) {
+    if (!a.value("--view")) r.view = "heat";
+    if (a.value("--view") && a.value("--view")->rfind("heat:", 0) == 0 && r.field != *h)
+      throw UsageError("--heat " + *h + " contradicts --view " + *a.value("--view"));
+    if (r.view != "heat" && r.view != "pattern")
+      throw UsageError("--heat colours the heat or pattern view, not --view " + r.view);
+    r.field = *h;
+    r.pattern_heat = r.view == "pattern";
+  }
+  if (auto g = a.value("--range")) {
+    const auto colon = g->find(':', 1);
+    if (colon == std::string::npos) throw UsageError("--range: '" + *g + "' is not LO:HI");
+    const double lo = parse_number(g->substr(0, colon), "--range LO");
+    const double hi = parse_number(g->substr(colon + 1), "--range HI");
+    if (!(lo < hi)) throw UsageError("--range: LO must be less than HI, got '" + *g + "'");
+    if (r.view != "heat" && !r.pattern_heat) throw UsageError("--range needs a heat map (--view heat:F or --heat F)");
+    r.range = std::pair{lo, hi};
+  }
+}
 }  // namespace
 
 int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
-  valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera"});
+  valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera", "--heat", "--range"});
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "render");
   if (a.help) {
     std::cout << kRenderHelp << flatten_options_help() << kStrictHelp << "\n" << kHeatFieldHelp << "\n";
@@ -61,6 +89,8 @@ int cmd_render(const Args& args) {
     }
   }
   check_view_names(req.view, req.field);
+  parse_heat_options(a, req);
+  if (req.pattern_heat) check_view_names("heat", req.field);
   if (auto t = a.value("--texture")) parse_texture(*t, req);
   if (auto s = a.value("--size")) {
     const auto [w, h] = parse_grid(*s, "--size");
@@ -83,7 +113,7 @@ int cmd_render(const Args& args) {
                                  run.in.surface.get(), req, *out));
   outputs.commit();
   message_stream(outputs) << "rendered " << run.in.label << " (" << run.result.method << ", view " << req.view
-            << (req.view == "heat" ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
+            << (req.view == "heat" || req.pattern_heat ? ":" + req.field : std::string()) << ") -> " << *out << "\n";
   return result_exit_code(run, a.has("--strict"));
 }
 
