@@ -45,3 +45,9 @@ add_test(NAME cli_conventions
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/conventions)
 set_tests_properties(cli_conventions PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# Results that check themselves: warnings, the report's problems, --strict (issue 12, item 1).
+add_test(NAME cli_problems
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/problems_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/problems)
+set_tests_properties(cli_problems PROPERTIES LABELS cli TIMEOUT 600
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
