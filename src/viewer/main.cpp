@@ -107,6 +107,7 @@ int run(const viewer::ViewerOptions& opt) {
     bool click_pending = opt.click.has_value();
     bool reflatten_pending = opt.reflatten_threshold.has_value() || opt.reflatten_iterations.has_value();
     long long frames_with_result = 0;
+    bool first_result = true;
     double last_time = glfwGetTime();
     while (!context.should_close()) {
       glfwPollEvents();
@@ -119,15 +120,21 @@ int run(const viewer::ViewerOptions& opt) {
       glfwGetWindowSize(context.window(), &win_w, &win_h);
       state.layout = viewer::viewer_layout(win_w, win_h, w, h, content_scale(context.window()), !opt.hide_panels);
       const render::RenderTarget& target = state.layout.target;
-      if (viewer::apply_worker_result(state, static_cast<double>(target.width) / std::max(target.height, 1)) &&
-          scripted) {
-        if (state.status == "failed") {
+      if (viewer::apply_worker_result(state, static_cast<double>(target.width) / std::max(target.height, 1))) {
+        // The flattening the command line asked for by name: if the method failed or refused the
+        // input (a projection would be shown in its place), say so and exit 1.
+        const bool asked = first_result && !opt.method.empty();
+        first_result = false;
+        const bool refused = state.status == "failed" || (state.result && !state.result->warning.empty());
+        if ((asked && refused) || (scripted && state.status == "failed")) {
           std::fprintf(stderr, "unfurl-viewer: %s\n", state.error.c_str());
           exit_code = 1;
           break;
         }
-        std::printf("result: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
-        std::fflush(stdout);  // scripts driving the window wait for this line
+        if (scripted) {
+          std::printf("result: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
+          std::fflush(stdout);  // scripts driving the window wait for this line
+        }
       }
       if (click_pending && state.result && !state.worker.busy()) {
         click_pending = false;
