@@ -19,7 +19,6 @@ using text::next_token;
 using text::parse_double;
 using text::parse_integer;
 
-
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
 
 std::string shown(std::string_view t) {
@@ -36,7 +35,7 @@ class ObjParser {
  public:
   explicit ObjParser(const std::string& path) : path_(path) {}
 
-  TriMesh parse(const std::string& text) {
+  TriMesh parse(std::string_view text) {
     const char* p = text.data();
     const char* end = p + text.size();
     bool any_content = false;
@@ -263,6 +262,8 @@ TriMesh read_obj(const std::string& path) {
   const std::string text = read_file_bytes(path);
   return ObjParser(path).parse(text);
 }
+
+TriMesh read_obj_bytes(std::string_view bytes, const std::string& name) { return ObjParser(name).parse(bytes); }
 
 void write_obj(const std::string& path, const TriMesh& mesh) {
   require_writable(mesh, path);

@@ -1,6 +1,7 @@
 #pragma once
 /// Wavefront OBJ reading and writing (positions, texture coordinates, faces).
 #include <string>
+#include <string_view>
 
 #include "core/mesh/tri_mesh.h"
 
@@ -18,6 +19,10 @@ namespace unfurl {
 /// out of range ("face index 9 out of range (8 vertices)"), index 0, faces that use vt while others do not,
 /// or a NaN / infinite coordinate.
 TriMesh read_obj(const std::string& path);
+
+/// Parses the bytes of an OBJ file held in memory exactly as read_obj parses a file's content; name
+/// stands for the file in every message ("<name>: line L: ..."). Throws as read_obj does.
+TriMesh read_obj_bytes(std::string_view bytes, const std::string& name);
 
 /// Writes mesh as OBJ: `v` lines, `vt` lines when it has UVs, and `f a/t b/t c/t` (or `f a b c`), with
 /// the shortest decimal form that reads back to the same double. Throws InvalidInput for an index out

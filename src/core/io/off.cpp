@@ -20,7 +20,6 @@ using text::next_token;
 using text::parse_double;
 using text::parse_integer;
 
-
 std::string shown(std::string_view t) {
   std::string s(t.substr(0, 40));
   for (char& c : s) {
@@ -34,7 +33,7 @@ std::string shown(std::string_view t) {
 /// Splits text into content lines: comments removed, blank lines skipped, line numbers kept.
 class LineReader {
  public:
-  explicit LineReader(const std::string& text) : p_(text.data()), end_(text.data() + text.size()) {}
+  explicit LineReader(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
   /// Next non-blank line content in [b, e); false at the end of the text.
   bool next(const char*& b, const char*& e) {
     const char* lb = nullptr;
@@ -90,7 +89,7 @@ bool is_off_keyword(std::string_view k, std::string& variant_error) {
 
 class OffParser {
  public:
-  OffParser(const std::string& path, const std::string& text) : path_(path), text_(text), lines_(text) {}
+  OffParser(const std::string& path, std::string_view text) : path_(path), text_(text), lines_(text) {}
 
   TriMesh parse() {
     const char* b = nullptr;
@@ -223,7 +222,7 @@ class OffParser {
   }
 
   const std::string& path_;
-  const std::string& text_;
+  std::string_view text_;
   LineReader lines_;
 };
 
@@ -239,6 +238,8 @@ TriMesh read_off(const std::string& path) {
   const std::string text = read_file_bytes(path);
   return OffParser(path, text).parse();
 }
+
+TriMesh read_off_bytes(std::string_view bytes, const std::string& name) { return OffParser(name, bytes).parse(); }
 
 void write_off(const std::string& path, const TriMesh& mesh) {
   require_writable(mesh, path);

@@ -1,6 +1,7 @@
 #pragma once
 /// Object File Format (OFF) reading and writing, as used by Geomview and CGAL's data sets.
 #include <string>
+#include <string_view>
 
 #include "core/mesh/tri_mesh.h"
 
@@ -19,6 +20,10 @@ namespace unfurl {
 /// InvalidInput "<path>: line L: ..." for an index out of range or "<path>: vertex i has a non-finite
 /// coordinate (NaN)".
 TriMesh read_off(const std::string& path);
+
+/// Parses the bytes of an OFF file held in memory exactly as read_off parses a file's content; name
+/// stands for the file in every message. Throws as read_off does.
+TriMesh read_off_bytes(std::string_view bytes, const std::string& name);
 
 /// Writes mesh as OFF (`OFF`, `#V #F 0`, vertices, `3 a b c` faces) with the shortest decimal form that
 /// reads back to the same double; UVs are not stored. Throws InvalidInput for an index out of range or a
