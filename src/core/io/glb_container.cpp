@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 
@@ -67,6 +68,23 @@ std::size_t check_glb_container(const std::string& path, const std::string& byte
     }
   }
   return length;
+}
+
+void check_glb_buffers(const std::string& path, const std::string& bytes) {
+  const std::size_t json_len = read_u32(bytes, 12);
+  const nlohmann::json doc = nlohmann::json::parse(bytes.data() + 20, bytes.data() + 20 + json_len, nullptr, false);
+  if (!doc.is_object() || !doc.contains("buffers") || !doc["buffers"].is_array()) {
+    return;
+  }
+  const nlohmann::json& buffers = doc["buffers"];
+  for (std::size_t i = 0; i < buffers.size(); ++i) {
+    const nlohmann::json& b = buffers[i];
+    if (b.is_object() && !b.contains("uri") && b.contains("byteLength") && b["byteLength"].is_number() &&
+        b["byteLength"] == 0) {
+      throw IoError(error_message(
+          path, "buffer " + std::to_string(i) + " has byteLength 0 (the BIN chunk buffer must not be empty)"));
+    }
+  }
 }
 
 }  // namespace unfurl::detail

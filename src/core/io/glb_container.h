@@ -2,6 +2,7 @@
 /// The binary glTF (GLB) container: header and chunk layout checks done before tinygltf parses it.
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace unfurl::detail {
 
@@ -17,5 +18,11 @@ bool has_glb_magic(const std::string& bytes);
 /// (expected 2)", "<path>: first chunk of the glTF binary is not JSON", "... second chunk ... is not BIN"
 /// or "<path>: malformed glTF binary (BIN chunk length ...)".
 std::size_t check_glb_container(const std::string& path, const std::string& bytes);
+
+/// Checks the buffers of a GLB's JSON chunk for what tinygltf 2.7 cannot take: a buffer without `uri`
+/// (the BIN chunk) whose byteLength is 0 makes it throw std::out_of_range. Call after
+/// check_glb_container; JSON that does not parse is left to tinygltf to report.
+/// Throws IoError "<path>: buffer I has byteLength 0 (the BIN chunk buffer must not be empty)".
+void check_glb_buffers(const std::string& path, const std::string& bytes);
 
 }  // namespace unfurl::detail

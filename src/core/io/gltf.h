@@ -5,6 +5,8 @@
 /// What tinygltf 2.7 (Debian's libtinygltf) does not do, and how this module makes up for it:
 /// - Its GLB loader accepts a BIN chunk whose length overruns the file by less than the 8-byte chunk
 ///   header; detail::check_glb_container checks the container first.
+/// - It throws std::out_of_range for a GLB whose BIN-chunk buffer declares byteLength 0;
+///   detail::check_glb_buffers rejects that buffer first.
 /// - TinyGLTF::WriteGltfSceneToFile reports success for a .glb it could not open and checks no write
 ///   error, and WriteBinaryGltfStream stores 32-bit lengths without an overflow check. write_gltf
 ///   serialises with WriteGltfSceneToStream in memory, rejects a .glb of 4 GiB or more, and writes the
@@ -50,6 +52,11 @@ struct GltfReadOptions {
 /// InvalidInput "<path>: ..." for an index out of range, NaN / infinite values, non-triangle primitives,
 /// unsupported accessor types, a node cycle, no triangle primitive, or a bad primitive selection.
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts = {});
+
+/// Reads a glTF or GLB file held in memory exactly as read_gltf reads a file's content; path names the
+/// file in every message, its extension (.glb) and its folder (external buffers are looked up there).
+/// Throws as read_gltf does.
+TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const GltfReadOptions& opts = {});
 
 /// Writes mesh as glTF 2.0 through tinygltf's writer: binary .glb when path ends in .glb (any case),
 /// otherwise JSON .gltf with the buffer embedded as a base64 data URI (one self-contained file). One node, one mesh,

@@ -788,7 +788,10 @@ std::string first_line(const std::string& s) {
 }  // namespace
 
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
-  const std::string bytes = read_file_bytes(path);
+  return read_gltf_bytes(read_file_bytes(path), path, opts);
+}
+
+TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const GltfReadOptions& opts) {
   if (bytes.empty()) {
     throw IoError(error_message(path, "empty file"));
   }
@@ -811,6 +814,7 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
   bool ok = false;
   if (binary) {
     const std::size_t length = detail::check_glb_container(path, bytes);
+    detail::check_glb_buffers(path, bytes);
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                      static_cast<unsigned int>(length), base_dir);
   } else {

@@ -5,6 +5,7 @@ target_sources(unfurl_tests PRIVATE
   glb_container_test.cpp
   first_occurrence_ids_test.cpp
   mesh_file_test.cpp
-  field_csv_test.cpp)
+  field_csv_test.cpp
+  fuzz_regression_test.cpp)
 # The glTF tests check our files with tinygltf's own loader and build test files with nlohmann json.
 target_link_libraries(unfurl_tests PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
