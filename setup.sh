@@ -9,6 +9,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool x11-xserver-utils python3-glad
   libcgal-demo assimp-testmodels
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
