@@ -97,6 +97,10 @@ def handmade():
             "triangle_embedded.gltf": json.dumps(triangle_doc(uri=data_uri)).encode(),
             "huge_count.gltf": json.dumps(triangle_doc(count=2**31 - 1, uri=data_uri)).encode(),
             "zero_byte_length.gltf": json.dumps(triangle_doc(byte_length=0, uri=data_uri)).encode(),
+            "zero_filled_accessor.gltf": json.dumps(
+                {"asset": {"version": "2.0"},
+                 "accessors": [{"componentType": 5126, "count": 16777215, "type": "VEC3"}],
+                 "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]}).encode(),
         },
         "glb": {
             "triangle.glb": glb(triangle_doc(), TRIANGLE + b"\0" * (-len(TRIANGLE) % 4)),

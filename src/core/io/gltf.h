@@ -38,7 +38,9 @@ struct GltfReadOptions {
 /// - Primitives: POSITION (float VEC3); indices of type u8/u16/u32 or none (non-indexed); modes TRIANGLES,
 ///   TRIANGLE_STRIP and TRIANGLE_FAN (strip/fan triangles with a repeated index, used for stitching, are
 ///   dropped); points and lines give "non-triangle primitive". byteStride and sparse accessors are
-///   honoured; every accessor and bufferView is bounds-checked against its buffer before reading.
+///   honoured; every accessor and bufferView is bounds-checked against its buffer before reading, and
+///   an accessor without bufferView (all zeros) may have no more elements than the file and its
+///   buffers have bytes.
 /// - UVs: TEXCOORD_0 (float, or normalized u8/u16) becomes per-corner UV/FUV with v flipped (v = 1 - v_gltf,
 ///   glTF's origin is top-left, TriMesh's bottom-left as in OBJ). UVs are kept only if every primitive read
 ///   has TEXCOORD_0. Vertices are welded as GltfReadOptions::weld_by_position says; UV entries are shared

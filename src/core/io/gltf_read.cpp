@@ -29,7 +29,6 @@ constexpr int kU16 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr std::size_t kMaxElementsWithoutData = std::size_t{1} << 24;  // zero-filled accessors
 
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
 
@@ -171,7 +170,13 @@ struct Piece {
 
 class GltfReader {
  public:
-  GltfReader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
+  /// file_bytes: the size of the glTF / GLB file itself (external buffers are added here).
+  GltfReader(const std::string& path, const tinygltf::Model& model, std::size_t file_bytes)
+      : path_(path), model_(model), data_bytes_(file_bytes) {
+    for (const tinygltf::Buffer& b : model_.buffers) {
+      data_bytes_ += b.data.size();
+    }
+  }
 
   TriMesh read(const GltfReadOptions& opts) {
     if (opts.primitive < -1) {
@@ -334,8 +339,11 @@ class GltfReader {
     if (count > std::numeric_limits<int>::max() / 4) {
       invalid(where + " has too many elements (" + std::to_string(count) + ")");
     }
-    if (acc.bufferView < 0 && count > kMaxElementsWithoutData) {
-      invalid(where + " has " + std::to_string(count) + " elements but no bufferView");
+    // A zero-filled accessor (no bufferView) costs memory without bytes in the file: allow no more
+    // elements than the file and its buffers have bytes, so a few bytes cannot ask for gigabytes.
+    if (acc.bufferView < 0 && count > data_bytes_) {
+      invalid(where + " has " + std::to_string(count) + " elements but no bufferView (more than the " +
+              std::to_string(data_bytes_) + " bytes of the file and its buffers)");
     }
 
     auto view_bytes = [&](int view_index, std::size_t offset, std::size_t stride, std::size_t n, std::size_t esize,
@@ -762,6 +770,7 @@ class GltfReader {
 
   const std::string& path_;
   const tinygltf::Model& model_;
+  std::size_t data_bytes_;  // bytes of the file and of every buffer it loaded
 };
 
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
@@ -831,7 +840,7 @@ TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const
       throw InvalidInput(error_message(path, "requires unsupported extension " + ext));
     }
   }
-  return GltfReader(path, model).read(opts);
+  return GltfReader(path, model, bytes.size()).read(opts);
 }
 
 }  // namespace unfurl

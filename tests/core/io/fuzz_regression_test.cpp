@@ -65,6 +65,25 @@ TEST(FuzzRegression, GlbBufferOfByteLengthZeroIsAnIoErrorNamingTheFile) {
   EXPECT_EQ(m, path + ": buffer 0 has byteLength 0 (the BIN chunk buffer must not be empty)");
 }
 
+// Found while fuzzing, by reading the accessor code: an accessor without bufferView is all zeros, and
+// 16777215 such POSITION vertices (with TEXCOORD_0) took about 900 MB and seconds from a 300-byte file.
+TEST(FuzzRegression, ZeroFilledAccessorsCannotOutgrowTheFile) {
+  json doc = {{"asset", {{"version", "2.0"}}},
+              {"accessors",
+               {{{"componentType", 5126}, {"count", 16777215}, {"type", "VEC3"}},
+                {{"componentType", 5126}, {"count", 16777215}, {"type", "VEC2"}}}},
+              {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}}}}}}}};
+  const std::string path = write_scratch("fuzz", "zeros.gltf", doc.dump());
+  EXPECT_ONE_LINE_ERROR(thrown_message<InvalidInput>([&] { read_gltf(path); }), path + ": ",
+                        "mesh 0 primitive 0 POSITION (accessor 0) has 16777215 elements but no bufferView");
+  // A few zero-filled elements are still read (the glTF default for an accessor without data).
+  doc["accessors"][0]["count"] = 3;
+  doc["accessors"][1]["count"] = 3;
+  const TriMesh m = read_gltf(write_scratch("fuzz", "zeros3.gltf", doc.dump()), {.weld_by_position = false});
+  EXPECT_EQ(m.num_vertices(), 3);
+  EXPECT_EQ(m.num_faces(), 1);
+}
+
 /// Every file of a corpus folder, read under its own name.
 void expect_loads_or_fails_cleanly(const std::string& folder) {
   namespace fs = std::filesystem;
