@@ -28,7 +28,7 @@ for f in "${formats[@]}"; do
   if (cd "$work/cwd" && ../../../fuzz/fuzz_"$f" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
       -rss_limit_mb=2048 -malloc_limit_mb=1024 -dict=../../../../"$dict" -artifact_prefix=../ -print_final_stats=1 \
       ../corpus >../log.txt 2>&1); then
-    tail -n 3 "$work/log.txt" | head -n 1
+    grep -E "^Done [0-9]+ runs" "$work/log.txt" | tail -n 1
   else
     status=1
     echo "fuzz_$f FAILED; last lines of $work/log.txt:" >&2
