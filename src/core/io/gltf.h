@@ -7,6 +7,8 @@
 ///   header; detail::check_glb_container checks the container first.
 /// - It throws std::out_of_range for a GLB whose BIN-chunk buffer declares byteLength 0;
 ///   detail::check_glb_buffers rejects that buffer first.
+/// - Its file callbacks open whatever an external buffer's URI names: a directory made it throw
+///   std::bad_alloc, a FIFO would block. read_gltf reads external buffers from regular files only.
 /// - TinyGLTF::WriteGltfSceneToFile reports success for a .glb it could not open and checks no write
 ///   error, and WriteBinaryGltfStream stores 32-bit lengths without an overflow check. write_gltf
 ///   serialises with WriteGltfSceneToStream in memory, rejects a .glb of 4 GiB or more, and writes the

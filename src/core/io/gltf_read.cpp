@@ -777,6 +777,31 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;  // geometry only: images are not decoded
 }
 
+/// External buffers: tinygltf's own callbacks open what the URI names with fopen and ifstream, so a
+/// directory gave std::bad_alloc and a FIFO (/dev/stdin) would block. Only regular files are read.
+bool external_file_exists(const std::string& file, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(file, ec);
+}
+
+std::string external_file_path(const std::string& file, void*) { return file; }
+
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void*) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    if (err != nullptr) *err += "not a regular file";
+    return false;
+  }
+  try {
+    const std::string b = read_file_bytes(file);
+    out->assign(b.begin(), b.end());
+  } catch (const IoError& e) {
+    if (err != nullptr) *err += e.what();
+    return false;
+  }
+  return true;
+}
+
 std::string first_line(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -818,6 +843,7 @@ TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({external_file_exists, external_file_path, read_external_file, nullptr, nullptr});
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;

@@ -84,6 +84,21 @@ TEST(FuzzRegression, ZeroFilledAccessorsCannotOutgrowTheFile) {
   EXPECT_EQ(m.num_faces(), 1);
 }
 
+// Found while fuzzing, by reading tinygltf's file callbacks: an external buffer naming a directory
+// printed "unfurl: std::bad_alloc" (tinygltf sized it with ifstream::tellg), without the file's name.
+TEST(FuzzRegression, ExternalBufferThatIsNotARegularFileIsAnIoErrorNamingTheFile) {
+  json doc = triangle(36);
+  doc["buffers"][0]["uri"] = "folder";
+  const std::string path = write_scratch("fuzz", "dirbuffer.gltf", doc.dump());
+  std::filesystem::create_directories(test::scratch_dir("fuzz") + "/folder");
+  EXPECT_ONE_LINE_ERROR(thrown_message<IoError>([&] { read_gltf(path); }),
+                        path + ": cannot load glTF: ", "folder : not a regular file");
+  // A regular file next to it is still read.
+  write_scratch("fuzz", "triangle.bin", kTriangleBin);
+  doc["buffers"][0]["uri"] = "triangle.bin";
+  EXPECT_EQ(read_gltf(write_scratch("fuzz", "filebuffer.gltf", doc.dump())).num_faces(), 1);
+}
+
 /// Every file of a corpus folder, read under its own name.
 void expect_loads_or_fails_cleanly(const std::string& folder) {
   namespace fs = std::filesystem;
