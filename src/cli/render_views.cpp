@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "cli/cli_args.h"
+#include "cli/parse/did_you_mean.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/mesh/topology.h"
@@ -40,8 +41,12 @@ Field heat_field(const Flattening& f, const SampledGrid* grid, const ParametricS
     if (fi.name == name) info = &fi;
   if (!info) {
     std::string known;
-    for (const FieldInfo& fi : scalar_fields()) known += (known.empty() ? "" : ", ") + fi.name;
-    throw UsageError("--view heat:" + name + ": unknown field (" + known + ")");
+    std::vector<std::string> names;
+    for (const FieldInfo& fi : scalar_fields()) {
+      known += (known.empty() ? "" : ", ") + fi.name;
+      names.push_back(fi.name);
+    }
+    throw UsageError("--view heat:" + name + ": unknown field" + did_you_mean(name, names) + " (" + known + ")");
   }
   const FieldSource src{&f, grid, surface};
   const std::vector<std::string> ok = available_fields(src, info->location);
@@ -74,15 +79,20 @@ ViewMode parse_view(const std::string& v) {
 }
 }  // namespace
 
-void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
-                const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png) {
+std::string render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, const SampledGrid* grid,
+                       const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png) {
   const ViewMode mode = parse_view(req.view);
   if ((mode == ViewMode::catmull || mode == ViewMode::split) && !catmull)
     throw UsageError("--view " + req.view + " needs Catmull's parameter coordinates (a built-in surface)");
   OsmesaContext ctx(req.width, req.height);
   Renderer renderer;
   Field field;
-  if (mode == ViewMode::heat) field = heat_field(flat, grid, surface, req.field);
+  if (mode == ViewMode::heat || req.pattern_heat) field = heat_field(flat, grid, surface, req.field);
+  if (req.range) {
+    field.style.auto_range = false;
+    field.style.min = req.range->first;
+    field.style.max = req.range->second;
+  }
   field.fields.piece = flat.piece;
   MeshBuffers flat_buf(flat.mesh, field.fields);
   std::optional<MeshBuffers> cat_buf;
@@ -118,6 +128,7 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
     scene.texture.image = &*image;
   }
   scene.heat = field.style;
+  scene.pattern_heat = req.pattern_heat;
   const double aspect = mode == ViewMode::split ? 0.5 * req.width / req.height : double(req.width) / req.height;
   const double deg = std::numbers::pi / 180;
   scene.camera = OrbitCamera::framing(flat_buf.bounds(), aspect, req.yaw.value_or(-0.9 / deg) * deg,
@@ -125,7 +136,15 @@ void render_png(const Flattening& flat, const std::optional<TriMesh>& catmull, c
   if (req.distance) scene.camera.distance = *req.distance;
   scene.pattern_camera = PatternCamera::framing(flat_buf.uv_bounds(), double(req.width) / req.height);
   scene.flat_label = flat.method;
-  write_png(render_to_image(ctx, renderer, scene), out_png);
+  return png_bytes(render_to_image(ctx, renderer, scene), out_png);
+}
+
+void check_view_names(const std::string& view, const std::string& field) {
+  require_known("--view", "view", view, {"split", "catmull", "flat", "pattern", "heat"});
+  if (view != "heat") return;
+  std::vector<std::string> names;
+  for (const FieldInfo& fi : scalar_fields()) names.push_back(fi.name);
+  require_known("--view heat:" + field, "field", field, names);
 }
 
 }  // namespace unfurl::cli

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/output_file.h"
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 
 namespace unfurl::cli {
@@ -20,12 +22,17 @@ nlohmann::json curve_metric_json(const ChartFigures& p);
 /// dispersion per relaxation iterate, iterations and convergence.
 nlohmann::json piece_details_json(const Flattening& f);
 
-/// The whole report: method, input, counts, pieces, time, convergence, distortion, piece details.
-/// Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f) first.
-nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
-                              const DistortionSummary& s);
+/// The problems check_flattening found: one object each, {kind, piece (null: the whole result),
+/// count, message}; an empty array for a result that passed.
+nlohmann::json problems_json(const std::vector<Problem>& problems);
 
-/// Writes `j` to `path` (IoError naming the file on failure).
-void write_json(const std::string& path, const nlohmann::json& j);
+/// The whole report: method, input, counts, pieces, time, convergence, problems, distortion, piece
+/// details. Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f)
+/// first.
+nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
+                              const DistortionSummary& s, const std::vector<Problem>& problems);
+
+/// Writes `j` to the declared output `path` of `outputs` (IoError naming the file on failure).
+void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j);
 
 }  // namespace unfurl::cli

@@ -60,7 +60,9 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!src.grid) {
     try {
-      out.flat = flatten_mesh(*src.mesh, in.method, in.options);
+      FlattenOptions opts = in.options;
+      opts.arap.progress = progress;  // the bar follows ARAP's iterations
+      out.flat = flatten_mesh(*src.mesh, in.method, opts);
     } catch (const InvalidInput& e) {
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
       out.warning = e.what();
@@ -70,12 +72,22 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     FlattenOptions opts = in.options;
     opts.pieces = pieces_options(in.pieces, progress);
     opts.relax.progress = progress;
+    opts.arap.progress = progress;
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }
   measure_charts(out.flat);  // the pieces panel shows each piece's indices
+  if (out.warning.empty() && !out.flat.charts.empty()) out.problems = check_flattening(out.flat);
   out.ms = ms_since(t0);
   if (progress) progress->fraction = 1.0;
   return out;
+}
+
+std::vector<std::string> problem_lines(const FlattenOutput& out) {
+  std::vector<std::string> lines;
+  if (out.problems.empty()) return lines;
+  lines.push_back(std::to_string(out.problems.size()) + " problem(s) in this result:");
+  for (const Problem& p : out.problems) lines.push_back("  " + p.text());
+  return lines;
 }
 
 }  // namespace unfurl::viewer

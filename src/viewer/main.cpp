@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "app_state.h"
+#include "cli/parse/version.h"
 #include "core/flatten/registry.h"
 #include "export.h"
 #include "glfw_context.h"
@@ -39,6 +40,7 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.pieces.auto_cover = opt.auto_cover;
   state.scene.mode = opt.view;
   if (opt.heat) state.heat_field = *opt.heat;
+  state.scene.pattern_heat = opt.heat && opt.view == render::ViewMode::pattern;  // the field on the flat pieces
 }
 
 // --texture KIND or an image file (throws IoError naming a file that cannot be read) and --square.
@@ -254,6 +256,10 @@ int main(int argc, char** argv) {
   }
   if (opt.help) {
     std::fputs(unfurl::viewer::viewer_usage().c_str(), stdout);
+    return 0;
+  }
+  if (opt.version) {
+    std::printf("unfurl-viewer %s\n", unfurl::cli::kVersion);
     return 0;
   }
   try {

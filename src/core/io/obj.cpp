@@ -265,7 +265,9 @@ TriMesh read_obj(const std::string& path) {
 
 TriMesh read_obj_bytes(std::string_view bytes, const std::string& name) { return ObjParser(name).parse(bytes); }
 
-void write_obj(const std::string& path, const TriMesh& mesh) {
+void write_obj(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, obj_text(mesh, path)); }
+
+std::string obj_text(const TriMesh& mesh, const std::string& path) {
   require_writable(mesh, path);
   const bool uv = mesh.has_uv();
   std::string out;
@@ -302,7 +304,7 @@ void write_obj(const std::string& path, const TriMesh& mesh) {
     }
     out += '\n';
   }
-  write_file_bytes(path, out);
+  return out;
 }
 
 }  // namespace unfurl

@@ -30,4 +30,7 @@ TriMesh read_off_bytes(std::string_view bytes, const std::string& name);
 /// non-finite coordinate (require_writable), IoError when the file cannot be written.
 void write_off(const std::string& path, const TriMesh& mesh);
 
+/// The bytes write_off writes, in memory; `name` (the file or "-") appears in the errors.
+std::string off_text(const TriMesh& mesh, const std::string& name);
+
 }  // namespace unfurl
