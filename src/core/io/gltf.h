@@ -5,6 +5,10 @@
 /// What tinygltf 2.7 (Debian's libtinygltf) does not do, and how this module makes up for it:
 /// - Its GLB loader accepts a BIN chunk whose length overruns the file by less than the 8-byte chunk
 ///   header; detail::check_glb_container checks the container first.
+/// - It throws std::out_of_range for a GLB whose BIN-chunk buffer declares byteLength 0;
+///   detail::check_glb_buffers rejects that buffer first.
+/// - Its file callbacks open whatever an external buffer's URI names: a directory made it throw
+///   std::bad_alloc, a FIFO would block. read_gltf reads external buffers from regular files only.
 /// - TinyGLTF::WriteGltfSceneToFile reports success for a .glb it could not open and checks no write
 ///   error, and WriteBinaryGltfStream stores 32-bit lengths without an overflow check. write_gltf
 ///   serialises with WriteGltfSceneToStream in memory, rejects a .glb of 4 GiB or more, and writes the
@@ -36,7 +40,9 @@ struct GltfReadOptions {
 /// - Primitives: POSITION (float VEC3); indices of type u8/u16/u32 or none (non-indexed); modes TRIANGLES,
 ///   TRIANGLE_STRIP and TRIANGLE_FAN (strip/fan triangles with a repeated index, used for stitching, are
 ///   dropped); points and lines give "non-triangle primitive". byteStride and sparse accessors are
-///   honoured; every accessor and bufferView is bounds-checked against its buffer before reading.
+///   honoured; every accessor and bufferView is bounds-checked against its buffer before reading, and
+///   an accessor without bufferView (all zeros) may have no more elements than the file and its
+///   buffers have bytes.
 /// - UVs: TEXCOORD_0 (float, or normalized u8/u16) becomes per-corner UV/FUV with v flipped (v = 1 - v_gltf,
 ///   glTF's origin is top-left, TriMesh's bottom-left as in OBJ). UVs are kept only if every primitive read
 ///   has TEXCOORD_0. Vertices are welded as GltfReadOptions::weld_by_position says; UV entries are shared
@@ -50,6 +56,11 @@ struct GltfReadOptions {
 /// InvalidInput "<path>: ..." for an index out of range, NaN / infinite values, non-triangle primitives,
 /// unsupported accessor types, a node cycle, no triangle primitive, or a bad primitive selection.
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts = {});
+
+/// Reads a glTF or GLB file held in memory exactly as read_gltf reads a file's content; path names the
+/// file in every message, its extension (.glb) and its folder (external buffers are looked up there).
+/// Throws as read_gltf does.
+TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const GltfReadOptions& opts = {});
 
 /// Writes mesh as glTF 2.0 through tinygltf's writer: binary .glb when path ends in .glb (any case),
 /// otherwise JSON .gltf with the buffer embedded as a base64 data URI (one self-contained file). One node, one mesh,

@@ -29,7 +29,6 @@ constexpr int kU16 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr std::size_t kMaxElementsWithoutData = std::size_t{1} << 24;  // zero-filled accessors
 
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
 
@@ -171,7 +170,13 @@ struct Piece {
 
 class GltfReader {
  public:
-  GltfReader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
+  /// file_bytes: the size of the glTF / GLB file itself (external buffers are added here).
+  GltfReader(const std::string& path, const tinygltf::Model& model, std::size_t file_bytes)
+      : path_(path), model_(model), data_bytes_(file_bytes) {
+    for (const tinygltf::Buffer& b : model_.buffers) {
+      data_bytes_ += b.data.size();
+    }
+  }
 
   TriMesh read(const GltfReadOptions& opts) {
     if (opts.primitive < -1) {
@@ -334,8 +339,11 @@ class GltfReader {
     if (count > std::numeric_limits<int>::max() / 4) {
       invalid(where + " has too many elements (" + std::to_string(count) + ")");
     }
-    if (acc.bufferView < 0 && count > kMaxElementsWithoutData) {
-      invalid(where + " has " + std::to_string(count) + " elements but no bufferView");
+    // A zero-filled accessor (no bufferView) costs memory without bytes in the file: allow no more
+    // elements than the file and its buffers have bytes, so a few bytes cannot ask for gigabytes.
+    if (acc.bufferView < 0 && count > data_bytes_) {
+      invalid(where + " has " + std::to_string(count) + " elements but no bufferView (more than the " +
+              std::to_string(data_bytes_) + " bytes of the file and its buffers)");
     }
 
     auto view_bytes = [&](int view_index, std::size_t offset, std::size_t stride, std::size_t n, std::size_t esize,
@@ -762,10 +770,36 @@ class GltfReader {
 
   const std::string& path_;
   const tinygltf::Model& model_;
+  std::size_t data_bytes_;  // bytes of the file and of every buffer it loaded
 };
 
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
   return true;  // geometry only: images are not decoded
+}
+
+/// External buffers: tinygltf's own callbacks open what the URI names with fopen and ifstream, so a
+/// directory gave std::bad_alloc and a FIFO (/dev/stdin) would block. Only regular files are read.
+bool external_file_exists(const std::string& file, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(file, ec);
+}
+
+std::string external_file_path(const std::string& file, void*) { return file; }
+
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void*) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    if (err != nullptr) *err += "not a regular file";
+    return false;
+  }
+  try {
+    const std::string b = read_file_bytes(file);
+    out->assign(b.begin(), b.end());
+  } catch (const IoError& e) {
+    if (err != nullptr) *err += e.what();
+    return false;
+  }
+  return true;
 }
 
 std::string first_line(const std::string& s) {
@@ -788,7 +822,10 @@ std::string first_line(const std::string& s) {
 }  // namespace
 
 TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
-  const std::string bytes = read_file_bytes(path);
+  return read_gltf_bytes(read_file_bytes(path), path, opts);
+}
+
+TriMesh read_gltf_bytes(const std::string& bytes, const std::string& path, const GltfReadOptions& opts) {
   if (bytes.empty()) {
     throw IoError(error_message(path, "empty file"));
   }
@@ -806,11 +843,13 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
   }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({external_file_exists, external_file_path, read_external_file, nullptr, nullptr});
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
   if (binary) {
     const std::size_t length = detail::check_glb_container(path, bytes);
+    detail::check_glb_buffers(path, bytes);
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                      static_cast<unsigned int>(length), base_dir);
   } else {
@@ -827,7 +866,7 @@ TriMesh read_gltf(const std::string& path, const GltfReadOptions& opts) {
       throw InvalidInput(error_message(path, "requires unsupported extension " + ext));
     }
   }
-  return GltfReader(path, model).read(opts);
+  return GltfReader(path, model, bytes.size()).read(opts);
 }
 
 }  // namespace unfurl
