@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/flatten/registry.h"
 #include "core/mesh/topology.h"
+#include "export.h"
 #include "picking.h"
 #include "render/field_style.h"
 #include "render/hud.h"
@@ -184,6 +185,15 @@ bool apply_worker_result(AppState& state, double aspect) {
                 out.flat.num_pieces, out.flat.mesh.num_faces(), out.ms);
   state.status = line;
   if (!out.warning.empty()) state.error = out.warning;
+  // Names for saving this result: its source and method, never an existing file.
+  const std::string source = out.source->mesh_path.empty() ? (out.source->spec ? out.source->spec->name : "surface")
+                                                           : out.source->mesh_path;
+  const std::string ex = suggest_output_path(source, out.flat.method, ".gltf");
+  const std::string shot = suggest_output_path(source, out.flat.method, ".png");
+  state.export_path = follow_suggestion(state.export_path, state.export_suggestion, ex);
+  state.screenshot_path = follow_suggestion(state.screenshot_path, state.screenshot_suggestion, shot);
+  state.export_suggestion = ex;
+  state.screenshot_suggestion = shot;
   state.heat_dirty = true;
   if (state.selected_piece >= static_cast<int>(out.flat.charts.size())) state.selected_piece = -1;
   state.result = std::move(out);

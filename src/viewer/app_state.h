@@ -90,8 +90,11 @@ struct AppState {
   std::string image_path;
   int selected_piece = -1;
   HoverState hover;
-  std::string export_path = "unfurl_result.gltf";
-  std::string screenshot_path = "unfurl_screenshot.png";  ///< the panel's screenshot path
+  /// The panel's export and screenshot paths: a name suggested for each result (suggest_output_path:
+  /// source and method, never an existing file) until the user types another.
+  std::string export_path, export_suggestion;
+  std::string screenshot_path, screenshot_suggestion;
+  std::string confirm_overwrite;  ///< a path that exists, waiting for "overwrite" or "keep" in the panel
   bool screenshot_requested = false;
 
   // Interaction and bookkeeping.

@@ -1,5 +1,8 @@
 #include "export.h"
 
+#include <cctype>
+#include <filesystem>
+
 #include "core/error.h"
 #include "core/io/mesh_file.h"
 
@@ -8,6 +11,36 @@ namespace unfurl::viewer {
 void export_flattening(const Flattening& flat, const std::string& path) {
   if (flat.mesh.num_faces() == 0) throw InvalidInput(error_message(path, "nothing to export (no piece flattened)"));
   write_mesh(path, flat.mesh);
+}
+
+std::string next_free_path(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return path;
+  const std::filesystem::path p(path);
+  std::string stem = p.stem().string();
+  // "name-3" continues as name-4, not name-3-2.
+  if (const auto dash = stem.rfind('-');
+      dash != std::string::npos && dash + 1 < stem.size() &&
+      stem.find_first_not_of("0123456789", dash + 1) == std::string::npos)
+    stem.resize(dash);
+  for (int k = 2;; ++k) {
+    const std::filesystem::path q = p.parent_path() / (stem + "-" + std::to_string(k) + p.extension().string());
+    if (!std::filesystem::exists(q, ec)) return q.string();
+  }
+}
+
+std::string suggest_output_path(const std::string& source, const std::string& method, const std::string& ext,
+                                const std::string& dir) {
+  std::string stem = std::filesystem::path(source).stem().string() + "_" + method;
+  for (char& c : stem)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  const std::filesystem::path base = dir.empty() ? std::filesystem::path() : std::filesystem::path(dir);
+  return next_free_path((base / (stem + ext)).string());
+}
+
+std::string follow_suggestion(const std::string& path, const std::string& last_suggestion,
+                              const std::string& suggestion) {
+  return path.empty() || path == last_suggestion ? suggestion : path;
 }
 
 }  // namespace unfurl::viewer

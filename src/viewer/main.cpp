@@ -197,6 +197,8 @@ int run(const viewer::ViewerOptions& opt) {
         try {
           render::write_png(context.read_pixels(), state.screenshot_path);
           state.status = "wrote " + state.screenshot_path;
+          if (state.screenshot_path == state.screenshot_suggestion)  // the next one gets a new name
+            state.screenshot_path = state.screenshot_suggestion = viewer::next_free_path(state.screenshot_path);
         } catch (const std::exception& e) {
           state.error = e.what();
         }

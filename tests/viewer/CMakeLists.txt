@@ -4,6 +4,7 @@ if(TARGET unfurl_viewer_logic)
   add_executable(unfurl_viewer_tests
     app_state_test.cpp
     buffer_update_test.cpp
+    export_test.cpp
     flatten_job_test.cpp
     heat_fields_test.cpp
     layout_test.cpp

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "../export.h"
@@ -55,20 +56,46 @@ void draw_stats_panel(AppState& state) {
                      state.msaa_samples > 1 ? (std::to_string(state.msaa_samples) + "x MSAA").c_str() : "no MSAA");
 
   ImGui::Separator();
-  const bool enter = path_field("##export", state.export_path);
-  ImGui::SameLine();
-  if ((ImGui::Button("export") || enter) && state.result) {
+  // Export and screenshot: the suggested names (source and method) never replace a file; a name
+  // that exists asks before it is overwritten.
+  auto save = [&](const std::string& path, bool screenshot) {
+    if (screenshot) {
+      state.screenshot_requested = true;
+      return;
+    }
     try {
-      export_flattening(state.result->flat, state.export_path);
-      state.status = "wrote " + state.export_path;
+      export_flattening(state.result->flat, path);
+      state.status = "wrote " + path;
+      if (path == state.export_suggestion)  // the next export gets a new name
+        state.export_path = state.export_suggestion = next_free_path(path);
     } catch (const std::exception& e) {
       state.error = e.what();
     }
-  }
+  };
+  auto ask_or_save = [&](const std::string& path, bool screenshot) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) {
+      state.confirm_overwrite = path;
+    } else {
+      save(path, screenshot);
+    }
+  };
+  const bool enter = path_field("##export", state.export_path);
+  ImGui::SameLine();
+  if ((ImGui::Button("export") || enter) && state.result) ask_or_save(state.export_path, false);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip(".gltf / .glb (with texture coordinates), .obj, .off");
   const bool shot_enter = path_field("##shot", state.screenshot_path);
   ImGui::SameLine();
-  if (ImGui::Button("screenshot") || shot_enter) state.screenshot_requested = true;
+  if (ImGui::Button("screenshot") || shot_enter) ask_or_save(state.screenshot_path, true);
+  if (!state.confirm_overwrite.empty()) {
+    ImGui::TextWrapped("%s exists.", state.confirm_overwrite.c_str());
+    if (ImGui::Button("overwrite")) {
+      save(state.confirm_overwrite, state.confirm_overwrite == state.screenshot_path);
+      state.confirm_overwrite.clear();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("keep it")) state.confirm_overwrite.clear();
+  }
 }
 
 }  // namespace unfurl::viewer
