@@ -8,32 +8,8 @@ set -u
 UNFURL="$1"
 TMP="$2"
 rm -rf "$TMP" && mkdir -p "$TMP"
-fails=0
-passes=0
+source "$(dirname "$0")/test_lib.sh"
 
-# expect <code> <stderr-substring or -> <args...>
-expect() {
-  local want="$1" needle="$2"
-  shift 2
-  "$UNFURL" "$@" >"$TMP/out" 2>"$TMP/err"
-  local got=$?
-  local lines
-  lines=$(wc -l <"$TMP/err")
-  if [ "$got" != "$want" ]; then
-    echo "FAIL: unfurl $* -> exit $got, want $want; stderr: $(cat "$TMP/err")"
-    fails=$((fails + 1))
-  elif [ "$needle" != "-" ] && ! grep -qF -- "$needle" "$TMP/err"; then
-    echo "FAIL: unfurl $* -> stderr lacks '$needle': $(cat "$TMP/err")"
-    fails=$((fails + 1))
-  elif [ "$want" != 0 ] && [ "$lines" != 1 ]; then
-    echo "FAIL: unfurl $* -> error is not one line: $(cat "$TMP/err")"
-    fails=$((fails + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-pass() { passes=$((passes + 1)); }
 
 # --version and help CMD
 expect 0 - --version
@@ -127,5 +103,4 @@ if command -v script >/dev/null; then
   [ ! -s "$TMP/err" ] && pass || fail "a bar on stderr that is not a terminal: $(cat "$TMP/err")"
 fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" = 0 ]
+finish

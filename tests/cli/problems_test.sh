@@ -8,10 +8,7 @@ set -u
 UNFURL="$1"
 TMP="$2"
 rm -rf "$TMP" && mkdir -p "$TMP"
-fails=0
-passes=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-pass() { passes=$((passes + 1)); }
+source "$(dirname "$0")/test_lib.sh"
 
 # run <want-exit> <args...>: runs unfurl, keeps stdout/stderr in $TMP/out, $TMP/err
 run() {
@@ -67,5 +64,4 @@ grep -q "cone: .*empty result" "$TMP/err" && pass || fail "empty result message:
 # --strict is documented
 "$UNFURL" flatten --help | grep -q -- "--strict" && pass || fail "flatten --help lacks --strict"
 
-echo "problems: $passes passed, $fails failed"
-[ "$fails" = 0 ]
+finish

@@ -8,8 +8,7 @@ UNFURL="$1"
 TMP="$2"
 CHECK="$3"
 rm -rf "$TMP" && mkdir -p "$TMP"
-fails=0
-passes=0
+source "$(dirname "$0")/test_lib.sh"
 
 # render_and_check <name> "<render args>" <png_check args...>: renders to $TMP/<name>.png, then checks it.
 render_and_check() {
@@ -76,5 +75,4 @@ expect_usage "--range needs a heat map" cone --view split --range 0:1
 expect_usage "--heat colours the heat or pattern view" cone --view split --heat conformal
 expect_usage "contradicts" cone --view heat:area --heat conformal
 
-echo "$passes passed, $fails failed"
-[ "$fails" = 0 ]
+finish

@@ -1,0 +1,32 @@
+# Shared by the command-line test scripts (sourced after UNFURL and TMP are set): the pass/fail
+# counters, `expect` for one run of unfurl, and `finish` for the summary and exit status.
+fails=0
+passes=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+pass() { passes=$((passes + 1)); }
+
+# expect <code> <stderr-substring or -> <args...>: unfurl exits with <code>, its stderr holds the
+# substring, and an error (code != 0) is exactly one line. stdout and stderr stay in $TMP/out, $TMP/err.
+expect() {
+  local want="$1" needle="$2"
+  shift 2
+  "$UNFURL" "$@" >"$TMP/out" 2>"$TMP/err"
+  local got=$?
+  local lines
+  lines=$(wc -l <"$TMP/err")
+  if [ "$got" != "$want" ]; then
+    fail "unfurl $* -> exit $got, want $want; stderr: $(cat "$TMP/err")"
+  elif [ "$needle" != "-" ] && ! grep -qF -- "$needle" "$TMP/err"; then
+    fail "unfurl $* -> stderr lacks '$needle': $(cat "$TMP/err")"
+  elif [ "$want" != 0 ] && [ "$lines" != 1 ]; then
+    fail "unfurl $* -> error is not one line: $(cat "$TMP/err")"
+  else
+    pass
+  fi
+}
+
+# finish: prints the counts; the script's exit status is 0 only without a failure.
+finish() {
+  echo "$passes passed, $fails failed"
+  [ "$fails" = 0 ]
+}
