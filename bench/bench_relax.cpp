@@ -6,6 +6,7 @@
 
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/relax.h"
+#include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace {
@@ -39,7 +40,8 @@ BENCHMARK_CAPTURE(BM_RelaxSweep, 100x100, 100)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RelaxSweep, 300x300, 300)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RelaxSweep, 1000x1000, 1000)->Unit(benchmark::kMillisecond);
 
-// develop_relax around the central meridian of the whole n x n hemisphere (latitudes to 60 degrees).
+// develop_relax around the central meridian of the whole n x n hemisphere (latitudes to 60 degrees),
+// with the default relaxation (energy, Anderson-accelerated, to its stopping rule).
 void BM_DevelopRelax(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const SampledGrid g = hemisphere(n);
@@ -82,3 +84,20 @@ void BM_RelaxEnergy(benchmark::State& state) {
 BENCHMARK(BM_RelaxEnergy)->Arg(33)->Arg(65)->Arg(129)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The whole relax method (automatic pieces, development, relaxation) on long thin grids of the
+// cone, L x 2 and 2 x L: the cost per point must not grow with L (it grew as L^2 while the section
+// 4.1 metric summed the transversals from the initial curve again for every new curve).
+void BM_RelaxLongGrid(benchmark::State& state, bool along_u) {
+  const int L = static_cast<int>(state.range(0));
+  const SampledGrid g = sample_grid(*make_builtin_surface("cone"), along_u ? L : 2, along_u ? 2 : L);
+  for (auto _ : state) {
+    const Flattening f = flatten_grid(g, "relax");
+    benchmark::DoNotOptimize(f.mesh.UV.data());
+  }
+  // Seconds per grid point (printed with an SI prefix, e.g. 20u): flat when the cost is linear.
+  state.counters["time_per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * 2.0 * L,
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_RelaxLongGrid, Lx2, true)->Arg(2000)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RelaxLongGrid, 2xL, false)->Arg(2000)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond);
