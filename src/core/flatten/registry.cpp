@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/mesh/orientation.h"
 #include "core/io/text_tokens.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
@@ -333,7 +334,15 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
 Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts) {
   const MethodInfo& info = find_method(method);
   if (!info.on_mesh) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
-  return info.on_mesh(m, opts);
+  // Faces that disagree with their neighbours would fold in any flattening: orient each connected
+  // part as most of its faces are (a non-orientable part is refused), and say so.
+  TriMesh oriented = m;
+  const OrientationFix fix = orient_consistently(oriented, method);
+  if (fix.flipped == 0) return info.on_mesh(m, opts);
+  Flattening f = info.on_mesh(oriented, opts);
+  f.notes.push_back("input: " + std::to_string(fix.flipped) +
+                    " face(s) re-oriented to agree with their neighbours (the input's orientation was inconsistent)");
+  return f;
 }
 
 }  // namespace unfurl

@@ -92,7 +92,9 @@ DevelopFn develop_function(const std::string& method, const FlattenOptions& opts
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});
 /// Flattens a triangle mesh with the named method. `catmull` on a mesh takes the mesh's own texture
 /// coordinates as its parameter space (InvalidInput if it has none); grid-only methods throw
-/// InvalidInput naming the method.
+/// InvalidInput naming the method. Faces oriented against their neighbours are first reversed
+/// (orient_consistently: the result's mesh has the consistent faces, and a note says how many);
+/// a non-orientable mesh is an InvalidInput.
 Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts = {});
 
 }  // namespace unfurl

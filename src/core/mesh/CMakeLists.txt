@@ -2,4 +2,5 @@ target_sources(unfurl_core PRIVATE
   topology.cpp
   validate.cpp
   uv_charts.cpp
-  uv_outline.cpp)
+  uv_outline.cpp
+  orientation.cpp)
