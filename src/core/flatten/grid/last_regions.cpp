@@ -1,6 +1,8 @@
 #include "core/flatten/grid/last_regions.h"
 
 #include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/layout_charts.h"
 #include "core/surface/shoe_last.h"
 
 namespace unfurl {
@@ -17,19 +19,52 @@ std::array<IndexRect, 3> last_region_rects(const SampledGrid& g) {
 }
 
 Flattening flatten_last_regions(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
-  std::vector<GridPiece> pieces;
-  for (const IndexRect& part : last_region_rects(g)) {
+  return flatten_last_regions(g, LastRegionMethods{method, method, method}, opts);
+}
+
+Flattening flatten_last_regions(const SampledGrid& g, const LastRegionMethods& methods, const FlattenOptions& opts) {
+  const std::array<IndexRect, 3> rects = last_region_rects(g);
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  const std::uint64_t grid_id = grid_identity(g);
+  std::vector<Chart> charts;
+  for (size_t k = 0; k < rects.size(); ++k) {
+    const IndexRect& part = rects[k];
+    const MethodInfo& info = find_method(methods[k]);
     FlattenOptions o = opts;
     o.pieces.part = part;
     o.pieces.grow = {1e300, 1e300};
+    o.pieces.curve_grow.clear();
     o.pieces.auto_cover = false;
     o.pieces.curves = {{InitialCurve::Family::V, (part.j0 + part.j1) / 2, 0, -1}};
-    std::vector<GridPiece> p = flatten_pieces(g, develop_function(method, opts), o.pieces);
-    pieces.insert(pieces.end(), p.begin(), p.end());
+    for (const GridPiece& p : flatten_pieces(g, develop_function(methods[k], opts), o.pieces))
+      charts.push_back(grid_chart(g, weld, p, methods[k], info.options_identity(opts), grid_id));
   }
-  Flattening f = grid_flattening(g, pieces, method, find_method(method).options_identity(opts));
-  f.notes.push_back("shoe last cut into sole, interior side and exterior side (Bennis Fig. 14)");
-  return f;
+  layout_charts(charts);
+  MatrixX3d V(weld.maxCoeff() + 1, 3);
+  for (int k = 0; k < weld.size(); ++k) V.row(weld[k]) = g.M.row(k);
+  const bool one = methods[0] == methods[1] && methods[1] == methods[2];
+  return assemble_flattening(one ? methods[0] : methods[0] + "," + methods[1] + "," + methods[2], V,
+                             std::move(charts), true,
+                             {"shoe last cut into sole, interior side and exterior side (Bennis Fig. 14)"});
+}
+
+LastRegionMethods parse_last_region_methods(const std::string& text) {
+  LastRegionMethods m;
+  size_t k = 0, start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    if (k == m.size()) throw InvalidInput(error_message(text, "expected three method names A,B,C (sole, interior, exterior)"));
+    m[k++] = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (k != m.size()) throw InvalidInput(error_message(text, "expected three method names A,B,C (sole, interior, exterior)"));
+  for (const std::string& name : m) {
+    const MethodInfo& info = find_method(name);  // unknown: InvalidInput listing the known ones
+    if (!info.pieces || !info.grids)
+      throw InvalidInput(error_message(text, "method " + name + " grows no pieces from initial curves"));
+  }
+  return m;
 }
 
 }  // namespace unfurl
