@@ -26,6 +26,9 @@ std::string flatten_options_help() {
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
       "  --threshold T     piece methods: --threshold-left and --threshold-right both T\n"
       "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n"
+      "  --region-methods A,B,C  with --cut last-regions, instead of --method: a piece method per\n"
+      "                    region (sole, interior, exterior), e.g. geodesic,relax,relax (Bennis Fig. 14);\n"
+      "                    each method option goes to the regions whose method reads it\n"
       "  --quiet           no progress bar (otherwise drawn on stderr, when it is a terminal, for\n"
       "                    flattenings of over a second)\n"
       "Method options (an option the chosen method does not read is an error):\n";
@@ -52,7 +55,7 @@ std::string flatten_options_help() {
 }
 
 std::vector<std::string> flatten_valued_flags() {
-  std::vector<std::string> v = {"--method", "--grid", "--threshold", "--cut"};
+  std::vector<std::string> v = {"--method", "--grid", "--threshold", "--cut", "--region-methods"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -60,11 +63,20 @@ std::vector<std::string> flatten_repeated_flags() { return {"--param", "--curve"
 std::vector<std::string> flatten_switches() { return {"--quiet", "--strict"}; }
 
 namespace {
-FlattenOptions flatten_options(const ParsedArgs& a, const MethodInfo& m) {
+// The options of the method(s) of the run: an option goes to the first of `methods` that reads it
+// (their options of one name are one field of FlattenOptions); with one method, its own refusal.
+FlattenOptions flatten_options(const ParsedArgs& a, const std::vector<const MethodInfo*>& methods) {
   FlattenOptions o;
+  const MethodInfo& m = *methods.front();
   auto set = [&](const std::string& name, const std::string& text) {
+    const MethodInfo* reader = methods.front();
+    for (const MethodInfo* r : methods)
+      if (r->option(name)) {
+        reader = r;
+        break;
+      }
     try {
-      set_method_option(m, name, text, o);
+      set_method_option(*reader, name, text, o);
     } catch (const InvalidInput& e) {
       throw UsageError(e.what());
     }
@@ -95,7 +107,19 @@ FlattenOptions flatten_options(const ParsedArgs& a, const MethodInfo& m) {
 
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method) {
   if (a.positional.size() != 1) throw UsageError(command + ": expected one surface name or mesh file");
-  const std::string method = a.value("--method").value_or(default_method);
+  const std::optional<std::string> region_text = a.value("--region-methods");
+  if (region_text && a.value("--method"))
+    throw UsageError(command + ": --region-methods names the methods: give it instead of --method");
+  if (region_text && !a.value("--cut")) throw UsageError(command + ": --region-methods needs --cut last-regions");
+  LastRegionMethods regions;
+  if (region_text) {
+    try {
+      regions = parse_last_region_methods(*region_text);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("--region-methods: ") + e.what());
+    }
+  }
+  const std::string method = region_text ? regions[0] : a.value("--method").value_or(default_method);
   std::vector<std::string> names;
   for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
   require_known("--method", "method", method, names);
@@ -107,7 +131,14 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   }
   std::optional<std::pair<int, int>> grid;
   if (auto g = a.value("--grid")) grid = parse_grid(*g);
-  FlattenOptions opts = flatten_options(a, *info);
+  std::vector<const MethodInfo*> readers = {info};
+  if (region_text)
+    for (const std::string& r : regions) {
+      const MethodInfo* ri = &find_method(r);
+      if (ri->bytes_per_vertex > info->bytes_per_vertex) info = ri;  // the memory estimate: the heaviest
+      readers.push_back(ri);
+    }
+  FlattenOptions opts = flatten_options(a, readers);
   const auto params = parse_params(a.list("--param"));
   FlattenRun run;
   if (is_builtin_surface(a.positional[0])) {  // refused before sampling when it cannot fit
@@ -122,13 +153,17 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   const bool cut_last = a.value("--cut").has_value();
   if (cut_last && (!run.in.grid || run.in.grid->surface_name != "shoe-last"))
     throw UsageError(command + ": --cut last-regions applies to the shoe-last only");
-  ProgressBar bar(command + " " + method, progress_wanted(::isatty(STDERR_FILENO) == 1, a.has("--quiet")));
+  ProgressBar bar(command + " " + (region_text ? *region_text : method), progress_wanted(::isatty(STDERR_FILENO) == 1, a.has("--quiet")));
   opts.pieces.progress = bar.progress();
   opts.relax.progress = bar.progress();
   opts.arap.progress = bar.progress();
   const auto t0 = std::chrono::steady_clock::now();
   if (run.in.grid) {
-    run.result = cut_last ? flatten_last_regions(*run.in.grid, method, opts) : flatten_grid(*run.in.grid, method, opts);
+    if (region_text) {
+      run.result = flatten_last_regions(*run.in.grid, regions, opts);
+    } else {
+      run.result = cut_last ? flatten_last_regions(*run.in.grid, method, opts) : flatten_grid(*run.in.grid, method, opts);
+    }
   } else {
     try {
       run.result = flatten_mesh(*run.in.mesh, method, opts);

@@ -94,6 +94,13 @@ expect 0 - flatten hemisphere --method relax --update gauss-seidel --out "$TMP/r
 expect 0 - flatten hemisphere --method relax --relaxation energy --auto-rule least-kg --out "$TMP/r.obj"
 expect 0 - flatten shoe-last --method geodesic --cut last-regions --out "$TMP/l.obj" --report "$TMP/l.json"
 grep -q '"pieces": 3' "$TMP/l.json" || { echo "FAIL: last regions are not three pieces"; fails=$((fails + 1)); }
+# Fig. 14 as the paper does it: a method per region (the sole geodesic, the sides relaxed)
+expect 0 - flatten shoe-last --cut last-regions --region-methods geodesic,relax,relax --out "$TMP/l.obj" --report "$TMP/l.json"
+grep -q '"method": "geodesic,relax,relax"' "$TMP/l.json" || { echo "FAIL: region methods not in the report"; fails=$((fails + 1)); }
+expect 2 "needs --cut last-regions" flatten shoe-last --region-methods geodesic,relax,relax --out "$TMP/x.obj"
+expect 2 "instead of --method" flatten shoe-last --cut last-regions --method relax --region-methods geodesic,relax,relax --out "$TMP/x.obj"
+expect 2 "method lscm grows no pieces" flatten shoe-last --cut last-regions --region-methods geodesic,lscm,relax --out "$TMP/x.obj"
+expect 2 "three method names" flatten shoe-last --cut last-regions --region-methods geodesic,relax --out "$TMP/x.obj"
 expect 2 "--curve" flatten cone --method geodesic --curve x=3 --out "$TMP/x.obj"
 expect 2 "--curve" flatten cone --method geodesic --curve u=3:9 --out "$TMP/x.obj"
 expect 1 "curve u=999" flatten cone --method geodesic --curve u=999 --out "$TMP/x.obj"
