@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -190,13 +191,13 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     boxes[static_cast<size_t>(s.chart)].extend(s.a);
     boxes[static_cast<size_t>(s.chart)].extend(s.b);
   }
-  std::map<std::pair<int, int>, bool> contained;
+  std::set<std::pair<int, int>> contained;
   for (int i = 0; i < nc; ++i)
     for (int j = i + 1; j < nc; ++j) {
       const auto &bi = boxes[static_cast<size_t>(i)], &bj = boxes[static_cast<size_t>(j)];
       if (bi.isEmpty() || bj.isEmpty() || pair_crossings.count({i, j}) || bi.intersection(bj).isEmpty()) continue;
       const auto &oi = chart_outline[static_cast<size_t>(i)], &oj = chart_outline[static_cast<size_t>(j)];
-      if (inside(oi.front()->a, oj) || inside(oj.front()->a, oi)) contained[{i, j}] = true;
+      if (inside(oi.front()->a, oj) || inside(oj.front()->a, oi)) contained.insert({i, j});
     }
 
   // The list, piece by piece.
@@ -221,8 +222,8 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
         out.push_back({Problem::Kind::Overlap, k, n,
                        "overlaps piece " + std::to_string(pair.second) + " in the layout (" +
                            plural(n, "outline crossing") + ")"});
-    for (const auto& [pair, yes] : contained)
-      if (pair.first == k && yes)
+    for (const auto& pair : contained)
+      if (pair.first == k)
         out.push_back({Problem::Kind::Overlap, k, 1,
                        "overlaps piece " + std::to_string(pair.second) + " in the layout (one lies inside the other)"});
     if (fig.diverged) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/disjoint_sets.h"
+
 namespace unfurl {
 
 QuadMask QuadMask::all_free(int nu, int nv) {
@@ -87,6 +89,26 @@ QuadMask transpose_mask(const QuadMask& m) {
     for (int j = 1; j < m.nv; ++j)
       if (!m.is_free(i, j)) t.take(j, i);
   return t;
+}
+
+std::vector<int> pole_runs(const SampledGrid& g, const IndexRect& r) {
+  const double tol = coincidence_tolerance(g);
+  const int nj = r.nj(), n = r.ni() * nj;
+  auto same = [&](int i1, int j1, int i2, int j2) { return (g.M.row(g.index(i1, j1)) - g.M.row(g.index(i2, j2))).norm() <= tol; };
+  DisjointSets runs(n);
+  for (int i = r.i0; i <= r.i1; ++i)
+    for (int j = r.j0; j <= r.j1; ++j) {
+      const int l = (i - r.i0) * nj + (j - r.j0);
+      if (j > r.j0 && same(i, j - 1, i, j)) runs.unite(l - 1, l);
+      if (i > r.i0 && same(i - 1, j, i, j)) runs.unite(l - nj, l);
+    }
+  std::vector<int> first(static_cast<size_t>(n), -1), out(static_cast<size_t>(n));
+  for (int l = 0; l < n; ++l) {
+    int& f = first[static_cast<size_t>(runs.find(l))];
+    if (f < 0) f = l;
+    out[static_cast<size_t>(l)] = f;
+  }
+  return out;
 }
 
 }  // namespace unfurl

@@ -23,6 +23,12 @@ struct IndexRect {
   bool contains(int i, int j) const { return i >= i0 && i <= i1 && j >= j0 && j <= j1; }
 };
 
+/// Runs of grid neighbours inside `r` that are one surface point (a row or column collapsed onto a
+/// pole; samples within coincidence_tolerance(g), joined along i and along j): for every point of r,
+/// in local row-major order (i - r.i0) * r.nj() + (j - r.j0), the local index of the first point of its
+/// run (itself when alone). Only neighbours join, so the two ends of a periodic direction stay apart.
+std::vector<int> pole_runs(const SampledGrid& g, const IndexRect& r);
+
 /// Which quads of the grid are still free. Quad (i, j), 1 <= i < nu, 1 <= j < nv, has the corners
 /// (i-1..i, j-1..j). Pieces grow only over free quads ("the current curve belongs to an already
 /// developed region", section 2.1).

@@ -12,7 +12,6 @@
 #include "core/flatten/charts/layout_charts.h"
 #include "core/flatten/grid/piece_growth.h"
 #include "core/geometry/polyline_curvature.h"
-#include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
 
@@ -225,18 +224,12 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
   // zigzag over itself (an overlap, however small). They are one point of the surface, so they are
   // one flat point of the chart: the mean of theirs. Only runs of neighbours are merged, so the two
   // sides of a periodic seam inside a piece stay apart.
-  DisjointSets runs(static_cast<int>(n));
-  for (int i = p.rect.i0; i <= p.rect.i1; ++i)
-    for (int j = p.rect.j0; j <= p.rect.j1; ++j) {
-      if (j > p.rect.j0 && same_point(g, g.index(i, j - 1), g.index(i, j), tol)) runs.unite(p.local(i, j - 1), p.local(i, j));
-      if (i > p.rect.i0 && same_point(g, g.index(i - 1, j), g.index(i, j), tol)) runs.unite(p.local(i - 1, j), p.local(i, j));
-    }
-  std::vector<int> rep_row(static_cast<size_t>(n), -1), uv_row(static_cast<size_t>(n));
+  const std::vector<int> run = pole_runs(g, p.rect);  // same local order as P
+  std::vector<int> uv_row(static_cast<size_t>(n));
   int rows = 0;
   for (int l = 0; l < n; ++l) {
-    int& r = rep_row[static_cast<size_t>(runs.find(l))];
-    if (r < 0) r = rows++;
-    uv_row[static_cast<size_t>(l)] = r;
+    const int first = run[static_cast<size_t>(l)];
+    uv_row[static_cast<size_t>(l)] = first == l ? rows++ : uv_row[static_cast<size_t>(first)];
   }
   if (rows == n) {
     c.mesh.UV = p.P;

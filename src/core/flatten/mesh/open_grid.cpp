@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/flatten/charts/assemble_flattening.h"
-#include "core/mesh/disjoint_sets.h"
+#include "core/flatten/grid/grid_piece.h"
 
 namespace unfurl {
 
@@ -15,21 +15,9 @@ TriMesh open_grid_mesh(const SampledGrid& g) {
   // Runs of grid neighbours at one surface point (a row collapsed onto a pole) are one vertex: the
   // first of the run. Left apart, the pole would open into a slit whose fan of triangles folds over
   // itself in the plane. The run's other samples stay in V, in no face.
-  const double tol = coincidence_tolerance(g);
-  DisjointSets runs(g.nu * g.nv);
-  auto same = [&](int a, int b) { return (g.M.row(a) - g.M.row(b)).norm() <= tol; };
-  for (int i = 0; i < g.nu; ++i)
-    for (int j = 0; j < g.nv; ++j) {
-      if (j > 0 && same(g.index(i, j - 1), g.index(i, j))) runs.unite(g.index(i, j - 1), g.index(i, j));
-      if (i > 0 && same(g.index(i - 1, j), g.index(i, j))) runs.unite(g.index(i - 1, j), g.index(i, j));
-    }
-  std::vector<int> first(static_cast<size_t>(g.nu) * static_cast<size_t>(g.nv), -1);
-  for (int k = 0; k < g.nu * g.nv; ++k) {
-    int& r = first[static_cast<size_t>(runs.find(k))];
-    if (r < 0) r = k;
-  }
+  const std::vector<int> first = pole_runs(g, {0, g.nu - 1, 0, g.nv - 1});  // local order = grid order
   for (Eigen::Index t = 0; t < m.F.rows(); ++t)
-    for (int c = 0; c < 3; ++c) m.F(t, c) = first[static_cast<size_t>(runs.find(m.F(t, c)))];
+    for (int c = 0; c < 3; ++c) m.F(t, c) = first[static_cast<size_t>(m.F(t, c))];
   return m;
 }
 
