@@ -10,6 +10,7 @@ PKGS=(
   xvfb xauth xdotool x11-xserver-utils python3-glad
   libcgal-demo assimp-testmodels
   clang libclang-rt-14-dev
+  libsuitesparse-dev liblbfgspp-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
