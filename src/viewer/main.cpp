@@ -34,7 +34,11 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.use_mesh = !opt.mesh_path.empty();
   state.mesh_path = opt.mesh_path;
   state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv};
-  state.method = !opt.method.empty() ? opt.method : (state.use_mesh ? "catmull" : "geodesic");
+  state.method = !opt.method.empty() ? opt.method : viewer::default_method(opt);
+  state.options = opt.options;
+  // The piece options (--threshold-left/-right, --auto-rule) live in the viewer's piece list.
+  state.pieces.auto_grow = opt.options.pieces.grow;
+  state.pieces.rule = opt.options.pieces.rule;
   if (opt.threshold) state.pieces.auto_grow = GrowOptions{*opt.threshold, *opt.threshold};
   for (const InitialCurve& c : opt.picks) viewer::add_piece(state.pieces, c, state.pieces.auto_grow);
   state.pieces.auto_cover = opt.auto_cover;
@@ -133,6 +137,9 @@ int run(const viewer::ViewerOptions& opt) {
         }
         if (scripted) {
           std::printf("result: %s; %s\n", state.status.c_str(), state.last_upload.c_str());
+          // The red note of the status line, for scripts: one "problem:" line each.
+          if (state.result)
+            for (const Problem& p : state.result->problems) std::printf("problem: %s\n", p.text().c_str());
           std::fflush(stdout);  // scripts driving the window wait for this line
         }
       }

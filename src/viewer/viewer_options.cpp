@@ -23,9 +23,38 @@ int integer(const std::string& flag, const std::string& text, int lo, int hi) {
 }
 
 std::vector<std::string> known_flags() {
-  return {"--help",  "--version", "--frames", "--screenshot", "--export", "--surface", "--param", "--grid",
-          "--method", "--pick",   "--no-auto", "--threshold", "--view", "--heat", "--click", "--size",
-          "--reflatten-threshold", "--reflatten-iterations", "--texture", "--square", "--hide-panels", "--msaa"};
+  std::vector<std::string> flags = {"--help",
+                                    "--version",
+                                    "--frames",
+                                    "--screenshot",
+                                    "--export",
+                                    "--surface",
+                                    "--param",
+                                    "--grid",
+                                    "--method",
+                                    "--pick",
+                                    "--no-auto",
+                                    "--threshold",
+                                    "--view",
+                                    "--heat",
+                                    "--click",
+                                    "--size",
+                                    "--reflatten-threshold",
+                                    "--reflatten-iterations",
+                                    "--texture",
+                                    "--square",
+                                    "--hide-panels",
+                                    "--msaa"};
+  for (const std::string& n : all_option_names()) flags.push_back("--" + n);
+  return flags;
+}
+
+// Whether `flag` ("--name") is an option of some method in the registry.
+bool is_method_option(const std::string& flag) {
+  if (flag.size() < 3 || flag.compare(0, 2, "--") != 0) return false;
+  for (const std::string& n : all_option_names())
+    if (flag.compare(2, std::string::npos, n) == 0) return true;
+  return false;
 }
 
 }  // namespace
@@ -39,7 +68,7 @@ std::string viewer_usage() {
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
-         "                     [--msaa N] [--version]\n"
+         "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. --pick grows a\n"
          "piece around an isoparametric (as clicking it does); the rest is covered automatically unless\n"
          "--no-auto. --heat FIELD shows the field as a heat map, on the flat pieces with --view pattern.\n"
@@ -50,16 +79,21 @@ std::string viewer_usage() {
          "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
          "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
+         "--OPTION VALUE sets an option of the method, as `unfurl flatten` takes it (e.g. --relaxation\n"
+         "centroid, --max-iterations 50; `unfurl help flatten` lists them).\n"
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
          "a click picks the isoparametric under the cursor, R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " +
          fields + ".\n";
 }
 
+std::string default_method(const ViewerOptions& o) { return o.mesh_path.empty() ? "geodesic" : "catmull"; }
+
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   ViewerOptions o;
   bool view_given = false;
   std::vector<std::string> params;
+  std::vector<std::pair<std::string, std::string>> method_flags;  // (name without "--", value text)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -136,6 +170,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.hide_panels = true;
     } else if (a == "--msaa") {
       o.msaa = integer(a, value(), 0, 16);
+    } else if (is_method_option(a)) {
+      method_flags.emplace_back(a.substr(2), value());
     } else if (!a.empty() && a[0] == '-') {
       bad(a, "unknown option" + cli::did_you_mean(a, known_flags()) + " (see --help)");
     } else if (o.mesh_path.empty()) {
@@ -145,6 +181,10 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  // The method's own options, as `unfurl flatten` takes them: checked against the method that will
+  // run (the default one when --method is not given), so an option it ignores is an error.
+  const MethodInfo& method = find_method(o.method.empty() ? default_method(o) : o.method);
+  for (const auto& [name, text] : method_flags) set_method_option(method, name, text, o.options);
   return o;
 }
 

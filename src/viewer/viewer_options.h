@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/flatten/grid/grid_piece.h"
+#include "core/flatten/registry.h"
 #include "heat_fields.h"
 #include "render/scene.h"
 
@@ -35,17 +36,23 @@ struct ViewerOptions {
   double square = 0;                        ///< --square MM: texture square size (0: chosen from the surface's size)
   bool hide_panels = false;                 ///< --hide-panels: no sidebar; the scene gets the whole window
   int msaa = 4;                             ///< --msaa N: samples per pixel, 0..16 (0 or 1: no multisampling)
-  bool help = false;                        ///< --help
-  bool version = false;                     ///< --version
+  /// --NAME VALUE for every option NAME of the method in the registry (e.g. --relaxation centroid,
+  /// --max-iterations 50), set on the defaults and checked against the method that will run.
+  FlattenOptions options;
+  bool help = false;     ///< --help
+  bool version = false;  ///< --version
 };
 
+/// The method run when --method is not given: geodesic on a built-in surface, catmull on a mesh.
+std::string default_method(const ViewerOptions& o);
 /// The usage text (the heat fields listed from scalar_fields()).
 std::string viewer_usage();
 
 /// Parses argv with the parsers `unfurl` uses (cli/parse: numbers, grids, parameters, curves), so that
 /// both refuse the same texts. Throws cli::UsageError or InvalidInput with a one-line message naming
 /// the flag for an unknown flag (with a did-you-mean), a missing or malformed value, an unknown
-/// surface, method, view or heat field.
+/// surface, method, view or heat field, or a method option the method does not take (naming the
+/// method and its options, as `unfurl flatten` does) or a value outside its range.
 ViewerOptions parse_viewer_options(int argc, const char* const* argv);
 
 }  // namespace unfurl::viewer

@@ -114,6 +114,14 @@ if(TARGET unfurl-viewer)
     # projection shown in its place (scripted or not).
     viewer_test(refused_method_fails_with_one_line "-DARGS=${viewer_closed_obj}|--method|lscm|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(refused_method_fails_interactively "-DARGS=${viewer_closed_obj}|--method|lscm" -DEXPECT_FAIL=ON)
+    # The method's registry options on the viewer's command line, as `unfurl flatten` takes them: the
+    # paper's centroid rule diverges on the shoe last and the viewer says so; an option the method
+    # does not take is refused in one line.
+    viewer_test(registry_option_reaches_the_method
+      "-DARGS=--surface|shoe-last|--grid|81x41|--method|relax|--relaxation|centroid|--frames|2"
+      "-DEXPECT_OUTPUT=problem: piece [0-9]+: relaxation diverged")
+    viewer_test(registry_option_of_another_method_fails_with_one_line
+      "-DARGS=--surface|cone|--method|geodesic|--relaxation|centroid|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"
       -DEXPECT_FAIL=ON)
     # High DPI: Xft.dpi 192 gives content scale 2, so the sidebar is 2 x 360 window units wide.

@@ -115,7 +115,8 @@ TEST(ViewerOptions, UsageListsEveryHeatField) {
 // The viewer and `unfurl` share one parser (cli/parse): every value the command line refuses, the
 // viewer refuses too (the viewer once took --param k=nan and --grid 0x10x10).
 TEST(ViewerOptions, RefusesEveryValueTheCommandLineRefuses) {
-  const std::vector<std::string> bad_numbers = {"nan", "inf", "-inf", "0x10", "1e999", "", "1,5", " 3", "3 ", "1.5.2", "e3"};
+  const std::vector<std::string> bad_numbers = {"nan", "inf", "-inf", "0x10",  "1e999", "",
+                                                "1,5", " 3",  "3 ",   "1.5.2", "e3"};
   for (const std::string& t : bad_numbers) {
     EXPECT_THROW(cli::parse_number(t, "--threshold"), std::exception) << t;
     const std::string kv = "radius=" + t;
@@ -141,6 +142,27 @@ TEST(ViewerOptions, SuggestsTheNearestNameAndPrintsItsVersion) {
   EXPECT_NE(error_of({"--heat", "gaus"}).find("did you mean gauss?"), std::string::npos);
   EXPECT_NE(error_of({"--screenshoot", "a.png"}).find("did you mean --screenshot?"), std::string::npos);
   EXPECT_TRUE(parse({"--version"}).version);
+}
+
+TEST(ViewerOptions, TakesTheMethodsRegistryOptionsAsUnfurlFlattenDoes) {
+  const ViewerOptions o = parse({"--surface", "shoe-last", "--method", "relax", "--relaxation", "centroid",
+                                 "--max-iterations", "50", "--threshold-left", "0.01", "--auto-rule", "least-kg"});
+  EXPECT_EQ(o.options.relax.relaxation, RelaxOptions::Relaxation::Centroid);
+  EXPECT_EQ(o.options.relax.max_iterations, 50);
+  EXPECT_EQ(o.options.pieces.grow.threshold_left, 0.01);
+  EXPECT_EQ(o.options.pieces.rule, AutoRule::LeastGeodesicCurvature);
+  // Order does not matter: the option is checked against the method given after it.
+  EXPECT_EQ(parse({"--max-iterations", "7", "--method", "arap"}).options.arap.max_iterations, 7);
+  // An option the method does not take is an error naming the method, as in `unfurl flatten`;
+  // the default method (geodesic on a surface, catmull on a mesh) is the one checked.
+  EXPECT_NE(error_of({"--relaxation", "centroid"}).find("not an option of method geodesic"), std::string::npos);
+  EXPECT_NE(error_of({"mesh.obj", "--max-iterations", "3"}).find("not an option of method catmull"), std::string::npos);
+  EXPECT_NE(error_of({"--method", "relax", "--relaxation", "jacobi"}).find("is not one of centroid|energy"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--method", "relax", "--max-iterations", "-1"}).find("not an integer in"), std::string::npos);
+  EXPECT_NE(error_of({"--method", "relax", "--omega", "nan"}).find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of({"--method", "relax", "--max-iterations"}).find("needs a value"), std::string::npos);
+  EXPECT_NE(error_of({"--relaxaton", "energy"}).find("did you mean --relaxation?"), std::string::npos);
 }
 
 }  // namespace
