@@ -134,7 +134,7 @@ std::string render_png(const Flattening& flat, const std::optional<TriMesh>& cat
   scene.camera = OrbitCamera::framing(flat_buf.bounds(), aspect, req.yaw.value_or(-0.9 / deg) * deg,
                                       req.pitch.value_or(0.45 / deg) * deg);
   if (req.distance) scene.camera.distance = *req.distance;
-  scene.pattern_camera = PatternCamera::framing(flat_buf.uv_bounds(), double(req.width) / req.height);
+  scene.pattern_camera = frame_pattern(scene, flat_buf.uv_bounds(), req.width, req.height);
   scene.flat_label = flat.method;
   return png_bytes(render_to_image(ctx, renderer, scene), out_png);
 }

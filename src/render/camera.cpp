@@ -108,6 +108,26 @@ PatternCamera PatternCamera::framing(const Eigen::AlignedBox2d& box, double aspe
   return c;
 }
 
+PatternCamera PatternCamera::framing(const Eigen::AlignedBox2d& box, int width, int height, double right, double bottom,
+                                     double margin) {
+  if (width <= 0 || height <= 0)
+    throw InvalidInput(error_message("PatternCamera::framing", "viewport size must be positive"));
+  if (box.isEmpty()) throw InvalidInput(error_message("PatternCamera::framing", "empty UV bounding box"));
+  const double free_w = width - std::max(right, 0.0), free_h = height - std::max(bottom, 0.0);
+  if (!(free_w > 0 && free_h > 0))
+    throw InvalidInput(error_message("PatternCamera::framing", "the overlays cover the whole viewport"));
+  // The box fills the free part: its height share free_h / height of the view, its width share free_w / width.
+  const glm::dvec2 size = to_glm(Eigen::Vector2d(box.sizes())) * (1.0 + 2.0 * margin);
+  const double aspect = static_cast<double>(width) / height;
+  PatternCamera c;
+  c.height = std::max({size.y * height / free_h, size.x * width / free_w / aspect, 1e-9});
+  const double mm_per_px = c.height / height;
+  // The free part's centre lies (right / 2, bottom / 2) pixels left of and above the viewport's.
+  c.center = to_glm(Eigen::Vector2d(box.center())) +
+             glm::dvec2(0.5 * std::max(right, 0.0) * mm_per_px, -0.5 * std::max(bottom, 0.0) * mm_per_px);
+  return c;
+}
+
 glm::mat4 PatternCamera::matrix(double aspect) const {
   require_aspect(aspect, "PatternCamera::matrix");
   const double half_h = 0.5 * height;

@@ -58,6 +58,12 @@ struct PatternCamera {
   /// A camera that shows `box` (UV bounds) whole at aspect `aspect`, with `margin` as a share of the
   /// box size on each side. Throws InvalidInput for an empty box or aspect <= 0.
   static PatternCamera framing(const Eigen::AlignedBox2d& box, double aspect = 1.0, double margin = 0.05);
+  /// Same, in a viewport of `width` x `height` pixels of which `right` pixels at the right edge and
+  /// `bottom` pixels at the bottom are covered by overlays (legend, scale bar): `box` is shown whole
+  /// in the rest, centred there. Throws InvalidInput for an empty box, a non-positive size, or
+  /// overlays that leave nothing.
+  static PatternCamera framing(const Eigen::AlignedBox2d& box, int width, int height, double right, double bottom,
+                               double margin = 0.05);
 
   /// View-projection matrix taking (u, v, 0) to clip space; z is kept in [-1, 1] for |z| <= 1.
   glm::mat4 matrix(double aspect) const;

@@ -213,6 +213,38 @@ void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, i
   }
 }
 
+float legend_width(const LegendSpec& legend, int viewport_height) {
+  const int scale = hud_text_scale(viewport_height);
+  const float margin = 8.0f * scale;
+  const float gap = 3.0f * scale;
+  const int title_w = text_width(legend.title, scale);
+  float content_w = 0;
+  if (!legend.classes.empty()) {
+    const float box = static_cast<float>(kGlyphHeight * scale) + 2.0f * scale;
+    int name_w = 0;
+    for (const LegendClass& c : legend.classes) name_w = std::max(name_w, text_width(c.name, scale));
+    content_w = box + gap + static_cast<float>(name_w);
+  } else {
+    const int ticks = std::max(legend.ticks, 2);
+    int label_w = text_width("-0.000", scale);
+    for (int i = 0; i < ticks; ++i) {
+      const double v = legend.min + (legend.max - legend.min) * i / (ticks - 1);
+      label_w = std::max(label_w, text_width(format_number(v), scale) + text_width("<", scale));
+    }
+    content_w = 10.0f * scale + 3.0f * scale + gap + static_cast<float>(label_w);
+    if (legend.above > 0)
+      content_w = std::max(content_w, static_cast<float>(text_width(format_share(legend.above) + " above", scale)));
+    if (legend.below > 0)
+      content_w = std::max(content_w, static_cast<float>(text_width(format_share(legend.below) + " below", scale)));
+  }
+  return std::max(content_w, static_cast<float>(title_w)) + 3 * margin;
+}
+
+float scale_bar_height(int viewport_height) {
+  const int scale = hud_text_scale(viewport_height);
+  return static_cast<float>((10 + 2 + kGlyphHeight + 2) * scale);
+}
+
 double add_scale_bar(HudBatch& batch, double mm_per_pixel, int viewport_width, int viewport_height,
                      const Eigen::Vector3f& ink) {
   const double length_mm = nice_length(0.25 * viewport_width * mm_per_pixel);

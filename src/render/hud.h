@@ -103,6 +103,14 @@ int hud_text_scale(int viewport_height);
 void add_legend(HudBatch& batch, const LegendSpec& legend, int viewport_width, int viewport_height,
                 const Eigen::Vector3f& ink, const Eigen::Vector3f& panel);
 
+/// The width in pixels that add_legend takes from the right edge of a viewport `viewport_height`
+/// pixels high (its panel and the margin right of it), each tick label counted at least as wide as
+/// "-0.000" (so a legend whose numbers are not known yet is not underestimated).
+float legend_width(const LegendSpec& legend, int viewport_height);
+
+/// The height in pixels that add_scale_bar takes from the bottom edge (bar, ticks, label, margin).
+float scale_bar_height(int viewport_height);
+
 /// Adds a scale bar at the bottom left: a bar of nice_length(25% of the width) millimetres with end
 /// ticks and its label ("20 mm"), for a view showing `mm_per_pixel` millimetres per pixel.
 /// Returns the bar length in mm (0 if none fits).

@@ -202,6 +202,20 @@ const char* view_mode_name(ViewMode mode) {
   return "flat";
 }
 
+PatternCamera frame_pattern(const Scene& scene, const Eigen::AlignedBox2d& box, int width, int height, double margin) {
+  double right = 0, bottom = 0;
+  if (scene.pattern_heat && scene.heat.legend) {
+    LegendSpec spec;  // the numbers are not known before the field is uploaded: legend_width allows for them
+    spec.title = scene.heat.title;
+    spec.ticks = scene.heat.legend_ticks;
+    spec.above = spec.below = 0.5;  // room for the notes of a clipped range
+    for (const FieldClass& c : scene.heat.classes) spec.classes.push_back({0.0, c.name});
+    right = legend_width(spec, height);
+  }
+  if (scene.scale_bar) bottom = scale_bar_height(height);
+  return PatternCamera::framing(box, width, height, right, bottom, margin);
+}
+
 FieldRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat) { return heat_range({PlacedMesh{&mesh}}, heat); }
 
 FieldRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& heat) {

@@ -106,6 +106,13 @@ FieldRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& he
 /// heat_range of one mesh.
 FieldRange heat_range(const MeshBuffers& mesh, const HeatStyle& heat);
 
+/// The pattern camera showing `box` (UV bounds, mm) whole in a `width` x `height` pixel view, clear of
+/// what the pattern view draws over the pieces: the heat legend at the right (when the pattern is a
+/// heat map with a legend: its width for the heat style's title, classes and tick count, with room
+/// for clipped-share notes) and the scale bar at the bottom. PatternCamera::framing's errors.
+PatternCamera frame_pattern(const Scene& scene, const Eigen::AlignedBox2d& box, int width, int height,
+                            double margin = 0.05);
+
 /// Draws `scene` into the region of `target` (framebuffer, size, bottom-left origin x, y) of the
 /// current context: clears the region (only it) to the background, draws the view into viewports
 /// inside it (through the renderer's multisampled framebuffer of the region's size, resolved into the

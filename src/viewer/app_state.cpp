@@ -113,12 +113,15 @@ bool same_values(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 }  // namespace
 
-void reset_cameras(AppState& state, double aspect) {
+void reset_cameras(AppState& state, int width, int height) {
   const std::vector<render::PlacedMesh> m = shown_flat(state);
   if (m.empty()) return;
+  width = std::max(width, 1);
+  height = std::max(height, 1);
+  const double aspect = static_cast<double>(width) / height;
   const double half_aspect = state.scene.mode == render::ViewMode::split ? 0.5 * aspect : aspect;
   state.scene.camera = render::OrbitCamera::framing(render::bounds(m), std::max(half_aspect, 0.1), -0.9, 0.45);
-  state.scene.pattern_camera = render::PatternCamera::framing(render::uv_bounds(m), std::max(aspect, 0.1), 0.06);
+  state.scene.pattern_camera = render::frame_pattern(state.scene, render::uv_bounds(m), width, height, 0.06);
 }
 
 void request_flatten(AppState& state) {
@@ -136,7 +139,7 @@ void request_flatten(AppState& state) {
   state.status = "computing";
 }
 
-bool apply_worker_result(AppState& state, double aspect) {
+bool apply_worker_result(AppState& state, int width, int height) {
   std::optional<FlattenOutcome> o = state.worker.poll();
   if (!o) return false;
   if (o->cancelled) {
@@ -186,8 +189,8 @@ bool apply_worker_result(AppState& state, double aspect) {
   state.status = line;
   if (!out.warning.empty()) state.error = out.warning;
   // Names for saving this result: its source and method, never an existing file.
-  const std::string source = out.source->mesh_path.empty() ? (out.source->spec ? out.source->spec->name : "surface")
-                                                           : out.source->mesh_path;
+  const std::string source =
+      out.source->mesh_path.empty() ? (out.source->spec ? out.source->spec->name : "surface") : out.source->mesh_path;
   const std::string ex = suggest_output_path(source, out.flat.method, ".gltf");
   const std::string shot = suggest_output_path(source, out.flat.method, ".png");
   state.export_path = follow_suggestion(state.export_path, state.export_suggestion, ex);
@@ -198,7 +201,7 @@ bool apply_worker_result(AppState& state, double aspect) {
   if (state.selected_piece >= static_cast<int>(out.flat.charts.size())) state.selected_piece = -1;
   state.result = std::move(out);
   if (state.frame_on_next_result) {
-    reset_cameras(state, aspect);
+    reset_cameras(state, width, height);
     if (state.fixed_square > 0) {
       state.scene.texture.square = state.fixed_square;
     } else if (const std::vector<render::PlacedMesh> m = shown_flat(state); !m.empty()) {

@@ -76,7 +76,8 @@ struct AppState {
   std::optional<render::LineBuffers> seams_gpu;
   std::optional<render::LineBuffers> highlight_gpu;
   std::shared_ptr<const LoadedSource> uploaded_source;  ///< what catmull_gpu shows
-  std::string last_upload;                              ///< how the last result reached the GPU (describe_uploads)
+  float sidebar_overflow = 0;    ///< pixels the sidebar's widest item reached past its edge in the last frame
+  std::string last_upload;       ///< how the last result reached the GPU (describe_uploads)
   std::string last_heat_upload;  ///< which pieces the last heat field refresh rewrote ("2 of 5 pieces")
   bool frame_on_next_result = true;
 
@@ -114,15 +115,16 @@ void request_flatten(AppState& state);
 /// keeps its buffers and is shown at its new placement; one with the same triangles gets its UVs
 /// rewritten; only new triangles are uploaded). Errors go to state.error. Needs a current context. Returns true
 /// when an outcome arrived.
-bool apply_worker_result(AppState& state, double aspect);
+bool apply_worker_result(AppState& state, int width, int height);
 
 /// Makes the scene's pointers point at the uploaded buffers, uploads the heat field when it changed
 /// (only to the pieces whose values changed) and the highlighted curve when it moved. Call once per
 /// frame before render_scene.
 void prepare_scene(AppState& state);
 
-/// Frames the 3D and pattern cameras on the meshes again.
-void reset_cameras(AppState& state, double aspect);
+/// Frames the 3D and pattern cameras on the meshes again, for a scene of `width` x `height` pixels
+/// (the pattern clear of its legend and scale bar: render::frame_pattern).
+void reset_cameras(AppState& state, int width, int height);
 
 /// A file dropped on the window (or opened): shows that mesh, forgets the picked pieces, keeps the
 /// method if it works on meshes (else catmull, which uses the file's own UVs), and recomputes.

@@ -123,7 +123,7 @@ void handle_input(AppState& state, GLFWwindow* window) {
                     glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
   if (ctrl && glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (!io.WantCaptureKeyboard && !ctrl && glfwGetKey(window, GLFW_KEY_R) == GLFW_PRESS) {
-    reset_cameras(state, static_cast<double>(state.layout.target.width) / std::max(state.layout.target.height, 1));
+    reset_cameras(state, state.layout.target.width, state.layout.target.height);
   }
 }
 

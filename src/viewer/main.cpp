@@ -124,7 +124,7 @@ int run(const viewer::ViewerOptions& opt) {
       glfwGetWindowSize(context.window(), &win_w, &win_h);
       state.layout = viewer::viewer_layout(win_w, win_h, w, h, content_scale(context.window()), !opt.hide_panels);
       const render::RenderTarget& target = state.layout.target;
-      if (viewer::apply_worker_result(state, static_cast<double>(target.width) / std::max(target.height, 1))) {
+      if (viewer::apply_worker_result(state, target.width, target.height)) {
         // The flattening the command line asked for by name: if the method failed or refused the
         // input (a projection would be shown in its place), say so and exit 1.
         const bool asked = first_result && !opt.method.empty();
@@ -251,6 +251,7 @@ int run(const viewer::ViewerOptions& opt) {
                   state.scene.camera.pitch, state.scene.camera.distance);
       std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s, msaa %d\n", state.stats.frames,
                   state.stats.smoothed_ms, state.gl_renderer.c_str(), state.msaa_samples);
+      if (!opt.hide_panels) std::printf("sidebar overflow %.0f px\n", state.sidebar_overflow);
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

@@ -120,6 +120,12 @@ if(TARGET unfurl-viewer)
     viewer_test(registry_option_reaches_the_method
       "-DARGS=--surface|shoe-last|--grid|81x41|--method|relax|--relaxation|centroid|--frames|2"
       "-DEXPECT_OUTPUT=problem: piece [0-9]+: relaxation diverged")
+    # At the default window size nothing in the sidebar reaches past its edge (the viewer measures
+    # the widest item of the frame), with the piece table and the relaxation's options open.
+    viewer_test(sidebar_fits_with_relax_pieces "-DARGS=--surface|shoe-last|--method|relax|--frames|3"
+      "-DEXPECT_OUTPUT=sidebar overflow 0 px")
+    viewer_test(sidebar_fits_with_pattern_heat "-DARGS=--surface|sphere|--view|pattern|--heat|conformal|--frames|3"
+      "-DEXPECT_OUTPUT=sidebar overflow 0 px")
     viewer_test(registry_option_of_another_method_fails_with_one_line
       "-DARGS=--surface|cone|--method|geodesic|--relaxation|centroid|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"

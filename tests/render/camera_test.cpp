@@ -120,6 +120,34 @@ TEST(PatternCamera, FramingMapsTheBoxIntoClipSpaceWithTheMargin) {
   EXPECT_DOUBLE_EQ(wide.mm_per_pixel(240.0), 0.5);
 }
 
+// Pixel position (x right, y down from the top) of UV point p in a width x height view.
+glm::dvec2 to_pixels(const PatternCamera& cam, const glm::dvec2& p, int width, int height) {
+  const glm::dvec3 ndc = project(cam.matrix(static_cast<double>(width) / height), {p.x, p.y, 0});
+  return {0.5 * (ndc.x + 1) * width, 0.5 * (1 - ndc.y) * height};
+}
+
+TEST(PatternCamera, FramingWithOverlaysKeepsTheBoxOutOfThemAndFillsTheRest) {
+  const Eigen::AlignedBox2d box(Eigen::Vector2d(-30, 10), Eigen::Vector2d(170, 110));  // 200 x 100 mm
+  const int w = 900, h = 600;
+  const double right = 150, bottom = 40;
+  const double kPx = 1e-3;  // pixels: the matrix is single precision (glm::mat4)
+  const PatternCamera cam = PatternCamera::framing(box, w, h, right, bottom, 0.0);
+  const glm::dvec2 lo = to_pixels(cam, {-30, 10}, w, h), hi = to_pixels(cam, {170, 110}, w, h);
+  // The box is left of the legend strip and above the scale-bar strip, inside the view ...
+  EXPECT_GE(lo.x, -kPx);
+  EXPECT_LE(hi.x, w - right + kPx);
+  EXPECT_GE(hi.y, -kPx);  // top edge (y down)
+  EXPECT_LE(lo.y, h - bottom + kPx);
+  // ... centred in the free part, and as large as it allows: width-limited here (200/750 > 100/560).
+  EXPECT_NEAR(0.5 * (lo.x + hi.x), 0.5 * (w - right), kPx);
+  EXPECT_NEAR(0.5 * (lo.y + hi.y), 0.5 * (h - bottom), kPx);
+  EXPECT_NEAR(hi.x - lo.x, w - right, kPx);
+  // Without overlays it is the aspect framing.
+  EXPECT_DOUBLE_EQ(PatternCamera::framing(box, w, h, 0, 0, 0.1).height, PatternCamera::framing(box, 1.5, 0.1).height);
+  EXPECT_THROW(PatternCamera::framing(box, w, h, w, 0), InvalidInput);
+  EXPECT_THROW(PatternCamera::framing(box, 0, h, 0, 0), InvalidInput);
+}
+
 TEST(PatternCamera, PanAndZoom) {
   PatternCamera cam;
   cam.center = {10, 10};

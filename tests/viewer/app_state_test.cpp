@@ -19,7 +19,7 @@ using Family = InitialCurve::Family;
 
 // Polls the worker until an outcome has been applied (the test's timeout bounds the wait).
 void apply_next(AppState& state) {
-  while (!apply_worker_result(state, 1.6)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!apply_worker_result(state, 1600, 1000)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 void sphere_relax(AppState& state) {

@@ -19,14 +19,15 @@ void piece_details(AppState& state, int k) {
   const ChartFigures& fig = r.flat.charts[static_cast<size_t>(k)].figures;
   const CurveMetricSummary metric = summarize_curve_metric(fig.curve_metric);
   ImGui::Separator();
-  ImGui::Text("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
-              fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
-  ImGui::Text("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), metric.max, metric.mean);
+  ImGui::TextWrapped("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
+                     fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
+  ImGui::TextWrapped("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), metric.max, metric.mean);
   const DistortionSummary& d = fig.distortion;
-  ImGui::Text("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
-              d.homogeneity_q);
-  ImGui::Text("%d triangles, %d flipped, edge error mean %.3g", d.triangles, d.flipped, d.edge_length_error.mean);
-  ImGui::Text("%d iterations%s, %.2f ms", fig.iterations, fig.converged ? "" : " (not converged)", fig.ms);
+  ImGui::TextWrapped("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
+                     d.homogeneity_q);
+  ImGui::TextWrapped("%d triangles, %d flipped, edge error mean %.3g", d.triangles, d.flipped,
+                     d.edge_length_error.mean);
+  ImGui::TextWrapped("%d iterations%s, %.2f ms", fig.iterations, fig.converged ? "" : " (not converged)", fig.ms);
   if (!fig.dispersion.empty()) {
     char overlay[64];
     std::snprintf(overlay, sizeof overlay, "Dsp %.3g -> %.3g mm2", fig.dispersion.front(), fig.dispersion.back());
@@ -71,8 +72,9 @@ void draw_pieces_panel(AppState& state) {
     return;
   }
   const FlattenOutput& r = *state.result;
-  const ImGuiTableFlags flags =
-      ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX |
+                                ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_SizingFixedFit;  // wider than the sidebar: scrolls, never clips
   if (ImGui::BeginTable("pieces", 7, flags, ImVec2(0, 140))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     for (const char* h : {"#", "curve", "C max", "C mean", "h", "r", "ms"}) ImGui::TableSetupColumn(h);

@@ -1,4 +1,7 @@
 #include <imgui.h>
+#include <imgui_internal.h>  // the window's cursor extent: what the widgets of this frame reached
+
+#include <algorithm>
 
 #include "panels.h"
 
@@ -22,7 +25,7 @@ void draw_sidebar(AppState& state) {
       bool open;
     };
     const Section sections[] = {{"Surface", draw_surface_panel, true},  {"Method", draw_method_panel, true},
-                                {"Pieces", draw_pieces_panel, true},   {"View", draw_view_panel, true},
+                                {"Pieces", draw_pieces_panel, true},    {"View", draw_view_panel, true},
                                 {"Texture", draw_texture_panel, false}, {"Stats", draw_stats_panel, false}};
     for (const Section& s : sections) {
       if (ImGui::CollapsingHeader(s.title, s.open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
@@ -33,6 +36,10 @@ void draw_sidebar(AppState& state) {
       }
     }
     ImGui::PopItemWidth();
+    // How far the widest item reached past the sidebar's right edge (0: nothing is clipped). The
+    // pieces table scrolls in its own child window and counts only by its own width.
+    const ImGuiWindow* w = ImGui::GetCurrentWindow();
+    state.sidebar_overflow = std::max(0.0f, w->DC.CursorMaxPos.x - w->WorkRect.Max.x);
   }
   ImGui::End();
 }

@@ -49,8 +49,9 @@ void draw_status_line(AppState& state) {
 void draw_stats_panel(AppState& state) {
   if (state.result) {
     const TriMesh& m = state.result->flat.mesh;
-    ImGui::Text("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(), state.result->flat.num_pieces);
-    ImGui::Text("GPU: %s", state.last_upload.c_str());
+    ImGui::TextWrapped("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(),
+                       state.result->flat.num_pieces);
+    ImGui::TextWrapped("GPU: %s", state.last_upload.c_str());
   }
   ImGui::TextWrapped("GL: %s, %s", state.gl_renderer.c_str(),
                      state.msaa_samples > 1 ? (std::to_string(state.msaa_samples) + "x MSAA").c_str() : "no MSAA");

@@ -76,7 +76,7 @@ void draw_surface_panel(AppState& state) {
     if ((ImGui::Button("load") || enter) && !state.mesh_path.empty()) change_source(state);
     ImGui::TextDisabled("OBJ, OFF, glTF, GLB; or drop a file on the window");
   }
-  if (state.result) ImGui::Text("showing: %s", state.result->source->description.c_str());
+  if (state.result) ImGui::TextWrapped("showing: %s", state.result->source->description.c_str());
 }
 
 }  // namespace unfurl::viewer

@@ -61,7 +61,8 @@ void draw_view_panel(AppState& state) {
       s.heat.max = std::max(range[1], range[0] + 1e-6 * std::max(1.0, std::abs(range[0])));
     }
   }
-  ImGui::Checkbox("pattern as heat map", &s.pattern_heat);
+  if (ImGui::Checkbox("pattern as heat map", &s.pattern_heat))  // the legend takes room at the right
+    reset_cameras(state, state.layout.target.width, state.layout.target.height);
 
   ImGui::Separator();
   ImGui::Checkbox("lighting", &s.surface.lighting);
@@ -75,8 +76,7 @@ void draw_view_panel(AppState& state) {
   ImGui::Checkbox("outline", &s.pattern_outline);
   ImGui::SameLine();
   ImGui::Checkbox("scale bar", &s.scale_bar);
-  if (ImGui::Button("reset view (R)"))
-    reset_cameras(state, static_cast<double>(state.layout.target.width) / std::max(state.layout.target.height, 1));
+  if (ImGui::Button("reset view (R)")) reset_cameras(state, state.layout.target.width, state.layout.target.height);
   ImGui::TextDisabled("left drag: orbit  right drag: pan  wheel: zoom\nclick a curve: new piece around it");
 }
 
