@@ -5,7 +5,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "cli/render_views.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"

@@ -3,7 +3,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/flatten_run.h"
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "cli/render_views.h"
 #include "core/surface/builtin_surfaces.h"
 

@@ -3,7 +3,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/memory_check.h"
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "cli/parse/did_you_mean.h"
 #include "core/flatten/memory_estimate.h"
 #include "core/flatten/grid/catmull.h"

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli/cli_args.h"
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "core/analysis/scalar_fields.h"
 
 namespace unfurl::cli {

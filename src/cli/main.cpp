@@ -8,7 +8,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "cli/parse/did_you_mean.h"
 #include "cli/parse/version.h"
 

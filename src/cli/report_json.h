@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"

@@ -3,14 +3,24 @@
 #include <cctype>
 #include <filesystem>
 
+#include "cli/parse/output_file.h"
 #include "core/error.h"
-#include "core/io/mesh_file.h"
 
 namespace unfurl::viewer {
 
 void export_flattening(const Flattening& flat, const std::string& path) {
   if (flat.mesh.num_faces() == 0) throw InvalidInput(error_message(path, "nothing to export (no piece flattened)"));
-  write_mesh(path, flat.mesh);
+  cli::OutputSet out;
+  out.declare("export", path, cli::OutputKind::mesh);
+  out.write(path, cli::mesh_output_bytes(flat.mesh, path));
+  out.commit();
+}
+
+void save_screenshot(const render::Image& image, const std::string& path) {
+  cli::OutputSet out;
+  out.declare("screenshot", path, cli::OutputKind::png);
+  out.write(path, render::png_bytes(image, path));
+  out.commit();
 }
 
 std::string next_free_path(const std::string& path) {
@@ -19,9 +29,8 @@ std::string next_free_path(const std::string& path) {
   const std::filesystem::path p(path);
   std::string stem = p.stem().string();
   // "name-3" continues as name-4, not name-3-2.
-  if (const auto dash = stem.rfind('-');
-      dash != std::string::npos && dash + 1 < stem.size() &&
-      stem.find_first_not_of("0123456789", dash + 1) == std::string::npos)
+  if (const auto dash = stem.rfind('-'); dash != std::string::npos && dash + 1 < stem.size() &&
+                                         stem.find_first_not_of("0123456789", dash + 1) == std::string::npos)
     stem.resize(dash);
   for (int k = 2;; ++k) {
     const std::filesystem::path q = p.parent_path() / (stem + "-" + std::to_string(k) + p.extension().string());

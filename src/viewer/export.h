@@ -1,16 +1,21 @@
 #pragma once
 /// Saving what the viewer shows: the flattened mesh (glTF/GLB with its texture coordinates, OBJ, OFF)
-/// (screenshots go through render::write_png).
+/// and screenshots (PNG). Both are written as `unfurl` writes its outputs (cli::OutputSet): to a
+/// temporary file beside the target, renamed onto it only once complete, so a failed save never
+/// leaves a truncated file nor replaces a good one.
 #include <string>
 
-
 #include "core/flatten/flattening.h"
+#include "render/image.h"
 
 namespace unfurl::viewer {
 
-/// Writes the flattening's mesh (3D positions, flat UVs in mm) with core write_mesh, by extension.
-/// Throws InvalidInput for an empty mesh, IoError for an unknown extension or a failed write.
+/// Writes the flattening's mesh (3D positions, flat UVs in mm), its format by extension. Throws
+/// InvalidInput for an empty mesh, cli::UsageError for an extension no mesh writer produces, IoError
+/// naming the path for a failed write (the file at `path`, if any, is then unchanged).
 void export_flattening(const Flattening& flat, const std::string& path);
+/// Writes `image` as PNG to `path` (.png), atomically as export_flattening. Throws as it does.
+void save_screenshot(const render::Image& image, const std::string& path);
 
 /// A file name for what is shown that names it and replaces nothing: "<source>_<method><ext>" (the
 /// source's file stem or surface name), or "<source>_<method>-2<ext>", -3, ... when taken; in `dir`

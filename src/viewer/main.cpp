@@ -202,7 +202,7 @@ int run(const viewer::ViewerOptions& opt) {
       if (state.screenshot_requested) {
         state.screenshot_requested = false;
         try {
-          render::write_png(context.read_pixels(), state.screenshot_path);
+          viewer::save_screenshot(context.read_pixels(), state.screenshot_path);
           state.status = "wrote " + state.screenshot_path;
           if (state.screenshot_path == state.screenshot_suggestion)  // the next one gets a new name
             state.screenshot_path = state.screenshot_suggestion = viewer::next_free_path(state.screenshot_path);
@@ -216,7 +216,7 @@ int run(const viewer::ViewerOptions& opt) {
       const bool last = scripted && ready && frames_with_result >= opt.frames;
       if (last && !opt.screenshot.empty()) {
         try {
-          render::write_png(context.read_pixels(), opt.screenshot);
+          viewer::save_screenshot(context.read_pixels(), opt.screenshot);
           std::printf("wrote %s (%dx%d)\n", opt.screenshot.c_str(), w, h);
           // The scene's rectangle in the screenshot (top-left origin), for the tests' checks.
           std::printf("scene region %d,%d %dx%d\n", target.x, h - target.y - target.height, target.width,

@@ -1,4 +1,4 @@
-#include "cli/output_file.h"
+#include "cli/parse/output_file.h"
 
 #include <gtest/gtest.h>
 

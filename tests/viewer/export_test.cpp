@@ -5,9 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
+#include "cli/parse/usage_error.h"
+#include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/io/mesh_file.h"
 #include "flatten_job.h"
 
 namespace unfurl::viewer {
@@ -55,6 +61,61 @@ TEST(ViewerExport, AResultWithAProblemCarriesItsRedNote) {
   const FlattenOutput good = run_flatten_job(in, nullptr);
   EXPECT_TRUE(good.problems.empty());
   EXPECT_TRUE(problem_lines(good).empty());
+}
+
+std::string contents(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+
+// A square of two triangles with its own UVs, as a one-chart result.
+Flattening square_result() {
+  TriMesh m;
+  m.V = MatrixX3d(4, 3);
+  m.V << 0, 0, 0, 10, 0, 0, 10, 10, 0, 0, 10, 0;
+  m.F = MatrixX3i(2, 3);
+  m.F << 0, 1, 2, 0, 2, 3;
+  m.UV = m.V.leftCols<2>();
+  m.FUV = m.F;
+  return single_chart_flattening("catmull", m, true);
+}
+
+// Only the target (and files that were there) in the directory: no temporary left behind.
+std::vector<std::string> names_in(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ViewerExport, SavesAreCompleteOrLeaveTheOldFileAlone) {
+  const auto dir = scratch();
+  const Flattening flat = square_result();
+  const std::string gltf = (dir / "piece.gltf").string();
+  std::ofstream(gltf) << "old";
+  export_flattening(flat, gltf);  // replaces the old file with a whole glTF
+  const TriMesh back = read_mesh(gltf);
+  EXPECT_EQ(back.num_faces(), 2);
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"piece.gltf"});
+  // Refused before anything is written: an extension no writer produces, a missing directory, an
+  // empty result. The file already there is unchanged.
+  const std::string kept = contents(gltf);
+  EXPECT_THROW(export_flattening(flat, (dir / "piece.jpg").string()), cli::UsageError);
+  EXPECT_THROW(export_flattening(flat, (dir / "no_such_dir" / "piece.gltf").string()), IoError);
+  EXPECT_THROW(export_flattening(Flattening{}, gltf), InvalidInput);
+  EXPECT_EQ(contents(gltf), kept);
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"piece.gltf"});
+
+  render::Image shot(6, 4, {10, 20, 30, 255});
+  const std::string png = (dir / "shot.png").string();
+  save_screenshot(shot, png);
+  const render::Image read = render::read_png(png);
+  EXPECT_EQ(read.width, 6);
+  EXPECT_EQ(read.at(5, 3), (render::Rgba8{10, 20, 30, 255}));
+  EXPECT_THROW(save_screenshot(shot, (dir / "shot.jpg").string()), cli::UsageError);
+  EXPECT_THROW(save_screenshot(render::Image{}, png), InvalidInput);
+  EXPECT_EQ(render::read_png(png).width, 6);  // the failed save left the good one
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"piece.gltf", "shot.png"}));
 }
 
 }  // namespace
