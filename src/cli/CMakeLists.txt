@@ -2,7 +2,6 @@
 add_subdirectory(parse)
 add_library(unfurl_cli_lib STATIC
   cli_args.cpp
-  memory_check.cpp
   progress_bar.cpp
   input_source.cpp
   report_json.cpp

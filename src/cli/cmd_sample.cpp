@@ -2,7 +2,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "cli/memory_check.h"
+#include "cli/parse/memory_check.h"
 #include "cli/parse/output_file.h"
 #include "cli/parse/did_you_mean.h"
 #include "core/flatten/memory_estimate.h"

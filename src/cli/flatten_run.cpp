@@ -5,7 +5,7 @@
 #include <chrono>
 #include <iostream>
 
-#include "cli/memory_check.h"
+#include "cli/parse/memory_check.h"
 #include "cli/parse/did_you_mean.h"
 #include "cli/progress_bar.h"
 #include "core/error.h"

@@ -2,9 +2,11 @@
 
 #include <chrono>
 
+#include "cli/parse/memory_check.h"
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/catmull.h"
+#include "core/flatten/memory_estimate.h"
 #include "core/flatten/registry.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
@@ -55,8 +57,20 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   FlattenOutput out;
   out.list = in.pieces;
   out.method = in.method;
+  const MethodInfo& method = find_method(in.method);
+  // Refused before sampling or flattening when it cannot fit, as `unfurl flatten` refuses it.
+  if (in.surface && !(in.reuse && in.reuse->requested == in.surface)) {
+    auto [nu, nv] = builtin_default_grid(in.surface->name);
+    if (in.surface->nu > 0) nu = in.surface->nu;
+    if (in.surface->nv > 0) nv = in.surface->nv;
+    cli::require_memory(
+        estimate_flatten_bytes(static_cast<long long>(nu) * nv, method),
+        in.surface->name + " on a " + std::to_string(nu) + "x" + std::to_string(nv) + " grid with " + in.method);
+  }
   out.source = load_source(in);
   const LoadedSource& src = *out.source;
+  if (src.mesh)
+    cli::require_memory(estimate_flatten_bytes(src.mesh->num_vertices(), method), src.mesh_path + ": " + in.method);
   const auto t0 = std::chrono::steady_clock::now();
   if (!src.grid) {
     try {

@@ -69,7 +69,9 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 /// Loads and flattens: built-in surfaces with flatten_grid (piece methods with pieces_options(in.pieces)
 /// and in.options), mesh files with flatten_mesh. `progress` (may be null) is
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
-/// bad input and Cancelled when cancelled.
+/// bad input, InvalidInput "<what>: needs about N GB, more than the M GB available" before sampling
+/// or flattening what would not fit in memory (cli::require_memory, as `unfurl flatten`), and
+/// Cancelled when cancelled.
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);
 
 /// The red note of the status line: "N problem(s) in this result:" and one line per problem.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "buffer_update.h"
@@ -129,6 +130,22 @@ TEST(FlattenJob, MissingMeshFileThrowsIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/file.obj"), std::string::npos);
   }
+}
+
+TEST(FlattenJob, AGridThatWouldNotFitIsRefusedBeforeSamplingWithTheEstimate) {
+  ::setenv("UNFURL_MEMORY_AVAILABLE", "8000000000", 1);  // 8 GB
+  FlattenInput in;
+  in.surface = SurfaceSpec{"cone", {}, 20000, 20000};
+  in.method = "geodesic";
+  std::string message;
+  try {
+    run_flatten_job(in, nullptr);
+  } catch (const InvalidInput& e) {
+    message = e.what();
+  }
+  ::unsetenv("UNFURL_MEMORY_AVAILABLE");
+  EXPECT_NE(message.find("cone on a 20000x20000 grid with geodesic: needs about"), std::string::npos) << message;
+  EXPECT_NE(message.find("more than the 8.0 GB available"), std::string::npos) << message;
 }
 
 TEST(FlattenJob, ClashingPickThrowsInvalidInput) {

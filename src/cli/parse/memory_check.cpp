@@ -1,4 +1,4 @@
-#include "cli/memory_check.h"
+#include "cli/parse/memory_check.h"
 
 #include <unistd.h>
 
