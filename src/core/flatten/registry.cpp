@@ -336,9 +336,9 @@ Flattening flatten_mesh(const TriMesh& m, const std::string& method, const Flatt
   if (!info.on_mesh) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
   // Faces that disagree with their neighbours would fold in any flattening: orient each connected
   // part as most of its faces are (a non-orientable part is refused), and say so.
+  if (faces_to_reorient(m, method).empty()) return info.on_mesh(m, opts);  // no copy when consistent
   TriMesh oriented = m;
   const OrientationFix fix = orient_consistently(oriented, method);
-  if (fix.flipped == 0) return info.on_mesh(m, opts);
   Flattening f = info.on_mesh(oriented, opts);
   f.notes.push_back("input: " + std::to_string(fix.flipped) +
                     " face(s) re-oriented to agree with their neighbours (the input's orientation was inconsistent)");

@@ -8,10 +8,14 @@
 
 namespace unfurl {
 
-OrientationFix orient_consistently(TriMesh& mesh, const std::string& where) {
-  OrientationFix fix;
+namespace {
+
+// The faces to reverse, and the number of parts connected through manifold edges.
+std::vector<int> reorient_plan(const TriMesh& mesh, const std::string& where, int& parts) {
+  std::vector<int> out;
+  parts = 0;
   const int nf = mesh.num_faces();
-  if (nf == 0) return fix;
+  if (nf == 0) return out;
   const EdgeTopology topo = edge_topology(mesh);
   // flip[f]: reverse face f. Breadth-first over manifold edges: a neighbour keeps its order when it
   // runs along the shared edge opposite to f (as oriented), else it is reversed.
@@ -53,20 +57,31 @@ OrientationFix orient_consistently(TriMesh& mesh, const std::string& where) {
     }
     // Keep the orientation most faces of the part already have.
     const bool invert = 2 * reversed > static_cast<int>(queue.size());
-    for (int f : queue) {
-      int& v = flip[static_cast<size_t>(f)];
-      if (invert) v ^= 1;
-      if (v) ++fix.flipped;
-    }
-    ++fix.components;
+    if (invert)
+      for (int f : queue) flip[static_cast<size_t>(f)] ^= 1;
+    ++parts;
   }
-  if (fix.flipped == 0) return fix;
-  const bool uv = mesh.FUV.rows() == nf;
   for (int f = 0; f < nf; ++f)
-    if (flip[static_cast<size_t>(f)]) {
-      std::swap(mesh.F(f, 1), mesh.F(f, 2));
-      if (uv) std::swap(mesh.FUV(f, 1), mesh.FUV(f, 2));
-    }
+    if (flip[static_cast<size_t>(f)]) out.push_back(f);
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> faces_to_reorient(const TriMesh& mesh, const std::string& where) {
+  int parts = 0;
+  return reorient_plan(mesh, where, parts);
+}
+
+OrientationFix orient_consistently(TriMesh& mesh, const std::string& where) {
+  OrientationFix fix;
+  const std::vector<int> faces = reorient_plan(mesh, where, fix.components);
+  fix.flipped = static_cast<int>(faces.size());
+  const bool uv = mesh.FUV.rows() == mesh.num_faces();
+  for (int f : faces) {
+    std::swap(mesh.F(f, 1), mesh.F(f, 2));
+    if (uv) std::swap(mesh.FUV(f, 1), mesh.FUV(f, 2));
+  }
   return fix;
 }
 

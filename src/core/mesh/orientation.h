@@ -4,6 +4,7 @@
 /// over (LSCM and ARAP read the orientation of each triangle). Scanned and exported meshes often mix
 /// orientations; the fix is local, since orientability is a property of each connected part.
 #include <string>
+#include <vector>
 
 #include "core/mesh/tri_mesh.h"
 
@@ -21,5 +22,8 @@ struct OrientationFix {
 /// or more sides) do not connect. Throws InvalidInput naming `where` and a face when a part is not
 /// orientable (a Möbius strip: walking around it brings a face back reversed).
 OrientationFix orient_consistently(TriMesh& mesh, const std::string& where = "mesh");
+/// The faces orient_consistently would reverse, in ascending order, without changing the mesh (empty
+/// when it is consistent); throws as it does.
+std::vector<int> faces_to_reorient(const TriMesh& mesh, const std::string& where = "mesh");
 
 }  // namespace unfurl

@@ -31,6 +31,11 @@ TEST(Orientation, ReversedFacesAreTurnedBackAndTheMajorityKept) {
     ++reversed;
   }
   ASSERT_GT(validate(mixed).orientation_conflicts.count, 0u);
+  // The plan names exactly the reversed faces and leaves the mesh as it is.
+  const std::vector<int> plan = faces_to_reorient(mixed);
+  ASSERT_EQ(static_cast<int>(plan.size()), reversed);
+  for (size_t k = 0; k < plan.size(); ++k) EXPECT_EQ(plan[k], 5 * static_cast<int>(k));
+  EXPECT_TRUE(faces_to_reorient(good).empty());
   const OrientationFix fix = orient_consistently(mixed);
   EXPECT_EQ(fix.flipped, reversed);
   EXPECT_EQ(fix.components, 1);
