@@ -122,13 +122,8 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   const std::string method = region_text ? regions[0] : a.value("--method").value_or(default_method);
   std::vector<std::string> names;
   for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
-  require_known("--method", "method", method, names);
-  const MethodInfo* info = nullptr;
-  try {
-    info = &find_method(method);
-  } catch (const InvalidInput& e) {
-    throw UsageError(command + ": " + e.what());
-  }
+  require_known("--method", "method", method, names);  // with a did-you-mean; then it is known
+  const MethodInfo* info = &find_method(method);
   std::optional<std::pair<int, int>> grid;
   if (auto g = a.value("--grid")) grid = parse_grid(*g);
   std::vector<const MethodInfo*> readers = {info};
