@@ -2,6 +2,9 @@ target_sources(unfurl_core PRIVATE
   obj.cpp
   text_tokens.cpp
   off.cpp
+  stl.cpp
+  ply.cpp
+  weld_positions.cpp
   gltf_read.cpp
   glb_container.cpp
   gltf_write.cpp

@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "core/io/obj.h"
 #include "core/io/off.h"
+#include "core/io/ply.h"
+#include "core/io/stl.h"
 #include "core/mesh/validate.h"
 
 namespace unfurl {
@@ -22,10 +24,10 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-[[noreturn]] void unknown_extension(const std::string& path) {
+[[noreturn]] void unknown_extension(const std::string& path, const char* expected) {
   const std::string ext = mesh_file_extension(path);
   throw IoError(error_message(path, "unknown mesh format '" + (ext.empty() ? std::string("(no extension)") : ext) +
-                                        "' (expected .obj, .off, .gltf or .glb)"));
+                                        "' (expected " + expected + ")"));
 }
 
 }  // namespace
@@ -115,7 +117,13 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
   if (ext == ".gltf" || ext == ".glb") {
     return read_gltf(path, opts.gltf);
   }
-  unknown_extension(path);
+  if (ext == ".stl") {
+    return read_stl(path);
+  }
+  if (ext == ".ply") {
+    return read_ply(path);
+  }
+  unknown_extension(path, ".obj, .off, .gltf, .glb, .stl or .ply");
 }
 
 void write_mesh(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, encode_mesh(mesh, path)); }
@@ -135,7 +143,7 @@ std::string encode_mesh(const TriMesh& mesh, const std::string& name, const std:
   if (ext == ".gltf" || ext == ".glb") {
     return gltf_bytes(mesh, ext == ".glb", name);
   }
-  unknown_extension(name);
+  unknown_extension(name, ".obj, .off, .gltf or .glb");
 }
 
 }  // namespace unfurl

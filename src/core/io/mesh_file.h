@@ -1,5 +1,6 @@
 #pragma once
-/// Reading and writing meshes by file extension (.obj, .off, .gltf, .glb; case-insensitive), plus the
+/// Reading meshes by file extension (.obj, .off, .gltf, .glb, .stl, .ply; case-insensitive), writing them
+/// (.obj, .off, .gltf, .glb), plus the
 /// whole-file helpers the format readers share. Every failure is one line "<path>: <reason>".
 #include <string>
 #include <string_view>
@@ -14,7 +15,8 @@ struct MeshReadOptions {
   GltfReadOptions gltf;  ///< used for .gltf and .glb
 };
 
-/// Reads an OBJ, OFF, glTF or GLB file, chosen by extension (see read_obj, read_off, read_gltf).
+/// Reads an OBJ, OFF, glTF, GLB, STL or PLY file, chosen by extension (see read_obj, read_off,
+/// read_gltf, read_stl, read_ply).
 /// Throws IoError for an unknown extension or an unreadable / malformed file, InvalidInput for bad
 /// content (indices out of range, non-finite coordinates, non-triangle primitives).
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});

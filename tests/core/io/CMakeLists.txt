@@ -1,6 +1,8 @@
 target_sources(unfurl_tests PRIVATE
   obj_test.cpp
   off_test.cpp
+  stl_test.cpp
+  ply_test.cpp
   gltf_test.cpp
   glb_container_test.cpp
   first_occurrence_ids_test.cpp

@@ -32,7 +32,9 @@ TEST(MeshFile, DispatchesByExtensionCaseInsensitively) {
 
 TEST(MeshFile, UnknownOrMissingExtensionIsAnIoError) {
   const std::string dir = test::scratch_dir("mesh_file");
-  EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(dir + "/mesh.stl"); }),
+  EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(dir + "/mesh.3ds"); }),
+            dir + "/mesh.3ds: unknown mesh format '.3ds' (expected .obj, .off, .gltf, .glb, .stl or .ply)");
+  EXPECT_EQ(thrown_message<IoError>([&] { write_mesh(dir + "/mesh.stl", test::tetrahedron()); }),
             dir + "/mesh.stl: unknown mesh format '.stl' (expected .obj, .off, .gltf or .glb)");
   EXPECT_ONE_LINE_ERROR(thrown_message<IoError>([&] { write_mesh(dir + "/mesh", test::tetrahedron()); }), "mesh",
                         "unknown mesh format '(no extension)'");
