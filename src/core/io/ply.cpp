@@ -173,7 +173,7 @@ Header parse_header(std::string_view bytes, const std::string& name) {
       }
       h.elements.back().props.push_back(std::move(pr));
     } else {
-      header_fail(name, line, "unknown header keyword '" + shown(key) + "'");
+      header_fail(name, line, "unknown header keyword '" + shown(key) + "' (a comment must begin with 'comment')");
     }
   }
   if (!format_seen) {
@@ -399,7 +399,7 @@ class PlyParser {
       }
     }
     body.require_end();
-    if (F_.empty()) throw IoError(error_message(name_, "no faces"));
+    if (F_.empty()) throw IoError(error_message(name_, "no faces (face element of 0 faces: a point cloud?)"));
     TriMesh m;
     m.V = Eigen::Map<const MatrixX3d>(V_.data(), static_cast<Eigen::Index>(nv_), 3);
     m.F = Eigen::Map<const MatrixX3i>(F_.data(), static_cast<Eigen::Index>(F_.size() / 3), 3);

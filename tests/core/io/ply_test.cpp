@@ -12,6 +12,7 @@
 #include "core/io/io_test_helpers.h"
 #include "core/io/mesh_file.h"
 #include "support/small_meshes.h"
+#include "support/test_paths.h"
 
 namespace unfurl {
 namespace {
@@ -227,6 +228,62 @@ TEST(Ply, IndexOutOfRangeAndNonFiniteAreInvalidInput) {
   std::memcpy(&bin[bin.find("end_header\n") + 11 + 8], &inf, 4);
   EXPECT_EQ(thrown_message<InvalidInput>([&] { read_ply_bytes(bin, "inf.ply"); }),
             "inf.ply: vertex 0 has a non-finite coordinate (Inf)");
+}
+
+}  // namespace
+}  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+TEST(Ply, EveryAssimpPlyReadsOrFailsWithTheReasonOnOneLine) {
+  const std::string dir = test::assimp_models_dir();
+  if (dir.empty()) GTEST_SKIP() << "assimp-testmodels not installed";
+  struct Case {
+    std::string file;
+    int nv, nf;
+    bool uv;
+    std::string error;  ///< empty: reads
+  };
+  const std::vector<Case> cases = {
+      {"PLY/cube.ply", 8, 12, false, ""},
+      {"PLY/cube_binary.ply", 8, 12, false, ""},
+      {"PLY/cube_uv.ply", 24, 12, true, ""},
+      {"PLY/float-color.ply", 3, 1, false, ""},
+      // Blender 2.47 wrote a comment without the keyword 'comment'.
+      {"PLY/Wuson.ply", 0, 0, false, "header line 3: unknown header keyword 'Created' (a comment must begin with 'comment')"},
+      // Vertices with a vertex_indices list and no face element; a point cloud.
+      {"PLY/issue623.ply", 0, 0, false, "header has no face element (a point cloud?)"},
+      {"PLY/points.ply", 0, 0, false, "header has no face element (a point cloud?)"},
+      // 70051 vertices of 31 bytes need 2171581 bytes; the file stops 69 bytes short.
+      {"PLY/pond.0.ply", 0, 0, false,
+       "truncated: the header's element counts need at least 2171581 bytes of data, the file has 2171512"},
+      {"invalid/empty.ply", 0, 0, false, "empty file"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir + "/" + c.file;
+    SCOPED_TRACE(path);
+    if (c.error.empty()) {
+      const TriMesh m = read_mesh(path);
+      EXPECT_EQ(m.num_vertices(), c.nv);
+      EXPECT_EQ(m.num_faces(), c.nf);
+      EXPECT_EQ(m.has_uv(), c.uv);
+    } else {
+      EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(path); }), path + ": " + c.error);
+    }
+  }
+  // cube_binary.ply and cube.ply hold the same cube.
+  expect_same_mesh(read_ply(dir + "/PLY/cube_binary.ply"), read_ply(dir + "/PLY/cube.ply"), 0.0);
+}
+
+TEST(Ply, CgalDemoPointCloudWithAnEmptyFaceElementIsRefused) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo not installed";
+  EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(dir + "/b9.ply"); }),
+            dir + "/b9.ply: no faces (face element of 0 faces: a point cloud?)");
+  const TriMesh t = read_mesh(dir + "/colored_tetra.ply");
+  EXPECT_EQ(t.num_vertices(), 4);
+  EXPECT_EQ(t.num_faces(), 4);
 }
 
 }  // namespace

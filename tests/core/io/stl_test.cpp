@@ -2,17 +2,22 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "core/error.h"
 #include "core/io/io_test_helpers.h"
 #include "core/io/mesh_file.h"
 #include "core/mesh/validate.h"
 #include "support/small_meshes.h"
+#include "support/test_paths.h"
 
 namespace unfurl {
 namespace {
@@ -186,6 +191,72 @@ TEST(Stl, NonFiniteCoordinateIsInvalidInputNamingTheFacet) {
   const std::string text = "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 inf\n";
   EXPECT_EQ(thrown_message<InvalidInput>([&] { read_stl_bytes(text, "inf.stl"); }),
             "inf.stl: line 5: facet 0 has a non-finite coordinate (Inf)");
+}
+
+}  // namespace
+}  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+/// The rows of V sorted lexicographically (to compare vertex sets numbered differently).
+std::vector<std::array<double, 3>> sorted_rows(const MatrixX3d& V) {
+  std::vector<std::array<double, 3>> r(static_cast<std::size_t>(V.rows()));
+  for (Eigen::Index i = 0; i < V.rows(); ++i) r[static_cast<std::size_t>(i)] = {V(i, 0), V(i, 1), V(i, 2)};
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+TEST(Stl, AssimpSpiderAsciiAndBinaryGiveTheSameMesh) {
+  const std::string dir = test::assimp_models_dir();
+  if (dir.empty()) GTEST_SKIP() << "assimp-testmodels not installed";
+  const TriMesh a = read_stl(dir + "/STL/Spider_ascii.stl");
+  const TriMesh b = read_stl(dir + "/STL/Spider_binary.stl");
+  ASSERT_EQ(a.num_vertices(), 722);
+  ASSERT_EQ(a.num_faces(), 1368);
+  expect_same_mesh(a, b, 1e-6 * a.V.cwiseAbs().maxCoeff());
+  // The file holds 56 facets with two equal corners: kept, reported by validate.
+  EXPECT_EQ(validate(a).degenerate_faces.count, 56U);
+}
+
+TEST(Stl, CgalSphereStlAndPlyHoldTheSameClosedSphere) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo not installed";
+  const TriMesh s = read_stl(dir + "/sphere.stl");
+  const TriMesh p = read_mesh(dir + "/sphere.ply");
+  ASSERT_EQ(s.num_vertices(), 162);
+  ASSERT_EQ(p.num_vertices(), 162);
+  EXPECT_EQ(s.num_faces(), 320);
+  EXPECT_EQ(p.num_faces(), 320);
+  const auto rs = sorted_rows(s.V), rp = sorted_rows(p.V);
+  double d = 0;
+  for (std::size_t i = 0; i < rs.size(); ++i)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(rs[i][c] - rp[i][c]));
+  EXPECT_LE(d, 1e-6);
+  for (const TriMesh* m : {&s, &p}) {
+    const ValidationReport r = validate(*m);
+    EXPECT_TRUE(r.closed);
+    EXPECT_EQ(r.genus.value_or(-1), 0);
+  }
+}
+
+TEST(Stl, EveryAssimpStlReadsAsItsFileSays) {
+  const std::string dir = test::assimp_models_dir();
+  if (dir.empty()) GTEST_SKIP() << "assimp-testmodels not installed";
+  // vertices, faces after welding.
+  const std::vector<std::tuple<std::string, int, int>> files = {
+      {"3DSMaxExport.STL", 1042, 2000}, {"Spider_ascii.stl", 722, 1368},       {"Spider_binary.stl", 722, 1368},
+      {"Wuson.stl", 2117, 3732},        {"sphereWithHole.stl", 146, 285},      {"triangle.stl", 3, 1},
+      {"triangle_with_empty_solid.stl", 3, 1}, {"triangle_with_two_solids.stl", 6, 2}};
+  for (const auto& [name, nv, nf] : files) {
+    SCOPED_TRACE(name);
+    const TriMesh m = read_mesh(dir + "/STL/" + name);
+    EXPECT_EQ(m.num_vertices(), nv);
+    EXPECT_EQ(m.num_faces(), nf);
+    EXPECT_TRUE(validate(m).ok());
+  }
+  // formatDetection has no extension (read_mesh refuses it): ASCII STL read as such.
+  EXPECT_EQ(read_stl(dir + "/STL/formatDetection").num_faces(), 1);
 }
 
 }  // namespace
