@@ -15,6 +15,9 @@ add_library(unfurl_fuzz_io STATIC
   ${src}/io/obj.cpp
   ${src}/io/text_tokens.cpp
   ${src}/io/off.cpp
+  ${src}/io/stl.cpp
+  ${src}/io/ply.cpp
+  ${src}/io/weld_positions.cpp
   ${src}/io/gltf_read.cpp
   ${src}/io/glb_container.cpp
   ${src}/io/gltf_write.cpp
@@ -34,7 +37,7 @@ target_link_libraries(unfurl_fuzz_tinygltf PUBLIC nlohmann_json::nlohmann_json)
 target_compile_definitions(unfurl_fuzz_tinygltf PUBLIC TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_compile_options(unfurl_fuzz_tinygltf PRIVATE ${UNFURL_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 
-foreach(format obj off gltf glb)
+foreach(format obj off gltf glb stl ply)
   add_executable(fuzz_${format} fuzz_${format}.cpp)
   target_link_libraries(fuzz_${format} PRIVATE unfurl_fuzz_io)
   target_compile_options(fuzz_${format} PRIVATE ${UNFURL_WARNINGS})

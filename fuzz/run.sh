@@ -2,13 +2,13 @@
 # Builds the libFuzzer targets of the mesh readers with clang (build-fuzz/) and runs each for SECONDS
 # (default 60) on a copy of its seed corpus fuzz/corpus/<format>/. Exits nonzero when any target finds a
 # crash, leak, timeout or out-of-memory; the input that did it is left in build-fuzz/findings/<format>/.
-# usage: fuzz/run.sh [SECONDS] [FORMAT...]   (FORMAT: obj off gltf glb; default all four)
+# usage: fuzz/run.sh [SECONDS] [FORMAT...]   (FORMAT: obj off gltf glb stl ply; default all six)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 formats=("$@")
-[ ${#formats[@]} -gt 0 ] || formats=(obj off gltf glb)
+[ ${#formats[@]} -gt 0 ] || formats=(obj off gltf glb stl ply)
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)

@@ -121,7 +121,7 @@ void expect_loads_or_fails_cleanly(const std::string& folder) {
 }
 
 TEST(FuzzRegression, EverySeedAndFoundInputLoadsOrFailsWithAOneLineErrorNamingIt) {
-  for (const char* format : {"obj", "off", "gltf", "glb"}) {
+  for (const char* format : {"obj", "off", "gltf", "glb", "stl", "ply"}) {
     expect_loads_or_fails_cleanly(test::source_path(std::string("fuzz/corpus/") + format));
   }
 }
