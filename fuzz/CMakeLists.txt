@@ -18,6 +18,7 @@ add_library(unfurl_fuzz_io STATIC
   ${src}/io/stl.cpp
   ${src}/io/ply.cpp
   ${src}/io/weld_positions.cpp
+  ${src}/io/length_unit.cpp
   ${src}/io/gltf_read.cpp
   ${src}/io/glb_container.cpp
   ${src}/io/gltf_write.cpp

@@ -5,6 +5,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/field_export.h"
+#include "cli/input_source.h"
 #include "cli/output_file.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
@@ -16,7 +17,7 @@
 namespace unfurl::cli {
 
 const char* const kAnalyzeHelp =
-    "usage: unfurl analyze <mesh-with-uv> [--scale area|physical] [--json] [--charts N]\n"
+    "usage: unfurl analyze <mesh-with-uv> [--scale area|physical] [--units U] [--json] [--charts N]\n"
     "                      [--face-fields FILE.csv] [--vertex-fields FILE.csv]\n"
     "\n"
     "Measures the flattening given by a mesh's texture coordinates (OBJ vt, glTF TEXCOORD_0), made by\n"
@@ -26,7 +27,11 @@ const char* const kAnalyzeHelp =
     "whole mesh and for each texture chart (UV island). Prints a table, or the JSON object with --json.\n"
     "\n"
     "  --scale S         area (default): one global scale makes flat area equal surface area, for\n"
-    "                    UVs in arbitrary units (e.g. [0,1]); physical: UVs are millimetres\n"
+    "                    UVs in arbitrary units (e.g. [0,1]); physical: UVs are lengths in the\n"
+    "                    unit of the positions (--units)\n"
+    "  --units U         unit of the file's positions (and, with --scale physical, its UVs): mm\n"
+    "                    (default: the numbers are millimetres, as before), cm, m or in; multiplied\n"
+    "                    by 1, 10, 1000 or 25.4 on reading, since the report is in mm\n"
     "  --json            print JSON (fields as in the report of unfurl flatten) instead of a table\n"
     "  --charts N        list at most N charts in the table (default 20; all in JSON)\n";
 
@@ -67,7 +72,7 @@ void print_table(std::ostream& out, const std::string& file, const TriMesh& m, c
 }  // namespace
 
 int cmd_analyze(const Args& args) {
-  std::vector<std::string> valued = {"--scale", "--charts"};
+  std::vector<std::string> valued = {"--scale", "--charts", "--units"};
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, {}, {"--json"}}, "analyze");
   if (a.help) {
@@ -89,7 +94,9 @@ int cmd_analyze(const Args& args) {
   declare_field_outputs(a, outputs);
   if (a.has("--json") && outputs.uses_stdout())
     throw UsageError("analyze: --json prints to standard output; give the field files a name");
-  TriMesh m = read_mesh(file);
+  const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
+  TriMesh m = read_mesh(file, {.gltf = {}, .units = units});
+  m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
   require_valid_indices(m, file);
   if (!m.has_uv()) throw InvalidInput(error_message(file, "has no texture coordinates to measure (OBJ vt, glTF TEXCOORD_0)"));
   if (!m.UV.allFinite()) throw InvalidInput(error_message(file, "texture coordinates are not all finite"));
@@ -108,6 +115,7 @@ int cmd_analyze(const Args& args) {
   outputs.commit();
   if (a.has("--json")) {
     nlohmann::json j = {{"input", file},
+                        {"input_units", length_unit_name(units)},
                         {"vertices", m.num_vertices()},
                         {"triangles", m.num_faces()},
                         {"texture_coordinates", m.UV.rows()},

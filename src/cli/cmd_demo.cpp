@@ -68,7 +68,7 @@ int cmd_demo(const Args& args) {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
         write(stem + ".obj", OutputKind::mesh, encode_mesh(f.mesh, stem + ".obj"));
         measure_charts(f);
-        write(stem + ".json", OutputKind::json, flatten_report(f, name, ms, s, problems).dump(2) + "\n");
+        write(stem + ".json", OutputKind::json, flatten_report(f, name, LengthUnit::mm, ms, s, problems).dump(2) + "\n");
       }
     }
   }

@@ -18,6 +18,7 @@ const char* const kFlattenHelp =
     "Flattens a built-in surface (sampled on the grid) or a mesh file and writes the 3D positions\n"
     "(v) with the flat coordinates (vt, millimetres for distance-preserving methods); vertices on a\n"
     "seam get one vt per side. The report holds the method, counts, pieces, time and distortion.\n"
+    "Mesh files carry no unit: their coordinates are millimetres unless --units says otherwise.\n"
     "The default method is catmull.\n"
     "\n";
 
@@ -47,7 +48,7 @@ int cmd_flatten(const Args& args) {
   warn_problems(run);
   outputs.write(*out, mesh_output_bytes(f.mesh, *out));
   if (auto rep = a.value("--report"))
-    write_json(outputs, *rep, flatten_report(f, run.in.label, run.time_ms, s, run.problems));
+    write_json(outputs, *rep, flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems));
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
   const std::vector<std::string> written = export_fields(a, fields, outputs);
   outputs.commit();

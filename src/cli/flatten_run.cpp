@@ -20,7 +20,8 @@ std::string flatten_options_help() {
   std::string h =
       "  --method NAME     flattening method (`unfurl surfaces` lists them)\n"
       "  --grid NUxNV      grid for built-in surfaces (default: per surface)\n"
-      "  --param k=v       built-in surface parameter, repeatable\n"
+      "  --param k=v       built-in surface parameter, repeatable\n" +
+      std::string(kUnitsHelp) +
       "  --curve SPEC      piece methods: initial curve of a piece, repeatable, in order: u=I (the\n"
       "                    curve C_I.), v=J (C_.J), optionally with an index range, e.g. v=5:10-40;\n"
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
@@ -55,7 +56,7 @@ std::string flatten_options_help() {
 }
 
 std::vector<std::string> flatten_valued_flags() {
-  std::vector<std::string> v = {"--method", "--grid", "--threshold", "--cut", "--region-methods"};
+  std::vector<std::string> v = {"--method", "--grid", "--units", "--threshold", "--cut", "--region-methods"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -147,7 +148,8 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
                    command + ": " + a.positional[0] + " on a " + std::to_string(nu) + "x" + std::to_string(nv) +
                        " grid with " + method);
   }
-  run.in = load_input(a.positional[0], grid, params);
+  const std::optional<LengthUnit> units = units_flag(a);
+  run.in = load_input(a.positional[0], grid, params, units);
   if (run.in.mesh)
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
   const bool cut_last = a.value("--cut").has_value();

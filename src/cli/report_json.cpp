@@ -68,10 +68,11 @@ nlohmann::json problems_json(const std::vector<Problem>& problems) {
   return out;
 }
 
-nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
+nlohmann::json flatten_report(const Flattening& f, const std::string& input, LengthUnit input_units, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems) {
   return {{"method", f.method},
           {"input", input},
+          {"input_units", length_unit_name(input_units)},
           {"vertices", f.mesh.num_vertices()},
           {"triangles", f.mesh.num_faces()},
           {"texture_coordinates", f.mesh.UV.rows()},

@@ -7,6 +7,7 @@
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
+#include "core/io/length_unit.h"
 
 namespace unfurl::cli {
 
@@ -26,10 +27,10 @@ nlohmann::json piece_details_json(const Flattening& f);
 /// count, message}; an empty array for a result that passed.
 nlohmann::json problems_json(const std::vector<Problem>& problems);
 
-/// The whole report: method, input, counts, pieces, time, convergence, problems, distortion, piece
-/// details. Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f)
-/// first.
-nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
+/// The whole report: method, input and the unit its coordinates were read in (input_units; built-in
+/// surfaces: mm), counts, pieces, time, convergence, problems, distortion, piece details. Per-piece
+/// distortion comes from each chart's figures.distortion: call measure_charts(f) first.
+nlohmann::json flatten_report(const Flattening& f, const std::string& input, LengthUnit input_units, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems);
 
 /// Writes `j` to the declared output `path` of `outputs` (IoError naming the file on failure).

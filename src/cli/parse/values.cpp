@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/parse/did_you_mean.h"
 #include "cli/parse/usage_error.h"
 #include "core/error.h"
 #include "core/io/text_tokens.h"
@@ -14,6 +15,12 @@ bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 }  // namespace
+
+LengthUnit parse_length_unit(const std::string& text, const std::string& flag) {
+  if (const auto u = length_unit_from_name(text)) return *u;
+  require_known(flag, "unit", text, length_unit_names());
+  throw UsageError(flag + ": unknown unit '" + text + "'");  // not reached: require_known threw
+}
 
 double parse_number(const std::string& text, const std::string& flag) {
   double v = 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/flatten/grid/grid_piece.h"
+#include "core/io/length_unit.h"
 
 namespace unfurl::cli {
 
@@ -30,6 +31,10 @@ std::pair<double, double> parse_number_pair(const std::string& text, const std::
 /// "k=v" pairs of --param into a map of numbers (each value as parse_number); throws UsageError for
 /// a malformed pair or a name given twice.
 std::map<std::string, double> parse_params(const std::vector<std::string>& items);
+
+/// The unit of a mesh file's coordinates: mm, cm, m or in (core/io/length_unit.h). Throws UsageError
+/// "<flag>: unknown unit '<text>' (did you mean X?; units: mm, cm, m, in)".
+LengthUnit parse_length_unit(const std::string& text, const std::string& flag = "--units");
 
 /// An initial curve "u=I", "v=J", optionally with an index range "v=J:FROM-TO"; returns false for
 /// "auto". Throws UsageError naming `flag`.

@@ -5,6 +5,7 @@ target_sources(unfurl_core PRIVATE
   stl.cpp
   ply.cpp
   weld_positions.cpp
+  length_unit.cpp
   gltf_read.cpp
   glb_container.cpp
   gltf_write.cpp

@@ -106,7 +106,8 @@ void require_writable(const TriMesh& mesh, const std::string& path) {
   }
 }
 
-TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
+namespace {
+TriMesh read_mesh_as_stored(const std::string& path, const MeshReadOptions& opts) {
   const std::string ext = mesh_file_extension(path);
   if (ext == ".obj") {
     return read_obj(path);
@@ -124,6 +125,13 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
     return read_ply(path);
   }
   unknown_extension(path, ".obj, .off, .gltf, .glb, .stl or .ply");
+}
+}  // namespace
+
+TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
+  TriMesh m = read_mesh_as_stored(path, opts);
+  scale_to_millimetres(m, opts.units);
+  return m;
 }
 
 void write_mesh(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, encode_mesh(mesh, path)); }

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/io/gltf.h"
+#include "core/io/length_unit.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace unfurl {
@@ -13,12 +14,16 @@ namespace unfurl {
 /// Tunables of read_mesh, per format.
 struct MeshReadOptions {
   GltfReadOptions gltf;  ///< used for .gltf and .glb
+  /// The unit of the file's coordinates: V is multiplied by millimetres_per_unit(units) after reading
+  /// (every format; texture coordinates are not scaled). The default, mm, keeps the numbers as they are.
+  LengthUnit units = LengthUnit::mm;
 };
 
 /// Reads an OBJ, OFF, glTF, GLB, STL or PLY file, chosen by extension (see read_obj, read_off,
 /// read_gltf, read_stl, read_ply).
 /// Throws IoError for an unknown extension or an unreadable / malformed file, InvalidInput for bad
-/// content (indices out of range, non-finite coordinates, non-triangle primitives).
+/// content (indices out of range, non-finite coordinates, non-triangle primitives). V is in millimetres
+/// (MeshReadOptions::units).
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});
 
 /// Writes mesh as OBJ, OFF, glTF or GLB, chosen by extension (see write_obj, write_off, write_gltf).
