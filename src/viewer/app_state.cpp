@@ -125,6 +125,7 @@ void request_flatten(AppState& state) {
   FlattenInput in;
   if (state.use_mesh) {
     in.mesh_path = state.mesh_path;
+    in.mesh_units = state.mesh_units;
   } else {
     in.surface = state.surface;
   }

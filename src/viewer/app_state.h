@@ -59,6 +59,7 @@ struct AppState {
   bool use_mesh = false;  ///< mesh file instead of a built-in surface
   SurfaceSpec surface;    ///< built-in surface, parameters and grid (0 = default grid)
   std::string mesh_path;
+  LengthUnit mesh_units = LengthUnit::mm;  ///< the unit of the mesh file's coordinates (--units)
   std::string method = "geodesic";
   FlattenOptions options;  ///< the method options (registry); the pieces come from `pieces`
   PieceList pieces;

@@ -22,7 +22,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   if (in.reuse && ((in.surface && in.reuse->requested == in.surface) ||
-                   (!in.surface && !in.reuse->spec && in.reuse->mesh_path == in.mesh_path))) {
+                   (!in.surface && !in.reuse->spec && in.reuse->mesh_path == in.mesh_path &&
+                    in.reuse->mesh_units == in.mesh_units))) {
     return in.reuse;
   }
   auto s = std::make_shared<LoadedSource>();
@@ -42,11 +43,12 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   } else {
     if (in.mesh_path.empty()) throw InvalidInput(error_message("viewer", "no surface and no mesh file given"));
     s->mesh_path = in.mesh_path;
-    s->mesh = read_mesh(in.mesh_path);
+    s->mesh_units = in.mesh_units;
+    s->mesh = read_mesh(in.mesh_path, {.gltf = {}, .units = in.mesh_units});
     s->catmull = *s->mesh;
     set_planar_projection_uv(s->catmull);
     s->catmull_label = "projection";
-    s->description = in.mesh_path;
+    s->description = in.mesh_path + (in.mesh_units == LengthUnit::mm ? "" : " (read in " + length_unit_name(in.mesh_units) + ")");
   }
   return s;
 }

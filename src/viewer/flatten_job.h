@@ -13,6 +13,7 @@
 #include "core/flatten/flattening.h"
 #include "core/flatten/progress.h"
 #include "core/flatten/registry.h"
+#include "core/io/length_unit.h"
 #include "core/surface/parametric_surface.h"
 #include "core/surface/sampled_grid.h"
 #include "piece_list.h"
@@ -32,6 +33,7 @@ struct LoadedSource {
   std::optional<SurfaceSpec> spec;       ///< set for a built-in surface (grid size filled in)
   std::optional<SurfaceSpec> requested;  ///< the spec as asked for (grid 0 = default), for reuse
   std::string mesh_path;                 ///< set for a mesh file
+  LengthUnit mesh_units = LengthUnit::mm;  ///< the unit its coordinates were read in (V is in mm)
   SurfacePtr surface;                    ///< built-in only
   std::optional<SampledGrid> grid;       ///< built-in only
   TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
@@ -43,7 +45,8 @@ struct LoadedSource {
 /// Everything a job needs, copied in.
 struct FlattenInput {
   std::optional<SurfaceSpec> surface;         ///< a built-in surface, or
-  std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB)
+  std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB, STL, PLY)
+  LengthUnit mesh_units = LengthUnit::mm;     ///< the unit of its coordinates (scaled to mm on reading)
   std::shared_ptr<const LoadedSource> reuse;  ///< the previous source, kept if it is the same one
   std::string method = "geodesic";
   FlattenOptions options;  ///< the method options (registry); options.pieces is replaced by `pieces`

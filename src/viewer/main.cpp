@@ -33,6 +33,7 @@ using namespace unfurl;
 void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.use_mesh = !opt.mesh_path.empty();
   state.mesh_path = opt.mesh_path;
+  state.mesh_units = opt.units.value_or(LengthUnit::mm);
   state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv};
   state.method = !opt.method.empty() ? opt.method : (state.use_mesh ? "catmull" : "geodesic");
   if (opt.threshold) state.pieces.auto_grow = GrowOptions{*opt.threshold, *opt.threshold};

@@ -24,7 +24,7 @@ int integer(const std::string& flag, const std::string& text, int lo, int hi) {
 
 std::vector<std::string> known_flags() {
   return {"--help",  "--version", "--frames", "--screenshot", "--export", "--surface", "--param", "--grid",
-          "--method", "--pick",   "--no-auto", "--threshold", "--view", "--heat", "--click", "--size",
+          "--method", "--units", "--pick",   "--no-auto", "--threshold", "--view", "--heat", "--click", "--size",
           "--reflatten-threshold", "--reflatten-iterations", "--texture", "--square", "--hide-panels", "--msaa"};
 }
 
@@ -33,14 +33,17 @@ std::vector<std::string> known_flags() {
 std::string viewer_usage() {
   std::string fields;
   for (const FieldInfo& f : scalar_fields()) fields += (fields.empty() ? "" : ", ") + f.name;
-  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb] [--surface NAME] [--param k=v] [--grid NUxNV]\n"
+  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply] [--units mm|cm|m|in] [--surface NAME]\n"
+         "                     [--param k=v] [--grid NUxNV]\n"
          "                     [--method M] [--pick u=I|v=J]... [--no-auto] [--threshold T]\n"
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version]\n"
-         "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. --pick grows a\n"
+         "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. A mesh file's\n"
+         "coordinates are millimetres unless --units says cm, m or in (multiplied by 10, 1000 or 25.4).\n"
+         "--pick grows a\n"
          "piece around an isoparametric (as clicking it does); the rest is covered automatically unless\n"
          "--no-auto. --heat FIELD shows the field as a heat map, on the flat pieces with --view pattern.\n"
          "--click X,Y clicks window position (X, Y) once the first result is ready; then\n"
@@ -76,6 +79,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.screenshot = value();
     } else if (a == "--export") {
       o.export_path = value();
+    } else if (a == "--units") {
+      o.units = cli::parse_length_unit(value(), a);
     } else if (a == "--surface") {
       o.surface = value();
       cli::require_known(a, "surface", o.surface, builtin_surface_names());
@@ -145,6 +150,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  if (o.units && o.mesh_path.empty() && !o.help && !o.version)
+    bad("--units", "applies to mesh files only: the built-in surface " + o.surface + " is in millimetres");
   return o;
 }
 

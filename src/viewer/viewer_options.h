@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/flatten/grid/grid_piece.h"
+#include "core/io/length_unit.h"
 #include "heat_fields.h"
 #include "render/scene.h"
 
@@ -15,6 +16,7 @@ namespace unfurl::viewer {
 
 struct ViewerOptions {
   std::string mesh_path;                            ///< positional: a mesh file instead of a built-in surface
+  std::optional<LengthUnit> units;                  ///< --units mm|cm|m|in: the mesh file's unit (absent: mm)
   std::string surface = "cone";                     ///< --surface NAME
   std::map<std::string, double> params;             ///< --param k=v (repeatable)
   int nu = 0, nv = 0;                               ///< --grid NUxNV (0: the surface's default)

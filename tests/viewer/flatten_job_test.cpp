@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "buffer_update.h"
@@ -117,6 +119,26 @@ TEST(FlattenJob, SourceIsReusedOnlyForTheSameSpec) {
   EXPECT_EQ(load_source(in), t);
   in.surface->params["tube"] = 10;
   EXPECT_NE(load_source(in), t);
+}
+
+TEST(FlattenJob, MeshUnitsScaleTheFileToMillimetresAndAreReloadedWhenChanged) {
+  const std::string path = (std::filesystem::temp_directory_path() / "unfurl_viewer_units_test.stl").string();
+  std::ofstream(path) << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 2 0\n"
+                         "endloop\nendfacet\nendsolid t\n";
+  FlattenInput in;
+  in.mesh_path = path;
+  const auto mm = load_source(in);
+  in.reuse = mm;
+  in.mesh_units = LengthUnit::in;
+  const auto inch = load_source(in);
+  ASSERT_NE(inch, mm);
+  EXPECT_EQ(mm->mesh->V(2, 1), 2.0);
+  EXPECT_EQ(inch->mesh->V(2, 1), 2 * 25.4);
+  EXPECT_EQ(inch->mesh->V(1, 0), 25.4);
+  EXPECT_EQ(inch->description, path + " (read in in)");
+  in.reuse = inch;
+  EXPECT_EQ(load_source(in), inch);
+  std::filesystem::remove(path);
 }
 
 TEST(FlattenJob, MissingMeshFileThrowsIoErrorNamingIt) {

@@ -92,6 +92,14 @@ TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
   EXPECT_NE(error_of({"--msaa", "17"}).find("--msaa"), std::string::npos);
 }
 
+TEST(ViewerOptions, UnitsApplyToMeshFilesOnly) {
+  EXPECT_FALSE(parse({"part.stl"}).units.has_value());
+  EXPECT_EQ(parse({"part.stl", "--units", "in"}).units, LengthUnit::in);
+  EXPECT_EQ(parse({"--units", "cm", "part.ply"}).units, LengthUnit::cm);
+  EXPECT_EQ(error_of({"part.stl", "--units", "inch"}), "--units: unknown unit 'inch' (did you mean in?; units: mm, cm, m, in)");
+  EXPECT_EQ(error_of({"--units", "m"}), "--units: applies to mesh files only: the built-in surface cone is in millimetres");
+}
+
 TEST(ViewerOptions, MsaaDefaultsToFourAndTakesZeroToSixteen) {
   const char* none[] = {"unfurl-viewer"};
   EXPECT_EQ(parse_viewer_options(1, none).msaa, 4);
