@@ -51,3 +51,10 @@ add_test(NAME cli_problems
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/problems_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/problems)
 set_tests_properties(cli_problems PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# Mesh units (issue 13, item 5): --units mm|cm|m|in scales mesh files into millimetres; STL and PLY
+# inputs; refusals for built-in surfaces and misspelt units.
+add_test(NAME cli_units
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/units_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/units)
+set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")

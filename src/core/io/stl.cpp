@@ -224,6 +224,16 @@ class AsciiStl {
   std::vector<int> corners_;
 };
 
+// A binary STL (of at least 84 bytes) whose size is not 84 + 50 x its facet count.
+[[noreturn]] void binary_size_error(std::string_view bytes, const std::string& name, const std::string& suffix) {
+  const std::uint32_t n = le_u32(bytes.data() + 80);
+  const unsigned long long need = binary_size(n);
+  throw IoError(error_message(name, std::string(need > bytes.size() ? "truncated binary STL" : "binary STL with trailing bytes") +
+                                        ": header declares " + std::to_string(n) + " facets (84 + 50 x " +
+                                        std::to_string(n) + " = " + std::to_string(need) + " bytes), the file has " +
+                                        std::to_string(bytes.size()) + suffix));
+}
+
 bool starts_with_solid(std::string_view b) {
   std::size_t i = 0;
   while (i < b.size() && (text::is_space(b[i]) || b[i] == '\n' || b[i] == '\r')) {
@@ -254,22 +264,18 @@ TriMesh read_stl_bytes(std::string_view bytes, const std::string& name) {
       if (bytes.size() < 84 || text_only) {
         throw;
       }
-      const std::uint32_t n = le_u32(bytes.data() + 80);
-      throw IoError(std::string(e.what()) + " (nor binary STL: its header declares " + std::to_string(n) +
-                    " facets, 84 + 50 x " + std::to_string(n) + " = " + std::to_string(binary_size(n)) +
-                    " bytes, the file has " + std::to_string(bytes.size()) + ")");
+      // Binary bytes after "solid": most likely a binary STL of the wrong size; say both readings.
+      const std::string ascii = e.what();
+      const std::string prefix = name + ": ";
+      binary_size_error(bytes, name,
+                        " (nor ASCII STL: " + (ascii.rfind(prefix, 0) == 0 ? ascii.substr(prefix.size()) : ascii) + ")");
     }
   }
   if (bytes.size() < 84) {
     throw IoError(error_message(name, "not an STL file (" + std::to_string(bytes.size()) +
                                           " bytes: shorter than a binary STL header, and no 'solid' keyword)"));
   }
-  const std::uint32_t n = le_u32(bytes.data() + 80);
-  const unsigned long long need = binary_size(n);
-  throw IoError(error_message(name, std::string(need > bytes.size() ? "truncated binary STL" : "binary STL with trailing bytes") +
-                                        ": header declares " + std::to_string(n) + " facets (84 + 50 x " +
-                                        std::to_string(n) + " = " + std::to_string(need) + " bytes), the file has " +
-                                        std::to_string(bytes.size())));
+  binary_size_error(bytes, name, "");
 }
 
 TriMesh read_stl(const std::string& path) {

@@ -176,8 +176,14 @@ TEST(Stl, MalformedFilesAreOneLineErrorsNamingTheFile) {
   EXPECT_EQ(io("solid x\nendsolid x\n", "none.stl"), dir + "none.stl: no facets");
   // A "solid" file that is neither: both readings are named.
   std::string fake = "solid x\n" + std::string(100, '\x01');
-  EXPECT_ONE_LINE_ERROR(io(fake, "fake.stl"), dir + "fake.stl: line 2: expected 'facet' or 'endsolid'",
-                        "(nor binary STL: its header declares 16843009 facets");
+  EXPECT_EQ(io(fake, "fake.stl"), dir + "fake.stl: truncated binary STL: header declares 16843009 facets (84 + "
+                                        "50 x 16843009 = 842150534 bytes), the file has 108 (nor ASCII STL: line 2: "
+                                        "expected 'facet' or 'endsolid', found '" + std::string(40, '?') + "')");
+  // A binary STL whose header begins with "solid", cut short: the binary reading comes first.
+  const std::string solid_bin = binary_stl(t, "solid binary");
+  EXPECT_EQ(io(solid_bin.substr(0, 200), "solid_cut.stl"),
+            dir + "solid_cut.stl: truncated binary STL: header declares 4 facets (84 + 50 x 4 = 284 bytes), the file has "
+                  "200 (nor ASCII STL: line 1: file ends before 'endsolid')");
   for (const std::string& m : {io(bin.substr(0, 150), "truncated.stl"), io(fake, "fake.stl")}) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
