@@ -21,6 +21,25 @@ TEST(ParseNumber, TakesDecimalsAndRefusesHexNanInfAndJunk) {
   }
 }
 
+TEST(ParseLengthUnit, FourUnitsExactlyAndADidYouMeanOtherwise) {
+  EXPECT_EQ(parse_length_unit("mm"), LengthUnit::mm);
+  EXPECT_EQ(parse_length_unit("cm"), LengthUnit::cm);
+  EXPECT_EQ(parse_length_unit("m"), LengthUnit::m);
+  EXPECT_EQ(parse_length_unit("in", "--x"), LengthUnit::in);
+  auto message = [](const std::string& t) {
+    try {
+      parse_length_unit(t);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("MM"), "--units: unknown unit 'MM' (did you mean mm?; units: mm, cm, m, in)");
+  EXPECT_EQ(message("inch"), "--units: unknown unit 'inch' (did you mean in?; units: mm, cm, m, in)");
+  EXPECT_EQ(message("furlong"), "--units: unknown unit 'furlong' (units: mm, cm, m, in)");
+  EXPECT_EQ(message(""), "--units: unknown unit '' (units: mm, cm, m, in)");
+}
+
 TEST(ParseInteger, RangeAndDigitsOnly) {
   EXPECT_EQ(parse_integer("12", "--n", 0, 20), 12);
   for (const char* t : {"21", "-1", "2.5", "0x3", "1e1", "", "99999999999999999999"})

@@ -40,6 +40,25 @@ TEST(MeshFile, UnknownOrMissingExtensionIsAnIoError) {
                         "unknown mesh format '(no extension)'");
 }
 
+TEST(MeshFile, UnitsScalePositionsIntoMillimetresAndLeaveTextureCoordinates) {
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::mm), 1.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::cm), 10.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::m), 1000.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::in), 25.4);
+  for (const std::string& n : length_unit_names()) EXPECT_EQ(length_unit_name(*length_unit_from_name(n)), n);
+  EXPECT_FALSE(length_unit_from_name("km").has_value());
+  EXPECT_FALSE(length_unit_from_name("M").has_value());
+  const TriMesh sq = test::unit_square();  // UV = (x, y)
+  const std::string path = test::scratch_dir("mesh_file") + "/square.obj";
+  write_mesh(path, sq);
+  for (const LengthUnit u : {LengthUnit::mm, LengthUnit::cm, LengthUnit::m, LengthUnit::in}) {
+    const TriMesh m = read_mesh(path, {.gltf = {}, .units = u});
+    EXPECT_TRUE(m.V == sq.V * millimetres_per_unit(u)) << length_unit_name(u);
+    EXPECT_TRUE(m.UV == sq.UV) << length_unit_name(u);
+    EXPECT_TRUE(m.F == sq.F);
+  }
+}
+
 TEST(MeshFile, ExtensionIsLowerCasedWithItsDot) {
   EXPECT_EQ(mesh_file_extension("/a/b.c/Mesh.GLB"), ".glb");
   EXPECT_EQ(mesh_file_extension("/a/b.c/mesh"), "");
