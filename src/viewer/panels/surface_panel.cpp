@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
+#include "core/io/length_unit.h"
 #include "core/surface/builtin_surfaces.h"
 #include "panels.h"
 
@@ -74,7 +76,15 @@ void draw_surface_panel(AppState& state) {
     const bool enter = ImGui::InputText("path", buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     state.mesh_path = buf.data();
     if ((ImGui::Button("load") || enter) && !state.mesh_path.empty()) change_source(state);
-    ImGui::TextDisabled("OBJ, OFF, glTF, GLB; or drop a file on the window");
+    // The file's unit (--units): its coordinates are scaled into mm, so a change reloads it.
+    const std::vector<std::string> units = length_unit_names();
+    int unit = static_cast<int>(state.mesh_units);
+    const char* names[] = {units[0].c_str(), units[1].c_str(), units[2].c_str(), units[3].c_str()};
+    if (ImGui::Combo("units", &unit, names, 4)) {
+      state.mesh_units = static_cast<LengthUnit>(unit);
+      if (!state.mesh_path.empty()) change_source(state);
+    }
+    ImGui::TextDisabled("OBJ, OFF, glTF, GLB, STL, PLY; or drop a file on the window");
   }
   if (state.result) ImGui::Text("showing: %s", state.result->source->description.c_str());
 }
