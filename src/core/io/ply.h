@@ -1,5 +1,5 @@
 #pragma once
-/// PLY (Stanford polygon file format) reading.
+/// PLY (Stanford polygon file format) reading (Turk 1994).
 #include <string>
 #include <string_view>
 

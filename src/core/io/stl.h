@@ -1,5 +1,5 @@
 #pragma once
-/// STL (stereolithography) reading, ASCII and binary.
+/// STL (stereolithography) reading, ASCII and binary (3D Systems 1989).
 #include <string>
 #include <string_view>
 
