@@ -31,12 +31,24 @@ with open(sys.argv[3], "wb") as f:
     f.write(b"".join(struct.pack(">3d", *v) for v in V) + b"".join(struct.pack(">B3i", 3, *t) for t in F))
 PY
 
-# flat_ratio A.obj B.obj: the largest |length_B / length_A - R| over the flat (vt) edges of the faces,
-# printed as the median ratio R and that deviation.
-flat_ratio() {
-  python3 - "$1" "$2" <<'PY'
-import math, sys
-def edges(path):
+for f in h.off h.stl h.ply; do
+  expect 0 - flatten "$TMP/$f" --method lscm --out "$TMP/$f.mm.obj" --report "$TMP/$f.mm.json"
+  expect 0 - flatten "$TMP/$f" --method lscm --units m --out "$TMP/$f.m.obj" --report "$TMP/$f.m.json"
+done
+# analyze: positions and (with --scale physical) UVs in the file's unit; the figures do not change,
+# the areas scale by 25.4^2 at --units in, and the JSON says the unit.
+expect 0 - analyze "$TMP/h.off.mm.obj" --scale physical --json
+cp "$TMP/out" "$TMP/an_mm.json"
+expect 0 - analyze "$TMP/h.off.mm.obj" --scale physical --json --units in
+cp "$TMP/out" "$TMP/an_in.json"
+
+# The numbers, checked in one go (one line per check: "ok" or what failed).
+python3 - "$TMP" >"$TMP/checks" <<'PY'
+import json, math, sys
+tmp = sys.argv[1]
+def check(ok, what):
+    print("ok" if ok else "FAIL " + what)
+def flat_edges(path):
     vt, out = [], []
     for line in open(path):
         s = line.split()
@@ -46,52 +58,38 @@ def edges(path):
             c = [int(x.split("/")[1]) - 1 for x in s[1:]]
             out += [math.dist(vt[c[i]], vt[c[(i + 1) % 3]]) for i in range(3)]
     return out
-a, b = edges(sys.argv[1]), edges(sys.argv[2])
-r = sorted(y / x for x, y in zip(a, b))
-med = r[len(r) // 2]
-print(f"{med:.9g} {max(abs(x - med) for x in r) / med:.3g}")
-PY
-}
-json_field() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(eval('r' + sys.argv[2]))" "$1" "$2"; }
-
-for f in h.off h.stl h.ply; do
-  expect 0 - flatten "$TMP/$f" --method lscm --out "$TMP/$f.mm.obj" --report "$TMP/$f.mm.json"
-  expect 0 - flatten "$TMP/$f" --method lscm --units m --out "$TMP/$f.m.obj" --report "$TMP/$f.m.json"
-  read -r ratio dev < <(flat_ratio "$TMP/$f.mm.obj" "$TMP/$f.m.obj")
-  python3 -c "import sys; sys.exit(not (abs($ratio - 1000) < 1e-6 and $dev < 1e-9))" && pass ||
-    fail "$f: flat lengths at --units m / mm = $ratio (spread $dev), want 1000"
-  [ "$(json_field "$TMP/$f.mm.json" "['input_units']")" = mm ] && pass || fail "$f: default report unit is not mm"
-  [ "$(json_field "$TMP/$f.m.json" "['input_units']")" = m ] && pass || fail "$f: --units m report does not say m"
-  a_mm=$(json_field "$TMP/$f.mm.json" "['distortion']['area_3d_mm2']")
-  a_m=$(json_field "$TMP/$f.m.json" "['distortion']['area_3d_mm2']")
-  python3 -c "import sys; sys.exit(not abs($a_m / $a_mm - 1e6) < 1e-3)" && pass ||
-    fail "$f: surface area at m / mm = $a_m / $a_mm, want 10^6"
-done
+def ratios(a, b):  # median of the flat edge-length ratios b/a and their largest relative spread
+    r = sorted(y / x for x, y in zip(flat_edges(a), flat_edges(b)))
+    med = r[len(r) // 2]
+    return med, max(abs(x - med) for x in r) / med
+rep = lambda f, u: json.load(open(f"{tmp}/{f}.{u}.json"))
+for f in ("h.off", "h.stl", "h.ply"):
+    med, dev = ratios(f"{tmp}/{f}.mm.obj", f"{tmp}/{f}.m.obj")
+    check(abs(med - 1000) < 1e-6 and dev < 1e-9, f"{f}: flat lengths at --units m / mm = {med} (spread {dev}), want 1000")
+    check(rep(f, "mm")["input_units"] == "mm", f"{f}: default report unit is not mm")
+    check(rep(f, "m")["input_units"] == "m", f"{f}: --units m report does not say m")
+    a_mm, a_m = (rep(f, u)["distortion"]["area_3d_mm2"] for u in ("mm", "m"))
+    check(abs(a_m / a_mm - 1e6) < 1e-3, f"{f}: surface area at m / mm = {a_m} / {a_mm}, want 10^6")
 # The hemisphere of radius 50 mm has area 2 pi 50^2 = 15708 mm^2; its 8x8 sampling a little less.
-python3 -c "import sys, math; a = $(json_field "$TMP/h.stl.mm.json" "['distortion']['area_3d_mm2']"); sys.exit(not 0.9 * 2 * math.pi * 2500 < a < 2 * math.pi * 2500)" &&
-  pass || fail "STL hemisphere area is not about 15708 mm^2"
-# The PLY (double) copy flattens exactly as the OFF does.
-read -r ratio dev < <(flat_ratio "$TMP/h.off.mm.obj" "$TMP/h.ply.mm.obj")
-python3 -c "import sys; sys.exit(not (abs($ratio - 1) < 1e-12 and $dev < 1e-12))" && pass || fail "PLY flat lengths differ from OFF: $ratio $dev"
-# STL's welded vertices come in another order (LSCM then pins others): compare the surface area.
-python3 -c "import sys; sys.exit(not abs($(json_field "$TMP/h.stl.mm.json" "['distortion']['area_3d_mm2']") / $(json_field "$TMP/h.off.mm.json" "['distortion']['area_3d_mm2']") - 1) < 1e-6)" &&
-  pass || fail "STL surface area differs from OFF's"
-
-# analyze: positions and (with --scale physical) UVs in the file's unit; the figures do not change,
-# the areas scale by 25.4^2 at --units in, and the JSON says the unit.
-expect 0 - analyze "$TMP/h.off.mm.obj" --scale physical --json
-cp "$TMP/out" "$TMP/an_mm.json"
-expect 0 - analyze "$TMP/h.off.mm.obj" --scale physical --json --units in
-cp "$TMP/out" "$TMP/an_in.json"
-[ "$(json_field "$TMP/an_in.json" "['input_units']")" = in ] && pass || fail "analyze --json does not say in"
-python3 - "$TMP/an_mm.json" "$TMP/an_in.json" <<'PY' && pass || fail "analyze --units in: areas are not 25.4^2 x, or the distortion changed"
-import json, sys
-a, b = (json.load(open(p))["distortion"] for p in sys.argv[1:])
-ok = abs(b["area_3d_mm2"] / a["area_3d_mm2"] - 25.4 ** 2) < 1e-9 * 25.4 ** 2
-ok &= abs(b["area_flat_mm2"] / a["area_flat_mm2"] - 25.4 ** 2) < 1e-9 * 25.4 ** 2
-ok &= abs(b["conformal"]["mean"] - a["conformal"]["mean"]) < 1e-9
-sys.exit(not ok)
+a = rep("h.stl", "mm")["distortion"]["area_3d_mm2"]
+check(0.9 * 2 * math.pi * 2500 < a < 2 * math.pi * 2500, f"STL hemisphere area {a} is not about 15708 mm^2")
+# The PLY (double) copy flattens exactly as the OFF does; STL's welded vertices come in another
+# order (LSCM then pins others): compare its surface area.
+med, dev = ratios(f"{tmp}/h.off.mm.obj", f"{tmp}/h.ply.mm.obj")
+check(abs(med - 1) < 1e-12 and dev < 1e-12, f"PLY flat lengths differ from OFF: {med} {dev}")
+a_off = rep("h.off", "mm")["distortion"]["area_3d_mm2"]
+check(abs(a / a_off - 1) < 1e-6, f"STL surface area {a} differs from OFF's {a_off}")
+b_mm, b_in = (json.load(open(f"{tmp}/an_{u}.json")) for u in ("mm", "in"))
+check(b_in["input_units"] == "in" and b_mm["input_units"] == "mm", "analyze --json does not state the unit")
+d_mm, d_in = b_mm["distortion"], b_in["distortion"]
+for k in ("area_3d_mm2", "area_flat_mm2"):
+    check(abs(d_in[k] / d_mm[k] - 25.4 ** 2) < 1e-9 * 25.4 ** 2, f"analyze --units in: {k} is not 25.4^2 x")
+check(abs(d_in["conformal"]["mean"] - d_mm["conformal"]["mean"]) < 1e-9, "analyze --units in changed the distortion")
 PY
+while read -r line; do
+  [ "$line" = ok ] && pass || fail "${line#FAIL }"
+done <"$TMP/checks"
+[ "$(grep -c . "$TMP/checks")" = 19 ] && pass || fail "the numeric checks did not all run: $(cat "$TMP/checks")"
 
 # info: the bounding box in mm, with the unit it was read in.
 expect 0 - info "$TMP/h.stl" --units cm
