@@ -110,7 +110,8 @@ Header parse_header(std::string_view bytes, const std::string& name) {
     const std::string_view key = text::next_token(b, e);
     if (line == 1) {
       if (key != "ply" || !text::next_token(b, e).empty()) {
-        throw IoError(error_message(name, "not a PLY file (expected 'ply' on the first line, found '" + shown(key) + "')"));
+        throw IoError(
+            error_message(name, "not a PLY file (expected 'ply' on the first line, found '" + shown(key) + "')"));
       }
       continue;
     }
@@ -130,7 +131,8 @@ Header parse_header(std::string_view bytes, const std::string& name) {
       } else if (f == "binary_big_endian") {
         h.format = Format::binary_be;
       } else {
-        header_fail(name, line, "unknown format '" + shown(f) + "' (expected ascii, binary_little_endian or binary_big_endian)");
+        header_fail(name, line,
+                    "unknown format '" + shown(f) + "' (expected ascii, binary_little_endian or binary_big_endian)");
       }
       if (version != "1.0" && version != "1") {
         header_fail(name, line, "unsupported PLY version '" + shown(version) + "' (expected 1.0)");
@@ -213,8 +215,10 @@ class Body {
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(u[i], u[n - 1 - i]);
     }
     switch (t) {
-      case Type::i8: return static_cast<double>(static_cast<std::int8_t>(u[0]));
-      case Type::u8: return static_cast<double>(u[0]);
+      case Type::i8:
+        return static_cast<double>(static_cast<std::int8_t>(u[0]));
+      case Type::u8:
+        return static_cast<double>(u[0]);
       case Type::i16: {
         std::int16_t v;
         std::memcpy(&v, u, 2);
@@ -310,13 +314,17 @@ class PlyParser {
     if (!vertex) throw IoError(error_message(name_, "header has no vertex element"));
     const int ix = vertex->find("x"), iy = vertex->find("y"), iz = vertex->find("z");
     if (ix < 0 || iy < 0 || iz < 0) {
-      throw IoError(error_message(name_, std::string("vertex element has no property ") + (ix < 0 ? "x" : iy < 0 ? "y" : "z")));
+      throw IoError(error_message(name_, std::string("vertex element has no property ") + (ix < 0   ? "x"
+                                                                                           : iy < 0 ? "y"
+                                                                                                    : "z")));
     }
     for (int i : {ix, iy, iz}) {
-      if (vertex->props[i].list) throw IoError(error_message(name_, "vertex property " + vertex->props[i].name + " is a list"));
+      if (vertex->props[i].list)
+        throw IoError(error_message(name_, "vertex property " + vertex->props[i].name + " is a list"));
     }
     int iu = -1, iv = -1;
-    for (const auto& [a, b] : {std::pair{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}}) {
+    for (const auto& [a, b] :
+         {std::pair{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}}) {
       const int ia = vertex->find(a), ib = vertex->find(b);
       if (ia >= 0 && ib >= 0 && !vertex->props[ia].list && !vertex->props[ib].list) {
         iu = ia;
@@ -328,7 +336,8 @@ class PlyParser {
     int ifl = face->find("vertex_indices");
     if (ifl < 0) ifl = face->find("vertex_index");
     if (ifl < 0) throw IoError(error_message(name_, "face element has no list vertex_indices (or vertex_index)"));
-    if (!face->props[ifl].list) throw IoError(error_message(name_, "face property " + face->props[ifl].name + " is not a list"));
+    if (!face->props[ifl].list)
+      throw IoError(error_message(name_, "face property " + face->props[ifl].name + " is not a list"));
     if (vertex->count > static_cast<unsigned long long>(INT_MAX)) {
       throw IoError(error_message(name_, "too many vertices (" + std::to_string(vertex->count) + ")"));
     }
@@ -352,10 +361,10 @@ class PlyParser {
             if (is_vertex) {
               if (ipr == ix || ipr == iy || ipr == iz || ipr == iu || ipr == iv) {
                 if (!std::isfinite(x)) {
-                  throw InvalidInput(error_message(name_, (ipr == iu || ipr == iv ? "texture coordinate of vertex " : "vertex ") +
-                                                              std::to_string(k) + " has a non-finite " +
-                                                              (ipr == iu || ipr == iv ? "value (" : "coordinate (") +
-                                                              non_finite_name(x) + ")"));
+                  throw InvalidInput(error_message(
+                      name_, (ipr == iu || ipr == iv ? "texture coordinate of vertex " : "vertex ") +
+                                 std::to_string(k) + " has a non-finite " +
+                                 (ipr == iu || ipr == iv ? "value (" : "coordinate (") + non_finite_name(x) + ")"));
                 }
               }
               if (ipr == ix) xyz_[0] = x;
@@ -373,16 +382,18 @@ class PlyParser {
           const auto n = static_cast<unsigned long long>(c);
           const bool corners = is_face && ipr == ifl;
           if (corners) {
-            if (n < 3) fail_at(body, "face " + std::to_string(k) + " has " + std::to_string(n) + " corners (at least 3 needed)");
+            if (n < 3)
+              fail_at(body, "face " + std::to_string(k) + " has " + std::to_string(n) + " corners (at least 3 needed)");
             poly_.clear();
           }
           for (unsigned long long j = 0; j < n; ++j) {
             const double x = body.read(pr.type, what(el, k));
             if (corners) {
               if (x != std::floor(x) || x < 0 || x >= static_cast<double>(nv_)) {
-                throw InvalidInput(error_message(name_, (body.ascii() ? "line " + std::to_string(body.line()) + ": " : std::string()) +
-                                                            "face " + std::to_string(k) + " index " + index_text(x) +
-                                                            " out of range (" + std::to_string(nv_) + " vertices)"));
+                throw InvalidInput(
+                    error_message(name_, (body.ascii() ? "line " + std::to_string(body.line()) + ": " : std::string()) +
+                                             "face " + std::to_string(k) + " index " + index_text(x) +
+                                             " out of range (" + std::to_string(nv_) + " vertices)"));
               }
               poly_.push_back(static_cast<int>(x));
             }
@@ -419,7 +430,8 @@ class PlyParser {
     return buf;
   }
   [[noreturn]] void fail_at(const Body& body, const std::string& reason) const {
-    throw IoError(error_message(name_, (body.ascii() ? "line " + std::to_string(body.line()) + ": " : std::string()) + reason));
+    throw IoError(
+        error_message(name_, (body.ascii() ? "line " + std::to_string(body.line()) + ": " : std::string()) + reason));
   }
 
   // Refuses counts the body cannot hold, before anything is allocated: a binary instance takes at
@@ -440,10 +452,11 @@ class PlyParser {
     }
     if (h.format == Format::ascii) need -= 1;  // the last value needs no separator
     if (need > static_cast<long double>(avail)) {
-      throw IoError(error_message(name_, "truncated: the header's element counts need at least " +
-                                             std::to_string(static_cast<unsigned long long>(std::min<long double>(
-                                                 need, static_cast<long double>(std::numeric_limits<unsigned long long>::max())))) +
-                                             " bytes of data, the file has " + std::to_string(avail)));
+      throw IoError(error_message(
+          name_, "truncated: the header's element counts need at least " +
+                     std::to_string(static_cast<unsigned long long>(std::min<long double>(
+                         need, static_cast<long double>(std::numeric_limits<unsigned long long>::max())))) +
+                     " bytes of data, the file has " + std::to_string(avail)));
     }
   }
 

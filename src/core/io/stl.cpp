@@ -72,8 +72,8 @@ TriMesh read_binary(std::string_view b, const std::string& name) {
     for (int k = 0; k < 9; ++k) {
       const double x = le_f32(rec + 12 + 4 * k);
       if (!std::isfinite(x)) {
-        throw InvalidInput(error_message(name, "facet " + std::to_string(f) + " has a non-finite coordinate (" +
-                                                   non_finite_name(x) + ")"));
+        throw InvalidInput(error_message(
+            name, "facet " + std::to_string(f) + " has a non-finite coordinate (" + non_finite_name(x) + ")"));
       }
       P[9 * static_cast<std::size_t>(f) + k] = x;
     }
@@ -87,7 +87,8 @@ TriMesh read_binary(std::string_view b, const std::string& name) {
 /// ASCII STL as a stream of whitespace-separated words with line numbers.
 class AsciiStl {
  public:
-  AsciiStl(std::string_view text, const std::string& name) : p_(text.data()), end_(text.data() + text.size()), name_(name) {}
+  AsciiStl(std::string_view text, const std::string& name)
+      : p_(text.data()), end_(text.data() + text.size()), name_(name) {}
 
   TriMesh parse() {
     std::string_view w = word();
@@ -159,7 +160,8 @@ class AsciiStl {
   void expect(std::string_view keyword) {
     const std::string_view w = word();
     if (!iequals(w, keyword)) {
-      fail("expected '" + std::string(keyword) + "', found '" + (w.empty() ? std::string("end of file") : shown(w)) + "'");
+      fail("expected '" + std::string(keyword) + "', found '" + (w.empty() ? std::string("end of file") : shown(w)) +
+           "'");
     }
   }
 
@@ -228,10 +230,10 @@ class AsciiStl {
 [[noreturn]] void binary_size_error(std::string_view bytes, const std::string& name, const std::string& suffix) {
   const std::uint32_t n = le_u32(bytes.data() + 80);
   const unsigned long long need = binary_size(n);
-  throw IoError(error_message(name, std::string(need > bytes.size() ? "truncated binary STL" : "binary STL with trailing bytes") +
-                                        ": header declares " + std::to_string(n) + " facets (84 + 50 x " +
-                                        std::to_string(n) + " = " + std::to_string(need) + " bytes), the file has " +
-                                        std::to_string(bytes.size()) + suffix));
+  throw IoError(error_message(
+      name, std::string(need > bytes.size() ? "truncated binary STL" : "binary STL with trailing bytes") +
+                ": header declares " + std::to_string(n) + " facets (84 + 50 x " + std::to_string(n) + " = " +
+                std::to_string(need) + " bytes), the file has " + std::to_string(bytes.size()) + suffix));
 }
 
 bool starts_with_solid(std::string_view b) {
@@ -267,8 +269,8 @@ TriMesh read_stl_bytes(std::string_view bytes, const std::string& name) {
       // Binary bytes after "solid": most likely a binary STL of the wrong size; say both readings.
       const std::string ascii = e.what();
       const std::string prefix = name + ": ";
-      binary_size_error(bytes, name,
-                        " (nor ASCII STL: " + (ascii.rfind(prefix, 0) == 0 ? ascii.substr(prefix.size()) : ascii) + ")");
+      binary_size_error(
+          bytes, name, " (nor ASCII STL: " + (ascii.rfind(prefix, 0) == 0 ? ascii.substr(prefix.size()) : ascii) + ")");
     }
   }
   if (bytes.size() < 84) {

@@ -127,8 +127,12 @@ TEST(Ply, AsciiLittleAndBigEndianGiveTheSameMesh) {
 TEST(Ply, AnyCountAndIndexTypeAndEitherListName) {
   const TriMesh expected = pyramid();
   for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})
-    for (const auto& [count, index] : {std::pair{"uchar", "int"}, {"char", "uint"}, {"ushort", "short"},
-                                       {"int", "ushort"}, {"uint", "uchar"}, {"uint8", "int32"}}) {
+    for (const auto& [count, index] : {std::pair{"uchar", "int"},
+                                       {"char", "uint"},
+                                       {"ushort", "short"},
+                                       {"int", "ushort"},
+                                       {"uint", "uchar"},
+                                       {"uint8", "int32"}}) {
       SCOPED_TRACE(format + " " + count + " " + index);
       expect_same_mesh(read_ply_bytes(pyramid_ply(format, count, index, "vertex_index"), "types.ply"), expected, 0.0);
     }
@@ -137,7 +141,8 @@ TEST(Ply, AnyCountAndIndexTypeAndEitherListName) {
 TEST(Ply, WithoutTextureCoordinatesUvStaysEmptyAndCrlfHeadersRead) {
   const std::string text =
       "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\n"
-      "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n";
+      "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 "
+      "2\r\n";
   const TriMesh m = read_ply_bytes(text, "crlf.ply");
   EXPECT_EQ(m.num_vertices(), 3);
   EXPECT_EQ(m.F.row(0), Eigen::RowVector3i(0, 1, 2));
@@ -158,11 +163,15 @@ TEST(Ply, MalformedFilesAreOneLineErrorsNamingTheFile) {
   const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   ASSERT_EQ(read_ply_bytes(kTriangleHeader + body, "ok.ply").num_faces(), 1);
   EXPECT_EQ(io("", "empty.ply"), dir + "empty.ply: empty file");
-  EXPECT_EQ(io("solid x\n", "notply.ply"), dir + "notply.ply: not a PLY file (expected 'ply' on the first line, found 'solid')");
-  EXPECT_EQ(io("ply\nformat ascii 1.0\nelement vertex 3\n", "noend.ply"), dir + "noend.ply: header has no end_header line");
-  EXPECT_EQ(io("ply\nformat binary_middle_endian 1.0\nend_header\n", "fmt.ply"),
-            dir + "fmt.ply: header line 2: unknown format 'binary_middle_endian' (expected ascii, binary_little_endian or "
-                  "binary_big_endian)");
+  EXPECT_EQ(io("solid x\n", "notply.ply"),
+            dir + "notply.ply: not a PLY file (expected 'ply' on the first line, found 'solid')");
+  EXPECT_EQ(io("ply\nformat ascii 1.0\nelement vertex 3\n", "noend.ply"),
+            dir + "noend.ply: header has no end_header line");
+  EXPECT_EQ(
+      io("ply\nformat binary_middle_endian 1.0\nend_header\n", "fmt.ply"),
+      dir +
+          "fmt.ply: header line 2: unknown format 'binary_middle_endian' (expected ascii, binary_little_endian or "
+          "binary_big_endian)");
   EXPECT_EQ(io("ply\nformat ascii 2.0\nend_header\n", "version.ply"),
             dir + "version.ply: header line 2: unsupported PLY version '2.0' (expected 1.0)");
   EXPECT_EQ(io("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n", "type.ply"),
@@ -172,12 +181,14 @@ TEST(Ply, MalformedFilesAreOneLineErrorsNamingTheFile) {
   EXPECT_EQ(io("ply\nformat ascii 1.0\nproperty float x\nend_header\n", "orphan.ply"),
             dir + "orphan.ply: header line 3: property before any element");
   EXPECT_EQ(io("ply\nelement vertex 0\nend_header\n", "nofmt.ply"), dir + "nofmt.ply: header has no format line");
-  EXPECT_EQ(io("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n", "noz.ply"),
-            dir + "noz.ply: vertex element has no property z");
-  EXPECT_EQ(io("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
-               "1 2 3\n",
-               "cloud.ply"),
-            dir + "cloud.ply: header has no face element (a point cloud?)");
+  EXPECT_EQ(
+      io("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n", "noz.ply"),
+      dir + "noz.ply: vertex element has no property z");
+  EXPECT_EQ(
+      io("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+         "1 2 3\n",
+         "cloud.ply"),
+      dir + "cloud.ply: header has no face element (a point cloud?)");
   EXPECT_EQ(io(std::string(kTriangleHeader) + "0 0 0\n1 0 0\n0 1 0\n", "short.ply"),
             dir + "short.ply: truncated: the header's element counts need at least 19 bytes of data, the file has 18");
   EXPECT_EQ(io(std::string(kTriangleHeader) + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "cut.ply"),
@@ -196,8 +207,9 @@ TEST(Ply, CountsLargerThanTheFileAreRefusedBeforeAllocating) {
   const std::string h =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty double x\nproperty double y\n"
       "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
-  EXPECT_EQ(thrown_message<IoError>([&] { read_ply_bytes(h + std::string(64, '\0'), "huge.ply"); }),
-            "huge.ply: truncated: the header's element counts need at least 96000000001 bytes of data, the file has 64");
+  EXPECT_EQ(
+      thrown_message<IoError>([&] { read_ply_bytes(h + std::string(64, '\0'), "huge.ply"); }),
+      "huge.ply: truncated: the header's element counts need at least 96000000001 bytes of data, the file has 64");
   // An element without properties holds nothing, however many: no loop runs over its count.
   const std::string empty_element = "ply\nformat ascii 1.0\nelement nothing 9000000000000000000\n" +
                                     std::string(kTriangleHeader).substr(std::string("ply\nformat ascii 1.0\n").size()) +
@@ -251,7 +263,8 @@ TEST(Ply, EveryAssimpPlyReadsOrFailsWithTheReasonOnOneLine) {
       {"PLY/cube_uv.ply", 24, 12, true, ""},
       {"PLY/float-color.ply", 3, 1, false, ""},
       // Blender 2.47 wrote a comment without the keyword 'comment'.
-      {"PLY/Wuson.ply", 0, 0, false, "header line 3: unknown header keyword 'Created' (a comment must begin with 'comment')"},
+      {"PLY/Wuson.ply", 0, 0, false,
+       "header line 3: unknown header keyword 'Created' (a comment must begin with 'comment')"},
       // Vertices with a vertex_indices list and no face element; a point cloud.
       {"PLY/issue623.ply", 0, 0, false, "header has no face element (a point cloud?)"},
       {"PLY/points.ply", 0, 0, false, "header has no face element (a point cloud?)"},

@@ -150,15 +150,18 @@ TEST(Stl, MalformedFilesAreOneLineErrorsNamingTheFile) {
   };
   const std::string dir = test::scratch_dir("stl") + "/";
   EXPECT_EQ(io(bin.substr(0, 150), "truncated.stl"),
-            dir + "truncated.stl: truncated binary STL: header declares 4 facets (84 + 50 x 4 = 284 bytes), the file "
-                  "has 150");
+            dir +
+                "truncated.stl: truncated binary STL: header declares 4 facets (84 + 50 x 4 = 284 bytes), the file "
+                "has 150");
   EXPECT_EQ(io(bin + "xx", "trailing.stl"),
-            dir + "trailing.stl: binary STL with trailing bytes: header declares 4 facets (84 + 50 x 4 = 284 bytes), "
-                  "the file has 286");
+            dir +
+                "trailing.stl: binary STL with trailing bytes: header declares 4 facets (84 + 50 x 4 = 284 bytes), "
+                "the file has 286");
   std::string huge = bin;
   huge[83] = '\x40';  // 0x40000004 facets in a 284-byte file: refused before allocating
-  EXPECT_EQ(io(huge, "huge.stl"), dir + "huge.stl: truncated binary STL: header declares 1073741828 facets (84 + 50 x "
-                                        "1073741828 = 53687091484 bytes), the file has 284");
+  EXPECT_EQ(io(huge, "huge.stl"), dir +
+                                      "huge.stl: truncated binary STL: header declares 1073741828 facets (84 + 50 x "
+                                      "1073741828 = 53687091484 bytes), the file has 284");
   EXPECT_EQ(io("", "empty.stl"), dir + "empty.stl: empty file");
   EXPECT_EQ(io("hello", "short.stl"),
             dir + "short.stl: not an STL file (5 bytes: shorter than a binary STL header, and no 'solid' keyword)");
@@ -172,18 +175,22 @@ TEST(Stl, MalformedFilesAreOneLineErrorsNamingTheFile) {
             dir + "badnum.stl: line 5: bad number 'zero' in a vertex");
   EXPECT_EQ(io("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "cut.stl"),
             dir + "cut.stl: line 5: expected 'vertex' or 'endloop', found 'end of file'");
-  EXPECT_EQ(io("solid x\nfacets\n", "keyword.stl"), dir + "keyword.stl: line 2: expected 'facet' or 'endsolid', found 'facets'");
+  EXPECT_EQ(io("solid x\nfacets\n", "keyword.stl"),
+            dir + "keyword.stl: line 2: expected 'facet' or 'endsolid', found 'facets'");
   EXPECT_EQ(io("solid x\nendsolid x\n", "none.stl"), dir + "none.stl: no facets");
   // A "solid" file that is neither: both readings are named.
   std::string fake = "solid x\n" + std::string(100, '\x01');
-  EXPECT_EQ(io(fake, "fake.stl"), dir + "fake.stl: truncated binary STL: header declares 16843009 facets (84 + "
-                                        "50 x 16843009 = 842150534 bytes), the file has 108 (nor ASCII STL: line 2: "
-                                        "expected 'facet' or 'endsolid', found '" + std::string(40, '?') + "')");
+  EXPECT_EQ(io(fake, "fake.stl"), dir +
+                                      "fake.stl: truncated binary STL: header declares 16843009 facets (84 + "
+                                      "50 x 16843009 = 842150534 bytes), the file has 108 (nor ASCII STL: line 2: "
+                                      "expected 'facet' or 'endsolid', found '" +
+                                      std::string(40, '?') + "')");
   // A binary STL whose header begins with "solid", cut short: the binary reading comes first.
   const std::string solid_bin = binary_stl(t, "solid binary");
   EXPECT_EQ(io(solid_bin.substr(0, 200), "solid_cut.stl"),
-            dir + "solid_cut.stl: truncated binary STL: header declares 4 facets (84 + 50 x 4 = 284 bytes), the file has "
-                  "200 (nor ASCII STL: line 1: file ends before 'endsolid')");
+            dir +
+                "solid_cut.stl: truncated binary STL: header declares 4 facets (84 + 50 x 4 = 284 bytes), the file has "
+                "200 (nor ASCII STL: line 1: file ends before 'endsolid')");
   for (const std::string& m : {io(bin.substr(0, 150), "truncated.stl"), io(fake, "fake.stl")}) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
@@ -251,8 +258,9 @@ TEST(Stl, EveryAssimpStlReadsAsItsFileSays) {
   if (dir.empty()) GTEST_SKIP() << "assimp-testmodels not installed";
   // vertices, faces after welding.
   const std::vector<std::tuple<std::string, int, int>> files = {
-      {"3DSMaxExport.STL", 1042, 2000}, {"Spider_ascii.stl", 722, 1368},       {"Spider_binary.stl", 722, 1368},
-      {"Wuson.stl", 2117, 3732},        {"sphereWithHole.stl", 146, 285},      {"triangle.stl", 3, 1},
+      {"3DSMaxExport.STL", 1042, 2000},        {"Spider_ascii.stl", 722, 1368},
+      {"Spider_binary.stl", 722, 1368},        {"Wuson.stl", 2117, 3732},
+      {"sphereWithHole.stl", 146, 285},        {"triangle.stl", 3, 1},
       {"triangle_with_empty_solid.stl", 3, 1}, {"triangle_with_two_solids.stl", 6, 2}};
   for (const auto& [name, nv, nf] : files) {
     SCOPED_TRACE(name);
