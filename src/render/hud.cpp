@@ -114,6 +114,13 @@ std::string format_number(double value) {
   return buf;
 }
 
+std::string scale_bar_label(double length_mm) {
+  if (length_mm < 1000) return format_number(length_mm) + " mm";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.0f mm", length_mm);
+  return buf;
+}
+
 int hud_text_scale(int viewport_height) { return viewport_height >= 600 ? 2 : 1; }
 
 namespace {
@@ -228,7 +235,7 @@ double add_scale_bar(HudBatch& batch, double mm_per_pixel, int viewport_width, i
   batch.rect(x, y, length_px, thick, ink4);
   batch.rect(x, y + thick - tick_h, thick, tick_h, ink4);
   batch.rect(x + length_px - thick, y + thick - tick_h, thick, tick_h, ink4);
-  const std::string label = format_number(length_mm) + " mm";
+  const std::string label = scale_bar_label(length_mm);
   const float label_w = static_cast<float>(text_width(label, scale));
   if (label_w + 2 * thick + 4.0f * scale <= length_px) {
     // Centred above the bar, between the end ticks.

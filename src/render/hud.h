@@ -72,6 +72,10 @@ double default_square(double extent);
 /// A number for a legend or scale bar: up to 3 significant digits, no trailing zeros ("%.3g").
 std::string format_number(double value);
 
+/// The scale bar's label for a bar of length_mm (a nice_length): "0.5 mm", "20 mm", and whole
+/// millimetres without an exponent from 1000 up ("2000 mm", as a mesh read with --units m gives).
+std::string scale_bar_label(double length_mm);
+
 /// One swatch of a discrete legend.
 struct LegendClass {
   double t = 0.0;    ///< position in the colour map, [0, 1]

@@ -30,6 +30,14 @@ TEST(Hud, NiceLengthIsTheLongestOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_DOUBLE_EQ(nice_length(-4.0), 0.0);
 }
 
+TEST(Hud, ScaleBarLabelsAreWholeMillimetresFromAMetreUp) {
+  EXPECT_EQ(scale_bar_label(0.5), "0.5 mm");
+  EXPECT_EQ(scale_bar_label(100.0), "100 mm");
+  EXPECT_EQ(scale_bar_label(500.0), "500 mm");
+  EXPECT_EQ(scale_bar_label(2000.0), "2000 mm");  // not "2e+03 mm"
+  EXPECT_EQ(scale_bar_label(50000.0), "50000 mm");
+}
+
 TEST(Hud, NumbersHaveThreeSignificantDigits) {
   EXPECT_EQ(format_number(0.25), "0.25");
   EXPECT_EQ(format_number(-1.5), "-1.5");
