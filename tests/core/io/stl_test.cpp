@@ -251,6 +251,11 @@ TEST(Stl, CgalSphereStlAndPlyHoldTheSameClosedSphere) {
     EXPECT_TRUE(r.closed);
     EXPECT_EQ(r.genus.value_or(-1), 0);
   }
+  // pig.stl (binary, header of spaces): 16848 facets welded into 8642 vertices, a valid mesh.
+  const TriMesh pig = read_mesh(dir + "/pig.stl");
+  EXPECT_EQ(pig.num_vertices(), 8642);
+  EXPECT_EQ(pig.num_faces(), 16848);
+  EXPECT_TRUE(validate(pig).ok());
 }
 
 TEST(Stl, EveryAssimpStlReadsAsItsFileSays) {
