@@ -32,10 +32,31 @@ TEST(MeshFile, DispatchesByExtensionCaseInsensitively) {
 
 TEST(MeshFile, UnknownOrMissingExtensionIsAnIoError) {
   const std::string dir = test::scratch_dir("mesh_file");
-  EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(dir + "/mesh.stl"); }),
+  EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(dir + "/mesh.3ds"); }),
+            dir + "/mesh.3ds: unknown mesh format '.3ds' (expected .obj, .off, .gltf, .glb, .stl or .ply)");
+  EXPECT_EQ(thrown_message<IoError>([&] { write_mesh(dir + "/mesh.stl", test::tetrahedron()); }),
             dir + "/mesh.stl: unknown mesh format '.stl' (expected .obj, .off, .gltf or .glb)");
   EXPECT_ONE_LINE_ERROR(thrown_message<IoError>([&] { write_mesh(dir + "/mesh", test::tetrahedron()); }), "mesh",
                         "unknown mesh format '(no extension)'");
+}
+
+TEST(MeshFile, UnitsScalePositionsIntoMillimetresAndLeaveTextureCoordinates) {
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::mm), 1.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::cm), 10.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::m), 1000.0);
+  EXPECT_EQ(millimetres_per_unit(LengthUnit::in), 25.4);
+  for (const std::string& n : length_unit_names()) EXPECT_EQ(length_unit_name(*length_unit_from_name(n)), n);
+  EXPECT_FALSE(length_unit_from_name("km").has_value());
+  EXPECT_FALSE(length_unit_from_name("M").has_value());
+  const TriMesh sq = test::unit_square();  // UV = (x, y)
+  const std::string path = test::scratch_dir("mesh_file") + "/square.obj";
+  write_mesh(path, sq);
+  for (const LengthUnit u : {LengthUnit::mm, LengthUnit::cm, LengthUnit::m, LengthUnit::in}) {
+    const TriMesh m = read_mesh(path, {.gltf = {}, .units = u});
+    EXPECT_TRUE(m.V == sq.V * millimetres_per_unit(u)) << length_unit_name(u);
+    EXPECT_TRUE(m.UV == sq.UV) << length_unit_name(u);
+    EXPECT_TRUE(m.F == sq.F);
+  }
 }
 
 TEST(MeshFile, ExtensionIsLowerCasedWithItsDot) {
