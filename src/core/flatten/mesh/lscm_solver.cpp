@@ -1,0 +1,295 @@
+#include "core/flatten/mesh/lscm_solver.h"
+
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#ifdef UNFURL_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#else
+#include <Eigen/SparseCholesky>
+#endif
+
+#include "core/error.h"
+#include "core/flatten/mesh/triangle_frame.h"
+#include "core/mesh/disjoint_sets.h"
+
+namespace unfurl {
+
+using Complex = std::complex<double>;
+using SparseC = Eigen::SparseMatrix<Complex>;
+
+struct LscmSolver::Factor {
+#ifdef UNFURL_HAVE_CHOLMOD
+  Eigen::CholmodSupernodalLLT<SparseC, Eigen::Lower> llt;
+#else
+  Eigen::SimplicialLDLT<SparseC, Eigen::Lower> llt;
+#endif
+};
+
+void check_lscm_input(const TriMesh& m) {
+  const int nv = m.num_vertices(), nf = m.num_faces();
+  if (nv == 0 || nf == 0) {
+    throw InvalidInput(
+        error_message("lscm", "empty mesh (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)"));
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (!m.V.row(v).allFinite())
+      throw InvalidInput(error_message("lscm", "vertex " + std::to_string(v) + " is not finite"));
+  }
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (m.F(f, k) < 0 || m.F(f, k) >= nv) {
+        throw InvalidInput(error_message("lscm", "face " + std::to_string(f) + " has vertex " +
+                                                     std::to_string(m.F(f, k)) + " outside 0.." +
+                                                     std::to_string(nv - 1)));
+      }
+    }
+  }
+}
+
+namespace {
+
+// Calls emit(a, b, H_ab) for every corner pair (a, b) of every kept triangle, a and b mesh vertices:
+// H_ab = conj(w_a) w_b = (e_a . e_b + i e_a x e_b) / (2 A) with e_k the side opposite corner k. On a
+// counter-clockwise frame e_k x e_(k+1) = 2 A exactly, so the imaginary part is +1 from corner k to
+// k+1, -1 back and 0 on the diagonal: kept exact, so that it cancels exactly on interior edges.
+template <class Emit>
+void for_each_form_entry(const TriMesh& m, const std::vector<double>& area, const std::vector<bool>& keep, Emit&& emit) {
+  for (int f = 0; f < m.num_faces(); ++f) {
+    if (!keep[static_cast<size_t>(f)]) continue;
+    const std::array<Eigen::Vector2d, 3> x = triangle_local_frame(m, f);
+    const std::array<Eigen::Vector2d, 3> e = {x[2] - x[1], x[0] - x[2], x[1] - x[0]};
+    const double inv = 1.0 / (2 * area[static_cast<size_t>(f)]);
+    for (int j = 0; j < 3; ++j) {
+      const int a = m.F(f, j);
+      emit(a, a, Complex(e[static_cast<size_t>(j)].squaredNorm() * inv, 0.0));
+      const int k = (j + 1) % 3, b = m.F(f, k);
+      const double re = e[static_cast<size_t>(j)].dot(e[static_cast<size_t>(k)]) * inv;
+      emit(a, b, Complex(re, 1.0));
+      emit(b, a, Complex(re, -1.0));
+    }
+  }
+}
+
+}  // namespace
+
+SparseC lscm_energy_form(const TriMesh& mesh) {
+  check_lscm_input(mesh);
+  const std::vector<double> area = triangle_areas(mesh);
+  const std::vector<bool> keep = faces_with_area(area);
+  std::vector<Eigen::Triplet<Complex>> trip;
+  trip.reserve(static_cast<size_t>(mesh.num_faces()) * 9);
+  for_each_form_entry(mesh, area, keep, [&](int a, int b, Complex h) { trip.emplace_back(a, b, h); });
+  SparseC H(mesh.num_vertices(), mesh.num_vertices());
+  H.setFromTriplets(trip.begin(), trip.end());
+  return H;
+}
+
+LscmSolver::LscmSolver(const TriMesh& mesh) { build(mesh, nullptr); }
+
+LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned) { build(mesh, &pinned); }
+
+LscmSolver::~LscmSolver() = default;
+LscmSolver::LscmSolver(LscmSolver&&) noexcept = default;
+LscmSolver& LscmSolver::operator=(LscmSolver&&) noexcept = default;
+
+void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
+  check_lscm_input(mesh);
+  const int nv = mesh.num_vertices(), nf = mesh.num_faces();
+  num_vertices_ = nv;
+  const std::vector<double> area = triangle_areas(mesh);
+  const std::vector<bool> keep = faces_with_area(area);
+  dropped_ = 0;
+  for (bool k : keep) dropped_ += !k;
+
+  // Components over the triangles of positive area.
+  DisjointSets sets(nv);
+  std::vector<bool> used(static_cast<size_t>(nv), false);
+  for (int f = 0; f < nf; ++f) {
+    if (!keep[static_cast<size_t>(f)]) continue;
+    for (int k = 0; k < 3; ++k) used[static_cast<size_t>(mesh.F(f, k))] = true;
+    sets.unite(mesh.F(f, 0), mesh.F(f, 1));
+    sets.unite(mesh.F(f, 0), mesh.F(f, 2));
+  }
+  std::vector<int> comp_of_root(static_cast<size_t>(nv), -1), comp(static_cast<size_t>(nv), -1);
+  int nc = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (!used[static_cast<size_t>(v)]) continue;
+    int& c = comp_of_root[static_cast<size_t>(sets.find(v))];
+    if (c < 0) c = nc++;
+    comp[static_cast<size_t>(v)] = c;
+  }
+  Eigen::VectorXi piece(nf);
+  for (int f = 0; f < nf; ++f) {
+    int c = -1;
+    for (int k = 0; k < 3 && c < 0; ++k) c = comp[static_cast<size_t>(mesh.F(f, k))];
+    if (c < 0) {
+      throw InvalidInput(error_message(
+          "lscm", "face " + std::to_string(f) + " belongs to no triangle of positive area (a degenerate component)"));
+    }
+    piece[f] = c;
+  }
+
+  // Boundary edges (used by one kept triangle) give each component its boundary vertices.
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(static_cast<size_t>(nf) * 3);
+  for (int f = 0; f < nf; ++f) {
+    if (!keep[static_cast<size_t>(f)]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::vector<int>> boundary(static_cast<size_t>(nc));
+  // Euler characteristic V - E + F of each component: 1 for a topological disc.
+  std::vector<long long> euler(static_cast<size_t>(nc), 0);
+  for (int v = 0; v < nv; ++v)
+    if (comp[static_cast<size_t>(v)] >= 0) ++euler[static_cast<size_t>(comp[static_cast<size_t>(v)])];
+  for (int f = 0; f < nf; ++f)
+    if (keep[static_cast<size_t>(f)]) ++euler[static_cast<size_t>(piece[f])];
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    const size_t c = static_cast<size_t>(comp[static_cast<size_t>(edges[i][0])]);
+    --euler[c];
+    if (j - i == 1) {
+      boundary[c].push_back(edges[i][0]);
+      boundary[c].push_back(edges[i][1]);
+    }
+    i = j;
+  }
+  // Pins: the two farthest-apart boundary vertices, by a double sweep.
+  farthest_.assign(static_cast<size_t>(nc), {});
+  pin_distance_.assign(static_cast<size_t>(nc), 0.0);
+  auto farthest = [&](const std::vector<int>& cand, int from) {
+    int best = from;
+    double d = -1;
+    for (int v : cand) {
+      const double e = (mesh.V.row(v) - mesh.V.row(from)).squaredNorm();
+      if (e > d) {
+        d = e;
+        best = v;
+      }
+    }
+    return best;
+  };
+  for (int c = 0; c < nc; ++c) {
+    const std::vector<int>& b = boundary[static_cast<size_t>(c)];
+    if (b.empty()) {
+      throw InvalidInput(error_message("lscm", "piece " + std::to_string(c) +
+                                                   " is closed (no boundary edge): a closed surface cannot be "
+                                                   "flattened in one piece, cut it first"));
+    }
+    if (euler[static_cast<size_t>(c)] != 1) {
+      throw InvalidInput(error_message(
+          "lscm", "piece " + std::to_string(c) + " is not a topological disc (Euler characteristic " +
+                      std::to_string(euler[static_cast<size_t>(c)]) +
+                      ", e.g. a tube or a surface with a hole): it would overlap itself in the plane, cut it first"));
+    }
+    const int p1 = farthest(b, farthest(b, b.front()));
+    const int p0 = farthest(b, p1);
+    farthest_[static_cast<size_t>(c)] = {p0, p1};
+    pin_distance_[static_cast<size_t>(c)] = (mesh.V.row(p1) - mesh.V.row(p0)).norm();
+  }
+
+  // The pinned vertices and the unknowns (every other used vertex).
+  std::vector<int> pin_index(static_cast<size_t>(nv), -1);
+  pinned_.clear();
+  if (pinned) {
+    std::vector<int> per_piece(static_cast<size_t>(nc), 0);
+    for (int p : *pinned) {
+      if (p < 0 || p >= nv || comp[static_cast<size_t>(p)] < 0) {
+        throw InvalidInput(error_message("lscm", "pinned vertex " + std::to_string(p) +
+                                                     " is outside the mesh or in no triangle of positive area"));
+      }
+      if (pin_index[static_cast<size_t>(p)] >= 0)
+        throw InvalidInput(error_message("lscm", "vertex " + std::to_string(p) + " is pinned twice"));
+      pin_index[static_cast<size_t>(p)] = static_cast<int>(pinned_.size());
+      pinned_.push_back(p);
+      ++per_piece[static_cast<size_t>(comp[static_cast<size_t>(p)])];
+    }
+    for (int c = 0; c < nc; ++c) {
+      if (per_piece[static_cast<size_t>(c)] < 2) {
+        throw InvalidInput(error_message("lscm", "piece " + std::to_string(c) + " has " +
+                                                     std::to_string(per_piece[static_cast<size_t>(c)]) +
+                                                     " pinned vertices: it needs two at least"));
+      }
+    }
+  } else {
+    for (const auto& p : farthest_)
+      for (int v : p) {
+        pin_index[static_cast<size_t>(v)] = static_cast<int>(pinned_.size());
+        pinned_.push_back(v);
+      }
+  }
+  var_.assign(static_cast<size_t>(nv), -1);
+  n_free_ = 0;
+  for (int v = 0; v < nv; ++v)
+    if (used[static_cast<size_t>(v)] && pin_index[static_cast<size_t>(v)] < 0) var_[static_cast<size_t>(v)] = n_free_++;
+
+  // H_ff (its lower triangle: what the factorisation reads) and H_fp.
+  std::vector<Eigen::Triplet<Complex>> ff, fp;
+  ff.reserve(static_cast<size_t>(nf) * 6);
+  for_each_form_entry(mesh, area, keep, [&](int a, int b, Complex h) {
+    const int ia = var_[static_cast<size_t>(a)];
+    if (ia < 0) return;
+    const int ib = var_[static_cast<size_t>(b)];
+    if (ib < 0) {
+      fp.emplace_back(ia, pin_index[static_cast<size_t>(b)], h);
+    } else if (ia >= ib) {
+      ff.emplace_back(ia, ib, h);
+    }
+  });
+  H_fp_.resize(n_free_, static_cast<Eigen::Index>(pinned_.size()));
+  H_fp_.setFromTriplets(fp.begin(), fp.end());
+  piece_ = std::move(piece);
+  vertex_piece_ = std::move(comp);
+  num_pieces_ = nc;
+  factor_ = std::make_unique<Factor>();
+  if (n_free_ > 0) {
+    SparseC H(n_free_, n_free_);
+    H.setFromTriplets(ff.begin(), ff.end());
+    H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
+    factor_->llt.compute(H);
+    if (factor_->llt.info() != Eigen::Success)
+      throw SolverError(error_message("lscm", "the system could not be factored"));
+  }
+}
+
+MatrixX2d LscmSolver::default_pin_uv() const {
+  MatrixX2d uv = MatrixX2d::Zero(static_cast<Eigen::Index>(pinned_.size()), 2);
+  for (size_t i = 0; i < pinned_.size(); ++i) {
+    const int c = vertex_piece_[static_cast<size_t>(pinned_[i])];
+    if (pinned_[i] == farthest_[static_cast<size_t>(c)][1]) uv(static_cast<Eigen::Index>(i), 0) = pin_distance_[static_cast<size_t>(c)];
+  }
+  return uv;
+}
+
+MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
+  if (pin_uv.rows() != static_cast<Eigen::Index>(pinned_.size()) || !pin_uv.allFinite()) {
+    throw InvalidInput(error_message("lscm", "pin positions: " + std::to_string(pin_uv.rows()) +
+                                                 " finite rows expected " + std::to_string(pinned_.size())));
+  }
+  MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
+  Eigen::VectorXcd zp(pin_uv.rows());
+  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) {
+    zp[i] = Complex(pin_uv(i, 0), pin_uv(i, 1));
+    uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
+  }
+  if (n_free_ == 0) return uv;
+  const Eigen::VectorXcd rhs = -(H_fp_ * zp);
+  const Eigen::VectorXcd z = factor_->llt.solve(rhs);
+  if (factor_->llt.info() != Eigen::Success || !z.allFinite())
+    throw SolverError(error_message("lscm", "the system could not be solved"));
+  for (int v = 0; v < num_vertices_; ++v) {
+    const int i = var_[static_cast<size_t>(v)];
+    if (i >= 0) uv.row(v) << z[i].real(), z[i].imag();
+  }
+  return uv;
+}
+
+}  // namespace unfurl
