@@ -43,3 +43,11 @@ if(UNFURL_BUILD_CGAL_COMPARE)
   # Our warnings, not -Werror: CGAL's headers are not ours.
   target_compile_options(unfurl_cgal_compare PRIVATE -Wall)
 endif()
+
+# The mesh methods' solvers (issue 13): build/bench/unfurl_solver_bench, LSCM's Hermitian form against
+# the normal equations it replaced (kept in lscm_normal_equations.cpp as the baseline) and ARAP;
+# bench/run_solver_bench.sh makes its table in bench/README.md.
+add_executable(unfurl_solver_bench bench_mesh_solvers.cpp lscm_normal_equations.cpp)
+target_include_directories(unfurl_solver_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_solver_bench PRIVATE unfurl_core benchmark::benchmark)
+target_compile_options(unfurl_solver_bench PRIVATE ${UNFURL_WARNINGS})

@@ -6,9 +6,27 @@
 #include <cmath>
 #include <utility>
 
+#ifdef UNFURL_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#else
+#include <Eigen/SparseCholesky>
+#endif
+
 #include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
+
+struct LocalGlobalSolver::Factor {
+#ifdef UNFURL_HAVE_CHOLMOD
+  Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+#endif
+};
+
+LocalGlobalSolver::~LocalGlobalSolver() = default;
+LocalGlobalSolver::LocalGlobalSolver(LocalGlobalSolver&&) noexcept = default;
+LocalGlobalSolver& LocalGlobalSolver::operator=(LocalGlobalSolver&&) noexcept = default;
 
 double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R) {
   double E = 0;
@@ -36,7 +54,10 @@ double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, st
 }
 
 LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, const std::vector<bool>& free)
-    : terms_(std::move(terms)), num_points_(num_points), var_(static_cast<size_t>(num_points), -1) {
+    : terms_(std::move(terms)),
+      num_points_(num_points),
+      var_(static_cast<size_t>(num_points), -1),
+      factor_(std::make_unique<Factor>()) {
   for (int p = 0; p < num_points; ++p)
     if (free[static_cast<size_t>(p)]) var_[static_cast<size_t>(p)] = n_free_++;
   // Term |u_a - u_b - R e|^2 adds w to (a,a), (b,b) and -w to (a,b), (b,a).
@@ -68,11 +89,14 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
     if (var_[static_cast<size_t>(p)] >= 0 && parts.find(p) != parts.find(num_points)) return;
   Eigen::SparseMatrix<double> L(n_free_, n_free_);
   L.setFromTriplets(trip.begin(), trip.end());
-  ldlt_.compute(L);
-  factored_ = ldlt_.info() == Eigen::Success;
+#ifdef UNFURL_HAVE_CHOLMOD
+  factor_->ldlt.cholmod().print = 0;  // failures are reported through factored()
+#endif
+  factor_->ldlt.compute(L);
+  factored_ = factor_->ldlt.info() == Eigen::Success;
 }
 
-void LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R,
+bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R,
                                     Eigen::MatrixXd& rhs, Eigen::MatrixXd& X) const {
   // The gradient of E in the free points set to zero with the R_g fixed; fixed points on the right.
   rhs.setZero(n_free_, 2);
@@ -92,7 +116,8 @@ void LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen:
         if (ia < 0) rhs.row(ib) += w * U.row(a);
       }
     }
-  X = ldlt_.solve(rhs);
+  X = factor_->ldlt.solve(rhs);
+  return factor_->ldlt.info() == Eigen::Success;
 }
 
 void LocalGlobalSolver::scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const {
@@ -131,8 +156,8 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
   };
   for (int it = 1;; ++it) {
     if (opts.before_iterate) opts.before_iterate(it);
-    global_step(U, R, rhs, G);  // the plain local/global step from X_k
-    if (ldlt_.info() != Eigen::Success || !G.allFinite()) {
+    // The plain local/global step from X_k.
+    if (!global_step(U, R, rhs, G) || !G.allFinite()) {
       res.stop = LocalGlobalResult::Stop::SolveFailed;
       return res;
     }

@@ -14,7 +14,9 @@
 /// points with the R_g fixed. Each step minimises E exactly in its own variables, so E never increases.
 ///
 /// As libigl's arap_precomputation / arap_solve and geometry-central's BFF object: the constructor
-/// assembles and factors the Laplacian once (Eigen::SimplicialLDLT), `solve` re-uses the factor for
+/// assembles and factors the Laplacian once (CHOLMOD's simplicial LDL^T when the build has CHOLMOD,
+/// UNFURL_HAVE_CHOLMOD: as fast to factor as Eigen's SimplicialLDLT and twice as fast to solve at
+/// 100k triangles, bench/README.md; Eigen::SimplicialLDLT otherwise), `solve` re-uses the factor for
 /// every iteration and for every later call (new start, new fixed values, other stopping rule).
 /// Other energies with rotation-invariant local fits (the length-area energy, symmetric Dirichlet
 /// by reweighting) plug in as new term sets.
@@ -27,8 +29,8 @@
 /// step G(X_k) is taken and the history restarts, so E still never increases and the fixed points
 /// (the minimisers) are the plain alternation's.
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/mesh/tri_mesh.h"
@@ -80,6 +82,9 @@ class LocalGlobalSolver {
   /// U. factored() is false when L is singular: a free point in no term, or a connected part of the
   /// term graph without a fixed point (checked on the graph, then by the factorisation).
   LocalGlobalSolver(LocalGlobalTerms terms, int num_points, const std::vector<bool>& free);
+  ~LocalGlobalSolver();
+  LocalGlobalSolver(LocalGlobalSolver&&) noexcept;
+  LocalGlobalSolver& operator=(LocalGlobalSolver&&) noexcept;
 
   bool factored() const { return factored_; }
   int num_free() const { return n_free_; }
@@ -92,8 +97,10 @@ class LocalGlobalSolver {
   LocalGlobalResult solve(const MatrixX2d& U0, const LocalGlobalOptions& opts = {}) const;
 
  private:
-  /// X (#free x 2) = the global step's solution for the rotations R, from U's fixed rows.
-  void global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R, Eigen::MatrixXd& rhs,
+  struct Factor;
+  /// X (#free x 2) = the global step's solution for the rotations R, from U's fixed rows; false
+  /// when the solve failed.
+  bool global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R, Eigen::MatrixXd& rhs,
                    Eigen::MatrixXd& X) const;
   /// Writes the free values X into their rows of U.
   void scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const;
@@ -102,7 +109,7 @@ class LocalGlobalSolver {
   int num_points_ = 0;
   int n_free_ = 0;
   std::vector<int> var_;  ///< #points: column of a free point, -1 for a fixed one
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  std::unique_ptr<Factor> factor_;  ///< the Cholesky factor of the Laplacian over the free points
   bool factored_ = false;
 };
 

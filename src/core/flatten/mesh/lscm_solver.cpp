@@ -254,6 +254,9 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
     H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
+#ifdef UNFURL_HAVE_CHOLMOD
+    factor_->llt.cholmod().print = 0;  // failures are reported by the SolverError below
+#endif
     factor_->llt.compute(H);
     if (factor_->llt.info() != Eigen::Success)
       throw SolverError(error_message("lscm", "the system could not be factored"));

@@ -1,0 +1,133 @@
+// The mesh methods' solvers (issue 13): LSCM as the Hermitian form of lscm_solver.h against the
+// normal equations it replaced (lscm_normal_equations.h, the baseline, same run), the re-solve from a
+// kept factor, and ARAP (whose start is that LSCM), on open hemisphere grids of about 10k, 100k and
+// (with UNFURL_BENCH_1M=1) 1M triangles. bench/run_solver_bench.sh makes the table of bench/README.md.
+//
+//   unfurl_solver_bench [google benchmark flags]    the benchmarks
+//   unfurl_solver_bench --peak METHOD N             one run of METHOD (mesh, old, lscm, arap) on the
+//                                                   N x N grid, for /usr/bin/time -v's peak memory
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/lscm.h"
+#include "core/flatten/mesh/lscm_solver.h"
+#include "core/flatten/mesh/open_grid.h"
+#include "core/surface/builtin_surfaces.h"
+#include "lscm_normal_equations.h"
+
+namespace {
+
+using unfurl::TriMesh;
+
+// The opened hemisphere grid (Bennis' hemisphere, radius 50 mm), n x n samples: 2 (n-1)^2 triangles
+// less the pole's degenerate ones. n = 72, 225, 708: 9940, 99904, 998284 triangles.
+const TriMesh& hemisphere(int n) {
+  static std::map<int, TriMesh> cache;
+  auto it = cache.find(n);
+  if (it == cache.end())
+    it = cache.emplace(n, unfurl::open_grid_mesh(unfurl::sample_grid(*unfurl::make_builtin_surface("hemisphere"), n, n)))
+             .first;
+  return it->second;
+}
+
+void set_counters(benchmark::State& state, const TriMesh& m) {
+  state.counters["faces"] = m.num_faces();
+  state.counters["faces/s"] = benchmark::Counter(m.num_faces(), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_LscmNormalEquations(benchmark::State& state) {
+  const TriMesh& m = hemisphere(static_cast<int>(state.range(0)));
+  unfurl::LscmResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = unfurl::lscm_solve_normal_equations(m));
+  // How far the two formulations' maps are apart, relative to the map's size (round-off).
+  const unfurl::LscmResult n = unfurl::lscm_solve(m);
+  state.counters["max_diff_rel"] = (r.uv - n.uv).cwiseAbs().maxCoeff() / n.uv.cwiseAbs().maxCoeff();
+  set_counters(state, m);
+}
+
+void BM_LscmSolve(benchmark::State& state) {
+  const TriMesh& m = hemisphere(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(unfurl::lscm_solve(m));
+  const unfurl::LscmSolver s(m);
+  state.counters["unknowns"] = s.num_unknowns();
+  set_counters(state, m);
+}
+
+// The whole method as the CLI and the viewer run it: solve, layout, the Flattening's own checks.
+void BM_Lscm(benchmark::State& state) {
+  const TriMesh& m = hemisphere(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(unfurl::flatten_lscm(m));
+  set_counters(state, m);
+}
+
+// A re-solve with the pins moved: the factor kept, back-substitution only.
+void BM_LscmResolve(benchmark::State& state) {
+  const TriMesh& m = hemisphere(static_cast<int>(state.range(0)));
+  const unfurl::LscmSolver s(m);
+  unfurl::MatrixX2d pins = s.default_pin_uv();
+  int k = 0;
+  for (auto _ : state) {
+    pins(1, 1) = ++k % 2 ? 10.0 : -10.0;
+    benchmark::DoNotOptimize(s.solve(pins));
+  }
+  set_counters(state, m);
+}
+
+void BM_Arap(benchmark::State& state) {
+  const TriMesh& m = hemisphere(static_cast<int>(state.range(0)));
+  int iterations = 0;
+  for (auto _ : state) {
+    const unfurl::Flattening f = unfurl::flatten_arap(m);
+    iterations = f.iterations;
+  }
+  state.counters["iterations"] = iterations;
+  set_counters(state, m);
+}
+
+int peak(const char* method, int n) {
+  const TriMesh& m = hemisphere(n);
+  const std::string w = method;
+  double check = 0;
+  if (w == "old") {
+    check = unfurl::lscm_solve_normal_equations(m).uv.norm();
+  } else if (w == "lscm") {
+    check = unfurl::flatten_lscm(m).mesh.UV.norm();
+  } else if (w == "arap") {
+    check = unfurl::flatten_arap(m).mesh.UV.norm();
+  } else if (w != "mesh") {
+    std::fprintf(stderr, "unknown method %s (mesh, old, lscm, arap)\n", method);
+    return 2;
+  }
+  std::printf("%s %d: %d faces, |uv| %.6g\n", method, n, m.num_faces(), check);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--peak") == 0) return peak(argv[2], std::atoi(argv[3]));
+  // As bench_main.cpp: keep freed memory in the heap (no fresh mmap and page faults per iteration).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  const bool large = std::getenv("UNFURL_BENCH_1M") && std::strcmp(std::getenv("UNFURL_BENCH_1M"), "1") == 0;
+  for (int n : {72, 225, 708}) {
+    if (n == 708 && !large) continue;
+    benchmark::RegisterBenchmark("BM_LscmNormalEquations", BM_LscmNormalEquations)->Arg(n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_LscmSolve", BM_LscmSolve)->Arg(n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_Lscm", BM_Lscm)->Arg(n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_LscmResolve", BM_LscmResolve)->Arg(n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_Arap", BM_Arap)->Arg(n)->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
