@@ -11,6 +11,9 @@ PKGS=(
   libcgal-demo assimp-testmodels
   clang libclang-rt-14-dev
   libsuitesparse-dev liblbfgspp-dev
+  # CHOLMOD (the mesh solvers, lscm_solver.h) factors about twice as fast on OpenBLAS as on the
+  # reference BLAS that libsuitesparse-dev pulls in; the serial build keeps it to one thread
+  libopenblas0-serial
 )
 missing=()
 for p in "${PKGS[@]}"; do

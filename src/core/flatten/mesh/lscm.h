@@ -10,7 +10,9 @@
 /// vanishes exactly when T is mapped by an orientation-keeping similarity U = a z + b. The map
 /// minimises E = sum_T |r_T|^2 (the conformal energy: Dirichlet energy minus flat area, up to a
 /// factor), a sparse linear least-squares problem, with two vertices of each connected piece pinned:
-/// the two farthest-apart vertices of its boundary (found by a double sweep). LSCM fixes the scale only
+/// the two farthest-apart vertices of its boundary (found by a double sweep). It is solved as the
+/// Hermitian form of lscm_solver.h (n complex unknowns with the cotangent Laplacian's sparsity, the
+/// same minimiser as the normal equations up to round-off). LSCM fixes the scale only
 /// through the pins, so each piece is then scaled to make its flat area equal to its surface area: the
 /// UVs are in mm on average, and an isometric piece (a developable mesh: a cylinder or cone strip of
 /// planar quads) comes out isometric.
@@ -33,7 +35,8 @@ struct LscmResult {
   int dropped = 0;                       ///< zero-area triangles left out of the energy
 };
 
-/// The LSCM solve of flatten_lscm (same preconditions and errors), for callers that need the pins.
+/// The LSCM solve of flatten_lscm (same preconditions and errors), for callers that need the pins;
+/// LscmSolver (lscm_solver.h) keeps the factor for re-solves with the pins elsewhere.
 LscmResult lscm_solve(const TriMesh& mesh);
 
 /// LSCM of `mesh`, one piece per connected component (triangles sharing a vertex), the pieces laid
