@@ -87,7 +87,7 @@ void BM_Arap(benchmark::State& state) {
     const unfurl::Flattening f = unfurl::flatten_arap(m);
     iterations = f.iterations;
   }
-  state.counters["iterations"] = iterations;
+  state.counters["arap_iterations"] = iterations;
   set_counters(state, m);
 }
 

@@ -31,8 +31,8 @@ def main(out_dir, sizes, readme):
         scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
         cpu[(name, n)] = b["cpu_time"] * scale
         faces[n] = int(b["faces"])
-        if "iterations" in b and name == "BM_Arap":
-            extra[("iters", n)] = int(b["iterations"])
+        if name == "BM_Arap":
+            extra[("iters", n)] = int(b.get("arap_iterations", b["iterations"]))
         if "max_diff_rel" in b:
             extra[("diff", n)] = b["max_diff_rel"]
     smallest = min(cpu.values())

@@ -18,7 +18,12 @@ namespace unfurl {
 
 struct LocalGlobalSolver::Factor {
 #ifdef UNFURL_HAVE_CHOLMOD
-  Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  // Simplicial LDL^T up to kSupernodalFrom free points, supernodal LL^T above (measured on the
+  // cotangent Laplacian of open hemisphere grids, one core: the same factor time at 50k points and
+  // solves twice as fast simplicial; at 500k points supernodal factors 4 times faster, 3.8 s
+  // against 16 s).
+  static constexpr int kSupernodalFrom = 200000;
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
 #else
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
 #endif
@@ -90,6 +95,7 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
   Eigen::SparseMatrix<double> L(n_free_, n_free_);
   L.setFromTriplets(trip.begin(), trip.end());
 #ifdef UNFURL_HAVE_CHOLMOD
+  factor_->ldlt.setMode(n_free_ >= Factor::kSupernodalFrom ? Eigen::CholmodSupernodalLLt : Eigen::CholmodLDLt);
   factor_->ldlt.cholmod().print = 0;  // failures are reported through factored()
 #endif
   factor_->ldlt.compute(L);

@@ -14,9 +14,10 @@
 /// points with the R_g fixed. Each step minimises E exactly in its own variables, so E never increases.
 ///
 /// As libigl's arap_precomputation / arap_solve and geometry-central's BFF object: the constructor
-/// assembles and factors the Laplacian once (CHOLMOD's simplicial LDL^T when the build has CHOLMOD,
-/// UNFURL_HAVE_CHOLMOD: as fast to factor as Eigen's SimplicialLDLT and twice as fast to solve at
-/// 100k triangles, bench/README.md; Eigen::SimplicialLDLT otherwise), `solve` re-uses the factor for
+/// assembles and factors the Laplacian once (with CHOLMOD when the build has it, UNFURL_HAVE_CHOLMOD:
+/// simplicial LDL^T, as fast to factor as Eigen's SimplicialLDLT and twice as fast to solve at 100k
+/// triangles, supernodal LL^T from 200k free points, 4 times faster to factor at 1M triangles,
+/// bench/README.md; Eigen::SimplicialLDLT otherwise), `solve` re-uses the factor for
 /// every iteration and for every later call (new start, new fixed values, other stopping rule).
 /// Other energies with rotation-invariant local fits (the length-area energy, symmetric Dirichlet
 /// by reweighting) plug in as new term sets.
