@@ -1,0 +1,64 @@
+#pragma once
+/// Flattening by the modified length-area energy (LAE) of Azariadis and Sapidis 2005, section 5.1
+/// (eqs. 38-40; length_area_energy.h): E = a E_length + (1 - a) E_area, minimised over the flat
+/// vertices of each piece by L-BFGS with a line search that never flips a triangle
+/// (flip_free_lbfgs.h), from a start with no flipped triangle:
+///
+/// - the Tutte embedding of the piece (tutte_embedding.h, mean-value weights, on a circle of the
+///   piece's surface area), a bijection onto a convex disc, always available;
+/// - or the piece's LSCM map (lscm.h, scaled to the surface area) when every used triangle of it has
+///   positive signed area and its E is lower than the Tutte start's (the rule of LaeOptions::Start::
+///   Automatic; LSCM is conformal, so it is usually far closer to the minimum than Tutte's disc).
+///
+/// Every iterate keeps every triangle positively oriented, so the result has no flipped triangle
+/// whatever a; the paper tunes a to avoid foldovers (0.2 on its landscape, 0.5 by default): here a
+/// small a only changes the minimum, not the validity. Lengths are kept where they can be, so the
+/// UVs are in mm; E = 0 exactly for an isometric development of a developable mesh.
+#include <string>
+#include <vector>
+
+#include "core/flatten/flattening.h"
+#include "core/flatten/progress.h"
+#include "core/surface/sampled_grid.h"
+
+namespace unfurl {
+
+struct LaeOptions {
+  enum class Start { Automatic, Tutte, Lscm };
+  double alpha = 0.5;          ///< a of eq. 38, in (0, 1]: the weight of the length term
+  int max_iterations = 10000;  ///< L-BFGS iterations at most per piece (0: the start, unchanged)
+  /// Stop when an iteration lowers E by at most tolerance * E (or E / area reaches 1e-18).
+  double tolerance = 1e-10;
+  /// Automatic: LSCM when flip-free and lower in E, else Tutte; Tutte: always Tutte; Lscm: LSCM when
+  /// flip-free, else Tutte (with a note).
+  Start start = Start::Automatic;
+  /// Progress and cancellation (optional): fraction after each piece's start and iterations.
+  Progress* progress = nullptr;
+};
+
+struct LaeResult {
+  MatrixX2d uv;           ///< #V x 2, each piece in its own frame (0 for unused vertices)
+  Eigen::VectorXi piece;  ///< #F component of each triangle
+  int num_pieces = 0;
+  std::vector<std::string> start;  ///< per piece: "lscm" or "tutte"
+  /// Per piece, E / surface area (dimensionless) of the start and every iterate.
+  std::vector<std::vector<double>> energy;
+  int iterations = 0;      ///< the most of any piece
+  bool converged = false;  ///< every piece met the tolerance (or stopped stationary)
+  int capped_steps = 0;    ///< iterations whose step the flip-free bound cut, over all pieces
+};
+
+/// LAE of `mesh`, one piece per connected component. Preconditions and errors as flatten_lscm (empty
+/// mesh, bad index or coordinate, closed surface, non-disc: InvalidInput); InvalidInput for alpha
+/// outside (0, 1], max_iterations < 0 or a negative tolerance; SolverError when no flip-free start
+/// can be made (a Tutte embedding that rounding folded).
+LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts = {});
+
+/// lae_solve as a Flattening (V, F as given, FUV = F, uv_scale_is_physical, iterations, converged,
+/// notes with each piece's start and energy).
+Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts = {});
+
+/// LAE of a sampled surface: of open_grid_mesh(g), expressed on the welded vertices (open_grid.h).
+Flattening flatten_lae(const SampledGrid& g, const LaeOptions& opts = {});
+
+}  // namespace unfurl
