@@ -157,6 +157,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   opts.pieces.progress = bar.progress();
   opts.relax.progress = bar.progress();
   opts.arap.progress = bar.progress();
+  opts.lae.progress = bar.progress();
   const auto t0 = std::chrono::steady_clock::now();
   if (run.in.grid) {
     if (region_text) {

@@ -1,4 +1,6 @@
 # One local/global solver and the energies it minimises.
 target_sources(unfurl_core PRIVATE local_global.cpp relax_energy.cpp)
+# The step bound that keeps a line search over flat coordinates free of flips.
+target_sources(unfurl_core PRIVATE flip_free_step.cpp)
 # The length-area energy (Azariadis and Sapidis 2005, eqs. 38-40) and its flip-free L-BFGS.
-target_sources(unfurl_core PRIVATE length_area_energy.cpp)
+target_sources(unfurl_core PRIVATE length_area_energy.cpp fold_barrier.cpp flip_free_lbfgs.cpp)

@@ -14,12 +14,12 @@ namespace unfurl {
 namespace {
 
 using Vec = Eigen::Map<Eigen::VectorXd>;
-using ConstVec = Eigen::Map<const Eigen::VectorXd>;
 
-ConstVec flat(const MatrixX2d& M) { return ConstVec(M.data(), M.size()); }
 Vec flat(MatrixX2d& M) { return Vec(M.data(), M.size()); }
 
 }  // namespace
+
+constexpr size_t kWindow = FlipFreeLbfgsOptions::kWindow;
 
 FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const MatrixX3i& F, MatrixX2d U0,
                                        const FlipFreeLbfgsOptions& opts) {
@@ -49,9 +49,10 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
   std::deque<double> rho;
   const int n = static_cast<int>(U.size());
   Eigen::VectorXd q(n), alpha_k(opts.memory);
-  auto stop_by_value = [&](double E_old, double E_new) {
-    if (E_new <= opts.energy_floor) return FlipFreeLbfgsResult::Stop::Floor;
-    if (E_old - E_new <= opts.tolerance * E_new) return FlipFreeLbfgsResult::Stop::Tolerance;
+  auto stop_by_value = [&](const std::vector<double>& e) {
+    const size_t n = e.size() - 1;
+    if (e[n] <= opts.energy_floor) return FlipFreeLbfgsResult::Stop::Floor;
+    if (n >= kWindow && e[n - kWindow] - e[n] <= opts.tolerance * e[n]) return FlipFreeLbfgsResult::Stop::Tolerance;
     return FlipFreeLbfgsResult::Stop::MaxIterations;  // not stopped
   };
   if (E <= opts.energy_floor) {
@@ -107,13 +108,12 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
             rho.push_back(1 / sy);
             if (static_cast<int>(S.size()) > opts.memory) S.pop_front(), Y.pop_front(), rho.pop_front();
           }
-          const double E_old = E;
           std::swap(U, Utrial);
           std::swap(G, Gtrial);
           E = Et;
           res.energy.push_back(E);
           res.iterations = it + 1;
-          res.stop = stop_by_value(E_old, E);
+          res.stop = stop_by_value(res.energy);
           break;
         }
       }

@@ -9,6 +9,7 @@
 /// before the run, not per iteration and direction, and making the energy infinite beyond a fold would
 /// break its interpolating line searches (More-Thuente, bracketing).
 #include <Eigen/Core>
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -19,8 +20,11 @@ namespace unfurl {
 
 struct FlipFreeLbfgsOptions {
   int max_iterations = 10000;
-  /// Converged when one iteration lowers E by at most tolerance * E, or E <= energy_floor.
-  double tolerance = 1e-10;
+  static constexpr size_t kWindow = 10;
+  /// Converged when the last kWindow iterations lowered E by at most tolerance * E together (a window,
+  /// as LBFGSpp's `past`, because one short step, cut by the flip bound, says little), or
+  /// E <= energy_floor.
+  double tolerance = 1e-9;
   double energy_floor = 0;  ///< absolute: E at or below it is converged (roundoff of an exact solution)
   int memory = 10;          ///< pairs (s, y) kept
   double step_fraction = 0.9;  ///< share of the flip-free step a trial step may take, in (0, 1)

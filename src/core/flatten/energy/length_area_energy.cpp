@@ -55,35 +55,40 @@ LengthAreaEnergy::LengthAreaEnergy(const TriMesh& mesh, double alpha) : alpha_(a
 double LengthAreaEnergy::evaluate(const MatrixX2d& U, MatrixX2d* grad, double w_length, double w_area) const {
   if (U.rows() != num_vertices_) throw InvalidInput(error_message("lae", "needs one flat point per vertex"));
   if (grad) grad->setZero(U.rows(), 2);
+  const double* u = U.data();  // row-major: u[2 v], u[2 v + 1]
+  double* g = grad ? grad->data() : nullptr;
   double length = 0, area = 0;
   // Eq. 39, each edge once with the factor 2 (two ordered pairs) x 2 (eq. 39's own factor).
   if (w_length != 0) {
+    const double cl = 16 * w_length;  // d/dm_i of 4 s^2 / L2 = 16 s d / L2
     for (Eigen::Index e = 0; e < edges_.rows(); ++e) {
       const int i = edges_(e, 0), j = edges_(e, 1);
-      const Eigen::Vector2d d = U.row(i) - U.row(j);
-      const double L2 = edge_length2_[e], s = d.squaredNorm() - L2;
-      length += s * s / L2;
-      if (grad) {
-        const Eigen::Vector2d g = (4 * w_length * 4 * s / L2) * d;  // d/dm_i of 4 s^2 / L2
-        grad->row(i) += g;
-        grad->row(j) -= g;
+      const double dx = u[2 * i] - u[2 * j], dy = u[2 * i + 1] - u[2 * j + 1];
+      const double L2 = edge_length2_[e], s = dx * dx + dy * dy - L2, sl = s / L2;
+      length += s * sl;
+      if (g) {
+        const double c = cl * sl;
+        g[2 * i] += c * dx, g[2 * i + 1] += c * dy;
+        g[2 * j] -= c * dx, g[2 * j + 1] -= c * dy;
       }
     }
     length *= 4;
   }
   // Eq. 40, each triangle once with the factor 3 (its three corners give the same term).
   if (w_area != 0) {
+    const double ca = 6 * w_area;  // d/dD of 3 s^2 / A2 = 6 s / A2
     for (Eigen::Index t = 0; t < faces_.rows(); ++t) {
       const int i = faces_(t, 0), j = faces_(t, 1), k = faces_(t, 2);
-      const Eigen::Vector2d a = U.row(j) - U.row(i), b = U.row(k) - U.row(i);
-      const double A2 = face_area2_[t], s = a.x() * b.y() - a.y() * b.x() - A2;
-      area += s * s / A2;
-      if (grad) {
-        const double c = 3 * w_area * 2 * s / A2;
-        const Eigen::Vector2d gj(c * b.y(), -c * b.x()), gk(-c * a.y(), c * a.x());  // c dD/dm_j, c dD/dm_k
-        grad->row(j) += gj;
-        grad->row(k) += gk;
-        grad->row(i) -= gj + gk;
+      const double ax = u[2 * j] - u[2 * i], ay = u[2 * j + 1] - u[2 * i + 1];
+      const double bx = u[2 * k] - u[2 * i], by = u[2 * k + 1] - u[2 * i + 1];
+      const double A2 = face_area2_[t], s = ax * by - ay * bx - A2, sa = s / A2;
+      area += s * sa;
+      if (g) {
+        const double c = ca * sa;  // c dD/dm_j = c (b_y, -b_x), c dD/dm_k = c (-a_y, a_x)
+        const double gjx = c * by, gjy = -c * bx, gkx = -c * ay, gky = c * ax;
+        g[2 * j] += gjx, g[2 * j + 1] += gjy;
+        g[2 * k] += gkx, g[2 * k + 1] += gky;
+        g[2 * i] -= gjx + gkx, g[2 * i + 1] -= gjy + gky;
       }
     }
     area *= 3;

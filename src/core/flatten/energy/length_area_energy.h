@@ -45,6 +45,8 @@ class LengthAreaEnergy {
   double alpha() const { return alpha_; }
   /// The triangles used (#used x 3, rows of F in order), for flip checks of U.
   const MatrixX3i& faces() const { return faces_; }
+  /// Their doubled surface areas |M_ij x M_ik| (#used).
+  const Eigen::VectorXd& face_area2() const { return face_area2_; }
   /// Their total surface area (mm^2), to make E dimensionless.
   double surface_area() const { return surface_area_; }
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/energy/flip_free_lbfgs.h"
+#include "core/flatten/energy/fold_barrier.h"
 #include "core/flatten/energy/length_area_energy.h"
 #include "core/flatten/mesh/lscm.h"
 #include "core/flatten/mesh/open_grid.h"
@@ -104,8 +105,13 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     lo.tolerance = opts.tolerance;
     lo.energy_floor = 1e-18 * area;
     lo.progress = opts.progress;
+    const FoldBarrier barrier{E.faces(), E.face_area2()};
     const FlipFreeLbfgsResult r = minimise_flip_free(
-        [&E](const MatrixX2d& U, MatrixX2d& G) { return E.value_and_gradient(U, G); }, E.faces(), std::move(start), lo);
+        [&E, &barrier](const MatrixX2d& U, MatrixX2d& G) {
+          const double e = E.value_and_gradient(U, G);
+          return e + barrier.value(U, &G);
+        },
+        E.faces(), std::move(start), lo);
     for (size_t l = 0; l < p.source.size(); ++l) res.uv.row(p.source[l]) = r.U.row(static_cast<Eigen::Index>(l));
     res.start.push_back(start_name);
     std::vector<double> e;
@@ -114,6 +120,7 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     res.iterations = std::max(res.iterations, r.iterations);
     res.converged = res.converged && r.converged();
     res.capped_steps += r.capped_steps;
+    res.held += barrier.held(r.U);
   }
   if (opts.progress) opts.progress->fraction = 1.0;
   return res;
@@ -129,8 +136,10 @@ Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
     notes.emplace_back(line);
   }
   char line[160];
-  std::snprintf(line, sizeof line, "lae: %d iterations at most per piece%s, %d steps cut short of a flip", r.iterations,
-                r.converged ? "" : " (max iterations reached)", r.capped_steps);
+  std::snprintf(line, sizeof line,
+                "lae: %d iterations at most per piece%s, %d steps cut short of a flip, %d triangle(s) held by the "
+                "fold barrier (under a tenth of their area)",
+                r.iterations, r.converged ? "" : " (max iterations reached)", r.capped_steps, r.held);
   notes.emplace_back(line);
   const std::uint64_t options_id = IdentityHash()
                                        .add(opts.alpha)

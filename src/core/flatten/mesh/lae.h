@@ -11,9 +11,14 @@
 ///   Automatic; LSCM is conformal, so it is usually far closer to the minimum than Tutte's disc).
 ///
 /// Every iterate keeps every triangle positively oriented, so the result has no flipped triangle
-/// whatever a; the paper tunes a to avoid foldovers (0.2 on its landscape, 0.5 by default): here a
-/// small a only changes the minimum, not the validity. Lengths are kept where they can be, so the
-/// UVs are in mm; E = 0 exactly for an isometric development of a developable mesh.
+/// whatever a. E itself charges a collapsed triangle only a finite amount, so where E's own minimum
+/// would fold (the reason the paper tunes a: 0.2 on its landscape, 0.5 by default) a flip-free line
+/// search alone stalls against the fold with ever shorter steps; the minimisation therefore adds the
+/// fold barrier of fold_barrier.h, zero on every triangle keeping at least a tenth of its area. Where
+/// E's minimum keeps every triangle above that (the landscape at a = 0.2), the result is E's minimum
+/// unchanged; elsewhere the triangles the barrier holds are counted in a note (LaeResult::held) and
+/// the energies reported are E's alone. Lengths are kept where they can be, so the UVs are in mm;
+/// E = 0 exactly for an isometric development of a developable mesh.
 #include <string>
 #include <vector>
 
@@ -27,8 +32,8 @@ struct LaeOptions {
   enum class Start { Automatic, Tutte, Lscm };
   double alpha = 0.5;          ///< a of eq. 38, in (0, 1]: the weight of the length term
   int max_iterations = 10000;  ///< L-BFGS iterations at most per piece (0: the start, unchanged)
-  /// Stop when an iteration lowers E by at most tolerance * E (or E / area reaches 1e-18).
-  double tolerance = 1e-10;
+  /// Stop when 10 iterations together lower E by at most tolerance * E (or E / area reaches 1e-18).
+  double tolerance = 1e-8;
   /// Automatic: LSCM when flip-free and lower in E, else Tutte; Tutte: always Tutte; Lscm: LSCM when
   /// flip-free, else Tutte (with a note).
   Start start = Start::Automatic;
@@ -46,6 +51,7 @@ struct LaeResult {
   int iterations = 0;      ///< the most of any piece
   bool converged = false;  ///< every piece met the tolerance (or stopped stationary)
   int capped_steps = 0;    ///< iterations whose step the flip-free bound cut, over all pieces
+  int held = 0;            ///< triangles keeping under a tenth of their area, held by the fold barrier
 };
 
 /// LAE of `mesh`, one piece per connected component. Preconditions and errors as flatten_lscm (empty

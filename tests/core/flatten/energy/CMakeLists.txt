@@ -1,2 +1,3 @@
 target_sources(unfurl_tests PRIVATE local_global_test.cpp)
-target_sources(unfurl_tests PRIVATE length_area_energy_test.cpp)
+target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp)
+target_sources(unfurl_tests PRIVATE length_area_energy_test.cpp flip_free_lbfgs_test.cpp)

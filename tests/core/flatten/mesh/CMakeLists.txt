@@ -1,1 +1,3 @@
 target_sources(unfurl_tests PRIVATE lscm_test.cpp arap_test.cpp)
+target_sources(unfurl_tests PRIVATE lae_test.cpp)
+target_sources(unfurl_tests PRIVATE tutte_embedding_test.cpp)

@@ -1,0 +1,153 @@
+// The length-area energy method (lae.h, Azariadis and Sapidis 2005 section 5.1): developable strips
+// reach E = 0 and an isometric development from the Tutte disc; the automatic start takes LSCM when
+// it is flip-free and lower; the landscape at the paper's a = 0.2 and the shoe last at its 0.5 come
+// out with no flipped or degenerate triangle, and so does a scan whose LSCM map folds; a trades
+// lengths for areas; options out of range and non-discs are refused.
+#include "core/flatten/mesh/lae.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/analysis/affine_distortion.h"
+#include "core/analysis/distortion.h"
+#include "core/error.h"
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/energy/length_area_energy.h"
+#include "core/flatten/mesh/open_grid.h"
+#include "core/flatten/mesh/tutte_embedding.h"
+#include "core/flatten/registry.h"
+#include "core/io/off.h"
+#include "core/surface/builtin_surfaces.h"
+#include "support/test_paths.h"
+
+namespace unfurl {
+namespace {
+
+double max_isometric_error(const Flattening& f) {
+  const AffineDistortion d = affine_distortion(f.mesh);
+  double e = 0;
+  for (Eigen::Index t = 0; t < d.dp.size(); ++t)
+    if (d.flag[t] != 2) e = std::max({e, std::abs(d.dp[t] - 1), std::abs(d.dq[t] - 1)});
+  return e;
+}
+
+int count(const std::vector<Problem>& problems, Problem::Kind kind) {
+  long long n = 0;
+  for (const Problem& p : problems)
+    if (p.kind == kind) n += p.count;
+  return static_cast<int>(n);
+}
+
+TEST(Lae, DevelopableStripsReachZeroEnergyAndAnIsometryFromTutte) {
+  for (const char* name : {"cylinder", "cone"}) {
+    const SampledGrid g = sample_grid(*make_builtin_surface(name, {{"sweep", 90}}), 13, 7);
+    const LaeOptions o{.start = LaeOptions::Start::Tutte};
+    const LaeResult r = lae_solve(open_grid_mesh(g), o);
+    ASSERT_EQ(r.start.size(), 1u);
+    EXPECT_EQ(r.start[0], "tutte");
+    EXPECT_GT(r.energy[0].front(), 1e-3) << name;  // the disc is far from the strip
+    EXPECT_LT(r.energy[0].back(), 1e-12) << name;
+    EXPECT_TRUE(r.converged) << name;
+    EXPECT_EQ(r.held, 0);
+    const Flattening f = flatten_lae(g, o);
+    EXPECT_LT(max_isometric_error(f), 1e-5) << name;
+    EXPECT_TRUE(check_flattening(f).empty()) << name;
+  }
+}
+
+TEST(Lae, AutomaticStartTakesLscmWhenFlipFreeAndLower) {
+  // LSCM develops the whole cone exactly: E starts at rounding level and no iteration is needed.
+  const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 33, 9);
+  const LaeResult r = lae_solve(open_grid_mesh(g));
+  EXPECT_EQ(r.start[0], "lscm");
+  EXPECT_LT(r.energy[0].front(), 1e-15);
+  EXPECT_EQ(r.iterations, 0);
+  // On a hemisphere, either start reaches the same minimum.
+  const TriMesh h = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 13, 13));
+  const LaeResult a = lae_solve(h, {.start = LaeOptions::Start::Tutte}), b = lae_solve(h, {.start = LaeOptions::Start::Lscm});
+  EXPECT_EQ(b.start[0], "lscm");
+  EXPECT_NEAR(a.energy[0].back(), b.energy[0].back(), 1e-4 * b.energy[0].back());
+  EXPECT_LT(b.energy[0].back(), 0.5 * b.energy[0].front());
+}
+
+TEST(Lae, NoFlipOnTheLandscapeAtThePapersAlphaNorOnTheShoeLast) {
+  struct Case {
+    const char* surface;
+    int nu, nv;
+    double alpha;
+  };
+  for (const Case& c : {Case{"landscape", 41, 41, 0.2}, Case{"shoe-last", 41, 21, 0.5}}) {
+    const SampledGrid g = sample_grid(*make_builtin_surface(c.surface), c.nu, c.nv);
+    FlattenOptions o;
+    o.lae.alpha = c.alpha;
+    const Flattening f = flatten_grid(g, "lae", o);
+    const std::vector<Problem> p = check_flattening(f);
+    EXPECT_EQ(count(p, Problem::Kind::Flipped), 0) << c.surface;
+    EXPECT_EQ(count(p, Problem::Kind::Degenerate), 0) << c.surface;
+    EXPECT_TRUE(f.converged) << c.surface;
+    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0) << c.surface;
+  }
+}
+
+TEST(Lae, AtAlphaPointTwoTheLandscapeIsTheEnergysOwnMinimum) {
+  // No triangle is squeezed under a tenth of its area, so the fold barrier is zero at the result and
+  // the gradient of E alone vanishes there (relative to that of the Tutte start).
+  const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("landscape"), 31, 31));
+  const LaeResult r = lae_solve(m, {.alpha = 0.2});
+  EXPECT_EQ(r.held, 0);
+  const LengthAreaEnergy E(m, 0.2);
+  MatrixX2d G0, G;
+  E.value_and_gradient(tutte_embedding(m), G0);
+  E.value_and_gradient(r.uv, G);
+  EXPECT_LT(G.cwiseAbs().maxCoeff(), 1e-3 * G0.cwiseAbs().maxCoeff());
+  EXPECT_LT(r.energy[0].back(), 0.5 * r.energy[0].front());
+}
+
+TEST(Lae, NoFlipOnAScanWhoseLscmMapFolds) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const TriMesh m = read_off(dir + "/three_peaks.off");
+  EXPECT_GT(summarize_distortion(flatten_mesh(m, "lscm").mesh).flipped, 0);  // measured: 30
+  FlattenOptions o;
+  o.lae.tolerance = 1e-5;  // flips are what this test is about: a short run
+  const Flattening f = flatten_mesh(m, "lae", o);
+  EXPECT_EQ(count(check_flattening(f), Problem::Kind::Flipped), 0);
+  EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
+}
+
+TEST(Lae, AlphaTradesLengthsForAreas) {
+  const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 13, 13));
+  const MatrixX2d lengths = lae_solve(m, {.alpha = 0.9}).uv, areas = lae_solve(m, {.alpha = 0.1}).uv;
+  const LengthAreaEnergy E(m, 0.5);
+  EXPECT_LT(E.length_term(lengths), E.length_term(areas));
+  EXPECT_GT(E.area_term(lengths), E.area_term(areas));
+}
+
+TEST(Lae, OptionsOutOfRangeAndNonDiscsAreRefused) {
+  const MethodInfo& info = find_method("lae");
+  FlattenOptions o;
+  EXPECT_THROW(set_method_option(info, "alpha", "0", o), InvalidInput);
+  EXPECT_THROW(set_method_option(info, "alpha", "1.5", o), InvalidInput);
+  EXPECT_THROW(set_method_option(info, "alpha", "-0.2", o), InvalidInput);
+  set_method_option(info, "alpha", "1", o);
+  EXPECT_EQ(o.lae.alpha, 1.0);
+  set_method_option(info, "alpha", "0.2", o);
+  EXPECT_EQ(o.lae.alpha, 0.2);
+  EXPECT_EQ(FlattenOptions{}.lae.alpha, 0.5);  // the paper's default
+  EXPECT_THROW(set_method_option(info, "max-iterations", "-1", o), InvalidInput);
+  EXPECT_THROW(set_method_option(info, "tolerance", "-1", o), InvalidInput);
+  EXPECT_THROW(set_method_option(info, "threshold-left", "0.1", o), InvalidInput);  // not lae's
+  const TriMesh strip = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 9, 9));
+  EXPECT_THROW(lae_solve(strip, {.alpha = 0}), InvalidInput);
+  EXPECT_THROW(lae_solve(strip, {.max_iterations = -1}), InvalidInput);
+  EXPECT_THROW(lae_solve(strip, {.tolerance = -1}), InvalidInput);
+  const TriMesh tube = grid_to_mesh(sample_grid(*make_builtin_surface("cylinder"), 17, 5));
+  EXPECT_THROW(flatten_mesh(tube, "lae"), InvalidInput);
+  const TriMesh ball = grid_to_mesh(sample_grid(*make_builtin_surface("sphere"), 17, 9));
+  EXPECT_THROW(flatten_mesh(ball, "lae"), InvalidInput);
+}
+
+}  // namespace
+}  // namespace unfurl
