@@ -236,7 +236,7 @@ std::vector<MethodInfo> make_methods() {
             [](const FlattenOptions& f) { return f.lae.max_iterations; },
             [](FlattenOptions& f, double v) { f.lae.max_iterations = static_cast<int>(v); }),
         number(
-            "tolerance", "stop when an iteration lowers the energy by less than this share", 0, kInf, false,
+            "tolerance", "stop when 10 iterations together lower the energy by less than this share", 0, kInf, false,
             [](const FlattenOptions& f) { return f.lae.tolerance; },
             [](FlattenOptions& f, double v) { f.lae.tolerance = v; }),
         choice(
