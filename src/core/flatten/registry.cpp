@@ -228,8 +228,10 @@ std::vector<MethodInfo> make_methods() {
     m.grids = m.meshes = true;
     m.options = {
         number(
-            "alpha", "weight a of the length term against the signed-area term (eq. 38; the paper: 0.5, 0.2 on "
-            "curved surfaces)", 0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
+            "alpha",
+            "weight a of the length term against the signed-area term (eq. 38; the paper: 0.5, 0.2 on "
+            "curved surfaces)",
+            0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
             [](FlattenOptions& f, double v) { f.lae.alpha = v; }),
         integer(
             "max-iterations", "L-BFGS iterations at most per piece (0: the start)", 0, 1000000,

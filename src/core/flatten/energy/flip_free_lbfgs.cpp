@@ -32,8 +32,8 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
   for (Eigen::Index t = 0; t < F.rows(); ++t) {
     const Eigen::Vector2d a = U0.row(F(t, 1)) - U0.row(F(t, 0)), b = U0.row(F(t, 2)) - U0.row(F(t, 0));
     if (!(a.x() * b.y() - a.y() * b.x() > 0))
-      throw InvalidInput(error_message(where, "the start has a flipped or degenerate triangle (face row " +
-                                                  std::to_string(t) + ")"));
+      throw InvalidInput(
+          error_message(where, "the start has a flipped or degenerate triangle (face row " + std::to_string(t) + ")"));
   }
 
   FlipFreeLbfgsResult res;

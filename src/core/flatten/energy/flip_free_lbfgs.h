@@ -25,8 +25,8 @@ struct FlipFreeLbfgsOptions {
   /// as LBFGSpp's `past`, because one short step, cut by the flip bound, says little), or
   /// E <= energy_floor.
   double tolerance = 1e-9;
-  double energy_floor = 0;  ///< absolute: E at or below it is converged (roundoff of an exact solution)
-  int memory = 10;          ///< pairs (s, y) kept
+  double energy_floor = 0;     ///< absolute: E at or below it is converged (roundoff of an exact solution)
+  int memory = 10;             ///< pairs (s, y) kept
   double step_fraction = 0.9;  ///< share of the flip-free step a trial step may take, in (0, 1)
   /// Progress and cancellation (optional): checked before each iteration, fraction n / max_iterations.
   Progress* progress = nullptr;

@@ -18,9 +18,9 @@
 namespace unfurl {
 
 struct FoldBarrier {
-  MatrixX3i F;                ///< triangles (rows index U)
-  Eigen::VectorXd area2;      ///< their doubled surface areas 2A_t (#F, > 0)
-  double x0 = 0.1;            ///< the share of its area below which a triangle is held
+  MatrixX3i F;            ///< triangles (rows index U)
+  Eigen::VectorXd area2;  ///< their doubled surface areas 2A_t (#F, > 0)
+  double x0 = 0.1;        ///< the share of its area below which a triangle is held
 
   /// B(U); with `grad` (#V x 2) given, adds dB/dU to it. +inf when a triangle has D_t <= 0.
   double value(const MatrixX2d& U, MatrixX2d* grad = nullptr) const;

@@ -10,7 +10,8 @@
 
 namespace unfurl {
 
-LengthAreaEnergy::LengthAreaEnergy(const TriMesh& mesh, double alpha) : alpha_(alpha), num_vertices_(mesh.num_vertices()) {
+LengthAreaEnergy::LengthAreaEnergy(const TriMesh& mesh, double alpha)
+    : alpha_(alpha), num_vertices_(mesh.num_vertices()) {
   if (!(alpha >= 0 && alpha <= 1)) throw InvalidInput(error_message("lae", "alpha must be in [0, 1]"));
   const std::vector<double> area = triangle_areas(mesh);
   const std::vector<bool> keep = faces_with_area(area);

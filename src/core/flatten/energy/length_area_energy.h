@@ -55,10 +55,10 @@ class LengthAreaEnergy {
 
   double alpha_ = 0.5;
   int num_vertices_ = 0;
-  Eigen::MatrixX2i edges_;         ///< #edges x 2, each undirected edge of a used triangle once
-  Eigen::VectorXd edge_length2_;   ///< |M_i - M_j|^2
-  MatrixX3i faces_;         ///< used triangles
-  Eigen::VectorXd face_area2_;     ///< |M_ij x M_ik| (twice the surface area)
+  Eigen::MatrixX2i edges_;        ///< #edges x 2, each undirected edge of a used triangle once
+  Eigen::VectorXd edge_length2_;  ///< |M_i - M_j|^2
+  MatrixX3i faces_;               ///< used triangles
+  Eigen::VectorXd face_area2_;    ///< |M_ij x M_ik| (twice the surface area)
   double surface_area_ = 0;
 };
 

@@ -91,8 +91,8 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
         throw InvalidInput(error_message("lae", e.what()));
       }
       if (!all_positive(E.faces(), tutte))
-        throw SolverError(error_message("lae", "piece " + std::to_string(k) +
-                                                   ": the Tutte embedding has a flipped or degenerate triangle"));
+        throw SolverError(error_message(
+            "lae", "piece " + std::to_string(k) + ": the Tutte embedding has a flipped or degenerate triangle"));
       start = std::move(tutte);
       if (opts.start == LaeOptions::Start::Automatic && lscm_ok && E.value(lscm_uv) < E.value(start)) {
         start = lscm_uv;
@@ -131,7 +131,8 @@ Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
   std::vector<std::string> notes;
   for (size_t k = 0; k < r.energy.size(); ++k) {
     char line[200];
-    std::snprintf(line, sizeof line, "lae (Azariadis and Sapidis 2005, eq. 38, a = %g) piece %zu from %s: E / area %.4g -> %.4g",
+    std::snprintf(line, sizeof line,
+                  "lae (Azariadis and Sapidis 2005, eq. 38, a = %g) piece %zu from %s: E / area %.4g -> %.4g",
                   opts.alpha, k, r.start[k].c_str(), r.energy[k].front(), r.energy[k].back());
     notes.emplace_back(line);
   }

@@ -26,7 +26,7 @@ MatrixX2d xy(const TriMesh& m) { return m.V.leftCols<2>(); }
 TEST(FlipFreeLbfgs, FindsTheMinimumOfAConvexEnergyWithoutFolds) {
   const TriMesh m = test::grid_disc(6);
   MatrixX2d T = xy(m);
-  T.col(0) *= 2.0;                                        // a stretch: no fold
+  T.col(0) *= 2.0;                                                             // a stretch: no fold
   const MatrixX2d U0 = xy(m) + MatrixX2d::Constant(m.num_vertices(), 2, 0.3);  // moved, no fold
   const FlipFreeLbfgsResult r = minimise_flip_free(pull_to(T), m.F, U0, {.tolerance = 0, .energy_floor = 1e-24});
   EXPECT_EQ(r.stop, FlipFreeLbfgsResult::Stop::Floor);

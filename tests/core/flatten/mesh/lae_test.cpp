@@ -66,7 +66,8 @@ TEST(Lae, AutomaticStartTakesLscmWhenFlipFreeAndLower) {
   EXPECT_EQ(r.iterations, 0);
   // On a hemisphere, either start reaches the same minimum.
   const TriMesh h = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 13, 13));
-  const LaeResult a = lae_solve(h, {.start = LaeOptions::Start::Tutte}), b = lae_solve(h, {.start = LaeOptions::Start::Lscm});
+  const LaeResult a = lae_solve(h, {.start = LaeOptions::Start::Tutte}),
+                  b = lae_solve(h, {.start = LaeOptions::Start::Lscm});
   EXPECT_EQ(b.start[0], "lscm");
   EXPECT_NEAR(a.energy[0].back(), b.energy[0].back(), 1e-4 * b.energy[0].back());
   EXPECT_LT(b.energy[0].back(), 0.5 * b.energy[0].front());
