@@ -120,7 +120,10 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     res.iterations = std::max(res.iterations, r.iterations);
     res.converged = res.converged && r.converged();
     res.capped_steps += r.capped_steps;
-    res.held += barrier.held(r.U);
+    res.piece_iterations.push_back(r.iterations);
+    res.piece_converged.push_back(r.converged());
+    res.piece_held.push_back(barrier.held(r.U));
+    res.held += res.piece_held.back();
   }
   if (opts.progress) opts.progress->fraction = 1.0;
   return res;
@@ -128,28 +131,30 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
 
 Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
   const LaeResult r = lae_solve(mesh, opts);
-  std::vector<std::string> notes;
-  for (size_t k = 0; k < r.energy.size(); ++k) {
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "lae (Azariadis and Sapidis 2005, eq. 38, a = %g) piece %zu from %s: E / area %.4g -> %.4g",
-                  opts.alpha, k, r.start[k].c_str(), r.energy[k].front(), r.energy[k].back());
-    notes.emplace_back(line);
-  }
-  char line[160];
+  char line[320];
   std::snprintf(line, sizeof line,
-                "lae: %d iterations at most per piece%s, %d steps cut short of a flip, %d triangle(s) held by the "
-                "fold barrier (under a tenth of their area)",
-                r.iterations, r.converged ? "" : " (max iterations reached)", r.capped_steps, r.held);
-  notes.emplace_back(line);
+                "lae (Azariadis and Sapidis 2005, eq. 38, a = %g): %d iterations at most per piece%s, %d steps cut "
+                "short of a flip, %d triangle(s) held by the fold barrier (under a tenth of their area)",
+                opts.alpha, r.iterations, r.converged ? "" : " (max iterations reached)", r.capped_steps, r.held);
   const std::uint64_t options_id = IdentityHash()
                                        .add(opts.alpha)
                                        .add(opts.max_iterations)
                                        .add(opts.tolerance)
                                        .add(static_cast<int>(opts.start))
                                        .value();
-  return vertex_uv_flattening("lae", mesh, r.uv, r.piece, r.num_pieces, options_id, r.iterations, r.converged,
-                              std::move(notes));
+  Flattening f =
+      vertex_uv_flattening("lae", mesh, r.uv, r.piece, r.num_pieces, options_id, r.iterations, r.converged, {line});
+  // Each chart is piece k (vertex_uv_flattening keeps the piece order): its own figures.
+  for (size_t k = 0; k < f.charts.size() && k < r.energy.size(); ++k) {
+    ChartFigures& fig = f.charts[k].figures;
+    fig.iterations = r.piece_iterations[k];
+    fig.converged = r.piece_converged[k];
+    std::snprintf(line, sizeof line, "lae from %s: E / area %.4g -> %.4g in %d iterations%s, %d held",
+                  r.start[k].c_str(), r.energy[k].front(), r.energy[k].back(), r.piece_iterations[k],
+                  r.piece_converged[k] ? "" : " (max iterations reached)", r.piece_held[k]);
+    fig.notes.emplace_back(line);
+  }
+  return f;
 }
 
 Flattening flatten_lae(const SampledGrid& g, const LaeOptions& opts) {

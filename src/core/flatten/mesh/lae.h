@@ -52,6 +52,8 @@ struct LaeResult {
   bool converged = false;  ///< every piece met the tolerance (or stopped stationary)
   int capped_steps = 0;    ///< iterations whose step the flip-free bound cut, over all pieces
   int held = 0;            ///< triangles keeping under a tenth of their area, held by the fold barrier
+  std::vector<int> piece_iterations, piece_held;  ///< per piece: iterations, triangles held
+  std::vector<bool> piece_converged;              ///< per piece: the tolerance was met
 };
 
 /// LAE of `mesh`, one piece per connected component. Preconditions and errors as flatten_lscm (empty
@@ -60,8 +62,9 @@ struct LaeResult {
 /// can be made (a Tutte embedding that rounding folded).
 LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts = {});
 
-/// lae_solve as a Flattening (V, F as given, FUV = F, uv_scale_is_physical, iterations, converged,
-/// notes with each piece's start and energy).
+/// lae_solve as a Flattening (V, F as given, FUV = F, uv_scale_is_physical), one chart per piece
+/// with its own iterations, converged and a note of its start and energy (E / area, first and
+/// last) and held triangles; a note on the whole with a, the most iterations and the held count.
 Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts = {});
 
 /// LAE of a sampled surface: of open_grid_mesh(g), expressed on the welded vertices (open_grid.h).

@@ -52,6 +52,11 @@ TEST(Lae, DevelopableStripsReachZeroEnergyAndAnIsometryFromTutte) {
     EXPECT_TRUE(r.converged) << name;
     EXPECT_EQ(r.held, 0);
     const Flattening f = flatten_lae(g, o);
+    ASSERT_EQ(f.charts.size(), 1u);
+    EXPECT_EQ(f.charts[0].figures.iterations, r.iterations);  // the chart carries its figures
+    EXPECT_TRUE(f.charts[0].figures.converged);
+    ASSERT_EQ(f.charts[0].figures.notes.size(), 1u);
+    EXPECT_NE(f.charts[0].figures.notes[0].find("from tutte"), std::string::npos);
     EXPECT_LT(max_isometric_error(f), 1e-5) << name;
     EXPECT_TRUE(check_flattening(f).empty()) << name;
   }
