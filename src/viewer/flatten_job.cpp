@@ -78,6 +78,7 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     try {
       FlattenOptions opts = in.options;
       opts.arap.progress = progress;  // the bar follows ARAP's iterations
+      opts.lae.progress = progress;
       out.flat = flatten_mesh(*src.mesh, in.method, opts);
     } catch (const InvalidInput& e) {
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
@@ -89,6 +90,7 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     opts.pieces = pieces_options(in.pieces, progress);
     opts.relax.progress = progress;
     opts.arap.progress = progress;
+    opts.lae.progress = progress;
     out.flat = flatten_grid(*src.grid, in.method, opts);
   }
   measure_charts(out.flat);  // the pieces panel shows each piece's indices

@@ -220,6 +220,36 @@ std::vector<MethodInfo> make_methods() {
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_arap(mesh, o.arap); };
     all.push_back(std::move(m));
   }
+  {  // The length-area energy of Azariadis and Sapidis 2005 (section 5.1), lae.h.
+    MethodInfo m;
+    m.name = "lae";
+    m.bytes_per_vertex = 4500;  // the LSCM start's factorisation dominates; L-BFGS keeps 2 x 10 vectors of 2 #V
+    m.doc = "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), L-BFGS without flips from tutte or lscm";
+    m.grids = m.meshes = true;
+    m.options = {
+        number(
+            "alpha",
+            "weight a of the length term against the signed-area term (eq. 38; the paper: 0.5, 0.2 on "
+            "curved surfaces)",
+            0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
+            [](FlattenOptions& f, double v) { f.lae.alpha = v; }),
+        integer(
+            "max-iterations", "L-BFGS iterations at most per piece (0: the start)", 0, 1000000,
+            [](const FlattenOptions& f) { return f.lae.max_iterations; },
+            [](FlattenOptions& f, double v) { f.lae.max_iterations = static_cast<int>(v); }),
+        number(
+            "tolerance", "stop when 10 iterations together lower the energy by less than this share", 0, kInf, false,
+            [](const FlattenOptions& f) { return f.lae.tolerance; },
+            [](FlattenOptions& f, double v) { f.lae.tolerance = v; }),
+        choice(
+            "start", "flip-free start: auto (lscm when it has no flip and a lower energy, else tutte), tutte, lscm",
+            {"auto", "tutte", "lscm"}, [](const FlattenOptions& f) { return static_cast<double>(f.lae.start); },
+            [](FlattenOptions& f, double v) { f.lae.start = static_cast<LaeOptions::Start>(static_cast<int>(v)); }),
+    };
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_lae(g, o.lae); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_lae(mesh, o.lae); };
+    all.push_back(std::move(m));
+  }
   return all;
 }
 

@@ -11,17 +11,20 @@
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
 #include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/lae.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
 namespace unfurl {
 
 /// The options of every method, typed: the piece driver's (curves, thresholds, automatic rule, part:
-/// the piece methods), the relaxation's (relax) and ARAP's (arap). Each method reads only its own.
+/// the piece methods), the relaxation's (relax), ARAP's (arap) and the length-area energy's (lae).
+/// Each method reads only its own.
 struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
   ArapOptions arap;
+  LaeOptions lae;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are

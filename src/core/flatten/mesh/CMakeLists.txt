@@ -20,3 +20,7 @@ if(UNFURL_USE_CHOLMOD)
     message(STATUS "Mesh solvers: Eigen SimplicialLDLT (CHOLMOD not found)")
   endif()
 endif()
+# The flip-free start (Tutte) and the method built on it.
+target_sources(unfurl_core PRIVATE tutte_embedding.cpp)
+# The length-area energy method (Azariadis and Sapidis 2005, section 5.1).
+target_sources(unfurl_core PRIVATE lae.cpp)
