@@ -43,3 +43,10 @@ if(UNFURL_BUILD_CGAL_COMPARE)
   # Our warnings, not -Werror: CGAL's headers are not ours.
   target_compile_options(unfurl_cgal_compare PRIVATE -Wall)
 endif()
+
+# Flip-free discs (issue 13), section of bench/README.md: build/bench/unfurl_disc_corpus over the
+# discs of libcgal-demo's data, run by bench/run_disc_corpus.sh.
+add_executable(unfurl_disc_corpus disc_corpus.cpp)
+target_include_directories(unfurl_disc_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_disc_corpus PRIVATE unfurl_core)
+target_compile_options(unfurl_disc_corpus PRIVATE ${UNFURL_WARNINGS})

@@ -130,6 +130,19 @@ std::vector<MethodOption> arap_options() {
   };
 }
 
+std::vector<MethodOption> flipfree_options() {
+  return {
+      integer(
+          "max-iterations", "Newton steps at most (0: the Tutte start)", 0, 1000000,
+          [](const FlattenOptions& f) { return f.flipfree.max_iterations; },
+          [](FlattenOptions& f, double v) { f.flipfree.max_iterations = static_cast<int>(v); }),
+      number(
+          "energy-tolerance", "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf, false,
+          [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
+          [](FlattenOptions& f, double v) { f.flipfree.energy_tolerance = v; }),
+  };
+}
+
 template <typename... Lists>
 std::vector<MethodOption> join(Lists... lists) {
   std::vector<MethodOption> out;
@@ -218,6 +231,17 @@ std::vector<MethodInfo> make_methods() {
     m.options = arap_options();
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_arap(mesh, o.arap); };
+    all.push_back(std::move(m));
+  }
+  {
+    MethodInfo m;
+    m.name = "flipfree";
+    m.bytes_per_vertex = 6000;  // the Newton system (2 unknowns a vertex) and its Cholesky factor
+    m.doc = "symmetric Dirichlet from Tutte by projected Newton (Smith and Schaefer 2015): one disc, never a flip";
+    m.grids = m.meshes = true;
+    m.options = flipfree_options();
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_flipfree(g, o.flipfree); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_flipfree(mesh, o.flipfree); };
     all.push_back(std::move(m));
   }
   return all;

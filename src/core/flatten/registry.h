@@ -11,6 +11,7 @@
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
 #include "core/flatten/mesh/arap.h"
+#include "core/flatten/mesh/flip_free.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -22,6 +23,7 @@ struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
   ArapOptions arap;
+  FlipFreeOptions flipfree;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are

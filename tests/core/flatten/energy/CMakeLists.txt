@@ -1,2 +1,2 @@
 target_sources(unfurl_tests PRIVATE local_global_test.cpp)
-target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp)
+target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp symmetric_dirichlet_test.cpp)
