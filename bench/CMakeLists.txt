@@ -50,3 +50,8 @@ add_executable(unfurl_disc_corpus disc_corpus.cpp)
 target_include_directories(unfurl_disc_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_disc_corpus PRIVATE unfurl_core)
 target_compile_options(unfurl_disc_corpus PRIVATE ${UNFURL_WARNINGS})
+# flipfree's distortion and time after n steps on one mesh, against lscm and arap: build/bench/unfurl_flipfree_trace.
+add_executable(unfurl_flipfree_trace flipfree_trace.cpp)
+target_include_directories(unfurl_flipfree_trace PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_flipfree_trace PRIVATE unfurl_core)
+target_compile_options(unfurl_flipfree_trace PRIVATE ${UNFURL_WARNINGS})

@@ -1,6 +1,7 @@
 // Every topological disc among libcgal-demo's meshes (one component, one boundary loop, Euler
 // characteristic 1, manifold) flattened by lscm, arap and flipfree: flipped triangles, mean isometric
-// and conformal distortion (summarize_distortion), time. bench/run_disc_corpus.sh writes the table of
+// and conformal distortion (summarize_distortion), wall time (s; "(nc)": not converged), "(overlap)"
+// where check_flattening finds the boundary crossing itself. bench/run_disc_corpus.sh writes the table of
 // bench/README.md ("Flip-free discs").
 #include <algorithm>
 #include <chrono>
@@ -41,12 +42,14 @@ Row run(const std::function<Flattening()>& method) {
     const Flattening f = method();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const DistortionSummary d = summarize_distortion(f.mesh);
-    long long flips = 0;
-    for (const Problem& p : check_flattening(f))
+    long long flips = 0, overlaps = 0;
+    for (const Problem& p : check_flattening(f)) {
       if (p.kind == Problem::Kind::Flipped) flips += p.count;
+      if (p.kind == Problem::Kind::SelfOverlap) overlaps += p.count;
+    }
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%lld | %.3f | %.3f | %.2f%s", flips, d.isometric.mean, d.conformal.mean, s,
-                  f.converged ? "" : " (nc)");
+    std::snprintf(buf, sizeof buf, "%lld%s | %.3f | %.3f | %.2f%s", flips, overlaps ? " (overlap)" : "", d.isometric.mean,
+                  d.conformal.mean, s, f.converged ? "" : " (nc)");
     return {buf, static_cast<int>(flips)};
   } catch (const std::exception& e) {
     return {std::string("error: ") + e.what() + " | | |", -1};

@@ -129,6 +129,18 @@ double SymmetricDirichletEnergy::value(const MatrixX2d& U) const {
   return e;
 }
 
+double SymmetricDirichletEnergy::best_scale(const MatrixX2d& U) const {
+  double a = 0, b = 0;
+  for (const Face& face : faces_) {
+    const Eigen::Matrix2d J = jacobian(face, U);
+    const double d = J.determinant(), n = J.squaredNorm();
+    if (!(d > 0)) return 1;
+    a += face.area * n;
+    b += face.area * n / (d * d);
+  }
+  return a > 0 && b > 0 ? std::pow(b / a, 0.25) : 1;
+}
+
 void SymmetricDirichletEnergy::derivatives(const MatrixX2d& U, MatrixX2d& gradient,
                                            Eigen::SparseMatrix<double>& hessian) const {
   gradient = MatrixX2d::Zero(U.rows(), 2);

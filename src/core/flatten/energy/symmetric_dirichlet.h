@@ -37,6 +37,9 @@ class SymmetricDirichletEnergy {
 
   /// E(U), mm^2; +infinity when a face in the energy has signed flat area <= 0.
   double value(const MatrixX2d& U) const;
+  /// The factor s > 0 that minimises E(s U): with a = sum_t A_t |J_t|^2 and b = sum_t A_t |J_t^-1|^2,
+  /// E(s U) = s^2 a + b / s^2, least at s = (b / a)^(1/4). 1 when a face is flipped or there is none.
+  double best_scale(const MatrixX2d& U) const;
   /// The gradient of E in the UVs (#V x 2) and the projected Hessian (2 #V x 2 #V, unknown 2v + c
   /// for coordinate c of vertex v) with the sparsity of the faces in the energy, both at U (no face
   /// flipped). The Hessian's pattern is the same for every U: a solver can reuse its analysis.

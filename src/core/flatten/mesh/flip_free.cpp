@@ -48,6 +48,7 @@ FlipFreeResult flip_free_solve(const TriMesh& disc, const FlipFreeOptions& opts)
   const double area = energy.surface_area();
   if (!(area > 0)) throw InvalidInput(error_message(kWhere, "no face has area"));
 
+  U *= energy.best_scale(U);  // the circle's size that E likes best (keeps every triangle as it is)
   FlipFreeResult res;
   res.faces_left_out = energy.faces_left_out();
   double E = energy.value(U);

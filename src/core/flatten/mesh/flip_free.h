@@ -1,7 +1,7 @@
 #pragma once
 /// A flip-free one-piece flattening of a disc: the symmetric Dirichlet energy (energy/symmetric_dirichlet.h;
 /// Smith and Schaefer 2015) minimised from Tutte's embedding (tutte_embedding.h, mean-value weights on
-/// a circle of the surface's area) by projected Newton steps (Teran et al. 2005): each step solves the
+/// a circle, scaled to the size that minimises the energy) by projected Newton steps (Teran et al. 2005): each step solves the
 /// per-triangle positive semi-definite Hessian system (a sparse Cholesky factorisation whose symbolic
 /// analysis is made once) and searches along it below 0.8 times the flip-free bound of
 /// flip_free_step.h, with Armijo backtracking. The start has no flipped triangle (Floater 2003) and
@@ -19,7 +19,7 @@
 namespace unfurl {
 
 struct FlipFreeOptions {
-  int max_iterations = 200;        ///< Newton steps at most (0: the Tutte start, unchanged)
+  int max_iterations = 200;        ///< Newton steps at most (0: the scaled Tutte start)
   /// Stop when E_(n-1) - E_n <= energy_tolerance (E_n - 4 A): relative to the excess over an
   /// isometry's energy 4 A (A the surface area), so that a developable disc converges to its development.
   double energy_tolerance = 1e-6;

@@ -15,6 +15,7 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/energy/symmetric_dirichlet.h"
 #include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/registry.h"
 #include "core/io/off.h"
@@ -152,11 +153,20 @@ TEST(FlipFree, CgalScansThatFoldUnderLscmOrArapDoNot) {
   }
 }
 
-TEST(FlipFree, NoIterationGivesTheTutteStart) {
+TEST(FlipFree, NoIterationGivesTheTutteStartAtTheSizeTheEnergyPrefers) {
   const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 17, 17));
   const FlipFreeResult r = flip_free_solve(m, {.max_iterations = 0});
   EXPECT_EQ(r.iterations, 0);
-  EXPECT_TRUE((r.uv - tutte_embedding(m)).cwiseAbs().maxCoeff() == 0);
+  const MatrixX2d tutte = tutte_embedding(m);
+  const double s = r.uv(1, 0) / tutte(1, 0);
+  EXPECT_LT((r.uv - s * tutte).cwiseAbs().maxCoeff(), 1e-12 * r.uv.cwiseAbs().maxCoeff());
+  // E(t U) = t^2 a + b / t^2 is least at t = 1 for the scaled start.
+  const SymmetricDirichletEnergy energy(m);
+  const double e = energy.value(r.uv);
+  EXPECT_NEAR(e / energy.surface_area(), r.energy.front(), 1e-12 * e);
+  EXPECT_LT(e, energy.value(1.01 * r.uv));
+  EXPECT_LT(e, energy.value(0.99 * r.uv));
+  EXPECT_NEAR(energy.best_scale(r.uv), 1.0, 1e-12);
   EXPECT_GT(flip_free_solve(m).iterations, 0);
 }
 
