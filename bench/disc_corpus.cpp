@@ -1,10 +1,11 @@
 // Every topological disc among libcgal-demo's meshes (one component, one boundary loop, Euler
 // characteristic 1, manifold) flattened by lscm, arap and flipfree: flipped triangles, mean isometric
-// and conformal distortion (summarize_distortion), wall time (s; "(nc)": not converged), "(overlap)"
+// and conformal distortion (summarize_distortion), process CPU seconds (the machine is shared: wall
+// time swings with the load; "(nc)": not converged), "(overlap)"
 // where check_flattening finds the boundary crossing itself. bench/run_disc_corpus.sh writes the table of
 // bench/README.md ("Flip-free discs").
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -38,9 +39,9 @@ struct Row {
 
 Row run(const std::function<Flattening()>& method) {
   try {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const Flattening f = method();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const DistortionSummary d = summarize_distortion(f.mesh);
     long long flips = 0, overlaps = 0;
     for (const Problem& p : check_flattening(f)) {
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
   for (const auto& e : std::filesystem::directory_iterator(argv[1]))
     if (e.path().extension() == ".off") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  std::printf("| mesh | V | F | lscm flips | iso | conf | s | arap flips | iso | conf | s | flipfree flips | iso | conf | s | iters |\n");
+  std::printf("| mesh | V | F | lscm flips | iso | conf | CPU s | arap flips | iso | conf | CPU s | flipfree flips | iso | conf | CPU s | iters |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int discs = 0, folds[3] = {0, 0, 0};
   for (const auto& path : files) {

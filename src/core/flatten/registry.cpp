@@ -133,7 +133,7 @@ std::vector<MethodOption> arap_options() {
 std::vector<MethodOption> flipfree_options() {
   return {
       integer(
-          "max-iterations", "Newton steps at most (0: the Tutte start)", 0, 1000000,
+          "max-iterations", "Newton steps at most (0: the Tutte start, scaled)", 0, 1000000,
           [](const FlattenOptions& f) { return f.flipfree.max_iterations; },
           [](FlattenOptions& f, double v) { f.flipfree.max_iterations = static_cast<int>(v); }),
       number(
