@@ -51,3 +51,14 @@ add_executable(unfurl_solver_bench bench_mesh_solvers.cpp lscm_normal_equations.
 target_include_directories(unfurl_solver_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_solver_bench PRIVATE unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_solver_bench PRIVATE ${UNFURL_WARNINGS})
+# Flip-free discs (issue 13), section of bench/README.md: build/bench/unfurl_disc_corpus over the
+# discs of libcgal-demo's data, run by bench/run_disc_corpus.sh.
+add_executable(unfurl_disc_corpus disc_corpus.cpp)
+target_include_directories(unfurl_disc_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_disc_corpus PRIVATE unfurl_core)
+target_compile_options(unfurl_disc_corpus PRIVATE ${UNFURL_WARNINGS})
+# flipfree's distortion and time after n steps on one mesh, against lscm and arap: build/bench/unfurl_flipfree_trace.
+add_executable(unfurl_flipfree_trace flipfree_trace.cpp)
+target_include_directories(unfurl_flipfree_trace PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_flipfree_trace PRIVATE unfurl_core)
+target_compile_options(unfurl_flipfree_trace PRIVATE ${UNFURL_WARNINGS})

@@ -12,6 +12,7 @@
 #include "core/flatten/grid/relax.h"
 #include "core/flatten/mesh/arap.h"
 #include "core/flatten/mesh/lae.h"
+#include "core/flatten/mesh/flip_free.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
 
@@ -25,6 +26,7 @@ struct FlattenOptions {
   RelaxOptions relax;
   ArapOptions arap;
   LaeOptions lae;
+  FlipFreeOptions flipfree;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are

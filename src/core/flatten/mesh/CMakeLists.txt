@@ -24,3 +24,4 @@ endif()
 target_sources(unfurl_core PRIVATE tutte_embedding.cpp)
 # The length-area energy method (Azariadis and Sapidis 2005, section 5.1).
 target_sources(unfurl_core PRIVATE lae.cpp)
+target_sources(unfurl_core PRIVATE flip_free.cpp)
