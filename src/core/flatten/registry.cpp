@@ -130,6 +130,36 @@ std::vector<MethodOption> arap_options() {
   };
 }
 
+// The automatic pieces of the mesh methods (auto_pieces.h), on meshes; sampled surfaces are opened
+// into one disc (open_grid.h) and flattened in one piece.
+std::vector<MethodOption> chart_options() {
+  using A = AutoPiecesOptions;
+  MethodOption limit = number(
+      "max-distortion",
+      "meshes, --pieces auto: the most mean isometric distortion max(d_p, 1/d_q) of a piece (inf: split only "
+      "what folds or overlaps)",
+      1, kInf, false, [](const FlattenOptions& f) { return f.charts.max_distortion; },
+      [](FlattenOptions& f, double v) { f.charts.max_distortion = v; });
+  limit.infinity = true;
+  return {
+      choice(
+          "pieces",
+          "meshes: auto cuts any mesh into disc pieces, each flip-free, not overlapping itself and under "
+          "--max-distortion (a clean disc stays whole); one is one piece per part, closed parts and non-discs "
+          "refused, folds kept (and reported)",
+          {"auto", "one"}, [](const FlattenOptions& f) { return static_cast<double>(f.charts.mode); },
+          [](FlattenOptions& f, double v) { f.charts.mode = static_cast<A::Mode>(static_cast<int>(v)); }),
+      limit,
+  };
+}
+
+// A mesh method's flattening of a mesh: its one piece per part, or automatic pieces of it.
+Flattening mesh_method(const TriMesh& mesh, const std::string& name, const FlattenOptions& o,
+                       const std::function<Flattening(const TriMesh&)>& one, const PieceFlattener& piece) {
+  if (o.charts.mode == AutoPiecesOptions::Mode::One) return one(mesh);
+  return flatten_auto_pieces(mesh, name, piece, o.charts, find_method(name).options_identity(o));
+}
+
 template <typename... Lists>
 std::vector<MethodOption> join(Lists... lists) {
   std::vector<MethodOption> out;
@@ -203,21 +233,33 @@ std::vector<MethodInfo> make_methods() {
     MethodInfo m;
     m.name = "lscm";
     m.bytes_per_vertex = 4500;  // the sparse least-squares system and its factorisation
-    m.doc = "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender), one piece per part";
+    m.doc = "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender); on meshes automatic disc pieces (--pieces)";
     m.grids = m.meshes = true;
+    m.options = chart_options();
     m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_lscm(g); };
-    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions&) { return flatten_lscm(mesh); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
+      return mesh_method(mesh, "lscm", o, [](const TriMesh& x) { return flatten_lscm(x); },
+                         [](const TriMesh& x) { return PieceUv{lscm_solve(x).uv, 0, true}; });
+    };
     all.push_back(std::move(m));
   }
   {
     MethodInfo m;
     m.name = "arap";
     m.bytes_per_vertex = 4500;  // the factored cotangent Laplacian and the LSCM start
-    m.doc = "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm";
+    m.doc = "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc pieces (--pieces)";
     m.grids = m.meshes = true;
-    m.options = arap_options();
+    m.options = join(arap_options(), chart_options());
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
-    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) { return flatten_arap(mesh, o.arap); };
+    m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
+      ArapOptions piece = o.arap;
+      piece.progress = nullptr;  // one piece of many: the bar would run back and forth
+      return mesh_method(mesh, "arap", o, [&o](const TriMesh& x) { return flatten_arap(x, o.arap); },
+                         [piece](const TriMesh& x) {
+                           ArapResult r = arap_solve(x, piece);
+                           return PieceUv{std::move(r.uv), r.iterations, r.converged};
+                         });
+    };
     all.push_back(std::move(m));
   }
   return all;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/flatten/charts/auto_pieces.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
@@ -17,11 +18,13 @@
 namespace unfurl {
 
 /// The options of every method, typed: the piece driver's (curves, thresholds, automatic rule, part:
-/// the piece methods), the relaxation's (relax) and ARAP's (arap). Each method reads only its own.
+/// the piece methods), the relaxation's (relax), ARAP's (arap) and the automatic pieces of the mesh
+/// methods on meshes (charts: lscm, arap). Each method reads only its own.
 struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
   ArapOptions arap;
+  AutoPiecesOptions charts;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are
