@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/seam_length.h"
 #include "core/flatten/grid/grid_piece.h"
 
 namespace unfurl::cli {
@@ -38,11 +39,13 @@ nlohmann::json curve_metric_json(const ChartFigures& p) {
   return {{"name", p.metric}, {"per_curve", p.curve_metric}, {"mean", s.mean}, {"max", s.max}};
 }
 
-nlohmann::json piece_details_json(const Flattening& f) {
+nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams) {
   nlohmann::json out = nlohmann::json::array();
   for (int k = 0; k < f.num_pieces; ++k) {
     const ChartFigures& p = f.charts[static_cast<size_t>(k)].figures;
-    nlohmann::json j = {{"index", k}, {"triangles", p.distortion.triangles}};
+    nlohmann::json j = {{"index", k},
+                        {"triangles", p.distortion.triangles},
+                        {"seam_length_mm", seams.per_piece_mm[static_cast<size_t>(k)]}};
     if (!p.metric.empty()) {
       j["initial_curve"] = p.initial_curve;
       j["grid_rect"] = {{"i", {p.i0, p.i1}}, {"j", {p.j0, p.j1}}};
@@ -70,12 +73,14 @@ nlohmann::json problems_json(const std::vector<Problem>& problems) {
 
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems) {
+  const SeamLength seams = seam_length(f);
   return {{"method", f.method},
           {"input", input},
           {"vertices", f.mesh.num_vertices()},
           {"triangles", f.mesh.num_faces()},
           {"texture_coordinates", f.mesh.UV.rows()},
           {"pieces", f.num_pieces},
+          {"seam_length_mm", seams.total_mm},
           {"uv_units", f.uv_scale_is_physical ? "mm" : "parameter"},
           {"time_ms", time_ms},
           {"iterations", f.iterations},
@@ -83,7 +88,7 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, dou
           {"problems", problems_json(problems)},
           {"notes", all_notes(f)},
           {"distortion", distortion_json(s)},
-          {"piece_details", piece_details_json(f)}};
+          {"piece_details", piece_details_json(f, seams)}};
 }
 
 void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j) {

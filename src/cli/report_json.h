@@ -6,6 +6,7 @@
 #include "cli/output_file.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/charts/seam_length.h"
 #include "core/flatten/flattening.h"
 
 namespace unfurl::cli {
@@ -17,10 +18,10 @@ nlohmann::json distortion_json(const DistortionSummary& s);
 /// Bennis et al. 1991): its name, one value per curve, their mean and maximum.
 nlohmann::json curve_metric_json(const ChartFigures& p);
 
-/// One object per piece: triangles and distortion of the piece alone (same global UV scale as the
-/// whole), and for grid piece methods the initial curve, grid rectangle, per-curve metric,
+/// One object per piece: triangles, seam length on its outline (mm, 3D: seam_length.h) and
+/// distortion of the piece alone (same global UV scale as the whole), and for grid piece methods the initial curve, grid rectangle, per-curve metric,
 /// dispersion per relaxation iterate, iterations and convergence.
-nlohmann::json piece_details_json(const Flattening& f);
+nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams);
 
 /// The problems check_flattening found: one object each, {kind, piece (null: the whole result),
 /// count, message}; an empty array for a result that passed.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -162,6 +163,9 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
       throw InvalidInput(error_message(where, "vertex " + std::to_string(v) + " is not finite"));
 
   AutoPiecesResult out;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const ChartAdjacency adj = chart_adjacency(mesh);
   DiscGrowScratch scratch;
   std::vector<int> local(static_cast<size_t>(nv), -1);
@@ -208,6 +212,9 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
     for (auto& g : grown) work.push_back(std::move(g));
   }
 
+  const double ms_grow = ms_since(t0);
+  const int calls_grow = evaluate.calls;
+  const auto t1 = Clock::now();
   // 3. Check and split.
   int split_free = -2;
   while (!work.empty()) {
@@ -251,33 +258,91 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
     for (auto& c : children) work.push_back(std::move(c));
   }
 
+  const double ms_split = ms_since(t1);
+  const int calls_split = evaluate.calls;
+  const auto t2 = Clock::now();
   // 4. Merge neighbours, longest shared seam first, while the union passes.
   for (size_t p = 0; p < pieces.size(); ++p)
     for (int f : pieces[p].faces) label[static_cast<size_t>(f)] = static_cast<int>(p);
-  auto shared = [&](int p) {
+  std::vector<double> perimeter(pieces.size(), 0.0);
+  auto shared = [&](int p) {  // the crossable seam to each neighbour; sets the piece's perimeter
     std::map<int, double> s;
+    double per = 0;
     for (int f : pieces[static_cast<size_t>(p)].faces)
       for (int k = 0; k < 3; ++k) {
         const int g = adj.neighbour(f, k);
-        if (g >= 0 && label[static_cast<size_t>(g)] != p) s[label[static_cast<size_t>(g)]] += edge_length(mesh, f, k);
+        if (g >= 0 && label[static_cast<size_t>(g)] == p) continue;
+        const double l = edge_length(mesh, f, k);
+        per += l;
+        if (g >= 0) s[label[static_cast<size_t>(g)]] += l;
       }
+    perimeter[static_cast<size_t>(p)] = per;
     return s;
   };
+  // Two discs make a disc when what they share is one path of edges, each crossable between them:
+  // then #shared vertices - #shared edges = 1 (a path; a closed loop gives 0, a path and a touching
+  // vertex 2), and the union's Euler characteristic is 1 + 1 - 1.
+  std::vector<int> vmark(static_cast<size_t>(nv), 0), emark(static_cast<size_t>(adj.topo.num_edges()), 0);
+  int stamp = 0;
+  auto union_is_disc = [&](const std::vector<int>& a, const std::vector<int>& b) {
+    if (!adj.joinable[static_cast<size_t>(a.front())] || !adj.joinable[static_cast<size_t>(b.front())])
+      return false;  // a triangle that repeats a vertex stays alone
+    ++stamp;
+    for (int f : a)
+      for (int k = 0; k < 3; ++k) {
+        vmark[static_cast<size_t>(mesh.F(f, k))] = stamp;
+        emark[static_cast<size_t>(adj.topo.FE(f, k))] = stamp;
+      }
+    const int ia = label[static_cast<size_t>(a.front())];
+    long long sv = 0, se = 0, crossing = 0;
+    for (int f : b)
+      for (int k = 0; k < 3; ++k) {
+        int& v = vmark[static_cast<size_t>(mesh.F(f, k))];
+        if (v == stamp) {
+          ++sv;
+          v = -stamp;  // count once
+        }
+        int& e = emark[static_cast<size_t>(adj.topo.FE(f, k))];
+        if (e == stamp) {
+          ++se;
+          e = -stamp;
+        } else if (e == -stamp) {
+          return false;  // two sides of b on an edge of a
+        }
+        const int g = adj.neighbour(f, k);
+        if (g >= 0 && label[static_cast<size_t>(g)] == ia) ++crossing;
+      }
+    return sv - se == 1 && crossing == se;
+  };
   if (opts.merge) {
-    using Candidate = std::tuple<double, int, int, int, int>;  // length, a, b, version a, version b
-    std::priority_queue<Candidate> queue;
+    // Cheapest first: the union's size over the share of the smaller outline that would close, so
+    // small pieces join first and sizes grow evenly (the work stays near #F log #pieces), and the
+    // total flattened in merges is capped at merge_budget times the mesh.
+    using Candidate = std::tuple<double, int, int, int, int>;  // key, a, b, version a, version b
+    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+    std::vector<std::map<int, double>> around(pieces.size());
+    for (int p = 0; p < static_cast<int>(pieces.size()); ++p) around[static_cast<size_t>(p)] = shared(p);
+    auto key = [&](int a, int b, double len) {
+      const double faces = static_cast<double>(pieces[static_cast<size_t>(a)].faces.size() +
+                                               pieces[static_cast<size_t>(b)].faces.size());
+      return faces * std::min(perimeter[static_cast<size_t>(a)], perimeter[static_cast<size_t>(b)]) /
+             std::max(len, 1e-300);
+    };
     for (int p = 0; p < static_cast<int>(pieces.size()); ++p)
-      for (const auto& [q, len] : shared(p))
-        if (q > p) queue.emplace(len, p, q, 0, 0);
-    while (!queue.empty()) {
-      const auto [len, a, b, va, vb] = queue.top();
+      for (const auto& [q, len] : around[static_cast<size_t>(p)])
+        if (q > p) queue.emplace(key(p, q, len), p, q, 0, 0);
+    double work = 0;
+    const double budget = opts.merge_budget * static_cast<double>(nf);
+    while (!queue.empty() && work < budget) {
+      const auto [k, a, b, va, vb] = queue.top();
       queue.pop();
       Piece &A = pieces[static_cast<size_t>(a)], &B = pieces[static_cast<size_t>(b)];
       if (!A.alive || !B.alive || A.version != va || B.version != vb) continue;
+      if (!union_is_disc(A.faces, B.faces)) continue;
       std::vector<int> faces = A.faces;
       faces.insert(faces.end(), B.faces.begin(), B.faces.end());
       const LocalPiece lp = local_piece(mesh, faces, local);
-      if (!is_disc(lp.mesh)) continue;
+      work += static_cast<double>(faces.size());
       Evaluation e = evaluate(lp.mesh);
       if (!e.ok) continue;
       ++out.merges;
@@ -288,12 +353,17 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
       B.alive = false;
       B.faces.clear();
       for (int f : A.faces) label[static_cast<size_t>(f)] = a;
-      for (const auto& [q, l] : shared(a))
-        queue.emplace(l, std::min(a, q), std::max(a, q), pieces[static_cast<size_t>(std::min(a, q))].version,
-                      pieces[static_cast<size_t>(std::max(a, q))].version);
+      const std::map<int, double> s = shared(a);
+      for (const auto& [q, l] : s) {
+        shared(q);  // its perimeter is unchanged, but keep it exact
+        const int x = std::min(a, q), y = std::max(a, q);
+        queue.emplace(key(a, q, l), x, y, pieces[static_cast<size_t>(x)].version,
+                      pieces[static_cast<size_t>(y)].version);
+      }
     }
   }
 
+  const double ms_merge = ms_since(t2);
   // Charts, in order of their least face.
   std::vector<std::pair<int, Piece*>> alive;
   for (Piece& p : pieces)
@@ -326,7 +396,13 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
                 "%d split, %d merged; each piece flip-free, not overlapping itself, mean isometric distortion <= %g",
                 charts.size(), out.parts, out.whole_discs, out.grown, opts.max_normal_angle * 180 / M_PI, out.splits,
                 out.merges, opts.max_distortion);
-  out.flattening = assemble_flattening(method, mesh.V, std::move(charts), true, {line});
+  char timing[200];
+  std::snprintf(timing, sizeof timing,
+                "automatic pieces: %d flattenings: parts and growth %.0f ms (%d), check and split %.0f ms (%d), merge "
+                "%.0f ms (%d)",
+                evaluate.calls, ms_grow, calls_grow, ms_split, calls_split - calls_grow, ms_merge,
+                evaluate.calls - calls_split);
+  out.flattening = assemble_flattening(method, mesh.V, std::move(charts), true, {line, timing});
   return out;
 }
 

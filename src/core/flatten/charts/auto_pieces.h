@@ -44,9 +44,11 @@ struct AutoPiecesOptions {
   Mode mode = Mode::Automatic;
   /// The most area-weighted mean isometric distortion max(d_p, 1/d_q) a piece may have (>= 1; inf:
   /// split only what folds or overlaps).
-  double max_distortion = 1.1;
-  double max_normal_angle = 1.0;  ///< segmentation's normal cone half-angle, radians (about 57 degrees)
+  double max_distortion = 1.04;
+  double max_normal_angle = 0.8;  ///< segmentation's normal cone half-angle, radians (about 46 degrees)
   bool merge = true;              ///< step 4
+  /// Step 4 flattens unions of at most this many times the mesh's faces in all (its cost bound).
+  double merge_budget = 4;
 };
 
 /// What auto_pieces did, beside its result.
