@@ -166,20 +166,25 @@ expect 0 - render "$TMP/flat.obj" --view heat:gauss --size 64x64 --out "$TMP/x.p
 expect 0 - analyze "$TMP/hr.obj" --vertex-fields "$TMP/an.vertices.csv"
 head -1 "$TMP/an.vertices.csv" | grep -q '^vertex,gauss,mean,k1,k2,point_class$' || { echo "FAIL: analyze vertex fields"; fails=$((fails + 1)); }
 
-# LSCM on meshes: a disc flattens, a tube and a closed surface are refused naming the file and the
-# reason; rendered without a square size, a 10 mm hemisphere still shows its checker (about 12
+# LSCM on meshes: a disc flattens; a tube and a closed surface get automatic pieces (clean:
+# --strict passes), and with --pieces one are refused naming the file and the reason; rendered without a square size, a 10 mm hemisphere still shows its checker (about 12
 # squares across the surface, not a fixed 10 mm that would leave it blank).
 expect 0 - sample hemisphere --param radius=5 --grid 17x17 --out "$TMP/small.obj"
 expect 0 - flatten "$TMP/small.obj" --method lscm --out "$TMP/small_lscm.obj" --report "$TMP/small_lscm.json"
 grep -q '"method": *"lscm"' "$TMP/small_lscm.json" || { echo "FAIL: lscm report"; fails=$((fails + 1)); }
 expect 0 - sample cylinder --grid 17x5 --out "$TMP/tube.obj"
-expect 1 "$TMP/tube.obj: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method lscm --out "$TMP/x.obj"
+expect 1 "$TMP/tube.obj: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method lscm --pieces one --out "$TMP/x.obj"
+expect 0 - flatten "$TMP/tube.obj" --method lscm --strict --out "$TMP/x.obj"
 expect 0 - sample sphere --grid 17x9 --out "$TMP/ball.obj"
-expect 1 "is closed" flatten "$TMP/ball.obj" --method lscm --out "$TMP/x.obj"
+expect 1 "is closed" flatten "$TMP/ball.obj" --method lscm --pieces one --out "$TMP/x.obj"
+expect 0 - flatten "$TMP/ball.obj" --method lscm --strict --out "$TMP/x.obj" --report "$TMP/ball.json"
+grep -q '"seam_length_mm": [1-9]' "$TMP/ball.json" || { echo "FAIL: automatic pieces of a closed mesh report their seam"; fails=$((fails + 1)); }
+expect 2 "--pieces: 'some' is not one of auto|one" flatten "$TMP/ball.obj" --method lscm --pieces some --out "$TMP/x.obj"
 expect 0 - flatten sphere --method lscm --grid 17x9 --out "$TMP/x.obj"
 expect 0 - flatten "$TMP/small.obj" --method arap --out "$TMP/small_arap.obj" --report "$TMP/small_arap.json"
 grep -q '"converged": *true' "$TMP/small_arap.json" || { echo "FAIL: arap report"; fails=$((fails + 1)); }
-expect 1 "$TMP/tube.obj: arap: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method arap --out "$TMP/x.obj"
+expect 1 "$TMP/tube.obj: arap: lscm: piece 0 is not a topological disc" flatten "$TMP/tube.obj" --method arap --pieces one --out "$TMP/x.obj"
+expect 0 - flatten "$TMP/tube.obj" --method arap --strict --out "$TMP/x.obj"
 expect 0 - render "$TMP/small.obj" --method lscm --view pattern --size 320x180 --out "$TMP/small_pattern.png"
 expect 0 - render "$TMP/small.obj" --method lscm --view flat --size 320x180 --out "$TMP/small_flat.png"
 if [ -n "$PNG_CHECK" ]; then

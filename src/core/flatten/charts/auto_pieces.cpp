@@ -148,7 +148,7 @@ double edge_length(const TriMesh& m, int f, int k) {
 
 AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, const PieceFlattener& flatten_piece,
                              const AutoPiecesOptions& opts, std::uint64_t options_id) {
-  const std::string where = method + " (automatic pieces)";
+  const std::string& where = method;
   if (!(opts.max_distortion >= 1))
     throw InvalidInput(error_message(where, "max_distortion must be at least 1 (1: isometric)"));
   if (!(opts.max_normal_angle > 0 && opts.max_normal_angle <= M_PI))
