@@ -48,7 +48,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "report.json")
         for path in meshes(dirs):
-            name = os.path.relpath(path, os.path.commonpath(dirs)) if len(dirs) > 1 else os.path.relpath(path, dirs[0])
+            name = next(os.path.basename(d.rstrip("/")) + "/" + os.path.relpath(path, d) for d in dirs
+                        if os.path.abspath(path).startswith(os.path.abspath(d)))
             if os.path.exists(rep):
                 os.remove(rep)
             cmd = [a.unfurl, "flatten", path, "--method", a.method, "--quiet", "--out", out, "--report", rep]
