@@ -56,7 +56,7 @@ if(TARGET unfurl-viewer)
     set(viewer_bad_obj ${viewer_out}/viewer_bad.obj)
     set(viewer_image ${PROJECT_SOURCE_DIR}/tests/golden/cone_split_geodesic.png)
     file(WRITE ${viewer_bad_obj} "v 0 0 0\nv 1 0 0\nf 1 2 7\n")
-    set(viewer_closed_obj ${viewer_out}/viewer_tetrahedron.obj)  # closed: lscm refuses it
+    set(viewer_closed_obj ${viewer_out}/viewer_tetrahedron.obj)  # a mesh: geodesic (grids only) refuses it
     file(WRITE ${viewer_closed_obj} "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n")
     # Cases "name~arguments ('|' separated)~png check arguments~expected stdout (regex)". The png
     # checks look at the scene region right of the sidebar (viewer_smoke.cmake passes --region); most
@@ -112,8 +112,9 @@ if(TARGET unfurl-viewer)
     viewer_test(bad_flag_fails_with_one_line "-DARGS=--surface|teapot" -DEXPECT_FAIL=ON)
     # A method named on the command line that refuses the mesh: exit 1 with its reason, not a
     # projection shown in its place (scripted or not).
-    viewer_test(refused_method_fails_with_one_line "-DARGS=${viewer_closed_obj}|--method|lscm|--frames|2" -DEXPECT_FAIL=ON)
-    viewer_test(refused_method_fails_interactively "-DARGS=${viewer_closed_obj}|--method|lscm" -DEXPECT_FAIL=ON)
+    # (lscm refused this closed mesh until it got automatic pieces.)
+    viewer_test(refused_method_fails_with_one_line "-DARGS=${viewer_closed_obj}|--method|geodesic|--frames|2" -DEXPECT_FAIL=ON)
+    viewer_test(refused_method_fails_interactively "-DARGS=${viewer_closed_obj}|--method|geodesic" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"
       -DEXPECT_FAIL=ON)
     # High DPI: Xft.dpi 192 gives content scale 2, so the sidebar is 2 x 360 window units wide.

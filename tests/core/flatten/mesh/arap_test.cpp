@@ -69,10 +69,12 @@ TEST(Arap, BadOptionsAndNonDiscsAreRefused) {
   const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 9, 9);
   EXPECT_THROW(flatten_arap(g, {.max_iterations = -1}), InvalidInput);
   EXPECT_THROW(flatten_arap(g, {.max_iterations = 10, .energy_tolerance = -1}), InvalidInput);
+  FlattenOptions one;  // --pieces one: the default cuts them into automatic pieces (auto_pieces_test.cpp)
+  one.charts.mode = AutoPiecesOptions::Mode::One;
   const TriMesh tube = grid_to_mesh(sample_grid(*make_builtin_surface("cylinder"), 17, 5));
-  EXPECT_THROW(flatten_mesh(tube, "arap"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(tube, "arap", one), InvalidInput);
   const TriMesh ball = grid_to_mesh(sample_grid(*make_builtin_surface("sphere"), 17, 9));
-  EXPECT_THROW(flatten_mesh(ball, "arap"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(ball, "arap", one), InvalidInput);
 }
 
 }  // namespace

@@ -169,9 +169,12 @@ TEST(Lscm, SeparatePartsBecomeSeparatePiecesThatDoNotOverlap) {
 }
 
 TEST(Lscm, ClosedAndBrokenMeshesAreRefusedWithTheReason) {
+  // In one piece (--pieces one); the default cuts them into automatic pieces (auto_pieces_test.cpp).
+  FlattenOptions one;
+  one.charts.mode = AutoPiecesOptions::Mode::One;
   const TriMesh sphere = grid_to_mesh(sample_grid(*make_builtin_surface("sphere"), 17, 9));
   try {
-    flatten_mesh(sphere, "lscm");
+    flatten_mesh(sphere, "lscm", one);
     ADD_FAILURE() << "a closed sphere was flattened in one piece";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("closed"), std::string::npos) << e.what();
@@ -179,7 +182,7 @@ TEST(Lscm, ClosedAndBrokenMeshesAreRefusedWithTheReason) {
   // A tube (the welded cylinder) has a boundary but is no disc: it would overlap itself.
   const TriMesh tube = grid_to_mesh(sample_grid(*make_builtin_surface("cylinder"), 17, 5));
   try {
-    flatten_mesh(tube, "lscm");
+    flatten_mesh(tube, "lscm", one);
     ADD_FAILURE() << "a tube was flattened in one piece";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("not a topological disc (Euler characteristic 0"), std::string::npos)
