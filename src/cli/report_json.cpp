@@ -71,8 +71,8 @@ nlohmann::json problems_json(const std::vector<Problem>& problems) {
   return out;
 }
 
-nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
-                              const DistortionSummary& s, const std::vector<Problem>& problems) {
+nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms, const DistortionSummary& s,
+                              const std::vector<Problem>& problems) {
   const SeamLength seams = seam_length(f);
   return {{"method", f.method},
           {"input", input},

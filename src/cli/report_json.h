@@ -19,8 +19,8 @@ nlohmann::json distortion_json(const DistortionSummary& s);
 nlohmann::json curve_metric_json(const ChartFigures& p);
 
 /// One object per piece: triangles, seam length on its outline (mm, 3D: seam_length.h) and
-/// distortion of the piece alone (same global UV scale as the whole), and for grid piece methods the initial curve, grid rectangle, per-curve metric,
-/// dispersion per relaxation iterate, iterations and convergence.
+/// distortion of the piece alone (same global UV scale as the whole), and for grid piece methods the initial curve,
+/// grid rectangle, per-curve metric, dispersion per relaxation iterate, iterations and convergence.
 nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams);
 
 /// The problems check_flattening found: one object each, {kind, piece (null: the whole result),
@@ -30,8 +30,8 @@ nlohmann::json problems_json(const std::vector<Problem>& problems);
 /// The whole report: method, input, counts, pieces, time, convergence, problems, distortion, piece
 /// details. Per-piece distortion comes from each chart's figures.distortion: call measure_charts(f)
 /// first.
-nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms,
-                              const DistortionSummary& s, const std::vector<Problem>& problems);
+nlohmann::json flatten_report(const Flattening& f, const std::string& input, double time_ms, const DistortionSummary& s,
+                              const std::vector<Problem>& problems);
 
 /// Writes `j` to the declared output `path` of `outputs` (IoError naming the file on failure).
 void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j);

@@ -6,14 +6,14 @@
 #include <cstdlib>
 
 #include "core/error.h"
-#include "core/mesh/orientation.h"
-#include "core/io/text_tokens.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
 #include "core/flatten/mesh/lscm.h"
+#include "core/io/text_tokens.h"
+#include "core/mesh/orientation.h"
 
 namespace unfurl {
 
@@ -233,13 +233,18 @@ std::vector<MethodInfo> make_methods() {
     MethodInfo m;
     m.name = "lscm";
     m.bytes_per_vertex = 4500;  // the sparse least-squares system and its factorisation
-    m.doc = "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender); on meshes automatic disc pieces (--pieces)";
+    m.doc =
+        "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender); on meshes automatic disc pieces "
+        "(--pieces)";
     m.grids = m.meshes = true;
     m.options = chart_options();
     m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_lscm(g); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
-      return mesh_method(mesh, "lscm", o, [](const TriMesh& x) { return flatten_lscm(x); },
-                         [](const TriMesh& x) { return PieceUv{lscm_solve(x).uv, 0, true}; });
+      return mesh_method(
+          mesh, "lscm", o, [](const TriMesh& x) { return flatten_lscm(x); },
+          [](const TriMesh& x) {
+            return PieceUv{lscm_solve(x).uv, 0, true};
+          });
     };
     all.push_back(std::move(m));
   }
@@ -247,18 +252,21 @@ std::vector<MethodInfo> make_methods() {
     MethodInfo m;
     m.name = "arap";
     m.bytes_per_vertex = 4500;  // the factored cotangent Laplacian and the LSCM start
-    m.doc = "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc pieces (--pieces)";
+    m.doc =
+        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc "
+        "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options());
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       ArapOptions piece = o.arap;
       piece.progress = nullptr;  // one piece of many: the bar would run back and forth
-      return mesh_method(mesh, "arap", o, [&o](const TriMesh& x) { return flatten_arap(x, o.arap); },
-                         [piece](const TriMesh& x) {
-                           ArapResult r = arap_solve(x, piece);
-                           return PieceUv{std::move(r.uv), r.iterations, r.converged};
-                         });
+      return mesh_method(
+          mesh, "arap", o, [&o](const TriMesh& x) { return flatten_arap(x, o.arap); },
+          [piece](const TriMesh& x) {
+            ArapResult r = arap_solve(x, piece);
+            return PieceUv{std::move(r.uv), r.iterations, r.converged};
+          });
     };
     all.push_back(std::move(m));
   }

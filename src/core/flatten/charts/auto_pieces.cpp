@@ -32,7 +32,7 @@ MatrixX2d exact_triangle_uv(const TriMesh& mesh) {
     pb = {(b - a).norm(), 0};
     pc = {(c - a).dot(e1), (c - a).dot(e2)};
   } else {  // collinear corners: on the line through them, lengths kept
-    const Eigen::Vector3d d = (b - a).norm() > 0 ? (b - a).normalized()
+    const Eigen::Vector3d d = (b - a).norm() > 0   ? (b - a).normalized()
                               : (c - a).norm() > 0 ? (c - a).normalized()
                                                    : Eigen::Vector3d::UnitX().eval();
     pb = {(b - a).dot(d), 0};
@@ -116,8 +116,7 @@ class Evaluator {
     const Flattening one = single_chart_flattening("piece", m, true);
     for (const Problem& p : check_flattening(one))
       if (p.kind == Problem::Kind::Flipped || p.kind == Problem::Kind::Degenerate ||
-          p.kind == Problem::Kind::SelfOverlap || p.kind == Problem::Kind::NonFinite ||
-          p.kind == Problem::Kind::Empty)
+          p.kind == Problem::Kind::SelfOverlap || p.kind == Problem::Kind::NonFinite || p.kind == Problem::Kind::Empty)
         return e;
     const DistortionSummary s = summarize_distortion(m);
     e.isometric = s.isometric.mean;
@@ -155,8 +154,8 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
     throw InvalidInput(error_message(where, "max_normal_angle must be in (0, pi]"));
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   if (nv == 0 || nf == 0)
-    throw InvalidInput(error_message(where, "empty mesh (" + std::to_string(nv) + " vertices, " +
-                                                std::to_string(nf) + " faces)"));
+    throw InvalidInput(
+        error_message(where, "empty mesh (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)"));
   require_valid_face_indices(mesh, where);
   for (int v = 0; v < nv; ++v)
     if (!mesh.V.row(v).allFinite())
@@ -165,7 +164,9 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
   AutoPiecesResult out;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
   const ChartAdjacency adj = chart_adjacency(mesh);
   DiscGrowScratch scratch;
   std::vector<int> local(static_cast<size_t>(nv), -1);

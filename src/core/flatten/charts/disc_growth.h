@@ -25,10 +25,10 @@ struct ChartAdjacency {
   /// sides running in opposite directions; -1 otherwise (boundary, non-manifold, same direction, or a
   /// side whose two corners are one vertex).
   MatrixX3i neighbour;
-  MatrixX3d normal;              ///< #F x 3 unit normals (0 for zero-area triangles)
-  MatrixX3d centroid;            ///< #F x 3
-  std::vector<double> area;      ///< #F, mm^2
-  std::vector<char> joinable;    ///< #F: 1 unless the face repeats a vertex (then it is a chart of its own)
+  MatrixX3d normal;            ///< #F x 3 unit normals (0 for zero-area triangles)
+  MatrixX3d centroid;          ///< #F x 3
+  std::vector<double> area;    ///< #F, mm^2
+  std::vector<char> joinable;  ///< #F: 1 unless the face repeats a vertex (then it is a chart of its own)
 };
 
 /// Builds ChartAdjacency in O(#F) (edge_topology). Throws InvalidInput if a face index is out of range.

@@ -10,8 +10,8 @@ namespace unfurl {
 
 /// What a one-piece flattener returns for a disc mesh.
 struct PieceUv {
-  MatrixX2d uv;         ///< #V x 2, mm (a distance- or area-matched scale), one flat point per vertex
-  int iterations = 0;   ///< iterative methods: iterations done
+  MatrixX2d uv;           ///< #V x 2, mm (a distance- or area-matched scale), one flat point per vertex
+  int iterations = 0;     ///< iterative methods: iterations done
   bool converged = true;  ///< iterative methods: stopping rule met
 };
 

@@ -9,7 +9,7 @@
 namespace unfurl {
 
 struct SeamLength {
-  double total_mm = 0;              ///< every seam edge once
+  double total_mm = 0;               ///< every seam edge once
   std::vector<double> per_piece_mm;  ///< num_pieces: the seam edges on each piece's outline
 };
 

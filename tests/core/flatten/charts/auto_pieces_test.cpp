@@ -67,8 +67,7 @@ std::vector<std::array<int, 3>> face_multiset(const MatrixX3i& F) {
 
 // The result passes its own check, covers every input face exactly once, and every piece is a disc.
 void expect_clean_cover(const TriMesh& in, const Flattening& f) {
-  for (const Problem& p : check_flattening(f))
-    EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
+  for (const Problem& p : check_flattening(f)) EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
   EXPECT_EQ(face_multiset(f.mesh.F), face_multiset(in.F)) << "every face in exactly one piece, orientation kept";
   for (const Chart& c : f.charts) {
     if (c.mesh.num_faces() == 1) continue;
@@ -219,9 +218,9 @@ TEST(AutoPiecesCorpus, SampleOfCgalMeshesIsCoveredWithoutFlipsOrOverlaps) {
     const char* file;
     const char* method;
   };
-  for (const Case& c : {Case{"cow.off", "lscm"}, Case{"elephant-with-holes.off", "lscm"},
-                        Case{"double-torus-example.off", "arap"}, Case{"blobby_3cc.off", "lscm"},
-                        Case{"mannequin-devil.off", "lscm"}}) {
+  for (const Case& c :
+       {Case{"cow.off", "lscm"}, Case{"elephant-with-holes.off", "lscm"}, Case{"double-torus-example.off", "arap"},
+        Case{"blobby_3cc.off", "lscm"}, Case{"mannequin-devil.off", "lscm"}}) {
     SCOPED_TRACE(c.file);
     const TriMesh m = read_mesh(dir + "/" + c.file);
     const Flattening f = flatten_mesh(m, c.method);
