@@ -42,7 +42,8 @@ struct ArapResult {
 /// non-disc is refused); InvalidInput for max_iterations < 0 or a negative tolerance.
 ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts = {});
 
-/// arap_solve as a Flattening (V, F as given, FUV = F, uv_scale_is_physical, iterations, converged,
+/// arap_solve as a Flattening (`--pieces one`; the registry's arap on a mesh defaults to automatic
+/// pieces, charts/auto_pieces.h, with arap_solve on each) (V, F as given, FUV = F, uv_scale_is_physical, iterations, converged,
 /// notes with the energy).
 Flattening flatten_arap(const TriMesh& mesh, const ArapOptions& opts = {});
 

@@ -37,7 +37,8 @@ struct LscmResult {
 LscmResult lscm_solve(const TriMesh& mesh);
 
 /// LSCM of `mesh`, one piece per connected component (triangles sharing a vertex), the pieces laid
-/// out as charts (layout_charts). Result: mesh.V and mesh.F as given, one UV per vertex (FUV = F; a vertex
+/// out as charts (layout_charts): `--pieces one`. The registry's lscm on a mesh (flatten_mesh)
+/// defaults to automatic pieces (charts/auto_pieces.h) with lscm_solve on each. Result: mesh.V and mesh.F as given, one UV per vertex (FUV = F; a vertex
 /// in no triangle of positive area gets UV 0), piece = component, uv_scale_is_physical = true (area
 /// matched), notes with the pinned vertices. Triangles with area at most 1e-12 of the mean are left
 /// out of the energy (counted in a note). Throws InvalidInput naming the reason for an empty mesh,
