@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/flatten/charts/auto_pieces.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
@@ -19,14 +20,16 @@
 namespace unfurl {
 
 /// The options of every method, typed: the piece driver's (curves, thresholds, automatic rule, part:
-/// the piece methods), the relaxation's (relax), ARAP's (arap) and the length-area energy's (lae).
-/// Each method reads only its own.
+/// the piece methods), the relaxation's (relax), ARAP's (arap), the length-area energy's (lae), the
+/// flip-free map's (flipfree) and the automatic pieces of the mesh methods on meshes (charts: lscm,
+/// arap, flipfree, lae). Each method reads only its own.
 struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
   ArapOptions arap;
   LaeOptions lae;
   FlipFreeOptions flipfree;
+  AutoPiecesOptions charts;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are
