@@ -1,6 +1,7 @@
 #include "core/flatten/registry.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,9 @@
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
 #include "core/flatten/mesh/lscm.h"
+#include "core/flatten/mesh/mesh_growth.h"
+#include "core/flatten/mesh/mesh_pieces.h"
+#include "core/flatten/mesh/mesh_relax.h"
 
 namespace unfurl {
 
@@ -138,9 +142,11 @@ std::vector<MethodOption> join(Lists... lists) {
 }
 
 // A piece method: the piece driver over its developer, laid out and assembled as charts.
+// On meshes (when `mesh_develop` is given): the mesh piece driver over its developer (mesh_pieces.h).
 MethodInfo piece_method(std::string name, std::string doc, std::vector<MethodOption> options,
                         std::function<DevelopFn(const FlattenOptions&)> develop,
-                        std::function<DevelopFn(const FlattenOptions&)> probe) {
+                        std::function<DevelopFn(const FlattenOptions&)> probe,
+                        std::function<MeshDevelopFn(const FlattenOptions&)> mesh_develop = {}) {
   MethodInfo m;
   m.name = std::move(name);
   m.doc = std::move(doc);
@@ -150,9 +156,20 @@ MethodInfo piece_method(std::string name, std::string doc, std::vector<MethodOpt
   m.develop = develop;
   m.probe = probe ? probe : develop;
   m.on_grid = [name = m.name, develop, probe = m.probe](const SampledGrid& g, const FlattenOptions& o) {
+    if (!o.pieces.mesh_curves.empty())
+      throw InvalidInput(error_message("curve " + describe_mesh_curve(o.pieces.mesh_curves.front()),
+                                       "vertex and point curves need a mesh; on a parametric surface give u=I or v=J"));
     return grid_flattening(g, flatten_pieces(g, develop(o), o.pieces, probe(o)), name,
                            find_method(name).options_identity(o));
   };
+  if (mesh_develop) {
+    m.meshes = true;
+    m.on_mesh = [name = m.name, mesh_develop](const TriMesh& mesh, const FlattenOptions& o) {
+      const MeshGraph g = mesh_graph(mesh);
+      return mesh_pieces_flattening(mesh, flatten_mesh_pieces(g, mesh_develop(o), o.pieces), name,
+                                    find_method(name).options_identity(o));
+    };
+  }
   return m;
 }
 
@@ -180,13 +197,21 @@ std::vector<MethodInfo> make_methods() {
                                          const GrowOptions& o) { return develop_revolution(g, c, m, o); };
                              },
                              {}));
+  all.back().mesh_refusal =
+      "needs a surface of revolution's isoparametric grid (its transversals map onto orthogonal straight lines), "
+      "which a mesh does not have; use geodesic or relax";
   all.push_back(piece_method("geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right",
                              {},
                              [](const FlattenOptions&) -> DevelopFn {
                                return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
                                          const GrowOptions& o) { return develop_geodesic(g, c, m, o); };
                              },
-                             {}));
+                             {}, [](const FlattenOptions&) -> MeshDevelopFn {
+                               return [](const MeshGraph& g, const std::vector<int>& c,
+                                         const std::vector<unsigned char>& free, const GrowOptions& o) {
+                                 return grow_mesh_piece(g, c, free, o);
+                               };
+                             }));
   all.push_back(piece_method(
       "relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", relax_options(),
       [](const FlattenOptions& f) -> DevelopFn {
@@ -197,6 +222,19 @@ std::vector<MethodInfo> make_methods() {
       [](const FlattenOptions&) -> DevelopFn {
         return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
           return develop_centroid(g, c, m, o);
+        };
+      },
+      [](const FlattenOptions& f) -> MeshDevelopFn {
+        if (f.relax.relaxation == RelaxOptions::Relaxation::Centroid)
+          throw InvalidInput(error_message("--relaxation centroid",
+                                           "the centroid rule (Bennis 4.2) is a grid stencil with no mesh form; on "
+                                           "a mesh relax uses --relaxation energy"));
+        return [relax = f.relax](const MeshGraph& g, const std::vector<int>& c, const std::vector<unsigned char>& free,
+                                 const GrowOptions& o) {
+          const auto t0 = std::chrono::steady_clock::now();
+          MeshPiece p = relax_mesh_piece(g, grow_mesh_piece(g, c, free, o), relax);
+          p.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+          return p;
         };
       }));
   {
@@ -333,7 +371,7 @@ Flattening flatten_grid(const SampledGrid& g, const std::string& method, const F
 
 Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts) {
   const MethodInfo& info = find_method(method);
-  if (!info.on_mesh) throw InvalidInput(error_message(method, "works on parametric surfaces only, not on meshes"));
+  if (!info.on_mesh) throw InvalidInput(error_message(method, info.mesh_refusal));
   // Faces that disagree with their neighbours would fold in any flattening: orient each connected
   // part as most of its faces are (a non-orientable part is refused), and say so.
   TriMesh oriented = m;

@@ -61,6 +61,8 @@ struct MethodInfo {
   /// Flattens a sampled surface (grids) / a mesh (meshes); empty where the method does not apply.
   std::function<Flattening(const SampledGrid&, const FlattenOptions&)> on_grid;
   std::function<Flattening(const TriMesh&, const FlattenOptions&)> on_mesh;
+  /// Why the method refuses meshes (when on_mesh is empty), for the error message.
+  std::string mesh_refusal = "works on parametric surfaces only, not on meshes";
   /// Piece methods: the developer of one piece, and a cheaper one growing the same pieces (the
   /// candidates of the automatic rule are sized with it).
   std::function<DevelopFn(const FlattenOptions&)> develop, probe;

@@ -18,6 +18,7 @@
 
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/grid_piece.h"
+#include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/progress.h"
 
 namespace unfurl {
@@ -30,12 +31,14 @@ enum class AutoRule { LeastGeodesicCurvature, LargestPiece };
 
 struct PiecesOptions {
   std::vector<InitialCurve> curves;        ///< explicit initial curves, flattened in order
+  std::vector<MeshCurve> mesh_curves;      ///< on meshes: explicit initial curves (mesh_pieces.h), in order
   bool auto_cover = true;                  ///< afterwards, cover every free quad with automatic curves
   AutoRule rule = AutoRule::LargestPiece;  ///< fewest pieces in practice (bench/README.md)
   GrowOptions grow;
   std::optional<IndexRect> part;  ///< only flatten quads inside this index rectangle
   int max_candidates = 24;        ///< LargestPiece: candidates tried per family and piece
-  /// Growth limits of each explicit curve, same length as `curves` (empty: `grow` for every one);
+  /// Growth limits of each explicit curve, same length as `curves` (meshes: `mesh_curves`; empty:
+  /// `grow` for every one);
   /// automatic curves use `grow`.
   std::vector<GrowOptions> curve_grow;
   /// Optional hook: checked before each piece (throws Cancelled), fraction = share of quads covered

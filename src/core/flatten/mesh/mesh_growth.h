@@ -1,0 +1,48 @@
+#pragma once
+/// The growth loop of the first seed on a triangle mesh (Bennis et al. 1991, sections 2.1 and 3, in
+/// mesh form; the design and its choices in docs/bennis_on_meshes.md):
+///
+/// 1. The initial curve, a vertex path C = (c_0 .. c_n), is developed keeping its geodesic curvature
+///    and chord lengths (the angle preserver of section 3.3 along it, as develop_curve_geodesic does on
+///    a grid): P(c_0) = (0, 0), the first chord along +y.
+/// 2. Rings play the parallel curves: the hop distance h(v) (edges from C over the free faces) is the
+///    combinatorial level set of the distance from C; ring k holds the faces whose farthest vertex has
+///    h = k. Within a ring, faces are taken in the order of the layered geodesic distance
+///    d(v) = min over neighbours u with h(u) = h(v) - 1 of d(u) + |uv|; that u is v's parent, and the
+///    parent chains are the transversals (the discrete gradient lines of d).
+/// 3. A vertex v is placed by the angle preserver along its transversal: from its parent p and p's
+///    parent (the geodesic curvature of the transversal kept), or, for h(v) = 1, from p and p's
+///    neighbour on C (the cross angle with the initial curve, section 3.4). Where that chain is not in
+///    the piece, or its placement would fold the face, v is placed by unfolding the face across its
+///    glued edge (both new edge lengths kept).
+/// 4. A face joins the piece only if the piece stays a topological disc (it is glued to the piece's
+///    boundary along one edge with a new third vertex, or along two consecutive edges), keeps its
+///    orientation (no flip), overlaps no face already placed (separating axes on a hashed grid) and
+///    stretches no edge by more than half. Faces refused stay free for another piece; so a band around
+///    a closed curve or a cylinder stops before it closes on itself.
+/// 5. The piece grows ring by ring on the left of C (the side of the faces that hold c_k -> c_k+1),
+///    then on the right, until the ring's Cr (eq. 1 in ring form: the mean relative error of the flat
+///    length of the ring's edges joining two of its vertices, h = k at both ends) passes that side's
+///    threshold: that ring is taken back and the side ends. If no first ring passes, the better one is
+///    kept (over_threshold), as on grids.
+///
+/// On a triangulated grid with C a grid curve, the hops are the grid rows, the parents the grid
+/// neighbours of the previous row and the ring's edges the curve's chords: the steps of
+/// develop_geodesic (grid/geodesic.h), with the mesh's vertex normals for the surface's.
+#include <vector>
+
+#include "core/flatten/grid/grid_piece.h"
+#include "core/flatten/mesh/mesh_graph.h"
+#include "core/flatten/mesh/mesh_piece.h"
+
+namespace unfurl {
+
+/// Grows one piece around the vertex path `curve` (consecutive vertices neighbours; closed when its
+/// last vertex is its first) over the faces with free_face[f] != 0, with the thresholds of `opts`.
+/// The piece is empty when no free face touches the curve. Throws InvalidInput for a vertex outside
+/// the mesh, consecutive vertices that are not neighbours, a path shorter than two vertices, or
+/// negative or NaN thresholds.
+MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve, const std::vector<unsigned char>& free_face,
+                          const GrowOptions& opts = {});
+
+}  // namespace unfurl

@@ -1,0 +1,155 @@
+#include "core/flatten/mesh/mesh_pieces.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/identity.h"
+#include "core/flatten/charts/layout_charts.h"
+#include "core/flatten/mesh/mesh_curve.h"
+#include "core/flatten/mesh/shortest_edge_path.h"
+#include "core/flatten/mesh/vertex_uv_flattening.h"
+
+namespace unfurl {
+
+namespace {
+
+std::vector<unsigned char> free_entries(const MeshGraph& g, const std::vector<unsigned char>& free_face) {
+  std::vector<unsigned char> ok(g.nbr.size(), 0);
+  for (size_t e = 0; e < g.nbr.size(); ++e) {
+    const int f1 = g.face_of[e], t = g.twin[e], f2 = t >= 0 ? g.face_of[static_cast<size_t>(t)] : -1;
+    ok[e] = (f1 >= 0 && free_face[static_cast<size_t>(f1)]) || (f2 >= 0 && free_face[static_cast<size_t>(f2)]);
+  }
+  return ok;
+}
+
+int farthest(const std::vector<double>& d) {
+  int best = -1;
+  for (size_t v = 0; v < d.size(); ++v)
+    if (std::isfinite(d[v]) && (best < 0 || d[v] > d[static_cast<size_t>(best)])) best = static_cast<int>(v);
+  return best;
+}
+
+}  // namespace
+
+std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsigned char>& free_face) {
+  const auto it = std::find(free_face.begin(), free_face.end(), 1);
+  if (it == free_face.end()) return {};
+  const int f0 = static_cast<int>(it - free_face.begin());
+  const std::vector<unsigned char> ok = free_entries(g, free_face);
+  const int a = farthest(edge_distances(g, {g.mesh->F(f0, 0)}, ok));
+  std::vector<int> parent;
+  const std::vector<double> d = edge_distances(g, {a}, ok, &parent);
+  const int b = farthest(d);
+  std::vector<int> path;
+  for (int v = b; v != -1; v = parent[static_cast<size_t>(v)]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  if (path.size() < 2) return {g.mesh->F(f0, 0), g.mesh->F(f0, 1)};
+  return path;
+}
+
+std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelopFn& develop, const PiecesOptions& opts) {
+  if (!opts.curves.empty())
+    throw InvalidInput(error_message("curve " + describe_curve(opts.curves.front()),
+                                     "isoparametric curves need a parametric surface; on a mesh give v:I,J,... or "
+                                     "p:x,y,z/x,y,z"));
+  if (!opts.curve_grow.empty() && opts.curve_grow.size() != opts.mesh_curves.size())
+    throw InvalidInput(error_message("pieces", "curve_grow must have one entry per curve"));
+  const int nf = g.mesh->num_faces();
+  std::vector<unsigned char> free_face(static_cast<size_t>(nf), 1);
+  int free_count = nf;
+  std::vector<MeshPiece> pieces;
+  auto add = [&](MeshPiece p, bool automatic, double ms) {
+    for (int f : p.faces) {
+      free_face[static_cast<size_t>(f)] = 0;
+      --free_count;
+    }
+    p.automatic = automatic;
+    p.ms = ms;
+    pieces.push_back(std::move(p));
+    if (opts.progress) opts.progress->fraction = 1.0 - static_cast<double>(free_count) / std::max(nf, 1);
+  };
+  auto timed = [&](const std::vector<int>& path, const GrowOptions& grow, double& ms) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MeshPiece p = develop(g, path, free_face, grow);
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return p;
+  };
+  for (size_t k = 0; k < opts.mesh_curves.size(); ++k) {
+    check_cancel(opts.progress, "pieces");
+    const std::vector<int> path = resolve_mesh_curve(g, opts.mesh_curves[k]);
+    double ms = 0;
+    MeshPiece p = timed(path, opts.curve_grow.empty() ? opts.grow : opts.curve_grow[k], ms);
+    if (p.faces.empty())
+      throw InvalidInput(error_message("curve " + describe_mesh_curve(opts.mesh_curves[k]),
+                                       "touches no face that is still free (already flattened)"));
+    add(std::move(p), false, ms);
+  }
+  while (opts.auto_cover && free_count > 0) {
+    check_cancel(opts.progress, "pieces");
+    std::vector<int> path = automatic_mesh_curve(g, free_face);
+    double ms = 0;
+    MeshPiece p = timed(path, opts.grow, ms);
+    if (p.faces.empty()) {
+      // The free region's diameter grew nothing: a side of its first free face always does.
+      const int f0 = static_cast<int>(std::find(free_face.begin(), free_face.end(), 1) - free_face.begin());
+      path = {g.mesh->F(f0, 0), g.mesh->F(f0, 1)};
+      p = timed(path, opts.grow, ms);
+      if (p.faces.empty()) throw SolverError(error_message("pieces", "automatic cover made no progress"));
+    }
+    add(std::move(p), true, ms);
+  }
+  if (opts.progress) opts.progress->fraction = 1.0;
+  return pieces;
+}
+
+Flattening mesh_pieces_flattening(const TriMesh& mesh, const std::vector<MeshPiece>& pieces, const std::string& method,
+                                  std::uint64_t options_id) {
+  const std::uint64_t mesh_id = mesh_identity(mesh);
+  std::vector<Chart> charts;
+  charts.reserve(pieces.size());
+  std::unordered_map<int, int> local;
+  for (const MeshPiece& p : pieces) {
+    Chart c;
+    local.clear();
+    const Eigen::Index n = static_cast<Eigen::Index>(p.vertices.size());
+    c.mesh.V.resize(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      local[p.vertices[static_cast<size_t>(i)]] = static_cast<int>(i);
+      c.mesh.V.row(i) = mesh.V.row(p.vertices[static_cast<size_t>(i)]);
+    }
+    c.source_vertex = p.vertices;
+    c.mesh.UV = p.P;
+    c.mesh.F.resize(static_cast<Eigen::Index>(p.faces.size()), 3);
+    c.curve_error.resize(static_cast<Eigen::Index>(p.faces.size()));
+    for (size_t k = 0; k < p.faces.size(); ++k) {
+      for (int j = 0; j < 3; ++j) c.mesh.F(static_cast<Eigen::Index>(k), j) = local.at(mesh.F(p.faces[k], j));
+      c.curve_error[static_cast<Eigen::Index>(k)] = p.face_metric(k);
+    }
+    c.mesh.FUV = c.mesh.F;
+    ChartFigures& fig = c.figures;
+    fig.method = method;
+    fig.initial_curve = describe_vertex_path(p.curve);
+    fig.automatic = p.automatic;
+    fig.metric = p.metric;
+    fig.curve_metric = p.curve_metric;
+    fig.iterations = p.iterations;
+    fig.converged = p.converged;
+    fig.diverged = p.diverged;
+    fig.over_threshold = p.over_threshold;
+    fig.ms = p.ms;
+    fig.notes = p.notes;
+    std::vector<int> sorted = p.faces;
+    std::sort(sorted.begin(), sorted.end());
+    c.faces_id = IdentityHash().add(mesh_id).add(sorted).value();
+    c.id = IdentityHash().add(c.faces_id).add(method).add(options_id).add(p.curve).value();
+    charts.push_back(std::move(c));
+  }
+  layout_charts(charts);
+  return assemble_flattening(method, mesh.V, std::move(charts), true);
+}
+
+}  // namespace unfurl
