@@ -1,0 +1,136 @@
+// The first seed on meshes (mesh_growth.h) against its grid form: on a triangulated grid of a
+// built-in surface, a piece grown around a grid curve is the grid method's development up to the
+// difference of the mesh's vertex normals from the surface's (the discretisation error, which
+// shrinks with the grid step), and developable meshes develop isometrically.
+#include "core/flatten/mesh/mesh_growth.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/flatten/grid/geodesic.h"
+#include "core/flatten/grid/pieces.h"
+#include "core/flatten/mesh/mesh_relax.h"
+#include "core/surface/cone.h"
+#include "core/surface/cylinder.h"
+#include "core/surface/sampled_grid.h"
+#include "core/surface/sphere.h"
+
+namespace unfurl {
+namespace {
+
+constexpr double kNoLimit = 1e9;
+
+struct Comparison {
+  double max_position = 0;  // max |P_grid - P_mesh| over the grid points, over the piece's diameter
+  double max_edge = 0;      // max relative flat edge-length error of the mesh piece
+  size_t faces = 0, mesh_faces = 0;
+};
+
+// The grid curve u = index (Family U) or v = index (Family V) as a vertex path of the welded mesh.
+MeshPiece mesh_piece_on_grid(const SampledGrid& g, const TriMesh& mesh, const MeshGraph& graph,
+                             InitialCurve::Family family, int index) {
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  std::vector<int> path;
+  if (family == InitialCurve::Family::U) {
+    for (int j = 0; j < g.nv; ++j) path.push_back(weld[g.index(index, j)]);
+  } else {
+    for (int i = 0; i < g.nu; ++i) path.push_back(weld[g.index(i, index)]);
+  }
+  return grow_mesh_piece(graph, path, std::vector<unsigned char>(static_cast<size_t>(mesh.num_faces()), 1),
+                         {kNoLimit, kNoLimit});
+}
+
+double max_edge_error(const TriMesh& mesh, const MeshPiece& p) {
+  std::vector<int> local(static_cast<size_t>(mesh.num_vertices()), -1);
+  for (size_t k = 0; k < p.vertices.size(); ++k) local[static_cast<size_t>(p.vertices[k])] = static_cast<int>(k);
+  double e = 0;
+  for (int f : p.faces)
+    for (int j = 0; j < 3; ++j) {
+      const int a = mesh.F(f, j), b = mesh.F(f, (j + 1) % 3);
+      const double l3 = (mesh.V.row(a) - mesh.V.row(b)).norm();
+      const double lf = (p.P.row(local[static_cast<size_t>(a)]) - p.P.row(local[static_cast<size_t>(b)])).norm();
+      e = std::max(e, std::abs(lf - l3) / l3);
+    }
+  return e;
+}
+
+Comparison compare(const SampledGrid& g, InitialCurve::Family family, int index) {
+  PiecesOptions o;
+  o.curves = {{family, index, 0, -1}};
+  o.auto_cover = false;
+  o.grow = {kNoLimit, kNoLimit};
+  const std::vector<GridPiece> gp = flatten_pieces(
+      g, [](const SampledGrid& s, const InitialCurve& c, const QuadMask& m, const GrowOptions& go) {
+        return develop_geodesic(s, c, m, go);
+      }, o);
+  EXPECT_EQ(gp.size(), 1u);
+  const TriMesh mesh = grid_to_mesh(g);
+  const MeshGraph graph = mesh_graph(mesh);
+  const MeshPiece mp = mesh_piece_on_grid(g, mesh, graph, family, index);
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  std::vector<int> local(static_cast<size_t>(mesh.num_vertices()), -1);
+  for (size_t k = 0; k < mp.vertices.size(); ++k) local[static_cast<size_t>(mp.vertices[k])] = static_cast<int>(k);
+  Comparison c;
+  const GridPiece& p = gp.front();
+  const double diameter = (p.P.colwise().maxCoeff() - p.P.colwise().minCoeff()).norm();
+  for (int i = p.rect.i0; i <= p.rect.i1; ++i)
+    for (int j = p.rect.j0; j <= p.rect.j1; ++j) {
+      const int l = local[static_cast<size_t>(weld[g.index(i, j)])];
+      EXPECT_GE(l, 0) << "grid point " << i << "," << j << " not in the mesh piece";
+      if (l < 0) continue;
+      const double e = (p.p(i, j) - mp.P.row(l).transpose()).norm() / diameter;
+      if (std::getenv("MESH_GROWTH_DEBUG") && e > c.max_position) std::printf("  %d,%d: %g\n", i, j, e);
+      c.max_position = std::max(c.max_position, e);
+    }
+  c.max_edge = max_edge_error(mesh, mp);
+  c.faces = mp.faces.size();
+  c.mesh_faces = static_cast<size_t>(mesh.num_faces());
+  return c;
+}
+
+// The grid method's development, reproduced on the triangulated grid where the grid's transversals
+// are the gradient lines of the distance from the curve (geodesics orthogonal to it, as the mesh form
+// follows): the difference is the mesh normals' (Max's estimate) departure from the surface normals,
+// the discretisation error. It is O(h) at the piece's boundary, where a vertex normal sees its faces on
+// one side only (the hemisphere's largest differences are at the curve's end columns), O(h^2) inside
+// (the cone: x4.8 per halving): halving the step divides it by 1.6 at least (not asserted where it is
+// already at rounding level), and at the finer step it is below `finest_bound` of the piece's size.
+void expect_reduction(const char* name, const std::function<SampledGrid(int)>& grid_at, InitialCurve::Family family,
+                      double finest_bound) {
+  const SampledGrid g1 = grid_at(1), g2 = grid_at(2);
+  const bool u = family == InitialCurve::Family::U;
+  const Comparison c1 = compare(g1, family, (u ? g1.nu : g1.nv) / 2), c2 = compare(g2, family, (u ? g2.nu : g2.nv) / 2);
+  std::printf("%s: position error %.3g -> %.3g, edge error %.3g -> %.3g\n", name, c1.max_position, c2.max_position,
+              c1.max_edge, c2.max_edge);
+  EXPECT_EQ(c1.faces, c1.mesh_faces) << name;
+  EXPECT_EQ(c2.faces, c2.mesh_faces) << name;
+  EXPECT_LT(c2.max_position, finest_bound) << name;
+  if (c1.max_position > 1e-12) {
+    EXPECT_LT(c2.max_position, c1.max_position / 1.6) << name;
+  }
+}
+
+TEST(MeshGrowth, ReducesToGridGeodesicOnTheCone) {
+  expect_reduction(
+      "cone", [](int r) { return sample_grid(*make_cone({100, 30, 0.2, 180}), 16 * r + 1, 8 * r + 1); },
+      InitialCurve::Family::U, 1e-3);
+}
+
+TEST(MeshGrowth, ReducesToGridGeodesicOnTheCylinder) {
+  expect_reduction(
+      "cylinder", [](int r) { return sample_grid(*make_cylinder({50, 120, 180}), 16 * r + 1, 8 * r + 1); },
+      InitialCurve::Family::U, 1e-12);
+}
+
+// Around the equator, whose transversals (the meridians) are geodesics orthogonal to it.
+TEST(MeshGrowth, ReducesToGridGeodesicOnTheHemisphere) {
+  expect_reduction(
+      "hemisphere", [](int r) { return sample_grid(*make_hemisphere({50, 30}), 12 * r + 1, 6 * r + 1); },
+      InitialCurve::Family::V, 4e-3);
+}
+
+}  // namespace
+}  // namespace unfurl

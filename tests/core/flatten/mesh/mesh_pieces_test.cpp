@@ -1,0 +1,171 @@
+// The mesh piece driver of the first seed (mesh_pieces.h): closed meshes and real scans are covered by
+// flip-free, non-overlapping disc pieces; explicit curves in their text forms; developable meshes
+// develop isometrically.
+#include "core/flatten/mesh/mesh_pieces.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/error.h"
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/mesh/mesh_curve.h"
+#include "core/flatten/mesh/mesh_growth.h"
+#include "core/flatten/registry.h"
+#include "core/io/mesh_file.h"
+#include "core/mesh/topology.h"
+#include "core/surface/cone.h"
+#include "core/surface/cylinder.h"
+#include "core/surface/sampled_grid.h"
+#include "core/surface/sphere.h"
+#include "core/surface/torus.h"
+#include "support/test_paths.h"
+
+namespace unfurl {
+namespace {
+
+// Every face in exactly one chart, every chart a topological disc (Euler characteristic 1, one
+// boundary loop), and no flipped, degenerate or overlapping triangle anywhere.
+void expect_clean_disc_cover(const TriMesh& m, const Flattening& f) {
+  std::multiset<int> faces;
+  for (const Chart& c : f.charts) {
+    EXPECT_EQ(euler_characteristic(c.mesh), 1);
+    EXPECT_EQ(boundary_loops(c.mesh).size(), 1u);
+    EXPECT_EQ(c.figures.metric, "Cr");
+    EXPECT_FALSE(c.figures.initial_curve.empty());
+    EXPECT_EQ(c.curve_error.size(), c.mesh.num_faces());
+  }
+  EXPECT_EQ(f.mesh.num_faces(), m.num_faces());
+  for (const Problem& p : check_flattening(f))
+    EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
+}
+
+TriMesh closed_mesh(const ParametricSurface& s, int nu, int nv) { return grid_to_mesh(sample_grid(s, nu, nv)); }
+
+TEST(MeshPieces, CoverTheSphereByFlipFreeDiscs) {
+  const TriMesh m = closed_mesh(*make_sphere({50, 90}), 33, 17);
+  ASSERT_EQ(euler_characteristic(m), 2);
+  for (const char* method : {"geodesic", "relax"}) {
+    const Flattening f = flatten_mesh(m, method);
+    EXPECT_GE(f.num_pieces, 2) << method;  // a closed surface is never one disc
+    expect_clean_disc_cover(m, f);
+  }
+}
+
+TEST(MeshPieces, CoverTheTorusByFlipFreeDiscs) {
+  const TriMesh m = closed_mesh(*make_torus({60, 20}), 41, 17);
+  ASSERT_EQ(euler_characteristic(m), 0);
+  for (const char* method : {"geodesic", "relax"}) {
+    const Flattening f = flatten_mesh(m, method);
+    expect_clean_disc_cover(m, f);
+  }
+}
+
+// A band around the closed cylinder stops before it closes on itself: the curve is a closed circle,
+// the piece is a disc, and the faces it left are covered by the next pieces.
+TEST(MeshPieces, ClosedCurveOnAClosedCylinderStaysADisc) {
+  const SampledGrid g = sample_grid(*make_cylinder({50, 120, 360}), 33, 9);
+  const TriMesh m = grid_to_mesh(g);
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  MeshCurve c;
+  for (int i = 0; i < g.nu; ++i) c.vertices.push_back(weld[g.index(i, 4)]);  // the middle circle, closed
+  ASSERT_EQ(c.vertices.front(), c.vertices.back());
+  FlattenOptions o;
+  o.pieces.mesh_curves = {c};
+  o.pieces.grow = {1e9, 1e9};
+  const Flattening f = flatten_mesh(m, "geodesic", o);
+  expect_clean_disc_cover(m, f);
+  EXPECT_FALSE(f.charts.front().figures.automatic);
+  EXPECT_GT(f.charts.front().mesh.num_faces(), m.num_faces() / 2);
+  // Developable: every flat edge as long as in 3D.
+  for (const Chart& ch : f.charts)
+    for (int t = 0; t < ch.mesh.num_faces(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int a = ch.mesh.F(t, k), b = ch.mesh.F(t, (k + 1) % 3);
+        const double l3 = (ch.mesh.V.row(a) - ch.mesh.V.row(b)).norm();
+        EXPECT_NEAR((ch.mesh.UV.row(a) - ch.mesh.UV.row(b)).norm(), l3, 1e-9 * l3);
+      }
+}
+
+// The cone mesh (apex cut) develops onto its sector: every ring's Cr and every flat edge length error
+// vanish with the grid step (second order: x2.5 at least per halving; the difference is the vertex
+// normals', see mesh_growth_test.cpp).
+TEST(MeshPieces, ConeMeshDevelopsIsometricallyUpToTheNormals) {
+  double previous = 0;
+  for (int r : {1, 2}) {
+    const SampledGrid g = sample_grid(*make_cone({100, 30, 0.2, 180}), 16 * r + 1, 8 * r + 1);
+    const TriMesh m = grid_to_mesh(g);
+    const MeshGraph graph = mesh_graph(m);
+    const Eigen::VectorXi weld = grid_weld_map(g);
+    std::vector<int> path;
+    for (int j = 0; j < g.nv; ++j) path.push_back(weld[g.index(g.nu / 2, j)]);
+    const MeshPiece p = grow_mesh_piece(graph, path, std::vector<unsigned char>(m.num_faces(), 1), {1e9, 1e9});
+    ASSERT_EQ(p.faces.size(), static_cast<size_t>(m.num_faces()));
+    double worst = 0;
+    for (double cr : p.curve_metric) worst = std::max(worst, cr);
+    EXPECT_LT(worst, 2e-3 / r);
+    if (r == 2) {
+      EXPECT_LT(worst, previous / 2.5);
+    }
+    previous = worst;
+  }
+}
+
+TEST(MeshPieces, RealScanIsCoveredCleanly) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const TriMesh m = read_mesh(dir + "/mushroom.off");
+  const Flattening f = flatten_mesh(m, "relax");
+  expect_clean_disc_cover(m, f);
+}
+
+TEST(MeshCurve, ParsesAndDescribesBothForms) {
+  const MeshCurve v = parse_mesh_curve("v:12,40,77");
+  EXPECT_EQ(v.kind, MeshCurve::Kind::Vertices);
+  EXPECT_EQ(v.vertices, (std::vector<int>{12, 40, 77}));
+  EXPECT_EQ(describe_mesh_curve(v), "v:12,40,77");
+  const MeshCurve p = parse_mesh_curve("p:1,2,3/4.5,5,-6");
+  EXPECT_EQ(p.kind, MeshCurve::Kind::Points);
+  ASSERT_EQ(p.points.size(), 2u);
+  EXPECT_EQ(p.points[1], Eigen::Vector3d(4.5, 5, -6));
+  EXPECT_EQ(describe_mesh_curve(p), "p:1,2,3/4.5,5,-6");
+  for (const char* bad : {"v:", "v:3", "v:1,x", "v:1,-2", "v:1.5,2", "p:1,2/3,4,5", "p:1,2,3", "q:1,2"})
+    EXPECT_THROW(parse_mesh_curve(bad), InvalidInput) << bad;
+}
+
+TEST(MeshCurve, JoinsPicksByShortestEdgePaths) {
+  const SampledGrid g = sample_grid(*make_cylinder({50, 120, 180}), 9, 5);
+  const TriMesh m = grid_to_mesh(g);
+  const MeshGraph graph = mesh_graph(m);
+  // Two ends of a grid column: the path is the column (its edges are the shortest way).
+  MeshCurve c;
+  c.vertices = {g.index(4, 0), g.index(4, 4)};
+  const std::vector<int> path = resolve_mesh_curve(graph, c);
+  EXPECT_EQ(path, (std::vector<int>{g.index(4, 0), g.index(4, 1), g.index(4, 2), g.index(4, 3), g.index(4, 4)}));
+  // Points snap to their nearest vertex.
+  MeshCurve q;
+  q.kind = MeshCurve::Kind::Points;
+  q.points = {m.V.row(g.index(4, 0)).transpose() + Eigen::Vector3d(0.1, 0, 0), m.V.row(g.index(4, 4)).transpose()};
+  EXPECT_EQ(resolve_mesh_curve(graph, q), path);
+  c.vertices = {0, m.num_vertices()};
+  EXPECT_THROW(resolve_mesh_curve(graph, c), InvalidInput);
+}
+
+TEST(MeshPieces, ExplicitCurveIsTheFirstPieceAndGridCurvesAreRefused) {
+  const SampledGrid g = sample_grid(*make_cylinder({50, 120, 180}), 9, 5);
+  const TriMesh m = grid_to_mesh(g);
+  FlattenOptions o;
+  o.pieces.mesh_curves = {parse_mesh_curve("v:" + std::to_string(g.index(4, 0)) + "," + std::to_string(g.index(4, 4)))};
+  const Flattening f = flatten_mesh(m, "geodesic", o);
+  EXPECT_EQ(f.charts.front().figures.initial_curve,
+            describe_vertex_path({g.index(4, 0), g.index(4, 1), g.index(4, 2), g.index(4, 3), g.index(4, 4)}));
+  EXPECT_EQ(f.num_pieces, 1);  // a developable patch is one piece
+  FlattenOptions grid_curve;
+  grid_curve.pieces.curves = {{InitialCurve::Family::U, 2, 0, -1}};
+  EXPECT_THROW(flatten_mesh(m, "geodesic", grid_curve), InvalidInput);
+  EXPECT_THROW(flatten_grid(g, "geodesic", o), InvalidInput);
+  EXPECT_THROW(flatten_mesh(m, "revolution"), InvalidInput);
+}
+
+}  // namespace
+}  // namespace unfurl
