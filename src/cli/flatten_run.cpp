@@ -12,6 +12,8 @@
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
 #include "core/flatten/memory_estimate.h"
+#include "core/flatten/mesh/mesh_curve.h"
+#include "core/flatten/mesh/mesh_graph.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl::cli {
@@ -23,6 +25,9 @@ std::string flatten_options_help() {
       "  --param k=v       built-in surface parameter, repeatable\n"
       "  --curve SPEC      piece methods: initial curve of a piece, repeatable, in order: u=I (the\n"
       "                    curve C_I.), v=J (C_.J), optionally with an index range, e.g. v=5:10-40;\n"
+      "                    on a mesh: v:I,J,K (a path of vertices, 0-based, consecutive ones joined by\n"
+      "                    shortest edge paths; end on the first vertex to close it) or p:X,Y,Z/X,Y,Z\n"
+      "                    (points in mm, each snapped to its nearest vertex, joined likewise);\n"
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
       "  --threshold T     piece methods: --threshold-left and --threshold-right both T\n"
       "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n"
@@ -94,7 +99,13 @@ FlattenOptions flatten_options(const ParsedArgs& a, const std::vector<const Meth
   p.auto_cover = curves.empty();
   for (const std::string& c : curves) {
     InitialCurve curve;
-    if (parse_curve(c, curve)) {
+    if (is_mesh_curve_text(c)) {
+      try {
+        p.mesh_curves.push_back(parse_mesh_curve(c));
+      } catch (const InvalidInput& e) {
+        throw UsageError(std::string("--curve: ") + e.what());
+      }
+    } else if (parse_curve(c, curve)) {
       p.curves.push_back(curve);
     } else {
       p.auto_cover = true;
@@ -102,6 +113,27 @@ FlattenOptions flatten_options(const ParsedArgs& a, const std::vector<const Meth
   }
   if (auto c = a.value("--cut"); c && *c != "last-regions") throw UsageError("--cut: '" + *c + "' is not last-regions");
   return o;
+}
+
+
+// Grid curves on a grid, mesh curves on a mesh, each mesh curve resolvable on it: else a usage error
+// naming --curve.
+void check_curves_fit_input(const InputSource& in, const PiecesOptions& p) {
+  if (in.grid && !p.mesh_curves.empty())
+    throw UsageError("--curve " + describe_mesh_curve(p.mesh_curves.front()) +
+                     ": vertex and point curves need a mesh file; on a built-in surface give u=I or v=J");
+  if (in.mesh && !p.curves.empty())
+    throw UsageError("--curve " + describe_curve(p.curves.front()) +
+                     ": isoparametric curves need a built-in surface; on a mesh give v:I,J,... or p:X,Y,Z/X,Y,Z");
+  if (!in.mesh || p.mesh_curves.empty()) return;
+  const MeshGraph g = mesh_graph(*in.mesh);
+  for (const MeshCurve& c : p.mesh_curves) {
+    try {
+      resolve_mesh_curve(g, c);
+    } catch (const InvalidInput& e) {
+      throw UsageError(std::string("--curve: ") + in.label + ": " + e.what());
+    }
+  }
 }
 }  // namespace
 
@@ -148,6 +180,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
                        " grid with " + method);
   }
   run.in = load_input(a.positional[0], grid, params);
+  check_curves_fit_input(run.in, opts.pieces);
   if (run.in.mesh)
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
   const bool cut_last = a.value("--cut").has_value();

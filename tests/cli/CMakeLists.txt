@@ -15,6 +15,12 @@ add_test(NAME cli_render_content
 set_tests_properties(cli_render_content PROPERTIES LABELS "cli;render" TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 
+# The first seed's methods on meshes: --curve's mesh forms (v:..., p:...) and their errors.
+add_test(NAME cli_mesh_curve
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_curve_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/mesh_curve)
+set_tests_properties(cli_mesh_curve PROPERTIES LABELS cli TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
 # README.md's command-line reference and field table are generated from the programs
 # (docs/update_readme.py); this fails when they drift apart.
 find_package(Python3 COMPONENTS Interpreter)
