@@ -78,6 +78,8 @@ class Grower {
   void rollback(size_t to);
   bool try_add(int f, int side);
   bool transversal(int v, Eigen::Vector2d& out) const;
+  // Faces of log_ kept as one disc: the largest edge-connected part, each vertex in one fan.
+  std::vector<unsigned char> disc_faces() const;
   // Grows ring k on `side`; returns the ring's metric (NaN when it added nothing) and whether it was kept.
   std::pair<bool, double> stage(int side, int k, bool force);
 
@@ -299,6 +301,74 @@ std::pair<bool, double> Grower::stage(int side, int k, bool force) {
   return {true, metric};
 }
 
+// Faces glued to the bare initial curve can meet at a curve vertex in two fans that share only that
+// vertex (left and right of the curve, or both ends of a side's sector when the face between them was
+// refused), or hang on the curve apart from the rest: the piece would be pinched or fall apart. Away
+// from the curve every face joins along an edge with a new vertex or closes a fan, which keeps a disc.
+// So: keep the largest edge-connected part, drop every fan but the largest at a pinched vertex, and
+// repeat until nothing changes. A connected face set with one fan per vertex, laid flat without
+// overlap, is a topological disc.
+std::vector<unsigned char> Grower::disc_faces() const {
+  const size_t n = log_.size();
+  std::vector<unsigned char> alive(n, 1);
+  std::unordered_map<int, int> index;
+  for (size_t i = 0; i < n; ++i) index[log_[i].f] = static_cast<int>(i);
+  auto idx = [&](int f) {
+    const auto it = f >= 0 ? index.find(f) : index.end();
+    return it == index.end() || !alive[static_cast<size_t>(it->second)] ? -1 : it->second;
+  };
+  std::vector<int> parent(n);
+  auto find = [&](int x) {
+    while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    return x;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    // Edge-connected parts: keep the largest.
+    for (size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+    for (size_t i = 0; i < n; ++i) {
+      if (!alive[i]) continue;
+      for (int k = 0; k < 3; ++k)
+        if (const int j = idx(g_.across(log_[i].f, k)); j >= 0) parent[static_cast<size_t>(find(static_cast<int>(i)))] = find(j);
+    }
+    std::unordered_map<int, int> size;
+    int best = -1;
+    for (size_t i = 0; i < n; ++i)
+      if (alive[i] && (++size[find(static_cast<int>(i))], best < 0 || size[find(static_cast<int>(i))] > size[best]))
+        best = find(static_cast<int>(i));
+    for (size_t i = 0; i < n; ++i)
+      if (alive[i] && find(static_cast<int>(i)) != best) alive[i] = 0, changed = true;
+    // Fans around each vertex: faces around v joined across an edge holding v.
+    std::unordered_map<int, std::vector<int>> star;
+    for (size_t i = 0; i < n; ++i)
+      if (alive[i])
+        for (int k = 0; k < 3; ++k) star[m_.F(log_[i].f, k)].push_back(static_cast<int>(i));
+    for (const auto& [v, faces] : star) {
+      if (faces.size() < 2) continue;
+      for (int i : faces) parent[static_cast<size_t>(i)] = i;
+      for (int i : faces) {
+        const int f = log_[static_cast<size_t>(i)].f;
+        for (int k = 0; k < 3; ++k) {
+          if (m_.F(f, k) != v && m_.F(f, (k + 1) % 3) != v) continue;
+          const int j = idx(g_.across(f, k));
+          if (j >= 0) parent[static_cast<size_t>(find(i))] = find(j);
+        }
+      }
+      std::unordered_map<int, int> fan;
+      int keep = -1;
+      for (int i : faces) {
+        const int r = find(i);
+        if (++fan[r], keep < 0 || fan[r] > fan[keep]) keep = r;
+      }
+      if (fan.size() < 2) continue;
+      for (int i : faces)
+        if (find(i) != keep) alive[static_cast<size_t>(i)] = 0, changed = true;
+      break;  // the stars changed: recount from the parts
+    }
+  }
+  return alive;
+}
+
 MeshPiece Grower::run() {
   const int nv = m_.num_vertices(), nf = m_.num_faces();
   if (!(opts_.threshold_left >= 0) || !(opts_.threshold_right >= 0))
@@ -407,11 +477,20 @@ MeshPiece Grower::run() {
   piece.curve_metric.push_back(0);
   piece.curve_metric.insert(piece.curve_metric.end(), right.begin(), right.end());
   std::vector<unsigned char> used(static_cast<size_t>(nv), 0);
+  const std::vector<unsigned char> alive = disc_faces();
+  size_t dropped = 0;
   for (size_t i = 0; i < log_.size(); ++i) {
+    if (!alive[i]) {
+      ++dropped;
+      continue;
+    }
     piece.faces.push_back(log_[i].f);
     piece.ring.push_back(face_ring_[i]);
     for (int j = 0; j < 3; ++j) used[static_cast<size_t>(m_.F(log_[i].f, j))] = 1;
   }
+  if (dropped > 0)
+    piece.notes.push_back(std::to_string(dropped) +
+                          " face(s) left to other pieces: they met the piece only at a vertex of the initial curve");
   for (int v = 0; v < nv; ++v)
     if (used[static_cast<size_t>(v)]) piece.vertices.push_back(v);
   piece.P.resize(static_cast<Eigen::Index>(piece.vertices.size()), 2);

@@ -117,6 +117,14 @@ TEST(MeshPieces, RealScanIsCoveredCleanly) {
   const TriMesh m = read_mesh(dir + "/mushroom.off");
   const Flattening f = flatten_mesh(m, "relax");
   expect_clean_disc_cover(m, f);
+  // An explicit curve first, then the rest: faces that met the first piece only at a vertex of its
+  // curve (both sides of it, pinched) are left to later pieces, so every piece stays a disc.
+  FlattenOptions o;
+  o.pieces.mesh_curves = {parse_mesh_curve("v:0,100")};
+  o.pieces.auto_cover = true;
+  const Flattening g = flatten_mesh(m, "geodesic", o);
+  EXPECT_FALSE(g.charts.front().figures.automatic);
+  expect_clean_disc_cover(m, g);
 }
 
 TEST(MeshCurve, ParsesAndDescribesBothForms) {
