@@ -100,7 +100,8 @@ expect 0 - flatten hemisphere --method arap --max-iterations 0 --out "$TMP/a0.ob
 grep -q '"iterations": 0' "$TMP/a0.json" || { echo "FAIL: arap --max-iterations 0 did iterate"; fails=$((fails + 1)); }
 expect 0 - flatten hemisphere --method relax --relaxation energy --max-iterations 3 --energy-tolerance 0 --divergence-factor inf --out "$TMP/r3.obj" --report "$TMP/r3.json"
 grep -q '"iterations": 3' "$TMP/r3.json" || { echo "FAIL: relax --max-iterations 3 not honoured"; fails=$((fails + 1)); }
-expect 1 "works on parametric surfaces only" flatten "$TMP/flat.obj" --method geodesic --out "$TMP/x.obj"
+expect 1 "revolution: needs a surface of revolution's isoparametric grid" flatten "$TMP/flat.obj" --method revolution --out "$TMP/x.obj"
+expect 0 - flatten "$TMP/flat.obj" --method geodesic --out "$TMP/x.obj" --strict
 
 # Offscreen rendering
 expect 0 - render cone --method geodesic --grid 17x9 --size 160x90 --out "$TMP/cone.png"

@@ -139,10 +139,11 @@ TEST(AppState, ADroppedMeshFileReplacesTheSurfaceAndItsPicks) {
   }
   open_mesh_file(state, path);
   EXPECT_TRUE(state.pieces.specs.empty());
-  EXPECT_EQ(state.method, "catmull");
+  EXPECT_EQ(state.method, "relax");  // relax works on meshes too (issue 13): the method is kept
   apply_next(state);
   ASSERT_TRUE(state.result);
   EXPECT_EQ(state.result->flat.mesh.num_faces(), 2);
+  EXPECT_EQ(state.result->flat.num_pieces, 1);  // a flat square is one piece
   EXPECT_TRUE(state.error.empty()) << state.error;
   open_mesh_file(state, ::testing::TempDir() + "/no-such-file.obj");
   apply_next(state);

@@ -69,7 +69,8 @@ std::vector<MethodOption> piece_options() {
           [](const FlattenOptions& f) { return f.pieces.grow.threshold_right; },
           [](FlattenOptions& f, double v) { f.pieces.grow.threshold_right = v; }),
       choice(
-          "auto-rule", "automatic initial curves: least mean geodesic curvature, or the largest piece",
+          "auto-rule", "automatic initial curves: least mean geodesic curvature, or the largest piece (on meshes either: "
+          "the free region's longest shortest path)",
           {"least-kg", "largest-piece"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.rule); },
           [](FlattenOptions& f, double v) { f.pieces.rule = static_cast<AutoRule>(static_cast<int>(v)); }),
   };

@@ -58,7 +58,8 @@ TEST(Methods, UnknownMethodAndMeshOnlyLimitsAreErrors) {
   m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
   m.F.resize(1, 3);
   m.F << 0, 1, 2;
-  EXPECT_THROW(flatten_mesh(m, "geodesic"), InvalidInput);  // a grid method
+  EXPECT_THROW(flatten_mesh(m, "revolution"), InvalidInput);  // a grid method
+  EXPECT_EQ(flatten_mesh(m, "geodesic").num_pieces, 1);       // the first seed on meshes (issue 13)
   EXPECT_THROW(flatten_mesh(m, "catmull"), InvalidInput);   // no texture coordinates
 }
 
