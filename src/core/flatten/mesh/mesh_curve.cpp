@@ -77,8 +77,9 @@ MeshCurve parse_mesh_curve(const std::string& text) {
       const std::vector<std::string> xyz = split(item, ',');
       Eigen::Vector3d p;
       bool ok = xyz.size() == 3;
-      for (size_t k = 0; ok && k < 3; ++k) ok = text::parse_double(xyz[k], p[static_cast<Eigen::Index>(k)]) &&
-                                                std::isfinite(p[static_cast<Eigen::Index>(k)]);
+      for (size_t k = 0; ok && k < 3; ++k)
+        ok = text::parse_double(xyz[k], p[static_cast<Eigen::Index>(k)]) &&
+             std::isfinite(p[static_cast<Eigen::Index>(k)]);
       if (!ok) throw InvalidInput(error_message("curve " + text, "'" + item + "' is not a point x,y,z; " + form));
       c.points.push_back(p);
     }

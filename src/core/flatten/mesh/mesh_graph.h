@@ -10,16 +10,16 @@
 namespace unfurl {
 
 struct MeshGraph {
-  const TriMesh* mesh = nullptr;        ///< not owned; must outlive the graph
-  std::vector<int> start;               ///< #V + 1 offsets into nbr (CSR)
-  std::vector<int> nbr;                 ///< neighbours of each vertex, ascending
-  std::vector<double> len;              ///< 3D length of each entry's edge, mm
-  std::vector<int> face_of;             ///< the face holding the directed side v -> nbr (-1: none)
-  std::vector<int> twin;                ///< the entry of the same edge from its other end
-  MatrixX3i across;                     ///< #F x 3: face across side k (F(f,k) -> F(f,(k+1)%3)), -1 if none
-  std::vector<double> area;             ///< #F surface areas, mm^2
-  MatrixX3d N;                          ///< #V x 3 unit vertex normals, oriented like the faces
-  double mean_edge = 0;                 ///< mean edge length, mm
+  const TriMesh* mesh = nullptr;  ///< not owned; must outlive the graph
+  std::vector<int> start;         ///< #V + 1 offsets into nbr (CSR)
+  std::vector<int> nbr;           ///< neighbours of each vertex, ascending
+  std::vector<double> len;        ///< 3D length of each entry's edge, mm
+  std::vector<int> face_of;       ///< the face holding the directed side v -> nbr (-1: none)
+  std::vector<int> twin;          ///< the entry of the same edge from its other end
+  MatrixX3i across;               ///< #F x 3: face across side k (F(f,k) -> F(f,(k+1)%3)), -1 if none
+  std::vector<double> area;       ///< #F surface areas, mm^2
+  MatrixX3d N;                    ///< #V x 3 unit vertex normals, oriented like the faces
+  double mean_edge = 0;           ///< mean edge length, mm
 
   /// The entry of edge u -> w in nbr (-1 when u and w are not neighbours).
   int entry(int u, int w) const;

@@ -18,8 +18,8 @@ namespace unfurl {
 
 namespace {
 
-constexpr double kMaxStretch = 0.5;   // a face whose flat edge is off by more than half is refused
-constexpr double kShrink = 1e-6;      // triangles shrunk by this share before the overlap test
+constexpr double kMaxStretch = 0.5;  // a face whose flat edge is off by more than half is refused
+constexpr double kShrink = 1e-6;     // triangles shrunk by this share before the overlap test
 constexpr int kNoRing = std::numeric_limits<int>::max();
 
 using Tri = std::array<Eigen::Vector2d, 3>;
@@ -63,7 +63,7 @@ class Grower {
  private:
   struct Commit {
     int f;
-    int placed;                                          // vertex placed with the face, or -1
+    int placed;                                                 // vertex placed with the face, or -1
     std::vector<std::pair<std::uint64_t, signed char>> erased;  // boundary half-edges glued
     std::vector<std::uint64_t> inserted;
   };
@@ -139,7 +139,8 @@ bool Grower::face_ok(int f) const {
   double l2 = 0;
   for (int k = 0; k < 3; ++k) {
     const int a = m_.F(f, k), b = m_.F(f, (k + 1) % 3);
-    const double l3 = (m_.V.row(a) - m_.V.row(b)).norm(), lf = (t[static_cast<size_t>((k + 1) % 3)] - t[static_cast<size_t>(k)]).norm();
+    const double l3 = (m_.V.row(a) - m_.V.row(b)).norm(),
+                 lf = (t[static_cast<size_t>((k + 1) % 3)] - t[static_cast<size_t>(k)]).norm();
     l2 = std::max(l2, l3 * l3);
     if (l3 > 0 && !(std::abs(lf - l3) <= kMaxStretch * l3)) return false;
   }
@@ -319,7 +320,8 @@ std::vector<unsigned char> Grower::disc_faces() const {
   };
   std::vector<int> parent(n);
   auto find = [&](int x) {
-    while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    while (parent[static_cast<size_t>(x)] != x)
+      x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
     return x;
   };
   for (bool changed = true; changed;) {
@@ -329,7 +331,8 @@ std::vector<unsigned char> Grower::disc_faces() const {
     for (size_t i = 0; i < n; ++i) {
       if (!alive[i]) continue;
       for (int k = 0; k < 3; ++k)
-        if (const int j = idx(g_.across(log_[i].f, k)); j >= 0) parent[static_cast<size_t>(find(static_cast<int>(i)))] = find(j);
+        if (const int j = idx(g_.across(log_[i].f, k)); j >= 0)
+          parent[static_cast<size_t>(find(static_cast<int>(i)))] = find(j);
     }
     std::unordered_map<int, int> size;
     int best = -1;
@@ -378,8 +381,8 @@ MeshPiece Grower::run() {
   for (size_t k = 0; k < c_.size(); ++k) {
     if (c_[k] < 0 || c_[k] >= nv) throw InvalidInput(error_message(where, "vertex outside the mesh"));
     if (k > 0 && g_.entry(c_[k - 1], c_[k]) < 0)
-      throw InvalidInput(error_message(where, "vertices " + std::to_string(c_[k - 1]) + " and " +
-                                                  std::to_string(c_[k]) + " are not neighbours"));
+      throw InvalidInput(error_message(
+          where, "vertices " + std::to_string(c_[k - 1]) + " and " + std::to_string(c_[k]) + " are not neighbours"));
   }
   MeshPiece piece;
   piece.curve = c_;
@@ -494,14 +497,15 @@ MeshPiece Grower::run() {
   for (int v = 0; v < nv; ++v)
     if (used[static_cast<size_t>(v)]) piece.vertices.push_back(v);
   piece.P.resize(static_cast<Eigen::Index>(piece.vertices.size()), 2);
-  for (size_t i = 0; i < piece.vertices.size(); ++i) piece.P.row(static_cast<Eigen::Index>(i)) = P_.row(piece.vertices[i]);
+  for (size_t i = 0; i < piece.vertices.size(); ++i)
+    piece.P.row(static_cast<Eigen::Index>(i)) = P_.row(piece.vertices[i]);
   return piece;
 }
 
 }  // namespace
 
-MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve, const std::vector<unsigned char>& free_face,
-                          const GrowOptions& opts) {
+MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve,
+                          const std::vector<unsigned char>& free_face, const GrowOptions& opts) {
   return Grower(g, curve, free_face, opts).run();
 }
 

@@ -42,7 +42,7 @@ namespace unfurl {
 /// The piece is empty when no free face touches the curve. Throws InvalidInput for a vertex outside
 /// the mesh, consecutive vertices that are not neighbours, a path shorter than two vertices, or
 /// negative or NaN thresholds.
-MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve, const std::vector<unsigned char>& free_face,
-                          const GrowOptions& opts = {});
+MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve,
+                          const std::vector<unsigned char>& free_face, const GrowOptions& opts = {});
 
 }  // namespace unfurl

@@ -51,7 +51,8 @@ std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsi
   return path;
 }
 
-std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelopFn& develop, const PiecesOptions& opts) {
+std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelopFn& develop,
+                                           const PiecesOptions& opts) {
   if (!opts.curves.empty())
     throw InvalidInput(error_message("curve " + describe_curve(opts.curves.front()),
                                      "isoparametric curves need a parametric surface; on a mesh give v:I,J,... or "

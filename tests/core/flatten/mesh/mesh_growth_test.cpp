@@ -63,9 +63,11 @@ Comparison compare(const SampledGrid& g, InitialCurve::Family family, int index)
   o.auto_cover = false;
   o.grow = {kNoLimit, kNoLimit};
   const std::vector<GridPiece> gp = flatten_pieces(
-      g, [](const SampledGrid& s, const InitialCurve& c, const QuadMask& m, const GrowOptions& go) {
+      g,
+      [](const SampledGrid& s, const InitialCurve& c, const QuadMask& m, const GrowOptions& go) {
         return develop_geodesic(s, c, m, go);
-      }, o);
+      },
+      o);
   EXPECT_EQ(gp.size(), 1u);
   const TriMesh mesh = grid_to_mesh(g);
   const MeshGraph graph = mesh_graph(mesh);
@@ -115,20 +117,29 @@ void expect_reduction(const char* name, const std::function<SampledGrid(int)>& g
 
 TEST(MeshGrowth, ReducesToGridGeodesicOnTheCone) {
   expect_reduction(
-      "cone", [](int r) { return sample_grid(*make_cone({100, 30, 0.2, 180}), 16 * r + 1, 8 * r + 1); },
+      "cone",
+      [](int r) {
+        return sample_grid(*make_cone({100, 30, 0.2, 180}), 16 * r + 1, 8 * r + 1);
+      },
       InitialCurve::Family::U, 1e-3);
 }
 
 TEST(MeshGrowth, ReducesToGridGeodesicOnTheCylinder) {
   expect_reduction(
-      "cylinder", [](int r) { return sample_grid(*make_cylinder({50, 120, 180}), 16 * r + 1, 8 * r + 1); },
+      "cylinder",
+      [](int r) {
+        return sample_grid(*make_cylinder({50, 120, 180}), 16 * r + 1, 8 * r + 1);
+      },
       InitialCurve::Family::U, 1e-12);
 }
 
 // Around the equator, whose transversals (the meridians) are geodesics orthogonal to it.
 TEST(MeshGrowth, ReducesToGridGeodesicOnTheHemisphere) {
   expect_reduction(
-      "hemisphere", [](int r) { return sample_grid(*make_hemisphere({50, 30}), 12 * r + 1, 6 * r + 1); },
+      "hemisphere",
+      [](int r) {
+        return sample_grid(*make_hemisphere({50, 30}), 12 * r + 1, 6 * r + 1);
+      },
       InitialCurve::Family::V, 4e-3);
 }
 
