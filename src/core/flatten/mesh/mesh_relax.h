@@ -1,15 +1,17 @@
 #pragma once
-/// The convergent relaxation of a mesh piece: the energy of energy/relax_energy.h in mesh form,
-/// minimised by the one local/global solver (energy/local_global.h). For every vertex i of the piece
-/// and every neighbour k of it along an edge of the piece, e_ik is M_k projected onto the tangent
-/// plane at M_i (the vertex normal) and dilated back to the chord length d(M_i, M_k) (steps 1-2 of the
-/// angle preserver, Bennis et al. 1991, section 3.3), in an orthonormal frame of that plane:
+/// The convergent relaxation of a mesh piece: the one local/global solver (energy/local_global.h) on
+/// the mesh form of the grid relaxation's energy (energy/relax_energy.h). What the angle preserver
+/// keeps (Bennis et al. 1991, section 3.3) — chord lengths and the angles between neighbouring chords —
+/// is, on a mesh, each triangle's shape; so one rotation per face of the piece, one term per side:
 ///
-///   E(P) = min over R_i in SO(2) of  sum_i sum_{k in N(i)} | (P_k - P_i) - R_i e_ik |^2 / d(M_i, M_k)^2.
+///   E(P) = min over R_f in SO(2) of  sum_f sum_{sides ab of f} | (P_b - P_a) - R_f e_ab |^2 / |e_ab|^2,
 ///
-/// On a triangulated grid N(i) holds the diagonals as well as the four grid neighbours of the grid
-/// form. E = 0 iff the piece is developed exactly. One vertex (the middle of the initial curve) is
-/// pinned.
+/// e_ab the side in the face's own plane (triangle_frame.h), relative weights as in the grid form.
+/// E = 0 iff every face keeps its shape, i.e. the piece is developed isometrically (a developable
+/// mesh gives E = 0 at its development, so the relaxation leaves it alone). The grid form's per-point
+/// tangent-plane chords are not used: across a triangle's diagonal the tangent-plane projection
+/// changes the chord's direction, so that energy is not zero at an exact development of a mesh. One
+/// vertex (the middle of the initial curve) is pinned.
 #include "core/flatten/grid/relax.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/flatten/mesh/mesh_piece.h"
@@ -22,8 +24,8 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 /// Relaxes piece.P by local/global minimisation of E (opts.energy_tolerance, opts.max_iterations;
 /// the centroid rule of section 4.2 is a grid stencil and has no mesh form: InvalidInput when
 /// opts.relaxation is Centroid). The relaxed points are kept only when the piece stays flip-free and
-/// free of self-overlap (check_flattening); otherwise the development is returned with a note.
-/// Sets iterations and converged.
+/// free of self-overlap (check_flattening); otherwise the last iterate 2^k that is, or else the
+/// development, with converged = false and a note. Sets iterations and converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
 
 }  // namespace unfurl

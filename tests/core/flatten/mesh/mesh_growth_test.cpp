@@ -143,5 +143,36 @@ TEST(MeshGrowth, ReducesToGridGeodesicOnTheHemisphere) {
       InitialCurve::Family::V, 4e-3);
 }
 
+// The relaxation in mesh form lowers its stated energy from the development, converges, and leaves the
+// piece fold-free (every flat triangle counter-clockwise); on a developable mesh it has nothing to do.
+TEST(MeshRelax, LowersTheEnergyOfANonDevelopablePieceWithoutFolding) {
+  const SampledGrid g = sample_grid(*make_hemisphere({50, 30}), 13, 7);
+  const TriMesh mesh = grid_to_mesh(g);
+  const MeshGraph graph = mesh_graph(mesh);
+  const MeshPiece dev = mesh_piece_on_grid(g, mesh, graph, InitialCurve::Family::V, 3);
+  const MeshPiece rel = relax_mesh_piece(graph, dev);
+  const double e0 = mesh_relax_energy(graph, dev), e1 = mesh_relax_energy(graph, rel);
+  EXPECT_GT(e0, 0);
+  EXPECT_LT(e1, 0.5 * e0);
+  EXPECT_TRUE(rel.converged);
+  EXPECT_GT(rel.iterations, 0);
+  EXPECT_LT(max_edge_error(mesh, rel), max_edge_error(mesh, dev));
+  std::vector<int> local(static_cast<size_t>(mesh.num_vertices()), -1);
+  for (size_t k = 0; k < rel.vertices.size(); ++k) local[static_cast<size_t>(rel.vertices[k])] = static_cast<int>(k);
+  for (int f : rel.faces) {
+    const Eigen::Vector2d a = rel.P.row(local[static_cast<size_t>(mesh.F(f, 0))]).transpose();
+    const Eigen::Vector2d b = rel.P.row(local[static_cast<size_t>(mesh.F(f, 1))]).transpose();
+    const Eigen::Vector2d c = rel.P.row(local[static_cast<size_t>(mesh.F(f, 2))]).transpose();
+    const Eigen::Vector2d u = b - a, v = c - a;
+    EXPECT_GT(u.x() * v.y() - u.y() * v.x(), 0) << "face " << f;
+  }
+  const SampledGrid cyl = sample_grid(*make_cylinder({50, 120, 180}), 9, 5);
+  const TriMesh cm = grid_to_mesh(cyl);
+  const MeshGraph cg = mesh_graph(cm);
+  const MeshPiece cp = mesh_piece_on_grid(cyl, cm, cg, InitialCurve::Family::U, 4);
+  EXPECT_LT(mesh_relax_energy(cg, cp), 1e-20);
+  EXPECT_EQ(relax_mesh_piece(cg, cp).iterations, 0);
+}
+
 }  // namespace
 }  // namespace unfurl
