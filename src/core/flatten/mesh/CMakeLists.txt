@@ -25,3 +25,6 @@ target_sources(unfurl_core PRIVATE tutte_embedding.cpp)
 # The length-area energy method (Azariadis and Sapidis 2005, section 5.1).
 target_sources(unfurl_core PRIVATE lae.cpp)
 target_sources(unfurl_core PRIVATE flip_free.cpp)
+# The first seed on meshes (graph, curves, growth, relaxation, piece driver).
+target_sources(unfurl_core PRIVATE mesh_graph.cpp shortest_edge_path.cpp mesh_curve.cpp mesh_growth.cpp mesh_relax.cpp
+                                   mesh_pieces.cpp)

@@ -1,0 +1,141 @@
+#include "core/flatten/mesh/mesh_relax.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <string>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/energy/local_global.h"
+#include "core/flatten/mesh/triangle_frame.h"
+
+namespace unfurl {
+
+namespace {
+
+// Local rows of the piece's vertices.
+struct PieceAdjacency {
+  std::unordered_map<int, int> local;
+};
+
+PieceAdjacency piece_adjacency(const MeshPiece& piece) {
+  PieceAdjacency a;
+  for (size_t i = 0; i < piece.vertices.size(); ++i) a.local[piece.vertices[i]] = static_cast<int>(i);
+  return a;
+}
+
+LocalGlobalTerms mesh_terms(const MeshGraph& g, const MeshPiece& piece, const PieceAdjacency& adj) {
+  LocalGlobalTerms s;
+  const TriMesh& m = *g.mesh;
+  s.group_start.assign(piece.faces.size() + 1, 0);
+  for (size_t t = 0; t < piece.faces.size(); ++t) {
+    const int f = piece.faces[t];
+    const std::array<Eigen::Vector2d, 3> p = triangle_local_frame(m, f);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d e = p[static_cast<size_t>((k + 1) % 3)] - p[static_cast<size_t>(k)];
+      const double l = e.norm() > 1e-12 * g.mean_edge ? e.norm() : g.mean_edge;
+      s.a.push_back(adj.local.at(m.F(f, (k + 1) % 3)));
+      s.b.push_back(adj.local.at(m.F(f, k)));
+      s.e.push_back(e);
+      s.w.push_back(1.0 / (l * l));
+    }
+    s.group_start[t + 1] = s.num_terms();
+  }
+  return s;
+}
+
+}  // namespace
+
+double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece) {
+  return local_global_energy(mesh_terms(g, piece, piece_adjacency(piece)), piece.P);
+}
+
+MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts) {
+  if (opts.relaxation == RelaxOptions::Relaxation::Centroid)
+    throw InvalidInput(error_message("--relaxation centroid",
+                                     "the centroid rule (Bennis 4.2) is a grid stencil with no mesh form; on a mesh "
+                                     "relax uses --relaxation energy"));
+  if (!(opts.energy_tolerance >= 0)) throw InvalidInput(error_message("energy_tolerance", "must be >= 0"));
+  if (opts.max_iterations < 0) throw InvalidInput(error_message("max_iterations", "must be >= 0"));
+  MeshPiece out = piece;
+  out.iterations = 0;
+  out.converged = true;
+  const int n = static_cast<int>(piece.vertices.size());
+  if (opts.max_iterations == 0 || n < 3 || piece.faces.empty()) return out;
+  const PieceAdjacency adj = piece_adjacency(piece);
+  LocalGlobalTerms terms = mesh_terms(g, piece, adj);
+  const double floor = static_cast<double>(terms.num_terms()) * 1e-18;
+  std::vector<bool> free(static_cast<size_t>(n), true);
+  int pin = 0;
+  const int mid = piece.curve[piece.curve.size() / 2];
+  if (auto it = adj.local.find(mid); it != adj.local.end()) pin = it->second;
+  free[static_cast<size_t>(pin)] = false;
+  const LocalGlobalSolver solver(std::move(terms), n, free);
+  if (!solver.factored()) {
+    out.converged = false;
+    out.notes.push_back("energy relaxation: the Laplacian could not be factored (piece not connected)");
+    return out;
+  }
+  LocalGlobalOptions lg;
+  lg.max_iterations = opts.max_iterations;
+  lg.energy_tolerance = opts.energy_tolerance;
+  lg.energy_floor = floor;
+  lg.before_iterate = [&](int) { check_cancel(opts.progress, "relax energy"); };
+  std::vector<std::pair<int, MatrixX2d>> checkpoints;  // iterates 1, 2, 4, 8, ...
+  lg.on_iterate = [&](int it, const MatrixX2d& U, double) {
+    if ((it & (it - 1)) == 0) checkpoints.push_back({it, U});
+  };
+  const LocalGlobalResult lr = solver.solve(piece.P, lg);
+  if (lr.stop == LocalGlobalResult::Stop::NonFinite || lr.stop == LocalGlobalResult::Stop::SolveFailed) {
+    out.converged = false;
+    out.diverged = true;
+    out.notes.push_back("energy relaxation: non-finite at iteration " + std::to_string(lr.iterations + 1) +
+                        "; the development is kept");
+    return out;
+  }
+  // Keep the relaxed points only if the piece stays flip-free and free of self-overlap; else the last
+  // checkpoint that does (iterates 2^k), else the development.
+  TriMesh cm;
+  cm.V.resize(n, 3);
+  for (int i = 0; i < n; ++i) cm.V.row(i) = g.mesh->V.row(piece.vertices[static_cast<size_t>(i)]);
+  cm.F.resize(static_cast<Eigen::Index>(piece.faces.size()), 3);
+  for (size_t k = 0; k < piece.faces.size(); ++k)
+    for (int j = 0; j < 3; ++j) cm.F(static_cast<Eigen::Index>(k), j) = adj.local.at(g.mesh->F(piece.faces[k], j));
+  cm.FUV = cm.F;
+  auto folds = [&](const MatrixX2d& U) {
+    cm.UV = U;
+    long long bad = 0;
+    for (const Problem& p : check_flattening(single_chart_flattening("relax", cm, true)))
+      if (p.kind == Problem::Kind::Flipped || p.kind == Problem::Kind::Degenerate ||
+          p.kind == Problem::Kind::SelfOverlap || p.kind == Problem::Kind::NonFinite)
+        bad += std::max(1LL, p.count);
+    return bad;
+  };
+  if (const long long bad = folds(lr.U); bad > 0) {
+    out.iterations = 0;
+    out.converged = false;
+    for (auto it = checkpoints.rbegin(); it != checkpoints.rend(); ++it)
+      if (it->first < lr.iterations && folds(it->second) == 0) {
+        out.P = it->second;
+        out.iterations = it->first;
+        break;
+      }
+    out.notes.push_back("energy relaxation folded the piece (" + std::to_string(bad) +
+                        " flipped, degenerate or overlapping at iteration " + std::to_string(lr.iterations) + "); " +
+                        (out.iterations > 0 ? "iterate " + std::to_string(out.iterations) + ", the last fold-free one,"
+                                            : std::string("the development")) +
+                        " is kept");
+    return out;
+  }
+  out.P = lr.U;
+  out.iterations = lr.iterations;
+  out.converged = lr.converged();
+  if (lr.stop == LocalGlobalResult::Stop::MaxIterations)
+    out.notes.push_back("energy relaxation: max iterations reached (" + std::to_string(lr.iterations) + ")");
+  return out;
+}
+
+}  // namespace unfurl

@@ -1,0 +1,31 @@
+#pragma once
+/// The convergent relaxation of a mesh piece: the one local/global solver (energy/local_global.h) on
+/// the mesh form of the grid relaxation's energy (energy/relax_energy.h). What the angle preserver
+/// keeps (Bennis et al. 1991, section 3.3) — chord lengths and the angles between neighbouring chords —
+/// is, on a mesh, each triangle's shape; so one rotation per face of the piece, one term per side:
+///
+///   E(P) = min over R_f in SO(2) of  sum_f sum_{sides ab of f} | (P_b - P_a) - R_f e_ab |^2 / |e_ab|^2,
+///
+/// e_ab the side in the face's own plane (triangle_frame.h), relative weights as in the grid form.
+/// E = 0 iff every face keeps its shape, i.e. the piece is developed isometrically (a developable
+/// mesh gives E = 0 at its development, so the relaxation leaves it alone). The grid form's per-point
+/// tangent-plane chords are not used: across a triangle's diagonal the tangent-plane projection
+/// changes the chord's direction, so that energy is not zero at an exact development of a mesh. One
+/// vertex (the middle of the initial curve) is pinned.
+#include "core/flatten/grid/relax.h"
+#include "core/flatten/mesh/mesh_graph.h"
+#include "core/flatten/mesh/mesh_piece.h"
+
+namespace unfurl {
+
+/// E(P) above for the piece's current points.
+double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
+
+/// Relaxes piece.P by local/global minimisation of E (opts.energy_tolerance, opts.max_iterations;
+/// the centroid rule of section 4.2 is a grid stencil and has no mesh form: InvalidInput when
+/// opts.relaxation is Centroid). The relaxed points are kept only when the piece stays flip-free and
+/// free of self-overlap (check_flattening); otherwise the last iterate 2^k that is, or else the
+/// development, with converged = false and a note. Sets iterations and converged.
+MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
+
+}  // namespace unfurl
