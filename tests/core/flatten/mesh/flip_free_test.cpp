@@ -174,10 +174,16 @@ TEST(FlipFree, BadOptionsAndNonDiscsAreRefused) {
   const TriMesh disc = test::grid_disc(3);
   EXPECT_THROW(flip_free_solve(disc, {.max_iterations = -1}), InvalidInput);
   EXPECT_THROW(flip_free_solve(disc, {.energy_tolerance = -1}), InvalidInput);
+  // In one piece a non-disc is refused; by default it is cut into automatic pieces instead.
+  FlattenOptions one;
+  one.charts.mode = AutoPiecesOptions::Mode::One;
   const TriMesh tube = grid_to_mesh(sample_grid(*make_builtin_surface("cylinder"), 17, 5));
-  EXPECT_THROW(flatten_mesh(tube, "flipfree"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(tube, "flipfree", one), InvalidInput);
   const TriMesh ball = grid_to_mesh(sample_grid(*make_builtin_surface("sphere"), 17, 9));
-  EXPECT_THROW(flatten_mesh(ball, "flipfree"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(ball, "flipfree", one), InvalidInput);
+  const Flattening cut = flatten_mesh(ball, "flipfree");
+  EXPECT_GT(cut.num_pieces, 1);
+  EXPECT_TRUE(check_flattening(cut).empty());
   EXPECT_THROW(flip_free_solve(test::two_components()), InvalidInput);
   try {
     flip_free_solve(tube);

@@ -115,8 +115,11 @@ TEST(Lae, NoFlipOnAScanWhoseLscmMapFolds) {
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
   const TriMesh m = read_off(dir + "/three_peaks.off");
-  EXPECT_GT(summarize_distortion(flatten_mesh(m, "lscm").mesh).flipped, 0);  // measured: 30
+  FlattenOptions one;  // LSCM in one piece, as lae makes it (automatic pieces would split the fold away)
+  one.charts.mode = AutoPiecesOptions::Mode::One;
+  EXPECT_GT(summarize_distortion(flatten_mesh(m, "lscm", one).mesh).flipped, 0);  // measured: 30
   FlattenOptions o;
+  o.charts.mode = AutoPiecesOptions::Mode::One;
   o.lae.tolerance = 1e-5;  // flips are what this test is about: a short run
   const Flattening f = flatten_mesh(m, "lae", o);
   EXPECT_EQ(count(check_flattening(f), Problem::Kind::Flipped), 0);
@@ -149,10 +152,16 @@ TEST(Lae, OptionsOutOfRangeAndNonDiscsAreRefused) {
   EXPECT_THROW(lae_solve(strip, {.alpha = 0}), InvalidInput);
   EXPECT_THROW(lae_solve(strip, {.max_iterations = -1}), InvalidInput);
   EXPECT_THROW(lae_solve(strip, {.tolerance = -1}), InvalidInput);
+  // In one piece a non-disc is refused; by default it is cut into automatic pieces instead.
+  FlattenOptions one;
+  one.charts.mode = AutoPiecesOptions::Mode::One;
   const TriMesh tube = grid_to_mesh(sample_grid(*make_builtin_surface("cylinder"), 17, 5));
-  EXPECT_THROW(flatten_mesh(tube, "lae"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(tube, "lae", one), InvalidInput);
   const TriMesh ball = grid_to_mesh(sample_grid(*make_builtin_surface("sphere"), 17, 9));
-  EXPECT_THROW(flatten_mesh(ball, "lae"), InvalidInput);
+  EXPECT_THROW(flatten_mesh(ball, "lae", one), InvalidInput);
+  const Flattening cut = flatten_mesh(ball, "lae");
+  EXPECT_GT(cut.num_pieces, 1);
+  EXPECT_TRUE(check_flattening(cut).empty());
 }
 
 }  // namespace
