@@ -127,6 +127,8 @@ if(TARGET unfurl-viewer)
       "-DEXPECT_OUTPUT=sidebar overflow 0 px")
     viewer_test(sidebar_fits_with_pattern_heat "-DARGS=--surface|sphere|--view|pattern|--heat|conformal|--frames|3"
       "-DEXPECT_OUTPUT=sidebar overflow 0 px")
+    viewer_test(sidebar_fits_with_a_mesh_file "-DARGS=${viewer_closed_obj}|--method|lscm|--frames|3"
+      "-DEXPECT_OUTPUT=sidebar overflow 0 px")
     viewer_test(registry_option_of_another_method_fails_with_one_line
       "-DARGS=--surface|cone|--method|geodesic|--relaxation|centroid|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"

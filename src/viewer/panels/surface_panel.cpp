@@ -84,7 +84,9 @@ void draw_surface_panel(AppState& state) {
       state.mesh_units = static_cast<LengthUnit>(unit);
       if (!state.mesh_path.empty()) change_source(state);
     }
-    ImGui::TextDisabled("OBJ, OFF, glTF, GLB, STL, PLY; or drop a file on the window");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("OBJ, OFF, glTF, GLB, STL, PLY; or drop a file on the window");
+    ImGui::PopStyleColor();
   }
   if (state.result) ImGui::TextWrapped("showing: %s", state.result->source->description.c_str());
 }
