@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/io/text_tokens.h"
 #include "core/io/first_occurrence_ids.h"
 #include "core/io/glb_container.h"
 #include "core/io/gltf.h"
@@ -30,7 +31,7 @@ constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
 
-const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
+using text::non_finite_name;
 
 int component_size(int type) {
   switch (type) {

@@ -19,17 +19,9 @@ using text::next_token;
 using text::parse_double;
 using text::parse_integer;
 
-const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
+using text::non_finite_name;
 
-std::string shown(std::string_view t) {
-  std::string s(t.substr(0, 40));
-  for (char& c : s) {
-    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) {
-      c = '?';
-    }
-  }
-  return s;
-}
+using text::shown;
 
 class ObjParser {
  public:

@@ -20,15 +20,7 @@ using text::next_token;
 using text::parse_double;
 using text::parse_integer;
 
-std::string shown(std::string_view t) {
-  std::string s(t.substr(0, 40));
-  for (char& c : s) {
-    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) {
-      c = '?';
-    }
-  }
-  return s;
-}
+using text::shown;
 
 /// Splits text into content lines: comments removed, blank lines skipped, line numbers kept.
 class LineReader {

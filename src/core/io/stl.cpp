@@ -16,17 +16,9 @@ namespace unfurl {
 
 namespace {
 
-const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
+using text::non_finite_name;
 
-std::string shown(std::string_view t) {
-  std::string s(t.substr(0, 40));
-  for (char& c : s) {
-    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) {
-      c = '?';
-    }
-  }
-  return s;
-}
+using text::shown;
 
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) {

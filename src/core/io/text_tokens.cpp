@@ -1,6 +1,7 @@
 #include "core/io/text_tokens.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace unfurl::text {
 
@@ -50,6 +51,15 @@ bool next_line(const char*& p, const char* end, const char*& b, const char*& e) 
     ++p;
   }
   return true;
+}
+
+const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
+
+std::string shown(std::string_view t) {
+  std::string s(t.substr(0, 40));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return s;
 }
 
 }  // namespace unfurl::text

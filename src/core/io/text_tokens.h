@@ -1,5 +1,6 @@
 #pragma once
-/// Tokenising helpers shared by the line-based mesh readers (obj.cpp, off.cpp).
+/// Tokenising and message helpers shared by the mesh readers (obj, off, ply, stl, glTF).
+#include <string>
 #include <string_view>
 
 namespace unfurl::text {
@@ -16,5 +17,10 @@ bool parse_integer(std::string_view t, long long& out);
 /// The next line of [p, end) as [b, e) without its terminator (LF, CR or CRLF), advancing p past it;
 /// false when p is at the end.
 bool next_line(const char*& p, const char* end, const char*& b, const char*& e);
+
+/// "NaN", "Inf" or "-Inf" for a non-finite x, as the readers' messages name it.
+const char* non_finite_name(double x);
+/// Up to the first 40 characters of `t` for a message, each byte outside printable ASCII as '?'.
+std::string shown(std::string_view t);
 
 }  // namespace unfurl::text
