@@ -265,22 +265,7 @@ class Body {
   bool ascii() const { return format_ == Format::ascii; }
 
  private:
-  std::string_view word() {
-    while (p_ < end_) {
-      if (*p_ == '\n' || *p_ == '\r') {
-        if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') ++p_;
-        ++p_;
-        ++line_;
-      } else if (text::is_space(*p_)) {
-        ++p_;
-      } else {
-        break;
-      }
-    }
-    const char* b = p_;
-    while (p_ < end_ && !text::is_space(*p_) && *p_ != '\n' && *p_ != '\r') ++p_;
-    return {b, static_cast<std::size_t>(p_ - b)};
-  }
+  std::string_view word() { return text::next_word(p_, end_, line_); }
 
   const char* p_;
   const char* end_;

@@ -53,6 +53,23 @@ bool next_line(const char*& p, const char* end, const char*& b, const char*& e) 
   return true;
 }
 
+std::string_view next_word(const char*& p, const char* end, long long& line) {
+  while (p < end) {
+    if (*p == '\n' || *p == '\r') {
+      if (*p == '\r' && p + 1 < end && p[1] == '\n') ++p;
+      ++p;
+      ++line;
+    } else if (is_space(*p)) {
+      ++p;
+    } else {
+      break;
+    }
+  }
+  const char* b = p;
+  while (p < end && !is_space(*p) && *p != '\n' && *p != '\r') ++p;
+  return {b, static_cast<std::size_t>(p - b)};
+}
+
 const char* non_finite_name(double x) { return std::isnan(x) ? "NaN" : x > 0 ? "Inf" : "-Inf"; }
 
 std::string shown(std::string_view t) {

@@ -18,6 +18,10 @@ bool parse_integer(std::string_view t, long long& out);
 /// false when p is at the end.
 bool next_line(const char*& p, const char* end, const char*& b, const char*& e);
 
+/// Next whitespace-separated token of [p, end) across line ends (LF, CR or CRLF), advancing p past
+/// it and counting the line ends it passes in `line`; empty at the end of the text.
+std::string_view next_word(const char*& p, const char* end, long long& line);
+
 /// "NaN", "Inf" or "-Inf" for a non-finite x, as the readers' messages name it.
 const char* non_finite_name(double x);
 /// Up to the first 40 characters of `t` for a message, each byte outside printable ASCII as '?'.
