@@ -13,6 +13,7 @@ add_subdirectory(core/io)
 add_subdirectory(core/flatten)
 add_subdirectory(core/analysis)
 add_subdirectory(core/geometry)
+add_subdirectory(core/curves)
 include(GoogleTest)
 gtest_discover_tests(unfurl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 

@@ -10,6 +10,7 @@ target_sources(unfurl_core PRIVATE
   glb_container.cpp
   gltf_write.cpp
   mesh_file.cpp
-  field_csv.cpp)
+  field_csv.cpp
+  surface_curves_json.cpp)
 # tinygltf (linked by src/core/CMakeLists.txt) is used only in io/ (DESIGN.md). Its implementation is
 # Debian's libtinygltf.so: no source here defines TINYGLTF_IMPLEMENTATION.

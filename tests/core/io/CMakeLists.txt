@@ -8,6 +8,7 @@ target_sources(unfurl_tests PRIVATE
   first_occurrence_ids_test.cpp
   mesh_file_test.cpp
   field_csv_test.cpp
+  surface_curves_json_test.cpp
   fuzz_regression_test.cpp)
 # The glTF tests check our files with tinygltf's own loader and build test files with nlohmann json.
 target_link_libraries(unfurl_tests PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,0 +1,2 @@
+target_sources(unfurl_core PRIVATE
+  surface_curve.cpp)
