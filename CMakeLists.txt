@@ -13,6 +13,17 @@ option(UNFURL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(UNFURL_BUILD_VIEWER "Build the GLFW + Dear ImGui viewer" ON)
 option(UNFURL_BUILD_BENCH "Build the Google Benchmark executable" ON)
 option(UNFURL_FUZZ "Build only the libFuzzer targets of the mesh readers (fuzz/; needs clang)" OFF)
+option(UNFURL_CCACHE "Compile through ccache when it is installed (setup.sh installs it)" ON)
+
+# ccache makes rebuilds and CI's second and third configurations cheap; .ci/run sets CCACHE_BASEDIR to
+# the clone so two clones in different folders share the cache.
+if(UNFURL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(UNFURL_CCACHE_PROGRAM ccache)
+  if(UNFURL_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${UNFURL_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${UNFURL_CCACHE_PROGRAM})
+  endif()
+endif()
 
 # Warnings as errors on our own code only: third-party code gets its own targets without them.
 set(UNFURL_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-error=deprecated-declarations)

@@ -3,7 +3,7 @@
 # Idempotent: safe to run twice. Needs root (or sudo). Non-interactive.
 set -euo pipefail
 PKGS=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libeigen3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
