@@ -168,6 +168,8 @@ void draw_3d(Renderer& renderer, const Scene& scene, const std::vector<PlacedMes
     draw_lines(renderer, *scene.highlight, pass.model_view, pass.projection, vp, scene.lines.highlight_color,
                scene.lines.highlight_width, 3e-3f);
   }
+  for (const LineOverlay& o : scene.overlays)
+    if (o.lines) draw_lines(renderer, *o.lines, pass.model_view, pass.projection, vp, o.color, o.width, 3e-3f);
 }
 
 void add_heat_legend(HudBatch& hud, const Scene& scene, const Viewport& vp) {

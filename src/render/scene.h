@@ -15,6 +15,7 @@
 #include "render/colormap.h"
 #include "render/gl_context.h"
 #include "render/line_buffers.h"
+#include "render/line_overlay.h"
 #include "render/mesh_buffers.h"
 #include "render/placed_mesh.h"
 #include "render/renderer.h"
@@ -80,6 +81,8 @@ struct Scene {
   const LineBuffers* seams = nullptr;  ///< 3D seam segments drawn over the 3D views (optional)
   /// 3D segments drawn over the seams in lines.highlight_color (optional).
   const LineBuffers* highlight = nullptr;
+  /// More 3D lines over the 3D views (curves, parallels, isolines), drawn last, in order.
+  std::vector<LineOverlay> overlays;
 
   OrbitCamera camera;            ///< catmull, flat, split, heat
   PatternCamera pattern_camera;  ///< pattern

@@ -10,11 +10,15 @@ find_package(Threads REQUIRED)
 add_library(unfurl_viewer_logic STATIC
   app_state.cpp
   buffer_update.cpp
+  draft_curve.cpp
   export.cpp
+  field_isolines.cpp
   flatten_job.cpp
   flatten_worker.cpp
   heat_fields.cpp
   layout.cpp
+  mesh_picking.cpp
+  overlays.cpp
   piece_list.cpp
   picking.cpp
   planar_projection.cpp

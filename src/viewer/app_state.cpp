@@ -9,6 +9,7 @@
 #include "core/flatten/registry.h"
 #include "core/mesh/topology.h"
 #include "export.h"
+#include "overlays.h"
 #include "picking.h"
 #include "render/field_style.h"
 #include "render/hud.h"
@@ -171,6 +172,9 @@ bool apply_worker_result(AppState& state, int width, int height) {
       state.source_normals.resize(0, 3);
       state.hover = HoverState{};
       state.frame_on_next_result = true;
+      state.draft = DraftCurve{};
+      state.source_graph.reset();
+      if (out.source->mesh) state.source_graph.emplace(mesh_graph(*out.source->mesh));
     }
     if (out.flat.mesh.num_faces() == 0) {
       state.flat_gpu.clear();
@@ -199,6 +203,7 @@ bool apply_worker_result(AppState& state, int width, int height) {
   state.export_suggestion = ex;
   state.screenshot_suggestion = shot;
   state.heat_dirty = true;
+  ++state.result_serial;
   if (state.selected_piece >= static_cast<int>(out.flat.charts.size())) state.selected_piece = -1;
   state.result = std::move(out);
   if (state.frame_on_next_result) {
@@ -229,7 +234,7 @@ void prepare_scene(AppState& state) {
   if (!want && state.result && state.selected_piece >= 0 &&
       state.selected_piece < static_cast<int>(state.result->flat.charts.size())) {
     const std::string& c = state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve;
-    if (!c.empty()) want = parse_initial_curve(c);
+    if (!c.empty() && !is_mesh_curve_text(c)) want = parse_initial_curve(c);  // mesh curves: overlays.h
   }
   const bool same = want && state.hover.shown && want->family == state.hover.shown->family &&
                     want->index == state.hover.shown->index && want->from == state.hover.shown->from &&
@@ -242,6 +247,7 @@ void prepare_scene(AppState& state) {
     state.hover.shown = want;
   }
   s.highlight = state.highlight_gpu ? &*state.highlight_gpu : nullptr;
+  prepare_overlays(state);
 
   if (state.flat_gpu.empty() || !state.result || !state.heat_dirty) return;
   state.heat_dirty = false;
@@ -283,18 +289,69 @@ void open_mesh_file(AppState& state, const std::string& path) {
   state.mesh_path = path;
   state.pieces.specs.clear();
   state.selected_piece = -1;
+  state.draft = DraftCurve{};
   if (!find_method(state.method).meshes) state.method = "catmull";
   request_flatten(state);
 }
 
-bool pick_curve(AppState& state, const InitialCurve& curve) {
-  if (!find_method(state.method).pieces) {
-    std::string list;
-    for (const MethodInfo& m : flatten_methods())
-      if (m.pieces) list += (list.empty() ? "" : ", ") + m.name;
-    state.error = state.method + ": picking a curve needs a piecewise method (" + list + ")";
+namespace {
+
+// True when the method grows pieces around picked curves; else false with state.error set.
+bool method_takes_picks(AppState& state) {
+  const MethodInfo& m = find_method(state.method);
+  if (m.pieces && (!state.use_mesh || m.meshes)) return true;
+  std::string list;
+  for (const MethodInfo& other : flatten_methods())
+    if (other.pieces && (!state.use_mesh || other.meshes)) list += (list.empty() ? "" : ", ") + other.name;
+  state.error = state.method + ": picking a curve needs a piecewise method (" + list + ")";
+  return false;
+}
+
+}  // namespace
+
+bool pick_mesh_curve(AppState& state, const MeshCurve& curve) {
+  if (!method_takes_picks(state)) return false;
+  if (state.source_graph) {
+    try {
+      resolve_mesh_curve(*state.source_graph, curve);  // refused here, before the worker runs
+    } catch (const std::exception& e) {
+      state.error = e.what();
+      return false;
+    }
+  }
+  const int k = add_piece(state.pieces, curve, state.pieces.auto_grow);
+  if (k < 0) {
+    state.error = describe_mesh_curve(curve) + ": already picked";
     return false;
   }
+  state.selected_piece = k;
+  request_flatten(state);
+  return true;
+}
+
+bool finish_draft(AppState& state) {
+  if (state.draft.vertices.size() < 2) {
+    state.error = "a curve needs two or more picked points";
+    return false;
+  }
+  if (!pick_mesh_curve(state, draft_mesh_curve(state.draft))) return false;
+  state.draft = DraftCurve{};
+  return true;
+}
+
+bool click_mesh_vertex(AppState& state, int v) {
+  if (!method_takes_picks(state)) return false;
+  const DraftStep step = click_vertex(state.draft, v);
+  if (step == DraftStep::finished || step == DraftStep::closed) {
+    if (finish_draft(state)) return true;
+    if (step == DraftStep::closed) state.draft.vertices.pop_back();  // refused: back to the open draft
+    return false;
+  }
+  return true;
+}
+
+bool pick_curve(AppState& state, const InitialCurve& curve) {
+  if (!method_takes_picks(state)) return false;
   const int k = add_piece(state.pieces, curve, state.pieces.auto_grow);
   if (k < 0) {
     state.error = describe_curve(curve) + ": already picked";

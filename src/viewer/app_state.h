@@ -3,6 +3,7 @@
 /// method, pieces), the worker computing it, the last result and its GPU copies, the scene being
 /// shown, picking, mouse interaction, timing, and the last error. Panels and input handlers are free
 /// functions that take an AppState&.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include "buffer_update.h"
+#include "core/flatten/mesh/mesh_graph.h"
+#include "draft_curve.h"
 #include "flatten_worker.h"
 #include "heat_fields.h"
 #include "layout.h"
@@ -37,9 +40,10 @@ struct FrameStats {
   long long frames = 0;      ///< frames drawn so far
 };
 
-/// The isoparametric under the cursor and the GPU line that shows it.
+/// The isoparametric (or, on a mesh file, the vertex) under the cursor and the GPU line that shows it.
 struct HoverState {
   std::optional<InitialCurve> curve;  ///< under the cursor (3D views of a built-in surface)
+  std::optional<int> vertex;          ///< under the cursor (3D views of a mesh file, piece methods)
   std::optional<InitialCurve> shown;  ///< what highlight_gpu holds
   double x = -1.0, y = -1.0;          ///< cursor (window units) the hover was computed at
 };
@@ -52,6 +56,26 @@ struct FlatChartGpu {
   HeldChart held;  ///< the identities of what the buffers hold, and where it was last shown
   int chart = 0;   ///< index of the chart in result->flat.charts
   render::MeshBuffers buffers;
+};
+
+/// What an overlay's GPU lines were made from: they are rebuilt only when this changes.
+struct OverlayKey {
+  long long result = -1;  ///< AppState::result_serial they belong to
+  std::uint64_t chart = 0;  ///< the chart id they were made for (0: none)
+  std::string field;        ///< isolines: the field
+  int levels = 0;           ///< isolines: how many
+  std::vector<int> vertices;  ///< the draft: its vertices and the hovered one
+  bool operator==(const OverlayKey&) const = default;
+};
+
+/// The lines drawn over the surface besides seams and highlight (render::LineOverlay): the mesh curve
+/// being drawn, the selected mesh piece's initial curve and its parallels, the isolines of a field.
+struct OverlayLines {
+  std::optional<render::LineBuffers> draft, piece_curve, parallels, isolines;
+  OverlayKey draft_key, piece_key, isolines_key;
+  int isoline_segments = 0;  ///< segments of the isolines shown (scripted runs print it)
+  int parallel_segments = 0;
+  int parallel_levels = 0;
 };
 
 struct AppState {
@@ -81,6 +105,15 @@ struct AppState {
   std::string last_upload;       ///< how the last result reached the GPU (describe_uploads)
   std::string last_heat_upload;  ///< which pieces the last heat field refresh rewrote ("2 of 5 pieces")
   bool frame_on_next_result = true;
+  long long result_serial = 0;  ///< results applied so far (keys the overlays)
+
+  // Mesh files: the graph clicked vertices are joined on (of uploaded_source->mesh), the curve being
+  // drawn, and the overlays.
+  std::optional<MeshGraph> source_graph;
+  DraftCurve draft;
+  OverlayLines overlays;
+  std::string isoline_field;  ///< a vertex field of scalar_fields() or "distance" ("": no isolines)
+  int isoline_levels = 10;
 
   // The scene.
   render::Scene scene;
@@ -134,5 +167,14 @@ void open_mesh_file(AppState& state, const std::string& path);
 /// Picks `curve` as a new piece with the automatic thresholds and recomputes; false (with
 /// state.error set) when it is already picked or the method does not grow pieces.
 bool pick_curve(AppState& state, const InitialCurve& curve);
+/// The same for a curve on a mesh file (the vertex path or points of mesh_curve.h).
+bool pick_mesh_curve(AppState& state, const MeshCurve& curve);
+
+/// A click on vertex v of the shown mesh: adds it to state.draft, and when that completes the curve
+/// (click_vertex) picks it (pick_mesh_curve) and clears the draft. False (state.error set) when the
+/// method grows no pieces or the completed curve was refused; the draft is kept then.
+bool click_mesh_vertex(AppState& state, int v);
+/// Picks the draft as it is (two or more vertices) and clears it; false (state.error set) otherwise.
+bool finish_draft(AppState& state);
 
 }  // namespace unfurl::viewer

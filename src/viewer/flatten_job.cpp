@@ -77,10 +77,14 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   if (!src.grid) {
     try {
       FlattenOptions opts = in.options;
+      // The piece methods grow the picked mesh curves first (flatten_mesh_pieces), as on a grid.
+      if (method.pieces) opts.pieces = pieces_options(in.pieces, progress);
       opts.arap.progress = progress;  // the bar follows ARAP's iterations
       opts.lae.progress = progress;
       out.flat = flatten_mesh(*src.mesh, in.method, opts);
     } catch (const InvalidInput& e) {
+      // A picked curve the mesh refuses is the pick's error, not a reason to show a projection.
+      if (method.pieces && !in.pieces.specs.empty() && method.meshes) throw;
       // Shown, not fatal: the mesh is displayed with its projection on both sides.
       out.warning = e.what();
       out.flat = single_chart_flattening("projection", src.catmull, false);

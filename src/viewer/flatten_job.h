@@ -69,8 +69,10 @@ struct FlattenOutput {
 /// make_builtin_surface, sample_grid and read_mesh throw (InvalidInput, IoError).
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 
-/// Loads and flattens: built-in surfaces with flatten_grid (piece methods with pieces_options(in.pieces)
-/// and in.options), mesh files with flatten_mesh. `progress` (may be null) is
+/// Loads and flattens: built-in surfaces with flatten_grid, mesh files with flatten_mesh (piece methods
+/// with pieces_options(in.pieces): their mesh curves grow first, as the isoparametrics do on a grid;
+/// in.options for the rest). A picked curve the mesh refuses throws (the pick's error); any other
+/// refusal of a mesh shows it with its projection and a warning. `progress` (may be null) is
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
 /// bad input, InvalidInput "<what>: needs about N GB, more than the M GB available" before sampling
 /// or flattening what would not fit in memory (cli::require_memory, as `unfurl flatten`), and

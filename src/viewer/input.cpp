@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "core/flatten/registry.h"
+#include "mesh_picking.h"
 #include "picking.h"
 
 namespace unfurl::viewer {
@@ -35,8 +37,11 @@ void install_input_callbacks(GLFWwindow* window, AppState& state) {
   glfwSetDropCallback(window, on_drop);
 }
 
-std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, const WindowRect& scene) {
-  if (!state.result || !state.result->source->grid) return std::nullopt;
+namespace {
+
+// The camera ray through window position (x, y) of the 3D view it falls in (either half of the
+// split view); nullopt outside the scene or in the pattern view.
+std::optional<Ray> scene_ray(const AppState& state, double x, double y, const WindowRect& scene) {
   const render::ViewMode mode = state.scene.mode;
   if (mode == render::ViewMode::pattern || scene.width <= 0 || scene.height <= 0 || !scene.contains(x, y))
     return std::nullopt;
@@ -47,10 +52,29 @@ std::optional<InitialCurve> curve_under(const AppState& state, double x, double 
     vw = vx < half ? half : scene.width - half;
     if (vx >= half) vx -= half;
   }
+  return camera_ray(state.scene.camera, vx, vy, vw, scene.height);
+}
+
+}  // namespace
+
+std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, const WindowRect& scene) {
+  if (!state.result || !state.result->source->grid) return std::nullopt;
+  const std::optional<Ray> ray = scene_ray(state, x, y, scene);
+  if (!ray) return std::nullopt;
   const SampledGrid& g = *state.result->source->grid;
-  const std::optional<GridHit> hit = pick_grid(g, camera_ray(state.scene.camera, vx, vy, vw, scene.height));
+  const std::optional<GridHit> hit = pick_grid(g, *ray);
   if (!hit) return std::nullopt;
   return nearest_isoparametric(*hit, g);
+}
+
+std::optional<int> vertex_under(const AppState& state, double x, double y, const WindowRect& scene) {
+  if (!state.result || !state.result->source->mesh) return std::nullopt;
+  const std::optional<Ray> ray = scene_ray(state, x, y, scene);
+  if (!ray) return std::nullopt;
+  const TriMesh& mesh = *state.result->source->mesh;
+  const std::optional<MeshHit> hit = pick_mesh(mesh, *ray);
+  if (!hit) return std::nullopt;
+  return nearest_corner(mesh, *hit);
 }
 
 void handle_input(AppState& state, GLFWwindow* window) {
@@ -110,15 +134,28 @@ void handle_input(AppState& state, GLFWwindow* window) {
   // Hover: recomputed when the cursor, the camera or the result changed (hover.x = -1 forces it).
   const bool scrolled = m.pending_scroll != 0.0;
   m.pending_scroll = 0.0;
+  // On a mesh file, only a method that grows pieces around picked curves shows the vertex under the cursor.
+  const bool mesh_picks = state.use_mesh && find_method(state.method).pieces && find_method(state.method).meshes;
   if (!over_scene || m.panning) {
     state.hover.curve.reset();
+    state.hover.vertex.reset();
     state.hover.x = -1.0;
   } else if (x != state.hover.x || y != state.hover.y || dx != 0.0 || dy != 0.0 || scrolled) {
     state.hover.curve = curve_under(state, x, y, scene);
+    state.hover.vertex = mesh_picks ? vertex_under(state, x, y, scene) : std::nullopt;
     state.hover.x = x;
     state.hover.y = y;
   }
   if (click && over_scene && state.hover.curve) pick_curve(state, *state.hover.curve);
+  if (click && over_scene && state.use_mesh) {
+    const std::optional<int> v = vertex_under(state, x, y, scene);
+    if (v) click_mesh_vertex(state, *v);
+  }
+  if (!io.WantCaptureKeyboard && state.use_mesh && !state.draft.vertices.empty()) {
+    if (glfwGetKey(window, GLFW_KEY_ENTER) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_KP_ENTER) == GLFW_PRESS)
+      finish_draft(state);
+    if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS) state.draft = DraftCurve{};
+  }
   const bool ctrl = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                     glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
   if (ctrl && glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);

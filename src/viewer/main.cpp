@@ -8,6 +8,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -42,6 +43,10 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.pieces.rule = opt.options.pieces.rule;
   if (opt.threshold) state.pieces.auto_grow = GrowOptions{*opt.threshold, *opt.threshold};
   for (const InitialCurve& c : opt.picks) viewer::add_piece(state.pieces, c, state.pieces.auto_grow);
+  for (const MeshCurve& c : opt.mesh_picks) viewer::add_piece(state.pieces, c, state.pieces.auto_grow);
+  if (!opt.mesh_picks.empty()) state.selected_piece = static_cast<int>(state.pieces.specs.size()) - 1;
+  state.isoline_field = opt.isolines;
+  state.isoline_levels = opt.isoline_levels;
   state.pieces.auto_cover = opt.auto_cover;
   state.scene.mode = opt.view;
   if (opt.heat) state.heat_field = *opt.heat;
@@ -109,7 +114,8 @@ int run(const viewer::ViewerOptions& opt) {
     viewer::keep_libraries_loaded();  // sanitizer builds only: see keep_libraries_loaded.h
 
     viewer::request_flatten(state);
-    bool click_pending = opt.click.has_value();
+    bool click_pending = !opt.clicks.empty();
+    size_t next_click = 0;
     bool reflatten_pending = opt.reflatten_threshold.has_value() || opt.reflatten_iterations.has_value();
     long long frames_with_result = 0;
     bool first_result = true;
@@ -145,18 +151,46 @@ int run(const viewer::ViewerOptions& opt) {
         }
       }
       if (click_pending && state.result && !state.worker.busy()) {
-        click_pending = false;
-        const std::optional<InitialCurve> c =
-            viewer::curve_under(state, (*opt.click)[0], (*opt.click)[1], state.layout.scene);
-        if (!c) {
-          std::fprintf(stderr, "unfurl-viewer: --click %g,%g: no isoparametric under that point\n", (*opt.click)[0],
-                       (*opt.click)[1]);
+        // One scripted click per frame with a result; on a mesh file the clicked vertices make one
+        // curve, picked after the last click (as Enter does).
+        const std::array<double, 2> at = opt.clicks[next_click++];
+        click_pending = next_click < opt.clicks.size();
+        bool ok = true;
+        if (state.use_mesh) {
+          const std::optional<int> v = viewer::vertex_under(state, at[0], at[1], state.layout.scene);
+          ok = v.has_value();
+          if (v) {
+            std::printf("clicked vertex %d\n", *v);
+            if (!viewer::click_mesh_vertex(state, *v)) {
+              std::fprintf(stderr, "unfurl-viewer: --click %g,%g: %s\n", at[0], at[1], state.error.c_str());
+              exit_code = 1;
+              break;
+            }
+            if (!click_pending && !state.draft.vertices.empty()) {
+              const std::string curve = describe_mesh_curve(viewer::draft_mesh_curve(state.draft));
+              if (!viewer::finish_draft(state)) {
+                std::fprintf(stderr, "unfurl-viewer: --click: %s\n", state.error.c_str());
+                exit_code = 1;
+                break;
+              }
+              std::printf("picked %s\n", curve.c_str());
+            }
+          }
+        } else {
+          const std::optional<InitialCurve> c = viewer::curve_under(state, at[0], at[1], state.layout.scene);
+          ok = c.has_value();
+          if (c) {
+            std::printf("picked %s\n", describe_curve(*c).c_str());
+            viewer::pick_curve(state, *c);
+          }
+        }
+        if (!ok) {
+          std::fprintf(stderr, "unfurl-viewer: --click %g,%g: no %s under that point\n", at[0], at[1],
+                       state.use_mesh ? "surface" : "isoparametric");
           exit_code = 1;
           break;
         }
-        std::printf("picked %s\n", describe_curve(*c).c_str());
-        viewer::pick_curve(state, *c);
-        glfwSetCursorPos(context.window(), (*opt.click)[0], (*opt.click)[1]);  // keeps it highlighted
+        glfwSetCursorPos(context.window(), at[0], at[1]);  // keeps it highlighted
       }
 
       if (reflatten_pending && !click_pending && state.result && !state.worker.busy()) {
@@ -244,6 +278,16 @@ int run(const viewer::ViewerOptions& opt) {
       last_time = now;
       if (last) {
         std::printf("%s; %s\n", state.status.c_str(), state.last_upload.c_str());
+        // What the overlays hold, for the tests' checks.
+        if (!state.isoline_field.empty())
+          std::printf("isolines of %s: %d levels, %d segments\n", state.isoline_field.c_str(), state.isoline_levels,
+                      state.overlays.isoline_segments);
+        if (state.overlays.parallels)
+          std::printf("piece %d: initial curve %s, %d parallels, %d segments\n", state.selected_piece,
+                      viewer::short_curve_text(
+                          state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve)
+                          .c_str(),
+                      state.overlays.parallel_levels, state.overlays.parallel_segments);
         break;
       }
     }

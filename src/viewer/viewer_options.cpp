@@ -34,6 +34,9 @@ std::vector<std::string> known_flags() {
                                     "--method",
                                     "--units",
                                     "--pick",
+                                    "--curve",
+                                    "--isolines",
+                                    "--isoline-levels",
                                     "--no-auto",
                                     "--threshold",
                                     "--view",
@@ -65,18 +68,23 @@ std::string viewer_usage() {
   for (const FieldInfo& f : scalar_fields()) fields += (fields.empty() ? "" : ", ") + f.name;
   return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply] [--units mm|cm|m|in] [--surface NAME]\n"
          "                     [--param k=v] [--grid NUxNV]\n"
-         "                     [--method M] [--pick u=I|v=J]... [--no-auto] [--threshold T]\n"
-         "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]\n"
+         "                     [--method M] [--pick u=I|v=J|v:I,J,..|p:X,Y,Z/..]... [--no-auto] [--threshold T]\n"
+         "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]...\n"
+         "                     [--isolines FIELD|distance] [--isoline-levels N]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. A mesh file's\n"
          "coordinates are millimetres unless --units says cm, m or in (multiplied by 10, 1000 or 25.4).\n"
-         "--pick grows a piece around an isoparametric (as clicking it does); the rest is covered\n"
-         "automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"
+         "--pick grows a piece around an isoparametric (as clicking it does) or, on a mesh file, around a\n"
+         "vertex path v:I,J,... or points p:X,Y,Z/... joined by shortest edge paths (as `unfurl flatten\n"
+         "--curve` takes them; --curve is the same flag); the rest is covered automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"
          "with --view pattern.\n"
-         "--click X,Y clicks window position (X, Y) once the first result is ready; then\n"
+         "--isolines FIELD draws N (--isoline-levels, default 10) isolines of a vertex field on the surface,\n"
+         "or of the geodesic distance from the selected (last picked) piece's initial curve.\n"
+         "--click X,Y clicks window position (X, Y) once the first result is ready (repeatable: on a mesh\n"
+         "file the clicked vertices make one curve, which grows a piece after the last click); then\n"
          "--reflatten-* changes the first piece's thresholds or the relaxation's iterations and\n"
          "re-flattens (as dragging a slider does), printing how the GPU buffers were updated. --frames N\n"
          "renders N frames after the result is ready and exits 0 (1 if loading or flattening failed);\n"
@@ -86,7 +94,9 @@ std::string viewer_usage() {
          "--OPTION VALUE sets an option of the method, as `unfurl flatten` takes it (e.g. --relaxation\n"
          "centroid, --max-iterations 50; `unfurl help flatten` lists them).\n"
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
-         "a click picks the isoparametric under the cursor, R resets the view, Ctrl+Q quits.\n"
+         "a click picks the isoparametric under the cursor (on a mesh file: adds the vertex under it to\n"
+         "the curve being drawn; the last vertex again, or Enter, grows the piece; the first one closes\n"
+         "the curve; Escape drops it), R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " +
          fields + ".\n";
 }
@@ -129,11 +139,28 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       std::vector<std::string> names;
       for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
       cli::require_known(a, "method", o.method, names);
-    } else if (a == "--pick") {
+    } else if (a == "--pick" || a == "--curve") {
       InitialCurve c;
       const std::string s = value();
-      if (!cli::parse_curve(s, c, a) || c.from != 0 || c.to != -1) bad(a, "'" + s + "' is not u=I or v=J");
-      o.picks.push_back(c);
+      if (is_mesh_curve_text(s)) {
+        try {
+          o.mesh_picks.push_back(parse_mesh_curve(s));
+        } catch (const InvalidInput& e) {
+          bad(a, e.what());
+        }
+      } else if (!cli::parse_curve(s, c, a) || c.from != 0 || c.to != -1) {
+        bad(a, "'" + s + "' is not u=I, v=J, v:I,J,... or p:X,Y,Z/X,Y,Z");
+      } else {
+        o.picks.push_back(c);
+      }
+    } else if (a == "--isolines") {
+      o.isolines = value();
+      std::vector<std::string> names = {"distance"};
+      for (const FieldInfo& f : scalar_fields())
+        if (f.location == FieldLocation::vertex) names.push_back(f.name);
+      cli::require_known(a, "vertex field", o.isolines, names);
+    } else if (a == "--isoline-levels") {
+      o.isoline_levels = integer(a, value(), 1, 100);
     } else if (a == "--no-auto") {
       o.auto_cover = false;
     } else if (a == "--threshold") {
@@ -159,7 +186,7 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.heat = v;
     } else if (a == "--click") {
       const auto [x, y] = cli::parse_number_pair(value(), a);
-      o.click = std::array<double, 2>{x, y};
+      o.clicks.push_back(std::array<double, 2>{x, y});
     } else if (a == "--size") {
       std::tie(o.width, o.height) = cli::parse_size(value(), a, 1, 16384);
     } else if (a == "--reflatten-threshold") {

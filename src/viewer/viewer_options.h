@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/flatten/grid/grid_piece.h"
+#include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/registry.h"
 #include "core/io/length_unit.h"
 #include "heat_fields.h"
@@ -23,11 +24,16 @@ struct ViewerOptions {
   int nu = 0, nv = 0;                               ///< --grid NUxNV (0: the surface's default)
   std::string method;                               ///< --method M ("" : geodesic for surfaces, catmull for meshes)
   std::vector<InitialCurve> picks;                  ///< --pick u=I | v=J (repeatable): picked initial curves, in order
+  std::vector<MeshCurve> mesh_picks;                ///< --pick v:I,J,... | p:X,Y,Z/... (also --curve): on a mesh file
   bool auto_cover = true;                           ///< --no-auto: only the picked curves
   std::optional<double> threshold;                  ///< --threshold T: left and right thresholds of every piece
   render::ViewMode view = render::ViewMode::split;  ///< --view
   std::optional<std::string> heat;                  ///< --heat FIELD (implies --view heat unless --view is given)
-  std::optional<std::array<double, 2>> click;       ///< --click X,Y: a scripted click at window position (X, Y)
+  /// --click X,Y (repeatable): scripted clicks at window positions (X, Y), in order; on a mesh file
+  /// each adds the vertex under it to the curve being drawn, which grows a piece after the last one.
+  std::vector<std::array<double, 2>> clicks;
+  std::string isolines;                             ///< --isolines FIELD: a vertex field or "distance" ("": none)
+  int isoline_levels = 10;                          ///< --isoline-levels N
   std::optional<double> reflatten_threshold;  ///< --reflatten-threshold T: then re-flatten piece 0 with T both sides
   std::optional<int> reflatten_iterations;  ///< --reflatten-iterations N: then re-flatten with N relaxation iterations
   int frames = 0;                           ///< --frames N: render N frames after the result is ready, then exit

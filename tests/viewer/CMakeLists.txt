@@ -5,13 +5,18 @@ if(TARGET unfurl_viewer_logic)
     app_state_test.cpp
     buffer_update_test.cpp
     export_test.cpp
+    field_isolines_test.cpp
     flatten_job_test.cpp
     heat_fields_test.cpp
     layout_test.cpp
+    mesh_picking_test.cpp
+    mesh_pieces_test.cpp
     piece_list_test.cpp
     picking_test.cpp
-    viewer_options_test.cpp)
+    viewer_options_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/small_meshes.cpp)
   target_link_libraries(unfurl_viewer_tests PRIVATE unfurl_viewer_logic GTest::gtest GTest::gtest_main)
+  target_include_directories(unfurl_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(unfurl_viewer_tests PRIVATE ${UNFURL_WARNINGS})
   include(GoogleTest)
   # Mesa's llvmpipe keeps allocations until exit (see tests/render/CMakeLists.txt).

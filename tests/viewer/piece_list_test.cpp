@@ -75,3 +75,47 @@ TEST(ParseCurveName, AcceptsUAndVWithAnIndexOnly) {
 
 }  // namespace
 }  // namespace unfurl::viewer
+
+namespace unfurl::viewer {
+namespace {
+
+TEST(PieceList, MeshCurvesGoToTheMeshPieceDriverWithTheirThresholds) {
+  PieceList l;
+  const MeshCurve a = parse_mesh_curve("v:1,2,3");
+  const MeshCurve b = parse_mesh_curve("p:0,0,0/1,0,0");
+  EXPECT_EQ(add_piece(l, a, {0.01, 0.02}), 0);
+  EXPECT_EQ(add_piece(l, b, {0.03, 0.04}), 1);
+  EXPECT_EQ(add_piece(l, parse_mesh_curve("v:1,2,3"), {}), -1);  // already picked
+  EXPECT_EQ(describe_piece_curve(l, 1), "p:0,0,0/1,0,0");
+  EXPECT_EQ(describe_piece_curve(l, 2), "");
+  const PiecesOptions o = pieces_options(l);
+  EXPECT_TRUE(o.curves.empty());
+  ASSERT_EQ(o.mesh_curves.size(), 2u);
+  EXPECT_EQ(describe_mesh_curve(o.mesh_curves[0]), "v:1,2,3");
+  ASSERT_EQ(o.curve_grow.size(), 2u);
+  EXPECT_EQ(o.curve_grow[1].threshold_right, 0.04);
+}
+
+TEST(PieceList, PinningAnAutomaticMeshPieceMakesItsVertexPathAPick) {
+  Flattening flat;
+  Chart c;
+  c.figures.initial_curve = "v:4,5,6";
+  c.figures.automatic = true;
+  flat.charts.push_back(c);
+  PieceList l;
+  ASSERT_TRUE(pin_piece(l, flat, 0));
+  ASSERT_TRUE(l.specs[0].mesh_curve);
+  EXPECT_EQ(l.specs[0].mesh_curve->vertices, (std::vector<int>{4, 5, 6}));
+}
+
+TEST(ShortCurveText, KeepsShortTextsAndShortensLongPathsToTheirEndsAndCount) {
+  EXPECT_EQ(short_curve_text("u=12"), "u=12");
+  EXPECT_EQ(short_curve_text("v:1,2,3"), "v:1,2,3");
+  std::string path = "v:100";
+  for (int v = 101; v < 157; ++v) path += "," + std::to_string(v);
+  EXPECT_EQ(short_curve_text(path), "v:100,101,...,156 (57 vertices)");
+  EXPECT_EQ(short_curve_text("p:1.5,2.5,3.5/4.5,5.5,6.5/7.5,8.5,9.5/1,2,3"), "p:1.5,2.5,3.5/4.5,5.5,6.5/.../1,2,3 (4 points)");
+}
+
+}  // namespace
+}  // namespace unfurl::viewer

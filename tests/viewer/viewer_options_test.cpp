@@ -55,7 +55,7 @@ TEST(ViewerOptions, ScriptedRunFlagsAreParsed) {
   EXPECT_EQ(*o.threshold, 0.02);
   EXPECT_EQ(o.view, render::ViewMode::heat);  // --heat implies the heat view
   EXPECT_EQ(*o.heat, "gauss");
-  EXPECT_EQ((*o.click)[1], 200.5);
+  EXPECT_EQ(o.clicks.at(0)[1], 200.5);
   EXPECT_EQ(o.frames, 4);
   EXPECT_EQ(o.width, 640);
   EXPECT_TRUE(o.hide_panels);

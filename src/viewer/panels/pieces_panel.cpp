@@ -1,7 +1,11 @@
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
+
+#include "core/flatten/registry.h"
 
 #include "panels.h"
 
@@ -19,8 +23,18 @@ void piece_details(AppState& state, int k) {
   const ChartFigures& fig = r.flat.charts[static_cast<size_t>(k)].figures;
   const CurveMetricSummary metric = summarize_curve_metric(fig.curve_metric);
   ImGui::Separator();
-  ImGui::TextWrapped("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
-                     fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
+  const std::string curve = short_curve_text(fig.initial_curve);
+  if (fig.i1 >= fig.i0) {
+    ImGui::TextWrapped("piece %d: %s %s, rows i %d..%d, j %d..%d", k, curve.c_str(),
+                       fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
+  } else {  // a mesh piece: rings around its vertex path
+    ImGui::TextWrapped("piece %d: %s %s, %d rings", k, curve.c_str(), fig.automatic ? "(automatic)" : "(picked)",
+                       std::max(0, static_cast<int>(fig.curve_metric.size()) - 1));
+    if (state.overlays.parallels)
+      ImGui::TextWrapped("drawn: its initial curve (blue) and %d parallels (orange), the distance from it every "
+                         "mean edge length",
+                         state.overlays.parallel_levels);
+  }
   ImGui::TextWrapped("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), metric.max, metric.mean);
   const DistortionSummary& d = fig.distortion;
   ImGui::TextWrapped("Azariadis: h %.4f  r %.4f  hp %.4f  hq %.4f", d.homogeneity, d.aspect_ratio, d.homogeneity_p,
@@ -61,14 +75,32 @@ void piece_details(AppState& state, int k) {
   }
 }
 
+// On a mesh file: how to draw a curve, and the curve being drawn with its buttons.
+void draft_controls(AppState& state) {
+  if (!state.use_mesh || !find_method(state.method).pieces || !find_method(state.method).meshes) return;
+  if (state.draft.vertices.empty()) {
+    ImGui::TextWrapped("Click points on the surface: they are joined by shortest edge paths. Click the last one "
+                       "again (or Enter) to grow a piece around the curve, the first one to close it.");
+    return;
+  }
+  const std::string text = short_curve_text(describe_mesh_curve(draft_mesh_curve(state.draft)));
+  ImGui::TextWrapped("drawing %s", text.c_str());
+  if (ImGui::Button("grow piece (Enter)")) finish_draft(state);
+  ImGui::SameLine();
+  if (ImGui::Button("drop (Esc)")) state.draft = DraftCurve{};
+}
+
 }  // namespace
 
 void draw_pieces_panel(AppState& state) {
+  draft_controls(state);
   if (!state.result || state.result->flat.charts.empty() || state.result->flat.charts[0].figures.metric.empty()) {
-    ImGui::TextWrapped(state.result && state.result->source->grid
-                           ? "Hover the surface and click an isoparametric: a piece grows around it up to the "
-                             "thresholds. 'automatic placement' covers the rest."
-                           : "Pieces exist for the grid methods (revolution, geodesic, relax) on built-in surfaces.");
+    if (!state.use_mesh || !find_method(state.method).pieces)
+      ImGui::TextWrapped(state.result && state.result->source->grid
+                             ? "Hover the surface and click an isoparametric: a piece grows around it up to the "
+                               "thresholds. 'automatic placement' covers the rest."
+                             : "Pieces grow around picked curves with geodesic or relax (and revolution on "
+                               "built-in surfaces).");
     return;
   }
   const FlattenOutput& r = *state.result;
@@ -89,7 +121,7 @@ void draw_pieces_panel(AppState& state) {
       if (ImGui::Selectable(id, state.selected_piece == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
         state.selected_piece = state.selected_piece == static_cast<int>(k) ? -1 : static_cast<int>(k);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(fig.initial_curve.c_str());
+      ImGui::TextUnformatted(short_curve_text(fig.initial_curve).c_str());
       ImGui::TableNextColumn();
       ImGui::Text("%.3g", metric.max);
       ImGui::TableNextColumn();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/analysis/scalar_fields.h"
+#include "../overlays.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
@@ -23,6 +24,25 @@ void start_manual_range(render::Scene& s) {
     // No field on the pieces yet: keep the last manual range.
   }
 }
+
+// Isolines of a vertex field (or the distance from the selected piece's initial curve) over the surface.
+void draw_isoline_controls(AppState& state) {
+  if (!state.result) return;
+  const std::string shown = state.isoline_field.empty() ? "off" : state.isoline_field;
+  if (ImGui::BeginCombo("isolines", shown.c_str())) {
+    if (ImGui::Selectable("off", state.isoline_field.empty())) state.isoline_field.clear();
+    for (const std::string& f : isoline_fields(*state.result)) {
+      if (ImGui::Selectable(f.c_str(), f == state.isoline_field)) state.isoline_field = f;
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", f == kDistanceField ? "geodesic distance (shortest edge paths) from the selected "
+                                                      "piece's initial curve"
+                                                    : find_field(f).doc.c_str());
+    }
+    ImGui::EndCombo();
+  }
+  if (!state.isoline_field.empty()) ImGui::SliderInt("levels", &state.isoline_levels, 1, 100);
+}
+
 }  // namespace
 
 void draw_view_panel(AppState& state) {
@@ -61,6 +81,7 @@ void draw_view_panel(AppState& state) {
       s.heat.max = std::max(range[1], range[0] + 1e-6 * std::max(1.0, std::abs(range[0])));
     }
   }
+  draw_isoline_controls(state);
   if (ImGui::Checkbox("pattern as heat map", &s.pattern_heat))  // the legend takes room at the right
     reset_cameras(state, state.layout.target.width, state.layout.target.height);
 

@@ -1,0 +1,51 @@
+#pragma once
+/// Isolines of a per-vertex field drawn on the surface (issue 14: curvature, the geodesic distance
+/// from a curve) and the parallels of a mesh piece: the level sets, by the linear zero crossings on
+/// the edges of core isolines (Lawonn 2014, section 2.5.5), as 3D segments that lie in the mesh's
+/// triangles. No GL: the viewer uploads the segments to a LineBuffers.
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/flatten/charts/chart.h"
+#include "core/flatten/mesh/mesh_graph.h"
+#include "core/mesh/tri_mesh.h"
+#include "render/line_buffers.h"
+
+namespace unfurl::viewer {
+
+/// Level sets of a field: the segments (mm, each inside one triangle, its ends on the triangle's
+/// edges) and the level each one belongs to.
+struct FieldIsolines {
+  std::vector<double> levels;              ///< the values drawn, ascending
+  std::vector<render::Segment3> segments;  ///< every level's segments
+  std::vector<int> level_of;               ///< per segment: its index into levels
+};
+
+/// n values splitting [lo, hi] into n equal bins, one in the middle of each: lo + (k + 1/2)(hi - lo)/n,
+/// k = 0..n-1 (none when n < 1 or the range is empty or not finite).
+std::vector<double> isoline_levels(double lo, double hi, int n);
+
+/// The isolines phi = level for every entry of `levels` on the triangles of `mesh` whose three
+/// corners have finite values and whose area is not zero (NaN curvature on a boundary and degenerate
+/// faces leave gaps, not errors). phi has one value per vertex. Throws InvalidInput for phi of the
+/// wrong size or a non-finite level.
+FieldIsolines field_isolines(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels);
+
+/// `count` isolines of phi at isoline_levels over the robust range of its finite values (Tukey's
+/// fences: a few outliers of a discrete curvature estimate do not squeeze every line into one place).
+FieldIsolines field_isolines(const TriMesh& mesh, const Eigen::VectorXd& phi, int count);
+
+/// The geodesic distance of every vertex of g's mesh from the vertex path `path`, along shortest
+/// edge paths (Dijkstra, shortest_edge_path.h: the discrete distance the mesh growth uses), mm;
+/// +infinity where no edge path reaches. Throws InvalidInput for a vertex outside the mesh.
+Eigen::VectorXd curve_distance(const MeshGraph& g, const std::vector<int>& path);
+
+/// The parallels of a piece grown around an initial curve (Bennis et al. 1991, section 2.1: the
+/// curves C_i. beside the initial one; on a mesh the level sets of the distance from it,
+/// docs/bennis_on_meshes.md): the isolines of `distance` (one value per source vertex, e.g.
+/// curve_distance) on the chart's own triangles at spacing, 2 spacing, ... below the largest distance
+/// in the piece, so the last one runs next to the piece's outline where growth stopped. At most 200
+/// levels (the spacing widened). Throws InvalidInput for a spacing that is not positive and finite.
+FieldIsolines piece_parallels(const Chart& chart, const Eigen::VectorXd& distance, double spacing);
+
+}  // namespace unfurl::viewer
