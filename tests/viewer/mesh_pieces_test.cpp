@@ -37,7 +37,7 @@ std::string write_cap(const std::string& name, int n) {
 
 std::string middle_row(int n) {
   std::string t = "v:";
-  for (int i = 0; i <= n; ++i) t += (i ? "," : "") + std::to_string((n / 2) * (n + 1) + i);
+  for (int i = 0; i <= n; ++i) t.append(i ? "," : "").append(std::to_string((n / 2) * (n + 1) + i));
   return t;
 }
 
@@ -52,14 +52,14 @@ TEST(FlattenJob, APickedMeshCurveGrowsTheFirstPieceUpToItsOwnThresholds) {
   in.mesh_path = path;
   in.method = "geodesic";
   in.pieces.auto_cover = false;
-  add_piece(in.pieces, parse_mesh_curve(middle_row(n)), {0.002, 0.002});
+  add_piece(in.pieces, parse_mesh_curve(middle_row(n)), {0.01, 0.01});
   const FlattenOutput tight = run_flatten_job(in, nullptr);
   ASSERT_EQ(tight.flat.charts.size(), 1u);
   const Chart& c = tight.flat.charts[0];
   EXPECT_EQ(c.figures.initial_curve, middle_row(n));
   EXPECT_FALSE(c.figures.automatic);
-  EXPECT_TRUE(tight.problems.empty());
-  in.pieces.specs[0].grow = GrowOptions{0.05, 0.05};  // the slider
+  EXPECT_TRUE(tight.problems.empty()) << tight.problems.front().text();
+  in.pieces.specs[0].grow = GrowOptions{0.1, 0.1};  // the slider
   const FlattenOutput wide = run_flatten_job(in, nullptr);
   ASSERT_EQ(wide.flat.charts.size(), 1u);
   EXPECT_GT(wide.flat.charts[0].mesh.num_faces(), c.mesh.num_faces());
@@ -85,15 +85,11 @@ TEST(AppState, ClickedVerticesDrawACurveThatGrowsAPieceWithItsCurveParallelsAndI
   state.use_mesh = true;
   state.mesh_path = path;
   state.method = "geodesic";
-  state.pieces.auto_cover = false;
   state.pieces.auto_grow = GrowOptions{0.01, 0.01};
-  // Before any piece the mesh is shown whole (no auto cover: no chart), with a first result to click on.
-  state.pieces.auto_cover = true;
-  request_flatten(state);
+  request_flatten(state);  // automatic pieces first: a result to click on
   apply_next(state);
   ASSERT_TRUE(state.result);
   ASSERT_TRUE(state.source_graph);
-  state.pieces.auto_cover = false;
 
   const int a = (n / 2) * (n + 1) + 2, b = (n / 2) * (n + 1) + n - 2;  // two vertices of the middle row
   EXPECT_TRUE(click_mesh_vertex(state, a));
@@ -105,7 +101,8 @@ TEST(AppState, ClickedVerticesDrawACurveThatGrowsAPieceWithItsCurveParallelsAndI
   EXPECT_TRUE(state.draft.vertices.empty());
   ASSERT_EQ(state.pieces.specs.size(), 1u);
   apply_next(state);
-  ASSERT_EQ(state.result->flat.charts.size(), 1u) << state.error;
+  ASSERT_GE(state.result->flat.charts.size(), 2u) << state.error;  // the pick, then the automatic rest
+  EXPECT_FALSE(state.result->flat.charts[0].figures.automatic);
   EXPECT_EQ(state.selected_piece, 0);
   const std::string curve = state.result->flat.charts[0].figures.initial_curve;
   EXPECT_EQ(parse_mesh_curve(curve).vertices.size(), static_cast<size_t>(n - 3));  // a .. b along the row

@@ -112,7 +112,7 @@ TEST(ShortCurveText, KeepsShortTextsAndShortensLongPathsToTheirEndsAndCount) {
   EXPECT_EQ(short_curve_text("u=12"), "u=12");
   EXPECT_EQ(short_curve_text("v:1,2,3"), "v:1,2,3");
   std::string path = "v:100";
-  for (int v = 101; v < 157; ++v) path += "," + std::to_string(v);
+  for (int v = 101; v < 157; ++v) path.append(",").append(std::to_string(v));
   EXPECT_EQ(short_curve_text(path), "v:100,101,...,156 (57 vertices)");
   EXPECT_EQ(short_curve_text("p:1.5,2.5,3.5/4.5,5.5,6.5/7.5,8.5,9.5/1,2,3"), "p:1.5,2.5,3.5/4.5,5.5,6.5/.../1,2,3 (4 points)");
 }
