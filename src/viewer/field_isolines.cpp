@@ -90,7 +90,7 @@ FieldIsolines piece_parallels(const Chart& chart, const Eigen::VectorXd& distanc
   }
   spacing = std::max(spacing, top / 200.0);
   std::vector<double> levels;
-  for (int k = 1; k * spacing < top; ++k) levels.push_back(k * spacing);
+  for (int k = 1; (k - 0.5) * spacing < top; ++k) levels.push_back((k - 0.5) * spacing);
   return field_isolines(m, phi, levels);
 }
 

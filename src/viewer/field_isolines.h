@@ -43,9 +43,10 @@ Eigen::VectorXd curve_distance(const MeshGraph& g, const std::vector<int>& path)
 /// The parallels of a piece grown around an initial curve (Bennis et al. 1991, section 2.1: the
 /// curves C_i. beside the initial one; on a mesh the level sets of the distance from it,
 /// docs/bennis_on_meshes.md): the isolines of `distance` (one value per source vertex, e.g.
-/// curve_distance) on the chart's own triangles at spacing, 2 spacing, ... below the largest distance
-/// in the piece, so the last one runs next to the piece's outline where growth stopped. At most 200
-/// levels (the spacing widened). Throws InvalidInput for a spacing that is not positive and finite.
+/// curve_distance) on the chart's own triangles at spacing / 2, 3 spacing / 2, ... below the largest
+/// distance in the piece: with the mean edge length as spacing, about one through the middle of each
+/// ring the piece grew by (mesh_growth.h), the last one next to the outline where growth stopped. At
+/// most 200 levels (the spacing widened). Throws InvalidInput for a spacing that is not positive and finite.
 FieldIsolines piece_parallels(const Chart& chart, const Eigen::VectorXd& distance, double spacing);
 
 }  // namespace unfurl::viewer

@@ -102,6 +102,30 @@ if(TARGET unfurl-viewer)
     endforeach()
     viewer_test(obj_mesh_file_screenshot -DOUT=${viewer_out}/viewer_obj.png -DOBJ=${viewer_out}/viewer_grid.obj
       -DEXPECT_OUTPUT=catmull:)
+    # Piece tools on a mesh file (issue 13, part 8), on viewer_smoke's wavy 21 x 13 grid (vertex (i, j)
+    # is j 21 + i): a picked vertex path and three clicked points grow a piece, drawn with its initial
+    # curve (blue 1A73F2) and parallels (orange FF8C00); a threshold drag re-grows it; the sidebar fits.
+    viewer_test(mesh_pick_draws_curve_and_parallels -DOUT=${viewer_out}/viewer_mesh_pick.png
+      -DOBJ=${viewer_out}/viewer_grid_pick.obj
+      "-DARGS=--method|geodesic|--pick|v:24,41|--threshold|0.2|--view|flat|--size|1000x600|--hide-panels"
+      "-DCHECK_ARGS=16|--colour|FF8C00|0.0005|--colour|1A73F2|0.0003"
+      "-DEXPECT_OUTPUT=piece 0: initial curve v:24,25,[.][.][.],41 [(]18 vertices[)], [1-9][0-9]* parallels")
+    viewer_test(mesh_clicks_grow_a_piece -DOUT=${viewer_out}/viewer_mesh_clicks.png
+      -DOBJ=${viewer_out}/viewer_grid_clicks.obj
+      "-DARGS=--method|geodesic|--click|300,295|--click|500,330|--click|640,440|--threshold|0.2|--view|flat|--size|1000x600|--hide-panels"
+      "-DCHECK_ARGS=16|--colour|FF8C00|0.0005|--colour|1A73F2|0.0003"
+      "-DEXPECT_OUTPUT=clicked vertex [0-9]+.*picked v:[0-9]+,[0-9]+,[0-9]+\n.*piece 0: initial curve v:[0-9,.]+ [(][0-9]+ vertices[)], [1-9][0-9]* parallels")
+    viewer_test(mesh_threshold_drag_regrows_the_picked_piece -DOBJ=${viewer_out}/viewer_grid_drag.obj
+      "-DARGS=--method|geodesic|--pick|v:24,41|--no-auto|--threshold|0.01|--reflatten-threshold|0.2|--frames|2"
+      "-DEXPECT_OUTPUT=first: geodesic: 1 pieces, 71 triangles.*result: geodesic: 1 pieces, 135 triangles")
+    viewer_test(sidebar_fits_with_mesh_pieces_and_isolines -DOBJ=${viewer_out}/viewer_grid_sidebar.obj
+      "-DARGS=--method|relax|--pick|v:24,41|--isolines|distance|--frames|3"
+      "-DEXPECT_OUTPUT=isolines of distance: 10 levels, [1-9][0-9]* segments.*sidebar overflow 0 px")
+    # Isolines of a vertex field over the surface (issue 14, part 5), in magenta CC1AB3.
+    viewer_test(isolines_of_gauss_on_the_torus -DOUT=${viewer_out}/viewer_isolines.png
+      "-DARGS=--surface|torus|--isolines|gauss|--isoline-levels|8|--size|1000x600|--hide-panels"
+      "-DCHECK_ARGS=16|--textured-halves|--colour|CC1AB3|0.002"
+      "-DEXPECT_OUTPUT=isolines of gauss: 8 levels, [1-9][0-9]* segments")
     viewer_test(export_gltf_reopens "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
       -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf)
     viewer_test(missing_mesh_file_fails_with_one_line "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON)

@@ -1,5 +1,6 @@
 // unfurl_png_check FILE [MIN_COLOURS] [--region X,Y,W,H] [--textured-halves] [--legend MAP] [--sidebar]
-//                  [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N]:
+//                  [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N]
+//                  [--colour RRGGBB F]...:
 // exits 0 if FILE is a readable image with at least MIN_COLOURS (default 8) distinct RGB colours, i.e.
 // not blank, and every asked-for check holds; prints what it found.
 // --region: the scene's rectangle in the image (top-left corner X, Y and size, pixels; default the
@@ -17,6 +18,8 @@
 // --heat-bins MAP N: the left 75% of the region (the surface, not the legend) shows at least N of the
 //   10 equal parts of colour map MAP, each on at least 1% of its content (shades of lit surfaces count).
 // --pieces N: the region holds at least N separate shapes (4-connected content covering >= 0.5% each).
+// --colour RRGGBB F (repeatable): at least the share F of the region's pixels are within 12 levels of
+//   that colour (hexadecimal), e.g. lines of one colour drawn over the surface.
 // --sidebar: the image left of the region (the viewer's sidebar) is not the scene: its most common
 //   colour covers at least 40% of it and differs from the region's most common colour (the scene's
 //   background) by more than 8 levels, and it holds no legend bar.
@@ -185,7 +188,8 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: unfurl_png_check FILE [MIN_COLOURS] [--region X,Y,W,H] [--textured-halves] [--legend MAP] "
-                 "[--sidebar] [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N]\n");
+                 "[--sidebar] [--content] [--min-content F] [--halves F] [--heat-bins MAP N] [--pieces N] "
+                 "[--colour RRGGBB F]...\n");
     return 2;
   }
   int min_colours = 8;
@@ -195,6 +199,7 @@ int main(int argc, char** argv) {
   int heat_bins = 0, pieces = 0;
   std::optional<Rect> region;
   std::string legend;
+  std::vector<std::pair<unsigned, double>> colours;  // --colour: colour, least share
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--textured-halves") == 0) {
       halves = true;
@@ -222,6 +227,9 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--pieces") == 0 && i + 1 < argc) {
       pieces = std::atoi(argv[++i]);
       content = true;
+    } else if (std::strcmp(argv[i], "--colour") == 0 && i + 2 < argc) {
+      const unsigned c = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 16));
+      colours.emplace_back(c, std::atof(argv[++i]));
     } else if (std::strcmp(argv[i], "--legend") == 0 && i + 1 < argc) {
       legend = argv[++i];
     } else {
@@ -249,6 +257,15 @@ int main(int argc, char** argv) {
                     100 * m.dark, 100 * m.light, textured ? "textured" : "NOT textured");
         ok = ok && textured;
       }
+    }
+    for (const auto& [c, least] : colours) {
+      long long near = 0;
+      for (int y = r.y; y < r.y + r.h; ++y)
+        for (int x = r.x; x < r.x + r.w; ++x) near += distance(rgb(image.at(x, y)), c) <= 12;
+      const double share = static_cast<double>(near) / (static_cast<double>(r.w) * r.h);
+      std::printf("  colour %06X on %.3f%% of the region (needs %.3f%%): %s\n", c, 100 * share, 100 * least,
+                  share >= least ? "found" : "NOT found");
+      ok = ok && share >= least;
     }
     if (content) ok = check_content(image, r, min_content, halves_content, heat_map, heat_bins, pieces) && ok;
     std::vector<unsigned> samples;

@@ -144,10 +144,11 @@ TEST(PieceParallels, OnAFlatGridAreTheRowsAtEachRingDistanceFromTheCurve) {
   const Flattening flat = mesh_pieces_flattening(m, {p}, "geodesic");
   const Chart& chart = flat.charts.at(0);
   const FieldIsolines par = piece_parallels(chart, curve_distance(g, p.curve), g.mean_edge);
-  // The mean edge (1/10 sides and diagonals) is shorter than the rows' spacing 0.1: levels k s < 0.5.
+  // The mean edge (sides 1/10 and diagonals) is longer than the rows' spacing 0.1; levels (k - 1/2) s < 0.5.
   const double s = g.mean_edge;
   ASSERT_GT(s, 0.1);
-  ASSERT_EQ(par.levels.size(), static_cast<size_t>(std::ceil(0.5 / s) - 1));
+  ASSERT_EQ(par.levels.size(), static_cast<size_t>(std::ceil(0.5 / s + 0.5) - 1));
+  EXPECT_DOUBLE_EQ(par.levels[0], 0.5 * s);
   for (size_t k = 0; k < par.segments.size(); ++k) {
     const double level = par.levels[static_cast<size_t>(par.level_of[k])];
     for (const Eigen::Vector3d& q : par.segments[k]) EXPECT_NEAR(std::abs(q.y() - 0.5), level, 1e-12);
