@@ -4,6 +4,7 @@
 /// the edges of core isolines (Lawonn 2014, section 2.5.5), as 3D segments that lie in the mesh's
 /// triangles. No GL: the viewer uploads the segments to a LineBuffers.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "core/flatten/charts/chart.h"
@@ -12,6 +13,10 @@
 #include "render/line_buffers.h"
 
 namespace unfurl::viewer {
+
+/// The name of the isoline field that is not one of scalar_fields(): the geodesic distance from the
+/// selected piece's initial curve (curve_distance).
+inline const std::string kDistanceField = "distance";
 
 /// Level sets of a field: the segments (mm, each inside one triangle, its ends on the triangle's
 /// edges) and the level each one belongs to.

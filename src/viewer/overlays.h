@@ -7,12 +7,9 @@
 #include <vector>
 
 #include "app_state.h"
+#include "field_isolines.h"
 
 namespace unfurl::viewer {
-
-/// The name of the isoline field that is not one of scalar_fields(): the geodesic distance from the
-/// selected piece's initial curve.
-inline const std::string kDistanceField = "distance";
 
 /// The isoline fields for a result: "distance", then the vertex fields of scalar_fields() that
 /// available_fields gives for it.

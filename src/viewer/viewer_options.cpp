@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
+#include "field_isolines.h"
 
 namespace unfurl::viewer {
 
@@ -155,7 +156,7 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       }
     } else if (a == "--isolines") {
       o.isolines = value();
-      std::vector<std::string> names = {"distance"};
+      std::vector<std::string> names = {kDistanceField};
       for (const FieldInfo& f : scalar_fields())
         if (f.location == FieldLocation::vertex) names.push_back(f.name);
       cli::require_known(a, "vertex field", o.isolines, names);

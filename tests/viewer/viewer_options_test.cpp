@@ -66,6 +66,34 @@ TEST(ViewerOptions, ScriptedRunFlagsAreParsed) {
   EXPECT_EQ(parse({"mesh.obj", "--view", "pattern"}).mesh_path, "mesh.obj");
 }
 
+TEST(ViewerOptions, MeshCurvesClicksAndIsolinesAreParsed) {
+  const ViewerOptions o = parse({"mesh.off", "--method", "geodesic", "--pick", "v:1,2,3", "--curve", "p:0,0,0/1,2,3",
+                                 "--click", "10,20", "--click", "30,40", "--isolines", "distance", "--isoline-levels",
+                                 "7"});
+  ASSERT_EQ(o.mesh_picks.size(), 2u);
+  EXPECT_EQ(describe_mesh_curve(o.mesh_picks[0]), "v:1,2,3");
+  EXPECT_EQ(o.mesh_picks[1].kind, MeshCurve::Kind::Points);
+  EXPECT_TRUE(o.picks.empty());
+  ASSERT_EQ(o.clicks.size(), 2u);
+  EXPECT_EQ(o.clicks[1][0], 30.0);
+  EXPECT_EQ(o.isolines, "distance");
+  EXPECT_EQ(o.isoline_levels, 7);
+  EXPECT_EQ(parse({"--isolines", "gauss"}).isolines, "gauss");
+  for (const auto& args : std::vector<std::vector<const char*>>{{"--isolines", "conformal"},  // a face field
+                                                                {"--isolines", "gaus"},
+                                                                {"--isoline-levels", "0"},
+                                                                {"--pick", "v:1"},
+                                                                {"--curve", "p:1,2/3,4"}}) {
+    try {
+      parse(args);
+      ADD_FAILURE() << args[0] << " " << args[1] << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_EQ(std::string(e.what()).find(args[0]), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+  }
+}
+
 TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
   for (const auto& args : std::vector<std::vector<const char*>>{{"--bogus"},
                                                                 {"--surface", "teapot"},
