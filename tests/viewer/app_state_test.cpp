@@ -137,6 +137,9 @@ TEST(AppState, ADroppedMeshFileReplacesTheSurfaceAndItsPicks) {
                f);
     std::fclose(f);
   }
+  // The mesh piece methods follow the piece list as on a grid: without automatic cover (sphere_relax
+  // turned it off) only picked curves would grow pieces.
+  state.pieces.auto_cover = true;
   open_mesh_file(state, path);
   EXPECT_TRUE(state.pieces.specs.empty());
   EXPECT_EQ(state.method, "relax");  // relax works on meshes too (issue 13): the method is kept
