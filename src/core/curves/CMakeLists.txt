@@ -1,2 +1,9 @@
 target_sources(unfurl_core PRIVATE
-  surface_curve.cpp)
+  curve_local_geometry.cpp
+  curve_turning.cpp
+  draw_surface_curve.cpp
+  polyline_distance.cpp
+  ray_pick.cpp
+  surface_curve.cpp
+  surface_projection.cpp
+  triangle_grid.cpp)

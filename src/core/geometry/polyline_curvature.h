@@ -2,8 +2,9 @@
 /// Geodesic curvature of a polyline lying on a surface: the discrete turning angle of the polyline
 /// in the surface's tangent plane at each of its points, over the mean length of the two chords
 /// there (the Lemma of Bennis et al. 1991, section 3.1: a curve with k_g = 0 is a geodesic
-/// and develops into a straight line). Used to choose initial curves and to smooth curves drawn on
-/// meshes (Lawonn 2014).
+/// and develops into a straight line). Used to choose initial curves; this is the extrinsic
+/// measure (chords projected on normals). Curves drawn on meshes are measured intrinsically, in the
+/// unfolding of the faces they cross, by curves/curve_turning.h.
 #include <Eigen/Core>
 
 #include "core/mesh/tri_mesh.h"

@@ -1,2 +1,8 @@
 target_sources(unfurl_tests PRIVATE
-  surface_curve_test.cpp)
+  curve_meshes.cpp
+  curve_turning_test.cpp
+  draw_surface_curve_test.cpp
+  polyline_distance_test.cpp
+  ray_pick_test.cpp
+  surface_curve_test.cpp
+  surface_projection_test.cpp)
