@@ -4,6 +4,7 @@ target_sources(unfurl_core PRIVATE
   draw_surface_curve.cpp
   polyline_distance.cpp
   ray_pick.cpp
+  smooth_surface_curve.cpp
   surface_curve.cpp
   surface_projection.cpp
   triangle_grid.cpp)

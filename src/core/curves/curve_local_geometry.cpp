@@ -123,6 +123,27 @@ int common_face(const MeshGraph& g, const SurfacePoint& p, const SurfacePoint& q
   return -1;
 }
 
+bool share_face(const MeshGraph& g, const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
+  const TriMesh& mesh = *g.mesh;
+  switch (b.kind) {
+    case SurfacePoint::Kind::Vertex: {
+      const int s = g.start[static_cast<size_t>(b.v0)], e = g.start[static_cast<size_t>(b.v0) + 1];
+      for (int k = s; k < e; ++k) {
+        const int f = g.face_of[static_cast<size_t>(k)];
+        if (f >= 0 && holds(mesh, f, a) && holds(mesh, f, c)) return true;
+      }
+      return false;
+    }
+    case SurfacePoint::Kind::Edge:
+      for (int f : {g.face(b.v0, b.v1), g.face(b.v1, b.v0)})
+        if (f >= 0 && holds(mesh, f, a) && holds(mesh, f, c)) return true;
+      return false;
+    case SurfacePoint::Kind::Face:
+      return holds(mesh, b.face, a) && holds(mesh, b.face, c);
+  }
+  return false;
+}
+
 double fan_position(const TriMesh& mesh, int w, const VertexFan& fan, const Eigen::Vector3d& x, const std::vector<int>& faces) {
   const Eigen::Vector3d W = mesh.V.row(w), d = x - W;
   if (!(d.norm() > 0)) return NAN;

@@ -33,6 +33,9 @@ bool holds(const TriMesh& mesh, int f, const SurfacePoint& p);
 /// A face holding both p and q (-1 when none).
 int common_face(const MeshGraph& g, const SurfacePoint& p, const SurfacePoint& q);
 
+/// Whether one face holds a, b and c.
+bool share_face(const MeshGraph& g, const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c);
+
 /// The angular position in [0, fan.total) about w of the point x lying in a face of the fan: the angle
 /// from spoke 0 across the faces. NaN when x is at w or in no face of the fan (`faces` are x's faces).
 double fan_position(const TriMesh& mesh, int w, const VertexFan& fan, const Eigen::Vector3d& x, const std::vector<int>& faces);

@@ -23,7 +23,7 @@ double turning_at(const MeshGraph& g, const SurfacePoint& a, const SurfacePoint&
   const Eigen::Vector3d A = position(mesh, a), B = position(mesh, b), C = position(mesh, c);
   const int f1 = common_face(g, a, b), f2 = common_face(g, b, c);
   if (f1 < 0 || f2 < 0) return NAN;
-  if (f1 == f2 || b.kind == SurfacePoint::Kind::Face) return planar(B - A, C - B);
+  if (b.kind == SurfacePoint::Kind::Face || share_face(g, a, b, c)) return planar(B - A, C - B);
   if (b.kind == SurfacePoint::Kind::Edge) {
     const Eigen::Vector3d P0 = mesh.V.row(b.v0), P1 = mesh.V.row(b.v1);
     const double L = (P1 - P0).norm();

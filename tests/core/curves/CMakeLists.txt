@@ -4,5 +4,6 @@ target_sources(unfurl_tests PRIVATE
   draw_surface_curve_test.cpp
   polyline_distance_test.cpp
   ray_pick_test.cpp
+  smooth_surface_curve_test.cpp
   surface_curve_test.cpp
   surface_projection_test.cpp)

@@ -1,0 +1,304 @@
+#include "core/curves/smooth_surface_curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "core/curves/curve_local_geometry.h"
+#include "core/curves/curve_turning.h"
+#include "core/curves/polyline_distance.h"
+#include "core/error.h"
+
+namespace unfurl {
+
+const char* smooth_stop_name(SmoothStop s) {
+  switch (s) {
+    case SmoothStop::converged: return "converged";
+    case SmoothStop::target_reached: return "target reached";
+    case SmoothStop::iteration_limit: return "iteration limit";
+  }
+  return "?";
+}
+
+namespace {
+
+using namespace curve_geometry;
+
+
+// Over-relaxation of step S1 (successive over-relaxation of the Laplacian): the smooth modes of a
+// long curve die in O(n) sweeps rather than O(n^2); measured on the plane test, 1.6 halves the
+// remaining offset of 1.0 after 500 sweeps.
+constexpr double kOmega = 1.6;
+constexpr int kPatience = 30;
+
+bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
+  return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
+}
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+class Smoother {
+ public:
+  Smoother(const MeshGraph& g, const MatrixX3d& initial, bool closed, const SmoothCurveOptions& o)
+      : g_(g), mesh_(*g.mesh), o_(o), dist_(initial, closed) {}
+
+  double deviation(const Eigen::Vector3d& x) const { return dist_.nearest(x).distance; }
+  bool inside(const Eigen::Vector3d& x) const { return dist_.nearest(x, o_.max_deviation).distance <= o_.max_deviation; }
+
+  // Step S1 for the edge point b between a and c: the new point, or b itself.
+  SurfacePoint move_edge(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) const {
+    const int f1 = common_face(g_, a, b), f2 = common_face(g_, b, c);
+    if (f1 < 0 || f2 < 0 || f1 == f2) return b;
+    const Eigen::Vector3d P0 = mesh_.V.row(b.v0), P1 = mesh_.V.row(b.v1);
+    const double L = (P1 - P0).norm();
+    if (!(L > 0)) return b;
+    const Eigen::Vector3d e = (P1 - P0) / L;
+    const auto unfold = [&](const Eigen::Vector3d& X) {
+      const double x = (X - P0).dot(e);
+      return Eigen::Vector2d(x, (X - P0 - x * e).norm());
+    };
+    const Eigen::Vector2d a2 = unfold(position(mesh_, a)), c2 = unfold(position(mesh_, c));
+    // a lies on the f1 side (y = -a2.y), c on the f2 side (y = +c2.y).
+    const double da = a2.y(), dc = c2.y();
+    if (!(da > 1e-12 * L && dc > 1e-12 * L)) return b;
+    const double t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
+    double target = t_star;
+    if (o_.balance > 0) {
+      const Eigen::Vector3d near = dist_.nearest(position(mesh_, b)).point;
+      const double ta = std::clamp((near - P0).dot(e) / L, 0.0, 1.0);
+      target = (1 - o_.balance) * t_star + o_.balance * ta;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const double t = b.t + (k == 0 ? kOmega : 1.0 / static_cast<double>(1 << k)) * (target - b.t);
+      // The chord passing beyond an end takes the point to that vertex; short of it, the point stops
+      // at the snap margin.
+      const SurfacePoint cand = t <= 0   ? SurfacePoint::at_vertex(b.v0)
+                                : t >= 1 ? SurfacePoint::at_vertex(b.v1)
+                                         : SurfacePoint::on_edge(b.v0, b.v1, std::clamp(t, o_.snap, 1 - o_.snap));
+      if (cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15) return b;
+      if (inside(position(mesh_, cand))) return cand;
+    }
+    return b;
+  }
+
+  // Step S2 for the vertex point b = w between a and c: the chord on the side of w where the
+  // neighbours make an angle under pi, appended to out; false when there is none or it passes within
+  // the snap margin of w.
+  bool split_vertex(const SurfacePoint& a, int w, const SurfacePoint& c, std::vector<SurfacePoint>& out) {
+    const VertexFan fan = vertex_fan(g_, w);
+    if (fan.face.empty()) return false;
+    faces_of(g_, a, fa_);
+    faces_of(g_, c, fc_);
+    const double pa = fan_position(mesh_, w, fan, position(mesh_, a), fa_), pc = fan_position(mesh_, w, fan, position(mesh_, c), fc_);
+    if (std::isnan(pa) || std::isnan(pc)) return false;
+    const bool ccw = wedge_angle(fan, pa, pc, true) <= wedge_angle(fan, pa, pc, false);
+    const double alpha = wedge_angle(fan, pa, pc, ccw);
+    if (!(alpha < M_PI - 1e-9)) return false;
+    spokes_.clear();
+    for (size_t j = 0; j < fan.spoke.size(); ++j) {
+      const double phi = j < fan.cum.size() ? fan.cum[j] : fan.total;
+      const double beta = wedge_angle(fan, pa, phi, ccw);
+      if (beta > 1e-12 && beta < alpha - 1e-12) spokes_.push_back({beta, fan.spoke[j]});
+    }
+    if (spokes_.empty()) return false;
+    std::sort(spokes_.begin(), spokes_.end());
+    const Eigen::Vector3d W = mesh_.V.row(w);
+    const Eigen::Vector2d A2((position(mesh_, a) - W).norm(), 0),
+        C2 = (position(mesh_, c) - W).norm() * Eigen::Vector2d(std::cos(alpha), std::sin(alpha));
+    const Eigen::Vector2d AC = C2 - A2;
+    r_.clear();
+    double s_min = 0;
+    for (const auto& [beta, u] : spokes_) {
+      const double r = cross2(A2, AC) / cross2(Eigen::Vector2d(std::cos(beta), std::sin(beta)), AC);
+      const double len = (mesh_.V.row(u).transpose() - W).norm();
+      if (!(r > 0) || !(len > 0)) return false;
+      r_.push_back(r / len);  // the spoke parameter at s = 1
+      s_min = std::max(s_min, o_.snap / r_.back());
+    }
+    const double s_top = 1 - o_.balance;
+    if (!(s_min <= s_top)) return false;
+    const size_t keep = out.size();
+    for (int k = 0; k < 8; ++k) {
+      const double s = s_min + (s_top - s_min) / static_cast<double>(1 << k);
+      bool ok = true;
+      // Where the chord leaves the fan (beyond a spoke's end) its point stops at the margin.
+      for (size_t j = 0; j < spokes_.size() && ok; ++j) {
+        out.push_back(SurfacePoint::on_edge(w, spokes_[j].second, std::min(s * r_[j], 1 - o_.snap)));
+        ok = inside(position(mesh_, out.back()));
+      }
+      if (ok) return true;
+      out.resize(keep);
+    }
+    return false;
+  }
+
+  // One Gauss-Seidel sweep of steps M, C, S2 and S1.
+  std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed) {
+    const size_t n = cur.size(), min_count = closed ? 3 : 2;
+    std::vector<SurfacePoint> out;
+    out.reserve(n + 16);
+    const auto ahead = [&](size_t k) -> const SurfacePoint& {
+      if (k < n) return cur[k];
+      return k - n < out.size() ? out[k - n] : cur[k - n];
+    };
+    // The vertex within whose snap margin an edge point sits (-1: none).
+    const auto margin_vertex = [&](const SurfacePoint& p) {
+      if (p.kind != SurfacePoint::Kind::Edge) return -1;
+      if (p.t <= o_.snap * (1 + 1e-9)) return p.v0;
+      if (p.t >= 1 - o_.snap * (1 + 1e-9)) return p.v1;
+      return -1;
+    };
+    for (size_t i = 0; i < n; ++i) {
+      const SurfacePoint& b = cur[i];
+      if (!closed && (i == 0 || i + 1 == n)) {
+        out.push_back(b);
+        continue;
+      }
+      const size_t m = out.size();
+      const SurfacePoint a = m ? out[m - 1] : cur[n - 1];
+      // C: two or more consecutive points in the margin of one vertex become that vertex.
+      const int w = margin_vertex(b);
+      if (w >= 0) {
+        size_t j = i + 1;
+        const size_t end = closed ? n : n - 1;
+        while (j < end && margin_vertex(cur[j]) == w) ++j;
+        const SurfacePoint vw = SurfacePoint::at_vertex(w);
+        const SurfacePoint& c = ahead(j);
+        if (!same_vertex(a, vw) && !same_vertex(c, vw) && m + 1 + (n - j) >= min_count && inside(mesh_.V.row(w))) {
+          out.push_back(vw);
+          i = j - 1;
+          continue;
+        }
+      }
+      const SurfacePoint c = ahead(i + 1);
+      const size_t remaining = m + (n - i - 1);
+      if (remaining >= min_count) {
+        if (same_vertex(a, b) || share_face(g_, a, b, c)) continue;  // M
+      }
+      if (b.kind == SurfacePoint::Kind::Edge) {
+        const SurfacePoint nb = move_edge(a, b, c);
+        if ((same_vertex(nb, a) || same_vertex(nb, c)) && remaining >= min_count) continue;
+        out.push_back(nb);
+      } else if (b.kind == SurfacePoint::Kind::Vertex) {
+        if (!split_vertex(a, b.v0, c, out)) out.push_back(b);
+      } else {
+        out.push_back(b);
+      }
+    }
+    if (closed)
+      while (out.size() > 3 && same_vertex(out.back(), out.front())) out.pop_back();
+    return out;
+  }
+
+ private:
+  const MeshGraph& g_;
+  const TriMesh& mesh_;
+  const SmoothCurveOptions& o_;
+  PolylineDistance dist_;
+  std::vector<int> fa_, fc_;
+  std::vector<std::pair<double, int>> spokes_;
+  std::vector<double> r_;
+};
+
+void check_options(const SmoothCurveOptions& o) {
+  if (!(o.max_deviation > 0) || !std::isfinite(o.max_deviation))
+    throw InvalidInput(error_message("max_deviation", "must be a positive number of mm"));
+  if (!(o.balance >= 0 && o.balance < 1)) throw InvalidInput(error_message("balance", "must be in [0, 1)"));
+  if (o.max_iterations < 1) throw InvalidInput(error_message("max_iterations", "must be at least 1"));
+  if (!(o.min_decrease >= 0) || !std::isfinite(o.min_decrease)) throw InvalidInput(error_message("min_decrease", "must be >= 0"));
+  if (!(o.target_mean_abs_kg >= 0) || !std::isfinite(o.target_mean_abs_kg))
+    throw InvalidInput(error_message("target_mean_abs_kg", "must be >= 0"));
+  if (!(o.snap > 0 && o.snap < 0.5)) throw InvalidInput(error_message("snap", "must be in (0, 0.5)"));
+}
+
+}  // namespace
+
+SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial, const SmoothCurveOptions& opts) {
+  check_options(opts);
+  const TriMesh& mesh = *g.mesh;
+  check_surface_curves(mesh, SurfaceCurveSet{mesh.num_vertices(), {initial}}, "curve");
+  const MatrixX3d X0 = positions(mesh, initial);
+  Smoother sm(g, X0, initial.closed, opts);
+  SmoothCurveResult res;
+  const CurveTurning before = surface_curve_turning(g, initial);
+  res.turning_before = before.total;
+  res.bending_before = before.bending;
+  res.mean_kg_before = before.mean_abs_kg;
+  res.length_before = before.length;
+
+  // Points near an end of their edge go to that vertex, so every edge point keeps the snap margin.
+  std::vector<SurfacePoint> cur;
+  const size_t n0 = initial.points.size();
+  for (size_t i = 0; i < n0; ++i) {
+    SurfacePoint p = initial.points[i];
+    const bool end = !initial.closed && (i == 0 || i + 1 == n0);
+    if (!end && p.kind == SurfacePoint::Kind::Edge && (p.t < opts.snap || p.t > 1 - opts.snap)) {
+      const SurfacePoint v = SurfacePoint::at_vertex(p.t < 0.5 ? p.v0 : p.v1);
+      if (sm.inside(position(mesh, v))) p = v;
+    }
+    if (!cur.empty() && same_vertex(cur.back(), p)) continue;
+    cur.push_back(p);
+  }
+  if (initial.closed)
+    while (cur.size() > 3 && same_vertex(cur.back(), cur.front())) cur.pop_back();
+  if (cur.size() < (initial.closed ? 3u : 2u)) cur = initial.points;
+
+  SurfaceCurve work = initial;
+  work.points = cur;
+  const double t_prev = surface_curve_turning(g, work).total;
+  res.turning_history.push_back(t_prev);
+  // The sweeps do not lower the turning every time (a point passing a vertex can raise it for a sweep):
+  // the best iterate is kept, and the run stops when the best has not improved by min_decrease of
+  // itself for kPatience sweeps.
+  res.stop = SmoothStop::iteration_limit;
+  SurfaceCurve best = work;
+  double best_t = t_prev;
+  int since = 0, best_it = 0;
+  for (int it = 1; it <= opts.max_iterations; ++it) {
+    work.points = sm.sweep(work.points, initial.closed);
+    const CurveTurning tn = surface_curve_turning(g, work);
+    res.turning_history.push_back(tn.total);
+    if (tn.total < best_t * (1 - opts.min_decrease)) since = 0;
+    else ++since;
+    if (tn.total < best_t) best = work, best_t = tn.total, best_it = it;
+    if (opts.target_mean_abs_kg > 0 && tn.mean_abs_kg <= opts.target_mean_abs_kg) {
+      best = work, best_t = tn.total, best_it = it;
+      res.stop = SmoothStop::target_reached;
+      break;
+    }
+    if (opts.min_decrease > 0 && since >= kPatience) {
+      res.stop = SmoothStop::converged;
+      break;
+    }
+  }
+  res.iterations = static_cast<int>(res.turning_history.size()) - 1;
+  res.best_iteration = best_it;
+  work = std::move(best);
+  res.curve = std::move(work);
+  const CurveTurning after = surface_curve_turning(g, res.curve);
+  res.turning_after = after.total;
+  res.bending_after = after.bending;
+  res.mean_kg_after = after.mean_abs_kg;
+  res.length_after = after.length;
+  for (const SurfacePoint& p : res.curve.points) res.max_deviation = std::max(res.max_deviation, sm.deviation(position(mesh, p)));
+
+  char buf[160];
+  try {
+    check_surface_curves(mesh, SurfaceCurveSet{mesh.num_vertices(), {res.curve}}, "smoothed curve");
+  } catch (const InvalidInput& e) {
+    res.problems.push_back(std::string("left the surface: ") + e.what());
+  }
+  if (res.max_deviation > opts.max_deviation * (1 + 1e-9)) {
+    std::snprintf(buf, sizeof buf, "a point is %.6g mm from the initial curve, beyond max_deviation %.6g mm", res.max_deviation,
+                  opts.max_deviation);
+    res.problems.push_back(buf);
+  }
+  if (res.stop == SmoothStop::iteration_limit) {
+    std::snprintf(buf, sizeof buf, "stopped at the iteration limit (%d) while the turning still fell", opts.max_iterations);
+    res.problems.push_back(buf);
+  }
+  return res;
+}
+
+}  // namespace unfurl

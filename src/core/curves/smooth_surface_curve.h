@@ -1,0 +1,90 @@
+#pragma once
+/// Smoothing a jagged curve on a triangle mesh with bounded deviation (Lawonn 2014, section 3.2;
+/// design and derivations in docs/curve_smoothing.md). Every point stays on an edge or at a vertex, so
+/// each segment stays inside one triangle; no point leaves the envelope of radius max_deviation around
+/// the initial curve; points are split where the curve passes a vertex and merged where a triangle
+/// holds three consecutive points, so the curve has one point per crossed edge, as fine as the
+/// tessellation it runs over.
+///
+/// One iteration is a Gauss-Seidel sweep of the curve (the open ends stay). The text of Lawonn 2014 at
+/// hand ends at the overview of section 3.2.4 (initialisation; Laplacian smoothing with weights, the
+/// points moving along the edges inside a user-given region; splitting and merging), so the weights
+/// below are this project's, derived from those requirements (docs/curve_smoothing.md):
+/// - S1, a point p_i on edge e = (v0, v1) between p_{i-1} (in face f1 of e) and p_{i+1} (in f2) moves
+///   along e towards
+///     t_i^target = (1 - beta) t*_i + beta ta_i,   t_i <- t_i + omega (t_i^target - t_i), omega = 1.6
+///   where t*_i is where the chord p_{i-1} p_{i+1} crosses e once f1 and f2 are unfolded into one plane
+///   about e (the point where the intrinsic turning at p_i is zero: the discrete Laplacian of the
+///   curve taken along e, as Martinez et al. 2005 straighten), ta_i the point of e nearest the initial
+///   curve, and beta = `balance`. Reaching an end puts the point at that vertex; short of it, it stops
+///   `snap` of the edge from the end.
+/// - S2, a point at a vertex w whose neighbours make an angle alpha < pi about w on one side is
+///   split into one point per spoke w-u_j of that side: with that side's faces unfolded about w, the
+///   chord p_{i-1} p_{i+1} meets spoke j at r_j and the new point goes to s r_j, s = 1 - beta (or
+///   the least s keeping every point `snap` off w; none when that exceeds 1 - beta).
+/// - C, points sitting at the snap margin of one vertex become that vertex; M, a point that shares
+///   a face with both neighbours is removed.
+/// Any step that would put a point farther than max_deviation from the initial curve is halved until
+/// it fits, or not taken. The result is the sweep with the least total turning.
+#include <string>
+#include <vector>
+
+#include "core/curves/surface_curve.h"
+#include "core/flatten/mesh/mesh_graph.h"
+
+namespace unfurl {
+
+struct SmoothCurveOptions {
+  /// Radius of the envelope: no point of the result is farther than this (mm, > 0) from the initial
+  /// curve, the distance being the 3D distance from the point to the initial polyline (its nearest
+  /// point on any segment).
+  double max_deviation = 1;
+  /// beta in [0, 1): 0 is as smooth as the envelope allows; towards 1 each step leans towards the
+  /// initial curve (S1, S2).
+  double balance = 0;
+  int max_iterations = 200;  ///< iteration bound (>= 1)
+  /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of it
+  /// (>= 0; 0: run to max_iterations).
+  double min_decrease = 1e-4;
+  /// Stop once the mean |k_g| (1/mm) is at or below this: the "desired curvature" of Lawonn's step 1
+  /// (0: off).
+  double target_mean_abs_kg = 0;
+  /// Share of an edge's length (0 < snap < 0.5) within which a point at an end of its edge is put at
+  /// that vertex. The spacing bound: consecutive points in a triangle T are at least snap * h_min(T)
+  /// apart (h_min the smallest altitude of T) and at most the longest edge of T.
+  double snap = 0.002;
+};
+
+/// Why the iterations ended.
+enum class SmoothStop { converged, target_reached, iteration_limit };
+
+/// The name of a stop reason as reports print it ("converged", "target reached", "iteration limit").
+const char* smooth_stop_name(SmoothStop s);
+
+/// The smoothed curve and its figures.
+struct SmoothCurveResult {
+  SurfaceCurve curve;          ///< on the mesh (check_surface_curves passes), same name and closedness
+  int iterations = 0;          ///< sweeps run
+  double turning_before = 0;   ///< total turning of the input, radians (curve_turning.h)
+  double turning_after = 0;    ///< of the result
+  double bending_before = 0;   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
+  double bending_after = 0;    ///< of the result
+  double mean_kg_before = 0;   ///< mean |k_g| of the input, 1/mm
+  double mean_kg_after = 0;    ///< of the result
+  double length_before = 0, length_after = 0;  ///< mm
+  double max_deviation = 0;    ///< farthest point of the result from the initial curve, mm
+  SmoothStop stop = SmoothStop::converged;
+  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep. Not
+  /// monotone: a sweep in which points pass vertices can raise it; the result is the sweep with the
+  /// least (`best_iteration`).
+  std::vector<double> turning_history;
+  int best_iteration = 0;      ///< the sweep returned (0: the input after snapping)
+  std::vector<std::string> problems;  ///< what the result's own check found (empty when none)
+};
+
+/// Smooths `initial` (a curve on g.mesh; its open ends stay where they are) as described above.
+/// Throws InvalidInput "curve: ..." when the curve is not on the mesh (check_surface_curves) or
+/// "--max-deviation"/"balance"/... for an option out of range.
+SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial, const SmoothCurveOptions& opts = {});
+
+}  // namespace unfurl

@@ -1,0 +1,254 @@
+#include "core/curves/smooth_surface_curve.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/curves/curve_meshes.h"
+#include "core/curves/curve_turning.h"
+#include "core/curves/draw_surface_curve.h"
+#include "core/curves/surface_projection.h"
+#include "core/error.h"
+
+namespace unfurl {
+namespace {
+
+// The curve drawn through the surface points nearest to `xs`.
+SurfaceCurve sketch(const MeshGraph& g, const std::vector<Eigen::Vector3d>& xs, bool closed) {
+  const TriangleGrid grid = triangle_grid(*g.mesh);
+  std::vector<SurfacePoint> picks;
+  for (const auto& x : xs) picks.push_back(project_to_surface(grid, x).point);
+  return draw_surface_curve(g, picks, closed);
+}
+
+void expect_on_surface(const TriMesh& m, const SurfaceCurve& c) {
+  EXPECT_NO_THROW(check_surface_curves(m, SurfaceCurveSet{m.num_vertices(), {c}}, "result"));
+}
+
+// Farthest point of c from the polyline `initial`, by brute force.
+double max_deviation(const TriMesh& m, const SurfaceCurve& c, const MatrixX3d& initial, bool closed) {
+  const MatrixX3d X = positions(m, c);
+  double d = 0;
+  for (int i = 0; i < X.rows(); ++i) d = std::max(d, test::distance_to_polyline(X.row(i), initial, closed));
+  return d;
+}
+
+// A sketch across a jittered plane: a staircase of edges between two picked points.
+struct PlaneCase {
+  TriMesh mesh = test::jittered_plane(30, 30.0, 0.3, 7);
+  MeshGraph g = mesh_graph(mesh);
+  SurfaceCurve curve = sketch(g, {{3.2, 5.1, 0}, {26.7, 24.3, 0}}, false);
+};
+
+// Largest distance of the points of X from the line through its first and last rows.
+double off_chord(const MatrixX3d& X) {
+  const Eigen::Vector3d a = X.row(0), u = (X.row(X.rows() - 1).transpose() - a).normalized();
+  double off = 0;
+  for (int i = 0; i < X.rows(); ++i) {
+    const Eigen::Vector3d d = X.row(i).transpose() - a;
+    off = std::max(off, (d - d.dot(u) * u).norm());
+  }
+  return off;
+}
+
+// A loop sketched around the sphere of radius R near the great circle normal to `n`: 24 picks
+// alternately `wobble` mm above and below it, joined by shortest edge paths.
+std::vector<Eigen::Vector3d> wobbly_loop(double R, const Eigen::Vector3d& n, double wobble, int picks = 24) {
+  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<Eigen::Vector3d> xs;
+  for (int k = 0; k < picks; ++k) {
+    const double a = 2 * M_PI * k / picks;
+    xs.push_back((R * (std::cos(a) * u + std::sin(a) * v) + (k % 2 ? wobble : -wobble) * n).normalized() * R);
+  }
+  return xs;
+}
+
+double max_off_plane(const MatrixX3d& X, const Eigen::Vector3d& n) {
+  double d = 0;
+  for (int i = 0; i < X.rows(); ++i) d = std::max(d, std::abs(X.row(i).dot(n)));
+  return d;
+}
+
+TEST(SmoothSurfaceCurve, OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows) {
+  PlaneCase p;
+  SmoothCurveOptions o;
+  o.max_deviation = 10;
+  o.max_iterations = 3000;
+  o.min_decrease = 0;
+  const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
+  expect_on_surface(p.mesh, r.curve);
+  ASSERT_EQ(r.problems.size(), 1u);  // run to the limit on purpose: the one problem says so
+  EXPECT_EQ(r.problems[0], "stopped at the iteration limit (3000) while the turning still fell");
+  const MatrixX3d X0 = positions(p.mesh, p.curve), X = positions(p.mesh, r.curve);
+  const double chord = (X.row(X.rows() - 1) - X.row(0)).norm();
+  std::printf("plane: iterations %d (best %d) %s, turning %.4f -> %.4f, off the chord %.4f -> %.4f mm, length %.4f -> %.4f (chord %.4f)\n",
+              r.iterations, r.best_iteration, smooth_stop_name(r.stop), r.turning_before, r.turning_after, off_chord(X0), off_chord(X),
+              r.length_before, r.length_after, chord);
+  // Measured: 2.75 mm -> 0.0007 mm off the chord, turning 15.4 -> 0.0003 rad, length = chord to 1e-4.
+  EXPECT_LT(off_chord(X), 0.01);
+  EXPECT_LT(r.length_after, chord * (1 + 1e-4));
+  EXPECT_LT(r.turning_after, 0.01);
+}
+
+TEST(SmoothSurfaceCurve, OnASphereAJaggedLoopNearAGreatCircleConvergesTowardTheCircle) {
+  const double R = 10;
+  const TriMesh m = test::icosphere(4, R);
+  const MeshGraph g = mesh_graph(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 1).normalized();
+  const SurfaceCurve c = sketch(g, wobbly_loop(R, n, 0.8), true);
+  SmoothCurveOptions o;
+  o.max_deviation = 3;
+  o.max_iterations = 1000;
+  const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+  expect_on_surface(m, r.curve);
+  const double off0 = max_off_plane(positions(m, c), n), off = max_off_plane(positions(m, r.curve), n);
+  std::printf("sphere: iterations %d %s, points %zu -> %zu, mean |kg| %.4f -> %.4f /mm, off the great circle's plane %.4f -> %.4f mm\n",
+              r.iterations, smooth_stop_name(r.stop), c.points.size(), r.curve.points.size(), r.mean_kg_before, r.mean_kg_after, off0, off);
+  EXPECT_LT(off, off0 / 3);
+  EXPECT_LT(r.mean_kg_after, r.mean_kg_before / 5);
+  EXPECT_NEAR(r.length_after, 2 * M_PI * R, 0.02 * 2 * M_PI * R);
+}
+
+TEST(SmoothSurfaceCurve, NoPointLeavesTheEnvelopeAndTheBoundIsReached) {
+  PlaneCase p;
+  const MatrixX3d X0 = positions(p.mesh, p.curve);
+  for (double D : {0.1, 0.3, 1.0}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
+    expect_on_surface(p.mesh, r.curve);
+    const double dev = max_deviation(p.mesh, r.curve, X0, false);
+    std::printf("bound %.2f: deviation reached %.4f (reported %.4f), turning %.3f -> %.3f\n", D, dev, r.max_deviation, r.turning_before,
+                r.turning_after);
+    EXPECT_LE(dev, D * (1 + 1e-12));
+    EXPECT_GT(dev, 0.5 * D);  // the bound is what holds the curve: it can fail
+    EXPECT_NEAR(r.max_deviation, dev, 1e-12);
+  }
+}
+
+TEST(SmoothSurfaceCurve, ALargerBalanceKeepsTheCurveCloserAndLessSmooth) {
+  PlaneCase p;
+  const MatrixX3d X0 = positions(p.mesh, p.curve);
+  SmoothCurveOptions o;
+  o.max_deviation = 2;
+  const SmoothCurveResult r0 = smooth_surface_curve(p.g, p.curve, o);
+  o.balance = 0.8;
+  const SmoothCurveResult r1 = smooth_surface_curve(p.g, p.curve, o);
+  expect_on_surface(p.mesh, r1.curve);
+  const double d0 = max_deviation(p.mesh, r0.curve, X0, false), d1 = max_deviation(p.mesh, r1.curve, X0, false);
+  std::printf("balance 0: deviation %.4f turning %.4f; balance 0.8: deviation %.4f turning %.4f\n", d0, r0.turning_after, d1, r1.turning_after);
+  EXPECT_LT(d1, d0);
+  EXPECT_GT(r1.turning_after, r0.turning_after);
+  EXPECT_LT(r1.turning_after, r1.turning_before);
+}
+
+TEST(SmoothSurfaceCurve, ReturnsTheIterateOfLeastTurningBelowTheInputs) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
+  SmoothCurveOptions o;
+  o.max_deviation = 2;
+  const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+  ASSERT_EQ(r.turning_history.size(), static_cast<size_t>(r.iterations) + 1);
+  const double least = *std::min_element(r.turning_history.begin(), r.turning_history.end());
+  EXPECT_DOUBLE_EQ(r.turning_after, least);
+  EXPECT_DOUBLE_EQ(r.turning_history[static_cast<size_t>(r.best_iteration)], least);
+  EXPECT_LE(r.turning_history[0], r.turning_before + 1e-9);
+  EXPECT_EQ(r.stop, SmoothStop::converged);
+  // Sweeps that raise the turning exist (points passing vertices); count them for the record.
+  int rises = 0;
+  for (size_t k = 1; k < r.turning_history.size(); ++k) rises += r.turning_history[k] > r.turning_history[k - 1];
+  std::printf("history: %zu sweeps, %d rises, best at %d\n", r.turning_history.size() - 1, rises, r.best_iteration);
+}
+
+TEST(SmoothSurfaceCurve, SpacingStaysWithinTheDocumentedBounds) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(1, 1, 1).normalized(), 0.8), true);
+  SmoothCurveOptions o;
+  o.max_deviation = 2;
+  const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+  const auto& P = r.curve.points;
+  double worst_low = INFINITY, worst_high = 0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    const SurfacePoint &p = P[i], &q = P[(i + 1) % P.size()];
+    int f = -1;
+    for (int ff = 0; ff < m.num_faces() && f < 0; ++ff) {
+      const auto holds = [&](const SurfacePoint& x) {
+        const auto has = [&](int v) { return m.F(ff, 0) == v || m.F(ff, 1) == v || m.F(ff, 2) == v; };
+        return x.kind == SurfacePoint::Kind::Vertex ? has(x.v0) : has(x.v0) && has(x.v1);
+      };
+      if (holds(p) && holds(q)) f = ff;
+    }
+    ASSERT_GE(f, 0);
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), cc = m.V.row(m.F(f, 2));
+    const double area2 = (b - a).cross(cc - a).norm();
+    const double longest = std::max({(b - a).norm(), (cc - b).norm(), (a - cc).norm()});
+    const double h_min = area2 / longest;
+    const double d = (position(m, p) - position(m, q)).norm();
+    worst_low = std::min(worst_low, d / (o.snap * h_min));
+    worst_high = std::max(worst_high, d / longest);
+  }
+  std::printf("spacing: min %.3f x snap h_min, max %.3f x longest edge\n", worst_low, worst_high);
+  EXPECT_GE(worst_low, 1.0);
+  EXPECT_LE(worst_high, 1.0 + 1e-12);
+}
+
+TEST(SmoothSurfaceCurve, ANoisyMeshStillSmooths) {
+  const double R = 10;
+  const TriMesh m = test::noisy(test::icosphere(4, R), 0.2, 0.3, 17);
+  const MeshGraph g = mesh_graph(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 1).normalized();
+  const SurfaceCurve c = sketch(g, wobbly_loop(R, n, 0.8), true);
+  SmoothCurveOptions o;
+  o.max_deviation = 2;
+  const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+  expect_on_surface(m, r.curve);
+  EXPECT_TRUE(r.problems.empty());
+  const double off0 = max_off_plane(positions(m, c), n), off = max_off_plane(positions(m, r.curve), n);
+  std::printf("noisy sphere: %d sweeps, mean |kg| %.4f -> %.4f, off the plane %.4f -> %.4f, deviation %.4f\n", r.iterations, r.mean_kg_before,
+              r.mean_kg_after, off0, off, r.max_deviation);
+  EXPECT_LT(r.mean_kg_after, r.mean_kg_before / 3);
+  EXPECT_LT(off, off0 / 2);
+  EXPECT_LE(max_deviation(m, r.curve, positions(m, c), true), o.max_deviation * (1 + 1e-12));
+}
+
+TEST(SmoothSurfaceCurve, TheSameSketchOnTwoTriangulationsEndsClose) {
+  const double R = 10;
+  const TriMesh a = test::icosphere(4, R), b = test::uv_sphere(48, 96, R);
+  const MeshGraph ga = mesh_graph(a), gb = mesh_graph(b);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 1).normalized();
+  const std::vector<Eigen::Vector3d> xs = wobbly_loop(R, n, 0.8);
+  const SurfaceCurve ca = sketch(ga, xs, true), cb = sketch(gb, xs, true);
+  SmoothCurveOptions o;
+  o.max_deviation = 3;
+  const SmoothCurveResult ra = smooth_surface_curve(ga, ca, o), rb = smooth_surface_curve(gb, cb, o);
+  expect_on_surface(a, ra.curve);
+  expect_on_surface(b, rb.curve);
+  const double before = test::hausdorff(positions(a, ca), true, positions(b, cb), true, 0.05);
+  const double after = test::hausdorff(positions(a, ra.curve), true, positions(b, rb.curve), true, 0.05);
+  std::printf("two triangulations: Hausdorff %.4f mm before, %.4f mm after smoothing\n", before, after);
+  // Measured 2.22 mm before and 0.73 mm after: each result is within about half an edge of the great
+  // circle, so they stay within 1.5 mean edge lengths of the coarser mesh of each other.
+  EXPECT_LT(after, 0.4 * before);
+  EXPECT_LT(after, 1.5 * std::max(ga.mean_edge, gb.mean_edge));
+}
+
+TEST(SmoothSurfaceCurve, RefusesOptionsOutOfRangeAndCurvesOffTheMesh) {
+  PlaneCase p;
+  SmoothCurveOptions o;
+  o.max_deviation = 0;
+  EXPECT_THROW(smooth_surface_curve(p.g, p.curve, o), InvalidInput);
+  o.max_deviation = 1;
+  o.balance = 1;
+  EXPECT_THROW(smooth_surface_curve(p.g, p.curve, o), InvalidInput);
+  SurfaceCurve bad = p.curve;
+  bad.points[1] = SurfacePoint::at_vertex(p.mesh.num_vertices() + 3);
+  EXPECT_THROW(smooth_surface_curve(p.g, bad, {}), InvalidInput);
+}
+
+}  // namespace
+}  // namespace unfurl
