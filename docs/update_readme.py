@@ -12,7 +12,7 @@ import re
 import subprocess
 import sys
 
-COMMANDS = ["sample", "flatten", "render", "analyze", "info", "surfaces", "demo"]
+COMMANDS = ["sample", "flatten", "render", "analyze", "info", "surfaces", "demo", "curve"]
 
 
 def run(args):

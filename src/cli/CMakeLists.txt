@@ -12,6 +12,7 @@ add_library(unfurl_cli_lib STATIC
   cmd_demo.cpp
   cmd_render.cpp
   cmd_analyze.cpp
+  cmd_curve.cpp
   field_export.cpp
   flatten_run.cpp
   render_views.cpp)

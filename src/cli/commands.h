@@ -15,6 +15,7 @@ int cmd_surfaces(const Args& args);
 int cmd_demo(const Args& args);
 int cmd_render(const Args& args);
 int cmd_analyze(const Args& args);
+int cmd_curve(const Args& args);
 
 /// Help texts, printed by `unfurl <command> --help` and collected into the README's reference.
 extern const char* const kSampleHelp;
@@ -24,5 +25,6 @@ extern const char* const kSurfacesHelp;
 extern const char* const kDemoHelp;
 extern const char* const kRenderHelp;
 extern const char* const kAnalyzeHelp;
+extern const char* const kCurveHelp;
 
 }  // namespace unfurl::cli

@@ -27,6 +27,7 @@ const char* const kHelp =
     "  analyze   measure the distortion of any mesh's texture coordinates (table or JSON)\n"
     "  surfaces  list built-in surfaces, their parameters, and the flattening methods\n"
     "  render    flatten and render offscreen to PNG (split, pattern, heat-map views)\n"
+    "  curve     draw curves on a mesh from picked points, smooth them within a deviation bound\n"
     "  demo      flatten the cone, hemisphere and shoe last, print their distortion, write a gallery\n"
     "\n"
     "exit codes: 0 ok, 1 runtime or input error, 2 usage error\n"
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> all(argv + 1, argv + argc);
   const std::vector<std::pair<std::string, int (*)(const Args&)>> commands = {
       {"sample", cmd_sample},   {"flatten", cmd_flatten}, {"info", cmd_info},      {"surfaces", cmd_surfaces},
-      {"demo", cmd_demo},       {"render", cmd_render},   {"analyze", cmd_analyze}};
+      {"demo", cmd_demo},       {"render", cmd_render},   {"analyze", cmd_analyze},
+      {"curve", cmd_curve}};
   std::vector<std::string> names;
   for (const auto& c : commands) names.push_back(c.first);
   try {

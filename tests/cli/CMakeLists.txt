@@ -21,6 +21,12 @@ add_test(NAME cli_mesh_curve
 set_tests_properties(cli_mesh_curve PROPERTIES LABELS cli TIMEOUT 300
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 
+# Curves on meshes: `unfurl curve draw` and `unfurl curve smooth`, their figures and errors.
+add_test(NAME cli_curve
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/curve)
+set_tests_properties(cli_curve PROPERTIES LABELS cli TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
 # README.md's command-line reference and field table are generated from the programs
 # (docs/update_readme.py); this fails when they drift apart.
 find_package(Python3 COMPONENTS Interpreter)
