@@ -62,3 +62,10 @@ add_executable(unfurl_flipfree_trace flipfree_trace.cpp)
 target_include_directories(unfurl_flipfree_trace PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_flipfree_trace PRIVATE unfurl_core)
 target_compile_options(unfurl_flipfree_trace PRIVATE ${UNFURL_WARNINGS})
+
+# Curves on meshes (issue 14): build/bench/unfurl_curve_bench, smoothing a ~1000-point curve on a
+# 100k-triangle sphere; bench/run_curve_bench.sh makes its table in bench/README.md.
+add_executable(unfurl_curve_bench bench_main.cpp bench_curves.cpp)
+target_include_directories(unfurl_curve_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_curve_bench PRIVATE unfurl_core benchmark::benchmark)
+target_compile_options(unfurl_curve_bench PRIVATE ${UNFURL_WARNINGS})

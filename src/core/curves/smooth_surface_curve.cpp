@@ -41,10 +41,10 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 class Smoother {
  public:
   Smoother(const MeshGraph& g, const MatrixX3d& initial, bool closed, const SmoothCurveOptions& o)
-      : g_(g), mesh_(*g.mesh), o_(o), dist_(initial, closed) {}
+      : g_(g), mesh_(*g.mesh), o_(o), dist_(initial, closed, o.max_deviation) {}
 
   double deviation(const Eigen::Vector3d& x) const { return dist_.nearest(x).distance; }
-  bool inside(const Eigen::Vector3d& x) const { return dist_.nearest(x, o_.max_deviation).distance <= o_.max_deviation; }
+  bool inside(const Eigen::Vector3d& x) const { return dist_.within(x, o_.max_deviation); }
 
   // Step S1 for the edge point b between a and c: the new point, or b itself.
   SurfacePoint move_edge(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) const {

@@ -24,6 +24,7 @@ TEST(PolylineDistance, EqualsTheBruteForceDistanceToAClosedWigglyLoop) {
     EXPECT_NEAR(d.nearest(x).distance, test::distance_to_polyline(x, P, true), 1e-12);
     const PolylineNearest r = d.nearest(x, 1.0);
     const double exact = test::distance_to_polyline(x, P, true);
+    EXPECT_EQ(d.within(x, 1.0), exact <= 1.0);
     if (exact <= 1.0)
       EXPECT_NEAR(r.distance, exact, 1e-12);
     else

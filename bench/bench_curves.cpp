@@ -1,0 +1,104 @@
+// Curves on meshes (issue 14): smoothing a curve of about 1000 points on a 100k-triangle sphere,
+// against drawing it (shortest edge paths, the baseline of the same run) and projecting its picks.
+// build/bench/unfurl_curve_bench; the table of bench/README.md comes from bench/run_curve_bench.sh.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "core/curves/draw_surface_curve.h"
+#include "core/curves/smooth_surface_curve.h"
+#include "core/curves/surface_projection.h"
+#include "core/flatten/mesh/mesh_graph.h"
+
+namespace {
+
+using namespace unfurl;
+
+// Latitude-longitude sphere of radius R (rings x sectors quads, triangles at the poles).
+TriMesh uv_sphere(int rings, int sectors, double R) {
+  TriMesh mesh;
+  const int nv = 2 + (rings - 1) * sectors;
+  mesh.V.resize(nv, 3);
+  mesh.V.row(0) << 0, 0, R;
+  mesh.V.row(nv - 1) << 0, 0, -R;
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      const double th = M_PI * i / rings, ph = 2 * M_PI * j / sectors;
+      mesh.V.row(1 + (i - 1) * sectors + j) << R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph), R * std::cos(th);
+    }
+  std::vector<Eigen::Vector3i> F;
+  const auto id = [&](int i, int j) { return 1 + (i - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) F.push_back({0, id(1, j), id(1, j + 1)});
+  for (int i = 1; i + 1 < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int j = 0; j < sectors; ++j) F.push_back({nv - 1, id(rings - 1, j + 1), id(rings - 1, j)});
+  mesh.F.resize(static_cast<Eigen::Index>(F.size()), 3);
+  for (size_t i = 0; i < F.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
+  return mesh;
+}
+
+struct Case {
+  TriMesh mesh = uv_sphere(224, 224, 100.0);  // 99 904 triangles, edges about 1.4-2.8 mm
+  MeshGraph g = mesh_graph(mesh);
+  TriangleGrid grid = triangle_grid(mesh);
+  std::vector<Eigen::Vector3d> xs;
+  std::vector<SurfacePoint> picks;
+  SurfaceCurve curve;
+  Case() {
+    // A tilted loop with a wave of 16 periods, 8 mm high: sketched by 128 picks.
+    const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
+    for (int k = 0; k < 128; ++k) {
+      const double a = 2 * M_PI * k / 128;
+      xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
+    }
+    for (const auto& x : xs) picks.push_back(project_to_surface(grid, x).point);
+    curve = draw_surface_curve(g, picks, true);
+  }
+};
+
+const Case& the_case() {
+  static const Case c;  // benchmark fixture, built once
+  return c;
+}
+
+void BM_DrawCurve(benchmark::State& state) {
+  const Case& c = the_case();
+  for (auto _ : state) benchmark::DoNotOptimize(draw_surface_curve(c.g, c.picks, true));
+  state.counters["points"] = static_cast<double>(c.curve.points.size());
+  state.counters["faces"] = c.mesh.num_faces();
+}
+
+void BM_ProjectPicks(benchmark::State& state) {
+  const Case& c = the_case();
+  for (auto _ : state)
+    for (const auto& x : c.xs) benchmark::DoNotOptimize(project_to_surface(c.grid, x));
+  state.counters["faces"] = c.mesh.num_faces();
+}
+
+void BM_SmoothCurve(benchmark::State& state) {
+  const Case& c = the_case();
+  SmoothCurveOptions o;
+  o.max_deviation = static_cast<double>(state.range(0));
+  SmoothCurveResult r;
+  for (auto _ : state) {
+    r = smooth_surface_curve(c.g, c.curve, o);
+    benchmark::DoNotOptimize(r.curve.points.data());
+  }
+  state.counters["points_in"] = static_cast<double>(c.curve.points.size());
+  state.counters["points_out"] = static_cast<double>(r.curve.points.size());
+  state.counters["sweeps"] = r.iterations;
+  state.counters["turning_before"] = r.turning_before;
+  state.counters["turning_after"] = r.turning_after;
+  state.counters["faces"] = c.mesh.num_faces();
+}
+
+}  // namespace
+
+BENCHMARK(BM_DrawCurve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProjectPicks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
