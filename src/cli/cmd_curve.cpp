@@ -34,7 +34,7 @@ const char* const kCurveHelp =
     "--max-deviation mm of the initial curve (3D distance to the initial polyline). --balance in [0, 1)\n"
     "leans towards the initial curve (0: as smooth as the bound allows; default 0); --max-iterations\n"
     "bounds the sweeps (default 200); --min-decrease stops once 30 sweeps lowered the least turning by\n"
-    "less than this share (default 1e-4; 0 runs every sweep). Prints per curve the sweeps, why it\n"
+    "less than this share (default 1e-4; 0: until no point moves). Prints per curve the sweeps, why it\n"
     "stopped, the total turning and mean |k_g| before and after, and the deviation reached; problems\n"
     "(the iteration limit) are warnings. docs/curve_smoothing.md has the method.\n"
     "\n";

@@ -31,6 +31,9 @@ using namespace curve_geometry;
 // remaining offset of 1.0 after 500 sweeps.
 constexpr double kOmega = 1.6;
 constexpr int kPatience = 30;
+// An edge point that moved less than this share of its edge counts as still: its neighbours are not
+// revisited for its sake in the next sweep.
+constexpr double kStill = 1e-6;
 
 bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
   return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
@@ -133,11 +136,14 @@ class Smoother {
     return false;
   }
 
-  // One Gauss-Seidel sweep of steps M, C, S2 and S1.
-  std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed) {
+  // One Gauss-Seidel sweep of steps M, C, S2 and S1 over the points that may move: those that moved in
+  // the last sweep or next to one (`dirty`, one flag per point of cur; updated to the new curve).
+  std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
     std::vector<SurfacePoint> out;
+    std::vector<char> od;
     out.reserve(n + 16);
+    od.reserve(n + 16);
     const auto ahead = [&](size_t k) -> const SurfacePoint& {
       if (k < n) return cur[k];
       return k - n < out.size() ? out[k - n] : cur[k - n];
@@ -149,10 +155,25 @@ class Smoother {
       if (p.t >= 1 - o_.snap * (1 + 1e-9)) return p.v1;
       return -1;
     };
+    bool changed = false;  // the last point handled moved, split, merged or was removed
+    const auto emit = [&](const SurfacePoint& p, bool moved) {
+      out.push_back(p);
+      od.push_back(moved || changed);
+      changed = moved;
+    };
+    const auto drop = [&] {
+      if (!od.empty()) od.back() = 1;
+      changed = true;
+    };
     for (size_t i = 0; i < n; ++i) {
       const SurfacePoint& b = cur[i];
       if (!closed && (i == 0 || i + 1 == n)) {
-        out.push_back(b);
+        emit(b, false);
+        continue;
+      }
+      const bool next_dirty = i + 1 < n ? dirty[i + 1] : (od.empty() ? dirty[0] : od[0]);
+      if (!(dirty[i] || changed || next_dirty || dirty[(i + n - 1) % n])) {
+        emit(b, false);
         continue;
       }
       const size_t m = out.size();
@@ -166,28 +187,46 @@ class Smoother {
         const SurfacePoint vw = SurfacePoint::at_vertex(w);
         const SurfacePoint& c = ahead(j);
         if (!same_vertex(a, vw) && !same_vertex(c, vw) && m + 1 + (n - j) >= min_count && inside(mesh_.V.row(w))) {
-          out.push_back(vw);
+          emit(vw, true);
           i = j - 1;
           continue;
         }
       }
       const SurfacePoint c = ahead(i + 1);
       const size_t remaining = m + (n - i - 1);
-      if (remaining >= min_count) {
-        if (same_vertex(a, b) || share_face(g_, a, b, c)) continue;  // M
+      if (remaining >= min_count && (same_vertex(a, b) || share_face(g_, a, b, c))) {  // M
+        drop();
+        continue;
       }
       if (b.kind == SurfacePoint::Kind::Edge) {
         const SurfacePoint nb = move_edge(a, b, c);
-        if ((same_vertex(nb, a) || same_vertex(nb, c)) && remaining >= min_count) continue;
-        out.push_back(nb);
+        if ((same_vertex(nb, a) || same_vertex(nb, c)) && remaining >= min_count) {
+          drop();
+          continue;
+        }
+        emit(nb, nb.kind != b.kind || std::abs(nb.t - b.t) > kStill);
       } else if (b.kind == SurfacePoint::Kind::Vertex) {
-        if (!split_vertex(a, b.v0, c, out)) out.push_back(b);
+        const size_t keep = out.size();
+        if (split_vertex(a, b.v0, c, out)) {
+          od.resize(out.size(), 1);
+          if (keep > 0) od[keep - 1] = 1;
+          changed = true;
+        } else {
+          emit(b, false);
+        }
       } else {
-        out.push_back(b);
+        emit(b, false);
       }
     }
-    if (closed)
-      while (out.size() > 3 && same_vertex(out.back(), out.front())) out.pop_back();
+    if (closed) {
+      if (changed && !od.empty()) od[0] = 1;
+      while (out.size() > 3 && same_vertex(out.back(), out.front())) {
+        out.pop_back();
+        od.pop_back();
+        od[0] = 1;
+      }
+    }
+    dirty = std::move(od);
     return out;
   }
 
@@ -255,8 +294,9 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   SurfaceCurve best = work;
   double best_t = t_prev;
   int since = 0, best_it = 0;
+  std::vector<char> dirty(work.points.size(), 1);
   for (int it = 1; it <= opts.max_iterations; ++it) {
-    work.points = sm.sweep(work.points, initial.closed);
+    work.points = sm.sweep(work.points, initial.closed, dirty);
     const CurveTurning tn = surface_curve_turning(g, work);
     res.turning_history.push_back(tn.total);
     if (tn.total < best_t * (1 - opts.min_decrease)) since = 0;
@@ -267,7 +307,8 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
       res.stop = SmoothStop::target_reached;
       break;
     }
-    if (opts.min_decrease > 0 && since >= kPatience) {
+    const bool still = std::none_of(dirty.begin(), dirty.end(), [](char d) { return d != 0; });
+    if (still || (opts.min_decrease > 0 && since >= kPatience)) {
       res.stop = SmoothStop::converged;
       break;
     }

@@ -44,7 +44,7 @@ struct SmoothCurveOptions {
   double balance = 0;
   int max_iterations = 200;  ///< iteration bound (>= 1)
   /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of it
-  /// (>= 0; 0: run to max_iterations).
+  /// (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
   double min_decrease = 1e-4;
   /// Stop once the mean |k_g| (1/mm) is at or below this: the "desired curvature" of Lawonn's step 1
   /// (0: off).

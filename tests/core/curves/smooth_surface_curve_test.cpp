@@ -80,14 +80,14 @@ TEST(SmoothSurfaceCurve, OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows) 
   o.min_decrease = 0;
   const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
   expect_on_surface(p.mesh, r.curve);
-  ASSERT_EQ(r.problems.size(), 1u);  // run to the limit on purpose: the one problem says so
-  EXPECT_EQ(r.problems[0], "stopped at the iteration limit (3000) while the turning still fell");
+  EXPECT_TRUE(r.problems.empty());  // min_decrease 0: it ends when no point moves any more
+  EXPECT_EQ(r.stop, SmoothStop::converged);
   const MatrixX3d X0 = positions(p.mesh, p.curve), X = positions(p.mesh, r.curve);
   const double chord = (X.row(X.rows() - 1) - X.row(0)).norm();
   std::printf("plane: iterations %d (best %d) %s, turning %.4f -> %.4f, off the chord %.4f -> %.4f mm, length %.4f -> %.4f (chord %.4f)\n",
               r.iterations, r.best_iteration, smooth_stop_name(r.stop), r.turning_before, r.turning_after, off_chord(X0), off_chord(X),
               r.length_before, r.length_after, chord);
-  // Measured: 2.75 mm -> 0.0007 mm off the chord, turning 15.4 -> 0.0003 rad, length = chord to 1e-4.
+  // Measured: 2.75 mm -> 0.0013 mm off the chord, turning 15.4 -> 0.0007 rad, length = chord to 1e-5.
   EXPECT_LT(off_chord(X), 0.01);
   EXPECT_LT(r.length_after, chord * (1 + 1e-4));
   EXPECT_LT(r.turning_after, 0.01);
