@@ -33,27 +33,55 @@ LocalGlobalSolver::~LocalGlobalSolver() = default;
 LocalGlobalSolver::LocalGlobalSolver(LocalGlobalSolver&&) noexcept = default;
 LocalGlobalSolver& LocalGlobalSolver::operator=(LocalGlobalSolver&&) noexcept = default;
 
-double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R) {
-  double E = 0;
+namespace {
+
+// The local step over raw arrays: per group the rotation nearest its cross-covariance
+// S = sum_t w_t (u_a - u_b) e_t^T, argmax_R tr(R^T S) over SO(2): R = rot(theta) with
+// theta = atan2(S10 - S01, S00 + S11), stored as (cos, sin); returns E with those rotations.
+double local_step(const LocalGlobalTerms& terms, const MatrixX2d& U, Eigen::Vector2d* R) {
   const int ng = terms.num_groups();
-  if (R) R->resize(static_cast<size_t>(std::max(ng, 0)));
+  const int* gs = terms.group_start.data();
+  const int *ta = terms.a.data(), *tb = terms.b.data();
+  const double* tw = terms.w.data();
+  const Eigen::Vector2d* te = terms.e.data();
+  const double* u = U.data();  // row-major: point p at u[2p], u[2p + 1]
+  double E = 0;
   for (int g = 0; g < ng; ++g) {
-    const int t0 = terms.group_start[static_cast<size_t>(g)], t1 = terms.group_start[static_cast<size_t>(g) + 1];
-    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    const int t0 = gs[g], t1 = gs[g + 1];
+    double s00 = 0, s01 = 0, s10 = 0, s11 = 0;
     for (int t = t0; t < t1; ++t) {
-      const size_t k = static_cast<size_t>(t);
-      S += terms.w[k] * (U.row(terms.a[k]) - U.row(terms.b[k])).transpose() * terms.e[k].transpose();
+      const double dx = u[2 * ta[t]] - u[2 * tb[t]], dy = u[2 * ta[t] + 1] - u[2 * tb[t] + 1];
+      const double wx = tw[t] * te[t].x(), wy = tw[t] * te[t].y();
+      s00 += dx * wx;
+      s01 += dx * wy;
+      s10 += dy * wx;
+      s11 += dy * wy;
     }
-    // argmax_R tr(R^T S) over SO(2): R = rot(theta), theta = atan2(S10 - S01, S00 + S11).
-    const double p = S(0, 0) + S(1, 1), q = S(1, 0) - S(0, 1);
-    const double r = std::hypot(p, q);
-    Eigen::Matrix2d Rg = Eigen::Matrix2d::Identity();
-    if (r > 0) Rg << p / r, -q / r, q / r, p / r;
-    if (R) (*R)[static_cast<size_t>(g)] = Rg;
+    const double p = s00 + s11, q = s10 - s01;
+    const double r = std::sqrt(p * p + q * q);
+    double c = 1, sn = 0;
+    if (r > 0) {
+      c = p / r;
+      sn = q / r;
+    }
+    R[g] = {c, sn};
     for (int t = t0; t < t1; ++t) {
-      const size_t k = static_cast<size_t>(t);
-      E += terms.w[k] * ((U.row(terms.a[k]) - U.row(terms.b[k])).transpose() - Rg * terms.e[k]).squaredNorm();
+      const double ex = c * te[t].x() - sn * te[t].y(), ey = sn * te[t].x() + c * te[t].y();
+      const double dx = u[2 * ta[t]] - u[2 * tb[t]] - ex, dy = u[2 * ta[t] + 1] - u[2 * tb[t] + 1] - ey;
+      E += tw[t] * (dx * dx + dy * dy);
     }
+  }
+  return E;
+}
+
+}  // namespace
+
+double local_global_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, std::vector<Eigen::Matrix2d>* R) {
+  std::vector<Eigen::Vector2d> cs(static_cast<size_t>(std::max(terms.num_groups(), 0)));
+  const double E = local_step(terms, U, cs.data());
+  if (R) {
+    R->resize(cs.size());
+    for (size_t g = 0; g < cs.size(); ++g) (*R)[g] << cs[g].x(), -cs[g].y(), cs[g].y(), cs[g].x();
   }
   return E;
 }
@@ -65,19 +93,23 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
       factor_(std::make_unique<Factor>()) {
   for (int p = 0; p < num_points; ++p)
     if (free[static_cast<size_t>(p)]) var_[static_cast<size_t>(p)] = n_free_++;
-  // Term |u_a - u_b - R e|^2 adds w to (a,a), (b,b) and -w to (a,b), (b,a).
+  var_a_.resize(terms_.a.size());
+  var_b_.resize(terms_.b.size());
+  for (size_t t = 0; t < terms_.a.size(); ++t) {
+    var_a_[t] = var_[static_cast<size_t>(terms_.a[t])];
+    var_b_[t] = var_[static_cast<size_t>(terms_.b[t])];
+  }
+  // Term |u_a - u_b - R e|^2 adds w to (a,a), (b,b) and -w to (a,b), (b,a); only the lower
+  // triangle is stored (all the factorisations read).
   std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<size_t>(terms_.num_terms()) * 4);
-  for (int t = 0; t < terms_.num_terms(); ++t) {
-    const size_t k = static_cast<size_t>(t);
-    const int ia = var_[static_cast<size_t>(terms_.a[k])], ib = var_[static_cast<size_t>(terms_.b[k])];
+  trip.reserve(static_cast<size_t>(terms_.num_terms()) * 3);
+  for (size_t k = 0; k < var_a_.size(); ++k) {
+    const int ia = var_a_[k], ib = var_b_[k];
     const double w = terms_.w[k];
+    if (ia >= 0 && ia == ib) continue;  // a term of a point with itself adds w + w - w - w = 0
     if (ia >= 0) trip.emplace_back(ia, ia, w);
     if (ib >= 0) trip.emplace_back(ib, ib, w);
-    if (ia >= 0 && ib >= 0) {
-      trip.emplace_back(ia, ib, -w);
-      trip.emplace_back(ib, ia, -w);
-    }
+    if (ia >= 0 && ib >= 0) trip.emplace_back(std::max(ia, ib), std::min(ia, ib), -w);
   }
   if (n_free_ == 0) {
     factored_ = true;
@@ -102,26 +134,41 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
   factored_ = factor_->ldlt.info() == Eigen::Success;
 }
 
-bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R,
-                                    Eigen::MatrixXd& rhs, Eigen::MatrixXd& X) const {
+bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Vector2d>& R, Eigen::MatrixXd& rhs,
+                                    Eigen::MatrixXd& X) const {
   // The gradient of E in the free points set to zero with the R_g fixed; fixed points on the right.
   rhs.setZero(n_free_, 2);
-  for (int g = 0; g < terms_.num_groups(); ++g)
-    for (int t = terms_.group_start[static_cast<size_t>(g)]; t < terms_.group_start[static_cast<size_t>(g) + 1]; ++t) {
-      const size_t k = static_cast<size_t>(t);
-      const int a = terms_.a[k], b = terms_.b[k];
-      const double w = terms_.w[k];
-      const Eigen::Vector2d re = w * (R[static_cast<size_t>(g)] * terms_.e[k]);
-      const int ia = var_[static_cast<size_t>(a)], ib = var_[static_cast<size_t>(b)];
+  double* r0 = rhs.col(0).data();
+  double* r1 = rhs.col(1).data();
+  const int *ta = terms_.a.data(), *tb = terms_.b.data(), *gs = terms_.group_start.data();
+  const int *va = var_a_.data(), *vb = var_b_.data();
+  const double* tw = terms_.w.data();
+  const Eigen::Vector2d* te = terms_.e.data();
+  const double* u = U.data();
+  for (int g = 0; g < terms_.num_groups(); ++g) {
+    const double c = R[static_cast<size_t>(g)].x(), sn = R[static_cast<size_t>(g)].y();
+    for (int t = gs[g]; t < gs[g + 1]; ++t) {
+      const double w = tw[t];
+      const double rx = w * (c * te[t].x() - sn * te[t].y()), ry = w * (sn * te[t].x() + c * te[t].y());
+      const int ia = va[t], ib = vb[t];
       if (ia >= 0) {
-        rhs.row(ia) += re.transpose();
-        if (ib < 0) rhs.row(ia) += w * U.row(b);
+        r0[ia] += rx;
+        r1[ia] += ry;
+        if (ib < 0) {
+          r0[ia] += w * u[2 * tb[t]];
+          r1[ia] += w * u[2 * tb[t] + 1];
+        }
       }
       if (ib >= 0) {
-        rhs.row(ib) -= re.transpose();
-        if (ia < 0) rhs.row(ib) += w * U.row(a);
+        r0[ib] -= rx;
+        r1[ib] -= ry;
+        if (ia < 0) {
+          r0[ib] += w * u[2 * ta[t]];
+          r1[ib] += w * u[2 * ta[t] + 1];
+        }
       }
     }
+  }
   X = factor_->ldlt.solve(rhs);
   return factor_->ldlt.info() == Eigen::Success;
 }
@@ -136,8 +183,8 @@ void LocalGlobalSolver::scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const {
 LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGlobalOptions& opts) const {
   LocalGlobalResult res;
   res.U = U0;
-  std::vector<Eigen::Matrix2d> R, R_try;
-  double E = local_global_energy(terms_, res.U, &R);
+  std::vector<Eigen::Vector2d> R(static_cast<size_t>(terms_.num_groups())), R_try(R.size());
+  double E = local_step(terms_, res.U, R.data());
   res.energy.push_back(E);
   if (opts.max_iterations == 0 || E <= opts.energy_floor || n_free_ == 0) return res;
   if (!factored_) {
@@ -156,9 +203,9 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
   MatrixX2d U = res.U, U_try = res.U;
   auto as_vector = [](const Eigen::MatrixXd& M) { return Eigen::Map<const Eigen::VectorXd>(M.data(), M.size()); };
   // E of the free values X (fixed rows of U as given), with the best rotations in Rout.
-  auto energy_of = [&](const Eigen::MatrixXd& X, MatrixX2d& Uout, std::vector<Eigen::Matrix2d>& Rout) {
+  auto energy_of = [&](const Eigen::MatrixXd& X, MatrixX2d& Uout, std::vector<Eigen::Vector2d>& Rout) {
     scatter(X, Uout);
-    return local_global_energy(terms_, Uout, &Rout);
+    return local_step(terms_, Uout, Rout.data());
   };
   for (int it = 1;; ++it) {
     if (opts.before_iterate) opts.before_iterate(it);
@@ -202,7 +249,7 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
       // The stopping rule is the plain step's: test it, and keep whichever is lower.
       const Eigen::MatrixXd X_acc = X_try;
       const MatrixX2d U_acc = U_try;
-      const std::vector<Eigen::Matrix2d> R_acc = R_try;
+      const std::vector<Eigen::Vector2d> R_acc = R_try;
       const double E_acc = E_try;
       take_plain();
       small = E_prev - E_try <= opts.energy_tolerance * E_try;

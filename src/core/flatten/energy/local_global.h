@@ -99,9 +99,9 @@ class LocalGlobalSolver {
 
  private:
   struct Factor;
-  /// X (#free x 2) = the global step's solution for the rotations R, from U's fixed rows; false
-  /// when the solve failed.
-  bool global_step(const MatrixX2d& U, const std::vector<Eigen::Matrix2d>& R, Eigen::MatrixXd& rhs,
+  /// X (#free x 2) = the global step's solution for the rotations R (per group (cos, sin)), from
+  /// U's fixed rows; false when the solve failed.
+  bool global_step(const MatrixX2d& U, const std::vector<Eigen::Vector2d>& R, Eigen::MatrixXd& rhs,
                    Eigen::MatrixXd& X) const;
   /// Writes the free values X into their rows of U.
   void scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const;
@@ -110,6 +110,7 @@ class LocalGlobalSolver {
   int num_points_ = 0;
   int n_free_ = 0;
   std::vector<int> var_;  ///< #points: column of a free point, -1 for a fixed one
+  std::vector<int> var_a_, var_b_;  ///< #terms: var_ of each term's a and b
   std::unique_ptr<Factor> factor_;  ///< the Cholesky factor of the Laplacian over the free points
   bool factored_ = false;
 };

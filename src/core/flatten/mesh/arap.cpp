@@ -41,6 +41,10 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   // w = cot of the angle at corner k, e = x_a - x_b in the triangle's plane.
   double total_area = 0;
   LocalGlobalTerms terms;
+  terms.group_start.reserve(static_cast<size_t>(nf) + 1);
+  for (auto* v : {&terms.a, &terms.b}) v->reserve(3 * static_cast<size_t>(nf));
+  terms.w.reserve(3 * static_cast<size_t>(nf));
+  terms.e.reserve(3 * static_cast<size_t>(nf));
   terms.group_start.push_back(0);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;

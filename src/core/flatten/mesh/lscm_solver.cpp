@@ -133,17 +133,27 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     piece[f] = c;
   }
 
-  // Boundary edges (used by one kept triangle) give each component its boundary vertices.
-  std::vector<std::array<int, 2>> edges;
-  edges.reserve(static_cast<size_t>(nf) * 3);
+  // Boundary edges (used by one kept triangle) give each component its boundary vertices. The
+  // undirected edges (a < b) are bucketed by a (a counting sort, linear in #F) and sorted by b
+  // within each bucket: the order of sorting the pairs, without sorting 3 #F of them.
+  std::vector<int> edge_start(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      edges.push_back({std::min(a, b), std::max(a, b)});
+    for (int k = 0; k < 3; ++k)
+      ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
+  }
+  for (int v = 0; v < nv; ++v) edge_start[static_cast<size_t>(v) + 1] += edge_start[static_cast<size_t>(v)];
+  std::vector<int> edge_end(static_cast<size_t>(edge_start.back()));
+  {
+    std::vector<int> fill(edge_start.begin(), edge_start.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (!keep[static_cast<size_t>(f)]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+        edge_end[static_cast<size_t>(fill[static_cast<size_t>(std::min(a, b))]++)] = std::max(a, b);
+      }
     }
   }
-  std::sort(edges.begin(), edges.end());
   std::vector<std::vector<int>> boundary(static_cast<size_t>(nc));
   // Euler characteristic V - E + F of each component: 1 for a topological disc.
   std::vector<long long> euler(static_cast<size_t>(nc), 0);
@@ -151,16 +161,22 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     if (comp[static_cast<size_t>(v)] >= 0) ++euler[static_cast<size_t>(comp[static_cast<size_t>(v)])];
   for (int f = 0; f < nf; ++f)
     if (keep[static_cast<size_t>(f)]) ++euler[static_cast<size_t>(piece[f])];
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const size_t c = static_cast<size_t>(comp[static_cast<size_t>(edges[i][0])]);
-    --euler[c];
-    if (j - i == 1) {
-      boundary[c].push_back(edges[i][0]);
-      boundary[c].push_back(edges[i][1]);
+  for (int a = 0; a < nv; ++a) {
+    const auto first = edge_end.begin() + edge_start[static_cast<size_t>(a)];
+    const auto last = edge_end.begin() + edge_start[static_cast<size_t>(a) + 1];
+    if (first == last) continue;
+    std::sort(first, last);
+    const size_t c = static_cast<size_t>(comp[static_cast<size_t>(a)]);
+    for (auto i = first; i != last;) {
+      auto j = i;
+      while (j != last && *j == *i) ++j;
+      --euler[c];
+      if (j - i == 1) {
+        boundary[c].push_back(a);
+        boundary[c].push_back(*i);
+      }
+      i = j;
     }
-    i = j;
   }
   // Pins: the two farthest-apart boundary vertices, by a double sweep.
   farthest_.assign(static_cast<size_t>(nc), {});
