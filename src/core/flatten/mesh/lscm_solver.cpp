@@ -8,9 +8,8 @@
 
 #ifdef UNFURL_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
-#else
-#include <Eigen/SparseCholesky>
 #endif
+#include <Eigen/SparseCholesky>
 
 #include "core/error.h"
 #include "core/flatten/mesh/triangle_frame.h"
@@ -23,10 +22,42 @@ using SparseC = Eigen::SparseMatrix<Complex>;
 
 struct LscmSolver::Factor {
 #ifdef UNFURL_HAVE_CHOLMOD
+  // CHOLMOD's supernodal factor from kSupernodalFrom unknowns; below, Eigen's SimplicialLDLT, whose
+  // fixed cost is lower (no BLAS call per supernode, no OpenMP team). Measured on open hemisphere
+  // grids, one shared core: simplicial 0.7-1.1 ms against 1.9-2.1 ms at 684 triangles, 24-25 against
+  // 28-34 ms at 9940, even at 19404 (71-87 against 61-83 ms), 1.0-1.4 s against 0.45-0.57 s at
+  // 99904. Automatic pieces (charts/auto_pieces.h) flatten hundreds of small pieces: on the 89k-face
+  // refined_elephant.off the LSCM solves took 1.0-1.35 s instead of 2.0 s.
+  static constexpr int kSupernodalFrom = 10000;
   Eigen::CholmodSupernodalLLT<SparseC, Eigen::Lower> llt;
-#else
-  Eigen::SimplicialLDLT<SparseC, Eigen::Lower> llt;
+  bool supernodal = false;
 #endif
+  Eigen::SimplicialLDLT<SparseC, Eigen::Lower> ldlt;
+  template <class Rhs>
+  Eigen::VectorXcd solve(const Rhs& b, bool& ok) const {
+#ifdef UNFURL_HAVE_CHOLMOD
+    if (supernodal) {
+      Eigen::VectorXcd x = llt.solve(b);
+      ok = llt.info() == Eigen::Success;
+      return x;
+    }
+#endif
+    Eigen::VectorXcd x = ldlt.solve(b);
+    ok = ldlt.info() == Eigen::Success;
+    return x;
+  }
+  bool compute(const SparseC& H) {
+#ifdef UNFURL_HAVE_CHOLMOD
+    supernodal = H.rows() >= kSupernodalFrom;
+    if (supernodal) {
+      llt.cholmod().print = 0;  // failures are reported by the caller's SolverError
+      llt.compute(H);
+      return llt.info() == Eigen::Success;
+    }
+#endif
+    ldlt.compute(H);
+    return ldlt.info() == Eigen::Success;
+  }
 };
 
 void check_lscm_input(const TriMesh& m) {
@@ -270,11 +301,7 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
     H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
-#ifdef UNFURL_HAVE_CHOLMOD
-    factor_->llt.cholmod().print = 0;  // failures are reported by the SolverError below
-#endif
-    factor_->llt.compute(H);
-    if (factor_->llt.info() != Eigen::Success)
+    if (!factor_->compute(H))
       throw SolverError(error_message("lscm", "the system could not be factored"));
   }
 }
@@ -301,8 +328,9 @@ MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
   }
   if (n_free_ == 0) return uv;
   const Eigen::VectorXcd rhs = -(H_fp_ * zp);
-  const Eigen::VectorXcd z = factor_->llt.solve(rhs);
-  if (factor_->llt.info() != Eigen::Success || !z.allFinite())
+  bool ok = false;
+  const Eigen::VectorXcd z = factor_->solve(rhs, ok);
+  if (!ok || !z.allFinite())
     throw SolverError(error_message("lscm", "the system could not be solved"));
   for (int v = 0; v < num_vertices_; ++v) {
     const int i = var_[static_cast<size_t>(v)];

@@ -16,8 +16,8 @@
 /// whose pattern couples u and v at every edge (4 times the non-zeros, 8 times the work to factor).
 /// The pinned vertices p go to the right-hand side: H_ff z_f = -H_fp z_p, H_ff Hermitian positive
 /// definite once every piece has two pins. Its Cholesky factor is kept (CHOLMOD's supernodal LL^H
-/// when the build has CHOLMOD, UNFURL_HAVE_CHOLMOD; Eigen's SimplicialLDLT otherwise), so a new
-/// solve with the pins elsewhere costs only the back-substitution.
+/// from 10 000 unknowns when the build has CHOLMOD, UNFURL_HAVE_CHOLMOD; Eigen's SimplicialLDLT
+/// below and otherwise), so a new solve with the pins elsewhere costs only the back-substitution.
 #include <array>
 #include <complex>
 #include <memory>
