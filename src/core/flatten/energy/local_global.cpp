@@ -126,6 +126,7 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
     if (var_[static_cast<size_t>(p)] >= 0 && parts.find(p) != parts.find(num_points)) return;
   Eigen::SparseMatrix<double> L(n_free_, n_free_);
   L.setFromTriplets(trip.begin(), trip.end());
+  std::vector<Eigen::Triplet<double>>().swap(trip);  // freed before the factor is made (peak memory)
 #ifdef UNFURL_HAVE_CHOLMOD
   factor_->ldlt.setMode(n_free_ >= Factor::kSupernodalFrom ? Eigen::CholmodSupernodalLLt : Eigen::CholmodLDLt);
   factor_->ldlt.cholmod().print = 0;  // failures are reported through factored()

@@ -300,6 +300,7 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
   if (n_free_ > 0) {
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
+    std::vector<Eigen::Triplet<Complex>>().swap(ff);  // freed before the factor is made (peak memory)
     H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
     if (!factor_->compute(H))
       throw SolverError(error_message("lscm", "the system could not be factored"));
