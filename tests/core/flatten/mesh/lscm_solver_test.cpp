@@ -99,6 +99,24 @@ TEST(LscmSolver, SolveIsTheMinimiserOfTheLeastSquaresEnergyWithThePinsHeld) {
   EXPECT_LT((r.uv - k * uv).norm(), 1e-12 * r.uv.norm());
 }
 
+TEST(LscmSolver, BothFactorisationsGiveTheMinimiser) {
+  // Below 10 000 unknowns the factor is Eigen's SimplicialLDLT, from 10 000 on CHOLMOD's
+  // supernodal one where the build has it (lscm_solver.cpp): the minimiser on either side.
+  for (int n : {71, 102}) {
+    const TriMesh m = hemisphere_mesh(n);
+    const LscmSolver s(m);
+    EXPECT_EQ(s.num_unknowns() >= 10000, n == 102) << s.num_unknowns();
+    const MatrixX2d uv = s.solve(s.default_pin_uv());
+    const double E = lscm_energy(m, uv);
+    MatrixX2d d = random_uv(m.num_vertices(), 7u, 1.0);
+    for (int p : s.pinned()) d.row(p).setZero();
+    const double t = 1e-3, ep = lscm_energy(m, uv + t * d), em = lscm_energy(m, uv - t * d);
+    const double slope = (ep - em) / (2 * t), curvature = (ep + em - 2 * E) / (t * t);
+    EXPECT_GT(curvature, 0) << n;
+    EXPECT_LT(std::abs(slope), 1e-7 * (E + curvature)) << n;
+  }
+}
+
 TEST(LscmSolver, MovingTwoPinsMovesTheMapByASimilarity) {
   const TriMesh m = hemisphere_mesh(9);
   const LscmSolver s(m);
