@@ -284,7 +284,10 @@ std::vector<MethodInfo> make_methods() {
   {
     MethodInfo m;
     m.name = "lscm";
-    m.bytes_per_vertex = 4500;  // the sparse least-squares system and its factorisation
+    // The Hermitian system and its factor (lscm_solver.h), the mesh, output and checks: `unfurl flatten`
+    // of the opened hemisphere peaked at 141 MB with 50 177 vertices and 1060 MB with 499 850
+    // (bench/README.md, "Every mesh method"), 2.1 kB per vertex between the two.
+    m.bytes_per_vertex = 2200;
     m.doc =
         "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender); on meshes automatic disc pieces "
         "(--pieces)";
@@ -303,7 +306,9 @@ std::vector<MethodInfo> make_methods() {
   {
     MethodInfo m;
     m.name = "arap";
-    m.bytes_per_vertex = 4500;  // the factored cotangent Laplacian and the LSCM start
+    // Its peak is the LSCM start's (the Laplacian is factored after LSCM's factor is freed): 140 MB
+    // at 50 177 vertices, 1060 MB at 499 850 (bench/README.md, "Every mesh method").
+    m.bytes_per_vertex = 2200;
     m.doc =
         "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc "
         "pieces (--pieces)";

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""The table "Every mesh method at 10k, 100k and 1M faces (issue 13)" of bench/README.md from
+bench/run_method_table.sh's output.
+
+usage: format_method_table.py OUT_DIR "72 225 [708]" README.md
+Replaces everything between '<!-- methods:begin -->' and '<!-- methods:end -->'.
+"""
+import json
+import os
+import re
+import sys
+
+METHODS = ["lscm", "arap", "flipfree", "lae"]
+PIECES = [("one", "one piece"), ("auto", "automatic pieces")]
+
+
+def parse_time(path):
+    if not os.path.exists(path):
+        return None
+    text = open(path).read()
+    if "exit " not in text and "User time (seconds)" not in text:
+        return None  # still running
+    if "exit " in text:
+        m = re.search(r"exit (\d+)", text)
+        return {"failed": int(m.group(1))}
+    get = lambda key: float(re.search(re.escape(key) + r":\s*([0-9.]+)", text).group(1))
+    return {"cpu": get("User time (seconds)") + get("System time (seconds)"),
+            "rss_mb": get("Maximum resident set size (kbytes)") / 1024.0}
+
+
+def parse_report(path):
+    if not os.path.exists(path):
+        return None
+    r = json.load(open(path))
+    d = r.get("distortion", {})
+    return {"pieces": r.get("pieces"), "iso": (d.get("isometric") or {}).get("mean"), "flipped": d.get("flipped"),
+            "faces": r.get("triangles"), "problems": len(r.get("problems", []))}
+
+
+def main(out_dir, sizes, readme):
+    sizes = sizes.split()
+    cases = {}
+    for tag in ("new", "base"):
+        for m in METHODS:
+            for p, _ in PIECES:
+                for n in sizes:
+                    stem = os.path.join(out_dir, f"{tag}_{m}_{p}_{n}")
+                    t = parse_time(stem + ".time")
+                    if t is None:
+                        continue
+                    rep = parse_report(stem + ".json") if "failed" not in t else None
+                    cases[(tag, m, p, n)] = (t, rep)
+    faces = {}
+    for (tag, m, p, n), (t, rep) in cases.items():
+        if rep and rep.get("faces"):
+            faces[n] = rep["faces"]
+    ok_times = [t["cpu"] for (tag, *_), (t, _) in cases.items() if tag == "new" and "cpu" in t]
+    smallest = min(ok_times) if ok_times else 1.0
+    load = lambda f: open(os.path.join(out_dir, f)).read().strip().split("load average:")[-1].strip() \
+        if os.path.exists(os.path.join(out_dir, f)) else "?"
+    out = []
+    out.append(f"Load average at the start {load('load_start.txt')}, at the end {load('load_end.txt')} (2 CPUs shared "
+               f"with other builds: CPU times of a shared core). Opened hemisphere meshes (radius 50 mm), one core "
+               f"(`taskset -c 0`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
+               f"`unfurl flatten` (reading, flattening, checks, writing), in brackets the ratio to the smallest "
+               f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand).")
+    out.append("")
+    head = "| method | " + " | ".join(f"{faces.get(n, '?')} faces" for n in sizes) + " |"
+    out.append(head)
+    out.append("|---|" + "---:|" * len(sizes))
+
+    def cell(key, what):
+        if key not in cases:
+            return "-"
+        t, rep = cases[key]
+        if "failed" in t:
+            return {124: "stopped (limit)", 137: "stopped (limit)", 143: "stopped (by hand)"}.get(
+                t["failed"], f"exit {t['failed']}")
+        if what == "time":
+            return f"{t['cpu']:.2f} ({t['cpu'] / smallest:.0f})" if t["cpu"] / smallest >= 10 else \
+                f"{t['cpu']:.2f} ({t['cpu'] / smallest:.1f})"
+        if what == "rss":
+            return f"{t['rss_mb']:.0f}"
+        if what == "quality" and rep:
+            iso = rep["iso"]
+            return f"{rep['pieces']} / {iso:.4f} / {rep['flipped']}" if iso is not None else f"{rep['pieces']} / - / {rep['flipped']}"
+        return "-"
+
+    for m in METHODS:
+        for p, pname in PIECES:
+            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |")
+    if any(k[0] == "base" for k in cases):
+        out.append("")
+        out.append("The same cases with the main branch's build before this work (baseline, interleaved in the same "
+                   "run), CPU seconds and in brackets baseline / new:")
+        out.append("")
+        out.append(head)
+        out.append("|---|" + "---:|" * len(sizes))
+        for m in METHODS:
+            for p, pname in PIECES:
+                row = []
+                for n in sizes:
+                    b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
+                    if not b or "cpu" not in b[0]:
+                        row.append(cell(("base", m, p, n), "time") if b else "-")
+                    elif not nw or "cpu" not in nw[0]:
+                        row.append(f"{b[0]['cpu']:.2f}")
+                    else:
+                        row.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
+                out.append(f"| {m}, {pname} | " + " | ".join(row) + " |")
+    out.append("")
+    out.append("Peak memory (maximum resident set size of the run, MB; the new build):")
+    out.append("")
+    out.append(head)
+    out.append("|---|" + "---:|" * len(sizes))
+    for m in METHODS:
+        for p, pname in PIECES:
+            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |")
+    out.append("")
+    out.append("Pieces / area-weighted mean isometric distortion / flipped triangles of each result (the new build):")
+    out.append("")
+    out.append(head)
+    out.append("|---|" + "---:|" * len(sizes))
+    for m in METHODS:
+        for p, pname in PIECES:
+            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |")
+    text = open(readme).read()
+    begin, end = "<!-- methods:begin -->", "<!-- methods:end -->"
+    block = begin + "\n" + "\n".join(out) + "\n" + end
+    if begin in text:
+        text = text[: text.index(begin)] + block + text[text.index(end) + len(end):]
+    else:
+        text += "\n" + block + "\n"
+    open(readme, "w").write(text)
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
