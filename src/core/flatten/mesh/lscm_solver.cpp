@@ -8,9 +8,8 @@
 
 #ifdef UNFURL_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
-#else
-#include <Eigen/SparseCholesky>
 #endif
+#include <Eigen/SparseCholesky>
 
 #include "core/error.h"
 #include "core/flatten/mesh/triangle_frame.h"
@@ -23,10 +22,42 @@ using SparseC = Eigen::SparseMatrix<Complex>;
 
 struct LscmSolver::Factor {
 #ifdef UNFURL_HAVE_CHOLMOD
+  // CHOLMOD's supernodal factor from kSupernodalFrom unknowns; below, Eigen's SimplicialLDLT, whose
+  // fixed cost is lower (no BLAS call per supernode, no OpenMP team). Measured on open hemisphere
+  // grids, one shared core: simplicial 0.7-1.1 ms against 1.9-2.1 ms at 684 triangles, 24-25 against
+  // 28-34 ms at 9940, even at 19404 (71-87 against 61-83 ms), 1.0-1.4 s against 0.45-0.57 s at
+  // 99904. Automatic pieces (charts/auto_pieces.h) flatten hundreds of small pieces: on the 89k-face
+  // refined_elephant.off the LSCM solves took 1.0-1.35 s instead of 2.0 s.
+  static constexpr int kSupernodalFrom = 10000;
   Eigen::CholmodSupernodalLLT<SparseC, Eigen::Lower> llt;
-#else
-  Eigen::SimplicialLDLT<SparseC, Eigen::Lower> llt;
+  bool supernodal = false;
 #endif
+  Eigen::SimplicialLDLT<SparseC, Eigen::Lower> ldlt;
+  template <class Rhs>
+  Eigen::VectorXcd solve(const Rhs& b, bool& ok) const {
+#ifdef UNFURL_HAVE_CHOLMOD
+    if (supernodal) {
+      Eigen::VectorXcd x = llt.solve(b);
+      ok = llt.info() == Eigen::Success;
+      return x;
+    }
+#endif
+    Eigen::VectorXcd x = ldlt.solve(b);
+    ok = ldlt.info() == Eigen::Success;
+    return x;
+  }
+  bool compute(const SparseC& H) {
+#ifdef UNFURL_HAVE_CHOLMOD
+    supernodal = H.rows() >= kSupernodalFrom;
+    if (supernodal) {
+      llt.cholmod().print = 0;  // failures are reported by the caller's SolverError
+      llt.compute(H);
+      return llt.info() == Eigen::Success;
+    }
+#endif
+    ldlt.compute(H);
+    return ldlt.info() == Eigen::Success;
+  }
 };
 
 void check_lscm_input(const TriMesh& m) {
@@ -133,17 +164,27 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     piece[f] = c;
   }
 
-  // Boundary edges (used by one kept triangle) give each component its boundary vertices.
-  std::vector<std::array<int, 2>> edges;
-  edges.reserve(static_cast<size_t>(nf) * 3);
+  // Boundary edges (used by one kept triangle) give each component its boundary vertices. The
+  // undirected edges (a < b) are bucketed by a (a counting sort, linear in #F) and sorted by b
+  // within each bucket: the order of sorting the pairs, without sorting 3 #F of them.
+  std::vector<int> edge_start(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      edges.push_back({std::min(a, b), std::max(a, b)});
+    for (int k = 0; k < 3; ++k)
+      ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
+  }
+  for (int v = 0; v < nv; ++v) edge_start[static_cast<size_t>(v) + 1] += edge_start[static_cast<size_t>(v)];
+  std::vector<int> edge_end(static_cast<size_t>(edge_start.back()));
+  {
+    std::vector<int> fill(edge_start.begin(), edge_start.end() - 1);
+    for (int f = 0; f < nf; ++f) {
+      if (!keep[static_cast<size_t>(f)]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+        edge_end[static_cast<size_t>(fill[static_cast<size_t>(std::min(a, b))]++)] = std::max(a, b);
+      }
     }
   }
-  std::sort(edges.begin(), edges.end());
   std::vector<std::vector<int>> boundary(static_cast<size_t>(nc));
   // Euler characteristic V - E + F of each component: 1 for a topological disc.
   std::vector<long long> euler(static_cast<size_t>(nc), 0);
@@ -151,16 +192,22 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     if (comp[static_cast<size_t>(v)] >= 0) ++euler[static_cast<size_t>(comp[static_cast<size_t>(v)])];
   for (int f = 0; f < nf; ++f)
     if (keep[static_cast<size_t>(f)]) ++euler[static_cast<size_t>(piece[f])];
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const size_t c = static_cast<size_t>(comp[static_cast<size_t>(edges[i][0])]);
-    --euler[c];
-    if (j - i == 1) {
-      boundary[c].push_back(edges[i][0]);
-      boundary[c].push_back(edges[i][1]);
+  for (int a = 0; a < nv; ++a) {
+    const auto first = edge_end.begin() + edge_start[static_cast<size_t>(a)];
+    const auto last = edge_end.begin() + edge_start[static_cast<size_t>(a) + 1];
+    if (first == last) continue;
+    std::sort(first, last);
+    const size_t c = static_cast<size_t>(comp[static_cast<size_t>(a)]);
+    for (auto i = first; i != last;) {
+      auto j = i;
+      while (j != last && *j == *i) ++j;
+      --euler[c];
+      if (j - i == 1) {
+        boundary[c].push_back(a);
+        boundary[c].push_back(*i);
+      }
+      i = j;
     }
-    i = j;
   }
   // Pins: the two farthest-apart boundary vertices, by a double sweep.
   farthest_.assign(static_cast<size_t>(nc), {});
@@ -253,12 +300,9 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
   if (n_free_ > 0) {
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
+    std::vector<Eigen::Triplet<Complex>>().swap(ff);  // freed before the factor is made (peak memory)
     H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
-#ifdef UNFURL_HAVE_CHOLMOD
-    factor_->llt.cholmod().print = 0;  // failures are reported by the SolverError below
-#endif
-    factor_->llt.compute(H);
-    if (factor_->llt.info() != Eigen::Success)
+    if (!factor_->compute(H))
       throw SolverError(error_message("lscm", "the system could not be factored"));
   }
 }
@@ -285,8 +329,9 @@ MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
   }
   if (n_free_ == 0) return uv;
   const Eigen::VectorXcd rhs = -(H_fp_ * zp);
-  const Eigen::VectorXcd z = factor_->llt.solve(rhs);
-  if (factor_->llt.info() != Eigen::Success || !z.allFinite())
+  bool ok = false;
+  const Eigen::VectorXcd z = factor_->solve(rhs, ok);
+  if (!ok || !z.allFinite())
     throw SolverError(error_message("lscm", "the system could not be solved"));
   for (int v = 0; v < num_vertices_; ++v) {
     const int i = var_[static_cast<size_t>(v)];
