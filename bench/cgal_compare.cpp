@@ -1,34 +1,48 @@
-// Our LSCM (src/core/flatten/mesh/lscm.h) beside CGAL 5.5's LSCM_parameterizer_3 on the real disc meshes of
-// libcgal-demo (nefertiti, mushroom, three_peaks). Both minimise the LSCM energy E with two pinned
-// vertices, but pick other pins (ours: the two farthest-apart boundary vertices; CGAL's
-// Two_vertices_parameterizer_3: the extremes along the longest bounding-box axis), and LSCM depends
-// on the pins. Prints the Markdown table of bench/README.md, section "LSCM against CGAL": the residual
-// after the best similarity (complex least squares), E of ours against E of CGAL's map moved by the
-// similarity that puts our pins where ours are (<= 1 if ours is the minimiser for our pins), flipped
-// triangles and conformal distortion of both, and the time ratio measured in the same run. Built only with
-// -DUNFURL_BUILD_CGAL_COMPARE=ON (CGAL is heavy to compile); bench/run_cgal_compare.sh builds, runs and updates the
-// table. usage: unfurl_cgal_compare MESH.off...
+// One flattening of one mesh, by Unfurl or by CGAL 5.5's Surface_mesh_parameterization, measured the
+// same way: pieces, seam length, flipped triangles, overlaps (check_flattening), area-weighted mean
+// isometric max(d_p, 1/d_q) and conformal d_p/d_q distortion (Azariadis and Sapidis 2005, the affine
+// map of eq. 25; CGAL's maps first scaled so their flat area is the surface area), wall and process
+// CPU time of the flattening alone (reading excluded). Prints one JSON line; bench/run_cgal_compare.py
+// runs it per mesh and method under a timeout and makes the tables of bench/README.md, section "Against
+// the peers". Built only with -DUNFURL_BUILD_CGAL_COMPARE=ON (CGAL is heavy to compile).
+//
+// usage: unfurl_cgal_compare MESH METHOD
+//   METHOD: an Unfurl mesh method with its pieces, NAME/one or NAME/auto (lscm/auto, flipfree/one, ...),
+//           or cgal-lscm, cgal-arap (ARAP_parameterizer_3, lambda 1000, 50 iterations),
+//           cgal-dcm (discrete conformal map, Eck et al. 1995), cgal-dap (discrete authalic, Desbrun et
+//           al. 2002), cgal-iap (iterative authalic, Jin et al. 2021, 15 iterations), cgal-mvc (Floater's mean
+//           value coordinates); the last four on a circle (Circular_border_arc_length_parameterizer_3).
+// CGAL 5.5 parameterizes the component of one border and cuts nothing: a closed mesh, several parts or a
+// face its Surface_mesh refuses (non-manifold, inconsistent orientation) are refused with the reason;
+// the fixed-border methods also need a disc (one border).
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_authalic_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Iterative_authalic_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
-#include <Eigen/Dense>
-#include <algorithm>
 #include <chrono>
-#include <complex>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/analysis/distortion.h"
-#include "core/flatten/mesh/arap.h"
-#include "core/flatten/mesh/lscm.h"
+#include "core/error.h"
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/charts/seam_length.h"
+#include "core/flatten/mesh/vertex_uv_flattening.h"
+#include "core/flatten/registry.h"
 #include "core/io/mesh_file.h"
+#include "core/mesh/topology.h"
 
 namespace {
 
@@ -38,104 +52,139 @@ using vertex_descriptor = boost::graph_traits<SurfaceMesh>::vertex_descriptor;
 using halfedge_descriptor = boost::graph_traits<SurfaceMesh>::halfedge_descriptor;
 namespace SMP = CGAL::Surface_mesh_parameterization;
 
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+  double wall_ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall).count();
+  }
+  double cpu_ms() const { return 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC; }
+};
+
+std::string json_text(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    out += c;
+  }
+  return out + "\"";
 }
 
-// CGAL's parameterization P of the OFF file: one UV per vertex in file order, and its time.
-template <typename P>
-unfurl::MatrixX2d cgal_parameterize(const std::string& path, double& ms, const P& parameterizer) {
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+void print_refusal(const std::string& mesh, const std::string& method, const std::string& reason) {
+  std::printf("{\"mesh\": %s, \"method\": %s, \"status\": \"refused\", \"reason\": %s}\n", json_text(mesh).c_str(),
+              json_text(method).c_str(), json_text(reason).c_str());
+}
+
+void print_result(const std::string& mesh, const std::string& method, const unfurl::Flattening& f, double wall,
+                  double cpu) {
+  using unfurl::Problem;
+  const unfurl::DistortionSummary s = unfurl::summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+  long long overlaps = 0;
+  std::string other;
+  for (const Problem& p : unfurl::check_flattening(f)) {
+    if (p.kind == Problem::Kind::Overlap || p.kind == Problem::Kind::SelfOverlap) overlaps += p.count;
+    else if (p.kind != Problem::Kind::Flipped && other.find(unfurl::problem_kind_name(p.kind)) == std::string::npos)
+      other += std::string(other.empty() ? "" : ", ") + unfurl::problem_kind_name(p.kind);
+  }
+  std::printf(
+      "{\"mesh\": %s, \"method\": %s, \"status\": \"flattened\", \"vertices\": %lld, \"faces\": %d, \"pieces\": %d, "
+      "\"seam\": %s, \"flips\": %d, \"overlaps\": %lld, \"iso\": %s, \"conf\": %s, \"wall_ms\": %s, \"cpu_ms\": %s, "
+      "\"other\": %s}\n",
+      json_text(mesh).c_str(), json_text(method).c_str(), static_cast<long long>(f.mesh.V.rows()), s.triangles,
+      f.num_pieces, num(unfurl::seam_length(f).total_mm).c_str(), s.flipped, overlaps, num(s.isometric.mean).c_str(),
+      num(s.conformal.mean).c_str(), num(wall).c_str(), num(cpu).c_str(), json_text(other).c_str());
+}
+
+// CGAL's mesh of `m`, or the reason it has none: CGAL 5.5 parameterizes one component from one border.
+std::string cgal_mesh(const unfurl::TriMesh& m, bool fixed_border, SurfaceMesh& sm, halfedge_descriptor& border) {
+  const unfurl::ComponentsResult parts = unfurl::connected_components(m);
+  if (parts.count != 1) return std::to_string(parts.count) + " parts: CGAL parameterizes one, cutting nothing";
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) sm.add_vertex(Kernel::Point_3(m.V(v, 0), m.V(v, 1), m.V(v, 2)));
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    if (sm.add_face(vertex_descriptor(m.F(f, 0)), vertex_descriptor(m.F(f, 1)), vertex_descriptor(m.F(f, 2))) ==
+        SurfaceMesh::null_face())
+      return "CGAL's Surface_mesh refuses face " + std::to_string(f) +
+             " (non-manifold, inconsistently oriented or degenerate)";
+  const auto [h, length] = CGAL::Polygon_mesh_processing::longest_border(sm);
+  if (h == SurfaceMesh::null_halfedge()) return "closed: CGAL needs a border, it cuts no seam itself";
+  const size_t borders = unfurl::boundary_loops(m).size();
+  if (fixed_border && borders != 1)
+    return std::to_string(borders) + " borders: a fixed-border method needs a disc";
+  border = h;
+  return "";
+}
+
+// `solve(sm, border, uv)` runs the parameterizer (CGAL's free parameterize copies it, and the iterative
+// authalic one cannot be copied).
+template <typename Solve>
+void run_cgal(const std::string& mesh, const std::string& method, const unfurl::TriMesh& m, bool fixed_border,
+              const Solve& solve) {
   SurfaceMesh sm;
-  std::ifstream in(path);
-  if (!(in >> sm)) throw std::runtime_error(path + ": CGAL cannot read it");
-  const halfedge_descriptor border = CGAL::Polygon_mesh_processing::longest_border(sm).first;
+  halfedge_descriptor border;
+  if (const std::string why = cgal_mesh(m, fixed_border, sm, border); !why.empty())
+    return print_refusal(mesh, method, why);
   auto uv = sm.add_property_map<vertex_descriptor, Kernel::Point_2>("v:uv").first;
-  const auto t = std::chrono::steady_clock::now();
-  const SMP::Error_code err = SMP::parameterize(sm, parameterizer, border, uv);
-  ms = ms_since(t);
-  if (err != SMP::OK) throw std::runtime_error(path + ": CGAL failed: " + SMP::get_error_message(err));
-  unfurl::MatrixX2d out(static_cast<Eigen::Index>(sm.number_of_vertices()), 2);
+  const Clock c;
+  const SMP::Error_code err = solve(sm, border, uv);
+  const double wall = c.wall_ms(), cpu = c.cpu_ms();
+  if (err != SMP::OK) return print_refusal(mesh, method, std::string("CGAL: ") + SMP::get_error_message(err));
+  unfurl::MatrixX2d out(m.V.rows(), 2);
   for (vertex_descriptor v : sm.vertices()) out.row(static_cast<Eigen::Index>(v.idx())) << uv[v].x(), uv[v].y();
-  return out;
-}
-
-// `m` with one UV per vertex.
-unfurl::TriMesh with_uv(const unfurl::TriMesh& m, const unfurl::MatrixX2d& uv) {
-  unfurl::TriMesh out = m;
-  out.UV = uv;
-  out.FUV = m.F;
-  return out;
+  // One chart in CGAL's frame (its scale is arbitrary: measured area-normalised).
+  unfurl::Flattening f =
+      unfurl::vertex_uv_flattening(method, m, out, Eigen::VectorXi::Zero(m.F.rows()), 1);
+  f.uv_scale_is_physical = false;
+  print_result(mesh, method, f, wall, cpu);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace unfurl;
-  using C = std::complex<double>;
-  auto z = [](const MatrixX2d& uv, Eigen::Index v) { return C(uv(v, 0), uv(v, 1)); };
-  std::vector<std::string> lscm_rows, arap_rows;
-  char line[512];
-  for (int a = 1; a < argc; ++a) {
-    const std::string path = argv[a];
-    const std::string name = std::filesystem::path(path).stem().string();
-    const TriMesh m = read_mesh(path);
-    const Eigen::Index n = m.V.rows();
-
-    // LSCM.
-    auto t = std::chrono::steady_clock::now();
-    const LscmResult r = lscm_solve(m);
-    double ours_ms = ms_since(t), cgal_ms = 0;
-    const MatrixX2d theirs = cgal_parameterize(path, cgal_ms, SMP::LSCM_parameterizer_3<SurfaceMesh>());
-    // Best similarity z -> c0 z + c1 from our UVs to CGAL's (complex linear least squares).
-    Eigen::MatrixXcd A(n, 2);
-    Eigen::VectorXcd b(n);
-    for (Eigen::Index v = 0; v < n; ++v) {
-      A(v, 0) = z(r.uv, v);
-      A(v, 1) = 1.0;
-      b[v] = z(theirs, v);
-    }
-    const Eigen::VectorXcd c = A.colPivHouseholderQr().solve(b);
-    const double rms = std::sqrt((A * c - b).squaredNorm() / static_cast<double>(n));
-    const Eigen::Vector2d lo = theirs.colwise().minCoeff().transpose(), hi = theirs.colwise().maxCoeff().transpose();
-    DistortionSummary so = summarize_distortion(with_uv(m, r.uv));
-    DistortionSummary sc = summarize_distortion(with_uv(m, theirs), {.normalise_area = true});
-    // CGAL's map moved by the similarity that puts our two pins where ours are.
-    const auto [p0, p1] = r.pins[0];
-    const C s = (z(r.uv, p1) - z(r.uv, p0)) / (z(theirs, p1) - z(theirs, p0)), t0 = z(r.uv, p0) - s * z(theirs, p0);
-    MatrixX2d aligned(n, 2);
-    for (Eigen::Index v = 0; v < n; ++v) {
-      const C w = s * z(theirs, v) + t0;
-      aligned.row(v) << w.real(), w.imag();
-    }
-    const double e_ratio = lscm_energy(m, r.uv) / lscm_energy(m, aligned);
-    std::snprintf(line, sizeof line, "| %s | %lld | %lld | %.2e | %.4f | %d, %d | %.4f, %.4f | %.1f | %.1f | %.2f |",
-                  name.c_str(), static_cast<long long>(n), static_cast<long long>(m.F.rows()), rms / (hi - lo).norm(),
-                  e_ratio, so.flipped, sc.flipped, so.conformal.mean, sc.conformal.mean, ours_ms, cgal_ms,
-                  ours_ms / cgal_ms);
-    lscm_rows.emplace_back(line);
-
-    // ARAP: ours (from our LSCM, up to 100 iterations, tolerance 1e-6) against CGAL's
-    // ARAP_parameterizer_3 with its defaults (lambda 1000, 50 iterations, tolerance 1e-6).
-    t = std::chrono::steady_clock::now();
-    const Flattening ours = flatten_arap(m);
-    ours_ms = ms_since(t);
-    const MatrixX2d theirs_arap = cgal_parameterize(path, cgal_ms, SMP::ARAP_parameterizer_3<SurfaceMesh>());
-    so = summarize_distortion(ours.mesh);
-    sc = summarize_distortion(with_uv(m, theirs_arap), {.normalise_area = true});
-    std::snprintf(line, sizeof line, "| %s | %.4f, %.4f | %.4f, %.4f | %d, %d | %d%s | %.1f | %.1f | %.2f |",
-                  name.c_str(), so.isometric.mean, sc.isometric.mean, so.area.mean, sc.area.mean, so.flipped,
-                  sc.flipped, ours.iterations, ours.converged ? "" : " (cap)", ours_ms, cgal_ms, ours_ms / cgal_ms);
-    arap_rows.emplace_back(line);
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: unfurl_cgal_compare MESH METHOD\n");
+    return 2;
   }
-  std::printf(
-      "| mesh | vertices | triangles | RMS residual after similarity / diameter | E ours / E CGAL at our pins "
-      "| flipped (ours, CGAL) | conformal mean (ours, CGAL) | ours ms | CGAL ms | ours / CGAL time |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const std::string& row : lscm_rows) std::printf("%s\n", row.c_str());
-  std::printf(
-      "\n| mesh | isometric mean (ours, CGAL) | area mean (ours, CGAL) | flipped (ours, CGAL) | ours iterations | "
-      "ours ms | CGAL ms | ours / CGAL time |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const std::string& row : arap_rows) std::printf("%s\n", row.c_str());
+  const std::string path = argv[1], method = argv[2];
+  const std::string mesh = std::filesystem::path(path).filename().string();
+  try {
+    const unfurl::TriMesh m = unfurl::read_mesh(path);
+    using SM = SurfaceMesh;
+    using Circle = SMP::Circular_border_arc_length_parameterizer_3<SM>;
+    using UvMap = SM::Property_map<vertex_descriptor, Kernel::Point_2>;
+    auto with = [](auto parameterizer) {
+      return [parameterizer](SM& sm, halfedge_descriptor b, UvMap uv) { return SMP::parameterize(sm, parameterizer, b, uv); };
+    };
+    if (method == "cgal-lscm") run_cgal(mesh, method, m, false, with(SMP::LSCM_parameterizer_3<SM>()));
+    else if (method == "cgal-arap") run_cgal(mesh, method, m, false, with(SMP::ARAP_parameterizer_3<SM>()));
+    else if (method == "cgal-dcm") run_cgal(mesh, method, m, true, with(SMP::Discrete_conformal_map_parameterizer_3<SM, Circle>()));
+    else if (method == "cgal-dap") run_cgal(mesh, method, m, true, with(SMP::Discrete_authalic_parameterizer_3<SM, Circle>()));
+    else if (method == "cgal-mvc") run_cgal(mesh, method, m, true, with(SMP::Mean_value_coordinates_parameterizer_3<SM, Circle>()));
+    else if (method == "cgal-iap")
+      run_cgal(mesh, method, m, true, [](SM& sm, halfedge_descriptor b, UvMap uv) {
+        SMP::Iterative_authalic_parameterizer_3<SM, Circle> p;
+        return p.parameterize(sm, b, uv, 15u);
+      });
+    else {
+      const auto slash = method.find('/');
+      if (slash == std::string::npos) throw unfurl::InvalidInput("method '" + method + "': expected NAME/one or NAME/auto");
+      unfurl::FlattenOptions opts;
+      const std::string pieces = method.substr(slash + 1);
+      if (pieces != "one" && pieces != "auto") throw unfurl::InvalidInput("method '" + method + "': pieces one or auto");
+      opts.charts.mode = pieces == "one" ? unfurl::AutoPiecesOptions::Mode::One : unfurl::AutoPiecesOptions::Mode::Automatic;
+      const Clock c;
+      const unfurl::Flattening f = unfurl::flatten_mesh(m, method.substr(0, slash), opts);
+      print_result(mesh, method, f, c.wall_ms(), c.cpu_ms());
+    }
+  } catch (const std::exception& e) {
+    print_refusal(mesh, method, e.what());
+  }
   return 0;
 }

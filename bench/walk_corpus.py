@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
-"""Walks every triangle mesh of a corpus with `unfurl flatten --method M` (automatic pieces) and
-prints a Markdown table: mesh, faces, pieces, seam length, flipped triangles, overlaps, mean
-isometric and conformal distortion, time, or the one-line reason the mesh was refused.
+"""Walks every triangle mesh of a corpus with `unfurl flatten FILE --method M` for each method given
+(each with the default automatic pieces unless EXTRA says otherwise) and prints a Markdown table:
+one row per mesh, one cell per method with pieces, seam length, flipped triangles, overlaps, mean
+isometric distortion and time, or the one-line reason the mesh was refused; then one summary line
+per method.
 
-    bench/walk_corpus.py build/unfurl [--method lscm] [--timeout 120] [DIR ...]
+    bench/walk_corpus.py build/unfurl [--method lscm] [--method flipfree ...] [--timeout 120]
+                         [--jobs 1] [--json FILE] [--cache FILE.jsonl] [DIR ...]
 
 DIRs default to build/cgal_data/data/meshes (libcgal-demo) and /usr/share/assimp/models
-(assimp-testmodels). Files are taken by extension (.obj .off .gltf .glb .stl .ply); a format the
-reader does not take is listed with its refusal like any other. Exit status 1 when a flattened mesh
-has a flipped triangle or an overlap (a refusal is not a failure: it names its reason)."""
+(assimp-testmodels). Files are taken by extension (.obj .off .gltf .glb .stl .ply); a file the
+readers refuse is listed with its refusal like any other. A method may carry extra flags after a
+colon: `--method "lscm:--pieces one"`. Exit status 1 when a flattened mesh has a flipped triangle or
+an overlap, or a run crashed (a refusal is not a failure: it names its reason; a timeout is listed)."""
 import argparse
+import concurrent.futures
 import json
 import os
 import subprocess
@@ -21,10 +26,11 @@ EXTS = (".obj", ".off", ".gltf", ".glb", ".stl", ".ply")
 
 def meshes(dirs):
     for d in dirs:
-        for root, _, files in os.walk(d):
+        for root, subdirs, files in os.walk(d):
+            subdirs.sort()
             for f in sorted(files):
                 if f.lower().endswith(EXTS):
-                    yield os.path.join(root, f)
+                    yield d, os.path.join(root, f)
 
 
 def one_line(text):
@@ -33,51 +39,107 @@ def one_line(text):
     return line.replace("|", "/")[:160]
 
 
+def run_one(unfurl, path, method, timeout):
+    """One flattening: a dict with the report's figures, or the refusal, timeout or crash."""
+    name, _, extra = method.partition(":")
+    with tempfile.TemporaryDirectory() as tmp:
+        out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "report.json")
+        cmd = [unfurl, "flatten", path, "--method", name, "--quiet", "--out", out, "--report", rep] + extra.split()
+        try:
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return {"status": "timeout", "reason": f"not finished in {timeout:.0f} s"}
+        if p.returncode < 0 or p.returncode > 3:
+            return {"status": "crash", "reason": f"exit {p.returncode}: {one_line(p.stderr)}"}
+        if p.returncode != 0 or not os.path.exists(rep):
+            return {"status": "refused", "reason": one_line(p.stderr)}
+        j = json.load(open(rep))
+    d = j["distortion"]
+    overlaps = sum(x["count"] for x in j["problems"] if x["kind"] in ("overlap", "self_overlap"))
+    other = sorted(set(x["kind"] for x in j["problems"]) - {"flipped", "overlap", "self_overlap"})
+    return {"status": "flattened", "faces": j["triangles"], "pieces": j["pieces"], "seam": j["seam_length_mm"],
+            "flips": d["flipped"], "overlaps": overlaps, "iso": d["isometric"]["mean"],
+            "conf": d["conformal"]["mean"], "ms": j["time_ms"], "other": other}
+
+
+def cell(r):
+    if r["status"] != "flattened":
+        return f"{r['status']}: {r['reason']}"
+    iso = "" if r["iso"] is None else f"{r['iso']:.3f}"
+    text = f"{r['pieces']} · {r['seam']:.1f} · {r['flips']}/{r['overlaps']} · {iso} · {r['ms'] / 1000:.2f}"
+    if r["other"]:
+        text += " (" + ", ".join(r["other"]) + ")"
+    return text
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("unfurl")
     ap.add_argument("dirs", nargs="*")
-    ap.add_argument("--method", default="lscm")
+    ap.add_argument("--method", action="append")
     ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--json", help="also write every result to this file")
+    ap.add_argument("--cache", help="JSON lines of results: those already there are reused, new ones appended")
     a = ap.parse_args()
+    methods = a.method or ["lscm"]
     dirs = a.dirs or ["build/cgal_data/data/meshes", "/usr/share/assimp/models"]
-    print("| mesh | faces | pieces | seam (mm) | flips | overlaps | isometric | conformal | time (ms) | result |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    counts = {"clean": 0, "problems": 0, "refused": 0}
+    files = list(meshes(dirs))
+    label = {path: os.path.basename(d.rstrip("/")) + "/" + os.path.relpath(path, d) for d, path in files}
+    jobs = [(path, m) for _, path in files for m in methods]
+    results = {}
+    cached = {}
+    if a.cache and os.path.exists(a.cache):
+        for line in open(a.cache):
+            r = json.loads(line)
+            cached[(r.pop("mesh"), r.pop("method"))] = r
+    for job in jobs:
+        if (label[job[0]], job[1]) in cached:
+            results[job] = cached[(label[job[0]], job[1])]
+    cache = open(a.cache, "a") if a.cache else None
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = {pool.submit(run_one, a.unfurl, job[0], job[1], a.timeout): job for job in jobs if job not in results}
+        for f in concurrent.futures.as_completed(futures):
+            job = futures[f]
+            results[job] = f.result()
+            if cache:
+                cache.write(json.dumps({"mesh": label[job[0]], "method": job[1], **results[job]}) + "\n")
+                cache.flush()
+            print(f"[{len(results)}/{len(jobs)}] {label[job[0]]} {job[1]}: {cell(results[job])}", file=sys.stderr,
+                  flush=True)
+
+    print("Each cell: pieces · seam length (mm) · flipped triangles/overlaps · mean isometric · wall s, "
+          "or why there is no result.\n")
+    print("| mesh | faces | " + " | ".join(methods) + " |")
+    print("|---|---|" + "---|" * len(methods))
+    summary = {m: {"clean": 0, "problems": 0, "refused": 0, "timeout": 0, "crash": 0, "bad": 0} for m in methods}
+    for _, path in files:
+        rs = [results[(path, m)] for m in methods]
+        faces = next((str(r["faces"]) for r in rs if r["status"] == "flattened"), "")
+        refusals = {r["reason"] for r in rs if r["status"] == "refused"}
+        if len(refusals) == 1 and all(r["status"] == "refused" for r in rs):
+            # The reader's refusal, the same for every method: said once.
+            print(f"| {label[path]} | | refused: {refusals.pop()} |" + " |" * (len(methods) - 1))
+        else:
+            print(f"| {label[path]} | {faces} | " + " | ".join(cell(r) for r in rs) + " |")
+        for m, r in zip(methods, rs):
+            s = summary[m]
+            if r["status"] == "flattened":
+                s["problems" if r["other"] or r["flips"] or r["overlaps"] else "clean"] += 1
+                s["bad"] += bool(r["flips"] or r["overlaps"])
+            else:
+                s[r["status"]] += 1
+    print()
     bad = 0
-    with tempfile.TemporaryDirectory() as tmp:
-        out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "report.json")
-        for path in meshes(dirs):
-            name = next(os.path.basename(d.rstrip("/")) + "/" + os.path.relpath(path, d) for d in dirs
-                        if os.path.abspath(path).startswith(os.path.abspath(d)))
-            if os.path.exists(rep):
-                os.remove(rep)
-            cmd = [a.unfurl, "flatten", path, "--method", a.method, "--quiet", "--out", out, "--report", rep]
-            try:
-                p = subprocess.run(cmd, capture_output=True, text=True, timeout=a.timeout)
-            except subprocess.TimeoutExpired:
-                print(f"| {name} | | | | | | | | | not finished in {a.timeout:.0f} s |")
-                counts["refused"] += 1
-                continue
-            if p.returncode != 0 or not os.path.exists(rep):
-                print(f"| {name} | | | | | | | | | refused: {one_line(p.stderr)} |")
-                counts["refused"] += 1
-                continue
-            j = json.load(open(rep))
-            d = j["distortion"]
-            flips = d["flipped"]
-            overlaps = sum(x["count"] for x in j["problems"] if x["kind"] in ("overlap", "self_overlap"))
-            fmt = lambda v: "" if v is None else f"{v:.4f}"
-            result = "ok" if not j["problems"] else "problems: " + ", ".join(sorted(set(x["kind"] for x in j["problems"])))
-            if flips or overlaps:
-                bad += 1
-            counts["clean" if not j["problems"] else "problems"] += 1
-            print(f"| {name} | {j['triangles']} | {j['pieces']} | {j['seam_length_mm']:.1f} | {flips} | {overlaps} | "
-                  f"{fmt(d['isometric']['mean'])} | {fmt(d['conformal']['mean'])} | {j['time_ms']:.0f} | {result} |")
-            sys.stdout.flush()
-    total = sum(counts.values())
-    print(f"\n{total} meshes: {counts['clean']} flattened without problem, {counts['problems']} with a problem "
-          f"reported, {counts['refused']} refused; {bad} with flipped triangles or overlaps")
+    for m in methods:
+        s = summary[m]
+        bad += s["bad"] + s["crash"]
+        print(f"- `{m}`: {len(files)} meshes: {s['clean']} flattened without problem, {s['problems']} with a "
+              f"problem reported, {s['refused']} refused, {s['timeout']} not finished, {s['crash']} crashed; "
+              f"{s['bad']} with flipped triangles or overlaps")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump([{"mesh": label[p], "method": m, **r} for (p, m), r in results.items()], f, indent=1)
     return 1 if bad else 0
 
 

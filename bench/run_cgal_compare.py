@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Regenerates the section "Against the peers" of bench/README.md: Unfurl's mesh methods (one piece and
+automatic pieces) beside CGAL 5.5's parameterizations on meshes of libcgal-demo (discs, closed, with
+holes, higher genus, several parts) and of assimp-testmodels (OBJ, STL, PLY), each run of
+build/bench/unfurl_cgal_compare (bench/cgal_compare.cpp) in its own process under a timeout.
+
+    bench/run_cgal_compare.py [--build build] [--timeout 120] [--no-readme] [MESH ...]
+
+Configures BUILD with -DUNFURL_BUILD_CGAL_COMPARE=ON and builds unfurl_cgal_compare (minutes the first
+time), extracts libcgal-demo's meshes under BUILD/cgal_data when they are missing, prints the tables
+and, unless --no-readme, writes them between the cgal markers of bench/README.md. Times are wall and
+process CPU seconds of the flattening alone; the ratio column is CPU time over CGAL's LSCM on the same
+mesh in the same run."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+CGAL_MESHES = ["nefertiti.off", "mushroom.off", "three_peaks.off", "patch-01.off", "lion-head.off",
+               "mannequin-devil.off", "elephant-with-holes.off", "cow.off", "elephant.off", "homer.off",
+               "double-torus-example.off", "blobby_3cc.off"]
+ASSIMP_MESHES = ["OBJ/WusonOBJ.obj", "OBJ/spider.obj", "STL/sphereWithHole.stl", "STL/Spider_binary.stl",
+                 "PLY/Wuson.ply", "PLY/pond.0.ply"]
+METHODS = ["lscm/one", "arap/one", "flipfree/one", "lae/one", "lscm/auto", "flipfree/auto",
+           "cgal-lscm", "cgal-arap", "cgal-dcm", "cgal-dap", "cgal-iap", "cgal-mvc"]
+
+
+def run(exe, path, method, timeout):
+    try:
+        p = subprocess.run([exe, path, method], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "reason": f"not finished in {timeout:.0f} s"}
+    lines = [l for l in p.stdout.splitlines() if l.startswith("{")]
+    if p.returncode != 0 or not lines:
+        return {"status": "crash", "reason": f"exit {p.returncode}: {(p.stderr.strip().splitlines() or [''])[-1][:120]}"}
+    return json.loads(lines[-1])
+
+
+def f3(v):
+    return "" if v is None else f"{v:.3f}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("meshes", nargs="*")
+    a = ap.parse_args()
+    os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    subprocess.run(["cmake", "-S", ".", "-B", a.build, "-DUNFURL_BUILD_CGAL_COMPARE=ON"], check=True,
+                   stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", a.build, "-j2", "--target", "unfurl_cgal_compare"], check=True,
+                   stdout=subprocess.DEVNULL)
+    data = os.path.join(a.build, "cgal_data", "data", "meshes")
+    if not os.path.exists(os.path.join(data, "lion-head.off")):
+        os.makedirs(os.path.join(a.build, "cgal_data"), exist_ok=True)
+        subprocess.run(["tar", "-xzf", "/usr/share/doc/libcgal-dev/data.tar.gz", "-C",
+                        os.path.join(a.build, "cgal_data"), "data/meshes"], check=True)
+    paths = a.meshes or ([os.path.join(data, m) for m in CGAL_MESHES] +
+                         [os.path.join("/usr/share/assimp/models", m) for m in ASSIMP_MESHES])
+    exe = os.path.join(a.build, "bench", "unfurl_cgal_compare")
+
+    out = ["| mesh | method | pieces | seam | flips | overlaps | isometric | conformal | wall s | CPU s | CPU / CGAL LSCM |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    totals = {m: {"flattened": 0, "clean": 0, "refused": 0, "timeout": 0, "crash": 0} for m in METHODS}
+    for path in paths:
+        name = os.path.relpath(path, "/usr/share/assimp/models") if path.startswith("/usr/share/assimp") else os.path.basename(path)
+        rs = {m: run(exe, path, m, a.timeout) for m in METHODS}
+        base = rs["cgal-lscm"].get("cpu_ms") if rs["cgal-lscm"]["status"] == "flattened" else None
+        faces = next((r["faces"] for r in rs.values() if r["status"] == "flattened"), None)
+        label = f"{name} ({faces} faces)" if faces else name
+        shown = set()
+        for m in METHODS:
+            r = rs[m]
+            t = totals[m]
+            if r["status"] != "flattened":
+                t[r["status"]] += 1
+                # CGAL's methods refused for one reason: one row.
+                same = [k for k in METHODS if k.startswith("cgal-") and rs[k].get("reason") == r["reason"]]
+                if m.startswith("cgal-") and len(same) > 1:
+                    if r["reason"] in shown:
+                        continue
+                    shown.add(r["reason"])
+                    out.append(f"| {label} | {', '.join(same)} | {r['status']}: {r['reason']} | | | | | | | | |")
+                else:
+                    out.append(f"| {label} | {m} | {r['status']}: {r['reason'].replace('|', '/')[:150]} | | | | | | | | |")
+                continue
+            t["flattened"] += 1
+            t["clean"] += not (r["flips"] or r["overlaps"])
+            ratio = f"{r['cpu_ms'] / base:.2f}" if base else ""
+            other = f" ({r['other']})" if r["other"] else ""
+            out.append(f"| {label} | {m} | {r['pieces']} | {r['seam']:.1f} | {r['flips']} | {r['overlaps']} | "
+                       f"{f3(r['iso'])}{other} | {f3(r['conf'])} | {r['wall_ms'] / 1000:.2f} | {r['cpu_ms'] / 1000:.2f} | {ratio} |")
+        print(f"{name}: done", file=sys.stderr, flush=True)
+    out += ["", f"| method | of {len(paths)} meshes: flattened | without flips or overlaps | refused | not finished | crashed |",
+            "|---|---|---|---|---|---|"]
+    for m in METHODS:
+        t = totals[m]
+        out.append(f"| {m} | {t['flattened']} | {t['clean']} | {t['refused']} | {t['timeout']} | {t['crash']} |")
+    table = "\n".join(out)
+    print(table)
+    if not a.no_readme:
+        readme = "bench/README.md"
+        text = open(readme).read()
+        begin, end = "<!-- cgal:begin -->", "<!-- cgal:end -->"
+        text = text[: text.index(begin)] + begin + "\n" + table + "\n" + end + text[text.index(end) + len(end):]
+        open(readme, "w").write(text)
+        print("updated bench/README.md (Against the peers)", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
