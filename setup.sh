@@ -8,7 +8,8 @@ PKGS=(
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool x11-xserver-utils python3-glad
-  libcgal-demo assimp-testmodels
+  # libcgal-dev: the peer of bench/cgal_compare.cpp (never a core dependency); libcgal-demo: its meshes
+  libcgal-dev libcgal-demo assimp-testmodels
   clang libclang-rt-14-dev
   libsuitesparse-dev liblbfgspp-dev
   # CHOLMOD (the mesh solvers, lscm_solver.h) factors about twice as fast on OpenBLAS as on the

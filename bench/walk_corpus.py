@@ -17,6 +17,8 @@ import argparse
 import concurrent.futures
 import json
 import os
+import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -45,28 +47,40 @@ def run_one(unfurl, path, method, timeout):
     with tempfile.TemporaryDirectory() as tmp:
         out, rep = os.path.join(tmp, "out.obj"), os.path.join(tmp, "report.json")
         cmd = [unfurl, "flatten", path, "--method", name, "--quiet", "--out", out, "--report", rep] + extra.split()
+        limit = lambda: resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 5))
+        timing = os.path.join(tmp, "time.txt")  # GNU time: the command's user and system CPU seconds
+        cmd = ["/usr/bin/time", "-f", "%U %S", "-o", timing] + cmd
+        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, preexec_fn=limit)
         try:
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+            _, err = p.communicate(timeout=10 * timeout)  # wall cap: a process stuck without using CPU
         except subprocess.TimeoutExpired:
-            return {"status": "timeout", "reason": f"not finished in {timeout:.0f} s"}
-        if p.returncode < 0 or p.returncode > 3:
-            return {"status": "crash", "reason": f"exit {p.returncode}: {one_line(p.stderr)}"}
-        if p.returncode != 0 or not os.path.exists(rep):
-            return {"status": "refused", "reason": one_line(p.stderr)}
+            p.kill()
+            p.communicate()
+            return {"status": "timeout", "reason": f"not finished in {10 * timeout:.0f} s wall"}
+        lines = open(timing).read().split("\n") if os.path.exists(timing) else []
+        signalled = [l for l in lines if l.startswith("Command terminated by signal")]
+        cpu = next((sum(map(float, l.split())) for l in lines if l and l[0].isdigit()), None)
+        code = -int(signalled[0].split()[-1]) if signalled else p.returncode
+        if code in (-signal.SIGXCPU, -signal.SIGKILL):
+            return {"status": "timeout", "reason": f"not finished in {timeout:.0f} CPU s"}
+        if code < 0 or code > 3:
+            return {"status": "crash", "reason": f"exit {code}: {one_line(err)}"}
+        if code != 0 or not os.path.exists(rep):
+            return {"status": "refused", "reason": one_line(err)}
         j = json.load(open(rep))
     d = j["distortion"]
     overlaps = sum(x["count"] for x in j["problems"] if x["kind"] in ("overlap", "self_overlap"))
     other = sorted(set(x["kind"] for x in j["problems"]) - {"flipped", "overlap", "self_overlap"})
     return {"status": "flattened", "faces": j["triangles"], "pieces": j["pieces"], "seam": j["seam_length_mm"],
             "flips": d["flipped"], "overlaps": overlaps, "iso": d["isometric"]["mean"],
-            "conf": d["conformal"]["mean"], "ms": j["time_ms"], "other": other}
+            "conf": d["conformal"]["mean"], "ms": j["time_ms"], "cpu": cpu, "other": other}
 
 
 def cell(r):
     if r["status"] != "flattened":
         return f"{r['status']}: {r['reason']}"
     iso = "" if r["iso"] is None else f"{r['iso']:.3f}"
-    text = f"{r['pieces']} · {r['seam']:.1f} · {r['flips']}/{r['overlaps']} · {iso} · {r['ms'] / 1000:.2f}"
+    text = f"{r['pieces']} · {r['seam']:.1f} · {r['flips']}/{r['overlaps']} · {iso} · {r['cpu']:.2f}"
     if r["other"]:
         text += " (" + ", ".join(r["other"]) + ")"
     return text
@@ -77,7 +91,7 @@ def main():
     ap.add_argument("unfurl")
     ap.add_argument("dirs", nargs="*")
     ap.add_argument("--method", action="append")
-    ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--timeout", type=float, default=60, help="CPU seconds per run (the wall cap is ten times it)")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json", help="also write every result to this file")
     ap.add_argument("--cache", help="JSON lines of results: those already there are reused, new ones appended")
@@ -108,7 +122,7 @@ def main():
             print(f"[{len(results)}/{len(jobs)}] {label[job[0]]} {job[1]}: {cell(results[job])}", file=sys.stderr,
                   flush=True)
 
-    print("Each cell: pieces · seam length (mm) · flipped triangles/overlaps · mean isometric · wall s, "
+    print("Each cell: pieces · seam length (mm) · flipped triangles/overlaps · mean isometric · CPU s of the command, "
           "or why there is no result.\n")
     print("| mesh | faces | " + " | ".join(methods) + " |")
     print("|---|---|" + "---|" * len(methods))

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/check_flattening.h"
@@ -225,6 +226,29 @@ TEST(AutoPiecesCorpus, SampleOfCgalMeshesIsCoveredWithoutFlipsOrOverlaps) {
     const TriMesh m = read_mesh(dir + "/" + c.file);
     const Flattening f = flatten_mesh(m, c.method);
     expect_clean_cover(m, f);
+  }
+}
+
+// The flip-free method's automatic pieces on the scanner formats (bench/walk_corpus.py walks every
+// file): a sphere with a hole from STL, a closed sphere from PLY (libcgal-demo), a binary PLY cube, and
+// an inconsistently oriented closed mesh; each cut into clean discs whose flat maps have no flip.
+TEST(AutoPiecesCorpus, StlAndPlyMeshesAreCoveredByFlipfreeWithoutFlipsOrOverlaps) {
+  const std::string cgal = test::cgal_mesh_dir(), assimp = test::assimp_models_dir();
+  if (cgal.empty() || assimp.empty()) GTEST_SKIP() << "libcgal-demo data or assimp-testmodels not installed";
+  for (const std::string& file : {assimp + "/STL/sphereWithHole.stl", cgal + "/sphere.ply",
+                                  assimp + "/PLY/cube_binary.ply", cgal + "/oblong-shuffled.off"}) {
+    SCOPED_TRACE(file);
+    const TriMesh m = read_mesh(file);
+    const Flattening f = flatten_mesh(m, "flipfree");
+    EXPECT_GT(f.num_pieces, 1);  // closed, or (the holed sphere) a disc far above the 1.04 threshold in one piece
+    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
+    if (!file.ends_with("oblong-shuffled.off")) {
+      expect_clean_cover(m, f);
+      continue;
+    }
+    // Its faces are reoriented first, so the cover is compared against the consistent faces.
+    for (const Problem& p : check_flattening(f)) EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
+    EXPECT_EQ(f.mesh.num_faces(), m.num_faces());
   }
 }
 
