@@ -4,16 +4,19 @@ automatic pieces) beside CGAL 5.5's parameterizations on meshes of libcgal-demo 
 holes, higher genus, several parts) and of assimp-testmodels (OBJ, STL, PLY), each run of
 build/bench/unfurl_cgal_compare (bench/cgal_compare.cpp) in its own process under a timeout.
 
-    bench/run_cgal_compare.py [--build build] [--timeout 120] [--no-readme] [MESH ...]
+    bench/run_cgal_compare.py [--build build] [--timeout 120] [--jobs 1] [--no-readme] [MESH ...]
 
 Configures BUILD with -DUNFURL_BUILD_CGAL_COMPARE=ON and builds unfurl_cgal_compare (minutes the first
 time), extracts libcgal-demo's meshes under BUILD/cgal_data when they are missing, prints the tables
 and, unless --no-readme, writes them between the cgal markers of bench/README.md. Times are wall and
 process CPU seconds of the flattening alone; the ratio column is CPU time over CGAL's LSCM on the same
-mesh in the same run."""
+mesh in the same run. --timeout is in CPU seconds per run."""
 import argparse
+import concurrent.futures
 import json
 import os
+import resource
+import signal
 import subprocess
 import sys
 
@@ -27,10 +30,14 @@ METHODS = ["lscm/one", "arap/one", "flipfree/one", "lae/one", "lscm/auto", "flip
 
 
 def run(exe, path, method, timeout):
-    try:
-        p = subprocess.run([exe, path, method], capture_output=True, text=True, timeout=timeout)
+    limit = lambda: resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 5))
+    try:  # the wall cap, ten times the CPU limit, for a process stuck without using CPU
+        p = subprocess.run([exe, path, method], capture_output=True, text=True, timeout=10 * timeout,
+                           preexec_fn=limit)
     except subprocess.TimeoutExpired:
-        return {"status": "timeout", "reason": f"not finished in {timeout:.0f} s"}
+        return {"status": "timeout", "reason": f"not finished in {10 * timeout:.0f} s wall"}
+    if p.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
+        return {"status": "timeout", "reason": f"not finished in {timeout:.0f} CPU s"}
     lines = [l for l in p.stdout.splitlines() if l.startswith("{")]
     if p.returncode != 0 or not lines:
         return {"status": "crash", "reason": f"exit {p.returncode}: {(p.stderr.strip().splitlines() or [''])[-1][:120]}"}
@@ -38,13 +45,14 @@ def run(exe, path, method, timeout):
 
 
 def f3(v):
-    return "" if v is None else f"{v:.3f}"
+    return "" if v is None else f"{v:.3f}" if v < 1000 else f"{v:.2g}"
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default="build")
-    ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--timeout", type=float, default=120, help="CPU seconds per run (the wall cap is ten times it)")
+    ap.add_argument("--jobs", type=int, default=1, help="meshes run at once")
     ap.add_argument("--no-readme", action="store_true")
     ap.add_argument("meshes", nargs="*")
     a = ap.parse_args()
@@ -65,9 +73,14 @@ def main():
     out = ["| mesh | method | pieces | seam | flips | overlaps | isometric | conformal | wall s | CPU s | CPU / CGAL LSCM |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     totals = {m: {"flattened": 0, "clean": 0, "refused": 0, "timeout": 0, "crash": 0} for m in METHODS}
+    def run_all(path):
+        return {m: run(exe, path, m, a.timeout) for m in METHODS}
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        results = dict(zip(paths, pool.map(run_all, paths)))
     for path in paths:
         name = os.path.relpath(path, "/usr/share/assimp/models") if path.startswith("/usr/share/assimp") else os.path.basename(path)
-        rs = {m: run(exe, path, m, a.timeout) for m in METHODS}
+        rs = results[path]
         base = rs["cgal-lscm"].get("cpu_ms") if rs["cgal-lscm"]["status"] == "flattened" else None
         faces = next((r["faces"] for r in rs.values() if r["status"] == "flattened"), None)
         label = f"{name} ({faces} faces)" if faces else name
@@ -93,7 +106,6 @@ def main():
             other = f" ({r['other']})" if r["other"] else ""
             out.append(f"| {label} | {m} | {r['pieces']} | {r['seam']:.1f} | {r['flips']} | {r['overlaps']} | "
                        f"{f3(r['iso'])}{other} | {f3(r['conf'])} | {r['wall_ms'] / 1000:.2f} | {r['cpu_ms'] / 1000:.2f} | {ratio} |")
-        print(f"{name}: done", file=sys.stderr, flush=True)
     out += ["", f"| method | of {len(paths)} meshes: flattened | without flips or overlaps | refused | not finished | crashed |",
             "|---|---|---|---|---|---|"]
     for m in METHODS:
