@@ -6,7 +6,7 @@ isometric distortion and time, or the one-line reason the mesh was refused; then
 per method.
 
     bench/walk_corpus.py build/unfurl [--method lscm] [--method flipfree ...] [--timeout 120]
-                         [--jobs 1] [--json FILE] [--cache FILE.jsonl] [DIR ...]
+                         [--jobs 1] [--json FILE] [--cache FILE.jsonl [--cached-only]] [DIR ...]
 
 DIRs default to build/cgal_data/data/meshes (libcgal-demo) and /usr/share/assimp/models
 (assimp-testmodels). Files are taken by extension (.obj .off .gltf .glb .stl .ply); a file the
@@ -95,6 +95,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json", help="also write every result to this file")
     ap.add_argument("--cache", help="JSON lines of results: those already there are reused, new ones appended")
+    ap.add_argument("--cached-only", action="store_true", help="run nothing: a run not in the cache is 'not run'")
     a = ap.parse_args()
     methods = a.method or ["lscm"]
     dirs = a.dirs or ["build/cgal_data/data/meshes", "/usr/share/assimp/models"]
@@ -110,6 +111,9 @@ def main():
     for job in jobs:
         if (label[job[0]], job[1]) in cached:
             results[job] = cached[(label[job[0]], job[1])]
+    if a.cached_only:
+        for job in jobs:
+            results.setdefault(job, {"status": "not run", "reason": "not in the cache"})
     cache = open(a.cache, "a") if a.cache else None
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = {pool.submit(run_one, a.unfurl, job[0], job[1], a.timeout): job for job in jobs if job not in results}
@@ -126,7 +130,8 @@ def main():
           "or why there is no result.\n")
     print("| mesh | faces | " + " | ".join(methods) + " |")
     print("|---|---|" + "---|" * len(methods))
-    summary = {m: {"clean": 0, "problems": 0, "refused": 0, "timeout": 0, "crash": 0, "bad": 0} for m in methods}
+    summary = {m: {"clean": 0, "problems": 0, "refused": 0, "timeout": 0, "crash": 0, "not run": 0, "bad": 0}
+               for m in methods}
     for _, path in files:
         rs = [results[(path, m)] for m in methods]
         faces = next((str(r["faces"]) for r in rs if r["status"] == "flattened"), "")
@@ -150,7 +155,7 @@ def main():
         bad += s["bad"] + s["crash"]
         print(f"- `{m}`: {len(files)} meshes: {s['clean']} flattened without problem, {s['problems']} with a "
               f"problem reported, {s['refused']} refused, {s['timeout']} not finished, {s['crash']} crashed; "
-              f"{s['bad']} with flipped triangles or overlaps")
+              f"{s['bad']} with flipped triangles or overlaps" + (f"; {s['not run']} not run" if s["not run"] else ""))
     if a.json:
         with open(a.json, "w") as f:
             json.dump([{"mesh": label[p], "method": m, **r} for (p, m), r in results.items()], f, indent=1)
