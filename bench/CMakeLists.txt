@@ -31,8 +31,9 @@ target_include_directories(unfurl_render_bench PRIVATE ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(unfurl_render_bench PRIVATE unfurl_render unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_render_bench PRIVATE ${UNFURL_WARNINGS})
 
-# LSCM against CGAL's (bench/README.md, "LSCM against CGAL"): off by default, CGAL is heavy to
-# compile. bench/run_cgal_compare.sh configures build-cgal with it on.
+# Unfurl's mesh methods against CGAL's parameterizations (bench/README.md, "Against the peers"): off by
+# default, CGAL is heavy to compile (libcgal-dev: a peer, never a core dependency). bench/run_cgal_compare.py
+# configures a build folder with it on, runs it per mesh and method and makes the tables.
 option(UNFURL_BUILD_CGAL_COMPARE "Build bench/cgal_compare.cpp against CGAL (slow to compile)" OFF)
 if(UNFURL_BUILD_CGAL_COMPARE)
   find_package(CGAL REQUIRED)
