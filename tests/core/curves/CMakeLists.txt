@@ -1,2 +1,3 @@
 target_sources(unfurl_tests PRIVATE
+  cut_along_curves_test.cpp
   surface_curve_test.cpp)
