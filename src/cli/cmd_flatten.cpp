@@ -6,6 +6,7 @@
 #include "cli/flatten_run.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
+#include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/io/mesh_file.h"
 
@@ -47,13 +48,24 @@ int cmd_flatten(const Args& args) {
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
   outputs.write(*out, mesh_output_bytes(f.mesh, *out));
-  if (auto rep = a.value("--report"))
-    write_json(outputs, *rep, flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems));
+  const std::optional<CutSeams> seams = run.cut ? std::optional(cut_seams(*run.cut, f)) : std::nullopt;
+  if (seams && seams->open < seams->edges)
+    std::cerr << "unfurl: warning: " << run.in.label << ": " << seams->edges - seams->open << " of "
+              << seams->edges << " seam edges on the curves of " << run.cuts_file << " are not cut in the result\n";
+  if (auto rep = a.value("--report")) {
+    nlohmann::json j = flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems);
+    if (run.cut) j["cuts"] = cuts_json(run.cuts_file, *run.cut, *seams);
+    write_json(outputs, *rep, j);
+  }
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
   const std::vector<std::string> written = export_fields(a, fields, outputs);
   outputs.commit();
   std::ostream& msg = message_stream(outputs);
   for (const std::string& line : written) msg << line << "\n";
+  if (run.cut)
+    msg << "cut " << run.in.label << " along the " << run.cut->curve_vertices.size() << " curve(s) of " << run.cuts_file
+        << " into " << run.cut->pieces.size() << " piece(s): " << seams->edges << " seam edges on the curves ("
+        << seams->length_mm << " mm), " << seams->open << " of them open in the result\n";
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "

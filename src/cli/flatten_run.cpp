@@ -11,7 +11,9 @@
 #include "core/error.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
+#include "core/flatten/flatten_cut.h"
 #include "core/flatten/memory_estimate.h"
+#include "core/io/surface_curves_json.h"
 #include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/surface/builtin_surfaces.h"
@@ -31,6 +33,9 @@ std::string flatten_options_help() {
       "                    (points in mm, each snapped to its nearest vertex, joined likewise);\n"
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
       "  --threshold T     piece methods: --threshold-left and --threshold-right both T\n"
+      "  --cuts CURVES.json  meshes: cut the mesh along the curves of the file (drawn on this mesh) and\n"
+      "                    flatten each piece with the method, so the seams lie on the curves; a closed\n"
+      "                    curve separates, an open one ending inside the surface cuts a slit\n"
       "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n"
       "  --region-methods A,B,C  with --cut last-regions, instead of --method: a piece method per\n"
       "                    region (sole, interior, exterior), e.g. geodesic,relax,relax (Bennis Fig. 14);\n"
@@ -61,7 +66,7 @@ std::string flatten_options_help() {
 }
 
 std::vector<std::string> flatten_valued_flags() {
-  std::vector<std::string> v = {"--method", "--grid", "--units", "--threshold", "--cut", "--region-methods"};
+  std::vector<std::string> v = {"--method", "--grid", "--units", "--threshold", "--cut", "--cuts", "--region-methods"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -117,17 +122,17 @@ FlattenOptions flatten_options(const ParsedArgs& a, const std::vector<const Meth
 }
 
 
-// Grid curves on a grid, mesh curves on a mesh, each mesh curve resolvable on it: else a usage error
-// naming --curve.
-void check_curves_fit_input(const InputSource& in, const PiecesOptions& p) {
+// Grid curves on a grid, mesh curves on a mesh (`mesh`: the one flattened, the cut one with --cuts),
+// each mesh curve resolvable on it: else a usage error naming --curve.
+void check_curves_fit_input(const InputSource& in, const TriMesh* mesh, const PiecesOptions& p) {
   if (in.grid && !p.mesh_curves.empty())
     throw UsageError("--curve " + describe_mesh_curve(p.mesh_curves.front()) +
                      ": vertex and point curves need a mesh file; on a built-in surface give u=I or v=J");
   if (in.mesh && !p.curves.empty())
     throw UsageError("--curve " + describe_curve(p.curves.front()) +
                      ": isoparametric curves need a built-in surface; on a mesh give v:I,J,... or p:X,Y,Z/X,Y,Z");
-  if (!in.mesh || p.mesh_curves.empty()) return;
-  const MeshGraph g = mesh_graph(*in.mesh);
+  if (!mesh || p.mesh_curves.empty()) return;
+  const MeshGraph g = mesh_graph(*mesh);
   for (const MeshCurve& c : p.mesh_curves) {
     try {
       resolve_mesh_curve(g, c);
@@ -177,7 +182,19 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   }
   const std::optional<LengthUnit> units = units_flag(a);
   run.in = load_input(a.positional[0], grid, params, units);
-  check_curves_fit_input(run.in, opts.pieces);
+  const std::optional<std::string> cuts = a.value("--cuts");
+  if (cuts && !run.in.mesh)
+    throw UsageError("--cuts " + *cuts + ": cutting along curves needs a mesh file, not a built-in surface");
+  if (cuts && (a.value("--cut") || region_text)) throw UsageError("--cuts: not with --cut last-regions");
+  if (run.in.mesh)
+    for (MeshCurve& c : opts.pieces.mesh_curves)
+      if (c.kind == MeshCurve::Kind::File) load_file_curve(c, *run.in.mesh);  // its places on the input
+  if (cuts) {
+    const SurfaceCurveSet set = read_surface_curves(*cuts);
+    run.cut = cut_along_curves(*run.in.mesh, set, *cuts);
+    run.cuts_file = *cuts;
+  }
+  check_curves_fit_input(run.in, run.cut ? &run.cut->mesh : run.in.mesh ? &*run.in.mesh : nullptr, opts.pieces);
   if (run.in.mesh)
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
   const bool cut_last = a.value("--cut").has_value();
@@ -197,7 +214,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
     }
   } else {
     try {
-      run.result = flatten_mesh(*run.in.mesh, method, opts);
+      run.result = run.cut ? flatten_cut(*run.cut, method, opts) : flatten_mesh(*run.in.mesh, method, opts);
     } catch (const InvalidInput& e) {  // the method refuses this mesh: say which file
       throw InvalidInput(error_message(run.in.label, e.what()));
     } catch (const SolverError& e) {

@@ -7,6 +7,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/input_source.h"
+#include "core/curves/cut_along_curves.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/registry.h"
@@ -27,9 +28,12 @@ struct FlattenRun {
   double time_ms = 0;
   std::optional<TriMesh> catmull;  ///< Catmull's mapping (mm) of the same grid, for comparison views
   std::vector<Problem> problems;   ///< what check_flattening found wrong with the result
+  std::optional<CutResult> cut;    ///< --cuts: the mesh cut along the file's curves (result.mesh is cut->refined)
+  std::string cuts_file;           ///< --cuts: the curves file
 };
 
-/// Loads positional[0] and flattens it as the flags say (default method `default_method`), with a
+/// Loads positional[0] and flattens it as the flags say (default method `default_method`; with --cuts,
+/// the mesh cut along the file's curves, piece by piece: flatten_cut), with a
 /// progress bar on stderr (progress_bar.h), then checks the result (check_flattening). Refuses
 /// (InvalidInput) a run whose memory estimate exceeds the available memory, before sampling, and an
 /// empty result, naming the input: there is nothing to write.

@@ -92,6 +92,24 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, Len
           {"piece_details", piece_details_json(f, seams)}};
 }
 
+nlohmann::json cuts_json(const std::string& file, const CutResult& cut, const CutSeams& seams) {
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const CutPiece& p : cut.pieces) {
+    std::vector<int> curves;
+    for (const CurveSegmentRef& r : p.bounds)
+      if (curves.empty() || curves.back() != r.curve) curves.push_back(r.curve);
+    pieces.push_back({{"triangles", p.faces.size()}, {"curves", curves}});
+  }
+  return {{"file", file},
+          {"curves", cut.curve_vertices.size()},
+          {"pieces", cut.pieces.size()},
+          {"seam_edges", seams.edges},
+          {"seam_edges_open", seams.open},
+          {"seam_length_mm", seams.length_mm},
+          {"snapped", cut.snapped},
+          {"piece_details", pieces}};
+}
+
 void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j) {
   outputs.write(path, j.dump(2) + "\n");
 }

@@ -5,6 +5,8 @@
 
 #include "cli/parse/output_file.h"
 #include "core/analysis/distortion.h"
+#include "core/curves/cut_along_curves.h"
+#include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/charts/seam_length.h"
 #include "core/flatten/flattening.h"
@@ -33,6 +35,11 @@ nlohmann::json problems_json(const std::vector<Problem>& problems);
 /// distortion comes from each chart's figures.distortion: call measure_charts(f) first.
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, LengthUnit input_units, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems);
+
+/// The "cuts" object of a run with --cuts: the curves file, how many curves and pieces, the seam
+/// edges on the curves, how many of them the result opens, their length, the curve points snapped by
+/// the sliver rule, and per piece of the cut its faces and the curves bounding it.
+nlohmann::json cuts_json(const std::string& file, const CutResult& cut, const CutSeams& seams);
 
 /// Writes `j` to the declared output `path` of `outputs` (IoError naming the file on failure).
 void write_json(OutputSet& outputs, const std::string& path, const nlohmann::json& j);

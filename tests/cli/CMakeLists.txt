@@ -21,6 +21,12 @@ add_test(NAME cli_mesh_curve
 set_tests_properties(cli_mesh_curve PROPERTIES LABELS cli TIMEOUT 300
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
 
+# Cutting along the curves of a file (--cuts) and a file's curve as an initial curve (--curve FILE:K).
+add_test(NAME cli_cuts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cuts_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cuts)
+set_tests_properties(cli_cuts PROPERTIES LABELS cli TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
 # README.md's command-line reference and field table are generated from the programs
 # (docs/update_readme.py); this fails when they drift apart.
 find_package(Python3 COMPONENTS Interpreter)

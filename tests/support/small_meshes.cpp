@@ -1,6 +1,8 @@
 #include "support/small_meshes.h"
 
+#include <Eigen/Geometry>
 #include <array>
+#include <map>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -162,6 +164,34 @@ TriMesh moebius_strip() {
     F.push_back({a0, b1, b0});
   }
   return from_lists(V, F);
+}
+
+TriMesh icosphere(int levels) {
+  std::vector<Eigen::Vector3d> V = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<Eigen::Vector3i> F = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                    {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    const auto middle = [&](int a, int b) {
+      const auto k = std::minmax(a, b);
+      auto it = mid.find(k);
+      if (it != mid.end()) return it->second;
+      V.push_back((V[static_cast<size_t>(a)] + V[static_cast<size_t>(b)]).normalized());
+      return mid[k] = static_cast<int>(V.size()) - 1;
+    };
+    std::vector<Eigen::Vector3i> G;
+    for (const Eigen::Vector3i& t : F) {
+      const int ab = middle(t(0), t(1)), bc = middle(t(1), t(2)), ca = middle(t(2), t(0));
+      G.insert(G.end(), {{t(0), ab, ca}, {ab, t(1), bc}, {ca, bc, t(2)}, {ab, bc, ca}});
+    }
+    F = G;
+  }
+  TriMesh m;
+  m.V.resize(static_cast<Eigen::Index>(V.size()), 3);
+  for (size_t i = 0; i < V.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
+  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
+  for (size_t i = 0; i < F.size(); ++i) m.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
+  return m;
 }
 
 }  // namespace unfurl::test

@@ -36,4 +36,8 @@ TriMesh two_components();
 /// Moebius strip from a 6 x 1 quad strip with a half twist: non-orientable, one boundary loop.
 TriMesh moebius_strip();
 
+/// The octahedron subdivided `levels` times (each triangle into 4), every vertex on the unit sphere:
+/// 4^(levels+1) + 2 vertices, 8 * 4^levels outward faces, closed, genus 0. The equator z = 0 runs along edges.
+TriMesh icosphere(int levels);
+
 }  // namespace unfurl::test

@@ -14,63 +14,14 @@
 #include "core/io/io_test_helpers.h"
 #include "core/mesh/topology.h"
 #include "support/small_meshes.h"
+#include "support/test_curves.h"
 
 namespace unfurl {
 namespace {
 
 using Eigen::Vector3d;
-
-// The octahedron subdivided `levels` times, every vertex on the unit sphere: closed, genus 0.
-TriMesh icosphere(int levels) {
-  std::vector<Vector3d> V = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<Eigen::Vector3i> F = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                                    {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    const auto middle = [&](int a, int b) {
-      const auto k = std::minmax(a, b);
-      auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      V.push_back((V[static_cast<size_t>(a)] + V[static_cast<size_t>(b)]).normalized());
-      return mid[k] = static_cast<int>(V.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> G;
-    for (const Eigen::Vector3i& t : F) {
-      const int ab = middle(t(0), t(1)), bc = middle(t(1), t(2)), ca = middle(t(2), t(0));
-      G.insert(G.end(), {{t(0), ab, ca}, {ab, t(1), bc}, {ca, bc, t(2)}, {ab, bc, ca}});
-    }
-    F = G;
-  }
-  TriMesh m;
-  m.V.resize(static_cast<Eigen::Index>(V.size()), 3);
-  for (size_t i = 0; i < V.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
-  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t i = 0; i < F.size(); ++i) m.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
-  return m;
-}
-
-// The closed curve where the plane n.x = c meets a convex mesh: vertices on the plane and edge
-// crossings, in order of angle around n.
-SurfaceCurve plane_section(const TriMesh& m, const Vector3d& n, double c) {
-  const Vector3d u = n.unitOrthogonal(), w = n.cross(u);
-  std::vector<std::pair<double, SurfacePoint>> pts;
-  const auto s = [&](int v) { return n.dot(m.V.row(v).transpose()) - c; };
-  const auto angle = [&](const Vector3d& p) { return std::atan2(w.dot(p), u.dot(p)); };
-  for (int v = 0; v < m.num_vertices(); ++v)
-    if (s(v) == 0) pts.push_back({angle(m.V.row(v).transpose()), SurfacePoint::at_vertex(v)});
-  const EdgeTopology topo = edge_topology(m);
-  for (int e = 0; e < topo.num_edges(); ++e) {
-    const int a = topo.E(e, 0), b = topo.E(e, 1);
-    if (s(a) * s(b) >= 0) continue;
-    const double t = s(a) / (s(a) - s(b));
-    const SurfacePoint p = SurfacePoint::on_edge(a, b, t);
-    pts.push_back({angle(position(m, p)), p});
-  }
-  std::sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  SurfaceCurve curve{"section", true, {}};
-  for (const auto& [a, p] : pts) curve.points.push_back(p);
-  return curve;
-}
+using test::icosphere;
+using test::plane_section;
 
 // The open curve of the straight segment p-q on a planar mesh (z = 0): a face point at each end
 // and the crossing of every edge between, in order.

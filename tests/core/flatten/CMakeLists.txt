@@ -1,4 +1,4 @@
-target_sources(unfurl_tests PRIVATE registry_test.cpp progress_test.cpp memory_estimate_test.cpp)
+target_sources(unfurl_tests PRIVATE registry_test.cpp progress_test.cpp memory_estimate_test.cpp flatten_cut_test.cpp)
 add_subdirectory(grid)
 add_subdirectory(mesh)
 add_subdirectory(energy)

@@ -6,7 +6,9 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/curves/surface_curve.h"
 #include "core/flatten/mesh/shortest_edge_path.h"
+#include "core/io/surface_curves_json.h"
 #include "core/io/text_tokens.h"
 
 namespace unfurl {
@@ -32,7 +34,21 @@ std::string num(double v) {
 
 }  // namespace
 
-bool is_mesh_curve_text(const std::string& t) { return t.size() >= 2 && (t[0] == 'v' || t[0] == 'p') && t[1] == ':'; }
+namespace {
+
+// FILE:K: a name other than "v" or "p", a colon, digits.
+bool is_file_curve_text(const std::string& t) {
+  const size_t colon = t.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == t.size()) return false;
+  if (colon == 1 && (t[0] == 'v' || t[0] == 'p')) return false;
+  return t.find_first_not_of("0123456789", colon + 1) == std::string::npos;
+}
+
+}  // namespace
+
+bool is_mesh_curve_text(const std::string& t) {
+  return (t.size() >= 2 && (t[0] == 'v' || t[0] == 'p') && t[1] == ':') || is_file_curve_text(t);
+}
 
 std::string describe_vertex_path(const std::vector<int>& path) {
   std::string s = "v:";
@@ -45,6 +61,7 @@ std::string describe_vertex_path(const std::vector<int>& path) {
 
 std::string describe_mesh_curve(const MeshCurve& c) {
   if (c.kind == MeshCurve::Kind::Vertices) return describe_vertex_path(c.vertices);
+  if (c.kind == MeshCurve::Kind::File) return c.file + ":" + std::to_string(c.index);
   std::string s = "p:";
   for (size_t k = 0; k < c.points.size(); ++k) {
     if (k) s += '/';
@@ -61,6 +78,16 @@ MeshCurve parse_mesh_curve(const std::string& text) {
   const std::string form = "expected v:I,J,... (vertex indices) or p:x,y,z/x,y,z/... (points, mm), two or more";
   if (!is_mesh_curve_text(text)) throw InvalidInput(error_message("curve " + text, form));
   MeshCurve c;
+  if (is_file_curve_text(text)) {
+    const size_t colon = text.rfind(':');
+    double k = 0;
+    if (!text::parse_double(text.substr(colon + 1), k) || k > std::numeric_limits<int>::max())
+      throw InvalidInput(error_message("curve " + text, "'" + text.substr(colon + 1) + "' is not a curve index"));
+    c.kind = MeshCurve::Kind::File;
+    c.file = text.substr(0, colon);
+    c.index = static_cast<int>(k);
+    return c;
+  }
   const std::string body = text.substr(2);
   if (text[0] == 'v') {
     c.kind = MeshCurve::Kind::Vertices;
@@ -88,6 +115,18 @@ MeshCurve parse_mesh_curve(const std::string& text) {
   return c;
 }
 
+void load_file_curve(MeshCurve& c, const TriMesh& mesh) {
+  const SurfaceCurveSet set = read_surface_curves(c.file);
+  check_surface_curves(mesh, set, c.file);
+  if (c.index >= static_cast<int>(set.curves.size()))
+    throw InvalidInput(error_message(c.file, "has no curve " + std::to_string(c.index) + " (it has " +
+                                                 std::to_string(set.curves.size()) + ", numbered from 0)"));
+  const SurfaceCurve& curve = set.curves[static_cast<size_t>(c.index)];
+  c.points.clear();
+  for (const SurfacePoint& p : curve.points) c.points.push_back(position(mesh, p));
+  c.closed = curve.closed;
+}
+
 std::vector<int> resolve_mesh_curve(const MeshGraph& g, const MeshCurve& c) {
   const TriMesh& m = *g.mesh;
   const std::string where = "curve " + describe_mesh_curve(c);
@@ -99,12 +138,15 @@ std::vector<int> resolve_mesh_curve(const MeshGraph& g, const MeshCurve& c) {
                                                     std::to_string(m.num_vertices() - 1) + ")"));
     picks = c.vertices;
   } else {
+    if (c.kind == MeshCurve::Kind::File && c.points.empty())
+      throw InvalidInput(error_message(where, "the curves file was not read (load_file_curve)"));
     for (const Eigen::Vector3d& p : c.points) {
       Eigen::Index best = 0;
       (m.V.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
       picks.push_back(static_cast<int>(best));
     }
   }
+  if (c.kind == MeshCurve::Kind::File && c.closed) picks.push_back(picks.front());
   std::vector<int> path = {picks.front()};
   for (size_t k = 1; k < picks.size(); ++k) {
     if (picks[k] == path.back()) continue;
