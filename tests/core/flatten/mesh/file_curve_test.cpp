@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 
 #include "core/error.h"
 #include "core/flatten/mesh/mesh_curve.h"
@@ -29,24 +28,22 @@ TEST(FileCurve, ParsesFileAndIndexAndKeepsTheOtherFormsApart) {
 TEST(FileCurve, TakesTheFilesCurveAtItsPlacesJoinedByShortestPathsAndRefusesAnotherMesh) {
   const TriMesh g = test::grid_disc(4);  // vertex 5 j + i at (i / 4, j / 4)
   const std::string file = test::scratch_dir("file_curve") + "/c.json";
-  // Vertex 0, a point on edge 6-7 near 7, then vertex 22: a closed curve through three places.
+  // Vertex 0, a point on edge 1-6 near 6, vertices 7 and 12; and a closed curve around face 6-7-12.
   SurfaceCurveSet set{g.num_vertices(),
-                      {{"open", false, {SurfacePoint::at_vertex(0), SurfacePoint::on_edge(6, 7, 0.9), SurfacePoint::at_vertex(22)}},
-                       {"loop", true, {SurfacePoint::at_vertex(6), SurfacePoint::at_vertex(8), SurfacePoint::at_vertex(18)}}}};
+                      {{"open", false,
+                        {SurfacePoint::at_vertex(0), SurfacePoint::on_edge(1, 6, 0.9), SurfacePoint::at_vertex(7),
+                         SurfacePoint::at_vertex(12)}},
+                       {"loop", true, {SurfacePoint::at_vertex(6), SurfacePoint::at_vertex(7), SurfacePoint::at_vertex(12)}}}};
   write_surface_curves(file, set);
   MeshCurve c = parse_mesh_curve(file + ":0");
   load_file_curve(c, g);
-  ASSERT_EQ(c.points.size(), 3u);
-  EXPECT_TRUE(c.points[1].isApprox(Eigen::Vector3d(0.475, 0.25, 0)));
-  const std::vector<int> path = resolve_mesh_curve(mesh_graph(g), c);
-  EXPECT_EQ(path.front(), 0);
-  EXPECT_EQ(path.back(), 22);
-  EXPECT_NE(std::find(path.begin(), path.end(), 7), path.end());  // the edge point snaps to vertex 7
+  ASSERT_EQ(c.points.size(), 4u);
+  EXPECT_TRUE(c.points[1].isApprox(Eigen::Vector3d(0.25, 0.225, 0)));
+  // The edge point snaps to vertex 6; consecutive places are neighbours.
+  EXPECT_EQ(resolve_mesh_curve(mesh_graph(g), c), (std::vector<int>{0, 6, 7, 12}));
   MeshCurve loop = parse_mesh_curve(file + ":1");
   load_file_curve(loop, g);
-  const std::vector<int> closed = resolve_mesh_curve(mesh_graph(g), loop);
-  EXPECT_EQ(closed.front(), 6);
-  EXPECT_EQ(closed.back(), 6);  // a closed curve ends where it began
+  EXPECT_EQ(resolve_mesh_curve(mesh_graph(g), loop), (std::vector<int>{6, 7, 12, 6}));  // closed: back to its start
   MeshCurve missing = parse_mesh_curve(file + ":2");
   EXPECT_EQ(test::thrown_message<InvalidInput>([&] { load_file_curve(missing, g); }),
             file + ": has no curve 2 (it has 2, numbered from 0)");
