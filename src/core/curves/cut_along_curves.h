@@ -22,6 +22,7 @@
 ///
 /// Refused (InvalidInput, one line naming the curve and point): curves that do not lie on the mesh
 /// (check_surface_curves), and a curve point or segment inside a face of zero area.
+#include <compare>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,8 @@ struct CutPiece {
 /// What cut_along_curves returns.
 struct CutResult {
   /// The input refined so that every curve segment is a chain of edges: its first #V rows are the
-  /// input's vertices, in order; faces are the input's faces subdivided, with new vertices after.
+  /// input's vertices, in order; faces are the input's faces subdivided (each keeps the orientation
+  /// of the face it lies in), with new vertices after. The input's texture coordinates are not kept.
   TriMesh refined;
   /// #refined.V: where each refined vertex lies on the input mesh (a vertex, an edge point (v0, v1,
   /// t) or a face point): the map back to the input, for export.

@@ -12,9 +12,11 @@
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/flatten/mesh/shortest_edge_path.h"
 #include "core/io/io_test_helpers.h"
+#include "core/io/mesh_file.h"
 #include "core/mesh/topology.h"
 #include "support/small_meshes.h"
 #include "support/test_curves.h"
+#include "support/test_paths.h"
 
 namespace unfurl {
 namespace {
@@ -129,6 +131,55 @@ TEST(CutAlongCurves, AClosedCurveCutsASphereInTwoPiecesWithTheAreasOnEachSideOfI
   // The split mesh is two discs: two boundary loops, Euler characteristic 2 (1 + 1).
   EXPECT_EQ(boundary_loops(r.mesh).size(), 2u);
   EXPECT_EQ(euler_characteristic(r.mesh), 2);
+}
+
+// The closed curve through the middles of the edges at vertex v of a closed manifold mesh, in the
+// order of the faces around v (consecutive middles share the face between their edges).
+SurfaceCurve star_middles(const TriMesh& m, int v, std::vector<int>& star) {
+  std::map<int, int> next;  // around v: for each face (v, a, b), a -> b
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (m.F(f, k) == v) {
+        next[m.F(f, (k + 1) % 3)] = m.F(f, (k + 2) % 3);
+        star.push_back(f);
+      }
+  SurfaceCurve c{"star", true, {}};
+  const int first = next.begin()->first;
+  int w = first;
+  do {
+    c.points.push_back(SurfacePoint::on_edge(v, w, 0.5));
+    w = next.at(w);
+  } while (w != first && c.points.size() <= next.size());
+  return c;
+}
+
+TEST(CutAlongCurves, LoopsAroundVerticesOfARealClosedMeshCutOutAQuarterOfEachStar) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const TriMesh m = read_mesh(dir + "/elephant.off");
+  SurfaceCurveSet set{m.num_vertices(), {}};
+  std::vector<std::vector<int>> stars;
+  for (int v : {0, 700, 1400, 2100}) set.curves.push_back(star_middles(m, v, stars.emplace_back()));
+  const CutResult r = cut_along_curves(m, set, "elephant-curves.json");
+  ASSERT_EQ(r.pieces.size(), 5u);  // four small discs and the rest
+  const double whole = total_area(m);
+  double sum = 0;
+  for (const CutPiece& p : r.pieces) sum += area(r.refined, p.faces);
+  EXPECT_NEAR(sum, whole, 1e-12 * whole);
+  for (size_t k = 0; k < stars.size(); ++k) {
+    // The piece holding the star's centre: the triangles (v, middle, middle), a quarter of each face.
+    const int v = std::vector<int>{0, 700, 1400, 2100}[k];
+    const auto it = std::find_if(r.pieces.begin(), r.pieces.end(), [&](const CutPiece& p) {
+      for (int f : p.faces)
+        for (int c = 0; c < 3; ++c)
+          if (r.refined.F(f, c) == v) return true;
+      return false;
+    });
+    ASSERT_NE(it, r.pieces.end());
+    EXPECT_EQ(it->faces.size(), stars[k].size());
+    EXPECT_NEAR(area(r.refined, it->faces), area(m, stars[k]) / 4, 1e-12 * whole) << "vertex " << v;
+    EXPECT_EQ(it->bounds.size(), set.curves[k].points.size());
+  }
 }
 
 TEST(CutAlongCurves, EveryInsertedVertexLiesOnItsCurveAndMapsBackToTheInput) {
