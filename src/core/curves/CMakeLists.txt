@@ -1,6 +1,7 @@
 target_sources(unfurl_core PRIVATE
   curve_local_geometry.cpp
   curve_turning.cpp
+  cut_along_curves.cpp
   draw_surface_curve.cpp
   polyline_distance.cpp
   ray_pick.cpp
