@@ -5,7 +5,7 @@
 #include "cli/flatten_run.h"
 #include "cli/parse/output_file.h"
 #include "cli/render_views.h"
-#include "core/surface/builtin_surfaces.h"
+#include "cli/input_source.h"
 
 namespace unfurl::cli {
 
@@ -29,7 +29,7 @@ const char* const kRenderHelp =
     "                    when the flat coordinates are not in mm)\n"
     "  --size WxH        image size in pixels, each 16..4096 (default 960x540)\n"
     "  --camera y,p,d    yaw and pitch in degrees, distance in mm (default: framing the mesh)\n"
-    "  --method M        default geodesic for built-in surfaces, catmull for meshes\n"
+    "  --method M        default geodesic for surfaces (built-in or formula), catmull for meshes\n"
     "  --out FILE.png    the image (- : PNG on standard output)\n";
 
 namespace {
@@ -106,8 +106,7 @@ int cmd_render(const Args& args) {
     req.distance = parse_number(c->substr(c2 + 1), "--camera dist");
     if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
   }
-  const bool builtin = !a.positional.empty() && is_builtin_surface(a.positional[0]);
-  const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
+  const FlattenRun run = run_flatten(a, "render", source_kind(surface_argument(a, "render")) == SourceKind::mesh_file ? "catmull" : "geodesic");
   warn_problems(run);
   outputs.write(*out, render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr,
                                  run.in.surface.get(), req, *out));

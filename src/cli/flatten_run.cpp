@@ -21,9 +21,9 @@ namespace unfurl::cli {
 std::string flatten_options_help() {
   std::string h =
       "  --method NAME     flattening method (`unfurl surfaces` lists them)\n"
-      "  --grid NUxNV      grid for built-in surfaces (default: per surface)\n"
-      "  --param k=v       built-in surface parameter, repeatable\n" +
-      std::string(kUnitsHelp) +
+      "  --grid NUxNV      grid for built-in and formula surfaces (default: per surface)\n"
+      "  --param k=v       surface parameter (built-in or formula), repeatable\n" +
+      std::string(kSurfaceHelp) + std::string(kUnitsHelp) +
       "  --curve SPEC      piece methods: initial curve of a piece, repeatable, in order: u=I (the\n"
       "                    curve C_I.), v=J (C_.J), optionally with an index range, e.g. v=5:10-40;\n"
       "                    on a mesh: v:I,J,K (a path of vertices, 0-based, consecutive ones joined by\n"
@@ -61,7 +61,8 @@ std::string flatten_options_help() {
 }
 
 std::vector<std::string> flatten_valued_flags() {
-  std::vector<std::string> v = {"--method", "--grid", "--units", "--threshold", "--cut", "--region-methods"};
+  std::vector<std::string> v = {"--method", "--grid",  "--units",          "--threshold",
+                                "--cut",    "--surface", "--region-methods", "--domain"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -139,7 +140,7 @@ void check_curves_fit_input(const InputSource& in, const PiecesOptions& p) {
 }  // namespace
 
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method) {
-  if (a.positional.size() != 1) throw UsageError(command + ": expected one surface name or mesh file");
+  const std::string what = surface_argument(a, command);
   const std::optional<std::string> region_text = a.value("--region-methods");
   if (region_text && a.value("--method"))
     throw UsageError(command + ": --region-methods names the methods: give it instead of --method");
@@ -169,14 +170,14 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   FlattenOptions opts = flatten_options(a, readers);
   const auto params = parse_params(a.list("--param"));
   FlattenRun run;
-  if (is_builtin_surface(a.positional[0])) {  // refused before sampling when it cannot fit
-    const auto [nu, nv] = grid ? *grid : builtin_default_grid(a.positional[0]);
-    require_memory(estimate_flatten_bytes(static_cast<long long>(nu) * nv, *info),
-                   command + ": " + a.positional[0] + " on a " + std::to_string(nu) + "x" + std::to_string(nv) +
-                       " grid with " + method);
-  }
   const std::optional<LengthUnit> units = units_flag(a);
-  run.in = load_input(a.positional[0], grid, params, units);
+  run.in = load_input(what, grid, params, units, a.value("--domain"), [&](int nu, int nv) {
+    // refused before sampling when it cannot fit
+    require_memory(estimate_flatten_bytes(static_cast<long long>(nu) * nv, *info),
+                   command + ": " + what + " on a " + std::to_string(nu) + "x" + std::to_string(nv) + " grid with " +
+                       method);
+  });
+  if (!run.in.note.empty()) std::cerr << "unfurl: note: " << run.in.label << ": " << run.in.note << "\n";
   check_curves_fit_input(run.in, opts.pieces);
   if (run.in.mesh)
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);

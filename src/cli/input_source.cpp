@@ -7,6 +7,9 @@
 #include "core/io/mesh_file.h"
 #include "core/mesh/validate.h"
 #include "core/surface/builtin_surfaces.h"
+#include "core/surface/formula/formula_parser.h"
+#include "core/surface/formula/formula_surface.h"
+#include "core/surface/regular_samples.h"
 
 namespace unfurl::cli {
 
@@ -15,21 +18,70 @@ const char* const kUnitsHelp =
     "                    millimetres, as before), cm, m or in; they are multiplied by 1, 10, 1000 or\n"
     "                    25.4 on reading, since flat coordinates, scale bars and reports are in mm\n";
 
+const char* const kSurfaceHelp =
+    "  --surface S       the surface instead of the positional argument: a built-in name, formulas\n"
+    "                    'x=F; y=F; z=F' in u and v (with + - * / ^, sin cos tan asin acos atan\n"
+    "                    atan2 sinh cosh tanh exp log sqrt abs, pi, e; NAME=F statements are\n"
+    "                    parameters, set by --param), or a .surface file (docs/gallery/README.md)\n"
+    "  --domain D        a formula's domain U0:U1,V0:V1 (constant formulas, e.g. 0:2*pi,-1:1)\n";
+
+SourceKind source_kind(const std::string& what) {
+  if (is_builtin_surface(what)) return SourceKind::builtin;
+  if (is_surface_formula_text(what)) return SourceKind::formula;
+  if (is_surface_file_name(what)) return SourceKind::surface_file;
+  return SourceKind::mesh_file;
+}
+
+std::string surface_argument(const ParsedArgs& a, const std::string& command) {
+  const auto flag = a.value("--surface");
+  if (flag && !a.positional.empty())
+    throw UsageError(command + ": give the surface once, as --surface or as the argument '" + a.positional[0] + "'");
+  if (flag) return *flag;
+  if (a.positional.size() != 1) throw UsageError(command + ": expected one surface name, formula or mesh file");
+  return a.positional[0];
+}
+
 std::optional<LengthUnit> units_flag(const ParsedArgs& a) {
   if (auto u = a.value("--units")) return parse_length_unit(*u);
   return std::nullopt;
 }
 
 InputSource load_input(const std::string& what, const std::optional<std::pair<int, int>>& grid,
-                       const std::map<std::string, double>& params, const std::optional<LengthUnit>& units) {
+                       const std::map<std::string, double>& params, const std::optional<LengthUnit>& units,
+                       const std::optional<std::string>& domain, const std::function<void(int, int)>& before_sampling) {
   InputSource in;
   in.label = what;
-  if (is_builtin_surface(what)) {
+  const SourceKind kind = source_kind(what);
+  if (domain && kind != SourceKind::formula && kind != SourceKind::surface_file)
+    throw UsageError("--domain applies to formula surfaces only, not to " + what);
+  if (kind != SourceKind::mesh_file) {
     if (units)
-      throw UsageError("--units applies to mesh files only: the built-in surface " + what + " is in millimetres");
-    in.surface = make_builtin_surface(what, params);
-    const auto [nu, nv] = grid ? *grid : builtin_default_grid(what);
-    in.grid = sample_grid(*in.surface, nu, nv);
+      throw UsageError("--units applies to mesh files only: the surface " + what + " is in millimetres");
+    std::pair<int, int> size;
+    if (kind == SourceKind::builtin) {
+      in.surface = make_builtin_surface(what, params);
+      size = grid ? *grid : builtin_default_grid(what);
+    } else {
+      std::shared_ptr<const FormulaSurface> f;
+      try {
+        f = make_formula_surface(kind == SourceKind::formula ? parse_surface_formula(what, "--surface")
+                                                             : read_surface_file(what),
+                                 params, domain);
+      } catch (const FormulaError& e) {  // typed on the command line: a usage error, as a bad flag value
+        if (kind == SourceKind::formula || e.where == "--domain") throw UsageError(e.what());
+        throw;  // a fault in a file: an input error naming the file and line
+      } catch (const InvalidInput& e) {
+        if (kind == SourceKind::formula) throw UsageError(e.what());
+        throw;
+      }
+      in.label = f->name();
+      in.note = f->orientation_note();
+      in.surface = f;
+      size = grid ? *grid : f->default_grid();
+    }
+    if (before_sampling) before_sampling(size.first, size.second);
+    if (kind != SourceKind::builtin) require_regular_samples(*in.surface, size.first, size.second);
+    in.grid = sample_grid(*in.surface, size.first, size.second);
     return in;
   }
   std::error_code ec;

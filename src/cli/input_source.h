@@ -1,5 +1,6 @@
 #pragma once
 /// What `unfurl flatten` and friends operate on: a built-in surface (sampled on a grid) or a mesh file.
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,20 +13,38 @@
 namespace unfurl::cli {
 
 struct InputSource {
-  std::string label;                  ///< surface name or file path
-  std::optional<SampledGrid> grid;    ///< set for built-in surfaces
-  SurfacePtr surface;                 ///< the built-in surface (null for mesh files)
+  std::string label;                  ///< surface name (a formula's `name`, "formula") or file path
+  std::optional<SampledGrid> grid;    ///< set for built-in and formula surfaces
+  SurfacePtr surface;                 ///< the built-in or formula surface (null for mesh files)
   std::optional<TriMesh> mesh;        ///< set for mesh files, in millimetres
   LengthUnit units = LengthUnit::mm;  ///< the unit the file's coordinates were read in (surfaces: mm)
+  std::string note;                   ///< a remark on the surface (non-orientable: how it is cut), or ""
 };
 
-/// A built-in name is sampled on `grid` (or its default grid) with `params`; anything else is read
-/// as a mesh file (OBJ, OFF, glTF, STL, PLY) whose coordinates are in `units` (default mm; scaled to
-/// millimetres on reading) and checked for out-of-range indices and non-finite coordinates.
-/// --grid / --param given with a mesh file, and --units given with a built-in surface (which is in
-/// millimetres), are a UsageError.
+/// Where a surface comes from: a built-in name, formulas ('x=..;y=..;z=..', with '='), a .surface
+/// file, else a mesh file.
+enum class SourceKind { builtin, formula, surface_file, mesh_file };
+SourceKind source_kind(const std::string& what);
+
+/// The surface argument of a command: --surface S or the one positional, not both (UsageError
+/// naming `command`); --domain needs a formula.
+std::string surface_argument(const ParsedArgs& a, const std::string& command);
+
+/// A built-in name or a formula surface (inline or a .surface file, over `domain` when given) is
+/// sampled on `grid` (or its default grid) with `params`, `before_sampling(nu, nv)` called first
+/// (the memory check); a formula surface is refused where it is singular on that grid
+/// (require_regular_samples). Anything else is read as a mesh file (OBJ, OFF, glTF, STL, PLY) whose
+/// coordinates are in `units` (default mm; scaled to millimetres on reading) and checked for
+/// out-of-range indices and non-finite coordinates. --grid / --param given with a mesh file, --units
+/// given with a surface (which is in millimetres), --domain with anything but a formula, and a fault
+/// in an inline formula (with its column) are a UsageError; a fault in a .surface file is InvalidInput.
 InputSource load_input(const std::string& what, const std::optional<std::pair<int, int>>& grid,
-                       const std::map<std::string, double>& params, const std::optional<LengthUnit>& units = {});
+                       const std::map<std::string, double>& params, const std::optional<LengthUnit>& units = {},
+                       const std::optional<std::string>& domain = {},
+                       const std::function<void(int, int)>& before_sampling = {});
+
+/// Help lines of --surface and --domain.
+extern const char* const kSurfaceHelp;
 
 /// The --units flag of a command reading mesh files: its value parsed (parse_length_unit), or nullopt
 /// when absent.

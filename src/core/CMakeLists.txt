@@ -1,6 +1,6 @@
 # unfurl_core: surfaces, meshes, IO, flattening and analysis. Eigen only (tinygltf and nlohmann json inside io/).
 # No GL, no window. Each folder adds its own sources with target_sources.
-add_library(unfurl_core STATIC error.cpp)
+add_library(unfurl_core STATIC error.cpp closest_name.cpp)
 target_include_directories(unfurl_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_core PUBLIC Eigen3::Eigen PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_options(unfurl_core PRIVATE ${UNFURL_WARNINGS})

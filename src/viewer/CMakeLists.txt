@@ -12,6 +12,7 @@ add_library(unfurl_viewer_logic STATIC
   buffer_update.cpp
   export.cpp
   flatten_job.cpp
+  formula_box.cpp
   flatten_worker.cpp
   heat_fields.cpp
   layout.cpp

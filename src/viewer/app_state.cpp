@@ -156,6 +156,7 @@ bool apply_worker_result(AppState& state, int width, int height) {
       const LoadedSource& shown = *state.result->source;
       state.pieces = state.result->list;
       state.use_mesh = !shown.requested.has_value();
+      state.use_formula = shown.requested && !shown.requested->formula.empty();
       if (shown.requested) state.surface = *shown.requested;
       if (!shown.mesh_path.empty()) state.mesh_path = shown.mesh_path;
       state.method = state.result->method;
@@ -280,6 +281,7 @@ void prepare_scene(AppState& state) {
 
 void open_mesh_file(AppState& state, const std::string& path) {
   state.use_mesh = true;
+  state.use_formula = false;
   state.mesh_path = path;
   state.pieces.specs.clear();
   state.selected_piece = -1;

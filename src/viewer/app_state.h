@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "buffer_update.h"
+#include "core/surface/formula/formula_surface.h"
 #include "flatten_worker.h"
 #include "heat_fields.h"
 #include "layout.h"
@@ -57,7 +58,11 @@ struct FlatChartGpu {
 struct AppState {
   // What is asked for.
   bool use_mesh = false;  ///< mesh file instead of a built-in surface
-  SurfaceSpec surface;    ///< built-in surface, parameters and grid (0 = default grid)
+  bool use_formula = false;  ///< the formula box's surface instead of a built-in (surface.formula)
+  SurfaceSpec surface;    ///< built-in or formula surface, parameters and grid (0 = default grid)
+  std::string formula_text;                 ///< what the formula box holds (may not compile)
+  std::string formula_error;                ///< why formula_text does not make a surface, or ""
+  std::vector<FormulaParam> formula_params;  ///< the parameters of the last good formula
   std::string mesh_path;
   LengthUnit mesh_units = LengthUnit::mm;  ///< the unit of the mesh file's coordinates (--units)
   std::string method = "geodesic";

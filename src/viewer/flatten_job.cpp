@@ -10,6 +10,8 @@
 #include "core/flatten/registry.h"
 #include "core/io/mesh_file.h"
 #include "core/surface/builtin_surfaces.h"
+#include "core/surface/formula/formula_surface.h"
+#include "core/surface/regular_samples.h"
 #include "planar_projection.h"
 
 namespace unfurl::viewer {
@@ -22,6 +24,20 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+SurfacePtr make_spec_surface(const SurfaceSpec& spec) {
+  if (spec.formula.empty()) return make_builtin_surface(spec.name, spec.params);
+  return make_formula_surface(parse_surface_formula(spec.formula, "formula", true), spec.params,
+                              spec.domain.empty() ? std::nullopt : std::optional(spec.domain));
+}
+
+std::pair<int, int> spec_grid(const SurfaceSpec& spec, const ParametricSurface& surface) {
+  auto [nu, nv] = spec.formula.empty() ? builtin_default_grid(spec.name)
+                                       : static_cast<const FormulaSurface&>(surface).default_grid();
+  if (spec.nu > 0) nu = spec.nu;
+  if (spec.nv > 0) nv = spec.nv;
+  return {nu, nv};
+}
+
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   if (in.reuse && ((in.surface && in.reuse->requested == in.surface) ||
                    (!in.surface && !in.reuse->spec && in.reuse->mesh_path == in.mesh_path &&
@@ -32,16 +48,18 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   if (in.surface) {
     s->spec = *in.surface;
     s->requested = *in.surface;
-    s->surface = make_builtin_surface(in.surface->name, in.surface->params);
-    auto [nu, nv] = builtin_default_grid(in.surface->name);
-    if (in.surface->nu > 0) nu = in.surface->nu;
-    if (in.surface->nv > 0) nv = in.surface->nv;
+    s->surface = make_spec_surface(*in.surface);
+    const auto [nu, nv] = spec_grid(*in.surface, *s->surface);
     s->spec->nu = nu;
     s->spec->nv = nv;
+    if (!in.surface->formula.empty()) {
+      require_regular_samples(*s->surface, nu, nv);
+      s->note = static_cast<const FormulaSurface&>(*s->surface).orientation_note();
+    }
     s->grid = sample_grid(*s->surface, nu, nv);
     s->catmull = flatten_catmull(*s->grid).mesh;
     s->catmull_label = "Catmull";
-    s->description = in.surface->name + " " + std::to_string(nu) + " x " + std::to_string(nv);
+    s->description = s->surface->name() + " " + std::to_string(nu) + " x " + std::to_string(nv);
   } else {
     if (in.mesh_path.empty()) throw InvalidInput(error_message("viewer", "no surface and no mesh file given"));
     s->mesh_path = in.mesh_path;
@@ -62,9 +80,7 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   const MethodInfo& method = find_method(in.method);
   // Refused before sampling or flattening when it cannot fit, as `unfurl flatten` refuses it.
   if (in.surface && !(in.reuse && in.reuse->requested == in.surface)) {
-    auto [nu, nv] = builtin_default_grid(in.surface->name);
-    if (in.surface->nu > 0) nu = in.surface->nu;
-    if (in.surface->nv > 0) nv = in.surface->nv;
+    const auto [nu, nv] = spec_grid(*in.surface, *make_spec_surface(*in.surface));
     cli::require_memory(
         estimate_flatten_bytes(static_cast<long long>(nu) * nv, method),
         in.surface->name + " on a " + std::to_string(nu) + "x" + std::to_string(nv) + " grid with " + in.method);

@@ -20,22 +20,32 @@
 
 namespace unfurl::viewer {
 
-/// A built-in surface with parameter overrides and its grid size.
+/// A built-in or formula surface with parameter overrides and its grid size.
 struct SurfaceSpec {
-  std::string name = "cone";
+  std::string name = "cone";  ///< a built-in's name, or the formula's label
   std::map<std::string, double> params;
-  int nu = 0, nv = 0;  ///< 0: builtin_default_grid
+  int nu = 0, nv = 0;   ///< 0: the surface's default grid
+  std::string formula;  ///< non-empty: the surface is these statements (surface_formula.h), not a built-in
+  std::string domain;   ///< non-empty: the formula's domain "U0:U1, V0:V1" replaced (--domain)
   bool operator==(const SurfaceSpec&) const = default;
 };
 
+/// The surface of a spec: the built-in, or the formula compiled (make_formula_surface, its faults
+/// named "formula:LINE" with their column). Throws FormulaError / InvalidInput.
+SurfacePtr make_spec_surface(const SurfaceSpec& spec);
+
+/// The spec's grid: its own, else the surface's default (a formula's `grid =`, else 65 x 65).
+std::pair<int, int> spec_grid(const SurfaceSpec& spec, const ParametricSurface& surface);
+
 /// What is being flattened, loaded once and shared (read-only) by the jobs that reuse it.
 struct LoadedSource {
-  std::optional<SurfaceSpec> spec;       ///< set for a built-in surface (grid size filled in)
+  std::optional<SurfaceSpec> spec;       ///< set for a built-in or formula surface (grid size filled in)
   std::optional<SurfaceSpec> requested;  ///< the spec as asked for (grid 0 = default), for reuse
   std::string mesh_path;                 ///< set for a mesh file
   LengthUnit mesh_units = LengthUnit::mm;  ///< the unit its coordinates were read in (V is in mm)
-  SurfacePtr surface;                    ///< built-in only
-  std::optional<SampledGrid> grid;       ///< built-in only
+  SurfacePtr surface;                    ///< surfaces only
+  std::optional<SampledGrid> grid;       ///< surfaces only
+  std::string note;                      ///< a remark on the surface (non-orientable: how it is cut)
   TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
   std::string catmull_label;
   std::optional<TriMesh> mesh;  ///< mesh file only
@@ -66,7 +76,8 @@ struct FlattenOutput {
 };
 
 /// Loads `in`'s source (or keeps in.reuse when it is the same surface spec or path). Throws what
-/// make_builtin_surface, sample_grid and read_mesh throw (InvalidInput, IoError).
+/// make_spec_surface, sample_grid and read_mesh throw (InvalidInput, IoError), and InvalidInput for a
+/// formula surface singular on its grid (require_regular_samples).
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 
 /// Loads and flattens: built-in surfaces with flatten_grid (piece methods with pieces_options(in.pieces)

@@ -17,6 +17,7 @@
 #include "cli/parse/version.h"
 #include "core/flatten/registry.h"
 #include "export.h"
+#include "formula_box.h"
 #include "glfw_context.h"
 #include "input.h"
 #include "keep_libraries_loaded.h"
@@ -34,7 +35,9 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.use_mesh = !opt.mesh_path.empty();
   state.mesh_path = opt.mesh_path;
   state.mesh_units = opt.units.value_or(LengthUnit::mm);
-  state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv};
+  state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv, opt.formula, opt.domain};
+  state.use_formula = !opt.formula.empty();
+  state.formula_text = state.use_formula ? opt.formula : viewer::kDefaultFormula;
   state.method = !opt.method.empty() ? opt.method : viewer::default_method(opt);
   state.options = opt.options;
   // The piece options (--threshold-left/-right, --auto-rule) live in the viewer's piece list.
@@ -110,6 +113,7 @@ int run(const viewer::ViewerOptions& opt) {
 
     viewer::request_flatten(state);
     bool click_pending = opt.click.has_value();
+    bool type_pending = !opt.type_formula.empty();
     bool reflatten_pending = opt.reflatten_threshold.has_value() || opt.reflatten_iterations.has_value();
     long long frames_with_result = 0;
     bool first_result = true;
@@ -141,6 +145,8 @@ int run(const viewer::ViewerOptions& opt) {
           // The red note of the status line, for scripts: one "problem:" line each.
           if (state.result)
             for (const Problem& p : state.result->problems) std::printf("problem: %s\n", p.text().c_str());
+          if (state.result && !state.result->source->note.empty())
+            std::printf("note: %s\n", state.result->source->note.c_str());
           std::fflush(stdout);  // scripts driving the window wait for this line
         }
       }
@@ -157,6 +163,18 @@ int run(const viewer::ViewerOptions& opt) {
         std::printf("picked %s\n", describe_curve(*c).c_str());
         viewer::pick_curve(state, *c);
         glfwSetCursorPos(context.window(), (*opt.click)[0], (*opt.click)[1]);  // keeps it highlighted
+      }
+
+      if (type_pending && state.result && !state.worker.busy()) {
+        // Typed key by key: every prefix is compiled as the box compiles it, and each one that makes
+        // a surface re-samples it (the worker drops a computation a newer request replaces).
+        type_pending = false;
+        int resampled = 0;
+        for (size_t n = 1; n <= opt.type_formula.size(); ++n)
+          resampled += viewer::apply_formula_text(state, opt.type_formula.substr(0, n)) ? 1 : 0;
+        std::printf("typed %zu keys: %d re-sampled; formula %s\n", opt.type_formula.size(), resampled,
+                    state.formula_error.empty() ? "ok" : ("error: " + state.formula_error).c_str());
+        std::fflush(stdout);
       }
 
       if (reflatten_pending && !click_pending && state.result && !state.worker.busy()) {
@@ -212,7 +230,7 @@ int run(const viewer::ViewerOptions& opt) {
         }
       }
       ++state.stats.frames;
-      const bool ready = state.result && !state.worker.busy() && !click_pending && !reflatten_pending;
+      const bool ready = state.result && !state.worker.busy() && !click_pending && !reflatten_pending && !type_pending;
       if (ready) ++frames_with_result;
       const bool last = scripted && ready && frames_with_result >= opt.frames;
       if (last && !opt.screenshot.empty()) {

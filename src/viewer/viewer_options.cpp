@@ -7,7 +7,13 @@
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/registry.h"
+#include <fstream>
+#include <sstream>
+
 #include "core/surface/builtin_surfaces.h"
+#include "core/surface/formula/surface_formula.h"
+#include "flatten_job.h"
+#include "core/surface/regular_samples.h"
 
 namespace unfurl::viewer {
 
@@ -45,7 +51,9 @@ std::vector<std::string> known_flags() {
                                     "--texture",
                                     "--square",
                                     "--hide-panels",
-                                    "--msaa"};
+                                    "--msaa",
+                                    "--domain",
+                                    "--type-formula"};
   for (const std::string& n : all_option_names()) flags.push_back("--" + n);
   return flags;
 }
@@ -63,15 +71,17 @@ bool is_method_option(const std::string& flag) {
 std::string viewer_usage() {
   std::string fields;
   for (const FieldInfo& f : scalar_fields()) fields += (fields.empty() ? "" : ", ") + f.name;
-  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply] [--units mm|cm|m|in] [--surface NAME]\n"
-         "                     [--param k=v] [--grid NUxNV]\n"
+  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply] [--units mm|cm|m|in] [--surface S]\n"
+         "                     [--param k=v] [--grid NUxNV] [--domain U0:U1,V0:V1] [--type-formula TEXT]\n"
          "                     [--method M] [--pick u=I|v=J]... [--no-auto] [--threshold T]\n"
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
-         "Without a mesh, shows a built-in surface (default cone) flattened with geodesic. A mesh file's\n"
+         "Without a mesh, shows a built-in surface (default cone) flattened with geodesic; --surface also\n"
+         "takes formulas 'x=F; y=F; z=F; domain=U0:U1,V0:V1' or a .surface file, edited in the formula\n"
+         "box (--type-formula TEXT types TEXT there once the first result is shown). A mesh file's\n"
          "coordinates are millimetres unless --units says cm, m or in (multiplied by 10, 1000 or 25.4).\n"
          "--pick grows a piece around an isoparametric (as clicking it does); the rest is covered\n"
          "automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"
@@ -118,7 +128,21 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.units = cli::parse_length_unit(value(), a);
     } else if (a == "--surface") {
       o.surface = value();
-      cli::require_known(a, "surface", o.surface, builtin_surface_names());
+      if (is_surface_formula_text(o.surface)) {
+        o.formula = o.surface;
+      } else if (is_surface_file_name(o.surface)) {
+        std::ifstream in(o.surface, std::ios::binary);
+        if (!in) throw IoError(error_message(o.surface, "cannot open the surface file"));
+        std::ostringstream text;
+        text << in.rdbuf();
+        o.formula = text.str();
+      } else {
+        cli::require_known(a, "surface", o.surface, builtin_surface_names());
+      }
+    } else if (a == "--domain") {
+      o.domain = value();
+    } else if (a == "--type-formula") {
+      o.type_formula = value();
     } else if (a == "--param") {
       params.push_back(value());
       o.params = cli::parse_params(params);  // as `unfurl --param`: decimal and finite, each name once
@@ -187,6 +211,14 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  if (!o.domain.empty() && o.formula.empty()) bad("--domain", "applies to formula surfaces only, not to " + o.surface);
+  if (!o.formula.empty()) {  // a fault in the formula or a singular grid: one line now, not a window later
+    const SurfaceSpec spec{"formula", o.params, o.nu, o.nv, o.formula, o.domain};
+    const SurfacePtr s = make_spec_surface(spec);
+    const auto [nu, nv] = spec_grid(spec, *s);
+    require_regular_samples(*s, nu, nv);
+    o.surface = s->name();
+  }
   if (o.units && o.mesh_path.empty() && !o.help && !o.version)
     bad("--units", "applies to mesh files only: the built-in surface " + o.surface + " is in millimetres");
   // The method's own options, as `unfurl flatten` takes them: checked against the method that will

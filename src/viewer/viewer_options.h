@@ -18,7 +18,11 @@ namespace unfurl::viewer {
 struct ViewerOptions {
   std::string mesh_path;                            ///< positional: a mesh file instead of a built-in surface
   std::optional<LengthUnit> units;                  ///< --units mm|cm|m|in: the mesh file's unit (absent: mm)
-  std::string surface = "cone";                     ///< --surface NAME
+  std::string surface = "cone";                     ///< --surface NAME (a built-in), or the formula's label
+  std::string formula;  ///< --surface 'x=..;y=..;z=..' or FILE.surface: the statements (surface_formula.h)
+  std::string domain;   ///< --domain U0:U1,V0:V1 (formulas only)
+  std::string type_formula;  ///< --type-formula TEXT: once the first result is shown, TEXT is typed into
+                             ///< the formula box key by key (scripted), then the result printed
   std::map<std::string, double> params;             ///< --param k=v (repeatable)
   int nu = 0, nv = 0;                               ///< --grid NUxNV (0: the surface's default)
   std::string method;                               ///< --method M ("" : geodesic for surfaces, catmull for meshes)
@@ -53,7 +57,8 @@ std::string viewer_usage();
 /// Parses argv with the parsers `unfurl` uses (cli/parse: numbers, grids, parameters, curves), so that
 /// both refuse the same texts. Throws cli::UsageError or InvalidInput with a one-line message naming
 /// the flag for an unknown flag (with a did-you-mean), a missing or malformed value, an unknown
-/// surface, method, view or heat field, or a method option the method does not take (naming the
+/// surface, method, view or heat field, a formula with a fault (FormulaError naming the statement
+/// and column) or singular on its grid, or a method option the method does not take (naming the
 /// method and its options, as `unfurl flatten` does) or a value outside its range.
 ViewerOptions parse_viewer_options(int argc, const char* const* argv);
 

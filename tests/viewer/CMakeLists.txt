@@ -6,6 +6,7 @@ if(TARGET unfurl_viewer_logic)
     buffer_update_test.cpp
     export_test.cpp
     flatten_job_test.cpp
+    formula_box_test.cpp
     heat_fields_test.cpp
     layout_test.cpp
     piece_list_test.cpp

@@ -5,14 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "core/closest_name.h"
+
 namespace unfurl::cli {
 
-/// Levenshtein distance between a and b (insertions, deletions, substitutions; each costs 1).
-int edit_distance(const std::string& a, const std::string& b);
-
-/// The candidate nearest to `name`: within max(2, |name| / 3) edits, or having `name` as a prefix
-/// (at least 2 characters); ties go to the first candidate. nullopt when none is near.
-std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates);
+/// edit_distance and closest_name are the core's (core/closest_name.h), shared with the formula parser.
+using unfurl::closest_name;
+using unfurl::edit_distance;
 
 /// " (did you mean X?)" for the closest candidate, or "" when none is near.
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);

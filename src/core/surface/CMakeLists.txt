@@ -13,3 +13,9 @@ target_sources(unfurl_core PRIVATE
   shoe_last.cpp
   sampled_grid.cpp
   builtin_surfaces.cpp)
+target_sources(unfurl_core PRIVATE
+  regular_samples.cpp
+  formula/formula_program.cpp
+  formula/formula_parser.cpp
+  formula/surface_formula.cpp
+  formula/formula_surface.cpp)

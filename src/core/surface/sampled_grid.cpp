@@ -85,8 +85,15 @@ Eigen::VectorXi grid_weld_map(const SampledGrid& g) {
       if (j + 1 < g.nv) unite(g.index(i, j + 1), g.index(i, j));
     }
   }
-  for (int j = 0; j < g.nv; ++j) unite(g.index(g.nu - 1, j), g.index(0, j));
-  for (int i = 0; i < g.nu; ++i) unite(g.index(i, g.nv - 1), g.index(i, 0));
+  // The two ends of a direction are welded where the whole end closes on the other (a periodic
+  // direction); ends that only touch, as a Moebius band's do at its centre line, stay apart.
+  bool closed_u = true, closed_v = true;
+  for (int j = 0; j < g.nv; ++j) closed_u = closed_u && same(g.index(g.nu - 1, j), g.index(0, j));
+  for (int i = 0; i < g.nu; ++i) closed_v = closed_v && same(g.index(i, g.nv - 1), g.index(i, 0));
+  if (closed_u)
+    for (int j = 0; j < g.nv; ++j) sets.unite(g.index(g.nu - 1, j), g.index(0, j));
+  if (closed_v)
+    for (int i = 0; i < g.nu; ++i) sets.unite(g.index(i, g.nv - 1), g.index(i, 0));
   Eigen::VectorXi map(n);
   std::vector<int> compact(n, -1);
   int next = 0;

@@ -8,6 +8,7 @@
 
 #include "core/io/length_unit.h"
 #include "core/surface/builtin_surfaces.h"
+#include "formula_box.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
@@ -23,21 +24,61 @@ void change_source(AppState& state) {
 
 }  // namespace
 
+// The formula box: compiled as it is typed (apply_formula_text), its error in red under it, and the
+// formula's parameters as the built-ins' are.
+void draw_formula_box(AppState& state) {
+  std::vector<char> buf(state.formula_text.begin(), state.formula_text.end());
+  buf.resize(state.formula_text.size() + 4096, '\0');
+  ImGui::InputTextMultiline("##formula", buf.data(), buf.size(),
+                            ImVec2(-FLT_MIN, ImGui::GetTextLineHeight() * 8), ImGuiInputTextFlags_AllowTabInput);
+  if (ImGui::IsItemEdited()) apply_formula_text(state, buf.data());
+  if (!state.formula_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.1f, 0.1f, 1.0f));
+    ImGui::TextWrapped("%s", state.formula_error.c_str());
+    ImGui::PopStyleColor();
+  } else {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("x, y, z in u, v; + - * / ^, sin cos tan asin acos atan atan2 sinh cosh tanh exp log sqrt "
+                       "abs, pi, e; NAME = F sets a parameter; domain = U0:U1, V0:V1; grid = NUxNV");
+    ImGui::PopStyleColor();
+  }
+  if (!state.use_formula) return;
+  for (const FormulaParam& p : state.formula_params) {
+    const auto it = state.surface.params.find(p.name);
+    double v = it != state.surface.params.end() ? it->second : p.value;
+    ImGui::DragScalar(p.name.c_str(), ImGuiDataType_Double, &v, 0.01f * std::max(std::abs(p.default_value), 0.1));
+    if (ImGui::IsItemEdited()) state.surface.params[p.name] = v;
+    if (ImGui::IsItemDeactivatedAfterEdit()) change_source(state);
+  }
+}
+
 void draw_surface_panel(AppState& state) {
-  int source = state.use_mesh ? 1 : 0;
+  int source = state.use_mesh ? 2 : (state.use_formula ? 1 : 0);
   bool switched = ImGui::RadioButton("built-in", &source, 0);
   ImGui::SameLine();
-  switched |= ImGui::RadioButton("mesh file", &source, 1);
+  switched |= ImGui::RadioButton("formula", &source, 1);
+  ImGui::SameLine();
+  switched |= ImGui::RadioButton("mesh file", &source, 2);
   if (switched) {
-    const bool mesh = source == 1;
-    if (mesh != state.use_mesh && (!mesh || !state.mesh_path.empty())) {
+    const bool mesh = source == 2;
+    if (source == 1 && (state.use_mesh || !state.use_formula)) {
+      if (!apply_formula_text(state, state.formula_text)) state.use_formula = true;  // shows the box and its error
+    } else if (source == 0 && (state.use_mesh || state.use_formula)) {
+      state.use_mesh = state.use_formula = false;
+      if (!state.surface.formula.empty()) state.surface = SurfaceSpec{};
+      change_source(state);
+    } else if (mesh != state.use_mesh && (!mesh || !state.mesh_path.empty())) {
       state.use_mesh = mesh;
+      state.use_formula = false;
       change_source(state);
     } else if (mesh) {
       state.use_mesh = true;  // wait for a path
+      state.use_formula = false;
     }
   }
-  if (!state.use_mesh) {
+  if (state.use_formula) {
+    draw_formula_box(state);
+  } else if (!state.use_mesh) {
     const std::vector<std::string>& names = builtin_surface_names();
     if (ImGui::BeginCombo("surface", state.surface.name.c_str())) {
       for (const std::string& n : names) {
@@ -89,6 +130,7 @@ void draw_surface_panel(AppState& state) {
     ImGui::PopStyleColor();
   }
   if (state.result) ImGui::TextWrapped("showing: %s", state.result->source->description.c_str());
+  if (state.result && !state.result->source->note.empty()) ImGui::TextWrapped("%s", state.result->source->note.c_str());
 }
 
 }  // namespace unfurl::viewer

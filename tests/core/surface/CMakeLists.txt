@@ -7,3 +7,6 @@ target_sources(unfurl_tests PRIVATE
   sampled_grid_test.cpp
   builtin_surfaces_test.cpp
   shoe_last_test.cpp)
+target_sources(unfurl_tests PRIVATE
+  formula_parser_test.cpp
+  formula_surface_test.cpp)
