@@ -56,7 +56,9 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
     throw UsageError("--domain applies to formula surfaces only, not to " + what);
   if (kind != SourceKind::mesh_file) {
     if (units)
-      throw UsageError("--units applies to mesh files only: the surface " + what + " is in millimetres");
+      throw UsageError("--units applies to mesh files only: the " +
+                       std::string(kind == SourceKind::builtin ? "built-in" : "formula") + " surface " + what +
+                       " is in millimetres");
     std::pair<int, int> size;
     if (kind == SourceKind::builtin) {
       in.surface = make_builtin_surface(what, params);

@@ -64,3 +64,11 @@ add_test(NAME cli_units
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/units_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/units)
 set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# Surfaces from formulas (issue 16): --surface/--domain/--param, .surface files, faults with columns,
+# singular domains, the Moebius band.
+add_test(NAME cli_formula
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formula_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/formula
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_formula PROPERTIES LABELS cli TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
