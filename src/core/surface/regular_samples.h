@@ -17,8 +17,9 @@ struct SingularSample {
   std::string reason;  ///< "x_u x x_v = 0 (the normal vanishes)", "x_uv is not finite", ...
 };
 
-/// The first singular sample, or nullopt: a non-finite x or derivative (x_u ... x_vv), or a normal
-/// |x_u x x_v| <= 1e-10 |x_u| |x_v| (zero, or x_u and x_v parallel).
+/// The first singular sample, or nullopt: a non-finite x or derivative (x_u ... x_vv), a vanishing
+/// x_u or x_v (at most 1e-10 of its largest length on a 17 x 17 sampling of the domain: a pole, an
+/// apex), or x_u and x_v parallel (|x_u x x_v| <= 1e-10 |x_u| |x_v|).
 std::optional<SingularSample> first_singular_sample(const ParametricSurface& s, int nu, int nv);
 
 /// Throws InvalidInput "<name>: singular at u=.., v=.. (sample i, j): <reason>; choose a domain

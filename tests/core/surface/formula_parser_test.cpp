@@ -144,6 +144,7 @@ TEST(FormulaParser, RealPowersAndVariableExponents) {
 TEST(FormulaParser, ParametersAreConstantsAndFold) {
   FormulaProgram p;
   p.add_output(parse_formula("test", "a*sin(b*pi/2) + u", {.params = {{"a", 3}, {"b", 1}}}, p));
+  p.prune();
   Jet out;
   p.eval(Jet::var_u(1), Jet::var_v(0), &out);
   EXPECT_DOUBLE_EQ(out.f, 4);

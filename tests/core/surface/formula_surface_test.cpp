@@ -140,7 +140,9 @@ TEST(FormulaSurface, TheTangentDevelopableHasKZeroAndDevelopsWithoutError) {
     for (int j = 0; j < nv; ++j) {
       const FundamentalForms f = fundamental_forms(*s, g.u[i], g.v[j]);
       const Eigen::Vector2d k = principal_curvatures(f);
-      EXPECT_LT(std::abs(gaussian_curvature(f)), 1e-12 * std::abs(k[0]) * std::abs(k[0])) << i << " " << j;
+      const double kmax = std::max(std::abs(k[0]), std::abs(k[1]));
+      EXPECT_GT(kmax, 1e-4) << i << " " << j;  // curved: one principal curvature, the other 0
+      EXPECT_LT(std::abs(gaussian_curvature(f)), 1e-12 * kmax * kmax) << i << " " << j;
     }
   const Flattening flat = flatten_grid(g, "geodesic");
   EXPECT_TRUE(check_flattening(flat).empty());
@@ -184,7 +186,7 @@ TEST(FormulaSurface, ASingularDomainIsReportedWithWhere) {
   const auto root = inline_surface("x = u; y = v; z = sqrt(u)", {}, "0:1, 0:1");
   EXPECT_EQ(error_of([&] { require_regular_samples(*root, 3, 3); }),
             "formula: singular at u=0, v=0 (sample 0, 0): x_u is not finite; choose a domain without it");
-  const auto crease = inline_surface("x = u; y = u; z = v", {}, "0:1, 0:1");  // x_u x x_v = 0: a line
+  const auto crease = inline_surface("x = u + v; y = 2*(u + v); z = 0", {}, "0:1, 0:1");  // x_u || x_v: a line
   EXPECT_NE(error_of([&] { require_regular_samples(*crease, 3, 3); }).find("parallel"), std::string::npos);
 }
 
@@ -203,7 +205,7 @@ TEST(FormulaSurface, ErrorsNameTheStatementAndTheColumn) {
   EXPECT_EQ(error_of([] { inline_surface("x=u; y=v; z=u*v", {}, "1:0, 0:1"); }),
             "--domain: 1:0, 0:1: column 1: the u range 1:0 is empty (the end must exceed the start)");
   EXPECT_EQ(error_of([] { inline_surface("x=u; y=v; z=u*v", {}, "0:1, 0:q"); }),
-            "--domain: 0:1, 0:q: column 9: unknown name 'q'");
+            "--domain: 0:1, 0:q: column 8: unknown name 'q' (did you mean e?)");
   EXPECT_EQ(error_of([] { inline_surface("a = 2; x=u; y=v; z=a*u*v", {{"b", 1}}, "0:1,0:1"); }),
             "formula: unknown parameter 'b' (parameters: a)");
   EXPECT_EQ(error_of([] { inline_surface("u = 2; x=u; y=v; z=u", {}, "0:1,0:1"); }),

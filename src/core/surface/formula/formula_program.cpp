@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <new>
+#include <utility>
 
 namespace unfurl {
 
@@ -82,6 +83,29 @@ int FormulaProgram::pow(int a, int b) {
     }
   }
   return binary(FormulaOp::Pow, a, b);
+}
+
+void FormulaProgram::prune() {
+  std::vector<char> live(nodes_.size(), 0);
+  for (int o : outputs_) live[static_cast<size_t>(o)] = 1;
+  for (size_t k = nodes_.size(); k-- > 0;)  // operands come before their users
+    if (live[k]) {
+      if (nodes_[k].a >= 0) live[static_cast<size_t>(nodes_[k].a)] = 1;
+      if (nodes_[k].b >= 0) live[static_cast<size_t>(nodes_[k].b)] = 1;
+    }
+  std::vector<int> renumber(nodes_.size(), -1);
+  std::vector<FormulaNode> kept;
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    if (!live[k]) continue;
+    FormulaNode n = nodes_[k];
+    if (n.a >= 0) n.a = renumber[static_cast<size_t>(n.a)];
+    if (n.b >= 0) n.b = renumber[static_cast<size_t>(n.b)];
+    renumber[k] = static_cast<int>(kept.size());
+    kept.push_back(n);
+  }
+  for (int& o : outputs_) o = renumber[static_cast<size_t>(o)];
+  nodes_ = std::move(kept);
+  index_.clear();
 }
 
 void FormulaProgram::eval(const Jet& u, const Jet& v, Jet* out) const {

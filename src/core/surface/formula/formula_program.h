@@ -44,6 +44,9 @@ class FormulaProgram {
 
   /// Marks a node as the next output of eval.
   void add_output(int node) { outputs_.push_back(node); }
+  /// Drops the nodes no output depends on (the constants folded into others), so eval computes only
+  /// what the outputs need. Call after the last add_output (nodes added later share no earlier node).
+  void prune();
   int num_outputs() const { return static_cast<int>(outputs_.size()); }
   int num_nodes() const { return static_cast<int>(nodes_.size()); }
 

@@ -14,6 +14,7 @@ FormulaSurface::FormulaSurface(std::string name, FormulaProgram program, ParamDo
                                std::vector<FormulaParam> params, std::optional<std::pair<int, int>> grid)
     : name_(std::move(name)), program_(std::move(program)), domain_(domain), params_(std::move(params)), grid_(grid) {
   if (program_.num_outputs() != 3) throw InvalidInput(error_message(name_, "a formula surface needs x, y and z"));
+  program_.prune();
   // How the ends meet, from 9 samples along each end, to 1e-9 of the size of a coarse sampling.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (int i = 0; i <= 8; ++i)
