@@ -15,9 +15,10 @@ const char* const kFlattenHelp =
     "usage: unfurl flatten <surface-or-mesh-file> --method NAME [options] --out FILE.obj\n"
     "                      [--report FILE.json]\n"
     "\n"
-    "Flattens a built-in surface (sampled on the grid) or a mesh file and writes the 3D positions\n"
-    "(v) with the flat coordinates (vt, millimetres for distance-preserving methods); vertices on a\n"
-    "seam get one vt per side. The report holds the method, counts, pieces, time and distortion.\n"
+    "Flattens a built-in or formula surface (sampled on the grid) or a mesh file and writes the 3D\n"
+    "positions (v) with the flat coordinates (vt, millimetres for distance-preserving methods);\n"
+    "vertices on a seam get one vt per side. The report holds the method, counts, pieces, time and\n"
+    "distortion.\n"
     "Mesh files carry no unit: their coordinates are millimetres unless --units says otherwise.\n"
     "The default method is catmull.\n"
     "\n";

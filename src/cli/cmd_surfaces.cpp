@@ -13,7 +13,9 @@ const char* const kSurfacesHelp =
     "usage: unfurl surfaces\n"
     "\n"
     "Lists the built-in surfaces with their parameters (name, default, unit) and default grids,\n"
-    "the flattening methods, and the scalar fields of heat maps and field export.\n";
+    "the flattening methods, and the scalar fields of heat maps and field export. Surfaces can also\n"
+    "be typed as formulas (--surface 'x=F; y=F; z=F' --domain U0:U1,V0:V1) or read from a .surface\n"
+    "file: docs/gallery/README.md has the syntax and ten examples.\n";
 
 int cmd_surfaces(const Args& args) {
   const ParsedArgs a = parse_args(args, {}, "surfaces");
@@ -31,6 +33,9 @@ int cmd_surfaces(const Args& args) {
                 << " " << std::left << std::setw(4) << p.unit << p.doc << "\n";
     }
   }
+  std::cout << "\n  formulas - --surface 'x=F; y=F; z=F; NAME=F ...' --domain U0:U1,V0:V1, or a .surface file\n"
+               "    (docs/gallery): F in u, v with + - * / ^, sin cos tan asin acos atan atan2 sinh cosh tanh\n"
+               "    exp log sqrt abs, pi, e; NAME=F a parameter (--param NAME=VALUE); default grid 65x65\n";
   std::cout << "\nFlattening methods:\n";
   for (const MethodInfo& m : flatten_methods())
     std::cout << "  " << std::left << std::setw(12) << m.name << m.doc << "\n";

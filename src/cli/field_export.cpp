@@ -9,7 +9,8 @@ std::vector<std::string> field_export_flags() { return {"--face-fields", "--vert
 const char* const kFieldExportHelp =
     "  --face-fields F   CSV of the per-triangle fields (conformal, area, ...; README.md, \"Fields\")\n"
     "  --vertex-fields F CSV of the per-vertex fields (gauss, mean, k1, k2, point_class: exact on\n"
-    "                    built-in surfaces, discrete estimates on meshes, nan on mesh boundaries)\n";
+    "                    built-in and formula surfaces, discrete estimates on meshes, nan on mesh\n"
+    "                    boundaries)\n";
 
 void declare_field_outputs(const ParsedArgs& a, OutputSet& outputs) {
   for (const std::string& flag : field_export_flags())

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/analysis/distortion.h"
@@ -22,7 +23,11 @@ namespace unfurl::viewer {
 
 /// A built-in or formula surface with parameter overrides and its grid size.
 struct SurfaceSpec {
-  std::string name = "cone";  ///< a built-in's name, or the formula's label
+  SurfaceSpec(std::string name_ = "cone", std::map<std::string, double> params_ = {}, int nu_ = 0, int nv_ = 0,
+              std::string formula_ = {}, std::string domain_ = {})
+      : name(std::move(name_)), params(std::move(params_)), nu(nu_), nv(nv_), formula(std::move(formula_)),
+        domain(std::move(domain_)) {}
+  std::string name;  ///< a built-in's name, or the formula's label
   std::map<std::string, double> params;
   int nu = 0, nv = 0;   ///< 0: the surface's default grid
   std::string formula;  ///< non-empty: the surface is these statements (surface_formula.h), not a built-in

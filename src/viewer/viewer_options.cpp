@@ -81,7 +81,8 @@ std::string viewer_usage() {
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic; --surface also\n"
          "takes formulas 'x=F; y=F; z=F; domain=U0:U1,V0:V1' or a .surface file, edited in the formula\n"
-         "box (--type-formula TEXT types TEXT there once the first result is shown). A mesh file's\n"
+         "box (--type-formula TEXT types TEXT, or a .surface file's text, there once the first result is\n"
+         "shown, and prints whether it compiled and how often it re-sampled). A mesh file's\n"
          "coordinates are millimetres unless --units says cm, m or in (multiplied by 10, 1000 or 25.4).\n"
          "--pick grows a piece around an isoparametric (as clicking it does); the rest is covered\n"
          "automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"
@@ -143,6 +144,13 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.domain = value();
     } else if (a == "--type-formula") {
       o.type_formula = value();
+      if (is_surface_file_name(o.type_formula)) {  // the file's text is typed
+        std::ifstream in(o.type_formula, std::ios::binary);
+        if (!in) throw IoError(error_message(o.type_formula, "cannot open the surface file"));
+        std::ostringstream text;
+        text << in.rdbuf();
+        o.type_formula = text.str();
+      }
     } else if (a == "--param") {
       params.push_back(value());
       o.params = cli::parse_params(params);  // as `unfurl --param`: decimal and finite, each name once

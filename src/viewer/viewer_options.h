@@ -21,8 +21,8 @@ struct ViewerOptions {
   std::string surface = "cone";                     ///< --surface NAME (a built-in), or the formula's label
   std::string formula;  ///< --surface 'x=..;y=..;z=..' or FILE.surface: the statements (surface_formula.h)
   std::string domain;   ///< --domain U0:U1,V0:V1 (formulas only)
-  std::string type_formula;  ///< --type-formula TEXT: once the first result is shown, TEXT is typed into
-                             ///< the formula box key by key (scripted), then the result printed
+  std::string type_formula;  ///< --type-formula TEXT|FILE.surface: once the first result is shown, the
+                             ///< text is typed into the formula box key by key (scripted), then the outcome printed
   std::map<std::string, double> params;             ///< --param k=v (repeatable)
   int nu = 0, nv = 0;                               ///< --grid NUxNV (0: the surface's default)
   std::string method;                               ///< --method M ("" : geodesic for surfaces, catmull for meshes)

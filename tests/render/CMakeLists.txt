@@ -129,6 +129,18 @@ if(TARGET unfurl-viewer)
       "-DEXPECT_OUTPUT=sidebar overflow 0 px")
     viewer_test(sidebar_fits_with_a_mesh_file "-DARGS=${viewer_closed_obj}|--method|lscm|--frames|3"
       "-DEXPECT_OUTPUT=sidebar overflow 0 px")
+    # The formula box (issue 16): typed key by key, it re-samples whenever the text makes a surface
+    # (the hyperbolic paraboloid of the gallery, 49 x 49: 4608 triangles at the end); a fault is shown
+    # with its column and the surface stays; the sidebar fits either way.
+    viewer_test(formula_box_resamples_as_typed
+      "-DARGS=--surface|${PROJECT_SOURCE_DIR}/docs/gallery/helicoid.surface|--type-formula|${PROJECT_SOURCE_DIR}/docs/gallery/hyperbolic_paraboloid.surface|--frames|3"
+      "-DEXPECT_OUTPUT=typed [0-9]+ keys: [1-9][0-9]* re-sampled; formula ok.*result: geodesic: [0-9]+ pieces, 4608 triangles.*sidebar overflow 0 px")
+    set(viewer_bad_formula ${viewer_out}/viewer_bad_formula.surface)
+    file(WRITE ${viewer_bad_formula} "x = u\ny = v\nz = cos(u\ndomain = 0:1, 0:1\n")
+    viewer_test(formula_box_shows_the_fault_and_keeps_the_surface
+      "-DARGS=--surface|${PROJECT_SOURCE_DIR}/docs/gallery/helicoid.surface|--type-formula|${viewer_bad_formula}|--frames|3"
+      "-DEXPECT_OUTPUT=formula error: formula:3: z = cos[(]u: column 9: expected '[)]'.*final: geodesic: 5 pieces, 3840 triangles.*sidebar overflow 0 px")
+    viewer_test(formula_with_a_fault_fails_with_one_line "-DARGS=--surface|x = cos(u|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(registry_option_of_another_method_fails_with_one_line
       "-DARGS=--surface|cone|--method|geodesic|--relaxation|centroid|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(missing_texture_image_fails_with_one_line "-DARGS=--texture|${viewer_out}/no_such_image.png|--frames|2"

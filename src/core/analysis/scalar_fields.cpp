@@ -207,7 +207,7 @@ const std::vector<FieldInfo>& scalar_fields() {
        "(-inf, inf) 1/mm^2, 0 = developable",
        C::diverging,
        "K 1/mm2",
-       "Gaussian curvature: exact K = (LN - M^2) / (EG - F^2) (Azariadis eq. 8) on a built-in surface, "
+       "Gaussian curvature: exact K = (LN - M^2) / (EG - F^2) (Azariadis eq. 8) on a built-in or formula surface, "
        "else the angle defect over the mixed Voronoi area (Lawonn 2.5); NaN on a mesh boundary",
        {},
        std::nullopt,

@@ -106,7 +106,7 @@ SurfaceFormula parse_surface_formula(const std::string& text, const std::string&
       std::string part;
       while (std::getline(parts, part, ';')) add_statement(f, where + ":" + std::to_string(number), part);
     }
-    require_coordinates(f, where, "the file");
+    require_coordinates(f, where, "the statements");
   } else {
     std::istringstream parts(text);
     std::string part;
