@@ -22,9 +22,9 @@ for bench in ("BM_Derivatives", "BM_SampleGrid"):
         b, f = runs.get(f"{bench}/{surface}_builtin/300"), runs.get(f"{bench}/{surface}_formula/300")
         if not b or not f:
             continue
-        rows.append(f"| {bench[3:]} | {surface} 300x300 | {b['real_time']:.2f} | {f['real_time']:.2f} | "
-                    f"{b['points/s'] / 1e6:.2f} | {f['points/s'] / 1e6:.2f} | {f['real_time'] / b['real_time']:.2f} |")
-table = ("| what | surface | built-in ms | formula ms | built-in Mpoints/s | formula Mpoints/s | formula / built-in |\n"
+        rows.append(f"| {bench[3:]} | {surface} 300x300 | {b['cpu_time']:.2f} | {f['cpu_time']:.2f} | "
+                    f"{b['points/s'] / 1e6:.2f} | {f['points/s'] / 1e6:.2f} | {f['cpu_time'] / b['cpu_time']:.2f} |")
+table = ("| what | surface | built-in ms (CPU) | formula ms (CPU) | built-in Mpoints/s | formula Mpoints/s | formula / built-in |\n"
          "|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
 text = open(sys.argv[2]).read()
 begin, end = "<!-- formula:begin -->\n", "<!-- formula:end -->"

@@ -42,7 +42,8 @@ def main():
             col = lines[0].split(",").index("gauss")
             ks = [float(line.split(",")[col]) for line in lines[1:] if line.split(",")[col] not in ("", "nan")]
             d = r["distortion"]
-            rows.append(f"| [{r['input']}]({surface.name}) | {min(ks):.3g} .. {max(ks):.3g} | {r['pieces']} | "
+            lo, hi = (0.0 if k == 0 else k for k in (min(ks), max(ks)))  # no "-0"
+            rows.append(f"| [{r['input']}]({surface.name}) | {lo:.3g} .. {hi:.3g} | {r['pieces']} | "
                         f"{d['edge_length_error']['mean']:.2g} | {d['isometric']['mean']:.4f} | "
                         f"{len(r['problems'])} |")
             print(f"{stem}: {r['pieces']} piece(s), edge-length error {d['edge_length_error']['mean']:.2g}")

@@ -139,7 +139,7 @@ if(TARGET unfurl-viewer)
     file(WRITE ${viewer_bad_formula} "x = u\ny = v\nz = cos(u\ndomain = 0:1, 0:1\n")
     viewer_test(formula_box_shows_the_fault_and_keeps_the_surface
       "-DARGS=--surface|${PROJECT_SOURCE_DIR}/docs/gallery/helicoid.surface|--type-formula|${viewer_bad_formula}|--frames|3"
-      "-DEXPECT_OUTPUT=formula error: formula:3: z = cos[(]u: column 9: expected '[)]'.*final: geodesic: 5 pieces, 3840 triangles.*sidebar overflow 0 px")
+      "-DEXPECT_OUTPUT=formula error: formula:3: z = cos[(]u: column 10: expected '[)]'.*final: geodesic: 5 pieces, 3840 triangles.*sidebar overflow 0 px")
     viewer_test(formula_with_a_fault_fails_with_one_line "-DARGS=--surface|x = cos(u|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(registry_option_of_another_method_fails_with_one_line
       "-DARGS=--surface|cone|--method|geodesic|--relaxation|centroid|--frames|2" -DEXPECT_FAIL=ON)

@@ -7,6 +7,10 @@
 
 namespace unfurl {
 
+namespace {
+constexpr Jet kNoOperand{};  // the operand a unary op does not read
+}  // namespace
+
 Jet apply_formula_op(const FormulaNode& n, const Jet& a, const Jet& b) {
   switch (n.op) {
     case FormulaOp::Const: return Jet(n.c);
@@ -70,6 +74,7 @@ int FormulaProgram::binary(FormulaOp op, int a, int b) {
   if (op == FormulaOp::Div && cb) return add({FormulaOp::Scale, a, -1, 1 / constant_value(b)});
   if (op == FormulaOp::Add && (ca || cb)) return add({FormulaOp::Offset, ca ? b : a, -1, constant_value(ca ? a : b)});
   if (op == FormulaOp::Sub && cb) return add({FormulaOp::Offset, a, -1, -constant_value(b)});
+  if (op == FormulaOp::Sub && ca) return add({FormulaOp::Offset, add({FormulaOp::Scale, b, -1, -1}), -1, constant_value(a)});
   return add({op, a, b, 0});
 }
 
@@ -119,15 +124,15 @@ void FormulaProgram::eval(const Jet& u, const Jet& v, Jet* out) const {
   }
   for (size_t k = 0; k < nodes_.size(); ++k) {
     const FormulaNode& n = nodes_[k];
-    Jet r;
     if (n.op == FormulaOp::U) {
-      r = u;
+      new (&s[k]) Jet(u);
     } else if (n.op == FormulaOp::V) {
-      r = v;
-    } else {
-      r = apply_formula_op(n, n.a >= 0 ? s[n.a] : Jet(), n.b >= 0 ? s[n.b] : Jet());
+      new (&s[k]) Jet(v);
+    } else {  // operands by reference, the result built in its slot: no jet copied on the way
+      const Jet& a = n.a >= 0 ? s[n.a] : kNoOperand;
+      const Jet& b = n.b >= 0 ? s[n.b] : kNoOperand;
+      new (&s[k]) Jet(apply_formula_op(n, a, b));
     }
-    new (&s[k]) Jet(r);
   }
   for (size_t o = 0; o < outputs_.size(); ++o) out[o] = s[outputs_[o]];
 }
