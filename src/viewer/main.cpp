@@ -38,6 +38,9 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv, opt.formula, opt.domain};
   state.use_formula = !opt.formula.empty();
   state.formula_text = state.use_formula ? opt.formula : viewer::kDefaultFormula;
+  if (state.use_formula)  // the panel's parameter widgets (the options checked the formula already)
+    state.formula_params =
+        std::static_pointer_cast<const FormulaSurface>(viewer::make_spec_surface(state.surface))->params();
   state.method = !opt.method.empty() ? opt.method : viewer::default_method(opt);
   state.options = opt.options;
   // The piece options (--threshold-left/-right, --auto-rule) live in the viewer's piece list.
