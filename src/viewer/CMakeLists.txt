@@ -14,6 +14,7 @@ add_library(unfurl_viewer_logic STATIC
   export.cpp
   field_isolines.cpp
   flatten_job.cpp
+  formula_box.cpp
   flatten_worker.cpp
   heat_fields.cpp
   layout.cpp

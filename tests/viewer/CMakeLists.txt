@@ -7,6 +7,7 @@ if(TARGET unfurl_viewer_logic)
     export_test.cpp
     field_isolines_test.cpp
     flatten_job_test.cpp
+    formula_box_test.cpp
     heat_fields_test.cpp
     layout_test.cpp
     mesh_picking_test.cpp
