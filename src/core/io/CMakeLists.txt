@@ -7,6 +7,7 @@ target_sources(unfurl_core PRIVATE
   weld_positions.cpp
   length_unit.cpp
   gltf_read.cpp
+  gltf_accessors.cpp
   glb_container.cpp
   gltf_write.cpp
   mesh_file.cpp

@@ -12,97 +12,25 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/io/text_tokens.h"
 #include "core/io/first_occurrence_ids.h"
 #include "core/io/glb_container.h"
 #include "core/io/gltf.h"
+#include "core/io/gltf_accessors.h"
 #include "core/io/mesh_file.h"
+#include "core/io/text_tokens.h"
 
 namespace unfurl {
 
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "glTF buffers are little-endian");
-
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-constexpr int kU8 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kU16 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-constexpr int kU32 = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-constexpr int kI8 = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kI16 = TINYGLTF_COMPONENT_TYPE_SHORT;
+using detail::component_name;
+using detail::type_name;
+constexpr int kFloat = detail::kGltfFloat;
+constexpr int kU8 = detail::kGltfU8;
+constexpr int kU16 = detail::kGltfU16;
+constexpr int kU32 = detail::kGltfU32;
 
 using text::non_finite_name;
-
-int component_size(int type) {
-  switch (type) {
-    case kI8:
-    case kU8:
-      return 1;
-    case kI16:
-    case kU16:
-      return 2;
-    case kU32:
-    case kFloat:
-      return 4;
-    default:
-      return 0;
-  }
-}
-
-const char* component_name(int type) {
-  switch (type) {
-    case kI8:
-      return "BYTE";
-    case kU8:
-      return "UNSIGNED_BYTE";
-    case kI16:
-      return "SHORT";
-    case kU16:
-      return "UNSIGNED_SHORT";
-    case kU32:
-      return "UNSIGNED_INT";
-    case kFloat:
-      return "FLOAT";
-    default:
-      return "unknown component type";
-  }
-}
-
-int component_count(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    default:
-      return 0;  // matrices: never read here
-  }
-}
-
-const char* type_name(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return "SCALAR";
-    case TINYGLTF_TYPE_VEC2:
-      return "VEC2";
-    case TINYGLTF_TYPE_VEC3:
-      return "VEC3";
-    case TINYGLTF_TYPE_VEC4:
-      return "VEC4";
-    case TINYGLTF_TYPE_MAT2:
-      return "MAT2";
-    case TINYGLTF_TYPE_MAT3:
-      return "MAT3";
-    case TINYGLTF_TYPE_MAT4:
-      return "MAT4";
-    default:
-      return "unknown type";
-  }
-}
 
 const char* mode_name(int mode) {
   switch (mode) {
@@ -116,39 +44,6 @@ const char* mode_name(int mode) {
       return "LINE_STRIP";
     default:
       return "unknown";
-  }
-}
-
-double decode_component(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case kFloat: {
-      float f;
-      std::memcpy(&f, p, 4);
-      return f;
-    }
-    case kU8:
-      return normalized ? p[0] / 255.0 : p[0];
-    case kI8: {
-      const auto v = static_cast<std::int8_t>(p[0]);
-      return normalized ? std::max(v / 127.0, -1.0) : v;
-    }
-    case kU16: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0 : v;
-    }
-    case kI16: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(v / 32767.0, -1.0) : v;
-    }
-    case kU32: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return normalized ? v / 4294967295.0 : v;
-    }
-    default:
-      return 0;
   }
 }
 
@@ -319,120 +214,12 @@ class GltfReader {
     return out;
   }
 
-  /// Reads accessor `index` as count x components doubles after checking its type with `accept` and
-  /// its bytes against the bufferView and buffer.
+  /// Reads accessor `index` (detail::read_accessor) as count x components doubles.
   std::vector<double> read_accessor(int index, const std::string& what, std::size_t& count, int& components) const {
-    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size()) {
-      io_fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
-    }
-    const tinygltf::Accessor& acc = model_.accessors[static_cast<std::size_t>(index)];
-    const std::string where = what + " (accessor " + std::to_string(index) + ")";
-    const int csize = component_size(acc.componentType);
-    components = component_count(acc.type);
-    if (csize == 0) {
-      invalid(where + " has unknown component type " + std::to_string(acc.componentType));
-    }
-    if (components == 0) {
-      invalid(where + " has unsupported type " + type_name(acc.type));
-    }
-    count = acc.count;
-    const std::size_t elem = static_cast<std::size_t>(csize) * static_cast<std::size_t>(components);
-    if (count > std::numeric_limits<int>::max() / 4) {
-      invalid(where + " has too many elements (" + std::to_string(count) + ")");
-    }
-    // A zero-filled accessor (no bufferView) costs memory without bytes in the file: allow no more
-    // elements than the file and its buffers have bytes, so a few bytes cannot ask for gigabytes.
-    if (acc.bufferView < 0 && count > data_bytes_) {
-      invalid(where + " has " + std::to_string(count) + " elements but no bufferView (more than the " +
-              std::to_string(data_bytes_) + " bytes of the file and its buffers)");
-    }
-
-    auto view_bytes = [&](int view_index, std::size_t offset, std::size_t stride, std::size_t n, std::size_t esize,
-                          const std::string& role) -> const unsigned char* {
-      if (view_index < 0 || static_cast<std::size_t>(view_index) >= model_.bufferViews.size()) {
-        io_fail(where + ": " + role + "bufferView " + std::to_string(view_index) + " does not exist");
-      }
-      const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(view_index)];
-      const std::string vname = "bufferView " + std::to_string(view_index);
-      if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size()) {
-        io_fail(vname + " refers to buffer " + std::to_string(view.buffer) + ", which does not exist");
-      }
-      const std::size_t bsize = model_.buffers[static_cast<std::size_t>(view.buffer)].data.size();
-      if (view.byteOffset > bsize || view.byteLength > bsize - view.byteOffset) {
-        io_fail("truncated buffer: " + vname + " (bytes " + std::to_string(view.byteOffset) + "+" +
-                std::to_string(view.byteLength) + ") exceeds buffer " + std::to_string(view.buffer) + " (" +
-                std::to_string(bsize) + " bytes)");
-      }
-      if (n == 0) {
-        return nullptr;
-      }
-      if (stride < esize) {
-        invalid(where + ": " + vname + " byteStride " + std::to_string(stride) + " is smaller than an element (" +
-                std::to_string(esize) + " bytes)");
-      }
-      const std::size_t len = view.byteLength;
-      if (offset > len || len - offset < esize || (n - 1) > (len - offset - esize) / stride) {
-        io_fail("truncated buffer: " + where + " (" + role + std::to_string(n) + " elements of " +
-                std::to_string(esize) + " bytes, stride " + std::to_string(stride) + ", from byte " +
-                std::to_string(offset) + ") exceeds " + vname + " (" + std::to_string(len) + " bytes)");
-      }
-      return model_.buffers[static_cast<std::size_t>(view.buffer)].data.data() + view.byteOffset + offset;
-    };
-
-    // Bounds first, then allocation: a huge count over a short buffer is rejected before any memory use.
-    const unsigned char* base = nullptr;
-    std::size_t stride = elem;
-    if (acc.bufferView >= 0) {
-      if (static_cast<std::size_t>(acc.bufferView) < model_.bufferViews.size()) {
-        const std::size_t s = model_.bufferViews[static_cast<std::size_t>(acc.bufferView)].byteStride;
-        if (s != 0) {
-          stride = s;
-        }
-      }
-      base = view_bytes(acc.bufferView, acc.byteOffset, stride, count, elem, "");
-    }
-    std::vector<double> out(count * static_cast<std::size_t>(components), 0.0);
-    if (base != nullptr) {
-      for (std::size_t i = 0; i < count; ++i) {
-        const unsigned char* p = base + i * stride;
-        for (int c = 0; c < components; ++c) {
-          out[i * components + c] =
-              decode_component(p + static_cast<std::size_t>(c) * csize, acc.componentType, acc.normalized);
-        }
-      }
-    }
-    if (acc.sparse.isSparse) {
-      const auto& sp = acc.sparse;
-      if (sp.count < 0 || static_cast<std::size_t>(sp.count) > count) {
-        invalid(where + ": sparse count " + std::to_string(sp.count) + " exceeds the accessor count");
-      }
-      const int isize = component_size(sp.indices.componentType);
-      if (sp.indices.componentType != kU8 && sp.indices.componentType != kU16 && sp.indices.componentType != kU32) {
-        invalid(where + ": sparse indices must be unsigned integers");
-      }
-      if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) {
-        invalid(where + ": negative sparse byteOffset");
-      }
-      const std::size_t n = static_cast<std::size_t>(sp.count);
-      const unsigned char* ip =
-          view_bytes(sp.indices.bufferView, static_cast<std::size_t>(sp.indices.byteOffset),
-                     static_cast<std::size_t>(isize), n, static_cast<std::size_t>(isize), "sparse indices ");
-      const unsigned char* vp = view_bytes(sp.values.bufferView, static_cast<std::size_t>(sp.values.byteOffset), elem,
-                                           n, elem, "sparse values ");
-      for (std::size_t j = 0; j < n; ++j) {
-        const double di = decode_component(ip + j * static_cast<std::size_t>(isize), sp.indices.componentType, false);
-        if (di >= static_cast<double>(count)) {
-          invalid(where + ": sparse index " + std::to_string(static_cast<long long>(di)) + " out of range (" +
-                  std::to_string(count) + " elements)");
-        }
-        const std::size_t i = static_cast<std::size_t>(di);
-        for (int c = 0; c < components; ++c) {
-          out[i * components + c] =
-              decode_component(vp + j * elem + static_cast<std::size_t>(c) * csize, acc.componentType, acc.normalized);
-        }
-      }
-    }
-    return out;
+    detail::AccessorValues a = detail::read_accessor(model_, index, what, path_, data_bytes_);
+    count = a.count;
+    components = a.components;
+    return std::move(a.values);
   }
 
   const tinygltf::Accessor& accessor(int index) const { return model_.accessors[static_cast<std::size_t>(index)]; }
