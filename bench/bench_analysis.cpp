@@ -9,7 +9,7 @@ namespace {
 
 unfurl::TriMesh catmull_mesh(int n) {
   const unfurl::SampledGrid g = unfurl::sample_grid(*unfurl::make_builtin_surface("shoe-last"), n, n);
-  return unfurl::flatten_catmull(g).mesh;
+  return unfurl::assembled_mesh(flatten_catmull(g));
 }
 
 void BM_AffineDistortion(benchmark::State& state) {

@@ -93,7 +93,7 @@ void BM_RelaxLongGrid(benchmark::State& state, bool along_u) {
   const SampledGrid g = sample_grid(*make_builtin_surface("cone"), along_u ? L : 2, along_u ? 2 : L);
   for (auto _ : state) {
     const Flattening f = flatten_grid(g, "relax");
-    benchmark::DoNotOptimize(f.mesh.UV.data());
+    benchmark::DoNotOptimize(assembled_mesh(f).UV.data());
   }
   // Seconds per grid point (printed with an SI prefix, e.g. 20u): flat when the cost is linear.
   state.counters["time_per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * 2.0 * L,

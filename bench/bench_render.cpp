@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/analysis/affine_distortion.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/piece_meshes.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/surface/builtin_surfaces.h"
@@ -56,7 +57,7 @@ struct TestMesh {
 TestMesh make_test_mesh(int n) {
   TestMesh t;
   t.grid = sample_grid(*make_builtin_surface("torus"), n, n);
-  t.mesh = flatten_catmull(t.grid).mesh;
+  t.mesh = assembled_mesh(flatten_catmull(t.grid));
   const AffineDistortion d = affine_distortion(t.mesh);
   t.fields.face_scalar = d.dp.cwiseQuotient(d.dq);
   const int quads_per_row = n - 1;
@@ -93,8 +94,7 @@ struct TestPieces {
 };
 
 TestPieces make_test_pieces(const TestMesh& t) {
-  Flattening flat;
-  flat.mesh = t.mesh;
+  Flattening flat = single_chart_flattening("catmull", t.mesh, true);
   flat.piece = t.fields.piece;
   flat.num_pieces = kPieces;
   TestPieces out;
@@ -179,14 +179,14 @@ void update(benchmark::State& state, int n, bool all) {
   const int p = kPieces / 2;
   const int uv0 = all ? 0 : t.uv_first[p], uv1 = all ? t.uv_first[kPieces] : t.uv_first[p + 1];
   const int f0 = all ? 0 : t.face_first[p], f1 = all ? t.face_first[kPieces] : t.face_first[p + 1];
-  MatrixX2d uv = t.mesh.UV.middleRows(uv0, uv1 - uv0);
+  MatrixX2d uv = t.mesh.UV;  // every row, the piece's rows [uv0, uv1) changing
   Eigen::VectorXd heat = t.fields.face_scalar.segment(f0, f1 - f0);
   double sign = 1;
   for (auto _ : state) {
     sign = -sign;  // a different flattening each time: the piece mirrored back and forth
-    uv.col(0) *= -1.0;
+    uv.middleRows(uv0, uv1 - uv0).col(0) *= -1.0;
     heat.array() += sign * 1e-3;
-    buf.update_uv(uv0, uv);
+    buf.update_uv(uv, uv0, uv1 - uv0);
     buf.update_face_scalar(f0, heat);
     glFinish();
   }

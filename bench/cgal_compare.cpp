@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     const Flattening ours = flatten_arap(m);
     ours_ms = ms_since(t);
     const MatrixX2d theirs_arap = cgal_parameterize(path, cgal_ms, SMP::ARAP_parameterizer_3<SurfaceMesh>());
-    so = summarize_distortion(ours.mesh);
+    so = summarize_distortion(assembled_mesh(ours));
     sc = summarize_distortion(with_uv(m, theirs_arap), {.normalise_area = true});
     std::snprintf(line, sizeof line, "| %s | %.4f, %.4f | %.4f, %.4f | %d, %d | %d%s | %.1f | %.1f | %.2f |",
                   name.c_str(), so.isometric.mean, sc.isometric.mean, so.area.mean, sc.area.mean, so.flipped,

@@ -42,7 +42,7 @@ Row run(const std::function<Flattening()>& method) {
     const std::clock_t c0 = std::clock();
     const Flattening f = method();
     const double s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    const DistortionSummary d = summarize_distortion(f.mesh);
+    const DistortionSummary d = summarize_distortion(assembled_mesh(f));
     long long flips = 0, overlaps = 0;
     for (const Problem& p : check_flattening(f)) {
       if (p.kind == Problem::Kind::Flipped) flips += p.count;

@@ -25,7 +25,7 @@ void row(const std::string& what, const std::function<Flattening()>& method) {
   const Flattening f = method();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const DistortionSummary d = summarize_distortion(f.mesh);
+  const DistortionSummary d = summarize_distortion(assembled_mesh(f));
   std::printf("| %s | %d | %d | %.4f | %.4f | %.3f | %.3f |\n", what.c_str(), f.iterations, d.flipped,
               d.isometric.mean, d.conformal.mean, cpu, wall);
   std::fflush(stdout);

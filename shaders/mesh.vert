@@ -12,7 +12,8 @@ layout(location = 5) in int a_piece;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform bool u_layout_2d;  // place each corner at (u, v, 0) instead of its 3D position
-uniform vec2 u_uv_offset;  // added to every UV: a piece moved in the layout without re-uploading it
+uniform mat2 u_uv_rotation;  // layout uv = u_uv_rotation a_uv + u_uv_offset: a piece placed in the layout
+uniform vec2 u_uv_offset;    // (rotated, then moved) without re-uploading it
 uniform int u_piece;       // >= 0: the piece id of every triangle drawn (else the a_piece attribute)
 
 out vec3 v_view_position;
@@ -24,7 +25,7 @@ flat out float v_face_scalar;
 flat out int v_piece;
 
 void main() {
-  vec2 uv = a_uv + u_uv_offset;
+  vec2 uv = u_uv_rotation * a_uv + u_uv_offset;
   vec3 p = u_layout_2d ? vec3(uv, 0.0) : a_position;
   vec3 n = u_layout_2d ? vec3(0.0, 0.0, 1.0) : a_normal;
   vec4 view = u_model_view * vec4(p, 1.0);

@@ -10,6 +10,7 @@
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/io/mesh_file.h"
 #include "core/mesh/uv_charts.h"
 #include "core/mesh/validate.h"
@@ -105,12 +106,10 @@ int cmd_analyze(const Args& args) {
   const DistortionSummary s = summarize_distortion(m, opts);
   const std::vector<DistortionSummary> per_chart = summarize_pieces(m, charts.chart, charts.count, opts);
 
-  Flattening f;
-  f.method = "file";
-  f.mesh = m;
+  // The file's mesh as one chart (its UVs as they are); the piece field reads its UV charts.
+  Flattening f = single_chart_flattening("file", m, scale == "physical");
   f.piece = charts.chart;
   f.num_pieces = charts.count;
-  f.uv_scale_is_physical = scale == "physical";
   const std::vector<std::string> written = export_fields(a, FieldSource{&f, nullptr, nullptr}, outputs);
   outputs.commit();
   if (a.has("--json")) {

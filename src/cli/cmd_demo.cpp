@@ -56,17 +56,18 @@ int cmd_demo(const Args& args) {
       const auto t0 = std::chrono::steady_clock::now();
       Flattening f = flatten_grid(g, m.name);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+      const TriMesh mesh = assembled_mesh(f);
+      const DistortionSummary s = summarize_distortion(mesh, {.normalise_area = !f.uv_scale_is_physical});
       const std::string grid = std::to_string(nu) + "x" + std::to_string(nv);
       const std::vector<Problem> problems = check_flattening(f);
       std::printf("%-11s %-8s %-9s %6d %6d %9.4f %9.4f %9.4f %9.4f %7.4f %7.4f %9.2f %8zu\n", name, grid.c_str(),
-                  m.name.c_str(), f.num_pieces, f.mesh.num_faces(), s.conformal.mean, s.conformal.max, s.area.max,
+                  m.name.c_str(), f.num_pieces, mesh.num_faces(), s.conformal.mean, s.conformal.max, s.area.max,
                   s.edge_length_error.mean, s.homogeneity, s.aspect_ratio, ms, problems.size());
       for (const Problem& p : problems) std::printf("    problem: %s\n", p.text().c_str());
       total_problems += static_cast<int>(problems.size());
       {
         const std::string stem = *out_dir + "/" + name + "_" + m.name;
-        write(stem + ".obj", OutputKind::mesh, encode_mesh(f.mesh, stem + ".obj"));
+        write(stem + ".obj", OutputKind::mesh, encode_mesh(mesh, stem + ".obj"));
         measure_charts(f);
         write(stem + ".json", OutputKind::json, flatten_report(f, name, LengthUnit::mm, ms, s, problems).dump(2) + "\n");
       }
@@ -103,7 +104,7 @@ int cmd_demo(const Args& args) {
         req.pitch = 18;
       }
       const std::string path = *out_dir + "/" + s.file;
-      write(path, OutputKind::png, render_png(f, flatten_catmull(g).mesh, &g, surf.get(), req, path));
+      write(path, OutputKind::png, render_png(f, assembled_mesh(flatten_catmull(g)), &g, surf.get(), req, path));
       std::printf("  %-44s %s, %s, view %s\n", path.c_str(), s.surface, s.method, s.view);
     }
   }

@@ -44,9 +44,10 @@ int cmd_flatten(const Args& args) {
   FlattenRun run = run_flatten(a, "flatten", "catmull");
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
-  const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+  const TriMesh mesh = assembled_mesh(f);
+  const DistortionSummary s = summarize_distortion(mesh, {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
-  outputs.write(*out, mesh_output_bytes(f.mesh, *out));
+  outputs.write(*out, mesh_output_bytes(mesh, *out));
   if (auto rep = a.value("--report"))
     write_json(outputs, *rep, flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems));
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
@@ -55,7 +56,7 @@ int cmd_flatten(const Args& args) {
   std::ostream& msg = message_stream(outputs);
   for (const std::string& line : written) msg << line << "\n";
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
-            << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
+            << mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "
             << (run.problems.empty() ? std::string("no problem found") : std::to_string(run.problems.size()) + " problem(s)")
             << " -> " << *out << "\n";

@@ -206,7 +206,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   }
   bar.finish();
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (run.in.grid) run.catmull = flatten_catmull(*run.in.grid).mesh;
+  if (run.in.grid) run.catmull = assembled_mesh(flatten_catmull(*run.in.grid));
   run.problems = check_flattening(run.result);
   for (const Problem& p : run.problems)
     if (p.kind == Problem::Kind::Empty)

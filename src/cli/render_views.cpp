@@ -94,10 +94,11 @@ std::string render_png(const Flattening& flat, const std::optional<TriMesh>& cat
     field.style.max = req.range->second;
   }
   field.fields.piece = flat.piece;
-  MeshBuffers flat_buf(flat.mesh, field.fields);
+  const TriMesh flat_mesh = assembled_mesh(flat);
+  MeshBuffers flat_buf(flat_mesh, field.fields);
   std::optional<MeshBuffers> cat_buf;
   if (catmull) cat_buf.emplace(*catmull);
-  const std::vector<Segment3> seams = seam_segments(flat.mesh);
+  const std::vector<Segment3> seams = seam_segments(flat_mesh);
   std::optional<LineBuffers> seam_buf;
   if (!seams.empty()) seam_buf.emplace(seams);
   std::optional<ImageTexture> image;

@@ -47,7 +47,7 @@ nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams) 
                         {"triangles", p.distortion.triangles},
                         {"seam_length_mm", seams.per_piece_mm[static_cast<size_t>(k)]}};
     if (!p.metric.empty()) {
-      j["initial_curve"] = p.initial_curve;
+      j["initial_curve"] = describe_chart_curve(p.initial_curve);
       j["grid_rect"] = {{"i", {p.i0, p.i1}}, {"j", {p.j0, p.j1}}};
       j["curve_metric"] = curve_metric_json(p);
       if (!p.dispersion.empty()) j["dispersion_mm2"] = p.dispersion;
@@ -74,12 +74,13 @@ nlohmann::json problems_json(const std::vector<Problem>& problems) {
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, LengthUnit input_units, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems) {
   const SeamLength seams = seam_length(f);
+  const TriMesh mesh = assembled_mesh(f);
   return {{"method", f.method},
           {"input", input},
           {"input_units", length_unit_name(input_units)},
-          {"vertices", f.mesh.num_vertices()},
-          {"triangles", f.mesh.num_faces()},
-          {"texture_coordinates", f.mesh.UV.rows()},
+          {"vertices", mesh.num_vertices()},
+          {"triangles", mesh.num_faces()},
+          {"texture_coordinates", mesh.UV.rows()},
           {"pieces", f.num_pieces},
           {"seam_length_mm", seams.total_mm},
           {"uv_units", f.uv_scale_is_physical ? "mm" : "parameter"},

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <span>
 #include <string>
 
+#include "core/analysis/field_range.h"
 #include "core/error.h"
 #include "core/mesh/uv_charts.h"
 #include "core/mesh/uv_outline.h"
@@ -49,12 +49,12 @@ std::optional<ScalarRange> finite_range(const Eigen::VectorXd& x) {
 MatrixX3d area_weighted_normals(const TriMesh& mesh) { return vertex_normals(mesh, kShadingNormals); }
 
 MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
-    : mesh_{mesh.V, mesh.F, MatrixX2d(0, 2), MatrixX3i(0, 3)} {
-  const int nv = mesh.num_vertices();
-  const int nf = mesh.num_faces();
+    : num_vertices_(mesh.num_vertices()), num_faces_(mesh.num_faces()) {
+  const int nv = num_vertices_;
+  const int nf = num_faces_;
   require(nv > 0 && nf > 0, "empty mesh (" + idx(nv) + " vertices, " + idx(nf) + " faces)");
-  const MatrixX3d& V = mesh_.V;
-  const MatrixX3i& F = mesh_.F;
+  const MatrixX3d& V = mesh.V;
+  const MatrixX3i& F = mesh.F;
   for (int v = 0; v < nv; ++v) require(V.row(v).allFinite(), "vertex " + idx(v) + " is not finite");
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
@@ -65,17 +65,17 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   if (mesh.UV.rows() > 0 && !mesh.has_uv()) {
     require(false, "FUV has " + std::to_string(mesh.FUV.rows()) + " rows, F has " + idx(nf));
   }
-  if (mesh.has_uv()) {
-    mesh_.UV = mesh.UV;
-    mesh_.FUV = mesh.FUV;
-    const int nuv = static_cast<int>(mesh_.UV.rows());
-    for (int t = 0; t < nuv; ++t) require(mesh_.UV.row(t).allFinite(), "UV " + idx(t) + " is not finite");
+  const bool uv = mesh.has_uv();
+  if (uv) {
+    const int nuv = static_cast<int>(mesh.UV.rows());
+    for (int t = 0; t < nuv; ++t) require(mesh.UV.row(t).allFinite(), "UV " + idx(t) + " is not finite");
     for (int f = 0; f < nf; ++f) {
       for (int k = 0; k < 3; ++k) {
-        require(mesh_.FUV(f, k) >= 0 && mesh_.FUV(f, k) < nuv,
-                "FUV(" + idx(f) + ", " + idx(k) + ") = " + idx(mesh_.FUV(f, k)) + " outside 0.." + idx(nuv - 1));
+        require(mesh.FUV(f, k) >= 0 && mesh.FUV(f, k) < nuv,
+                "FUV(" + idx(f) + ", " + idx(k) + ") = " + idx(mesh.FUV(f, k)) + " outside 0.." + idx(nuv - 1));
       }
     }
+    num_uv_ = nuv;
   }
   if (fields.vertex_scalar.size() > 0) {
     require(fields.vertex_scalar.size() == nv, "vertex_scalar has " + std::to_string(fields.vertex_scalar.size()) +
@@ -93,8 +93,8 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
             "piece has " + std::to_string(fields.piece.size()) + " values for " + idx(nf) + " faces");
     require(fields.piece.minCoeff() >= 0, "negative piece id");
     piece = fields.piece;
-  } else if (has_uv()) {
-    piece = uv_charts(mesh_).chart;
+  } else if (uv) {
+    piece = uv_charts(mesh).chart;
   } else {
     piece = Eigen::VectorXi::Zero(nf);
   }
@@ -105,54 +105,45 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
     for (int v = 0; v < nv; ++v)
       require(fields.vertex_normal.row(v).allFinite(), "vertex_normal " + idx(v) + " is not finite");
   }
+  vertex_weights_ = field_weights(mesh, FieldLocation::vertex);
+  face_weights_ = field_weights(mesh, FieldLocation::face);
 
-  // Adjacency: vertex -> faces and UV index -> corners.
-  vf_start_.assign(static_cast<std::size_t>(nv) + 1, 0);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) ++vf_start_[F(f, k) + 1];
-  for (int v = 0; v < nv; ++v) vf_start_[v + 1] += vf_start_[v];
-  vf_faces_.resize(static_cast<std::size_t>(3) * nf);
-  {
-    std::vector<int> fill(vf_start_.begin(), vf_start_.end() - 1);
+  // Adjacency: vertex -> corners and UV index -> corners.
+  auto corners_of = [nf](const MatrixX3i& index, int n, std::vector<int>& start, std::vector<int>& corners) {
+    start.assign(static_cast<std::size_t>(n) + 1, 0);
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) vf_faces_[fill[F(f, k)]++] = f;
-  }
-  if (has_uv()) {
-    const int nuv = static_cast<int>(mesh_.UV.rows());
-    uvc_start_.assign(static_cast<std::size_t>(nuv) + 1, 0);
+      for (int k = 0; k < 3; ++k) ++start[index(f, k) + 1];
+    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+    corners.resize(static_cast<std::size_t>(3) * nf);
+    std::vector<int> fill(start.begin(), start.end() - 1);
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) ++uvc_start_[mesh_.FUV(f, k) + 1];
-    for (int t = 0; t < nuv; ++t) uvc_start_[t + 1] += uvc_start_[t];
-    uvc_corners_.resize(static_cast<std::size_t>(3) * nf);
-    std::vector<int> fill(uvc_start_.begin(), uvc_start_.end() - 1);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) uvc_corners_[fill[mesh_.FUV(f, k)]++] = 3 * f + k;
-  }
-  uv_boundary_ = unfurl::uv_outline(mesh_);
+      for (int k = 0; k < 3; ++k) corners[fill[index(f, k)]++] = 3 * f + k;
+  };
+  corners_of(F, nv, vc_start_, vc_corners_);
+  if (uv) corners_of(mesh.FUV, num_uv_, uvc_start_, uvc_corners_);
+  if (uv) uv_boundary_ = unfurl::uv_outline(mesh);
 
   // Per-corner attribute arrays.
   const std::size_t nc = static_cast<std::size_t>(3) * nf;
-  positions_.resize(3 * nc);
-  normals_.resize(3 * nc);
+  std::vector<float> positions(3 * nc), normals(3 * nc), face_scalars(nc, 0.0f);
   uvs_.assign(2 * nc, 0.0f);  // UV = 0 at every corner of a mesh without UVs
   vertex_scalars_.assign(nc, 0.0f);
-  face_scalars_.assign(nc, 0.0f);
   std::vector<int> pieces(nc);
-  const MatrixX3d normals = fields.vertex_normal.rows() > 0 ? fields.vertex_normal : area_weighted_normals(mesh_);
+  const MatrixX3d N = fields.vertex_normal.rows() > 0 ? fields.vertex_normal : area_weighted_normals(mesh);
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const std::size_t c = static_cast<std::size_t>(3) * f + k;
       const int v = F(f, k);
       for (int d = 0; d < 3; ++d) {
-        positions_[3 * c + d] = static_cast<float>(V(v, d));
-        normals_[3 * c + d] = static_cast<float>(normals(v, d));
+        positions[3 * c + d] = static_cast<float>(V(v, d));
+        normals[3 * c + d] = static_cast<float>(N(v, d));
       }
-      if (has_uv()) {
-        uvs_[2 * c] = static_cast<float>(mesh_.UV(mesh_.FUV(f, k), 0));
-        uvs_[2 * c + 1] = static_cast<float>(mesh_.UV(mesh_.FUV(f, k), 1));
+      if (uv) {
+        uvs_[2 * c] = static_cast<float>(mesh.UV(mesh.FUV(f, k), 0));
+        uvs_[2 * c + 1] = static_cast<float>(mesh.UV(mesh.FUV(f, k), 1));
       }
       if (has_vertex_scalar()) vertex_scalars_[c] = static_cast<float>(vertex_scalar_[v]);
-      if (has_face_scalar()) face_scalars_[c] = static_cast<float>(face_scalar_[f]);
+      if (has_face_scalar()) face_scalars[c] = static_cast<float>(face_scalar_[f]);
       pieces[c] = piece[f];
     }
   }
@@ -167,11 +158,11 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
     glEnableVertexAttribArray(a);
     glVertexAttribPointer(a, components, GL_FLOAT, GL_FALSE, components * static_cast<GLsizei>(sizeof(float)), nullptr);
   };
-  upload_float(kPosition, positions_, 3);
-  upload_float(kNormal, normals_, 3);
+  upload_float(kPosition, positions, 3);
+  upload_float(kNormal, normals, 3);
   upload_float(kUv, uvs_, 2);
   upload_float(kVertexScalar, vertex_scalars_, 1);
-  upload_float(kFaceScalar, face_scalars_, 1);
+  upload_float(kFaceScalar, face_scalars, 1);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_[kPiece].get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pieces.size() * sizeof(int)), pieces.data(), GL_STATIC_DRAW);
   bytes_uploaded_ += pieces.size() * sizeof(int);
@@ -181,152 +172,88 @@ MeshBuffers::MeshBuffers(const TriMesh& mesh, const MeshFields& fields)
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   check_gl_error("MeshBuffers");
 
-  compute_bounds();
-  rebuild_uv_outline();
-}
-
-void MeshBuffers::compute_bounds() {
   bounds_.setEmpty();
-  for (Eigen::Index v = 0; v < mesh_.V.rows(); ++v) bounds_.extend(Eigen::Vector3d(mesh_.V.row(v).transpose()));
-  compute_uv_bounds();
+  for (Eigen::Index v = 0; v < V.rows(); ++v) bounds_.extend(Eigen::Vector3d(V.row(v).transpose()));
+  set_uv_bounds_and_outline(uv ? mesh.UV : MatrixX2d(0, 2));
 }
 
-void MeshBuffers::compute_uv_bounds() {
+void MeshBuffers::set_uv_bounds_and_outline(const MatrixX2d& UV) {
   uv_bounds_.setEmpty();
-  if (!has_uv()) {
-    uv_bounds_.extend(Eigen::Vector2d::Zero());
-    return;
-  }
-  for (Eigen::Index t = 0; t < mesh_.UV.rows(); ++t) uv_bounds_.extend(Eigen::Vector2d(mesh_.UV.row(t).transpose()));
-}
-
-void MeshBuffers::rebuild_uv_outline() {
+  if (!has_uv()) uv_bounds_.extend(Eigen::Vector2d::Zero());
+  for (Eigen::Index t = 0; t < UV.rows(); ++t) uv_bounds_.extend(Eigen::Vector2d(UV.row(t).transpose()));
   std::vector<Segment3> segments;
   segments.reserve(static_cast<std::size_t>(uv_boundary_.rows()));
   for (Eigen::Index e = 0; e < uv_boundary_.rows(); ++e) {
     const int a = uv_boundary_(e, 0), b = uv_boundary_(e, 1);
-    segments.push_back(
-        {Eigen::Vector3d(mesh_.UV(a, 0), mesh_.UV(a, 1), 0.0), Eigen::Vector3d(mesh_.UV(b, 0), mesh_.UV(b, 1), 0.0)});
+    segments.push_back({Eigen::Vector3d(UV(a, 0), UV(a, 1), 0.0), Eigen::Vector3d(UV(b, 0), UV(b, 1), 0.0)});
   }
   uv_outline_.emplace(segments);
 }
 
-void MeshBuffers::upload_span(Attribute a, const std::vector<float>& mirror, int components, int first_corner,
-                              int last_corner) {
+void MeshBuffers::upload_span(Attribute a, const float* data, int components, int first_corner, int last_corner) {
   if (last_corner < first_corner) return;
   const std::size_t offset = static_cast<std::size_t>(first_corner) * components;
   const std::size_t count = static_cast<std::size_t>(last_corner - first_corner + 1) * components;
   glBindBuffer(GL_ARRAY_BUFFER, vbo_[a].get());
   glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * sizeof(float)),
-                  static_cast<GLsizeiptr>(count * sizeof(float)), mirror.data() + offset);
+                  static_cast<GLsizeiptr>(count * sizeof(float)), data);
   bytes_uploaded_ += count * sizeof(float);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void MeshBuffers::update_positions(int first_vertex, const MatrixX3d& positions) {
-  require_range("update_positions: vertex", first_vertex, positions.rows(), mesh_.V.rows());
-  for (Eigen::Index i = 0; i < positions.rows(); ++i) {
-    require(positions.row(i).allFinite(),
-            "update_positions: vertex " + idx(first_vertex + static_cast<int>(i)) + " is not finite");
-  }
-  if (positions.rows() == 0) return;
-  const int last_vertex = first_vertex + static_cast<int>(positions.rows());
-  mesh_.V.middleRows(first_vertex, positions.rows()) = positions;
-
-  // Normals change at every vertex of a face that touches a moved vertex.
-  std::vector<int> touched;
-  for (int v = first_vertex; v < last_vertex; ++v) {
-    for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
-      const int f = vf_faces_[i];
-      for (int k = 0; k < 3; ++k) touched.push_back(mesh_.F(f, k));
-    }
-  }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-
-  int lo = std::numeric_limits<int>::max(), hi = -1;
-  for (int v : touched) {
-    const std::span<const int> faces(vf_faces_.data() + vf_start_[v], vf_faces_.data() + vf_start_[v + 1]);
-    const Eigen::Vector3d n = vertex_normal(mesh_, v, faces, kShadingNormals);
-    const bool moved = v >= first_vertex && v < last_vertex;
-    for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
-      const int f = vf_faces_[i];
-      for (int k = 0; k < 3; ++k) {
-        if (mesh_.F(f, k) != v) continue;
-        const int c = 3 * f + k;
-        for (int d = 0; d < 3; ++d) {
-          normals_[3 * c + d] = static_cast<float>(n[d]);
-          if (moved) positions_[3 * c + d] = static_cast<float>(mesh_.V(v, d));
-        }
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
-      }
-    }
-  }
-  upload_span(kPosition, positions_, 3, lo, hi);
-  upload_span(kNormal, normals_, 3, lo, hi);
-  compute_bounds();
-  check_gl_error("MeshBuffers::update_positions");
-}
-
-void MeshBuffers::update_uv(int first_uv, const MatrixX2d& uv) {
+void MeshBuffers::update_uv(const MatrixX2d& UV, int first_uv, int count) {
   require(has_uv(), "update_uv: the mesh has no UVs");
-  require_range("update_uv: UV", first_uv, uv.rows(), mesh_.UV.rows());
-  for (Eigen::Index i = 0; i < uv.rows(); ++i) {
-    require(uv.row(i).allFinite(), "update_uv: UV " + idx(first_uv + static_cast<int>(i)) + " is not finite");
-  }
-  if (uv.rows() == 0) return;
-  mesh_.UV.middleRows(first_uv, uv.rows()) = uv;
+  require(UV.rows() == num_uv_, "update_uv: " + std::to_string(UV.rows()) + " UV rows for " + idx(num_uv_));
+  if (count < 0) count = num_uv_ - first_uv;
+  require_range("update_uv: UV", first_uv, count, num_uv_);
+  const int last_uv = first_uv + count;
+  for (int t = first_uv; t < last_uv; ++t) require(UV.row(t).allFinite(), "update_uv: UV " + idx(t) + " is not finite");
+  if (count == 0) return;
   int lo = std::numeric_limits<int>::max(), hi = -1;
-  const int last_uv = first_uv + static_cast<int>(uv.rows());
   for (int t = first_uv; t < last_uv; ++t) {
     for (int i = uvc_start_[t]; i < uvc_start_[t + 1]; ++i) {
       const int c = uvc_corners_[i];
-      uvs_[2 * c] = static_cast<float>(mesh_.UV(t, 0));
-      uvs_[2 * c + 1] = static_cast<float>(mesh_.UV(t, 1));
+      uvs_[2 * c] = static_cast<float>(UV(t, 0));
+      uvs_[2 * c + 1] = static_cast<float>(UV(t, 1));
       lo = std::min(lo, c);
       hi = std::max(hi, c);
     }
   }
-  upload_span(kUv, uvs_, 2, lo, hi);
-  compute_uv_bounds();  // 3D positions did not move
-  rebuild_uv_outline();
+  if (hi >= lo) upload_span(kUv, uvs_.data() + 2 * static_cast<std::size_t>(lo), 2, lo, hi);
+  set_uv_bounds_and_outline(UV);
   check_gl_error("MeshBuffers::update_uv");
 }
 
 void MeshBuffers::update_vertex_scalar(int first_vertex, const Eigen::VectorXd& values) {
-  require_range("update_vertex_scalar: vertex", first_vertex, values.size(), mesh_.V.rows());
-  if (!has_vertex_scalar()) vertex_scalar_ = Eigen::VectorXd::Zero(mesh_.V.rows());
+  require_range("update_vertex_scalar: vertex", first_vertex, values.size(), num_vertices_);
+  if (!has_vertex_scalar()) vertex_scalar_ = Eigen::VectorXd::Zero(num_vertices_);
   if (values.size() == 0) return;
   vertex_scalar_.segment(first_vertex, values.size()) = values;
   int lo = std::numeric_limits<int>::max(), hi = -1;
   const int last_vertex = first_vertex + static_cast<int>(values.size());
   for (int v = first_vertex; v < last_vertex; ++v) {
-    for (int i = vf_start_[v]; i < vf_start_[v + 1]; ++i) {
-      const int f = vf_faces_[i];
-      for (int k = 0; k < 3; ++k) {
-        if (mesh_.F(f, k) != v) continue;
-        const int c = 3 * f + k;
-        vertex_scalars_[c] = static_cast<float>(vertex_scalar_[v]);
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
-      }
+    for (int i = vc_start_[v]; i < vc_start_[v + 1]; ++i) {
+      const int c = vc_corners_[i];
+      vertex_scalars_[c] = static_cast<float>(vertex_scalar_[v]);
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
     }
   }
-  upload_span(kVertexScalar, vertex_scalars_, 1, lo, hi);
+  if (hi >= lo) upload_span(kVertexScalar, vertex_scalars_.data() + lo, 1, lo, hi);
   check_gl_error("MeshBuffers::update_vertex_scalar");
 }
 
 void MeshBuffers::update_face_scalar(int first_face, const Eigen::VectorXd& values) {
-  require_range("update_face_scalar: face", first_face, values.size(), mesh_.F.rows());
-  if (!has_face_scalar()) face_scalar_ = Eigen::VectorXd::Zero(mesh_.F.rows());
+  require_range("update_face_scalar: face", first_face, values.size(), num_faces_);
+  if (!has_face_scalar()) face_scalar_ = Eigen::VectorXd::Zero(num_faces_);
   if (values.size() == 0) return;
   face_scalar_.segment(first_face, values.size()) = values;
   const int last_face = first_face + static_cast<int>(values.size());
-  for (int f = first_face; f < last_face; ++f) {
-    for (int k = 0; k < 3; ++k) face_scalars_[3 * f + k] = static_cast<float>(face_scalar_[f]);
-  }
-  upload_span(kFaceScalar, face_scalars_, 1, 3 * first_face, 3 * last_face - 1);
+  std::vector<float> corners(static_cast<std::size_t>(3) * (last_face - first_face));
+  for (int f = first_face; f < last_face; ++f)
+    for (int k = 0; k < 3; ++k)
+      corners[static_cast<std::size_t>(3) * (f - first_face) + k] = static_cast<float>(face_scalar_[f]);
+  upload_span(kFaceScalar, corners.data(), 1, 3 * first_face, 3 * last_face - 1);
   check_gl_error("MeshBuffers::update_face_scalar");
 }
 

@@ -41,8 +41,10 @@ struct ScalarRange {
   double max = 0.0;
 };
 
-/// GPU buffers of one mesh. Needs a current context; move-only; keeps a CPU copy of what it needs to
-/// apply updates (positions, faces, adjacency, attribute mirrors).
+/// GPU buffers of one mesh. Needs a current context; move-only. Keeps no copy of the mesh: only its
+/// counts, bounds, the adjacency that maps UV rows and vertices to the GL corners they feed, the
+/// outline's UV pairs, the scalar fields and their weights, and CPU mirrors of the two per-corner
+/// attributes that range updates rewrite (UVs and vertex scalars).
 class MeshBuffers {
  public:
   /// Uploads `mesh` and `fields`. Throws InvalidInput (naming the element) for an empty mesh, face
@@ -53,14 +55,12 @@ class MeshBuffers {
   MeshBuffers(MeshBuffers&&) noexcept = default;
   MeshBuffers& operator=(MeshBuffers&&) noexcept = default;
 
-  /// Replaces V rows [first_vertex, first_vertex + positions.rows()) and recomputes the normals of the
-  /// vertices around them (from this buffer's own faces, replacing given normals there); uploads only
-  /// the span of corners touched. Throws InvalidInput if the range
-  /// leaves 0..#V-1 or a position is not finite.
-  void update_positions(int first_vertex, const MatrixX3d& positions);
-  /// Replaces UV rows [first_uv, first_uv + uv.rows()) and rebuilds the pattern outline. Throws
-  /// InvalidInput if the mesh has no UVs, the range leaves 0..#UV-1 or a value is not finite.
-  void update_uv(int first_uv, const MatrixX2d& uv);
+  /// New texture coordinates: `UV` holds every UV row as it now is (#UV x 2, the uploaded FUV still
+  /// indexing it); rows [first_uv, first_uv + count) (count < 0: to the end) are the ones that changed
+  /// and only their corners are uploaded. The UV bounds and the pattern outline are recomputed from
+  /// `UV`. Throws InvalidInput if the mesh has no UVs, UV has not #UV rows, the range leaves
+  /// 0..#UV-1 or a value in it is not finite.
+  void update_uv(const MatrixX2d& UV, int first_uv = 0, int count = -1);
   /// Replaces per-vertex scalars [first_vertex, first_vertex + values.size()) (creating the field,
   /// zero elsewhere, if the mesh had none). Throws InvalidInput if the range leaves 0..#V-1.
   void update_vertex_scalar(int first_vertex, const Eigen::VectorXd& values);
@@ -71,23 +71,25 @@ class MeshBuffers {
   /// Issues the triangle draw call (the mesh program must be in use).
   void draw() const;
 
-  int num_vertices() const { return mesh_.num_vertices(); }
-  int num_faces() const { return mesh_.num_faces(); }
+  int num_vertices() const { return num_vertices_; }
+  int num_faces() const { return num_faces_; }
   int num_gl_vertices() const { return 3 * num_faces(); }
   int num_pieces() const { return num_pieces_; }
-  bool has_uv() const { return mesh_.has_uv(); }
+  bool has_uv() const { return num_uv_ > 0; }
   bool has_vertex_scalar() const { return vertex_scalar_.size() > 0; }
   bool has_face_scalar() const { return face_scalar_.size() > 0; }
   /// The scalar fields as last uploaded (empty if absent).
   const Eigen::VectorXd& vertex_scalar() const { return vertex_scalar_; }
   const Eigen::VectorXd& face_scalar() const { return face_scalar_; }
+  /// The share of the surface of each vertex or face (core field_weights of the uploaded mesh):
+  /// what a heat map's robust range weighs its values by.
+  const Eigen::VectorXd& vertex_weights() const { return vertex_weights_; }
+  const Eigen::VectorXd& face_weights() const { return face_weights_; }
   /// Bytes sent to GL buffers by the constructor and every update so far (vertex attributes only,
   /// not the outline): what a caller can check to see that an update touched only its range.
   std::size_t bytes_uploaded() const { return bytes_uploaded_; }
   /// Bounds of the 3D positions and of the UVs (the UV box is the point 0 without UVs).
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
-  /// The mesh as last updated (positions, UVs).
-  const TriMesh& mesh() const { return mesh_; }
   const Eigen::AlignedBox2d& uv_bounds() const { return uv_bounds_; }
   /// Finite range of the scalar fields (nullopt if absent or all NaN).
   std::optional<ScalarRange> vertex_scalar_range() const;
@@ -99,29 +101,28 @@ class MeshBuffers {
  private:
   enum Attribute { kPosition, kNormal, kUv, kVertexScalar, kFaceScalar, kPiece, kAttributeCount };
 
-  void compute_bounds();     ///< 3D and UV bounds
-  void compute_uv_bounds();  ///< UV bounds only
-  void rebuild_uv_outline();
-  void upload_span(Attribute a, const std::vector<float>& mirror, int components, int first_corner, int last_corner);
+  void set_uv_bounds_and_outline(const MatrixX2d& UV);
+  void upload_span(Attribute a, const float* data, int components, int first_corner, int last_corner);
 
-  TriMesh mesh_;  // positions and UVs as last updated
+  int num_vertices_ = 0;
+  int num_faces_ = 0;
+  int num_uv_ = 0;
+  int num_pieces_ = 0;
   Eigen::VectorXd vertex_scalar_;
   Eigen::VectorXd face_scalar_;
-  int num_pieces_ = 0;
-  // Vertex -> incident faces, compressed rows.
-  std::vector<int> vf_start_;
-  std::vector<int> vf_faces_;
-  // UV index -> corners (3 f + k) using it, compressed rows.
+  Eigen::VectorXd vertex_weights_;
+  Eigen::VectorXd face_weights_;
+  // Vertex -> corners (3 f + k) at it, compressed rows.
+  std::vector<int> vc_start_;
+  std::vector<int> vc_corners_;
+  // UV index -> corners using it, compressed rows.
   std::vector<int> uvc_start_;
   std::vector<int> uvc_corners_;
-  // uv_outline(mesh_): pairs of UV indices.
+  // uv_outline(mesh): pairs of UV indices.
   MatrixX2i uv_boundary_;
-  // CPU mirrors of the per-corner attributes that updates rewrite in spans.
-  std::vector<float> positions_;
-  std::vector<float> normals_;
+  // CPU mirrors of the per-corner attributes that range updates rewrite in spans.
   std::vector<float> uvs_;
   std::vector<float> vertex_scalars_;
-  std::vector<float> face_scalars_;
 
   std::size_t bytes_uploaded_ = 0;
   Eigen::AlignedBox3d bounds_;

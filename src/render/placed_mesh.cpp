@@ -1,8 +1,15 @@
 #include "render/placed_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace unfurl::render {
+
+Eigen::Matrix2d uv_rotation_matrix(double angle) {
+  Eigen::Matrix2d R;
+  R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  return R;
+}
 
 Eigen::AlignedBox3d bounds(const std::vector<PlacedMesh>& meshes) {
   Eigen::AlignedBox3d b;
@@ -18,8 +25,15 @@ Eigen::AlignedBox2d uv_bounds(const std::vector<PlacedMesh>& meshes) {
   for (const PlacedMesh& m : meshes) {
     if (!m.mesh) continue;
     const Eigen::AlignedBox2d& u = m.mesh->uv_bounds();
-    b.extend(u.min() + m.uv_offset);
-    b.extend(u.max() + m.uv_offset);
+    if (m.uv_rotation == 0) {
+      b.extend(u.min() + m.uv_offset);
+      b.extend(u.max() + m.uv_offset);
+      continue;
+    }
+    const Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+    for (auto corner : {Eigen::AlignedBox2d::BottomLeft, Eigen::AlignedBox2d::BottomRight, Eigen::AlignedBox2d::TopLeft,
+                        Eigen::AlignedBox2d::TopRight})
+      b.extend(Eigen::Vector2d(R * u.corner(corner) + m.uv_offset));
   }
   return b;
 }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/mat2x2.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "render/glm_eigen.h"
@@ -31,12 +33,18 @@ const MeshBuffers& require_mesh(const MeshBuffers* mesh, const char* role, ViewM
   return *mesh;
 }
 
+// The placement of a mesh's UVs as the shaders take it: the rotation (column-major) and the offset.
+std::pair<glm::mat2, glm::vec2> uv_placement(const PlacedMesh& m) {
+  const Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+  return {glm::mat2(glm::dmat2(R(0, 0), R(1, 0), R(0, 1), R(1, 1))), glm::vec2(to_glm(m.uv_offset))};
+}
+
 const std::vector<PlacedMesh>& require_flat(const std::vector<PlacedMesh>& flat, ViewMode mode) {
   if (flat.empty()) require_mesh(nullptr, "flat", mode);
   for (const PlacedMesh& m : flat) {
     require_mesh(m.mesh, "flat", mode);
-    if (!m.uv_offset.allFinite()) {
-      throw InvalidInput(error_message("render_scene", "Scene::flat has a non-finite uv_offset"));
+    if (!m.uv_offset.allFinite() || !std::isfinite(m.uv_rotation)) {
+      throw InvalidInput(error_message("render_scene", "Scene::flat has a non-finite uv_offset or uv_rotation"));
     }
   }
   return flat;
@@ -122,7 +130,8 @@ void draw_surface(Renderer& renderer, const Scene& scene, const SurfacePass& pas
   p.set("u_wire_width", std::max(s.wire_width, 0.0f));
   p.set("u_wire_color", s.wire_color);
   for (const PlacedMesh& m : *pass.meshes) {
-    p.set("u_uv_offset", glm::vec2(to_glm(m.uv_offset)));
+    p.set("u_uv_rotation", uv_placement(m).first);
+    p.set("u_uv_offset", uv_placement(m).second);
     p.set("u_piece", m.piece);
     m.mesh->draw();
   }
@@ -239,7 +248,7 @@ FieldRange heat_range(const std::vector<PlacedMesh>& meshes, const HeatStyle& he
   for (const PlacedMesh& m : meshes) {
     const Eigen::VectorXd& v = vertex ? m.mesh->vertex_scalar() : m.mesh->face_scalar();
     values.segment(at, v.size()) = v;
-    weights.segment(at, v.size()) = field_weights(m.mesh->mesh(), vertex ? FieldLocation::vertex : FieldLocation::face);
+    weights.segment(at, v.size()) = vertex ? m.mesh->vertex_weights() : m.mesh->face_weights();
     at += v.size();
   }
   return heat.auto_range ? robust_range(values, weights, heat.rule) : clip_shares(values, weights, heat.min, heat.max);
@@ -342,8 +351,13 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
       draw_surface(renderer, scene, pass);
       if (scene.pattern_outline) {
         for (const PlacedMesh& m : scene.flat) {
+          // The outline's (u, v, 0) placed as the shader places the surface: rotated, then moved.
+          const auto [R, offset] = uv_placement(m);
           glm::mat4 shift{1.0f};
-          const glm::vec2 offset(to_glm(m.uv_offset));
+          shift[0][0] = R[0][0];
+          shift[0][1] = R[0][1];
+          shift[1][0] = R[1][0];
+          shift[1][1] = R[1][1];
           shift[3][0] = offset.x;
           shift[3][1] = offset.y;
           draw_lines(renderer, m.mesh->uv_outline(), shift, pass.projection, full, scene.lines.outline_color,

@@ -86,6 +86,9 @@ GLint ShaderProgram::location(const char* name) const { return glGetUniformLocat
 void ShaderProgram::set(const char* name, int value) const { glUniform1i(location(name), value); }
 void ShaderProgram::set(const char* name, float value) const { glUniform1f(location(name), value); }
 void ShaderProgram::set(const char* name, const glm::vec2& v) const { glUniform2f(location(name), v.x, v.y); }
+void ShaderProgram::set(const char* name, const glm::mat2& m) const {
+  glUniformMatrix2fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
 void ShaderProgram::set(const char* name, const glm::mat4& m) const {
   glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }

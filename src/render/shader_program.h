@@ -3,6 +3,7 @@
 #include <glad/gl.h>
 
 #include <Eigen/Core>
+#include <glm/mat2x2.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <string>
@@ -41,6 +42,7 @@ class ShaderProgram {
   void set(const char* name, int value) const;
   void set(const char* name, float value) const;
   void set(const char* name, const glm::vec2& value) const;
+  void set(const char* name, const glm::mat2& value) const;
   void set(const char* name, const glm::mat4& value) const;
   void set(const char* name, const Eigen::Vector3f& value) const;
   void set(const char* name, const Eigen::Vector4f& value) const;

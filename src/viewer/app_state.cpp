@@ -20,7 +20,10 @@ namespace {
 // What the scene shows as the flattened surface: the pieces, or the Catmull mesh before any piece.
 std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
   std::vector<render::PlacedMesh> out;
-  for (const auto& p : state.flat_gpu) out.push_back({&p->buffers, p->held.translation, p->chart});
+  for (const auto& p : state.flat_gpu) {
+    const ChartPlacement& at = p->held.placement;
+    out.push_back({&p->buffers, at.translation, p->chart, at.rotation});
+  }
   if (out.empty() && state.catmull_gpu) out.push_back({&*state.catmull_gpu});
   return out;
 }
@@ -31,8 +34,8 @@ std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
 // may change with every result).
 MatrixX3d normals_for(AppState& state, const Flattening& flat) {
   const TriMesh& src = state.uploaded_source->catmull;
-  const bool shared = src.V.rows() == flat.mesh.V.rows() && src.V == flat.mesh.V;
-  if (!shared) return render::area_weighted_normals(flat.mesh);
+  const bool shared = src.V.rows() == flat.source_V.rows() && src.V == flat.source_V;
+  if (!shared) return render::area_weighted_normals(assembled_mesh(flat));
   if (state.source_normals.rows() != src.V.rows()) state.source_normals = render::area_weighted_normals(src);
   return state.source_normals;
 }
@@ -60,10 +63,8 @@ void upload_charts(AppState& state, const Flattening& flat, bool reuse) {
   for (size_t k = 0; k < flat.charts.size(); ++k) {
     const Chart& c = flat.charts[k];
     if (c.mesh.num_faces() == 0) continue;
-    if (c.placement.rotation != 0 || !c.placement.translation.allFinite())
-      throw InvalidInput(error_message(
-          "viewer", "chart " + std::to_string(k) +
-                        " has a rotated or non-finite placement (the renderer moves charts by translation only)"));
+    if (!std::isfinite(c.placement.rotation) || !c.placement.translation.allFinite())
+      throw InvalidInput(error_message("viewer", "chart " + std::to_string(k) + " has a non-finite placement"));
     if (plan[k].kind == ChartUpload::Kind::upload) {
       fresh[k] = std::make_unique<FlatChartGpu>(c, chart_fields(c, static_cast<int>(k), normals));
     } else if (plan[k].kind == ChartUpload::Kind::rewrite_uv && !c.mesh.UV.allFinite()) {
@@ -79,19 +80,19 @@ void upload_charts(AppState& state, const Flattening& flat, bool reuse) {
                                             : std::move(state.flat_gpu[static_cast<size_t>(plan[k].held)]);
     if (plan[k].kind == ChartUpload::Kind::rewrite_uv) {
       try {
-        gpu->buffers.update_uv(0, c.mesh.UV);
+        gpu->buffers.update_uv(c.mesh.UV);
       } catch (...) {  // a GL error: drop every chart, so that the next result uploads them afresh
         state.flat_gpu.clear();
         state.seams_gpu.reset();
         throw;
       }
     }
-    gpu->held = {c.id, c.faces_id, c.placement.translation};
+    gpu->held = {c.id, c.faces_id, c.placement};
     gpu->chart = static_cast<int>(k);
     next.push_back(std::move(gpu));
   }
   state.flat_gpu = std::move(next);  // buffers not taken over are freed here
-  state.seams_gpu.emplace(render::seam_segments(flat.mesh));
+  state.seams_gpu.emplace(render::seam_segments(assembled_mesh(flat)));
 }
 
 // Equal up to a relative 1e-9, far below the float the GPU holds (a piece the layout moved gets its
@@ -172,7 +173,7 @@ bool apply_worker_result(AppState& state, int width, int height) {
       state.hover = HoverState{};
       state.frame_on_next_result = true;
     }
-    if (out.flat.mesh.num_faces() == 0) {
+    if (out.flat.piece.size() == 0) {
       state.flat_gpu.clear();
       state.seams_gpu.reset();
       state.last_upload = "no pieces";
@@ -186,7 +187,7 @@ bool apply_worker_result(AppState& state, int width, int height) {
   }
   char line[160];
   std::snprintf(line, sizeof line, "%s: %d pieces, %d triangles in %.1f ms", out.flat.method.c_str(),
-                out.flat.num_pieces, out.flat.mesh.num_faces(), out.ms);
+                out.flat.num_pieces, static_cast<int>(out.flat.piece.size()), out.ms);
   state.status = line;
   if (!out.warning.empty()) state.error = out.warning;
   // Names for saving this result: its source and method, never an existing file.
@@ -228,12 +229,10 @@ void prepare_scene(AppState& state) {
   std::optional<InitialCurve> want = state.hover.curve;
   if (!want && state.result && state.selected_piece >= 0 &&
       state.selected_piece < static_cast<int>(state.result->flat.charts.size())) {
-    const std::string& c = state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve;
-    if (!c.empty()) want = parse_initial_curve(c);
+    const ChartCurve& c = state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve;
+    if (const auto* iso = std::get_if<InitialCurve>(&c)) want = *iso;
   }
-  const bool same = want && state.hover.shown && want->family == state.hover.shown->family &&
-                    want->index == state.hover.shown->index && want->from == state.hover.shown->from &&
-                    want->to == state.hover.shown->to;
+  const bool same = want && state.hover.shown && *want == *state.hover.shown;
   if (!want) {
     state.highlight_gpu.reset();
     state.hover.shown.reset();

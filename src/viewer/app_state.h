@@ -48,7 +48,7 @@ struct HoverState {
 /// chart's mesh itself lives once, in AppState::result.
 struct FlatChartGpu {
   FlatChartGpu(const Chart& chart, const render::MeshFields& fields)
-      : held{chart.id, chart.faces_id, chart.placement.translation}, buffers(chart.mesh, fields) {}
+      : held{chart.id, chart.faces_id, chart.placement}, buffers(chart.mesh, fields) {}
   HeldChart held;  ///< the identities of what the buffers hold, and where it was last shown
   int chart = 0;   ///< index of the chart in result->flat.charts
   render::MeshBuffers buffers;

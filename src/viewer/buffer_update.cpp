@@ -24,6 +24,14 @@ std::vector<ChartUpload> plan_chart_uploads(const std::vector<HeldChart>& held, 
   return plan;
 }
 
+namespace {
+
+bool same_placement(const ChartPlacement& a, const ChartPlacement& b) {
+  return a.translation == b.translation && a.rotation == b.rotation;
+}
+
+}  // namespace
+
 std::string describe_uploads(const std::vector<ChartUpload>& plan, const std::vector<HeldChart>& held,
                              const std::vector<Chart>& next) {
   int uploaded = 0, rewritten = 0, moved = 0, unchanged = 0, faces = 0;
@@ -37,7 +45,7 @@ std::string describe_uploads(const std::vector<ChartUpload>& plan, const std::ve
         ++rewritten;
         break;
       case ChartUpload::Kind::keep:
-        ++(held[static_cast<size_t>(plan[k].held)].translation == next[k].placement.translation ? unchanged : moved);
+        ++(same_placement(held[static_cast<size_t>(plan[k].held)].placement, next[k].placement) ? unchanged : moved);
         break;
     }
   }

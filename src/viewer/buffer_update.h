@@ -12,10 +12,10 @@
 
 namespace unfurl::viewer {
 
-/// What the GPU holds of one chart: its identities and the translation it was last shown at.
+/// What the GPU holds of one chart: its identities and the placement it was last shown at.
 struct HeldChart {
   std::uint64_t id = 0, faces_id = 0;
-  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
+  ChartPlacement placement;
 };
 
 struct ChartUpload {

@@ -9,10 +9,11 @@
 namespace unfurl::viewer {
 
 void export_flattening(const Flattening& flat, const std::string& path) {
-  if (flat.mesh.num_faces() == 0) throw InvalidInput(error_message(path, "nothing to export (no piece flattened)"));
+  const TriMesh mesh = assembled_mesh(flat);
+  if (mesh.num_faces() == 0) throw InvalidInput(error_message(path, "nothing to export (no piece flattened)"));
   cli::OutputSet out;
   out.declare("export", path, cli::OutputKind::mesh);
-  out.write(path, cli::mesh_output_bytes(flat.mesh, path));
+  out.write(path, cli::mesh_output_bytes(mesh, path));
   out.commit();
 }
 

@@ -39,7 +39,7 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
     s->spec->nu = nu;
     s->spec->nv = nv;
     s->grid = sample_grid(*s->surface, nu, nv);
-    s->catmull = flatten_catmull(*s->grid).mesh;
+    s->catmull = assembled_mesh(flatten_catmull(*s->grid));
     s->catmull_label = "Catmull";
     s->description = in.surface->name + " " + std::to_string(nu) + " x " + std::to_string(nv);
   } else {
@@ -50,7 +50,8 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
     s->catmull = *s->mesh;
     set_planar_projection_uv(s->catmull);
     s->catmull_label = "projection";
-    s->description = in.mesh_path + (in.mesh_units == LengthUnit::mm ? "" : " (read in " + length_unit_name(in.mesh_units) + ")");
+    s->description =
+        in.mesh_path + (in.mesh_units == LengthUnit::mm ? "" : " (read in " + length_unit_name(in.mesh_units) + ")");
   }
   return s;
 }

@@ -33,8 +33,9 @@ bool remove_piece(PieceList& list, int k) {
 bool pin_piece(PieceList& list, const Flattening& flat, int k) {
   if (k < static_cast<int>(list.specs.size()) || k >= static_cast<int>(flat.charts.size())) return false;
   const ChartFigures& fig = flat.charts[static_cast<size_t>(k)].figures;
-  if (!fig.automatic || fig.initial_curve.empty()) return false;
-  return add_piece(list, parse_initial_curve(fig.initial_curve), list.auto_grow) >= 0;
+  const auto* curve = std::get_if<InitialCurve>(&fig.initial_curve);
+  if (!fig.automatic || !curve) return false;
+  return add_piece(list, *curve, list.auto_grow) >= 0;
 }
 
 PiecesOptions pieces_options(const PieceList& list, Progress* progress) {

@@ -50,7 +50,7 @@ Flattening one_piece(const SampledGrid& g, const std::string& method, RelaxOptio
 Image render_split(test::GlTestContext& gl, const TriMesh& catmull, const Flattening& flat, double yaw, double pitch,
                    int w, int h) {
   const MeshBuffers cat(catmull),
-      fl(flat.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece, .vertex_normal = {}});
+      fl(assembled_mesh(flat), {.vertex_scalar = {}, .face_scalar = {}, .piece = flat.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::split;
   s.catmull = &cat;
@@ -66,7 +66,7 @@ TEST(FlatteningViews, ConeSplitCatmullVersusGeodesic) {
   test::GlTestContext gl(384, 192);
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 65, 21);
-  expect_golden(render_split(gl, flatten_catmull(g).mesh, one_piece(g, "geodesic"), -0.9, 0.45, 384, 192),
+  expect_golden(render_split(gl, assembled_mesh(flatten_catmull(g)), one_piece(g, "geodesic"), -0.9, 0.45, 384, 192),
                 "cone_split_geodesic", kShaded);
 }
 
@@ -75,7 +75,7 @@ TEST(FlatteningViews, HemisphereRelaxedVersusCatmull) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 33, 33);
   const Flattening f = one_piece(g, "relax", RelaxOptions::Relaxation::Energy);
-  expect_golden(render_split(gl, flatten_catmull(g).mesh, f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed", kShaded);
+  expect_golden(render_split(gl, assembled_mesh(flatten_catmull(g)), f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed", kShaded);
 }
 
 TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
@@ -83,7 +83,7 @@ TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 61, 31);
   const Flattening f = flatten_last_regions(g, "geodesic");
-  const MeshBuffers fl(f.mesh, {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece, .vertex_normal = {}});
+  const MeshBuffers fl(assembled_mesh(f), {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::flat;
   s.flat = {PlacedMesh{&fl}};
@@ -102,10 +102,10 @@ TEST(FlatteningViews, HeatMapOfADevelopableSurfaceIsUniform) {
   test::GlTestContext gl(W, H);
   const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 65, 21);
   const Flattening f = one_piece(g, "geodesic");
-  const AffineDistortion d = affine_distortion(f.mesh);
-  Eigen::VectorXd conformal(f.mesh.num_faces());
-  for (int t = 0; t < f.mesh.num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
-  const MeshBuffers buf(f.mesh, {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}, .vertex_normal = {}});
+  const AffineDistortion d = affine_distortion(assembled_mesh(f));
+  Eigen::VectorXd conformal(assembled_mesh(f).num_faces());
+  for (int t = 0; t < assembled_mesh(f).num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
+  const MeshBuffers buf(assembled_mesh(f), {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::heat;
   s.flat = {PlacedMesh{&buf}};
@@ -140,7 +140,7 @@ Image render_field(test::GlTestContext& gl, const std::string& surface, const st
   const Eigen::VectorXd v = compute_field(field, FieldSource{&f, &g, x.get()});
   MeshFields fields;
   (info.location == FieldLocation::vertex ? fields.vertex_scalar : fields.face_scalar) = v;
-  const MeshBuffers buf(f.mesh, fields);
+  const MeshBuffers buf(assembled_mesh(f), fields);
   Scene s;
   s.mode = ViewMode::heat;
   s.flat = {PlacedMesh{&buf}};
@@ -197,7 +197,7 @@ TEST(FlatteningViews, DevelopedConeKeepsCheckerSizeWhileCatmullShrinksItTowardsT
   const ConeParams cp{100, 30, 0.35, 360};
   const SampledGrid g = sample_grid(*make_cone(cp), 129, 33);
   const Flattening dev = one_piece(g, "geodesic");
-  const TriMesh cat = flatten_catmull(g).mesh;
+  const TriMesh cat = assembled_mesh(flatten_catmull(g));
   auto transitions_at = [&](const TriMesh& m, double& ratio) {
     const MeshBuffers buf(m);
     Scene s;
@@ -225,7 +225,7 @@ TEST(FlatteningViews, DevelopedConeKeepsCheckerSizeWhileCatmullShrinksItTowardsT
     return n_base;
   };
   double r_dev = 0, r_cat = 0;
-  ASSERT_GT(transitions_at(dev.mesh, r_dev), 10);
+  ASSERT_GT(transitions_at(assembled_mesh(dev), r_dev), 10);
   ASSERT_GT(transitions_at(cat, r_cat), 10);
   // Radii of the two circles crossed: the cone's radius is linear in height.
   const double t_tip = cp.apex_cut + 0.1 * (1 - cp.apex_cut), t_base = 1 - 0.1 * (1 - cp.apex_cut);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <type_traits>
 
@@ -73,7 +74,8 @@ TEST(MeshBuffers, RejectsBadInputNamingTheElement) {
   EXPECT_THROW(MeshBuffers(m, f), InvalidInput);
   EXPECT_THROW(MeshBuffers(TriMesh{}), InvalidInput);
   const MeshBuffers ok(m);
-  EXPECT_THROW(const_cast<MeshBuffers&>(ok).update_positions(3, MatrixX3d::Zero(2, 3)), InvalidInput);
+  EXPECT_THROW(const_cast<MeshBuffers&>(ok).update_uv(MatrixX2d::Zero(2, 2)), InvalidInput);  // not every UV row
+  EXPECT_THROW(const_cast<MeshBuffers&>(ok).update_uv(m.UV, 1, static_cast<int>(m.UV.rows())), InvalidInput);
   EXPECT_THROW(const_cast<MeshBuffers&>(ok).update_face_scalar(1, Eigen::VectorXd::Zero(2)), InvalidInput);
 }
 
@@ -135,34 +137,6 @@ class MeshBufferUpdates : public ::testing::Test {
   TriMesh plane_;
 };
 
-TEST_F(MeshBufferUpdates, MovedVerticesMoveTheSurface) {
-  MeshBuffers mesh(plane_);
-  Scene s = top_view(mesh);
-  EXPECT_NE(render_to_image(gl_.context, gl_.renderer, s).at(10, 50), (Rgba8{0, 0, 255, 255}));
-  // Shift the left column of vertices (indices 0, 3, 6) 40 mm to the right: x < 40 mm shows background.
-  MatrixX3d moved = plane_.V;
-  for (int v : {0, 3, 6}) moved(v, 0) += 40;
-  mesh.update_positions(0, moved.topRows(7));
-  const Image after = render_to_image(gl_.context, gl_.renderer, s);
-  EXPECT_EQ(after.at(10, 50), (Rgba8{0, 0, 255, 255}));
-  EXPECT_NE(after.at(60, 50), (Rgba8{0, 0, 255, 255}));
-  EXPECT_DOUBLE_EQ(mesh.bounds().min().x(), 40.0);
-}
-
-TEST_F(MeshBufferUpdates, MovedVerticesGetNewNormals) {
-  MeshBuffers mesh(plane_);
-  Scene s = top_view(mesh);
-  s.surface.lighting = true;
-  s.texture.kind = TextureKind::plain;
-  const Rgba8 lit = render_to_image(gl_.context, gl_.renderer, s).at(75, 25);
-  // Lift the centre vertex (index 4): the faces around it tilt and get darker under the headlight.
-  MatrixX3d centre(1, 3);
-  centre << 50, 50, 40;
-  mesh.update_positions(4, centre);
-  const Rgba8 tilted = render_to_image(gl_.context, gl_.renderer, s).at(75, 25);
-  EXPECT_LT(tilted[0], lit[0] - 10);
-}
-
 TEST_F(MeshBufferUpdates, ChangedUvsShiftTheTexture) {
   MeshBuffers mesh(plane_);
   Scene s = top_view(mesh);
@@ -170,9 +144,20 @@ TEST_F(MeshBufferUpdates, ChangedUvsShiftTheTexture) {
   EXPECT_EQ(before[0], 255);
   MatrixX2d uv = plane_.UV;
   uv.col(0).array() += 10.0;  // shift by one square: the colours swap
-  mesh.update_uv(0, uv);
+  mesh.update_uv(uv);
   EXPECT_EQ(render_to_image(gl_.context, gl_.renderer, s).at(5, 94)[0], 0);
   EXPECT_DOUBLE_EQ(mesh.uv_bounds().min().x(), 10.0);
+  // A range update uploads the corners of its rows only, and the bounds follow every row given.
+  const std::size_t before_range = mesh.bytes_uploaded();
+  uv.row(0) << -5.0, -7.0;
+  mesh.update_uv(uv, 0, 1);
+  int lo = 3 * mesh.num_faces(), hi = -1;  // the span of corners that UV 0 feeds
+  for (int c = 0; c < 3 * mesh.num_faces(); ++c)
+    if (plane_.FUV(c / 3, c % 3) == 0) lo = std::min(lo, c), hi = std::max(hi, c);
+  EXPECT_EQ(mesh.bytes_uploaded() - before_range, 2 * sizeof(float) * static_cast<std::size_t>(hi - lo + 1));
+  EXPECT_LT(hi - lo + 1, 3 * mesh.num_faces());
+  EXPECT_DOUBLE_EQ(mesh.uv_bounds().min().x(), -5.0);
+  EXPECT_DOUBLE_EQ(mesh.uv_bounds().min().y(), -7.0);
 }
 
 TEST_F(MeshBufferUpdates, ChangedScalarsRecolourTheHeatMap) {

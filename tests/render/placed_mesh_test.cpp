@@ -31,14 +31,16 @@ struct Flattened {
 Flattened sphere() {
   Flattened f{sample_grid(*make_builtin_surface("sphere"), 25, 13), make_builtin_surface("sphere"), {}, {}};
   f.flat = flatten_grid(f.grid, "geodesic");
-  f.catmull = flatten_grid(f.grid, "catmull").mesh;
+  f.catmull = assembled_mesh(flatten_grid(f.grid, "catmull"));
   return f;
 }
 
-// The pieces of `flat` as buffers; each piece's UVs moved by -shift[k] (the offset puts them back).
+// The pieces of `flat` as buffers; each piece's UVs moved by -shift[k] (the offset puts them back),
+// then turned on the CPU by `turn` radians (ChartPlacement::apply, the core's placement).
 std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, const Eigen::VectorXd& face_field,
-                                                        const std::vector<Eigen::Vector2d>& shift = {}) {
-  const MatrixX3d normals = area_weighted_normals(flat.mesh);
+                                                        const std::vector<Eigen::Vector2d>& shift = {},
+                                                        double turn = 0) {
+  const MatrixX3d normals = area_weighted_normals(assembled_mesh(flat));
   std::vector<std::unique_ptr<MeshBuffers>> out;
   for (PieceMesh& p : split_pieces(flat)) {
     MeshFields f;
@@ -49,16 +51,17 @@ std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, 
     f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
     for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = face_field[p.faces[i]];
     if (!shift.empty()) p.mesh.UV.rowwise() -= shift[static_cast<size_t>(p.piece)].transpose();
+    if (turn != 0) p.mesh.UV = ChartPlacement{Eigen::Vector2d::Zero(), turn}.apply(p.mesh.UV);
     out.push_back(std::make_unique<MeshBuffers>(p.mesh, f));
   }
   return out;
 }
 
 std::vector<PlacedMesh> placed(const std::vector<std::unique_ptr<MeshBuffers>>& b,
-                               const std::vector<Eigen::Vector2d>& shift = {}) {
+                               const std::vector<Eigen::Vector2d>& shift = {}, double turn = 0) {
   std::vector<PlacedMesh> out;
   for (size_t k = 0; k < b.size(); ++k)
-    out.push_back({b[k].get(), shift.empty() ? Eigen::Vector2d::Zero() : shift[k], static_cast<int>(k)});
+    out.push_back({b[k].get(), shift.empty() ? Eigen::Vector2d::Zero() : shift[k], static_cast<int>(k), turn});
   return out;
 }
 
@@ -85,7 +88,7 @@ TEST(PlacedMesh, PiecesDrawnOneByOneLookLikeTheWholeMeshInEveryView) {
   MeshFields whole_fields;
   whole_fields.piece = f.flat.piece;
   whole_fields.face_scalar = area;
-  const MeshBuffers whole(f.flat.mesh, whole_fields), catmull(f.catmull);
+  const MeshBuffers whole(assembled_mesh(f.flat), whole_fields), catmull(f.catmull);
   const auto parts = piece_buffers(f.flat, area);
   for (ViewMode mode : {ViewMode::flat, ViewMode::split, ViewMode::heat, ViewMode::pattern}) {
     const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, {PlacedMesh{&whole}}, w, h));
@@ -121,6 +124,62 @@ TEST(PlacedMesh, APieceMovedByItsOffsetIsDrawnWhereItsMovedUvsWouldBe) {
   EXPECT_FALSE(test::compare_images(wrong, right, {8, 0.002}, test::test_output_dir("placed_unmoved")).passed);
 }
 
+// Issue 15's nesting turns pieces by 180 degrees: the shader's turn (u_uv_rotation) must draw what
+// the same turn applied to the UVs on the CPU draws, in the pattern and on the textured surface.
+TEST(PlacedMesh, APieceTurnedByPiIsDrawnAsItsUvsTurnedOnTheCpu) {
+  const Flattened f = sphere();
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  constexpr int w = 320, h = 200;
+  constexpr double pi = 3.14159265358979323846;
+  test::GlTestContext gl(w, h);
+  const MeshBuffers catmull(f.catmull);
+  const auto own = piece_buffers(f.flat, area);            // UVs in their own frame, turned by the shader
+  const auto baked = piece_buffers(f.flat, area, {}, pi);  // UVs turned on the CPU, no turn in the shader
+  const std::vector<PlacedMesh> turned = placed(own, {}, pi), cpu = placed(baked);
+  // The same pattern box, so that both draw with one camera (PatternCamera framing reads it).
+  EXPECT_TRUE(uv_bounds(turned).isApprox(uv_bounds(cpu), 1e-12));
+  for (ViewMode mode : {ViewMode::flat, ViewMode::pattern}) {
+    const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, cpu, w, h));
+    const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, turned, w, h));
+    // -float(u) is float(-u): the same vertex data reaches the rasteriser, the same pixels leave it.
+    const test::GoldenResult r = test::compare_images(
+        b, a, {0, 0.0}, test::test_output_dir(std::string("placed_turned_") + view_mode_name(mode)));
+    EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
+  }
+  // Unturned, the pieces lie elsewhere: the comparison above can fail.
+  Scene unturned = scene_for(ViewMode::pattern, catmull, placed(own), w, h);
+  unturned.pattern_camera = scene_for(ViewMode::pattern, catmull, cpu, w, h).pattern_camera;
+  EXPECT_FALSE(
+      test::compare_images(render_to_image(gl.context, gl.renderer, unturned),
+                           render_to_image(gl.context, gl.renderer, scene_for(ViewMode::pattern, catmull, cpu, w, h)),
+                           {8, 0.002}, test::test_output_dir("placed_unturned"))
+          .passed);
+}
+
+TEST(PlacedMesh, BoundsOfATurnedPieceAreItsTurnedBoxMoved) {
+  const Flattened f = sphere();
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  test::GlTestContext gl(16, 16);
+  const auto parts = piece_buffers(f.flat, area);
+  const Eigen::AlignedBox2d own = parts[0]->uv_bounds();
+  const Eigen::Vector2d t(100, -20);
+  const Eigen::AlignedBox2d half = uv_bounds({PlacedMesh{parts[0].get(), t, 0, 3.14159265358979323846}});
+  // Turned by pi: p -> -p, so the box is [-max, -min], then moved by t.
+  EXPECT_TRUE(half.min().isApprox(-own.max() + t, 1e-12)) << half.min().transpose();
+  EXPECT_TRUE(half.max().isApprox(-own.min() + t, 1e-12)) << half.max().transpose();
+  // Turned by pi/2: (u, v) -> (-v, u).
+  const Eigen::AlignedBox2d quarter = uv_bounds({PlacedMesh{parts[0].get(), t, 0, 0.5 * 3.14159265358979323846}});
+  EXPECT_TRUE(quarter.min().isApprox(Eigen::Vector2d(-own.max().y(), own.min().x()) + t, 1e-12));
+  EXPECT_TRUE(quarter.max().isApprox(Eigen::Vector2d(-own.min().y(), own.max().x()) + t, 1e-12));
+  // Any turn: the box holds every placed UV corner the buffers were given.
+  const double turn = 0.3;
+  const Eigen::AlignedBox2d any = uv_bounds({PlacedMesh{parts[0].get(), t, 0, turn}});
+  const MatrixX2d placed_uv = ChartPlacement{t, turn}.apply(split_pieces(f.flat)[0].mesh.UV);
+  for (Eigen::Index r = 0; r < placed_uv.rows(); ++r)
+    EXPECT_TRUE(any.contains(Eigen::Vector2d(placed_uv.row(r).transpose()))) << r;
+  EXPECT_TRUE(uv_rotation_matrix(turn).isApprox(Eigen::Rotation2Dd(turn).toRotationMatrix(), 1e-15));
+}
+
 TEST(PlacedMesh, BoundsAndRangesCoverEveryPieceWithItsOffset) {
   const Flattened f = sphere();
   const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
@@ -139,7 +198,8 @@ TEST(PlacedMesh, BoundsAndRangesCoverEveryPieceWithItsOffset) {
   EXPECT_GT(uv_bounds(list).max().x(), 1000.0);
   Eigen::AlignedBox3d b3;
   b3.setEmpty();
-  for (Eigen::Index v = 0; v < f.flat.mesh.V.rows(); ++v) b3.extend(Eigen::Vector3d(f.flat.mesh.V.row(v).transpose()));
+  const MatrixX3d V = assembled_mesh(f.flat).V;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) b3.extend(Eigen::Vector3d(V.row(v).transpose()));
   EXPECT_TRUE(bounds(list).isApprox(b3));
   const std::optional<ScalarRange> r = scalar_range(list, false);
   ASSERT_TRUE(r);
@@ -152,7 +212,7 @@ TEST(PlacedMesh, BoundsAndRangesCoverEveryPieceWithItsOffset) {
 TEST(PlacedMesh, AnEmptyListOrABadOffsetIsRefusedBeforeDrawing) {
   const Flattened f = sphere();
   test::GlTestContext gl(16, 16);
-  const MeshBuffers whole(f.flat.mesh);
+  const MeshBuffers whole(assembled_mesh(f.flat));
   Scene s;
   s.mode = ViewMode::flat;
   try {
@@ -163,9 +223,11 @@ TEST(PlacedMesh, AnEmptyListOrABadOffsetIsRefusedBeforeDrawing) {
   }
   s.flat = {PlacedMesh{&whole, Eigen::Vector2d(std::nan(""), 0.0)}};
   EXPECT_THROW(render_to_image(gl.context, gl.renderer, s), InvalidInput);
+  s.flat = {PlacedMesh{&whole, Eigen::Vector2d::Zero(), -1, std::nan("")}};
+  EXPECT_THROW(render_to_image(gl.context, gl.renderer, s), InvalidInput);
   MeshFields bad;
   bad.vertex_normal = MatrixX3d::Zero(3, 3);
-  EXPECT_THROW(MeshBuffers(f.flat.mesh, bad), InvalidInput);
+  EXPECT_THROW(MeshBuffers(assembled_mesh(f.flat), bad), InvalidInput);
 }
 
 }  // namespace

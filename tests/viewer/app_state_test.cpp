@@ -41,7 +41,7 @@ TEST(AppState, FirstResultIsUploadedPerPieceAndReRelaxingRewritesOnlyUvs) {
   ASSERT_EQ(state.flat_gpu.size(), 1u);
   ASSERT_TRUE(state.catmull_gpu);
   EXPECT_TRUE(starts_with(state.last_upload, "uploaded 1 of 1 pieces")) << state.last_upload;
-  EXPECT_EQ(state.flat_gpu[0]->buffers.num_faces(), state.result->flat.mesh.num_faces());
+  EXPECT_EQ(state.flat_gpu[0]->buffers.num_faces(), assembled_mesh(state.result->flat).num_faces());
   const FlatChartGpu* flat_before = state.flat_gpu[0].get();
   const Eigen::AlignedBox2d uv_before = flat_before->buffers.uv_bounds();
   const std::size_t bytes_before = flat_before->buffers.bytes_uploaded();
@@ -142,7 +142,7 @@ TEST(AppState, ADroppedMeshFileReplacesTheSurfaceAndItsPicks) {
   EXPECT_EQ(state.method, "relax");  // relax works on meshes too (issue 13): the method is kept
   apply_next(state);
   ASSERT_TRUE(state.result);
-  EXPECT_EQ(state.result->flat.mesh.num_faces(), 2);
+  EXPECT_EQ(assembled_mesh(state.result->flat).num_faces(), 2);
   EXPECT_EQ(state.result->flat.num_pieces, 1);  // a flat square is one piece
   EXPECT_TRUE(state.error.empty()) << state.error;
   open_mesh_file(state, ::testing::TempDir() + "/no-such-file.obj");
@@ -180,7 +180,7 @@ TEST(AppState, SelectedPieceIsHighlightedAlongItsInitialCurve) {
   prepare_scene(state);
   ASSERT_NE(state.scene.highlight, nullptr);
   const auto expected = curve_segments(*state.result->source->grid,
-                                       parse_initial_curve(state.result->flat.charts[0].figures.initial_curve));
+                                       std::get<InitialCurve>(state.result->flat.charts[0].figures.initial_curve));
   EXPECT_EQ(state.scene.highlight->num_segments(), static_cast<int>(expected.size()));
   ASSERT_EQ(state.scene.flat.size(), 1u);
   EXPECT_EQ(state.scene.flat[0].mesh, &state.flat_gpu[0]->buffers);

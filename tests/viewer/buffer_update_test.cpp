@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "flatten_job.h"
 
 namespace unfurl::viewer {
@@ -26,7 +28,7 @@ FlattenInput two_pieces(const std::string& method = "geodesic") {
 
 std::vector<HeldChart> held_of(const std::vector<Chart>& charts) {
   std::vector<HeldChart> h;
-  for (const Chart& c : charts) h.push_back({c.id, c.faces_id, c.placement.translation});
+  for (const Chart& c : charts) h.push_back({c.id, c.faces_id, c.placement});
   return h;
 }
 
@@ -41,6 +43,16 @@ TEST(PlanChartUploads, TheSameFlatteningIsKeptWhereItIs) {
     EXPECT_EQ(again.charts[k].mesh.UV, a.charts[k].mesh.UV);  // the same id holds the same mesh
   }
   EXPECT_EQ(describe_uploads(p, held_of(a.charts), again.charts), "unchanged");
+}
+
+TEST(PlanChartUploads, ATurnedChartKeepsItsBuffersAndCountsAsMoved) {
+  const Flattening a = run_flatten_job(two_pieces(), nullptr).flat;
+  Flattening turned = a;
+  turned.charts[1].placement.rotation = std::numbers::pi;  // issue 15's nesting turns pieces by 180 degrees
+  const std::vector<ChartUpload> p = plan_chart_uploads(held_of(a.charts), turned.charts);
+  EXPECT_EQ(p[1].kind, Kind::keep);  // the same chart: its buffers stay, the placement turns it
+  EXPECT_EQ(describe_uploads(p, held_of(a.charts), turned.charts),
+            "uploaded 0 of 2 pieces (0 faces), UVs rewritten 0, moved 1, unchanged 1");
 }
 
 TEST(PlanChartUploads, AThresholdChangeOfOnePieceUploadsOnlyThatPiece) {

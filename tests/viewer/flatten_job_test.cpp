@@ -29,7 +29,7 @@ TEST(FlattenJob, APickedCurveComesFirstAndTheAutomaticRuleCoversTheRest) {
   const FlattenOutput out = run_flatten_job(in, nullptr);
   const std::vector<Chart>& charts = out.flat.charts;
   ASSERT_GE(charts.size(), 2u);
-  EXPECT_EQ(charts[0].figures.initial_curve, "u=10:0-16");  // resolved to the whole curve
+  EXPECT_EQ(describe_chart_curve(charts[0].figures.initial_curve), "u=10:0-16");  // resolved to the whole curve
   EXPECT_FALSE(charts[0].figures.automatic);
   for (size_t k = 1; k < charts.size(); ++k) EXPECT_TRUE(charts[k].figures.automatic);
   EXPECT_LE(charts[0].figures.i0, 10);
@@ -37,7 +37,7 @@ TEST(FlattenJob, APickedCurveComesFirstAndTheAutomaticRuleCoversTheRest) {
   // Every quad is covered once: the pieces' triangles add up to the grid's (less the collapsed ones).
   int triangles = 0;
   for (const Chart& c : charts) triangles += c.figures.distortion.triangles + c.figures.distortion.degenerate;
-  EXPECT_EQ(triangles, out.flat.mesh.num_faces());
+  EXPECT_EQ(triangles, assembled_mesh(out.flat).num_faces());
   EXPECT_EQ(out.flat.num_pieces, static_cast<int>(charts.size()));
   // Bennis' metric stays under the piece's thresholds except for the one minimum strip.
   const CurveMetricSummary m = summarize_curve_metric(charts[0].figures.curve_metric);
@@ -75,7 +75,7 @@ TEST(FlattenJob, RelaxRecordsDispersionPerIterationAndTimesEachPiece) {
   EXPECT_EQ(s.dispersion.size(), static_cast<size_t>(s.iterations) + 1);
   EXPECT_GE(s.iterations, 1);
   EXPECT_EQ(s.metric, "C(C_i.)");
-  EXPECT_EQ(out.flat.charts[0].mesh.num_faces(), out.flat.mesh.num_faces());
+  EXPECT_EQ(out.flat.charts[0].mesh.num_faces(), assembled_mesh(out.flat).num_faces());
   EXPECT_GT(s.ms, 0.0);
   EXPECT_GT(s.distortion.triangles, 0);
   EXPECT_GT(s.distortion.homogeneity, 0.0);
@@ -97,7 +97,7 @@ TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   EXPECT_EQ(b.source, a.source);  // same surface and grid: not sampled again
   const Chart& ca = a.flat.charts.at(0);
   const std::vector<ChartUpload> u =
-      plan_chart_uploads({{ca.id, ca.faces_id, ca.placement.translation}}, b.flat.charts);
+      plan_chart_uploads({{ca.id, ca.faces_id, ca.placement}}, b.flat.charts);
   ASSERT_EQ(u.size(), 1u);
   EXPECT_EQ(u[0].kind, ChartUpload::Kind::rewrite_uv);
   EXPECT_EQ(u[0].held, 0);

@@ -16,7 +16,7 @@ TEST(HeatFields, ADevelopedCylinderKeepsAreaAndAnglesEverywhere) {
   const SampledGrid g = sample_grid(*s, 25, 13);
   const Flattening f = flatten_grid(g, "geodesic");
   const HeatValues area = compute_heat_field("area", f, &g, s.get());
-  ASSERT_EQ(area.values.size(), f.mesh.num_faces());
+  ASSERT_EQ(area.values.size(), assembled_mesh(f).num_faces());
   EXPECT_FALSE(area.per_vertex);
   EXPECT_EQ(area.info->colormap, FieldColormap::diverging);
   EXPECT_LT(area.values.cwiseAbs().maxCoeff(), 1e-6);
@@ -32,7 +32,7 @@ TEST(HeatFields, GaussianCurvatureIsPerVertexAndOneOverRSquaredOnASphere) {
   const Flattening f = flatten_grid(g, "geodesic");
   const HeatValues k = compute_heat_field("gauss", f, &g, s.get());
   EXPECT_TRUE(k.per_vertex);
-  ASSERT_EQ(k.values.size(), f.mesh.num_vertices());
+  ASSERT_EQ(k.values.size(), assembled_mesh(f).num_vertices());
   int finite = 0;
   for (Eigen::Index v = 0; v < k.values.size(); ++v) {
     if (!std::isfinite(k.values[v])) continue;  // the poles may be singular points of the parametrisation

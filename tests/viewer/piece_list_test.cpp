@@ -49,9 +49,9 @@ TEST(PieceList, PinningMakesOnlyAnAutomaticPieceExplicitWithTheAutomaticThreshol
   add_piece(l, {Family::U, 1, 0, -1}, {});
   Flattening result;
   result.charts.resize(3);
-  result.charts[0].figures.initial_curve = describe_curve({Family::U, 1, 0, -1});
-  result.charts[1].figures.initial_curve = describe_curve({Family::V, 5, 0, 12});
-  result.charts[2].figures.initial_curve = describe_curve({Family::U, 8, 0, -1});
+  result.charts[0].figures.initial_curve = InitialCurve{Family::U, 1, 0, -1};
+  result.charts[1].figures.initial_curve = InitialCurve{Family::V, 5, 0, 12};
+  result.charts[2].figures.initial_curve = InitialCurve{Family::U, 8, 0, -1};
   result.charts[1].figures.automatic = result.charts[2].figures.automatic = true;
   EXPECT_FALSE(pin_piece(l, result, 0));  // already explicit
   EXPECT_FALSE(pin_piece(l, result, 3));

@@ -30,9 +30,9 @@ Eigen::VectorXd per_grid_vertex(const FieldSource& src, const std::string& name,
     throw InvalidInput(error_message("field " + name, "needs a built-in parametric surface (exact fundamental forms)"));
   const SampledGrid& g = *src.grid;
   const Eigen::VectorXi weld = grid_weld_map(g);
-  if (weld.maxCoeff() + 1 != src.flat->mesh.num_vertices())
+  if (weld.maxCoeff() + 1 != src.flat->source_V.rows())
     throw InvalidInput(error_message("field " + name, "the mesh is not the welded grid of the surface"));
-  Eigen::VectorXd out(src.flat->mesh.num_vertices());
+  Eigen::VectorXd out(src.flat->source_V.rows());
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) out[weld[g.index(i, j)]] = value(fundamental_forms(*src.surface, g.u[i], g.v[j]));
   return out;
@@ -67,7 +67,7 @@ Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
       return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[1]; });
     return per_grid_vertex(src, name, [](const FundamentalForms& f) { return class_value(classify_point(f)); });
   }
-  const TriMesh& m = src.flat->mesh;
+  const TriMesh m = assembled_mesh(*src.flat);
   Eigen::VectorXd out;
   std::vector<bool> boundary;
   if (name == "gauss" || name == "mean") {
@@ -271,18 +271,19 @@ std::vector<std::string> available_fields(const FieldSource& src, FieldLocation 
   std::vector<std::string> out;
   if (!src.flat) return out;
   const Flattening& f = *src.flat;
+  const TriMesh m = assembled_mesh(f);
   for (const FieldInfo& info : scalar_fields()) {
     if (info.location != location) continue;
     const std::string& n = info.name;
     bool ok = false;
     if (info.location == FieldLocation::vertex)
-      ok = (src.grid && src.surface) || f.mesh.num_faces() > 0;
+      ok = (src.grid && src.surface) || m.num_faces() > 0;
     else if (n == "cr")
-      ok = f.curve_error.size() == f.mesh.num_faces() && f.mesh.num_faces() > 0;
+      ok = f.curve_error.size() == m.num_faces() && m.num_faces() > 0;
     else if (n == "piece")
       ok = true;
     else
-      ok = f.mesh.has_uv();
+      ok = m.has_uv();
     if (ok) out.push_back(n);
   }
   return out;
@@ -292,7 +293,7 @@ Eigen::VectorXd compute_field(const std::string& name, const FieldSource& src) {
   const FieldInfo& info = find_field(name);
   if (!src.flat) throw InvalidInput(error_message("field " + name, "no flattening given"));
   const Flattening& f = *src.flat;
-  const TriMesh& m = f.mesh;
+  const TriMesh m = assembled_mesh(f);
   if (info.location == FieldLocation::vertex) return vertex_field(name, src);
   if (name == "piece") {
     if (f.piece.size() != m.num_faces()) return Eigen::VectorXd::Zero(m.num_faces());

@@ -19,7 +19,7 @@ void piece_details(AppState& state, int k) {
   const ChartFigures& fig = r.flat.charts[static_cast<size_t>(k)].figures;
   const CurveMetricSummary metric = summarize_curve_metric(fig.curve_metric);
   ImGui::Separator();
-  ImGui::TextWrapped("piece %d: %s %s, rows i %d..%d, j %d..%d", k, fig.initial_curve.c_str(),
+  ImGui::TextWrapped("piece %d: %s %s, rows i %d..%d, j %d..%d", k, describe_chart_curve(fig.initial_curve).c_str(),
                      fig.automatic ? "(automatic)" : "(picked)", fig.i0, fig.i1, fig.j0, fig.j1);
   ImGui::TextWrapped("Bennis' metric %s: max %.4g, mean %.4g", fig.metric.c_str(), metric.max, metric.mean);
   const DistortionSummary& d = fig.distortion;
@@ -89,7 +89,7 @@ void draw_pieces_panel(AppState& state) {
       if (ImGui::Selectable(id, state.selected_piece == static_cast<int>(k), ImGuiSelectableFlags_SpanAllColumns))
         state.selected_piece = state.selected_piece == static_cast<int>(k) ? -1 : static_cast<int>(k);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(fig.initial_curve.c_str());
+      ImGui::TextUnformatted(describe_chart_curve(fig.initial_curve).c_str());
       ImGui::TableNextColumn();
       ImGui::Text("%.3g", metric.max);
       ImGui::TableNextColumn();

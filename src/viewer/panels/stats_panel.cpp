@@ -48,9 +48,9 @@ void draw_status_line(AppState& state) {
 
 void draw_stats_panel(AppState& state) {
   if (state.result) {
-    const TriMesh& m = state.result->flat.mesh;
-    ImGui::TextWrapped("%d vertices, %d faces, %d pieces", m.num_vertices(), m.num_faces(),
-                       state.result->flat.num_pieces);
+    const Flattening& f = state.result->flat;
+    ImGui::TextWrapped("%d vertices, %d faces, %d pieces", static_cast<int>(f.source_V.rows()),
+                       static_cast<int>(f.piece.size()), f.num_pieces);
     ImGui::TextWrapped("GPU: %s", state.last_upload.c_str());
   }
   ImGui::TextWrapped("GL: %s, %s", state.gl_renderer.c_str(),

@@ -30,13 +30,13 @@ TEST(ScalarFields, DevelopedCylinderIsUndistortedAndParabolic) {
   const Flattened c = flatten(make_builtin_surface("cylinder"), 25, 9, "geodesic");
   const FieldSource src = c.source();
   const Eigen::VectorXd conformal = compute_field("conformal", src), area = compute_field("area", src);
-  ASSERT_EQ(conformal.size(), c.flat.mesh.num_faces());
+  ASSERT_EQ(conformal.size(), assembled_mesh(c.flat).num_faces());
   EXPECT_NEAR(conformal.maxCoeff(), 1, 1e-9);
   EXPECT_NEAR(area.cwiseAbs().maxCoeff(), 0, 1e-9);
   EXPECT_NEAR(compute_field("edge_error", src).maxCoeff(), 0, 1e-9);
   EXPECT_EQ(compute_field("flipped", src).sum(), 0);
   const Eigen::VectorXd K = compute_field("gauss", src), cls = compute_field("point_class", src);
-  ASSERT_EQ(K.size(), c.flat.mesh.num_vertices());
+  ASSERT_EQ(K.size(), assembled_mesh(c.flat).num_vertices());
   EXPECT_NEAR(K.cwiseAbs().maxCoeff(), 0, 1e-15);
   EXPECT_EQ(cls.cwiseAbs().maxCoeff(), 0);  // parabolic everywhere (Theorem 1)
   EXPECT_NEAR(compute_field("mean", src).cwiseAbs().minCoeff(), 1 / (2 * 50.0), 1e-12);
@@ -46,7 +46,10 @@ TEST(ScalarFields, DevelopedCylinderIsUndistortedAndParabolic) {
 // normalisation; physical ones as they are.
 TEST(ScalarFields, ArbitraryScaleMethodsAreMeasuredAfterAreaNormalisation) {
   Flattened c = flatten(make_builtin_surface("cylinder"), 25, 9, "geodesic");
-  c.flat.mesh.UV *= 0.01;
+  for (Chart& ch : c.flat.charts) {  // the whole layout scaled by 0.01
+    ch.mesh.UV *= 0.01;
+    ch.placement.translation *= 0.01;
+  }
   EXPECT_NEAR(compute_field("area", c.source()).mean(), std::log2(1e-4), 1e-9);
   c.flat.uv_scale_is_physical = false;
   EXPECT_NEAR(compute_field("area", c.source()).cwiseAbs().maxCoeff(), 0, 1e-9);
@@ -115,7 +118,7 @@ TEST(ScalarFields, EveryFieldIsDocumentedAndMissingInputsAreNamed) {
   EXPECT_EQ(std::count(faces.begin(), faces.end(), "conformal"), 1);
   EXPECT_EQ(available_fields(mesh_only, FieldLocation::vertex).size(), 5u);
   EXPECT_EQ(available_fields(c.source(), FieldLocation::vertex).size(), 5u);
-  for (const std::string& n : faces) EXPECT_EQ(compute_field(n, mesh_only).size(), c.flat.mesh.num_faces()) << n;
+  for (const std::string& n : faces) EXPECT_EQ(compute_field(n, mesh_only).size(), assembled_mesh(c.flat).num_faces()) << n;
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ TEST(Orientation, MeshMethodsOnAMixedMeshNoLongerFoldTheReversedFaces) {
   for (int f = 0; f < mixed.num_faces(); f += 7) std::swap(mixed.F(f, 1), mixed.F(f, 2));
   for (const char* method : {"lscm", "arap"}) {
     const Flattening f = flatten_mesh(mixed, method);
-    EXPECT_EQ(summarize_distortion(f.mesh, {.normalise_area = true}).flipped, 0) << method;
+    EXPECT_EQ(summarize_distortion(assembled_mesh(f), {.normalise_area = true}).flipped, 0) << method;
     for (const Problem& p : check_flattening(f)) ADD_FAILURE() << method << ": " << p.text();
     bool noted = false;
     for (const std::string& n : f.notes) noted = noted || n.find("re-oriented") != std::string::npos;

@@ -22,7 +22,7 @@ TEST(UvCharts, PiecesOfAFlatteningAreItsCharts) {
   o.pieces.grow = {0.02, 0.02};
   const Flattening f = flatten_grid(g, "geodesic", o);
   ASSERT_GT(f.num_pieces, 2);
-  const UvCharts c = uv_charts(f.mesh);
+  const UvCharts c = uv_charts(assembled_mesh(f));
   EXPECT_EQ(c.count, f.num_pieces);
   EXPECT_EQ(c.chart, f.piece);  // both numbered in triangle order
 }

@@ -50,41 +50,21 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
   out.method = std::move(method);
   out.uv_scale_is_physical = uv_scale_is_physical;
   out.num_pieces = static_cast<int>(charts.size());
-  Eigen::Index nf = 0, nuv = 0;
+  out.source_V = source_V;
+  Eigen::Index nf = 0;
   bool all_curve_error = !charts.empty();
   for (const Chart& c : charts) {
     nf += c.mesh.F.rows();
-    nuv += c.mesh.UV.rows();
     all_curve_error = all_curve_error && c.curve_error.size() == c.mesh.F.rows();
   }
-  const bool per_vertex = one_uv_per_vertex(charts, source_V.rows());
-  out.mesh.V = source_V;
-  out.mesh.F.resize(nf, 3);
-  out.mesh.FUV.resize(nf, 3);
-  out.mesh.UV = per_vertex ? MatrixX2d::Zero(source_V.rows(), 2) : MatrixX2d(nuv, 2);
   out.piece.resize(nf);
   if (all_curve_error) out.curve_error.resize(nf);
-  Eigen::Index f0 = 0, uv0 = 0;
+  Eigen::Index f0 = 0;
   for (size_t k = 0; k < charts.size(); ++k) {
     const Chart& c = charts[k];
-    const MatrixX2d placed = c.placement.apply(c.mesh.UV);
-    for (Eigen::Index f = 0; f < c.mesh.F.rows(); ++f) {
-      for (int j = 0; j < 3; ++j) {
-        const int sv = c.source_vertex[static_cast<size_t>(c.mesh.F(f, j))];
-        out.mesh.F(f0 + f, j) = sv;
-        out.mesh.FUV(f0 + f, j) = per_vertex ? sv : static_cast<int>(uv0 + c.mesh.FUV(f, j));
-      }
-      out.piece[f0 + f] = static_cast<int>(k);
-    }
-    if (per_vertex) {
-      for (Eigen::Index v = 0; v < placed.rows(); ++v)
-        out.mesh.UV.row(c.source_vertex[static_cast<size_t>(v)]) = placed.row(v);
-    } else {
-      out.mesh.UV.middleRows(uv0, placed.rows()) = placed;
-    }
+    out.piece.segment(f0, c.mesh.F.rows()).setConstant(static_cast<int>(k));
     if (all_curve_error) out.curve_error.segment(f0, c.mesh.F.rows()) = c.curve_error;
     f0 += c.mesh.F.rows();
-    uv0 += c.mesh.UV.rows();
     out.iterations = std::max(out.iterations, c.figures.iterations);
     out.converged = out.converged && c.figures.converged;
   }
@@ -93,10 +73,46 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
   return out;
 }
 
+TriMesh assembled_mesh(const Flattening& f) {
+  const std::vector<Chart>& charts = f.charts;
+  const MatrixX3d& source_V = f.source_V;
+  Eigen::Index nf = 0, nuv = 0;
+  for (const Chart& c : charts) {
+    nf += c.mesh.F.rows();
+    nuv += c.mesh.UV.rows();
+  }
+  const bool per_vertex = one_uv_per_vertex(charts, source_V.rows());
+  TriMesh out;
+  out.V = source_V;
+  out.F.resize(nf, 3);
+  out.FUV.resize(nf, 3);
+  out.UV = per_vertex ? MatrixX2d::Zero(source_V.rows(), 2) : MatrixX2d(nuv, 2);
+  Eigen::Index f0 = 0, uv0 = 0;
+  for (const Chart& c : charts) {
+    const MatrixX2d placed = c.placement.apply(c.mesh.UV);
+    for (Eigen::Index t = 0; t < c.mesh.F.rows(); ++t) {
+      for (int j = 0; j < 3; ++j) {
+        const int sv = c.source_vertex[static_cast<size_t>(c.mesh.F(t, j))];
+        out.F(f0 + t, j) = sv;
+        out.FUV(f0 + t, j) = per_vertex ? sv : static_cast<int>(uv0 + c.mesh.FUV(t, j));
+      }
+    }
+    if (per_vertex) {
+      for (Eigen::Index v = 0; v < placed.rows(); ++v)
+        out.UV.row(c.source_vertex[static_cast<size_t>(v)]) = placed.row(v);
+    } else {
+      out.UV.middleRows(uv0, placed.rows()) = placed;
+    }
+    f0 += c.mesh.F.rows();
+    uv0 += c.mesh.UV.rows();
+  }
+  return out;
+}
+
 void measure_charts(Flattening& f) {
-  if (f.mesh.num_faces() == 0) return;
+  if (f.piece.size() == 0) return;
   const std::vector<DistortionSummary> s =
-      summarize_pieces(f.mesh, f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
+      summarize_pieces(assembled_mesh(f), f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
   for (size_t k = 0; k < f.charts.size(); ++k) f.charts[k].figures.distortion = s[k];
 }
 

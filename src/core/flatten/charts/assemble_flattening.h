@@ -8,12 +8,8 @@
 
 namespace unfurl {
 
-/// The Flattening of placed `charts` over a source with vertices `source_V` (#V x 3, mm).
-/// The whole mesh: V = source_V; F = each chart's F through its source_vertex, in chart order;
-/// UV = each chart's UVs moved by its placement, FUV accordingly. When the charts share no source
-/// vertex and each has one UV per vertex (FUV = F: a mesh method's result), UV has one row per
-/// source vertex and FUV = F (a vertex in no chart gets UV 0); otherwise the charts' UV rows are
-/// concatenated, so vertices on a seam get one UV per chart. piece = chart index, curve_error as
+/// The Flattening of placed `charts` over a source with vertices `source_V` (#V x 3, mm), whose
+/// whole mesh is assembled_mesh (flattening.h). piece = chart index, curve_error as
 /// the charts' (empty unless every chart has one), num_pieces, iterations (max) and converged (all)
 /// from the charts' figures; notes = `notes` (the method's own; each chart keeps its own).
 /// Throws InvalidInput when a chart's source_vertex leaves
@@ -22,7 +18,7 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
                                bool uv_scale_is_physical, std::vector<std::string> notes = {});
 
 /// Sets each chart's figures.distortion (Azariadis and Sapidis 2005 indices of its triangles) from the
-/// whole mesh: summarize_pieces, area-normalised by one factor when !uv_scale_is_physical. An
+/// assembled mesh: summarize_pieces, area-normalised by one factor when !uv_scale_is_physical. An
 /// analysis step of its own, for the callers that show or report per-piece figures (its cost is a
 /// pass over every triangle).
 void measure_charts(Flattening& f);

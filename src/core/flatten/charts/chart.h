@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
+#include "core/flatten/charts/chart_curve.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace unfurl {
@@ -31,7 +32,7 @@ struct ChartPlacement {
 /// section 4.1 for relax), and the mean dispersion Dsp of each relaxation iterate (section 4.2).
 struct ChartFigures {
   std::string method;                    ///< the method that made the chart
-  std::string initial_curve;             ///< e.g. "u=12:0-40"; empty for methods without one
+  ChartCurve initial_curve;              ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
   bool automatic = false;                ///< initial curve chosen by the automatic rule
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  ///< grid rectangle, inclusive (grid piece methods; else i1 = -1)
   std::string metric;                    ///< "Cr", "C(C_i.)", or empty

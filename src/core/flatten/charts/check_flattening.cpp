@@ -112,7 +112,7 @@ std::string plural(long long n, const std::string& word) { return std::to_string
 
 std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& opts) {
   std::vector<Problem> out;
-  const TriMesh& m = f.mesh;
+  const TriMesh m = assembled_mesh(f);
   const int nc = static_cast<int>(f.charts.size());
   if (nc == 0 || m.num_faces() == 0 || !m.has_uv()) {
     out.push_back({Problem::Kind::Empty, -1, 0, "the result has no triangles"});

@@ -8,7 +8,7 @@
 namespace unfurl {
 
 std::vector<PieceMesh> split_pieces(const Flattening& flat) {
-  const TriMesh& m = flat.mesh;
+  const TriMesh m = assembled_mesh(flat);
   const int nf = m.num_faces(), nv = m.num_vertices();
   const int np = flat.num_pieces;
   const bool uv = m.has_uv();

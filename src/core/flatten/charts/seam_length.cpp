@@ -9,7 +9,7 @@ namespace unfurl {
 SeamLength seam_length(const Flattening& f) {
   SeamLength s;
   s.per_piece_mm.assign(static_cast<size_t>(std::max(f.num_pieces, 0)), 0.0);
-  const TriMesh& m = f.mesh;
+  const TriMesh m = assembled_mesh(f);
   if (m.num_faces() == 0) return s;
   const EdgeTopology topo = edge_topology(m);
   const bool uv = m.has_uv();

@@ -13,7 +13,7 @@ struct SeamLength {
   std::vector<double> per_piece_mm;  ///< num_pieces: the seam edges on each piece's outline
 };
 
-/// Seams of `f.mesh`: edges with two or more triangles whose triangles lie in different pieces or
+/// Seams of assembled_mesh(f): edges with two or more triangles whose triangles lie in different pieces or
 /// use different texture coordinates at its ends. O(#F) (edge_topology).
 SeamLength seam_length(const Flattening& f);
 

@@ -16,18 +16,6 @@ int parse_index(const std::string& s, const std::string& text) {
 
 }  // namespace
 
-std::string describe_curve(const InitialCurve& c) {
-  std::string s(c.family == InitialCurve::Family::U ? "u=" : "v=");
-  s.append(std::to_string(c.index));
-  if (c.from != 0 || c.to != -1) {
-    s.push_back(':');
-    s.append(std::to_string(c.from));
-    s.push_back('-');
-    s.append(c.to < 0 ? std::string("end") : std::to_string(c.to));
-  }
-  return s;
-}
-
 InitialCurve parse_initial_curve(const std::string& text) {
   if (text.size() < 3 || (text[0] != 'u' && text[0] != 'v') || text[1] != '=')
     throw InvalidInput(error_message(text, "is not of the form u=I, v=J or v=J:FROM-TO"));

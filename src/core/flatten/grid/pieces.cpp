@@ -249,7 +249,7 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
 
   ChartFigures& fig = c.figures;
   fig.method = method;
-  fig.initial_curve = describe_curve(p.curve);
+  fig.initial_curve = p.curve;
   fig.automatic = p.automatic;
   fig.i0 = p.rect.i0;
   fig.i1 = p.rect.i1;

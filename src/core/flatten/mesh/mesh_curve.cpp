@@ -34,15 +34,6 @@ std::string num(double v) {
 
 bool is_mesh_curve_text(const std::string& t) { return t.size() >= 2 && (t[0] == 'v' || t[0] == 'p') && t[1] == ':'; }
 
-std::string describe_vertex_path(const std::vector<int>& path) {
-  std::string s = "v:";
-  for (size_t k = 0; k < path.size(); ++k) {
-    if (k) s += ',';
-    s += std::to_string(path[k]);
-  }
-  return s;
-}
-
 std::string describe_mesh_curve(const MeshCurve& c) {
   if (c.kind == MeshCurve::Kind::Vertices) return describe_vertex_path(c.vertices);
   std::string s = "p:";

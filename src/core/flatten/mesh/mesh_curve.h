@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/flatten/charts/chart_curve.h"
 #include "core/flatten/mesh/mesh_graph.h"
 
 namespace unfurl {
@@ -35,8 +36,5 @@ MeshCurve parse_mesh_curve(const std::string& text);
 /// naming the curve when a vertex is outside the mesh, two picks are in different components, the path
 /// has fewer than two vertices, or it passes a vertex twice (other than a closed curve's end).
 std::vector<int> resolve_mesh_curve(const MeshGraph& g, const MeshCurve& c);
-
-/// A vertex path as the text "v:..." (what a piece reports as its initial curve).
-std::string describe_vertex_path(const std::vector<int>& path);
 
 }  // namespace unfurl

@@ -133,7 +133,7 @@ Flattening mesh_pieces_flattening(const TriMesh& mesh, const std::vector<MeshPie
     c.mesh.FUV = c.mesh.F;
     ChartFigures& fig = c.figures;
     fig.method = method;
-    fig.initial_curve = describe_vertex_path(p.curve);
+    fig.initial_curve = VertexPath{p.curve};
     fig.automatic = p.automatic;
     fig.metric = p.metric;
     fig.curve_metric = p.curve_metric;

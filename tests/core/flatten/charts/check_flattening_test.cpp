@@ -210,7 +210,7 @@ TEST(CheckFlattening, AGridTooCoarseToDevelopIsReportedNotHidden) {
   const Flattening f = flatten_grid(g, "relax");
   const std::vector<Problem> p = check_flattening(f);
   EXPECT_FALSE(p.empty());
-  const DistortionSummary s = summarize_distortion(f.mesh);
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f));
   if (s.degenerate == s.triangles) {
     EXPECT_TRUE(std::isnan(s.conformal.mean)) << "no value outside [1, inf)";
   } else {

@@ -24,9 +24,10 @@ TEST(PieceMeshes, EveryFaceIsInOnePieceAndEachPieceRepeatsTheWholeMeshTriangles)
   ASSERT_GT(flat.num_pieces, 2);
   const std::vector<PieceMesh> parts = split_pieces(flat);
   ASSERT_EQ(static_cast<int>(parts.size()), flat.num_pieces);
+  const TriMesh whole = assembled_mesh(flat);
   std::set<int> faces_seen, uvs_seen;
   int shared_vertices = 0;
-  std::vector<int> vertex_uses(static_cast<size_t>(flat.mesh.num_vertices()), 0);
+  std::vector<int> vertex_uses(static_cast<size_t>(whole.num_vertices()), 0);
   for (const PieceMesh& p : parts) {
     ASSERT_EQ(p.mesh.num_faces(), static_cast<int>(p.faces.size()));
     ASSERT_EQ(p.mesh.V.rows(), static_cast<Eigen::Index>(p.vertices.size()));
@@ -37,16 +38,16 @@ TEST(PieceMeshes, EveryFaceIsInOnePieceAndEachPieceRepeatsTheWholeMeshTriangles)
       EXPECT_EQ(flat.piece[f], p.piece);
       EXPECT_TRUE(faces_seen.insert(f).second) << "face " << f << " in two pieces";
       for (int c = 0; c < 3; ++c) {
-        EXPECT_EQ(p.vertices[static_cast<size_t>(p.mesh.F(lf, c))], flat.mesh.F(f, c));
-        EXPECT_EQ(p.uvs[static_cast<size_t>(p.mesh.FUV(lf, c))], flat.mesh.FUV(f, c));
-        EXPECT_EQ(p.mesh.V.row(p.mesh.F(lf, c)), flat.mesh.V.row(flat.mesh.F(f, c)));
-        EXPECT_EQ(p.mesh.UV.row(p.mesh.FUV(lf, c)), flat.mesh.UV.row(flat.mesh.FUV(f, c)));
+        EXPECT_EQ(p.vertices[static_cast<size_t>(p.mesh.F(lf, c))], whole.F(f, c));
+        EXPECT_EQ(p.uvs[static_cast<size_t>(p.mesh.FUV(lf, c))], whole.FUV(f, c));
+        EXPECT_EQ(p.mesh.V.row(p.mesh.F(lf, c)), whole.V.row(whole.F(f, c)));
+        EXPECT_EQ(p.mesh.UV.row(p.mesh.FUV(lf, c)), whole.UV.row(whole.FUV(f, c)));
       }
     }
     for (int t : p.uvs) EXPECT_TRUE(uvs_seen.insert(t).second) << "UV " << t << " in two pieces";
     for (int v : p.vertices) shared_vertices += ++vertex_uses[static_cast<size_t>(v)] == 2;
   }
-  EXPECT_EQ(static_cast<int>(faces_seen.size()), flat.mesh.num_faces());
+  EXPECT_EQ(static_cast<int>(faces_seen.size()), whole.num_faces());
   EXPECT_GT(shared_vertices, 0);  // vertices on a seam belong to both pieces
 }
 

@@ -28,8 +28,8 @@ TEST(Catmull, IsAnIsometryOnTheCylinderToRoundingError) {
   const SampledGrid g = sample_grid(*make_cylinder({25, 60, 360}), 49, 13);
   const Flattening f = flatten_catmull(g);
   EXPECT_EQ(f.num_pieces, 1);
-  EXPECT_EQ(f.mesh.num_faces(), grid_triangle_count(49, 13));
-  const DistortionSummary s = summarize_distortion(f.mesh);
+  EXPECT_EQ(assembled_mesh(f).num_faces(), grid_triangle_count(49, 13));
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f));
   EXPECT_NEAR(s.max_dp, 1, 1e-12);
   EXPECT_NEAR(s.min_dq, 1, 1e-12);
   EXPECT_LT(s.edge_length_error.max, 1e-12);
@@ -38,7 +38,7 @@ TEST(Catmull, IsAnIsometryOnTheCylinderToRoundingError) {
 TEST(Catmull, DistortsTheHemisphereTowardsThePoles) {
   const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere", {{"max_latitude", 80}}), 33, 33);
   const Flattening f = flatten_catmull(g);
-  const DistortionSummary s = summarize_distortion(f.mesh);
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f));
   EXPECT_GT(s.conformal.max, 3);  // parallels near latitude 80 are stretched about 1/cos(80)/(mean)
   EXPECT_LT(s.homogeneity, 0.5);
   EXPECT_EQ(s.flipped, 0);

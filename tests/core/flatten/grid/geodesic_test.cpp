@@ -59,7 +59,7 @@ SectorErrors cone_errors(int n, Family family) {
   const double angle = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
   const double exact_angle = 2 * std::numbers::pi * std::sin(cp.half_angle_deg * std::numbers::pi / 180);
   Flattening f = grid_flattening(g, {p}, "geodesic");
-  const DistortionSummary s = summarize_distortion(f.mesh);
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f));
   return {std::abs(base.radius - slant) / slant + std::abs(top.radius - cp.apex_cut * slant) / slant,
           std::abs(angle - exact_angle), (base.centre - top.centre).norm() / slant, s.edge_length_error.max};
 }
@@ -113,8 +113,8 @@ TEST(Geodesic, CylinderDevelopsIntoARectangleToRoundingError) {
     EXPECT_NEAR(ex.dot(ey), 0, 1e-9);
     EXPECT_LT((p.p(32, 8) - (o + ex + ey)).norm(), 1e-9);
     Flattening f = grid_flattening(g, {p}, "geodesic");
-    EXPECT_LT(summarize_distortion(f.mesh).edge_length_error.max, 1e-12);
-    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
+    EXPECT_LT(summarize_distortion(assembled_mesh(f)).edge_length_error.max, 1e-12);
+    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
   }
 }
 
@@ -172,7 +172,7 @@ TEST(Geodesic, NoNanOnAPoleAndOnAOneStripPiece) {
     EXPECT_TRUE(p[0].P.allFinite());
     EXPECT_GE(p[0].rect.ni(), 2);  // the minimum piece is one strip of quads
     const Flattening f = grid_flattening(g, p, "geodesic");
-    EXPECT_TRUE(f.mesh.UV.allFinite());
+    EXPECT_TRUE(assembled_mesh(f).UV.allFinite());
   }
 }
 

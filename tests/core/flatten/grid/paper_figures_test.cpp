@@ -279,7 +279,7 @@ TEST(PaperFigures, Fig9CheckerboardOnTheConeByThreeMethods) {
   const FlattenOptions o = around({Family::U, i0, 0, -1});
   const Flattening fc = flatten_grid(g, "catmull"), fr = flatten_grid(g, "revolution", o), fg = flatten_grid(g, "geodesic", o);
   for (const Flattening* f : {&fc, &fr, &fg}) EXPECT_TRUE(check_flattening(*f).empty()) << f->method;
-  const DistortionSummary sc = summarize_distortion(fc.mesh), sr = summarize_distortion(fr.mesh),
+  const DistortionSummary sc = summarize_distortion(assembled_mesh(fc)), sr = summarize_distortion(assembled_mesh(fr)),
                           sg = summarize_distortion(fg.mesh);
   EXPECT_LT(sr.edge_length_error.mean, sc.edge_length_error.mean);
   EXPECT_GT(sr.conformal.mean, sc.conformal.mean);
@@ -309,7 +309,7 @@ TEST(PaperFigures, Fig12HemisphereBeforeAndAfterRelaxation) {
     const Flattening fa = flatten_grid(g, "relax", before), fb = flatten_grid(g, "relax", start[k]);
     EXPECT_TRUE(check_flattening(fa).empty()) << k;
     EXPECT_TRUE(check_flattening(fb).empty()) << k;
-    const DistortionSummary a = summarize_distortion(fa.mesh), b = summarize_distortion(fb.mesh);
+    const DistortionSummary a = summarize_distortion(assembled_mesh(fa)), b = summarize_distortion(assembled_mesh(fb));
     EXPECT_LT(b.conformal.mean, a.conformal.mean) << k;
     EXPECT_LT(b.edge_length_error.mean, 0.6 * a.edge_length_error.mean) << k;
     EXPECT_LT(b.conformal.max, 0.5 * a.conformal.max) << k;
@@ -320,7 +320,7 @@ TEST(PaperFigures, Fig12HemisphereBeforeAndAfterRelaxation) {
     const Flattening fp = flatten_grid(g, "relax", paper);
     EXPECT_TRUE(fp.converged) << k;
     EXPECT_LE(fp.iterations, 20) << k;
-    const DistortionSummary c = summarize_distortion(fp.mesh);
+    const DistortionSummary c = summarize_distortion(assembled_mesh(fp));
     if (k == 0) {  // around the meridian: worse than the unrelaxed development on every measure
       EXPECT_GT(c.conformal.mean, a.conformal.mean);
       EXPECT_GT(c.edge_length_error.mean, a.edge_length_error.mean);
@@ -369,7 +369,7 @@ TEST(PaperFigures, Fig13SphereInFourPiecesThatCoverIt) {
   const Flattening f = flatten_grid(g, "relax", o);
   EXPECT_EQ(f.num_pieces, 4);
   EXPECT_TRUE(check_flattening(f).empty());
-  const DistortionSummary s = summarize_distortion(f.mesh), c = summarize_distortion(flatten_grid(g, "catmull").mesh);
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f)), c = summarize_distortion(assembled_mesh(flatten_grid(g, "catmull")));
   EXPECT_LT(s.conformal.max, 1.25);
   EXPECT_GT(c.conformal.max, 2.5);
   EXPECT_LT(s.isometric.mean - 1, 0.2 * (c.isometric.mean - 1));
@@ -399,7 +399,7 @@ TEST(PaperFigures, Fig14ShoeLastSoleByGeodesicSidesRelaxed) {
   // The paper's reasons: the sole is the flattest region (the geodesic development distorts its
   // angles least of the three), and the relaxation lowers the sides' worst distortion.
   const std::vector<DistortionSummary> m = summarize_pieces(mixed.mesh, mixed.piece, 3),
-                                       gs = summarize_pieces(geo.mesh, geo.piece, 3);
+                                       gs = summarize_pieces(assembled_mesh(geo), geo.piece, 3);
   EXPECT_LT(gs[0].conformal.mean, gs[1].conformal.mean);
   EXPECT_LT(gs[0].conformal.mean, gs[2].conformal.mean);
   for (size_t k : {1u, 2u}) {

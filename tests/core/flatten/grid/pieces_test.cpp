@@ -65,9 +65,9 @@ TEST(Pieces, WholeSphereIsCoveredByPiecesUnderTheThreshold) {
       for (double m : p.curve_metric) EXPECT_LE(m, 0.03);
     }
     const Flattening f = grid_flattening(g, pieces, "geodesic");
-    EXPECT_EQ(f.mesh.num_faces(), grid_triangle_count(33, 17) - 2 * 32);  // pole triangles dropped
-    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
-    EXPECT_TRUE(f.mesh.UV.allFinite());
+    EXPECT_EQ(assembled_mesh(f).num_faces(), grid_triangle_count(33, 17) - 2 * 32);  // pole triangles dropped
+    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
+    EXPECT_TRUE(assembled_mesh(f).UV.allFinite());
   }
 }
 
@@ -81,7 +81,7 @@ TEST(Pieces, EachTriangleCarriesTheErrorOfTheCurveClosingItsStrip) {
                                   const GrowOptions& go) { return develop_revolution(gg, c, m, go); };
   const std::vector<GridPiece> p = flatten_pieces(g, revolution, o);
   const Flattening f = grid_flattening(g, p, "revolution");
-  ASSERT_EQ(f.curve_error.size(), f.mesh.num_faces());
+  ASSERT_EQ(f.curve_error.size(), assembled_mesh(f).num_faces());
   // Triangles next to the initial meridian carry the metric of its neighbour C_15. or C_17.;
   // the outermost strips carry those of C_0. and C_32., the largest.
   EXPECT_NEAR(f.curve_error.maxCoeff(), std::max(p[0].curve_metric.front(), p[0].curve_metric.back()), 1e-15);
@@ -153,12 +153,12 @@ TEST(Pieces, SeamVerticesAreSplitIntoOneTextureCoordinatePerPiece) {
   Eigen::Index uv = 0;
   for (const GridPiece& p : pieces)
     uv += p.P.rows() - (p.rect.j0 == 0 ? p.rect.ni() - 1 : 0) - (p.rect.j1 == g.nv - 1 ? p.rect.ni() - 1 : 0);
-  EXPECT_EQ(f.mesh.UV.rows(), uv);
-  EXPECT_EQ(f.mesh.num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
+  EXPECT_EQ(assembled_mesh(f).UV.rows(), uv);
+  EXPECT_EQ(assembled_mesh(f).num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
   // Along a seam, the two sides' texture coordinates of the same 3D vertex differ.
-  std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(f.mesh.num_vertices()));
-  for (int t = 0; t < f.mesh.num_faces(); ++t)
-    for (int c = 0; c < 3; ++c) uv_of_vertex[static_cast<size_t>(f.mesh.F(t, c))].insert(f.mesh.FUV(t, c));
+  std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(assembled_mesh(f).num_vertices()));
+  for (int t = 0; t < assembled_mesh(f).num_faces(); ++t)
+    for (int c = 0; c < 3; ++c) uv_of_vertex[static_cast<size_t>(assembled_mesh(f).F(t, c))].insert(assembled_mesh(f).FUV(t, c));
   int split = 0;
   for (const auto& s : uv_of_vertex) split += s.size() > 1;
   EXPECT_GT(split, 0);
@@ -200,7 +200,7 @@ TEST(Pieces, ShoeLastCutIntoSoleAndTwoSidesAsFigure14) {
   expect_partition(g, all);
   const Flattening f = grid_flattening(g, all, "geodesic");
   EXPECT_EQ(f.num_pieces, 3);
-  EXPECT_TRUE(f.mesh.UV.allFinite());
+  EXPECT_TRUE(assembled_mesh(f).UV.allFinite());
 }
 
 // The report of each piece: the curve it grew around, its rectangle, the per-curve metric and, for
@@ -223,7 +223,8 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
       EXPECT_EQ(p.distortion.triangles + p.distortion.degenerate, t) << method << " piece " << k;
       EXPECT_EQ(p.method, method);
       EXPECT_EQ(p.automatic, k > 0) << method << " piece " << k;
-      const int curves = p.initial_curve[0] == 'u' ? p.i1 - p.i0 + 1 : p.j1 - p.j0 + 1;
+      const auto& curve = std::get<InitialCurve>(p.initial_curve);
+      const int curves = curve.family == InitialCurve::Family::U ? p.i1 - p.i0 + 1 : p.j1 - p.j0 + 1;
       EXPECT_EQ(p.curve_metric.size(), static_cast<size_t>(curves)) << method;
       if (std::string(method) == "relax") {
         EXPECT_EQ(p.metric, "C(C_i.)");
@@ -236,8 +237,8 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
         EXPECT_TRUE(p.curve_dispersion.empty());
       }
     }
-    EXPECT_EQ(triangles, f.mesh.num_faces()) << method;
-    EXPECT_EQ(f.charts[0].figures.initial_curve, "u=8:0-16");  // resolved to its whole range
+    EXPECT_EQ(triangles, assembled_mesh(f).num_faces()) << method;
+    EXPECT_EQ(describe_chart_curve(f.charts[0].figures.initial_curve), "u=8:0-16");  // resolved to its whole range
     EXPECT_GT(f.num_pieces, 1) << method;                      // 0.02 cannot hold the whole hemisphere
   }
 }
@@ -253,6 +254,15 @@ TEST(Pieces, CurvesAreDescribedInTheCommandLineSyntax) {
   EXPECT_EQ(describe_curve({Family::U, 12, 0, -1}), "u=12");
   EXPECT_EQ(describe_curve({Family::V, 5, 10, 40}), "v=5:10-40");
   EXPECT_EQ(describe_curve({Family::V, 5, 3, -1}), "v=5:3-end");
+}
+
+TEST(Pieces, AChartCurveHasTheTextOfItsKindAndTheIsoparametricParsesBack) {
+  EXPECT_EQ(describe_chart_curve(ChartCurve{}), "");  // methods without an initial curve
+  const InitialCurve iso{Family::V, 5, 10, 40};
+  EXPECT_EQ(describe_chart_curve(iso), "v=5:10-40");
+  EXPECT_EQ(parse_initial_curve(describe_chart_curve(iso)), iso);
+  EXPECT_EQ(describe_chart_curve(VertexPath{{3, 1, 4}}), "v:3,1,4");
+  EXPECT_NE(ChartCurve(iso), ChartCurve(InitialCurve{Family::U, 5, 10, 40}));
 }
 
 }  // namespace

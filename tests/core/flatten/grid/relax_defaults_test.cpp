@@ -32,7 +32,7 @@ TEST(RelaxDefaults, AFinerShoeLastGridIsNeverWorse) {
     const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), nu, nv);
     const Flattening f = flatten_grid(g, "relax");
     for (const Problem& p : check_flattening(f)) ADD_FAILURE() << nu << "x" << nv << ": " << p.text();
-    const DistortionSummary s = summarize_distortion(f.mesh);
+    const DistortionSummary s = summarize_distortion(assembled_mesh(f));
     EXPECT_EQ(s.flipped, 0);
     std::printf("shoe-last %dx%d: %d pieces, conformal mean %.6f\n", nu, nv, f.num_pieces, s.conformal.mean);
     if (previous > 0) {

@@ -19,7 +19,7 @@ namespace unfurl {
 namespace {
 
 double max_isometric_error(const Flattening& f) {
-  const AffineDistortion d = affine_distortion(f.mesh);
+  const AffineDistortion d = affine_distortion(assembled_mesh(f));
   double e = 0;
   for (Eigen::Index t = 0; t < d.dp.size(); ++t)
     if (d.flag[t] != 2) e = std::max({e, std::abs(d.dp[t] - 1), std::abs(d.dq[t] - 1)});
@@ -46,8 +46,8 @@ TEST(Arap, EnergyNeverIncreasesAndTradesAnglesForLengthsAgainstLscm) {
   EXPECT_EQ(r.energy.size(), static_cast<size_t>(r.iterations) + 1);
   for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LE(r.energy[k], r.energy[k - 1] * (1 + 1e-12)) << k;
   EXPECT_LT(r.energy.back(), 0.6 * r.energy.front());  // measured: 0.088 -> 0.039
-  const DistortionSummary a = summarize_distortion(flatten_grid(g, "arap").mesh);
-  const DistortionSummary l = summarize_distortion(flatten_grid(g, "lscm").mesh);
+  const DistortionSummary a = summarize_distortion(assembled_mesh(flatten_grid(g, "arap")));
+  const DistortionSummary l = summarize_distortion(assembled_mesh(flatten_grid(g, "lscm")));
   EXPECT_EQ(a.flipped, 0);
   EXPECT_LT(a.isometric.mean, l.isometric.mean);  // measured 1.180 against 1.222
   EXPECT_LT(a.area.mean, l.area.mean);            // 1.188 against 1.460
@@ -59,7 +59,7 @@ TEST(Arap, NoIterationGivesTheLscmStart) {
   const Flattening a = flatten_grid(g, "arap"), a0 = flatten_arap(g, {.max_iterations = 0});
   const Flattening l = flatten_grid(g, "lscm");
   EXPECT_EQ(a0.iterations, 0);
-  const DistortionSummary s0 = summarize_distortion(a0.mesh), sl = summarize_distortion(l.mesh);
+  const DistortionSummary s0 = summarize_distortion(assembled_mesh(a0)), sl = summarize_distortion(assembled_mesh(l));
   EXPECT_NEAR(s0.conformal.mean, sl.conformal.mean, 1e-12);
   EXPECT_NEAR(s0.isometric.mean, sl.isometric.mean, 1e-12);
   EXPECT_GT(a.iterations, 0);

@@ -47,7 +47,7 @@ void expect_flip_free(const TriMesh& m, const FlipFreeResult& r, const std::stri
 }
 
 double max_isometric_error(const Flattening& f) {
-  const AffineDistortion d = affine_distortion(f.mesh);
+  const AffineDistortion d = affine_distortion(assembled_mesh(f));
   double e = 0;
   for (Eigen::Index t = 0; t < d.dp.size(); ++t)
     if (d.flag[t] != 2) e = std::max({e, std::abs(d.dp[t] - 1), std::abs(d.dq[t] - 1)});
@@ -141,7 +141,7 @@ TEST(FlipFree, CgalScansThatFoldUnderLscmOrArapDoNot) {
     FlattenOptions opts;
     opts.flipfree.energy_tolerance = tolerance;
     const Flattening f = flatten_mesh(m, "flipfree", opts);
-    const DistortionSummary d = summarize_distortion(f.mesh);
+    const DistortionSummary d = summarize_distortion(assembled_mesh(f));
     EXPECT_EQ(d.flipped, 0) << name;
     EXPECT_EQ(d.degenerate, 0) << name;
     EXPECT_TRUE(f.converged) << name;

@@ -26,7 +26,7 @@ namespace unfurl {
 namespace {
 
 double max_isometric_error(const Flattening& f) {
-  const AffineDistortion d = affine_distortion(f.mesh);
+  const AffineDistortion d = affine_distortion(assembled_mesh(f));
   double e = 0;
   for (Eigen::Index t = 0; t < d.dp.size(); ++t)
     if (d.flag[t] != 2) e = std::max({e, std::abs(d.dp[t] - 1), std::abs(d.dq[t] - 1)});
@@ -93,7 +93,7 @@ TEST(Lae, NoFlipOnTheLandscapeAtThePapersAlphaNorOnTheShoeLast) {
     EXPECT_EQ(count(p, Problem::Kind::Flipped), 0) << c.surface;
     EXPECT_EQ(count(p, Problem::Kind::Degenerate), 0) << c.surface;
     EXPECT_TRUE(f.converged) << c.surface;
-    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0) << c.surface;
+    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0) << c.surface;
   }
 }
 
@@ -117,13 +117,13 @@ TEST(Lae, NoFlipOnAScanWhoseLscmMapFolds) {
   const TriMesh m = read_off(dir + "/three_peaks.off");
   FlattenOptions one;  // LSCM in one piece, as lae makes it (automatic pieces would split the fold away)
   one.charts.mode = AutoPiecesOptions::Mode::One;
-  EXPECT_GT(summarize_distortion(flatten_mesh(m, "lscm", one).mesh).flipped, 0);  // measured: 30
+  EXPECT_GT(summarize_distortion(assembled_mesh(flatten_mesh(m, "lscm", one))).flipped, 0);  // measured: 30
   FlattenOptions o;
   o.charts.mode = AutoPiecesOptions::Mode::One;
   o.lae.tolerance = 1e-5;  // flips are what this test is about: a short run
   const Flattening f = flatten_mesh(m, "lae", o);
   EXPECT_EQ(count(check_flattening(f), Problem::Kind::Flipped), 0);
-  EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
+  EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
 }
 
 TEST(Lae, AlphaTradesLengthsForAreas) {

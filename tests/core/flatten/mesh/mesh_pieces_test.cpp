@@ -32,10 +32,11 @@ void expect_clean_disc_cover(const TriMesh& m, const Flattening& f) {
     EXPECT_EQ(euler_characteristic(c.mesh), 1);
     EXPECT_EQ(boundary_loops(c.mesh).size(), 1u);
     EXPECT_EQ(c.figures.metric, "Cr");
-    EXPECT_FALSE(c.figures.initial_curve.empty());
+    ASSERT_TRUE(std::holds_alternative<VertexPath>(c.figures.initial_curve));
+    EXPECT_GE(std::get<VertexPath>(c.figures.initial_curve).vertices.size(), 2u);
     EXPECT_EQ(c.curve_error.size(), c.mesh.num_faces());
   }
-  EXPECT_EQ(f.mesh.num_faces(), m.num_faces());
+  EXPECT_EQ(assembled_mesh(f).num_faces(), m.num_faces());
   for (const Problem& p : check_flattening(f))
     EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
 }
@@ -166,7 +167,11 @@ TEST(MeshPieces, ExplicitCurveIsTheFirstPieceAndGridCurvesAreRefused) {
   o.pieces.mesh_curves = {parse_mesh_curve("v:" + std::to_string(g.index(4, 0)) + "," + std::to_string(g.index(4, 4)))};
   const Flattening f = flatten_mesh(m, "geodesic", o);
   EXPECT_EQ(f.charts.front().figures.initial_curve,
-            describe_vertex_path({g.index(4, 0), g.index(4, 1), g.index(4, 2), g.index(4, 3), g.index(4, 4)}));
+            ChartCurve(VertexPath{{g.index(4, 0), g.index(4, 1), g.index(4, 2), g.index(4, 3), g.index(4, 4)}}));
+  EXPECT_EQ(describe_chart_curve(f.charts.front().figures.initial_curve),
+            "v:" + std::to_string(g.index(4, 0)) + "," + std::to_string(g.index(4, 1)) + "," +
+                std::to_string(g.index(4, 2)) + "," + std::to_string(g.index(4, 3)) + "," +
+                std::to_string(g.index(4, 4)));
   EXPECT_EQ(f.num_pieces, 1);  // a developable patch is one piece
   FlattenOptions grid_curve;
   grid_curve.pieces.curves = {{InitialCurve::Family::U, 2, 0, -1}};
