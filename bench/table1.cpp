@@ -99,14 +99,15 @@ void print_table(bool one_piece) {
       try {
         const auto t0 = std::chrono::steady_clock::now();
         const Flattening f = flatten_grid(g, row.method, o);
+        const TriMesh f_mesh = assembled_mesh(f);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        const DistortionSummary s = summarize_distortion(assembled_mesh(f), {.normalise_area = !f.uv_scale_is_physical});
+        const DistortionSummary s = summarize_distortion(f_mesh, {.normalise_area = !f.uv_scale_is_physical});
         std::string scale = f.uv_scale_is_physical ? "mm" : "area-normalised";
         std::string pieces = std::to_string(f.num_pieces);
-        if (assembled_mesh(f).num_faces() < all_faces)
-          pieces += " (" + std::to_string(assembled_mesh(f).num_faces()) + " of " + std::to_string(all_faces) + " triangles)";
+        if (f_mesh.num_faces() < all_faces)
+          pieces += " (" + std::to_string(f_mesh.num_faces()) + " of " + std::to_string(all_faces) + " triangles)";
         if (!f.converged) pieces += " (not conv.)";
-        const Eigen::VectorXd det = affine_distortion(assembled_mesh(f), s.uv_scale).det;
+        const Eigen::VectorXd det = affine_distortion(f_mesh, s.uv_scale).det;
         const long squeezed = (det.array() < 0.1).count();
         std::printf("%s | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %d | %ld | %s |\n", pieces.c_str(),
                     scale.c_str(), s.homogeneity_p, s.homogeneity_q, s.homogeneity, s.aspect_ratio, s.conformal.mean,

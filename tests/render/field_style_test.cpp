@@ -36,13 +36,14 @@ TEST(FieldStyle, SignedFieldsDivergeAboutZeroCategoricalOnesKeepTheirRange) {
 TEST(FieldStyle, SeamSegmentsAreTheSeamEdgesInThreeD) {
   const SampledGrid g = sample_grid(*make_builtin_surface("cylinder"), 13, 5);
   const Flattening f = flatten_grid(g, "geodesic");
-  const MatrixX2i E = seam_edges(assembled_mesh(f));
-  const std::vector<Segment3> s = seam_segments(assembled_mesh(f));
+  const TriMesh f_mesh = assembled_mesh(f);
+  const MatrixX2i E = seam_edges(f_mesh);
+  const std::vector<Segment3> s = seam_segments(f_mesh);
   ASSERT_EQ(s.size(), static_cast<size_t>(E.rows()));
   ASSERT_GT(s.size(), 0u);  // the periodic seam of the cylinder at least
   for (size_t k = 0; k < s.size(); ++k) {
-    EXPECT_EQ(s[k][0], assembled_mesh(f).V.row(E(static_cast<Eigen::Index>(k), 0)).transpose());
-    EXPECT_EQ(s[k][1], assembled_mesh(f).V.row(E(static_cast<Eigen::Index>(k), 1)).transpose());
+    EXPECT_EQ(s[k][0], f_mesh.V.row(E(static_cast<Eigen::Index>(k), 0)).transpose());
+    EXPECT_EQ(s[k][1], f_mesh.V.row(E(static_cast<Eigen::Index>(k), 1)).transpose());
   }
 }
 

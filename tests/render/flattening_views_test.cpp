@@ -75,7 +75,8 @@ TEST(FlatteningViews, HemisphereRelaxedVersusCatmull) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), 33, 33);
   const Flattening f = one_piece(g, "relax", RelaxOptions::Relaxation::Energy);
-  expect_golden(render_split(gl, assembled_mesh(flatten_catmull(g)), f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed", kShaded);
+  expect_golden(render_split(gl, assembled_mesh(flatten_catmull(g)), f, 0.0, 0.3, 384, 192), "hemisphere_split_relaxed",
+                kShaded);
 }
 
 TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
@@ -83,7 +84,8 @@ TEST(FlatteningViews, ShoeLastTexturedAndItsPattern) {
   SKIP_UNLESS_GOLDEN_RENDERER();
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 61, 31);
   const Flattening f = flatten_last_regions(g, "geodesic");
-  const MeshBuffers fl(assembled_mesh(f), {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece, .vertex_normal = {}});
+  const MeshBuffers fl(assembled_mesh(f),
+                       {.vertex_scalar = {}, .face_scalar = {}, .piece = f.piece, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::flat;
   s.flat = {PlacedMesh{&fl}};
@@ -102,10 +104,11 @@ TEST(FlatteningViews, HeatMapOfADevelopableSurfaceIsUniform) {
   test::GlTestContext gl(W, H);
   const SampledGrid g = sample_grid(*make_builtin_surface("cone"), 65, 21);
   const Flattening f = one_piece(g, "geodesic");
-  const AffineDistortion d = affine_distortion(assembled_mesh(f));
-  Eigen::VectorXd conformal(assembled_mesh(f).num_faces());
-  for (int t = 0; t < assembled_mesh(f).num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
-  const MeshBuffers buf(assembled_mesh(f), {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}, .vertex_normal = {}});
+  const TriMesh f_mesh = assembled_mesh(f);
+  const AffineDistortion d = affine_distortion(f_mesh);
+  Eigen::VectorXd conformal(f_mesh.num_faces());
+  for (int t = 0; t < f_mesh.num_faces(); ++t) conformal[t] = d.dp[t] / d.dq[t];
+  const MeshBuffers buf(f_mesh, {.vertex_scalar = {}, .face_scalar = conformal, .piece = {}, .vertex_normal = {}});
   Scene s;
   s.mode = ViewMode::heat;
   s.flat = {PlacedMesh{&buf}};

@@ -96,8 +96,7 @@ TEST(FlattenJob, ReRelaxingAPieceKeepsItsTrianglesSoOnlyUvRowsAreUploaded) {
   const FlattenOutput b = run_flatten_job(in, nullptr);
   EXPECT_EQ(b.source, a.source);  // same surface and grid: not sampled again
   const Chart& ca = a.flat.charts.at(0);
-  const std::vector<ChartUpload> u =
-      plan_chart_uploads({{ca.id, ca.faces_id, ca.placement}}, b.flat.charts);
+  const std::vector<ChartUpload> u = plan_chart_uploads({{ca.id, ca.faces_id, ca.placement}}, b.flat.charts);
   ASSERT_EQ(u.size(), 1u);
   EXPECT_EQ(u[0].kind, ChartUpload::Kind::rewrite_uv);
   EXPECT_EQ(u[0].held, 0);

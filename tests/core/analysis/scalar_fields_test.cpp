@@ -118,7 +118,8 @@ TEST(ScalarFields, EveryFieldIsDocumentedAndMissingInputsAreNamed) {
   EXPECT_EQ(std::count(faces.begin(), faces.end(), "conformal"), 1);
   EXPECT_EQ(available_fields(mesh_only, FieldLocation::vertex).size(), 5u);
   EXPECT_EQ(available_fields(c.source(), FieldLocation::vertex).size(), 5u);
-  for (const std::string& n : faces) EXPECT_EQ(compute_field(n, mesh_only).size(), assembled_mesh(c.flat).num_faces()) << n;
+  for (const std::string& n : faces)
+    EXPECT_EQ(compute_field(n, mesh_only).size(), assembled_mesh(c.flat).num_faces()) << n;
 }
 
 }  // namespace

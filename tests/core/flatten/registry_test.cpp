@@ -24,12 +24,13 @@ TEST_P(EverySurfaceAndMethod, CoversTheWholeGridWithFiniteUnflippedPieces) {
   FlattenOptions o;
   o.pieces.grow = {0.05, 0.05};
   const Flattening f = flatten_grid(g, method, o);
-  EXPECT_EQ(assembled_mesh(f).num_faces(), triangulate_grid(g).rows()) << "every triangle of the grid, once";
-  EXPECT_TRUE(assembled_mesh(f).UV.allFinite());
+  const TriMesh f_mesh = assembled_mesh(f);
+  EXPECT_EQ(f_mesh.num_faces(), triangulate_grid(g).rows()) << "every triangle of the grid, once";
+  EXPECT_TRUE(f_mesh.UV.allFinite());
   EXPECT_GE(f.num_pieces, 1);
-  EXPECT_EQ(f.piece.size(), assembled_mesh(f).num_faces());
+  EXPECT_EQ(f.piece.size(), f_mesh.num_faces());
   EXPECT_EQ(f.piece.maxCoeff() + 1, f.num_pieces);
-  const DistortionSummary s = summarize_distortion(assembled_mesh(f), {.normalise_area = !f.uv_scale_is_physical});
+  const DistortionSummary s = summarize_distortion(f_mesh, {.normalise_area = !f.uv_scale_is_physical});
   EXPECT_EQ(s.flipped, 0) << surface << " " << method;
   EXPECT_TRUE(std::isfinite(s.conformal.mean));
 }
@@ -60,16 +61,17 @@ TEST(Methods, UnknownMethodAndMeshOnlyLimitsAreErrors) {
   m.F << 0, 1, 2;
   EXPECT_THROW(flatten_mesh(m, "revolution"), InvalidInput);  // a grid method
   EXPECT_EQ(flatten_mesh(m, "geodesic").num_pieces, 1);       // the first seed on meshes (issue 13)
-  EXPECT_THROW(flatten_mesh(m, "catmull"), InvalidInput);   // no texture coordinates
+  EXPECT_THROW(flatten_mesh(m, "catmull"), InvalidInput);     // no texture coordinates
 }
 
 TEST(LastRegions, ThreePiecesSoleInteriorExterior) {
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 41, 25);
   for (const char* method : {"geodesic", "relax"}) {
     const Flattening f = flatten_last_regions(g, method);
+    const TriMesh f_mesh = assembled_mesh(f);
     EXPECT_EQ(f.num_pieces, 3);
-    EXPECT_EQ(assembled_mesh(f).num_faces(), triangulate_grid(g).rows());
-    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0) << method;
+    EXPECT_EQ(f_mesh.num_faces(), triangulate_grid(g).rows());
+    EXPECT_EQ(summarize_distortion(f_mesh).flipped, 0) << method;
   }
   EXPECT_THROW(last_region_rects(sample_grid(*make_builtin_surface("cone"), 9, 9)), InvalidInput);
 }
@@ -129,7 +131,8 @@ TEST(Registry, MethodOptionsReachTheMethod) {
   o.arap.max_iterations = 0;
   const Flattening start = flatten_grid(g, "arap", o);
   EXPECT_EQ(start.iterations, 0);
-  EXPECT_EQ(assembled_mesh(start).UV, assembled_mesh(flatten_grid(g, "lscm")).UV);  // no iteration: the lscm start, laid out alike
+  EXPECT_EQ(assembled_mesh(start).UV,
+            assembled_mesh(flatten_grid(g, "lscm")).UV);  // no iteration: the lscm start, laid out alike
   o.arap.max_iterations = 2;
   o.arap.energy_tolerance = 0;
   EXPECT_EQ(flatten_grid(g, "arap", o).iterations, 2);

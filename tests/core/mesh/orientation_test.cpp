@@ -18,9 +18,7 @@
 namespace unfurl {
 namespace {
 
-TriMesh landscape_disc() {
-  return grid_to_mesh(sample_grid(*make_builtin_surface("landscape"), 21, 21));
-}
+TriMesh landscape_disc() { return grid_to_mesh(sample_grid(*make_builtin_surface("landscape"), 21, 21)); }
 
 TEST(Orientation, ReversedFacesAreTurnedBackAndTheMajorityKept) {
   const TriMesh good = landscape_disc();

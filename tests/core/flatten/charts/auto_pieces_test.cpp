@@ -68,7 +68,8 @@ std::vector<std::array<int, 3>> face_multiset(const MatrixX3i& F) {
 // The result passes its own check, covers every input face exactly once, and every piece is a disc.
 void expect_clean_cover(const TriMesh& in, const Flattening& f) {
   for (const Problem& p : check_flattening(f)) EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
-  EXPECT_EQ(face_multiset(assembled_mesh(f).F), face_multiset(in.F)) << "every face in exactly one piece, orientation kept";
+  EXPECT_EQ(face_multiset(assembled_mesh(f).F), face_multiset(in.F))
+      << "every face in exactly one piece, orientation kept";
   for (const Chart& c : f.charts) {
     if (c.mesh.num_faces() == 1) continue;
     const ValidationReport r = validate(c.mesh);

@@ -27,9 +27,10 @@ TEST(Catmull, MapsTheGridOntoARectangleOfMeanCurveLengths) {
 TEST(Catmull, IsAnIsometryOnTheCylinderToRoundingError) {
   const SampledGrid g = sample_grid(*make_cylinder({25, 60, 360}), 49, 13);
   const Flattening f = flatten_catmull(g);
+  const TriMesh f_mesh = assembled_mesh(f);
   EXPECT_EQ(f.num_pieces, 1);
-  EXPECT_EQ(assembled_mesh(f).num_faces(), grid_triangle_count(49, 13));
-  const DistortionSummary s = summarize_distortion(assembled_mesh(f));
+  EXPECT_EQ(f_mesh.num_faces(), grid_triangle_count(49, 13));
+  const DistortionSummary s = summarize_distortion(f_mesh);
   EXPECT_NEAR(s.max_dp, 1, 1e-12);
   EXPECT_NEAR(s.min_dq, 1, 1e-12);
   EXPECT_LT(s.edge_length_error.max, 1e-12);

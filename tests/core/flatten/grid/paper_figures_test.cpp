@@ -131,7 +131,7 @@ TEST(PaperFigures, Fig2ConeByRevolutionIsATriangleNotASector) {
   const double angle = angle_between(p.p(0, nv - 1) - apex, p.p(nu - 1, nv - 1) - apex);
   EXPECT_NEAR(angle, 2 * std::atan(i0 * chord), 1e-9);
   EXPECT_NEAR(angle, 2 * std::atan(kPi * std::sin(a)), 5e-3);  // 115 degrees
-  EXPECT_GT(2 * kPi * std::sin(a) - angle, 1.0);                 // the sector's is 180 degrees
+  EXPECT_GT(2 * kPi * std::sin(a) - angle, 1.0);               // the sector's is 180 degrees
   // Not an arc: the base's corners lie 1 / cos(angle / 2) further from the apex than its middle.
   EXPECT_NEAR((p.p(0, nv - 1) - apex).norm() / (p.p(i0, nv - 1) - apex).norm(), 1 / std::cos(angle / 2), 1e-9);
   // All the error on the generatrices C_i., i != i0 (eq. 1), growing with the distance from i0.
@@ -140,7 +140,6 @@ TEST(PaperFigures, Fig2ConeByRevolutionIsATriangleNotASector) {
     EXPECT_NEAR(p.curve_metric[size_t(i)], std::sqrt(1 + k * k * chord * chord) - 1, 1e-9) << i;
   }
 }
-
 
 // Fig. 8 a-b (section 3.5): the geodesic curvature development of the cone around a generatrix (a)
 // and around a circle (b) is its proper development, the disc sector of radius slant and angle
@@ -277,10 +276,11 @@ TEST(PaperFigures, Fig9CheckerboardOnTheConeByThreeMethods) {
   // Through the registry, as `unfurl flatten`: no problem in any. Fig. 2's text says the revolution
   // method has "fewer distortions than Catmull's": true of lengths, not of angles on the whole cone.
   const FlattenOptions o = around({Family::U, i0, 0, -1});
-  const Flattening fc = flatten_grid(g, "catmull"), fr = flatten_grid(g, "revolution", o), fg = flatten_grid(g, "geodesic", o);
+  const Flattening fc = flatten_grid(g, "catmull"), fr = flatten_grid(g, "revolution", o),
+                   fg = flatten_grid(g, "geodesic", o);
   for (const Flattening* f : {&fc, &fr, &fg}) EXPECT_TRUE(check_flattening(*f).empty()) << f->method;
   const DistortionSummary sc = summarize_distortion(assembled_mesh(fc)), sr = summarize_distortion(assembled_mesh(fr)),
-                          sg = summarize_distortion(fg.mesh);
+                          sg = summarize_distortion(assembled_mesh(fg));
   EXPECT_LT(sr.edge_length_error.mean, sc.edge_length_error.mean);
   EXPECT_GT(sr.conformal.mean, sc.conformal.mean);
   EXPECT_LT(sg.conformal.max, 1.01);
@@ -369,7 +369,8 @@ TEST(PaperFigures, Fig13SphereInFourPiecesThatCoverIt) {
   const Flattening f = flatten_grid(g, "relax", o);
   EXPECT_EQ(f.num_pieces, 4);
   EXPECT_TRUE(check_flattening(f).empty());
-  const DistortionSummary s = summarize_distortion(assembled_mesh(f)), c = summarize_distortion(assembled_mesh(flatten_grid(g, "catmull")));
+  const DistortionSummary s = summarize_distortion(assembled_mesh(f)),
+                          c = summarize_distortion(assembled_mesh(flatten_grid(g, "catmull")));
   EXPECT_LT(s.conformal.max, 1.25);
   EXPECT_GT(c.conformal.max, 2.5);
   EXPECT_LT(s.isometric.mean - 1, 0.2 * (c.isometric.mean - 1));
@@ -398,7 +399,7 @@ TEST(PaperFigures, Fig14ShoeLastSoleByGeodesicSidesRelaxed) {
   EXPECT_NE(mixed.charts[1].id, geo.charts[1].id);
   // The paper's reasons: the sole is the flattest region (the geodesic development distorts its
   // angles least of the three), and the relaxation lowers the sides' worst distortion.
-  const std::vector<DistortionSummary> m = summarize_pieces(mixed.mesh, mixed.piece, 3),
+  const std::vector<DistortionSummary> m = summarize_pieces(assembled_mesh(mixed), mixed.piece, 3),
                                        gs = summarize_pieces(assembled_mesh(geo), geo.piece, 3);
   EXPECT_LT(gs[0].conformal.mean, gs[1].conformal.mean);
   EXPECT_LT(gs[0].conformal.mean, gs[2].conformal.mean);
@@ -432,9 +433,9 @@ TEST(PaperFigures, ConicClaimAParallelThatIsNotAGreatCircleGivesAConicProjection
   const double chord = 2 * R * std::sin((g.v[1] - g.v[0]) / 2);
   for (int j = 0; j < n; ++j) {
     const test::Circle2 c = test::fit_circle(row(p, j));
-    EXPECT_LT((c.centre - c0.centre).norm(), 1e-9 * R) << j;              // concentric
-    EXPECT_LT(c.rms, 1e-9 * R) << j;                                      // circles
-    EXPECT_NEAR(c.radius, c0.radius - chord * (j - j0), 1e-9 * R) << j;   // equidistant along meridians
+    EXPECT_LT((c.centre - c0.centre).norm(), 1e-9 * R) << j;             // concentric
+    EXPECT_LT(c.rms, 1e-9 * R) << j;                                     // circles
+    EXPECT_NEAR(c.radius, c0.radius - chord * (j - j0), 1e-9 * R) << j;  // equidistant along meridians
     EXPECT_NEAR(angle_between(p.p(0, j) - c.centre, p.p(n - 1, j) - c.centre), kPi * std::sin(lat0), 2e-3) << j;
   }
   for (int i = 0; i < n; ++i) EXPECT_LT(off_line(p.p(i, 0), p.p(i, n - 1), c0.centre), 1e-9 * R) << i;

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <set>
 
@@ -65,9 +64,10 @@ TEST(Pieces, WholeSphereIsCoveredByPiecesUnderTheThreshold) {
       for (double m : p.curve_metric) EXPECT_LE(m, 0.03);
     }
     const Flattening f = grid_flattening(g, pieces, "geodesic");
-    EXPECT_EQ(assembled_mesh(f).num_faces(), grid_triangle_count(33, 17) - 2 * 32);  // pole triangles dropped
-    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
-    EXPECT_TRUE(assembled_mesh(f).UV.allFinite());
+    const TriMesh f_mesh = assembled_mesh(f);
+    EXPECT_EQ(f_mesh.num_faces(), grid_triangle_count(33, 17) - 2 * 32);  // pole triangles dropped
+    EXPECT_EQ(summarize_distortion(f_mesh).flipped, 0);
+    EXPECT_TRUE(f_mesh.UV.allFinite());
   }
 }
 
@@ -147,18 +147,19 @@ TEST(Pieces, SeamVerticesAreSplitIntoOneTextureCoordinatePerPiece) {
   const std::vector<GridPiece> pieces = flatten_pieces(g, kGeodesic, o);
   ASSERT_GE(pieces.size(), 2u);
   const Flattening f = grid_flattening(g, pieces, "geodesic");
+  const TriMesh f_mesh = assembled_mesh(f);
   EXPECT_EQ(f.num_pieces, static_cast<int>(pieces.size()));
   // One texture coordinate per piece and grid point, the points of a pole (latitude +-90 deg: the
   // first and last grid column) once per piece.
   Eigen::Index uv = 0;
   for (const GridPiece& p : pieces)
     uv += p.P.rows() - (p.rect.j0 == 0 ? p.rect.ni() - 1 : 0) - (p.rect.j1 == g.nv - 1 ? p.rect.ni() - 1 : 0);
-  EXPECT_EQ(assembled_mesh(f).UV.rows(), uv);
-  EXPECT_EQ(assembled_mesh(f).num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
+  EXPECT_EQ(f_mesh.UV.rows(), uv);
+  EXPECT_EQ(f_mesh.num_vertices(), 32 * 15 + 2);  // positions welded: seam column and poles once
   // Along a seam, the two sides' texture coordinates of the same 3D vertex differ.
-  std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(assembled_mesh(f).num_vertices()));
-  for (int t = 0; t < assembled_mesh(f).num_faces(); ++t)
-    for (int c = 0; c < 3; ++c) uv_of_vertex[static_cast<size_t>(assembled_mesh(f).F(t, c))].insert(assembled_mesh(f).FUV(t, c));
+  std::vector<std::set<int>> uv_of_vertex(static_cast<size_t>(f_mesh.num_vertices()));
+  for (int t = 0; t < f_mesh.num_faces(); ++t)
+    for (int c = 0; c < 3; ++c) uv_of_vertex[static_cast<size_t>(f_mesh.F(t, c))].insert(f_mesh.FUV(t, c));
   int split = 0;
   for (const auto& s : uv_of_vertex) split += s.size() > 1;
   EXPECT_GT(split, 0);
@@ -239,7 +240,7 @@ TEST(Pieces, FiguresOfEachPieceAreKeptInTheFlattening) {
     }
     EXPECT_EQ(triangles, assembled_mesh(f).num_faces()) << method;
     EXPECT_EQ(describe_chart_curve(f.charts[0].figures.initial_curve), "u=8:0-16");  // resolved to its whole range
-    EXPECT_GT(f.num_pieces, 1) << method;                      // 0.02 cannot hold the whole hemisphere
+    EXPECT_GT(f.num_pieces, 1) << method;  // 0.02 cannot hold the whole hemisphere
   }
 }
 

@@ -61,13 +61,14 @@ double max_isometric_error(const Flattening& f) {
 TEST(Lscm, PlanarMeshIsReproducedUpToASimilarity) {
   const TriMesh m = planar_mesh(9, 7);
   const Flattening f = flatten_lscm(m);
+  const TriMesh f_mesh = assembled_mesh(f);
   EXPECT_EQ(f.method, "lscm");
   EXPECT_EQ(f.num_pieces, 1);
   EXPECT_TRUE(f.uv_scale_is_physical);
   // Area matched and conformal: an isometry, so every triangle keeps its shape and size.
   EXPECT_LT(max_isometric_error(f), 1e-9);
-  EXPECT_LT(lscm_energy(assembled_mesh(f), assembled_mesh(f).UV), 1e-16 * summarize_distortion(assembled_mesh(f)).area3d);
-  const AffineDistortion d = affine_distortion(assembled_mesh(f));
+  EXPECT_LT(lscm_energy(f_mesh, f_mesh.UV), 1e-16 * summarize_distortion(f_mesh).area3d);
+  const AffineDistortion d = affine_distortion(f_mesh);
   EXPECT_GT(d.det.minCoeff(), 0.0);  // not mirrored
 }
 
@@ -82,7 +83,8 @@ TEST(Lscm, ConeOfPlanarQuadsDevelopsToAnExactAnnulusSector) {
   // angle of its nu - 1 planar sectors, 2 asin(sin(alpha) sin(pi / (nu - 1))) each, which tends to
   // 2 pi sin(alpha) = pi as the grid is refined.
   const Eigen::Vector3d apex(0, 0, p.height);
-  auto P = [&](int i, int j) { return Eigen::Vector2d(assembled_mesh(f).UV.row(g.index(i, j)).transpose()); };
+  const TriMesh f_mesh = assembled_mesh(f);
+  auto P = [&](int i, int j) { return Eigen::Vector2d(f_mesh.UV.row(g.index(i, j)).transpose()); };
   const Eigen::Vector2d a0 = P(0, 0), a1 = P(0, g.nv - 1), b0 = P(g.nu - 1, 0), b1 = P(g.nu - 1, g.nv - 1);
   Eigen::Matrix2d A;
   A << (a1 - a0), -(b1 - b0);
@@ -105,17 +107,18 @@ TEST(Lscm, ConeOfPlanarQuadsDevelopsToAnExactAnnulusSector) {
 TEST(Lscm, CylinderDevelopsToItsRectangle) {
   const SampledGrid g = sample_grid(*make_builtin_surface("cylinder"), 65, 9);
   const Flattening f = flatten_grid(g, "lscm");
+  const TriMesh f_mesh = assembled_mesh(f);
   EXPECT_LT(max_isometric_error(f), 1e-7);
   // The rectangle's sides are the circle's polygon perimeter and the height (defaults R 50, H 120).
   const double perimeter = 64 * 2 * 50 * std::sin(std::numbers::pi / 64);
-  Eigen::Vector2d e0 = (assembled_mesh(f).UV.row(g.index(g.nu - 1, 0)) - assembled_mesh(f).UV.row(g.index(0, 0))).transpose();
-  Eigen::Vector2d e1 = (assembled_mesh(f).UV.row(g.index(0, g.nv - 1)) - assembled_mesh(f).UV.row(g.index(0, 0))).transpose();
+  Eigen::Vector2d e0 = (f_mesh.UV.row(g.index(g.nu - 1, 0)) - f_mesh.UV.row(g.index(0, 0))).transpose();
+  Eigen::Vector2d e1 = (f_mesh.UV.row(g.index(0, g.nv - 1)) - f_mesh.UV.row(g.index(0, 0))).transpose();
   EXPECT_NEAR(e0.norm(), perimeter, 1e-6);
   EXPECT_NEAR(e1.norm(), 120.0, 1e-6);
   EXPECT_NEAR(e0.dot(e1), 0.0, 1e-6);
   // On the welded mesh, the seam splits the UVs: the two ends of the circle are one vertex.
-  EXPECT_LT(assembled_mesh(f).num_vertices(), g.nu * g.nv);
-  EXPECT_EQ(assembled_mesh(f).UV.rows(), g.nu * g.nv);
+  EXPECT_LT(f_mesh.num_vertices(), g.nu * g.nv);
+  EXPECT_EQ(f_mesh.UV.rows(), g.nu * g.nv);
 }
 
 TEST(Lscm, HemisphereIsConformalNotIsometricAndConvergesToConformalAtFirstOrder) {
@@ -123,20 +126,22 @@ TEST(Lscm, HemisphereIsConformalNotIsometricAndConvergesToConformalAtFirstOrder)
   for (int n : {9, 17, 33, 65}) {
     const SampledGrid g = sample_grid(*make_builtin_surface("hemisphere"), n, n);
     const Flattening f = flatten_grid(g, "lscm");
-    const DistortionSummary s = summarize_distortion(assembled_mesh(f));
+    const TriMesh f_mesh = assembled_mesh(f);
+    const DistortionSummary s = summarize_distortion(f_mesh);
     EXPECT_EQ(s.flipped, 0) << n;
     excess.push_back(s.conformal.mean - 1);
     EXPECT_GT(s.area.max, 1.5) << n;  // a sphere cannot keep areas and angles at once
     // LSCM's energy per flat area is below that of Catmull's parameter map (a scale-free ratio).
     const Flattening c = flatten_catmull(g);
+    const TriMesh c_mesh = assembled_mesh(c);
     TriMesh open;
     open.V = g.M;
     open.F = triangulate_grid(g);
     MatrixX2d uv_l(g.nu * g.nv, 2), uv_c(g.nu * g.nv, 2);
     for (Eigen::Index f2 = 0; f2 < open.F.rows(); ++f2)
       for (int k = 0; k < 3; ++k) {
-        uv_l.row(open.F(f2, k)) = assembled_mesh(f).UV.row(assembled_mesh(f).FUV(f2, k));
-        uv_c.row(open.F(f2, k)) = c.mesh.UV.row(c.mesh.FUV(f2, k));
+        uv_l.row(open.F(f2, k)) = f_mesh.UV.row(f_mesh.FUV(f2, k));
+        uv_c.row(open.F(f2, k)) = c_mesh.UV.row(c_mesh.FUV(f2, k));
       }
     open.UV = uv_l;
     open.FUV = open.F;
@@ -160,10 +165,11 @@ TEST(Lscm, SeparatePartsBecomeSeparatePiecesThatDoNotOverlap) {
   m.F.resize(a.F.rows() + b.F.rows(), 3);
   m.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
   const Flattening f = flatten_mesh(m, "lscm");
+  const TriMesh f_mesh = assembled_mesh(f);
   ASSERT_EQ(f.num_pieces, 2);
   Eigen::AlignedBox2d box[2];
   for (int t = 0; t < m.num_faces(); ++t)
-    for (int k = 0; k < 3; ++k) box[f.piece[t]].extend(Eigen::Vector2d(assembled_mesh(f).UV.row(assembled_mesh(f).FUV(t, k)).transpose()));
+    for (int k = 0; k < 3; ++k) box[f.piece[t]].extend(Eigen::Vector2d(f_mesh.UV.row(f_mesh.FUV(t, k)).transpose()));
   EXPECT_TRUE(box[0].intersection(box[1]).isEmpty());
   EXPECT_LT(max_isometric_error(f), 1e-9);
 }
