@@ -137,7 +137,9 @@ TEST(PlacedMesh, APieceTurnedByPiIsDrawnAsItsUvsTurnedOnTheCpu) {
   const auto baked = piece_buffers(f.flat, area, {}, pi);  // UVs turned on the CPU, no turn in the shader
   const std::vector<PlacedMesh> turned = placed(own, {}, pi), cpu = placed(baked);
   // The same pattern box, so that both draw with one camera (PatternCamera framing reads it).
-  EXPECT_TRUE(uv_bounds(turned).isApprox(uv_bounds(cpu), 1e-12));
+  // (Absolute: a corner of the box lies at the origin, where a relative comparison asks for zero.)
+  EXPECT_LT((uv_bounds(turned).min() - uv_bounds(cpu).min()).norm(), 1e-9) << uv_bounds(turned).min().transpose();
+  EXPECT_LT((uv_bounds(turned).max() - uv_bounds(cpu).max()).norm(), 1e-9) << uv_bounds(turned).max().transpose();
   for (ViewMode mode : {ViewMode::flat, ViewMode::pattern}) {
     const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, cpu, w, h));
     const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, turned, w, h));

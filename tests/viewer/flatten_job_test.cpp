@@ -52,7 +52,7 @@ TEST(FlattenJob, WithoutAutomaticCoverOnlyThePickedPiecesAreFlattened) {
   FlattenInput in = sphere_input();
   in.pieces.auto_cover = false;
   FlattenOutput none = run_flatten_job(in, nullptr);
-  EXPECT_EQ(none.flat.mesh.num_faces(), 0);
+  EXPECT_EQ(assembled_mesh(none.flat).num_faces(), 0);
   EXPECT_TRUE(none.flat.charts.empty());
   add_piece(in.pieces, {Family::U, 4, 0, -1}, {0.02, 0.02});
   add_piece(in.pieces, {Family::U, 20, 0, -1}, {0.0, 0.0});
