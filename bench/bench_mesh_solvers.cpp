@@ -98,9 +98,9 @@ int peak(const char* method, int n) {
   if (w == "old") {
     check = unfurl::lscm_solve_normal_equations(m).uv.norm();
   } else if (w == "lscm") {
-    check = unfurl::flatten_lscm(m).mesh.UV.norm();
+    check = unfurl::assembled_mesh(unfurl::flatten_lscm(m)).UV.norm();
   } else if (w == "arap") {
-    check = unfurl::flatten_arap(m).mesh.UV.norm();
+    check = unfurl::assembled_mesh(unfurl::flatten_arap(m)).UV.norm();
   } else if (w != "mesh") {
     std::fprintf(stderr, "unknown method %s (mesh, old, lscm, arap)\n", method);
     return 2;
