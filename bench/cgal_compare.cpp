@@ -86,7 +86,8 @@ void print_refusal(const std::string& mesh, const std::string& method, const std
 void print_result(const std::string& mesh, const std::string& method, const unfurl::Flattening& f, double wall,
                   double cpu) {
   using unfurl::Problem;
-  const unfurl::DistortionSummary s = unfurl::summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+  const unfurl::TriMesh fm = unfurl::assembled_mesh(f);
+  const unfurl::DistortionSummary s = unfurl::summarize_distortion(fm, {.normalise_area = !f.uv_scale_is_physical});
   long long overlaps = 0;
   std::string other;
   for (const Problem& p : unfurl::check_flattening(f)) {
@@ -98,7 +99,7 @@ void print_result(const std::string& mesh, const std::string& method, const unfu
       "{\"mesh\": %s, \"method\": %s, \"status\": \"flattened\", \"vertices\": %lld, \"faces\": %d, \"pieces\": %d, "
       "\"seam\": %s, \"flips\": %d, \"overlaps\": %lld, \"iso\": %s, \"conf\": %s, \"wall_ms\": %s, \"cpu_ms\": %s, "
       "\"other\": %s}\n",
-      json_text(mesh).c_str(), json_text(method).c_str(), static_cast<long long>(f.mesh.V.rows()), s.triangles,
+      json_text(mesh).c_str(), json_text(method).c_str(), static_cast<long long>(fm.V.rows()), s.triangles,
       f.num_pieces, num(unfurl::seam_length(f).total_mm).c_str(), s.flipped, overlaps, num(s.isometric.mean).c_str(),
       num(s.conformal.mean).c_str(), num(wall).c_str(), num(cpu).c_str(), json_text(other).c_str());
 }

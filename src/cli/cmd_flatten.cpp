@@ -46,9 +46,10 @@ int cmd_flatten(const Args& args) {
   FlattenRun run = run_flatten(a, "flatten", "catmull");
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
-  const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
+  const TriMesh mesh = assembled_mesh(f);
+  const DistortionSummary s = summarize_distortion(mesh, {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
-  outputs.write(*out, mesh_output_bytes(f.mesh, *out));
+  outputs.write(*out, mesh_output_bytes(mesh, *out));
   const std::optional<CutSeams> seams = run.cut ? std::optional(cut_seams(*run.cut, f)) : std::nullopt;
   if (seams && seams->open < seams->edges)
     std::cerr << "unfurl: warning: " << run.in.label << ": " << seams->edges - seams->open << " of "
@@ -68,7 +69,7 @@ int cmd_flatten(const Args& args) {
         << " into " << run.cut->pieces.size() << " piece(s): " << seams->edges << " seam edges on the curves ("
         << seams->length_mm << " mm), " << seams->open << " of them open in the result\n";
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
-            << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
+            << mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "
             << (run.problems.empty() ? std::string("no problem found") : std::to_string(run.problems.size()) + " problem(s)")
             << " -> " << *out << "\n";

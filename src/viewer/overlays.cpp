@@ -4,6 +4,7 @@
 
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
+#include "core/flatten/flattening.h"
 #include "core/flatten/mesh/shortest_edge_path.h"
 #include "field_isolines.h"
 #include "heat_fields.h"
@@ -83,7 +84,7 @@ Eigen::VectorXd isoline_values(const FlattenOutput& result, const std::string& f
     if (curve.empty())
       throw InvalidInput(error_message("isolines of distance",
                                        "select a piece with an initial curve: the distance is measured from it"));
-    return curve_distance(mesh_graph(flat.mesh), curve);
+    return curve_distance(mesh_graph(assembled_mesh(flat)), curve);
   }
   const LoadedSource& src = *result.source;
   const HeatValues h = compute_heat_field(field, flat, src.grid ? &*src.grid : nullptr, src.surface.get());
@@ -115,7 +116,7 @@ void prepare_overlays(AppState& state) {
       o.isoline_segments = 0;
       try {
         const Eigen::VectorXd phi = isoline_values(r, state.isoline_field, state.selected_piece);
-        const FieldIsolines iso = field_isolines(r.flat.mesh, phi, state.isoline_levels);
+        const FieldIsolines iso = field_isolines(assembled_mesh(r.flat), phi, state.isoline_levels);
         o.isolines.emplace(iso.segments);
         o.isoline_segments = static_cast<int>(iso.segments.size());
       } catch (const std::exception& e) {

@@ -20,7 +20,7 @@ std::vector<std::string> isoline_fields(const FlattenOutput& result);
 /// a chart without an initial curve.
 std::vector<int> initial_curve_vertices(const Chart& chart);
 
-/// The values of isoline field `field` on the vertices of result.flat.mesh: a vertex field of
+/// The values of isoline field `field` on the vertices of assembled_mesh(result.flat): a vertex field of
 /// scalar_fields(), or kDistanceField from the initial curve of chart `selected`. Throws InvalidInput
 /// naming the field when it is a face field, unknown, or distance without a selected piece that has
 /// an initial curve.

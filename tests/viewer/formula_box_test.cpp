@@ -29,7 +29,7 @@ TEST(FormulaBox, AGoodTextReSamplesABadOneKeepsTheShownSurfaceWithTheColumn) {
   apply_next(state);
   ASSERT_TRUE(state.result);
   EXPECT_EQ(state.result->source->grid->nu, 11);
-  EXPECT_EQ(state.result->flat.mesh.num_faces(), 2 * 10 * 8);
+  EXPECT_EQ(assembled_mesh(state.result->flat).num_faces(), 2 * 10 * 8);
   const auto shown = state.result->source;
 
   EXPECT_FALSE(apply_formula_text(state, "x = u; y = v; z = h*u*v +; h = 0.5; domain = -10:10, -10:10"));

@@ -68,7 +68,7 @@ TEST(FlattenJob, APickedMeshCurveGrowsTheFirstPieceUpToItsOwnThresholds) {
   in.pieces.auto_cover = true;
   const FlattenOutput all = run_flatten_job(in, nullptr);
   EXPECT_EQ(all.flat.charts[0].figures.initial_curve, middle_row(n));
-  EXPECT_EQ(all.flat.mesh.num_faces(), 2 * n * n);
+  EXPECT_EQ(assembled_mesh(all.flat).num_faces(), 2 * n * n);
   // A picked isoparametric is the pick's error on a mesh, not a projection shown in its place.
   FlattenInput grid_pick = in;
   grid_pick.pieces.specs.clear();
@@ -145,7 +145,7 @@ TEST(Overlays, AGridPiecesInitialCurveIsItsRowOfGridVertices) {
   const std::vector<int> v = initial_curve_vertices(out.flat.charts[0]);
   ASSERT_EQ(v.size(), 7u);
   const SampledGrid& g = *out.source->grid;
-  for (int j = 0; j < 7; ++j) EXPECT_TRUE(out.flat.mesh.V.row(v[static_cast<size_t>(j)]).isApprox(g.point(4, j).transpose()));
+  for (int j = 0; j < 7; ++j) EXPECT_TRUE(out.flat.source_V.row(v[static_cast<size_t>(j)]).isApprox(g.point(4, j).transpose()));
   // Its distance field is zero on the curve and grows away from it.
   const Eigen::VectorXd d = isoline_values(out, kDistanceField, 0);
   for (int x : v) EXPECT_EQ(d[x], 0.0);

@@ -32,12 +32,13 @@ CutSeams cut_seams(const CutResult& cut, const Flattening& f) {
     std::sort(k.begin(), k.end());
     face_of[k] = r;
   }
-  for (int g = 0; g < f.mesh.num_faces(); ++g) {
-    std::array<int, 3> k = {f.mesh.F(g, 0), f.mesh.F(g, 1), f.mesh.F(g, 2)};
+  const TriMesh fm = assembled_mesh(f);
+  for (int g = 0; g < fm.num_faces(); ++g) {
+    std::array<int, 3> k = {fm.F(g, 0), fm.F(g, 1), fm.F(g, 2)};
     std::sort(k.begin(), k.end());
     const auto it = face_of.find(k);
     if (it == face_of.end()) continue;
-    for (int c = 0; c < 3; ++c) corner[{it->second, f.mesh.F(g, c)}] = f.mesh.UV.row(f.mesh.FUV(g, c));
+    for (int c = 0; c < 3; ++c) corner[{it->second, fm.F(g, c)}] = fm.UV.row(fm.FUV(g, c));
   }
   const EdgeTopology topo = edge_topology(cut.refined);
   CutSeams out;

@@ -24,8 +24,9 @@ std::vector<std::set<int>> pieces_of_charts(const CutResult& cut, const Flatteni
     face_of[k] = r;
   }
   std::vector<std::set<int>> out(static_cast<size_t>(f.num_pieces));
-  for (int g = 0; g < f.mesh.num_faces(); ++g) {
-    std::array<int, 3> k = {f.mesh.F(g, 0), f.mesh.F(g, 1), f.mesh.F(g, 2)};
+  const TriMesh fm = assembled_mesh(f);
+  for (int g = 0; g < fm.num_faces(); ++g) {
+    std::array<int, 3> k = {fm.F(g, 0), fm.F(g, 1), fm.F(g, 2)};
     std::sort(k.begin(), k.end());
     const auto it = face_of.find(k);
     EXPECT_NE(it, face_of.end()) << "face " << g << " is no face of the refined mesh";
@@ -45,8 +46,9 @@ TEST(FlattenCut, TheHemispheresOfACutSphereFlattenAsPiecesWhoseSeamsAreTheCurve)
     const Flattening f = flatten_cut(cut, method, one);
     EXPECT_EQ(f.num_pieces, 2) << method;  // one chart per piece: each is a disc
     EXPECT_TRUE(check_flattening(f).empty()) << method;
-    EXPECT_EQ(f.mesh.V, cut.refined.V);  // the result lies on the refined mesh, seam vertices shared
-    EXPECT_EQ(f.mesh.num_faces(), cut.refined.num_faces());
+    const TriMesh fm = assembled_mesh(f);
+    EXPECT_EQ(fm.V, cut.refined.V);  // the result lies on the refined mesh, seam vertices shared
+    EXPECT_EQ(fm.num_faces(), cut.refined.num_faces());
     for (const std::set<int>& p : pieces_of_charts(cut, f)) EXPECT_EQ(p.size(), 1u) << method;
     const CutSeams s = cut_seams(cut, f);
     EXPECT_EQ(s.edges, static_cast<int>(cut.seams.size()));

@@ -146,7 +146,7 @@ TEST(FormulaSurface, TheTangentDevelopableHasKZeroAndDevelopsWithoutError) {
     }
   const Flattening flat = flatten_grid(g, "geodesic");
   EXPECT_TRUE(check_flattening(flat).empty());
-  const DistortionSummary d = summarize_distortion(flat.mesh);
+  const DistortionSummary d = summarize_distortion(assembled_mesh(flat));
   EXPECT_LT(d.edge_length_error.mean, 2e-4);
   EXPECT_LT(d.area.max, 1.001);
 }
