@@ -305,8 +305,8 @@ int run(const viewer::ViewerOptions& opt) {
                       state.overlays.isoline_segments);
         if (state.overlays.parallels)
           std::printf("piece %d: initial curve %s, %d parallels, %d segments\n", state.selected_piece,
-                      viewer::short_curve_text(
-                          state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve)
+                      viewer::short_curve_text(describe_chart_curve(
+                          state.result->flat.charts[static_cast<size_t>(state.selected_piece)].figures.initial_curve))
                           .c_str(),
                       state.overlays.parallel_levels, state.overlays.parallel_segments);
         break;

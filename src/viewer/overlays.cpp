@@ -51,14 +51,12 @@ std::vector<std::string> isoline_fields(const FlattenOutput& result) {
 
 std::vector<int> initial_curve_vertices(const Chart& chart) {
   const ChartFigures& fig = chart.figures;
-  if (fig.initial_curve.empty()) return {};
+  // A mesh piece reports its resolved path: rows of the source mesh, which are the flattening's vertex rows.
+  if (const auto* path = std::get_if<VertexPath>(&fig.initial_curve)) return path->vertices;
+  const auto* iso = std::get_if<InitialCurve>(&fig.initial_curve);
+  if (!iso) return {};
+  const InitialCurve c = *iso;
   std::vector<int> out;
-  if (is_mesh_curve_text(fig.initial_curve)) {
-    // A mesh piece reports its resolved path (describe_vertex_path): rows of the source mesh, which
-    // are the flattening's vertex rows.
-    return parse_mesh_curve(fig.initial_curve).vertices;
-  }
-  const InitialCurve c = parse_initial_curve(fig.initial_curve);
   if (fig.i1 < fig.i0 || fig.j1 < fig.j0) return {};
   const int nj = fig.j1 - fig.j0 + 1;
   // Grid charts hold their rectangle's points in local rows (i - i0) * nj + (j - j0) (grid_chart).
@@ -128,7 +126,7 @@ void prepare_overlays(AppState& state) {
 
   // The selected mesh piece: its initial curve and parallels.
   const bool mesh_piece =
-      chart && state.source_graph && r.source->mesh && is_mesh_curve_text(chart->figures.initial_curve);
+      chart && state.source_graph && r.source->mesh && std::holds_alternative<VertexPath>(chart->figures.initial_curve);
   if (!mesh_piece) {
     o.piece_curve.reset();
     o.parallels.reset();

@@ -56,7 +56,7 @@ TEST(FlattenJob, APickedMeshCurveGrowsTheFirstPieceUpToItsOwnThresholds) {
   const FlattenOutput tight = run_flatten_job(in, nullptr);
   ASSERT_EQ(tight.flat.charts.size(), 1u);
   const Chart& c = tight.flat.charts[0];
-  EXPECT_EQ(c.figures.initial_curve, middle_row(n));
+  EXPECT_EQ(describe_chart_curve(c.figures.initial_curve), middle_row(n));
   EXPECT_FALSE(c.figures.automatic);
   EXPECT_TRUE(tight.problems.empty()) << tight.problems.front().text();
   in.pieces.specs[0].grow = GrowOptions{0.1, 0.1};  // the slider
@@ -67,7 +67,7 @@ TEST(FlattenJob, APickedMeshCurveGrowsTheFirstPieceUpToItsOwnThresholds) {
   // With the automatic cover the rest of the cap is flattened too, the pick first.
   in.pieces.auto_cover = true;
   const FlattenOutput all = run_flatten_job(in, nullptr);
-  EXPECT_EQ(all.flat.charts[0].figures.initial_curve, middle_row(n));
+  EXPECT_EQ(describe_chart_curve(all.flat.charts[0].figures.initial_curve), middle_row(n));
   EXPECT_EQ(assembled_mesh(all.flat).num_faces(), 2 * n * n);
   // A picked isoparametric is the pick's error on a mesh, not a projection shown in its place.
   FlattenInput grid_pick = in;
@@ -104,8 +104,9 @@ TEST(AppState, ClickedVerticesDrawACurveThatGrowsAPieceWithItsCurveParallelsAndI
   ASSERT_GE(state.result->flat.charts.size(), 2u) << state.error;  // the pick, then the automatic rest
   EXPECT_FALSE(state.result->flat.charts[0].figures.automatic);
   EXPECT_EQ(state.selected_piece, 0);
-  const std::string curve = state.result->flat.charts[0].figures.initial_curve;
-  EXPECT_EQ(parse_mesh_curve(curve).vertices.size(), static_cast<size_t>(n - 3));  // a .. b along the row
+  const auto* curve = std::get_if<VertexPath>(&state.result->flat.charts[0].figures.initial_curve);
+  ASSERT_NE(curve, nullptr);
+  EXPECT_EQ(curve->vertices.size(), static_cast<size_t>(n - 3));  // a .. b along the row
 
   state.isoline_field = "gauss";
   state.isoline_levels = 6;

@@ -99,7 +99,7 @@ TEST(PieceList, MeshCurvesGoToTheMeshPieceDriverWithTheirThresholds) {
 TEST(PieceList, PinningAnAutomaticMeshPieceMakesItsVertexPathAPick) {
   Flattening flat;
   Chart c;
-  c.figures.initial_curve = "v:4,5,6";
+  c.figures.initial_curve = VertexPath{{4, 5, 6}};
   c.figures.automatic = true;
   flat.charts.push_back(c);
   PieceList l;

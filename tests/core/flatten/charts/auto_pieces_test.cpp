@@ -242,14 +242,14 @@ TEST(AutoPiecesCorpus, StlAndPlyMeshesAreCoveredByFlipfreeWithoutFlipsOrOverlaps
     const TriMesh m = read_mesh(file);
     const Flattening f = flatten_mesh(m, "flipfree");
     EXPECT_GT(f.num_pieces, 1);  // closed, or (the holed sphere) a disc far above the 1.04 threshold in one piece
-    EXPECT_EQ(summarize_distortion(f.mesh).flipped, 0);
+    EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
     if (!file.ends_with("oblong-shuffled.off")) {
       expect_clean_cover(m, f);
       continue;
     }
     // Its faces are reoriented first, so the cover is compared against the consistent faces.
     for (const Problem& p : check_flattening(f)) EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
-    EXPECT_EQ(f.mesh.num_faces(), m.num_faces());
+    EXPECT_EQ(assembled_mesh(f).num_faces(), m.num_faces());
   }
 }
 
