@@ -13,10 +13,11 @@ add_library(unfurl_cli_lib STATIC
   cmd_render.cpp
   cmd_analyze.cpp
   field_export.cpp
+  pattern_output.cpp
   flatten_run.cpp
   render_views.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(unfurl_cli_lib PUBLIC unfurl_cli_parse unfurl_core unfurl_render nlohmann_json::nlohmann_json
+target_link_libraries(unfurl_cli_lib PUBLIC unfurl_cli_parse unfurl_core unfurl_pattern unfurl_render nlohmann_json::nlohmann_json
                       Threads::Threads)
 target_compile_options(unfurl_cli_lib PRIVATE ${UNFURL_WARNINGS})
 

@@ -1,12 +1,15 @@
 #include <iostream>
 
 #include "cli/cli_args.h"
+#include "core/error.h"
 #include "cli/commands.h"
 #include "cli/field_export.h"
 #include "cli/flatten_run.h"
+#include "cli/pattern_output.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/place_charts.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl::cli {
@@ -26,13 +29,14 @@ int cmd_flatten(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
+  for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
                  "                    - : OBJ on standard output)\n"
                  "  --report FILE     JSON report (fields in README.md; - : standard output)\n"
-              << kStrictHelp << kFieldExportHelp;
+              << kPatternHelp << kStrictHelp << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
@@ -41,19 +45,50 @@ int cmd_flatten(const Args& args) {
   outputs.declare("--out", *out, OutputKind::mesh);
   if (auto rep = a.value("--report")) outputs.declare("--report", *rep, OutputKind::json);
   declare_field_outputs(a, outputs);
+  declare_pattern_output(a, outputs);
   FlattenRun run = run_flatten(a, "flatten", "catmull");
+  std::optional<NestResult> nest;
+  try {
+    nest = nest_if_asked(a, run.result);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message(run.in.label, e.what()));
+  }
+  if (nest) {  // the nesting is the layout of every output
+    run.result = place_charts(run.result, nest->placements);
+    run.problems = check_flattening(run.result);
+  }
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const DistortionSummary s = summarize_distortion(f.mesh, {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
   outputs.write(*out, mesh_output_bytes(f.mesh, *out));
-  if (auto rep = a.value("--report"))
-    write_json(outputs, *rep, flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems));
+  std::optional<Pattern> pattern;
+  try {
+    pattern = pattern_if_asked(a, f, outputs);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message(run.in.label, e.what()));
+  }
+  if (auto rep = a.value("--report")) {
+    nlohmann::json j = flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems);
+    if (pattern) {
+      j["seams"] = seams_json(*pattern);
+      j["pattern_pieces"] = pattern_pieces_json(*pattern);
+    }
+    if (nest) j["nesting"] = nesting_json(*nest, nest_spacing(a));
+    write_json(outputs, *rep, j);
+  }
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
   const std::vector<std::string> written = export_fields(a, fields, outputs);
   outputs.commit();
   std::ostream& msg = message_stream(outputs);
   for (const std::string& line : written) msg << line << "\n";
+  if (pattern && a.value("--pattern")) {
+    msg << "pattern: " << pattern->pieces.size() << " piece(s), " << pattern->seams.size() << " seam(s) -> " << *a.value("--pattern") << "\n";
+    for (const PatternSeam& seam : pattern->seams) msg << "  seam " << seam_text(*pattern, seam) << "\n";
+  }
+  if (nest)
+    msg << "nested on a sheet " << nest->sheet_width_mm << " mm wide: " << nest->sheet_length_mm << " mm long, "
+        << nest->used_percent << "% of it used\n";
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << f.mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "

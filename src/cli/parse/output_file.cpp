@@ -26,6 +26,7 @@ bool extension_ok(OutputKind kind, const std::string& ext) {
     case OutputKind::json: return ext == ".json";
     case OutputKind::png: return ext == ".png";
     case OutputKind::csv: return ext == ".csv";
+    case OutputKind::pattern: return ext == ".svg" || ext == ".pdf" || ext == ".dxf";
   }
   return false;
 }
@@ -55,6 +56,7 @@ std::string output_extensions(OutputKind kind) {
     case OutputKind::json: return ".json";
     case OutputKind::png: return ".png";
     case OutputKind::csv: return ".csv";
+    case OutputKind::pattern: return ".svg, .pdf or .dxf";
   }
   return "";
 }

@@ -20,6 +20,7 @@ enum class OutputKind {
   json,  ///< .json
   png,   ///< .png
   csv,   ///< .csv
+  pattern,  ///< .svg, .pdf, .dxf (standard output: SVG)
 };
 
 class OutputSet {

@@ -31,8 +31,12 @@ struct ChartPlacement {
 /// section 4.1 for relax), and the mean dispersion Dsp of each relaxation iterate (section 4.2).
 struct ChartFigures {
   std::string method;                    ///< the method that made the chart
+  std::string name;                      ///< what the cut calls the piece ("sole"); empty: none
   std::string initial_curve;             ///< e.g. "u=12:0-40"; empty for methods without one
   bool automatic = false;                ///< initial curve chosen by the automatic rule
+  /// Unit chord of the initial curve's flat image (first to last point) in the chart's own frame;
+  /// zero for a chart without one. The pattern's default grain line (pattern/grain_line.h).
+  Eigen::Vector2d curve_direction = Eigen::Vector2d::Zero();
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  ///< grid rectangle, inclusive (grid piece methods; else i1 = -1)
   std::string metric;                    ///< "Cr", "C(C_i.)", or empty
   std::vector<double> curve_metric;      ///< one per curve of the initial curve's family, in index order

@@ -27,6 +27,7 @@ Flattening flatten_last_regions(const SampledGrid& g, const LastRegionMethods& m
   const Eigen::VectorXi weld = grid_weld_map(g);
   const std::uint64_t grid_id = grid_identity(g);
   std::vector<Chart> charts;
+  const std::array<const char*, 3> names = {"sole", "interior", "exterior"};
   for (size_t k = 0; k < rects.size(); ++k) {
     const IndexRect& part = rects[k];
     const MethodInfo& info = find_method(methods[k]);
@@ -36,8 +37,10 @@ Flattening flatten_last_regions(const SampledGrid& g, const LastRegionMethods& m
     o.pieces.curve_grow.clear();
     o.pieces.auto_cover = false;
     o.pieces.curves = {{InitialCurve::Family::V, (part.j0 + part.j1) / 2, 0, -1}};
-    for (const GridPiece& p : flatten_pieces(g, develop_function(methods[k], opts), o.pieces))
+    for (const GridPiece& p : flatten_pieces(g, develop_function(methods[k], opts), o.pieces)) {
       charts.push_back(grid_chart(g, weld, p, methods[k], info.options_identity(opts), grid_id));
+      charts.back().figures.name = names[k];
+    }
   }
   layout_charts(charts);
   MatrixX3d V(weld.maxCoeff() + 1, 3);

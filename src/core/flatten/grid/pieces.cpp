@@ -250,6 +250,17 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
   ChartFigures& fig = c.figures;
   fig.method = method;
   fig.initial_curve = describe_curve(p.curve);
+  {  // the initial curve C_I. (u = I, along j) or C_.J (v = J, along i), clipped to the rectangle
+    const bool along_j = p.curve.family == InitialCurve::Family::U;
+    const int lo = along_j ? p.rect.j0 : p.rect.i0, hi = along_j ? p.rect.j1 : p.rect.i1;
+    const int from = std::max(lo, p.curve.from), to = p.curve.to < 0 ? hi : std::min(hi, p.curve.to);
+    const int across_lo = along_j ? p.rect.i0 : p.rect.j0, across_hi = along_j ? p.rect.i1 : p.rect.j1;
+    if (from < to && p.curve.index >= across_lo && p.curve.index <= across_hi) {
+      const Eigen::Vector2d a = along_j ? p.p(p.curve.index, from) : p.p(from, p.curve.index);
+      const Eigen::Vector2d b = along_j ? p.p(p.curve.index, to) : p.p(to, p.curve.index);
+      if ((b - a).norm() > 0) fig.curve_direction = (b - a).normalized();
+    }
+  }
   fig.automatic = p.automatic;
   fig.i0 = p.rect.i0;
   fig.i1 = p.rect.i1;

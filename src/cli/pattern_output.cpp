@@ -1,0 +1,137 @@
+#include "cli/pattern_output.h"
+
+#include "cli/parse/usage_error.h"
+#include "cli/parse/values.h"
+#include "core/io/mesh_file.h"
+#include "core/pattern/pattern_dxf.h"
+#include "core/pattern/pattern_pdf.h"
+#include "core/pattern/pattern_svg.h"
+
+namespace unfurl::cli {
+
+std::vector<std::string> pattern_valued_flags() {
+  return {"--pattern", "--seam-allowance", "--grain", "--notch-spacing", "--page", "--sheet-width", "--spacing"};
+}
+
+const char* const kPatternHelp =
+    "  --pattern FILE    sewing pattern at true scale in mm (.svg, .pdf or .dxf by extension: DXF R12\n"
+    "                    on the ASTM D6673 layers 1 cut line, 14 sew line, 7 grain, 4 notches, 15 text):\n"
+    "                    each piece's cut and sewing lines, name, grain line, notches at matching\n"
+    "                    places of both sides of each seam, seam lengths, a 100 mm check square\n"
+    "  --seam-allowance MM  cut line this far outside the sewing line, mitred corners (default 0)\n"
+    "  --grain DEG       grain angle in each piece's own frame (default: the initial curve's chord,\n"
+    "                    else the piece's principal axis)\n"
+    "  --notch-spacing MM  notches about this far apart along each seam, and at its ends (default 50)\n"
+    "  --page a4|letter  PDF tiled on pages of that size with 10 mm overlap and registration crosses\n"
+    "                    (default: one page of the pattern's size)\n"
+    "  --sheet-width MM  nest the pieces on a sheet this wide, grain lines along its length (turned by\n"
+    "                    180 degrees where that packs better, never mirrored), without overlap: the\n"
+    "                    layout of every output (mesh, report, pattern); reports the sheet's length\n"
+    "                    and the material used\n"
+    "  --spacing MM      with --sheet-width: least distance between cut lines (default 5)\n";
+
+namespace {
+double number_at_least(const ParsedArgs& a, const std::string& flag, double lo, bool strict) {
+  const double v = parse_number(*a.value(flag), flag);
+  if (strict ? !(v > lo) : !(v >= lo))
+    throw UsageError(flag + ": " + *a.value(flag) + " must be " + (strict ? "above " : "at least ") + std::to_string(static_cast<int>(lo)));
+  return v;
+}
+}  // namespace
+
+PatternOptions pattern_options(const ParsedArgs& a) {
+  PatternOptions o;
+  if (a.value("--seam-allowance")) o.allowance_mm = number_at_least(a, "--seam-allowance", 0, false);
+  if (a.value("--grain")) o.grain_deg = parse_number(*a.value("--grain"), "--grain");
+  if (a.value("--notch-spacing")) o.notch_spacing_mm = number_at_least(a, "--notch-spacing", 0, true);
+  return o;
+}
+
+void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs) {
+  const auto pat = a.value("--pattern");
+  const bool nest = a.value("--sheet-width").has_value();
+  if (!pat) {
+    for (const char* f : {"--notch-spacing", "--page"})
+      if (a.value(f)) throw UsageError(std::string(f) + " needs --pattern FILE");
+    for (const char* f : {"--seam-allowance", "--grain"})
+      if (a.value(f) && !nest) throw UsageError(std::string(f) + " needs --pattern FILE or --sheet-width");
+  }
+  if (a.value("--spacing") && !nest) throw UsageError("--spacing needs --sheet-width");
+  pattern_options(a);  // its values, checked now
+  if (nest) number_at_least(a, "--sheet-width", 0, true);
+  if (a.value("--spacing")) number_at_least(a, "--spacing", 0, false);
+  if (auto p = a.value("--page")) {
+    if (*p != "a4" && *p != "letter") throw UsageError("--page: '" + *p + "' is not a4|letter");
+    if (!pat || mesh_file_extension(*pat) != ".pdf") throw UsageError("--page tiles a PDF: give --pattern FILE.pdf");
+  }
+  if (pat) outputs.declare("--pattern", *pat, OutputKind::pattern);
+}
+
+std::optional<NestResult> nest_if_asked(const ParsedArgs& a, const Flattening& f) {
+  if (!a.value("--sheet-width")) return std::nullopt;
+  const PatternOptions p = pattern_options(a);
+  NestOptions o;
+  o.sheet_width_mm = parse_number(*a.value("--sheet-width"), "--sheet-width");
+  o.spacing_mm = nest_spacing(a);
+  o.allowance_mm = p.allowance_mm;
+  o.miter_limit = p.miter_limit;
+  o.grain_deg = p.grain_deg;
+  return nest_pieces(f, o);
+}
+
+std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f, OutputSet& outputs) {
+  const auto path = a.value("--pattern");
+  if (!path && !a.value("--report")) return std::nullopt;
+  if (!path && !f.uv_scale_is_physical) return std::nullopt;  // the report's seams need mm
+  const Pattern p = make_pattern(f, pattern_options(a));
+  if (!path) return p;
+  const std::string ext = mesh_file_extension(*path);
+  if (ext == ".pdf") {
+    PageOptions page;
+    if (auto s = a.value("--page")) page.paper = *s == "a4" ? PaperSize::a4 : PaperSize::letter;
+    outputs.write(*path, pattern_pdf(p, page));
+  } else if (ext == ".dxf") {
+    outputs.write(*path, pattern_dxf(p));
+  } else {
+    outputs.write(*path, pattern_svg(p));
+  }
+  return p;
+}
+
+nlohmann::json seams_json(const Pattern& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PatternSeam& s : p.seams) {
+    const int a = s.side[0].piece, b = s.side[1].piece;
+    out.push_back({{"pieces", {a, b}},
+                   {"names", {p.pieces[static_cast<size_t>(a)].name, p.pieces[static_cast<size_t>(b)].name}},
+                   {"flat_length_mm", {s.side[0].flat_length, s.side[1].flat_length}},
+                   {"length_3d_mm", s.length_3d},
+                   {"difference_mm", std::abs(s.side[0].flat_length - s.side[1].flat_length)},
+                   {"closed", s.closed}});
+  }
+  return out;
+}
+
+nlohmann::json pattern_pieces_json(const Pattern& p) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PatternPiece& q : p.pieces)
+    out.push_back({{"name", q.name},
+                   {"flat_area_mm2", q.flat_area},
+                   {"cut_area_mm2", q.cut_area},
+                   {"sewing_perimeter_mm", q.outline.front().perimeter()}});
+  return out;
+}
+
+double nest_spacing(const ParsedArgs& a) {
+  return a.value("--spacing") ? parse_number(*a.value("--spacing"), "--spacing") : NestOptions{}.spacing_mm;
+}
+
+nlohmann::json nesting_json(const NestResult& r, double spacing_mm) {
+  return {{"sheet_width_mm", r.sheet_width_mm},
+          {"sheet_length_mm", r.sheet_length_mm},
+          {"spacing_mm", spacing_mm},
+          {"material_used_percent", r.used_percent},
+          {"overlapping_pairs", r.overlapping_pairs}};
+}
+
+}  // namespace unfurl::cli
