@@ -14,6 +14,9 @@ PKGS=(
   # CHOLMOD (the mesh solvers, lscm_solver.h) factors about twice as fast on OpenBLAS as on the
   # reference BLAS that libsuitesparse-dev pulls in; the serial build keeps it to one thread
   libopenblas0-serial
+  # sewing patterns (src/core/pattern): cairo draws SVG and PDF, Clipper offsets the seam allowance
+  # and checks the nesting; the tests render them with librsvg and poppler and audit the DXF with ezdxf
+  libcairo2-dev libpolyclipping-dev librsvg2-bin poppler-utils python3-ezdxf
 )
 missing=()
 for p in "${PKGS[@]}"; do

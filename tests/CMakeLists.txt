@@ -14,6 +14,7 @@ add_subdirectory(core/flatten)
 add_subdirectory(core/analysis)
 add_subdirectory(core/geometry)
 add_subdirectory(core/curves)
+add_subdirectory(core/pattern)
 include(GoogleTest)
 gtest_discover_tests(unfurl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 

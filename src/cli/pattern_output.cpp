@@ -2,6 +2,7 @@
 
 #include "cli/parse/usage_error.h"
 #include "cli/parse/values.h"
+#include "core/error.h"
 #include "core/io/mesh_file.h"
 #include "core/pattern/pattern_dxf.h"
 #include "core/pattern/pattern_pdf.h"
@@ -82,9 +83,15 @@ std::optional<NestResult> nest_if_asked(const ParsedArgs& a, const Flattening& f
 std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f, OutputSet& outputs) {
   const auto path = a.value("--pattern");
   if (!path && !a.value("--report")) return std::nullopt;
-  if (!path && !f.uv_scale_is_physical) return std::nullopt;  // the report's seams need mm
+  if (!path) {  // only the report's seams: in mm, and a result without them still reports the rest
+    if (!f.uv_scale_is_physical) return std::nullopt;
+    try {
+      return make_pattern(f, pattern_options(a));
+    } catch (const InvalidInput&) {
+      return std::nullopt;
+    }
+  }
   const Pattern p = make_pattern(f, pattern_options(a));
-  if (!path) return p;
   const std::string ext = mesh_file_extension(*path);
   if (ext == ".pdf") {
     PageOptions page;

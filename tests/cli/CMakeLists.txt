@@ -64,3 +64,12 @@ add_test(NAME cli_units
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/units_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/units)
 set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# `unfurl flatten --pattern` and --sheet-width: the DXF through ezdxf's audit (python3-ezdxf), its
+# layers and outlines against the report, the report's seams and nesting, the flags' refusals.
+if(Python3_FOUND)
+  add_test(NAME cli_pattern
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pattern_cli_test.py $<TARGET_FILE:unfurl>
+                   ${PROJECT_BINARY_DIR}/test_scratch/cli_pattern)
+  set_tests_properties(cli_pattern PROPERTIES LABELS cli TIMEOUT 300)
+endif()

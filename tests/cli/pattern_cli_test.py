@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""`unfurl flatten --pattern` as a cutting room reads it: the DXF through ezdxf's audit (no error),
+on the ASTM D6673 layers, its outlines equal to the pieces' (areas and lengths from the report);
+the report's seams and nesting; the flags' refusals. Usage: pattern_cli_test.py UNFURL SCRATCH_DIR"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import ezdxf
+
+unfurl, scratch = sys.argv[1], sys.argv[2]
+os.makedirs(scratch, exist_ok=True)
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def run(*args):
+    return subprocess.run([unfurl, *args], capture_output=True, text=True)
+
+
+def shoelace(pts):
+    return 0.5 * sum(pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] * pts[i][1]
+                     for i in range(len(pts)))
+
+
+def perimeter(pts):
+    return sum(math.dist(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts)))
+
+
+base = ["flatten", "shoe-last", "--cut", "last-regions", "--method", "geodesic", "--grid", "41x31", "--quiet"]
+
+# 1. DXF with a seam allowance: audit, layers, outlines against the report.
+dxf, rep, obj = (os.path.join(scratch, n) for n in ("last.dxf", "last.json", "last.obj"))
+r = run(*base, "--seam-allowance", "6", "--pattern", dxf, "--report", rep, "--out", obj)
+check(r.returncode == 0, f"dxf run exit {r.returncode}: {r.stderr}")
+doc = ezdxf.readfile(dxf)
+check(doc.dxfversion == "AC1009", f"DXF version {doc.dxfversion}, expected AC1009 (R12)")
+auditor = doc.audit()
+check(len(auditor.errors) == 0, f"ezdxf audit errors: {[str(e) for e in auditor.errors]}")
+report = json.load(open(rep))
+pieces = report["pattern_pieces"]
+check([p["name"] for p in pieces] == ["sole", "interior", "exterior"], f"piece names {[p['name'] for p in pieces]}")
+layers = {l.dxf.name for l in doc.layers}
+check({"1", "4", "7", "14", "15"} <= layers, f"layers {sorted(layers)}")
+blocks = [b for b in doc.blocks if b.name.startswith("PIECE")]
+check(len(blocks) == 3, f"{len(blocks)} piece blocks")
+for k, b in enumerate(blocks):
+    by_layer = {}
+    for e in b:
+        by_layer.setdefault((e.dxf.layer, e.dxftype()), []).append(e)
+    cut = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for e in by_layer.get(("1", "POLYLINE"), [])]
+    sew = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for e in by_layer.get(("14", "POLYLINE"), [])]
+    check(len(cut) == 1 and len(sew) == 1, f"piece {k}: {len(cut)} cut and {len(sew)} sew polylines")
+    if cut and sew:
+        p = pieces[k]
+        check(abs(shoelace(sew[0]) - p["flat_area_mm2"]) < 1e-6 * p["flat_area_mm2"] + 1e-3,
+              f"piece {k}: sew line area {shoelace(sew[0])} != flat area {p['flat_area_mm2']}")
+        check(abs(perimeter(sew[0]) - p["sewing_perimeter_mm"]) < 1e-3, f"piece {k}: sew line length")
+        check(abs(shoelace(cut[0]) - p["cut_area_mm2"]) < 1e-6 * p["cut_area_mm2"] + 1e-2,
+              f"piece {k}: cut line area {shoelace(cut[0])} != {p['cut_area_mm2']}")
+        check(shoelace(cut[0]) > p["flat_area_mm2"] + 6 * 0.95 * p["sewing_perimeter_mm"], f"piece {k}: allowance too small")
+    check(len(by_layer.get(("7", "LINE"), [])) == 1, f"piece {k}: one grain line")
+    check(len(by_layer.get(("4", "LINE"), [])) >= 4, f"piece {k}: notches")
+    check(any(t.dxf.text.startswith("Piece Name: ") for t in by_layer.get(("1", "TEXT"), [])), f"piece {k}: name")
+
+# 2. The report's seams: both flat lengths and the surface length.
+seams = report["seams"]
+check(len(seams) >= 2, f"{len(seams)} seams")
+for s in seams:
+    a, b = s["flat_length_mm"]
+    check(abs(abs(a - b) - s["difference_mm"]) < 1e-9, "difference_mm")
+    check(0.9 < a / s["length_3d_mm"] < 1.1 and 0.9 < b / s["length_3d_mm"] < 1.1, f"seam lengths {s}")
+check(any(sorted(s["pieces"]) == [0, 1] for s in seams), "a seam joins the sole and the interior")
+
+# 3. Nesting: the report, the mesh's texture coordinates inside the sheet.
+rep2 = os.path.join(scratch, "nest.json")
+obj2 = os.path.join(scratch, "nest.obj")
+svg2 = os.path.join(scratch, "nest.svg")
+r = run(*base, "--sheet-width", "450", "--spacing", "4", "--pattern", svg2, "--report", rep2, "--out", obj2)
+check(r.returncode == 0, f"nest run exit {r.returncode}: {r.stderr}")
+n = json.load(open(rep2))["nesting"]
+check(n["sheet_width_mm"] == 450 and n["overlapping_pairs"] == 0, f"nesting {n}")
+check(0 < n["material_used_percent"] <= 100 and n["sheet_length_mm"] > 0, f"nesting {n}")
+vt = [tuple(map(float, l.split()[1:3])) for l in open(obj2) if l.startswith("vt ")]
+check(min(u for u, _ in vt) >= 2 - 1e-6 and max(u for u, _ in vt) <= 448 + 1e-6, "vt inside the sheet's width")
+check(max(v for _, v in vt) <= n["sheet_length_mm"] + 1e-6 and min(v for _, v in vt) >= -1e-6, "vt inside the sheet's length")
+check(json.load(open(rep2))["problems"] == [], "nested result has problems")
+
+# 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
+for args, code, text in [
+    (["--page", "a4", "--pattern", os.path.join(scratch, "x.svg")], 2, "--page tiles a PDF"),
+    (["--pattern", os.path.join(scratch, "x.png")], 2, ".svg, .pdf or .dxf"),
+    (["--seam-allowance", "-1", "--pattern", os.path.join(scratch, "x.svg")], 2, "--seam-allowance"),
+    (["--notch-spacing", "5"], 2, "needs --pattern"),
+    (["--spacing", "5"], 2, "needs --sheet-width"),
+    (["--sheet-width", "30"], 1, "more than the sheet's 30.0 mm"),
+]:
+    r = run(*base, *args, "--out", os.path.join(scratch, "x.obj"))
+    lines = r.stderr.strip().splitlines()
+    check(r.returncode == code and len(lines) == 1 and text in r.stderr, f"{args}: exit {r.returncode}, stderr {r.stderr!r}")
+
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
