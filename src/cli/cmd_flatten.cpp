@@ -36,7 +36,7 @@ int cmd_flatten(const Args& args) {
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
                  "                    - : OBJ on standard output)\n"
                  "  --report FILE     JSON report (fields in README.md; - : standard output)\n"
-              << kPatternHelp << kStrictHelp << kFieldExportHelp;
+              << kPatternHelp << kNestHelp << kStrictHelp << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");

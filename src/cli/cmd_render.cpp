@@ -3,8 +3,11 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/flatten_run.h"
+#include "cli/pattern_output.h"
 #include "cli/parse/output_file.h"
 #include "cli/render_views.h"
+#include "core/error.h"
+#include "core/flatten/charts/place_charts.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl::cli {
@@ -71,15 +74,19 @@ void parse_heat_options(const ParsedArgs& a, RenderRequest& r) {
 int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera", "--heat", "--range"});
+  for (const std::string& f : nest_valued_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "render");
   if (a.help) {
-    std::cout << kRenderHelp << flatten_options_help() << kStrictHelp << "\n" << kHeatFieldHelp << "\n";
+    std::cout << kRenderHelp << flatten_options_help() << kNestHelp
+              << "  --seam-allowance MM, --grain DEG  with --sheet-width: as for `unfurl flatten --pattern`\n"
+              << kStrictHelp << "\n" << kHeatFieldHelp << "\n";
     return 0;
   }
   const auto out = a.value("--out");
   if (!out) throw UsageError("render: --out FILE.png is required");
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::png);
+  declare_pattern_output(a, outputs);  // the nesting flags' values, checked before any work
   RenderRequest req;
   if (auto v = a.value("--view")) {
     req.view = *v;
@@ -107,7 +114,17 @@ int cmd_render(const Args& args) {
     if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
   }
   const bool builtin = !a.positional.empty() && is_builtin_surface(a.positional[0]);
-  const FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
+  FlattenRun run = run_flatten(a, "render", builtin ? "geodesic" : "catmull");
+  std::optional<NestResult> nest;
+  try {
+    nest = nest_if_asked(a, run.result);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message(run.in.label, e.what()));
+  }
+  if (nest) {  // drawn as nested on the sheet
+    run.result = place_charts(run.result, nest->placements);
+    run.problems = check_flattening(run.result);
+  }
   warn_problems(run);
   outputs.write(*out, render_png(run.result, run.catmull, run.in.grid ? &*run.in.grid : nullptr,
                                  run.in.surface.get(), req, *out));

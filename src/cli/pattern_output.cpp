@@ -24,12 +24,17 @@ const char* const kPatternHelp =
     "                    else the piece's principal axis)\n"
     "  --notch-spacing MM  notches about this far apart along each seam, and at its ends (default 50)\n"
     "  --page a4|letter  PDF tiled on pages of that size with 10 mm overlap and registration crosses\n"
-    "                    (default: one page of the pattern's size)\n"
+    "                    (default: one page of the pattern's size)\n";
+
+std::vector<std::string> nest_valued_flags() { return {"--sheet-width", "--spacing", "--seam-allowance", "--grain"}; }
+
+const char* const kNestHelp =
     "  --sheet-width MM  nest the pieces on a sheet this wide, grain lines along its length (turned by\n"
     "                    180 degrees where that packs better, never mirrored), without overlap: the\n"
     "                    layout of every output (mesh, report, pattern); reports the sheet's length\n"
     "                    and the material used\n"
-    "  --spacing MM      with --sheet-width: least distance between cut lines (default 5)\n";
+    "  --spacing MM      with --sheet-width: least distance between cut lines (default 5); the\n"
+    "                    nesting lays the cut lines, --seam-allowance (and --grain) included\n";
 
 namespace {
 double number_at_least(const ParsedArgs& a, const std::string& flag, double lo, bool strict) {

@@ -17,8 +17,12 @@ namespace unfurl::cli {
 
 /// Valued flags: --pattern, --seam-allowance, --grain, --notch-spacing, --page, --sheet-width, --spacing.
 std::vector<std::string> pattern_valued_flags();
-/// Help lines of those flags.
+/// Help lines of the pattern's flags, and of the nesting's (--sheet-width, --spacing).
 extern const char* const kPatternHelp;
+extern const char* const kNestHelp;
+/// The flags `unfurl render` takes to nest before it draws: --sheet-width, --spacing,
+/// --seam-allowance, --grain.
+std::vector<std::string> nest_valued_flags();
 
 /// Declares --pattern in `outputs` and checks the pattern flags' values before any work: UsageError
 /// for a value that is no number or out of range, a page size other than a4|letter, --page with a

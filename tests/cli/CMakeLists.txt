@@ -67,9 +67,11 @@ set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600
 
 # `unfurl flatten --pattern` and --sheet-width: the DXF through ezdxf's audit (python3-ezdxf), its
 # layers and outlines against the report, the report's seams and nesting, the flags' refusals.
-if(Python3_FOUND)
+# Debian's interpreter, the one python3-ezdxf installs into (a pyenv python3 on PATH lacks it).
+find_program(UNFURL_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(UNFURL_DEBIAN_PYTHON)
   add_test(NAME cli_pattern
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pattern_cli_test.py $<TARGET_FILE:unfurl>
+           COMMAND ${UNFURL_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pattern_cli_test.py $<TARGET_FILE:unfurl>
                    ${PROJECT_BINARY_DIR}/test_scratch/cli_pattern)
   set_tests_properties(cli_pattern PROPERTIES LABELS cli TIMEOUT 300)
 endif()

@@ -44,6 +44,8 @@ doc = ezdxf.readfile(dxf)
 check(doc.dxfversion == "AC1009", f"DXF version {doc.dxfversion}, expected AC1009 (R12)")
 auditor = doc.audit()
 check(len(auditor.errors) == 0, f"ezdxf audit errors: {[str(e) for e in auditor.errors]}")
+# ezdxf 0.18 re-reading any R12 block POLYLINE (its own files too) "fixes" the SEQEND's owner: the one fix allowed
+check(all(f.code == 202 and "SEQEND" in f.message for f in auditor.fixes), f"ezdxf audit fixes: {[f.message for f in auditor.fixes]}")
 report = json.load(open(rep))
 pieces = report["pattern_pieces"]
 check([p["name"] for p in pieces] == ["sole", "interior", "exterior"], f"piece names {[p['name'] for p in pieces]}")

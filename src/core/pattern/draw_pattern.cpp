@@ -9,16 +9,18 @@
 namespace unfurl {
 
 std::array<double, 3> piece_fill_colour(int k) {
-  static constexpr std::array<std::array<double, 3>, 6> kPalette = {{{0.96, 0.70, 0.70},
-                                                                      {0.70, 0.90, 0.72},
-                                                                      {0.70, 0.78, 0.97},
-                                                                      {0.98, 0.85, 0.60},
-                                                                      {0.85, 0.72, 0.93},
-                                                                      {0.65, 0.90, 0.92}}};
-  return kPalette[static_cast<size_t>(k) % kPalette.size()];
+  // whole steps of 1/255, so that an 8-bit rendering holds them exactly
+  static constexpr std::array<std::array<int, 3>, 6> kPalette = {{{245, 179, 179},
+                                                                   {179, 230, 184},
+                                                                   {179, 199, 247},
+                                                                   {250, 217, 153},
+                                                                   {217, 184, 237},
+                                                                   {166, 230, 235}}};
+  const auto& c = kPalette[static_cast<size_t>(k) % kPalette.size()];
+  return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};
 }
 
-std::array<double, 3> check_square_colour() { return {0.10, 0.10, 0.10}; }
+std::array<double, 3> check_square_colour() { return {20 / 255.0, 20 / 255.0, 110 / 255.0}; }
 
 namespace {
 struct Page {

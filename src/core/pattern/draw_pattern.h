@@ -14,7 +14,8 @@ struct DrawOptions {
   bool annotations = true;
 };
 
-/// RGB in [0,1] of piece k's fill (a palette cycled by k), and of the check square.
+/// RGB in [0,1] of piece k's fill (a palette cycled by k), and of the check square (dark blue), each
+/// channel a whole multiple of 1/255.
 std::array<double, 3> piece_fill_colour(int k);
 std::array<double, 3> check_square_colour();
 

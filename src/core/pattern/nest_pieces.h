@@ -14,7 +14,7 @@ struct NestOptions {
   double spacing_mm = 5;            ///< least distance between two cut lines; half of it to the sheet's sides
   double allowance_mm = 0;          ///< seam allowance: the cut line nested is the outline offset by it
   double miter_limit = 2;           ///< of the allowance's corners (seam_allowance.h)
-  std::optional<double> grain_deg;  ///< grain angle in each piece's own frame; default: grain_line.h
+  std::optional<double> grain_deg = std::nullopt;  ///< grain angle in each piece's own frame; default: grain_line.h
   double column_mm = 1;             ///< width of the columns of the skyline (the placement resolution)
 };
 

@@ -18,7 +18,7 @@ namespace unfurl {
 struct PatternOptions {
   double allowance_mm = 0;          ///< seam allowance (the cut line's distance from the sewing line)
   double miter_limit = 2;           ///< corners of the cut line reach at most this many allowances
-  std::optional<double> grain_deg;  ///< grain angle in each piece's own frame; default: grain_line.h
+  std::optional<double> grain_deg = std::nullopt;  ///< grain angle in each piece's own frame; default: grain_line.h
   double notch_spacing_mm = 50;     ///< notches every about this much along each seam, and at its ends
   double check_square_mm = 100;     ///< side of the check square
   double margin_mm = 10;            ///< free border around the drawing

@@ -11,7 +11,7 @@ namespace unfurl {
 enum class PaperSize { a4, letter };
 
 struct PageOptions {
-  std::optional<PaperSize> paper;  ///< none: one page as large as the pattern
+  std::optional<PaperSize> paper = std::nullopt;  ///< none: one page as large as the pattern
   double margin_mm = 10;           ///< unprinted border of each tiled page
   double overlap_mm = 10;          ///< pattern shown on both of two neighbouring tiled pages
 };

@@ -36,7 +36,7 @@ void expect_good_nesting(const Flattening& f, const NestOptions& o) {
     for (size_t j = k + 1; j < p.pieces.size(); ++j)
       EXPECT_EQ(intersection_area(p.pieces[k].cut, p.pieces[j].cut), 0.0) << k << " and " << j;
   }
-  EXPECT_NEAR(r.used_percent, 100 * used / (o.sheet_width_mm * r.sheet_length_mm), 1e-9);
+  EXPECT_NEAR(r.used_percent / (100 * used / (o.sheet_width_mm * r.sheet_length_mm)), 1.0, 1e-6);  // Clipper's 10 nm grid
   EXPECT_GT(r.used_percent, 20.0);
   EXPECT_LE(r.used_percent, 100.0);
   for (const Problem& q : check_flattening(placed)) EXPECT_NE(q.kind, Problem::Kind::Overlap) << q.text();

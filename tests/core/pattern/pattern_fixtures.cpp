@@ -34,7 +34,7 @@ Flattening two_piece_plane(double y_scale) {
         const int l = (i - i0) * ny + j, g = i * ny + j;
         c.mesh.V.row(l) = V.row(g);
         c.source_vertex.push_back(g);
-        c.mesh.UV.row(l) << xs[static_cast<size_t>(i)] - (side == 0 ? 0 : 50), y_scale * ys[static_cast<size_t>(j)];
+        c.mesh.UV.row(l) << xs[static_cast<size_t>(i)] - (side == 0 ? 0 : 50), (side == 0 ? 1.0 : y_scale) * ys[static_cast<size_t>(j)];
       }
     c.mesh.F.resize(2 * (w - 1) * (ny - 1), 3);
     int f = 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "core/pattern/draw_pattern.h"
@@ -34,12 +35,15 @@ double check_square_width(const test::Rgb& img, const Pattern& p) {
 void expect_true_scale(const test::Rgb& img, const Pattern& p, const std::string& what) {
   EXPECT_NEAR(img.width / kPxPerMm, p.bounds.sizes().x(), 0.1) << what;
   EXPECT_NEAR(img.height / kPxPerMm, p.bounds.sizes().y(), 0.1) << what;
-  EXPECT_NEAR(check_square_width(img, p), 100.0, 0.1) << what;
+  const double w = check_square_width(img, p);
+  std::cout << what << ": check square " << w << " mm wide\n";
+  EXPECT_NEAR(w, 100.0, 0.1) << what;
 }
 
 void expect_piece_areas(const test::Rgb& img, const Pattern& p, const std::string& what) {
   for (size_t k = 0; k < p.pieces.size(); ++k) {
     const double mm2 = test::covered_pixels(img, piece_fill_colour(static_cast<int>(k))) / (kPxPerMm * kPxPerMm);
+    std::cout << what << ": " << p.pieces[k].name << " " << mm2 << " mm2 drawn, " << p.pieces[k].flat_area << " flat\n";
     EXPECT_NEAR(mm2 / p.pieces[k].flat_area, 1.0, 2e-3) << what << " " << p.pieces[k].name;
   }
 }
@@ -86,11 +90,13 @@ TEST(PatternPdf, TiledOnA4PagesCoversThePatternWithOverlapAndKeepsTrueScale) {
   EXPECT_GE((t.rows - 1) * t.step_y + (297 - 20), p.bounds.sizes().y());
   EXPECT_NEAR(t.step_x, 210 - 20 - 10, 1e-9);
   const std::string pdf = test::scratch("shoe_a4.pdf"), info = test::scratch("shoe_a4.txt");
-  save(pdf, pattern_pdf(p, page));
+  save(pdf, pattern_pdf(p, page, {.annotations = false}));  // no label on the square's row
   ASSERT_EQ(test::run("pdfinfo " + pdf + " > " + info), 0);
   std::ifstream in(info);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("Pages:          " + std::to_string(t.columns * t.rows)), std::string::npos) << text;
+  const size_t pages_at = text.find("Pages:");
+  ASSERT_NE(pages_at, std::string::npos) << text;
+  EXPECT_EQ(std::stoi(text.substr(pages_at + 6)), t.columns * t.rows) << text;
   EXPECT_NE(text.find("595.276 x 841.89 pts (A4)"), std::string::npos) << text;
   // the page holding the check square's middle shows it at 100 mm
   const double cx = p.check_square.center().x() - p.bounds.min().x(), cy = p.bounds.max().y() - p.check_square.center().y();

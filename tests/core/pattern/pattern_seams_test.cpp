@@ -113,7 +113,9 @@ TEST(PatternSeams, OnTheShoeLastJoinTheSoleToBothSidesAtTheirSurfaceLength) {
     ASSERT_GE(n.arc[0].size(), 2u);
     for (int side = 0; side < 2; ++side) {
       EXPECT_NEAR(n.arc[side].front(), 0.0, 1e-9);
-      if (!s.closed) EXPECT_NEAR(n.arc[side].back(), s.side[side].flat_length, 1e-6);
+      if (!s.closed) {
+        EXPECT_NEAR(n.arc[side].back(), s.side[side].flat_length, 1e-6);
+      }
       for (size_t k = 1; k < n.arc[side].size(); ++k) EXPECT_GT(n.arc[side][k], n.arc[side][k - 1]);
     }
   }
