@@ -10,6 +10,7 @@
 #include "core/analysis/distortion.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/place_charts.h"
+#include "core/pattern/allowance_layout.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl::cli {
@@ -53,8 +54,10 @@ int cmd_flatten(const Args& args) {
   } catch (const InvalidInput& e) {
     throw InvalidInput(error_message(run.in.label, e.what()));
   }
-  if (nest) {  // the nesting is the layout of every output
-    run.result = place_charts(run.result, nest->placements);
+  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
+    if (!nest && run.result.uv_scale_is_physical)
+      run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));
+    if (nest) run.result = place_charts(run.result, nest->placements);
     run.problems = check_flattening(run.result);
   }
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report

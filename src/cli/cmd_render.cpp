@@ -8,6 +8,7 @@
 #include "cli/render_views.h"
 #include "core/error.h"
 #include "core/flatten/charts/place_charts.h"
+#include "core/pattern/allowance_layout.h"
 #include "core/surface/builtin_surfaces.h"
 
 namespace unfurl::cli {
@@ -121,8 +122,9 @@ int cmd_render(const Args& args) {
   } catch (const InvalidInput& e) {
     throw InvalidInput(error_message(run.in.label, e.what()));
   }
-  if (nest) {  // drawn as nested on the sheet
-    run.result = place_charts(run.result, nest->placements);
+  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
+    if (!nest) run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));  // drawn as nested on the sheet
+    if (nest) run.result = place_charts(run.result, nest->placements);
     run.problems = check_flattening(run.result);
   }
   warn_problems(run);

@@ -1,5 +1,7 @@
 #include "cli/pattern_output.h"
 
+#include <iostream>
+
 #include "cli/parse/usage_error.h"
 #include "cli/parse/values.h"
 #include "core/error.h"
@@ -97,6 +99,9 @@ std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f
     }
   }
   const Pattern p = make_pattern(f, pattern_options(a));
+  for (const auto& [i, j] : p.overlapping_cuts)  // the pattern's own check: a layout that cannot be cut
+    std::cerr << "unfurl: warning: " << *path << ": the cut lines of " << p.pieces[static_cast<size_t>(i)].name
+              << " and " << p.pieces[static_cast<size_t>(j)].name << " overlap (--sheet-width nests them apart)\n";
   const std::string ext = mesh_file_extension(*path);
   if (ext == ".pdf") {
     PageOptions page;
@@ -133,6 +138,8 @@ nlohmann::json pattern_pieces_json(const Pattern& p) {
                    {"sewing_perimeter_mm", q.outline.front().perimeter()}});
   return out;
 }
+
+bool allowance_asked(const ParsedArgs& a) { return pattern_options(a).allowance_mm > 0; }
 
 double nest_spacing(const ParsedArgs& a) {
   return a.value("--spacing") ? parse_number(*a.value("--spacing"), "--spacing") : NestOptions{}.spacing_mm;

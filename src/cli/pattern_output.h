@@ -50,6 +50,10 @@ nlohmann::json pattern_pieces_json(const Pattern& p);
 /// --spacing, or the nesting's default.
 double nest_spacing(const ParsedArgs& a);
 
+/// Whether --seam-allowance asks for a positive allowance in mm units (then, without --sheet-width,
+/// the pieces are laid out with room for it: allowance_layout.h).
+bool allowance_asked(const ParsedArgs& a);
+
 /// The pattern options of the flags (defaults where not given).
 PatternOptions pattern_options(const ParsedArgs& a);
 

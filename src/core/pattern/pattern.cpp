@@ -63,6 +63,10 @@ Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
     outlines.push_back(piece.outline);
     pat.pieces.push_back(std::move(piece));
   }
+  for (size_t a = 0; a < pat.pieces.size(); ++a)
+    for (size_t b = a + 1; b < pat.pieces.size(); ++b)
+      if (intersection_area(pat.pieces[a].cut, pat.pieces[b].cut) > 1e-6)
+        pat.overlapping_cuts.emplace_back(static_cast<int>(a), static_cast<int>(b));
   pat.seams = pattern_seams(outlines);
   for (const PatternSeam& s : pat.seams) pat.notches.push_back(seam_notches(s, outlines, opts.notch_spacing_mm));
   const double gap = 15;  // between the pieces and the check square, room for its label

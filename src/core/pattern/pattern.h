@@ -40,6 +40,9 @@ struct Pattern {
   Eigen::AlignedBox2d check_square;   ///< placed below the pieces (mm, layout frame)
   Eigen::AlignedBox2d bounds;         ///< everything drawn, margin included (mm, layout frame, y up)
   double allowance_mm = 0;
+  /// Pairs of pieces whose cut lines overlap in this layout (polygon intersection): a pattern that
+  /// cannot be cut as laid out. Empty for a good one.
+  std::vector<std::pair<int, int>> overlapping_cuts;
 };
 
 /// The pattern of the placed charts of `f` (their own meshes and placements, not f.mesh). Throws

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/charts/place_charts.h"
+#include "core/pattern/allowance_layout.h"
 #include "core/pattern/clipper_paths.h"
 #include "core/pattern/grain_line.h"
 #include "core/pattern/pattern.h"
@@ -22,6 +23,7 @@ void expect_good_nesting(const Flattening& f, const NestOptions& o) {
   EXPECT_EQ(r.overlapping_pairs, 0);
   const Flattening placed = place_charts(f, r.placements);
   const Pattern p = make_pattern(placed, {.allowance_mm = o.allowance_mm});
+  EXPECT_TRUE(p.overlapping_cuts.empty());
   double used = 0;
   for (size_t k = 0; k < p.pieces.size(); ++k) {
     const Eigen::Vector2d g = grain_direction(placed.charts[k], o.grain_deg);
@@ -51,6 +53,13 @@ TEST(NestPieces, LaysTheSpheresPiecesOnANarrowSheetWithoutOverlap) {
   ASSERT_GE(f.charts.size(), 2u);
   expect_good_nesting(f, {.sheet_width_mm = 400, .spacing_mm = 3});
   expect_good_nesting(f, {.sheet_width_mm = 400, .spacing_mm = 3, .grain_deg = 30.0});
+}
+
+TEST(AllowanceLayout, GivesTheSpheresCutLinesRoomWhereTheirOwnLayoutLetsThemOverlap) {
+  const Flattening f = test::sphere_pieces();
+  EXPECT_FALSE(make_pattern(f, {.allowance_mm = 5}).overlapping_cuts.empty());  // the check can fail
+  const Pattern p = make_pattern(place_charts(f, allowance_layout(f, 5)), {.allowance_mm = 5});
+  EXPECT_TRUE(p.overlapping_cuts.empty());
 }
 
 TEST(NestPieces, AWiderSheetIsNoLonger) {
