@@ -1,13 +1,17 @@
 #include <iostream>
 
 #include "cli/cli_args.h"
+#include "core/error.h"
 #include "cli/commands.h"
 #include "cli/field_export.h"
 #include "cli/flatten_run.h"
+#include "cli/pattern_output.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/place_charts.h"
+#include "core/pattern/allowance_layout.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl::cli {
@@ -28,13 +32,14 @@ int cmd_flatten(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
+  for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
                  "                    - : OBJ on standard output)\n"
                  "  --report FILE     JSON report (fields in README.md; - : standard output)\n"
-              << kStrictHelp << kFieldExportHelp;
+              << kPatternHelp << kNestHelp << kStrictHelp << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
@@ -43,7 +48,20 @@ int cmd_flatten(const Args& args) {
   outputs.declare("--out", *out, OutputKind::mesh);
   if (auto rep = a.value("--report")) outputs.declare("--report", *rep, OutputKind::json);
   declare_field_outputs(a, outputs);
+  declare_pattern_output(a, outputs);
   FlattenRun run = run_flatten(a, "flatten", "catmull");
+  std::optional<NestResult> nest;
+  try {
+    nest = nest_if_asked(a, run.result);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message(run.in.label, e.what()));
+  }
+  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
+    if (!nest && run.result.uv_scale_is_physical)
+      run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));
+    if (nest) run.result = place_charts(run.result, nest->placements);
+    run.problems = check_flattening(run.result);
+  }
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const TriMesh mesh = assembled_mesh(f);
@@ -54,9 +72,20 @@ int cmd_flatten(const Args& args) {
   if (seams && seams->open < seams->edges)
     std::cerr << "unfurl: warning: " << run.in.label << ": " << seams->edges - seams->open << " of "
               << seams->edges << " seam edges on the curves of " << run.cuts_file << " are not cut in the result\n";
+  std::optional<Pattern> pattern;
+  try {
+    pattern = pattern_if_asked(a, f, outputs);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message(run.in.label, e.what()));
+  }
   if (auto rep = a.value("--report")) {
     nlohmann::json j = flatten_report(f, run.in.label, run.in.units, run.time_ms, s, run.problems);
     if (run.cut) j["cuts"] = cuts_json(run.cuts_file, *run.cut, *seams);
+    if (pattern) {
+      j["seams"] = seams_json(*pattern);
+      j["pattern_pieces"] = pattern_pieces_json(*pattern);
+    }
+    if (nest) j["nesting"] = nesting_json(*nest, nest_spacing(a));
     write_json(outputs, *rep, j);
   }
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
@@ -68,6 +97,13 @@ int cmd_flatten(const Args& args) {
     msg << "cut " << run.in.label << " along the " << run.cut->curve_vertices.size() << " curve(s) of " << run.cuts_file
         << " into " << run.cut->pieces.size() << " piece(s): " << seams->edges << " seam edges on the curves ("
         << seams->length_mm << " mm), " << seams->open << " of them open in the result\n";
+  if (pattern && a.value("--pattern")) {
+    msg << "pattern: " << pattern->pieces.size() << " piece(s), " << pattern->seams.size() << " seam(s) -> " << *a.value("--pattern") << "\n";
+    for (const PatternSeam& seam : pattern->seams) msg << "  seam " << seam_text(*pattern, seam) << "\n";
+  }
+  if (nest)
+    msg << "nested on a sheet " << nest->sheet_width_mm << " mm wide: " << nest->sheet_length_mm << " mm long, "
+        << nest->used_percent << "% of it used\n";
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "

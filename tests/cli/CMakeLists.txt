@@ -84,3 +84,14 @@ add_test(NAME cli_formula
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_formula PROPERTIES LABELS cli TIMEOUT 300
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+
+# `unfurl flatten --pattern` and --sheet-width: the DXF through ezdxf's audit (python3-ezdxf), its
+# layers and outlines against the report, the report's seams and nesting, the flags' refusals.
+# Debian's interpreter, the one python3-ezdxf installs into (a pyenv python3 on PATH lacks it).
+find_program(UNFURL_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(UNFURL_DEBIAN_PYTHON)
+  add_test(NAME cli_pattern
+           COMMAND ${UNFURL_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pattern_cli_test.py $<TARGET_FILE:unfurl>
+                   ${PROJECT_BINARY_DIR}/test_scratch/cli_pattern)
+  set_tests_properties(cli_pattern PROPERTIES LABELS cli TIMEOUT 300)
+endif()
