@@ -41,6 +41,7 @@ bool is_file_curve_text(const std::string& t) {
   const size_t colon = t.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == t.size()) return false;
   if (colon == 1 && (t[0] == 'v' || t[0] == 'p')) return false;
+  if (t.size() >= 2 && (t[0] == 'u' || t[0] == 'v') && t[1] == '=') return false;  // an isoparametric, u=I:A-B
   return t.find_first_not_of("0123456789", colon + 1) == std::string::npos;
 }
 

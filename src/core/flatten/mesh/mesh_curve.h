@@ -28,7 +28,7 @@ struct MeshCurve {
 };
 
 /// True when `text` has a mesh curve's form: the prefix "v:" or "p:", or FILE:K (a name other than
-/// v or p, a colon and digits).
+/// v or p, a colon and digits; a text starting "u=" or "v=" is an isoparametric curve, never a file).
 bool is_mesh_curve_text(const std::string& text);
 
 /// The curve as text ("v:12,40,77", "p:1,2,3/4,5,6" or "seams.json:2"), the inverse of parse_mesh_curve.

@@ -21,6 +21,8 @@ TEST(FileCurve, ParsesFileAndIndexAndKeepsTheOtherFormsApart) {
   EXPECT_FALSE(is_mesh_curve_text("c.json:"));
   EXPECT_FALSE(is_mesh_curve_text("c.json:x"));
   EXPECT_FALSE(is_mesh_curve_text("u=3"));
+  EXPECT_FALSE(is_mesh_curve_text("u=3:9"));  // an isoparametric with a bad range, not curve 9 of a file "u=3"
+  EXPECT_FALSE(is_mesh_curve_text("v=2:40"));
   EXPECT_EQ(parse_mesh_curve("v:1,2").kind, MeshCurve::Kind::Vertices);  // not a file called "v"
   EXPECT_THROW(parse_mesh_curve("v:1"), InvalidInput);
 }
