@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/charts/auto_pieces.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
 #include "core/flatten/mesh/mesh_curve.h"
@@ -31,6 +32,34 @@ int farthest(const std::vector<double>& d) {
   for (size_t v = 0; v < d.size(); ++v)
     if (std::isfinite(d[v]) && (best < 0 || d[v] > d[static_cast<size_t>(best)])) best = static_cast<int>(v);
   return best;
+}
+
+// Face f alone as a piece, laid out exactly (exact_triangle_uv: a collinear or repeated corner on a
+// line, lengths kept): the rule for a degenerate face that no growth takes, as automatic pieces use.
+MeshPiece lone_face_piece(const TriMesh& mesh, int f) {
+  TriMesh one;
+  one.V.resize(3, 3);
+  one.F.resize(1, 3);
+  for (int k = 0; k < 3; ++k) {
+    one.V.row(k) = mesh.V.row(mesh.F(f, k));
+    one.F(0, k) = k;
+  }
+  const MatrixX2d uv = exact_triangle_uv(one);
+  MeshPiece p;
+  p.faces = {f};
+  p.ring = {1};
+  p.curve_metric = {0.0};
+  for (int k = 0; k < 3; ++k)
+    if (std::find(p.vertices.begin(), p.vertices.end(), mesh.F(f, k)) == p.vertices.end()) p.vertices.push_back(mesh.F(f, k));
+  p.curve = p.vertices;  // its distinct corners in face order
+  if (p.curve.size() < 2) p.curve.push_back(p.curve.front());
+  std::sort(p.vertices.begin(), p.vertices.end());
+  p.P.resize(static_cast<Eigen::Index>(p.vertices.size()), 2);
+  for (int k = 2; k >= 0; --k) {  // corner 0 last: a repeated corner takes its first place
+    const auto at = std::lower_bound(p.vertices.begin(), p.vertices.end(), mesh.F(f, k)) - p.vertices.begin();
+    p.P.row(at) = uv.row(k);
+  }
+  return p;
 }
 
 }  // namespace
@@ -93,13 +122,24 @@ std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelop
     check_cancel(opts.progress, "pieces");
     std::vector<int> path = automatic_mesh_curve(g, free_face);
     double ms = 0;
-    MeshPiece p = timed(path, opts.grow, ms);
+    MeshPiece p;  // a curve of one repeated vertex (a degenerate face's) grows nothing
+    if (path.size() >= 2 && path[0] != path[1]) p = timed(path, opts.grow, ms);
     if (p.faces.empty()) {
-      // The free region's diameter grew nothing: a side of its first free face always does.
+      // The free region's diameter grew nothing: a side of its first free face grows that face, unless
+      // the face is degenerate (a repeated corner or zero area), which then becomes a piece of its own.
       const int f0 = static_cast<int>(std::find(free_face.begin(), free_face.end(), 1) - free_face.begin());
-      path = {g.mesh->F(f0, 0), g.mesh->F(f0, 1)};
-      p = timed(path, opts.grow, ms);
-      if (p.faces.empty()) throw SolverError(error_message("pieces", "automatic cover made no progress"));
+      const auto t0 = std::chrono::steady_clock::now();
+      const int a = g.mesh->F(f0, 0), b = g.mesh->F(f0, 1);
+      if (a != b && b != g.mesh->F(f0, 2) && a != g.mesh->F(f0, 2)) {
+        path = {a, b};
+        try {
+          p = timed(path, opts.grow, ms);
+        } catch (const InvalidInput&) {  // a zero-area face's side: no development through it
+          p = MeshPiece{};
+        }
+      }
+      if (p.faces.empty()) p = lone_face_piece(*g.mesh, f0);
+      ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
     add(std::move(p), true, ms);
   }

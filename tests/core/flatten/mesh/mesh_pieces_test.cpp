@@ -182,3 +182,30 @@ TEST(MeshPieces, ExplicitCurveIsTheFirstPieceAndGridCurvesAreRefused) {
 
 }  // namespace
 }  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+// Meshes with degenerate faces (a repeated corner, or zero area after fanning a polygon), from
+// assimp-testmodels: lscm flattened them, geodesic and relax refused them ("automatic cover made no
+// progress"). A degenerate face no growth takes becomes a piece of its own, laid out exactly.
+TEST(MeshPieces, DegenerateFacesBecomePiecesOfTheirOwn) {
+  const std::string dir = test::assimp_models_dir();
+  if (dir.empty()) GTEST_SKIP() << "assimp-testmodels not installed";
+  for (const std::string file : {"/OBJ/box_longline.obj", "/STL/Spider_ascii.stl"}) {
+    SCOPED_TRACE(file);
+    const TriMesh m = read_mesh(dir + file);
+    for (const std::string method : {"geodesic", "relax"}) {
+      SCOPED_TRACE(method);
+      const Flattening f = flatten_mesh(m, method);
+      int faces = 0;
+      for (const Chart& c : f.charts) faces += c.mesh.num_faces();
+      EXPECT_EQ(faces, m.num_faces());  // every face in exactly one piece
+      for (const Problem& p : check_flattening(f))
+        EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace unfurl
