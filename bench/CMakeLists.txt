@@ -73,7 +73,7 @@ target_compile_options(unfurl_curve_bench PRIVATE ${UNFURL_WARNINGS})
 
 # Formula surfaces beside the built-ins they equal (issue 16): build/bench/unfurl_formula_bench,
 # table "Formula surfaces" of bench/README.md from bench/run_formula_bench.sh.
-add_executable(unfurl_formula_bench bench_formula.cpp)
+add_executable(unfurl_formula_bench bench_main.cpp bench_formula.cpp)
 target_include_directories(unfurl_formula_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_formula_bench PRIVATE unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_formula_bench PRIVATE ${UNFURL_WARNINGS})

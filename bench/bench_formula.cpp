@@ -2,7 +2,6 @@
 // built-in and its formula in the same run, so the ratio holds on any machine. Table "Formula
 // surfaces" of bench/README.md, from bench/run_formula_bench.sh.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/formula/formula_surface.h"
@@ -62,15 +61,3 @@ BENCHMARK_CAPTURE(BM_SampleGrid, torus_builtin, "torus", false)->Arg(300)->Unit(
 BENCHMARK_CAPTURE(BM_SampleGrid, torus_formula, "torus", true)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-// As bench_main.cpp: freed large blocks stay in the heap, so the page faults of fresh mmaps do not
-// dwarf the sampling.
-int main(int argc, char** argv) {
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
