@@ -30,6 +30,9 @@ set(UNFURL_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-error=deprecated-decla
 if(UNFURL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # LeakSanitizer's suppressions of system-library leaks, in every executable made after this line.
+  add_library(unfurl_lsan_suppressions OBJECT src/sanitizer/lsan_suppressions.cpp)
+  link_libraries(unfurl_lsan_suppressions)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -47,8 +47,9 @@ MeshPiece lone_face_piece(const TriMesh& mesh, int f) {
   const MatrixX2d uv = exact_triangle_uv(one);
   MeshPiece p;
   p.faces = {f};
-  p.ring = {1};
-  p.curve_metric = {0.0};
+  p.ring = {1};  // the one ring right of its own corners: curve_metric holds the curve and that ring
+  p.right_rings = 1;
+  p.curve_metric = {0.0, 0.0};
   for (int k = 0; k < 3; ++k)
     if (std::find(p.vertices.begin(), p.vertices.end(), mesh.F(f, k)) == p.vertices.end()) p.vertices.push_back(mesh.F(f, k));
   p.curve = p.vertices;  // its distinct corners in face order
