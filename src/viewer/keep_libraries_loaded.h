@@ -2,7 +2,7 @@
 /// Sanitizer-build support: keep the shared libraries loaded so far resident until exit.
 /// GLFW and ImGui's GL loader dlclose libGL and, through libglvnd, the Mesa driver at shutdown;
 /// LeakSanitizer then cannot symbolise the allocations those libraries keep until exit, and
-/// tests/support/lsan.supp (which suppresses by library name) cannot match them.
+/// src/sanitizer/lsan_suppressions.cpp (which suppresses by library name) cannot match them.
 
 namespace unfurl::viewer {
 

@@ -1,37 +1,31 @@
-# The command-line contract, run against the built tool. `render` and `demo` create OSMesa
-# contexts, whose driver-internal allocations LeakSanitizer reports; they are suppressed by library
-# (tests/support/lsan.supp), leaks in our code are still reported.
+# The command-line contract, run against the built tool. (OSMesa's driver-internal leaks are suppressed
+# by library in sanitizer builds: src/sanitizer/lsan_suppressions.cpp.)
 add_test(NAME cli_contract
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli
                  $<TARGET_FILE:unfurl_png_check>)
-set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 600)
 
 # What each view of `unfurl render` draws, checked in the PNGs with unfurl_png_check (split halves,
 # heat-map colours and legends, pattern pieces).
 add_test(NAME cli_render_content
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_content_test.sh $<TARGET_FILE:unfurl>
                  ${PROJECT_BINARY_DIR}/test_scratch/render_content $<TARGET_FILE:unfurl_png_check>)
-set_tests_properties(cli_render_content PROPERTIES LABELS "cli;render" TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_render_content PROPERTIES LABELS "cli;render" TIMEOUT 600)
 
 # The first seed's methods on meshes: --curve's mesh forms (v:..., p:...) and their errors.
 add_test(NAME cli_mesh_curve
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_curve_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/mesh_curve)
-set_tests_properties(cli_mesh_curve PROPERTIES LABELS cli TIMEOUT 300
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_mesh_curve PROPERTIES LABELS cli TIMEOUT 300)
 
 # Curves on meshes: `unfurl curve draw` and `unfurl curve smooth`, their figures and errors.
 add_test(NAME cli_curve
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/curve_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/curve)
-set_tests_properties(cli_curve PROPERTIES LABELS cli TIMEOUT 300
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_curve PROPERTIES LABELS cli TIMEOUT 300)
 
 # Cutting along the curves of a file (--cuts) and a file's curve as an initial curve (--curve FILE:K).
 add_test(NAME cli_cuts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cuts_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cuts)
-set_tests_properties(cli_cuts PROPERTIES LABELS cli TIMEOUT 300
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_cuts PROPERTIES LABELS cli TIMEOUT 300)
 
 # README.md's command-line reference and field table are generated from the programs
 # (docs/update_readme.py); this fails when they drift apart.
@@ -61,29 +55,25 @@ gtest_discover_tests(unfurl_cli_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX cli. PROP
 # script(1)), write errors, outputs committed together, distinct outputs, decimal numbers.
 add_test(NAME cli_conventions
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/conventions)
-set_tests_properties(cli_conventions PROPERTIES LABELS cli TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_conventions PROPERTIES LABELS cli TIMEOUT 600)
 
 # Results that check themselves: warnings, the report's problems, --strict (issue 12, item 1).
 add_test(NAME cli_problems
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/problems_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/problems)
-set_tests_properties(cli_problems PROPERTIES LABELS cli TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_problems PROPERTIES LABELS cli TIMEOUT 600)
 
 # Mesh units (issue 13, item 5): --units mm|cm|m|in scales mesh files into millimetres; STL and PLY
 # inputs; refusals for built-in surfaces and misspelt units.
 add_test(NAME cli_units
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/units_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/units)
-set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_units PROPERTIES LABELS cli TIMEOUT 600)
 
 # Surfaces from formulas (issue 16): --surface/--domain/--param, .surface files, faults with columns,
 # singular domains, the Moebius band.
 add_test(NAME cli_formula
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formula_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/formula
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_formula PROPERTIES LABELS cli TIMEOUT 300
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+set_tests_properties(cli_formula PROPERTIES LABELS cli TIMEOUT 300)
 
 # `unfurl flatten --pattern` and --sheet-width: the DXF through ezdxf's audit (python3-ezdxf), its
 # layers and outlines against the report, the report's seams and nesting, the flags' refusals.

@@ -24,19 +24,18 @@ target_compile_definitions(unfurl_render_tests PRIVATE
   UNFURL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UNFURL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
 
-# Mesa's llvmpipe keeps some allocations until exit; LeakSanitizer reports them in sanitizer builds.
-# They are suppressed by library (see tests/support/lsan.supp); leaks in our code are still reported.
-set(render_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+# Mesa's llvmpipe keeps some allocations until exit; sanitizer builds suppress them by library
+# (src/sanitizer/lsan_suppressions.cpp); leaks in our code are still reported.
 include(GoogleTest)
 gtest_discover_tests(unfurl_render_tests
   DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
+  PROPERTIES LABELS render)
 
 # The one command that regenerates the golden images in tests/golden (after an intended change); the
 # goldens are compared in golden_test.cpp (Golden.*) and flattening_views_test.cpp (FlatteningViews.*):
 #   cmake --build build --target update_goldens
 add_custom_target(update_goldens
-  COMMAND ${CMAKE_COMMAND} -E env UNFURL_UPDATE_GOLDENS=1 "${render_test_env}"
+  COMMAND ${CMAKE_COMMAND} -E env UNFURL_UPDATE_GOLDENS=1
           $<TARGET_FILE:unfurl_render_tests> --gtest_filter=Golden.*:FlatteningViews.*
   DEPENDS unfurl_render_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -88,8 +87,7 @@ if(TARGET unfurl-viewer)
         COMMAND ${CMAKE_COMMAND}
           -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:unfurl-viewer> -DCHECK=$<TARGET_FILE:unfurl_png_check>
           ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.cmake)
-      set_tests_properties(viewer.${name}_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120
-        ENVIRONMENT "${render_test_env}")
+      set_tests_properties(viewer.${name}_under_xvfb PROPERTIES LABELS viewer TIMEOUT 120)
     endfunction()
     foreach(case IN LISTS viewer_cases)
       string(REPLACE "~" ";" fields "${case}")
@@ -185,8 +183,7 @@ if(TARGET unfurl-viewer)
       add_test(NAME viewer.real_mouse_and_keyboard_under_xvfb
         COMMAND ${XVFB_RUN} -a -f ${viewer_out}/real_input.xauth -s "-screen 0 1280x800x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/viewer_real_input.sh $<TARGET_FILE:unfurl-viewer> ${viewer_out})
-      set_tests_properties(viewer.real_mouse_and_keyboard_under_xvfb PROPERTIES LABELS viewer TIMEOUT 300
-        ENVIRONMENT "${render_test_env}")
+      set_tests_properties(viewer.real_mouse_and_keyboard_under_xvfb PROPERTIES LABELS viewer TIMEOUT 300)
     else()
       message(STATUS "xdotool not found (setup.sh installs it): the real-input viewer test is not registered")
     endif()

@@ -20,7 +20,5 @@ if(TARGET unfurl_viewer_logic)
   target_include_directories(unfurl_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(unfurl_viewer_tests PRIVATE ${UNFURL_WARNINGS})
   include(GoogleTest)
-  # Mesa's llvmpipe keeps allocations until exit (see tests/render/CMakeLists.txt).
-  gtest_discover_tests(unfurl_viewer_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer. PROPERTIES LABELS viewer
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+  gtest_discover_tests(unfurl_viewer_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer. PROPERTIES LABELS viewer)
 endif()
