@@ -33,6 +33,18 @@ struct MouseState {
   bool left_was_down = false;
   bool right_was_down = false;  ///< right or middle button, last frame
   double pending_scroll = 0.0;  ///< wheel steps since the last frame (from the scroll callback)
+  /// The cursor as the event queue last reported it (the cursor callback), in order with the button
+  /// events; glfwGetCursorPos asks the window system for where the cursor is now instead.
+  bool has_cursor_event = false;
+  double cursor_event_x = 0.0, cursor_event_y = 0.0;
+  /// Where the left / right (or middle) button went down, from the button callback: a slow frame
+  /// sees the press late, and the drag still starts here (nullopt-like: has_* false until a press).
+  bool has_left_event = false, has_right_event = false;
+  double left_event_x = 0.0, left_event_y = 0.0, right_event_x = 0.0, right_event_y = 0.0;
+  /// Where the left / right button came up, from the callback: a drag ends there, not where the
+  /// cursor is at the next frame.
+  bool has_left_release = false, has_right_release = false;
+  double left_release_x = 0.0, left_release_y = 0.0, right_release_x = 0.0, right_release_y = 0.0;
 };
 
 struct FrameStats {

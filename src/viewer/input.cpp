@@ -19,6 +19,48 @@ void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
   if (state) state->mouse.pending_scroll += dy;
 }
 
+// The cursor's position as each motion event arrives, in order with the button events.
+void on_cursor_pos(GLFWwindow* window, double x, double y) {
+  auto* state = static_cast<AppState*>(glfwGetWindowUserPointer(window));
+  if (!state) return;
+  state->mouse.has_cursor_event = true;
+  state->mouse.cursor_event_x = x;
+  state->mouse.cursor_event_y = y;
+}
+
+// The cursor where a button went down or came up: the last motion event before the button event
+// (GLFW delivers a window's events in order), not where the cursor is when the next frame runs.
+void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
+  auto* state = static_cast<AppState*>(glfwGetWindowUserPointer(window));
+  if (!state) return;
+  MouseState& m = state->mouse;
+  double x = m.cursor_event_x, y = m.cursor_event_y;
+  if (!m.has_cursor_event) glfwGetCursorPos(window, &x, &y);
+  const bool is_right = button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE;
+  if (action == GLFW_RELEASE) {
+    if (button == GLFW_MOUSE_BUTTON_LEFT) {
+      m.has_left_release = true;
+      m.left_release_x = x;
+      m.left_release_y = y;
+    } else if (is_right) {
+      m.has_right_release = true;
+      m.right_release_x = x;
+      m.right_release_y = y;
+    }
+    return;
+  }
+  if (action != GLFW_PRESS) return;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    m.has_left_event = true;
+    m.left_event_x = x;
+    m.left_event_y = y;
+  } else if (is_right) {
+    m.has_right_event = true;
+    m.right_event_x = x;
+    m.right_event_y = y;
+  }
+}
+
 void on_drop(GLFWwindow* window, int count, const char** paths) {
   auto* state = static_cast<AppState*>(glfwGetWindowUserPointer(window));
   if (state && count > 0 && paths[0]) state->pending_drop = paths[0];
@@ -34,6 +76,8 @@ void install_input_callbacks(GLFWwindow* window, AppState& state) {
   glfwSetInputMode(window, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
   glfwSetInputMode(window, GLFW_STICKY_KEYS, GLFW_TRUE);
   glfwSetScrollCallback(window, on_scroll);
+  glfwSetCursorPosCallback(window, on_cursor_pos);
+  glfwSetMouseButtonCallback(window, on_mouse_button);
   glfwSetDropCallback(window, on_drop);
 }
 
@@ -84,36 +128,81 @@ void handle_input(AppState& state, GLFWwindow* window) {
   glfwGetCursorPos(window, &x, &y);
   const WindowRect& scene = state.layout.scene;
   const bool over_scene = scene.contains(x, y) && !io.WantCaptureMouse;
-  const double dx = x - m.last_x, dy = y - m.last_y;
+  const double prev_x = m.last_x, prev_y = m.last_y;
+  double dx = x - prev_x, dy = y - prev_y;
   m.last_x = x;
   m.last_y = y;
 
   const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
                      glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-  // A drag belongs to the scene only if it started over the scene (not the sidebar or a popup).
   const bool pressed = left && !m.left_was_down;
   const bool released = !left && m.left_was_down;
   m.left_was_down = left;
-  if (pressed) {
-    m.press_x = x;
-    m.press_y = y;
-  }
-  const bool click = released && m.rotating && std::hypot(x - m.press_x, y - m.press_y) < 4.0;
-  if (!left) m.rotating = false;
-  if (!right) m.panning = false;
   const bool right_pressed = right && !m.right_was_down;
   m.right_was_down = right;
-  if (over_scene) {
+  // Where the button went down: the callback's position when it saw the press (the frame may come
+  // hundreds of milliseconds later on a software renderer), else the cursor now.
+  double down_x = x, down_y = y;
+  if (pressed) {
+    if (m.has_left_event) {
+      down_x = m.left_event_x;
+      down_y = m.left_event_y;
+    }
+    m.press_x = down_x;
+    m.press_y = down_y;
+  } else if (right_pressed && m.has_right_event) {
+    down_x = m.right_event_x;
+    down_y = m.right_event_y;
+  }
+  if (pressed) m.has_left_event = false;
+  if (right_pressed) m.has_right_event = false;
+  const bool right_released = !right && m.panning;
+  // A drag that ended since the last frame moves the camera up to where its button came up.
+  double up_x = x, up_y = y;
+  if (released && m.has_left_release) {
+    up_x = m.left_release_x;
+    up_y = m.left_release_y;
+  } else if (right_released && m.has_right_release) {
+    up_x = m.right_release_x;
+    up_y = m.right_release_y;
+  }
+  if (!left) m.has_left_release = false;
+  if (!right) m.has_right_release = false;
+  const bool click = released && m.rotating && std::hypot(up_x - m.press_x, up_y - m.press_y) < 4.0;
+  if (released && m.rotating && !pressed) {
+    const bool pan = state.scene.mode == render::ViewMode::pattern;
+    const double ex = up_x - prev_x, ey = up_y - prev_y;
+    if (pan) {
+      state.scene.pattern_camera.pan(ex, ey, scene.height);
+    } else {
+      state.scene.camera.orbit(-ex * 0.008, ey * 0.008);
+    }
+  } else if (right_released && !right_pressed) {
+    const double ex = up_x - prev_x, ey = up_y - prev_y;
+    if (state.scene.mode == render::ViewMode::pattern) {
+      state.scene.pattern_camera.pan(ex, ey, scene.height);
+    } else {
+      state.scene.camera.pan(ex, ey, scene.height);
+    }
+  }
+  if (!left) m.rotating = false;
+  if (!right) m.panning = false;
+  // A drag belongs to the scene only if it started over the scene (not the sidebar or a popup).
+  const bool down_over_scene = scene.contains(down_x, down_y) && !io.WantCaptureMouse;
+  if (down_over_scene) {
     if (pressed) m.rotating = true;
     if (right_pressed) m.panning = true;
   }
   const bool pattern = state.scene.mode == render::ViewMode::pattern;
-  // A drag moves the camera from where its button went down: the cursor's travel before the press
-  // (in the same frame) is not part of it.
+  // A drag moves the camera from where its button went down: the cursor's travel before the press is
+  // not part of it, its travel since the press (in this frame too) is, so the camera turns by the
+  // drag's length whatever the frame rate.
   if (pressed || right_pressed) {
-    // nothing to apply yet
-  } else if ((m.rotating && pattern) || m.panning) {
+    dx = x - down_x;
+    dy = y - down_y;
+  }
+  if ((m.rotating && pattern) || m.panning) {
     if (pattern) {
       state.scene.pattern_camera.pan(dx, dy, scene.height);
     } else {

@@ -48,6 +48,7 @@ wait "$pid" || fail "the viewer exited with $?"
 final=$(grep '^final:' "$log") || fail "no final line"
 case "$final" in *"geodesic: 1 pieces"*) ;; *) fail "the click picked no piece: $final" ;; esac
 yaw=$(sed -n 's/.*camera yaw \([-0-9.]*\).*/\1/p' <<<"$final")
-# The framing yaw is -0.9; the 200-pixel drag turns it by 200 * 0.008 = 1.6 rad.
-awk -v y="$yaw" 'BEGIN { exit !(y < -1.9 && y > -3.1) }' || fail "the drag did not orbit the camera (yaw $yaw)"
+# The framing yaw is -0.9; the 200-pixel drag turns it by 200 * 0.008 = 1.6 rad, whatever the frame
+# rate: the drag runs from the press's position to the release's (the button events' own positions).
+awk -v y="$yaw" 'BEGIN { exit !(y < -2.45 && y > -2.55) }' || fail "the drag did not orbit the camera by its length (yaw $yaw, want -2.5)"
 echo "viewer_real_input: picked, orbited to yaw $yaw, closed by Ctrl+Q"
