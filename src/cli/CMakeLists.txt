@@ -15,6 +15,8 @@ add_library(unfurl_cli_lib STATIC
   cmd_curve.cpp
   field_export.cpp
   pattern_output.cpp
+  gltf_output.cpp
+  texture_spec.cpp
   flatten_run.cpp
   render_views.cpp)
 find_package(Threads REQUIRED)

@@ -95,7 +95,7 @@ int cmd_analyze(const Args& args) {
   declare_field_outputs(a, outputs);
   if (a.has("--json") && outputs.uses_stdout())
     throw UsageError("analyze: --json prints to standard output; give the field files a name");
-  const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
+  const LengthUnit units = units_flag(a).value_or(default_length_unit(file));
   TriMesh m = read_mesh(file, {.gltf = {}, .units = units});
   m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
   require_valid_indices(m, file);

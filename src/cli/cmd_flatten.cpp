@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/field_export.h"
 #include "cli/flatten_run.h"
+#include "cli/gltf_output.h"
 #include "cli/pattern_output.h"
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
@@ -33,19 +34,21 @@ int cmd_flatten(const Args& args) {
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
+  for (const std::string& f : gltf_valued_flags()) valued.push_back(f);
   const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
                  "                    - : OBJ on standard output)\n"
                  "  --report FILE     JSON report (fields in README.md; - : standard output)\n"
-              << kPatternHelp << kNestHelp << kStrictHelp << kFieldExportHelp;
+              << kGltfHelp << kPatternHelp << kNestHelp << kStrictHelp << kFieldExportHelp;
     return 0;
   }
   const auto out = a.value("--out");
   if (!out) throw UsageError("flatten: --out FILE is required");
   OutputSet outputs;  // every output checked before the work, committed together after it
   outputs.declare("--out", *out, OutputKind::mesh);
+  check_gltf_flags(a, *out);
   if (auto rep = a.value("--report")) outputs.declare("--report", *rep, OutputKind::json);
   declare_field_outputs(a, outputs);
   declare_pattern_output(a, outputs);
@@ -67,7 +70,8 @@ int cmd_flatten(const Args& args) {
   const TriMesh mesh = assembled_mesh(f);
   const DistortionSummary s = summarize_distortion(mesh, {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
-  outputs.write(*out, mesh_output_bytes(mesh, *out));
+  const std::string ext = mesh_file_extension(*out);
+  outputs.write(*out, ext == ".gltf" || ext == ".glb" ? gltf_output_bytes(f, a, *out) : mesh_output_bytes(mesh, *out));
   const std::optional<CutSeams> seams = run.cut ? std::optional(cut_seams(*run.cut, f)) : std::nullopt;
   if (seams && seams->open < seams->edges)
     std::cerr << "unfurl: warning: " << run.in.label << ": " << seams->edges - seams->open << " of "

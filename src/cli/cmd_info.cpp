@@ -24,7 +24,7 @@ int cmd_info(const Args& args) {
     return 0;
   }
   if (a.positional.size() != 1) throw UsageError("info: expected one mesh file");
-  const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
+  const LengthUnit units = units_flag(a).value_or(default_length_unit(a.positional[0]));
   const TriMesh m = read_mesh(a.positional[0], {.gltf = {}, .units = units});
   const ValidationReport r = validate(m);
   std::cout << format_report(r, a.positional[0]);

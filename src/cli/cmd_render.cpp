@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "cli/cli_args.h"
+#include "cli/texture_spec.h"
 #include "cli/commands.h"
 #include "cli/flatten_run.h"
 #include "cli/pattern_output.h"
@@ -38,15 +39,9 @@ const char* const kRenderHelp =
 
 namespace {
 void parse_texture(const std::string& t, RenderRequest& r) {
-  const auto colon = t.rfind(':');
-  std::string kind = t;
-  if (colon != std::string::npos && colon + 1 < t.size() &&
-      t.find_first_not_of("0123456789.", colon + 1) == std::string::npos) {
-    kind = t.substr(0, colon);
-    r.square_mm = parse_number(t.substr(colon + 1), "--texture");
-    if (!(r.square_mm > 0)) throw UsageError("--texture: the square size must be positive");
-  }
-  r.texture = kind;
+  const TextureSpec spec = parse_texture_spec(t);
+  r.texture = spec.kind;
+  r.square_mm = spec.square_mm;
 }
 
 // --heat FIELD (the heat view's field, or the pattern's with --view pattern) and --range LO:HI.

@@ -15,8 +15,9 @@ namespace unfurl::cli {
 
 const char* const kUnitsHelp =
     "  --units U         unit of the mesh file's coordinates: mm (default: the numbers are\n"
-    "                    millimetres, as before), cm, m or in; they are multiplied by 1, 10, 1000 or\n"
-    "                    25.4 on reading, since flat coordinates, scale bars and reports are in mm\n";
+    "                    millimetres, as before; glTF's default is m, its specification's unit), cm,\n"
+    "                    m or in; they are multiplied by 1, 10, 1000 or 25.4 on reading, since flat\n"
+    "                    coordinates, scale bars and reports are in mm\n";
 
 const char* const kSurfaceHelp =
     "  --surface S       the surface instead of the positional argument: a built-in name, formulas\n"
@@ -92,7 +93,7 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
                      " (surfaces: see unfurl surfaces; mesh files: .obj, .off, .gltf, .glb, .stl, .ply)");
   if (grid) throw UsageError("--grid applies to built-in surfaces only, not to the mesh file " + what);
   if (!params.empty()) throw UsageError("--param applies to built-in surfaces only, not to the mesh file " + what);
-  in.units = units.value_or(LengthUnit::mm);
+  in.units = units.value_or(default_length_unit(what));
   in.mesh = read_mesh(what, {.gltf = {}, .units = in.units});
   require_valid_indices(*in.mesh, what);
   return in;

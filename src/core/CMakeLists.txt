@@ -2,7 +2,8 @@
 # No GL, no window. Each folder adds its own sources with target_sources.
 add_library(unfurl_core STATIC error.cpp closest_name.cpp)
 target_include_directories(unfurl_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(unfurl_core PUBLIC Eigen3::Eigen PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+find_package(ZLIB REQUIRED)  # io/png_encode.cpp: the texture tiles of the glTF export
+target_link_libraries(unfurl_core PUBLIC Eigen3::Eigen PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(unfurl_core PRIVATE ${UNFURL_WARNINGS})
 add_subdirectory(surface)
 add_subdirectory(mesh)

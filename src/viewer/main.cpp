@@ -16,6 +16,7 @@
 
 #include "app_state.h"
 #include "cli/parse/version.h"
+#include "core/io/mesh_file.h"
 #include "core/flatten/registry.h"
 #include "export.h"
 #include "formula_box.h"
@@ -35,7 +36,7 @@ using namespace unfurl;
 void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.use_mesh = !opt.mesh_path.empty();
   state.mesh_path = opt.mesh_path;
-  state.mesh_units = opt.units.value_or(LengthUnit::mm);
+  state.mesh_units = opt.units.value_or(default_length_unit(opt.mesh_path));
   state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv, opt.formula, opt.domain};
   state.use_formula = !opt.formula.empty();
   state.formula_text = state.use_formula ? opt.formula : viewer::kDefaultFormula;

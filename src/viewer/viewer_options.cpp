@@ -88,7 +88,7 @@ std::string viewer_usage() {
          "takes formulas 'x=F; y=F; z=F; domain=U0:U1,V0:V1' or a .surface file, edited in the formula\n"
          "box (--type-formula TEXT types TEXT, or a .surface file's text, there once the first result is\n"
          "shown, and prints whether it compiled and how often it re-sampled). A mesh file's\n"
-         "coordinates are millimetres unless --units says cm, m or in (multiplied by 10, 1000 or 25.4).\n"
+         "coordinates are millimetres (glTF's metres) unless --units says otherwise (mm, cm, m, in).\n"
          "--pick grows a piece around an isoparametric (as clicking it does) or, on a mesh file, around a\n"
          "vertex path v:I,J,... or points p:X,Y,Z/... joined by shortest edge paths (as `unfurl flatten\n"
          "--curve` takes them; --curve is the same flag); the rest is covered automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"

@@ -10,6 +10,8 @@ target_sources(unfurl_core PRIVATE
   gltf_accessors.cpp
   glb_container.cpp
   gltf_write.cpp
+  gltf_flattening.cpp
+  png_encode.cpp
   mesh_file.cpp
   field_csv.cpp
   surface_curves_json.cpp)

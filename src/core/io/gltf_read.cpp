@@ -72,6 +72,15 @@ class GltfReader {
     for (const tinygltf::Buffer& b : model_.buffers) {
       data_bytes_ += b.data.size();
     }
+    const tinygltf::Value& extras = model_.asset.extras;
+    if (extras.IsObject() && extras.Has("unfurl_texcoord_0_mm")) {
+      const tinygltf::Value& s = extras.Get("unfurl_texcoord_0_mm");
+      const double mm = s.IsNumber() ? s.GetNumberAsDouble() : 0.0;
+      if (!(mm > 0) || !std::isfinite(mm)) {
+        invalid("asset.extras.unfurl_texcoord_0_mm must be a positive number");
+      }
+      texcoord_scale_ = mm;
+    }
   }
 
   TriMesh read(const GltfReadOptions& opts) {
@@ -372,6 +381,7 @@ class GltfReader {
         if (i % 2 == 1) {
           T[i] = 1.0 - T[i];
         }
+        T[i] *= texcoord_scale_;
       }
       piece.uv = std::move(T);
     }
@@ -386,29 +396,31 @@ class GltfReader {
     return piece;
   }
 
-  /// Fills rows 0..rows-1 of a table from (id, value) pairs; every row must be covered.
+  /// The rows of a table from (id, value) pairs: ids are global across the primitives read, and the
+  /// distinct ids in increasing order become rows 0, 1, ... (so that one primitive read alone, whose
+  /// ids need not start at 0, gets its own rows). row_of[p][i]: the row of piece p's vertex i.
   template <int Cols>
   Eigen::Matrix<double, Eigen::Dynamic, Cols, Eigen::RowMajor> gather(const std::vector<Piece>& pieces, bool uv,
-                                                                      const char* what, int& total) const {
-    std::vector<int> base;
-    total = 0;
+                                                                      std::vector<std::vector<int>>& row_of) const {
+    std::vector<int> ids_used;
     for (const Piece& pc : pieces) {
-      base.push_back(total);
       const std::vector<int>& ids = uv ? pc.uvid : pc.vid;
-      int mx = -1;
-      for (const int id : ids) {
-        mx = std::max(mx, id);
-      }
-      total += mx + 1;
+      ids_used.insert(ids_used.end(), ids.begin(), ids.end());
     }
+    std::sort(ids_used.begin(), ids_used.end());
+    ids_used.erase(std::unique(ids_used.begin(), ids_used.end()), ids_used.end());
+    const int total = static_cast<int>(ids_used.size());
     Eigen::Matrix<double, Eigen::Dynamic, Cols, Eigen::RowMajor> out(total, Cols);
     std::vector<char> seen(static_cast<std::size_t>(total), 0);
+    row_of.assign(pieces.size(), {});
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       const Piece& pc = pieces[p];
       const std::vector<int>& ids = uv ? pc.uvid : pc.vid;
       const std::vector<double>& val = uv ? pc.uv : pc.P;
+      row_of[p].resize(static_cast<std::size_t>(pc.n));
       for (int i = 0; i < pc.n; ++i) {
-        const int row = base[p] + ids[i];
+        const int row = static_cast<int>(std::lower_bound(ids_used.begin(), ids_used.end(), ids[i]) - ids_used.begin());
+        row_of[p][static_cast<std::size_t>(i)] = row;
         if (seen[row]) {
           continue;
         }
@@ -416,11 +428,6 @@ class GltfReader {
         for (int c = 0; c < Cols; ++c) {
           out(row, c) = val[static_cast<std::size_t>(i) * Cols + c];
         }
-      }
-    }
-    for (int r = 0; r < total; ++r) {
-      if (!seen[r]) {
-        invalid(std::string(what) + " does not cover index " + std::to_string(r));
       }
     }
     return out;
@@ -458,16 +465,12 @@ class GltfReader {
     std::vector<int> vertex_of(static_cast<std::size_t>(total));
     TriMesh mesh;
     if (all_vid) {
-      int nv = 0;
-      mesh.V = gather<3>(pieces, false, "_UNFURL_VERTEX", nv);
-      int vb = 0;
+      std::vector<std::vector<int>> row_of;
+      mesh.V = gather<3>(pieces, false, row_of);
       for (std::size_t p = 0; p < pieces.size(); ++p) {
-        int mx = -1;
         for (int i = 0; i < pieces[p].n; ++i) {
-          vertex_of[gbase[p] + i] = vb + pieces[p].vid[i];
-          mx = std::max(mx, pieces[p].vid[i]);
+          vertex_of[gbase[p] + i] = row_of[p][static_cast<std::size_t>(i)];
         }
-        vb += mx + 1;
       }
     } else if (opts.weld_by_position) {
       int nv = 0;
@@ -508,16 +511,12 @@ class GltfReader {
 
     std::vector<int> uv_of(static_cast<std::size_t>(total));
     if (all_uvid) {
-      int nuv = 0;
-      mesh.UV = gather<2>(pieces, true, "_UNFURL_UV", nuv);
-      int ub = 0;
+      std::vector<std::vector<int>> row_of;
+      mesh.UV = gather<2>(pieces, true, row_of);
       for (std::size_t p = 0; p < pieces.size(); ++p) {
-        int mx = -1;
         for (int i = 0; i < pieces[p].n; ++i) {
-          uv_of[gbase[p] + i] = ub + pieces[p].uvid[i];
-          mx = std::max(mx, pieces[p].uvid[i]);
+          uv_of[gbase[p] + i] = row_of[p][static_cast<std::size_t>(i)];
         }
-        ub += mx + 1;
       }
     } else if (all_vid || opts.weld_by_position) {
       // One UV entry per (vertex, u, v).
@@ -559,6 +558,7 @@ class GltfReader {
   const std::string& path_;
   const tinygltf::Model& model_;
   std::size_t data_bytes_;  // bytes of the file and of every buffer it loaded
+  double texcoord_scale_ = 1;  // TEXCOORD_0 units per UV unit: asset.extras.unfurl_texcoord_0_mm, else 1
 };
 
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {

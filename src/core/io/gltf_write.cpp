@@ -12,38 +12,16 @@
 #include "core/error.h"
 #include "core/io/first_occurrence_ids.h"
 #include "core/io/gltf.h"
+#include "core/io/gltf_buffer.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl {
 
 namespace {
 
+using detail::add_accessor;
+
 constexpr double kMaxExactFloatInt = 16777216.0;  // 2^24
-
-/// Appends values to buffer 0 as a new bufferView (4-byte aligned) and adds an accessor of count
-/// elements over it; returns the accessor's index.
-template <class T>
-int add_accessor(tinygltf::Model& model, const std::vector<T>& values, int component_type, int type, int target) {
-  std::vector<unsigned char>& bin = model.buffers[0].data;
-  bin.resize((bin.size() + 3) / 4 * 4, 0);
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = bin.size();
-  view.byteLength = values.size() * sizeof(T);
-  view.target = target;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-  bin.insert(bin.end(), bytes, bytes + view.byteLength);
-  model.bufferViews.push_back(view);
-
-  tinygltf::Accessor acc;
-  acc.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
-  acc.componentType = component_type;
-  acc.type = type;
-  const int per = type == TINYGLTF_TYPE_VEC3 ? 3 : type == TINYGLTF_TYPE_VEC2 ? 2 : 1;
-  acc.count = values.size() / static_cast<std::size_t>(per);
-  model.accessors.push_back(acc);
-  return static_cast<int>(model.accessors.size()) - 1;
-}
 
 std::vector<float> as_floats(const std::vector<int>& ids) { return {ids.begin(), ids.end()}; }
 

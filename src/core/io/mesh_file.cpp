@@ -130,8 +130,13 @@ TriMesh read_mesh_as_stored(const std::string& path, const MeshReadOptions& opts
 
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
   TriMesh m = read_mesh_as_stored(path, opts);
-  scale_to_millimetres(m, opts.units);
+  scale_to_millimetres(m, opts.units.value_or(default_length_unit(path)));
   return m;
+}
+
+LengthUnit default_length_unit(const std::string& path) {
+  const std::string ext = mesh_file_extension(path);
+  return ext == ".gltf" || ext == ".glb" ? LengthUnit::m : LengthUnit::mm;
 }
 
 void write_mesh(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, encode_mesh(mesh, path)); }
@@ -149,7 +154,9 @@ std::string encode_mesh(const TriMesh& mesh, const std::string& name, const std:
     return off_text(mesh, name);
   }
   if (ext == ".gltf" || ext == ".glb") {
-    return gltf_bytes(mesh, ext == ".glb", name);
+    TriMesh metres = mesh;  // glTF's unit (specification section 3.4)
+    metres.V /= millimetres_per_unit(LengthUnit::m);
+    return gltf_bytes(metres, ext == ".glb", name);
   }
   unknown_extension(name, ".obj, .off, .gltf or .glb");
 }

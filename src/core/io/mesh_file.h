@@ -2,6 +2,7 @@
 /// Reading meshes by file extension (.obj, .off, .gltf, .glb, .stl, .ply; case-insensitive), writing them
 /// (.obj, .off, .gltf, .glb), plus the
 /// whole-file helpers the format readers share. Every failure is one line "<path>: <reason>".
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,9 +16,15 @@ namespace unfurl {
 struct MeshReadOptions {
   GltfReadOptions gltf;  ///< used for .gltf and .glb
   /// The unit of the file's coordinates: V is multiplied by millimetres_per_unit(units) after reading
-  /// (every format; texture coordinates are not scaled). The default, mm, keeps the numbers as they are.
-  LengthUnit units = LengthUnit::mm;
+  /// (every format; texture coordinates are not scaled). nullopt: the format's own unit
+  /// (default_length_unit): metres for glTF, whose unit the specification fixes (section 3.4), else
+  /// mm, which keeps the numbers as they are.
+  std::optional<LengthUnit> units;
 };
+
+/// The unit a file's coordinates are read in when none is given: metres for .gltf and .glb (the glTF
+/// 2.0 specification's unit), millimetres for every other format (which carry no unit).
+LengthUnit default_length_unit(const std::string& path);
 
 /// Reads an OBJ, OFF, glTF, GLB, STL or PLY file, chosen by extension (see read_obj, read_off,
 /// read_gltf, read_stl, read_ply).
@@ -26,7 +33,8 @@ struct MeshReadOptions {
 /// (MeshReadOptions::units).
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});
 
-/// Writes mesh as OBJ, OFF, glTF or GLB, chosen by extension (see write_obj, write_off, write_gltf).
+/// Writes mesh as OBJ, OFF, glTF or GLB, chosen by extension (see write_obj, write_off, write_gltf):
+/// OBJ and OFF in millimetres (V as it is), glTF and GLB in metres (V / 1000), as read_mesh reads them.
 /// Throws IoError for an unknown extension or a file that cannot be written, InvalidInput for a mesh
 /// that cannot be stored (see require_writable).
 void write_mesh(const std::string& path, const TriMesh& mesh);

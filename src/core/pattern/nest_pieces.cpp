@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/flatten/charts/chart_name.h"
 #include "core/pattern/clipper_paths.h"
 #include "core/pattern/grain_line.h"
 #include "core/pattern/piece_outline.h"
@@ -84,7 +85,7 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
     Chart own = f.charts[k];
     own.placement = {};
     const std::vector<OutlineLoop> loops = piece_outline(own);
-    if (loops.empty()) throw InvalidInput(error_message("piece " + std::to_string(k + 1), "has no flat outline"));
+    if (loops.empty()) throw InvalidInput(error_message(chart_name(f.charts[k], k), "has no flat outline"));
     cut[k] = seam_allowance(loops, {.width_mm = opts.allowance_mm, .miter_limit = opts.miter_limit});
     cut_area[k] = area_of(cut[k]);
     std::vector<OutlineLoop> outer = {loops.front()};
@@ -122,7 +123,7 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
         char b[160];
         std::snprintf(b, sizeof b, "is %.1f mm wide with its grain along the sheet (allowance and spacing included), more than the sheet's %.1f mm",
                       width, W);
-        throw InvalidInput(error_message(f.charts[k].figures.name.empty() ? "piece " + std::to_string(k + 1) : f.charts[k].figures.name, b));
+        throw InvalidInput(error_message(chart_name(f.charts[k], k), b));
       }
       const Profile prof = profile(P, h, columns);
       for (int col = 0; col + columns <= sheet_columns; ++col) {

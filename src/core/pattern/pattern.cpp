@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/flatten/charts/chart_name.h"
 #include "core/pattern/clipper_paths.h"
 #include "core/pattern/grain_line.h"
 
@@ -50,7 +51,7 @@ Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
   for (size_t k = 0; k < f.charts.size(); ++k) {
     const Chart& c = f.charts[k];
     PatternPiece piece;
-    piece.name = c.figures.name.empty() ? "piece " + std::to_string(k + 1) : c.figures.name;
+    piece.name = chart_name(c, k);
     piece.outline = piece_outline(c);
     if (piece.outline.empty()) throw InvalidInput(error_message(piece.name, "has no flat outline"));
     piece.cut = seam_allowance(piece.outline, {.width_mm = opts.allowance_mm, .miter_limit = opts.miter_limit});
