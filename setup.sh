@@ -18,19 +18,32 @@ PKGS=(
   # sewing patterns (src/core/pattern): cairo draws SVG and PDF, Clipper offsets the seam allowance
   # and checks the nesting; the tests render them with librsvg and poppler and audit the DXF with ezdxf
   libcairo2-dev libpolyclipping-dev librsvg2-bin poppler-utils python3-ezdxf
+  # the glTF export (src/core/io/png_encode.cpp: zlib), checked as third parties see it (tests/js):
+  # node runs the Khronos validator and three.js (npm, below), chromium renders three.js headless
+  zlib1g-dev nodejs chromium
 )
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#PKGS[@]} packages already installed"
-  exit 0
-fi
+# npm: Debian's package, unless the installed nodejs brings its own (NodeSource's does).
+command -v npm >/dev/null 2>&1 || dpkg-query -W -f='${Status}' npm 2>/dev/null | grep -q "install ok installed" ||
+  missing+=(npm)
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PKGS[@]} packages already installed"
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+# The glTF checks' npm packages (tests/js/package.json, versions pinned by package-lock.json) go to
+# tests/js/node_modules (ignored by git); the tests run offline afterwards.
+here=$(cd "$(dirname "$0")" && pwd)
+if [ ! -f "$here/tests/js/node_modules/gltf-validator/package.json" ] || [ ! -f "$here/tests/js/node_modules/three/package.json" ]; then
+  echo "setup: npm ci in tests/js (gltf-validator, three)"
+  (cd "$here/tests/js" && npm ci --no-audit --no-fund --loglevel=error)
+fi
 echo "setup: done"

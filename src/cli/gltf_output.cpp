@@ -57,15 +57,7 @@ void check_gltf_flags(const ParsedArgs& a, const std::string& out) {
 
 std::string gltf_output_bytes(const Flattening& f, const ParsedArgs& a, const std::string& out) {
   const TextureSpec spec = a.value("--texture") ? parse_texture_spec(*a.value("--texture")) : TextureSpec{};
-  double square = spec.square_mm;
-  if (!(square > 0)) {  // as unfurl render: of the surface's extent (mm), or of the UV layout when not in mm
-    const TriMesh mesh = assembled_mesh(f);
-    Eigen::AlignedBox3d box3;
-    for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) box3.extend(Eigen::Vector3d(mesh.V.row(i).transpose()));
-    Eigen::AlignedBox2d box2;
-    for (Eigen::Index i = 0; i < mesh.UV.rows(); ++i) box2.extend(Eigen::Vector2d(mesh.UV.row(i).transpose()));
-    square = render::default_square(f.uv_scale_is_physical ? box3.sizes().maxCoeff() : box2.sizes().maxCoeff());
-  }
+  const double square = spec.square_mm > 0 ? spec.square_mm : default_checker_square(f);
   GltfExportOptions o;
   o.layout = layout_flag(a);
   o.tile_mm = spec.kind == "checker" ? 2 * square : square;
@@ -78,6 +70,16 @@ std::string gltf_output_bytes(const Flattening& f, const ParsedArgs& a, const st
     o.image = std::move(img);
   }
   return gltf_flattening_bytes(f, mesh_file_extension(out) == ".glb", out, o);
+}
+
+double default_checker_square(const Flattening& f) {
+  const TriMesh mesh = assembled_mesh(f);
+  Eigen::AlignedBox3d box3;
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) box3.extend(Eigen::Vector3d(mesh.V.row(i).transpose()));
+  Eigen::AlignedBox2d box2;
+  for (Eigen::Index i = 0; i < mesh.UV.rows(); ++i) box2.extend(Eigen::Vector2d(mesh.UV.row(i).transpose()));
+  const auto extent = [](const auto& box) { return box.isEmpty() ? 0.0 : box.sizes().maxCoeff(); };
+  return render::default_square(f.uv_scale_is_physical ? extent(box3) : extent(box2));
 }
 
 }  // namespace unfurl::cli

@@ -25,4 +25,9 @@ void check_gltf_flags(const ParsedArgs& a, const std::string& out);
 /// MM the square `unfurl render` chooses, render::default_square) and the layout of --gltf-layout.
 std::string gltf_output_bytes(const Flattening& f, const ParsedArgs& a, const std::string& out);
 
+/// The checker square `unfurl render` chooses for `f` by default: render::default_square of the
+/// surface's largest extent (mm), or of the UV layout's when the flat coordinates are not in mm.
+double default_checker_square(const Flattening& f);
+
+
 }  // namespace unfurl::cli

@@ -4,16 +4,27 @@
 #include <filesystem>
 
 #include "cli/parse/output_file.h"
+#include "core/io/gltf_flattening.h"
+#include "core/io/mesh_file.h"
+#include "render/hud.h"
 #include "core/error.h"
 
 namespace unfurl::viewer {
 
-void export_flattening(const Flattening& flat, const std::string& path) {
+void export_flattening(const Flattening& flat, const std::string& path, double checker_square_mm) {
   const TriMesh mesh = assembled_mesh(flat);
   if (mesh.num_faces() == 0) throw InvalidInput(error_message(path, "nothing to export (no piece flattened)"));
   cli::OutputSet out;
   out.declare("export", path, cli::OutputKind::mesh);
-  out.write(path, cli::mesh_output_bytes(mesh, path));
+  const std::string ext = mesh_file_extension(path);
+  if (ext == ".gltf" || ext == ".glb") {
+    GltfExportOptions o;  // a checker of the square shown, two squares a tile
+    const double extent = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).maxCoeff();
+    o.tile_mm = 2 * (checker_square_mm > 0 ? checker_square_mm : render::default_square(extent));
+    out.write(path, gltf_flattening_bytes(flat, ext == ".glb", path, o));
+  } else {
+    out.write(path, cli::mesh_output_bytes(mesh, path));
+  }
   out.commit();
 }
 

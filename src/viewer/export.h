@@ -10,10 +10,12 @@
 
 namespace unfurl::viewer {
 
-/// Writes the flattening's mesh (3D positions, flat UVs in mm), its format by extension. Throws
+/// Writes the flattening's mesh (3D positions, flat UVs in mm), its format by extension: glTF / GLB as
+/// `unfurl flatten` writes them (core/io/gltf_flattening.h: metres, a node per piece, a checker of
+/// `checker_square_mm` squares, 0: render::default_square of the surface's extent, at true size). Throws
 /// InvalidInput for an empty mesh, cli::UsageError for an extension no mesh writer produces, IoError
 /// naming the path for a failed write (the file at `path`, if any, is then unchanged).
-void export_flattening(const Flattening& flat, const std::string& path);
+void export_flattening(const Flattening& flat, const std::string& path, double checker_square_mm = 0);
 /// Writes `image` as PNG to `path` (.png), atomically as export_flattening. Throws as it does.
 void save_screenshot(const render::Image& image, const std::string& path);
 

@@ -285,7 +285,7 @@ int run(const viewer::ViewerOptions& opt) {
       }
       if (last && !opt.export_path.empty()) {
         try {
-          viewer::export_flattening(state.result->flat, opt.export_path);
+          viewer::export_flattening(state.result->flat, opt.export_path, state.scene.texture.square);
           std::printf("wrote %s\n", opt.export_path.c_str());
         } catch (const std::exception& e) {
           std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());

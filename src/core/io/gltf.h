@@ -47,10 +47,14 @@ struct GltfReadOptions {
 ///   glTF's origin is top-left, TriMesh's bottom-left as in OBJ). UVs are kept only if every primitive read
 ///   has TEXCOORD_0. Vertices are welded as GltfReadOptions::weld_by_position says; UV entries are shared
 ///   by the glTF vertices with the same welded vertex and the same (u, v).
-/// - `_UNFURL_VERTEX` / `_UNFURL_UV` (SCALAR float or unsigned u8/u16, written by write_gltf): the TriMesh
-///   vertex and UV index of each glTF vertex; when every primitive read has `_UNFURL_VERTEX` they rebuild
-///   V, F, UV and FUV exactly (no position welding; the first glTF vertex carrying an id gives its
-///   position, and every id below the largest must occur).
+///   When asset.extras.unfurl_texcoord_0_mm is a number (gltf_flattening.h writes the texture tile
+///   there), TEXCOORD_0 counts tiles of that many millimetres: UV = (s, 1 - t) times it.
+/// - `_UNFURL_VERTEX` / `_UNFURL_UV` (SCALAR float or unsigned u8/u16, written by write_gltf and
+///   gltf_flattening_bytes): the TriMesh vertex and UV index of each glTF vertex, global across the
+///   primitives; when every primitive read has `_UNFURL_VERTEX` they rebuild V, F, UV and FUV exactly
+///   (no position welding; the first glTF vertex carrying an id gives its position; the distinct ids in
+///   increasing order become rows 0, 1, ...).
+/// Positions are returned as the file stores them (glTF's unit is the metre: read_mesh converts).
 /// Throws IoError "<path>: ..." for a missing, empty or truncated file, bad GLB magic/version/chunks,
 /// malformed JSON, a missing or short buffer (.bin absent), or an accessor/bufferView outside its buffer;
 /// InvalidInput "<path>: ..." for an index out of range, NaN / infinite values, non-triangle primitives,

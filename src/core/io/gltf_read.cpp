@@ -233,7 +233,7 @@ class GltfReader {
 
   const tinygltf::Accessor& accessor(int index) const { return model_.accessors[static_cast<std::size_t>(index)]; }
 
-  /// Reads an integer id attribute (_UNFURL_VERTEX / _UNFURL_UV): values in [0, n).
+  /// Reads an integer id attribute (_UNFURL_VERTEX / _UNFURL_UV) of a primitive of n vertices: values in [0, 2^24).
   std::vector<int> read_ids(int index, const std::string& what, int n) const {
     std::size_t count = 0;
     int comps = 0;
@@ -250,9 +250,9 @@ class GltfReader {
     std::vector<int> ids(raw.size());
     for (std::size_t i = 0; i < raw.size(); ++i) {
       const double x = raw[i];
-      if (!(x >= 0) || x >= n || x != std::floor(x)) {
-        invalid(what + " value " + std::to_string(x) + " at vertex " + std::to_string(i) + " is not an index below " +
-                std::to_string(n));
+      if (!(x >= 0) || x >= 16777216.0 || x != std::floor(x)) {  // ids are global: below 2^24 (exact in float)
+        invalid(what + " value " + std::to_string(x) + " at vertex " + std::to_string(i) +
+                " is not an index below 2^24 = 16777216");
       }
       ids[i] = static_cast<int>(x);
     }

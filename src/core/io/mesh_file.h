@@ -39,7 +39,7 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});
 /// that cannot be stored (see require_writable).
 void write_mesh(const std::string& path, const TriMesh& mesh);
 
-/// The bytes write_mesh would write, in memory. The format is `format` (".obj", ".off", ".gltf",
+/// The bytes write_mesh would write, in memory (glTF in metres, as write_mesh). The format is `format` (".obj", ".off", ".gltf",
 /// ".glb") or, when empty, the extension of `name`; `name` (a file, or "-" for standard output)
 /// appears in the errors. Throws IoError for an unknown format, InvalidInput as write_mesh.
 std::string encode_mesh(const TriMesh& mesh, const std::string& name, const std::string& format = "");

@@ -65,7 +65,7 @@ void draw_stats_panel(AppState& state) {
       return;
     }
     try {
-      export_flattening(state.result->flat, path);
+      export_flattening(state.result->flat, path, state.scene.texture.square);
       state.status = "wrote " + path;
       if (path == state.export_suggestion)  // the next export gets a new name
         state.export_path = state.export_suggestion = next_free_path(path);

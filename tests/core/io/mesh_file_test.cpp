@@ -59,6 +59,22 @@ TEST(MeshFile, UnitsScalePositionsIntoMillimetresAndLeaveTextureCoordinates) {
   }
 }
 
+TEST(MeshFile, GltfIsWrittenAndReadInMetresOtherFormatsInMillimetres) {
+  TriMesh m = test::unit_square();
+  m.V *= 250;  // mm
+  const std::string dir = test::scratch_dir("mesh_file");
+  write_mesh(dir + "/metres.glb", m);
+  EXPECT_EQ(default_length_unit(dir + "/metres.glb"), LengthUnit::m);
+  EXPECT_EQ(default_length_unit(dir + "/a.GLTF"), LengthUnit::m);
+  EXPECT_EQ(default_length_unit(dir + "/a.obj"), LengthUnit::mm);
+  const TriMesh stored = read_gltf(dir + "/metres.glb");  // the file's own numbers
+  EXPECT_NEAR(stored.V.maxCoeff(), 0.25, 1e-7);
+  EXPECT_NEAR(read_mesh(dir + "/metres.glb").V.maxCoeff(), 250, 1e-4);  // default: metres
+  EXPECT_NEAR(read_mesh(dir + "/metres.glb", {.gltf = {}, .units = LengthUnit::mm}).V.maxCoeff(), 0.25, 1e-7);
+  write_mesh(dir + "/mm.obj", m);
+  EXPECT_EQ(read_mesh(dir + "/mm.obj").V.maxCoeff(), 250);
+}
+
 TEST(MeshFile, ExtensionIsLowerCasedWithItsDot) {
   EXPECT_EQ(mesh_file_extension("/a/b.c/Mesh.GLB"), ".glb");
   EXPECT_EQ(mesh_file_extension("/a/b.c/mesh"), "");
