@@ -21,8 +21,9 @@ f cone --method geodesic --out "$work/cone.glb"                                 
 f cone --method geodesic --texture checker:5 --gltf-layout flat --out "$work/cone_flat.gltf"
 f shoe-last --cut last-regions --method geodesic --gltf-layout both --out "$work/last.gltf"   # three named pieces
 f shoe-last --cut last-regions --method geodesic --gltf-layout both --out "$work/last.glb"
-f hemisphere --method relax --texture "$here/../golden/split_cylinder.png:25" --out "$work/image.glb"  # a user's PNG
-f "$meshes/mushroom.off" --method lscm --gltf-layout both --out "$work/mushroom.glb"     # a mesh file, one piece
+"$unfurl" render cone --size 64x64 --quiet --out "$work/tile.png" >/dev/null        # a power-of-two PNG (else the
+f hemisphere --method relax --texture "$work/tile.png:25" --out "$work/image.glb"      # validator notes NPOT): a user's image
+f "$meshes/mushroom.off" --method lscm --gltf-layout both --out "$work/mushroom.glb"     # a mesh file (OFF), auto pieces
 f "$meshes/cube.off" --method lscm --gltf-layout both --out "$work/cube.gltf"          # closed: several pieces
 f "$work/cone.glb" --method arap --gltf-layout both --out "$work/cone_again.glb"        # a glTF input, in metres
 node "$here/validate_gltf.mjs" "$work"/*.glb "$work"/*.gltf
