@@ -1,4 +1,4 @@
-# unfurl_core: surfaces, meshes, IO, flattening and analysis. Eigen only (tinygltf and nlohmann json inside io/).
+# unfurl_core: surfaces, meshes, IO, flattening and analysis. Eigen only (tinygltf, nlohmann json and zlib inside io/).
 # No GL, no window. Each folder adds its own sources with target_sources.
 add_library(unfurl_core STATIC error.cpp closest_name.cpp)
 target_include_directories(unfurl_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
