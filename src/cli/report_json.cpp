@@ -61,6 +61,24 @@ nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams) 
   return out;
 }
 
+nlohmann::json seam_figures_json(const SeamFigures& s) {
+  return {{"seam_sides", s.seam_sides},
+          {"max_side_error_mm", s.max_side_error_mm},
+          {"max_side_error_relative", s.max_side_error_rel},
+          {"area", mean_max(s.area)},
+          {"conformal", mean_max(s.conformal)},
+          {"isometric", mean_max(s.isometric)}};
+}
+
+nlohmann::json seam_match_json(const SeamMatchReport& r) {
+  return {{"before", seam_figures_json(r.before)},
+          {"after", seam_figures_json(r.after)},
+          {"kept_pieces", r.kept},
+          {"iterations", r.iterations},
+          {"converged", r.converged},
+          {"time_ms", r.ms}};
+}
+
 nlohmann::json problems_json(const std::vector<Problem>& problems) {
   nlohmann::json out = nlohmann::json::array();
   for (const Problem& p : problems)
@@ -75,7 +93,7 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, Len
                               const DistortionSummary& s, const std::vector<Problem>& problems) {
   const SeamLength seams = seam_length(f);
   const TriMesh mesh = assembled_mesh(f);
-  return {{"method", f.method},
+  nlohmann::json j = {{"method", f.method},
           {"input", input},
           {"input_units", length_unit_name(input_units)},
           {"vertices", mesh.num_vertices()},
@@ -91,6 +109,8 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, Len
           {"notes", all_notes(f)},
           {"distortion", distortion_json(s)},
           {"piece_details", piece_details_json(f, seams)}};
+  if (f.seam_match) j["seam_match"] = seam_match_json(*f.seam_match);
+  return j;
 }
 
 nlohmann::json cuts_json(const std::string& file, const CutResult& cut, const CutSeams& seams) {

@@ -26,12 +26,17 @@ nlohmann::json curve_metric_json(const ChartFigures& p);
 /// grid rectangle, per-curve metric, dispersion per relaxation iterate, iterations and convergence.
 nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams);
 
+/// The "seam_match" object of a run with --match-seams (match_seams.h): before and after, the seam sides,
+/// the largest |flat - 3D| length of one (mm and relative) and the area, conformal and isometric
+/// distortion (mean, max); the pieces kept as the method made them, iterations, convergence, time.
+nlohmann::json seam_match_json(const SeamMatchReport& r);
+
 /// The problems check_flattening found: one object each, {kind, piece (null: the whole result),
 /// count, message}; an empty array for a result that passed.
 nlohmann::json problems_json(const std::vector<Problem>& problems);
 
 /// The whole report: method, input and the unit its coordinates were read in (input_units; built-in
-/// surfaces: mm), counts, pieces, time, convergence, problems, distortion, piece details, seam length. Per-piece
+/// surfaces: mm), counts, pieces, time, convergence, problems, distortion, piece details, seam length, seam_match (with --match-seams). Per-piece
 /// distortion comes from each chart's figures.distortion: call measure_charts(f) first.
 nlohmann::json flatten_report(const Flattening& f, const std::string& input, LengthUnit input_units, double time_ms,
                               const DistortionSummary& s, const std::vector<Problem>& problems);

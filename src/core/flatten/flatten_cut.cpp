@@ -10,7 +10,9 @@
 namespace unfurl {
 
 Flattening flatten_cut(const CutResult& cut, const std::string& method, const FlattenOptions& opts) {
-  Flattening split = flatten_mesh(cut.mesh, method, opts);
+  FlattenOptions inner = opts;
+  inner.seams.match = false;  // the seams across the curves appear once the pieces are back on cut.refined
+  Flattening split = flatten_mesh(cut.mesh, method, inner);
   std::vector<Chart> charts = std::move(split.charts);
   for (Chart& c : charts)
     for (int& v : c.source_vertex) v = cut.refined_vertex[static_cast<size_t>(v)];
@@ -18,8 +20,9 @@ Flattening flatten_cut(const CutResult& cut, const std::string& method, const Fl
   notes.push_back("cut along the curves into " + std::to_string(cut.pieces.size()) + " piece(s), " +
                  std::to_string(cut.refined.num_vertices()) + " vertices with the curves' points" +
                  (cut.snapped ? ", " + std::to_string(cut.snapped) + " point(s) snapped to a vertex or edge" : ""));
-  return assemble_flattening(split.method, cut.refined.V, std::move(charts), split.uv_scale_is_physical,
-                             std::move(notes));
+  Flattening f = assemble_flattening(split.method, cut.refined.V, std::move(charts), split.uv_scale_is_physical,
+                                     std::move(notes));
+  return opts.seams.match ? match_seams(f, opts.seams) : f;
 }
 
 CutSeams cut_seams(const CutResult& cut, const Flattening& f) {

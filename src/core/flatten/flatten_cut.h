@@ -22,8 +22,9 @@ struct CutSeams {
 /// Flattens the pieces of `cut` with `method` and `opts` (flatten_mesh on cut.mesh: one chart per
 /// piece, or more inside a piece where --pieces auto splits it), then gives the charts back to the
 /// refined mesh: the result's mesh is cut.refined (the input with the curves' vertices), with split
-/// texture coordinates along the seams. A note says how many pieces the curves made. Throws as
-/// flatten_mesh does.
+/// texture coordinates along the seams. A note says how many pieces the curves made. With
+/// opts.seams.match the seams (on the curves and between automatic pieces) are matched on the refined
+/// mesh (charts/match_seams.h). Throws as flatten_mesh does.
 Flattening flatten_cut(const CutResult& cut, const std::string& method, const FlattenOptions& opts = {});
 
 /// The seams of `cut` in `f` (a flattening of it, flatten_cut): every one is open unless the method

@@ -8,10 +8,12 @@
 /// distance-preserving methods, so a checkerboard of square size s is laid by uv / s;
 /// `uv_scale_is_physical` is false where they are not.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/flatten/charts/chart.h"
+#include "core/flatten/charts/seam_match_report.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace unfurl {
@@ -34,6 +36,9 @@ struct Flattening {
   int num_pieces = 0;     ///< charts.size()
   int iterations = 0;     ///< the most iterations of any chart
   bool converged = true;  ///< every chart met its stopping rule
+
+  /// Set by match_seams (charts/match_seams.h, the methods' --match-seams); empty otherwise.
+  std::optional<SeamMatchReport> seam_match;
 };
 
 /// The whole textured mesh of `f`, computed from its charts (not stored): V = f.source_V; F = each

@@ -171,6 +171,16 @@ std::vector<MethodOption> chart_options() {
   };
 }
 
+// Every method but catmull: the seams of its pieces (and of a piece with itself) at their 3D lengths.
+std::vector<MethodOption> seam_options() {
+  return {choice(
+      "match-seams",
+      "re-solve each piece (ARAP with its seam sides held at their 3D lengths) so that mating seams have equal flat "
+      "lengths, equal to the surface's; never folds a piece (docs/match_seams.md)",
+      {"off", "on"}, [](const FlattenOptions& f) { return f.seams.match ? 1.0 : 0.0; },
+      [](FlattenOptions& f, double v) { f.seams.match = v != 0; })};
+}
+
 // A mesh method's flattening of a mesh: its one piece per part, or automatic pieces of it.
 Flattening mesh_method(const TriMesh& mesh, const std::string& name, const FlattenOptions& o,
                        const std::function<Flattening(const TriMesh&)>& one, const PieceFlattener& piece) {
@@ -196,7 +206,7 @@ MethodInfo piece_method(std::string name, std::string doc, std::vector<MethodOpt
   m.doc = std::move(doc);
   m.grids = true;
   m.pieces = true;
-  m.options = join(piece_options(), std::move(options));
+  m.options = join(piece_options(), std::move(options), seam_options());
   m.develop = develop;
   m.probe = probe ? probe : develop;
   m.on_grid = [name = m.name, develop, probe = m.probe](const SampledGrid& g, const FlattenOptions& o) {
@@ -292,7 +302,7 @@ std::vector<MethodInfo> make_methods() {
         "least squares conformal maps (Levy et al. 2002, as libigl, CGAL, Blender); on meshes automatic disc pieces "
         "(--pieces)";
     m.grids = m.meshes = true;
-    m.options = chart_options();
+    m.options = join(chart_options(), seam_options());
     m.on_grid = [](const SampledGrid& g, const FlattenOptions&) { return flatten_lscm(g); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       return mesh_method(
@@ -313,7 +323,7 @@ std::vector<MethodInfo> make_methods() {
         "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc "
         "pieces (--pieces)";
     m.grids = m.meshes = true;
-    m.options = join(arap_options(), chart_options());
+    m.options = join(arap_options(), chart_options(), seam_options());
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       ArapOptions piece = o.arap;
@@ -354,7 +364,7 @@ std::vector<MethodInfo> make_methods() {
             [](FlattenOptions& f, double v) { f.lae.start = static_cast<LaeOptions::Start>(static_cast<int>(v)); }),
     };
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_lae(g, o.lae); };
-    m.options = join(m.options, chart_options());
+    m.options = join(m.options, chart_options(), seam_options());
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       LaeOptions piece = o.lae;
       piece.progress = nullptr;  // one piece of many: the bar would run back and forth
@@ -373,7 +383,7 @@ std::vector<MethodInfo> make_methods() {
     m.bytes_per_vertex = 6000;  // the Newton system (2 unknowns a vertex) and its Cholesky factor
     m.doc = "symmetric Dirichlet from Tutte by projected Newton (Smith and Schaefer 2015): one disc, never a flip";
     m.grids = m.meshes = true;
-    m.options = join(flipfree_options(), chart_options());
+    m.options = join(flipfree_options(), chart_options(), seam_options());
     m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_flipfree(g, o.flipfree); };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       return mesh_method(
@@ -493,7 +503,8 @@ DevelopFn develop_function(const std::string& method, const FlattenOptions& opts
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts) {
   const MethodInfo& info = find_method(method);
   if (!info.on_grid) throw InvalidInput(error_message(method, "does not work on sampled surfaces"));
-  return info.on_grid(g, opts);
+  Flattening f = info.on_grid(g, opts);
+  return opts.seams.match ? match_seams(f, opts.seams) : f;
 }
 
 Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts) {
@@ -501,13 +512,17 @@ Flattening flatten_mesh(const TriMesh& m, const std::string& method, const Flatt
   if (!info.on_mesh) throw InvalidInput(error_message(method, info.mesh_refusal));
   // Faces that disagree with their neighbours would fold in any flattening: orient each connected
   // part as most of its faces are (a non-orientable part is refused), and say so.
-  if (faces_to_reorient(m, method).empty()) return info.on_mesh(m, opts);  // no copy when consistent
-  TriMesh oriented = m;
-  const OrientationFix fix = orient_consistently(oriented, method);
-  Flattening f = info.on_mesh(oriented, opts);
-  f.notes.push_back("input: " + std::to_string(fix.flipped) +
-                    " face(s) re-oriented to agree with their neighbours (the input's orientation was inconsistent)");
-  return f;
+  Flattening f;
+  if (faces_to_reorient(m, method).empty()) {
+    f = info.on_mesh(m, opts);  // no copy when consistent
+  } else {
+    TriMesh oriented = m;
+    const OrientationFix fix = orient_consistently(oriented, method);
+    f = info.on_mesh(oriented, opts);
+    f.notes.push_back("input: " + std::to_string(fix.flipped) +
+                      " face(s) re-oriented to agree with their neighbours (the input's orientation was inconsistent)");
+  }
+  return opts.seams.match ? match_seams(f, opts.seams) : f;
 }
 
 }  // namespace unfurl

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/flatten/charts/auto_pieces.h"
+#include "core/flatten/charts/match_seams.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/grid/relax.h"
@@ -21,8 +22,9 @@ namespace unfurl {
 
 /// The options of every method, typed: the piece driver's (curves, thresholds, automatic rule, part:
 /// the piece methods), the relaxation's (relax), ARAP's (arap), the length-area energy's (lae), the
-/// flip-free map's (flipfree) and the automatic pieces of the mesh methods on meshes (charts: lscm,
-/// arap, flipfree, lae). Each method reads only its own.
+/// flip-free map's (flipfree), the automatic pieces of the mesh methods on meshes (charts: lscm,
+/// arap, flipfree, lae) and the seam matching every method but catmull reads (seams). Each method
+/// reads only its own.
 struct FlattenOptions {
   PiecesOptions pieces;
   RelaxOptions relax;
@@ -30,6 +32,7 @@ struct FlattenOptions {
   LaeOptions lae;
   FlipFreeOptions flipfree;
   AutoPiecesOptions charts;
+  SeamMatchOptions seams;
 };
 
 /// One option of a method as the command line and the viewer see it: `--name VALUE`. Values are
@@ -97,14 +100,15 @@ void set_method_option(const MethodInfo& method, const std::string& name, const 
 /// The piece developer of a piece method (InvalidInput for the others).
 DevelopFn develop_function(const std::string& method, const FlattenOptions& opts = {});
 
-/// Flattens a sampled surface with the named method and its options. Throws InvalidInput for an
-/// unknown method or one that does not work on sampled surfaces.
+/// Flattens a sampled surface with the named method and its options (then match_seams when
+/// opts.seams.match). Throws InvalidInput for an unknown method or one that does not work on sampled
+/// surfaces.
 Flattening flatten_grid(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});
 /// Flattens a triangle mesh with the named method. `catmull` on a mesh takes the mesh's own texture
 /// coordinates as its parameter space (InvalidInput if it has none); grid-only methods throw
 /// InvalidInput naming the method. Faces oriented against their neighbours are first reversed
 /// (orient_consistently: the result's mesh has the consistent faces, and a note says how many);
-/// a non-orientable mesh is an InvalidInput.
+/// a non-orientable mesh is an InvalidInput. Seams are matched (match_seams) when opts.seams.match.
 Flattening flatten_mesh(const TriMesh& m, const std::string& method, const FlattenOptions& opts = {});
 
 }  // namespace unfurl

@@ -11,7 +11,9 @@ Flattening place_charts(const Flattening& f, const std::vector<ChartPlacement>& 
                                                    std::to_string(f.charts.size()) + " pieces"));
   std::vector<Chart> charts = f.charts;
   for (size_t k = 0; k < charts.size(); ++k) charts[k].placement = placements[k];
-  return assemble_flattening(f.method, f.source_V, std::move(charts), f.uv_scale_is_physical, f.notes);
+  Flattening out = assemble_flattening(f.method, f.source_V, std::move(charts), f.uv_scale_is_physical, f.notes);
+  out.seam_match = f.seam_match;  // the same flat shapes, elsewhere
+  return out;
 }
 
 }  // namespace unfurl

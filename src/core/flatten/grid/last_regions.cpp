@@ -46,9 +46,10 @@ Flattening flatten_last_regions(const SampledGrid& g, const LastRegionMethods& m
   MatrixX3d V(weld.maxCoeff() + 1, 3);
   for (int k = 0; k < weld.size(); ++k) V.row(weld[k]) = g.M.row(k);
   const bool one = methods[0] == methods[1] && methods[1] == methods[2];
-  return assemble_flattening(one ? methods[0] : methods[0] + "," + methods[1] + "," + methods[2], V,
-                             std::move(charts), true,
-                             {"shoe last cut into sole, interior side and exterior side (Bennis Fig. 14)"});
+  Flattening f = assemble_flattening(one ? methods[0] : methods[0] + "," + methods[1] + "," + methods[2], V,
+                                     std::move(charts), true,
+                                     {"shoe last cut into sole, interior side and exterior side (Bennis Fig. 14)"});
+  return opts.seams.match ? match_seams(f, opts.seams) : f;
 }
 
 LastRegionMethods parse_last_region_methods(const std::string& text) {

@@ -18,6 +18,7 @@ using LastRegionMethods = std::array<std::string, 3>;
 
 /// The three pieces flattened with a grid method (revolution, geodesic, relax). Throws InvalidInput
 /// if g is not a shoe-last grid or is too coarse to hold three bands (fewer than 7 samples in v).
+/// With opts.seams.match the three pieces' seams are then matched (charts/match_seams.h).
 Flattening flatten_last_regions(const SampledGrid& g, const std::string& method, const FlattenOptions& opts = {});
 
 /// Figure 14 as the paper does it, a method per piece: e.g. {"geodesic", "relax", "relax"}, the sole

@@ -25,16 +25,8 @@ double cotangent(const Eigen::Vector2d& e1, const Eigen::Vector2d& e2) {
 
 }  // namespace
 
-ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
-  if (opts.max_iterations < 0) throw InvalidInput(error_message("arap", "max_iterations must be >= 0"));
-  if (!(opts.energy_tolerance >= 0)) throw InvalidInput(error_message("arap", "energy_tolerance must be >= 0"));
-  LscmResult start;
-  try {
-    start = lscm_solve(mesh);  // validates the mesh and refuses non-discs
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(error_message("arap", e.what()));
-  }
-  const int nv = mesh.num_vertices(), nf = mesh.num_faces();
+LocalGlobalTerms arap_terms(const TriMesh& mesh, const MatrixX3i& corners, double* area_used) {
+  const int nf = mesh.num_faces();
   const std::vector<double> area = triangle_areas(mesh);
   const std::vector<bool> keep = faces_with_area(area);
   // One group per triangle of positive area, one term per side: a = corner k+1, b = corner k+2,
@@ -51,8 +43,8 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
     const std::array<Eigen::Vector2d, 3> x = triangle_local_frame(mesh, f);
     for (int k = 0; k < 3; ++k) {
       const int ka = (k + 1) % 3, kb = (k + 2) % 3;
-      terms.a.push_back(mesh.F(f, ka));
-      terms.b.push_back(mesh.F(f, kb));
+      terms.a.push_back(corners(f, ka));
+      terms.b.push_back(corners(f, kb));
       terms.w.push_back(cotangent(x[static_cast<size_t>(ka)] - x[static_cast<size_t>(k)],
                                   x[static_cast<size_t>(kb)] - x[static_cast<size_t>(k)]));
       terms.e.push_back(x[static_cast<size_t>(ka)] - x[static_cast<size_t>(kb)]);
@@ -60,6 +52,22 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
     terms.group_start.push_back(terms.num_terms());
     total_area += area[static_cast<size_t>(f)];
   }
+  if (area_used) *area_used = total_area;
+  return terms;
+}
+
+ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
+  if (opts.max_iterations < 0) throw InvalidInput(error_message("arap", "max_iterations must be >= 0"));
+  if (!(opts.energy_tolerance >= 0)) throw InvalidInput(error_message("arap", "energy_tolerance must be >= 0"));
+  LscmResult start;
+  try {
+    start = lscm_solve(mesh);  // validates the mesh and refuses non-discs
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(error_message("arap", e.what()));
+  }
+  const int nv = mesh.num_vertices();
+  double total_area = 0;
+  LocalGlobalTerms terms = arap_terms(mesh, mesh.F, &total_area);
 
   // Unknowns: every used vertex but one held vertex per piece (its first LSCM pin).
   std::vector<bool> free(static_cast<size_t>(nv), false);

@@ -14,6 +14,7 @@
 /// mesh (its exact development).
 #include <vector>
 
+#include "core/flatten/energy/local_global.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/progress.h"
 #include "core/surface/sampled_grid.h"
@@ -36,6 +37,13 @@ struct ArapResult {
   int iterations = 0;
   bool converged = false;  ///< the tolerance was met (false: stopped at max_iterations)
 };
+
+/// The terms of E above for the local/global solver (energy/local_global.h): one group per triangle of
+/// positive area (faces_with_area), one term per side, a and b the rows `corners(f, k+1)` and
+/// `corners(f, k+2)` of the flat points, w = cot(theta_k^f), e = the side in the triangle's plane
+/// (triangle_frame.h). `corners` is #F x 3: mesh.F for one flat point per vertex, a chart's FUV where
+/// its texture coordinates are split. `area_used` (optional) receives the area of the triangles used (mm^2).
+LocalGlobalTerms arap_terms(const TriMesh& mesh, const MatrixX3i& corners, double* area_used = nullptr);
 
 /// Local/global ARAP of `mesh` from its LSCM map; one piece per connected component, laid out as
 /// charts by flatten_arap. Preconditions and errors as flatten_lscm (a closed surface or a

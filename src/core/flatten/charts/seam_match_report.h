@@ -1,0 +1,26 @@
+#pragma once
+/// What matching the seams (match_seams.h) did to a flattening: the seams' flat lengths against
+/// their 3D lengths and the distortion, before and after, as the report and the viewer show them.
+#include <vector>
+
+#include "core/analysis/distortion.h"
+
+namespace unfurl {
+
+/// The seams and the distortion of one flattening (before or after matching).
+struct SeamFigures {
+  int seam_sides = 0;              ///< chart outline sides on a seam (a seam edge has one per side)
+  double max_side_error_mm = 0;    ///< max over them of | flat length - 3D length |, mm
+  double max_side_error_rel = 0;   ///< the same over the 3D length
+  MeanMax area, conformal, isometric;  ///< of the whole flattening (Azariadis and Sapidis 2005; distortion.h)
+};
+
+struct SeamMatchReport {
+  SeamFigures before, after;
+  std::vector<int> kept;  ///< charts left as the method made them (re-solved, they would fold or overlap)
+  int iterations = 0;     ///< the most local/global iterations of a re-solved chart
+  bool converged = true;  ///< every re-solved chart met the stopping rule
+  double ms = 0;          ///< time spent matching, layout included
+};
+
+}  // namespace unfurl
