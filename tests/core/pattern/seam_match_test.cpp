@@ -1,0 +1,96 @@
+// The seams of --match-seams (core/flatten/charts/match_seams.h) as a pattern maker measures them:
+// the goals of issue 15 on the sphere's pieces, the shoe last's three and automatic mesh pieces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/charts/match_seams.h"
+#include "core/flatten/grid/last_regions.h"
+#include "core/flatten/registry.h"
+#include "core/io/mesh_file.h"
+#include "core/pattern/pattern.h"
+#include "core/surface/builtin_surfaces.h"
+#include "core/surface/sampled_grid.h"
+#include "support/test_paths.h"
+
+namespace unfurl {
+namespace {
+
+FlattenOptions matched() {
+  FlattenOptions o;
+  o.seams.match = true;
+  return o;
+}
+
+// Every seam of `f`'s pattern: both flat lengths within 0.2 mm of each other and within 0.5% of the
+// 3D length; the notches of both sides at equal flat arc lengths within 0.2 mm.
+void expect_seams_sewable(const Flattening& f, const std::string& label) {
+  const Pattern p = make_pattern(f, {.notch_spacing_mm = 20});
+  ASSERT_FALSE(p.seams.empty()) << label;
+  for (size_t s = 0; s < p.seams.size(); ++s) {
+    const PatternSeam& seam = p.seams[s];
+    const double a = seam.side[0].flat_length, b = seam.side[1].flat_length, l = seam.length_3d;
+    EXPECT_LE(std::abs(a - b), 0.2) << label << " seam " << s << ": " << a << " and " << b << " mm";
+    EXPECT_LE(std::abs(a / l - 1), 0.005) << label << " seam " << s << ": " << a << " mm, 3D " << l << " mm";
+    EXPECT_LE(std::abs(b / l - 1), 0.005) << label << " seam " << s << ": " << b << " mm, 3D " << l << " mm";
+    const SeamNotches& n = p.notches[s];
+    ASSERT_EQ(n.arc[0].size(), n.arc[1].size());
+    for (size_t k = 0; k < n.arc[0].size(); ++k)
+      EXPECT_LE(std::abs(n.arc[0][k] - n.arc[1][k]), 0.2) << label << " seam " << s << " notch " << k;
+  }
+}
+
+// No flipped, degenerate or overlapping piece.
+void expect_unfolded(const Flattening& f, const std::string& label) {
+  for (const Problem& q : check_flattening(f))
+    EXPECT_FALSE(q.kind == Problem::Kind::Flipped || q.kind == Problem::Kind::Degenerate ||
+                 q.kind == Problem::Kind::SelfOverlap || q.kind == Problem::Kind::Overlap)
+        << label << ": " << q.text();
+}
+
+// Area, angle (conformal) and isometric distortion, mean and max, at most 10% above the method's own.
+void expect_distortion_within_10_percent(const SeamMatchReport& r, const std::string& label) {
+  const std::pair<const char*, MeanMax SeamFigures::*> measures[] = {
+      {"area", &SeamFigures::area}, {"conformal", &SeamFigures::conformal}, {"isometric", &SeamFigures::isometric}};
+  for (const auto& [name, m] : measures) {
+    EXPECT_LE((r.after.*m).mean, 1.1 * (r.before.*m).mean) << label << " " << name << " mean";
+    EXPECT_LE((r.after.*m).max, 1.1 * (r.before.*m).max) << label << " " << name << " max";
+  }
+}
+
+TEST(MatchSeams, SphereFourPiecesMeetTheGoals) {
+  const SampledGrid g = sample_grid(*make_builtin_surface("sphere"), 33, 33);
+  const Flattening f = flatten_grid(g, "geodesic", matched());
+  ASSERT_EQ(f.num_pieces, 4);
+  ASSERT_TRUE(f.seam_match.has_value());
+  EXPECT_TRUE(f.seam_match->kept.empty());
+  expect_seams_sewable(f, "sphere");
+  expect_unfolded(f, "sphere");
+  expect_distortion_within_10_percent(*f.seam_match, "sphere");
+}
+
+TEST(MatchSeams, ShoeLastThreePiecesMeetTheGoals) {
+  const auto [nu, nv] = builtin_default_grid("shoe-last");
+  const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), nu, nv);
+  const Flattening f = flatten_last_regions(g, "relax", matched());
+  ASSERT_EQ(f.num_pieces, 3);
+  ASSERT_TRUE(f.seam_match.has_value());
+  EXPECT_TRUE(f.seam_match->kept.empty());
+  expect_seams_sewable(f, "shoe last");
+  expect_unfolded(f, "shoe last");
+  expect_distortion_within_10_percent(*f.seam_match, "shoe last");
+}
+
+TEST(MatchSeams, AutomaticPiecesOfAClosedCgalMeshStayUnfoldedWithSewableSeams) {
+  const TriMesh m = read_mesh(test::cgal_mesh_dir() + "/blob-closed.off");
+  const Flattening f = flatten_mesh(m, "arap", matched());
+  ASSERT_GE(f.num_pieces, 2);
+  ASSERT_TRUE(f.seam_match.has_value());
+  expect_seams_sewable(f, "blob-closed");
+  expect_unfolded(f, "blob-closed");
+}
+
+}  // namespace
+}  // namespace unfurl
