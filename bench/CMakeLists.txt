@@ -77,3 +77,10 @@ add_executable(unfurl_formula_bench bench_main.cpp bench_formula.cpp)
 target_include_directories(unfurl_formula_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_formula_bench PRIVATE unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_formula_bench PRIVATE ${UNFURL_WARNINGS})
+
+# Seams that match (issue 15): build/bench/unfurl_seam_bench, --match-seams against the same
+# flattening without it; bench/run_seam_bench.sh makes its table in bench/README.md.
+add_executable(unfurl_seam_bench bench_main.cpp bench_match_seams.cpp)
+target_include_directories(unfurl_seam_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_seam_bench PRIVATE unfurl_core benchmark::benchmark)
+target_compile_options(unfurl_seam_bench PRIVATE ${UNFURL_WARNINGS})

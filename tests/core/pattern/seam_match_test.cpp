@@ -60,10 +60,11 @@ void expect_distortion_within_10_percent(const SeamMatchReport& r, const std::st
   }
 }
 
-TEST(MatchSeams, SphereFourPiecesMeetTheGoals) {
+// The sphere's automatic pieces (geodesic, 33 x 33: six pieces, two of them caps at the poles).
+TEST(MatchSeams, SpherePiecesMeetTheGoals) {
   const SampledGrid g = sample_grid(*make_builtin_surface("sphere"), 33, 33);
   const Flattening f = flatten_grid(g, "geodesic", matched());
-  ASSERT_EQ(f.num_pieces, 4);
+  ASSERT_EQ(f.num_pieces, 6);
   ASSERT_TRUE(f.seam_match.has_value());
   EXPECT_TRUE(f.seam_match->kept.empty());
   expect_seams_sewable(f, "sphere");

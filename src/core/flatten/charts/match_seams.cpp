@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <tuple>
+#include <map>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -22,10 +23,20 @@ namespace unfurl {
 
 namespace {
 
-// An outline side of a chart on a seam: UV rows a, b and its 3D length.
-struct SeamSide {
-  int a = 0, b = 0;
-  double length3d = 0;
+// The seams of a flattening: every surface edge on two or more chart outline sides (UV sides of
+// one face), its sides, and the seam (a run of such edges with the same charts on their sides,
+// joined at shared vertices) it belongs to.
+struct SeamSet {
+  struct Side {
+    int chart = 0, a = 0, b = 0;  // UV rows of the side in its chart
+  };
+  struct Edge {
+    double length3d = 0;
+    int seam = 0;
+    std::vector<Side> sides;
+  };
+  std::vector<Edge> edges;
+  int num_seams = 0;
 };
 
 std::uint64_t pair_key(int a, int b) {
@@ -33,14 +44,8 @@ std::uint64_t pair_key(int a, int b) {
          static_cast<std::uint32_t>(std::max(a, b));
 }
 
-// The seam sides of every chart: the outline sides (UV sides of one face) whose surface edge is on
-// two or more outline sides of the flattening.
-std::vector<std::vector<SeamSide>> seam_sides(const Flattening& f) {
-  struct Ref {
-    int chart, a, b;
-    double length3d;
-  };
-  std::unordered_map<std::uint64_t, std::vector<Ref>> by_edge;
+SeamSet seam_set(const Flattening& f) {
+  std::map<std::uint64_t, SeamSet::Edge> by_edge;  // ordered: a stable seam order
   for (size_t c = 0; c < f.charts.size(); ++c) {
     const TriMesh& m = f.charts[c].mesh;
     if (m.FUV.rows() != m.F.rows()) continue;
@@ -54,29 +59,110 @@ std::vector<std::vector<SeamSide>> seam_sides(const Flattening& f) {
         const int sa = f.charts[c].source_vertex[static_cast<size_t>(m.F(t, k))];
         const int sb = f.charts[c].source_vertex[static_cast<size_t>(m.F(t, k1))];
         if (sa == sb) continue;
-        by_edge[pair_key(sa, sb)].push_back(
-            {static_cast<int>(c), m.FUV(t, k), m.FUV(t, k1), (m.V.row(m.F(t, k)) - m.V.row(m.F(t, k1))).norm()});
+        SeamSet::Edge& e = by_edge[pair_key(sa, sb)];
+        e.length3d = (m.V.row(m.F(t, k)) - m.V.row(m.F(t, k1))).norm();
+        e.sides.push_back({static_cast<int>(c), m.FUV(t, k), m.FUV(t, k1)});
       }
   }
-  std::vector<std::vector<SeamSide>> out(f.charts.size());
-  for (const auto& [key, refs] : by_edge)
-    if (refs.size() >= 2)
-      for (const Ref& r : refs) out[static_cast<size_t>(r.chart)].push_back({r.a, r.b, r.length3d});
-  for (auto& v : out)  // a stable order, whatever the hash map's
-    std::sort(v.begin(), v.end(), [](const SeamSide& x, const SeamSide& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  SeamSet out;
+  std::vector<std::uint64_t> keys;
+  std::vector<std::vector<int>> charts_of;  // sorted charts on the sides of each edge
+  for (auto& [key, e] : by_edge) {
+    if (e.sides.size() < 2) continue;
+    std::vector<int> cs;
+    for (const SeamSet::Side& s : e.sides) cs.push_back(s.chart);
+    std::sort(cs.begin(), cs.end());
+    keys.push_back(key);
+    charts_of.push_back(std::move(cs));
+    out.edges.push_back(std::move(e));
+  }
+  // Seams: union of edges sharing a surface vertex and having the same charts on their sides.
+  std::vector<int> parent(out.edges.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (parent[static_cast<size_t>(i)] != i) i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    return i;
+  };
+  std::unordered_map<std::uint32_t, std::vector<int>> at_vertex;
+  for (size_t i = 0; i < keys.size(); ++i)
+    for (std::uint32_t v : {static_cast<std::uint32_t>(keys[i] >> 32), static_cast<std::uint32_t>(keys[i])})
+      at_vertex[v].push_back(static_cast<int>(i));
+  for (const auto& [v, list] : at_vertex)
+    for (size_t x = 0; x < list.size(); ++x)
+      for (size_t y = x + 1; y < list.size(); ++y)
+        if (charts_of[static_cast<size_t>(list[x])] == charts_of[static_cast<size_t>(list[y])])
+          parent[static_cast<size_t>(find(list[x]))] = find(list[y]);
+  std::unordered_map<int, int> seam_of_root;
+  for (size_t i = 0; i < out.edges.size(); ++i) {
+    const auto [it, added] = seam_of_root.try_emplace(find(static_cast<int>(i)), out.num_seams);
+    out.num_seams += added;
+    out.edges[i].seam = it->second;
+  }
   return out;
 }
 
-SeamFigures seam_figures(const Flattening& f, const std::vector<std::vector<SeamSide>>& sides) {
+double side_length(const Flattening& f, const SeamSet::Side& s) {
+  const MatrixX2d& UV = f.charts[static_cast<size_t>(s.chart)].mesh.UV;
+  return (UV.row(s.a) - UV.row(s.b)).norm();
+}
+
+// The flat length each side of every seam edge is held at: the mean of its sides' lengths in `f`,
+// scaled on each seam so that the seam's flat length is its 3D length. The method's distribution of
+// length along the seam is kept, the sides agree edge by edge (so arc lengths agree at every point),
+// and the seam has its surface length.
+std::vector<double> seam_targets(const Flattening& f, const SeamSet& set) {
+  std::vector<double> mean(set.edges.size()), flat(static_cast<size_t>(set.num_seams)),
+      l3d(static_cast<size_t>(set.num_seams));
+  for (size_t i = 0; i < set.edges.size(); ++i) {
+    const SeamSet::Edge& e = set.edges[i];
+    for (const SeamSet::Side& s : e.sides) mean[i] += side_length(f, s);
+    mean[i] /= static_cast<double>(e.sides.size());
+    flat[static_cast<size_t>(e.seam)] += mean[i];
+    l3d[static_cast<size_t>(e.seam)] += e.length3d;
+  }
+  std::vector<double> target(set.edges.size());
+  for (size_t i = 0; i < set.edges.size(); ++i) {
+    const size_t s = static_cast<size_t>(set.edges[i].seam);
+    target[i] = flat[s] > 0 && std::isfinite(flat[s]) ? mean[i] * l3d[s] / flat[s] : set.edges[i].length3d;
+  }
+  return target;
+}
+
+// The seam sides of each chart with their targets (UV rows a, b and the flat length to hold).
+struct HeldSide {
+  int a = 0, b = 0;
+  double length = 0;
+};
+
+std::vector<std::vector<HeldSide>> held_sides(const SeamSet& set, const std::vector<double>& target, size_t charts) {
+  std::vector<std::vector<HeldSide>> out(charts);
+  for (size_t i = 0; i < set.edges.size(); ++i)
+    for (const SeamSet::Side& s : set.edges[i].sides) out[static_cast<size_t>(s.chart)].push_back({s.a, s.b, target[i]});
+  return out;
+}
+
+SeamFigures seam_figures(const Flattening& f, const SeamSet& set) {
   SeamFigures s;
-  for (size_t c = 0; c < f.charts.size(); ++c) {
-    const MatrixX2d& UV = f.charts[c].mesh.UV;
-    for (const SeamSide& e : sides[c]) {
-      const double err = std::abs((UV.row(e.a) - UV.row(e.b)).norm() - e.length3d);
-      ++s.seam_sides;
-      s.max_side_error_mm = std::max(s.max_side_error_mm, err);
-      if (e.length3d > 0) s.max_side_error_rel = std::max(s.max_side_error_rel, err / e.length3d);
+  // Per seam: its 3D length and the sums of each edge's longest and shortest side, which bound the
+  // flat length of any of its sides from above and below.
+  std::vector<double> l3d(static_cast<size_t>(set.num_seams)), hi(l3d.size()), lo(l3d.size());
+  for (const SeamSet::Edge& e : set.edges) {
+    double emax = 0, emin = INFINITY;
+    for (const SeamSet::Side& x : e.sides) {
+      const double l = side_length(f, x);
+      emax = std::max(emax, l);
+      emin = std::min(emin, l);
     }
+    s.seam_sides += static_cast<int>(e.sides.size());
+    const size_t k = static_cast<size_t>(e.seam);
+    l3d[k] += e.length3d;
+    hi[k] += emax;
+    lo[k] += emin;
+  }
+  for (size_t k = 0; k < l3d.size(); ++k) {
+    const double err = std::max(std::abs(hi[k] - l3d[k]), std::abs(lo[k] - l3d[k]));
+    s.max_side_error_mm = std::max(s.max_side_error_mm, err);
+    if (l3d[k] > 0) s.max_side_error_rel = std::max(s.max_side_error_rel, err / l3d[k]);
   }
   if (!f.charts.empty()) {
     const DistortionSummary d = summarize_distortion(assembled_mesh(f));
@@ -114,7 +200,7 @@ struct Resolved {
   bool ok = false;
 };
 
-Resolved resolve_chart(const Chart& c, const std::vector<SeamSide>& sides, const SeamMatchOptions& o) {
+Resolved resolve_chart(const Chart& c, const std::vector<HeldSide>& sides, const SeamMatchOptions& o) {
   Resolved r;
   const TriMesh& m = c.mesh;
   const int n = static_cast<int>(m.UV.rows());
@@ -125,11 +211,12 @@ Resolved resolve_chart(const Chart& c, const std::vector<SeamSide>& sides, const
   for (double w : terms.w) mean_w += std::abs(w);
   mean_w /= terms.num_terms();
   const double W = o.weight * mean_w;
-  for (const SeamSide& s : sides) {
+  const int n_tri = terms.num_terms();
+  for (const HeldSide& s : sides) {
     terms.a.push_back(s.a);
     terms.b.push_back(s.b);
     terms.w.push_back(W);
-    terms.e.emplace_back(s.length3d, 0.0);
+    terms.e.emplace_back(s.length, 0.0);
     terms.group_start.push_back(terms.num_terms());
   }
   // Unknowns: every UV row in a term but one, held where the method put it.
@@ -137,17 +224,31 @@ Resolved resolve_chart(const Chart& c, const std::vector<SeamSide>& sides, const
   for (int t = 0; t < terms.num_terms(); ++t)
     free[static_cast<size_t>(terms.a[static_cast<size_t>(t)])] = free[static_cast<size_t>(terms.b[static_cast<size_t>(t)])] = true;
   free[static_cast<size_t>(terms.a.front())] = false;
-  const LocalGlobalSolver solver(std::move(terms), n, free);
-  if (!solver.factored()) return r;  // a chart in several parts: kept as it is
   LocalGlobalOptions lg;
   lg.max_iterations = o.max_iterations;
   lg.energy_tolerance = o.energy_tolerance;
   lg.energy_floor = 2e-24 * std::max(area, 1e-300);
-  LocalGlobalResult lr = solver.solve(m.UV, lg);
-  if (lr.stop == LocalGlobalResult::Stop::SolveFailed || lr.stop == LocalGlobalResult::Stop::NonFinite) return r;
-  r.UV = std::move(lr.U);
-  r.iterations = lr.iterations;
-  r.converged = lr.converged();
+  MatrixX2d U = m.UV;
+  for (int round = 0; round < std::max(1, o.rounds); ++round) {
+    // The Laplacian depends on the weights only; the targets are the right-hand side. The solver
+    // takes its terms whole, so each round factors again (cheap beside its iterations).
+    const LocalGlobalSolver solver(terms, n, free);
+    if (!solver.factored()) return r;  // a chart in several parts: kept as it is
+    LocalGlobalResult lr = solver.solve(U, lg);
+    if (lr.stop == LocalGlobalResult::Stop::SolveFailed || lr.stop == LocalGlobalResult::Stop::NonFinite) return r;
+    U = std::move(lr.U);
+    r.iterations += lr.iterations;
+    r.converged = r.converged && lr.converged();
+    double worst = 0;
+    for (size_t k = 0; k < sides.size(); ++k) {
+      const HeldSide& s = sides[k];
+      const double miss = s.length - (U.row(s.a) - U.row(s.b)).norm();
+      worst = std::max(worst, std::abs(miss) / std::max(s.length, 1e-300));
+      terms.e[static_cast<size_t>(n_tri) + k].x() += miss;
+    }
+    if (worst <= o.tolerance) break;
+  }
+  r.UV = std::move(U);
   r.ok = true;
   return r;
 }
@@ -159,9 +260,10 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
     throw InvalidInput(error_message("--match-seams", "the flat coordinates of " + f.method +
                                                           " are not lengths in mm, so seams have no length to match"));
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<std::vector<SeamSide>> sides = seam_sides(f);
+  const SeamSet set = seam_set(f);
+  const std::vector<std::vector<HeldSide>> sides = held_sides(set, seam_targets(f, set), f.charts.size());
   SeamMatchReport rep;
-  rep.before = seam_figures(f, sides);
+  rep.before = seam_figures(f, set);
   std::vector<Chart> charts = f.charts;
   for (size_t k = 0; k < charts.size(); ++k) {
     if (sides[k].empty()) continue;
@@ -193,18 +295,18 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
     c.figures.curve_direction = Eigen::Rotation2Dd(turn) * c.figures.curve_direction;
     c.mesh.UV = std::move(r.UV);
     std::vector<int> ids;
-    for (const SeamSide& s : sides[k]) ids.insert(ids.end(), {s.a, s.b});
+    for (const HeldSide& s : sides[k]) ids.insert(ids.end(), {s.a, s.b});
     c.id = IdentityHash().add(c.id).add(std::string("match-seams")).add(o.weight).add(ids).value();
   }
   layout_charts(charts);
   Flattening out = assemble_flattening(f.method, f.source_V, std::move(charts), f.uv_scale_is_physical, f.notes);
-  rep.after = seam_figures(out, sides);
+  rep.after = seam_figures(out, set);
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   char line[320];
   std::snprintf(line, sizeof line,
-                "seams matched: %d seam sides, largest |flat - 3D| %.3g -> %.3g mm; isometric distortion mean %.4f -> "
+                "seams matched: %d seams, %d sides, largest |flat - 3D| of a seam side %.3g -> %.3g mm; isometric distortion mean %.4f -> "
                 "%.4f, max %.4f -> %.4f; %d local/global iterations at most%s",
-                rep.after.seam_sides, rep.before.max_side_error_mm, rep.after.max_side_error_mm,
+                set.num_seams, rep.after.seam_sides, rep.before.max_side_error_mm, rep.after.max_side_error_mm,
                 rep.before.isometric.mean, rep.after.isometric.mean, rep.before.isometric.max, rep.after.isometric.max,
                 rep.iterations, rep.converged ? "" : " (iteration limit reached)");
   out.notes.push_back(line);

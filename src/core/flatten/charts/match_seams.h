@@ -1,8 +1,8 @@
 #pragma once
-/// Seams that can be sewn: every chart of a flattening re-solved so that each side of every seam (an
-/// outline side of a chart whose surface edge is also on the outline of another chart, or of the same
-/// chart elsewhere) has its 3D length, so that the two sides of a seam have equal flat lengths, equal
-/// to the surface's, with equal arc lengths at every point along them (the notches of a pattern meet).
+/// Seams that can be sewn: every chart of a flattening re-solved so that the sides of every seam (a
+/// run of surface edges on the outlines of two charts, or of one chart twice) have equal flat lengths
+/// edge by edge and the seam its 3D length: equal arc lengths at every point along both sides (the
+/// notches of a pattern meet), and a length that sews onto the surface's (Bennis 1991, section 5).
 ///
 /// The re-solve is the as-rigid-as-possible energy of the chart's triangles (Liu et al. 2008, eq. 3;
 /// mesh/arap.h) with one more term per seam side, a group of its own in the one local/global solver
@@ -11,12 +11,16 @@
 ///   E(U) = sum_t sum_k cot(theta_k^t) |(u_a - u_b) - R_t (x_a - x_b)|^2
 ///        + W sum_{seam sides s} |(u_a - u_b) - R_s (l_s, 0)|^2,
 ///
-/// l_s the side's 3D length and R_s its own rotation: the local step turns (l_s, 0) onto the side's
-/// direction, so the second sum is W sum_s (|u_a - u_b| - l_s)^2, a penalty on the length alone that
-/// leaves the seam free to bend (boundary-first flattening prescribes boundary lengths the same way,
-/// Sawhney and Crane 2017, but exactly and conformally). W is `weight` times the mean |cot| of the
-/// chart. It starts from the method's own flat coordinates, so a flattening whose seams already have
-/// their 3D lengths and whose triangles are isometric (a developable surface) is its fixed point.
+/// l_s the side's target (its edge's sides' mean flat length in the method's result, scaled on its seam
+/// to the seam's 3D length), R_s its own rotation: the local step turns (l_s, 0) along the side, so the
+/// second sum is W sum_s (|u_a - u_b| - l_s)^2, a penalty on length alone that lets the seam bend (as
+/// boundary-first flattening prescribes boundary lengths, Sawhney and Crane 2017, there exactly and
+/// conformally). W is `weight` times the chart's mean |cot|. A moderate W converges in a few hundred
+/// iterations but leaves each side off its target by about its force over W; so, as an augmented
+/// Lagrangian method updates its multipliers, each of up to `rounds` solves moves the targets by what
+/// the last one missed (l_s += l_s* - |u_a - u_b|, l_s* the true target), until every side is within
+/// `tolerance` of l_s*. It starts from the method's flat points, so a flattening whose seams already
+/// match and whose triangles are isometric is its fixed point.
 /// A re-solved chart that has more flipped or degenerate triangles or outline crossings than the
 /// method's (check_flattening.h) is not used: the method's chart is kept, and the report says so.
 #include "core/flatten/flattening.h"
@@ -26,9 +30,11 @@ namespace unfurl {
 /// The registry's --match-seams (every method that makes pieces, catmull aside) and its tunables.
 struct SeamMatchOptions {
   bool match = false;              ///< re-solve the charts (flatten_grid, flatten_mesh, flatten_cut, last regions)
-  double weight = 1e4;             ///< W over the chart's mean |cot| weight
-  int max_iterations = 3000;       ///< local/global iterations at most per chart
-  double energy_tolerance = 1e-9;  ///< stop when E falls by less than this share
+  double weight = 100;             ///< W over the chart's mean |cot| weight
+  int rounds = 8;                  ///< solves at most per chart, each with targets moved by what the last missed
+  double tolerance = 1e-5;         ///< stop when every seam side is this share of its target off it
+  int max_iterations = 1000;       ///< local/global iterations at most per solve
+  double energy_tolerance = 1e-9;  ///< a solve stops when E falls by less than this share
 };
 
 /// `f` with every chart that has a seam side re-solved as above, the charts laid out again
