@@ -143,24 +143,40 @@ std::vector<std::vector<HeldSide>> held_sides(const SeamSet& set, const std::vec
 
 SeamFigures seam_figures(const Flattening& f, const SeamSet& set) {
   SeamFigures s;
-  // Per seam: its 3D length and the sums of each edge's longest and shortest side, which bound the
-  // flat length of any of its sides from above and below.
-  std::vector<double> l3d(static_cast<size_t>(set.num_seams)), hi(l3d.size()), lo(l3d.size());
+  // Per seam: its 3D length and each side's flat length, a side being the seam edges' sides in one
+  // chart where the charts on an edge differ (a seam between pieces). On a piece sewn to itself the
+  // sides are not told apart: the sums of each edge's longest and shortest side bound them instead.
+  const size_t ns = static_cast<size_t>(set.num_seams);
+  std::vector<double> l3d(ns), hi(ns), lo(ns);
+  std::vector<std::map<int, double>> side_sum(ns);
+  std::vector<bool> self(ns, false);
   for (const SeamSet::Edge& e : set.edges) {
+    const size_t k = static_cast<size_t>(e.seam);
     double emax = 0, emin = INFINITY;
-    for (const SeamSet::Side& x : e.sides) {
-      const double l = side_length(f, x);
+    bool distinct = true;
+    for (size_t x = 0; x < e.sides.size(); ++x) {
+      const double l = side_length(f, e.sides[x]);
       emax = std::max(emax, l);
       emin = std::min(emin, l);
+      for (size_t y = 0; y < x; ++y) distinct = distinct && e.sides[y].chart != e.sides[x].chart;
+    }
+    if (distinct) {
+      for (const SeamSet::Side& x : e.sides) side_sum[k][x.chart] += side_length(f, x);
+    } else {
+      self[k] = true;
     }
     s.seam_sides += static_cast<int>(e.sides.size());
-    const size_t k = static_cast<size_t>(e.seam);
     l3d[k] += e.length3d;
     hi[k] += emax;
     lo[k] += emin;
   }
-  for (size_t k = 0; k < l3d.size(); ++k) {
-    const double err = std::max(std::abs(hi[k] - l3d[k]), std::abs(lo[k] - l3d[k]));
+  for (size_t k = 0; k < ns; ++k) {
+    double err = 0;
+    if (self[k]) {
+      err = std::max(std::abs(hi[k] - l3d[k]), std::abs(lo[k] - l3d[k]));
+    } else {
+      for (const auto& [chart, sum] : side_sum[k]) err = std::max(err, std::abs(sum - l3d[k]));
+    }
     s.max_side_error_mm = std::max(s.max_side_error_mm, err);
     if (l3d[k] > 0) s.max_side_error_rel = std::max(s.max_side_error_rel, err / l3d[k]);
   }
