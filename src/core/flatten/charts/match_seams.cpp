@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <tuple>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -80,7 +80,8 @@ SeamSet seam_set(const Flattening& f) {
   std::vector<int> parent(out.edges.size());
   for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
   auto find = [&](int i) {
-    while (parent[static_cast<size_t>(i)] != i) i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    while (parent[static_cast<size_t>(i)] != i)
+      i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
     return i;
   };
   std::unordered_map<std::uint32_t, std::vector<int>> at_vertex;
@@ -137,7 +138,8 @@ struct HeldSide {
 std::vector<std::vector<HeldSide>> held_sides(const SeamSet& set, const std::vector<double>& target, size_t charts) {
   std::vector<std::vector<HeldSide>> out(charts);
   for (size_t i = 0; i < set.edges.size(); ++i)
-    for (const SeamSet::Side& s : set.edges[i].sides) out[static_cast<size_t>(s.chart)].push_back({s.a, s.b, target[i]});
+    for (const SeamSet::Side& s : set.edges[i].sides)
+      out[static_cast<size_t>(s.chart)].push_back({s.a, s.b, target[i]});
   return out;
 }
 
@@ -238,7 +240,8 @@ Resolved resolve_chart(const Chart& c, const std::vector<HeldSide>& sides, const
   // Unknowns: every UV row in a term but one, held where the method put it.
   std::vector<bool> free(static_cast<size_t>(n), false);
   for (int t = 0; t < terms.num_terms(); ++t)
-    free[static_cast<size_t>(terms.a[static_cast<size_t>(t)])] = free[static_cast<size_t>(terms.b[static_cast<size_t>(t)])] = true;
+    free[static_cast<size_t>(terms.a[static_cast<size_t>(t)])] =
+        free[static_cast<size_t>(terms.b[static_cast<size_t>(t)])] = true;
   free[static_cast<size_t>(terms.a.front())] = false;
   LocalGlobalOptions lg;
   lg.max_iterations = o.max_iterations;
@@ -320,7 +323,8 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   char line[320];
   std::snprintf(line, sizeof line,
-                "seams matched: %d seams, %d sides, largest |flat - 3D| of a seam side %.3g -> %.3g mm; isometric distortion mean %.4f -> "
+                "seams matched: %d seams, %d sides, largest |flat - 3D| of a seam side %.3g -> %.3g mm; isometric "
+                "distortion mean %.4f -> "
                 "%.4f, max %.4f -> %.4f; %d local/global iterations at most%s",
                 set.num_seams, rep.after.seam_sides, rep.before.max_side_error_mm, rep.after.max_side_error_mm,
                 rep.before.isometric.mean, rep.after.isometric.mean, rep.before.isometric.max, rep.after.isometric.max,

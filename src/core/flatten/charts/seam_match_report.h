@@ -9,9 +9,9 @@ namespace unfurl {
 
 /// The seams and the distortion of one flattening (before or after matching).
 struct SeamFigures {
-  int seam_sides = 0;              ///< chart outline sides on a seam (a seam edge has one per side)
-  double max_side_error_mm = 0;    ///< max over seams of | a side's flat length - the seam's 3D length |, mm (a bound)
-  double max_side_error_rel = 0;   ///< the same over the seam's 3D length
+  int seam_sides = 0;             ///< chart outline sides on a seam (a seam edge has one per side)
+  double max_side_error_mm = 0;   ///< max over seams of | a side's flat length - the seam's 3D length |, mm (a bound)
+  double max_side_error_rel = 0;  ///< the same over the seam's 3D length
   MeanMax area, conformal, isometric;  ///< of the whole flattening (Azariadis and Sapidis 2005; distortion.h)
 };
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/flatten/charts/assemble_flattening.h"
 #include "core/error.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/registry.h"
 
