@@ -175,8 +175,8 @@ std::vector<MethodOption> chart_options() {
 std::vector<MethodOption> seam_options() {
   return {choice(
       "match-seams",
-      "re-solve each piece (ARAP with its seam sides held at their 3D lengths) so that mating seams have equal flat "
-      "lengths, equal to the surface's; never folds a piece (docs/match_seams.md)",
+      "re-solve each piece (ARAP, both sides of each seam edge held at one length, each seam at its 3D length) so that "
+      "mating seams have equal flat lengths, equal to the surface's; never folds a piece (docs/match_seams.md)",
       {"off", "on"}, [](const FlattenOptions& f) { return f.seams.match ? 1.0 : 0.0; },
       [](FlattenOptions& f, double v) { f.seams.match = v != 0; })};
 }
