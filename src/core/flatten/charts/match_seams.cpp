@@ -301,7 +301,7 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
         }()) {
       rep.kept.push_back(static_cast<int>(k));
       c.figures.notes.push_back(
-          r.ok ? "seams not matched: re-solved with its seams at their 3D lengths it folds or overlaps itself, so the "
+          r.ok ? "seams not matched: re-solved with its seams matched it folds or overlaps itself, so the "
                  "method's flat coordinates are kept"
                : "seams not matched: the re-solve could not be factored or solved, so the method's flat coordinates "
                  "are kept");
