@@ -48,11 +48,21 @@ find_package(PkgConfig REQUIRED)
 find_package(OpenGL REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(GTest REQUIRED)
+# CAD faces from STEP and IGES (src/core/cad, library unfurl_cad) need Open CASCADE; without it the
+# rest builds and `--surface FILE.step` says the build has no CAD support.
+find_package(OpenCASCADE QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms DataExchange)
+option(UNFURL_CAD "Read CAD faces from STEP and IGES through Open CASCADE" ${OpenCASCADE_FOUND})
+if(UNFURL_CAD AND NOT OpenCASCADE_FOUND)
+  message(FATAL_ERROR "UNFURL_CAD is on but Open CASCADE was not found (libocct-data-exchange-dev)")
+endif()
 
 enable_testing()
 
 add_subdirectory(third_party)
 add_subdirectory(src/core)
+if(UNFURL_CAD)
+  add_subdirectory(src/core/cad)
+endif()
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
 if(UNFURL_BUILD_VIEWER)

@@ -132,7 +132,11 @@ std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& dev
                                       const DevelopFn& probe) {
   if (!opts.curve_grow.empty() && opts.curve_grow.size() != opts.curves.size())
     throw InvalidInput(error_message("curve_grow", "needs one entry per explicit curve"));
-  QuadMask mask = masked_part(QuadMask::all_free(g.nu, g.nv), opts.part);
+  if (opts.free_quads && (opts.free_quads->nu != g.nu || opts.free_quads->nv != g.nv))
+    throw InvalidInput(error_message("free_quads", "the mask is " + std::to_string(opts.free_quads->nu) + "x" +
+                                                       std::to_string(opts.free_quads->nv) + ", the grid " +
+                                                       std::to_string(g.nu) + "x" + std::to_string(g.nv)));
+  QuadMask mask = masked_part(opts.free_quads ? *opts.free_quads : QuadMask::all_free(g.nu, g.nv), opts.part);
   const SampledGrid gt = transpose_grid(g);
   const int free_at_start = std::max(mask.free_count(), 1);
   std::vector<GridPiece> pieces;

@@ -1,0 +1,58 @@
+#pragma once
+/// Flattening a CAD model face by face: each face sampled on its own (u,v) domain (face_grid.h) and
+/// flattened by the chosen method over the quads inside its trim, its charts named "face K", the
+/// charts of all faces laid out together; the trim curves carried into the charts as outlines and the
+/// edges shared by two faces reported as seams (flat lengths on both sides against the 3D length,
+/// as the pattern's seams are).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/cad/cad_model.h"
+#include "core/flatten/flattening.h"
+#include "core/flatten/registry.h"
+
+namespace unfurl {
+
+struct CadFlattenOptions {
+  std::pair<int, int> grid{65, 65};  ///< nu x nv samples of every face's (u,v) box
+  std::vector<int> faces;            ///< the faces to flatten (0-based); empty: all
+};
+
+/// What became of one face.
+struct CadFaceResult {
+  int face = 0;
+  std::string kind;
+  int first_chart = 0, num_charts = 0;  ///< its charts in the result, first_chart..+num_charts-1
+  int outside_quads = 0;                ///< quads left out by the trim (0: untrimmed)
+  /// Each boundary edge of the face carried into its charts (locate_on_charts), placed, mm.
+  std::vector<MatrixX2d> flat_outline;
+  double outline_gap_mm = 0;  ///< the largest distance from a boundary sample to the face's triangles
+  double outline_mm = 0;      ///< 3D length of the sampled boundary
+  double flat_outline_mm = 0; ///< length of its flat image
+};
+
+/// An edge shared by flattened faces, with its lengths.
+struct CadSeam {
+  int edge = 0;
+  std::vector<int> faces;
+  double length_mm = 0;          ///< exact 3D length of the edge
+  std::vector<double> flat_mm;   ///< its flat length in each face's charts, as `faces`
+};
+
+struct CadFlattening {
+  Flattening result;
+  std::vector<CadFaceResult> faces;
+  std::vector<CadSeam> seams;  ///< the edges both of whose faces were flattened
+};
+
+/// Flattens the faces of `model` with `method` (any method that works on sampled surfaces): an
+/// untrimmed face as a sampled surface (flatten_grid); a trimmed one by the piece methods over the
+/// free quads (PiecesOptions::free_quads), by the others as the mesh of its free quads (flatten_mesh,
+/// with (u,v) as texture coordinates for catmull). Throws InvalidInput naming the file and face for
+/// a face index outside the model, a method that does not work on sampled surfaces, and whatever
+/// sampling or the method refuses.
+CadFlattening flatten_cad(const CadModel& model, const std::string& method, const FlattenOptions& opts = {},
+                          const CadFlattenOptions& cad = {});
+
+}  // namespace unfurl

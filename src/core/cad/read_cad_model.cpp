@@ -1,0 +1,178 @@
+#include "core/cad/read_cad_model.h"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Tool.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "core/cad/occt_surface.h"
+#include "core/error.h"
+
+namespace unfurl {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+constexpr int kEdgeSamples = 129;
+
+MatrixX3d sample_edge(const TopoDS_Edge& e) {
+  const BRepAdaptor_Curve c(e);
+  const double t0 = c.FirstParameter(), t1 = c.LastParameter();
+  MatrixX3d P(kEdgeSamples, 3);
+  for (int k = 0; k < kEdgeSamples; ++k) {
+    const gp_Pnt p = c.Value(t0 + (t1 - t0) * k / (kEdgeSamples - 1));
+    P.row(k) << p.X(), p.Y(), p.Z();
+  }
+  if (e.Orientation() == TopAbs_REVERSED) P = P.colwise().reverse().eval();
+  return P;
+}
+
+/// Silences Open CASCADE's own messages on standard output (the CLI may write a mesh there).
+void quiet_occt() {
+  const opencascade::handle<Message_Messenger>& m = Message::DefaultMessenger();
+  m->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+}
+
+TopoDS_Shape read_shape(const std::string& path, bool step) {
+  quiet_occt();
+  if (step) {
+    STEPControl_Reader r;
+    if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+      throw InvalidInput(error_message(path, "not a readable STEP file (no ISO-10303-21 data section parsed)"));
+    if (r.NbRootsForTransfer() == 0) throw InvalidInput(error_message(path, "the STEP file has no entity that makes a shape"));
+    r.TransferRoots();
+    return r.OneShape();
+  }
+  IGESControl_Reader r;
+  if (r.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw InvalidInput(error_message(path, "not a readable IGES file (no start, global and directory sections parsed)"));
+  if (r.NbRootsForTransfer() == 0) throw InvalidInput(error_message(path, "the IGES file has no entity that makes a shape"));
+  r.TransferRoots();
+  return r.OneShape();
+}
+
+CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
+                  const TopTools_IndexedMapOfShape& shared_edges) {
+  CadFace f;
+  f.index = index;
+  opencascade::handle<Geom_Surface> s = BRep_Tool::Surface(face);
+  if (s.IsNull()) throw InvalidInput(error_message(path, "face " + std::to_string(index) + " has no surface"));
+  f.kind = surface_kind(s);
+  ParamDomain d;
+  BRepTools::UVBounds(face, d.u0, d.u1, d.v0, d.v1);
+  if (!(d.u1 > d.u0) || !(d.v1 > d.v0) || !std::isfinite(d.u0 + d.u1 + d.v0 + d.v1))
+    throw InvalidInput(error_message(path, "face " + std::to_string(index) + " (" + f.kind + ") has an empty (u,v) domain"));
+  const double eps = 1e-9;
+  d.periodic_u = s->IsUPeriodic() && std::abs(d.u1 - d.u0 - s->UPeriod()) < eps * s->UPeriod();
+  d.periodic_v = s->IsVPeriodic() && std::abs(d.v1 - d.v0 - s->VPeriod()) < eps * s->VPeriod();
+  const std::string name = std::filesystem::path(path).filename().string() + " face " + std::to_string(index);
+  f.surface = std::make_shared<OcctSurface>(name, s, d);
+  auto classifier = std::make_shared<BRepTopAdaptor_FClass2d>(face, 1e-9 * std::max(d.u1 - d.u0, d.v1 - d.v0));
+  f.inside = [classifier](double u, double v) {
+    const TopAbs_State st = classifier->Perform(gp_Pnt2d(u, v), Standard_False);
+    return st == TopAbs_IN || st == TopAbs_ON;
+  };
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e) || BRep_Tool::IsClosed(e, face)) continue;  // a pole; the seam of a closed surface
+    CadBoundaryEdge b;
+    b.model_edge = shared_edges.FindIndex(e) - 1;
+    b.points = sample_edge(e);
+    f.boundary.push_back(std::move(b));
+  }
+  return f;
+}
+
+std::string contents_text(const TopoDS_Shape& shape) {
+  TopTools_IndexedMapOfShape edges, vertices;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  std::ostringstream os;
+  os << "it has no face to flatten (" << edges.Extent() << " edge(s), " << vertices.Extent()
+     << " vertex(es): curves and points are no surface)";
+  return os.str();
+}
+
+}  // namespace
+
+bool is_cad_file_name(const std::string& path) {
+  const std::string e = lower_extension(path);
+  return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs";
+}
+
+CadModel read_cad_model(const std::string& path) {
+  if (!is_cad_file_name(path)) throw InvalidInput(error_message(path, "not a CAD file name (.step, .stp, .iges, .igs)"));
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw IoError(error_message(path, "cannot open"));
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw InvalidInput(error_message(path, "the file is empty"));
+  }
+  const bool step = lower_extension(path) == ".step" || lower_extension(path) == ".stp";
+  CadModel m;
+  m.path = path;
+  try {
+    const TopoDS_Shape shape = read_shape(path, step);
+    if (shape.IsNull()) throw InvalidInput(error_message(path, "the file transfers to no shape"));
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(shape, TopAbs_FACE, faces);
+    if (faces.IsEmpty()) throw InvalidInput(error_message(path, contents_text(shape)));
+    TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+    TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+    TopTools_IndexedMapOfShape shared;  // edges of two or more distinct faces, in model order
+    std::vector<std::vector<int>> shared_faces;
+    for (int k = 1; k <= edge_faces.Extent(); ++k) {
+      const TopoDS_Edge& e = TopoDS::Edge(edge_faces.FindKey(k));
+      if (BRep_Tool::Degenerated(e)) continue;
+      std::vector<int> on;
+      for (const TopoDS_Shape& f : edge_faces.FindFromIndex(k)) {
+        const int fi = faces.FindIndex(f) - 1;
+        if (fi >= 0 && std::find(on.begin(), on.end(), fi) == on.end()) on.push_back(fi);
+      }
+      if (on.size() < 2) continue;
+      std::sort(on.begin(), on.end());
+      shared.Add(e);
+      shared_faces.push_back(on);
+    }
+    for (int k = 1; k <= faces.Extent(); ++k) m.faces.push_back(read_face(path, TopoDS::Face(faces(k)), k - 1, shared));
+    for (int k = 1; k <= shared.Extent(); ++k) {
+      const TopoDS_Edge& e = TopoDS::Edge(shared(k));
+      CadEdge ce;
+      ce.index = k - 1;
+      ce.faces = shared_faces[static_cast<size_t>(k - 1)];
+      ce.points = sample_edge(e);
+      ce.length_mm = GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e));
+      m.edges.push_back(std::move(ce));
+    }
+  } catch (const Standard_Failure& e) {
+    throw InvalidInput(error_message(path, std::string("Open CASCADE failed: ") + e.GetMessageString()));
+  }
+  return m;
+}
+
+}  // namespace unfurl

@@ -1,0 +1,27 @@
+#pragma once
+/// CAD models the tests build through Open CASCADE and write as STEP or IGES into their scratch
+/// folder: a cylinder, a cone, a B-spline patch on a cylinder trimmed by a circle, a half cylinder
+/// with its top.
+#include <TopoDS_Shape.hxx>
+#include <string>
+
+namespace unfurl::test {
+
+/// Writes `shape` as STEP (AP214) to `path`; fails the test when the writer refuses.
+void write_step(const TopoDS_Shape& shape, const std::string& path);
+/// Writes `shape` as IGES (faces as trimmed surfaces, millimetres) to `path`.
+void write_iges(const TopoDS_Shape& shape, const std::string& path);
+
+/// The solid cylinder of radius r and height h about z (lateral face, top and bottom discs).
+TopoDS_Shape cylinder_solid(double r, double h);
+/// The solid cone with base radius r at z = 0 and apex at z = h.
+TopoDS_Shape cone_solid(double r, double h);
+/// A B-spline surface approximating the cylinder x = R sin(s/R), y = t, z = R cos(s/R) over
+/// s, t in [0, L] (GeomAPI_PointsToBSplineSurface through 21 x 21 points), as one face trimmed by the
+/// circle of centre (0.5, 0.5) and radius rho in its (u,v) parameters.
+TopoDS_Shape trimmed_bspline_patch(double R, double L, double rho);
+/// Two faces of a half cylinder (radius r, height h, angle pi) sharing its top half circle: the
+/// lateral face and the top half disc, as one shell.
+TopoDS_Shape half_cylinder_with_top(double r, double h);
+
+}  // namespace unfurl::test

@@ -1,0 +1,251 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <BRepBuilderAPI_MakeEdge.hxx>
+
+#include "cad_fixtures.h"
+#include "core/cad/face_grid.h"
+#include "core/cad/flatten_cad.h"
+#include "core/cad/occt_surface.h"
+#include "core/cad/read_cad_model.h"
+#include "core/error.h"
+#include "support/flat_fit.h"
+#include "support/test_paths.h"
+
+namespace unfurl {
+namespace {
+
+using Family = InitialCurve::Family;
+constexpr double kNoLimit = 1e9;
+
+const CadFace& face_of_kind(const CadModel& m, const std::string& kind) {
+  for (const CadFace& f : m.faces)
+    if (f.kind == kind) return f;
+  ADD_FAILURE() << "no " << kind << " face in " << m.path;
+  return m.faces.front();
+}
+
+FlattenOptions one_piece_around(Family family, int index) {
+  FlattenOptions o;
+  o.pieces.curves = {InitialCurve{family, index, 0, -1}};
+  o.pieces.grow = {kNoLimit, kNoLimit};
+  return o;
+}
+
+TEST(CadSurface, DerivativesAreThoseOfFiniteDifferencesOfOcctD0) {
+  const std::string dir = test::scratch_dir("cad_derivatives");
+  test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
+  test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
+  for (const std::string file : {"patch.step", "cone.step"}) {
+    const CadModel m = read_cad_model(dir + "/" + file);
+    for (const CadFace& f : m.faces) {
+      const auto& s = dynamic_cast<const OcctSurface&>(*f.surface);
+      const ParamDomain d = s.domain();
+      const double hu = 1e-4 * (d.u1 - d.u0), hv = 1e-4 * (d.v1 - d.v0);
+      auto D0 = [&](double u, double v) {
+        gp_Pnt p;
+        s.geom()->D0(u, v, p);
+        return Eigen::Vector3d(p.X(), p.Y(), p.Z());
+      };
+      for (double a : {0.3, 0.61}) {
+        const double u = d.u0 + a * (d.u1 - d.u0), v = d.v0 + (1 - a) * (d.v1 - d.v0);
+        const SurfaceDerivatives x = s.derivatives(u, v);
+        const double scale = std::max(1.0, x.x.norm());
+        EXPECT_LT((x.x - D0(u, v)).norm(), 1e-12 * scale);
+        // Central differences: O(h^2) errors, h = 1e-4 of the domain.
+        EXPECT_LT((x.xu - (D0(u + hu, v) - D0(u - hu, v)) / (2 * hu)).norm(), 1e-5 * scale / (d.u1 - d.u0)) << file;
+        EXPECT_LT((x.xv - (D0(u, v + hv) - D0(u, v - hv)) / (2 * hv)).norm(), 1e-5 * scale / (d.v1 - d.v0)) << file;
+        const Eigen::Vector3d xuu = (D0(u + hu, v) - 2 * D0(u, v) + D0(u - hu, v)) / (hu * hu);
+        const Eigen::Vector3d xvv = (D0(u, v + hv) - 2 * D0(u, v) + D0(u, v - hv)) / (hv * hv);
+        const Eigen::Vector3d xuv =
+            (D0(u + hu, v + hv) - D0(u + hu, v - hv) - D0(u - hu, v + hv) + D0(u - hu, v - hv)) / (4 * hu * hv);
+        const double s2 = scale / std::pow(std::min(d.u1 - d.u0, d.v1 - d.v0), 2);
+        EXPECT_LT((x.xuu - xuu).norm(), 1e-3 * s2) << file;
+        EXPECT_LT((x.xvv - xvv).norm(), 1e-3 * s2) << file;
+        EXPECT_LT((x.xuv - xuv).norm(), 1e-3 * s2) << file;
+      }
+    }
+  }
+}
+
+TEST(CadCylinder, LateralFaceDevelopsIntoTheExactRectangle) {
+  const double R = 20, H = 50;
+  const std::string path = test::scratch_dir("cad_cylinder") + "/cylinder.step";
+  test::write_step(test::cylinder_solid(R, H), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 3u);
+  const CadFace& lateral = face_of_kind(m, "cylinder");
+  EXPECT_TRUE(lateral.surface->domain().periodic_u);
+  const int nu = 33, nv = 9;
+  const CadFlattening f =
+      flatten_cad(m, "geodesic", one_piece_around(Family::U, 16), {.grid = {nu, nv}, .faces = {lateral.index}});
+  ASSERT_EQ(f.result.charts.size(), 1u);
+  EXPECT_EQ(f.faces[0].outside_quads, 0);
+  const Chart& c = f.result.charts[0];
+  ASSERT_EQ(c.mesh.UV.rows(), nu * nv);  // one flat point per grid point: local row i * nv + j
+  auto P = [&](int i, int j) { return Eigen::Vector2d(c.mesh.UV.row(i * nv + j).transpose()); };
+  const double width = (nu - 1) * 2 * R * std::sin(std::numbers::pi / (nu - 1));  // the chords of the grid
+  const Eigen::Vector2d o = P(0, 0), ex = P(nu - 1, 0) - o, ey = P(0, nv - 1) - o;
+  EXPECT_NEAR(ex.norm(), width, 1e-9);
+  EXPECT_NEAR(ey.norm(), H, 1e-9);
+  EXPECT_NEAR(ex.dot(ey), 0, 1e-9);
+  EXPECT_LT((P(nu - 1, nv - 1) - (o + ex + ey)).norm(), 1e-9);
+  EXPECT_NEAR(width, 2 * std::numbers::pi * R, 2 * std::numbers::pi * R * 2e-3);
+}
+
+TEST(CadCone, LateralFaceDevelopsIntoItsDiscSector) {
+  const double R = 30, H = 80, slant = std::hypot(R, H);
+  const std::string path = test::scratch_dir("cad_cone") + "/cone.step";
+  test::write_step(test::cone_solid(R, H), path);
+  const CadModel m = read_cad_model(path);
+  const CadFace& lateral = face_of_kind(m, "cone");
+  const int nu = 129, nv = 33;
+  const CadFlattening f =
+      flatten_cad(m, "geodesic", one_piece_around(Family::U, 64), {.grid = {nu, nv}, .faces = {lateral.index}});
+  ASSERT_EQ(f.result.charts.size(), 1u);
+  const Chart& c = f.result.charts[0];
+  std::vector<Eigen::Vector2d> rim, apex;
+  // Flat images of the rim (z = 0) and of the apex (z = H), through the chart's per-corner UVs.
+  for (Eigen::Index t = 0; t < c.mesh.F.rows(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const double z = c.mesh.V(c.mesh.F(t, k), 2);
+      const Eigen::Vector2d p = c.mesh.UV.row(c.mesh.FUV(t, k)).transpose();
+      if (std::abs(z) < 1e-9) rim.push_back(p);
+      if (std::abs(z - H) < 1e-9) apex.push_back(p);
+    }
+  ASSERT_FALSE(rim.empty());
+  ASSERT_FALSE(apex.empty());
+  const test::Circle2 circle = test::fit_circle(rim);
+  EXPECT_NEAR(circle.radius, slant, 1e-3 * slant);
+  for (const Eigen::Vector2d& a : apex) EXPECT_LT((a - circle.centre).norm(), 1e-3 * slant);
+  // The sector's angle: the spread of the rim's directions from the centre.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : rim) mean += (p - circle.centre).normalized();
+  const double a0 = std::atan2(mean.y(), mean.x());
+  double lo = 0, hi = 0;
+  for (const Eigen::Vector2d& p : rim) {
+    double a = std::atan2(p.y() - circle.centre.y(), p.x() - circle.centre.x()) - a0;
+    a = std::remainder(a, 2 * std::numbers::pi);
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  EXPECT_NEAR(hi - lo, 2 * std::numbers::pi * R / slant, 1e-3);
+}
+
+TEST(CadTrimmedPatch, FlatOutlineIsTheTrimCirclesDevelopment) {
+  const double R = 40, L = 60, rho = 0.3;
+  const std::string path = test::scratch_dir("cad_trimmed") + "/patch.step";
+  test::write_step(test::trimmed_bspline_patch(R, L, rho), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].kind, "B-spline");
+  ASSERT_FALSE(m.faces[0].boundary.empty());
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}});
+  const CadFaceResult& r = f.faces[0];
+  EXPECT_GT(r.outside_quads, 0);
+  EXPECT_EQ(r.num_charts, 1);
+  // The development of the surface is (s, t) = (R atan2(x, z), y): each 3D sample of the trim curve
+  // developed exactly, against its image carried through the chart, up to a rigid motion.
+  std::vector<Eigen::Vector2d> flat, exact;
+  for (size_t e = 0; e < m.faces[0].boundary.size(); ++e) {
+    const MatrixX3d& P = m.faces[0].boundary[e].points;
+    for (Eigen::Index k = 0; k < P.rows(); ++k) {
+      exact.emplace_back(R * std::atan2(P(k, 0), P(k, 2)), P(k, 1));
+      flat.push_back(r.flat_outline[e].row(k).transpose());
+    }
+  }
+  const double rms = test::rigid_rms(flat, exact);
+  EXPECT_LT(rms, 0.02) << "mm, over a trim circle of radius " << rho * L << " mm";
+  EXPECT_LT(r.outline_gap_mm, 0.5 * L / 64 * 1.5);  // the trim curve lies within about a quad of the kept ones
+  EXPECT_NEAR(r.flat_outline_mm, r.outline_mm, 1e-3 * r.outline_mm);
+  std::printf("trim outline: rms %.3g mm, gap %.3g mm, flat %.6g / 3D %.6g mm\n", rms, r.outline_gap_mm,
+              r.flat_outline_mm, r.outline_mm);
+}
+
+TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
+  const double R = 25, H = 40;
+  const std::string path = test::scratch_dir("cad_two_faces") + "/half_cylinder.step";
+  test::write_step(test::half_cylinder_with_top(R, H), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 2u);
+  ASSERT_EQ(m.edges.size(), 1u);
+  EXPECT_NEAR(m.edges[0].length_mm, std::numbers::pi * R, 1e-9 * R);
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 33}});
+  EXPECT_EQ(f.result.charts.size(), 2u);
+  ASSERT_EQ(f.seams.size(), 1u);
+  const CadSeam& s = f.seams[0];
+  ASSERT_EQ(s.flat_mm.size(), 2u);
+  for (double flat : s.flat_mm) EXPECT_NEAR(flat, s.length_mm, 1e-3 * s.length_mm);
+  std::printf("seam: 3D %.6g mm, flat %.6g and %.6g mm\n", s.length_mm, s.flat_mm[0], s.flat_mm[1]);
+}
+
+TEST(CadModel, IgesCylinderReadsTheSameFaces) {
+  const std::string dir = test::scratch_dir("cad_iges");
+  test::write_iges(test::cylinder_solid(20, 50), dir + "/cylinder.igs");
+  const CadModel m = read_cad_model(dir + "/cylinder.igs");
+  ASSERT_EQ(m.faces.size(), 3u);
+  const CadFace& lateral = face_of_kind(m, "cylinder");
+  const CadFlattening f = flatten_cad(m, "geodesic", one_piece_around(Family::U, 16),
+                                      {.grid = {33, 9}, .faces = {lateral.index}});
+  ASSERT_EQ(f.result.charts.size(), 1u);
+  const Eigen::AlignedBox2d box = own_bounds(f.result.charts[0]);
+  const Eigen::Vector2d size = box.sizes();
+  EXPECT_NEAR(std::max(size.x(), size.y()), 32 * 2 * 20 * std::sin(std::numbers::pi / 32), 1e-6);
+  EXPECT_NEAR(std::min(size.x(), size.y()), 50, 1e-6);
+}
+
+std::string one_line_error(const std::string& path) {
+  try {
+    read_cad_model(path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CadRead, BadFilesFailWithOneLineNamingTheFile) {
+  const std::string dir = test::scratch_dir("cad_bad");
+  const std::string missing = dir + "/missing.step", corrupt = dir + "/corrupt.step", empty = dir + "/empty.stp",
+                    curves = dir + "/curves.step", junk = dir + "/junk.igs";
+  std::ofstream(corrupt) << "ISO-10303-21;\nHEADER;\nthis is no STEP\n";
+  std::ofstream(empty) << "";
+  std::ofstream(junk) << "not an IGES file at all\n";
+  test::write_step(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 2, 3)).Edge(), curves);
+  for (const auto& [path, reason] : {std::pair{missing, "cannot open"}, std::pair{corrupt, "STEP"},
+                                     std::pair{empty, "empty"}, std::pair{curves, "no face"}, std::pair{junk, "IGES"}}) {
+    const std::string msg = one_line_error(path);
+    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(reason), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  EXPECT_THROW(read_cad_model(missing), IoError);
+  EXPECT_THROW(read_cad_model(corrupt), InvalidInput);
+}
+
+TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithACornerOutside) {
+  const std::string path = test::scratch_dir("cad_mask") + "/patch.step";
+  test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), path);
+  const CadModel m = read_cad_model(path);
+  const FaceGrid fg = sample_face(m.faces[0], 41, 41);
+  const ParamDomain d = m.faces[0].surface->domain();
+  const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1), r = 0.5 * (d.u1 - d.u0);
+  auto in = [&](int i, int j) { return std::hypot(fg.grid.u[i] - cu, fg.grid.v[j] - cv) <= r * (1 + 1e-9); };
+  int mismatched = 0, free = 0;
+  for (int i = 1; i < 41; ++i)
+    for (int j = 1; j < 41; ++j) {
+      const bool expect = in(i - 1, j - 1) && in(i, j - 1) && in(i - 1, j) && in(i, j);
+      free += fg.free.is_free(i, j);
+      mismatched += expect != fg.free.is_free(i, j);
+    }
+  EXPECT_LE(mismatched, 4);  // corners within the classifier's tolerance of the circle may go either way
+  EXPECT_EQ(fg.outside_quads, 40 * 40 - free);
+  EXPECT_GT(free, 0.6 * 40 * 40 * std::numbers::pi / 4);
+}
+
+}  // namespace
+}  // namespace unfurl
