@@ -50,11 +50,26 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(GTest REQUIRED)
 # CAD faces from STEP and IGES (src/core/cad, library unfurl_cad) need Open CASCADE; without it the
 # rest builds and `--surface FILE.step` says the build has no CAD support.
-find_package(OpenCASCADE QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms DataExchange)
-option(UNFURL_CAD "Read CAD faces from STEP and IGES through Open CASCADE" ${OpenCASCADE_FOUND})
-if(UNFURL_CAD AND NOT OpenCASCADE_FOUND)
-  message(FATAL_ERROR "UNFURL_CAD is on but Open CASCADE was not found (libocct-data-exchange-dev)")
+# Found by its header and libraries: Debian's OpenCASCADEConfig.cmake for DataExchange also demands the
+# visualization and OCAF packages, which unfurl does not use.
+find_path(OpenCASCADE_INCLUDE_DIR Standard.hxx PATH_SUFFIXES opencascade)
+set(UNFURL_OCCT_LIBS TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKShHealing
+    TKXSBase TKSTEPBase TKSTEPAttr TKSTEP209 TKSTEP TKIGES)
+set(UNFURL_OCCT_FOUND ON)
+if(NOT OpenCASCADE_INCLUDE_DIR)
+  set(UNFURL_OCCT_FOUND OFF)
 endif()
+foreach(lib ${UNFURL_OCCT_LIBS})
+  find_library(UNFURL_OCCT_${lib} ${lib})
+  if(NOT UNFURL_OCCT_${lib})
+    set(UNFURL_OCCT_FOUND OFF)
+  endif()
+endforeach()
+option(UNFURL_CAD "Read CAD faces from STEP and IGES through Open CASCADE" ${UNFURL_OCCT_FOUND})
+if(UNFURL_CAD AND NOT UNFURL_OCCT_FOUND)
+  message(FATAL_ERROR "UNFURL_CAD is on but Open CASCADE was not found (setup.sh installs libocct-*-dev)")
+endif()
+message(STATUS "CAD files through Open CASCADE (UNFURL_CAD): ${UNFURL_CAD}")
 
 enable_testing()
 

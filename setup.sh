@@ -18,6 +18,8 @@ PKGS=(
   # sewing patterns (src/core/pattern): cairo draws SVG and PDF, Clipper offsets the seam allowance
   # and checks the nesting; the tests render them with librsvg and poppler and audit the DXF with ezdxf
   libcairo2-dev libpolyclipping-dev librsvg2-bin poppler-utils python3-ezdxf
+  # CAD faces from STEP and IGES (src/core/cad, library unfurl_cad): Open CASCADE 7.6
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

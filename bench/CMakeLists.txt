@@ -77,3 +77,12 @@ add_executable(unfurl_formula_bench bench_main.cpp bench_formula.cpp)
 target_include_directories(unfurl_formula_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_formula_bench PRIVATE unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_formula_bench PRIVATE ${UNFURL_WARNINGS})
+
+# CAD faces beside the built-ins (issue 16, part 4): build/bench/unfurl_cad_bench, table "CAD faces"
+# of bench/README.md from bench/run_cad_bench.sh. Needs Open CASCADE (UNFURL_CAD).
+if(TARGET unfurl_cad)
+  add_executable(unfurl_cad_bench bench_main.cpp bench_cad.cpp)
+  target_include_directories(unfurl_cad_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(unfurl_cad_bench PRIVATE unfurl_cad benchmark::benchmark)
+  target_compile_options(unfurl_cad_bench PRIVATE ${UNFURL_WARNINGS})
+endif()

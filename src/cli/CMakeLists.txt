@@ -16,11 +16,15 @@ add_library(unfurl_cli_lib STATIC
   field_export.cpp
   pattern_output.cpp
   flatten_run.cpp
+  cad_report.cpp
   render_views.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(unfurl_cli_lib PUBLIC unfurl_cli_parse unfurl_core unfurl_pattern unfurl_render nlohmann_json::nlohmann_json
                       Threads::Threads)
 target_compile_options(unfurl_cli_lib PRIVATE ${UNFURL_WARNINGS})
+if(TARGET unfurl_cad)
+  target_link_libraries(unfurl_cli_lib PUBLIC unfurl_cad)
+endif()
 
 add_executable(unfurl main.cpp)
 target_link_libraries(unfurl PRIVATE unfurl_cli_lib)

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "cli/cad_report.h"
 #include "cli/cli_args.h"
 #include "core/error.h"
 #include "cli/commands.h"
@@ -20,7 +21,9 @@ const char* const kFlattenHelp =
     "usage: unfurl flatten <surface-or-mesh-file> --method NAME [options] --out FILE.obj\n"
     "                      [--report FILE.json]\n"
     "\n"
-    "Flattens a built-in or formula surface (sampled on the grid) or a mesh file and writes the 3D\n"
+    "Flattens a built-in or formula surface (sampled on the grid), the faces of a CAD file (STEP,\n"
+    "IGES: face by face, one or more charts each, seams between faces reported) or a mesh file and\n"
+    "writes the 3D\n"
     "positions (v) with the flat coordinates (vt, millimetres for distance-preserving methods);\n"
     "vertices on a seam get one vt per side. The report holds the method, counts, pieces, time and\n"
     "distortion.\n"
@@ -86,6 +89,7 @@ int cmd_flatten(const Args& args) {
       j["pattern_pieces"] = pattern_pieces_json(*pattern);
     }
     if (nest) j["nesting"] = nesting_json(*nest, nest_spacing(a));
+    if (run.cad) j["cad"] = cad_json(*run.in.cad, *run.cad);
     write_json(outputs, *rep, j);
   }
   const FieldSource fields{&f, run.in.grid ? &*run.in.grid : nullptr, run.in.surface.get()};
@@ -104,6 +108,7 @@ int cmd_flatten(const Args& args) {
   if (nest)
     msg << "nested on a sheet " << nest->sheet_width_mm << " mm wide: " << nest->sheet_length_mm << " mm long, "
         << nest->used_percent << "% of it used\n";
+  if (run.cad) print_cad_summary(msg, *run.cad);
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "
             << s.conformal.mean << ", edge-length error mean " << s.edge_length_error.mean << "; "

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 #include "cli/parse/memory_check.h"
@@ -24,7 +25,8 @@ std::string flatten_options_help() {
   std::string h =
       "  --method NAME     flattening method (`unfurl surfaces` lists them)\n"
       "  --grid NUxNV      grid for built-in and formula surfaces (default: per surface)\n"
-      "  --param k=v       surface parameter (built-in or formula), repeatable\n" +
+      "  --param k=v       surface parameter (built-in or formula), repeatable\n"
+      "  --face K          CAD files: flatten face K only (0-based; `unfurl info FILE` lists them)\n" +
       std::string(kSurfaceHelp) + std::string(kUnitsHelp) +
       "  --curve SPEC      piece methods: initial curve of a piece, repeatable, in order: u=I (the\n"
       "                    curve C_I.), v=J (C_.J), optionally with an index range, e.g. v=5:10-40;\n"
@@ -69,7 +71,7 @@ std::string flatten_options_help() {
 
 std::vector<std::string> flatten_valued_flags() {
   std::vector<std::string> v = {"--method", "--grid",    "--units",          "--threshold", "--cut",
-                                "--cuts",   "--surface", "--region-methods", "--domain"};
+                                "--cuts",   "--surface", "--region-methods", "--domain", "--face"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -200,6 +202,10 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   check_curves_fit_input(run.in, run.cut ? &run.cut->mesh : run.in.mesh ? &*run.in.mesh : nullptr, opts.pieces);
   if (run.in.mesh)
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
+  const std::optional<std::string> face_flag = a.value("--face");
+  if (face_flag && !run.in.cad) throw UsageError("--face applies to CAD files (.step, .stp, .iges, .igs) only, not to " + what);
+  if (run.in.cad && (cuts || a.value("--cut") || !opts.pieces.mesh_curves.empty()))
+    throw UsageError(command + ": " + what + ": --cuts, --cut and vertex curves need a mesh file, not a CAD file");
   const bool cut_last = a.value("--cut").has_value();
   if (cut_last && (!run.in.grid || run.in.grid->surface_name != "shoe-last"))
     throw UsageError(command + ": --cut last-regions applies to the shoe-last only");
@@ -209,7 +215,18 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   opts.arap.progress = bar.progress();
   opts.lae.progress = bar.progress();
   const auto t0 = std::chrono::steady_clock::now();
-  if (run.in.grid) {
+  if (run.in.cad) {
+#ifdef UNFURL_HAVE_CAD
+    CadFlattenOptions co{.grid = run.in.cad_grid, .faces = {}};
+    if (face_flag) {
+      const double k = parse_number(*face_flag, "--face");
+      if (k < 0 || k != std::floor(k)) throw UsageError("--face: expected a face number 0, 1, 2, ...");
+      co.faces = {static_cast<int>(k)};
+    }
+    run.cad = flatten_cad(*run.in.cad, method, opts, co);
+    run.result = run.cad->result;
+#endif
+  } else if (run.in.grid) {
     if (region_text) {
       run.result = flatten_last_regions(*run.in.grid, regions, opts);
     } else {

@@ -7,6 +7,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/input_source.h"
+#include "core/cad/flatten_cad.h"
 #include "core/curves/cut_along_curves.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
@@ -30,13 +31,17 @@ struct FlattenRun {
   std::vector<Problem> problems;   ///< what check_flattening found wrong with the result
   std::optional<CutResult> cut;    ///< --cuts: the mesh cut along the file's curves (result.mesh is cut->refined)
   std::string cuts_file;           ///< --cuts: the curves file
+  /// CAD files: what became of each face (charts, outline) and the seams between faces; `result` is
+  /// the flattening of all faces.
+  std::optional<CadFlattening> cad;
 };
 
 /// Loads positional[0] and flattens it as the flags say (default method `default_method`; with --cuts,
 /// the mesh cut along the file's curves, piece by piece: flatten_cut), with a
 /// progress bar on stderr (progress_bar.h), then checks the result (check_flattening). Refuses
 /// (InvalidInput) a run whose memory estimate exceeds the available memory, before sampling, and an
-/// empty result, naming the input: there is nothing to write.
+/// empty result, naming the input: there is nothing to write. A CAD file is flattened face by face
+/// (flatten_cad; --face K: face K only).
 FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const std::string& default_method);
 
 /// One warning line on stderr per problem of the run: "unfurl: warning: INPUT: piece K: WHAT".

@@ -4,6 +4,10 @@
 
 #include "cli/cli_args.h"
 #include "cli/parse/did_you_mean.h"
+#include "core/cad/cad_file_name.h"
+#ifdef UNFURL_HAVE_CAD
+#include "core/cad/read_cad_model.h"
+#endif
 #include "core/io/mesh_file.h"
 #include "core/mesh/validate.h"
 #include "core/surface/builtin_surfaces.h"
@@ -23,12 +27,16 @@ const char* const kSurfaceHelp =
     "                    'x=F; y=F; z=F' in u and v (with + - * / ^, sin cos tan asin acos atan\n"
     "                    atan2 sinh cosh tanh exp log sqrt abs, pi, e; NAME=F statements are\n"
     "                    parameters, set by --param), or a .surface file (docs/gallery/README.md)\n"
-    "  --domain D        a formula's domain U0:U1,V0:V1 (constant formulas, e.g. 0:2*pi,-1:1)\n";
+    "  --domain D        a formula's domain U0:U1,V0:V1 (constant formulas, e.g. 0:2*pi,-1:1)\n"
+    "  --surface F.step  a CAD file (.step, .stp, .iges, .igs): every face, flattened face by face on\n"
+    "                    its own (u,v) domain (--grid per face, default 65x65), trimmed faces over\n"
+    "                    the quads inside their trim; --face K flattens face K only\n";
 
 SourceKind source_kind(const std::string& what) {
   if (is_builtin_surface(what)) return SourceKind::builtin;
   if (is_surface_formula_text(what)) return SourceKind::formula;
   if (is_surface_file_name(what)) return SourceKind::surface_file;
+  if (is_cad_file_name(what)) return SourceKind::cad_file;
   return SourceKind::mesh_file;
 }
 
@@ -54,6 +62,18 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
   const SourceKind kind = source_kind(what);
   if (domain && kind != SourceKind::formula && kind != SourceKind::surface_file)
     throw UsageError("--domain applies to formula surfaces only, not to " + what);
+  if (kind == SourceKind::cad_file) {
+    if (units) throw UsageError("--units applies to mesh files only: the CAD file " + what + " carries its unit (read in mm)");
+    if (!params.empty()) throw UsageError("--param applies to built-in and formula surfaces only, not to the CAD file " + what);
+#ifdef UNFURL_HAVE_CAD
+    in.cad = std::make_shared<const CadModel>(read_cad_model(what));
+    if (grid) in.cad_grid = *grid;
+    if (before_sampling) before_sampling(in.cad_grid.first, in.cad_grid.second);  // one face at a time
+    return in;
+#else
+    throw UsageError(what + ": this build of unfurl reads no CAD files (Open CASCADE was not found when it was built)");
+#endif
+  }
   if (kind != SourceKind::mesh_file) {
     if (units)
       throw UsageError("--units applies to mesh files only: the " +

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "core/cad/cad_model.h"
 #include "core/io/length_unit.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/surface/sampled_grid.h"
@@ -19,11 +20,13 @@ struct InputSource {
   std::optional<TriMesh> mesh;        ///< set for mesh files, in millimetres
   LengthUnit units = LengthUnit::mm;  ///< the unit the file's coordinates were read in (surfaces: mm)
   std::string note;                   ///< a remark on the surface (non-orientable: how it is cut), or ""
+  std::shared_ptr<const CadModel> cad;  ///< set for CAD files (STEP, IGES): flattened face by face
+  std::pair<int, int> cad_grid{65, 65};  ///< CAD files: the grid of every face (--grid)
 };
 
 /// Where a surface comes from: a built-in name, formulas ('x=..;y=..;z=..', with '='), a .surface
-/// file, else a mesh file.
-enum class SourceKind { builtin, formula, surface_file, mesh_file };
+/// file, a CAD file (.step, .stp, .iges, .igs), else a mesh file.
+enum class SourceKind { builtin, formula, surface_file, cad_file, mesh_file };
 SourceKind source_kind(const std::string& what);
 
 /// The surface argument of a command: --surface S or the one positional, not both (UsageError
@@ -38,6 +41,9 @@ std::string surface_argument(const ParsedArgs& a, const std::string& command);
 /// out-of-range indices and non-finite coordinates. --grid / --param given with a mesh file, --units
 /// given with a surface (which is in millimetres), --domain with anything but a formula, and a fault
 /// in an inline formula (with its column) are a UsageError; a fault in a .surface file is InvalidInput.
+/// A CAD file is read whole (read_cad_model: its faces, sampled later face by face on `grid`, default
+/// 65 x 65); --param and --units with it are a UsageError (its coordinates are read in mm), and so is
+/// any CAD file when this build has no Open CASCADE.
 InputSource load_input(const std::string& what, const std::optional<std::pair<int, int>>& grid,
                        const std::map<std::string, double>& params, const std::optional<LengthUnit>& units = {},
                        const std::optional<std::string>& domain = {},

@@ -8,7 +8,8 @@ add_library(unfurl_cad STATIC
   flatten_cad.cpp)
 target_link_libraries(unfurl_cad PUBLIC unfurl_core)
 target_include_directories(unfurl_cad SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(unfurl_cad PUBLIC TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
-  TKXSBase TKSTEP TKIGES)
+foreach(lib ${UNFURL_OCCT_LIBS})
+  target_link_libraries(unfurl_cad PUBLIC ${UNFURL_OCCT_${lib}})
+endforeach()
 target_compile_options(unfurl_cad PRIVATE ${UNFURL_WARNINGS})
 target_compile_definitions(unfurl_cad PUBLIC UNFURL_HAVE_CAD=1)

@@ -1,6 +1,9 @@
 #include "core/cad/read_cad_model.h"
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <Bnd_Box.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
@@ -74,7 +77,17 @@ TopoDS_Shape read_shape(const std::string& path, bool step) {
     throw InvalidInput(error_message(path, "not a readable IGES file (no start, global and directory sections parsed)"));
   if (r.NbRootsForTransfer() == 0) throw InvalidInput(error_message(path, "the IGES file has no entity that makes a shape"));
   r.TransferRoots();
-  return r.OneShape();
+  // IGES stores faces as separate trimmed surfaces: sewing them (within 1e-6 of the model's size)
+  // restores the edges they share, the seams between their charts.
+  const TopoDS_Shape faces = r.OneShape();
+  if (faces.IsNull()) return faces;
+  Bnd_Box box;
+  BRepBndLib::Add(faces, box);
+  if (box.IsVoid()) return faces;
+  BRepBuilderAPI_Sewing sew(1e-6 * std::sqrt(box.SquareExtent()));
+  sew.Add(faces);
+  sew.Perform();
+  return sew.SewedShape();
 }
 
 CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
@@ -120,11 +133,6 @@ std::string contents_text(const TopoDS_Shape& shape) {
 }
 
 }  // namespace
-
-bool is_cad_file_name(const std::string& path) {
-  const std::string e = lower_extension(path);
-  return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs";
-}
 
 CadModel read_cad_model(const std::string& path) {
   if (!is_cad_file_name(path)) throw InvalidInput(error_message(path, "not a CAD file name (.step, .stp, .iges, .igs)"));

@@ -5,12 +5,10 @@
 /// tori alike), its trim test and its boundary; edges shared by faces become seams.
 #include <string>
 
+#include "core/cad/cad_file_name.h"
 #include "core/cad/cad_model.h"
 
 namespace unfurl {
-
-/// Whether `path` ends in .step, .stp, .iges or .igs (any case).
-bool is_cad_file_name(const std::string& path);
 
 /// Reads the model of `path`. Throws IoError "PATH: cannot open" for a missing or unreadable file,
 /// InvalidInput "PATH: REASON" (one line) for a file that is not STEP or IGES, has no entity that

@@ -2,7 +2,7 @@
 add_executable(unfurl_cad_tests cad_test.cpp cad_fixtures.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp ${PROJECT_SOURCE_DIR}/tests/support/flat_fit.cpp)
 target_include_directories(unfurl_cad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(unfurl_cad_tests PRIVATE unfurl_cad TKPrim TKTopAlgo TKGeomAlgo GTest::gtest GTest::gtest_main)
+target_link_libraries(unfurl_cad_tests PRIVATE unfurl_cad GTest::gtest GTest::gtest_main)
 target_compile_options(unfurl_cad_tests PRIVATE ${UNFURL_WARNINGS})
 target_compile_definitions(unfurl_cad_tests PRIVATE
   UNFURL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -15,6 +15,9 @@
 #include <Geom_BSplineSurface.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
@@ -27,13 +30,19 @@
 
 namespace unfurl::test {
 
+namespace {
+void quiet() { Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream)); }
+}  // namespace
+
 void write_step(const TopoDS_Shape& shape, const std::string& path) {
+  quiet();
   STEPControl_Writer w;
   ASSERT_EQ(w.Transfer(shape, STEPControl_AsIs), IFSelect_RetDone) << path;
   ASSERT_EQ(w.Write(path.c_str()), IFSelect_RetDone) << path;
 }
 
 void write_iges(const TopoDS_Shape& shape, const std::string& path) {
+  quiet();
   IGESControl_Controller::Init();
   IGESControl_Writer w("MM", 0);
   ASSERT_TRUE(w.AddShape(shape)) << path;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <TopoDS_Edge.hxx>
 
 #include "cad_fixtures.h"
 #include "core/cad/face_grid.h"
@@ -145,7 +146,7 @@ TEST(CadTrimmedPatch, FlatOutlineIsTheTrimCirclesDevelopment) {
   ASSERT_EQ(m.faces.size(), 1u);
   EXPECT_EQ(m.faces[0].kind, "B-spline");
   ASSERT_FALSE(m.faces[0].boundary.empty());
-  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}});
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}});
   const CadFaceResult& r = f.faces[0];
   EXPECT_GT(r.outside_quads, 0);
   EXPECT_EQ(r.num_charts, 1);
@@ -175,7 +176,7 @@ TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
   ASSERT_EQ(m.faces.size(), 2u);
   ASSERT_EQ(m.edges.size(), 1u);
   EXPECT_NEAR(m.edges[0].length_mm, std::numbers::pi * R, 1e-9 * R);
-  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 33}});
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 33}, .faces = {}});
   EXPECT_EQ(f.result.charts.size(), 2u);
   ASSERT_EQ(f.seams.size(), 1u);
   const CadSeam& s = f.seams[0];
@@ -184,12 +185,14 @@ TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
   std::printf("seam: 3D %.6g mm, flat %.6g and %.6g mm\n", s.length_mm, s.flat_mm[0], s.flat_mm[1]);
 }
 
-TEST(CadModel, IgesCylinderReadsTheSameFaces) {
+TEST(CadModel, IgesCylinderIsSewnAndItsLateralFaceDevelopsIntoTheRectangle) {
   const std::string dir = test::scratch_dir("cad_iges");
   test::write_iges(test::cylinder_solid(20, 50), dir + "/cylinder.igs");
   const CadModel m = read_cad_model(dir + "/cylinder.igs");
   ASSERT_EQ(m.faces.size(), 3u);
-  const CadFace& lateral = face_of_kind(m, "cylinder");
+  EXPECT_EQ(m.edges.size(), 2u);  // the faces sewn back: the two circles are seams again
+  const CadFace& lateral = face_of_kind(m, "revolution");  // IGES writes the cylinder as a revolution
+  EXPECT_TRUE(lateral.surface->domain().periodic_u);
   const CadFlattening f = flatten_cad(m, "geodesic", one_piece_around(Family::U, 16),
                                       {.grid = {33, 9}, .faces = {lateral.index}});
   ASSERT_EQ(f.result.charts.size(), 1u);

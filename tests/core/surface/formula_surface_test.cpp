@@ -212,6 +212,16 @@ TEST(FormulaSurface, ErrorsNameTheStatementAndTheColumn) {
             "--surface: u = 2: column 1: 'u' is reserved and cannot be a parameter");
 }
 
+TEST(FormulaSurface, DomainBoundsMayHoldCommasAndColonsInsideParentheses) {
+  const auto s = inline_surface("x=u; y=v; z=u*v", {}, "atan2(1,2):pi, 0:atan2(3, 4)");
+  EXPECT_DOUBLE_EQ(s->domain().u0, std::atan2(1.0, 2.0));
+  EXPECT_DOUBLE_EQ(s->domain().u1, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(s->domain().v0, 0);
+  EXPECT_DOUBLE_EQ(s->domain().v1, std::atan2(3.0, 4.0));
+  EXPECT_EQ(error_of([] { inline_surface("x=u; y=v; z=u*v", {}, "atan2(1,2):pi"); }),
+            "--domain: atan2(1,2):pi: column 14: expected 'U0:U1, V0:V1' (two ranges separated by ',')");
+}
+
 TEST(FormulaSurface, ParametersTakeDefaultsOverridesAndUndeclaredNames) {
   const auto s = inline_surface("a = 2; b = a + 1; x=u; y=v; z=a*b*c*u", {{"a", 5}, {"c", 10}}, "0:1,0:1");
   EXPECT_DOUBLE_EQ(s->position(1, 0).z(), 5 * 6 * 10);  // b follows the overridden a

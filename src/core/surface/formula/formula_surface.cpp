@@ -68,17 +68,28 @@ std::string FormulaSurface::orientation_note() const {
 
 namespace {
 
+// The first `c` in t[from, to) outside parentheses (the ',' of atan2(1,2) is no separator), else npos.
+size_t find_top_level(const std::string& t, char c, size_t from, size_t to) {
+  int depth = 0;
+  for (size_t k = from; k < to && k < t.size(); ++k) {
+    if (t[k] == '(') ++depth;
+    if (t[k] == ')') --depth;
+    if (t[k] == c && depth == 0) return k;
+  }
+  return std::string::npos;
+}
+
 // "U0:U1, V0:V1", each bound a constant formula; the statement's text shows in errors.
 ParamDomain parse_domain(const FormulaStatement& s, const std::map<std::string, double>& params,
                          std::set<std::string>& used) {
   const std::string& t = s.text;
-  const size_t comma = t.find(',', s.value_start);
+  const size_t comma = find_top_level(t, ',', s.value_start, t.size());
   auto fail = [&](size_t at, const std::string& why) {
     throw FormulaError(s.where, t, static_cast<int>(at) + 1, why);
   };
   if (comma == std::string::npos) fail(t.size(), "expected 'U0:U1, V0:V1' (two ranges separated by ',')");
   auto range = [&](size_t from, size_t to, const char* which) {
-    const size_t colon = t.find(':', from);
+    const size_t colon = find_top_level(t, ':', from, to);
     if (colon == std::string::npos || colon >= to) fail(to, std::string("expected ':' in the ") + which + " range");
     const double a = evaluate_constant_formula(s.where, t, params, from, colon, &used);
     const double b = evaluate_constant_formula(s.where, t, params, colon + 1, to, &used);

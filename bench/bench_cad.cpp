@@ -1,0 +1,84 @@
+// CAD faces against the built-in surfaces (issue 16, part 4): a B-spline face (bicubic, 8 x 8 poles,
+// as GeomAPI_PointsToBSplineSurface makes from points on a cylinder) and a rational one (Open
+// CASCADE's exact NURBS of a cylinder), evaluated with position, first and second derivatives
+// through OcctSurface (Open CASCADE's D2), beside the built-in cylinder and torus in the same run.
+// Table "CAD faces" of bench/README.md, from bench/run_cad_bench.sh.
+#include <GeomAPI_PointsToBSplineSurface.hxx>
+#include <GeomConvert.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <TColgp_Array2OfPnt.hxx>
+#include <benchmark/benchmark.h>
+#include <cmath>
+#include <gp_Ax3.hxx>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "core/cad/occt_surface.h"
+#include "core/surface/builtin_surfaces.h"
+#include "core/surface/sampled_grid.h"
+
+namespace {
+
+using unfurl::SurfacePtr;
+
+opencascade::handle<Geom_Surface> bspline_patch() {
+  const int n = 21;
+  const double R = 40, L = 60;
+  TColgp_Array2OfPnt pts(1, n, 1, n);
+  for (int a = 1; a <= n; ++a)
+    for (int b = 1; b <= n; ++b) {
+      const double s = L * (a - 1) / (n - 1), t = L * (b - 1) / (n - 1);
+      pts(a, b) = gp_Pnt(R * std::sin(s / R), t, R * std::cos(s / R) + 0.002 * s * t);
+    }
+  return GeomAPI_PointsToBSplineSurface(pts, 3, 8, GeomAbs_C2, 1e-7).Surface();
+}
+
+opencascade::handle<Geom_Surface> nurbs_cylinder() {
+  const opencascade::handle<Geom_Surface> c = new Geom_CylindricalSurface(gp_Ax3(), 50);
+  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0, 1.5 * std::numbers::pi, 0, 120);
+  return GeomConvert::SurfaceToBSplineSurface(t);
+}
+
+SurfacePtr make(const std::string& which) {
+  if (which == "bspline" || which == "nurbs") {
+    const opencascade::handle<Geom_Surface> s = which == "bspline" ? bspline_patch() : nurbs_cylinder();
+    unfurl::ParamDomain d;
+    s->Bounds(d.u0, d.u1, d.v0, d.v1);
+    return std::make_shared<unfurl::OcctSurface>(which, s, d);
+  }
+  return unfurl::make_builtin_surface(which);
+}
+
+// x, x_u, x_v, x_uu, x_uv, x_vv at n x n points: the evaluation alone.
+void BM_CadDerivatives(benchmark::State& state, const char* which) {
+  const int n = static_cast<int>(state.range(0));
+  const SurfacePtr s = make(which);
+  const unfurl::ParamDomain d = s->domain();
+  for (auto _ : state)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double u = d.u0 + (d.u1 - d.u0) * i / (n - 1), v = d.v0 + (d.v1 - d.v0) * j / (n - 1);
+        benchmark::DoNotOptimize(s->derivatives(u, v));
+      }
+  state.counters["points/s"] = benchmark::Counter(double(n) * n, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_CAPTURE(BM_CadDerivatives, cylinder_builtin, "cylinder")->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CadDerivatives, torus_builtin, "torus")->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CadDerivatives, bspline_face, "bspline")->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CadDerivatives, nurbs_face, "nurbs")->Arg(300)->Unit(benchmark::kMillisecond);
+
+// sample_grid as every command samples: positions, normals, the weld.
+void BM_CadSampleGrid(benchmark::State& state, const char* which) {
+  const int n = static_cast<int>(state.range(0));
+  const SurfacePtr s = make(which);
+  for (auto _ : state) benchmark::DoNotOptimize(unfurl::sample_grid(*s, n, n));
+  state.counters["points/s"] = benchmark::Counter(double(n) * n, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_CAPTURE(BM_CadSampleGrid, cylinder_builtin, "cylinder")->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CadSampleGrid, bspline_face, "bspline")->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CadSampleGrid, nurbs_face, "nurbs")->Arg(300)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,47 @@
+#include "cli/cad_report.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace unfurl::cli {
+
+nlohmann::json cad_json(const CadModel& model, const CadFlattening& f) {
+  nlohmann::json faces = nlohmann::json::array(), seams = nlohmann::json::array();
+  for (const CadFaceResult& r : f.faces)
+    faces.push_back({{"face", r.face},
+                     {"kind", r.kind},
+                     {"charts", {r.first_chart, r.num_charts}},
+                     {"trimmed", r.outside_quads > 0},
+                     {"outside_quads", r.outside_quads},
+                     {"outline_3d_mm", r.outline_mm},
+                     {"outline_flat_mm", r.flat_outline_mm},
+                     {"outline_gap_mm", r.outline_gap_mm}});
+  for (const CadSeam& s : f.seams) {
+    const auto [lo, hi] = std::minmax_element(s.flat_mm.begin(), s.flat_mm.end());
+    seams.push_back({{"edge", s.edge},
+                     {"faces", s.faces},
+                     {"length_3d_mm", s.length_mm},
+                     {"flat_length_mm", s.flat_mm},
+                     {"difference_mm", *hi - *lo}});
+  }
+  return {{"file", model.path}, {"faces", faces}, {"seams", seams}};
+}
+
+void print_cad_summary(std::ostream& out, const CadFlattening& f) {
+  for (const CadFaceResult& r : f.faces) {
+    out << "  face " << r.face << " (" << r.kind << "): " << r.num_charts << " chart(s)";
+    if (r.outside_quads > 0)
+      out << ", trimmed (" << r.outside_quads << " quads outside), outline " << r.outline_mm << " mm in 3D, "
+          << r.flat_outline_mm << " mm flat, the kept quads within " << r.outline_gap_mm << " mm of it";
+    out << "\n";
+  }
+  for (const CadSeam& s : f.seams) {
+    out << "  seam edge " << s.edge << " (faces";
+    for (int k : s.faces) out << " " << k;
+    out << "): 3D " << s.length_mm << " mm, flat";
+    for (double l : s.flat_mm) out << " " << l;
+    out << " mm\n";
+  }
+}
+
+}  // namespace unfurl::cli
