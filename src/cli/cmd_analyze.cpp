@@ -10,7 +10,9 @@
 #include "cli/report_json.h"
 #include "core/analysis/distortion.h"
 #include "core/error.h"
+#include "core/cad/flatten_cad.h"
 #include "core/flatten/charts/assemble_flattening.h"
+#include "core/flatten/grid/catmull.h"
 #include "core/io/mesh_file.h"
 #include "core/mesh/uv_charts.h"
 #include "core/mesh/validate.h"
@@ -18,14 +20,18 @@
 namespace unfurl::cli {
 
 const char* const kAnalyzeHelp =
-    "usage: unfurl analyze <mesh-with-uv> [--scale area|physical] [--units U] [--json] [--charts N]\n"
-    "                      [--face-fields FILE.csv] [--vertex-fields FILE.csv]\n"
+    "usage: unfurl analyze <mesh-with-uv | surface | CAD file> [--scale area|physical] [--units U]\n"
+    "                      [--json] [--charts N] [--face-fields FILE.csv] [--vertex-fields FILE.csv]\n"
+    "                      [--grid NUxNV] [--param k=v] [--domain D]\n"
     "\n"
     "Measures the flattening given by a mesh's texture coordinates (OBJ vt, glTF TEXCOORD_0), made by\n"
     "unfurl or any other tool, with the same code as `unfurl flatten --report`: the Azariadis indices\n"
     "(d_p, d_q, homogeneity h_p, h_q, h, aspect ratio r), the conformal, area, isometric and\n"
     "symmetric Dirichlet distortion, the edge-length error, flipped and degenerate triangles, for the\n"
     "whole mesh and for each texture chart (UV island). Prints a table, or the JSON object with --json.\n"
+    "A built-in or formula surface (or a .surface file) is measured by its own parameterisation,\n"
+    "(u,v) as flat coordinates (Catmull's mapping) on its grid; a CAD file the same face by face\n"
+    "(one chart per face, trimmed faces over the quads inside their trim).\n"
     "\n"
     "  --scale S         area (default): one global scale makes flat area equal surface area, for\n"
     "                    UVs in arbitrary units (e.g. [0,1]); physical: UVs are lengths in the\n"
@@ -73,14 +79,15 @@ void print_table(std::ostream& out, const std::string& file, const TriMesh& m, c
 }  // namespace
 
 int cmd_analyze(const Args& args) {
-  std::vector<std::string> valued = {"--scale", "--charts", "--units"};
+  std::vector<std::string> valued = {"--scale", "--charts", "--units", "--surface", "--grid", "--domain"};
   for (const std::string& f : field_export_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, {}, {"--json"}}, "analyze");
+  const ParsedArgs a = parse_args(args, {valued, {"--param"}, {"--json"}}, "analyze");
   if (a.help) {
     std::cout << kAnalyzeHelp << kFieldExportHelp;
     return 0;
   }
-  if (a.positional.size() != 1) throw UsageError("analyze: expected one mesh file");
+  if (a.positional.size() + (a.value("--surface") ? 1 : 0) != 1)
+    throw UsageError("analyze: expected one mesh file, surface or CAD file");
   const std::string scale = a.value("--scale").value_or("area");
   if (scale != "area" && scale != "physical")
     throw UsageError("--scale: '" + scale + "' is not area or physical");
@@ -90,14 +97,27 @@ int cmd_analyze(const Args& args) {
     if (v < 0 || v != static_cast<int>(v)) throw UsageError("--charts: expected a whole number >= 0");
     max_charts = static_cast<int>(v);
   }
-  const std::string& file = a.positional[0];
+  const std::string file = surface_argument(a, "analyze");
   OutputSet outputs;
   declare_field_outputs(a, outputs);
   if (a.has("--json") && outputs.uses_stdout())
     throw UsageError("analyze: --json prints to standard output; give the field files a name");
   const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
-  TriMesh m = read_mesh(file, {.gltf = {}, .units = units});
-  m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
+  TriMesh m;
+  if (source_kind(file) != SourceKind::mesh_file) {  // a surface: its (u,v) parameterisation is the map
+    std::optional<std::pair<int, int>> grid;
+    if (auto g = a.value("--grid")) grid = parse_grid(*g);
+    const InputSource in = load_input(file, grid, parse_params(a.list("--param")), units_flag(a), a.value("--domain"));
+#ifdef UNFURL_HAVE_CAD
+    if (in.cad) m = assembled_mesh(flatten_cad(*in.cad, "catmull", {}, {.grid = in.cad_grid, .faces = {}}).result);
+#endif
+    if (in.grid) m = assembled_mesh(flatten_catmull(*in.grid));
+  } else {
+    if (a.value("--grid") || !a.list("--param").empty() || a.value("--domain"))
+      throw UsageError("--grid, --param and --domain apply to surfaces, not to the mesh file " + file);
+    m = read_mesh(file, {.gltf = {}, .units = units});
+    m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
+  }
   require_valid_indices(m, file);
   if (!m.has_uv()) throw InvalidInput(error_message(file, "has no texture coordinates to measure (OBJ vt, glTF TEXCOORD_0)"));
   if (!m.UV.allFinite()) throw InvalidInput(error_message(file, "texture coordinates are not all finite"));

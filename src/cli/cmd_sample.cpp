@@ -38,6 +38,9 @@ int cmd_sample(const Args& args) {
   if (source_kind(what) == SourceKind::mesh_file)
     throw UsageError("sample: unknown surface '" + what + "'" + did_you_mean(what, builtin_surface_names()) +
                      " (see unfurl surfaces; or formulas 'x=..; y=..; z=..', or a .surface file)");
+  if (source_kind(what) == SourceKind::cad_file)
+    throw UsageError("sample: " + what + " is a CAD file of several faces: `unfurl flatten " + what +
+                     " --method catmull` writes them sampled, with (u,v) as texture coordinates");
   const auto out = a.value("--out");
   if (!out) throw UsageError("sample: --out FILE is required");
   OutputSet outputs;

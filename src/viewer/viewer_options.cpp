@@ -256,7 +256,10 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     o.surface = s->name();
   }
   if (o.units && o.mesh_path.empty() && !o.help && !o.version)
-    bad("--units", "applies to mesh files only: the built-in surface " + o.surface + " is in millimetres");
+    bad("--units", o.formula.empty()
+                       ? "applies to mesh files only: the built-in surface " + o.surface + " is in millimetres"
+                       : "applies to mesh files only: the formula surface " + o.surface +
+                             " is in millimetres (scale it in its formulas, e.g. by a parameter)");
   // The method's own options, as `unfurl flatten` takes them: checked against the method that will
   // run (the default one when --method is not given), so an option it ignores is an error.
   const MethodInfo& method = find_method(o.method.empty() ? default_method(o) : o.method);

@@ -95,3 +95,13 @@ if(UNFURL_DEBIAN_PYTHON)
                    ${PROJECT_BINARY_DIR}/test_scratch/cli_pattern)
   set_tests_properties(cli_pattern PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+
+# CAD files (STEP, IGES) on the command line: flatten face by face, --face, the report's cad
+# section and seams, info and analyze, and the one-line errors (needs Open CASCADE: UNFURL_CAD).
+if(TARGET unfurl_cad_fixtures)
+  add_test(NAME cli_cad
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cad_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli_cad
+                   $<TARGET_FILE:unfurl_cad_fixtures>)
+  set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+endif()

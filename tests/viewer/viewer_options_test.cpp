@@ -126,6 +126,9 @@ TEST(ViewerOptions, UnitsApplyToMeshFilesOnly) {
   EXPECT_EQ(parse({"--units", "cm", "part.ply"}).units, LengthUnit::cm);
   EXPECT_EQ(error_of({"part.stl", "--units", "inch"}), "--units: unknown unit 'inch' (did you mean in?; units: mm, cm, m, in)");
   EXPECT_EQ(error_of({"--units", "m"}), "--units: applies to mesh files only: the built-in surface cone is in millimetres");
+  EXPECT_EQ(error_of({"--surface", "x=u; y=v; z=u*v", "--domain", "0:1,0:1", "--units", "m"}),
+            "--units: applies to mesh files only: the formula surface formula is in millimetres (scale it in its "
+            "formulas, e.g. by a parameter)");
 }
 
 TEST(ViewerOptions, MsaaDefaultsToFourAndTakesZeroToSixteen) {

@@ -2,6 +2,7 @@
 # keeps no heavy dependency. Built when UNFURL_CAD is on (the default when Open CASCADE is found).
 add_library(unfurl_cad STATIC
   occt_surface.cpp
+  bspline_from_occt.cpp
   read_cad_model.cpp
   face_grid.cpp
   locate_on_charts.cpp

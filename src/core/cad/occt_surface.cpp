@@ -1,5 +1,7 @@
 #include "core/cad/occt_surface.h"
 
+#include "core/surface/derivative_jets.h"
+
 #include <GeomAdaptor_Surface.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <gp_Pnt.hxx>
@@ -21,18 +23,9 @@ JetPoint OcctSurface::eval(const Jet& u, const Jet& v) const {
   }
   gp_Vec du, dv, duu, dvv, duv;
   surface_->D2(u.f, v.f, p, du, dv, duu, dvv, duv);
-  JetPoint out;
-  for (int k = 0; k < 3; ++k) {
-    const double x = p.Coord(k + 1), xu = du.Coord(k + 1), xv = dv.Coord(k + 1);
-    const double xuu = duu.Coord(k + 1), xuv = duv.Coord(k + 1), xvv = dvv.Coord(k + 1);
-    // x(u(s,t), v(s,t)) to second order in (s,t): the chain rule with the jets' own derivatives.
-    out[static_cast<size_t>(k)] =
-        Jet(x, xu * u.fu + xv * v.fu, xu * u.fv + xv * v.fv,
-            xuu * u.fu * u.fu + 2 * xuv * u.fu * v.fu + xvv * v.fu * v.fu + xu * u.fuu + xv * v.fuu,
-            xuu * u.fu * u.fv + xuv * (u.fu * v.fv + u.fv * v.fu) + xvv * v.fu * v.fv + xu * u.fuv + xv * v.fuv,
-            xuu * u.fv * u.fv + 2 * xuv * u.fv * v.fv + xvv * v.fv * v.fv + xu * u.fvv + xv * v.fvv);
-  }
-  return out;
+  auto vec = [](const gp_XYZ& a) { return Eigen::Vector3d(a.X(), a.Y(), a.Z()); };
+  return compose_derivatives({vec(p.XYZ()), vec(du.XYZ()), vec(dv.XYZ()), vec(duu.XYZ()), vec(duv.XYZ()), vec(dvv.XYZ())},
+                             u, v);
 }
 
 std::string surface_kind(const opencascade::handle<Geom_Surface>& s) {

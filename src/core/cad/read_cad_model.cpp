@@ -31,6 +31,7 @@
 #include <sstream>
 
 #include "core/cad/occt_surface.h"
+#include "core/cad/bspline_from_occt.h"
 #include "core/error.h"
 
 namespace unfurl {
@@ -105,7 +106,8 @@ CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
   d.periodic_u = s->IsUPeriodic() && std::abs(d.u1 - d.u0 - s->UPeriod()) < eps * s->UPeriod();
   d.periodic_v = s->IsVPeriodic() && std::abs(d.v1 - d.v0 - s->VPeriod()) < eps * s->VPeriod();
   const std::string name = std::filesystem::path(path).filename().string() + " face " + std::to_string(index);
-  f.surface = std::make_shared<OcctSurface>(name, s, d);
+  f.surface = bspline_from_occt(name, s, d);
+  if (!f.surface) f.surface = std::make_shared<OcctSurface>(name, s, d);
   auto classifier = std::make_shared<BRepTopAdaptor_FClass2d>(face, 1e-9 * std::max(d.u1 - d.u0, d.v1 - d.v0));
   f.inside = [classifier](double u, double v) {
     const TopAbs_State st = classifier->Perform(gp_Pnt2d(u, v), Standard_False);

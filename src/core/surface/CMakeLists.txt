@@ -18,4 +18,5 @@ target_sources(unfurl_core PRIVATE
   formula/formula_program.cpp
   formula/formula_parser.cpp
   formula/surface_formula.cpp
-  formula/formula_surface.cpp)
+  formula/formula_surface.cpp
+  bspline_surface.cpp)

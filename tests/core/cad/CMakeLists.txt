@@ -8,3 +8,9 @@ target_compile_definitions(unfurl_cad_tests PRIVATE
   UNFURL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UNFURL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(unfurl_cad_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# The same models as files, for the command-line test (tests/cli/cad_test.sh).
+add_executable(unfurl_cad_fixtures write_cad_fixtures.cpp cad_fixtures.cpp)
+target_include_directories(unfurl_cad_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(unfurl_cad_fixtures PRIVATE unfurl_cad GTest::gtest)
+target_compile_options(unfurl_cad_fixtures PRIVATE ${UNFURL_WARNINGS})

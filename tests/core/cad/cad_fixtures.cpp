@@ -9,6 +9,10 @@
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
+#include <GeomConvert.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <gp_Ax3.hxx>
 #include <GeomAbs_SurfaceType.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <Geom2d_Circle.hxx>
@@ -74,6 +78,13 @@ TopoDS_Shape trimmed_bspline_patch(double R, double L, double rho) {
   TopoDS_Face face = BRepBuilderAPI_MakeFace(surface, wire, Standard_True).Face();
   BRepLib::BuildCurves3d(face);
   return face;
+}
+
+TopoDS_Shape nurbs_cylinder_face(double r, double h, double angle) {
+  const opencascade::handle<Geom_Surface> c = new Geom_CylindricalSurface(gp_Ax3(), r);
+  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0, angle, 0, h);
+  const opencascade::handle<Geom_BSplineSurface> b = GeomConvert::SurfaceToBSplineSurface(t);
+  return BRepBuilderAPI_MakeFace(b, 1e-7).Face();
 }
 
 TopoDS_Shape half_cylinder_with_top(double r, double h) {

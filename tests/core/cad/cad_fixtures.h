@@ -20,6 +20,9 @@ TopoDS_Shape cone_solid(double r, double h);
 /// s, t in [0, L] (GeomAPI_PointsToBSplineSurface through 21 x 21 points), as one face trimmed by the
 /// circle of centre (0.5, 0.5) and radius rho in its (u,v) parameters.
 TopoDS_Shape trimmed_bspline_patch(double R, double L, double rho);
+/// Open CASCADE's exact rational B-spline (NURBS) of the cylinder of radius r, height h, over an
+/// angle of `angle` radians, as one untrimmed face.
+TopoDS_Shape nurbs_cylinder_face(double r, double h, double angle);
 /// Two faces of a half cylinder (radius r, height h, angle pi) sharing its top half circle: the
 /// lateral face and the top half disc, as one shell.
 TopoDS_Shape half_cylinder_with_top(double r, double h);

@@ -7,6 +7,14 @@
 #include <string>
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRep_Tool.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <gp_Pnt.hxx>
+#include <gp_Vec.hxx>
 #include <TopoDS_Edge.hxx>
 
 #include "cad_fixtures.h"
@@ -15,6 +23,7 @@
 #include "core/cad/occt_surface.h"
 #include "core/cad/read_cad_model.h"
 #include "core/error.h"
+#include "core/surface/bspline_surface.h"
 #include "support/flat_fit.h"
 #include "support/test_paths.h"
 
@@ -38,40 +47,68 @@ FlattenOptions one_piece_around(Family family, int index) {
   return o;
 }
 
-TEST(CadSurface, DerivativesAreThoseOfFiniteDifferencesOfOcctD0) {
+// The faces of `path` as Open CASCADE reads them, in the order read_cad_model lists them.
+std::vector<opencascade::handle<Geom_Surface>> occt_surfaces(const std::string& path) {
+  STEPControl_Reader r;
+  EXPECT_EQ(r.ReadFile(path.c_str()), IFSelect_RetDone);
+  r.TransferRoots();
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(r.OneShape(), TopAbs_FACE, faces);
+  std::vector<opencascade::handle<Geom_Surface>> out;
+  for (int k = 1; k <= faces.Extent(); ++k) out.push_back(BRep_Tool::Surface(TopoDS::Face(faces(k))));
+  return out;
+}
+
+TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
   const std::string dir = test::scratch_dir("cad_derivatives");
   test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
   test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
-  for (const std::string file : {"patch.step", "cone.step"}) {
+  test::write_step(test::nurbs_cylinder_face(30, 50, 1.5 * std::numbers::pi), dir + "/nurbs.step");
+  int own_bsplines = 0;
+  for (const std::string file : {"patch.step", "cone.step", "nurbs.step"}) {
     const CadModel m = read_cad_model(dir + "/" + file);
+    const auto reference = occt_surfaces(dir + "/" + file);
+    ASSERT_EQ(reference.size(), m.faces.size());
     for (const CadFace& f : m.faces) {
-      const auto& s = dynamic_cast<const OcctSurface&>(*f.surface);
-      const ParamDomain d = s.domain();
+      const opencascade::handle<Geom_Surface>& g = reference[static_cast<size_t>(f.index)];
+      own_bsplines += dynamic_cast<const BSplineSurface*>(f.surface.get()) != nullptr;
+      const ParamDomain d = f.surface->domain();
       const double hu = 1e-4 * (d.u1 - d.u0), hv = 1e-4 * (d.v1 - d.v0);
       auto D0 = [&](double u, double v) {
         gp_Pnt p;
-        s.geom()->D0(u, v, p);
+        g->D0(u, v, p);
         return Eigen::Vector3d(p.X(), p.Y(), p.Z());
       };
-      for (double a : {0.3, 0.61}) {
+      auto vec = [](const gp_XYZ& a) { return Eigen::Vector3d(a.X(), a.Y(), a.Z()); };
+      for (double a : {0.03, 0.3, 0.61, 0.97}) {
         const double u = d.u0 + a * (d.u1 - d.u0), v = d.v0 + (1 - a) * (d.v1 - d.v0);
-        const SurfaceDerivatives x = s.derivatives(u, v);
+        const SurfaceDerivatives x = f.surface->derivatives(u, v);
         const double scale = std::max(1.0, x.x.norm());
-        EXPECT_LT((x.x - D0(u, v)).norm(), 1e-12 * scale);
-        // Central differences: O(h^2) errors, h = 1e-4 of the domain.
-        EXPECT_LT((x.xu - (D0(u + hu, v) - D0(u - hu, v)) / (2 * hu)).norm(), 1e-5 * scale / (d.u1 - d.u0)) << file;
-        EXPECT_LT((x.xv - (D0(u, v + hv) - D0(u, v - hv)) / (2 * hv)).norm(), 1e-5 * scale / (d.v1 - d.v0)) << file;
+        gp_Pnt p;
+        gp_Vec du, dv, duu, dvv, duv;
+        g->D2(u, v, p, du, dv, duu, dvv, duv);
+        // Open CASCADE's own D2, to rounding (the project's B-spline evaluation or D2 itself).
+        const double su = scale / (d.u1 - d.u0), sv = scale / (d.v1 - d.v0);
+        EXPECT_LT((x.x - vec(p.XYZ())).norm(), 1e-11 * scale) << file;
+        EXPECT_LT((x.xu - vec(du.XYZ())).norm(), 1e-10 * su) << file;
+        EXPECT_LT((x.xv - vec(dv.XYZ())).norm(), 1e-10 * sv) << file;
+        EXPECT_LT((x.xuu - vec(duu.XYZ())).norm(), 1e-9 * su / (d.u1 - d.u0)) << file;
+        EXPECT_LT((x.xuv - vec(duv.XYZ())).norm(), 1e-9 * su / (d.v1 - d.v0)) << file;
+        EXPECT_LT((x.xvv - vec(dvv.XYZ())).norm(), 1e-9 * sv / (d.v1 - d.v0)) << file;
+        // Central differences of D0: O(h^2) errors, h = 1e-4 of the domain.
+        EXPECT_LT((x.xu - (D0(u + hu, v) - D0(u - hu, v)) / (2 * hu)).norm(), 1e-5 * su) << file;
+        EXPECT_LT((x.xv - (D0(u, v + hv) - D0(u, v - hv)) / (2 * hv)).norm(), 1e-5 * sv) << file;
         const Eigen::Vector3d xuu = (D0(u + hu, v) - 2 * D0(u, v) + D0(u - hu, v)) / (hu * hu);
         const Eigen::Vector3d xvv = (D0(u, v + hv) - 2 * D0(u, v) + D0(u, v - hv)) / (hv * hv);
         const Eigen::Vector3d xuv =
             (D0(u + hu, v + hv) - D0(u + hu, v - hv) - D0(u - hu, v + hv) + D0(u - hu, v - hv)) / (4 * hu * hv);
-        const double s2 = scale / std::pow(std::min(d.u1 - d.u0, d.v1 - d.v0), 2);
-        EXPECT_LT((x.xuu - xuu).norm(), 1e-3 * s2) << file;
-        EXPECT_LT((x.xvv - xvv).norm(), 1e-3 * s2) << file;
-        EXPECT_LT((x.xuv - xuv).norm(), 1e-3 * s2) << file;
+        EXPECT_LT((x.xuu - xuu).norm(), 1e-3 * su / (d.u1 - d.u0)) << file;
+        EXPECT_LT((x.xvv - xvv).norm(), 1e-3 * sv / (d.v1 - d.v0)) << file;
+        EXPECT_LT((x.xuv - xuv).norm(), 1e-3 * su / (d.v1 - d.v0)) << file;
       }
     }
   }
+  EXPECT_EQ(own_bsplines, 2);  // the patch (polynomial) and the NURBS cylinder (rational)
 }
 
 TEST(CadCylinder, LateralFaceDevelopsIntoTheExactRectangle) {
