@@ -36,14 +36,14 @@ opencascade::handle<Geom_Surface> bspline_patch() {
       pts(a, b) = gp_Pnt(R * std::sin(s / R), t, R * std::cos(s / R) + 0.002 * s * t);
     }
   const opencascade::handle<Geom_BSplineSurface> b = GeomAPI_PointsToBSplineSurface(pts, 3, 3, GeomAbs_C2, 1e-3).Surface();
-  return b;
+  return opencascade::handle<Geom_Surface>(b);
 }
 
 opencascade::handle<Geom_Surface> nurbs_cylinder() {
   const opencascade::handle<Geom_Surface> c = new Geom_CylindricalSurface(gp_Ax3(), 50);
-  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0, 1.5 * std::numbers::pi, 0, 120);
+  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0.0, 1.5 * std::numbers::pi, 0.0, 120.0);
   const opencascade::handle<Geom_BSplineSurface> b = GeomConvert::SurfaceToBSplineSurface(t);
-  return b;
+  return opencascade::handle<Geom_Surface>(b);
 }
 
 // "bspline" / "nurbs": the project's evaluation; "bspline_occt" / "nurbs_occt": Open CASCADE's D2.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/tri_mesh.h"
 #include "core/surface/parametric_surface.h"
 
 namespace unfurl {

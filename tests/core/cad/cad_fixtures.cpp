@@ -82,7 +82,7 @@ TopoDS_Shape trimmed_bspline_patch(double R, double L, double rho) {
 
 TopoDS_Shape nurbs_cylinder_face(double r, double h, double angle) {
   const opencascade::handle<Geom_Surface> c = new Geom_CylindricalSurface(gp_Ax3(), r);
-  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0, angle, 0, h);
+  const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0.0, angle, 0.0, h);
   const opencascade::handle<Geom_BSplineSurface> b = GeomConvert::SurfaceToBSplineSurface(t);
   return BRepBuilderAPI_MakeFace(b, 1e-7).Face();
 }
