@@ -57,7 +57,7 @@ expect 1 "$TMP/corrupt.step: not a readable STEP file" flatten "$TMP/corrupt.ste
 printf '' >"$TMP/empty.stp"
 expect 1 "$TMP/empty.stp: the file is empty" info "$TMP/empty.stp"
 printf 'junk\n' >"$TMP/junk.igs"
-expect 1 "$TMP/junk.igs: not a readable IGES file" analyze "$TMP/junk.igs"
+expect 1 "$TMP/junk.igs: the IGES file has no entity that makes a shape" analyze "$TMP/junk.igs"
 expect 1 "face 7 is not in the model" flatten "$TMP/cylinder.step" --face 7 --out "$TMP/x.obj"
 expect 2 "--face applies to CAD files" flatten cone --face 0 --out "$TMP/x.obj"
 expect 2 "--units applies to mesh files only: the CAD file" flatten "$TMP/cylinder.step" --units cm --out "$TMP/x.obj"
