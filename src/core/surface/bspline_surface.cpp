@@ -32,8 +32,10 @@ using Basis = std::array<std::array<double, kMaxDegree + 1>, 3>;
 
 /// The non-zero basis functions of degree p on span s and their first two derivatives at t (A2.3).
 void basis_derivatives(int s, double t, int p, const std::vector<double>& U, Basis& ders) {
-  std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> ndu{};
-  std::array<double, kMaxDegree + 1> left{}, right{};
+  // Written before read; left uninitialised (zeroing 26 x 26 doubles per call would cost more than the
+  // evaluation of a bicubic patch).
+  std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> ndu;  // NOLINT
+  std::array<double, kMaxDegree + 1> left, right;                     // NOLINT
   ndu[0][0] = 1;
   for (int j = 1; j <= p; ++j) {
     left[static_cast<size_t>(j)] = t - U[static_cast<size_t>(s + 1 - j)];
@@ -48,7 +50,7 @@ void basis_derivatives(int s, double t, int p, const std::vector<double>& U, Bas
     ndu[static_cast<size_t>(j)][static_cast<size_t>(j)] = saved;
   }
   for (int j = 0; j <= p; ++j) ders[0][static_cast<size_t>(j)] = ndu[static_cast<size_t>(j)][static_cast<size_t>(p)];
-  std::array<std::array<double, kMaxDegree + 1>, 2> a{};
+  std::array<std::array<double, kMaxDegree + 1>, 2> a;  // NOLINT: written before read
   for (int r = 0; r <= p; ++r) {
     int s1 = 0, s2 = 1;
     a[0][0] = 1;
