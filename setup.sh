@@ -21,6 +21,8 @@ PKGS=(
   # the glTF export (src/core/io/png_encode.cpp: zlib), checked as third parties see it (tests/js):
   # node runs the Khronos validator and three.js (npm, below), chromium renders three.js headless
   zlib1g-dev nodejs chromium
+  # CAD faces from STEP and IGES (src/core/cad, library unfurl_cad): Open CASCADE 7.6
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -18,7 +18,17 @@ extern "C" const char* __lsan_default_suppressions() {
   // entry: src/viewer/keep_libraries_loaded.h keeps libGL and the Mesa driver resident in sanitizer
   // builds, so their dlclose at exit leaves no unsymbolisable stacks.
   //
+  // Open CASCADE (unfurl_cad, the STEP and IGES readers and the tests' writers): its data-exchange
+  // sessions keep process-long static state (the XSControl work session and its IFSelect editors,
+  // the STEP writer's cached directions) allocated through its own allocator and never freed. The
+  // stacks LeakSanitizer records end inside Open CASCADE (its libraries have no frame pointers, so
+  // they show only Open CASCADE's frames): Standard_MMgrRaw is the allocator itself.
+  //
   // To see what is suppressed: LSAN_OPTIONS=print_suppressions=1 (it overrides the default above).
   return "leak:libfontconfig.so\n"
-         "leak:libOSMesa.so\n";
+         "leak:libOSMesa.so\n"
+         "leak:Standard_MMgrRaw::Allocate\n"
+         "leak:Standard_MMgrRaw::Reallocate\n"
+         "leak:IFSelect_Editor::IFSelect_Editor\n"
+         "leak:GeomToStep_MakeDirection::GeomToStep_MakeDirection\n";
 }
