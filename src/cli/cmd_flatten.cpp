@@ -10,8 +10,6 @@
 #include "core/analysis/distortion.h"
 #include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/assemble_flattening.h"
-#include "core/flatten/charts/place_charts.h"
-#include "core/pattern/allowance_layout.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl::cli {
@@ -33,7 +31,9 @@ int cmd_flatten(const Args& args) {
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
+  std::vector<std::string> switches = flatten_switches();
+  for (const std::string& f : nest_switches()) switches.push_back(f);
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), switches}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
@@ -50,16 +50,20 @@ int cmd_flatten(const Args& args) {
   declare_field_outputs(a, outputs);
   declare_pattern_output(a, outputs);
   FlattenRun run = run_flatten(a, "flatten", "catmull");
-  std::optional<NestResult> nest;
-  try {
-    nest = nest_if_asked(a, run.result);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(error_message(run.in.label, e.what()));
+  // The pattern's layout: the nesting on the sheet, which then is the layout of every output (mesh,
+  // report, pattern); else room for the allowance, for the pattern only (the mesh's UVs do not depend
+  // on a pattern option).
+  std::optional<PatternLayout> laid;
+  if (a.value("--pattern") || a.value("--report") || a.value("--sheet-width")) {
+    try {
+      laid = pattern_layout(run.result, pattern_layout_options(a));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(error_message(run.in.label, e.what()));
+    }
   }
-  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
-    if (!nest && run.result.uv_scale_is_physical)
-      run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));
-    if (nest) run.result = place_charts(run.result, nest->placements);
+  const std::optional<NestResult> nest = laid ? laid->nest : std::nullopt;
+  if (nest) {
+    run.result = laid->flat;
     run.problems = check_flattening(run.result);
   }
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
@@ -74,7 +78,7 @@ int cmd_flatten(const Args& args) {
               << seams->edges << " seam edges on the curves of " << run.cuts_file << " are not cut in the result\n";
   std::optional<Pattern> pattern;
   try {
-    pattern = pattern_if_asked(a, f, outputs);
+    if (laid) pattern = pattern_if_asked(a, nest ? f : laid->flat, outputs);
   } catch (const InvalidInput& e) {
     throw InvalidInput(error_message(run.in.label, e.what()));
   }

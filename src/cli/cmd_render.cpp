@@ -9,7 +9,6 @@
 #include "cli/input_source.h"
 #include "core/error.h"
 #include "core/flatten/charts/place_charts.h"
-#include "core/pattern/allowance_layout.h"
 
 namespace unfurl::cli {
 
@@ -76,7 +75,9 @@ int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera", "--heat", "--range"});
   for (const std::string& f : nest_valued_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "render");
+  std::vector<std::string> switches = flatten_switches();
+  for (const std::string& f : nest_switches()) switches.push_back(f);
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), switches}, "render");
   if (a.help) {
     std::cout << kRenderHelp << flatten_options_help() << kNestHelp
               << "  --seam-allowance MM, --grain DEG  with --sheet-width: as for `unfurl flatten --pattern`\n"
@@ -115,15 +116,12 @@ int cmd_render(const Args& args) {
     if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
   }
   FlattenRun run = run_flatten(a, "render", source_kind(surface_argument(a, "render")) == SourceKind::mesh_file ? "catmull" : "geodesic");
-  std::optional<NestResult> nest;
-  try {
-    nest = nest_if_asked(a, run.result);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(error_message(run.in.label, e.what()));
-  }
-  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
-    if (!nest) run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));  // drawn as nested on the sheet
-    if (nest) run.result = place_charts(run.result, nest->placements);
+  if (a.value("--sheet-width")) {  // drawn as nested on the sheet
+    try {
+      run.result = pattern_layout(run.result, pattern_layout_options(a)).flat;
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(error_message(run.in.label, e.what()));
+    }
     run.problems = check_flattening(run.result);
   }
   warn_problems(run);

@@ -6,9 +6,8 @@
 #include "cli/parse/values.h"
 #include "core/error.h"
 #include "core/io/mesh_file.h"
-#include "core/pattern/pattern_dxf.h"
-#include "core/pattern/pattern_pdf.h"
-#include "core/pattern/pattern_svg.h"
+#include "cli/parse/pattern_values.h"
+#include "core/pattern/pattern_file.h"
 
 namespace unfurl::cli {
 
@@ -32,26 +31,21 @@ std::vector<std::string> nest_valued_flags() { return {"--sheet-width", "--spaci
 
 const char* const kNestHelp =
     "  --sheet-width MM  nest the pieces on a sheet this wide, grain lines along its length (turned by\n"
-    "                    180 degrees where that packs better, never mirrored), without overlap: the\n"
-    "                    layout of every output (mesh, report, pattern); reports the sheet's length\n"
-    "                    and the material used\n"
+    "                    180 degrees where that packs better, mirrored only with --allow-mirror),\n"
+    "                    without overlap: the layout of every output (mesh, report, pattern); reports\n"
+    "                    the sheet's length and the material used\n"
+    "  --allow-mirror    with --sheet-width: a piece may also be laid mirrored (material without a\n"
+    "                    face side); its pattern label says \"(mirrored)\"\n"
     "  --spacing MM      with --sheet-width: least distance between cut lines (default 5); the\n"
     "                    nesting lays the cut lines, --seam-allowance (and --grain) included\n";
 
-namespace {
-double number_at_least(const ParsedArgs& a, const std::string& flag, double lo, bool strict) {
-  const double v = parse_number(*a.value(flag), flag);
-  if (strict ? !(v > lo) : !(v >= lo))
-    throw UsageError(flag + ": " + *a.value(flag) + " must be " + (strict ? "above " : "at least ") + std::to_string(static_cast<int>(lo)));
-  return v;
-}
-}  // namespace
+std::vector<std::string> nest_switches() { return {"--allow-mirror"}; }
 
 PatternOptions pattern_options(const ParsedArgs& a) {
   PatternOptions o;
-  if (a.value("--seam-allowance")) o.allowance_mm = number_at_least(a, "--seam-allowance", 0, false);
-  if (a.value("--grain")) o.grain_deg = parse_number(*a.value("--grain"), "--grain");
-  if (a.value("--notch-spacing")) o.notch_spacing_mm = number_at_least(a, "--notch-spacing", 0, true);
+  if (a.value("--seam-allowance")) o.allowance_mm = parse_seam_allowance(*a.value("--seam-allowance"));
+  if (a.value("--grain")) o.grain_deg = parse_grain(*a.value("--grain"));
+  if (a.value("--notch-spacing")) o.notch_spacing_mm = parse_notch_spacing(*a.value("--notch-spacing"));
   return o;
 }
 
@@ -65,26 +59,27 @@ void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs) {
       if (a.value(f) && !nest) throw UsageError(std::string(f) + " needs --pattern FILE or --sheet-width");
   }
   if (a.value("--spacing") && !nest) throw UsageError("--spacing needs --sheet-width");
+  if (a.has("--allow-mirror") && !nest) throw UsageError("--allow-mirror needs --sheet-width");
   pattern_options(a);  // its values, checked now
-  if (nest) number_at_least(a, "--sheet-width", 0, true);
-  if (a.value("--spacing")) number_at_least(a, "--spacing", 0, false);
+  if (nest) parse_sheet_width(*a.value("--sheet-width"));
+  if (a.value("--spacing")) parse_spacing(*a.value("--spacing"));
   if (auto p = a.value("--page")) {
-    if (*p != "a4" && *p != "letter") throw UsageError("--page: '" + *p + "' is not a4|letter");
+    parse_page(*p);
     if (!pat || mesh_file_extension(*pat) != ".pdf") throw UsageError("--page tiles a PDF: give --pattern FILE.pdf");
   }
   if (pat) outputs.declare("--pattern", *pat, OutputKind::pattern);
 }
 
-std::optional<NestResult> nest_if_asked(const ParsedArgs& a, const Flattening& f) {
-  if (!a.value("--sheet-width")) return std::nullopt;
+PatternLayoutOptions pattern_layout_options(const ParsedArgs& a) {
   const PatternOptions p = pattern_options(a);
-  NestOptions o;
-  o.sheet_width_mm = parse_number(*a.value("--sheet-width"), "--sheet-width");
-  o.spacing_mm = nest_spacing(a);
+  PatternLayoutOptions o;
   o.allowance_mm = p.allowance_mm;
   o.miter_limit = p.miter_limit;
   o.grain_deg = p.grain_deg;
-  return nest_pieces(f, o);
+  if (a.value("--sheet-width")) o.sheet_width_mm = parse_sheet_width(*a.value("--sheet-width"));
+  o.spacing_mm = nest_spacing(a);
+  o.allow_mirror = a.has("--allow-mirror");
+  return o;
 }
 
 std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f, OutputSet& outputs) {
@@ -102,16 +97,9 @@ std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f
   for (const auto& [i, j] : p.overlapping_cuts)  // the pattern's own check: a layout that cannot be cut
     std::cerr << "unfurl: warning: " << *path << ": the cut lines of " << p.pieces[static_cast<size_t>(i)].name
               << " and " << p.pieces[static_cast<size_t>(j)].name << " overlap (--sheet-width nests them apart)\n";
-  const std::string ext = mesh_file_extension(*path);
-  if (ext == ".pdf") {
-    PageOptions page;
-    if (auto s = a.value("--page")) page.paper = *s == "a4" ? PaperSize::a4 : PaperSize::letter;
-    outputs.write(*path, pattern_pdf(p, page));
-  } else if (ext == ".dxf") {
-    outputs.write(*path, pattern_dxf(p));
-  } else {
-    outputs.write(*path, pattern_svg(p));
-  }
+  PageOptions page;
+  if (auto s = a.value("--page")) page.paper = *s == "a4" ? PaperSize::a4 : PaperSize::letter;
+  outputs.write(*path, pattern_file_bytes(p, *path, page));
   return p;
 }
 
@@ -139,10 +127,8 @@ nlohmann::json pattern_pieces_json(const Pattern& p) {
   return out;
 }
 
-bool allowance_asked(const ParsedArgs& a) { return pattern_options(a).allowance_mm > 0; }
-
 double nest_spacing(const ParsedArgs& a) {
-  return a.value("--spacing") ? parse_number(*a.value("--spacing"), "--spacing") : NestOptions{}.spacing_mm;
+  return a.value("--spacing") ? parse_spacing(*a.value("--spacing")) : NestOptions{}.spacing_mm;
 }
 
 nlohmann::json nesting_json(const NestResult& r, double spacing_mm) {

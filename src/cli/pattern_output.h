@@ -12,6 +12,7 @@
 #include "core/flatten/flattening.h"
 #include "core/pattern/nest_pieces.h"
 #include "core/pattern/pattern.h"
+#include "core/pattern/pattern_layout.h"
 
 namespace unfurl::cli {
 
@@ -26,12 +27,16 @@ std::vector<std::string> nest_valued_flags();
 
 /// Declares --pattern in `outputs` and checks the pattern flags' values before any work: UsageError
 /// for a value that is no number or out of range, a page size other than a4|letter, --page with a
-/// pattern that is not a PDF, and pattern options without --pattern or --sheet-width.
+/// pattern that is not a PDF, pattern options without --pattern or --sheet-width, and --spacing or
+/// --allow-mirror without --sheet-width.
 void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs);
 
-/// The nesting the flags ask for (--sheet-width), or none. Run on `f` (InvalidInput from
-/// nest_pieces naming the piece that does not fit).
-std::optional<NestResult> nest_if_asked(const ParsedArgs& a, const Flattening& f);
+/// The switches of the nesting: --allow-mirror.
+std::vector<std::string> nest_switches();
+
+/// The layout the flags ask for the pattern (pattern_layout.h): --sheet-width (with --spacing,
+/// --allow-mirror), --seam-allowance, --grain.
+PatternLayoutOptions pattern_layout_options(const ParsedArgs& a);
 
 /// Makes the pattern of `f` and writes it to --pattern's file when given; returns the pattern (also
 /// for the report's seams) when --pattern or --report asks for it.
@@ -49,10 +54,6 @@ nlohmann::json nesting_json(const NestResult& r, double spacing_mm);
 nlohmann::json pattern_pieces_json(const Pattern& p);
 /// --spacing, or the nesting's default.
 double nest_spacing(const ParsedArgs& a);
-
-/// Whether --seam-allowance asks for a positive allowance in mm units (then, without --sheet-width,
-/// the pieces are laid out with room for it: allowance_layout.h).
-bool allowance_asked(const ParsedArgs& a);
 
 /// The pattern options of the flags (defaults where not given).
 PatternOptions pattern_options(const ParsedArgs& a);

@@ -35,7 +35,7 @@ const MeshBuffers& require_mesh(const MeshBuffers* mesh, const char* role, ViewM
 
 // The placement of a mesh's UVs as the shaders take it: the rotation (column-major) and the offset.
 std::pair<glm::mat2, glm::vec2> uv_placement(const PlacedMesh& m) {
-  const Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+  const Eigen::Matrix2d R = uv_placement_matrix(m);
   return {glm::mat2(glm::dmat2(R(0, 0), R(1, 0), R(0, 1), R(1, 1))), glm::vec2(to_glm(m.uv_offset))};
 }
 
@@ -366,6 +366,8 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
                      scene.lines.outline_width, 0.0f);
         }
       }
+      for (const LineOverlay& o : scene.pattern_overlays)
+        if (o.lines) draw_lines(renderer, *o.lines, glm::mat4{1.0f}, pass.projection, full, o.color, o.width, 0.0f);
       glEnable(GL_DEPTH_TEST);
       if (scene.scale_bar)
         add_scale_bar(hud, scene.pattern_camera.mm_per_pixel(full.height), full.width, full.height, ink);

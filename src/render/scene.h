@@ -68,6 +68,14 @@ struct LineStyle {
   /// Colour and width (pixels) of Scene::highlight, e.g. the curve under the cursor.
   Eigen::Vector3f highlight_color{0.1f, 0.45f, 0.95f};
   float highlight_width = 4.0f;
+  /// The marks of a sewing pattern over the pattern view (Scene::pattern_overlays, as the viewer
+  /// draws them): grain lines, notches and, with a seam allowance, cut lines; pixels.
+  Eigen::Vector3f grain_color{0.05f, 0.25f, 0.75f};
+  float grain_width = 2.0f;
+  Eigen::Vector3f notch_color{0.85f, 0.1f, 0.1f};
+  float notch_width = 2.5f;
+  Eigen::Vector3f cut_color{0.1f, 0.1f, 0.12f};
+  float cut_width = 1.5f;
 };
 
 /// Everything render_scene needs. Which mesh each view uses:
@@ -83,6 +91,9 @@ struct Scene {
   const LineBuffers* highlight = nullptr;
   /// More 3D lines over the 3D views (curves, parallels, isolines), drawn last, in order.
   std::vector<LineOverlay> overlays;
+  /// Lines in the layout plane (x, y in the flat UVs' units, mm; z = 0) over the pattern view, drawn
+  /// after the outlines, in order: a pattern's grain lines, notches and cut lines.
+  std::vector<LineOverlay> pattern_overlays;
 
   OrbitCamera camera;            ///< catmull, flat, split, heat
   PatternCamera pattern_camera;  ///< pattern

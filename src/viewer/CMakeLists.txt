@@ -20,12 +20,13 @@ add_library(unfurl_viewer_logic STATIC
   layout.cpp
   mesh_picking.cpp
   overlays.cpp
+  pattern_view.cpp
   piece_list.cpp
   picking.cpp
   planar_projection.cpp
   viewer_options.cpp)
 target_include_directories(unfurl_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cli_parse unfurl_render Threads::Threads)
+target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cli_parse unfurl_pattern unfurl_render Threads::Threads)
 target_compile_options(unfurl_viewer_logic PRIVATE ${UNFURL_WARNINGS})
 
 add_executable(unfurl-viewer
@@ -34,6 +35,7 @@ add_executable(unfurl-viewer
   keep_libraries_loaded.cpp
   main.cpp
   panels/method_panel.cpp
+  panels/pattern_panel.cpp
   panels/pieces_panel.cpp
   panels/sidebar.cpp
   panels/stats_panel.cpp

@@ -10,6 +10,7 @@
 #include "core/mesh/topology.h"
 #include "export.h"
 #include "overlays.h"
+#include "pattern_view.h"
 #include "picking.h"
 #include "render/field_style.h"
 #include "render/hud.h"
@@ -21,9 +22,16 @@ namespace {
 // What the scene shows as the flattened surface: the pieces, or the Catmull mesh before any piece.
 std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
   std::vector<render::PlacedMesh> out;
+  // The pattern view shows the pieces where the pattern lays them (pattern_view.h).
+  const Flattening* pattern = state.scene.mode == render::ViewMode::pattern && state.pattern.layout &&
+                                      state.result && state.pattern.result == state.result_serial
+                                  ? &state.pattern.layout->flat
+                                  : nullptr;
   for (const auto& p : state.flat_gpu) {
-    const ChartPlacement& at = p->held.placement;
-    out.push_back({&p->buffers, at.translation, p->chart, at.rotation});
+    const ChartPlacement& at = pattern && p->chart >= 0 && p->chart < static_cast<int>(pattern->charts.size())
+                                   ? pattern->charts[static_cast<size_t>(p->chart)].placement
+                                   : p->held.placement;
+    out.push_back({&p->buffers, at.translation, p->chart, at.rotation, at.mirror});
   }
   if (out.empty() && state.catmull_gpu) out.push_back({&*state.catmull_gpu});
   return out;
@@ -204,6 +212,9 @@ bool apply_worker_result(AppState& state, int width, int height) {
   state.screenshot_path = follow_suggestion(state.screenshot_path, state.screenshot_suggestion, shot);
   state.export_suggestion = ex;
   state.screenshot_suggestion = shot;
+  const std::string pat = suggest_output_path(source, out.flat.method + "_pattern", ".svg");
+  state.pattern.path = follow_suggestion(state.pattern.path, state.pattern.suggestion, pat);
+  state.pattern.suggestion = pat;
   state.heat_dirty = true;
   ++state.result_serial;
   if (state.selected_piece >= static_cast<int>(out.flat.charts.size())) state.selected_piece = -1;
@@ -222,6 +233,7 @@ bool apply_worker_result(AppState& state, int width, int height) {
 
 void prepare_scene(AppState& state) {
   render::Scene& s = state.scene;
+  prepare_pattern_lines(state);
   s.catmull = state.catmull_gpu ? &*state.catmull_gpu : nullptr;
   s.flat = shown_flat(state);
   s.seams = (state.show_seams && state.seams_gpu) ? &*state.seams_gpu : nullptr;

@@ -17,6 +17,7 @@
 #include "flatten_worker.h"
 #include "heat_fields.h"
 #include "layout.h"
+#include "pattern_settings.h"
 #include "render/line_buffers.h"
 #include "render/mesh_buffers.h"
 #include "render/scene.h"
@@ -135,6 +136,12 @@ struct AppState {
   std::string export_path, export_suggestion;
   std::string screenshot_path, screenshot_suggestion;
   std::string confirm_overwrite;  ///< a path that exists, waiting for "overwrite" or "keep" in the panel
+
+  // The pattern (pattern_view.h): the Pattern panel's settings, and the pattern made from them, which
+  // the pattern view shows (in its layout, with its marks) and the panel exports.
+  PatternSettings pattern_settings;
+  PatternView pattern;
+  bool pattern_wanted = false;  ///< make the pattern outside the pattern view too (panel open, scripted export)
   bool screenshot_requested = false;
 
   // Interaction and bookkeeping.

@@ -24,6 +24,7 @@
 #include "keep_libraries_loaded.h"
 #include "layout.h"
 #include "panels/panels.h"
+#include "pattern_view.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 #include "viewer_options.h"
@@ -55,6 +56,7 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.isoline_levels = opt.isoline_levels;
   state.pieces.auto_cover = opt.auto_cover;
   state.scene.mode = opt.view;
+  state.pattern_settings = opt.pattern;
   if (opt.heat) state.heat_field = *opt.heat;
   state.scene.pattern_heat = opt.heat && opt.view == render::ViewMode::pattern;  // the field on the flat pieces
 }
@@ -286,6 +288,18 @@ int run(const viewer::ViewerOptions& opt) {
         try {
           viewer::export_flattening(state.result->flat, opt.export_path);
           std::printf("wrote %s\n", opt.export_path.c_str());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
+          exit_code = 1;
+        }
+      }
+      if (last && !opt.pattern_path.empty()) {
+        try {
+          viewer::update_pattern(state);
+          viewer::export_pattern(state, opt.pattern_path);
+          const Pattern& p = *state.pattern.pattern;
+          std::printf("wrote %s: %zu piece(s), %zu seam(s)\n", opt.pattern_path.c_str(), p.pieces.size(), p.seams.size());
+          for (const std::string& line : viewer::seam_lines(state)) std::printf("  seam %s\n", line.c_str());
         } catch (const std::exception& e) {
           std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());
           exit_code = 1;

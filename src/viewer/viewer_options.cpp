@@ -3,10 +3,14 @@
 #include <tuple>
 
 #include "cli/parse/did_you_mean.h"
+#include "cli/parse/output_file.h"
+#include "cli/parse/pattern_values.h"
+#include "cli/parse/usage_error.h"
 #include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/registry.h"
+#include "core/io/mesh_file.h"
 #include <fstream>
 #include <sstream>
 
@@ -57,7 +61,15 @@ std::vector<std::string> known_flags() {
                                     "--hide-panels",
                                     "--msaa",
                                     "--domain",
-                                    "--type-formula"};
+                                    "--type-formula",
+                                    "--pattern",
+                                    "--seam-allowance",
+                                    "--grain",
+                                    "--notch-spacing",
+                                    "--sheet-width",
+                                    "--spacing",
+                                    "--allow-mirror",
+                                    "--page"};
   for (const std::string& n : all_option_names()) flags.push_back("--" + n);
   return flags;
 }
@@ -84,6 +96,9 @@ std::string viewer_usage() {
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
+         "                     [--pattern out.svg|.pdf|.dxf] [--seam-allowance MM] [--grain DEG]\n"
+         "                     [--notch-spacing MM] [--sheet-width MM [--spacing MM] [--allow-mirror]]\n"
+         "                     [--page a4|letter]\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic; --surface also\n"
          "takes formulas 'x=F; y=F; z=F; domain=U0:U1,V0:V1' or a .surface file, edited in the formula\n"
          "box (--type-formula TEXT types TEXT, or a .surface file's text, there once the first result is\n"
@@ -103,6 +118,9 @@ std::string viewer_usage() {
          "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
          "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
+         "--seam-allowance, --grain, --notch-spacing, --sheet-width, --spacing, --allow-mirror and --page\n"
+         "set the Pattern panel as `unfurl flatten` takes them (the pattern view shows the pieces in the\n"
+         "pattern's layout with grain lines and notches); --pattern writes the pattern before exiting.\n"
          "--OPTION VALUE sets an option of the method, as `unfurl flatten` takes it (e.g. --relaxation\n"
          "centroid, --max-iterations 50; `unfurl help flatten` lists them).\n"
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
@@ -118,6 +136,7 @@ std::string default_method(const ViewerOptions& o) { return o.mesh_path.empty() 
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   ViewerOptions o;
   bool view_given = false;
+  bool spacing_given = false;
   std::vector<std::string> params;
   std::vector<std::pair<std::string, std::string>> method_flags;  // (name without "--", value text)
   for (int i = 1; i < argc; ++i) {
@@ -136,6 +155,25 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.screenshot = value();
     } else if (a == "--export") {
       o.export_path = value();
+    } else if (a == "--pattern") {
+      o.pattern_path = value();
+      cli::OutputSet probe;  // its extension and directory, as `unfurl flatten --pattern` checks them
+      probe.declare(a, o.pattern_path, cli::OutputKind::pattern);
+    } else if (a == "--seam-allowance") {
+      o.pattern.allowance_mm = cli::parse_seam_allowance(value());
+    } else if (a == "--grain") {
+      o.pattern.grain_deg = cli::parse_grain(value());
+    } else if (a == "--notch-spacing") {
+      o.pattern.notch_spacing_mm = cli::parse_notch_spacing(value());
+    } else if (a == "--sheet-width") {
+      o.pattern.sheet_width_mm = cli::parse_sheet_width(value());
+    } else if (a == "--spacing") {
+      o.pattern.spacing_mm = cli::parse_spacing(value());
+      spacing_given = true;
+    } else if (a == "--allow-mirror") {
+      o.pattern.allow_mirror = true;
+    } else if (a == "--page") {
+      o.pattern.page = cli::parse_page(value()) == "a4" ? PaperSize::a4 : PaperSize::letter;
     } else if (a == "--units") {
       o.units = cli::parse_length_unit(value(), a);
     } else if (a == "--surface") {
@@ -247,6 +285,11 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  // The pattern flags' combinations, refused as `unfurl flatten` refuses them.
+  if (spacing_given && !o.pattern.sheet_width_mm) throw cli::UsageError("--spacing needs --sheet-width");
+  if (o.pattern.allow_mirror && !o.pattern.sheet_width_mm) throw cli::UsageError("--allow-mirror needs --sheet-width");
+  if (o.pattern.page && !o.pattern_path.empty() && mesh_file_extension(o.pattern_path) != ".pdf")
+    throw cli::UsageError("--page tiles a PDF: give --pattern FILE.pdf");
   if (!o.domain.empty() && o.formula.empty()) bad("--domain", "applies to formula surfaces only, not to " + o.surface);
   if (!o.formula.empty()) {  // a fault in the formula or a singular grid: one line now, not a window later
     const SurfaceSpec spec{"formula", o.params, o.nu, o.nv, o.formula, o.domain};

@@ -12,6 +12,7 @@
 #include "core/flatten/registry.h"
 #include "core/io/length_unit.h"
 #include "heat_fields.h"
+#include "pattern_settings.h"
 #include "render/scene.h"
 
 namespace unfurl::viewer {
@@ -43,6 +44,12 @@ struct ViewerOptions {
   int frames = 0;                           ///< --frames N: render N frames after the result is ready, then exit
   std::string screenshot;                   ///< --screenshot out.png: the last frame
   std::string export_path;                  ///< --export out.gltf: the result, before exiting
+  /// --pattern out.svg|.pdf|.dxf: the result's pattern, before exiting (as `unfurl flatten --pattern`).
+  std::string pattern_path;
+  /// --seam-allowance MM, --grain DEG, --notch-spacing MM, --sheet-width MM, --spacing MM,
+  /// --allow-mirror, --page a4|letter: the Pattern panel's settings, parsed and refused as `unfurl
+  /// flatten` parses them (cli/parse/pattern_values.h).
+  PatternSettings pattern;
   int width = 1280, height = 800;           ///< --size WxH (window units)
   std::string texture;                      ///< --texture plain|checker|stripes|grid or an image file ("" : checker)
   double square = 0;                        ///< --square MM: texture square size (0: chosen from the surface's size)
@@ -65,7 +72,11 @@ std::string viewer_usage();
 /// the flag for an unknown flag (with a did-you-mean), a missing or malformed value, an unknown
 /// surface, method, view or heat field, a formula with a fault (FormulaError naming the statement
 /// and column) or singular on its grid, or a method option the method does not take (naming the
-/// method and its options, as `unfurl flatten` does) or a value outside its range.
+/// method and its options, as `unfurl flatten` does) or a value outside its range; and the pattern
+/// flags as `unfurl flatten` refuses them: a value that is no number or out of range, a --pattern
+/// file that is not .svg, .pdf or .dxf (or in no directory), --page with a --pattern that is not a
+/// PDF, and --spacing or --allow-mirror without --sheet-width. (Unlike `unfurl flatten`, the pattern
+/// options need no --pattern: the viewer's pattern view and panel show their effect.)
 ViewerOptions parse_viewer_options(int argc, const char* const* argv);
 
 }  // namespace unfurl::viewer

@@ -11,6 +11,7 @@ add_executable(unfurl_render_tests
   hud_test.cpp
   image_test.cpp
   mesh_buffers_test.cpp
+  pattern_view_test.cpp
   placed_mesh_test.cpp
   render_region_test.cpp
   scene_test.cpp
@@ -18,7 +19,7 @@ add_executable(unfurl_render_tests
   test_meshes.cpp
   texture_test.cpp)
 target_include_directories(unfurl_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unfurl_render_tests PRIVATE unfurl_render GTest::gtest GTest::gtest_main)
+target_link_libraries(unfurl_render_tests PRIVATE unfurl_render unfurl_pattern GTest::gtest GTest::gtest_main)
 target_compile_options(unfurl_render_tests PRIVATE ${UNFURL_WARNINGS})
 target_compile_definitions(unfurl_render_tests PRIVATE
   UNFURL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,6 +5,7 @@ add_library(unfurl_cli_parse STATIC
   did_you_mean.cpp
   memory_check.cpp
   output_file.cpp
+  pattern_values.cpp
   values.cpp)
 target_link_libraries(unfurl_cli_parse PUBLIC unfurl_core)
 target_compile_definitions(unfurl_cli_parse PUBLIC UNFURL_VERSION="${PROJECT_VERSION}")

@@ -8,7 +8,8 @@ namespace unfurl::viewer {
 
 /// The fixed sidebar: a window at the top left of state.layout.sidebar_width x the window height
 /// (no move, no resize, its own vertical scrollbar) with one collapsing header per panel, in this
-/// order: Surface, Method, Pieces, View, Texture, Stats (Surface, Method and View open at first).
+/// order: Surface, Method, Pieces, View, Texture, Pattern, Stats (Surface, Method and View open at
+/// first; Pattern too when the view is the pattern).
 void draw_sidebar(AppState& state);
 
 /// Built-in surface with its parameters and grid size, or a mesh file (OBJ, OFF, glTF, GLB).
@@ -25,6 +26,11 @@ void draw_view_panel(AppState& state);
 
 /// Texture through the UVs: checker, stripes or grid of a size in mm, or an image file.
 void draw_texture_panel(AppState& state);
+
+/// The sewing pattern of the result (pattern_view.h): the command line's pattern and nesting options,
+/// the seam-length table (sides over seam_tolerance.h's goal in red), export to SVG, PDF or DXF
+/// under a file name, and the reason when the result makes no pattern.
+void draw_pattern_panel(AppState& state);
 
 /// Mesh sizes, what the last upload rewrote, the GL renderer, export and screenshot.
 void draw_stats_panel(AppState& state);

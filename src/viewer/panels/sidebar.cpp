@@ -26,7 +26,10 @@ void draw_sidebar(AppState& state) {
     };
     const Section sections[] = {{"Surface", draw_surface_panel, true},  {"Method", draw_method_panel, true},
                                 {"Pieces", draw_pieces_panel, true},    {"View", draw_view_panel, true},
-                                {"Texture", draw_texture_panel, false}, {"Stats", draw_stats_panel, false}};
+                                {"Texture", draw_texture_panel, false},
+                                {"Pattern", draw_pattern_panel, state.scene.mode == render::ViewMode::pattern},
+                                {"Stats", draw_stats_panel, false}};
+    state.pattern_wanted = false;  // the Pattern panel sets it while it is open
     for (const Section& s : sections) {
       if (ImGui::CollapsingHeader(s.title, s.open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
         ImGui::PushID(s.title);

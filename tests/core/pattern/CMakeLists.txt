@@ -2,7 +2,8 @@
 include(GoogleTest)
 pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
 add_executable(unfurl_pattern_tests
-  pattern_fixtures.cpp pattern_seams_test.cpp seam_allowance_test.cpp pattern_render_test.cpp nest_pieces_test.cpp)
+  pattern_fixtures.cpp pattern_seams_test.cpp seam_allowance_test.cpp pattern_render_test.cpp nest_pieces_test.cpp
+  pattern_marks_test.cpp)
 target_include_directories(unfurl_pattern_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(unfurl_pattern_tests PRIVATE unfurl_pattern PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main)
 target_compile_options(unfurl_pattern_tests PRIVATE ${UNFURL_WARNINGS})

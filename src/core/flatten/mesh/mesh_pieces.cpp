@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/auto_pieces.h"
+#include "core/flatten/charts/curve_flat_direction.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
 #include "core/flatten/mesh/mesh_curve.h"
@@ -175,6 +176,13 @@ Flattening mesh_pieces_flattening(const TriMesh& mesh, const std::vector<MeshPie
     ChartFigures& fig = c.figures;
     fig.method = method;
     fig.initial_curve = VertexPath{p.curve};
+    {  // the grain: the least-squares direction of the curve's flat points (curve_flat_direction.h)
+      MatrixX2d C(static_cast<Eigen::Index>(p.curve.size()), 2);
+      Eigen::Index n = 0;
+      for (int v : p.curve)
+        if (const auto it = local.find(v); it != local.end()) C.row(n++) = c.mesh.UV.row(it->second);
+      fig.curve_direction = curve_flat_direction(C.topRows(n));
+    }
     fig.automatic = p.automatic;
     fig.metric = p.metric;
     fig.curve_metric = p.curve_metric;

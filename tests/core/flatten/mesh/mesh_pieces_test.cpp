@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "core/error.h"
@@ -126,6 +127,43 @@ TEST(MeshPieces, RealScanIsCoveredCleanly) {
   const Flattening g = flatten_mesh(m, "geodesic", o);
   EXPECT_FALSE(g.charts.front().figures.automatic);
   expect_clean_disc_cover(m, g);
+}
+
+// A mesh piece's grain (ChartFigures::curve_direction, the pattern's default grain line) follows its
+// initial curve: on a half cylinder grown around its middle generator, the development is exact, so
+// the flat generator is straight and perpendicular to the flat rings; the direction is the
+// generator's, pointing from its first point to its last, and not the piece's principal axis (the
+// unrolled half circle is 157 mm wide, the generator 120 mm long).
+TEST(MeshPieces, GrainFollowsTheInitialCurveNotThePrincipalAxis) {
+  const SampledGrid g = sample_grid(*make_cylinder({50, 120, 180}), 33, 9);
+  const TriMesh m = grid_to_mesh(g);
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  MeshCurve c;
+  for (int j = 0; j < g.nv; ++j) c.vertices.push_back(weld[g.index(16, j)]);
+  FlattenOptions o;
+  o.pieces.mesh_curves = {c};
+  o.pieces.grow = {1e9, 1e9};
+  const Flattening f = flatten_mesh(m, "geodesic", o);
+  const Chart& ch = f.charts.front();
+  ASSERT_FALSE(ch.figures.automatic);
+  ASSERT_EQ(ch.mesh.num_faces(), m.num_faces());
+  std::map<int, int> local;
+  for (size_t l = 0; l < ch.source_vertex.size(); ++l) local[ch.source_vertex[l]] = static_cast<int>(l);
+  auto flat = [&](int i, int j) -> Eigen::Vector2d { return ch.mesh.UV.row(local.at(weld[g.index(i, j)])).transpose(); };
+  const Eigen::Vector2d d = ch.figures.curve_direction;
+  EXPECT_NEAR(d.norm(), 1.0, 1e-12);
+  const Eigen::Vector2d chord = (flat(16, g.nv - 1) - flat(16, 0)).normalized();
+  EXPECT_NEAR(d.dot(chord), 1.0, 1e-9);
+  for (int j : {0, g.nv / 2, g.nv - 1}) {
+    const Eigen::Vector2d ring = (flat(24, j) - flat(8, j)).normalized();
+    EXPECT_NEAR(d.dot(ring), 0.0, 1e-9) << "ring " << j;
+  }
+  // The principal axis of the piece's flat points runs along the rings.
+  const Eigen::RowVector2d mean = ch.mesh.UV.colwise().mean();
+  const MatrixX2d D = ch.mesh.UV.rowwise() - mean;
+  const Eigen::Matrix2d C = D.transpose() * D;
+  EXPECT_GT((flat(32, 0) - flat(0, 0)).norm(), 150.0);
+  EXPECT_LT(d.dot(C * d), 0.5 * (C.trace()));  // across the piece's longer extent
 }
 
 TEST(MeshCurve, ParsesAndDescribesBothForms) {
