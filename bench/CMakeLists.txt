@@ -77,3 +77,11 @@ add_executable(unfurl_formula_bench bench_main.cpp bench_formula.cpp)
 target_include_directories(unfurl_formula_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_formula_bench PRIVATE unfurl_core benchmark::benchmark)
 target_compile_options(unfurl_formula_bench PRIVATE ${UNFURL_WARNINGS})
+
+# Nesting on a sheet (issue 15): build/bench/unfurl_nesting_bench, the shoe last's regions and a
+# torus's automatic ARAP pieces with and without mirroring, the pattern itself as the baseline;
+# table "Nesting" of bench/README.md from bench/run_nesting_bench.sh.
+add_executable(unfurl_nesting_bench bench_main.cpp bench_nesting.cpp)
+target_include_directories(unfurl_nesting_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_nesting_bench PRIVATE unfurl_pattern benchmark::benchmark)
+target_compile_options(unfurl_nesting_bench PRIVATE ${UNFURL_WARNINGS})

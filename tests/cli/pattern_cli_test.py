@@ -95,6 +95,33 @@ check(min(u for u, _ in vt) >= 2 - 1e-6 and max(u for u, _ in vt) <= 448 + 1e-6,
 check(max(v for _, v in vt) <= n["sheet_length_mm"] + 1e-6 and min(v for _, v in vt) >= -1e-6, "vt inside the sheet's length")
 check(json.load(open(rep2))["problems"] == [], "nested result has problems")
 
+# 3b. The mesh's texture coordinates do not depend on a pattern option: --seam-allowance lays the
+# pattern apart for its cut lines, the OBJ keeps the flattening's layout; nesting (asked) is the
+# layout of every output.
+plain_obj, allow_obj, allow_dxf = (os.path.join(scratch, n) for n in ("plain.obj", "allow.obj", "allow.dxf"))
+r = run(*base, "--out", plain_obj)
+check(r.returncode == 0, f"plain run exit {r.returncode}: {r.stderr}")
+r = run(*base, "--seam-allowance", "6", "--pattern", allow_dxf, "--out", allow_obj)
+check(r.returncode == 0 and "overlap" not in r.stderr, f"allowance run exit {r.returncode}: {r.stderr}")
+check(open(plain_obj).read() == open(allow_obj).read(), "--seam-allowance changed the OBJ")
+check(open(plain_obj).read() != open(obj2).read(), "--sheet-width left the OBJ's layout")
+allow_doc = ezdxf.readfile(allow_dxf)
+cuts = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for b in allow_doc.blocks if b.name.startswith("PIECE")
+        for e in b if e.dxf.layer == "1" and e.dxftype() == "POLYLINE"]
+check(len(cuts) == 3, f"{len(cuts)} cut lines in the allowance pattern")
+
+# 3c. Mirroring only when asked: without --allow-mirror no piece is labelled mirrored; with it the
+# nesting still has no overlap and no piece reports flipped triangles.
+def texts(path):
+    return [t.dxf.text for b in ezdxf.readfile(path).blocks for t in b if t.dxftype() == "TEXT"]
+dxf_n, dxf_m, rep_m, obj_m = (os.path.join(scratch, n) for n in ("nest.dxf", "mirror.dxf", "mirror.json", "mirror.obj"))
+r = run(*base, "--sheet-width", "450", "--pattern", dxf_n, "--out", os.path.join(scratch, "nest2.obj"))
+check(r.returncode == 0 and not any("mirrored" in t for t in texts(dxf_n)), f"unasked mirror: {r.stderr}")
+r = run(*base, "--sheet-width", "450", "--allow-mirror", "--pattern", dxf_m, "--report", rep_m, "--out", obj_m)
+check(r.returncode == 0, f"mirror run exit {r.returncode}: {r.stderr}")
+rm = json.load(open(rep_m))
+check(rm["nesting"]["overlapping_pairs"] == 0 and rm["problems"] == [], f"mirrored nesting {rm['nesting']} {rm['problems']}")
+
 # 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
 for args, code, text in [
     (["--page", "a4", "--pattern", os.path.join(scratch, "x.svg")], 2, "--page tiles a PDF"),
@@ -102,6 +129,7 @@ for args, code, text in [
     (["--seam-allowance", "-1", "--pattern", os.path.join(scratch, "x.svg")], 2, "--seam-allowance"),
     (["--notch-spacing", "5"], 2, "needs --pattern"),
     (["--spacing", "5"], 2, "needs --sheet-width"),
+    (["--allow-mirror"], 2, "--allow-mirror needs --sheet-width"),
     (["--sheet-width", "30"], 1, "more than the sheet's 30.0 mm"),
 ]:
     r = run(*base, *args, "--out", os.path.join(scratch, "x.obj"))

@@ -129,6 +129,24 @@ if(TARGET unfurl-viewer)
       "-DEXPECT_OUTPUT=isolines of gauss: 8 levels, [1-9][0-9]* segments")
     viewer_test(export_gltf_reopens "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
       -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf)
+    # The pattern in the viewer (issue 15, part 4): the pattern view shows the pieces laid out for a
+    # seam allowance with their grain lines (blue 0D40BF) and notches (red D91A1A); the files the
+    # viewer writes are the command line's (viewer_pattern_files_test.py).
+    viewer_test(pattern_view_draws_grain_lines_and_notches -DOUT=${viewer_out}/viewer_pattern_marks.png
+      "-DARGS=--surface|shoe-last|--method|relax|--view|pattern|--seam-allowance|6|--notch-spacing|30|--size|1000x600|--hide-panels"
+      "-DCHECK_ARGS=16|--colour|0D40BF|0.0005|--colour|D91A1A|0.0002"
+      "-DEXPECT_OUTPUT=relax: [0-9]+ pieces")
+    viewer_test(sidebar_fits_with_the_pattern_panel
+      "-DARGS=--surface|shoe-last|--method|relax|--view|pattern|--sheet-width|500|--allow-mirror|--frames|3"
+      "-DEXPECT_OUTPUT=sidebar overflow 0 px")
+    find_program(UNFURL_VIEWER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+    if(UNFURL_VIEWER_PYTHON AND TARGET unfurl)
+      add_test(NAME viewer.pattern_files_equal_the_cli_under_xvfb
+        COMMAND ${UNFURL_VIEWER_PYTHON} ${PROJECT_SOURCE_DIR}/tests/viewer/viewer_pattern_files_test.py ${XVFB_RUN}
+          $<TARGET_FILE:unfurl-viewer> $<TARGET_FILE:unfurl> ${viewer_out}/pattern_files)
+      set_tests_properties(viewer.pattern_files_equal_the_cli_under_xvfb PROPERTIES LABELS viewer TIMEOUT 600
+        ENVIRONMENT "${render_test_env}")
+    endif()
     viewer_test(missing_mesh_file_fails_with_one_line "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(malformed_mesh_file_fails_with_one_line "-DARGS=${viewer_bad_obj}|--frames|2" -DEXPECT_FAIL=ON)
     # The same point as click_at_300_300_without_panels_picks, over the sidebar: no pick.

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
+#include "cli/parse/pattern_values.h"
 #include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
@@ -199,6 +201,66 @@ TEST(ViewerOptions, TakesTheMethodsRegistryOptionsAsUnfurlFlattenDoes) {
   EXPECT_NE(error_of({"--method", "relax", "--omega", "nan"}).find("not a finite number"), std::string::npos);
   EXPECT_NE(error_of({"--method", "relax", "--max-iterations"}).find("needs a value"), std::string::npos);
   EXPECT_NE(error_of({"--relaxaton", "energy"}).find("did you mean --relaxation?"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace unfurl::viewer
+
+namespace unfurl::viewer {
+namespace {
+
+// The pattern flags (issue 15, part 4) as `unfurl flatten` takes them, through the parsers they
+// share (cli/parse/pattern_values.h): the same values set, the same texts refused with the same line.
+TEST(ViewerOptions, PatternFlagsAreParsedAsUnfurlFlattenParsesThem) {
+  const ViewerOptions o = parse({"--seam-allowance", "6", "--grain", "-30", "--notch-spacing", "25", "--sheet-width",
+                                 "450", "--spacing", "3", "--allow-mirror", "--page", "letter", "--pattern", "out.pdf"});
+  EXPECT_EQ(o.pattern.allowance_mm, 6);
+  EXPECT_EQ(o.pattern.grain_deg, -30);
+  EXPECT_EQ(o.pattern.notch_spacing_mm, 25);
+  EXPECT_EQ(o.pattern.sheet_width_mm, 450);
+  EXPECT_EQ(o.pattern.spacing_mm, 3);
+  EXPECT_TRUE(o.pattern.allow_mirror);
+  EXPECT_EQ(o.pattern.page, PaperSize::letter);
+  EXPECT_EQ(o.pattern_path, "out.pdf");
+  const ViewerOptions d = parse({});
+  EXPECT_EQ(d.pattern, PatternSettings{});  // none given: the command line's defaults
+  EXPECT_EQ(d.pattern.notch_spacing_mm, 50);
+  EXPECT_EQ(d.pattern.spacing_mm, 5);
+}
+
+TEST(ViewerOptions, RefusesThePatternValuesTheCommandLineRefuses) {
+  // (flag, text, what the command line says): the line of the shared parser, word for word.
+  const std::vector<std::array<const char*, 2>> bad = {
+      {"--seam-allowance", "-1"}, {"--seam-allowance", "nan"}, {"--notch-spacing", "0"}, {"--notch-spacing", "-5"},
+      {"--sheet-width", "0"},     {"--sheet-width", "1e999"},  {"--spacing", "-1"},       {"--grain", "inf"},
+      {"--grain", "0x10"},        {"--page", "a3"}};
+  for (const auto& [flag, text] : bad) {
+    std::string cli_error;
+    try {
+      const std::string f = flag;
+      if (f == "--seam-allowance") cli::parse_seam_allowance(text);
+      if (f == "--notch-spacing") cli::parse_notch_spacing(text);
+      if (f == "--sheet-width") cli::parse_sheet_width(text);
+      if (f == "--spacing") cli::parse_spacing(text);
+      if (f == "--grain") cli::parse_grain(text);
+      if (f == "--page") cli::parse_page(text);
+    } catch (const std::exception& e) {
+      cli_error = e.what();
+    }
+    ASSERT_NE(cli_error, "") << flag << " " << text;
+    const std::vector<const char*> args = {flag, text, "--sheet-width", "500"};
+    EXPECT_EQ(error_of(std::string(flag) == "--sheet-width" ? std::vector<const char*>{flag, text}
+                                                          : args),
+              cli_error)
+        << flag << " " << text;
+  }
+  // The combinations `unfurl flatten` refuses, with its lines.
+  EXPECT_EQ(error_of({"--spacing", "5"}), "--spacing needs --sheet-width");
+  EXPECT_EQ(error_of({"--allow-mirror"}), "--allow-mirror needs --sheet-width");
+  EXPECT_EQ(error_of({"--page", "a4", "--pattern", "x.svg"}), "--page tiles a PDF: give --pattern FILE.pdf");
+  EXPECT_NE(error_of({"--pattern", "x.png"}).find(".svg, .pdf or .dxf"), std::string::npos);
+  EXPECT_NE(error_of({"--pattern", "/no/such/folder/x.svg"}), "");
+  EXPECT_NE(error_of({"--seam-allowance"}).find("needs a value"), std::string::npos);
 }
 
 }  // namespace

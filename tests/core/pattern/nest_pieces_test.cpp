@@ -113,24 +113,25 @@ Flattening notch_pair() {
 
 TEST(NestPieces, WithoutAllowMirrorNoPieceIsMirrored) {
   for (const Flattening& f : {notch_pair(), test::shoe_last_regions(), test::sphere_pieces()}) {
-    const NestResult r = nest_pieces(f, {.sheet_width_mm = 500, .spacing_mm = 0, .grain_deg = 90.0});
+    const NestResult r = nest_pieces(f, {.sheet_width_mm = 500, .spacing_mm = 1, .grain_deg = 90.0});
     for (const ChartPlacement& at : r.placements) EXPECT_FALSE(at.mirror);
   }
   // The notch pair: B stands on A's notch points, 78.6 mm up (A's notch at x = 70 against B's point).
-  const NestResult r = nest_pieces(notch_pair(), {.sheet_width_mm = 102, .spacing_mm = 0, .grain_deg = 90.0});
-  // (The skyline's 1 mm columns on edges of slope up to 5/3 put a piece up to about 3.4 mm higher.)
-  EXPECT_NEAR(r.sheet_length_mm, 50 + 50 * 40.0 / 70 + 95, 3.5);
+  // 1 mm apart, 0.5 mm to the sheet's ends; the skyline's 1 mm columns on edges of slope up to 5/3
+  // put a piece up to about 3.4 mm higher.
+  const NestResult r = nest_pieces(notch_pair(), {.sheet_width_mm = 102, .spacing_mm = 1, .grain_deg = 90.0});
+  EXPECT_NEAR(r.sheet_length_mm, 50 + 50 * 40.0 / 70 + 95 + 1.5, 3.5);
 }
 
 TEST(NestPieces, AMirroredNestNeverOverlapsAndKeepsTheGrain) {
-  const NestOptions o{.sheet_width_mm = 102, .spacing_mm = 0, .grain_deg = 90.0, .allow_mirror = true};
+  const NestOptions o{.sheet_width_mm = 102, .spacing_mm = 1, .grain_deg = 90.0, .allow_mirror = true};
   const Flattening f = notch_pair();
   const NestResult r = nest_pieces(f, o);
   ASSERT_EQ(r.placements.size(), 2u);
   EXPECT_FALSE(r.placements[0].mirror);
   EXPECT_TRUE(r.placements[1].mirror);        // B, mirrored, drops into A's notch
-  EXPECT_NEAR(r.sheet_length_mm, 145.0, 3.5);  // its point at A's notch, 50 mm up, plus its 95
-  EXPECT_LT(r.sheet_length_mm, nest_pieces(f, {.sheet_width_mm = 102, .spacing_mm = 0, .grain_deg = 90.0}).sheet_length_mm - 20);
+  EXPECT_NEAR(r.sheet_length_mm, 50 + 95 + 1.5, 3.5);  // its point in A's notch, 50 mm up, plus its 95
+  EXPECT_LT(r.sheet_length_mm, nest_pieces(f, {.sheet_width_mm = 102, .spacing_mm = 1, .grain_deg = 90.0}).sheet_length_mm - 20);
   expect_good_nesting(f, o);
   const Flattening placed = place_charts(f, r.placements);
   for (const Problem& q : check_flattening(placed)) ADD_FAILURE() << q.text();  // no "flipped" piece
