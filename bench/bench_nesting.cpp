@@ -1,7 +1,7 @@
 // Nesting the pieces of a pattern on a sheet (issue 15, part 3; core/pattern/nest_pieces.h): the shoe
 // last's three regions and the automatic pieces of a closed mesh (the torus, ARAP, default
-// --max-distortion), each with and without mirroring allowed; making the pattern itself (outlines,
-// allowance, seams, notches) is the baseline of the same run. The counters are the sheet's length and
+// --max-distortion); making the pattern itself (outlines, allowance, seams, notches) is the baseline
+// of the same run. The counters are the sheet's length and
 // the material used. Table "Nesting" of bench/README.md, from bench/run_nesting_bench.sh.
 #include <benchmark/benchmark.h>
 
@@ -29,25 +29,19 @@ const Flattening& pieces(const std::string& which) {
 double sheet_width(const std::string& which) { return which == "shoe_last" ? 450 : 300; }
 
 // nest_pieces with a 6 mm allowance and 5 mm spacing.
-void BM_Nest(benchmark::State& state, const char* which, bool mirror) {
+void BM_Nest(benchmark::State& state, const char* which) {
   const Flattening& f = pieces(which);
-  const unfurl::NestOptions o{.sheet_width_mm = sheet_width(which), .spacing_mm = 5, .allowance_mm = 6,
-                              .allow_mirror = mirror};
+  const unfurl::NestOptions o{.sheet_width_mm = sheet_width(which), .spacing_mm = 5, .allowance_mm = 6};
   unfurl::NestResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = unfurl::nest_pieces(f, o));
-  int mirrored = 0;
-  for (const unfurl::ChartPlacement& p : r.placements) mirrored += p.mirror ? 1 : 0;
   state.counters["pieces"] = static_cast<double>(f.charts.size());
   state.counters["sheet_width_mm"] = r.sheet_width_mm;
   state.counters["sheet_length_mm"] = r.sheet_length_mm;
   state.counters["material_percent"] = r.used_percent;
-  state.counters["mirrored"] = mirrored;
   state.counters["overlapping_pairs"] = r.overlapping_pairs;
 }
-BENCHMARK_CAPTURE(BM_Nest, shoe_last, "shoe_last", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Nest, shoe_last_mirror, "shoe_last", true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Nest, torus_arap, "torus", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Nest, torus_arap_mirror, "torus", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Nest, shoe_last, "shoe_last")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Nest, torus_arap, "torus")->Unit(benchmark::kMillisecond);
 
 // The baseline: the pattern of the same pieces in their own layout, 6 mm allowance.
 void BM_MakePattern(benchmark::State& state, const char* which) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the table "Nesting" of bench/README.md: nest_pieces on the shoe last's three regions
 # (sheet 450 mm) and on the torus's automatic ARAP pieces (sheet 300 mm), 6 mm allowance, 5 mm
-# spacing, with and without --allow-mirror (bench/bench_nesting.cpp), on one core; the ratio is the
+# spacing (bench/bench_nesting.cpp), on one core; the ratio is the
 # nesting's time over make_pattern's of the same pieces, measured in the same run.
 # usage: bench/run_nesting_bench.sh [build-dir]   (a Release build; default build)
 set -euo pipefail
@@ -20,15 +20,13 @@ runs = {b["run_name"]: b for b in json.load(open(sys.argv[1]))["benchmarks"] if 
 rows = []
 for case, label in (("shoe_last", "shoe last, 3 regions (geodesic 81x41)"), ("torus_arap", "torus 49x25, automatic ARAP pieces")):
     base = runs[f"BM_MakePattern/{case}"]
-    for mirror in (False, True):
-        b = runs[f"BM_Nest/{case}{'_mirror' if mirror else ''}"]
-        rows.append(f"| {label} | {int(b['pieces'])} | {'yes' if mirror else 'no'} | {b['sheet_width_mm']:.0f} | "
-                    f"{b['sheet_length_mm']:.1f} | {b['material_percent']:.1f} | {int(b['mirrored'])} | "
-                    f"{int(b['overlapping_pairs'])} | {b['cpu_time']:.1f} | {base['cpu_time']:.1f} | "
-                    f"{b['cpu_time'] / base['cpu_time']:.2f} |")
-table = ("| pieces of | pieces | --allow-mirror | sheet width mm | sheet length mm | material used % | mirrored | "
-         "overlapping pairs | nest ms (CPU) | make_pattern ms (CPU) | nest / pattern |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
+    b = runs[f"BM_Nest/{case}"]
+    rows.append(f"| {label} | {int(b['pieces'])} | {b['sheet_width_mm']:.0f} | {b['sheet_length_mm']:.1f} | "
+                f"{b['material_percent']:.1f} | {int(b['overlapping_pairs'])} | {b['cpu_time']:.1f} | "
+                f"{base['cpu_time']:.1f} | {b['cpu_time'] / base['cpu_time']:.2f} |")
+table = ("| pieces of | pieces | sheet width mm | sheet length mm | material used % | overlapping pairs | "
+         "nest ms (CPU) | make_pattern ms (CPU) | nest / pattern |\n"
+         "|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
 text = open(sys.argv[2]).read()
 begin, end = "<!-- nesting:begin -->\n", "<!-- nesting:end -->"
 a, z = text.index(begin) + len(begin), text.index(end)

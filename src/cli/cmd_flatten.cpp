@@ -31,9 +31,7 @@ int cmd_flatten(const Args& args) {
   valued.insert(valued.end(), {"--out", "--report"});
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
-  std::vector<std::string> switches = flatten_switches();
-  for (const std::string& f : nest_switches()) switches.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), switches}, "flatten");
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"

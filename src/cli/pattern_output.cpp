@@ -31,15 +31,11 @@ std::vector<std::string> nest_valued_flags() { return {"--sheet-width", "--spaci
 
 const char* const kNestHelp =
     "  --sheet-width MM  nest the pieces on a sheet this wide, grain lines along its length (turned by\n"
-    "                    180 degrees where that packs better, mirrored only with --allow-mirror),\n"
-    "                    without overlap: the layout of every output (mesh, report, pattern); reports\n"
-    "                    the sheet's length and the material used\n"
-    "  --allow-mirror    with --sheet-width: a piece may also be laid mirrored (material without a\n"
-    "                    face side); its pattern label says \"(mirrored)\"\n"
+    "                    180 degrees where that packs better, never mirrored), without overlap: the\n"
+    "                    layout of every output (mesh, report, pattern); reports the sheet's length\n"
+    "                    and the material used\n"
     "  --spacing MM      with --sheet-width: least distance between cut lines (default 5); the\n"
     "                    nesting lays the cut lines, --seam-allowance (and --grain) included\n";
-
-std::vector<std::string> nest_switches() { return {"--allow-mirror"}; }
 
 PatternOptions pattern_options(const ParsedArgs& a) {
   PatternOptions o;
@@ -59,7 +55,6 @@ void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs) {
       if (a.value(f) && !nest) throw UsageError(std::string(f) + " needs --pattern FILE or --sheet-width");
   }
   if (a.value("--spacing") && !nest) throw UsageError("--spacing needs --sheet-width");
-  if (a.has("--allow-mirror") && !nest) throw UsageError("--allow-mirror needs --sheet-width");
   pattern_options(a);  // its values, checked now
   if (nest) parse_sheet_width(*a.value("--sheet-width"));
   if (a.value("--spacing")) parse_spacing(*a.value("--spacing"));
@@ -78,7 +73,6 @@ PatternLayoutOptions pattern_layout_options(const ParsedArgs& a) {
   o.grain_deg = p.grain_deg;
   if (a.value("--sheet-width")) o.sheet_width_mm = parse_sheet_width(*a.value("--sheet-width"));
   o.spacing_mm = nest_spacing(a);
-  o.allow_mirror = a.has("--allow-mirror");
   return o;
 }
 

@@ -27,15 +27,12 @@ std::vector<std::string> nest_valued_flags();
 
 /// Declares --pattern in `outputs` and checks the pattern flags' values before any work: UsageError
 /// for a value that is no number or out of range, a page size other than a4|letter, --page with a
-/// pattern that is not a PDF, pattern options without --pattern or --sheet-width, and --spacing or
-/// --allow-mirror without --sheet-width.
+/// pattern that is not a PDF, pattern options without --pattern or --sheet-width, and --spacing
+/// without --sheet-width.
 void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs);
 
-/// The switches of the nesting: --allow-mirror.
-std::vector<std::string> nest_switches();
-
-/// The layout the flags ask for the pattern (pattern_layout.h): --sheet-width (with --spacing,
-/// --allow-mirror), --seam-allowance, --grain.
+/// The layout the flags ask for the pattern (pattern_layout.h): --sheet-width (with --spacing),
+/// --seam-allowance, --grain.
 PatternLayoutOptions pattern_layout_options(const ParsedArgs& a);
 
 /// Makes the pattern of `f` and writes it to --pattern's file when given; returns the pattern (also

@@ -25,7 +25,6 @@ PatternLayoutOptions PatternSettings::layout_options() const {
   o.grain_deg = grain_deg;
   o.sheet_width_mm = sheet_width_mm;
   o.spacing_mm = spacing_mm;
-  o.allow_mirror = allow_mirror;
   return o;
 }
 

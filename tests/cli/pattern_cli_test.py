@@ -110,18 +110,6 @@ cuts = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for b in allo
         for e in b if e.dxf.layer == "1" and e.dxftype() == "POLYLINE"]
 check(len(cuts) == 3, f"{len(cuts)} cut lines in the allowance pattern")
 
-# 3c. Mirroring only when asked: without --allow-mirror no piece is labelled mirrored; with it the
-# nesting still has no overlap and no piece reports flipped triangles.
-def texts(path):
-    return [t.dxf.text for b in ezdxf.readfile(path).blocks for t in b if t.dxftype() == "TEXT"]
-dxf_n, dxf_m, rep_m, obj_m = (os.path.join(scratch, n) for n in ("nest.dxf", "mirror.dxf", "mirror.json", "mirror.obj"))
-r = run(*base, "--sheet-width", "450", "--pattern", dxf_n, "--out", os.path.join(scratch, "nest2.obj"))
-check(r.returncode == 0 and not any("mirrored" in t for t in texts(dxf_n)), f"unasked mirror: {r.stderr}")
-r = run(*base, "--sheet-width", "450", "--allow-mirror", "--pattern", dxf_m, "--report", rep_m, "--out", obj_m)
-check(r.returncode == 0, f"mirror run exit {r.returncode}: {r.stderr}")
-rm = json.load(open(rep_m))
-check(rm["nesting"]["overlapping_pairs"] == 0 and rm["problems"] == [], f"mirrored nesting {rm['nesting']} {rm['problems']}")
-
 # 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
 for args, code, text in [
     (["--page", "a4", "--pattern", os.path.join(scratch, "x.svg")], 2, "--page tiles a PDF"),
@@ -129,7 +117,6 @@ for args, code, text in [
     (["--seam-allowance", "-1", "--pattern", os.path.join(scratch, "x.svg")], 2, "--seam-allowance"),
     (["--notch-spacing", "5"], 2, "needs --pattern"),
     (["--spacing", "5"], 2, "needs --sheet-width"),
-    (["--allow-mirror"], 2, "--allow-mirror needs --sheet-width"),
     (["--sheet-width", "30"], 1, "more than the sheet's 30.0 mm"),
 ]:
     r = run(*base, *args, "--out", os.path.join(scratch, "x.obj"))

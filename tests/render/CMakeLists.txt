@@ -137,7 +137,7 @@ if(TARGET unfurl-viewer)
       "-DCHECK_ARGS=16|--colour|0D40BF|0.0005|--colour|D91A1A|0.0002"
       "-DEXPECT_OUTPUT=relax: [0-9]+ pieces")
     viewer_test(sidebar_fits_with_the_pattern_panel
-      "-DARGS=--surface|shoe-last|--method|relax|--view|pattern|--sheet-width|500|--allow-mirror|--frames|3"
+      "-DARGS=--surface|shoe-last|--method|relax|--view|pattern|--sheet-width|500|--frames|3"
       "-DEXPECT_OUTPUT=sidebar overflow 0 px")
     find_program(UNFURL_VIEWER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
     if(UNFURL_VIEWER_PYTHON AND TARGET unfurl)

@@ -35,8 +35,7 @@ def seams(text):
 cases = [
     ("sphere", ["--method", "geodesic"], ["--seam-allowance", "5", "--notch-spacing", "30"]),
     ("sphere", ["--method", "geodesic"], ["--grain", "20", "--page", "a4"]),
-    ("shoe-last", ["--method", "relax"], ["--seam-allowance", "4", "--sheet-width", "600", "--spacing", "4",
-                                          "--allow-mirror"]),
+    ("shoe-last", ["--method", "relax"], ["--seam-allowance", "4", "--sheet-width", "600", "--spacing", "4"]),
 ]
 for k, (surface, method, opts) in enumerate(cases):
     for ext in ("svg", "pdf", "dxf"):

@@ -51,7 +51,6 @@ Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
     const Chart& c = f.charts[k];
     PatternPiece piece;
     piece.name = c.figures.name.empty() ? "piece " + std::to_string(k + 1) : c.figures.name;
-    if (c.placement.mirror) piece.name += " (mirrored)";
     piece.outline = piece_outline(c);
     if (piece.outline.empty()) throw InvalidInput(error_message(piece.name, "has no flat outline"));
     piece.cut = seam_allowance(piece.outline, {.width_mm = opts.allowance_mm, .miter_limit = opts.miter_limit});

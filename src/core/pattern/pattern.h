@@ -25,9 +25,7 @@ struct PatternOptions {
 };
 
 struct PatternPiece {
-  /// The cut's name of the piece ("sole"), else "piece K" (1-based); " (mirrored)" appended for a
-  /// chart placed mirrored (ChartPlacement::mirror), which is drawn mirrored.
-  std::string name;
+  std::string name;                  ///< the cut's name of the piece ("sole"), else "piece K" (1-based)
   std::vector<OutlineLoop> outline;  ///< the sewing line: the chart's flat outline (piece_outline.h)
   std::vector<MatrixX2d> cut;        ///< the cut line (seam_allowance.h); the outline without allowance
   Eigen::Vector2d grain_from, grain_to;  ///< grain line across the piece through its centroid (mm)

@@ -95,7 +95,6 @@ void draw_pattern_panel(AppState& state) {
   if (s.sheet_width_mm) {
     number("sheet width mm", *s.sheet_width_mm, 0, true, "%.1f");
     number("spacing mm", s.spacing_mm, 0, false, "%.1f");
-    ImGui::Checkbox("allow mirrored pieces", &s.allow_mirror);
   }
   int page = !s.page ? 0 : (*s.page == PaperSize::a4 ? 1 : 2);
   if (ImGui::Combo("PDF pages", &page, "one page\0A4\0Letter\0"))

@@ -15,19 +15,13 @@
 
 namespace unfurl {
 
-/// Where a chart lies in the layout: p_layout = R(rotation) M p_own + translation, rotation in radians
-/// counter-clockwise, M = diag(-1, 1) when mirrored (a reflection across the own frame's y axis,
-/// applied before the rotation) and the identity otherwise, translation in the chart's UV units (mm
-/// for distance-preserving methods). A mirrored chart's triangles turn clockwise in the layout.
+/// Where a chart lies in the layout: p_layout = R(rotation) p_own + translation, rotation in radians
+/// counter-clockwise, translation in the chart's UV units (mm for distance-preserving methods).
 struct ChartPlacement {
   Eigen::Vector2d translation = Eigen::Vector2d::Zero();
   double rotation = 0;
-  bool mirror = false;
 
-  /// R(rotation) M: the linear part of the placement.
-  Eigen::Matrix2d linear() const;
-  /// The rows of `P` (#points x 2, own frame) in the layout. Exactly P + translation when rotation is 0
-  /// and the chart is not mirrored.
+  /// The rows of `P` (#points x 2, own frame) in the layout. Exactly P + translation when rotation is 0.
   MatrixX2d apply(const MatrixX2d& P) const;
   Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
 };
@@ -41,10 +35,8 @@ struct ChartFigures {
   std::string name;                      ///< what the cut calls the piece ("sole"); empty: none
   ChartCurve initial_curve;              ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
   bool automatic = false;                ///< initial curve chosen by the automatic rule
-  /// Unit direction of the initial curve's flat image in the chart's own frame: the chord (first to
-  /// last point) on grid pieces, the least-squares direction of its points on mesh pieces
-  /// (curve_flat_direction.h); zero for a chart without one. The pattern's default grain line
-  /// (pattern/grain_line.h).
+  /// Unit chord of the initial curve's flat image (first to last point) in the chart's own frame;
+  /// zero for a chart without one. The pattern's default grain line (pattern/grain_line.h).
   Eigen::Vector2d curve_direction = Eigen::Vector2d::Zero();
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  ///< grid rectangle, inclusive (grid piece methods; else i1 = -1)
   std::string metric;                    ///< "Cr", "C(C_i.)", or empty

@@ -158,8 +158,8 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     const size_t k = static_cast<size_t>(chart_of(t));
     if (std::abs(s) <= opts.degenerate_area_ratio * ratio * A || ratio == 0) {
       ++degenerate[k];
-    } else if ((s < 0) != f.charts[k].placement.mirror) {
-      ++flipped[k];  // a mirrored chart's triangles are clockwise in the layout
+    } else if (s < 0) {
+      ++flipped[k];
     }
   }
 
