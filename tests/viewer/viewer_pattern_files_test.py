@@ -22,6 +22,7 @@ def check(cond, what):
 
 def comparable(path):
     data = open(path, "rb").read()
+    data = re.sub(rb'id="surface[0-9]+"', b"", data)  # cairo numbers its surfaces through the process
     if path.endswith(".pdf"):  # cairo stamps the time of writing
         data = re.sub(rb"/CreationDate \(D:[^)]*\)", b"", data)
         data = re.sub(rb"/ModDate \(D:[^)]*\)", b"", data)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 
 #include "core/error.h"
 #include "core/flatten/charts/place_charts.h"
@@ -88,9 +89,12 @@ TEST(PatternLayout, NestsOrMakesRoomForTheAllowanceElseKeepsTheLayout) {
   const NestResult direct = nest_pieces(f, {.sheet_width_mm = 400, .spacing_mm = 3, .allowance_mm = 5});
   for (size_t k = 0; k < f.charts.size(); ++k)
     EXPECT_EQ(nested.flat.charts[k].placement.translation, direct.placements[k].translation);
-  // The file writers by extension: the SVG of pattern_svg, any other extension refused.
+  // The file writers by extension: the SVG of pattern_svg (cairo numbers its surfaces through the
+  // process: "surface1", "surface2", ...), any other extension refused.
   const Pattern p = make_pattern(room.flat, {.allowance_mm = 5});
-  EXPECT_EQ(pattern_file_bytes(p, "a.SVG"), pattern_svg(p));
+  const std::regex surface_id("id=\"surface[0-9]+\"");
+  EXPECT_EQ(std::regex_replace(pattern_file_bytes(p, "a.SVG"), surface_id, ""),
+            std::regex_replace(pattern_svg(p), surface_id, ""));
   EXPECT_THROW(pattern_file_bytes(p, "a.png"), InvalidInput);
 }
 
