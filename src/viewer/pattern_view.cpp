@@ -82,8 +82,7 @@ void prepare_pattern_lines(AppState& state) {
   render::Scene& s = state.scene;
   const bool want = s.mode == render::ViewMode::pattern || state.pattern_wanted;
   if (want) {
-    const std::optional<Eigen::AlignedBox2d> before =
-        v.layout ? std::optional(layout_box(v.layout->flat)) : std::nullopt;
+    const Eigen::AlignedBox2d before = v.layout ? layout_box(v.layout->flat) : Eigen::AlignedBox2d();  // empty: none
     if (update_pattern(state)) {
       v.grain.reset();
       v.notches.reset();
@@ -94,7 +93,7 @@ void prepare_pattern_lines(AppState& state) {
         v.notches.emplace(lifted(m.notches));
         if (!m.cut.empty()) v.cut.emplace(lifted(m.cut));
         const Eigen::AlignedBox2d box = layout_box(v.layout->flat);
-        const bool moved = !before || !before->min().isApprox(box.min()) || !before->max().isApprox(box.max());
+        const bool moved = before.isEmpty() || !before.min().isApprox(box.min()) || !before.max().isApprox(box.max());
         const render::RenderTarget& t = state.layout.target;
         if (moved && s.mode == render::ViewMode::pattern && t.width > 0 && t.height > 0 && !box.isEmpty())
           s.pattern_camera = render::frame_pattern(s, box, t.width, t.height, 0.06);
