@@ -12,6 +12,7 @@ if(TARGET unfurl_viewer_logic)
     layout_test.cpp
     mesh_picking_test.cpp
     mesh_pieces_test.cpp
+    pattern_view_test.cpp
     piece_list_test.cpp
     picking_test.cpp
     viewer_options_test.cpp

@@ -60,13 +60,15 @@ for k, (surface, method, opts) in enumerate(cases):
         check(seams(v.stdout) != [] and [s.replace("  OVER", "") for s in seams(v.stdout)] == seams(c.stdout),
               f"case {k}: seams\n{seams(v.stdout)}\n{seams(c.stdout)}")
 
-# A result that makes no pattern (Catmull's parameter coordinates are not millimetres): one line, exit 1.
-v = subprocess.run([xvfb, "-a", "-s", "-screen 0 1280x800x24", viewer, "--surface", "cone", "--method", "catmull",
-                    "--frames", "2", "--hide-panels", "--pattern", os.path.join(scratch, "catmull.svg")],
-                   capture_output=True, text=True, timeout=240)
+# A result that makes no pattern (a piece wider than the sheet): one line naming the reason, exit 1,
+# no file.
+narrow = os.path.join(scratch, "narrow.svg")
+v = subprocess.run([xvfb, "-a", "-s", "-screen 0 1280x800x24", viewer, "--surface", "cone", "--sheet-width", "30",
+                    "--frames", "2", "--hide-panels", "--pattern", narrow], capture_output=True, text=True, timeout=240)
 lines = v.stderr.strip().splitlines()
-check(v.returncode == 1 and len(lines) == 1 and "not millimetres" in v.stderr, f"catmull: exit {v.returncode}, {v.stderr!r}")
-check(not os.path.exists(os.path.join(scratch, "catmull.svg")), "catmull: a file was written")
+check(v.returncode == 1 and len(lines) == 1 and "more than the sheet's 30.0 mm" in v.stderr,
+      f"narrow sheet: exit {v.returncode}, {v.stderr!r}")
+check(not os.path.exists(narrow), "narrow sheet: a file was written")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
