@@ -34,7 +34,8 @@ gtest_discover_tests(unfurl_render_tests
   PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
 
 # The one command that regenerates the golden images in tests/golden (after an intended change); the
-# goldens are compared in golden_test.cpp (Golden.*) and flattening_views_test.cpp (FlatteningViews.*):
+# goldens are compared in golden_test.cpp (Golden.*), flattening_views_test.cpp and pattern_view_test.cpp
+# (FlatteningViews.*):
 #   cmake --build build --target update_goldens
 add_custom_target(update_goldens
   COMMAND ${CMAKE_COMMAND} -E env UNFURL_UPDATE_GOLDENS=1 "${render_test_env}"
