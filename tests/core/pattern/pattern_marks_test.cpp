@@ -4,8 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
-#include <regex>
+#include <string>
 
 #include "core/error.h"
 #include "core/flatten/charts/place_charts.h"
@@ -18,6 +19,18 @@
 
 namespace unfurl {
 namespace {
+
+// `svg` without the numbers of cairo's surface ids (id="surface1", "surface2", ...: they count the
+// surfaces made by the process).
+std::string without_surface_ids(std::string svg) {
+  const std::string key = "id=\"surface";
+  for (size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    size_t end = at + key.size();
+    while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
+    svg.erase(at + key.size(), end - at - key.size());
+  }
+  return svg;
+}
 
 TEST(PatternMarks, AreTheGrainLinesNotchesAndCutLinesOfThePattern) {
   const Pattern p = make_pattern(test::two_piece_plane(), {.allowance_mm = 4, .notch_spacing_mm = 20});
@@ -92,9 +105,7 @@ TEST(PatternLayout, NestsOrMakesRoomForTheAllowanceElseKeepsTheLayout) {
   // The file writers by extension: the SVG of pattern_svg (cairo numbers its surfaces through the
   // process: "surface1", "surface2", ...), any other extension refused.
   const Pattern p = make_pattern(room.flat, {.allowance_mm = 5});
-  const std::regex surface_id("id=\"surface[0-9]+\"");
-  EXPECT_EQ(std::regex_replace(pattern_file_bytes(p, "a.SVG"), surface_id, ""),
-            std::regex_replace(pattern_svg(p), surface_id, ""));
+  EXPECT_EQ(without_surface_ids(pattern_file_bytes(p, "a.SVG")), without_surface_ids(pattern_svg(p)));
   EXPECT_THROW(pattern_file_bytes(p, "a.png"), InvalidInput);
 }
 
