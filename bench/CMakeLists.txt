@@ -93,3 +93,11 @@ if(TARGET unfurl_cad)
   target_link_libraries(unfurl_cad_bench PRIVATE unfurl_cad benchmark::benchmark)
   target_compile_options(unfurl_cad_bench PRIVATE ${UNFURL_WARNINGS})
 endif()
+
+# Nesting on a sheet (issue 15): build/bench/unfurl_nesting_bench, the shoe last's regions and a
+# torus's automatic ARAP pieces with and without mirroring, the pattern itself as the baseline;
+# table "Nesting" of bench/README.md from bench/run_nesting_bench.sh.
+add_executable(unfurl_nesting_bench bench_main.cpp bench_nesting.cpp)
+target_include_directories(unfurl_nesting_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_nesting_bench PRIVATE unfurl_pattern benchmark::benchmark)
+target_compile_options(unfurl_nesting_bench PRIVATE ${UNFURL_WARNINGS})

@@ -10,7 +10,6 @@
 #include "cli/input_source.h"
 #include "core/error.h"
 #include "core/flatten/charts/place_charts.h"
-#include "core/pattern/allowance_layout.h"
 
 namespace unfurl::cli {
 
@@ -110,15 +109,12 @@ int cmd_render(const Args& args) {
     if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
   }
   FlattenRun run = run_flatten(a, "render", source_kind(surface_argument(a, "render")) == SourceKind::mesh_file ? "catmull" : "geodesic");
-  std::optional<NestResult> nest;
-  try {
-    nest = nest_if_asked(a, run.result);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(error_message(run.in.label, e.what()));
-  }
-  if (nest || allowance_asked(a)) {  // the nesting, or room for the allowance, is the layout of every output
-    if (!nest) run.result = place_charts(run.result, allowance_layout(run.result, pattern_options(a).allowance_mm));  // drawn as nested on the sheet
-    if (nest) run.result = place_charts(run.result, nest->placements);
+  if (a.value("--sheet-width")) {  // drawn as nested on the sheet
+    try {
+      run.result = pattern_layout(run.result, pattern_layout_options(a)).flat;
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(error_message(run.in.label, e.what()));
+    }
     run.problems = check_flattening(run.result);
   }
   warn_problems(run);

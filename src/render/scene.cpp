@@ -366,6 +366,8 @@ void render_scene(Renderer& renderer, const Scene& scene, const RenderTarget& ta
                      scene.lines.outline_width, 0.0f);
         }
       }
+      for (const LineOverlay& o : scene.pattern_overlays)
+        if (o.lines) draw_lines(renderer, *o.lines, glm::mat4{1.0f}, pass.projection, full, o.color, o.width, 0.0f);
       glEnable(GL_DEPTH_TEST);
       if (scene.scale_bar)
         add_scale_bar(hud, scene.pattern_camera.mm_per_pixel(full.height), full.width, full.height, ink);
