@@ -92,6 +92,5 @@ if(TARGET unfurl_cad_fixtures)
   add_test(NAME cli_cad
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cad_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli_cad
                    $<TARGET_FILE:unfurl_cad_fixtures>)
-  set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp:print_suppressions=0")
+  set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300)
 endif()
