@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -5,8 +7,14 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/input_source.h"
+#include "cli/parse/did_you_mean.h"
 #include "cli/parse/output_file.h"
+#include "cli/parse/values.h"
+#include "core/analysis/field_range.h"
+#include "core/analysis/scalar_fields.h"
 #include "core/curves/draw_surface_curve.h"
+#include "core/curves/isoline_curves.h"
+#include "core/curves/surface_distance.h"
 #include "core/curves/smooth_surface_curve.h"
 #include "core/curves/surface_projection.h"
 #include "core/error.h"
@@ -21,6 +29,9 @@ const char* const kCurveHelp =
     "                         [--units U] --out CURVES.json\n"
     "       unfurl curve smooth <mesh-file> <curves.json> --max-deviation D [--balance B]\n"
     "                         [--max-iterations N] [--min-decrease X] [--units U] --out SMOOTH.json\n"
+    "       unfurl curve isolines <mesh-file> --field F (--levels N | --values A,B,...)\n"
+    "                         [--from v:I,J,...|p:X,Y,Z/...|CURVES.json:K] [--distance heat|edges]\n"
+    "                         [--units U] --out CURVES.json\n"
     "\n"
     "Curves on a mesh (Lawonn 2014, section 3.2), in the curves file of the README: points at vertices,\n"
     "on edges or inside faces, every segment inside one triangle.\n"
@@ -37,6 +48,15 @@ const char* const kCurveHelp =
     "less than this share (default 1e-4; 0: until no point moves). Prints per curve the sweeps, why it\n"
     "stopped, the total turning and mean |k_g| before and after, and the deviation reached; problems\n"
     "(the iteration limit) are warnings. docs/curve_smoothing.md has the method.\n"
+    "\n"
+    "isolines: the level sets of a vertex field as curves of the file (points on edges, closed where\n"
+    "they close), which --cuts, curve smooth and the viewer read. --field is distance (the geodesic\n"
+    "distance from --from: picked vertices, 3D points projected onto the surface, or curve K of a\n"
+    "curves file; by the heat method of Crane et al. 2013 unless --distance edges asks for shortest\n"
+    "edge paths) or a vertex field of the report (gauss, mean, k1, k2, point_class: discrete\n"
+    "estimates, undefined on the boundary). --levels N takes N values in the middle of N equal bins of\n"
+    "the field's range (distance: from 0 to its largest finite value; the others: the range without\n"
+    "outliers, Tukey's fences), --values the given ones. Each curve is named FIELD=VALUE.\n"
     "\n";
 
 namespace {
@@ -127,11 +147,115 @@ int curve_smooth(const ParsedArgs& a) {
   return 0;
 }
 
+// "A,B,C": finite numbers, at least one.
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    out.push_back(parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), flag));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The surface points of --from on mesh m (read from its file for FILE:K).
+std::vector<SurfacePoint> distance_sources(const std::string& text, const TriMesh& m, const std::string& file) {
+  MeshCurve mc;
+  try {
+    // One vertex (v:I) is a source too; a curve needs two.
+    const bool one = text.size() > 2 && text.rfind("v:", 0) == 0 && text.find(',') == std::string::npos;
+    mc = parse_mesh_curve(one ? text + "," + text.substr(2) : text);
+  } catch (const InvalidInput& e) {
+    throw UsageError(std::string("--from: ") + e.what());
+  }
+  std::vector<SurfacePoint> out;
+  if (mc.kind == MeshCurve::Kind::Vertices) {
+    for (int v : mc.vertices) {
+      if (v >= m.num_vertices())
+        throw InvalidInput(error_message("--from", "vertex " + std::to_string(v) + " is outside " + file + "'s 0.." +
+                                                       std::to_string(m.num_vertices() - 1)));
+      out.push_back(SurfacePoint::at_vertex(v));
+    }
+  } else if (mc.kind == MeshCurve::Kind::Points) {
+    const TriangleGrid grid = triangle_grid(m);
+    for (const auto& x : mc.points) out.push_back(project_to_surface(grid, x).point);
+  } else {
+    const SurfaceCurveSet set = read_surface_curves(mc.file);
+    if (set.vertex_count != m.num_vertices())
+      throw InvalidInput(error_message(mc.file, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " + file +
+                                                    " has " + std::to_string(m.num_vertices())));
+    check_surface_curves(m, set, mc.file);
+    if (mc.index >= static_cast<int>(set.curves.size()))
+      throw InvalidInput(error_message(mc.file, "has no curve " + std::to_string(mc.index) + " (it has " +
+                                                    std::to_string(set.curves.size()) + ")"));
+    out = set.curves[static_cast<size_t>(mc.index)].points;
+  }
+  return out;
+}
+
+int curve_isolines(const ParsedArgs& a) {
+  if (a.positional.size() != 2) throw UsageError("curve isolines: expected one mesh file");
+  const auto out = a.value("--out");
+  if (!out) throw UsageError("curve isolines: --out is required");
+  const auto field = a.value("--field");
+  if (!field) throw UsageError("curve isolines: --field is required");
+  require_known("--field", "vertex field", *field, isoline_field_names());
+  const auto levels = a.value("--levels"), values = a.value("--values");
+  if (!levels == !values) throw UsageError("curve isolines: give one of --levels N and --values A,B,...");
+  const bool distance = *field == kDistanceField;
+  if (distance != a.has("--from"))
+    throw UsageError(distance ? "curve isolines: --field distance needs --from" : "--from: only with --field distance");
+  if (!distance && a.has("--distance")) throw UsageError("--distance: only with --field distance");
+  DistanceMethod method = DistanceMethod::heat;
+  if (auto d = a.value("--distance")) {
+    require_known("--distance", "distance method", *d, {"heat", "edges"});
+    method = *d == "heat" ? DistanceMethod::heat : DistanceMethod::edges;
+  }
+  std::vector<double> wanted;
+  int count = 0;
+  if (levels) count = parse_integer(*levels, "--levels", 1, 1000);
+  if (values) wanted = parse_number_list(*values, "--values");
+  OutputSet outputs;
+  outputs.declare("--out", *out, OutputKind::json);
+  const std::string& file = a.positional[1];
+  const TriMesh m = read_mesh(file, {.gltf = {}, .units = units_flag(a).value_or(LengthUnit::mm)});
+  Eigen::VectorXd phi;
+  if (distance) {
+    const MeshGraph g = mesh_graph(m);
+    phi = surface_distance(g, distance_sources(*a.value("--from"), m, file), method);
+  } else {
+    phi = mesh_vertex_field(*field, m);
+  }
+  if (count > 0) {
+    double lo = 0, hi = 0;
+    if (distance) {
+      for (Eigen::Index v = 0; v < phi.size(); ++v)
+        if (std::isfinite(phi[v])) hi = std::max(hi, phi[v]);
+    } else {
+      const FieldRange r = robust_range(phi, Eigen::VectorXd());
+      lo = r.min, hi = r.max;
+    }
+    wanted = isoline_levels(lo, hi, count);
+  }
+  const SurfaceCurveSet set = isoline_curves(m, phi, wanted, *field);
+  outputs.write(*out, surface_curves_text(set));
+  outputs.commit();
+  size_t closed = 0;
+  for (const SurfaceCurve& c : set.curves) closed += c.closed;
+  message_stream(outputs) << "wrote " << set.curves.size() << " curves (" << closed << " closed) at " << wanted.size() << " levels of "
+                          << *field << (distance ? std::string(" (") + distance_method_name(method) + ")" : std::string()) << " on "
+                          << file << " to " << *out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int cmd_curve(const Args& args) {
   const ParsedArgs a = parse_args(args,
-                                  {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease"},
+                                  {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
+                                    "--field", "--levels", "--values", "--from", "--distance"},
                                    {},
                                    {"--closed"}},
                                   "curve");
@@ -139,15 +263,20 @@ int cmd_curve(const Args& args) {
     std::cout << kCurveHelp << kUnitsHelp;
     return 0;
   }
-  if (a.positional.empty()) throw UsageError("curve: expected draw or smooth (unfurl help curve)");
+  if (a.positional.empty()) throw UsageError("curve: expected draw, smooth or isolines (unfurl help curve)");
   const std::string& verb = a.positional[0];
-  const bool draw = verb == "draw";
-  if (!draw && verb != "smooth") throw UsageError("curve: unknown action '" + verb + "' (draw or smooth)");
-  // A flag of the other action is a mistake, not silently ignored.
-  for (const char* f : draw ? std::vector<const char*>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease"}
-                            : std::vector<const char*>{"--points", "--name", "--closed"})
-    if (a.has(f)) throw UsageError(std::string(f) + ": not an option of curve " + verb);
-  return draw ? curve_draw(a) : curve_smooth(a);
+  if (verb != "draw" && verb != "smooth" && verb != "isolines")
+    throw UsageError("curve: unknown action '" + verb + "' (draw, smooth or isolines)");
+  // A flag of another action is a mistake, not silently ignored.
+  const std::vector<std::string> own = verb == "draw"     ? std::vector<std::string>{"--points", "--name", "--closed"}
+                                       : verb == "smooth" ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease"}
+                                                          : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
+  for (const char* f : {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations", "--min-decrease", "--field",
+                        "--levels", "--values", "--from", "--distance"})
+    if (a.has(f) && std::find(own.begin(), own.end(), f) == own.end()) throw UsageError(std::string(f) + ": not an option of curve " + verb);
+  if (verb == "draw") return curve_draw(a);
+  if (verb == "smooth") return curve_smooth(a);
+  return curve_isolines(a);
 }
 
 }  // namespace unfurl::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/scalar_fields.h"
 #include "core/flatten/charts/chart.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/mesh/tri_mesh.h"
@@ -14,9 +15,9 @@
 
 namespace unfurl::viewer {
 
-/// The name of the isoline field that is not one of scalar_fields(): the geodesic distance from the
-/// selected piece's initial curve (curve_distance).
-inline const std::string kDistanceField = "distance";
+/// The name of the isoline field that is not one of scalar_fields() (core's, shared with `unfurl curve
+/// isolines`): here the geodesic distance from the selected piece's initial curve (curve_distance).
+using unfurl::kDistanceField;
 
 /// Level sets of a field: the segments (mm, each inside one triangle, its ends on the triangle's
 /// edges) and the level each one belongs to.

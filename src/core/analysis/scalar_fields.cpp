@@ -67,7 +67,14 @@ Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
       return per_grid_vertex(src, name, [](const FundamentalForms& f) { return principal_curvatures(f)[1]; });
     return per_grid_vertex(src, name, [](const FundamentalForms& f) { return class_value(classify_point(f)); });
   }
-  const TriMesh m = assembled_mesh(*src.flat);
+  return mesh_vertex_field(name, assembled_mesh(*src.flat));
+}
+}  // namespace
+
+Eigen::VectorXd mesh_vertex_field(const std::string& name, const TriMesh& m) {
+  const FieldInfo& info = find_field(name);
+  if (info.location != FieldLocation::vertex)
+    throw InvalidInput(error_message("field " + name, "is not a vertex field"));
   Eigen::VectorXd out;
   std::vector<bool> boundary;
   if (name == "gauss" || name == "mean") {
@@ -94,7 +101,13 @@ Eigen::VectorXd vertex_field(const std::string& name, const FieldSource& src) {
     if (boundary[static_cast<size_t>(v)]) out[v] = kNaN;
   return out;
 }
-}  // namespace
+
+std::vector<std::string> isoline_field_names() {
+  std::vector<std::string> out = {kDistanceField};
+  for (const FieldInfo& f : scalar_fields())
+    if (f.location == FieldLocation::vertex) out.push_back(f.name);
+  return out;
+}
 
 const char* colormap_name(FieldColormap c) { return c == FieldColormap::diverging ? "diverging" : "viridis"; }
 

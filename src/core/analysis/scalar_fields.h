@@ -58,6 +58,20 @@ struct FieldSource {
 /// what the discrete curvature estimates throw on a mesh they cannot measure (degenerate triangles).
 Eigen::VectorXd compute_field(const std::string& name, const FieldSource& src);
 
+/// The discrete estimate of vertex field `name` (gauss, mean, k1, k2, point_class) on a triangle mesh,
+/// #V values, NaN on boundary vertices: the values compute_field gives for a mesh without its
+/// parametric surface. Throws InvalidInput for an unknown name or a face field, and what the estimates
+/// throw on a mesh they cannot measure (degenerate triangles).
+Eigen::VectorXd mesh_vertex_field(const std::string& name, const TriMesh& mesh);
+
+/// The name of the isoline field that is not one of scalar_fields(): the geodesic distance from a curve
+/// or from vertices (`unfurl curve isolines --from`, the viewer's selected initial curve).
+inline const std::string kDistanceField = "distance";
+
+/// The fields whose isolines `unfurl curve isolines` and the viewer draw: kDistanceField, then the
+/// vertex fields of scalar_fields() in order.
+std::vector<std::string> isoline_field_names();
+
 /// The names of the fields at `location` that src can give (in scalar_fields() order): distortion
 /// fields need UVs, cr a per-curve error; vertex fields are exact with a grid and its surface and
 /// discrete estimates otherwise.

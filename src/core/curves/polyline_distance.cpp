@@ -17,6 +17,32 @@ Eigen::Vector3d nearest_on_segment(const Eigen::Vector3d& x, const Eigen::Vector
   return a + s * ab;
 }
 
+// The s with |x0 + s d - c|^2 <= r^2 (an interval; empty as {1, 0}).
+std::pair<double, double> ball_interval(const Eigen::Vector3d& x0, const Eigen::Vector3d& d, const Eigen::Vector3d& c, double r) {
+  const Eigen::Vector3d w = x0 - c;
+  const double A = d.squaredNorm(), B = w.dot(d), C = w.squaredNorm() - r * r;
+  if (!(A > 0)) return C <= 0 ? std::pair<double, double>{-INFINITY, INFINITY} : std::pair<double, double>{1.0, 0.0};
+  const double disc = B * B - A * C;
+  if (disc < 0) return {1.0, 0.0};
+  const double q = std::sqrt(disc);
+  return {(-B - q) / A, (-B + q) / A};
+}
+
+// Whether the intervals cover [0, 1] up to eps (sorts them).
+bool cover_unit(std::pair<double, double>* iv, size_t n, double eps) {
+  std::sort(iv, iv + n);
+  double reach = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (iv[k].first > iv[k].second) continue;
+    if (iv[k].first > reach + eps) return false;
+    reach = std::max(reach, iv[k].second);
+    if (reach >= 1 - eps) return true;
+  }
+  return reach >= 1 - eps;
+}
+
+constexpr double kCoverEps = 1e-12;
+
 }  // namespace
 
 PolylineDistance::PolylineDistance(const MatrixX3d& P, bool closed, double cell_size) : P_(P) {
@@ -100,7 +126,7 @@ PolylineNearest PolylineDistance::nearest(const Eigen::Vector3d& x, double radiu
       const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
       const Eigen::Vector3d q = nearest_on_segment(x, P_.row(s(0)), P_.row(s(1)));
       const double d2 = (q - x).squaredNorm();
-      if (d2 < best2) best2 = d2, best.point = q;
+      if (d2 < best2) best2 = d2, best.point = q, best.segment = k;
     }
   };
   for (int r = 0; r <= rmax; ++r) {
@@ -110,6 +136,133 @@ PolylineNearest PolylineDistance::nearest(const Eigen::Vector3d& x, double radiu
   }
   best.distance = std::sqrt(best2);
   if (!(best.distance <= radius)) best = PolylineNearest{};
+  return best;
+}
+
+}  // namespace unfurl
+
+namespace unfurl {
+
+bool PolylineDistance::segment_near(int k, const Eigen::Vector3d& x, double r2) const {
+  const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
+  return (nearest_on_segment(x, P_.row(s(0)), P_.row(s(1))) - x).squaredNorm() <= r2;
+}
+
+bool PolylineDistance::within(const Eigen::Vector3d& x, double radius, int& hint) const {
+  const int m = static_cast<int>(seg_.size());
+  const double r2 = radius * radius;
+  if (hint >= 0 && hint < m)
+    for (int d = 0; d <= 4; ++d)
+      for (int k : {hint - d, hint + d}) {
+        if (k < 0 || k >= m || (d == 0 && k != hint)) continue;
+        if (segment_near(k, x, r2)) {
+          hint = k;
+          return true;
+        }
+      }
+  const PolylineNearest q = nearest(x, radius);
+  if (!(q.distance <= radius)) return false;
+  hint = q.segment;
+  return true;
+}
+
+std::pair<double, double> PolylineDistance::capsule_interval(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& d,
+                                                              double r) const {
+  const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
+  const Eigen::Vector3d a = P_.row(s(0)), b = P_.row(s(1));
+  std::pair<double, double> out = ball_interval(x0, d, a, r);
+  const auto join = [&](std::pair<double, double> iv) {
+    if (iv.first > iv.second) return;
+    if (out.first > out.second) out = iv;
+    else out = {std::min(out.first, iv.first), std::max(out.second, iv.second)};
+  };
+  const double L = (b - a).norm();
+  if (L > 0) {
+    join(ball_interval(x0, d, b, r));
+    // The cylinder: distance from the axis at most r and the projection inside [0, L].
+    const Eigen::Vector3d u = (b - a) / L, w = x0 - a;
+    const Eigen::Vector3d wp = w - w.dot(u) * u, dp = d - d.dot(u) * u;
+    std::pair<double, double> cyl;
+    const double A = dp.squaredNorm(), B = wp.dot(dp), C = wp.squaredNorm() - r * r;
+    if (A > 0) {
+      const double disc = B * B - A * C;
+      cyl = disc < 0 ? std::pair<double, double>{1.0, 0.0} : std::pair{(-B - std::sqrt(disc)) / A, (-B + std::sqrt(disc)) / A};
+    } else {
+      cyl = C <= 0 ? std::pair<double, double>{-INFINITY, INFINITY} : std::pair<double, double>{1.0, 0.0};
+    }
+    // 0 <= (w + s d) . u <= L
+    const double p0 = w.dot(u), pd = d.dot(u);
+    if (pd != 0) {
+      double s0 = -p0 / pd, s1 = (L - p0) / pd;
+      if (s0 > s1) std::swap(s0, s1);
+      cyl = {std::max(cyl.first, s0), std::min(cyl.second, s1)};
+    } else if (p0 < 0 || p0 > L) {
+      cyl = {1.0, 0.0};
+    }
+    join(cyl);
+  }
+  return {std::max(out.first, 0.0), std::min(out.second, 1.0)};
+}
+
+bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double radius, int& hint) const {
+  const Eigen::Vector3d d = x1 - x0;
+  if (!(d.squaredNorm() > 0)) return within(x0, radius, hint);
+  const int m = static_cast<int>(seg_.size());
+  std::pair<double, double> local[9];
+  size_t n = 0;
+  if (hint >= 0 && hint < m) {
+    for (int k = std::max(0, hint - 4); k <= std::min(m - 1, hint + 4); ++k) local[n++] = capsule_interval(k, x0, d, radius);
+    if (cover_unit(local, n, kCoverEps)) return true;
+  }
+  // Every segment in the cells the segment's box (grown by the radius) meets.
+  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(radius), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(radius);
+  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
+  std::vector<int> ks;
+  for (int z = clo.z(); z <= chi.z(); ++z)
+    for (int y = clo.y(); y <= chi.y(); ++y)
+      for (int x = clo.x(); x <= chi.x(); ++x) {
+        const size_t ci = static_cast<size_t>(index({x, y, z}));
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
+      }
+  std::sort(ks.begin(), ks.end());
+  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  std::vector<std::pair<double, double>> iv;
+  iv.reserve(ks.size());
+  for (int k : ks) iv.push_back(capsule_interval(k, x0, d, radius));
+  if (!cover_unit(iv.data(), iv.size(), kCoverEps)) return false;
+  int best = -1;
+  double best_d = INFINITY;
+  for (int k : ks) {
+    const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
+    const double dk = (nearest_on_segment(x0, P_.row(s(0)), P_.row(s(1))) - x0).squaredNorm();
+    if (dk < best_d) best_d = dk, best = k;
+  }
+  hint = best;
+  return true;
+}
+
+double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol) const {
+  struct Piece {
+    double s0, s1, d0, d1;
+  };
+  const double L = (x1 - x0).norm();
+  const auto at = [&](double s) { return nearest(x0 + s * (x1 - x0)).distance; };
+  Piece stack[128];
+  int top = 0;
+  double best = 0;
+  stack[top++] = {0, 1, at(0), at(1)};
+  best = std::max(stack[0].d0, stack[0].d1);
+  while (top > 0) {
+    const Piece p = stack[--top];
+    const double len = (p.s1 - p.s0) * L;
+    // 1-Lipschitz: no point of the piece is farther than (d0 + d1 + len) / 2.
+    if ((p.d0 + p.d1 + len) / 2 <= best + tol) continue;
+    const double sm = 0.5 * (p.s0 + p.s1), dm = at(sm);
+    best = std::max(best, dm);
+    if (top + 2 > 128) continue;  // a piece 2^-64 of the segment long: within tol of best already
+    stack[top++] = {p.s0, sm, p.d0, dm};
+    stack[top++] = {sm, p.s1, dm, p.d1};
+  }
   return best;
 }
 

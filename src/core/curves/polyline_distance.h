@@ -3,6 +3,7 @@
 /// section 3.2.4: the smoothed curve stays within a user-given distance of it), answered from a uniform
 /// grid of its segments over its bounding box.
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/tri_mesh.h"
@@ -13,6 +14,7 @@ namespace unfurl {
 struct PolylineNearest {
   double distance = INFINITY;                         ///< mm; infinity when none is within the radius
   Eigen::Vector3d point = Eigen::Vector3d::Zero();    ///< the nearest point on the polyline
+  int segment = -1;                                   ///< its segment (row k to row k + 1; -1: none)
 };
 
 class PolylineDistance {
@@ -25,10 +27,28 @@ class PolylineDistance {
   PolylineNearest nearest(const Eigen::Vector3d& x, double radius = INFINITY) const;
   /// Whether some point of the polyline is within `radius` mm of x (stops at the first found).
   bool within(const Eigen::Vector3d& x, double radius) const;
+  /// As within(x, radius), first trying the segments `hint` - 4 .. `hint` + 4 (along the polyline) and
+  /// then the grid; `hint` becomes the segment found (unchanged when none). A caller walking along a
+  /// curve near the polyline keeps one hint and mostly answers from those few segments.
+  bool within(const Eigen::Vector3d& x, double radius, int& hint) const;
+  /// Whether every point of the segment x0-x1 is within `radius` mm of the polyline: the parameters s
+  /// in [0, 1] for which x0 + s (x1 - x0) lies in the capsule of radius `radius` about one polyline
+  /// segment form an interval (the capsule is convex; found exactly from the line's intersections
+  /// with its cylinder and two balls), and the segment is inside the envelope exactly when these
+  /// intervals cover [0, 1] (up to 1e-12). `hint` as in within(). A segment of zero length is within()
+  /// of its point.
+  bool segment_within(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double radius, int& hint) const;
+  /// The largest distance (mm) of a point of the segment x0-x1 from the polyline, to within `tol` mm
+  /// (> 0): branch and bound over halvings, the distance being 1-Lipschitz along the segment.
+  double segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol) const;
 
  private:
   Eigen::Vector3i cell(const Eigen::Vector3d& x) const;
   int index(const Eigen::Vector3i& c) const;
+  bool segment_near(int k, const Eigen::Vector3d& x, double r2) const;
+  /// The interval of s in [0, 1] for which x0 + s d is within the capsule of radius r about segment k
+  /// (first > second when empty).
+  std::pair<double, double> capsule_interval(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& d, double r) const;
   MatrixX3d P_;
   std::vector<Eigen::Vector2i> seg_;
   double h_ = 1;

@@ -47,15 +47,54 @@ class Smoother {
       : g_(g), mesh_(*g.mesh), o_(o), dist_(initial, closed, o.max_deviation) {}
 
   double deviation(const Eigen::Vector3d& x) const { return dist_.nearest(x).distance; }
-  bool inside(const Eigen::Vector3d& x) const { return dist_.within(x, o_.max_deviation); }
+  bool inside(const Eigen::Vector3d& x) { return dist_.within(x, o_.max_deviation, hint_); }
+  // Whether the segment from p to q stays inside the envelope (every point of it, not only its ends).
+  bool inside(const SurfacePoint& p, const SurfacePoint& q) {
+    return dist_.segment_within(position(mesh_, p), position(mesh_, q), o_.max_deviation, hint_);
+  }
+  double segment_deviation(const SurfacePoint& p, const SurfacePoint& q) const {
+    return dist_.segment_deviation(position(mesh_, p), position(mesh_, q), 1e-6 * o_.max_deviation);
+  }
 
-  // Step S1 for the edge point b between a and c: the new point, or b itself.
-  SurfacePoint move_edge(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) const {
+  // The curve a sweep works on: the points already swept (out_) followed by those still to come
+  // (cur[i..]), cyclic when closed. A step replaces the r points at m = out_.size() (cur[i..i+r-1]) by
+  // the points of cand_.
+  struct State {
+    const std::vector<SurfacePoint>& cur;
+    const std::vector<SurfacePoint>& out;
+    size_t i;
+    bool closed;
+    size_t size() const { return out.size() + cur.size() - i; }
+    const SurfacePoint& at(long k) const {
+      const long L = static_cast<long>(size());
+      if (closed) k = ((k % L) + L) % L;
+      const size_t u = static_cast<size_t>(k);
+      return u < out.size() ? out[u] : cur[i + (u - out.size())];
+    }
+  };
+
+  // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope.
+  bool acceptable(const State& q, size_t r) {
+    const long m = static_cast<long>(q.out.size()), L = static_cast<long>(q.size());
+    if (L < static_cast<long>(r) + 2) return false;
+    const SurfacePoint& a = q.at(m - 1);
+    const SurfacePoint& c = q.at(m + static_cast<long>(r));
+    const SurfacePoint* prev = &a;
+    for (const SurfacePoint& p : cand_) {
+      if (!inside(*prev, p)) return false;
+      prev = &p;
+    }
+    return inside(*prev, c);
+  }
+
+  // Step S1 for the edge point b between a and c: its target on b's edge, or NaN when the faces do not
+  // unfold.
+  double edge_target(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
     const int f1 = common_face(g_, a, b), f2 = common_face(g_, b, c);
-    if (f1 < 0 || f2 < 0 || f1 == f2) return b;
+    if (f1 < 0 || f2 < 0 || f1 == f2) return NAN;
     const Eigen::Vector3d P0 = mesh_.V.row(b.v0), P1 = mesh_.V.row(b.v1);
     const double L = (P1 - P0).norm();
-    if (!(L > 0)) return b;
+    if (!(L > 0)) return NAN;
     const Eigen::Vector3d e = (P1 - P0) / L;
     const auto unfold = [&](const Eigen::Vector3d& X) {
       const double x = (X - P0).dot(e);
@@ -64,31 +103,47 @@ class Smoother {
     const Eigen::Vector2d a2 = unfold(position(mesh_, a)), c2 = unfold(position(mesh_, c));
     // a lies on the f1 side (y = -a2.y), c on the f2 side (y = +c2.y).
     const double da = a2.y(), dc = c2.y();
-    if (!(da > 1e-12 * L && dc > 1e-12 * L)) return b;
+    if (!(da > 1e-12 * L && dc > 1e-12 * L)) return NAN;
     const double t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
-    double target = t_star;
-    if (o_.balance > 0) {
-      const Eigen::Vector3d near = dist_.nearest(position(mesh_, b)).point;
-      const double ta = std::clamp((near - P0).dot(e) / L, 0.0, 1.0);
-      target = (1 - o_.balance) * t_star + o_.balance * ta;
-    }
+    if (!(o_.balance > 0)) return t_star;
+    const Eigen::Vector3d near = dist_.nearest(position(mesh_, b)).point;
+    const double ta = std::clamp((near - P0).dot(e) / L, 0.0, 1.0);
+    return (1 - o_.balance) * t_star + o_.balance * ta;
+  }
+
+  // Step S1 for the edge point b = q.at(m): the first acceptable of the over-relaxed, the full and the
+  // halved steps towards its target, left in cand_ (empty: b is dropped, having reached a or c's vertex).
+  // False when none is acceptable or b does not move.
+  bool move_edge(const State& q) {
+    const long m = static_cast<long>(q.out.size());
+    const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
+    const double target = edge_target(a, b, c);
+    if (std::isnan(target)) return false;
     for (int k = 0; k < 8; ++k) {
-      const double t = b.t + (k == 0 ? kOmega : 1.0 / static_cast<double>(1 << k)) * (target - b.t);
+      const double step = k == 0 ? kOmega : 1.0 / static_cast<double>(1 << k);
+      const double t = b.t + step * (target - b.t);
       // The chord passing beyond an end takes the point to that vertex; short of it, the point stops
       // at the snap margin.
       const SurfacePoint cand = t <= 0   ? SurfacePoint::at_vertex(b.v0)
                                 : t >= 1 ? SurfacePoint::at_vertex(b.v1)
                                          : SurfacePoint::on_edge(b.v0, b.v1, std::clamp(t, o_.snap, 1 - o_.snap));
-      if (cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15) return b;
-      if (inside(position(mesh_, cand))) return cand;
+      if (cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15) return false;
+      cand_.clear();
+      if (!same_vertex(cand, a) && !same_vertex(cand, c)) cand_.push_back(cand);
+      else if (q.size() <= (q.closed ? 3u : 2u)) continue;
+      if (acceptable(q, 1)) return true;
     }
-    return b;
+    return false;
   }
 
-  // Step S2 for the vertex point b = w between a and c: the chord on the side of w where the
-  // neighbours make an angle under pi, appended to out; false when there is none or it passes within
-  // the snap margin of w.
-  bool split_vertex(const SurfacePoint& a, int w, const SurfacePoint& c, std::vector<SurfacePoint>& out) {
+  // Step S2 for the vertex point b = w = q.at(m): the chord on the side of w where the neighbours make
+  // an angle under pi, left in cand_; false when there is none, it passes within the snap margin of w,
+  // or no scale of it is acceptable.
+  bool split_vertex(const State& q) {
+    const long m = static_cast<long>(q.out.size());
+    return split_vertex(q, q.at(m - 1), q.at(m).v0, q.at(m + 1));
+  }
+  bool split_vertex(const State& q, const SurfacePoint& a, int w, const SurfacePoint& c) {
     const VertexFan fan = vertex_fan(g_, w);
     if (fan.face.empty()) return false;
     faces_of(g_, a, fa_);
@@ -121,33 +176,26 @@ class Smoother {
     }
     const double s_top = 1 - o_.balance;
     if (!(s_min <= s_top)) return false;
-    const size_t keep = out.size();
     for (int k = 0; k < 8; ++k) {
       const double s = s_min + (s_top - s_min) / static_cast<double>(1 << k);
-      bool ok = true;
+      cand_.clear();
       // Where the chord leaves the fan (beyond a spoke's end) its point stops at the margin.
-      for (size_t j = 0; j < spokes_.size() && ok; ++j) {
-        out.push_back(SurfacePoint::on_edge(w, spokes_[j].second, std::min(s * r_[j], 1 - o_.snap)));
-        ok = inside(position(mesh_, out.back()));
-      }
-      if (ok) return true;
-      out.resize(keep);
+      for (size_t j = 0; j < spokes_.size(); ++j)
+        cand_.push_back(SurfacePoint::on_edge(w, spokes_[j].second, std::min(s * r_[j], 1 - o_.snap)));
+      if (acceptable(q, 1)) return true;
     }
     return false;
   }
 
   // One Gauss-Seidel sweep of steps M, C, S2 and S1 over the points that may move: those that moved in
-  // the last sweep or next to one (`dirty`, one flag per point of cur; updated to the new curve).
+  // the last sweep or next to one (`dirty`, one flag per point of cur; updated to the new curve). Every
+  // step taken keeps the curve's segments in the envelope.
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
     std::vector<SurfacePoint> out;
     std::vector<char> od;
     out.reserve(n + 16);
     od.reserve(n + 16);
-    const auto ahead = [&](size_t k) -> const SurfacePoint& {
-      if (k < n) return cur[k];
-      return k - n < out.size() ? out[k - n] : cur[k - n];
-    };
     // The vertex within whose snap margin an edge point sits (-1: none).
     const auto margin_vertex = [&](const SurfacePoint& p) {
       if (p.kind != SurfacePoint::Kind::Edge) return -1;
@@ -161,8 +209,17 @@ class Smoother {
       od.push_back(moved || changed);
       changed = moved;
     };
-    const auto drop = [&] {
+    const auto emit_cand = [&] {
+      if (cand_.empty()) {
+        if (!od.empty()) od.back() = 1;
+        changed = true;
+        return;
+      }
       if (!od.empty()) od.back() = 1;
+      for (const SurfacePoint& p : cand_) {
+        out.push_back(p);
+        od.push_back(1);
+      }
       changed = true;
     };
     for (size_t i = 0; i < n; ++i) {
@@ -176,8 +233,10 @@ class Smoother {
         emit(b, false);
         continue;
       }
-      const size_t m = out.size();
-      const SurfacePoint a = m ? out[m - 1] : cur[n - 1];
+      const State q{cur, out, i, closed};
+      const long m = static_cast<long>(out.size());
+      const SurfacePoint a = q.at(m - 1);
+      const size_t remaining = out.size() + (n - i - 1);
       // C: two or more consecutive points in the margin of one vertex become that vertex.
       const int w = margin_vertex(b);
       if (w >= 0) {
@@ -185,35 +244,42 @@ class Smoother {
         const size_t end = closed ? n : n - 1;
         while (j < end && margin_vertex(cur[j]) == w) ++j;
         const SurfacePoint vw = SurfacePoint::at_vertex(w);
-        const SurfacePoint& c = ahead(j);
-        if (!same_vertex(a, vw) && !same_vertex(c, vw) && m + 1 + (n - j) >= min_count && inside(mesh_.V.row(w))) {
-          emit(vw, true);
+        const SurfacePoint& c = q.at(m + static_cast<long>(j - i));
+        cand_.assign(1, vw);
+        if (!same_vertex(a, vw) && !same_vertex(c, vw) && out.size() + 1 + (n - j) >= min_count && acceptable(q, j - i)) {
+          emit_cand();
           i = j - 1;
           continue;
         }
       }
-      const SurfacePoint c = ahead(i + 1);
-      const size_t remaining = m + (n - i - 1);
-      if (remaining >= min_count && (same_vertex(a, b) || share_face(g_, a, b, c))) {  // M
-        drop();
+      const SurfacePoint c = q.at(m + 1);
+      if (remaining >= min_count && same_vertex(a, b)) {  // a repeated point
+        cand_.clear();
+        emit_cand();
         continue;
       }
-      if (b.kind == SurfacePoint::Kind::Edge) {
-        const SurfacePoint nb = move_edge(a, b, c);
-        if ((same_vertex(nb, a) || same_vertex(nb, c)) && remaining >= min_count) {
-          drop();
+      if (remaining >= min_count && share_face(g_, a, b, c)) {  // M
+        cand_.clear();
+        if (acceptable(q, 1)) {
+          emit_cand();
           continue;
         }
-        emit(nb, nb.kind != b.kind || std::abs(nb.t - b.t) > kStill);
-      } else if (b.kind == SurfacePoint::Kind::Vertex) {
-        const size_t keep = out.size();
-        if (split_vertex(a, b.v0, c, out)) {
-          od.resize(out.size(), 1);
-          if (keep > 0) od[keep - 1] = 1;
-          changed = true;
+      }
+      if (b.kind == SurfacePoint::Kind::Edge) {
+        if (move_edge(q)) {
+          if (cand_.size() == 1 && cand_[0].kind == b.kind && cand_[0].v0 == b.v0 && cand_[0].v1 == b.v1 &&
+              std::abs(cand_[0].t - b.t) <= kStill) {
+            emit(cand_[0], false);
+          } else if (cand_.size() == 1) {
+            emit(cand_[0], true);
+          } else {
+            emit_cand();
+          }
         } else {
           emit(b, false);
         }
+      } else if (b.kind == SurfacePoint::Kind::Vertex && split_vertex(q)) {
+        emit_cand();
       } else {
         emit(b, false);
       }
@@ -235,6 +301,8 @@ class Smoother {
   const TriMesh& mesh_;
   const SmoothCurveOptions& o_;
   PolylineDistance dist_;
+  int hint_ = -1;  // the initial segment of the last envelope query (the sweep walks along the curve)
+  std::vector<SurfacePoint> cand_;
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
@@ -273,8 +341,11 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
     SurfacePoint p = initial.points[i];
     const bool end = !initial.closed && (i == 0 || i + 1 == n0);
     if (!end && p.kind == SurfacePoint::Kind::Edge && (p.t < opts.snap || p.t > 1 - opts.snap)) {
+      // Snapped only where both segments to its neighbours stay in the envelope.
       const SurfacePoint v = SurfacePoint::at_vertex(p.t < 0.5 ? p.v0 : p.v1);
-      if (sm.inside(position(mesh, v))) p = v;
+      const SurfacePoint& before = cur.empty() ? initial.points[n0 - 1] : cur.back();
+      const SurfacePoint& after = initial.points[(i + 1) % n0];
+      if (sm.inside(before, v) && sm.inside(v, after)) p = v;
     }
     if (!cur.empty() && same_vertex(cur.back(), p)) continue;
     cur.push_back(p);
@@ -323,6 +394,10 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   res.mean_kg_after = after.mean_abs_kg;
   res.length_after = after.length;
   for (const SurfacePoint& p : res.curve.points) res.max_deviation = std::max(res.max_deviation, sm.deviation(position(mesh, p)));
+  const size_t nr = res.curve.points.size();
+  for (size_t i = 0; i + 1 < nr || (res.curve.closed && i < nr); ++i)
+    res.max_segment_deviation =
+        std::max(res.max_segment_deviation, sm.segment_deviation(res.curve.points[i], res.curve.points[(i + 1) % nr]));
 
   char buf[160];
   try {
@@ -333,6 +408,11 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   if (res.max_deviation > opts.max_deviation * (1 + 1e-9)) {
     std::snprintf(buf, sizeof buf, "a point is %.6g mm from the initial curve, beyond max_deviation %.6g mm", res.max_deviation,
                   opts.max_deviation);
+    res.problems.push_back(buf);
+  }
+  if (res.max_segment_deviation > opts.max_deviation * (1 + 1e-9)) {
+    std::snprintf(buf, sizeof buf, "a segment passes %.6g mm from the initial curve, beyond max_deviation %.6g mm",
+                  res.max_segment_deviation, opts.max_deviation);
     res.problems.push_back(buf);
   }
   if (res.stop == SmoothStop::iteration_limit) {

@@ -24,8 +24,11 @@
 ///   the least s keeping every point `snap` off w; none when that exceeds 1 - beta).
 /// - C, points sitting at the snap margin of one vertex become that vertex; M, a point that shares
 ///   a face with both neighbours is removed.
-/// Any step that would put a point farther than max_deviation from the initial curve is halved until
-/// it fits, or not taken. The result is the sweep with the least total turning.
+/// A step is taken only when every segment it makes stays inside the envelope (each of its points,
+/// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within);
+/// S1 tries the over-relaxed step and then halvings of it, S2 the chord scaled towards w, and an M
+/// or C that would leave the envelope is not taken. The result is the sweep with the least total
+/// turning.
 #include <string>
 #include <vector>
 
@@ -73,10 +76,13 @@ struct SmoothCurveResult {
   double mean_kg_after = 0;    ///< of the result
   double length_before = 0, length_after = 0;  ///< mm
   double max_deviation = 0;    ///< farthest point of the result from the initial curve, mm
+  /// Farthest point of any segment of the result from the initial curve (to 1e-6 of max_deviation),
+  /// mm: at least max_deviation; the steps keep it within the bound too.
+  double max_segment_deviation = 0;
   SmoothStop stop = SmoothStop::converged;
   /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep. Not
-  /// monotone: a sweep in which points pass vertices can raise it; the result is the sweep with the
-  /// least (`best_iteration`).
+  /// monotone: a sweep in which points pass vertices can raise it, and so can the over-relaxed steps
+  /// of a nearly straight curve; the result is the sweep with the least (`best_iteration`).
   std::vector<double> turning_history;
   int best_iteration = 0;      ///< the sweep returned (0: the input after snapping)
   std::vector<std::string> problems;  ///< what the result's own check found (empty when none)

@@ -7,4 +7,6 @@ target_sources(unfurl_core PRIVATE
   mesh_gradient.cpp
   laplace_beltrami.cpp
   isolines.cpp
+  mesh_divergence.cpp
+  heat_geodesic.cpp
   polyline_curvature.cpp)

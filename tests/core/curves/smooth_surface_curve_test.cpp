@@ -129,6 +129,40 @@ TEST(SmoothSurfaceCurve, NoPointLeavesTheEnvelopeAndTheBoundIsReached) {
   }
 }
 
+// Farthest point of any segment of c from the polyline `initial`, sampled every 1/200 of each segment.
+double max_segment_deviation(const TriMesh& m, const SurfaceCurve& c, const MatrixX3d& initial, bool closed) {
+  const MatrixX3d X = positions(m, c);
+  double d = 0;
+  const Eigen::Index n = X.rows();
+  for (Eigen::Index i = 0; i + 1 < n || (c.closed && i < n); ++i)
+    for (int k = 0; k <= 200; ++k)
+      d = std::max(d, test::distance_to_polyline(X.row(i) + (k / 200.0) * (X.row((i + 1) % n) - X.row(i)), initial, closed));
+  return d;
+}
+
+TEST(SmoothSurfaceCurve, NoSegmentLeavesTheEnvelope) {
+  // A tight envelope on a coarse mesh (segments of up to 3 mm across triangles, bound 0.15 to 0.6
+  // mm): chords that cut the corners of the staircase would leave it between their ends.
+  const TriMesh m = test::jittered_plane(10, 30.0, 0.3, 9);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, {{1.0, 2.0, 0}, {29.0, 27.0, 0}}, false);
+  const MatrixX3d X0 = positions(m, c);
+  for (double D : {0.15, 0.3, 0.6}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+    expect_on_surface(m, r.curve);
+    const double seg = max_segment_deviation(m, r.curve, X0, false);
+    std::printf("bound %.2f: points %.4f, segments %.4f (reported %.4f), turning %.3f -> %.3f\n", D,
+                max_deviation(m, r.curve, X0, false), seg, r.max_segment_deviation, r.turning_before, r.turning_after);
+    EXPECT_LE(seg, D * (1 + 1e-9));
+    EXPECT_NEAR(r.max_segment_deviation, seg, 1e-3 * D);  // sampling error of the brute force
+    EXPECT_GE(r.max_segment_deviation, r.max_deviation);
+    EXPECT_LT(r.turning_after, 0.8 * r.turning_before);  // the bound holds it, but it still smooths
+    EXPECT_TRUE(r.problems.empty());
+  }
+}
+
 TEST(SmoothSurfaceCurve, ALargerBalanceKeepsTheCurveCloserAndLessSmooth) {
   PlaneCase p;
   const MatrixX3d X0 = positions(p.mesh, p.curve);

@@ -5,5 +5,6 @@ target_sources(unfurl_tests PRIVATE
   shape_operator_test.cpp
   mesh_gradient_test.cpp
   isolines_test.cpp
+  heat_geodesic_test.cpp
   polyline_curvature_test.cpp
   vertex_normals_test.cpp)
