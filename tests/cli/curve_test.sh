@@ -81,6 +81,31 @@ expect 0 - curve draw "$TMP/plane.obj" --points v:44,60,300,250 --closed --out "
 grep -q "^drew a closed curve" "$TMP/out" && pass || fail "closed draw message: $(cat "$TMP/out")"
 expect 0 - curve smooth "$TMP/plane.obj" "$TMP/loop.json" --max-deviation 1 --balance 0.5 --out "$TMP/loop_s.json"
 
+# Isolines: circles of the distance from the centre vertex (heat method), as closed curves of the
+# file, which the smoothing and --cuts read; the field names and flags are checked.
+expect 0 - curve isolines "$TMP/plane.obj" --field distance --from v:220 --values 3,6 --out "$TMP/iso.json"
+grep -q "^wrote 2 curves (2 closed) at 2 levels of distance (heat)" "$TMP/out" && pass || fail "isolines message: $(cat "$TMP/out")"
+python3 - "$TMP/iso.json" "$TMP/plane.obj" <<'PY' && pass || fail "isoline circles"
+import json, math, sys
+V = [tuple(map(float, l.split()[1:4])) for l in open(sys.argv[2]) if l.startswith("v ")]
+c = V[220]
+for curve, r in zip(json.load(open(sys.argv[1]))["curves"], (3.0, 6.0)):
+    assert curve["closed"], curve["name"]
+    for p in curve["points"]:
+        a, b = (V[k] for k in p["edge"])
+        x = [a[i] + p["t"] * (b[i] - a[i]) for i in range(3)]
+        d = math.dist(x, c)
+        assert abs(d - r) < 0.1 * r, (curve["name"], d)
+PY
+expect 0 - curve smooth "$TMP/plane.obj" "$TMP/iso.json" --max-deviation 0.3 --out "$TMP/iso_s.json"
+expect 0 - flatten "$TMP/plane.obj" --cuts "$TMP/iso.json" --method lscm --out "$TMP/iso_cut.obj"
+expect 2 "--field: unknown vertex field 'distanc'" curve isolines "$TMP/plane.obj" --field distanc --from v:1 --levels 2 --out "$TMP/x.json"
+expect 2 "curve isolines: --field distance needs --from" curve isolines "$TMP/plane.obj" --field distance --levels 2 --out "$TMP/x.json"
+expect 2 "curve isolines: give one of --levels N and --values A,B,..." \
+  curve isolines "$TMP/plane.obj" --field gauss --levels 2 --values 1 --out "$TMP/x.json"
+expect 2 "--max-deviation: not an option of curve isolines" \
+  curve isolines "$TMP/plane.obj" --field gauss --levels 2 --max-deviation 1 --out "$TMP/x.json"
+
 # Errors: one line each.
 expect 1 "$TMP/c.json: drawn on a mesh of 441 vertices, $TMP/small.obj has 3" \
   curve smooth "$TMP/small.obj" "$TMP/c.json" --max-deviation 1 --out "$TMP/x.json"

@@ -211,8 +211,17 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
   std::pair<double, double> local[9];
   size_t n = 0;
   if (hint >= 0 && hint < m) {
-    for (int k = std::max(0, hint - 4); k <= std::min(m - 1, hint + 4); ++k) local[n++] = capsule_interval(k, x0, d, radius);
-    if (cover_unit(local, n, kCoverEps)) return true;
+    // The hint's capsule alone, then with its neighbours, then 4 on each side: most segments of a
+    // curve walking along the polyline are answered by the first one or three.
+    int lo = hint, hi = hint;
+    for (int w : {0, 1, 4}) {
+      const int nlo = std::max(0, hint - w), nhi = std::min(m - 1, hint + w);
+      for (int k = nlo; k < lo; ++k) local[n++] = capsule_interval(k, x0, d, radius);
+      for (int k = std::max(hi + 1, nlo); k <= nhi; ++k) local[n++] = capsule_interval(k, x0, d, radius);
+      if (w == 0) local[n++] = capsule_interval(hint, x0, d, radius);
+      lo = nlo, hi = nhi;
+      if (cover_unit(local, n, kCoverEps)) return true;
+    }
   }
   // Every segment in the cells the segment's box (grown by the radius) meets.
   const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(radius), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(radius);
