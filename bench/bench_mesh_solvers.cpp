@@ -6,14 +6,22 @@
 //   unfurl_solver_bench [google benchmark flags]    the benchmarks
 //   unfurl_solver_bench --peak METHOD N             one run of METHOD (mesh, old, lscm, arap) on the
 //                                                   N x N grid, for /usr/bin/time -v's peak memory
+//   unfurl_solver_bench --bytes-per-face [N ...]    each of mesh, lscm and arap run alone (--peak in a
+//                                                   child process) on each N x N grid (default 72 225
+//                                                   708: 10k, 100k, 1M faces): peak resident bytes of
+//                                                   the method less the mesh alone's, per face
 #include <benchmark/benchmark.h>
 #include <malloc.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/flatten/mesh/arap.h"
 #include "core/flatten/mesh/lscm.h"
@@ -109,10 +117,48 @@ int peak(const char* method, int n) {
   return 0;
 }
 
+// Peak resident set size (bytes) of `self --peak method n` run as a child process; -1 on failure.
+double child_peak_bytes(const char* self, const char* method, int n) {
+  const std::string size = std::to_string(n);
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(127);
+    execl(self, self, "--peak", method, size.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return static_cast<double>(ru.ru_maxrss) * 1024.0;  // Linux: kilobytes
+}
+
+// The memory table: per grid, the peak of the mesh alone and each method's peak less it, per face.
+int bytes_per_face(const char* self, int argc, char** argv) {
+  std::vector<int> sizes;
+  for (int i = 2; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  if (sizes.empty()) sizes = {72, 225, 708};
+  std::printf("| faces | mesh alone, MB | lscm, bytes per face | arap, bytes per face |\n|---:|---:|---:|---:|\n");
+  for (int n : sizes) {
+    const int faces = unfurl::open_grid_mesh(unfurl::sample_grid(*unfurl::make_builtin_surface("hemisphere"), n, n))
+                          .num_faces();
+    const double mesh = child_peak_bytes(self, "mesh", n);
+    const double lscm = child_peak_bytes(self, "lscm", n), arap = child_peak_bytes(self, "arap", n);
+    if (mesh < 0 || lscm < 0 || arap < 0) {
+      std::fprintf(stderr, "a --peak run on the %dx%d grid failed\n", n, n);
+      return 1;
+    }
+    std::printf("| %d | %.1f | %.0f | %.0f |\n", faces, mesh / 1048576.0, (lscm - mesh) / faces, (arap - mesh) / faces);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::strcmp(argv[1], "--peak") == 0) return peak(argv[2], std::atoi(argv[3]));
+  if (argc >= 2 && std::strcmp(argv[1], "--bytes-per-face") == 0) return bytes_per_face("/proc/self/exe", argc, argv);
   // As bench_main.cpp: keep freed memory in the heap (no fresh mmap and page faults per iteration).
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

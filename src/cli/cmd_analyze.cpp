@@ -96,7 +96,7 @@ int cmd_analyze(const Args& args) {
   if (a.has("--json") && outputs.uses_stdout())
     throw UsageError("analyze: --json prints to standard output; give the field files a name");
   const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
-  TriMesh m = read_mesh(file, {.gltf = {}, .units = units});
+  TriMesh m = read_mesh_warning(file, units);
   m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
   require_valid_indices(m, file);
   if (!m.has_uv()) throw InvalidInput(error_message(file, "has no texture coordinates to measure (OBJ vt, glTF TEXCOORD_0)"));

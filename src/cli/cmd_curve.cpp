@@ -56,7 +56,7 @@ int curve_draw(const ParsedArgs& a) {
     throw UsageError(std::string("--points: ") + e.what());
   }
   const std::string& file = a.positional[1];
-  const TriMesh m = read_mesh(file, {.gltf = {}, .units = units_flag(a).value_or(LengthUnit::mm)});
+  const TriMesh m = read_mesh_warning(file, units_flag(a).value_or(LengthUnit::mm));
   const MeshGraph g = mesh_graph(m);
   std::vector<SurfacePoint> picks;
   if (mc.kind == MeshCurve::Kind::Vertices) {
@@ -101,7 +101,7 @@ int curve_smooth(const ParsedArgs& a) {
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::json);
   const std::string &file = a.positional[1], &curves = a.positional[2];
-  const TriMesh m = read_mesh(file, {.gltf = {}, .units = units_flag(a).value_or(LengthUnit::mm)});
+  const TriMesh m = read_mesh_warning(file, units_flag(a).value_or(LengthUnit::mm));
   SurfaceCurveSet set = read_surface_curves(curves);
   if (set.vertex_count != m.num_vertices())
     throw InvalidInput(error_message(curves, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " + file + " has " +

@@ -25,7 +25,7 @@ int cmd_info(const Args& args) {
   }
   if (a.positional.size() != 1) throw UsageError("info: expected one mesh file");
   const LengthUnit units = units_flag(a).value_or(LengthUnit::mm);
-  const TriMesh m = read_mesh(a.positional[0], {.gltf = {}, .units = units});
+  const TriMesh m = read_mesh_warning(a.positional[0], units);
   const ValidationReport r = validate(m);
   std::cout << format_report(r, a.positional[0]);
   if (r.non_finite_vertices.empty() && m.num_vertices() > 0) {

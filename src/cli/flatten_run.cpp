@@ -185,6 +185,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
                        method);
   });
   if (!run.in.note.empty()) std::cerr << "unfurl: note: " << run.in.label << ": " << run.in.note << "\n";
+  for (const std::string& n : run.in.read_notes) std::cerr << "unfurl: warning: " << run.in.label << ": " << n << "\n";
   const std::optional<std::string> cuts = a.value("--cuts");
   if (cuts && !run.in.mesh)
     throw UsageError("--cuts " + *cuts + ": cutting along curves needs a mesh file, not a parametric surface");
@@ -225,6 +226,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
     }
   }
   bar.finish();
+  for (const std::string& n : run.in.read_notes) run.result.notes.push_back(run.in.label + ": " + n);
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (run.in.grid) run.catmull = assembled_mesh(flatten_catmull(*run.in.grid));
   run.problems = check_flattening(run.result);

@@ -1,6 +1,8 @@
 #include "cli/input_source.h"
 
 #include <filesystem>
+#include <iostream>
+#include <utility>
 
 #include "cli/cli_args.h"
 #include "cli/parse/did_you_mean.h"
@@ -93,9 +95,17 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
   if (grid) throw UsageError("--grid applies to built-in surfaces only, not to the mesh file " + what);
   if (!params.empty()) throw UsageError("--param applies to built-in surfaces only, not to the mesh file " + what);
   in.units = units.value_or(LengthUnit::mm);
-  in.mesh = read_mesh(what, {.gltf = {}, .units = in.units});
+  MeshFileContent content = read_mesh_file(what, {.gltf = {}, .units = in.units});
+  in.mesh = std::move(content.mesh);
+  in.read_notes = std::move(content.notes);
   require_valid_indices(*in.mesh, what);
   return in;
+}
+
+TriMesh read_mesh_warning(const std::string& file, LengthUnit units) {
+  MeshFileContent content = read_mesh_file(file, {.gltf = {}, .units = units});
+  for (const std::string& n : content.notes) std::cerr << "unfurl: warning: " << file << ": " << n << "\n";
+  return std::move(content.mesh);
 }
 
 }  // namespace unfurl::cli

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/io/length_unit.h"
 #include "core/mesh/tri_mesh.h"
@@ -19,6 +20,10 @@ struct InputSource {
   std::optional<TriMesh> mesh;        ///< set for mesh files, in millimetres
   LengthUnit units = LengthUnit::mm;  ///< the unit the file's coordinates were read in (surfaces: mm)
   std::string note;                   ///< a remark on the surface (non-orientable: how it is cut), or ""
+  /// A mesh file's reader notes (MeshFileContent: what it read past, e.g. a PLY header line with an
+  /// unknown keyword), without the file's name; flatten prints each as a warning and keeps it in the
+  /// result's notes.
+  std::vector<std::string> read_notes;
 };
 
 /// Where a surface comes from: a built-in name, formulas ('x=..;y=..;z=..', with '='), a .surface
@@ -42,6 +47,10 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
                        const std::map<std::string, double>& params, const std::optional<LengthUnit>& units = {},
                        const std::optional<std::string>& domain = {},
                        const std::function<void(int, int)>& before_sampling = {});
+
+/// A mesh file read by a command that shows no result notes (info, analyze, curve): read_mesh_file
+/// in `units`, each reader note printed as "unfurl: warning: FILE: NOTE" on stderr.
+TriMesh read_mesh_warning(const std::string& file, LengthUnit units);
 
 /// Help lines of --surface and --domain.
 extern const char* const kSurfaceHelp;

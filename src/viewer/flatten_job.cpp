@@ -1,6 +1,7 @@
 #include "flatten_job.h"
 
 #include <chrono>
+#include <utility>
 
 #include "cli/parse/memory_check.h"
 #include "core/error.h"
@@ -64,7 +65,9 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
     if (in.mesh_path.empty()) throw InvalidInput(error_message("viewer", "no surface and no mesh file given"));
     s->mesh_path = in.mesh_path;
     s->mesh_units = in.mesh_units;
-    s->mesh = read_mesh(in.mesh_path, {.gltf = {}, .units = in.mesh_units});
+    MeshFileContent content = read_mesh_file(in.mesh_path, {.gltf = {}, .units = in.mesh_units});
+    s->mesh = std::move(content.mesh);
+    for (const std::string& n : content.notes) s->note += (s->note.empty() ? "" : "\n") + in.mesh_path + ": " + n;
     s->catmull = *s->mesh;
     set_planar_projection_uv(s->catmull);
     s->catmull_label = "projection";

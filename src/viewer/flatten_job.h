@@ -50,7 +50,7 @@ struct LoadedSource {
   LengthUnit mesh_units = LengthUnit::mm;  ///< the unit its coordinates were read in (V is in mm)
   SurfacePtr surface;                    ///< surfaces only
   std::optional<SampledGrid> grid;       ///< surfaces only
-  std::string note;                      ///< a remark on the surface (non-orientable: how it is cut)
+  std::string note;                      ///< a remark on the surface (non-orientable: how it is cut), or the mesh reader's notes
   TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
   std::string catmull_label;
   std::optional<TriMesh> mesh;  ///< mesh file only

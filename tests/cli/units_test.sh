@@ -110,4 +110,13 @@ expect 1 "$TMP/cut.stl: truncated binary STL: header declares 84 facets (84 + 50
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' >"$TMP/bad.ply"
 expect 1 "$TMP/bad.ply: line 13: face 0 index 7 out of range (3 vertices)" flatten "$TMP/bad.ply" --method lscm --out "$TMP/x.obj"
 
+# A header line with an unknown keyword (Blender 2.47's "Created by ...") is skipped, not refused:
+# one warning on stderr naming the file and the line, the same note in the report, and the mesh read.
+printf 'ply\nformat ascii 1.0\nCreated by Blender3D 247\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$TMP/blender.ply"
+note="header line 3 skipped: unknown keyword 'Created' (a comment without 'comment'?)"
+expect 0 "unfurl: warning: $TMP/blender.ply: $note" flatten "$TMP/blender.ply" --method lscm --out "$TMP/blender.obj" --report "$TMP/blender.json"
+python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); sys.exit(0 if sys.argv[2] in r["notes"] and r["triangles"] == 1 else 1)' \
+  "$TMP/blender.json" "$TMP/blender.ply: $note" && pass || fail "the report lacks the reader's note: $(cat "$TMP/blender.json")"
+expect 0 "unfurl: warning: $TMP/blender.ply: $note" info "$TMP/blender.ply"
+
 finish

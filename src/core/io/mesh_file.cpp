@@ -107,32 +107,34 @@ void require_writable(const TriMesh& mesh, const std::string& path) {
 }
 
 namespace {
-TriMesh read_mesh_as_stored(const std::string& path, const MeshReadOptions& opts) {
+MeshFileContent read_mesh_as_stored(const std::string& path, const MeshReadOptions& opts) {
   const std::string ext = mesh_file_extension(path);
   if (ext == ".obj") {
-    return read_obj(path);
+    return {read_obj(path), {}};
   }
   if (ext == ".off") {
-    return read_off(path);
+    return {read_off(path), {}};
   }
   if (ext == ".gltf" || ext == ".glb") {
-    return read_gltf(path, opts.gltf);
+    return {read_gltf(path, opts.gltf), {}};
   }
   if (ext == ".stl") {
-    return read_stl(path);
+    return {read_stl(path), {}};
   }
   if (ext == ".ply") {
-    return read_ply(path);
+    return read_ply_file(path);
   }
   unknown_extension(path, ".obj, .off, .gltf, .glb, .stl or .ply");
 }
 }  // namespace
 
-TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) {
-  TriMesh m = read_mesh_as_stored(path, opts);
-  scale_to_millimetres(m, opts.units);
-  return m;
+MeshFileContent read_mesh_file(const std::string& path, const MeshReadOptions& opts) {
+  MeshFileContent c = read_mesh_as_stored(path, opts);
+  scale_to_millimetres(c.mesh, opts.units);
+  return c;
 }
+
+TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts) { return read_mesh_file(path, opts).mesh; }
 
 void write_mesh(const std::string& path, const TriMesh& mesh) { write_file_bytes(path, encode_mesh(mesh, path)); }
 

@@ -7,6 +7,7 @@
 
 #include "core/io/gltf.h"
 #include "core/io/length_unit.h"
+#include "core/io/mesh_file_content.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace unfurl {
@@ -20,10 +21,14 @@ struct MeshReadOptions {
 };
 
 /// Reads an OBJ, OFF, glTF, GLB, STL or PLY file, chosen by extension (see read_obj, read_off,
-/// read_gltf, read_stl, read_ply).
+/// read_gltf, read_stl, read_ply_file), with the reader's notes on what it read past (MeshFileContent).
 /// Throws IoError for an unknown extension or an unreadable / malformed file, InvalidInput for bad
 /// content (indices out of range, non-finite coordinates, non-triangle primitives). V is in millimetres
 /// (MeshReadOptions::units).
+MeshFileContent read_mesh_file(const std::string& path, const MeshReadOptions& opts = {});
+
+/// read_mesh_file's mesh alone, the reader's notes dropped: for tests and tools that show none (the
+/// command line and the viewer read with read_mesh_file and pass the notes on).
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opts = {});
 
 /// Writes mesh as OBJ, OFF, glTF or GLB, chosen by extension (see write_obj, write_off, write_gltf).

@@ -85,8 +85,9 @@ struct Header {
   throw IoError(error_message(name, "header line " + std::to_string(line) + ": " + reason));
 }
 
-Header parse_header(std::string_view bytes, const std::string& name) {
+Header parse_header(std::string_view bytes, const std::string& name, std::vector<std::string>& notes) {
   Header h;
+  long long unknown_lines = 0;
   const char* p = bytes.data();
   const char* end = p + bytes.size();
   const char* b = nullptr;
@@ -166,10 +167,14 @@ Header parse_header(std::string_view bytes, const std::string& name) {
         header_fail(name, line, "property without a name");
       }
       h.elements.back().props.push_back(std::move(pr));
-    } else {
-      header_fail(name, line, "unknown header keyword '" + shown(key) + "' (a comment must begin with 'comment')");
+    } else if (unknown_lines++ == 0) {
+      notes.push_back("header line " + std::to_string(line) + " skipped: unknown keyword '" + shown(key) +
+                      "' (a comment without 'comment'?)");
     }
   }
+  if (unknown_lines > 1)
+    notes.push_back(std::to_string(unknown_lines - 1) + " more header line" + (unknown_lines > 2 ? "s" : "") +
+                    " with an unknown keyword skipped");
   if (!format_seen) {
     throw IoError(error_message(name, "header has no format line"));
   }
@@ -279,8 +284,9 @@ class PlyParser {
  public:
   PlyParser(std::string_view bytes, const std::string& name) : bytes_(bytes), name_(name) {}
 
-  TriMesh parse() {
-    const Header h = parse_header(bytes_, name_);
+  MeshFileContent parse() {
+    MeshFileContent out;
+    const Header h = parse_header(bytes_, name_, out.notes);
     check_sizes(h);
     const Element* vertex = nullptr;
     const Element* face = nullptr;
@@ -388,14 +394,14 @@ class PlyParser {
     }
     body.require_end();
     if (F_.empty()) throw IoError(error_message(name_, "no faces (face element of 0 faces: a point cloud?)"));
-    TriMesh m;
+    TriMesh& m = out.mesh;
     m.V = Eigen::Map<const MatrixX3d>(V_.data(), static_cast<Eigen::Index>(nv_), 3);
     m.F = Eigen::Map<const MatrixX3i>(F_.data(), static_cast<Eigen::Index>(F_.size() / 3), 3);
     if (iu >= 0) {
       m.UV = Eigen::Map<const MatrixX2d>(UV_.data(), static_cast<Eigen::Index>(nv_), 2);
       m.FUV = m.F;
     }
-    return m;
+    return out;
   }
 
  private:
@@ -449,11 +455,17 @@ class PlyParser {
 
 }  // namespace
 
-TriMesh read_ply_bytes(std::string_view bytes, const std::string& name) { return PlyParser(bytes, name).parse(); }
-
-TriMesh read_ply(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
-  return read_ply_bytes(bytes, path);
+MeshFileContent read_ply_content(std::string_view bytes, const std::string& name) {
+  return PlyParser(bytes, name).parse();
 }
+
+TriMesh read_ply_bytes(std::string_view bytes, const std::string& name) { return read_ply_content(bytes, name).mesh; }
+
+MeshFileContent read_ply_file(const std::string& path) {
+  const std::string bytes = read_file_bytes(path);
+  return read_ply_content(bytes, path);
+}
+
+TriMesh read_ply(const std::string& path) { return read_ply_file(path).mesh; }
 
 }  // namespace unfurl

@@ -203,6 +203,35 @@ TEST(Ply, MalformedFilesAreOneLineErrorsNamingTheFile) {
             dir + "negcount.ply: line 13: bad list count in face 0");
 }
 
+TEST(Ply, HeaderLinesWithAnUnknownKeywordAreSkippedWithANote) {
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string clean = std::string(kTriangleHeader) + body;
+  const MeshFileContent plain = read_ply_content(clean, "clean.ply");
+  EXPECT_TRUE(plain.notes.empty());
+  // One free-text line (Blender 2.47's "Created by ..."), then two more: the mesh is the clean
+  // file's, the first line is named and the others counted.
+  std::string noted = clean;
+  noted.insert(noted.find("element vertex"), "Created by Blender3D 247 - www.blender.org, source file: \n");
+  const MeshFileContent one = read_ply_content(noted, "one.ply");
+  expect_same_mesh(one.mesh, plain.mesh, 0.0);
+  EXPECT_EQ(one.notes,
+            std::vector<std::string>{"header line 3 skipped: unknown keyword 'Created' (a comment without 'comment'?)"});
+  noted.insert(noted.find("end_header"), "author someone\n\x01\x02 binary junk\n");
+  const MeshFileContent three = read_ply_content(noted, "three.ply");
+  expect_same_mesh(three.mesh, plain.mesh, 0.0);
+  EXPECT_EQ(three.notes, (std::vector<std::string>{
+                             "header line 3 skipped: unknown keyword 'Created' (a comment without 'comment'?)",
+                             "2 more header lines with an unknown keyword skipped"}));
+  // A skipped line is still inside the header: a file without end_header stays refused, and a
+  // misspelt keyword leaves its element out, which the reader then names.
+  EXPECT_EQ(thrown_message<IoError>([&] { read_ply_bytes("ply\nformat ascii 1.0\nCreated by x\n", "noend.ply"); }),
+            "noend.ply: header has no end_header line");
+  std::string misspelt = clean;
+  misspelt.replace(misspelt.find("element vertex"), 7, "elemnt");
+  EXPECT_EQ(thrown_message<IoError>([&] { read_ply_bytes(misspelt, "typo.ply"); }),
+            "typo.ply: header line 4: property before any element");
+}
+
 TEST(Ply, CountsLargerThanTheFileAreRefusedBeforeAllocating) {
   const std::string h =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty double x\nproperty double y\n"
@@ -262,9 +291,8 @@ TEST(Ply, EveryAssimpPlyReadsOrFailsWithTheReasonOnOneLine) {
       {"PLY/cube_binary.ply", 8, 12, false, ""},
       {"PLY/cube_uv.ply", 24, 12, true, ""},
       {"PLY/float-color.ply", 3, 1, false, ""},
-      // Blender 2.47 wrote a comment without the keyword 'comment'.
-      {"PLY/Wuson.ply", 0, 0, false,
-       "header line 3: unknown header keyword 'Created' (a comment must begin with 'comment')"},
+      // Blender 2.47 wrote a comment without the keyword 'comment': skipped with a note (below).
+      {"PLY/Wuson.ply", 11184, 3732, true, ""},
       // Vertices with a vertex_indices list and no face element; a point cloud.
       {"PLY/issue623.ply", 0, 0, false, "header has no face element (a point cloud?)"},
       {"PLY/points.ply", 0, 0, false, "header has no face element (a point cloud?)"},
@@ -285,6 +313,10 @@ TEST(Ply, EveryAssimpPlyReadsOrFailsWithTheReasonOnOneLine) {
       EXPECT_EQ(thrown_message<IoError>([&] { read_mesh(path); }), path + ": " + c.error);
     }
   }
+  const MeshFileContent wuson = read_mesh_file(dir + "/PLY/Wuson.ply");
+  EXPECT_EQ(wuson.notes,
+            std::vector<std::string>{"header line 3 skipped: unknown keyword 'Created' (a comment without 'comment'?)"});
+  EXPECT_TRUE(read_mesh_file(dir + "/PLY/cube.ply").notes.empty());
   // cube_binary.ply and cube.ply hold the same cube.
   expect_same_mesh(read_ply(dir + "/PLY/cube_binary.ply"), read_ply(dir + "/PLY/cube.ply"), 0.0);
 }
