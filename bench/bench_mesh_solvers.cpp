@@ -120,6 +120,7 @@ int peak(const char* method, int n) {
 // Peak resident set size (bytes) of `self --peak method n` run as a child process; -1 on failure.
 double child_peak_bytes(const char* self, const char* method, int n) {
   const std::string size = std::to_string(n);
+  std::fflush(stdout);  // else the child's freopen writes the parent's buffered lines once more
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
