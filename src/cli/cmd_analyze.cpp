@@ -115,7 +115,7 @@ int cmd_analyze(const Args& args) {
   } else {
     if (a.value("--grid") || !a.list("--param").empty() || a.value("--domain"))
       throw UsageError("--grid, --param and --domain apply to surfaces, not to the mesh file " + file);
-    m = read_mesh(file, {.gltf = {}, .units = units});
+    m = read_mesh_warning(file, units);
     m.UV *= millimetres_per_unit(units);  // lengths in the file's unit, like the positions
   }
   require_valid_indices(m, file);

@@ -95,7 +95,7 @@ int cmd_info(const Args& args) {
   if (a.value("--grid") || !a.list("--param").empty())
     throw UsageError("--grid and --param apply to surfaces, not to the mesh file " + what);
   const LengthUnit units = units_flag(a).value_or(default_length_unit(what));
-  const TriMesh m = read_mesh(what, {.gltf = {}, .units = units});
+  const TriMesh m = read_mesh_warning(what, units);
   const ValidationReport r = validate(m);
   std::cout << format_report(r, what);
   if (r.non_finite_vertices.empty() && m.num_vertices() > 0)
