@@ -10,6 +10,10 @@ find_package(Threads REQUIRED)
 add_library(unfurl_viewer_logic STATIC
   app_state.cpp
   buffer_update.cpp
+  curve_actions.cpp
+  curve_overlays.cpp
+  curve_script.cpp
+  curve_tool.cpp
   draft_curve.cpp
   export.cpp
   field_isolines.cpp
@@ -23,16 +27,19 @@ add_library(unfurl_viewer_logic STATIC
   piece_list.cpp
   picking.cpp
   planar_projection.cpp
+  scene_ray.cpp
   viewer_options.cpp)
 target_include_directories(unfurl_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cli_parse unfurl_render Threads::Threads)
 target_compile_options(unfurl_viewer_logic PRIVATE ${UNFURL_WARNINGS})
 
 add_executable(unfurl-viewer
+  curve_keys.cpp
   glfw_context.cpp
   input.cpp
   keep_libraries_loaded.cpp
   main.cpp
+  panels/curve_panel.cpp
   panels/method_panel.cpp
   panels/pieces_panel.cpp
   panels/sidebar.cpp

@@ -6,6 +6,7 @@
 
 #include "buffer_update.h"
 #include "core/error.h"
+#include "curve_actions.h"
 #include "core/flatten/registry.h"
 #include "core/mesh/topology.h"
 #include "export.h"
@@ -138,6 +139,8 @@ void request_flatten(AppState& state) {
   in.method = state.method;
   in.options = state.options;
   in.pieces = state.pieces;
+  in.cuts = state.cuts;
+  in.cuts_name = state.cuts_name;
   state.worker.request(std::move(in));
   state.status = "computing";
 }
@@ -162,6 +165,8 @@ bool apply_worker_result(AppState& state, int width, int height) {
       if (shown.requested) state.surface = *shown.requested;
       if (!shown.mesh_path.empty()) state.mesh_path = shown.mesh_path;
       state.method = state.result->method;
+      state.cuts = state.result->cuts;
+      state.cuts_name = state.result->cuts_name;
     }
     return true;
   }
@@ -176,7 +181,12 @@ bool apply_worker_result(AppState& state, int width, int height) {
       state.frame_on_next_result = true;
       state.draft = DraftCurve{};
       state.source_graph.reset();
-      if (out.source->mesh) state.source_graph.emplace(mesh_graph(*out.source->mesh));
+      state.source_triangles.reset();
+      if (out.source->mesh) {
+        state.source_graph.emplace(mesh_graph(*out.source->mesh));
+        state.source_triangles.emplace(triangle_grid(*out.source->mesh));
+      }
+      sync_curve_tool(state, out);
     }
     if (out.flat.piece.size() == 0) {
       state.flat_gpu.clear();
@@ -291,6 +301,7 @@ void open_mesh_file(AppState& state, const std::string& path) {
   state.pieces.specs.clear();
   state.selected_piece = -1;
   state.draft = DraftCurve{};
+  state.cuts.reset();  // curves drawn on the last mesh (the tool forgets them with the new source)
   if (!find_method(state.method).meshes) state.method = "catmull";
   request_flatten(state);
 }

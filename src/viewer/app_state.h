@@ -12,7 +12,10 @@
 
 #include "buffer_update.h"
 #include "core/surface/formula/formula_surface.h"
+#include "core/curves/triangle_grid.h"
 #include "core/flatten/mesh/mesh_graph.h"
+#include "curve_overlays.h"
+#include "curve_tool.h"
 #include "draft_curve.h"
 #include "flatten_worker.h"
 #include "heat_fields.h"
@@ -119,6 +122,15 @@ struct AppState {
   OverlayLines overlays;
   std::string isoline_field;  ///< a vertex field of scalar_fields() or "distance" ("": no isolines)
   int isoline_levels = 10;
+
+  // The curve tool (curve_tool.h): its curves, the triangles its clicks are cast against (of
+  // uploaded_source->mesh), their GPU lines, and the curves the mesh is cut along (the Cut button,
+  // --cuts), sent with every computation until uncut.
+  CurveTool curve_tool;
+  std::optional<TriangleGrid> source_triangles;
+  CurveToolLines curve_lines;
+  std::optional<SurfaceCurveSet> cuts;
+  std::string cuts_name;  ///< where `cuts` came from (a file, or "curve tool"), for messages
 
   // The scene.
   render::Scene scene;

@@ -91,7 +91,24 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   if (src.mesh)
     cli::require_memory(estimate_flatten_bytes(src.mesh->num_vertices(), method), src.mesh_path + ": " + in.method);
   const auto t0 = std::chrono::steady_clock::now();
-  if (!src.grid) {
+  out.cuts = in.cuts;
+  out.cuts_name = in.cuts_name;
+  if (in.cuts && !src.mesh)
+    throw InvalidInput(error_message(in.cuts_name, "cutting along curves needs a mesh file, not a parametric surface"));
+  if (in.cuts) {
+    if (!in.pieces.specs.empty())
+      throw InvalidInput(error_message(in.cuts_name, "picked pieces are on the uncut mesh: remove them or uncut"));
+    auto cut = std::make_shared<const CutResult>(cut_along_curves(*src.mesh, *in.cuts, in.cuts_name));
+    FlattenOptions opts = in.options;
+    PieceList automatic = in.pieces;
+    automatic.auto_cover = true;  // the pieces of the cut are covered by the automatic rule
+    if (method.pieces) opts.pieces = pieces_options(automatic, progress);
+    opts.arap.progress = progress;
+    opts.lae.progress = progress;
+    out.flat = flatten_cut(*cut, in.method, opts);
+    out.seams = cut_seams(*cut, out.flat);
+    out.cut = std::move(cut);
+  } else if (!src.grid) {
     try {
       FlattenOptions opts = in.options;
       // The piece methods grow the picked mesh curves first (flatten_mesh_pieces), as on a grid.

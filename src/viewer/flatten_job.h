@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "core/analysis/distortion.h"
+#include "core/curves/cut_along_curves.h"
+#include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/flattening.h"
 #include "core/flatten/progress.h"
@@ -66,6 +68,10 @@ struct FlattenInput {
   std::string method = "geodesic";
   FlattenOptions options;  ///< the method options (registry); options.pieces is replaced by `pieces`
   PieceList pieces;
+  /// Mesh files: cut the mesh along these curves first and flatten the pieces (flatten_cut, as
+  /// `unfurl flatten --cuts`); `cuts_name` (the file, or the curve tool) starts the cut's messages.
+  std::optional<SurfaceCurveSet> cuts;
+  std::string cuts_name;
 };
 
 struct FlattenOutput {
@@ -78,6 +84,10 @@ struct FlattenOutput {
   std::vector<Problem> problems;
   PieceList list;       ///< the piece list this was computed from
   std::string method;   ///< and the method
+  std::optional<SurfaceCurveSet> cuts;  ///< and the curves it was cut along (FlattenInput::cuts)
+  std::string cuts_name;
+  std::shared_ptr<const CutResult> cut;  ///< the cut, when `cuts` (the result's vertices are cut->refined's)
+  CutSeams seams;                         ///< the cut's seams in the result (cut_seams)
 };
 
 /// Loads `in`'s source (or keeps in.reuse when it is the same surface spec or path). Throws what
@@ -92,7 +102,10 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 /// checked between pieces and relaxation iterations. Throws InvalidInput / IoError / SolverError for
 /// bad input, InvalidInput "<what>: needs about N GB, more than the M GB available" before sampling
 /// or flattening what would not fit in memory (cli::require_memory, as `unfurl flatten`), and
-/// Cancelled when cancelled.
+/// Cancelled when cancelled. With in.cuts (mesh files only, else InvalidInput), the mesh is cut along
+/// them (cut_along_curves, which refuses curves drawn on another mesh) and the pieces are flattened by
+/// flatten_cut with the automatic pieces of in.pieces (picked pieces are refused: their vertices are
+/// the uncut mesh's); a method that refuses the cut mesh throws (no projection is shown for a cut).
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);
 
 /// The red note of the status line: "N problem(s) in this result:" and one line per problem.

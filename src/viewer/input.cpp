@@ -7,8 +7,11 @@
 #include <cmath>
 
 #include "core/flatten/registry.h"
+#include "curve_actions.h"
+#include "curve_keys.h"
 #include "mesh_picking.h"
 #include "picking.h"
+#include "scene_ray.h"
 
 namespace unfurl::viewer {
 
@@ -37,29 +40,9 @@ void install_input_callbacks(GLFWwindow* window, AppState& state) {
   glfwSetDropCallback(window, on_drop);
 }
 
-namespace {
-
-// The camera ray through window position (x, y) of the 3D view it falls in (either half of the
-// split view); nullopt outside the scene or in the pattern view.
-std::optional<Ray> scene_ray(const AppState& state, double x, double y, const WindowRect& scene) {
-  const render::ViewMode mode = state.scene.mode;
-  if (mode == render::ViewMode::pattern || scene.width <= 0 || scene.height <= 0 || !scene.contains(x, y))
-    return std::nullopt;
-  double vx = x - scene.x, vw = scene.width;
-  const double vy = y - scene.y;
-  if (mode == render::ViewMode::split) {
-    const double half = std::floor(scene.width / 2.0);
-    vw = vx < half ? half : scene.width - half;
-    if (vx >= half) vx -= half;
-  }
-  return camera_ray(state.scene.camera, vx, vy, vw, scene.height);
-}
-
-}  // namespace
-
 std::optional<InitialCurve> curve_under(const AppState& state, double x, double y, const WindowRect& scene) {
   if (!state.result || !state.result->source->grid) return std::nullopt;
-  const std::optional<Ray> ray = scene_ray(state, x, y, scene);
+  const std::optional<Ray> ray = scene_ray(state.scene, x, y, scene);
   if (!ray) return std::nullopt;
   const SampledGrid& g = *state.result->source->grid;
   const std::optional<GridHit> hit = pick_grid(g, *ray);
@@ -69,7 +52,7 @@ std::optional<InitialCurve> curve_under(const AppState& state, double x, double 
 
 std::optional<int> vertex_under(const AppState& state, double x, double y, const WindowRect& scene) {
   if (!state.result || !state.result->source->mesh) return std::nullopt;
-  const std::optional<Ray> ray = scene_ray(state, x, y, scene);
+  const std::optional<Ray> ray = scene_ray(state.scene, x, y, scene);
   if (!ray) return std::nullopt;
   const TriMesh& mesh = *state.result->source->mesh;
   const std::optional<MeshHit> hit = pick_mesh(mesh, *ray);
@@ -135,7 +118,8 @@ void handle_input(AppState& state, GLFWwindow* window) {
   const bool scrolled = m.pending_scroll != 0.0;
   m.pending_scroll = 0.0;
   // On a mesh file, only a method that grows pieces around picked curves shows the vertex under the cursor.
-  const bool mesh_picks = state.use_mesh && find_method(state.method).pieces && find_method(state.method).meshes;
+  const bool mesh_picks = state.use_mesh && find_method(state.method).pieces && find_method(state.method).meshes &&
+                          !state.curve_tool.active;  // the curve tool's clicks are its own
   if (!over_scene || m.panning) {
     state.hover.curve.reset();
     state.hover.vertex.reset();
@@ -147,10 +131,13 @@ void handle_input(AppState& state, GLFWwindow* window) {
     state.hover.y = y;
   }
   if (click && over_scene && state.hover.curve) pick_curve(state, *state.hover.curve);
-  if (click && over_scene && state.use_mesh) {
+  if (click && over_scene && state.use_mesh && state.curve_tool.active) {
+    click_curve_point(state, x, y);
+  } else if (click && over_scene && state.use_mesh) {
     const std::optional<int> v = vertex_under(state, x, y, scene);
     if (v) click_mesh_vertex(state, *v);
   }
+  if (!io.WantCaptureKeyboard && state.use_mesh && state.curve_tool.active) handle_curve_keys(state, window);
   if (!io.WantCaptureKeyboard && state.use_mesh && !state.draft.vertices.empty()) {
     if (glfwGetKey(window, GLFW_KEY_ENTER) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_KP_ENTER) == GLFW_PRESS)
       finish_draft(state);

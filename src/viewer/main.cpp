@@ -17,6 +17,8 @@
 #include "app_state.h"
 #include "cli/parse/version.h"
 #include "core/flatten/registry.h"
+#include "curve_actions.h"
+#include "curve_script.h"
 #include "export.h"
 #include "formula_box.h"
 #include "glfw_context.h"
@@ -54,6 +56,7 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.isoline_field = opt.isolines;
   state.isoline_levels = opt.isoline_levels;
   state.pieces.auto_cover = opt.auto_cover;
+  viewer::configure_curve_tool(state, opt);
   state.scene.mode = opt.view;
   if (opt.heat) state.heat_field = *opt.heat;
   state.scene.pattern_heat = opt.heat && opt.view == render::ViewMode::pattern;  // the field on the flat pieces
@@ -165,7 +168,14 @@ int run(const viewer::ViewerOptions& opt) {
         const std::array<double, 2> at = opt.clicks[next_click++];
         click_pending = next_click < opt.clicks.size();
         bool ok = true;
-        if (state.use_mesh) {
+        if (state.use_mesh && state.curve_tool.active) {
+          // The curve tool: each click adds a surface point; after the last, close, end or cut.
+          if (!viewer::scripted_curve_click(state, at, !click_pending, opt)) {
+            std::fprintf(stderr, "unfurl-viewer: --click %g,%g: %s\n", at[0], at[1], state.curve_tool.error.c_str());
+            exit_code = 1;
+            break;
+          }
+        } else if (state.use_mesh) {
           const std::optional<int> v = viewer::vertex_under(state, at[0], at[1], state.layout.scene);
           ok = v.has_value();
           if (v) {
@@ -300,6 +310,15 @@ int run(const viewer::ViewerOptions& opt) {
       if (last) {
         std::printf("%s; %s\n", state.status.c_str(), state.last_upload.c_str());
         // What the overlays hold, for the tests' checks.
+        std::fputs(viewer::curve_tool_report(state).c_str(), stdout);
+        if (!opt.save_curves.empty()) {
+          if (!viewer::save_curves(state)) {
+            std::fprintf(stderr, "unfurl-viewer: --save-curves: %s\n", state.curve_tool.error.c_str());
+            exit_code = 1;
+            break;
+          }
+          std::printf("%s\n", state.curve_tool.message.c_str());
+        }
         if (!state.isoline_field.empty())
           std::printf("isolines of %s: %d levels, %d segments\n", state.isoline_field.c_str(), state.isoline_levels,
                       state.overlays.isoline_segments);

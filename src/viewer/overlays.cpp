@@ -125,8 +125,9 @@ void prepare_overlays(AppState& state) {
   if (o.isolines) s.overlays.push_back({&*o.isolines, kIsolineColor, 2.0f});
 
   // The selected mesh piece: its initial curve and parallels.
-  const bool mesh_piece =
-      chart && state.source_graph && r.source->mesh && std::holds_alternative<VertexPath>(chart->figures.initial_curve);
+  // (A piece of a cut mesh names the cut mesh's vertices, not the shown mesh's.)
+  const bool mesh_piece = chart && state.source_graph && r.source->mesh && !r.cut &&
+                          std::holds_alternative<VertexPath>(chart->figures.initial_curve);
   if (!mesh_piece) {
     o.piece_curve.reset();
     o.parallels.reset();
@@ -174,6 +175,7 @@ void prepare_overlays(AppState& state) {
     }
   }
   if (o.draft) s.overlays.push_back({&*o.draft, s.lines.highlight_color, 3.0f});
+  prepare_curve_overlays(state);  // the curve tool's curves, over the rest
 }
 
 }  // namespace unfurl::viewer

@@ -3,10 +3,12 @@
 #include <tuple>
 
 #include "cli/parse/did_you_mean.h"
+#include "cli/parse/usage_error.h"
 #include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/registry.h"
+#include "core/io/surface_curves_json.h"
 #include <fstream>
 #include <sstream>
 
@@ -42,6 +44,13 @@ std::vector<std::string> known_flags() {
                                     "--units",
                                     "--pick",
                                     "--curve",
+                                    "--cuts",
+                                    "--curve-tool",
+                                    "--close-curve",
+                                    "--cut-curves",
+                                    "--max-deviation",
+                                    "--balance",
+                                    "--save-curves",
                                     "--isolines",
                                     "--isoline-levels",
                                     "--no-auto",
@@ -79,7 +88,9 @@ std::string viewer_usage() {
          "                     [--param k=v] [--grid NUxNV] [--domain U0:U1,V0:V1] [--type-formula TEXT]\n"
          "                     [--method M] [--pick u=I|v=J|v:I,J,..|p:X,Y,Z/..]... [--no-auto] [--threshold T]\n"
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]...\n"
-         "                     [--isolines FIELD|distance] [--isoline-levels N]\n"
+         "                     [--isolines FIELD|distance] [--isoline-levels N] [--cuts CURVES.json]\n"
+         "                     [--curve-tool [--close-curve] [--cut-curves] [--save-curves FILE]]\n"
+         "                     [--max-deviation D] [--balance B]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
@@ -95,6 +106,12 @@ std::string viewer_usage() {
          "with --view pattern.\n"
          "--isolines FIELD draws N (--isoline-levels, default 10) isolines of a vertex field on the surface,\n"
          "or of the geodesic distance from the selected (last picked) piece's initial curve.\n"
+         "--cuts CURVES.json (a mesh file) cuts the mesh along the curves of the file, as `unfurl flatten\n"
+         "--cuts` does, flattens the pieces with the method and shows the curves in the curve tool.\n"
+         "--curve-tool turns the curve tool on: the --click points draw a seam curve on the mesh (joined by\n"
+         "shortest paths), closed with --close-curve, smoothed within --max-deviation D mm (default 1) with\n"
+         "closeness --balance B in [0, 1) (default 0), as `unfurl curve smooth` takes them; --cut-curves then\n"
+         "cuts along the tool's curves and flattens the pieces, --save-curves FILE writes them at the end.\n"
          "--click X,Y clicks window position (X, Y) once the first result is ready (repeatable: on a mesh\n"
          "file the clicked vertices make one curve, which grows a piece after the last click); then\n"
          "--reflatten-* changes the first piece's thresholds or the relaxation's iterations and\n"
@@ -108,7 +125,8 @@ std::string viewer_usage() {
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
          "a click picks the isoparametric under the cursor (on a mesh file: adds the vertex under it to\n"
          "the curve being drawn; the last vertex again, or Enter, grows the piece; the first one closes\n"
-         "the curve; Escape drops it), R resets the view, Ctrl+Q quits.\n"
+         "the curve; Escape drops it; with the curve tool on, a click adds the surface point under it,\n"
+         "Backspace removes the last point, C closes the curve, Enter ends it), R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " +
          fields + ".\n";
 }
@@ -186,6 +204,23 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       } else {
         o.picks.push_back(c);
       }
+    } else if (a == "--cuts") {
+      o.cuts_path = value();
+      o.cuts = read_surface_curves(o.cuts_path);  // IoError / InvalidInput naming the file, as `unfurl flatten`
+    } else if (a == "--curve-tool") {
+      o.curve_tool = true;
+    } else if (a == "--close-curve") {
+      o.close_curve = true;
+    } else if (a == "--cut-curves") {
+      o.cut_curves = true;
+    } else if (a == "--max-deviation") {
+      o.max_deviation = number(a, value());
+      if (!(*o.max_deviation > 0)) bad(a, "must be positive");
+    } else if (a == "--balance") {
+      o.balance = number(a, value());
+      if (!(*o.balance >= 0 && *o.balance < 1)) bad(a, "must be in [0, 1)");
+    } else if (a == "--save-curves") {
+      o.save_curves = value();
     } else if (a == "--isolines") {
       o.isolines = value();
       std::vector<std::string> names = {kDistanceField};
@@ -255,6 +290,11 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     require_regular_samples(*s, nu, nv);
     o.surface = s->name();
   }
+  // As `unfurl flatten` refuses it (cli/flatten_run.cpp).
+  if (o.cuts && o.mesh_path.empty())
+    throw cli::UsageError("--cuts " + o.cuts_path + ": cutting along curves needs a mesh file, not a parametric surface");
+  if ((o.close_curve || o.cut_curves || !o.save_curves.empty()) && !o.curve_tool)
+    bad(o.close_curve ? "--close-curve" : o.cut_curves ? "--cut-curves" : "--save-curves", "needs --curve-tool");
   if (o.units && o.mesh_path.empty() && !o.help && !o.version)
     bad("--units", "applies to mesh files only: the built-in surface " + o.surface + " is in millimetres");
   // The method's own options, as `unfurl flatten` takes them: checked against the method that will

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/curves/surface_curve.h"
 #include "core/flatten/grid/grid_piece.h"
 #include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/registry.h"
@@ -36,6 +37,20 @@ struct ViewerOptions {
   /// --click X,Y (repeatable): scripted clicks at window positions (X, Y), in order; on a mesh file
   /// each adds the vertex under it to the curve being drawn, which grows a piece after the last one.
   std::vector<std::array<double, 2>> clicks;
+  /// --cuts CURVES.json (mesh files, as `unfurl flatten --cuts`): the curves, read while parsing, cut
+  /// along at start (the pieces flattened with the method) and shown in the curve tool.
+  std::string cuts_path;
+  std::optional<SurfaceCurveSet> cuts;
+  /// The curve tool, scripted: --curve-tool turns it on (the --click points then draw a seam curve,
+  /// joined by shortest paths, instead of growing a piece); --close-curve closes that curve after the
+  /// last click and --cut-curves then cuts along the tool's curves (as the panel's buttons do);
+  /// --max-deviation D and --balance B set its smoothing (as `unfurl curve smooth` takes them);
+  /// --save-curves FILE writes its curves at the end (as the panel's save).
+  bool curve_tool = false;
+  bool close_curve = false;
+  bool cut_curves = false;
+  std::optional<double> max_deviation, balance;
+  std::string save_curves;
   std::string isolines;                             ///< --isolines FIELD: a vertex field or "distance" ("": none)
   int isoline_levels = 10;                          ///< --isoline-levels N
   std::optional<double> reflatten_threshold;  ///< --reflatten-threshold T: then re-flatten piece 0 with T both sides

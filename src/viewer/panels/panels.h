@@ -8,7 +8,8 @@ namespace unfurl::viewer {
 
 /// The fixed sidebar: a window at the top left of state.layout.sidebar_width x the window height
 /// (no move, no resize, its own vertical scrollbar) with one collapsing header per panel, in this
-/// order: Surface, Method, Pieces, View, Texture, Stats (Surface, Method and View open at first).
+/// order: Surface, Method, Pieces, Curves, View, Texture, Stats (Surface, Method, View open at first;
+/// Curves open on a mesh file).
 void draw_sidebar(AppState& state);
 
 /// Built-in surface with its parameters and grid size, or a mesh file (OBJ, OFF, glTF, GLB).
@@ -19,6 +20,10 @@ void draw_method_panel(AppState& state);
 
 /// The pieces with their figures; select, change thresholds (live), delete, re-flatten, pin.
 void draw_pieces_panel(AppState& state);
+
+/// The curve tool on a mesh file (curve_tool.h): draw seam curves by clicking, their smoothing's max
+/// deviation and closeness, each curve's figures, cut and flatten, save and load the curves file.
+void draw_curve_panel(AppState& state);
 
 /// View mode, heat field and range, shading options, camera reset.
 void draw_view_panel(AppState& state);

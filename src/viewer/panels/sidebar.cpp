@@ -25,7 +25,8 @@ void draw_sidebar(AppState& state) {
       bool open;
     };
     const Section sections[] = {{"Surface", draw_surface_panel, true},  {"Method", draw_method_panel, true},
-                                {"Pieces", draw_pieces_panel, true},    {"View", draw_view_panel, true},
+                                {"Pieces", draw_pieces_panel, true},    {"Curves", draw_curve_panel, state.use_mesh},
+                                {"View", draw_view_panel, true},
                                 {"Texture", draw_texture_panel, false}, {"Stats", draw_stats_panel, false}};
     for (const Section& s : sections) {
       if (ImGui::CollapsingHeader(s.title, s.open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {

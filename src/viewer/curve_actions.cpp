@@ -1,0 +1,130 @@
+#include "curve_actions.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "core/curves/ray_pick.h"
+#include "render/glm_eigen.h"
+#include "scene_ray.h"
+
+namespace unfurl::viewer {
+
+std::optional<SurfacePoint> surface_point_under(const AppState& state, double x, double y, const WindowRect& scene) {
+  if (!state.result || !state.result->source->mesh || !state.source_triangles) return std::nullopt;
+  const std::optional<Ray> ray = scene_ray(state.scene, x, y, scene);
+  if (!ray) return std::nullopt;
+  const std::optional<RayHit> hit = ray_pick(*state.source_triangles, render::to_eigen(ray->origin), render::to_eigen(ray->dir));
+  if (!hit) return std::nullopt;
+  return hit->hit.point;
+}
+
+bool click_curve_point(AppState& state, double x, double y) {
+  CurveTool& tool = state.curve_tool;
+  const std::optional<SurfacePoint> p = surface_point_under(state, x, y, state.layout.scene);
+  if (!p || !state.source_graph) {
+    char line[120];
+    std::snprintf(line, sizeof line, "curve tool: no surface under (%g, %g)", x, y);
+    tool.error = line;
+    return false;
+  }
+  return add_curve_point(tool, *state.source_graph, *p);
+}
+
+bool cut_along_tool_curves(AppState& state) {
+  CurveTool& tool = state.curve_tool;
+  if (!state.source_graph || !state.uploaded_source || !state.uploaded_source->mesh) {
+    tool.error = "cut: the curve tool needs a mesh file";
+    return false;
+  }
+  finish_curve(tool);
+  smooth_curves(tool, *state.source_graph);
+  try {
+    state.cuts = tool_curve_set(tool, state.uploaded_source->mesh->num_vertices());
+  } catch (const std::exception& e) {
+    tool.error = e.what();
+    return false;
+  }
+  state.cuts_name = "curve tool";
+  state.pieces.specs.clear();
+  state.selected_piece = -1;
+  state.draft = DraftCurve{};
+  tool.error.clear();
+  tool.message = "cutting along " + std::to_string(state.cuts->curves.size()) + " curve(s) with " + state.method;
+  request_flatten(state);
+  return true;
+}
+
+void uncut(AppState& state) {
+  state.cuts.reset();
+  state.cuts_name.clear();
+  state.curve_tool.message = "uncut";
+  request_flatten(state);
+}
+
+bool save_curves(AppState& state) {
+  CurveTool& tool = state.curve_tool;
+  if (!state.uploaded_source || !state.uploaded_source->mesh || !state.source_graph) {
+    tool.error = "save: the curve tool needs a mesh file";
+    return false;
+  }
+  smooth_curves(tool, *state.source_graph);
+  try {
+    save_tool_curves(tool, state.uploaded_source->mesh->num_vertices(), tool.path);
+  } catch (const std::exception& e) {
+    tool.error = e.what();
+    return false;
+  }
+  tool.error.clear();
+  tool.message = "saved " + std::to_string(tool_curve_set(tool, 0).curves.size()) + " curve(s) to " + tool.path;
+  return true;
+}
+
+bool load_curves(AppState& state) {
+  CurveTool& tool = state.curve_tool;
+  if (!state.uploaded_source || !state.uploaded_source->mesh) {
+    tool.error = "load: the curve tool needs a mesh file";
+    return false;
+  }
+  const size_t before = tool.curves.size();
+  try {
+    load_tool_curves(tool, *state.uploaded_source->mesh, tool.path);
+  } catch (const std::exception& e) {
+    tool.error = e.what();
+    return false;
+  }
+  tool.error.clear();
+  tool.message = "loaded " + std::to_string(tool.curves.size() - before) + " curve(s) from " + tool.path;
+  return true;
+}
+
+void sync_curve_tool(AppState& state, const FlattenOutput& out) {
+  CurveTool& tool = state.curve_tool;
+  if (tool.mesh_path != out.source->mesh_path) {
+    CurveTool fresh;
+    fresh.active = tool.active;
+    fresh.smoothing = tool.smoothing;
+    fresh.path = tool.path;
+    fresh.mesh_path = out.source->mesh_path;
+    fresh.serial = tool.serial + 1;
+    tool = std::move(fresh);
+  }
+  if (out.cuts && tool.curves.empty() && out.source->mesh) {
+    try {
+      add_loaded_curves(tool, *out.source->mesh, *out.cuts, out.cuts_name);
+    } catch (const std::exception& e) {  // the job cut along them, so they fit: not expected
+      tool.error = e.what();
+    }
+  }
+}
+
+std::string describe_cut(const FlattenOutput& out) {
+  if (!out.cut) return "";
+  const CutSeams& s = out.seams;
+  char line[200];
+  std::snprintf(line, sizeof line, "cut along %zu curve(s) into %zu piece(s): %d seam edges, %s, %.1f mm",
+                out.cut->curve_vertices.size(), out.cut->pieces.size(), s.edges,
+                s.open == s.edges ? "all open" : (std::to_string(s.open) + " of them open").c_str(), s.length_mm);
+  return line;
+}
+
+}  // namespace unfurl::viewer

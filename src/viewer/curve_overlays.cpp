@@ -1,0 +1,48 @@
+#include "curve_overlays.h"
+
+#include <exception>
+
+#include "app_state.h"
+
+namespace unfurl::viewer {
+
+void prepare_curve_overlays(AppState& state) {
+  CurveToolLines& o = state.curve_lines;
+  CurveTool& tool = state.curve_tool;
+  const TriMesh* mesh = state.uploaded_source && state.uploaded_source->mesh ? &*state.uploaded_source->mesh : nullptr;
+  if (!mesh || !state.source_graph || tool.curves.empty()) {
+    if (o.serial != -1) o = CurveToolLines{};
+    return;
+  }
+  smooth_curves(tool, *state.source_graph);
+  if (o.serial != tool.serial || o.mesh != mesh) {
+    o = CurveToolLines{};
+    o.serial = tool.serial;
+    o.mesh = mesh;
+    try {
+      std::vector<render::Segment3> jagged, smoothed;
+      for (const ToolCurve& c : tool.curves) {
+        const std::vector<render::Segment3> j = surface_curve_segments(*mesh, c.jagged);
+        jagged.insert(jagged.end(), j.begin(), j.end());
+        if (c.smoothed) {
+          const std::vector<render::Segment3> s = surface_curve_segments(*mesh, c.smoothed->curve);
+          smoothed.insert(smoothed.end(), s.begin(), s.end());
+        }
+      }
+      o.jagged_segments = static_cast<int>(jagged.size());
+      o.smoothed_segments = static_cast<int>(smoothed.size());
+      if (!jagged.empty()) o.jagged.emplace(jagged);
+      if (!smoothed.empty()) o.smoothed.emplace(smoothed);
+      const std::vector<render::Segment3> marks = pick_markers(*mesh, tool, 1.5 * state.source_graph->mean_edge);
+      if (!marks.empty()) o.marks.emplace(marks);
+    } catch (const std::exception& e) {
+      tool.error = e.what();
+    }
+  }
+  render::Scene& s = state.scene;
+  if (o.jagged) s.overlays.push_back({&*o.jagged, kJaggedCurveColor, 2.0f});
+  if (o.marks) s.overlays.push_back({&*o.marks, kJaggedCurveColor, 3.0f});
+  if (o.smoothed) s.overlays.push_back({&*o.smoothed, kSmoothCurveColor, 3.0f});
+}
+
+}  // namespace unfurl::viewer
