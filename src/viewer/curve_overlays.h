@@ -11,8 +11,9 @@ namespace unfurl::viewer {
 
 struct AppState;
 
-/// Colours of the curve tool's lines: jagged (and the crosses) E6331A, smoothed 00A64D.
-inline const Eigen::Vector3f kJaggedCurveColor{0.9f, 0.2f, 0.1f};
+/// Colours of the curve tool's lines: jagged (and the crosses) F2BF00 (amber, apart from the red seams),
+/// smoothed 00A64D.
+inline const Eigen::Vector3f kJaggedCurveColor{0.95f, 0.75f, 0.0f};
 inline const Eigen::Vector3f kSmoothCurveColor{0.0f, 0.65f, 0.3f};
 
 /// The GPU copies of the curve tool's lines and what they were made from.

@@ -310,7 +310,6 @@ int run(const viewer::ViewerOptions& opt) {
       if (last) {
         std::printf("%s; %s\n", state.status.c_str(), state.last_upload.c_str());
         // What the overlays hold, for the tests' checks.
-        std::fputs(viewer::curve_tool_report(state).c_str(), stdout);
         if (!opt.save_curves.empty()) {
           if (!viewer::save_curves(state)) {
             std::fprintf(stderr, "unfurl-viewer: --save-curves: %s\n", state.curve_tool.error.c_str());
@@ -332,6 +331,7 @@ int run(const viewer::ViewerOptions& opt) {
       }
     }
     if (scripted) {
+      std::fputs(viewer::curve_tool_report(state).c_str(), stdout);  // the curves, for the tests' checks
       std::printf("final: %s; camera yaw %.3f pitch %.3f distance %.1f\n", state.status.c_str(), state.scene.camera.yaw,
                   state.scene.camera.pitch, state.scene.camera.distance);
       std::printf("%lld frames, %.2f ms per frame (smoothed), GL_RENDERER %s, msaa %d\n", state.stats.frames,

@@ -206,7 +206,6 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       }
     } else if (a == "--cuts") {
       o.cuts_path = value();
-      o.cuts = read_surface_curves(o.cuts_path);  // IoError / InvalidInput naming the file, as `unfurl flatten`
     } else if (a == "--curve-tool") {
       o.curve_tool = true;
     } else if (a == "--close-curve") {
@@ -291,8 +290,9 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     o.surface = s->name();
   }
   // As `unfurl flatten` refuses it (cli/flatten_run.cpp).
-  if (o.cuts && o.mesh_path.empty())
+  if (!o.cuts_path.empty() && o.mesh_path.empty())
     throw cli::UsageError("--cuts " + o.cuts_path + ": cutting along curves needs a mesh file, not a parametric surface");
+  if (!o.cuts_path.empty()) o.cuts = read_surface_curves(o.cuts_path);  // IoError / InvalidInput naming the file
   if ((o.close_curve || o.cut_curves || !o.save_curves.empty()) && !o.curve_tool)
     bad(o.close_curve ? "--close-curve" : o.cut_curves ? "--cut-curves" : "--save-curves", "needs --curve-tool");
   if (o.units && o.mesh_path.empty() && !o.help && !o.version)

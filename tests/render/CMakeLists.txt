@@ -126,6 +126,25 @@ if(TARGET unfurl-viewer)
       "-DARGS=--surface|torus|--isolines|gauss|--isoline-levels|8|--size|1000x600|--hide-panels"
       "-DCHECK_ARGS=16|--textured-halves|--colour|CC1AB3|0.002"
       "-DEXPECT_OUTPUT=isolines of gauss: 8 levels, [1-9][0-9]* segments")
+    # The curve tool (issue 14, part 5) on viewer_smoke's wavy grid: four clicked surface points joined
+    # by shortest paths into a closed curve (amber F2BF00) and its smoothing within 4 mm (green
+    # 00A64D), cut along and flattened by lscm, the seams red; the curves saved, then read back by
+    # --cuts, which cuts the same way at start (as `unfurl flatten --cuts`).
+    set(viewer_curves ${viewer_out}/viewer_curve_tool.json)
+    viewer_test(curve_tool_clicks_smooths_and_cuts -DOUT=${viewer_out}/viewer_curve_tool.png
+      -DOBJ=${viewer_out}/viewer_grid_curves.obj
+      "-DARGS=--method|lscm|--curve-tool|--click|380,300|--click|520,290|--click|600,350|--click|470,370|--close-curve|--cut-curves|--max-deviation|4|--save-curves|${viewer_curves}|--view|flat|--size|1000x600|--hide-panels"
+      "-DCHECK_ARGS=16|--colour|F2BF00|0.0003|--colour|00A64D|0.0001|--colour|DB1F1A|0.001"
+      "-DEXPECT_OUTPUT=curve point 380,300: [(][-0-9., ]+[)] on (vertex|edge|face) .*saved 1 curve[(]s[)] to .*curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open")
+    set_tests_properties(viewer.curve_tool_clicks_smooths_and_cuts_under_xvfb PROPERTIES FIXTURES_SETUP viewer_curves)
+    viewer_test(cuts_flag_cuts_along_the_saved_curves -DOBJ=${viewer_out}/viewer_grid_curves.obj
+      "-DARGS=--method|lscm|--cuts|${viewer_curves}|--frames|2"
+      "-DEXPECT_OUTPUT=curve 0 [(]curve 0[)]: closed, 0 picks, jagged [0-9]+ points, cut as loaded.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open.*sidebar overflow 0 px")
+    set_tests_properties(viewer.cuts_flag_cuts_along_the_saved_curves_under_xvfb PROPERTIES FIXTURES_REQUIRED viewer_curves)
+    viewer_test(cuts_flag_on_a_surface_fails_with_one_line
+      "-DARGS=--surface|sphere|--cuts|${PROJECT_SOURCE_DIR}/tests/golden/README.md|--frames|2" -DEXPECT_FAIL=ON)
+    viewer_test(cuts_flag_with_a_missing_file_fails_with_one_line
+      "-DARGS=${viewer_closed_obj}|--cuts|${viewer_out}/no_such_curves.json|--frames|2" -DEXPECT_FAIL=ON)
     viewer_test(export_gltf_reopens "-DARGS=--surface|hemisphere|--frames|2|--export|${viewer_out}/viewer_export.gltf"
       -DEXPECT_OUTPUT=viewer_export.gltf -DREOPEN=${viewer_out}/viewer_export.gltf)
     viewer_test(missing_mesh_file_fails_with_one_line "-DARGS=${viewer_out}/no_such_mesh.obj|--frames|2" -DEXPECT_FAIL=ON)
@@ -187,6 +206,13 @@ if(TARGET unfurl-viewer)
           ${CMAKE_CURRENT_SOURCE_DIR}/viewer_real_input.sh $<TARGET_FILE:unfurl-viewer> ${viewer_out})
       set_tests_properties(viewer.real_mouse_and_keyboard_under_xvfb PROPERTIES LABELS viewer TIMEOUT 300
         ENVIRONMENT "${render_test_env}")
+      # The curve tool with real clicks and keys (Backspace undoes, C closes), on the curve tests' grid.
+      add_test(NAME viewer.curve_tool_real_clicks_and_keys_under_xvfb
+        COMMAND ${XVFB_RUN} -a -f ${viewer_out}/curve_input.xauth -s "-screen 0 1280x800x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/viewer_curve_input.sh $<TARGET_FILE:unfurl-viewer>
+          ${viewer_out}/viewer_grid_curves.obj ${viewer_out})
+      set_tests_properties(viewer.curve_tool_real_clicks_and_keys_under_xvfb PROPERTIES LABELS viewer TIMEOUT 300
+        ENVIRONMENT "${render_test_env}" FIXTURES_REQUIRED viewer_curves)
     else()
       message(STATUS "xdotool not found (setup.sh installs it): the real-input viewer test is not registered")
     endif()
