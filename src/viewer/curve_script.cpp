@@ -32,6 +32,7 @@ void configure_curve_tool(AppState& state, const ViewerOptions& opt) {
   tool.mesh_path = opt.mesh_path;
   if (opt.max_deviation) tool.smoothing.max_deviation = *opt.max_deviation;
   if (opt.balance) tool.smoothing.balance = *opt.balance;
+  if (!opt.cuts_path.empty()) tool.path = opt.cuts_path;  // the panel's file box starts at the file
   if (!opt.save_curves.empty()) tool.path = opt.save_curves;
   if (opt.cuts) {
     state.cuts = opt.cuts;

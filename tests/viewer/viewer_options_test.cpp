@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "cli/parse/values.h"
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
+#include "core/io/surface_curves_json.h"
 
 namespace unfurl::viewer {
 namespace {
@@ -199,6 +202,50 @@ TEST(ViewerOptions, TakesTheMethodsRegistryOptionsAsUnfurlFlattenDoes) {
   EXPECT_NE(error_of({"--method", "relax", "--omega", "nan"}).find("not a finite number"), std::string::npos);
   EXPECT_NE(error_of({"--method", "relax", "--max-iterations"}).find("needs a value"), std::string::npos);
   EXPECT_NE(error_of({"--relaxaton", "energy"}).find("did you mean --relaxation?"), std::string::npos);
+}
+
+// --cuts as `unfurl flatten --cuts` takes it (cli/flatten_run.cpp): the curves file is read while
+// parsing (its faults named by the file), refused on a parametric surface with the command line's
+// words; the curve tool's scripted flags parse and are checked.
+TEST(ViewerOptions, CutsAndTheCurveToolAsTheCommandLineTakesThem) {
+  const std::string path = (std::filesystem::temp_directory_path() / "unfurl_viewer_options_cuts.json").string();
+  SurfaceCurveSet set;
+  set.vertex_count = 4;
+  set.curves.push_back({"seam", false, {SurfacePoint::at_vertex(0), SurfacePoint::on_edge(1, 2, 0.25)}});
+  write_surface_curves(path, set);
+  const ViewerOptions o = parse({"mesh.off", "--cuts", path.c_str(), "--method", "lscm"});
+  ASSERT_TRUE(o.cuts);
+  EXPECT_EQ(o.cuts_path, path);
+  EXPECT_EQ(o.cuts->vertex_count, 4);
+  ASSERT_EQ(o.cuts->curves.size(), 1u);
+  EXPECT_EQ(o.cuts->curves[0].name, "seam");
+  EXPECT_EQ(o.cuts->curves[0].points[1].t, 0.25);
+  // The command line's refusal of a surface, word for word.
+  EXPECT_EQ(error_of({"--surface", "sphere", "--cuts", path.c_str()}),
+            "--cuts " + path + ": cutting along curves needs a mesh file, not a parametric surface");
+  const std::string missing = path + ".missing";
+  EXPECT_NE(error_of({"mesh.off", "--cuts", missing.c_str()}).find(missing), std::string::npos);
+  std::ofstream(path) << "{\"format\": \"unfurl-curves\", \"version\": 1, \"vertex_count\": 4, \"curves\": [], \"colour\": 1}";
+  const std::string unknown = error_of({"mesh.off", "--cuts", path.c_str()});
+  EXPECT_EQ(unknown.find(path), 0u) << unknown;
+  EXPECT_EQ(unknown.find('\n'), std::string::npos);
+  std::filesystem::remove(path);
+
+  const ViewerOptions t = parse({"mesh.off", "--curve-tool", "--click", "1,2", "--close-curve", "--cut-curves",
+                                 "--max-deviation", "2.5", "--balance", "0.3", "--save-curves", "out.json"});
+  EXPECT_TRUE(t.curve_tool && t.close_curve && t.cut_curves);
+  EXPECT_EQ(*t.max_deviation, 2.5);
+  EXPECT_EQ(*t.balance, 0.3);
+  EXPECT_EQ(t.save_curves, "out.json");
+  for (const auto& args : std::vector<std::vector<const char*>>{{"--max-deviation", "0"},
+                                                                {"--max-deviation", "nan"},
+                                                                {"--balance", "1"},
+                                                                {"--balance", "-0.1"}}) {
+    const std::string e = error_of(args);
+    EXPECT_EQ(e.find(args[0]), 0u) << e;
+  }
+  EXPECT_EQ(error_of({"mesh.off", "--close-curve"}), "--close-curve: needs --curve-tool");
+  EXPECT_NE(viewer_usage().find("--cuts CURVES.json"), std::string::npos);
 }
 
 }  // namespace
