@@ -139,8 +139,10 @@ void request_flatten(AppState& state) {
   in.method = state.method;
   in.options = state.options;
   in.pieces = state.pieces;
-  in.cuts = state.cuts;
-  in.cuts_name = state.cuts_name;
+  if (state.use_mesh) {  // a cut belongs to the mesh it was drawn on (a built-in surface is never cut)
+    in.cuts = state.cuts;
+    in.cuts_name = state.cuts_name;
+  }
   state.worker.request(std::move(in));
   state.status = "computing";
 }
