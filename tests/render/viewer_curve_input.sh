@@ -28,12 +28,14 @@ for p in "380 300" "520 290" "600 350" "470 370" "430 340"; do
   xdotool mousemove --window "$win" $p
   sleep 0.5
   xdotool click 1
-  sleep 0.5
+  # The release is seen a frame after the press; the cursor must still be there then (a loaded
+  # software renderer takes up to a second a frame).
+  sleep 1.5
 done
 xdotool key BackSpace
-sleep 0.5
+sleep 1.5
 xdotool key c
-sleep 0.5
+sleep 1.5
 xdotool key ctrl+q
 for ((i = 0; i < 600; ++i)); do
   kill -0 "$pid" 2>/dev/null || break
