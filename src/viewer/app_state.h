@@ -33,7 +33,6 @@ struct MouseState {
   bool panning = false;   ///< right or middle button held over the scene
   double last_x = 0.0;
   double last_y = 0.0;
-  double press_x = 0.0, press_y = 0.0;  ///< where the left button went down (a click moves < 4 px)
   bool left_was_down = false;
   bool right_was_down = false;  ///< right or middle button, last frame
   double pending_scroll = 0.0;  ///< wheel steps since the last frame (from the scroll callback)
@@ -48,6 +47,11 @@ struct MouseState {
   /// Where the left / right button came up, from the callback: a drag ends there, not where the
   /// cursor is at the next frame.
   bool has_left_release = false, has_right_release = false;
+  /// Left clicks (press and release less than 4 px apart) since the last frame, at their release
+  /// positions, from the button callback: a slow frame handles every one, none is lost.
+  std::vector<std::pair<double, double>> clicks;
+  bool callback_left_down = false;  ///< the callback saw the left press of the click in progress
+  double callback_press_x = 0.0, callback_press_y = 0.0;
   double left_release_x = 0.0, left_release_y = 0.0, right_release_x = 0.0, right_release_y = 0.0;
 };
 

@@ -17,6 +17,9 @@ namespace unfurl::viewer {
 
 namespace {
 
+// A press and release closer than this (window units) are a click, not a drag.
+constexpr double kClickTravel = 4.0;
+
 void on_scroll(GLFWwindow* window, double /*dx*/, double dy) {
   auto* state = static_cast<AppState*>(glfwGetWindowUserPointer(window));
   if (state) state->mouse.pending_scroll += dy;
@@ -42,6 +45,9 @@ void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
   const bool is_right = button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE;
   if (action == GLFW_RELEASE) {
     if (button == GLFW_MOUSE_BUTTON_LEFT) {
+      if (m.callback_left_down && std::hypot(x - m.callback_press_x, y - m.callback_press_y) < kClickTravel)
+        m.clicks.emplace_back(x, y);
+      m.callback_left_down = false;
       m.has_left_release = true;
       m.left_release_x = x;
       m.left_release_y = y;
@@ -54,6 +60,9 @@ void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
   }
   if (action != GLFW_PRESS) return;
   if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    m.callback_left_down = true;
+    m.callback_press_x = x;
+    m.callback_press_y = y;
     m.has_left_event = true;
     m.left_event_x = x;
     m.left_event_y = y;
@@ -132,8 +141,6 @@ void handle_input(AppState& state, GLFWwindow* window) {
       down_x = m.left_event_x;
       down_y = m.left_event_y;
     }
-    m.press_x = down_x;
-    m.press_y = down_y;
   } else if (right_pressed && m.has_right_event) {
     down_x = m.right_event_x;
     down_y = m.right_event_y;
@@ -152,7 +159,6 @@ void handle_input(AppState& state, GLFWwindow* window) {
   }
   if (!left) m.has_left_release = false;
   if (!right) m.has_right_release = false;
-  const bool click = released && m.rotating && std::hypot(up_x - m.press_x, up_y - m.press_y) < 4.0;
   if (released && m.rotating && !pressed) {
     const bool pan = state.scene.mode == render::ViewMode::pattern;
     const double ex = up_x - prev_x, ey = up_y - prev_y;
@@ -219,12 +225,18 @@ void handle_input(AppState& state, GLFWwindow* window) {
     state.hover.x = x;
     state.hover.y = y;
   }
-  if (click && over_scene && state.hover.curve) pick_curve(state, *state.hover.curve);
-  if (click && over_scene && state.use_mesh && state.curve_tool.active) {
-    click_curve_point(state, x, y);
-  } else if (click && over_scene && state.use_mesh) {
-    const std::optional<int> v = vertex_under(state, x, y, scene);
-    if (v) click_mesh_vertex(state, *v);
+  // Every click since the last frame, where it was made (over the scene, not under an ImGui window).
+  const std::vector<std::pair<double, double>> clicks = std::move(m.clicks);
+  m.clicks.clear();
+  for (const auto& [cx, cy] : clicks) {
+    if (!scene.contains(cx, cy) || io.WantCaptureMouse) continue;
+    if (const std::optional<InitialCurve> c = curve_under(state, cx, cy, scene)) pick_curve(state, *c);
+    if (state.use_mesh && state.curve_tool.active) {
+      click_curve_point(state, cx, cy);
+    } else if (state.use_mesh) {
+      const std::optional<int> v = vertex_under(state, cx, cy, scene);
+      if (v) click_mesh_vertex(state, *v);
+    }
   }
   if (!io.WantCaptureKeyboard && state.use_mesh && state.curve_tool.active) handle_curve_keys(state, window);
   if (!io.WantCaptureKeyboard && state.use_mesh && !state.draft.vertices.empty()) {
