@@ -22,13 +22,6 @@ bool degenerate(const TriMesh& m, int f) {
 
 }  // namespace
 
-std::vector<double> isoline_levels(double lo, double hi, int n) {
-  std::vector<double> out;
-  if (n < 1 || !std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) return out;
-  for (int k = 0; k < n; ++k) out.push_back(lo + (k + 0.5) * (hi - lo) / n);
-  return out;
-}
-
 FieldIsolines field_isolines(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels) {
   if (phi.size() != mesh.num_vertices())
     throw InvalidInput(error_message("isolines", "the field has " + std::to_string(phi.size()) + " values for " +

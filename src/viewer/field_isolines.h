@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/analysis/scalar_fields.h"
+#include "core/curves/isoline_curves.h"  // isoline_levels: the levels the viewer and `unfurl curve isolines` share
 #include "core/flatten/charts/chart.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/mesh/tri_mesh.h"
@@ -26,10 +27,6 @@ struct FieldIsolines {
   std::vector<render::Segment3> segments;  ///< every level's segments
   std::vector<int> level_of;               ///< per segment: its index into levels
 };
-
-/// n values splitting [lo, hi] into n equal bins, one in the middle of each: lo + (k + 1/2)(hi - lo)/n,
-/// k = 0..n-1 (none when n < 1 or the range is empty or not finite).
-std::vector<double> isoline_levels(double lo, double hi, int n);
 
 /// The isolines phi = level for every entry of `levels` on the triangles of `mesh` whose three
 /// corners have finite values and whose area is not zero (NaN curvature on a boundary and degenerate
