@@ -251,26 +251,86 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
 }
 
 double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol) const {
+  const Eigen::Vector3d d = x1 - x0;
+  const double L = d.norm();
+  const double e0 = nearest(x0).distance, e1 = nearest(x1).distance;
+  // No point of the segment is farther than R (the distance is 1-Lipschitz), so a polyline segment that
+  // is the nearest one anywhere along it comes within R of it: the candidates are in the cells of the
+  // segment's box grown by R.
+  const double R = 0.5 * (e0 + e1 + L);
+  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(R), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(R);
+  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
+  std::vector<int> ks;
+  for (int z = clo.z(); z <= chi.z(); ++z)
+    for (int y = clo.y(); y <= chi.y(); ++y)
+      for (int x = clo.x(); x <= chi.x(); ++x) {
+        const size_t ci = static_cast<size_t>(index({x, y, z}));
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
+      }
+  std::sort(ks.begin(), ks.end());
+  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  const size_t nk = ks.size();
+  // dk[k]: the distance of x0 + s d from candidate k. Along the segment each is convex (the distance
+  // from a point moving on a line to a convex set), so on a piece [s0, s1] candidate k stays below
+  // max(dk(s0), dk(s1)): the least of these bounds the piece from above, the true distances at its ends
+  // (the least dk) from below. Branch and bound on these two is exact to tol, and a piece running along
+  // one polyline segment (a smoothed curve lying against the envelope) is settled at once.
+  const auto eval = [&](double s, double* out) {
+    const Eigen::Vector3d x = x0 + s * d;
+    double m = INFINITY;
+    for (size_t j = 0; j < nk; ++j) {
+      const Eigen::Vector2i sg = seg_[static_cast<size_t>(ks[j])];
+      out[j] = (nearest_on_segment(x, P_.row(sg(0)), P_.row(sg(1))) - x).norm();
+      m = std::min(m, out[j]);
+    }
+    return m;
+  };
+  constexpr int kDepth = 64;
+  // A stack of pieces, each with its ends' candidate distances (the right end's shared with the next).
+  std::vector<double> buf(static_cast<size_t>(kDepth + 2) * 2 * nk);
   struct Piece {
     double s0, s1, d0, d1;
+    size_t b0, b1;  // offsets of the ends' candidate distances in buf
+    int depth;
   };
-  const double L = (x1 - x0).norm();
-  const auto at = [&](double s) { return nearest(x0 + s * (x1 - x0)).distance; };
-  Piece stack[128];
-  int top = 0;
-  double best = 0;
-  stack[top++] = {0, 1, at(0), at(1)};
-  best = std::max(stack[0].d0, stack[0].d1);
-  while (top > 0) {
-    const Piece p = stack[--top];
-    const double len = (p.s1 - p.s0) * L;
-    // 1-Lipschitz: no point of the piece is farther than (d0 + d1 + len) / 2.
-    if ((p.d0 + p.d1 + len) / 2 <= best + tol) continue;
-    const double sm = 0.5 * (p.s0 + p.s1), dm = at(sm);
+  std::vector<size_t> free_slots;
+  for (size_t k = 0; k < static_cast<size_t>(kDepth + 2) * 2; ++k) free_slots.push_back(k * nk);
+  const auto take = [&]() {
+    const size_t o = free_slots.back();
+    free_slots.pop_back();
+    return o;
+  };
+  std::vector<Piece> stack;
+  Piece first{0, 1, 0, 0, take(), take(), 0};
+  first.d0 = eval(0, buf.data() + first.b0);
+  first.d1 = eval(1, buf.data() + first.b1);
+  double best = std::max(first.d0, first.d1);
+  if (nk == 0) return best;
+  stack.push_back(first);
+  // Each end slot is referenced by at most two pieces; count them to free the slots.
+  std::vector<int> refs(buf.size() / std::max<size_t>(nk, 1) + 1, 0);
+  refs[first.b0 / nk] = 1, refs[first.b1 / nk] = 1;
+  const auto release = [&](size_t o) {
+    if (--refs[o / nk] == 0) free_slots.push_back(o);
+  };
+  while (!stack.empty()) {
+    const Piece p = stack.back();
+    stack.pop_back();
+    double upper = INFINITY;
+    for (size_t j = 0; j < nk; ++j) upper = std::min(upper, std::max(buf[p.b0 + j], buf[p.b1 + j]));
+    // Also the Lipschitz bound, which is tighter where the nearest segment changes along a short piece.
+    upper = std::min(upper, 0.5 * (p.d0 + p.d1 + (p.s1 - p.s0) * L));
+    if (upper <= best + tol || p.depth >= kDepth) {
+      release(p.b0), release(p.b1);
+      continue;
+    }
+    const double sm = 0.5 * (p.s0 + p.s1);
+    const size_t bm = take();
+    refs[bm / nk] = 2;
+    const double dm = eval(sm, buf.data() + bm);
     best = std::max(best, dm);
-    if (top + 2 > 128) continue;  // a piece 2^-64 of the segment long: within tol of best already
-    stack[top++] = {p.s0, sm, p.d0, dm};
-    stack[top++] = {sm, p.s1, dm, p.d1};
+    stack.push_back({p.s0, sm, p.d0, dm, p.b0, bm, p.depth + 1});
+    stack.push_back({sm, p.s1, dm, p.d1, bm, p.b1, p.depth + 1});
   }
   return best;
 }

@@ -39,7 +39,9 @@ class PolylineDistance {
   /// of its point.
   bool segment_within(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double radius, int& hint) const;
   /// The largest distance (mm) of a point of the segment x0-x1 from the polyline, to within `tol` mm
-  /// (> 0): branch and bound over halvings, the distance being 1-Lipschitz along the segment.
+  /// (> 0): branch and bound over halvings. A piece's bound is the least, over the polyline segments
+  /// near it, of the larger of that segment's distances from the piece's two ends (the distance to one
+  /// segment is convex along a line), so a piece running along the polyline is settled at once.
   double segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol) const;
 
  private:

@@ -85,5 +85,25 @@ TEST(PolylineDistance, ASegmentIsWithinExactlyWhenItsFarthestPointIs) {
   EXPECT_GT(outside, 10);
 }
 
+TEST(PolylineDistance, ASegmentAlongThePolylineIsSettledExactly) {
+  // A smoothed curve lies against its envelope: segments parallel to the initial polyline at nearly the
+  // full distance. Bounding by the Lipschitz constant alone halves such a segment down to the tolerance
+  // (1e10 pieces for 10 mm at 1e-9); the per-segment convexity bound settles it at once.
+  MatrixX3d P(11, 3);
+  for (int i = 0; i <= 10; ++i) P.row(i) << i, 0, 0;
+  const PolylineDistance d(P, false);
+  EXPECT_NEAR(d.segment_deviation({0, 1, 0}, {10, 1, 0}, 1e-9), 1.0, 1e-9);
+  EXPECT_NEAR(d.segment_deviation({0.5, 0.3, 0.4}, {9.5, 0.3, 0.4}, 1e-9), 0.5, 1e-9);
+  // Beyond the end the distance grows; the farthest point is the far end.
+  EXPECT_NEAR(d.segment_deviation({5, 1, 0}, {12, 1, 0}, 1e-9), std::sqrt(5.0), 1e-9);
+  // A bend: along the chord across a 90-degree corner the nearest segment changes in the middle,
+  // where the distance peaks (sqrt(2) / 2 times the offset of the chord from the corner).
+  MatrixX3d C(3, 3);
+  C << 10, 0, 0, 0, 0, 0, 0, 10, 0;
+  const PolylineDistance dc(C, false);
+  EXPECT_NEAR(dc.segment_deviation({4, 0, 0}, {0, 4, 0}, 1e-9), 2.0, 1e-8);
+  EXPECT_NEAR(dc.segment_deviation({4, 0.5, 0}, {0.5, 4, 0}, 1e-9), 2.25, 1e-8);
+}
+
 }  // namespace
 }  // namespace unfurl
