@@ -143,6 +143,21 @@ PolylineNearest PolylineDistance::nearest(const Eigen::Vector3d& x, double radiu
 
 namespace unfurl {
 
+std::vector<int> PolylineDistance::segments_near(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double r) const {
+  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(r), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(r);
+  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
+  std::vector<int> ks;
+  for (int z = clo.z(); z <= chi.z(); ++z)
+    for (int y = clo.y(); y <= chi.y(); ++y)
+      for (int x = clo.x(); x <= chi.x(); ++x) {
+        const size_t ci = static_cast<size_t>(index({x, y, z}));
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
+      }
+  std::sort(ks.begin(), ks.end());
+  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  return ks;
+}
+
 bool PolylineDistance::segment_near(int k, const Eigen::Vector3d& x, double r2) const {
   const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
   return (nearest_on_segment(x, P_.row(s(0)), P_.row(s(1))) - x).squaredNorm() <= r2;
@@ -224,17 +239,7 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
     }
   }
   // Every segment in the cells the segment's box (grown by the radius) meets.
-  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(radius), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(radius);
-  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
-  std::vector<int> ks;
-  for (int z = clo.z(); z <= chi.z(); ++z)
-    for (int y = clo.y(); y <= chi.y(); ++y)
-      for (int x = clo.x(); x <= chi.x(); ++x) {
-        const size_t ci = static_cast<size_t>(index({x, y, z}));
-        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
-      }
-  std::sort(ks.begin(), ks.end());
-  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  const std::vector<int> ks = segments_near(x0, x1, radius);
   std::vector<std::pair<double, double>> iv;
   iv.reserve(ks.size());
   for (int k : ks) iv.push_back(capsule_interval(k, x0, d, radius));
@@ -258,17 +263,7 @@ double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eige
   // is the nearest one anywhere along it comes within R of it: the candidates are in the cells of the
   // segment's box grown by R.
   const double R = 0.5 * (e0 + e1 + L);
-  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(R), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(R);
-  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
-  std::vector<int> ks;
-  for (int z = clo.z(); z <= chi.z(); ++z)
-    for (int y = clo.y(); y <= chi.y(); ++y)
-      for (int x = clo.x(); x <= chi.x(); ++x) {
-        const size_t ci = static_cast<size_t>(index({x, y, z}));
-        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
-      }
-  std::sort(ks.begin(), ks.end());
-  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  const std::vector<int> ks = segments_near(x0, x1, R);
   const size_t nk = ks.size();
   // dk[k]: the distance of x0 + s d from candidate k. Along the segment each is convex (the distance
   // from a point moving on a line to a convex set), so on a piece [s0, s1] candidate k stays below

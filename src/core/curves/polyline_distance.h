@@ -48,6 +48,9 @@ class PolylineDistance {
   Eigen::Vector3i cell(const Eigen::Vector3d& x) const;
   int index(const Eigen::Vector3i& c) const;
   bool segment_near(int k, const Eigen::Vector3d& x, double r2) const;
+  /// The segments (sorted, once each) in the cells that the box of x0-x1 grown by r meets: a superset
+  /// of those within r of the segment x0-x1.
+  std::vector<int> segments_near(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double r) const;
   /// The interval of s in [0, 1] for which x0 + s d is within the capsule of radius r about segment k
   /// (first > second when empty).
   std::pair<double, double> capsule_interval(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& d, double r) const;
