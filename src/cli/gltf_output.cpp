@@ -4,6 +4,7 @@
 #include "cli/texture_spec.h"
 #include "core/error.h"
 #include "core/io/gltf_flattening.h"
+#include "core/io/gltf_tile_image.h"
 #include "core/io/mesh_file.h"
 #include "render/hud.h"
 
@@ -27,12 +28,6 @@ bool is_gltf(const std::string& out) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-std::string image_mime(const std::string& bytes, const std::string& path) {
-  if (bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0) return "image/png";
-  if (bytes.size() >= 3 && bytes.compare(0, 3, "\xFF\xD8\xFF") == 0) return "image/jpeg";
-  throw InvalidInput(error_message(path, "is neither PNG nor JPEG (glTF images must be one of them)"));
-}
-
 GltfLayout layout_flag(const ParsedArgs& a) {
   const auto l = a.value("--gltf-layout");
   if (!l) return GltfLayout::surface;
@@ -51,7 +46,7 @@ void check_gltf_flags(const ParsedArgs& a, const std::string& out) {
     const TextureSpec spec = parse_texture_spec(*t);
     if (spec.kind == "stripes" || spec.kind == "grid")
       throw UsageError("--texture " + spec.kind + ": the glTF export draws checker:<mm> or an image file");
-    if (spec.kind != "checker") image_mime(read_file_bytes(spec.kind), spec.kind);
+    if (spec.kind != "checker") read_gltf_tile_image(spec.kind);
   }
 }
 
@@ -61,14 +56,7 @@ std::string gltf_output_bytes(const Flattening& f, const ParsedArgs& a, const st
   GltfExportOptions o;
   o.layout = layout_flag(a);
   o.tile_mm = spec.kind == "checker" ? 2 * square : square;
-  if (spec.kind != "checker") {
-    GltfTileImage img;
-    img.bytes = read_file_bytes(spec.kind);
-    img.mime_type = image_mime(img.bytes, spec.kind);
-    const auto slash = spec.kind.find_last_of('/');
-    img.name = slash == std::string::npos ? spec.kind : spec.kind.substr(slash + 1);
-    o.image = std::move(img);
-  }
+  if (spec.kind != "checker") o.image = read_gltf_tile_image(spec.kind);
   return gltf_flattening_bytes(f, mesh_file_extension(out) == ".glb", out, o);
 }
 

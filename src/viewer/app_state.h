@@ -14,6 +14,7 @@
 #include "core/surface/formula/formula_surface.h"
 #include "core/curves/triangle_grid.h"
 #include "core/flatten/mesh/mesh_graph.h"
+#include "core/io/gltf_flattening.h"
 #include "curve_overlays.h"
 #include "curve_tool.h"
 #include "draft_curve.h"
@@ -162,6 +163,7 @@ struct AppState {
   /// The panel's export and screenshot paths: a name suggested for each result (suggest_output_path:
   /// source and method, never an existing file) until the user types another.
   std::string export_path, export_suggestion;
+  GltfLayout gltf_layout = GltfLayout::surface;  ///< what a glTF export holds (--gltf-layout, the panel)
   std::string screenshot_path, screenshot_suggestion;
   std::string confirm_overwrite;  ///< a path that exists, waiting for "overwrite" or "keep" in the panel
 

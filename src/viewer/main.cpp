@@ -114,6 +114,7 @@ int run(const viewer::ViewerOptions& opt) {
     render::Renderer renderer(render::RendererOptions{opt.msaa});
     state.msaa_samples = renderer.msaa_samples();
     apply_texture_option(state, opt);
+    state.gltf_layout = opt.gltf_layout;
 
     viewer::install_input_callbacks(context.window(), state);  // before ImGui, which chains to them
     IMGUI_CHECKVERSION();
@@ -297,7 +298,8 @@ int run(const viewer::ViewerOptions& opt) {
       }
       if (last && !opt.export_path.empty()) {
         try {
-          viewer::export_flattening(state.result->flat, opt.export_path, state.scene.texture.square);
+          viewer::export_flattening(state.result->flat, opt.export_path,
+                                    viewer::shown_gltf_choice(state.scene.texture, state.image_path, state.gltf_layout));
           std::printf("wrote %s\n", opt.export_path.c_str());
         } catch (const std::exception& e) {
           std::fprintf(stderr, "unfurl-viewer: %s\n", e.what());

@@ -40,6 +40,7 @@ std::vector<std::string> known_flags() {
                                     "--frames",
                                     "--screenshot",
                                     "--export",
+                                    "--gltf-layout",
                                     "--surface",
                                     "--param",
                                     "--grid",
@@ -101,7 +102,8 @@ std::string viewer_usage() {
          "                     [--isolines FIELD|distance] [--isoline-levels N] [--cuts CURVES.json]\n"
          "                     [--curve-tool [--close-curve] [--cut-curves] [--save-curves FILE]]\n"
          "                     [--max-deviation D] [--balance B]\n"
-         "                     [--frames N] [--screenshot out.png] [--export out.gltf] [--size WxH]\n"
+         "                     [--frames N] [--screenshot out.png] [--export out.gltf [--gltf-layout 3d|flat|both]]\n"
+         "                     [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
@@ -130,7 +132,9 @@ std::string viewer_usage() {
          "--reflatten-* changes the first piece's thresholds or the relaxation's iterations and\n"
          "re-flattens (as dragging a slider does), printing how the GPU buffers were updated. --frames N\n"
          "renders N frames after the result is ready and exits 0 (1 if loading or flattening failed);\n"
-         "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
+         "--screenshot saves the last frame as PNG, --export writes the flattened mesh (glTF: with the texture\n"
+         "shown, the checker or the image at its square, and the layout of --gltf-layout, as `unfurl flatten\n"
+         "--texture --gltf-layout` write them). --msaa N sets the\n"
          "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
          "--seam-allowance, --grain, --notch-spacing, --sheet-width, --spacing and --page set the\n"
@@ -153,6 +157,7 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   ViewerOptions o;
   bool view_given = false;
   bool spacing_given = false;
+  bool gltf_layout_given = false;
   std::vector<std::string> params;
   std::vector<std::pair<std::string, std::string>> method_flags;  // (name without "--", value text)
   for (int i = 1; i < argc; ++i) {
@@ -171,6 +176,12 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.screenshot = value();
     } else if (a == "--export") {
       o.export_path = value();
+    } else if (a == "--gltf-layout") {
+      const std::string v = value();
+      const auto layout = gltf_layout_from_name(v);
+      if (!layout) bad(a, "'" + v + "' is not 3d, flat or both");
+      o.gltf_layout = *layout;
+      gltf_layout_given = true;
     } else if (a == "--pattern") {
       o.pattern_path = value();
       cli::OutputSet probe;  // its extension and directory, as `unfurl flatten --pattern` checks them
@@ -315,6 +326,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  if (gltf_layout_given && !(mesh_file_extension(o.export_path) == ".gltf" || mesh_file_extension(o.export_path) == ".glb"))
+    throw cli::UsageError("--gltf-layout applies to glTF output: give --export FILE.glb or FILE.gltf");
   // The pattern flags' combinations, refused as `unfurl flatten` refuses them.
   if (spacing_given && !o.pattern.sheet_width_mm) throw cli::UsageError("--spacing needs --sheet-width");
   if (o.pattern.page && !o.pattern_path.empty() && mesh_file_extension(o.pattern_path) != ".pdf")

@@ -11,6 +11,7 @@
 #include "core/flatten/grid/grid_piece.h"
 #include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/registry.h"
+#include "core/io/gltf_flattening.h"
 #include "core/io/length_unit.h"
 #include "heat_fields.h"
 #include "pattern_settings.h"
@@ -59,6 +60,7 @@ struct ViewerOptions {
   int frames = 0;                           ///< --frames N: render N frames after the result is ready, then exit
   std::string screenshot;                   ///< --screenshot out.png: the last frame
   std::string export_path;                  ///< --export out.gltf: the result, before exiting
+  GltfLayout gltf_layout = GltfLayout::surface;  ///< --gltf-layout 3d|flat|both (glTF exports)
   /// --pattern out.svg|.pdf|.dxf: the result's pattern, before exiting (as `unfurl flatten --pattern`).
   std::string pattern_path;
   /// --seam-allowance MM, --grain DEG, --notch-spacing MM, --sheet-width MM, --spacing MM,

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
 #include "cli/parse/usage_error.h"
 #include "core/error.h"
@@ -116,6 +117,59 @@ TEST(ViewerExport, SavesAreCompleteOrLeaveTheOldFileAlone) {
   EXPECT_THROW(save_screenshot(render::Image{}, png), InvalidInput);
   EXPECT_EQ(render::read_png(png).width, 6);  // the failed save left the good one
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"piece.gltf", "shot.png"}));
+}
+
+TEST(ViewerExport, GltfCarriesTheTextureShownAndTheChosenLayout) {
+  const auto dir = scratch();
+  const Flattening flat = square_result();
+  render::TextureStyle shown;
+  shown.kind = render::TextureKind::checker;
+  shown.square = 5;
+  // The checker shown: two squares a tile, the surface only.
+  const GltfChoice checker = shown_gltf_choice(shown, "ignored.png", GltfLayout::surface);
+  EXPECT_TRUE(checker.image_path.empty());
+  EXPECT_EQ(gltf_choice_line(checker), "glTF texture: checker of 5 mm squares (3d)");
+  const std::string a = (dir / "a.gltf").string();
+  export_flattening(flat, a, checker);
+  const nlohmann::json ja = nlohmann::json::parse(contents(a));
+  EXPECT_DOUBLE_EQ(ja["asset"]["extras"]["unfurl_texcoord_0_mm"].get<double>(), 10.0);
+  EXPECT_EQ(ja["scenes"].size(), 1u);
+  // Stripes have no glTF counterpart: the checker of the same square stands in.
+  shown.kind = render::TextureKind::stripes;
+  EXPECT_TRUE(shown_gltf_choice(shown, "tile.png", GltfLayout::surface).image_path.empty());
+  // The image shown: that file, one tile a square, and both scenes when asked.
+  render::Image tile(4, 4, {200, 30, 30, 255});
+  const std::string png = (dir / "tile.png").string();
+  save_screenshot(tile, png);
+  shown.kind = render::TextureKind::image;
+  shown.square = 40;
+  const GltfChoice image = shown_gltf_choice(shown, png, GltfLayout::both);
+  EXPECT_EQ(gltf_choice_line(image), "glTF texture: tile.png over 40 mm (both)");
+  const std::string b = (dir / "b.gltf").string();
+  export_flattening(flat, b, image);
+  const nlohmann::json jb = nlohmann::json::parse(contents(b));
+  EXPECT_DOUBLE_EQ(jb["asset"]["extras"]["unfurl_texcoord_0_mm"].get<double>(), 40.0);
+  ASSERT_EQ(jb["scenes"].size(), 2u);
+  EXPECT_EQ(jb["scenes"][1]["name"], "pattern");
+  bool found = false;
+  for (const auto& im : jb["images"])
+    if (im.value("name", "") == "tile.png") {
+      found = true;
+      EXPECT_EQ(im["mimeType"], "image/png");
+      const auto& view = jb["bufferViews"][im["bufferView"].get<std::size_t>()];
+      EXPECT_EQ(view["byteLength"].get<std::uintmax_t>(), std::filesystem::file_size(png));
+    }
+  EXPECT_TRUE(found) << "the shown image is not in the file";
+  // An image file that is no PNG/JPEG, or none: refused naming it, the old export unchanged.
+  const std::string kept = contents(b);
+  const std::string fake = (dir / "fake.png").string();
+  std::ofstream(fake) << "not an image";
+  GltfChoice bad = image;
+  bad.image_path = fake;
+  EXPECT_THROW(export_flattening(flat, b, bad), InvalidInput);
+  bad.image_path = (dir / "missing.png").string();
+  EXPECT_THROW(export_flattening(flat, b, bad), IoError);
+  EXPECT_EQ(contents(b), kept);
 }
 
 }  // namespace

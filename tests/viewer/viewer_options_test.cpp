@@ -125,6 +125,15 @@ TEST(ViewerOptions, BadFlagsGiveOneLineNamingTheFlag) {
   EXPECT_NE(error_of({"--msaa", "17"}).find("--msaa"), std::string::npos);
 }
 
+TEST(ViewerOptions, GltfLayoutAsUnfurlFlattenTakesItForGltfExportsOnly) {
+  EXPECT_EQ(parse({"--export", "out.glb"}).gltf_layout, GltfLayout::surface);
+  EXPECT_EQ(parse({"--export", "out.glb", "--gltf-layout", "both"}).gltf_layout, GltfLayout::both);
+  EXPECT_EQ(parse({"--gltf-layout", "flat", "--export", "out.gltf"}).gltf_layout, GltfLayout::flat);
+  EXPECT_NE(error_of({"--export", "out.glb", "--gltf-layout", "side"}).find("'side' is not 3d, flat or both"), std::string::npos);
+  EXPECT_NE(error_of({"--export", "out.obj", "--gltf-layout", "flat"}).find("applies to glTF output"), std::string::npos);
+  EXPECT_NE(error_of({"--gltf-layout", "flat"}).find("applies to glTF output"), std::string::npos);
+}
+
 TEST(ViewerOptions, UnitsApplyToMeshFilesOnly) {
   EXPECT_FALSE(parse({"part.stl"}).units.has_value());
   EXPECT_EQ(parse({"part.stl", "--units", "in"}).units, LengthUnit::in);

@@ -11,6 +11,7 @@ target_sources(unfurl_core PRIVATE
   glb_container.cpp
   gltf_write.cpp
   gltf_flattening.cpp
+  gltf_tile_image.cpp
   png_encode.cpp
   mesh_file.cpp
   field_csv.cpp

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "../export.h"
+#include "core/io/mesh_file.h"
 #include "panels.h"
 
 namespace unfurl::viewer {
@@ -65,7 +66,7 @@ void draw_stats_panel(AppState& state) {
       return;
     }
     try {
-      export_flattening(state.result->flat, path, state.scene.texture.square);
+      export_flattening(state.result->flat, path, shown_gltf_choice(state.scene.texture, state.image_path, state.gltf_layout));
       state.status = "wrote " + path;
       if (path == state.export_suggestion)  // the next export gets a new name
         state.export_path = state.export_suggestion = next_free_path(path);
@@ -85,6 +86,14 @@ void draw_stats_panel(AppState& state) {
   ImGui::SameLine();
   if ((ImGui::Button("export") || enter) && state.result) ask_or_save(state.export_path, false);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip(".gltf / .glb (with texture coordinates), .obj, .off");
+  const std::string ext = mesh_file_extension(state.export_path);
+  if (ext == ".gltf" || ext == ".glb") {
+    // The glTF export's layout and the texture it carries (the one shown, at its square).
+    const char* layouts[] = {"3d", "flat", "both"};
+    int layout = static_cast<int>(state.gltf_layout);
+    if (ImGui::Combo("glTF layout", &layout, layouts, IM_ARRAYSIZE(layouts))) state.gltf_layout = static_cast<GltfLayout>(layout);
+    ImGui::TextWrapped("%s", gltf_choice_line(shown_gltf_choice(state.scene.texture, state.image_path, state.gltf_layout)).c_str());
+  }
   const bool shot_enter = path_field("##shot", state.screenshot_path);
   ImGui::SameLine();
   if (ImGui::Button("screenshot") || shot_enter) ask_or_save(state.screenshot_path, true);
