@@ -54,6 +54,7 @@ struct MouseState {
   bool callback_left_down = false;  ///< the callback saw the left press of the click in progress
   double callback_press_x = 0.0, callback_press_y = 0.0;
   double left_release_x = 0.0, left_release_y = 0.0, right_release_x = 0.0, right_release_y = 0.0;
+  double preview_x = -1.0, preview_y = -1.0;  ///< where the curve tool's preview last looked
 };
 
 struct FrameStats {

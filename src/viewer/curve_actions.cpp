@@ -30,6 +30,16 @@ bool click_curve_point(AppState& state, double x, double y) {
   return add_curve_point(tool, *state.source_graph, *p);
 }
 
+bool update_curve_preview(AppState& state, std::optional<std::pair<double, double>> cursor, bool moved) {
+  CurveTool& tool = state.curve_tool;
+  if (!tool.active || !state.source_graph) return false;
+  if (!moved && tool.preview_of == tool.serial) return false;
+  tool.preview_of = tool.serial;
+  const std::optional<SurfacePoint> p =
+      cursor ? surface_point_under(state, cursor->first, cursor->second, state.layout.scene) : std::nullopt;
+  return preview_curve_point(tool, *state.source_graph, p);
+}
+
 bool cut_along_tool_curves(AppState& state) {
   CurveTool& tool = state.curve_tool;
   if (!state.source_graph || !state.uploaded_source || !state.uploaded_source->mesh) {

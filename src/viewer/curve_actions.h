@@ -6,6 +6,7 @@
 /// state.curve_tool.error, shown in the curve panel. No ImGui.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "app_state.h"
 
@@ -20,6 +21,11 @@ std::optional<SurfacePoint> surface_point_under(const AppState& state, double x,
 /// under it to the current curve. False (curve_tool.error set) on a miss or a point that cannot be
 /// joined.
 bool click_curve_point(AppState& state, double x, double y);
+
+/// The curve tool's hover preview (preview_curve_point) for the cursor at window position (x, y)
+/// (nullopt: off the scene, under a window, or dragging): recomputed when the cursor moved (`moved`)
+/// or the curves changed since the last preview. False when the tool is off or the preview unchanged.
+bool update_curve_preview(AppState& state, std::optional<std::pair<double, double>> cursor, bool moved);
 
 /// Cut: the tool's curves (smoothed where their smoothing is on) become state.cuts, picked pieces are
 /// dropped (their vertices are the uncut mesh's) and the result is recomputed. False (error set) when

@@ -11,12 +11,18 @@ void prepare_curve_overlays(AppState& state) {
   CurveTool& tool = state.curve_tool;
   const TriMesh* mesh = state.uploaded_source && state.uploaded_source->mesh ? &*state.uploaded_source->mesh : nullptr;
   if (!mesh || !state.source_graph || tool.curves.empty()) {
-    if (o.serial != -1) o = CurveToolLines{};
+    if (o.serial != -1 || o.preview_serial != -1) o = CurveToolLines{};
     return;
+  }
+  if (o.preview_serial != tool.preview_serial || o.mesh != mesh) {
+    o.preview.reset();
+    o.preview_serial = tool.preview_serial;
+    const std::vector<render::Segment3> p = surface_curve_segments(*mesh, tool.preview);
+    if (!p.empty()) o.preview.emplace(p);
   }
   smooth_curves(tool, *state.source_graph);
   if (o.serial != tool.serial || o.mesh != mesh) {
-    o = CurveToolLines{};
+    o.jagged.reset(), o.smoothed.reset(), o.marks.reset();
     o.serial = tool.serial;
     o.mesh = mesh;
     try {
@@ -43,6 +49,7 @@ void prepare_curve_overlays(AppState& state) {
   if (o.jagged) s.overlays.push_back({&*o.jagged, kJaggedCurveColor, 2.0f});
   if (o.marks) s.overlays.push_back({&*o.marks, kJaggedCurveColor, 3.0f});
   if (o.smoothed) s.overlays.push_back({&*o.smoothed, kSmoothCurveColor, 3.0f});
+  if (o.preview && tool.active) s.overlays.push_back({&*o.preview, kPreviewCurveColor, 1.5f});
 }
 
 }  // namespace unfurl::viewer

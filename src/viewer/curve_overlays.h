@@ -15,6 +15,8 @@ struct AppState;
 /// smoothed 00A64D.
 inline const Eigen::Vector3f kJaggedCurveColor{0.95f, 0.75f, 0.0f};
 inline const Eigen::Vector3f kSmoothCurveColor{0.0f, 0.65f, 0.3f};
+/// The hover preview of the next leg: a paler amber, thinner.
+inline const Eigen::Vector3f kPreviewCurveColor{1.0f, 0.88f, 0.45f};
 
 /// The GPU copies of the curve tool's lines and what they were made from.
 struct CurveToolLines {
@@ -22,11 +24,13 @@ struct CurveToolLines {
   long long serial = -1;   ///< CurveTool::serial they show
   const void* mesh = nullptr;  ///< the mesh they were made on
   int jagged_segments = 0, smoothed_segments = 0;
+  std::optional<render::LineBuffers> preview;
+  long long preview_serial = -1;  ///< CurveTool::preview_serial it shows
 };
 
 /// Smooths the curve tool's stale curves (smooth_curves: in the frame, timed in curve_tool.smooth_ms),
-/// rebuilds its lines when the tool changed and appends them to state.scene.overlays. Nothing on a
-/// built-in surface. Needs a current context.
+/// rebuilds its lines when the tool changed and appends them to state.scene.overlays, with the hover
+/// preview of the next leg. Nothing on a built-in surface. Needs a current context.
 void prepare_curve_overlays(AppState& state);
 
 }  // namespace unfurl::viewer

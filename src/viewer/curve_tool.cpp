@@ -51,6 +51,39 @@ bool add_curve_point(CurveTool& tool, const MeshGraph& g, const SurfacePoint& p)
   return true;
 }
 
+namespace {
+
+bool same_point(const SurfacePoint& a, const SurfacePoint& b) {
+  return a.kind == b.kind && a.v0 == b.v0 && a.v1 == b.v1 && a.face == b.face && a.t == b.t && a.bary == b.bary;
+}
+
+}  // namespace
+
+bool preview_curve_point(CurveTool& tool, const MeshGraph& g, const std::optional<SurfacePoint>& p) {
+  const bool drawing = p && tool.current >= 0 && tool.current < static_cast<int>(tool.curves.size()) &&
+                       !tool.curves[static_cast<size_t>(tool.current)].picks.empty() &&
+                       !tool.curves[static_cast<size_t>(tool.current)].closed;
+  if (!drawing) {
+    if (!tool.preview_to && tool.preview.points.empty()) return false;
+    tool.preview_to.reset();
+    tool.preview = SurfaceCurve{"preview", false, {}};
+    ++tool.preview_serial;
+    return true;
+  }
+  const SurfacePoint& from = tool.curves[static_cast<size_t>(tool.current)].picks.back();
+  if (tool.preview_to && same_point(*p, *tool.preview_to) && !tool.preview.points.empty() &&
+      same_point(tool.preview.points.front(), from))
+    return false;
+  tool.preview_to = *p;
+  try {
+    tool.preview = draw_surface_curve(g, {from, *p}, false, "preview");
+  } catch (const std::exception&) {
+    tool.preview = SurfaceCurve{"preview", false, {}};  // another component, or off the mesh: nothing to show
+  }
+  ++tool.preview_serial;
+  return true;
+}
+
 bool undo_curve_point(CurveTool& tool, const MeshGraph& g) {
   if (tool.curves.empty()) return false;
   if (tool.current < 0 || tool.current >= static_cast<int>(tool.curves.size()))

@@ -48,6 +48,12 @@ struct CurveTool {
   std::string message;       ///< what the last save, load or cut did
   std::string error;         ///< why the last action failed ("" when it did not)
   unsigned keys_held = 0;    ///< the tool's keys down in the last frame (a held key acts once)
+  /// The hover preview: the shortest path a click at the surface point under the cursor would add to
+  /// the current curve (from its last pick), empty when there is none (no current curve, off the mesh).
+  SurfaceCurve preview;
+  std::optional<SurfacePoint> preview_to;  ///< the point `preview` leads to
+  long long preview_serial = 0;            ///< bumped when `preview` changes (keys its overlay)
+  long long preview_of = -1;               ///< the `serial` of the curves the preview was made for
 };
 
 /// The points of curve c as they are cut: its smoothing when c.smooth (and it is up to date), else
@@ -58,6 +64,12 @@ const SurfaceCurve& cut_curve(const ToolCurve& c);
 /// and redraws its jagged curve. False, with tool.error set and the curve as it was, when p is not on
 /// the mesh or cannot be joined to the previous point (another component).
 bool add_curve_point(CurveTool& tool, const MeshGraph& g, const SurfacePoint& p);
+
+/// The hover preview towards p (nullopt: the cursor is off the mesh): tool.preview becomes the path
+/// draw_surface_curve joins from the current curve's last pick to p, exactly the leg a click at p adds;
+/// empty when no curve is being drawn, p is nullopt or cannot be joined. Recomputed only when p moved
+/// to another point; the curves themselves are untouched. True when the preview changed.
+bool preview_curve_point(CurveTool& tool, const MeshGraph& g, const std::optional<SurfacePoint>& p);
 
 /// Removes the last point of the current curve (of the last curve when none is current; a curve left
 /// without points is removed). False when there is nothing to undo.

@@ -239,6 +239,14 @@ void handle_input(AppState& state, GLFWwindow* window) {
     }
   }
   if (!io.WantCaptureKeyboard && state.use_mesh && state.curve_tool.active) handle_curve_keys(state, window);
+  // The curve tool's preview of the next leg, after the clicks and keys of this frame changed the curve.
+  if (state.use_mesh && state.curve_tool.active) {
+    const bool free = over_scene && !m.panning && !m.rotating;
+    update_curve_preview(state, free ? std::optional(std::pair{x, y}) : std::nullopt,
+                         x != m.preview_x || y != m.preview_y || dx != 0.0 || dy != 0.0 || scrolled);
+    m.preview_x = x;
+    m.preview_y = y;
+  }
   if (!io.WantCaptureKeyboard && state.use_mesh && !state.draft.vertices.empty()) {
     if (glfwGetKey(window, GLFW_KEY_ENTER) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_KP_ENTER) == GLFW_PRESS)
       finish_draft(state);

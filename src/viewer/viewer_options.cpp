@@ -145,8 +145,9 @@ std::string viewer_usage() {
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
          "a click picks the isoparametric under the cursor (on a mesh file: adds the vertex under it to\n"
          "the curve being drawn; the last vertex again, or Enter, grows the piece; the first one closes\n"
-         "the curve; Escape drops it; with the curve tool on, a click adds the surface point under it,\n"
-         "Backspace removes the last point, C closes the curve, Enter ends it), R resets the view, Ctrl+Q quits.\n"
+         "the curve; Escape drops it; with the curve tool on, a click adds the surface point under it (a\n"
+         "pale line previews the path it adds), Backspace removes the last point, C closes the curve, Enter\n"
+         "ends it), R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " +
          fields + ".\n";
 }

@@ -106,6 +106,54 @@ double inner_radius(const TriMesh& m) {
   return r;
 }
 
+TEST(CurveTool, HoverPreviewIsTheLegAClickThereAdds) {
+  SphereViewer v;
+  CurveTool& tool = v.state.curve_tool;
+  // No curve being drawn: nothing to preview.
+  update_curve_preview(v.state, std::pair{150.0, 120.0}, true);
+  EXPECT_TRUE(tool.preview.points.empty());
+  ASSERT_TRUE(click_curve_point(v.state, 110, 90)) << tool.error;
+  ASSERT_TRUE(click_curve_point(v.state, 200, 100)) << tool.error;
+  const long long serial = tool.serial;
+  const SurfaceCurve before = tool.curves[0].jagged;
+  ASSERT_TRUE(update_curve_preview(v.state, std::pair{190.0, 170.0}, true));
+  const SurfaceCurve preview = tool.preview;
+  ASSERT_GE(preview.points.size(), 2u);
+  // From the last pick to the point under the cursor; the curves are untouched.
+  const std::optional<SurfacePoint> under = surface_point_under(v.state, 190, 170, v.state.layout.scene);
+  ASSERT_TRUE(under);
+  EXPECT_EQ((position(v.shown(), preview.points.front()) - position(v.shown(), tool.curves[0].picks.back())).norm(), 0.0);
+  EXPECT_EQ((position(v.shown(), preview.points.back()) - position(v.shown(), *under)).norm(), 0.0);
+  EXPECT_EQ(tool.serial, serial);
+  EXPECT_EQ(tool.curves[0].jagged.points.size(), before.points.size());
+  EXPECT_NO_THROW(check_surface_curves(v.shown(), {v.shown().num_vertices(), {preview}}, "preview"));
+  // The same cursor again: nothing recomputed.
+  EXPECT_FALSE(update_curve_preview(v.state, std::pair{190.0, 170.0}, false));
+  // A click there adds exactly the previewed leg: the new curve ends with the preview's points, but
+  // for its first (the old end pick, which in the middle of a curve gives way to its nearest vertex,
+  // draw_surface_curve.h).
+  ASSERT_TRUE(click_curve_point(v.state, 190, 170)) << tool.error;
+  const SurfaceCurve& after = tool.curves[0].jagged;
+  ASSERT_GE(after.points.size() + 1, preview.points.size());
+  const size_t off = after.points.size() + 1 - preview.points.size();
+  for (size_t k = 1; k < preview.points.size(); ++k)
+    EXPECT_LT((position(v.shown(), after.points[off + k - 1]) - position(v.shown(), preview.points[k])).norm(), 1e-9) << k;
+  // The curve changed, so the preview follows its new last pick at once (the cursor has not moved):
+  // from the pick to itself.
+  ASSERT_TRUE(update_curve_preview(v.state, std::pair{190.0, 170.0}, false));
+  ASSERT_FALSE(tool.preview.points.empty());
+  EXPECT_EQ((position(v.shown(), tool.preview.points.front()) - position(v.shown(), *under)).norm(), 0.0);
+  EXPECT_EQ((position(v.shown(), tool.preview.points.back()) - position(v.shown(), *under)).norm(), 0.0);
+  // Off the scene, or once the curve is closed: no preview.
+  update_curve_preview(v.state, std::nullopt, true);
+  EXPECT_TRUE(tool.preview.points.empty());
+  update_curve_preview(v.state, std::pair{120.0, 160.0}, true);
+  EXPECT_FALSE(tool.preview.points.empty());
+  ASSERT_TRUE(close_curve(tool, *v.state.source_graph)) << tool.error;
+  update_curve_preview(v.state, std::pair{120.0, 160.0}, true);
+  EXPECT_TRUE(tool.preview.points.empty());
+}
+
 TEST(CurveTool, ClicksPlaceSurfacePointsJoinedByShortestPaths) {
   SphereViewer v;
   ASSERT_TRUE(v.state.source_triangles);
