@@ -72,6 +72,24 @@ TEST(MatchSeams, SpherePiecesMeetTheGoals) {
   expect_distortion_within_10_percent(*f.seam_match, "sphere");
 }
 
+// The sphere in four pieces, as the issue asks: its default grid with the curve threshold 0.1 on both
+// sides (`unfurl flatten --surface sphere --threshold 0.1`), by both piece methods.
+TEST(MatchSeams, SphereInFourPiecesMeetsTheGoals) {
+  const auto [nu, nv] = builtin_default_grid("sphere");
+  const SampledGrid g = sample_grid(*make_builtin_surface("sphere"), nu, nv);
+  for (const char* method : {"geodesic", "relax"}) {
+    FlattenOptions o = matched();
+    o.pieces.grow.threshold_left = o.pieces.grow.threshold_right = 0.1;
+    const Flattening f = flatten_grid(g, method, o);
+    ASSERT_EQ(f.num_pieces, 4) << method;
+    ASSERT_TRUE(f.seam_match.has_value());
+    EXPECT_TRUE(f.seam_match->kept.empty()) << method;
+    expect_seams_sewable(f, std::string("sphere in 4, ") + method);
+    expect_unfolded(f, std::string("sphere in 4, ") + method);
+    expect_distortion_within_10_percent(*f.seam_match, std::string("sphere in 4, ") + method);
+  }
+}
+
 TEST(MatchSeams, ShoeLastThreePiecesMeetTheGoals) {
   const auto [nu, nv] = builtin_default_grid("shoe-last");
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), nu, nv);
