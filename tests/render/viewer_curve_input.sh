@@ -4,26 +4,12 @@
 # flags only turn the tool on and make the viewer print its curves at the end.
 # usage: viewer_curve_input.sh VIEWER MESH OUT_DIR      exit 0 when all of it holds, else 1 with one line
 set -euo pipefail
-viewer=$1
+name=viewer_curve_input
 log=$3/viewer_curve_input.log
-"$viewer" "$2" --method lscm --curve-tool --view flat --size 1000x600 --hide-panels --frames 1000000 >"$log" 2>&1 &
-pid=$!
-fail() {
-  echo "viewer_curve_input: $1 (viewer output: $(tr '\n' '|' <"$log" | tail -c 600))"
-  kill "$pid" 2>/dev/null || true
-  exit 1
-}
-wait_for() {
-  for ((i = 0; i < 1200; ++i)); do
-    [ "$(grep -c -- "$1" "$log" || true)" -ge "$2" ] && return 0
-    kill -0 "$pid" 2>/dev/null || fail "the viewer exited before '$1' x$2"
-    sleep 0.1
-  done
-  fail "timed out waiting for '$1' x$2"
-}
+source "$(dirname "$0")/xdotool_viewer.sh"
+start_viewer "$1" "$2" --method lscm --curve-tool --view flat --size 1000x600 --hide-panels --frames 1000000
 wait_for '^result: lscm' 1
-win=$(xdotool search --sync --onlyvisible --name 'Unfurl viewer' | head -1)
-[ -n "$win" ] || fail "no window named 'Unfurl viewer'"
+viewer_window
 for p in "380 300" "520 290" "600 350" "470 370" "430 340"; do
   xdotool mousemove --window "$win" $p
   sleep 0.5
@@ -36,13 +22,7 @@ xdotool key BackSpace
 sleep 1.5
 xdotool key c
 sleep 1.5
-xdotool key ctrl+q
-for ((i = 0; i < 600; ++i)); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.1
-done
-kill -0 "$pid" 2>/dev/null && fail "Ctrl+Q did not close the window"
-wait "$pid" || fail "the viewer exited with $?"
+quit_viewer
 line=$(grep '^curve 0 ' "$log") || fail "no curve was drawn"
 case "$line" in *"closed, 4 picks, jagged"*"smoothed"*) ;; *) fail "expected a closed curve of 4 picks: $line" ;; esac
 grep -q '^curve 1 ' "$log" && fail "more than one curve: $(grep '^curve 1 ' "$log")"

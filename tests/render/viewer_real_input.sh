@@ -5,27 +5,12 @@
 # viewer print its "result:" and "final:" lines.
 # usage: viewer_real_input.sh VIEWER OUT_DIR      exit 0 when all of it holds, else 1 with one line
 set -euo pipefail
-viewer=$1
+name=viewer_real_input
 log=$2/viewer_real_input.log
-"$viewer" --surface sphere --no-auto --size 1000x600 --hide-panels --frames 1000000 >"$log" 2>&1 &
-pid=$!
-fail() {
-  echo "viewer_real_input: $1 (viewer output: $(tr '\n' '|' <"$log" | tail -c 400))"
-  kill "$pid" 2>/dev/null || true
-  exit 1
-}
-# Waits (up to 120 s) until the log has at least $2 lines matching $1.
-wait_for() {
-  for ((i = 0; i < 1200; ++i)); do
-    [ "$(grep -c -- "$1" "$log" || true)" -ge "$2" ] && return 0
-    kill -0 "$pid" 2>/dev/null || fail "the viewer exited before '$1' x$2"
-    sleep 0.1
-  done
-  fail "timed out waiting for '$1' x$2"
-}
+source "$(dirname "$0")/xdotool_viewer.sh"
+start_viewer "$1" --surface sphere --no-auto --size 1000x600 --hide-panels --frames 1000000
 wait_for '^result: geodesic: 0 pieces' 1
-win=$(xdotool search --sync --onlyvisible --name 'Unfurl viewer' | head -1)
-[ -n "$win" ] || fail "no window named 'Unfurl viewer'"
+viewer_window
 xdotool mousemove --window "$win" 750 300
 sleep 1
 xdotool click 1  # press and release at once: shorter than any frame
@@ -38,13 +23,7 @@ done
 sleep 0.3
 xdotool mouseup 1
 sleep 0.5
-xdotool key ctrl+q
-for ((i = 0; i < 600; ++i)); do
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.1
-done
-kill -0 "$pid" 2>/dev/null && fail "Ctrl+Q did not close the window"
-wait "$pid" || fail "the viewer exited with $?"
+quit_viewer
 final=$(grep '^final:' "$log") || fail "no final line"
 case "$final" in *"geodesic: 1 pieces"*) ;; *) fail "the click picked no piece: $final" ;; esac
 yaw=$(sed -n 's/.*camera yaw \([-0-9.]*\).*/\1/p' <<<"$final")
