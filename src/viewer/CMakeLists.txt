@@ -42,6 +42,7 @@ add_executable(unfurl-viewer
   main.cpp
   panels/curve_panel.cpp
   panels/method_panel.cpp
+  panels/path_field.cpp
   panels/pattern_panel.cpp
   panels/pieces_panel.cpp
   panels/sidebar.cpp

@@ -6,6 +6,7 @@
 
 #include "../curve_actions.h"
 #include "panels.h"
+#include "path_field.h"
 
 namespace unfurl::viewer {
 
@@ -43,14 +44,6 @@ void draw_curve_rows(AppState& state) {
     ImGui::PopID();
   }
   if (remove >= 0) remove_curve(tool, remove);
-}
-
-bool path_box(const char* label, std::string& path) {
-  std::array<char, 1024> buf{};
-  std::strncpy(buf.data(), path.c_str(), buf.size() - 1);
-  const bool enter = ImGui::InputText(label, buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-  path = buf.data();
-  return enter;
 }
 
 }  // namespace
@@ -92,7 +85,7 @@ void draw_curve_panel(AppState& state) {
   }
   if (state.result && state.result->cut) ImGui::TextWrapped("%s", describe_cut(*state.result).c_str());
 
-  path_box("curves file", tool.path);
+  path_field("curves file", tool.path);
   if (ImGui::Button("save")) save_curves(state);
   ImGui::SameLine();
   if (ImGui::Button("load")) load_curves(state);

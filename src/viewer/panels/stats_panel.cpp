@@ -8,19 +8,11 @@
 #include "../export.h"
 #include "core/io/mesh_file.h"
 #include "panels.h"
+#include "path_field.h"
 
 namespace unfurl::viewer {
 
 namespace {
-
-// A path field; returns true when Enter was pressed in it.
-bool path_field(const char* label, std::string& path) {
-  std::array<char, 1024> buf{};
-  std::strncpy(buf.data(), path.c_str(), buf.size() - 1);
-  const bool enter = ImGui::InputText(label, buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-  path = buf.data();
-  return enter;
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "core/surface/builtin_surfaces.h"
 #include "formula_box.h"
 #include "panels.h"
+#include "path_field.h"
 
 namespace unfurl::viewer {
 
@@ -112,10 +113,7 @@ void draw_surface_panel(AppState& state) {
       change_source(state);
     }
   } else {
-    std::array<char, 1024> buf{};
-    std::strncpy(buf.data(), state.mesh_path.c_str(), buf.size() - 1);
-    const bool enter = ImGui::InputText("path", buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-    state.mesh_path = buf.data();
+    const bool enter = path_field("path", state.mesh_path);
     if ((ImGui::Button("load") || enter) && !state.mesh_path.empty()) change_source(state);
     // The file's unit (--units): its coordinates are scaled into mm, so a change reloads it.
     const std::vector<std::string> units = length_unit_names();

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "panels.h"
+#include "path_field.h"
 
 namespace unfurl::viewer {
 
@@ -25,10 +26,7 @@ void draw_texture_panel(AppState& state) {
   ImGui::ColorEdit3("colour a", t.color_a.data(), ImGuiColorEditFlags_NoInputs);
   ImGui::SameLine();
   ImGui::ColorEdit3("colour b", t.color_b.data(), ImGuiColorEditFlags_NoInputs);
-  std::array<char, 1024> buf{};
-  std::strncpy(buf.data(), state.image_path.c_str(), buf.size() - 1);
-  const bool enter = ImGui::InputText("image", buf.data(), buf.size(), ImGuiInputTextFlags_EnterReturnsTrue);
-  state.image_path = buf.data();
+  const bool enter = path_field("image", state.image_path);
   ImGui::SameLine();
   if ((ImGui::Button("load") || enter) && !state.image_path.empty()) {
     try {
