@@ -9,4 +9,5 @@ target_sources(unfurl_core PRIVATE
   isolines.cpp
   mesh_divergence.cpp
   heat_geodesic.cpp
-  polyline_curvature.cpp)
+  polyline_curvature.cpp
+  overlapping_boxes.cpp)

@@ -1,14 +1,13 @@
 #include "core/pattern/pattern.h"
 
-#include <clipper.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "core/error.h"
 #include "core/flatten/charts/chart_name.h"
-#include "core/pattern/clipper_paths.h"
 #include "core/pattern/grain_line.h"
+#include "core/pattern/overlapping_regions.h"
 
 namespace unfurl {
 
@@ -64,10 +63,10 @@ Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
     outlines.push_back(piece.outline);
     pat.pieces.push_back(std::move(piece));
   }
-  for (size_t a = 0; a < pat.pieces.size(); ++a)
-    for (size_t b = a + 1; b < pat.pieces.size(); ++b)
-      if (intersection_area(pat.pieces[a].cut, pat.pieces[b].cut) > 1e-6)
-        pat.overlapping_cuts.emplace_back(static_cast<int>(a), static_cast<int>(b));
+  std::vector<std::vector<MatrixX2d>> cuts;
+  cuts.reserve(pat.pieces.size());
+  for (const PatternPiece& piece : pat.pieces) cuts.push_back(piece.cut);
+  pat.overlapping_cuts = overlapping_regions(cuts);
   pat.seams = pattern_seams(outlines);
   for (const PatternSeam& s : pat.seams) pat.notches.push_back(seam_notches(s, outlines, opts.notch_spacing_mm));
   const double gap = 15;  // between the pieces and the check square, room for its label

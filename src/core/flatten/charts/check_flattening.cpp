@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "core/geometry/overlapping_boxes.h"
 #include "core/mesh/uv_outline.h"
 
 namespace unfurl {
@@ -192,13 +193,11 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     boxes[static_cast<size_t>(s.chart)].extend(s.b);
   }
   std::set<std::pair<int, int>> contained;
-  for (int i = 0; i < nc; ++i)
-    for (int j = i + 1; j < nc; ++j) {
-      const auto &bi = boxes[static_cast<size_t>(i)], &bj = boxes[static_cast<size_t>(j)];
-      if (bi.isEmpty() || bj.isEmpty() || pair_crossings.count({i, j}) || bi.intersection(bj).isEmpty()) continue;
-      const auto &oi = chart_outline[static_cast<size_t>(i)], &oj = chart_outline[static_cast<size_t>(j)];
-      if (inside(oi.front()->a, oj) || inside(oj.front()->a, oi)) contained.insert({i, j});
-    }
+  for (const auto& [i, j] : overlapping_boxes(boxes)) {
+    if (pair_crossings.count({i, j})) continue;
+    const auto &oi = chart_outline[static_cast<size_t>(i)], &oj = chart_outline[static_cast<size_t>(j)];
+    if (inside(oi.front()->a, oj) || inside(oj.front()->a, oi)) contained.insert({i, j});
+  }
 
   // The list, piece by piece.
   for (int k = 0; k < nc; ++k) {
@@ -217,15 +216,13 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     if (self_crossings[K] > 0)
       out.push_back({Problem::Kind::SelfOverlap, k, self_crossings[K],
                      "overlaps itself (" + plural(self_crossings[K], "outline crossing") + ")"});
-    for (const auto& [pair, n] : pair_crossings)
-      if (pair.first == k)
-        out.push_back({Problem::Kind::Overlap, k, n,
-                       "overlaps piece " + std::to_string(pair.second) + " in the layout (" +
-                           plural(n, "outline crossing") + ")"});
-    for (const auto& pair : contained)
-      if (pair.first == k)
-        out.push_back({Problem::Kind::Overlap, k, 1,
-                       "overlaps piece " + std::to_string(pair.second) + " in the layout (one lies inside the other)"});
+    for (auto it = pair_crossings.lower_bound({k, 0}); it != pair_crossings.end() && it->first.first == k; ++it)
+      out.push_back({Problem::Kind::Overlap, k, it->second,
+                     "overlaps piece " + std::to_string(it->first.second) + " in the layout (" +
+                         plural(it->second, "outline crossing") + ")"});
+    for (auto it = contained.lower_bound({k, 0}); it != contained.end() && it->first == k; ++it)
+      out.push_back({Problem::Kind::Overlap, k, 1,
+                     "overlaps piece " + std::to_string(it->second) + " in the layout (one lies inside the other)"});
     if (fig.diverged) {
       out.push_back({Problem::Kind::Diverged, k, fig.iterations,
                      "relaxation diverged at iteration " + std::to_string(fig.iterations) + " (its best iterate was kept)"});
