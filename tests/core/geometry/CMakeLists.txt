@@ -7,4 +7,5 @@ target_sources(unfurl_tests PRIVATE
   isolines_test.cpp
   heat_geodesic_test.cpp
   polyline_curvature_test.cpp
-  vertex_normals_test.cpp)
+  vertex_normals_test.cpp
+  overlapping_boxes_test.cpp)

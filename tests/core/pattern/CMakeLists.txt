@@ -3,7 +3,7 @@ include(GoogleTest)
 pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
 add_executable(unfurl_pattern_tests
   pattern_fixtures.cpp pattern_seams_test.cpp seam_allowance_test.cpp pattern_render_test.cpp nest_pieces_test.cpp seam_match_test.cpp
-  pattern_marks_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
+  pattern_marks_test.cpp overlapping_regions_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
 target_include_directories(unfurl_pattern_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(unfurl_pattern_tests PRIVATE unfurl_pattern PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main)
 target_compile_options(unfurl_pattern_tests PRIVATE ${UNFURL_WARNINGS})

@@ -164,6 +164,49 @@ TEST(CheckFlattening, PiecesThatCrossOrContainEachOtherInTheLayoutOverlap) {
   EXPECT_NE(o->what.find("inside"), std::string::npos);
 }
 
+// n x n unit squares (two triangles each, UV = xy, mm) laid on a 2 mm lattice, and a 0.25 mm square
+// inside each of the squares listed in `hosts`, appended as the last charts.
+Flattening square_lattice(int n, const std::vector<int>& hosts) {
+  std::vector<Chart> charts;
+  std::vector<Eigen::Vector3d> corners;
+  auto add = [&](const Eigen::Vector2d& at, double side) {
+    Chart c;
+    c.mesh.V.resize(4, 3);
+    c.mesh.V << 0, 0, 0, side, 0, 0, side, side, 0, 0, side, 0;
+    c.mesh.F.resize(2, 3);
+    c.mesh.F << 0, 1, 2, 0, 2, 3;
+    c.mesh.UV = c.mesh.V.leftCols(2);
+    c.mesh.FUV = c.mesh.F;
+    c.placement.translation = at;
+    for (int v = 0; v < 4; ++v) {
+      c.source_vertex.push_back(static_cast<int>(corners.size()));
+      corners.push_back(c.mesh.V.row(v).transpose() + Eigen::Vector3d(at.x(), at.y(), 0));
+    }
+    charts.push_back(std::move(c));
+  };
+  for (int k = 0; k < n * n; ++k) add(Eigen::Vector2d(2.0 * (k % n), 2.0 * (k / n)), 1);
+  for (int h : hosts) add(Eigen::Vector2d(2.0 * (h % n) + 0.5, 2.0 * (h / n) + 0.5), 0.25);
+  MatrixX3d V(static_cast<Eigen::Index>(corners.size()), 3);
+  for (size_t i = 0; i < corners.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = corners[i].transpose();
+  return assemble_flattening("test", V, std::move(charts), true);
+}
+
+TEST(CheckFlattening, AmongThousandsOfPiecesExactlyTheContainedOnesOverlap) {
+  // 60 x 60 pieces apart: no problem (touching lattice boxes are not overlaps either).
+  EXPECT_TRUE(check_flattening(square_lattice(60, {})).empty());
+  // Small pieces inside pieces 17, 1234 and 3599 (the last, at the far corner): each host, and only
+  // it, overlaps its guest, which lies inside it.
+  const std::vector<int> hosts = {17, 1234, 3599};
+  const std::vector<Problem> p = check_flattening(square_lattice(60, hosts));
+  ASSERT_EQ(p.size(), hosts.size());
+  for (size_t i = 0; i < hosts.size(); ++i) {
+    EXPECT_EQ(p[i].kind, Problem::Kind::Overlap);
+    EXPECT_EQ(p[i].piece, hosts[i]);
+    EXPECT_EQ(p[i].what, "overlaps piece " + std::to_string(3600 + static_cast<int>(i)) +
+                             " in the layout (one lies inside the other)");
+  }
+}
+
 TEST(CheckFlattening, FiguresOfTheMethodBecomeProblems) {
   Flattening f = single_chart_flattening("test", strip(4), true);
   f.charts[0].figures.converged = false;
