@@ -110,6 +110,38 @@ cuts = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for b in allo
         for e in b if e.dxf.layer == "1" and e.dxftype() == "POLYLINE"]
 check(len(cuts) == 3, f"{len(cuts)} cut lines in the allowance pattern")
 
+# 5. A result of many pieces (1600 squares apart, sides 5..11 mm): the report has every piece, its
+# triangles and area, its pattern piece with the allowance's mitred cut line, no seam and no problem.
+# (The pattern's overlap check once tested every pair of cut lines: 3728 pieces took 17 s.)
+squares, sq_rep = os.path.join(scratch, "squares.off"), os.path.join(scratch, "squares.json")
+n_sq, allowance = 1600, 2.0
+side = [5.0 + k % 7 for k in range(n_sq)]
+with open(squares, "w") as f:
+    f.write(f"OFF\n{4 * n_sq} {2 * n_sq} 0\n")
+    for k in range(n_sq):
+        x, y, s = 20.0 * (k % 40), 20.0 * (k // 40), side[k]
+        f.write(f"{x} {y} 0\n{x + s} {y} 0\n{x + s} {y + s} 0\n{x} {y + s} 0\n")
+    for k in range(n_sq):
+        f.write(f"3 {4 * k} {4 * k + 1} {4 * k + 2}\n3 {4 * k} {4 * k + 2} {4 * k + 3}\n")
+r = run("flatten", squares, "--method", "lscm", "--seam-allowance", str(allowance), "--pattern",
+        os.path.join(scratch, "squares.svg"), "--report", sq_rep, "--out", os.path.join(scratch, "squares.obj"), "--quiet")
+check(r.returncode == 0 and r.stderr == "", f"squares run exit {r.returncode}: {r.stderr}")
+rep = json.load(open(sq_rep))
+details, ppieces = rep["piece_details"], rep["pattern_pieces"]
+check(rep["pieces"] == n_sq and len(details) == n_sq and len(ppieces) == n_sq,
+      f"squares: {rep['pieces']} pieces, {len(details)} details, {len(ppieces)} pattern pieces")
+check(rep["problems"] == [] and rep["seams"] == [], f"squares: problems {rep['problems'][:3]}, seams {rep['seams'][:3]}")
+check(abs(rep["distortion"]["area_3d_mm2"] - sum(s * s for s in side)) < 1e-6, "squares: total area")
+check(all(d["triangles"] == 2 and d["distortion"]["flipped"] == 0 for d in details), "squares: two unflipped triangles each")
+check(sorted(round(p["flat_area_mm2"], 6) for p in ppieces) == sorted(s * s for s in side), "squares: flat areas")
+for d, p in zip(details, ppieces):  # piece k of the report is piece k of the pattern
+    s = math.sqrt(p["flat_area_mm2"])
+    ok = (abs(d["distortion"]["area_3d_mm2"] - p["flat_area_mm2"]) < 1e-9 and abs(p["sewing_perimeter_mm"] - 4 * s) < 1e-9
+          and abs(p["cut_area_mm2"] - (s + 2 * allowance) ** 2) < 1e-3)
+    check(ok, f"squares: {p['name']}: area {p['flat_area_mm2']}, perimeter {p['sewing_perimeter_mm']}, cut area {p['cut_area_mm2']}")
+    if not ok:
+        break
+
 # 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
 for args, code, text in [
     (["--page", "a4", "--pattern", os.path.join(scratch, "x.svg")], 2, "--page tiles a PDF"),
