@@ -9,8 +9,8 @@
 
 #include "core/error.h"
 #include "core/flatten/charts/chart_name.h"
-#include "core/pattern/clipper_paths.h"
 #include "core/pattern/grain_line.h"
+#include "core/pattern/overlapping_regions.h"
 #include "core/pattern/piece_outline.h"
 #include "core/pattern/seam_allowance.h"
 
@@ -146,10 +146,10 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
     used += cut_area[k];
   }
   r.used_percent = r.sheet_length_mm > 0 ? 100.0 * used / (W * r.sheet_length_mm) : 0;
-  for (size_t a = 0; a < n; ++a)
-    for (size_t b = a + 1; b < n; ++b)
-      if (intersection_area(transformed(cut[a], r.placements[a]), transformed(cut[b], r.placements[b])) > 1e-6)
-        ++r.overlapping_pairs;
+  std::vector<std::vector<MatrixX2d>> placed_cuts;
+  placed_cuts.reserve(n);
+  for (size_t k = 0; k < n; ++k) placed_cuts.push_back(transformed(cut[k], r.placements[k]));
+  r.overlapping_pairs = static_cast<int>(overlapping_regions(placed_cuts).size());
   return r;
 }
 
