@@ -101,3 +101,11 @@ add_executable(unfurl_nesting_bench bench_main.cpp bench_nesting.cpp)
 target_include_directories(unfurl_nesting_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_nesting_bench PRIVATE unfurl_pattern benchmark::benchmark)
 target_compile_options(unfurl_nesting_bench PRIVATE ${UNFURL_WARNINGS})
+
+# Reports of many pieces (issue 13): build/bench/unfurl_report_bench, what `unfurl flatten --report`
+# adds to the flattening of a 4096-piece triangle soup, and the pattern's overlap check against the
+# pairwise one it replaced; table "Reports of many pieces" of bench/README.md from bench/run_report_bench.sh.
+add_executable(unfurl_report_bench bench_main.cpp bench_report.cpp)
+target_include_directories(unfurl_report_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_report_bench PRIVATE unfurl_cli_lib benchmark::benchmark)
+target_compile_options(unfurl_report_bench PRIVATE ${UNFURL_WARNINGS})
