@@ -114,9 +114,12 @@ target_compile_options(unfurl_report_bench PRIVATE ${UNFURL_WARNINGS})
 # arap_solve and then ARAP from a start solved with ARAP's own Laplacian factor (K conjugate-gradient
 # steps on the LSCM system preconditioned by it; K = 0: one solve), printing times, energies and flips.
 # A study, not wired into arap_solve: section "Fourth pass" of bench/README.md.
-add_executable(unfurl_arap_start_study arap_start_study.cpp)
-target_compile_options(unfurl_arap_start_study PRIVATE ${UNFURL_WARNINGS})
-target_include_directories(unfurl_arap_start_study PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(unfurl_arap_start_study PRIVATE unfurl_core)
-target_include_directories(unfurl_arap_start_study SYSTEM PRIVATE ${UNFURL_CHOLMOD_INCLUDE_DIR})
-target_link_libraries(unfurl_arap_start_study PRIVATE ${UNFURL_CHOLMOD_LIBRARY})
+# It factors with CHOLMOD directly: built only where the mesh solvers use it.
+if(UNFURL_USE_CHOLMOD AND UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY)
+  add_executable(unfurl_arap_start_study arap_start_study.cpp)
+  target_compile_options(unfurl_arap_start_study PRIVATE ${UNFURL_WARNINGS})
+  target_include_directories(unfurl_arap_start_study PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(unfurl_arap_start_study PRIVATE unfurl_core)
+  target_include_directories(unfurl_arap_start_study SYSTEM PRIVATE ${UNFURL_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(unfurl_arap_start_study PRIVATE ${UNFURL_CHOLMOD_LIBRARY})
+endif()

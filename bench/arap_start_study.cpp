@@ -10,8 +10,8 @@
 // usage: unfurl_arap_start_study MESH_FILE|N [K]   (N: the opened hemisphere of N x N samples)
 #include <Eigen/CholmodSupport>
 #include <chrono>
-#include <cstdio>
 #include <complex>
+#include <cstdio>
 #include <ctime>
 #include <string>
 
@@ -44,9 +44,10 @@ int flips(const TriMesh& m, const MatrixX2d& uv) {
 
 int main(int argc, char** argv) {
   const std::string arg = argc > 1 ? argv[1] : "225";
-  const TriMesh m = std::isdigit(static_cast<unsigned char>(arg[0]))
-                        ? open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), std::stoi(arg), std::stoi(arg)))
-                        : read_mesh(arg);
+  const TriMesh m =
+      std::isdigit(static_cast<unsigned char>(arg[0]))
+          ? open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), std::stoi(arg), std::stoi(arg)))
+          : read_mesh(arg);
   const int nv = m.num_vertices();
   double t0 = cpu();
   ArapResult ref = arap_solve(m);
@@ -90,9 +91,12 @@ int main(int argc, char** argv) {
       for (Eigen::SparseMatrix<cd>::InnerIterator it(H, k); it; ++it) {
         const int r = it.row(), c = it.col();
         if (va[r] < 0 || r == p1) continue;
-        if (c == p0) b[va[r]] -= it.value() * z0;
-        else if (c == p1) b[va[r]] -= it.value() * z1;
-        else if (va[c] >= 0) t.emplace_back(va[r], va[c], it.value());
+        if (c == p0)
+          b[va[r]] -= it.value() * z0;
+        else if (c == p1)
+          b[va[r]] -= it.value() * z1;
+        else if (va[c] >= 0)
+          t.emplace_back(va[r], va[c], it.value());
       }
     Hc.setFromTriplets(t.begin(), t.end());
   }
@@ -148,8 +152,10 @@ int main(int argc, char** argv) {
     lg.energy_floor = 2 * 1e-24 * area;
     LocalGlobalResult lr = solver.solve(uv, lg);
     double t_it = cpu() - t0;
-    std::printf("K %2d: cg %.3f s, start flips %d; arap terms + factor %.3f s iterations %.3f s (%d it): E %.6f -> %.6f flips %d%s\n",
-                K, t_cg, flips(m, uv), t_sf, t_it, lr.iterations, lr.energy.front() * 0.5 / area,
-                lr.energy.back() * 0.5 / area, flips(m, lr.U), solver.factored() ? "" : " (not factored)");
+    std::printf(
+        "K %2d: cg %.3f s, start flips %d; arap terms + factor %.3f s iterations %.3f s (%d it): E %.6f -> %.6f flips "
+        "%d%s\n",
+        K, t_cg, flips(m, uv), t_sf, t_it, lr.iterations, lr.energy.front() * 0.5 / area, lr.energy.back() * 0.5 / area,
+        flips(m, lr.U), solver.factored() ? "" : " (not factored)");
   }
 }

@@ -72,7 +72,8 @@ void BM_SoupReport(benchmark::State& state) {
   for (auto _ : state) {
     Flattening f = made;
     unfurl::measure_charts(f);
-    const unfurl::DistortionSummary s = unfurl::summarize_distortion(unfurl::assembled_mesh(f), {.normalise_area = false});
+    const unfurl::DistortionSummary s =
+        unfurl::summarize_distortion(unfurl::assembled_mesh(f), {.normalise_area = false});
     const unfurl::Pattern p = unfurl::make_pattern(f);
     nlohmann::json j = unfurl::cli::flatten_report(f, "soup", unfurl::LengthUnit::mm, 0, s, {});
     j["seams"] = unfurl::cli::seams_json(p);
