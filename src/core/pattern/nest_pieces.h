@@ -29,9 +29,10 @@ struct NestResult {
 /// Nests the charts of `f` (mm) bottom-left on a skyline: pieces by decreasing cut area, each turned so
 /// that its grain points along +y or -y (the one of the two that lies lower, then further left), its
 /// cut line grown by spacing/2 and dropped at the column offset where it comes to rest lowest; the
-/// result is checked pairwise by polygon intersection (overlapping_pairs; overlapping_regions.h). Throws InvalidInput for a
-/// sheet width that is not positive, a negative spacing, a flattening not in mm, and a piece wider
-/// with its grain along the sheet than the sheet (naming the piece and both widths).
+/// result is checked pairwise by polygon intersection (overlapping_pairs; overlapping_regions.h).
+/// Throws InvalidInput for a sheet width that is not positive, a negative spacing, a flattening not
+/// in mm, and a piece wider with its grain along the sheet than the sheet (naming the piece and both
+/// widths).
 NestResult nest_pieces(const Flattening& f, const NestOptions& opts);
 
 }  // namespace unfurl
