@@ -101,3 +101,25 @@ add_executable(unfurl_nesting_bench bench_main.cpp bench_nesting.cpp)
 target_include_directories(unfurl_nesting_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_nesting_bench PRIVATE unfurl_pattern benchmark::benchmark)
 target_compile_options(unfurl_nesting_bench PRIVATE ${UNFURL_WARNINGS})
+
+# Reports of many pieces (issue 13): build/bench/unfurl_report_bench, what `unfurl flatten --report`
+# adds to the flattening of a 4096-piece triangle soup, and the pattern's overlap check against the
+# pairwise one it replaced; table "Reports of many pieces" of bench/README.md from bench/run_report_bench.sh.
+add_executable(unfurl_report_bench bench_main.cpp bench_report.cpp)
+target_include_directories(unfurl_report_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_report_bench PRIVATE unfurl_cli_lib benchmark::benchmark)
+target_compile_options(unfurl_report_bench PRIVATE ${UNFURL_WARNINGS})
+
+# ARAP without its LSCM start (issue 13, part 6): build/bench/unfurl_arap_start_study MESH|N [K] runs
+# arap_solve and then ARAP from a start solved with ARAP's own Laplacian factor (K conjugate-gradient
+# steps on the LSCM system preconditioned by it; K = 0: one solve), printing times, energies and flips.
+# A study, not wired into arap_solve: section "Fourth pass" of bench/README.md.
+# It factors with CHOLMOD directly: built only where the mesh solvers use it.
+if(UNFURL_USE_CHOLMOD AND UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY)
+  add_executable(unfurl_arap_start_study arap_start_study.cpp)
+  target_compile_options(unfurl_arap_start_study PRIVATE ${UNFURL_WARNINGS})
+  target_include_directories(unfurl_arap_start_study PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(unfurl_arap_start_study PRIVATE unfurl_core)
+  target_include_directories(unfurl_arap_start_study SYSTEM PRIVATE ${UNFURL_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(unfurl_arap_start_study PRIVATE ${UNFURL_CHOLMOD_LIBRARY})
+endif()
