@@ -61,10 +61,11 @@ SurfaceCurve draw_surface_curve(const MeshGraph& g, const std::vector<SurfacePoi
   if (!closed && picks.front().kind != SurfacePoint::Kind::Vertex) push(picks.front());
   push(SurfacePoint::at_vertex(vert[0]));
   const size_t legs = closed ? picks.size() : picks.size() - 1;
+  EdgePathSearch search(g);
   for (size_t k = 0; k < legs; ++k) {
     const size_t k1 = (k + 1) % picks.size();
     if (vert[k] == vert[k1]) continue;
-    const std::vector<int> path = shortest_edge_path(g, vert[k], vert[k1]);
+    const std::vector<int> path = search.path(vert[k], vert[k1]);
     if (path.empty())
       throw InvalidInput(error_message("picks " + std::to_string(k) + " and " + std::to_string(k1), "not joined by any path"));
     for (size_t j = 1; j < path.size(); ++j) push(SurfacePoint::at_vertex(path[j]));

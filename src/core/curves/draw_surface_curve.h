@@ -1,6 +1,7 @@
 #pragma once
 /// Drawing a curve on a mesh from picked points, as the initial curves of Lawonn 2014 (section 3.2.3)
-/// are made: reference points on the surface joined by shortest paths (Dijkstra 1959 on the edges).
+/// are made: reference points on the surface joined by shortest paths (Dijkstra 1959 on the edges,
+/// each leg an A* search that stops at its target: EdgePathSearch, shortest_edge_path.h).
 /// The result is jagged; smooth_surface_curve.h smooths it.
 #include <string>
 #include <vector>

@@ -140,9 +140,10 @@ std::vector<int> resolve_mesh_curve(const MeshGraph& g, const MeshCurve& c) {
   }
   if (c.kind == MeshCurve::Kind::File && c.closed) picks.push_back(picks.front());
   std::vector<int> path = {picks.front()};
+  EdgePathSearch search(g);
   for (size_t k = 1; k < picks.size(); ++k) {
     if (picks[k] == path.back()) continue;
-    const std::vector<int> seg = shortest_edge_path(g, path.back(), picks[k]);
+    const std::vector<int> seg = search.path(path.back(), picks[k]);
     if (seg.empty())
       throw InvalidInput(error_message(where, "vertices " + std::to_string(path.back()) + " and " +
                                                   std::to_string(picks[k]) + " are not connected on the mesh"));
