@@ -208,44 +208,74 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
   const Eigen::Vector3d d = x1 - x0;
   if (!(d.squaredNorm() > 0)) return within(x0, radius, hint);
   const int m = static_cast<int>(seg_.size());
-  std::pair<double, double> local[9];
-  size_t n = 0;
+  const double r2 = radius * radius;
+  // near0 / near1: an end is known to be within the radius of some polyline segment.
+  bool near0 = false, near1 = false;
   if (hint >= 0 && hint < m) {
-    // The hint's capsule alone, then with its neighbours, then 4 on each side: most segments of a
-    // curve walking along the polyline are answered by the first one or three.
-    int lo = hint, hi = hint;
-    for (int w : {0, 1, 4}) {
-      const int nlo = std::max(0, hint - w), nhi = std::min(m - 1, hint + w);
-      for (int k = nlo; k < lo; ++k) local[n++] = capsule_interval(k, x0, d, radius);
-      for (int k = std::max(hi + 1, nlo); k <= nhi; ++k) local[n++] = capsule_interval(k, x0, d, radius);
-      if (w == 0) local[n++] = capsule_interval(hint, x0, d, radius);
-      lo = nlo, hi = nhi;
+    // A capsule is convex: one holding both ends holds the segment. The hint's, then its neighbours'
+    // out to 4 on each side (most segments of a curve walking along the polyline are answered here).
+    const int lo = std::max(0, hint - 4), hi = std::min(m - 1, hint + 4);
+    for (int w = 0; w <= 4; ++w)
+      for (int k : {hint - w, hint + w}) {
+        if (k < lo || k > hi || (w == 0 && k != hint)) continue;
+        const bool n0 = segment_near(k, x0, r2), n1 = segment_near(k, x1, r2);
+        near0 = near0 || n0, near1 = near1 || n1;
+        if (n0 && n1) {
+          hint = k;
+          return true;
+        }
+      }
+    // The union of the capsules of those segments (a segment crossing from one to the next).
+    if (near0 && near1) {
+      std::pair<double, double> local[9];
+      size_t n = 0;
+      for (int k = lo; k <= hi; ++k) local[n++] = capsule_interval(k, x0, d, radius);
       if (cover_unit(local, n, kCoverEps)) return true;
     }
   }
-  // Every segment in the cells the segment's box (grown by the radius) meets.
+  // Every segment in the cells the segment's box (grown by the radius) meets: all those within the
+  // radius of any point of it.
   const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(radius), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(radius);
   const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
-  std::vector<int> ks;
+  constexpr size_t kStack = 128;
+  int ks_stack[kStack];
+  std::vector<int> ks_heap;
+  size_t nk = 0;
   for (int z = clo.z(); z <= chi.z(); ++z)
     for (int y = clo.y(); y <= chi.y(); ++y)
       for (int x = clo.x(); x <= chi.x(); ++x) {
         const size_t ci = static_cast<size_t>(index({x, y, z}));
-        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j) {
+          const int k = items_[static_cast<size_t>(j)];
+          if (nk < kStack) ks_stack[nk] = k;
+          else {
+            if (ks_heap.empty()) ks_heap.assign(ks_stack, ks_stack + kStack);
+            ks_heap.push_back(k);
+          }
+          ++nk;
+        }
       }
-  std::sort(ks.begin(), ks.end());
-  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
-  std::vector<std::pair<double, double>> iv;
-  iv.reserve(ks.size());
-  for (int k : ks) iv.push_back(capsule_interval(k, x0, d, radius));
-  if (!cover_unit(iv.data(), iv.size(), kCoverEps)) return false;
+  int* ks = ks_heap.empty() ? ks_stack : ks_heap.data();
+  std::sort(ks, ks + nk);
+  nk = static_cast<size_t>(std::unique(ks, ks + nk) - ks);
+  // An end outside the envelope (the common rejection of a step that goes too far) is found by the
+  // point distances alone.
   int best = -1;
   double best_d = INFINITY;
-  for (int k : ks) {
-    const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
-    const double dk = (nearest_on_segment(x0, P_.row(s(0)), P_.row(s(1))) - x0).squaredNorm();
-    if (dk < best_d) best_d = dk, best = k;
+  for (size_t j = 0; j < nk; ++j) {
+    const Eigen::Vector2i s = seg_[static_cast<size_t>(ks[j])];
+    const double d0 = (nearest_on_segment(x0, P_.row(s(0)), P_.row(s(1))) - x0).squaredNorm();
+    if (d0 < best_d) best_d = d0, best = ks[j];
+    if (!near1) near1 = (nearest_on_segment(x1, P_.row(s(0)), P_.row(s(1))) - x1).squaredNorm() <= r2;
   }
+  if (!(best_d <= r2) || !near1) return false;
+  constexpr size_t kStackIv = 64;
+  std::pair<double, double> iv_stack[kStackIv];
+  std::vector<std::pair<double, double>> iv_heap;
+  if (nk > kStackIv) iv_heap.resize(nk);
+  std::pair<double, double>* iv = nk > kStackIv ? iv_heap.data() : iv_stack;
+  for (size_t j = 0; j < nk; ++j) iv[j] = capsule_interval(ks[j], x0, d, radius);
+  if (!cover_unit(iv, nk, kCoverEps)) return false;
   hint = best;
   return true;
 }
