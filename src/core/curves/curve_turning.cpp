@@ -70,9 +70,12 @@ CurveTurning surface_curve_turning(const MeshGraph& g, const SurfaceCurve& curve
     const double t = turning_at(g, curve.points[static_cast<size_t>((i + n - 1) % n)], curve.points[static_cast<size_t>(i)],
                                 curve.points[static_cast<size_t>((i + 1) % n)]);
     out.turning(i) = std::isnan(t) ? 0.0 : t;
-    if (out.turning(i) > 0)
-      out.bending += bending_at(g, curve.points[static_cast<size_t>((i + n - 1) % n)], curve.points[static_cast<size_t>(i)],
-                                curve.points[static_cast<size_t>((i + 1) % n)]);
+    if (out.turning(i) > 0) {  // bending_at's term, from the turning just found
+      const Eigen::Vector3d B = position(mesh, curve.points[static_cast<size_t>(i)]);
+      const double l = 0.5 * ((B - position(mesh, curve.points[static_cast<size_t>((i + n - 1) % n)])).norm() +
+                              (position(mesh, curve.points[static_cast<size_t>((i + 1) % n)]) - B).norm());
+      if (l > 0) out.bending += t * t / l;
+    }
   }
   out.total = out.turning.sum();
   out.mean_abs_kg = out.length > 0 ? out.total / out.length : 0.0;

@@ -119,7 +119,13 @@ class Smoother {
     const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
     const double target = edge_target(a, b, c);
     if (std::isnan(target)) return false;
-    for (int k = 0; k < 8; ++k) {
+    // The over-relaxed step, then the least (1/128): a point held by the envelope, which no step
+    // towards its target keeps inside, costs two tests rather than eight (a fifth of all tests on
+    // the benchmark's sphere). Then the full step and its halvings: the first that fits, else the least.
+    static constexpr int kOrder[8] = {0, 7, 1, 2, 3, 4, 5, 6};
+    bool least_fits = false, try_all = false;
+    for (int k : kOrder) {
+      if (k == 1 && !least_fits && !try_all) return false;
       const double step = k == 0 ? kOmega : 1.0 / static_cast<double>(1 << k);
       const double t = b.t + step * (target - b.t);
       // The chord passing beyond an end takes the point to that vertex; short of it, the point stops
@@ -127,13 +133,29 @@ class Smoother {
       const SurfacePoint cand = t <= 0   ? SurfacePoint::at_vertex(b.v0)
                                 : t >= 1 ? SurfacePoint::at_vertex(b.v1)
                                          : SurfacePoint::on_edge(b.v0, b.v1, std::clamp(t, o_.snap, 1 - o_.snap));
-      if (cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15) return false;
+      const bool tiny = cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15;
       cand_.clear();
       if (!same_vertex(cand, a) && !same_vertex(cand, c)) cand_.push_back(cand);
-      else if (q.size() <= (q.closed ? 3u : 2u)) continue;
+      else if (q.size() <= (q.closed ? 3u : 2u)) {
+        try_all = try_all || k == 7;
+        continue;
+      }
+      if (k == 7) {
+        if (tiny) {  // no test of the least step: the others are tried in turn
+          try_all = true;
+          continue;
+        }
+        if (!acceptable(q, 1)) return false;
+        least_fits = true;
+        least_ = cand_;
+        continue;
+      }
+      if (tiny) return false;
       if (acceptable(q, 1)) return true;
     }
-    return false;
+    if (!least_fits) return false;
+    cand_ = least_;
+    return true;
   }
 
   // Step S2 for the vertex point b = w = q.at(m): the chord on the side of w where the neighbours make
@@ -302,7 +324,7 @@ class Smoother {
   const SmoothCurveOptions& o_;
   PolylineDistance dist_;
   int hint_ = -1;  // the initial segment of the last envelope query (the sweep walks along the curve)
-  std::vector<SurfacePoint> cand_;
+  std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
