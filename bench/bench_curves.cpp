@@ -1,16 +1,28 @@
-// Curves on meshes (issue 14): smoothing a curve of about 1000 points on a 100k-triangle sphere,
-// against drawing it (shortest edge paths, the baseline of the same run) and projecting its picks.
-// build/bench/unfurl_curve_bench; the table of bench/README.md comes from bench/run_curve_bench.sh.
+// Curves on meshes (issue 14): smoothing a curve of about 500 points on a 100k-triangle sphere,
+// drawing it (A* legs) against drawing it by one full Dijkstra per leg (the baseline of the same
+// run), projecting its picks, and cutting a real mesh along curves and flattening its pieces.
+// build/bench/unfurl_curve_bench; the table of bench/README.md comes from bench/run_curve_bench.sh,
+// which sets UNFURL_CGAL_MESH_DIR (libcgal-demo's data/meshes, extracted by the test build).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <vector>
 
+#include "core/curves/cut_along_curves.h"
 #include "core/curves/draw_surface_curve.h"
+#include "core/curves/isoline_curves.h"
 #include "core/curves/smooth_surface_curve.h"
 #include "core/curves/surface_projection.h"
+#include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/flatten_cut.h"
 #include "core/flatten/mesh/mesh_graph.h"
+#include "core/flatten/mesh/shortest_edge_path.h"
+#include "core/io/mesh_file.h"
 
 namespace {
 
@@ -73,6 +85,35 @@ void BM_DrawCurve(benchmark::State& state) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
+// The drawing as it was before A*: one full Dijkstra (edge_distances, no early exit) per leg, the
+// path read back from its parents. The baseline of the table.
+void BM_DrawCurveDijkstra(benchmark::State& state) {
+  const Case& c = the_case();
+  std::vector<int> vert;
+  for (const SurfacePoint& p : c.picks) {
+    int k = 0;
+    p.bary.maxCoeff(&k);
+    vert.push_back(p.kind == SurfacePoint::Kind::Face ? c.mesh.F(p.face, k) : p.kind == SurfacePoint::Kind::Vertex ? p.v0 : (p.t <= 0.5 ? p.v0 : p.v1));
+  }
+  size_t points = 0;
+  for (auto _ : state) {
+    std::vector<int> curve;
+    std::vector<int> parent;
+    for (size_t k = 0; k < vert.size(); ++k) {
+      const int a = vert[k], b = vert[(k + 1) % vert.size()];
+      if (a == b) continue;
+      edge_distances(c.g, {a}, {}, &parent);
+      std::vector<int> leg;
+      for (int v = b; v != a; v = parent[static_cast<size_t>(v)]) leg.push_back(v);
+      curve.insert(curve.end(), leg.rbegin(), leg.rend());
+    }
+    points = curve.size();
+    benchmark::DoNotOptimize(curve.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["faces"] = c.mesh.num_faces();
+}
+
 void BM_ProjectPicks(benchmark::State& state) {
   const Case& c = the_case();
   for (auto _ : state)
@@ -97,8 +138,60 @@ void BM_SmoothCurve(benchmark::State& state) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
+// A real disc (libcgal-demo's mushroom.off) cut along 4 isolines of x into 5 strips; range(0) = 0:
+// the cut alone, 1: the cut and LSCM on its pieces (flatten_cut).
+struct CutCase {
+  TriMesh mesh;
+  SurfaceCurveSet curves;
+  std::string error;
+  CutCase() {
+    const char* dir = std::getenv("UNFURL_CGAL_MESH_DIR");
+    const std::string path = std::string(dir ? dir : "build/cgal_data/data/meshes") + "/mushroom.off";
+    if (!std::ifstream(path)) {
+      error = path + ": not found (set UNFURL_CGAL_MESH_DIR to libcgal-demo's data/meshes)";
+      return;
+    }
+    mesh = read_mesh(path);
+    const Eigen::VectorXd x = mesh.V.col(0);
+    curves = isoline_curves(mesh, x, isoline_levels(x.minCoeff(), x.maxCoeff(), 4), "x");
+  }
+};
+
+const CutCase& the_cut_case() {
+  static const CutCase c;  // benchmark fixture, built once
+  return c;
+}
+
+void BM_CutAndFlatten(benchmark::State& state) {
+  const CutCase& c = the_cut_case();
+  if (!c.error.empty()) {
+    state.SkipWithError(c.error.c_str());
+    return;
+  }
+  const bool flatten = state.range(0) == 1;
+  size_t pieces = 0, charts = 0, problems = 0;
+  for (auto _ : state) {
+    const CutResult cut = cut_along_curves(c.mesh, c.curves, "mushroom-isolines");
+    pieces = cut.pieces.size();
+    if (flatten) {
+      const Flattening f = flatten_cut(cut, "lscm");
+      charts = f.charts.size();
+      problems = check_flattening(f).size();
+      benchmark::DoNotOptimize(f.charts.data());
+    }
+    benchmark::DoNotOptimize(cut.mesh.V.data());
+  }
+  state.counters["faces"] = c.mesh.num_faces();
+  state.counters["curves"] = static_cast<double>(c.curves.curves.size());
+  state.counters["pieces"] = static_cast<double>(pieces);
+  if (flatten) state.counters["charts"] = static_cast<double>(charts);
+  if (flatten) state.counters["problems"] = static_cast<double>(problems);
+}
+
 }  // namespace
 
+BENCHMARK(BM_DrawCurveDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawCurve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProjectPicks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutAndFlatten)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
