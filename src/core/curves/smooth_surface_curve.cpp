@@ -212,7 +212,10 @@ class Smoother {
   // One Gauss-Seidel sweep of steps M, C, S2 and S1 over the points that may move: those that moved in
   // the last sweep or next to one (`dirty`, one flag per point of cur; updated to the new curve). Every
   // step taken keeps the curve's segments in the envelope.
+  // src_ (after a sweep): for each point of the new curve the index in cur of the identical point, -1
+  // for a point that moved or is new.
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
+    src_.clear();
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
     std::vector<SurfacePoint> out;
     std::vector<char> od;
@@ -226,8 +229,10 @@ class Smoother {
       return -1;
     };
     bool changed = false;  // the last point handled moved, split, merged or was removed
+    size_t at_i = 0;  // the index in cur of the point being handled
     const auto emit = [&](const SurfacePoint& p, bool moved) {
       out.push_back(p);
+      src_.push_back(&p == &cur[at_i] ? static_cast<int>(at_i) : -1);
       od.push_back(moved || changed);
       changed = moved;
     };
@@ -240,12 +245,14 @@ class Smoother {
       if (!od.empty()) od.back() = 1;
       for (const SurfacePoint& p : cand_) {
         out.push_back(p);
+        src_.push_back(-1);
         od.push_back(1);
       }
       changed = true;
     };
     for (size_t i = 0; i < n; ++i) {
       const SurfacePoint& b = cur[i];
+      at_i = i;
       if (!closed && (i == 0 || i + 1 == n)) {
         emit(b, false);
         continue;
@@ -310,6 +317,7 @@ class Smoother {
       if (changed && !od.empty()) od[0] = 1;
       while (out.size() > 3 && same_vertex(out.back(), out.front())) {
         out.pop_back();
+        src_.pop_back();
         od.pop_back();
         od[0] = 1;
       }
@@ -324,11 +332,50 @@ class Smoother {
   const SmoothCurveOptions& o_;
   PolylineDistance dist_;
   int hint_ = -1;  // the initial segment of the last envelope query (the sweep walks along the curve)
+
+ public:
+  std::vector<int> src_;
+
+ private:
   std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
 };
+
+// The total turning of `points` (as surface_curve_turning, the same sum of the same terms), the term
+// of a point whose neighbours and itself are those of point src[k] of the last curve (n_old points,
+// turning T_old) taken from T_old; T becomes this curve's terms.
+double total_turning(const MeshGraph& g, const std::vector<SurfacePoint>& pts, bool closed, const Eigen::VectorXd& T_old,
+                     const std::vector<int>& src, Eigen::VectorXd& T) {
+  const int n = static_cast<int>(pts.size()), n_old = static_cast<int>(T_old.size());
+  T = Eigen::VectorXd::Zero(n);
+  const bool reuse = static_cast<int>(src.size()) == n && n_old > 0;
+  for (int i = 0; i < n; ++i) {
+    const bool end = !closed && (i == 0 || i == n - 1);
+    if (end || n < 3) continue;
+    const int ip = (i + n - 1) % n, in = (i + 1) % n;
+    if (reuse) {
+      const int s = src[static_cast<size_t>(i)], sp = src[static_cast<size_t>(ip)], sn = src[static_cast<size_t>(in)];
+      if (s >= 0 && sp == (closed ? (s + n_old - 1) % n_old : s - 1) && sn == (closed ? (s + 1) % n_old : s + 1)) {
+        T(i) = T_old(s);
+        continue;
+      }
+    }
+    const double t = turning_at(g, pts[static_cast<size_t>(ip)], pts[static_cast<size_t>(i)], pts[static_cast<size_t>(in)]);
+    T(i) = std::isnan(t) ? 0.0 : t;
+  }
+  return T.sum();
+}
+
+// The length of the polyline through the points, as surface_curve_turning sums it.
+double curve_length(const TriMesh& mesh, const std::vector<SurfacePoint>& pts, bool closed) {
+  const size_t n = pts.size();
+  double L = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (i + 1 < n || closed) L += (position(mesh, pts[(i + 1) % n]) - position(mesh, pts[i])).norm();
+  return L;
+}
 
 void check_options(const SmoothCurveOptions& o) {
   if (!(o.max_deviation > 0) || !std::isfinite(o.max_deviation))
@@ -378,7 +425,8 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
 
   SurfaceCurve work = initial;
   work.points = cur;
-  const double t_prev = surface_curve_turning(g, work).total;
+  Eigen::VectorXd T = surface_curve_turning(g, work).turning, T_next;  // the turning of each point
+  const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
   // The sweeps do not lower the turning every time (a point passing a vertex can raise it for a sweep):
   // the best iterate is kept, and the run stops when the best has not improved by min_decrease of
@@ -390,13 +438,19 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   std::vector<char> dirty(work.points.size(), 1);
   for (int it = 1; it <= opts.max_iterations; ++it) {
     work.points = sm.sweep(work.points, initial.closed, dirty);
-    const CurveTurning tn = surface_curve_turning(g, work);
-    res.turning_history.push_back(tn.total);
-    if (tn.total < best_t * (1 - opts.min_decrease)) since = 0;
+    // Only the terms of points that moved or whose neighbours did are computed again.
+    const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
+    std::swap(T, T_next);
+    res.turning_history.push_back(total);
+    if (total < best_t * (1 - opts.min_decrease)) since = 0;
     else ++since;
-    if (tn.total < best_t) best = work, best_t = tn.total, best_it = it;
-    if (opts.target_mean_abs_kg > 0 && tn.mean_abs_kg <= opts.target_mean_abs_kg) {
-      best = work, best_t = tn.total, best_it = it;
+    if (total < best_t) best = work, best_t = total, best_it = it;
+    const auto mean_abs_kg = [&] {
+      const double L = curve_length(mesh, work.points, initial.closed);
+      return L > 0 ? total / L : 0.0;
+    };
+    if (opts.target_mean_abs_kg > 0 && mean_abs_kg() <= opts.target_mean_abs_kg) {
+      best = work, best_t = total, best_it = it;
       res.stop = SmoothStop::target_reached;
       break;
     }
