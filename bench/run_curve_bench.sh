@@ -35,7 +35,8 @@ for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_di
     pts = f"{int(b['points_in'])} -> {int(b['points_out'])}" if "points_in" in b else ""
     sw = str(int(b["sweeps"])) if "sweeps" in b else ""
     tt = f"{b['turning_before']:.1f} -> {b['turning_after']:.2f}" if "turning_before" in b else ""
-    out.append(f"| {label} | {ms(b):.3g} | {ms(b) / base:.2g} | {pts} | {sw} | {tt} |")
+    t = ms(b)
+    out.append(f"| {label} | {t:.0f} | {t / base:.3f} | {pts} | {sw} | {tt} |" if t >= 10 else f"| {label} | {t:.3g} | {t / base:.2g} | {pts} | {sw} | {tt} |")
 out.append("<!-- curves:end -->")
 text = open(sys.argv[2]).read()
 block = "\n".join(out)
