@@ -143,6 +143,21 @@ PolylineNearest PolylineDistance::nearest(const Eigen::Vector3d& x, double radiu
 
 namespace unfurl {
 
+std::vector<int> PolylineDistance::segments_near(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double r) const {
+  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(r), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(r);
+  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
+  std::vector<int> ks;
+  for (int z = clo.z(); z <= chi.z(); ++z)
+    for (int y = clo.y(); y <= chi.y(); ++y)
+      for (int x = clo.x(); x <= chi.x(); ++x) {
+        const size_t ci = static_cast<size_t>(index({x, y, z}));
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
+      }
+  std::sort(ks.begin(), ks.end());
+  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  return ks;
+}
+
 bool PolylineDistance::segment_near(int k, const Eigen::Vector3d& x, double r2) const {
   const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
   return (nearest_on_segment(x, P_.row(s(0)), P_.row(s(1))) - x).squaredNorm() <= r2;
@@ -215,16 +230,16 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
     // A capsule is convex: one holding both ends holds the segment. The hint's, then its neighbours'
     // out to 4 on each side (most segments of a curve walking along the polyline are answered here).
     const int lo = std::max(0, hint - 4), hi = std::min(m - 1, hint + 4);
-    for (int w = 0; w <= 4; ++w)
-      for (int k : {hint - w, hint + w}) {
-        if (k < lo || k > hi || (w == 0 && k != hint)) continue;
-        const bool n0 = segment_near(k, x0, r2), n1 = segment_near(k, x1, r2);
-        near0 = near0 || n0, near1 = near1 || n1;
-        if (n0 && n1) {
-          hint = k;
-          return true;
-        }
+    for (int j = 0; j <= 8; ++j) {  // hint, hint + 1, hint - 1, hint + 2, ...
+      const int k = hint + (j % 2 ? (j + 1) / 2 : -(j / 2));
+      if (k < lo || k > hi) continue;
+      const bool n0 = segment_near(k, x0, r2), n1 = segment_near(k, x1, r2);
+      near0 = near0 || n0, near1 = near1 || n1;
+      if (n0 && n1) {
+        hint = k;
+        return true;
       }
+    }
     // The union of the capsules of those segments (a segment crossing from one to the next).
     if (near0 && near1) {
       std::pair<double, double> local[9];
@@ -235,29 +250,8 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
   }
   // Every segment in the cells the segment's box (grown by the radius) meets: all those within the
   // radius of any point of it.
-  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(radius), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(radius);
-  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
-  constexpr size_t kStack = 128;
-  int ks_stack[kStack];
-  std::vector<int> ks_heap;
-  size_t nk = 0;
-  for (int z = clo.z(); z <= chi.z(); ++z)
-    for (int y = clo.y(); y <= chi.y(); ++y)
-      for (int x = clo.x(); x <= chi.x(); ++x) {
-        const size_t ci = static_cast<size_t>(index({x, y, z}));
-        for (int j = start_[ci]; j < start_[ci + 1]; ++j) {
-          const int k = items_[static_cast<size_t>(j)];
-          if (nk < kStack) ks_stack[nk] = k;
-          else {
-            if (ks_heap.empty()) ks_heap.assign(ks_stack, ks_stack + kStack);
-            ks_heap.push_back(k);
-          }
-          ++nk;
-        }
-      }
-  int* ks = ks_heap.empty() ? ks_stack : ks_heap.data();
-  std::sort(ks, ks + nk);
-  nk = static_cast<size_t>(std::unique(ks, ks + nk) - ks);
+  const std::vector<int> ks = segments_near(x0, x1, radius);
+  const size_t nk = ks.size();
   // An end outside the envelope (the common rejection of a step that goes too far) is found by the
   // point distances alone.
   int best = -1;
@@ -288,17 +282,7 @@ double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eige
   // is the nearest one anywhere along it comes within R of it: the candidates are in the cells of the
   // segment's box grown by R.
   const double R = 0.5 * (e0 + e1 + L);
-  const Eigen::Vector3d lo = x0.cwiseMin(x1) - Eigen::Vector3d::Constant(R), hi = x0.cwiseMax(x1) + Eigen::Vector3d::Constant(R);
-  const Eigen::Vector3i clo = cell(lo), chi = cell(hi);
-  std::vector<int> ks;
-  for (int z = clo.z(); z <= chi.z(); ++z)
-    for (int y = clo.y(); y <= chi.y(); ++y)
-      for (int x = clo.x(); x <= chi.x(); ++x) {
-        const size_t ci = static_cast<size_t>(index({x, y, z}));
-        for (int j = start_[ci]; j < start_[ci + 1]; ++j) ks.push_back(items_[static_cast<size_t>(j)]);
-      }
-  std::sort(ks.begin(), ks.end());
-  ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+  const std::vector<int> ks = segments_near(x0, x1, R);
   const size_t nk = ks.size();
   // dk[k]: the distance of x0 + s d from candidate k. Along the segment each is convex (the distance
   // from a point moving on a line to a convex set), so on a piece [s0, s1] candidate k stays below
