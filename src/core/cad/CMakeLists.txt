@@ -5,6 +5,7 @@ add_library(unfurl_cad STATIC
   bspline_from_occt.cpp
   read_cad_model.cpp
   face_grid.cpp
+  clip_to_trim.cpp
   locate_on_charts.cpp
   flatten_cad.cpp)
 target_link_libraries(unfurl_cad PUBLIC unfurl_core)

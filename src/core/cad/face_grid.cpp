@@ -17,11 +17,13 @@ FaceGrid sample_face(const CadFace& face, int nu, int nv) {
   fg.free = QuadMask::all_free(nu, nv);
   for (int i = 1; i < nu; ++i)
     for (int j = 1; j < nv; ++j) {
-      const bool all = in[static_cast<size_t>(g.index(i - 1, j - 1))] && in[static_cast<size_t>(g.index(i, j - 1))] &&
-                       in[static_cast<size_t>(g.index(i - 1, j))] && in[static_cast<size_t>(g.index(i, j))];
-      if (!all) {
+      const int corners = in[static_cast<size_t>(g.index(i - 1, j - 1))] + in[static_cast<size_t>(g.index(i, j - 1))] +
+                          in[static_cast<size_t>(g.index(i - 1, j))] + in[static_cast<size_t>(g.index(i, j))];
+      if (corners == 0) {
         fg.free.take(i, j);
         ++fg.outside_quads;
+      } else if (corners < 4) {
+        ++fg.crossed_quads;
       }
     }
   if (fg.free.free_count() == 0)

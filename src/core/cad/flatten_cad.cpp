@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/cad/clip_to_trim.h"
 #include "core/cad/face_grid.h"
 #include "core/cad/locate_on_charts.h"
 #include "core/error.h"
@@ -42,14 +43,41 @@ TriMesh free_quad_mesh(const FaceGrid& fg) {
   return m;
 }
 
-Flattening flatten_face(const FaceGrid& fg, const MethodInfo& info, const FlattenOptions& opts) {
+/// The (u,v) of each welded grid row (grid_weld_map): the source rows of a grid method's result.
+MatrixX2d welded_grid_uv(const SampledGrid& g) {
+  const Eigen::VectorXi weld = grid_weld_map(g);
+  MatrixX2d uv(weld.maxCoeff() + 1, 2);
+  for (Eigen::Index k = weld.size() - 1; k >= 0; --k) uv.row(weld[k]) << g.u[k / g.nv], g.v[k % g.nv];
+  return uv;
+}
+
+/// The charts of a trimmed face's flattening clipped to its trim (clip_to_trim.h), the cut points
+/// appended to its source vertices.
+void clip_to_face_trim(Flattening& f, const MatrixX2d& source_uv, const CadFace& face) {
+  if (source_uv.rows() != f.source_V.rows())
+    throw InvalidInput(error_message(face.surface->name(), "the flattening's vertices are not the face's samples"));
+  TrimCuts cuts;
+  cuts.first_row = f.source_V.rows();
+  for (Chart& c : f.charts) c = clip_chart_to_trim(c, source_uv, face.surface->domain(), face.inside, cuts);
+  f.source_V.conservativeResize(cuts.first_row + static_cast<Eigen::Index>(cuts.points.size()), 3);
+  for (size_t k = 0; k < cuts.points.size(); ++k)
+    f.source_V.row(cuts.first_row + static_cast<Eigen::Index>(k)) = cuts.points[k].transpose();
+}
+
+Flattening flatten_face(const CadFace& face, const FaceGrid& fg, const MethodInfo& info, const FlattenOptions& opts) {
   if (!fg.trimmed()) return flatten_grid(fg.grid, info.name, opts);
+  Flattening f;
   if (info.pieces) {
     FlattenOptions o = opts;
     o.pieces.free_quads = fg.free;
-    return flatten_grid(fg.grid, info.name, o);
+    f = flatten_grid(fg.grid, info.name, o);
+    clip_to_face_trim(f, welded_grid_uv(fg.grid), face);
+  } else {
+    const TriMesh m = free_quad_mesh(fg);
+    f = flatten_mesh(m, info.name, opts);
+    clip_to_face_trim(f, m.UV, face);
   }
-  return flatten_mesh(free_quad_mesh(fg), info.name, opts);
+  return f;
 }
 
 }  // namespace
@@ -79,7 +107,7 @@ CadFlattening flatten_cad(const CadModel& model, const std::string& method, cons
     FaceGrid fg;
     try {
       fg = sample_face(face, cad.grid.first, cad.grid.second);
-      f = flatten_face(fg, info, opts);
+      f = flatten_face(face, fg, info, opts);
     } catch (const InvalidInput& e) {
       throw InvalidInput(error_message(where, e.what()));
     } catch (const SolverError& e) {
@@ -96,8 +124,9 @@ CadFlattening flatten_cad(const CadModel& model, const std::string& method, cons
     for (const std::string& n : f.notes) notes.push_back("face " + std::to_string(k) + ": " + n);
     for (Chart& c : f.charts) {
       for (int& s : c.source_vertex) s += static_cast<int>(base);
-      c.figures.name = "face " + std::to_string(k);
-      if (r.num_charts > 1) c.figures.name += "." + std::to_string(&c - f.charts.data());
+      std::string name = "face " + std::to_string(k);
+      if (r.num_charts > 1) name.append(".").append(std::to_string(&c - f.charts.data()));
+      c.figures.name = std::move(name);
       charts.push_back(std::move(c));
     }
     base += f.source_V.rows();

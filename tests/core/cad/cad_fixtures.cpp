@@ -16,6 +16,9 @@
 #include <GeomAbs_SurfaceType.hxx>
 #include <GeomAdaptor_Surface.hxx>
 #include <Geom2d_Circle.hxx>
+#include <Geom2d_Ellipse.hxx>
+#include <gp_Circ.hxx>
+#include <gp_Pln.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
@@ -85,6 +88,24 @@ TopoDS_Shape nurbs_cylinder_face(double r, double h, double angle) {
   const opencascade::handle<Geom_Surface> t = new Geom_RectangularTrimmedSurface(c, 0.0, angle, 0.0, h);
   const opencascade::handle<Geom_BSplineSurface> b = GeomConvert::SurfaceToBSplineSurface(t);
   return BRepBuilderAPI_MakeFace(b, 1e-7).Face();
+}
+
+TopoDS_Shape plane_disc(double r) {
+  const gp_Circ c(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), r);
+  const TopoDS_Wire wire = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(c).Edge()).Wire();
+  return BRepBuilderAPI_MakeFace(gp_Pln(gp_Ax3()), wire, Standard_True).Face();
+}
+
+TopoDS_Shape cylinder_face_trimmed_to_develop_a_circle(double R, double a) {
+  const opencascade::handle<Geom_Surface> surface = new Geom_CylindricalSurface(gp_Ax3(), R);
+  const opencascade::handle<Geom2d_Ellipse> ellipse =
+      new Geom2d_Ellipse(gp_Ax2d(gp_Pnt2d(std::numbers::pi, 2 * a), gp_Dir2d(0, 1)), a, a / R);
+  TopoDS_Edge edge = BRepBuilderAPI_MakeEdge(ellipse, surface).Edge();
+  BRepLib::BuildCurves3d(edge);
+  const TopoDS_Wire wire = BRepBuilderAPI_MakeWire(edge).Wire();
+  TopoDS_Face face = BRepBuilderAPI_MakeFace(surface, wire, Standard_True).Face();
+  BRepLib::BuildCurves3d(face);
+  return face;
 }
 
 TopoDS_Shape half_cylinder_with_top(double r, double h) {

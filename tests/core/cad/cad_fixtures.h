@@ -23,6 +23,12 @@ TopoDS_Shape trimmed_bspline_patch(double R, double L, double rho);
 /// Open CASCADE's exact rational B-spline (NURBS) of the cylinder of radius r, height h, over an
 /// angle of `angle` radians, as one untrimmed face.
 TopoDS_Shape nurbs_cylinder_face(double r, double h, double angle);
+/// The disc of radius r in the plane z = 0 (a plane face trimmed by a circle; its (u,v) are x, y).
+TopoDS_Shape plane_disc(double r);
+/// The cylinder of radius R about z as one face trimmed by the ellipse of (u,v) = (angle, height)
+/// centred at (pi, 2a) with semi-axes a / R along u and a along v: a curve that develops into the
+/// circle of radius a (its developed area pi a^2).
+TopoDS_Shape cylinder_face_trimmed_to_develop_a_circle(double R, double a);
 /// Two faces of a half cylinder (radius r, height h, angle pi) sharing its top half circle: the
 /// lateral face and the top half disc, as one shell.
 TopoDS_Shape half_cylinder_with_top(double r, double h);

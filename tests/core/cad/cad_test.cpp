@@ -23,6 +23,7 @@
 #include "core/cad/occt_surface.h"
 #include "core/cad/read_cad_model.h"
 #include "core/error.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/surface/bspline_surface.h"
 #include "support/flat_fit.h"
 #include "support/test_paths.h"
@@ -199,10 +200,81 @@ TEST(CadTrimmedPatch, FlatOutlineIsTheTrimCirclesDevelopment) {
   }
   const double rms = test::rigid_rms(flat, exact);
   EXPECT_LT(rms, 0.02) << "mm, over a trim circle of radius " << rho * L << " mm";
-  EXPECT_LT(r.outline_gap_mm, 0.5 * L / 64 * 1.5);  // the trim curve lies within about a quad of the kept ones
+  // The boundary triangles are clipped to the trim: the trim curve lies on the piece's outline, off it
+  // by the sagitta of a chord of a grid step (h^2 / 8 rho, 0.003 mm here; about 0.6 mm unclipped).
+  EXPECT_LT(r.outline_gap_mm, 0.01);
   EXPECT_NEAR(r.flat_outline_mm, r.outline_mm, 1e-3 * r.outline_mm);
   std::printf("trim outline: rms %.3g mm, gap %.3g mm, flat %.6g / 3D %.6g mm\n", rms, r.outline_gap_mm,
               r.flat_outline_mm, r.outline_mm);
+}
+
+// The flat area of a face's charts, mm^2 (each chart's own UVs).
+double flat_area(const CadFlattening& f, const CadFaceResult& r) {
+  double area = 0;
+  for (int k = r.first_chart; k < r.first_chart + r.num_charts; ++k) {
+    const TriMesh& m = f.result.charts[static_cast<size_t>(k)].mesh;
+    for (Eigen::Index t = 0; t < m.FUV.rows(); ++t) {
+      const Eigen::Vector2d a = m.UV.row(m.FUV(t, 0)), b = m.UV.row(m.FUV(t, 1)), c = m.UV.row(m.FUV(t, 2));
+      area += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    }
+  }
+  return area;
+}
+
+// Every point of a face's flat outline, placed.
+std::vector<Eigen::Vector2d> outline_points(const CadFaceResult& r) {
+  std::vector<Eigen::Vector2d> out;
+  for (const MatrixX2d& P : r.flat_outline)
+    for (Eigen::Index k = 0; k < P.rows(); ++k) out.emplace_back(P.row(k).transpose());
+  return out;
+}
+
+TEST(CadTrimmedFace, PlaneDiscFlattensToTheDiscItself) {
+  const double r = 20;
+  const std::string path = test::scratch_dir("cad_disc") + "/disc.step";
+  test::write_step(test::plane_disc(r), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].kind, "plane");
+  for (const std::string method : {"arap", "geodesic"}) {
+    const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+    const CadFaceResult& fr = f.faces[0];
+    EXPECT_GT(fr.outside_quads, 0) << method;
+    // The inscribed polygon of the cut points: its area short of pi r^2 by (2 pi / n)^2 / 6 for n
+    // cuts (about 1e-4 here); the quads inside the trim alone miss about h / r = 3 %.
+    EXPECT_NEAR(flat_area(f, fr), std::numbers::pi * r * r, 1e-3 * std::numbers::pi * r * r) << method;
+    EXPECT_LT(fr.outline_gap_mm, 0.01) << method;
+    if (method == "arap") {  // one chart: its outline is the circle (a piece method's pieces lie apart)
+      EXPECT_EQ(fr.num_charts, 1);
+      EXPECT_NEAR(test::fit_circle(outline_points(fr)).radius, r, 1e-3);
+    }
+    EXPECT_TRUE(check_flattening(f.result).empty()) << method << ": " << check_flattening(f.result).front().text();
+    std::printf("%s: disc r = %g: flat area %.6g (pi r^2 %.6g), outline gap %.3g mm, %d chart(s)\n", method.c_str(), r,
+                flat_area(f, fr), std::numbers::pi * r * r, fr.outline_gap_mm, fr.num_charts);
+  }
+}
+
+TEST(CadTrimmedFace, CylinderFaceTrimmedByAnEllipseDevelopsIntoTheCircle) {
+  const double R = 30, a = 15;
+  const std::string path = test::scratch_dir("cad_ellipse") + "/trimmed_cylinder.step";
+  test::write_step(test::cylinder_face_trimmed_to_develop_a_circle(R, a), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].kind, "cylinder");
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}});
+  const CadFaceResult& fr = f.faces[0];
+  EXPECT_GT(fr.outside_quads, 0);
+  EXPECT_EQ(fr.num_charts, 1);
+  // The cylinder develops isometrically: the trim's development is the circle of radius a.
+  EXPECT_NEAR(flat_area(f, fr), std::numbers::pi * a * a, 1e-3 * std::numbers::pi * a * a);
+  EXPECT_LT(fr.outline_gap_mm, 0.01);
+  const test::Circle2 c = test::fit_circle(outline_points(fr));
+  EXPECT_NEAR(c.radius, a, 2e-3 * a);
+  EXPECT_NEAR(fr.flat_outline_mm, 2 * std::numbers::pi * a, 2e-3 * 2 * std::numbers::pi * a);
+  EXPECT_TRUE(check_flattening(f.result).empty());
+  std::printf("cylinder R = %g trimmed to develop a circle of radius %g: flat area %.6g (pi a^2 %.6g), fitted radius "
+              "%.6g, outline gap %.3g mm\n",
+              R, a, flat_area(f, fr), std::numbers::pi * a * a, c.radius, fr.outline_gap_mm);
 }
 
 TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
@@ -267,7 +339,7 @@ TEST(CadRead, BadFilesFailWithOneLineNamingTheFile) {
   EXPECT_THROW(read_cad_model(corrupt), InvalidInput);
 }
 
-TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithACornerOutside) {
+TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithNoCornerInside) {
   const std::string path = test::scratch_dir("cad_mask") + "/patch.step";
   test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), path);
   const CadModel m = read_cad_model(path);
@@ -275,16 +347,20 @@ TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithACornerOutside) {
   const ParamDomain d = m.faces[0].surface->domain();
   const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1), r = 0.5 * (d.u1 - d.u0);
   auto in = [&](int i, int j) { return std::hypot(fg.grid.u[i] - cu, fg.grid.v[j] - cv) <= r * (1 + 1e-9); };
-  int mismatched = 0, free = 0;
+  int mismatched = 0, free = 0, crossed = 0;
   for (int i = 1; i < 41; ++i)
     for (int j = 1; j < 41; ++j) {
-      const bool expect = in(i - 1, j - 1) && in(i, j - 1) && in(i - 1, j) && in(i, j);
+      const bool any = in(i - 1, j - 1) || in(i, j - 1) || in(i - 1, j) || in(i, j);
+      const bool all = in(i - 1, j - 1) && in(i, j - 1) && in(i - 1, j) && in(i, j);
       free += fg.free.is_free(i, j);
-      mismatched += expect != fg.free.is_free(i, j);
+      crossed += any && !all;
+      mismatched += any != fg.free.is_free(i, j);
     }
   EXPECT_LE(mismatched, 4);  // corners within the classifier's tolerance of the circle may go either way
   EXPECT_EQ(fg.outside_quads, 40 * 40 - free);
-  EXPECT_GT(free, 0.6 * 40 * 40 * std::numbers::pi / 4);
+  EXPECT_NEAR(fg.crossed_quads, crossed, 4);
+  EXPECT_GT(crossed, 0);
+  EXPECT_GT(free, 40 * 40 * std::numbers::pi / 4);  // the disc's quads and the ones the circle crosses
 }
 
 }  // namespace
