@@ -30,6 +30,9 @@ struct CadFace {
   std::function<bool(double, double)> inside;
   std::vector<CadBoundaryEdge> boundary;  ///< every non-degenerate edge of its wires, the seam edge of a
                                           ///< closed surface left out (it is no outline)
+  /// The same edges as curves in (u,v) (their p-curves on the face), #n x 2 each: where a grid edge
+  /// crosses the trim (clip_to_trim.h).
+  std::vector<MatrixX2d> trim_uv;
 };
 
 /// An edge shared by two faces of the model: a seam between their charts.

@@ -18,10 +18,30 @@ double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
+/// The first parameter s in [0, 1] at which a + s (b - a) meets a segment of the polylines, or -1.
+double first_crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<MatrixX2d>& polylines) {
+  const Eigen::Vector2d d = b - a;
+  const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  double best = 2;
+  for (const MatrixX2d& P : polylines)
+    for (Eigen::Index k = 0; k + 1 < P.rows(); ++k) {
+      const Eigen::Vector2d p = P.row(k).transpose(), q = P.row(k + 1).transpose();
+      if (std::max(p.x(), q.x()) < lo.x() || std::min(p.x(), q.x()) > hi.x() || std::max(p.y(), q.y()) < lo.y() ||
+          std::min(p.y(), q.y()) > hi.y())
+        continue;
+      const Eigen::Vector2d e = q - p, w = p - a;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (den == 0) continue;
+      const double s = (w.x() * e.y() - w.y() * e.x()) / den, r = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (s >= 0 && s <= 1 && r >= 0 && r <= 1) best = std::min(best, s);
+    }
+  return best <= 1 ? best : -1;
+}
+
 }  // namespace
 
 Chart clip_chart_to_trim(const Chart& chart, const MatrixX2d& source_uv, const ParamDomain& d, const TrimTest& inside,
-                         TrimCuts& cuts, TrimClipCount* count) {
+                         const std::vector<MatrixX2d>& trim_uv, TrimCuts& cuts, TrimClipCount* count) {
   const TriMesh& m = chart.mesh;
   const double pu = d.u1 - d.u0, pv = d.v1 - d.v0;
   auto classify = [&](Eigen::Vector2d p) {
@@ -83,12 +103,15 @@ Chart clip_chart_to_trim(const Chart& chart, const MatrixX2d& source_uv, const P
       const size_t ki = a_in ? k : k2, ko = a_in ? k2 : k;  // the inside and outside corners
       auto [it, fresh] = v_cut.try_emplace({f[ki], f[ko]}, -1, 0.0);
       if (fresh) {
-        double lo = 0, hi = 1;  // inside at lo, outside at hi
-        for (int b = 0; b < kBisections; ++b) {
-          const double mid = 0.5 * (lo + hi);
-          (classify(uv[ki] + mid * (uv[ko] - uv[ki])) ? lo : hi) = mid;
+        double s = first_crossing(uv[ki], uv[ko], trim_uv);
+        if (s < 0) {
+          double lo = 0, hi = 1;  // inside at lo, outside at hi
+          for (int b = 0; b < kBisections; ++b) {
+            const double mid = 0.5 * (lo + hi);
+            (classify(uv[ki] + mid * (uv[ko] - uv[ki])) ? lo : hi) = mid;
+          }
+          s = lo;
         }
-        const double s = lo;
         const int src_in = source[static_cast<size_t>(f[ki])], src_out = source[static_cast<size_t>(f[ko])];
         auto [sit, sfresh] = cuts.by_edge.try_emplace({src_in, src_out}, static_cast<int>(cuts.points.size()));
         const Eigen::Vector3d p = V[static_cast<size_t>(f[ki])] + s * (V[static_cast<size_t>(f[ko])] - V[static_cast<size_t>(f[ki])]);

@@ -58,7 +58,7 @@ void clip_to_face_trim(Flattening& f, const MatrixX2d& source_uv, const CadFace&
     throw InvalidInput(error_message(face.surface->name(), "the flattening's vertices are not the face's samples"));
   TrimCuts cuts;
   cuts.first_row = f.source_V.rows();
-  for (Chart& c : f.charts) c = clip_chart_to_trim(c, source_uv, face.surface->domain(), face.inside, cuts);
+  for (Chart& c : f.charts) c = clip_chart_to_trim(c, source_uv, face.surface->domain(), face.inside, face.trim_uv, cuts);
   f.source_V.conservativeResize(cuts.first_row + static_cast<Eigen::Index>(cuts.points.size()), 3);
   for (size_t k = 0; k < cuts.points.size(); ++k)
     f.source_V.row(cuts.first_row + static_cast<Eigen::Index>(k)) = cuts.points[k].transpose();

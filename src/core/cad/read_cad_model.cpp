@@ -8,6 +8,7 @@
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
+#include <Geom2d_Curve.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <Message.hxx>
@@ -54,6 +55,21 @@ MatrixX3d sample_edge(const TopoDS_Edge& e) {
     P.row(k) << p.X(), p.Y(), p.Z();
   }
   if (e.Orientation() == TopAbs_REVERSED) P = P.colwise().reverse().eval();
+  return P;
+}
+
+constexpr int kPcurveSamples = 4097;
+
+/// The p-curve of `e` on `face` in (u,v): its chords are within 3e-7 of a circle's radius of it.
+MatrixX2d sample_pcurve(const TopoDS_Edge& e, const TopoDS_Face& face) {
+  double t0 = 0, t1 = 0;
+  const opencascade::handle<Geom2d_Curve> c = BRep_Tool::CurveOnSurface(e, face, t0, t1);
+  if (c.IsNull()) return {};
+  MatrixX2d P(kPcurveSamples, 2);
+  for (int k = 0; k < kPcurveSamples; ++k) {
+    const gp_Pnt2d p = c->Value(t0 + (t1 - t0) * k / (kPcurveSamples - 1));
+    P.row(k) << p.X(), p.Y();
+  }
   return P;
 }
 
@@ -120,6 +136,7 @@ CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
     b.model_edge = shared_edges.FindIndex(e) - 1;
     b.points = sample_edge(e);
     f.boundary.push_back(std::move(b));
+    f.trim_uv.push_back(sample_pcurve(e, face));
   }
   return f;
 }
