@@ -11,8 +11,9 @@ nlohmann::json cad_json(const CadModel& model, const CadFlattening& f) {
     faces.push_back({{"face", r.face},
                      {"kind", r.kind},
                      {"charts", {r.first_chart, r.num_charts}},
-                     {"trimmed", r.outside_quads > 0},
+                     {"trimmed", r.trimmed()},
                      {"outside_quads", r.outside_quads},
+                     {"clipped_quads", r.crossed_quads},
                      {"outline_3d_mm", r.outline_mm},
                      {"outline_flat_mm", r.flat_outline_mm},
                      {"outline_gap_mm", r.outline_gap_mm}});
@@ -30,9 +31,10 @@ nlohmann::json cad_json(const CadModel& model, const CadFlattening& f) {
 void print_cad_summary(std::ostream& out, const CadFlattening& f) {
   for (const CadFaceResult& r : f.faces) {
     out << "  face " << r.face << " (" << r.kind << "): " << r.num_charts << " chart(s)";
-    if (r.outside_quads > 0)
-      out << ", trimmed (" << r.outside_quads << " quads outside), outline " << r.outline_mm << " mm in 3D, "
-          << r.flat_outline_mm << " mm flat, the kept quads within " << r.outline_gap_mm << " mm of it";
+    if (r.trimmed())
+      out << ", trimmed (" << r.outside_quads << " quads outside, " << r.crossed_quads
+          << " clipped to the trim), outline " << r.outline_mm << " mm in 3D, " << r.flat_outline_mm
+          << " mm flat, the clipped triangles within " << r.outline_gap_mm << " mm of it";
     out << "\n";
   }
   for (const CadSeam& s : f.seams) {

@@ -31,7 +31,7 @@ const char* const kAnalyzeHelp =
     "whole mesh and for each texture chart (UV island). Prints a table, or the JSON object with --json.\n"
     "A built-in or formula surface (or a .surface file) is measured by its own parameterisation,\n"
     "(u,v) as flat coordinates (Catmull's mapping) on its grid; a CAD file the same face by face\n"
-    "(one chart per face, trimmed faces over the quads inside their trim).\n"
+    "(one chart per face, trimmed faces clipped to their trim).\n"
     "\n"
     "  --scale S         area (default): one global scale makes flat area equal surface area, for\n"
     "                    UVs in arbitrary units (e.g. [0,1]); physical: UVs are lengths in the\n"

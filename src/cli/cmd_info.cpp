@@ -59,7 +59,8 @@ void print_cad(const InputSource& in) {
     const FaceGrid fg = sample_face(f, in.cad_grid.first, in.cad_grid.second);
     const int quads = (fg.grid.nu - 1) * (fg.grid.nv - 1);
     std::cout << ", " << (fg.trimmed() ? "trimmed: " : "untrimmed: ") << quads - fg.outside_quads << " of " << quads
-              << " quads of its " << fg.grid.nu << "x" << fg.grid.nv << " grid inside, ";
+              << " quads of its " << fg.grid.nu << "x" << fg.grid.nv << " grid inside (" << fg.crossed_quads
+              << " of them crossed by the trim), ";
     print_size(std::cout, fg.grid.M, "");
   }
   for (const CadEdge& e : m.edges) {

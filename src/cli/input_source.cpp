@@ -33,7 +33,7 @@ const char* const kSurfaceHelp =
     "  --domain D        a formula's domain U0:U1,V0:V1 (constant formulas, e.g. 0:2*pi,-1:1)\n"
     "  --surface F.step  a CAD file (.step, .stp, .iges, .igs): every face, flattened face by face on\n"
     "                    its own (u,v) domain (--grid per face, default 65x65), trimmed faces over\n"
-    "                    the quads inside their trim; --face K flattens face K only\n";
+    "                    the quads clipped to their trim; --face K flattens face K only\n";
 
 SourceKind source_kind(const std::string& what) {
   if (is_builtin_surface(what)) return SourceKind::builtin;

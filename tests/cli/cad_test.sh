@@ -35,6 +35,7 @@ grep -q "seam edge 0 (faces 0 1)" "$TMP/out" "$TMP/err" && pass || fail "flatten
 # The trimmed B-spline patch: trimmed, its outline as long flat as in 3D; an IGES file reads too
 expect 0 - flatten "$TMP/patch.step" --method arap --out "$TMP/patch.obj" --report "$TMP/patch.json"
 json "$TMP/patch.json" 'j["cad"]["faces"][0]["trimmed"] and j["cad"]["faces"][0]["kind"] == "B-spline"'
+json "$TMP/patch.json" 'j["cad"]["faces"][0]["clipped_quads"] > 0 and j["cad"]["faces"][0]["outline_gap_mm"] < 0.01'
 json "$TMP/patch.json" 'abs(j["cad"]["faces"][0]["outline_flat_mm"] - j["cad"]["faces"][0]["outline_3d_mm"]) < 1e-3 * j["cad"]["faces"][0]["outline_3d_mm"]'
 expect 0 - flatten "$TMP/cylinder.igs" --method geodesic --out "$TMP/igs.obj" --report "$TMP/igs.json"
 json "$TMP/igs.json" 'len(j["cad"]["faces"]) == 3 and len(j["cad"]["seams"]) == 2'

@@ -120,6 +120,7 @@ CadFlattening flatten_cad(const CadModel& model, const std::string& method, cons
     r.first_chart = static_cast<int>(charts.size());
     r.num_charts = static_cast<int>(f.charts.size());
     r.outside_quads = fg.outside_quads;
+    r.crossed_quads = fg.crossed_quads;
     out.faces.push_back(r);
     for (const std::string& n : f.notes) notes.push_back("face " + std::to_string(k) + ": " + n);
     for (Chart& c : f.charts) {

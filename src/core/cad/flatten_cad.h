@@ -24,8 +24,11 @@ struct CadFaceResult {
   int face = 0;
   std::string kind;
   int first_chart = 0, num_charts = 0;  ///< its charts in the result, first_chart..+num_charts-1
-  int outside_quads = 0;                ///< quads left out by the trim (0: untrimmed)
-  /// Each boundary edge of the face carried into its charts (locate_on_charts), placed, mm.
+  int outside_quads = 0;                ///< quads left out by the trim: no corner inside
+  int crossed_quads = 0;                ///< quads the trim crosses, their triangles clipped to it
+  bool trimmed() const { return outside_quads > 0 || crossed_quads > 0; }
+  /// Each boundary edge of the face carried into its charts (locate_on_charts), placed, mm: on a
+  /// trimmed face the outline of its clipped triangles (clip_to_trim.h), up to a chord's sagitta.
   std::vector<MatrixX2d> flat_outline;
   double outline_gap_mm = 0;  ///< the largest distance from a boundary sample to the face's triangles
   double outline_mm = 0;      ///< 3D length of the sampled boundary
@@ -48,8 +51,9 @@ struct CadFlattening {
 
 /// Flattens the faces of `model` with `method` (any method that works on sampled surfaces): an
 /// untrimmed face as a sampled surface (flatten_grid); a trimmed one by the piece methods over the
-/// free quads (PiecesOptions::free_quads), by the others as the mesh of its free quads (flatten_mesh,
-/// with (u,v) as texture coordinates for catmull). Throws InvalidInput naming the file and face for
+/// free quads (PiecesOptions::free_quads: every quad with a corner inside the trim), by the others as
+/// the mesh of its free quads (flatten_mesh, with (u,v) as texture coordinates for catmull), its
+/// charts then clipped to the trim (clip_chart_to_trim), so their outline is the developed trim. Throws InvalidInput naming the file and face for
 /// a face index outside the model, a method that does not work on sampled surfaces, and whatever
 /// sampling or the method refuses.
 CadFlattening flatten_cad(const CadModel& model, const std::string& method, const FlattenOptions& opts = {},
