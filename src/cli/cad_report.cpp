@@ -10,6 +10,7 @@ nlohmann::json cad_json(const CadModel& model, const CadFlattening& f) {
   for (const CadFaceResult& r : f.faces)
     faces.push_back({{"face", r.face},
                      {"kind", r.kind},
+                     {"reversed", model.faces[static_cast<size_t>(r.face)].reversed},
                      {"charts", {r.first_chart, r.num_charts}},
                      {"trimmed", r.trimmed()},
                      {"outside_quads", r.outside_quads},

@@ -8,7 +8,7 @@
 
 namespace unfurl::cli {
 
-/// {"file", "faces": [{"face", "kind", "charts": [first, count], "trimmed", "outside_quads", "clipped_quads",
+/// {"file", "faces": [{"face", "kind", "reversed", "charts": [first, count], "trimmed", "outside_quads", "clipped_quads",
 /// "outline_3d_mm", "outline_flat_mm", "outline_gap_mm"}], "seams": [{"edge", "faces", "length_3d_mm",
 /// "flat_length_mm", "difference_mm"}]}.
 nlohmann::json cad_json(const CadModel& model, const CadFlattening& f);

@@ -54,7 +54,7 @@ void print_cad(const InputSource& in) {
   std::cout << m.path << ": CAD model, " << m.faces.size() << " face(s), " << m.edges.size()
             << " edge(s) shared by two faces (seams)\n";
   for (const CadFace& f : m.faces) {
-    std::cout << "  face " << f.index << ": " << f.kind << ", ";
+    std::cout << "  face " << f.index << ": " << f.kind << (f.reversed ? " (reversed: u mirrored)" : "") << ", ";
     print_domain(std::cout, f.surface->domain());
     const FaceGrid fg = sample_face(f, in.cad_grid.first, in.cad_grid.second);
     const int quads = (fg.grid.nu - 1) * (fg.grid.nv - 1);

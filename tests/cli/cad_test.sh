@@ -39,6 +39,9 @@ json "$TMP/patch.json" 'j["cad"]["faces"][0]["clipped_quads"] > 0 and j["cad"]["
 json "$TMP/patch.json" 'abs(j["cad"]["faces"][0]["outline_flat_mm"] - j["cad"]["faces"][0]["outline_3d_mm"]) < 1e-3 * j["cad"]["faces"][0]["outline_3d_mm"]'
 expect 0 - flatten "$TMP/cylinder.igs" --method geodesic --out "$TMP/igs.obj" --report "$TMP/igs.json"
 json "$TMP/igs.json" 'len(j["cad"]["faces"]) == 3 and len(j["cad"]["seams"]) == 2'
+# A reversed face (the cone's base) is flattened as seen from outside: u mirrored, reported
+expect 0 - flatten "$TMP/cone.step" --method geodesic --grid 33x33 --out "$TMP/cone.obj" --report "$TMP/cone.json"
+json "$TMP/cone.json" '[f["reversed"] for f in j["cad"]["faces"]].count(True) == 1 and j["problems"] == []'
 
 # info and analyze
 expect 0 - info "$TMP/cylinder.step"

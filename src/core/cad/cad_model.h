@@ -24,9 +24,13 @@ struct CadBoundaryEdge {
 struct CadFace {
   int index = 0;         ///< 0-based, in the order the file's shapes list them
   std::string kind;      ///< the surface type: "plane", "cylinder", "cone", "sphere", "torus", "B-spline", ...
-  SurfacePtr surface;    ///< the face's surface on the (u,v) bounding box of the face (mm)
-  /// The trim test: whether (u,v) lies inside the face or on its boundary (Open CASCADE's 2D face
-  /// classifier on the face's wires in (u,v)).
+  /// The face's surface on the (u,v) bounding box of the face (mm), oriented so that x_u x x_v points
+  /// out of the solid (to the side the face's orientation says): Open CASCADE's surface, or for a
+  /// reversed face the same with u mirrored (mirrored_surface.h).
+  SurfacePtr surface;
+  bool reversed = false;  ///< the face is TopAbs_REVERSED: `surface` is Open CASCADE's with u -> u0 + u1 - u
+  /// The trim test: whether (u,v) of `surface` lies inside the face or on its boundary (Open
+  /// CASCADE's 2D face classifier on the face's wires in (u,v)).
   std::function<bool(double, double)> inside;
   std::vector<CadBoundaryEdge> boundary;  ///< every non-degenerate edge of its wires, the seam edge of a
                                           ///< closed surface left out (it is no outline)

@@ -33,6 +33,7 @@
 
 #include "core/cad/occt_surface.h"
 #include "core/cad/bspline_from_occt.h"
+#include "core/cad/mirrored_surface.h"
 #include "core/error.h"
 
 namespace unfurl {
@@ -137,6 +138,17 @@ CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
     b.points = sample_edge(e);
     f.boundary.push_back(std::move(b));
     f.trim_uv.push_back(sample_pcurve(e, face));
+  }
+  if (face.Orientation() == TopAbs_REVERSED) {  // the outside is on the side of -x_u x x_v: mirror u
+    f.reversed = true;
+    auto mirrored = std::make_shared<MirroredUSurface>(f.surface);
+    f.surface = mirrored;
+    f.inside = [classifier, mirrored](double u, double v) {
+      const TopAbs_State st = classifier->Perform(gp_Pnt2d(mirrored->mirror(u), v), Standard_False);
+      return st == TopAbs_IN || st == TopAbs_ON;
+    };
+    for (MatrixX2d& P : f.trim_uv)
+      for (Eigen::Index k = 0; k < P.rows(); ++k) P(k, 0) = mirrored->mirror(P(k, 0));
   }
   return f;
 }

@@ -4,6 +4,7 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepLib.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRep_Builder.hxx>
@@ -58,6 +59,8 @@ void write_iges(const TopoDS_Shape& shape, const std::string& path) {
 }
 
 TopoDS_Shape cylinder_solid(double r, double h) { return BRepPrimAPI_MakeCylinder(r, h).Shape(); }
+
+TopoDS_Shape box_solid(double a, double b, double c) { return BRepPrimAPI_MakeBox(a, b, c).Shape(); }
 
 TopoDS_Shape cone_solid(double r, double h) { return BRepPrimAPI_MakeCone(r, 0, h).Shape(); }
 

@@ -14,6 +14,8 @@ void write_iges(const TopoDS_Shape& shape, const std::string& path);
 
 /// The solid cylinder of radius r and height h about z (lateral face, top and bottom discs).
 TopoDS_Shape cylinder_solid(double r, double h);
+/// The box [0, a] x [0, b] x [0, c]: six plane faces, three of them reversed against their planes.
+TopoDS_Shape box_solid(double a, double b, double c);
 /// The solid cone with base radius r at z = 0 and apex at z = h.
 TopoDS_Shape cone_solid(double r, double h);
 /// A B-spline surface approximating the cylinder x = R sin(s/R), y = t, z = R cos(s/R) over

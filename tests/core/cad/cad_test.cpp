@@ -65,7 +65,7 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
   test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
   test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
   test::write_step(test::nurbs_cylinder_face(30, 50, 1.5 * std::numbers::pi), dir + "/nurbs.step");
-  int own_bsplines = 0;
+  int own_bsplines = 0, reversed = 0;
   for (const std::string file : {"patch.step", "cone.step", "nurbs.step"}) {
     const CadModel m = read_cad_model(dir + "/" + file);
     const auto reference = occt_surfaces(dir + "/" + file);
@@ -75,9 +75,13 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
       own_bsplines += dynamic_cast<const BSplineSurface*>(f.surface.get()) != nullptr;
       const ParamDomain d = f.surface->domain();
       const double hu = 1e-4 * (d.u1 - d.u0), hv = 1e-4 * (d.v1 - d.v0);
+      // A reversed face is Open CASCADE's surface with u mirrored: x(u, v) = g(u0 + u1 - u, v).
+      auto occt_u = [&](double u) { return f.reversed ? d.u0 + d.u1 - u : u; };
+      const double sign_u = f.reversed ? -1 : 1;
+      reversed += f.reversed;
       auto D0 = [&](double u, double v) {
         gp_Pnt p;
-        g->D0(u, v, p);
+        g->D0(occt_u(u), v, p);
         return Eigen::Vector3d(p.X(), p.Y(), p.Z());
       };
       auto vec = [](const gp_XYZ& a) { return Eigen::Vector3d(a.X(), a.Y(), a.Z()); };
@@ -87,14 +91,14 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
         const double scale = std::max(1.0, x.x.norm());
         gp_Pnt p;
         gp_Vec du, dv, duu, dvv, duv;
-        g->D2(u, v, p, du, dv, duu, dvv, duv);
+        g->D2(occt_u(u), v, p, du, dv, duu, dvv, duv);
         // Open CASCADE's own D2, to rounding (the project's B-spline evaluation or D2 itself).
         const double su = scale / (d.u1 - d.u0), sv = scale / (d.v1 - d.v0);
         EXPECT_LT((x.x - vec(p.XYZ())).norm(), 1e-11 * scale) << file;
-        EXPECT_LT((x.xu - vec(du.XYZ())).norm(), 1e-10 * su) << file;
+        EXPECT_LT((x.xu - sign_u * vec(du.XYZ())).norm(), 1e-10 * su) << file;
         EXPECT_LT((x.xv - vec(dv.XYZ())).norm(), 1e-10 * sv) << file;
         EXPECT_LT((x.xuu - vec(duu.XYZ())).norm(), 1e-9 * su / (d.u1 - d.u0)) << file;
-        EXPECT_LT((x.xuv - vec(duv.XYZ())).norm(), 1e-9 * su / (d.v1 - d.v0)) << file;
+        EXPECT_LT((x.xuv - sign_u * vec(duv.XYZ())).norm(), 1e-9 * su / (d.v1 - d.v0)) << file;
         EXPECT_LT((x.xvv - vec(dvv.XYZ())).norm(), 1e-9 * sv / (d.v1 - d.v0)) << file;
         // Central differences of D0: O(h^2) errors, h = 1e-4 of the domain.
         EXPECT_LT((x.xu - (D0(u + hu, v) - D0(u - hu, v)) / (2 * hu)).norm(), 1e-5 * su) << file;
@@ -110,6 +114,7 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
     }
   }
   EXPECT_EQ(own_bsplines, 2);  // the patch (polynomial) and the NURBS cylinder (rational)
+  EXPECT_GT(reversed, 0);      // the cone's base (its plane's normal points into the solid)
 }
 
 TEST(CadCylinder, LateralFaceDevelopsIntoTheExactRectangle) {
@@ -275,6 +280,58 @@ TEST(CadTrimmedFace, CylinderFaceTrimmedByAnEllipseDevelopsIntoTheCircle) {
   std::printf("cylinder R = %g trimmed to develop a circle of radius %g: flat area %.6g (pi a^2 %.6g), fitted radius "
               "%.6g, outline gap %.3g mm\n",
               R, a, flat_area(f, fr), std::numbers::pi * a * a, c.radius, fr.outline_gap_mm);
+}
+
+// For every triangle of every chart of `f`: whether its 3D normal (F's order) points away from
+// `centre` (outward on a convex solid around it) and its flat image keeps F's orientation.
+struct Sides {
+  int outward = 0, inward = 0, flat_positive = 0, flat_negative = 0;
+};
+Sides sides(const CadFlattening& f, const Eigen::Vector3d& centre) {
+  Sides s;
+  for (const Chart& c : f.result.charts) {
+    const TriMesh& m = c.mesh;
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
+      const Eigen::Vector3d a = m.V.row(m.F(t, 0)), b = m.V.row(m.F(t, 1)), d = m.V.row(m.F(t, 2));
+      const double out = (b - a).cross(d - a).dot((a + b + d) / 3 - centre);
+      ++(out > 0 ? s.outward : s.inward);
+      const Eigen::Vector2d p = m.UV.row(m.FUV(t, 0)), q = m.UV.row(m.FUV(t, 1)), r = m.UV.row(m.FUV(t, 2));
+      ++((q - p).x() * (r - p).y() - (q - p).y() * (r - p).x() > 0 ? s.flat_positive : s.flat_negative);
+    }
+  }
+  return s;
+}
+
+TEST(CadOrientation, EveryFaceOfASolidIsSeenFromOutside) {
+  const std::string dir = test::scratch_dir("cad_orientation");
+  test::write_step(test::box_solid(30, 20, 10), dir + "/box.step");
+  test::write_step(test::cylinder_solid(20, 50), dir + "/cylinder.step");
+  test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
+  test::write_iges(test::cylinder_solid(20, 50), dir + "/cylinder.igs");
+  struct Case {
+    std::string file, method;
+    Eigen::Vector3d centre;
+  };
+  for (const Case& k : {Case{"box.step", "arap", {15, 10, 5}}, Case{"box.step", "geodesic", {15, 10, 5}},
+                        Case{"cylinder.step", "geodesic", {0, 0, 25}}, Case{"cone.step", "geodesic", {0, 0, 20}},
+                        Case{"cylinder.igs", "geodesic", {0, 0, 25}}}) {
+    const CadModel m = read_cad_model(dir + "/" + k.file);
+    int reversed = 0;
+    for (const CadFace& face : m.faces) reversed += face.reversed;
+    // The test means something: some face of each STEP solid is reversed (IGES writes the faces'
+    // surfaces already facing out).
+    if (k.file.ends_with(".step")) EXPECT_GT(reversed, 0) << k.file;
+    const CadFlattening f = flatten_cad(m, k.method, {}, {.grid = {33, 33}, .faces = {}});
+    EXPECT_EQ(f.faces.size(), m.faces.size());
+    const Sides s = sides(f, k.centre);
+    EXPECT_EQ(s.inward, 0) << k.file << " " << k.method;
+    EXPECT_EQ(s.flat_negative, 0) << k.file << " " << k.method;
+    EXPECT_GT(s.outward, 0);
+    EXPECT_TRUE(check_flattening(f.result).empty()) << k.file << " " << k.method;
+    std::printf("%s, %s: %d face(s), %d reversed; %d triangles facing out, %d in; %d flat positive, %d negative\n",
+                k.file.c_str(), k.method.c_str(), static_cast<int>(m.faces.size()), reversed, s.outward, s.inward,
+                s.flat_positive, s.flat_negative);
+  }
 }
 
 TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
