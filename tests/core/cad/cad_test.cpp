@@ -320,7 +320,9 @@ TEST(CadOrientation, EveryFaceOfASolidIsSeenFromOutside) {
     for (const CadFace& face : m.faces) reversed += face.reversed;
     // The test means something: some face of each STEP solid is reversed (IGES writes the faces'
     // surfaces already facing out).
-    if (k.file.ends_with(".step")) EXPECT_GT(reversed, 0) << k.file;
+    if (k.file.ends_with(".step")) {
+      EXPECT_GT(reversed, 0) << k.file;
+    }
     const CadFlattening f = flatten_cad(m, k.method, {}, {.grid = {33, 33}, .faces = {}});
     EXPECT_EQ(f.faces.size(), m.faces.size());
     const Sides s = sides(f, k.centre);
