@@ -93,4 +93,10 @@ if(TARGET unfurl_cad_fixtures)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cad_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli_cad
                    $<TARGET_FILE:unfurl_cad_fixtures>)
   set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300)
+  # `unfurl render` of a STEP file: the flat and pattern views checked in the PNGs.
+  add_test(NAME cli_render_cad
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cad_test.sh $<TARGET_FILE:unfurl>
+                   ${PROJECT_BINARY_DIR}/test_scratch/render_cad $<TARGET_FILE:unfurl_png_check>
+                   $<TARGET_FILE:unfurl_cad_fixtures>)
+  set_tests_properties(cli_render_cad PROPERTIES LABELS "cli;render" TIMEOUT 300)
 endif()
