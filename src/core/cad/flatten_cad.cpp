@@ -58,7 +58,12 @@ void clip_to_face_trim(Flattening& f, const MatrixX2d& source_uv, const CadFace&
     throw InvalidInput(error_message(face.surface->name(), "the flattening's vertices are not the face's samples"));
   TrimCuts cuts;
   cuts.first_row = f.source_V.rows();
-  for (Chart& c : f.charts) c = clip_chart_to_trim(c, source_uv, face.surface->domain(), face.inside, face.trim_uv, cuts);
+  std::vector<Chart> kept;
+  for (const Chart& c : f.charts) {
+    Chart clipped = clip_chart_to_trim(c, source_uv, face.surface->domain(), face.inside, face.trim_uv, cuts);
+    if (clipped.mesh.F.rows() > 0) kept.push_back(std::move(clipped));  // a piece wholly outside the trim goes
+  }
+  f.charts = std::move(kept);
   f.source_V.conservativeResize(cuts.first_row + static_cast<Eigen::Index>(cuts.points.size()), 3);
   for (size_t k = 0; k < cuts.points.size(); ++k)
     f.source_V.row(cuts.first_row + static_cast<Eigen::Index>(k)) = cuts.points[k].transpose();
@@ -68,9 +73,10 @@ Flattening flatten_face(const CadFace& face, const FaceGrid& fg, const MethodInf
   if (!fg.trimmed()) return flatten_grid(fg.grid, info.name, opts);
   Flattening f;
   if (info.pieces) {
-    FlattenOptions o = opts;
-    o.pieces.free_quads = fg.free;
-    f = flatten_grid(fg.grid, info.name, o);
+    // The pieces grow over the whole (u,v) box, the surface beyond the trim included, and are then
+    // clipped: grown over the quads inside the trim only, the rectangles of the grid methods cannot
+    // cover a disc-like face as one piece (a disc of 65x65 quads took 61).
+    f = flatten_grid(fg.grid, info.name, opts);
     clip_to_face_trim(f, welded_grid_uv(fg.grid), face);
   } else {
     const TriMesh m = free_quad_mesh(fg);

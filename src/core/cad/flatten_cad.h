@@ -50,10 +50,12 @@ struct CadFlattening {
 };
 
 /// Flattens the faces of `model` with `method` (any method that works on sampled surfaces): an
-/// untrimmed face as a sampled surface (flatten_grid); a trimmed one by the piece methods over the
-/// free quads (PiecesOptions::free_quads: every quad with a corner inside the trim), by the others as
-/// the mesh of its free quads (flatten_mesh, with (u,v) as texture coordinates for catmull), its
-/// charts then clipped to the trim (clip_chart_to_trim), so their outline is the developed trim. Throws InvalidInput naming the file and face for
+/// untrimmed face as a sampled surface (flatten_grid); a trimmed one by the piece methods over its
+/// whole (u,v) box (the surface beyond the trim included: the grid pieces are rectangles, so grown
+/// over the quads inside the trim alone they could not cover a disc-like face as one piece), by the
+/// others as the mesh of its free quads (every quad with a corner inside the trim; flatten_mesh, with
+/// (u,v) as texture coordinates for catmull); its charts then clipped to the trim
+/// (clip_chart_to_trim), so their outline is the developed trim, and those left empty dropped. Throws InvalidInput naming the file and face for
 /// a face index outside the model, a method that does not work on sampled surfaces, and whatever
 /// sampling or the method refuses.
 CadFlattening flatten_cad(const CadModel& model, const std::string& method, const FlattenOptions& opts = {},

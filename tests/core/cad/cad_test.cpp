@@ -336,6 +336,37 @@ TEST(CadOrientation, EveryFaceOfASolidIsSeenFromOutside) {
   }
 }
 
+TEST(CadTrimmedFace, PieceMethodsGiveOnePieceOnADevelopableDiscLikeFace) {
+  const std::string dir = test::scratch_dir("cad_trimmed_pieces");
+  test::write_step(test::plane_disc(20), dir + "/disc.step");
+  test::write_step(test::cylinder_face_trimmed_to_develop_a_circle(30, 15), dir + "/trimmed_cylinder.step");
+  test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
+  struct Case {
+    std::string file;
+    double area;  // the trim's developed area, mm^2 (0: not known in closed form)
+  };
+  for (const Case& k : {Case{"disc.step", std::numbers::pi * 400}, Case{"trimmed_cylinder.step", std::numbers::pi * 225},
+                        Case{"patch.step", 0}})
+    for (const std::string method : {"geodesic", "relax"}) {
+      const CadModel m = read_cad_model(dir + "/" + k.file);
+      const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+      const CadFaceResult& fr = f.faces[0];
+      EXPECT_GT(fr.outside_quads, 0) << k.file;
+      // A developable face grows as one piece (the metric stays below the threshold everywhere);
+      // grown over the quads inside the trim alone, the grid's rectangles took 61 pieces on the disc.
+      EXPECT_EQ(fr.num_charts, 1) << k.file << " " << method;
+      if (k.area > 0) {
+        EXPECT_NEAR(flat_area(f, fr), k.area, 1e-3 * k.area) << k.file << " " << method;
+      }
+      EXPECT_LT(fr.outline_gap_mm, 0.01) << k.file << " " << method;
+      EXPECT_NEAR(fr.flat_outline_mm, fr.outline_mm, 2e-3 * fr.outline_mm) << k.file << " " << method;
+      EXPECT_TRUE(check_flattening(f.result).empty()) << k.file << " " << method;
+      std::printf("%s, %s: %d piece(s), flat area %.6g mm^2, outline %.6g flat / %.6g mm 3D, gap %.3g mm\n",
+                  k.file.c_str(), method.c_str(), fr.num_charts, flat_area(f, fr), fr.flat_outline_mm, fr.outline_mm,
+                  fr.outline_gap_mm);
+    }
+}
+
 TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
   const double R = 25, H = 40;
   const std::string path = test::scratch_dir("cad_two_faces") + "/half_cylinder.step";
