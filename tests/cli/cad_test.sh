@@ -35,9 +35,13 @@ grep -q "seam edge 0 (faces 0 1)" "$TMP/out" "$TMP/err" && pass || fail "flatten
 # The trimmed B-spline patch: trimmed, its outline as long flat as in 3D; an IGES file reads too
 expect 0 - flatten "$TMP/patch.step" --method arap --out "$TMP/patch.obj" --report "$TMP/patch.json"
 json "$TMP/patch.json" 'j["cad"]["faces"][0]["trimmed"] and j["cad"]["faces"][0]["kind"] == "B-spline"'
+json "$TMP/patch.json" 'j["cad"]["faces"][0]["clipped_quads"] > 0 and j["cad"]["faces"][0]["outline_gap_mm"] < 0.01'
 json "$TMP/patch.json" 'abs(j["cad"]["faces"][0]["outline_flat_mm"] - j["cad"]["faces"][0]["outline_3d_mm"]) < 1e-3 * j["cad"]["faces"][0]["outline_3d_mm"]'
 expect 0 - flatten "$TMP/cylinder.igs" --method geodesic --out "$TMP/igs.obj" --report "$TMP/igs.json"
 json "$TMP/igs.json" 'len(j["cad"]["faces"]) == 3 and len(j["cad"]["seams"]) == 2'
+# A reversed face (the cone's base) is flattened as seen from outside: u mirrored, reported
+expect 0 - flatten "$TMP/cone.step" --method geodesic --grid 33x33 --out "$TMP/cone.obj" --report "$TMP/cone.json"
+json "$TMP/cone.json" '[f["reversed"] for f in j["cad"]["faces"]].count(True) == 1 and j["problems"] == []'
 
 # info and analyze
 expect 0 - info "$TMP/cylinder.step"

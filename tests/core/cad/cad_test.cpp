@@ -23,6 +23,7 @@
 #include "core/cad/occt_surface.h"
 #include "core/cad/read_cad_model.h"
 #include "core/error.h"
+#include "core/flatten/charts/check_flattening.h"
 #include "core/surface/bspline_surface.h"
 #include "support/flat_fit.h"
 #include "support/test_paths.h"
@@ -64,7 +65,7 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
   test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
   test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
   test::write_step(test::nurbs_cylinder_face(30, 50, 1.5 * std::numbers::pi), dir + "/nurbs.step");
-  int own_bsplines = 0;
+  int own_bsplines = 0, reversed = 0;
   for (const std::string file : {"patch.step", "cone.step", "nurbs.step"}) {
     const CadModel m = read_cad_model(dir + "/" + file);
     const auto reference = occt_surfaces(dir + "/" + file);
@@ -74,9 +75,13 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
       own_bsplines += dynamic_cast<const BSplineSurface*>(f.surface.get()) != nullptr;
       const ParamDomain d = f.surface->domain();
       const double hu = 1e-4 * (d.u1 - d.u0), hv = 1e-4 * (d.v1 - d.v0);
+      // A reversed face is Open CASCADE's surface with u mirrored: x(u, v) = g(u0 + u1 - u, v).
+      auto occt_u = [&](double u) { return f.reversed ? d.u0 + d.u1 - u : u; };
+      const double sign_u = f.reversed ? -1 : 1;
+      reversed += f.reversed;
       auto D0 = [&](double u, double v) {
         gp_Pnt p;
-        g->D0(u, v, p);
+        g->D0(occt_u(u), v, p);
         return Eigen::Vector3d(p.X(), p.Y(), p.Z());
       };
       auto vec = [](const gp_XYZ& a) { return Eigen::Vector3d(a.X(), a.Y(), a.Z()); };
@@ -86,14 +91,14 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
         const double scale = std::max(1.0, x.x.norm());
         gp_Pnt p;
         gp_Vec du, dv, duu, dvv, duv;
-        g->D2(u, v, p, du, dv, duu, dvv, duv);
+        g->D2(occt_u(u), v, p, du, dv, duu, dvv, duv);
         // Open CASCADE's own D2, to rounding (the project's B-spline evaluation or D2 itself).
         const double su = scale / (d.u1 - d.u0), sv = scale / (d.v1 - d.v0);
         EXPECT_LT((x.x - vec(p.XYZ())).norm(), 1e-11 * scale) << file;
-        EXPECT_LT((x.xu - vec(du.XYZ())).norm(), 1e-10 * su) << file;
+        EXPECT_LT((x.xu - sign_u * vec(du.XYZ())).norm(), 1e-10 * su) << file;
         EXPECT_LT((x.xv - vec(dv.XYZ())).norm(), 1e-10 * sv) << file;
         EXPECT_LT((x.xuu - vec(duu.XYZ())).norm(), 1e-9 * su / (d.u1 - d.u0)) << file;
-        EXPECT_LT((x.xuv - vec(duv.XYZ())).norm(), 1e-9 * su / (d.v1 - d.v0)) << file;
+        EXPECT_LT((x.xuv - sign_u * vec(duv.XYZ())).norm(), 1e-9 * su / (d.v1 - d.v0)) << file;
         EXPECT_LT((x.xvv - vec(dvv.XYZ())).norm(), 1e-9 * sv / (d.v1 - d.v0)) << file;
         // Central differences of D0: O(h^2) errors, h = 1e-4 of the domain.
         EXPECT_LT((x.xu - (D0(u + hu, v) - D0(u - hu, v)) / (2 * hu)).norm(), 1e-5 * su) << file;
@@ -109,6 +114,7 @@ TEST(CadSurface, DerivativesAreOcctD2AndFiniteDifferencesOfItsD0) {
     }
   }
   EXPECT_EQ(own_bsplines, 2);  // the patch (polynomial) and the NURBS cylinder (rational)
+  EXPECT_GT(reversed, 0);      // the cone's base (its plane's normal points into the solid)
 }
 
 TEST(CadCylinder, LateralFaceDevelopsIntoTheExactRectangle) {
@@ -199,10 +205,166 @@ TEST(CadTrimmedPatch, FlatOutlineIsTheTrimCirclesDevelopment) {
   }
   const double rms = test::rigid_rms(flat, exact);
   EXPECT_LT(rms, 0.02) << "mm, over a trim circle of radius " << rho * L << " mm";
-  EXPECT_LT(r.outline_gap_mm, 0.5 * L / 64 * 1.5);  // the trim curve lies within about a quad of the kept ones
+  // The boundary triangles are clipped to the trim: the trim curve lies on the piece's outline, off it
+  // by the sagitta of a chord of a grid step (h^2 / 8 rho, 0.003 mm here; about 0.6 mm unclipped).
+  EXPECT_LT(r.outline_gap_mm, 0.01);
   EXPECT_NEAR(r.flat_outline_mm, r.outline_mm, 1e-3 * r.outline_mm);
   std::printf("trim outline: rms %.3g mm, gap %.3g mm, flat %.6g / 3D %.6g mm\n", rms, r.outline_gap_mm,
               r.flat_outline_mm, r.outline_mm);
+}
+
+// The flat area of a face's charts, mm^2 (each chart's own UVs).
+double flat_area(const CadFlattening& f, const CadFaceResult& r) {
+  double area = 0;
+  for (int k = r.first_chart; k < r.first_chart + r.num_charts; ++k) {
+    const TriMesh& m = f.result.charts[static_cast<size_t>(k)].mesh;
+    for (Eigen::Index t = 0; t < m.FUV.rows(); ++t) {
+      const Eigen::Vector2d a = m.UV.row(m.FUV(t, 0)), b = m.UV.row(m.FUV(t, 1)), c = m.UV.row(m.FUV(t, 2));
+      area += 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    }
+  }
+  return area;
+}
+
+// Every point of a face's flat outline, placed.
+std::vector<Eigen::Vector2d> outline_points(const CadFaceResult& r) {
+  std::vector<Eigen::Vector2d> out;
+  for (const MatrixX2d& P : r.flat_outline)
+    for (Eigen::Index k = 0; k < P.rows(); ++k) out.emplace_back(P.row(k).transpose());
+  return out;
+}
+
+TEST(CadTrimmedFace, PlaneDiscFlattensToTheDiscItself) {
+  const double r = 20;
+  const std::string path = test::scratch_dir("cad_disc") + "/disc.step";
+  test::write_step(test::plane_disc(r), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].kind, "plane");
+  for (const std::string method : {"arap", "geodesic"}) {
+    const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+    const CadFaceResult& fr = f.faces[0];
+    EXPECT_GT(fr.outside_quads, 0) << method;
+    // The inscribed polygon of the cut points: its area short of pi r^2 by (2 pi / n)^2 / 6 for n
+    // cuts (about 1e-4 here); the quads inside the trim alone miss about h / r = 3 %.
+    EXPECT_NEAR(flat_area(f, fr), std::numbers::pi * r * r, 1e-3 * std::numbers::pi * r * r) << method;
+    EXPECT_LT(fr.outline_gap_mm, 0.01) << method;
+    if (method == "arap") {  // one chart: its outline is the circle (a piece method's pieces lie apart)
+      EXPECT_EQ(fr.num_charts, 1);
+      EXPECT_NEAR(test::fit_circle(outline_points(fr)).radius, r, 1e-3);
+    }
+    EXPECT_TRUE(check_flattening(f.result).empty()) << method << ": " << check_flattening(f.result).front().text();
+    std::printf("%s: disc r = %g: flat area %.6g (pi r^2 %.6g), outline gap %.3g mm, %d chart(s)\n", method.c_str(), r,
+                flat_area(f, fr), std::numbers::pi * r * r, fr.outline_gap_mm, fr.num_charts);
+  }
+}
+
+TEST(CadTrimmedFace, CylinderFaceTrimmedByAnEllipseDevelopsIntoTheCircle) {
+  const double R = 30, a = 15;
+  const std::string path = test::scratch_dir("cad_ellipse") + "/trimmed_cylinder.step";
+  test::write_step(test::cylinder_face_trimmed_to_develop_a_circle(R, a), path);
+  const CadModel m = read_cad_model(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].kind, "cylinder");
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}});
+  const CadFaceResult& fr = f.faces[0];
+  EXPECT_GT(fr.outside_quads, 0);
+  EXPECT_EQ(fr.num_charts, 1);
+  // The cylinder develops isometrically: the trim's development is the circle of radius a.
+  EXPECT_NEAR(flat_area(f, fr), std::numbers::pi * a * a, 1e-3 * std::numbers::pi * a * a);
+  EXPECT_LT(fr.outline_gap_mm, 0.01);
+  const test::Circle2 c = test::fit_circle(outline_points(fr));
+  EXPECT_NEAR(c.radius, a, 2e-3 * a);
+  EXPECT_NEAR(fr.flat_outline_mm, 2 * std::numbers::pi * a, 2e-3 * 2 * std::numbers::pi * a);
+  EXPECT_TRUE(check_flattening(f.result).empty());
+  std::printf("cylinder R = %g trimmed to develop a circle of radius %g: flat area %.6g (pi a^2 %.6g), fitted radius "
+              "%.6g, outline gap %.3g mm\n",
+              R, a, flat_area(f, fr), std::numbers::pi * a * a, c.radius, fr.outline_gap_mm);
+}
+
+// For every triangle of every chart of `f`: whether its 3D normal (F's order) points away from
+// `centre` (outward on a convex solid around it) and its flat image keeps F's orientation.
+struct Sides {
+  int outward = 0, inward = 0, flat_positive = 0, flat_negative = 0;
+};
+Sides sides(const CadFlattening& f, const Eigen::Vector3d& centre) {
+  Sides s;
+  for (const Chart& c : f.result.charts) {
+    const TriMesh& m = c.mesh;
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
+      const Eigen::Vector3d a = m.V.row(m.F(t, 0)), b = m.V.row(m.F(t, 1)), d = m.V.row(m.F(t, 2));
+      const double out = (b - a).cross(d - a).dot((a + b + d) / 3 - centre);
+      ++(out > 0 ? s.outward : s.inward);
+      const Eigen::Vector2d p = m.UV.row(m.FUV(t, 0)), q = m.UV.row(m.FUV(t, 1)), r = m.UV.row(m.FUV(t, 2));
+      ++((q - p).x() * (r - p).y() - (q - p).y() * (r - p).x() > 0 ? s.flat_positive : s.flat_negative);
+    }
+  }
+  return s;
+}
+
+TEST(CadOrientation, EveryFaceOfASolidIsSeenFromOutside) {
+  const std::string dir = test::scratch_dir("cad_orientation");
+  test::write_step(test::box_solid(30, 20, 10), dir + "/box.step");
+  test::write_step(test::cylinder_solid(20, 50), dir + "/cylinder.step");
+  test::write_step(test::cone_solid(30, 80), dir + "/cone.step");
+  test::write_iges(test::cylinder_solid(20, 50), dir + "/cylinder.igs");
+  struct Case {
+    std::string file, method;
+    Eigen::Vector3d centre;
+  };
+  for (const Case& k : {Case{"box.step", "arap", {15, 10, 5}}, Case{"box.step", "geodesic", {15, 10, 5}},
+                        Case{"cylinder.step", "geodesic", {0, 0, 25}}, Case{"cone.step", "geodesic", {0, 0, 20}},
+                        Case{"cylinder.igs", "geodesic", {0, 0, 25}}}) {
+    const CadModel m = read_cad_model(dir + "/" + k.file);
+    int reversed = 0;
+    for (const CadFace& face : m.faces) reversed += face.reversed;
+    // The test means something: some face of each STEP solid is reversed (IGES writes the faces'
+    // surfaces already facing out).
+    if (k.file.ends_with(".step")) {
+      EXPECT_GT(reversed, 0) << k.file;
+    }
+    const CadFlattening f = flatten_cad(m, k.method, {}, {.grid = {33, 33}, .faces = {}});
+    EXPECT_EQ(f.faces.size(), m.faces.size());
+    const Sides s = sides(f, k.centre);
+    EXPECT_EQ(s.inward, 0) << k.file << " " << k.method;
+    EXPECT_EQ(s.flat_negative, 0) << k.file << " " << k.method;
+    EXPECT_GT(s.outward, 0);
+    EXPECT_TRUE(check_flattening(f.result).empty()) << k.file << " " << k.method;
+    std::printf("%s, %s: %d face(s), %d reversed; %d triangles facing out, %d in; %d flat positive, %d negative\n",
+                k.file.c_str(), k.method.c_str(), static_cast<int>(m.faces.size()), reversed, s.outward, s.inward,
+                s.flat_positive, s.flat_negative);
+  }
+}
+
+TEST(CadTrimmedFace, PieceMethodsGiveOnePieceOnADevelopableDiscLikeFace) {
+  const std::string dir = test::scratch_dir("cad_trimmed_pieces");
+  test::write_step(test::plane_disc(20), dir + "/disc.step");
+  test::write_step(test::cylinder_face_trimmed_to_develop_a_circle(30, 15), dir + "/trimmed_cylinder.step");
+  test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
+  struct Case {
+    std::string file;
+    double area;  // the trim's developed area, mm^2 (0: not known in closed form)
+  };
+  for (const Case& k : {Case{"disc.step", std::numbers::pi * 400}, Case{"trimmed_cylinder.step", std::numbers::pi * 225},
+                        Case{"patch.step", 0}})
+    for (const std::string method : {"geodesic", "relax"}) {
+      const CadModel m = read_cad_model(dir + "/" + k.file);
+      const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+      const CadFaceResult& fr = f.faces[0];
+      EXPECT_GT(fr.outside_quads, 0) << k.file;
+      // A developable face grows as one piece (the metric stays below the threshold everywhere);
+      // grown over the quads inside the trim alone, the grid's rectangles took 61 pieces on the disc.
+      EXPECT_EQ(fr.num_charts, 1) << k.file << " " << method;
+      if (k.area > 0) {
+        EXPECT_NEAR(flat_area(f, fr), k.area, 1e-3 * k.area) << k.file << " " << method;
+      }
+      EXPECT_LT(fr.outline_gap_mm, 0.01) << k.file << " " << method;
+      EXPECT_NEAR(fr.flat_outline_mm, fr.outline_mm, 2e-3 * fr.outline_mm) << k.file << " " << method;
+      EXPECT_TRUE(check_flattening(f.result).empty()) << k.file << " " << method;
+      std::printf("%s, %s: %d piece(s), flat area %.6g mm^2, outline %.6g flat / %.6g mm 3D, gap %.3g mm\n",
+                  k.file.c_str(), method.c_str(), fr.num_charts, flat_area(f, fr), fr.flat_outline_mm, fr.outline_mm,
+                  fr.outline_gap_mm);
+    }
 }
 
 TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
@@ -267,7 +429,7 @@ TEST(CadRead, BadFilesFailWithOneLineNamingTheFile) {
   EXPECT_THROW(read_cad_model(corrupt), InvalidInput);
 }
 
-TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithACornerOutside) {
+TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithNoCornerInside) {
   const std::string path = test::scratch_dir("cad_mask") + "/patch.step";
   test::write_step(test::trimmed_bspline_patch(40, 60, 0.3), path);
   const CadModel m = read_cad_model(path);
@@ -275,16 +437,20 @@ TEST(CadFaceGrid, TrimLeavesOutExactlyTheQuadsWithACornerOutside) {
   const ParamDomain d = m.faces[0].surface->domain();
   const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1), r = 0.5 * (d.u1 - d.u0);
   auto in = [&](int i, int j) { return std::hypot(fg.grid.u[i] - cu, fg.grid.v[j] - cv) <= r * (1 + 1e-9); };
-  int mismatched = 0, free = 0;
+  int mismatched = 0, free = 0, crossed = 0;
   for (int i = 1; i < 41; ++i)
     for (int j = 1; j < 41; ++j) {
-      const bool expect = in(i - 1, j - 1) && in(i, j - 1) && in(i - 1, j) && in(i, j);
+      const bool any = in(i - 1, j - 1) || in(i, j - 1) || in(i - 1, j) || in(i, j);
+      const bool all = in(i - 1, j - 1) && in(i, j - 1) && in(i - 1, j) && in(i, j);
       free += fg.free.is_free(i, j);
-      mismatched += expect != fg.free.is_free(i, j);
+      crossed += any && !all;
+      mismatched += any != fg.free.is_free(i, j);
     }
   EXPECT_LE(mismatched, 4);  // corners within the classifier's tolerance of the circle may go either way
   EXPECT_EQ(fg.outside_quads, 40 * 40 - free);
-  EXPECT_GT(free, 0.6 * 40 * 40 * std::numbers::pi / 4);
+  EXPECT_NEAR(fg.crossed_quads, crossed, 4);
+  EXPECT_GT(crossed, 0);
+  EXPECT_GT(free, 40 * 40 * std::numbers::pi / 4);  // the disc's quads and the ones the circle crosses
 }
 
 }  // namespace
