@@ -36,7 +36,9 @@ int cmd_flatten(const Args& args) {
   for (const std::string& f : field_export_flags()) valued.push_back(f);
   for (const std::string& f : pattern_valued_flags()) valued.push_back(f);
   for (const std::string& f : gltf_valued_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "flatten");
+  std::vector<std::string> switches = flatten_switches();
+  for (const std::string& f : nest_switches()) switches.push_back(f);
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), switches}, "flatten");
   if (a.help) {
     std::cout << kFlattenHelp << flatten_options_help()
               << "  --out FILE        output mesh (.obj, or .gltf/.glb/.off by extension; OFF drops the vt;\n"
@@ -73,7 +75,7 @@ int cmd_flatten(const Args& args) {
   if (a.value("--report")) measure_charts(run.result);  // per-piece figures of the report
   const Flattening& f = run.result;
   const TriMesh mesh = assembled_mesh(f);
-  const DistortionSummary s = summarize_distortion(mesh, {.normalise_area = !f.uv_scale_is_physical});
+  const DistortionSummary s = summarize_distortion(unmirrored_mesh(f), {.normalise_area = !f.uv_scale_is_physical});
   warn_problems(run);
   const std::string ext = mesh_file_extension(*out);
   outputs.write(*out, ext == ".gltf" || ext == ".glb" ? gltf_output_bytes(f, a, *out) : mesh_output_bytes(mesh, *out));
@@ -113,7 +115,9 @@ int cmd_flatten(const Args& args) {
   }
   if (nest)
     msg << "nested on a sheet " << nest->sheet_width_mm << " mm wide: " << nest->sheet_length_mm << " mm long, "
-        << nest->used_percent << "% of it used\n";
+        << nest->used_percent << "% of it used"
+        << (mirrored_pieces(*nest) ? ", " + std::to_string(mirrored_pieces(*nest)) + " piece(s) mirrored" : std::string())
+        << "\n";
   if (run.cad) print_cad_summary(msg, *run.cad);
   msg << "flattened " << run.in.label << " with " << f.method << ": " << f.num_pieces << " piece(s), "
             << mesh.num_faces() << " triangles, " << run.time_ms << " ms; conformal distortion mean "

@@ -70,7 +70,9 @@ int cmd_render(const Args& args) {
   std::vector<std::string> valued = flatten_valued_flags();
   valued.insert(valued.end(), {"--out", "--view", "--texture", "--size", "--camera", "--heat", "--range"});
   for (const std::string& f : nest_valued_flags()) valued.push_back(f);
-  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), flatten_switches()}, "render");
+  std::vector<std::string> switches = flatten_switches();
+  for (const std::string& f : nest_switches()) switches.push_back(f);
+  const ParsedArgs a = parse_args(args, {valued, flatten_repeated_flags(), switches}, "render");
   if (a.help) {
     std::cout << kRenderHelp << flatten_options_help() << kNestHelp
               << "  --seam-allowance MM, --grain DEG  with --sheet-width: as for `unfurl flatten --pattern`\n"

@@ -29,13 +29,18 @@ const char* const kPatternHelp =
 
 std::vector<std::string> nest_valued_flags() { return {"--sheet-width", "--spacing", "--seam-allowance", "--grain"}; }
 
+std::vector<std::string> nest_switches() { return {"--mirror-pieces"}; }
+
 const char* const kNestHelp =
     "  --sheet-width MM  nest the pieces on a sheet this wide, grain lines along its length (turned by\n"
-    "                    180 degrees where that packs better, never mirrored), without overlap: the\n"
-    "                    layout of every output (mesh, report, pattern); reports the sheet's length\n"
-    "                    and the material used\n"
+    "                    180 degrees where that packs better, mirrored only with --mirror-pieces),\n"
+    "                    without overlap: the layout of every output (mesh, report, pattern); reports\n"
+    "                    the sheet's length and the material used\n"
     "  --spacing MM      with --sheet-width: least distance between cut lines (default 5); the\n"
-    "                    nesting lays the cut lines, --seam-allowance (and --grain) included\n";
+    "                    nesting lays the cut lines, --seam-allowance (and --grain) included\n"
+    "  --mirror-pieces   with --sheet-width: pieces may also be laid mirrored (material without a\n"
+    "                    face side), kept where that makes the sheet shorter; a mirrored piece is\n"
+    "                    labelled \"(mirrored)\" and its texture coordinates are the mirror image\n";
 
 PatternOptions pattern_options(const ParsedArgs& a) {
   PatternOptions o;
@@ -55,6 +60,7 @@ void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs) {
       if (a.value(f) && !nest) throw UsageError(std::string(f) + " needs --pattern FILE or --sheet-width");
   }
   if (a.value("--spacing") && !nest) throw UsageError("--spacing needs --sheet-width");
+  if (a.has("--mirror-pieces") && !nest) throw UsageError("--mirror-pieces needs --sheet-width");
   pattern_options(a);  // its values, checked now
   if (nest) parse_sheet_width(*a.value("--sheet-width"));
   if (a.value("--spacing")) parse_spacing(*a.value("--spacing"));
@@ -73,6 +79,7 @@ PatternLayoutOptions pattern_layout_options(const ParsedArgs& a) {
   o.grain_deg = p.grain_deg;
   if (a.value("--sheet-width")) o.sheet_width_mm = parse_sheet_width(*a.value("--sheet-width"));
   o.spacing_mm = nest_spacing(a);
+  o.mirror_pieces = a.has("--mirror-pieces");
   return o;
 }
 
@@ -117,7 +124,8 @@ nlohmann::json pattern_pieces_json(const Pattern& p) {
     out.push_back({{"name", q.name},
                    {"flat_area_mm2", q.flat_area},
                    {"cut_area_mm2", q.cut_area},
-                   {"sewing_perimeter_mm", q.outline.front().perimeter()}});
+                   {"sewing_perimeter_mm", q.outline.front().perimeter()},
+                   {"mirrored", q.mirrored}});
   return out;
 }
 
@@ -125,12 +133,19 @@ double nest_spacing(const ParsedArgs& a) {
   return a.value("--spacing") ? parse_spacing(*a.value("--spacing")) : NestOptions{}.spacing_mm;
 }
 
+int mirrored_pieces(const NestResult& r) {
+  int n = 0;
+  for (const ChartPlacement& at : r.placements) n += at.mirror ? 1 : 0;
+  return n;
+}
+
 nlohmann::json nesting_json(const NestResult& r, double spacing_mm) {
   return {{"sheet_width_mm", r.sheet_width_mm},
           {"sheet_length_mm", r.sheet_length_mm},
           {"spacing_mm", spacing_mm},
           {"material_used_percent", r.used_percent},
-          {"overlapping_pairs", r.overlapping_pairs}};
+          {"overlapping_pairs", r.overlapping_pairs},
+          {"mirrored_pieces", mirrored_pieces(r)}};
 }
 
 }  // namespace unfurl::cli

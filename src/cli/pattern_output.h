@@ -24,15 +24,17 @@ extern const char* const kNestHelp;
 /// The flags `unfurl render` takes to nest before it draws: --sheet-width, --spacing,
 /// --seam-allowance, --grain.
 std::vector<std::string> nest_valued_flags();
+/// The nesting's switch, in `unfurl flatten` and `unfurl render`: --mirror-pieces.
+std::vector<std::string> nest_switches();
 
 /// Declares --pattern in `outputs` and checks the pattern flags' values before any work: UsageError
 /// for a value that is no number or out of range, a page size other than a4|letter, --page with a
-/// pattern that is not a PDF, pattern options without --pattern or --sheet-width, and --spacing
-/// without --sheet-width.
+/// pattern that is not a PDF, pattern options without --pattern or --sheet-width, and --spacing or
+/// --mirror-pieces without --sheet-width.
 void declare_pattern_output(const ParsedArgs& a, OutputSet& outputs);
 
-/// The layout the flags ask for the pattern (pattern_layout.h): --sheet-width (with --spacing),
-/// --seam-allowance, --grain.
+/// The layout the flags ask for the pattern (pattern_layout.h): --sheet-width (with --spacing and
+/// --mirror-pieces), --seam-allowance, --grain.
 PatternLayoutOptions pattern_layout_options(const ParsedArgs& a);
 
 /// Makes the pattern of `f` and writes it to --pattern's file when given; returns the pattern (also
@@ -43,11 +45,14 @@ std::optional<Pattern> pattern_if_asked(const ParsedArgs& a, const Flattening& f
 /// [on a, on b], length_3d_mm, difference_mm (|a - b|), closed}.
 nlohmann::json seams_json(const Pattern& p);
 /// The report's "nesting": {sheet_width_mm, sheet_length_mm, spacing_mm, material_used_percent,
-/// overlapping_pairs}.
+/// overlapping_pairs, mirrored_pieces}.
 nlohmann::json nesting_json(const NestResult& r, double spacing_mm);
+/// How many pieces the nesting placed mirrored (0 without --mirror-pieces).
+int mirrored_pieces(const NestResult& r);
 
 /// The report's "pattern_pieces": one object per piece, {name, flat_area_mm2 (its triangles),
-/// cut_area_mm2 (inside the cut line), sewing_perimeter_mm (the outer loop)}.
+/// cut_area_mm2 (inside the cut line), sewing_perimeter_mm (the outer loop), mirrored (placed
+/// mirrored by --mirror-pieces)}.
 nlohmann::json pattern_pieces_json(const Pattern& p);
 /// --spacing, or the nesting's default.
 double nest_spacing(const ParsedArgs& a);

@@ -74,6 +74,7 @@ nlohmann::json seam_match_json(const SeamMatchReport& r) {
   return {{"before", seam_figures_json(r.before)},
           {"after", seam_figures_json(r.after)},
           {"kept_pieces", r.kept},
+          {"over_max_distortion", r.over_max_distortion},
           {"iterations", r.iterations},
           {"converged", r.converged},
           {"time_ms", r.ms}};

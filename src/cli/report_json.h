@@ -28,7 +28,8 @@ nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams);
 
 /// The "seam_match" object of a run with --match-seams (match_seams.h): before and after, the seam sides,
 /// the largest |flat - 3D| length of one (mm and relative) and the area, conformal and isometric
-/// distortion (mean, max); the pieces kept as the method made them, iterations, convergence, time.
+/// distortion (mean, max); the pieces kept as the method made them, the matched automatic pieces above
+/// --max-distortion (over_max_distortion), iterations, convergence, time.
 nlohmann::json seam_match_json(const SeamMatchReport& r);
 
 /// The problems check_flattening found: one object each, {kind, piece (null: the whole result),

@@ -11,6 +11,12 @@ Eigen::Matrix2d uv_rotation_matrix(double angle) {
   return R;
 }
 
+Eigen::Matrix2d uv_placement_matrix(const PlacedMesh& m) {
+  Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+  if (m.uv_mirror) R.col(0) = -R.col(0);
+  return R;
+}
+
 Eigen::AlignedBox3d bounds(const std::vector<PlacedMesh>& meshes) {
   Eigen::AlignedBox3d b;
   b.setEmpty();
@@ -25,12 +31,12 @@ Eigen::AlignedBox2d uv_bounds(const std::vector<PlacedMesh>& meshes) {
   for (const PlacedMesh& m : meshes) {
     if (!m.mesh) continue;
     const Eigen::AlignedBox2d& u = m.mesh->uv_bounds();
-    if (m.uv_rotation == 0) {
+    if (m.uv_rotation == 0 && !m.uv_mirror) {
       b.extend(u.min() + m.uv_offset);
       b.extend(u.max() + m.uv_offset);
       continue;
     }
-    const Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+    const Eigen::Matrix2d R = uv_placement_matrix(m);
     for (auto corner : {Eigen::AlignedBox2d::BottomLeft, Eigen::AlignedBox2d::BottomRight, Eigen::AlignedBox2d::TopLeft,
                         Eigen::AlignedBox2d::TopRight})
       b.extend(Eigen::Vector2d(R * u.corner(corner) + m.uv_offset));

@@ -21,15 +21,20 @@ struct PlacedMesh {
   /// Radians counter-clockwise: every UV is turned by R(uv_rotation) about the origin of its own frame
   /// before uv_offset is added (ChartPlacement's p_layout = R p + translation).
   double uv_rotation = 0;
+  /// Reflect every UV's u (u -> -u) before the rotation (ChartPlacement::mirror).
+  bool uv_mirror = false;
 };
 
 /// R(angle) = [cos -sin; sin cos], the rotation of ChartPlacement::apply, as the shader applies it.
 Eigen::Matrix2d uv_rotation_matrix(double angle);
+/// The linear part of a mesh's UV placement as the shader applies it: R(uv_rotation) diag(-1, 1) when
+/// uv_mirror, else R(uv_rotation) (ChartPlacement::linear).
+Eigen::Matrix2d uv_placement_matrix(const PlacedMesh& m);
 
 /// Bounds of the 3D positions of all `meshes` (empty box for none).
 Eigen::AlignedBox3d bounds(const std::vector<PlacedMesh>& meshes);
 
-/// Bounds of the UVs of all `meshes`, each placed by its uv_rotation and uv_offset (empty box for
+/// Bounds of the UVs of all `meshes`, each placed by its uv_mirror, uv_rotation and uv_offset (empty box for
 /// none): the box of each mesh's UV box turned and moved, which is the bounds of its placed UVs when
 /// the rotation is a multiple of pi/2 and contains them otherwise.
 Eigen::AlignedBox2d uv_bounds(const std::vector<PlacedMesh>& meshes);

@@ -35,7 +35,7 @@ const MeshBuffers& require_mesh(const MeshBuffers* mesh, const char* role, ViewM
 
 // The placement of a mesh's UVs as the shaders take it: the rotation (column-major) and the offset.
 std::pair<glm::mat2, glm::vec2> uv_placement(const PlacedMesh& m) {
-  const Eigen::Matrix2d R = uv_rotation_matrix(m.uv_rotation);
+  const Eigen::Matrix2d R = uv_placement_matrix(m);
   return {glm::mat2(glm::dmat2(R(0, 0), R(1, 0), R(0, 1), R(1, 1))), glm::vec2(to_glm(m.uv_offset))};
 }
 

@@ -32,7 +32,7 @@ std::vector<render::PlacedMesh> shown_flat(const AppState& state) {
     const ChartPlacement& at = pattern && p->chart >= 0 && p->chart < static_cast<int>(pattern->charts.size())
                                    ? pattern->charts[static_cast<size_t>(p->chart)].placement
                                    : p->held.placement;
-    out.push_back({&p->buffers, at.translation, p->chart, at.rotation});
+    out.push_back({&p->buffers, at.translation, p->chart, at.rotation, at.mirror});
   }
   if (out.empty() && state.catmull_gpu) out.push_back({&*state.catmull_gpu});
   return out;

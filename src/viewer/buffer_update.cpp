@@ -27,7 +27,7 @@ std::vector<ChartUpload> plan_chart_uploads(const std::vector<HeldChart>& held, 
 namespace {
 
 bool same_placement(const ChartPlacement& a, const ChartPlacement& b) {
-  return a.translation == b.translation && a.rotation == b.rotation;
+  return a.translation == b.translation && a.rotation == b.rotation && a.mirror == b.mirror;
 }
 
 }  // namespace

@@ -12,13 +12,14 @@
 namespace unfurl::viewer {
 
 /// The pattern options, as the command line's --seam-allowance, --grain, --notch-spacing,
-/// --sheet-width, --spacing and --page set them.
+/// --sheet-width, --spacing, --mirror-pieces and --page set them.
 struct PatternSettings {
   double allowance_mm = 0;
   std::optional<double> grain_deg;
   double notch_spacing_mm = PatternOptions{}.notch_spacing_mm;
   std::optional<double> sheet_width_mm;  ///< nest on a sheet this wide (none: no nesting)
   double spacing_mm = NestOptions{}.spacing_mm;
+  bool mirror_pieces = false;  ///< the nesting may mirror pieces (--mirror-pieces)
   std::optional<PaperSize> page;  ///< PDF export tiled on this paper (none: one page)
   bool operator==(const PatternSettings&) const = default;
 

@@ -25,6 +25,7 @@ PatternLayoutOptions PatternSettings::layout_options() const {
   o.grain_deg = grain_deg;
   o.sheet_width_mm = sheet_width_mm;
   o.spacing_mm = spacing_mm;
+  o.mirror_pieces = mirror_pieces;
   return o;
 }
 

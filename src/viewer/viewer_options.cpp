@@ -76,6 +76,7 @@ std::vector<std::string> known_flags() {
                                     "--notch-spacing",
                                     "--sheet-width",
                                     "--spacing",
+                                    "--mirror-pieces",
                                     "--page"};
   for (const std::string& n : all_option_names()) flags.push_back("--" + n);
   return flags;
@@ -106,7 +107,7 @@ std::string viewer_usage() {
          "                     [--texture plain|checker|stripes|grid|image.png] [--square MM] [--hide-panels]\n"
          "                     [--msaa N] [--version] [--OPTION VALUE]...\n"
          "                     [--pattern out.svg|.pdf|.dxf] [--seam-allowance MM] [--grain DEG]\n"
-         "                     [--notch-spacing MM] [--sheet-width MM [--spacing MM]]\n"
+         "                     [--notch-spacing MM] [--sheet-width MM [--spacing MM] [--mirror-pieces]]\n"
          "                     [--page a4|letter]\n"
          "Without a mesh, shows a built-in surface (default cone) flattened with geodesic; --surface also\n"
          "takes formulas 'x=F; y=F; z=F; domain=U0:U1,V0:V1' or a .surface file, edited in the formula\n"
@@ -133,7 +134,7 @@ std::string viewer_usage() {
          "--screenshot saves the last frame as PNG, --export writes the flattened mesh. --msaa N sets the\n"
          "samples per pixel for antialiasing (default 4; 0 or 1: none, which saves 20-50 ms per frame on a\n"
          "software renderer such as llvmpipe; clamped to what the GPU offers).\n"
-         "--seam-allowance, --grain, --notch-spacing, --sheet-width, --spacing and --page set the\n"
+         "--seam-allowance, --grain, --notch-spacing, --sheet-width, --spacing, --mirror-pieces and --page set the\n"
          "Pattern panel as `unfurl flatten` takes them (the pattern view shows the pieces in the pattern's\n"
          "layout with grain lines and notches); --pattern writes the pattern before exiting.\n"
          "--OPTION VALUE sets an option of the method, as `unfurl flatten` takes it (e.g. --relaxation\n"
@@ -186,6 +187,8 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     } else if (a == "--spacing") {
       o.pattern.spacing_mm = cli::parse_spacing(value());
       spacing_given = true;
+    } else if (a == "--mirror-pieces") {
+      o.pattern.mirror_pieces = true;
     } else if (a == "--page") {
       o.pattern.page = cli::parse_page(value()) == "a4" ? PaperSize::a4 : PaperSize::letter;
     } else if (a == "--units") {
@@ -317,6 +320,7 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
   // The pattern flags' combinations, refused as `unfurl flatten` refuses them.
   if (spacing_given && !o.pattern.sheet_width_mm) throw cli::UsageError("--spacing needs --sheet-width");
+  if (o.pattern.mirror_pieces && !o.pattern.sheet_width_mm) throw cli::UsageError("--mirror-pieces needs --sheet-width");
   if (o.pattern.page && !o.pattern_path.empty() && mesh_file_extension(o.pattern_path) != ".pdf")
     throw cli::UsageError("--page tiles a PDF: give --pattern FILE.pdf");
   if (!o.domain.empty() && o.formula.empty()) bad("--domain", "applies to formula surfaces only, not to " + o.surface);

@@ -62,7 +62,7 @@ struct ViewerOptions {
   /// --pattern out.svg|.pdf|.dxf: the result's pattern, before exiting (as `unfurl flatten --pattern`).
   std::string pattern_path;
   /// --seam-allowance MM, --grain DEG, --notch-spacing MM, --sheet-width MM, --spacing MM,
-  /// --page a4|letter: the Pattern panel's settings, parsed and refused as `unfurl
+  /// --mirror-pieces, --page a4|letter: the Pattern panel's settings, parsed and refused as `unfurl
   /// flatten` parses them (cli/parse/pattern_values.h).
   PatternSettings pattern;
   int width = 1280, height = 800;           ///< --size WxH (window units)
@@ -90,7 +90,7 @@ std::string viewer_usage();
 /// method and its options, as `unfurl flatten` does) or a value outside its range; and the pattern
 /// flags as `unfurl flatten` refuses them: a value that is no number or out of range, a --pattern
 /// file that is not .svg, .pdf or .dxf (or in no directory), --page with a --pattern that is not a
-/// PDF, and --spacing without --sheet-width. (Unlike `unfurl flatten`, the pattern
+/// PDF, and --spacing or --mirror-pieces without --sheet-width. (Unlike `unfurl flatten`, the pattern
 /// options need no --pattern: the viewer's pattern view and panel show their effect.)
 ViewerOptions parse_viewer_options(int argc, const char* const* argv);
 

@@ -110,6 +110,28 @@ cuts = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for b in allo
         for e in b if e.dxf.layer == "1" and e.dxftype() == "POLYLINE"]
 check(len(cuts) == 3, f"{len(cuts)} cut lines in the allowance pattern")
 
+# 3c. Mirroring only when asked: without --mirror-pieces no piece is mirrored (report, DXF labels);
+# with it the nesting is no longer, has no overlap and no problem (a mirrored piece's clockwise
+# triangles are no flips), and the report, the DXF labels and the nesting agree on which are mirrored.
+def dxf_texts(path):
+    return [t.dxf.text for b in ezdxf.readfile(path).blocks for t in b if t.dxftype() == "TEXT"]
+for mirror in (False, True):
+    d, j = (os.path.join(scratch, f"mirror{int(mirror)}.{e}") for e in ("dxf", "json"))
+    r = run(*base, "--sheet-width", "450", *(["--mirror-pieces"] if mirror else []), "--pattern", d, "--report", j,
+            "--out", os.path.join(scratch, f"mirror{int(mirror)}.obj"))
+    check(r.returncode == 0, f"mirror={mirror} run exit {r.returncode}: {r.stderr}")
+    rm = json.load(open(j))
+    flags = [q["mirrored"] for q in rm["pattern_pieces"]]
+    labels = sum(1 for t in dxf_texts(d) if t.startswith("Piece Name:") and t.endswith("(mirrored)"))
+    check(rm["nesting"]["mirrored_pieces"] == sum(flags) == labels, f"mirror={mirror}: {rm['nesting']}, {flags}, {labels} labels")
+    check(mirror or sum(flags) == 0, f"unasked mirror: {flags}")
+    check(rm["nesting"]["overlapping_pairs"] == 0 and rm["problems"] == [], f"mirror={mirror}: {rm['nesting']} {rm['problems']}")
+    check(rm["distortion"]["flipped"] == 0, f"mirror={mirror}: flipped {rm['distortion']['flipped']}")
+    if not mirror:
+        unmirrored_length = rm["nesting"]["sheet_length_mm"]
+    else:
+        check(rm["nesting"]["sheet_length_mm"] <= unmirrored_length, f"mirrored nesting longer: {rm['nesting']}")
+
 # 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
 for args, code, text in [
     (["--page", "a4", "--pattern", os.path.join(scratch, "x.svg")], 2, "--page tiles a PDF"),
@@ -117,6 +139,7 @@ for args, code, text in [
     (["--seam-allowance", "-1", "--pattern", os.path.join(scratch, "x.svg")], 2, "--seam-allowance"),
     (["--notch-spacing", "5"], 2, "needs --pattern"),
     (["--spacing", "5"], 2, "needs --sheet-width"),
+    (["--mirror-pieces"], 2, "--mirror-pieces needs --sheet-width"),
     (["--sheet-width", "30"], 1, "more than the sheet's 30.0 mm"),
 ]:
     r = run(*base, *args, "--out", os.path.join(scratch, "x.obj"))

@@ -39,7 +39,7 @@ Flattened sphere() {
 // then turned on the CPU by `turn` radians (ChartPlacement::apply, the core's placement).
 std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, const Eigen::VectorXd& face_field,
                                                         const std::vector<Eigen::Vector2d>& shift = {},
-                                                        double turn = 0) {
+                                                        double turn = 0, bool mirror = false) {
   const MatrixX3d normals = area_weighted_normals(assembled_mesh(flat));
   std::vector<std::unique_ptr<MeshBuffers>> out;
   for (PieceMesh& p : split_pieces(flat)) {
@@ -51,17 +51,17 @@ std::vector<std::unique_ptr<MeshBuffers>> piece_buffers(const Flattening& flat, 
     f.face_scalar.resize(static_cast<Eigen::Index>(p.faces.size()));
     for (size_t i = 0; i < p.faces.size(); ++i) f.face_scalar[static_cast<Eigen::Index>(i)] = face_field[p.faces[i]];
     if (!shift.empty()) p.mesh.UV.rowwise() -= shift[static_cast<size_t>(p.piece)].transpose();
-    if (turn != 0) p.mesh.UV = ChartPlacement{Eigen::Vector2d::Zero(), turn}.apply(p.mesh.UV);
+    if (turn != 0 || mirror) p.mesh.UV = ChartPlacement{Eigen::Vector2d::Zero(), turn, mirror}.apply(p.mesh.UV);
     out.push_back(std::make_unique<MeshBuffers>(p.mesh, f));
   }
   return out;
 }
 
 std::vector<PlacedMesh> placed(const std::vector<std::unique_ptr<MeshBuffers>>& b,
-                               const std::vector<Eigen::Vector2d>& shift = {}, double turn = 0) {
+                               const std::vector<Eigen::Vector2d>& shift = {}, double turn = 0, bool mirror = false) {
   std::vector<PlacedMesh> out;
   for (size_t k = 0; k < b.size(); ++k)
-    out.push_back({b[k].get(), shift.empty() ? Eigen::Vector2d::Zero() : shift[k], static_cast<int>(k), turn});
+    out.push_back({b[k].get(), shift.empty() ? Eigen::Vector2d::Zero() : shift[k], static_cast<int>(k), turn, mirror});
   return out;
 }
 
@@ -155,6 +155,37 @@ TEST(PlacedMesh, APieceTurnedByPiIsDrawnAsItsUvsTurnedOnTheCpu) {
       test::compare_images(render_to_image(gl.context, gl.renderer, unturned),
                            render_to_image(gl.context, gl.renderer, scene_for(ViewMode::pattern, catmull, cpu, w, h)),
                            {8, 0.002}, test::test_output_dir("placed_unturned"))
+          .passed);
+}
+
+// --mirror-pieces lays pieces mirrored (ChartPlacement::mirror): the shader's reflection (u_uv_rotation
+// = R M) draws what the mirrored UVs draw from the CPU, in the pattern and on the textured surface.
+TEST(PlacedMesh, AMirroredPieceIsDrawnAsItsUvsMirroredOnTheCpu) {
+  const Flattened f = sphere();
+  const Eigen::VectorXd area = compute_field("area", {&f.flat, &f.grid, f.surface.get()});
+  constexpr int w = 320, h = 200;
+  test::GlTestContext gl(w, h);
+  const MeshBuffers catmull(f.catmull);
+  const auto own = piece_buffers(f.flat, area);
+  const auto baked = piece_buffers(f.flat, area, {}, 0, true);  // u -> -u on the CPU
+  const std::vector<PlacedMesh> mirrored = placed(own, {}, 0, true), cpu = placed(baked);
+  EXPECT_TRUE(uv_placement_matrix(mirrored[0]).isApprox(ChartPlacement{{}, 0, true}.linear(), 1e-15));
+  EXPECT_LT((uv_bounds(mirrored).min() - uv_bounds(cpu).min()).norm(), 1e-9) << uv_bounds(mirrored).min().transpose();
+  EXPECT_LT((uv_bounds(mirrored).max() - uv_bounds(cpu).max()).norm(), 1e-9) << uv_bounds(mirrored).max().transpose();
+  for (ViewMode mode : {ViewMode::flat, ViewMode::pattern}) {
+    const Image a = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, cpu, w, h));
+    const Image b = render_to_image(gl.context, gl.renderer, scene_for(mode, catmull, mirrored, w, h));
+    const test::GoldenResult r = test::compare_images(
+        b, a, {0, 0.0}, test::test_output_dir(std::string("placed_mirrored_") + view_mode_name(mode)));
+    EXPECT_TRUE(r.passed) << view_mode_name(mode) << ": " << r.message;
+  }
+  // Unmirrored, the pieces lie elsewhere: the comparison above can fail.
+  Scene plain = scene_for(ViewMode::pattern, catmull, placed(own), w, h);
+  plain.pattern_camera = scene_for(ViewMode::pattern, catmull, cpu, w, h).pattern_camera;
+  EXPECT_FALSE(
+      test::compare_images(render_to_image(gl.context, gl.renderer, plain),
+                           render_to_image(gl.context, gl.renderer, scene_for(ViewMode::pattern, catmull, cpu, w, h)),
+                           {8, 0.002}, test::test_output_dir("placed_unmirrored"))
           .passed);
 }
 

@@ -263,18 +263,21 @@ namespace {
 // share (cli/parse/pattern_values.h): the same values set, the same texts refused with the same line.
 TEST(ViewerOptions, PatternFlagsAreParsedAsUnfurlFlattenParsesThem) {
   const ViewerOptions o = parse({"--seam-allowance", "6", "--grain", "-30", "--notch-spacing", "25", "--sheet-width",
-                                 "450", "--spacing", "3", "--page", "letter", "--pattern", "out.pdf"});
+                                 "450", "--spacing", "3", "--mirror-pieces", "--page", "letter", "--pattern", "out.pdf"});
   EXPECT_EQ(o.pattern.allowance_mm, 6);
   EXPECT_EQ(o.pattern.grain_deg, -30);
   EXPECT_EQ(o.pattern.notch_spacing_mm, 25);
   EXPECT_EQ(o.pattern.sheet_width_mm, 450);
   EXPECT_EQ(o.pattern.spacing_mm, 3);
+  EXPECT_TRUE(o.pattern.mirror_pieces);
+  EXPECT_TRUE(o.pattern.layout_options().mirror_pieces);
   EXPECT_EQ(o.pattern.page, PaperSize::letter);
   EXPECT_EQ(o.pattern_path, "out.pdf");
   const ViewerOptions d = parse({});
   EXPECT_EQ(d.pattern, PatternSettings{});  // none given: the command line's defaults
   EXPECT_EQ(d.pattern.notch_spacing_mm, 50);
   EXPECT_EQ(d.pattern.spacing_mm, 5);
+  EXPECT_FALSE(d.pattern.mirror_pieces);  // pieces are mirrored only when asked
 }
 
 TEST(ViewerOptions, RefusesThePatternValuesTheCommandLineRefuses) {
@@ -305,6 +308,7 @@ TEST(ViewerOptions, RefusesThePatternValuesTheCommandLineRefuses) {
   }
   // The combinations `unfurl flatten` refuses, with its lines.
   EXPECT_EQ(error_of({"--spacing", "5"}), "--spacing needs --sheet-width");
+  EXPECT_EQ(error_of({"--mirror-pieces"}), "--mirror-pieces needs --sheet-width");
   EXPECT_EQ(error_of({"--page", "a4", "--pattern", "x.svg"}), "--page tiles a PDF: give --pattern FILE.pdf");
   EXPECT_NE(error_of({"--pattern", "x.png"}).find(".svg, .pdf or .dxf"), std::string::npos);
   EXPECT_NE(error_of({"--pattern", "/no/such/folder/x.svg"}), "");

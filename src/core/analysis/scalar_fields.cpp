@@ -306,7 +306,7 @@ Eigen::VectorXd compute_field(const std::string& name, const FieldSource& src) {
   const FieldInfo& info = find_field(name);
   if (!src.flat) throw InvalidInput(error_message("field " + name, "no flattening given"));
   const Flattening& f = *src.flat;
-  const TriMesh m = assembled_mesh(f);
+  const TriMesh m = unmirrored_mesh(f);  // a piece mirrored by its placement is no flip
   if (info.location == FieldLocation::vertex) return vertex_field(name, src);
   if (name == "piece") {
     if (f.piece.size() != m.num_faces()) return Eigen::VectorXd::Zero(m.num_faces());

@@ -49,4 +49,10 @@ struct Flattening {
 /// Costs a pass over every chart: callers that read it several times keep one copy.
 TriMesh assembled_mesh(const Flattening& f);
 
+/// assembled_mesh of `f` with every mirrored chart (ChartPlacement::mirror) placed unmirrored: the mesh
+/// the distortion is measured on, so that a piece the nesting mirrored on purpose (its triangles
+/// clockwise in the layout) is not counted as flipped. Every other figure is the same: a reflection
+/// keeps lengths, angles and areas.
+TriMesh unmirrored_mesh(const Flattening& f);
+
 }  // namespace unfurl

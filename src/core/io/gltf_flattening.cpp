@@ -204,14 +204,16 @@ struct Writer {
       tinygltf::Primitive prim;
       prim.mode = TINYGLTF_MODE_TRIANGLES;
       prim.material = 0;
-      if (n <= 65535) {
-        const std::vector<std::uint16_t> small(indices.begin(), indices.end());
-        prim.indices = add_accessor(model, small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
-                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      } else {
-        prim.indices = add_accessor(model, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      }
+      const auto add_indices = [&](const std::vector<std::uint32_t>& I) {
+        if (n <= 65535) {
+          const std::vector<std::uint16_t> small(I.begin(), I.end());
+          return add_accessor(model, small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
+                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        }
+        return add_accessor(model, I, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                            TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      };
+      prim.indices = add_indices(indices);
       const auto vec2 = [&](const std::vector<float>& v) {
         return add_accessor(model, v, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER);
       };
@@ -226,8 +228,10 @@ struct Writer {
       prim.attributes["_UNFURL_VERTEX"] = scalar(vid);
       prim.attributes["_UNFURL_UV"] = scalar(uvid);
 
-      const auto add_piece = [&](const std::vector<float>& P, const std::vector<float>& N, std::vector<int>& nodes) {
+      const auto add_piece = [&](const std::vector<float>& P, const std::vector<float>& N, std::vector<int>& nodes,
+                                 int indices_accessor) {
         tinygltf::Primitive p = prim;
+        p.indices = indices_accessor;
         p.attributes["POSITION"] = add_positions(P);
         p.attributes["NORMAL"] = vec3(N);
         tinygltf::Mesh mesh;
@@ -240,8 +244,17 @@ struct Writer {
         model.nodes.push_back(std::move(node));
         nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
       };
-      if (opts.layout != GltfLayout::flat) add_piece(P3, N3, surface_nodes);
-      if (opts.layout != GltfLayout::surface) add_piece(Pf, Nf, flat_nodes);
+      if (opts.layout != GltfLayout::flat) add_piece(P3, N3, surface_nodes, prim.indices);
+      if (opts.layout != GltfLayout::surface) {
+        // A mirrored piece's layout triangles are clockwise: turned back to face +z, as its normal.
+        int flat_indices = prim.indices;
+        if (c.placement.mirror) {
+          std::vector<std::uint32_t> turned = indices;
+          for (std::size_t t = 0; t < turned.size(); t += 3) std::swap(turned[t + 1], turned[t + 2]);
+          flat_indices = add_indices(turned);
+        }
+        add_piece(Pf, Nf, flat_nodes, flat_indices);
+      }
     }
     std::vector<unsigned char>& bin = model.buffers[0].data;
     bin.resize((bin.size() + 3) / 4 * 4, 0);

@@ -50,7 +50,9 @@ struct GltfExportOptions {
 ///   scene the placed flat coordinates (u, v, 0) / 1000 (metres when the flat units are mm);
 /// - NORMAL: the unit area-weighted vertex normals of the whole source mesh (0, 0, 1 where they
 ///   vanish, and on the flat pattern);
-/// - TEXCOORD_0: (u, 1 - v) / tile_mm of the placed flat coordinates (glTF's t runs downwards), in tiles;
+/// - TEXCOORD_0: (u, 1 - v) / tile_mm of the placed flat coordinates (glTF's t runs downwards), in tiles
+///   (a mirrored chart's, ChartPlacement::mirror, are the mirror image: the texture as it lies on the
+///   piece cut face down; its "pattern" triangles are listed counter-clockwise, facing +z);
 /// - TEXCOORD_1: the layout normalised into [0, 1]^2 by its bounding box's larger side, aspect kept
 ///   (for baking);
 /// - `_UNFURL_VERTEX` (the source vertex, as assembled_mesh numbers it) and `_UNFURL_UV` (chart k's UV

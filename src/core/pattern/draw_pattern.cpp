@@ -116,7 +116,7 @@ void draw_pattern(cairo_t* cr, const Pattern& p, const DrawOptions& opts) {
     const Eigen::Vector2d centre = 0.5 * (piece.grain_from + piece.grain_to);
     const Eigen::Vector2d gd = pg(piece.grain_to) - pg(piece.grain_from);
     const double ga = std::atan2(gd.y(), gd.x());
-    text(cr, pg, centre + 6 * n, ga, 6, piece.name);
+    text(cr, pg, centre + 6 * n, ga, 6, piece_label(piece));
     text(cr, pg, centre - 5 * n, ga, 3, "grain  |  " + mm(piece.flat_area / 100.0) + " cm2");
   }
   if (opts.annotations) {

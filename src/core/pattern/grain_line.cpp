@@ -22,7 +22,7 @@ Eigen::Vector2d grain_direction(const Chart& c, std::optional<double> angle_deg)
     own = es.eigenvectors().col(1);  // eigenvalues ascending
     if (own.x() < 0 || (own.x() == 0 && own.y() < 0)) own = -own;
   }
-  return Eigen::Rotation2Dd(c.placement.rotation) * own;
+  return c.placement.linear() * own;
 }
 
 }  // namespace unfurl

@@ -79,7 +79,7 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
   const int sheet_columns = static_cast<int>(std::floor(W / h + 1e-9));
   const size_t n = f.charts.size();
   std::vector<std::vector<MatrixX2d>> cut(n), grown(n);  // own frame
-  std::vector<double> turn(n);                           // rotation that puts the grain along +y
+  std::vector<double> turn(n), turn_mirrored(n);        // rotation that puts the grain along +y
   std::vector<double> cut_area(n);
   for (size_t k = 0; k < n; ++k) {
     Chart own = f.charts[k];
@@ -92,11 +92,13 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
     grown[k] = seam_allowance(outer, {.width_mm = opts.allowance_mm + opts.spacing_mm / 2, .miter_limit = opts.miter_limit});
     const Eigen::Vector2d g = grain_direction(own, opts.grain_deg);
     turn[k] = std::atan2(1.0, 0.0) - std::atan2(g.y(), g.x());
+    turn_mirrored[k] = std::atan2(1.0, 0.0) - std::atan2(g.y(), -g.x());  // the grain of the mirror image
   }
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cut_area[a] > cut_area[b]; });
 
+  const auto nest = [&](bool allow_mirror) {
   NestResult r;
   r.sheet_width_mm = W;
   r.placements.resize(n);
@@ -109,8 +111,9 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
       Profile prof;
       int columns = 0;
     } best;
-    for (int flip = 0; flip < 2; ++flip) {
-      ChartPlacement t{Eigen::Vector2d::Zero(), turn[k] + flip * M_PI};
+    for (int variant = 0; variant < (allow_mirror ? 4 : 2); ++variant) {
+      const bool mirror = variant >= 2;
+      ChartPlacement t{Eigen::Vector2d::Zero(), (mirror ? turn_mirrored[k] : turn[k]) + (variant % 2) * M_PI, mirror};
       std::vector<MatrixX2d> P = transformed(grown[k], t);
       Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf);
       for (const MatrixX2d& Q : P) lo = lo.cwiseMin(Q.colwise().minCoeff().transpose());
@@ -151,6 +154,11 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
       if (intersection_area(transformed(cut[a], r.placements[a]), transformed(cut[b], r.placements[b])) > 1e-6)
         ++r.overlapping_pairs;
   return r;
+  };
+  NestResult plain = nest(false);
+  if (!opts.allow_mirror) return plain;
+  NestResult mirrored = nest(true);  // kept only where it saves sheet length
+  return mirrored.sheet_length_mm < plain.sheet_length_mm - 1e-9 ? mirrored : plain;
 }
 
 }  // namespace unfurl

@@ -1,7 +1,7 @@
 #pragma once
 /// Nesting: the pieces of a pattern laid on a sheet (a roll of fabric or leather) of a given width,
 /// each with its grain line along the sheet's length (rotated by 180 degrees where that packs better,
-/// never mirrored), without overlap, as a new layout of the charts (flatten/charts/place_charts.h).
+/// mirrored only when asked), without overlap, as a new layout of the charts (flatten/charts/place_charts.h).
 #include <optional>
 #include <vector>
 
@@ -16,6 +16,10 @@ struct NestOptions {
   double miter_limit = 2;           ///< of the allowance's corners (seam_allowance.h)
   std::optional<double> grain_deg = std::nullopt;  ///< grain angle in each piece's own frame; default: grain_line.h
   double column_mm = 1;             ///< width of the columns of the skyline (the placement resolution)
+  /// Also try each piece mirrored (ChartPlacement::mirror, its grain still along the sheet), for
+  /// material without a face side or cut face down; that nesting is kept only when its sheet is
+  /// shorter than the one without mirroring. Off: no piece is mirrored.
+  bool allow_mirror = false;
 };
 
 struct NestResult {
@@ -27,7 +31,9 @@ struct NestResult {
 };
 
 /// Nests the charts of `f` (mm) bottom-left on a skyline: pieces by decreasing cut area, each turned so
-/// that its grain points along +y or -y (the one of the two that lies lower, then further left), its
+/// that its grain points along +y or -y (the one of the two that lies lower, then further left; with
+/// allow_mirror a second nesting also tries each of the two mirrored, an unmirrored one on a tie, and
+/// is returned when its sheet is shorter), its
 /// cut line grown by spacing/2 and dropped at the column offset where it comes to rest lowest; the
 /// result is checked pairwise by polygon intersection (overlapping_pairs). Throws InvalidInput for a
 /// sheet width that is not positive, a negative spacing, a flattening not in mm, and a piece wider

@@ -38,6 +38,8 @@ void set_grain(PatternPiece& piece, const Eigen::Vector2d& d) {
 }
 }  // namespace
 
+std::string piece_label(const PatternPiece& piece) { return piece.mirrored ? piece.name + " (mirrored)" : piece.name; }
+
 Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
   if (!f.uv_scale_is_physical)
     throw InvalidInput(error_message(f.method, "flat coordinates are not millimetres: no true-scale pattern"));
@@ -52,6 +54,7 @@ Pattern make_pattern(const Flattening& f, const PatternOptions& opts) {
     const Chart& c = f.charts[k];
     PatternPiece piece;
     piece.name = chart_name(c, k);
+    piece.mirrored = c.placement.mirror;
     piece.outline = piece_outline(c);
     if (piece.outline.empty()) throw InvalidInput(error_message(piece.name, "has no flat outline"));
     piece.cut = seam_allowance(piece.outline, {.width_mm = opts.allowance_mm, .miter_limit = opts.miter_limit});

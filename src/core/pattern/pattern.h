@@ -31,7 +31,13 @@ struct PatternPiece {
   Eigen::Vector2d grain_from, grain_to;  ///< grain line across the piece through its centroid (mm)
   double flat_area = 0;              ///< area of the chart's flat triangles (mm^2)
   double cut_area = 0;               ///< area inside the cut line (mm^2)
+  /// Placed mirrored (ChartPlacement::mirror, nesting with NestOptions::allow_mirror): outline, cut
+  /// line, grain and marks are the mirror image of the chart's own frame; cut it face down.
+  bool mirrored = false;
 };
+
+/// The name drawn on a piece: its name, with " (mirrored)" after it for a mirrored piece.
+std::string piece_label(const PatternPiece& piece);
 
 struct Pattern {
   std::vector<PatternPiece> pieces;   ///< one per chart, in chart order

@@ -119,7 +119,7 @@ std::string pattern_dxf(const Pattern& p) {
     for (const OutlineLoop& L : piece.outline) d.polyline(dxf_layer::sew, L.P);
     d.line(dxf_layer::grain, piece.grain_from, piece.grain_to);
     const Eigen::Vector2d c = 0.5 * (piece.grain_from + piece.grain_to);
-    d.text(dxf_layer::boundary, c, 5, 0, "Piece Name: " + piece.name);
+    d.text(dxf_layer::boundary, c, 5, 0, "Piece Name: " + piece_label(piece));
     for (size_t s = 0; s < p.seams.size(); ++s)
       for (int side = 0; side < 2; ++side) {
         if (p.seams[s].side[side].piece != static_cast<int>(k)) continue;

@@ -14,6 +14,7 @@ PatternLayout pattern_layout(const Flattening& f, const PatternLayoutOptions& op
     n.allowance_mm = opts.allowance_mm;
     n.miter_limit = opts.miter_limit;
     n.grain_deg = opts.grain_deg;
+    n.allow_mirror = opts.mirror_pieces;
     out.nest = nest_pieces(f, n);
     out.flat = place_charts(f, out.nest->placements);
   } else if (opts.allowance_mm > 0 && f.uv_scale_is_physical) {

@@ -16,6 +16,7 @@ struct PatternLayoutOptions {
   std::optional<double> grain_deg = std::nullopt;   ///< grain angle in each piece's own frame
   std::optional<double> sheet_width_mm = std::nullopt;  ///< nest on a sheet this wide (none: no nesting)
   double spacing_mm = NestOptions{}.spacing_mm;     ///< nesting: least distance between cut lines
+  bool mirror_pieces = false;                       ///< nesting: pieces may be mirrored (NestOptions::allow_mirror)
 };
 
 struct PatternLayout {

@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,9 @@ void draw_pattern_panel(AppState& state) {
   if (s.sheet_width_mm) {
     number("sheet width mm", *s.sheet_width_mm, 0, true, "%.1f");
     number("spacing mm", s.spacing_mm, 0, false, "%.1f");
+    ImGui::Checkbox("mirror pieces", &s.mirror_pieces);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("pieces may also be laid mirrored (material without a face side), where that makes the sheet shorter");
   }
   int page = !s.page ? 0 : (*s.page == PaperSize::a4 ? 1 : 2);
   if (ImGui::Combo("PDF pages", &page, "one page\0A4\0Letter\0"))
@@ -109,8 +113,10 @@ void draw_pattern_panel(AppState& state) {
     ImGui::TextWrapped("%d pieces, %d seams", static_cast<int>(v.pattern->pieces.size()),
                        static_cast<int>(v.pattern->seams.size()));
     if (v.layout && v.layout->nest)
-      ImGui::TextWrapped("sheet %.0f x %.1f mm, %.1f%% used", v.layout->nest->sheet_width_mm,
-                         v.layout->nest->sheet_length_mm, v.layout->nest->used_percent);
+      ImGui::TextWrapped("sheet %.0f x %.1f mm, %.1f%% used, %d mirrored", v.layout->nest->sheet_width_mm,
+                         v.layout->nest->sheet_length_mm, v.layout->nest->used_percent,
+                         static_cast<int>(std::count_if(v.layout->nest->placements.begin(), v.layout->nest->placements.end(),
+                                                        [](const ChartPlacement& at) { return at.mirror; })));
     if (!v.pattern->seams.empty()) {
       seam_table(*v.pattern);
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

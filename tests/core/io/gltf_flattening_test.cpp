@@ -137,6 +137,67 @@ TEST(GltfFlattening, OneNodeAndMeshPerPieceNamedAsThePatternAndTwoScenesForBoth)
   EXPECT_NEAR(pos.maxValues[0], placed.col(0).maxCoeff() / 1000, 1e-7);
 }
 
+// A chart placed mirrored (ChartPlacement::mirror, --mirror-pieces): the pattern scene holds its mirror
+// image with its triangles listed counter-clockwise again (front faces towards +z, as its normals),
+// the surface scene is as without the mirror, and TEXCOORD_0 is the mirror image of the unmirrored one.
+TEST(GltfFlattening, AMirroredPieceLiesMirroredInThePatternSceneFacingUp) {
+  Flattening plain = cone_geodesic();
+  ASSERT_EQ(plain.charts.size(), 1u);
+  plain.charts[0].placement = {};
+  Flattening f = plain;
+  ASSERT_EQ(f.charts.size(), 1u);
+  f.charts[0].placement = {Eigen::Vector2d(500, 0), 0.0, true};
+  const tinygltf::Model m = parse(gltf_flattening_bytes(f, true, "x", options(GltfLayout::both, 10)), true);
+  const tinygltf::Model q = parse(gltf_flattening_bytes(plain, true, "x", options(GltfLayout::both, 10)), true);
+  auto floats = [](const tinygltf::Model& g, int acc, int width) {
+    const tinygltf::Accessor& a = g.accessors[static_cast<std::size_t>(acc)];
+    const tinygltf::BufferView& v = g.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    const float* x = reinterpret_cast<const float*>(g.buffers[0].data.data() + v.byteOffset + a.byteOffset);
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(a.count), width);
+    for (std::size_t i = 0; i < a.count; ++i)
+      for (int c = 0; c < width; ++c) out(static_cast<Eigen::Index>(i), c) = x[static_cast<std::size_t>(width) * i + static_cast<std::size_t>(c)];
+    return out;
+  };
+  auto indices = [](const tinygltf::Model& g, int acc) {
+    const tinygltf::Accessor& a = g.accessors[static_cast<std::size_t>(acc)];
+    const tinygltf::BufferView& v = g.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    EXPECT_EQ(a.componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    const std::uint16_t* x = reinterpret_cast<const std::uint16_t*>(g.buffers[0].data.data() + v.byteOffset + a.byteOffset);
+    return std::vector<int>(x, x + a.count);
+  };
+  auto prim = [](const tinygltf::Model& g, int scene) -> const tinygltf::Primitive& {
+    const tinygltf::Node& n = g.nodes[static_cast<std::size_t>(g.scenes[static_cast<std::size_t>(scene)].nodes[0])];
+    return g.meshes[static_cast<std::size_t>(n.mesh)].primitives[0];
+  };
+  // The pattern scene: x = (500 - u) / 1000 of the unmirrored piece's, y alike, every triangle
+  // counter-clockwise (positive area) although the placed UVs run clockwise.
+  const Eigen::MatrixXd P = floats(m, prim(m, 1).attributes.at("POSITION"), 3);
+  const Eigen::MatrixXd Pq = floats(q, prim(q, 1).attributes.at("POSITION"), 3);
+  ASSERT_EQ(P.rows(), Pq.rows());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    EXPECT_NEAR(P(i, 0), 0.5 - Pq(i, 0), 1e-6);
+    EXPECT_NEAR(P(i, 1), Pq(i, 1), 1e-7);
+  }
+  const std::vector<int> I = indices(m, prim(m, 1).indices), Iq = indices(q, prim(q, 1).indices);
+  ASSERT_EQ(I.size(), Iq.size());
+  int ccw = 0;
+  for (std::size_t t = 0; t < I.size(); t += 3) {
+    const Eigen::Vector2d a = P.row(I[t]).head<2>(), b = P.row(I[t + 1]).head<2>(), c = P.row(I[t + 2]).head<2>();
+    const Eigen::Vector2d e = b - a, g = c - a;
+    ccw += e.x() * g.y() - e.y() * g.x() > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(ccw, static_cast<int>(I.size() / 3));
+  // The surface scene keeps its winding and positions; TEXCOORD_0 is the mirror image in tiles.
+  EXPECT_EQ(indices(m, prim(m, 0).indices), Iq);
+  EXPECT_EQ(floats(m, prim(m, 0).attributes.at("POSITION"), 3), floats(q, prim(q, 0).attributes.at("POSITION"), 3));
+  const Eigen::MatrixXd T = floats(m, prim(m, 0).attributes.at("TEXCOORD_0"), 2);
+  const Eigen::MatrixXd Tq = floats(q, prim(q, 0).attributes.at("TEXCOORD_0"), 2);
+  for (Eigen::Index i = 0; i < T.rows(); ++i) {
+    EXPECT_NEAR(T(i, 0), 50.0 - Tq(i, 0), 1e-4);
+    EXPECT_NEAR(T(i, 1), Tq(i, 1), 1e-5);
+  }
+}
+
 TEST(GltfFlattening, RefusesATileThatIsNotPositive) {
   EXPECT_THROW(gltf_flattening_bytes(cone_geodesic(), true, "x.glb", options(GltfLayout::surface, 0)), InvalidInput);
   EXPECT_THROW(gltf_flattening_bytes(Flattening{}, true, "x.glb"), InvalidInput);

@@ -2,9 +2,12 @@
 // the goals of issue 15 on the sphere's pieces, the shoe last's three and automatic mesh pieces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "core/analysis/distortion.h"
+#include "core/flatten/charts/auto_pieces.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/charts/match_seams.h"
 #include "core/flatten/grid/last_regions.h"
@@ -91,6 +94,38 @@ TEST(MatchSeams, AutomaticPiecesOfAClosedCgalMeshStayUnfoldedWithSewableSeams) {
   ASSERT_TRUE(f.seam_match.has_value());
   expect_seams_sewable(f, "blob-closed");
   expect_unfolded(f, "blob-closed");
+}
+
+// --pieces auto cuts pieces under --max-distortion (1.04 by default); matching the seams moves
+// distortion into them (blob-closed: the whole result's mean isometric 1.033 -> 1.046), so pieces can
+// end above it. Each is named (seam_match.over_max_distortion, its matched_distortion) and reported
+// as an over_threshold problem; every other matched piece is at or under the threshold.
+TEST(MatchSeams, MatchedAutomaticPiecesAboveMaxDistortionAreReportedAsProblems) {
+  const TriMesh m = read_mesh(test::cgal_mesh_dir() + "/blob-closed.off");
+  const Flattening f = flatten_mesh(m, "arap", matched());
+  ASSERT_TRUE(f.seam_match.has_value());
+  const std::vector<int>& over = f.seam_match->over_max_distortion;
+  EXPECT_FALSE(over.empty());  // the case this test is for
+  const std::vector<Problem> problems = check_flattening(f);
+  for (size_t k = 0; k < f.charts.size(); ++k) {
+    const Chart& c = f.charts[k];
+    EXPECT_EQ(c.figures.max_distortion, AutoPiecesOptions{}.max_distortion);
+    const double mean = summarize_distortion(c.mesh).isometric.mean;
+    const bool listed = std::find(over.begin(), over.end(), static_cast<int>(k)) != over.end();
+    const bool reported = std::any_of(problems.begin(), problems.end(), [&](const Problem& q) {
+      return q.kind == Problem::Kind::OverThreshold && q.piece == static_cast<int>(k);
+    });
+    EXPECT_EQ(listed, reported) << "piece " << k;
+    if (listed) {
+      EXPECT_NEAR(c.figures.matched_distortion, mean, 1e-12) << "piece " << k;
+      EXPECT_GT(mean, c.figures.max_distortion) << "piece " << k;
+    } else {
+      EXPECT_EQ(c.figures.matched_distortion, 0.0) << "piece " << k;
+      EXPECT_LE(mean, c.figures.max_distortion) << "piece " << k;
+    }
+  }
+  // Before matching every piece was under the threshold: nothing to report.
+  for (const Problem& q : check_flattening(flatten_mesh(m, "arap"))) EXPECT_NE(q.kind, Problem::Kind::OverThreshold) << q.text();
 }
 
 }  // namespace

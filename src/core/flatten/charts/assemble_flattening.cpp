@@ -109,10 +109,19 @@ TriMesh assembled_mesh(const Flattening& f) {
   return out;
 }
 
+TriMesh unmirrored_mesh(const Flattening& f) {
+  bool any = false;
+  for (const Chart& c : f.charts) any = any || c.placement.mirror;
+  if (!any) return assembled_mesh(f);
+  Flattening g = f;
+  for (Chart& c : g.charts) c.placement.mirror = false;
+  return assembled_mesh(g);
+}
+
 void measure_charts(Flattening& f) {
   if (f.piece.size() == 0) return;
   const std::vector<DistortionSummary> s =
-      summarize_pieces(assembled_mesh(f), f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
+      summarize_pieces(unmirrored_mesh(f), f.piece, f.num_pieces, {.normalise_area = !f.uv_scale_is_physical});
   for (size_t k = 0; k < f.charts.size(); ++k) f.charts[k].figures.distortion = s[k];
 }
 

@@ -18,7 +18,7 @@ Flattening assemble_flattening(std::string method, const MatrixX3d& source_V, st
                                bool uv_scale_is_physical, std::vector<std::string> notes = {});
 
 /// Sets each chart's figures.distortion (Azariadis and Sapidis 2005 indices of its triangles) from the
-/// assembled mesh: summarize_pieces, area-normalised by one factor when !uv_scale_is_physical. An
+/// unmirrored mesh: summarize_pieces, area-normalised by one factor when !uv_scale_is_physical. An
 /// analysis step of its own, for the callers that show or report per-piece figures (its cost is a
 /// pass over every triangle).
 void measure_charts(Flattening& f);

@@ -381,6 +381,7 @@ AutoPiecesResult auto_pieces(const TriMesh& mesh, const std::string& method, con
     c.mesh.FUV = c.mesh.F;
     c.source_vertex = std::move(lp.source_vertex);
     c.figures.method = method;
+    c.figures.max_distortion = opts.max_distortion;
     c.figures.iterations = p->uv.iterations;
     c.figures.converged = p->uv.converged;
     std::vector<int> sorted = p->faces;

@@ -4,16 +4,21 @@
 
 namespace unfurl {
 
-MatrixX2d ChartPlacement::apply(const MatrixX2d& P) const {
-  if (rotation == 0) return P.rowwise() + translation.transpose();
+Eigen::Matrix2d ChartPlacement::linear() const {
   Eigen::Matrix2d R;
   R << std::cos(rotation), -std::sin(rotation), std::sin(rotation), std::cos(rotation);
-  return (P * R.transpose()).rowwise() + translation.transpose();
+  if (mirror) R.col(0) = -R.col(0);
+  return R;
+}
+
+MatrixX2d ChartPlacement::apply(const MatrixX2d& P) const {
+  if (rotation == 0 && !mirror) return P.rowwise() + translation.transpose();
+  return (P * linear().transpose()).rowwise() + translation.transpose();
 }
 
 Eigen::Vector2d ChartPlacement::apply(const Eigen::Vector2d& p) const {
-  if (rotation == 0) return p + translation;
-  return Eigen::Rotation2Dd(rotation) * p + translation;
+  if (rotation == 0 && !mirror) return p + translation;
+  return linear() * p + translation;
 }
 
 Eigen::AlignedBox2d own_bounds(const Chart& c) {

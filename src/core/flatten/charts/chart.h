@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,19 @@
 
 namespace unfurl {
 
-/// Where a chart lies in the layout: p_layout = R(rotation) p_own + translation, rotation in radians
-/// counter-clockwise, translation in the chart's UV units (mm for distance-preserving methods).
+/// Where a chart lies in the layout: p_layout = R(rotation) M p_own + translation, rotation in radians
+/// counter-clockwise, M = diag(-1, 1) when mirrored (a reflection across the own frame's y axis,
+/// applied before the rotation) and the identity otherwise, translation in the chart's UV units (mm
+/// for distance-preserving methods). A mirrored chart's triangles turn clockwise in the layout.
 struct ChartPlacement {
   Eigen::Vector2d translation = Eigen::Vector2d::Zero();
   double rotation = 0;
+  bool mirror = false;
 
-  /// The rows of `P` (#points x 2, own frame) in the layout. Exactly P + translation when rotation is 0.
+  /// R(rotation) M: the linear part of the placement.
+  Eigen::Matrix2d linear() const;
+  /// The rows of `P` (#points x 2, own frame) in the layout. Exactly P + translation when rotation is 0
+  /// and the chart is not mirrored.
   MatrixX2d apply(const MatrixX2d& P) const;
   Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
 };
@@ -35,8 +42,10 @@ struct ChartFigures {
   std::string name;                      ///< what the cut calls the piece ("sole"); empty: none
   ChartCurve initial_curve;              ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
   bool automatic = false;                ///< initial curve chosen by the automatic rule
-  /// Unit chord of the initial curve's flat image (first to last point) in the chart's own frame;
-  /// zero for a chart without one. The pattern's default grain line (pattern/grain_line.h).
+  /// Unit direction of the initial curve's flat image in the chart's own frame: the chord (first to
+  /// last point) on grid pieces, the least-squares direction of its points on mesh pieces
+  /// (curve_flat_direction.h); zero for a chart without one. The pattern's default grain line
+  /// (pattern/grain_line.h).
   Eigen::Vector2d curve_direction = Eigen::Vector2d::Zero();
   int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  ///< grid rectangle, inclusive (grid piece methods; else i1 = -1)
   std::string metric;                    ///< "Cr", "C(C_i.)", or empty
@@ -47,6 +56,12 @@ struct ChartFigures {
   bool converged = true;                 ///< iterative methods: stopping rule met
   bool diverged = false;                 ///< iterative methods: diverged (the best iterate was kept)
   bool over_threshold = false;           ///< grid piece methods: the piece's one strip is above its threshold
+  /// Automatic pieces (auto_pieces.h): the most area-weighted mean isometric distortion max(d_p, 1/d_q)
+  /// the piece was cut under (--max-distortion); infinity for every other chart.
+  double max_distortion = std::numeric_limits<double>::infinity();
+  /// That mean after --match-seams re-solved the piece (match_seams.h) when it is above
+  /// max_distortion, else 0: the match kept, and reported as an over_threshold problem.
+  double matched_distortion = 0;
   double ms = 0;                         ///< time the method spent on this chart (0: not measured)
   std::vector<std::string> notes;        ///< the method's remarks on this chart
   /// Azariadis and Sapidis 2005 indices of the chart's triangles, measured in the layout's units

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -158,8 +159,8 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     const size_t k = static_cast<size_t>(chart_of(t));
     if (std::abs(s) <= opts.degenerate_area_ratio * ratio * A || ratio == 0) {
       ++degenerate[k];
-    } else if (s < 0) {
-      ++flipped[k];
+    } else if ((s < 0) != f.charts[k].placement.mirror) {
+      ++flipped[k];  // a mirrored chart's triangles are clockwise in the layout
     }
   }
 
@@ -236,6 +237,14 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
     if (fig.over_threshold)
       out.push_back({Problem::Kind::OverThreshold, k, 1,
                      "no strip met the threshold: one strip was kept above it (" + fig.metric + ")"});
+    if (fig.matched_distortion > fig.max_distortion) {
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "mean isometric distortion %.4f after --match-seams, above --max-distortion %.4f (matching the "
+                    "seams moved distortion into the piece)",
+                    fig.matched_distortion, fig.max_distortion);
+      out.push_back({Problem::Kind::OverThreshold, k, 1, line});
+    }
   }
   return out;
 }

@@ -16,7 +16,8 @@
 /// - overlap: two pieces of the layout cross or lie one inside the other;
 /// - diverged / not_converged: an iterative method ran away (its best iterate was kept) or stopped at
 ///   its iteration limit before its stopping rule held;
-/// - over_threshold: a grid piece whose one strip is above the metric threshold asked for.
+/// - over_threshold: a grid piece whose one strip is above the metric threshold asked for, or an
+///   automatic piece that --match-seams left above --max-distortion (ChartFigures::matched_distortion).
 #include <string>
 #include <vector>
 

@@ -248,11 +248,12 @@ Resolved resolve_chart(const Chart& c, const std::vector<HeldSide>& sides, const
   lg.energy_tolerance = o.energy_tolerance;
   lg.energy_floor = 2e-24 * std::max(area, 1e-300);
   MatrixX2d U = m.UV;
+  // The Laplacian depends on the weights only, the targets are the right-hand side: factored once,
+  // each round only moves the seam sides' targets (set_targets).
+  LocalGlobalSolver solver(terms, n, free);
+  if (!solver.factored()) return r;  // a chart in several parts: kept as it is
   for (int round = 0; round < std::max(1, o.rounds); ++round) {
-    // The Laplacian depends on the weights only; the targets are the right-hand side. The solver
-    // takes its terms whole, so each round factors again (cheap beside its iterations).
-    const LocalGlobalSolver solver(terms, n, free);
-    if (!solver.factored()) return r;  // a chart in several parts: kept as it is
+    if (round > 0) solver.set_targets(terms.e);
     LocalGlobalResult lr = solver.solve(U, lg);
     if (lr.stop == LocalGlobalResult::Stop::SolveFailed || lr.stop == LocalGlobalResult::Stop::NonFinite) return r;
     U = std::move(lr.U);
@@ -309,6 +310,14 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
     }
     rep.iterations = std::max(rep.iterations, r.iterations);
     rep.converged = rep.converged && r.converged;
+    // An automatic piece was cut under --max-distortion: matching may have moved it above.
+    if (std::isfinite(c.figures.max_distortion)) {
+      const double after = summarize_distortion(trial).isometric.mean;
+      if (after > c.figures.max_distortion) {
+        c.figures.matched_distortion = after;
+        rep.over_max_distortion.push_back(static_cast<int>(k));
+      }
+    }
     // The initial curve's chord turns with the chart (the pattern's grain line).
     const double turn = fitted_rotation(c.mesh.UV, r.UV);
     c.figures.curve_direction = Eigen::Rotation2Dd(turn) * c.figures.curve_direction;

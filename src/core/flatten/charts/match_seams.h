@@ -23,6 +23,9 @@
 /// match and whose triangles are isometric is its fixed point.
 /// A re-solved chart that has more flipped or degenerate triangles or outline crossings than the
 /// method's (check_flattening.h) is not used: the method's chart is kept, and the report says so.
+/// An automatic piece (auto_pieces.h) whose re-solve has a mean isometric distortion above the
+/// --max-distortion it was cut under (ChartFigures::max_distortion) keeps the match and says so:
+/// ChartFigures::matched_distortion, SeamMatchReport::over_max_distortion, an over_threshold problem.
 #include "core/flatten/flattening.h"
 
 namespace unfurl {

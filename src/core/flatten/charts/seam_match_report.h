@@ -18,6 +18,9 @@ struct SeamFigures {
 struct SeamMatchReport {
   SeamFigures before, after;
   std::vector<int> kept;  ///< charts left as the method made them (re-solved, they would fold or overlap)
+  /// Re-solved automatic pieces now above the --max-distortion they were cut under (their
+  /// ChartFigures::matched_distortion; reported as over_threshold problems): the match is kept.
+  std::vector<int> over_max_distortion;
   int iterations = 0;     ///< the most local/global iterations of a re-solved chart
   bool converged = true;  ///< every re-solved chart met the stopping rule
   double ms = 0;          ///< time spent matching, layout included

@@ -12,6 +12,7 @@
 #include <Eigen/SparseCholesky>
 #endif
 
+#include "core/error.h"
 #include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
@@ -133,6 +134,15 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
 #endif
   factor_->ldlt.compute(L);
   factored_ = factor_->ldlt.info() == Eigen::Success;
+}
+
+void LocalGlobalSolver::set_targets(std::vector<Eigen::Vector2d> e) {
+  if (e.size() != terms_.e.size())
+    throw InvalidInput(error_message("local/global solver", std::to_string(e.size()) + " targets for " +
+                                                                 std::to_string(terms_.e.size()) + " terms"));
+  for (const Eigen::Vector2d& x : e)
+    if (!x.allFinite()) throw InvalidInput(error_message("local/global solver", "a target edge is not finite"));
+  terms_.e = std::move(e);
 }
 
 bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen::Vector2d>& R, Eigen::MatrixXd& rhs,

@@ -90,6 +90,11 @@ class LocalGlobalSolver {
   bool factored() const { return factored_; }
   int num_free() const { return n_free_; }
   const LocalGlobalTerms& terms() const { return terms_; }
+  /// Replaces every term's target edge e_t (#terms, as terms().e) and keeps the factor: L depends on
+  /// the weights and the points of the terms only, the targets enter the right-hand side and the
+  /// local step (an augmented Lagrangian's rounds move targets alone, charts/match_seams.h). Throws
+  /// InvalidInput for another count or a non-finite target.
+  void set_targets(std::vector<Eigen::Vector2d> e);
 
   /// Alternates global and local steps from U0 (fixed points keep their U0 rows) until opts' rule
   /// stops it: E_0 <= energy_floor, max_iterations 0 or no free point return the start as Converged.

@@ -1,1 +1,1 @@
-target_sources(unfurl_tests PRIVATE piece_meshes_test.cpp check_flattening_test.cpp auto_pieces_test.cpp match_seams_test.cpp curve_flat_direction_test.cpp)
+target_sources(unfurl_tests PRIVATE piece_meshes_test.cpp chart_placement_test.cpp check_flattening_test.cpp auto_pieces_test.cpp match_seams_test.cpp curve_flat_direction_test.cpp)
