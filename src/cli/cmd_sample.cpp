@@ -2,10 +2,12 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/gltf_output.h"
 #include "cli/input_source.h"
 #include "cli/parse/memory_check.h"
 #include "cli/parse/output_file.h"
 #include "cli/parse/did_you_mean.h"
+#include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/memory_estimate.h"
 #include "core/flatten/grid/catmull.h"
 #include "core/io/mesh_file.h"
@@ -19,7 +21,9 @@ const char* const kSampleHelp =
     "Samples a built-in or formula surface on a regular NU x NV grid along its isoparametrics,\n"
     "splits each quad into two triangles (Bennis section 2.1), welds coincident samples (periodic\n"
     "seams, poles) and writes the mesh; the format follows the extension: .obj, .off, .gltf, .glb.\n"
-    "Texture coordinates (OBJ vt, glTF TEXCOORD_0) are the normalised parameters (u, v) in [0,1].\n"
+    "Texture coordinates (OBJ vt, glTF TEXCOORD_1) are the normalised parameters (u, v) in [0,1]; a\n"
+    "glTF file is written as `unfurl flatten` writes it (metres, a checker material, TEXCOORD_0 in\n"
+    "checker tiles of the parameter square, one node named after the surface).\n"
     "\n"
     "  <surface>         cylinder, cone, hemisphere, sphere, torus, landscape, shoe-last, formulas\n"
     "                    'x=F; y=F; z=F' or a .surface file (or give it as --surface S)\n"
@@ -58,7 +62,14 @@ int cmd_sample(const Args& args) {
   if (!in.note.empty()) std::cerr << "unfurl: note: " << in.label << ": " << in.note << "\n";
   const SampledGrid& g = *in.grid;
   const TriMesh m = grid_to_mesh(g, catmull_uv(g, {.physical_scale = false}));
-  outputs.write(*out, mesh_output_bytes(m, *out));
+  const std::string ext = mesh_file_extension(*out);
+  if (ext == ".gltf" || ext == ".glb") {  // the flatten command's writer: one material and unit rule
+    Flattening f = single_chart_flattening("sample", m, false);
+    f.charts[0].figures.name = in.label;
+    outputs.write(*out, gltf_output_bytes(f, a, *out));
+  } else {
+    outputs.write(*out, mesh_output_bytes(m, *out));
+  }
   outputs.commit();
   message_stream(outputs) << "sampled " << in.label << " on a " << nu << "x" << nv << " grid: " << m.num_vertices()
                           << " vertices, " << m.num_faces() << " triangles -> " << *out << "\n";

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every kind of glTF file `unfurl flatten` writes, through the Khronos glTF validator
+# Every kind of glTF file `unfurl flatten` and `unfurl sample` write, through the Khronos glTF validator
 # (validate_gltf.mjs: no error, warning, info or hint): .glb and .gltf, a built-in surface and mesh
 # files (OFF, and a glTF read back in metres), one piece and several, the 3d, flat and both layouts,
 # the checker and a user's image. Usage: validate_test.sh UNFURL WORKDIR CGAL_DATA. Exit 77 (skip)
@@ -26,4 +26,7 @@ f hemisphere --method relax --texture "$work/tile.png:25" --out "$work/image.glb
 f "$meshes/mushroom.off" --method lscm --gltf-layout both --out "$work/mushroom.glb"     # a mesh file (OFF), auto pieces
 f "$meshes/cube.off" --method lscm --gltf-layout both --out "$work/cube.gltf"          # closed: several pieces
 f "$work/cone.glb" --method arap --gltf-layout both --out "$work/cone_again.glb"        # a glTF input, in metres
+"$unfurl" sample sphere --grid 17x9 --out "$work/sample.glb" >/dev/null        # unfurl sample: the same writer
+"$unfurl" sample torus --out "$work/sample.gltf" >/dev/null
+grep -q '"materials"' "$work/sample.gltf" || { echo "FAIL: unfurl sample's glTF has no material"; exit 1; }
 node "$here/validate_gltf.mjs" "$work"/*.glb "$work"/*.gltf

@@ -99,61 +99,61 @@ NestResult nest_pieces(const Flattening& f, const NestOptions& opts) {
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cut_area[a] > cut_area[b]; });
 
   const auto nest = [&](bool allow_mirror) {
-  NestResult r;
-  r.sheet_width_mm = W;
-  r.placements.resize(n);
-  std::vector<double> sky(static_cast<size_t>(sheet_columns), 0.0);
-  for (size_t k : order) {
-    struct Best {
-      double y = kInf;
-      int col = 0;
-      ChartPlacement at;
-      Profile prof;
-      int columns = 0;
-    } best;
-    for (int variant = 0; variant < (allow_mirror ? 4 : 2); ++variant) {
-      const bool mirror = variant >= 2;
-      ChartPlacement t{Eigen::Vector2d::Zero(), (mirror ? turn_mirrored[k] : turn[k]) + (variant % 2) * M_PI, mirror};
-      std::vector<MatrixX2d> P = transformed(grown[k], t);
-      Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf);
-      for (const MatrixX2d& Q : P) lo = lo.cwiseMin(Q.colwise().minCoeff().transpose());
-      t.translation = -lo;  // its box from the origin
-      P = transformed(grown[k], t);
-      double width = 0;
-      for (const MatrixX2d& Q : P) width = std::max(width, Q.col(0).maxCoeff());
-      const int columns = static_cast<int>(std::floor(width / h)) + 1;
-      if (columns > sheet_columns) {
-        char b[160];
-        std::snprintf(b, sizeof b, "is %.1f mm wide with its grain along the sheet (allowance and spacing included), more than the sheet's %.1f mm",
-                      width, W);
-        throw InvalidInput(error_message(chart_name(f.charts[k], k), b));
+    NestResult r;
+    r.sheet_width_mm = W;
+    r.placements.resize(n);
+    std::vector<double> sky(static_cast<size_t>(sheet_columns), 0.0);
+    for (size_t k : order) {
+      struct Best {
+        double y = kInf;
+        int col = 0;
+        ChartPlacement at;
+        Profile prof;
+        int columns = 0;
+      } best;
+      for (int variant = 0; variant < (allow_mirror ? 4 : 2); ++variant) {
+        const bool mirror = variant >= 2;
+        ChartPlacement t{Eigen::Vector2d::Zero(), (mirror ? turn_mirrored[k] : turn[k]) + (variant % 2) * M_PI, mirror};
+        std::vector<MatrixX2d> P = transformed(grown[k], t);
+        Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf);
+        for (const MatrixX2d& Q : P) lo = lo.cwiseMin(Q.colwise().minCoeff().transpose());
+        t.translation = -lo;  // its box from the origin
+        P = transformed(grown[k], t);
+        double width = 0;
+        for (const MatrixX2d& Q : P) width = std::max(width, Q.col(0).maxCoeff());
+        const int columns = static_cast<int>(std::floor(width / h)) + 1;
+        if (columns > sheet_columns) {
+          char b[160];
+          std::snprintf(b, sizeof b, "is %.1f mm wide with its grain along the sheet (allowance and spacing included), more than the sheet's %.1f mm",
+                        width, W);
+          throw InvalidInput(error_message(chart_name(f.charts[k], k), b));
+        }
+        const Profile prof = profile(P, h, columns);
+        for (int col = 0; col + columns <= sheet_columns; ++col) {
+          double y = 0;
+          for (int c = 0; c < columns; ++c)
+            y = std::max(y, sky[static_cast<size_t>(col + c)] - prof.bottom[static_cast<size_t>(c)]);
+          if (y < best.y - 1e-9) best = {y, col, t, prof, columns};
+        }
       }
-      const Profile prof = profile(P, h, columns);
-      for (int col = 0; col + columns <= sheet_columns; ++col) {
-        double y = 0;
-        for (int c = 0; c < columns; ++c)
-          y = std::max(y, sky[static_cast<size_t>(col + c)] - prof.bottom[static_cast<size_t>(c)]);
-        if (y < best.y - 1e-9) best = {y, col, t, prof, columns};
+      for (int c = 0; c < best.columns; ++c) {
+        double& s = sky[static_cast<size_t>(best.col + c)];
+        s = std::max(s, best.y + best.prof.top[static_cast<size_t>(c)]);
       }
+      best.at.translation += Eigen::Vector2d(best.col * h, best.y);
+      r.placements[k] = best.at;
     }
-    for (int c = 0; c < best.columns; ++c) {
-      double& s = sky[static_cast<size_t>(best.col + c)];
-      s = std::max(s, best.y + best.prof.top[static_cast<size_t>(c)]);
+    double used = 0;
+    for (size_t k = 0; k < n; ++k) {
+      for (const MatrixX2d& Q : transformed(grown[k], r.placements[k])) r.sheet_length_mm = std::max(r.sheet_length_mm, Q.col(1).maxCoeff());
+      used += cut_area[k];
     }
-    best.at.translation += Eigen::Vector2d(best.col * h, best.y);
-    r.placements[k] = best.at;
-  }
-  double used = 0;
-  for (size_t k = 0; k < n; ++k) {
-    for (const MatrixX2d& Q : transformed(grown[k], r.placements[k])) r.sheet_length_mm = std::max(r.sheet_length_mm, Q.col(1).maxCoeff());
-    used += cut_area[k];
-  }
-  r.used_percent = r.sheet_length_mm > 0 ? 100.0 * used / (W * r.sheet_length_mm) : 0;
-  for (size_t a = 0; a < n; ++a)
-    for (size_t b = a + 1; b < n; ++b)
-      if (intersection_area(transformed(cut[a], r.placements[a]), transformed(cut[b], r.placements[b])) > 1e-6)
-        ++r.overlapping_pairs;
-  return r;
+    r.used_percent = r.sheet_length_mm > 0 ? 100.0 * used / (W * r.sheet_length_mm) : 0;
+    for (size_t a = 0; a < n; ++a)
+      for (size_t b = a + 1; b < n; ++b)
+        if (intersection_area(transformed(cut[a], r.placements[a]), transformed(cut[b], r.placements[b])) > 1e-6)
+          ++r.overlapping_pairs;
+    return r;
   };
   NestResult plain = nest(false);
   if (!opts.allow_mirror) return plain;
