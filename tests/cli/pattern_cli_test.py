@@ -111,13 +111,14 @@ cuts = [[(v.dxf.location.x, v.dxf.location.y) for v in e.vertices] for b in allo
 check(len(cuts) == 3, f"{len(cuts)} cut lines in the allowance pattern")
 
 # 3c. Mirroring only when asked: without --mirror-pieces no piece is mirrored (report, DXF labels);
-# with it the nesting is no longer, has no overlap and no problem (a mirrored piece's clockwise
-# triangles are no flips), and the report, the DXF labels and the nesting agree on which are mirrored.
+# with it, on a 250 mm sheet, one piece mirrored makes the sheet shorter (537.6 -> 517.3 mm when
+# measured), with no overlap and no problem (a mirrored piece's clockwise triangles are no flips), and
+# the report, the DXF labels and the nesting agree on which are mirrored.
 def dxf_texts(path):
     return [t.dxf.text for b in ezdxf.readfile(path).blocks for t in b if t.dxftype() == "TEXT"]
 for mirror in (False, True):
     d, j = (os.path.join(scratch, f"mirror{int(mirror)}.{e}") for e in ("dxf", "json"))
-    r = run(*base, "--sheet-width", "450", *(["--mirror-pieces"] if mirror else []), "--pattern", d, "--report", j,
+    r = run(*base, "--sheet-width", "250", *(["--mirror-pieces"] if mirror else []), "--pattern", d, "--report", j,
             "--out", os.path.join(scratch, f"mirror{int(mirror)}.obj"))
     check(r.returncode == 0, f"mirror={mirror} run exit {r.returncode}: {r.stderr}")
     rm = json.load(open(j))
@@ -130,7 +131,8 @@ for mirror in (False, True):
     if not mirror:
         unmirrored_length = rm["nesting"]["sheet_length_mm"]
     else:
-        check(rm["nesting"]["sheet_length_mm"] <= unmirrored_length, f"mirrored nesting longer: {rm['nesting']}")
+        check(rm["nesting"]["sheet_length_mm"] < unmirrored_length - 1 and sum(flags) >= 1,
+              f"mirroring saved nothing: {rm['nesting']} against {unmirrored_length} mm")
 
 # 4. Refusals: one line, exit 2 for usage, 1 for a piece wider than the sheet.
 for args, code, text in [
