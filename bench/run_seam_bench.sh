@@ -26,7 +26,7 @@ out = ["<!-- seams:begin -->",
        f"Measured {datetime.date.today()} on one core of this machine (load average {', '.join(f'{x:.1f}' for x in data['context'].get('load_avg', []))}),",
        "Release, CPU time per flattening; the ratio is the time with `--match-seams on` over the time without, both in this run.",
        "",
-       *([f"The baseline columns are the build of commit {sys.argv[4]} (one factorisation per round) run right after, in the same session.", ""] if base else []),
+       *([f"The baseline columns are the build of commit {sys.argv[4]}, run right after in the same session.", ""] if base else []),
        "| flattening | points | pieces | off ms | on ms | on / off |" + (" baseline on ms | baseline on / off | on, baseline / now |" if base else ""),
        "|---|---:|---:|---:|---:|---:|" + ("---:|---:|---:|" if base else "")]
 for label, off, on in [("shoe last, last regions, relax (default grid)", "BM_ShoeLastRegions/0", "BM_ShoeLastRegions/1"),
