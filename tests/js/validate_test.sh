@@ -21,6 +21,8 @@ f cone --method geodesic --out "$work/cone.glb"                                 
 f cone --method geodesic --texture checker:5 --gltf-layout flat --out "$work/cone_flat.gltf"
 f shoe-last --cut last-regions --method geodesic --gltf-layout both --out "$work/last.gltf"   # three named pieces
 f shoe-last --cut last-regions --method geodesic --gltf-layout both --out "$work/last.glb"
+f shoe-last --cut last-regions --method geodesic --sheet-width 250 --mirror-pieces --gltf-layout both \
+  --out "$work/last_mirrored.glb"                                                       # a piece nested mirrored
 "$unfurl" render cone --size 64x64 --quiet --out "$work/tile.png" >/dev/null        # a power-of-two PNG (else the
 f hemisphere --method relax --texture "$work/tile.png:25" --out "$work/image.glb"      # validator notes NPOT): a user's image
 f "$meshes/mushroom.off" --method lscm --gltf-layout both --out "$work/mushroom.glb"     # a mesh file (OFF), auto pieces
