@@ -20,6 +20,7 @@ add_library(unfurl_fuzz_io STATIC
   ${src}/io/weld_positions.cpp
   ${src}/io/length_unit.cpp
   ${src}/io/gltf_read.cpp
+  ${src}/io/gltf_accessors.cpp
   ${src}/io/glb_container.cpp
   ${src}/io/gltf_write.cpp
   ${src}/io/mesh_file.cpp
