@@ -9,23 +9,9 @@ endif()
 
 set(UNFURL_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-set(src ${PROJECT_SOURCE_DIR}/src/core)
-add_library(unfurl_fuzz_io STATIC
-  ${src}/error.cpp
-  ${src}/io/obj.cpp
-  ${src}/io/text_tokens.cpp
-  ${src}/io/off.cpp
-  ${src}/io/stl.cpp
-  ${src}/io/ply.cpp
-  ${src}/io/weld_positions.cpp
-  ${src}/io/length_unit.cpp
-  ${src}/io/gltf_read.cpp
-  ${src}/io/gltf_accessors.cpp
-  ${src}/io/glb_container.cpp
-  ${src}/io/gltf_write.cpp
-  ${src}/io/mesh_file.cpp
-  ${src}/mesh/topology.cpp
-  ${src}/mesh/validate.cpp)
+include(${PROJECT_SOURCE_DIR}/src/core/io/reader_sources.cmake)
+list(TRANSFORM UNFURL_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/core/)
+add_library(unfurl_fuzz_io STATIC ${UNFURL_READER_SOURCES})
 target_include_directories(unfurl_fuzz_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_fuzz_io PUBLIC Eigen3::Eigen unfurl_fuzz_tinygltf nlohmann_json::nlohmann_json)
 target_compile_options(unfurl_fuzz_io PRIVATE ${UNFURL_WARNINGS})
