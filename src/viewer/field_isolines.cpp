@@ -12,40 +12,14 @@
 
 namespace unfurl::viewer {
 
-namespace {
-
-bool degenerate(const TriMesh& m, int f) {
-  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-  const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  return !((b - a).cross(c - a).norm() > 1e-12 * longest);
-}
-
-}  // namespace
-
 FieldIsolines field_isolines(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels) {
-  if (phi.size() != mesh.num_vertices())
-    throw InvalidInput(error_message("isolines", "the field has " + std::to_string(phi.size()) + " values for " +
-                                                     std::to_string(mesh.num_vertices()) + " vertices"));
-  for (double l : levels)
-    if (!std::isfinite(l)) throw InvalidInput(error_message("isolines", "a level is not finite"));
+  const IsolineDomain d = isoline_domain(mesh, phi, levels);
   FieldIsolines out;
   out.levels = levels;
   std::sort(out.levels.begin(), out.levels.end());
-  // The triangles the field is defined on, over the same vertices (the others' values replaced by 0).
-  TriMesh sub;
-  sub.V = mesh.V;
-  std::vector<int> keep;
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    bool finite = true;
-    for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(phi[mesh.F(f, j)]);
-    if (finite && !degenerate(mesh, f)) keep.push_back(f);
-  }
-  if (keep.empty()) return out;
-  sub.F.resize(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t k = 0; k < keep.size(); ++k) sub.F.row(static_cast<Eigen::Index>(k)) = mesh.F.row(keep[k]);
-  const Eigen::VectorXd values = phi.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+  if (d.mesh.num_faces() == 0) return out;
   for (size_t l = 0; l < out.levels.size(); ++l) {
-    const IsolineResult r = isolines(sub, values, out.levels[l]);
+    const IsolineResult r = isolines(d.mesh, d.values, out.levels[l]);
     for (Eigen::Index s = 0; s < r.segments.rows(); ++s) {
       out.segments.push_back({r.points.row(r.segments(s, 0)).transpose(), r.points.row(r.segments(s, 1)).transpose()});
       out.level_of.push_back(static_cast<int>(l));

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/analysis/scalar_fields.h"
-#include "core/curves/isoline_curves.h"  // isoline_levels: the levels the viewer and `unfurl curve isolines` share
+#include "core/curves/isoline_curves.h"  // isoline_levels and isoline_domain, shared with `unfurl curve isolines`
 #include "core/flatten/charts/chart.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/mesh/tri_mesh.h"

@@ -19,18 +19,14 @@ std::vector<double> isoline_levels(double lo, double hi, int n) {
   return out;
 }
 
-SurfaceCurveSet isoline_curves(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels,
-                               const std::string& name) {
+IsolineDomain isoline_domain(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels) {
   if (phi.size() != mesh.num_vertices())
     throw InvalidInput(error_message("isolines", "the field has " + std::to_string(phi.size()) + " values for " +
                                                      std::to_string(mesh.num_vertices()) + " vertices"));
   for (double l : levels)
     if (!std::isfinite(l)) throw InvalidInput(error_message("isolines", "a level is not finite"));
-  SurfaceCurveSet out;
-  out.vertex_count = mesh.num_vertices();
-  // The triangles the field is defined on, over the same vertices (the others' values replaced by 0).
-  TriMesh sub;
-  sub.V = mesh.V;
+  IsolineDomain d;
+  d.mesh.V = mesh.V;
   std::vector<int> keep;
   for (int f = 0; f < mesh.num_faces(); ++f) {
     bool finite = true;
@@ -39,10 +35,20 @@ SurfaceCurveSet isoline_curves(const TriMesh& mesh, const Eigen::VectorXd& phi, 
     const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     if (finite && (b - a).cross(c - a).norm() > 1e-12 * longest) keep.push_back(f);
   }
-  if (keep.empty()) return out;
-  sub.F.resize(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t k = 0; k < keep.size(); ++k) sub.F.row(static_cast<Eigen::Index>(k)) = mesh.F.row(keep[k]);
-  const Eigen::VectorXd values = phi.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+  d.mesh.F.resize(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t k = 0; k < keep.size(); ++k) d.mesh.F.row(static_cast<Eigen::Index>(k)) = mesh.F.row(keep[k]);
+  d.values = phi.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+  return d;
+}
+
+SurfaceCurveSet isoline_curves(const TriMesh& mesh, const Eigen::VectorXd& phi, const std::vector<double>& levels,
+                               const std::string& name) {
+  const IsolineDomain d = isoline_domain(mesh, phi, levels);
+  SurfaceCurveSet out;
+  out.vertex_count = mesh.num_vertices();
+  if (d.mesh.num_faces() == 0) return out;
+  const TriMesh& sub = d.mesh;
+  const Eigen::VectorXd& values = d.values;
   const EdgeTopology topo = edge_topology(sub);
   for (double level : levels) {
     const IsolineResult r = isolines(sub, values, level);
