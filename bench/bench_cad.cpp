@@ -21,6 +21,7 @@
 #include "core/cad/occt_surface.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
+#include "derivative_sweep.h"
 
 namespace {
 
@@ -62,14 +63,7 @@ SurfacePtr make(const std::string& which) {
 void BM_CadDerivatives(benchmark::State& state, const char* which) {
   const int n = static_cast<int>(state.range(0));
   const SurfacePtr s = make(which);
-  const unfurl::ParamDomain d = s->domain();
-  for (auto _ : state)
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        const double u = d.u0 + (d.u1 - d.u0) * i / (n - 1), v = d.v0 + (d.v1 - d.v0) * j / (n - 1);
-        benchmark::DoNotOptimize(s->derivatives(u, v));
-      }
-  state.counters["points/s"] = benchmark::Counter(double(n) * n, benchmark::Counter::kIsIterationInvariantRate);
+  unfurl::bench::derivative_sweep(state, *s, n);
 }
 BENCHMARK_CAPTURE(BM_CadDerivatives, cylinder_builtin, "cylinder")->Arg(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CadDerivatives, torus_builtin, "torus")->Arg(300)->Unit(benchmark::kMillisecond);
