@@ -32,9 +32,13 @@ const char* const kCurveHelp =
     "       unfurl curve isolines <mesh-file> --field F (--levels N | --values A,B,...)\n"
     "                         [--from v:I,J,...|p:X,Y,Z/...|CURVES.json:K] [--distance heat|edges]\n"
     "                         [--units U] --out CURVES.json\n"
+    "       (each also on a surface: --surface S [--grid NUxNV] [--param k=v] [--domain D] in place\n"
+    "       of <mesh-file>)\n"
     "\n"
     "Curves on a mesh (Lawonn 2014, section 3.2), in the curves file of the README: points at vertices,\n"
-    "on edges or inside faces, every segment inside one triangle.\n"
+    "on edges or inside faces, every segment inside one triangle. On a built-in or formula surface the\n"
+    "mesh is its grid's, coincident samples welded: the one `unfurl sample --out X.obj` writes on the\n"
+    "same --grid, which `unfurl flatten --surface S --cuts` cuts.\n"
     "\n"
     "draw: the picked vertices (v:) or 3D points (p:, mm, each projected onto the nearest point of the\n"
     "surface) joined by shortest edge paths into one curve, open or --closed; the ends of an open curve\n"
@@ -61,8 +65,46 @@ const char* const kCurveHelp =
 
 namespace {
 
+const char* const kCurveSurfaceHelp =
+    "  --surface S       the surface instead of <mesh-file>: a built-in name, formulas or a .surface\n"
+    "                    file, as in unfurl flatten (not a CAD file, whose faces share no vertices)\n"
+    "  --grid NUxNV      the surface's grid (default: per surface); curves drawn on one grid are\n"
+    "                    refused on another\n"
+    "  --param k=v       surface parameter (built-in or formula), repeatable\n"
+    "  --domain D        a formula's domain U0:U1,V0:V1\n";
+
+// The surface of a curve action: the positional after the action or --surface S (not both), a mesh
+// file or a sampled surface (its curve_mesh; --grid, --param, --domain as in flatten); `more` is the
+// number of positionals the action takes after it.
+struct CurveSurface {
+  std::string label;
+  TriMesh mesh;
+  std::vector<std::string> rest;  ///< the positionals after the surface
+};
+
+CurveSurface curve_surface(const ParsedArgs& a, size_t more, const std::string& expected) {
+  const std::string action = "curve " + a.positional[0];
+  const auto flag = a.value("--surface");
+  const size_t first = flag ? 1 : 2;
+  if (a.positional.size() != first + more)
+    throw UsageError(action + ": expected " +
+                     (flag ? (more ? expected + " besides --surface" : "no argument besides --surface")
+                           : "one mesh file (or --surface S)" + (more ? " and " + expected : std::string())));
+  CurveSurface out;
+  out.label = flag ? *flag : a.positional[1];
+  out.rest.assign(a.positional.begin() + static_cast<std::ptrdiff_t>(first), a.positional.end());
+  std::optional<std::pair<int, int>> grid;
+  if (auto g = a.value("--grid")) grid = parse_grid(*g);
+  const InputSource in = load_input(out.label, grid, parse_params(a.list("--param")), units_flag(a), a.value("--domain"));
+  for (const std::string& n : in.read_notes) std::cerr << "unfurl: warning: " << in.label << ": " << n << "\n";
+  if (!in.note.empty()) std::cerr << "unfurl: note: " << in.label << ": " << in.note << "\n";
+  out.mesh = curve_mesh(in, action);
+  out.label = in.label;
+  return out;
+}
+
 int curve_draw(const ParsedArgs& a) {
-  if (a.positional.size() != 2) throw UsageError("curve draw: expected one mesh file");
+  const CurveSurface surface = curve_surface(a, 0, "");
   const auto pts = a.value("--points");
   if (!pts) throw UsageError("curve draw: --points is required");
   const auto out = a.value("--out");
@@ -75,8 +117,8 @@ int curve_draw(const ParsedArgs& a) {
   } catch (const InvalidInput& e) {
     throw UsageError(std::string("--points: ") + e.what());
   }
-  const std::string& file = a.positional[1];
-  const TriMesh m = read_mesh_warning(file, units_flag(a).value_or(default_length_unit(file)));
+  const std::string& file = surface.label;
+  const TriMesh& m = surface.mesh;
   const MeshGraph g = mesh_graph(m);
   std::vector<SurfacePoint> picks;
   if (mc.kind == MeshCurve::Kind::Vertices) {
@@ -101,7 +143,7 @@ int curve_draw(const ParsedArgs& a) {
 }
 
 int curve_smooth(const ParsedArgs& a) {
-  if (a.positional.size() != 3) throw UsageError("curve smooth: expected a mesh file and a curves file");
+  const CurveSurface surface = curve_surface(a, 1, "a curves file");
   const auto out = a.value("--out");
   if (!out) throw UsageError("curve smooth: --out is required");
   SmoothCurveOptions o;
@@ -120,8 +162,8 @@ int curve_smooth(const ParsedArgs& a) {
   }
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::json);
-  const std::string &file = a.positional[1], &curves = a.positional[2];
-  const TriMesh m = read_mesh_warning(file, units_flag(a).value_or(default_length_unit(file)));
+  const std::string &file = surface.label, &curves = surface.rest[0];
+  const TriMesh& m = surface.mesh;
   SurfaceCurveSet set = read_surface_curves(curves);
   if (set.vertex_count != m.num_vertices())
     throw InvalidInput(error_message(curves, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " + file + " has " +
@@ -196,7 +238,7 @@ std::vector<SurfacePoint> distance_sources(const std::string& text, const TriMes
 }
 
 int curve_isolines(const ParsedArgs& a) {
-  if (a.positional.size() != 2) throw UsageError("curve isolines: expected one mesh file");
+  const CurveSurface surface = curve_surface(a, 0, "");
   const auto out = a.value("--out");
   if (!out) throw UsageError("curve isolines: --out is required");
   const auto field = a.value("--field");
@@ -219,8 +261,8 @@ int curve_isolines(const ParsedArgs& a) {
   if (values) wanted = parse_number_list(*values, "--values");
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::json);
-  const std::string& file = a.positional[1];
-  const TriMesh m = read_mesh(file, {.gltf = {}, .units = units_flag(a).value_or(LengthUnit::mm)});
+  const std::string& file = surface.label;
+  const TriMesh& m = surface.mesh;
   Eigen::VectorXd phi;
   if (distance) {
     const MeshGraph g = mesh_graph(m);
@@ -255,12 +297,12 @@ int curve_isolines(const ParsedArgs& a) {
 int cmd_curve(const Args& args) {
   const ParsedArgs a = parse_args(args,
                                   {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
-                                    "--field", "--levels", "--values", "--from", "--distance"},
-                                   {},
+                                    "--field", "--levels", "--values", "--from", "--distance", "--surface", "--grid", "--domain"},
+                                   {"--param"},
                                    {"--closed"}},
                                   "curve");
   if (a.help) {
-    std::cout << kCurveHelp << kUnitsHelp;
+    std::cout << kCurveHelp << kCurveSurfaceHelp << kUnitsHelp;
     return 0;
   }
   if (a.positional.empty()) throw UsageError("curve: expected draw, smooth or isolines (unfurl help curve)");

@@ -27,7 +27,7 @@ const char* const kFlattenHelp =
     "vertices on a seam get one vt per side. The report holds the method, counts, pieces, time and\n"
     "distortion.\n"
     "Mesh files carry no unit: their coordinates are millimetres unless --units says otherwise.\n"
-    "The default method is catmull.\n"
+    "The default method is catmull (with --cuts: arap).\n"
     "\n";
 
 int cmd_flatten(const Args& args) {

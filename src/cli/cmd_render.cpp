@@ -33,7 +33,8 @@ const char* const kRenderHelp =
     "                    when the flat coordinates are not in mm)\n"
     "  --size WxH        image size in pixels, each 16..4096 (default 960x540)\n"
     "  --camera y,p,d    yaw and pitch in degrees, distance in mm (default: framing the mesh)\n"
-    "  --method M        default geodesic for surfaces (built-in or formula), catmull for meshes\n"
+    "  --method M        default geodesic for surfaces (built-in or formula), catmull for meshes,\n"
+    "                    arap with --cuts\n"
     "  --out FILE.png    the image (- : PNG on standard output)\n";
 
 namespace {

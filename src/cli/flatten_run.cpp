@@ -37,9 +37,12 @@ std::string flatten_options_help() {
       "                    points taken as p: takes points);\n"
       "                    or auto (the default when no curve is given: cover the rest automatically)\n"
       "  --threshold T     piece methods: --threshold-left and --threshold-right both T\n"
-      "  --cuts CURVES.json  meshes: cut the mesh along the curves of the file (drawn on this mesh) and\n"
+      "  --cuts CURVES.json  cut the mesh along the curves of the file (drawn on this mesh; a built-in or\n"
+      "                    formula surface is cut as its grid's mesh, the one `unfurl sample --out X.obj`\n"
+      "                    writes on the same --grid, and flattened by a mesh method) and\n"
       "                    flatten each piece with the method, so the seams lie on the curves; a closed\n"
-      "                    curve separates, an open one ending inside the surface cuts a slit\n"
+      "                    curve separates, an open one ending inside the surface cuts a slit; the\n"
+      "                    default method is then arap\n"
       "  --cut last-regions  shoe-last only: sole, interior and exterior side as three pieces\n"
       "  --region-methods A,B,C  with --cut last-regions, instead of --method: a piece method per\n"
       "                    region (sole, interior, exterior), e.g. geodesic,relax,relax (Bennis Fig. 14);\n"
@@ -162,7 +165,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
       throw UsageError(std::string("--region-methods: ") + e.what());
     }
   }
-  const std::string method = region_text ? regions[0] : a.value("--method").value_or(default_method);
+  // The pieces of a cut have no parameter space, so catmull cannot flatten them: with --cuts the
+  // default is arap, which gave the fewest pieces under the default threshold on the cut sphere (6,
+  // against lscm's 8 and geodesic's 24).
+  const std::string method =
+      region_text ? regions[0] : a.value("--method").value_or(a.value("--cuts") ? kCutsDefaultMethod : default_method);
   std::vector<std::string> names;
   for (const MethodInfo& m : flatten_methods()) names.push_back(m.name);
   require_known("--method", "method", method, names);  // with a did-you-mean; then it is known
@@ -189,9 +196,18 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   if (!run.in.note.empty()) std::cerr << "unfurl: note: " << run.in.label << ": " << run.in.note << "\n";
   for (const std::string& n : run.in.read_notes) std::cerr << "unfurl: warning: " << run.in.label << ": " << n << "\n";
   const std::optional<std::string> cuts = a.value("--cuts");
-  if (cuts && !run.in.mesh)
-    throw UsageError("--cuts " + *cuts + ": cutting along curves needs a mesh file, not a parametric surface");
   if (cuts && (a.value("--cut") || region_text)) throw UsageError("--cuts: not with --cut last-regions");
+  if (cuts && run.in.grid) {  // a sampled surface is cut as the mesh its curves were drawn on
+    if (!opts.pieces.curves.empty())
+      throw UsageError("--curve " + describe_curve(opts.pieces.curves.front()) + ": with --cuts the surface " + run.in.label +
+                       " is cut as a mesh; give its initial curves as v:I,J,..., p:X,Y,Z/... or CURVES.json:K");
+    for (const MethodInfo* r : readers)
+      if (!r->on_mesh)
+        throw UsageError("--cuts: the pieces of a cut surface are meshes, and " + r->name + " " + r->mesh_refusal);
+    run.in.mesh = curve_mesh(run.in, "--cuts");
+    run.in.grid.reset();  // the result is on the cut mesh, not on the grid: no exact fields, no Catmull view
+  }
+  if (cuts && !run.in.mesh) (void)curve_mesh(run.in, "--cuts " + *cuts);  // a CAD file: refused
   if (run.in.mesh)
     for (MeshCurve& c : opts.pieces.mesh_curves)
       if (c.kind == MeshCurve::Kind::File) load_file_curve(c, *run.in.mesh);  // its places on the input
@@ -252,6 +268,8 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
       throw InvalidInput(error_message(run.in.label, method + " gave an empty result (no triangles): nothing to write"));
   return run;
 }
+
+const char* const kCutsDefaultMethod = "arap";
 
 const char* const kStrictHelp =
     "  --strict          exit with code 3 when the result has a problem (flipped or degenerate\n"

@@ -51,6 +51,10 @@ void warn_problems(const FlattenRun& run);
 /// (--strict), else 0.
 int result_exit_code(const FlattenRun& run, bool strict);
 
+/// The method of a run with --cuts and no --method (the cut pieces have no parameter space for
+/// catmull, the default otherwise).
+extern const char* const kCutsDefaultMethod;
+
 /// Help line of --strict.
 extern const char* const kStrictHelp;
 

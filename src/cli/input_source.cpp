@@ -123,6 +123,12 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
   return in;
 }
 
+TriMesh curve_mesh(const InputSource& in, const std::string& flag) {
+  if (in.mesh) return *in.mesh;
+  if (in.grid) return grid_to_mesh(*in.grid);
+  throw UsageError(flag + ": " + in.label + ": curves are drawn on mesh files and sampled surfaces, not on CAD files");
+}
+
 TriMesh read_mesh_warning(const std::string& file, LengthUnit units) {
   MeshFileContent content = read_mesh_file(file, {.gltf = {}, .units = units});
   for (const std::string& n : content.notes) std::cerr << "unfurl: warning: " << file << ": " << n << "\n";

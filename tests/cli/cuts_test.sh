@@ -2,7 +2,8 @@
 # Cutting along drawn curves from the command line (issue 14, part 4): `flatten MESH --cuts
 # CURVES.json` cuts the mesh along the file's curves and flattens each piece; the report's "cuts"
 # says how many pieces and seam edges, all opened by the result; `--curve CURVES.json:K` makes a
-# file's curve the initial curve of a Bennis piece; bad files are refused in one line naming them.
+# file's curve the initial curve of a Bennis piece; bad files are refused in one line naming them. A
+# built-in surface is drawn on, smoothed and cut as its grid's mesh.
 # usage: cuts_test.sh <path-to-unfurl> <scratch-dir>
 set -u
 UNFURL="$1"
@@ -103,7 +104,42 @@ expect 1 "$TMP/other_mesh.json: the curves were drawn on a mesh of" \
   flatten "$TMP/sphere.obj" --method geodesic --curve "$TMP/other_mesh.json:0" --out "$TMP/x.obj"
 expect 1 "$TMP/equator.json: has no curve 3 (it has 1, numbered from 0)" \
   flatten "$TMP/sphere.obj" --method geodesic --curve "$TMP/equator.json:3" --out "$TMP/x.obj"
-expect 2 "--cuts $TMP/section.json: cutting along curves needs a mesh file" \
-  flatten cone --cuts "$TMP/section.json" --out "$TMP/x.obj"
 [ ! -e "$TMP/x.obj" ] && pass || fail "a refused run wrote its output"
+
+# A sampled surface is cut as its grid's mesh, the one `unfurl sample --out` writes: the curve drawn on
+# the surface is the curve drawn on that file, and the cut flattens as the file's does. The equator of
+# the 33x33 sphere runs through 32 grid vertices: its seam is the inscribed 32-gon, 2 32 50 sin(pi/32).
+expect 0 - sample --surface sphere --grid 33x33 --out "$TMP/grid.obj"
+eq="p:50,0,0/0,50,0/-50,0,0/0,-50,0"
+expect 0 - curve draw --surface sphere --grid 33x33 --points "$eq" --closed --out "$TMP/grid_eq.json"
+expect 0 - curve draw "$TMP/grid.obj" --points "$eq" --closed --out "$TMP/file_eq.json"
+cmp -s "$TMP/grid_eq.json" "$TMP/file_eq.json" && pass || fail "the curve on the surface is not the curve on its sampled file"
+expect 0 - flatten --surface sphere --grid 33x33 --cuts "$TMP/grid_eq.json" --out "$TMP/g.obj" --report "$TMP/g.json" --strict
+[ "$(field "$TMP/g.json" "r['method']")" = arap ] && pass || fail "--cuts default method: $(field "$TMP/g.json" "r['method']")"
+[ "$(field "$TMP/g.json" "r['cuts']['pieces'] == 2 and r['cuts']['seam_edges'] == r['cuts']['seam_edges_open'] == 32")" = True ] &&
+  pass || fail "surface equator: $(field "$TMP/g.json" "r['cuts']")"
+[ "$(field "$TMP/g.json" "abs(r['cuts']['seam_length_mm'] - 2 * 32 * 50 * __import__('math').sin(__import__('math').pi / 32)) < 1e-6")" = True ] &&
+  pass || fail "surface equator: seam $(field "$TMP/g.json" "r['cuts']['seam_length_mm']")"
+expect 0 - flatten "$TMP/grid.obj" --cuts "$TMP/file_eq.json" --method arap --out "$TMP/h.obj" --report "$TMP/h.json" --strict
+[ "$(field "$TMP/g.json" "(r['pieces'], r['triangles'], round(sum(p['distortion']['area_3d_mm2'] for p in r['piece_details']), 6))")" = \
+  "$(field "$TMP/h.json" "(r['pieces'], r['triangles'], round(sum(p['distortion']['area_3d_mm2'] for p in r['piece_details']), 6))")" ] &&
+  pass || fail "surface cut and file cut differ: $(field "$TMP/g.json" "r['pieces']") / $(field "$TMP/h.json" "r['pieces']") pieces"
+# Smoothing and isolines on the surface likewise.
+expect 0 - curve smooth --surface sphere --grid 33x33 "$TMP/grid_eq.json" --max-deviation 1 --out "$TMP/grid_smooth.json"
+expect 0 - curve smooth "$TMP/grid.obj" "$TMP/file_eq.json" --max-deviation 1 --out "$TMP/file_smooth.json"
+cmp -s "$TMP/grid_smooth.json" "$TMP/file_smooth.json" && pass || fail "smoothing on the surface differs from its file"
+expect 0 - curve isolines --surface sphere --grid 33x33 --field distance --from v:0 --levels 3 --out "$TMP/grid_iso.json"
+expect 0 - flatten --surface sphere --grid 33x33 --cuts "$TMP/grid_iso.json" --method lscm --out "$TMP/i.obj" --report "$TMP/i.json" --strict
+[ "$(field "$TMP/i.json" "r['cuts']['pieces']")" = 4 ] && pass || fail "three isolines: $(field "$TMP/i.json" "r['cuts']['pieces']") pieces"
+# Refused: curves of another grid, grid curves and surface-only methods on a cut surface.
+expect 1 "$TMP/grid_eq.json: the curves were drawn on a mesh of 994 vertices, this mesh has" \
+  flatten --surface sphere --cuts "$TMP/grid_eq.json" --out "$TMP/x.obj"
+expect 2 "--curve u=3: with --cuts the surface sphere is cut as a mesh" \
+  flatten --surface sphere --grid 33x33 --method geodesic --cuts "$TMP/grid_eq.json" --curve u=3 --out "$TMP/x.obj"
+expect 2 "--cuts: the pieces of a cut surface are meshes, and revolution needs" \
+  flatten --surface sphere --grid 33x33 --method revolution --cuts "$TMP/grid_eq.json" --out "$TMP/x.obj"
+expect 2 "curve smooth: expected a curves file besides --surface" \
+  curve smooth --surface sphere --max-deviation 1 --out "$TMP/x.json"
+expect 2 "curve draw: expected one mesh file (or --surface S)" curve draw --points "$eq" --out "$TMP/x.json"
+[ ! -e "$TMP/x.obj" ] && [ ! -e "$TMP/x.json" ] && pass || fail "a refused run wrote its output"
 finish
