@@ -78,13 +78,7 @@ std::string pattern_pdf(const Pattern& p, const PageOptions& page, const DrawOpt
       }
       cairo_show_page(cr);
     }
-  const cairo_status_t st = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(s);
-  const cairo_status_t ss = cairo_surface_status(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS || ss != CAIRO_STATUS_SUCCESS)
-    throw IoError(error_message("PDF pattern", cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : ss)));
+  finish_cairo_document(cr, s, "PDF pattern");
   return bytes;
 }
 

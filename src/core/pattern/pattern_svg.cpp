@@ -3,7 +3,6 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include "core/error.h"
 #include "core/pattern/cairo_stream.h"
 
 namespace unfurl {
@@ -17,13 +16,7 @@ std::string pattern_svg(const Pattern& p, const DrawOptions& opts) {
   cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_MM);
   cairo_t* cr = cairo_create(s);
   draw_pattern(cr, p, opts);
-  const cairo_status_t st = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(s);
-  const cairo_status_t ss = cairo_surface_status(s);
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS || ss != CAIRO_STATUS_SUCCESS)
-    throw IoError(error_message("SVG pattern", cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : ss)));
+  finish_cairo_document(cr, s, "SVG pattern");
   return bytes;
 }
 
