@@ -521,17 +521,7 @@ CutResult cut_along_curves(const TriMesh& mesh, const SurfaceCurveSet& set, cons
     out.pieces[static_cast<size_t>(id)].faces.push_back(f);
   }
   for (const SeamEdge& s : out.seams) {
-    const int e = [&] {  // the edge row of s (rows of E are sorted)
-      int lo = 0, hi = topo.num_edges();
-      while (lo < hi) {
-        const int mid = (lo + hi) / 2;
-        if (std::make_pair(topo.E(mid, 0), topo.E(mid, 1)) < std::make_pair(s.v0, s.v1))
-          lo = mid + 1;
-        else
-          hi = mid;
-      }
-      return lo;
-    }();
+    const int e = topo.find_edge(s.v0, s.v1);  // a seam is an edge of R: it is found
     for (int i = topo.edge_start[static_cast<size_t>(e)]; i < topo.edge_start[static_cast<size_t>(e) + 1]; ++i)
       out.pieces[static_cast<size_t>(out.piece_of_face[static_cast<size_t>(topo.edge_halfedges[static_cast<size_t>(i)] / 3)])]
           .bounds.push_back(s.on);

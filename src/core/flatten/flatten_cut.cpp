@@ -52,16 +52,9 @@ CutSeams cut_seams(const CutResult& cut, const Flattening& f) {
     last1 = s.v1;
     ++out.edges;
     out.length_mm += (cut.refined.V.row(s.v0) - cut.refined.V.row(s.v1)).norm();
-    int lo = 0, hi = topo.num_edges();  // the edge's row (rows of E are sorted)
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (std::make_pair(topo.E(mid, 0), topo.E(mid, 1)) < std::make_pair(s.v0, s.v1))
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
+    const int e = topo.find_edge(s.v0, s.v1);  // a seam is an edge of the refined mesh
     std::vector<int> faces;
-    for (int i = topo.edge_start[static_cast<size_t>(lo)]; i < topo.edge_start[static_cast<size_t>(lo) + 1]; ++i)
+    for (int i = topo.edge_start[static_cast<size_t>(e)]; i < topo.edge_start[static_cast<size_t>(e) + 1]; ++i)
       faces.push_back(topo.edge_halfedges[static_cast<size_t>(i)] / 3);
     // Open when the two sides have different flat points at one end at least (a slit's end is shared).
     bool open = false;

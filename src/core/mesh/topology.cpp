@@ -11,6 +11,19 @@
 
 namespace unfurl {
 
+int EdgeTopology::find_edge(int a, int b) const {
+  if (a > b) std::swap(a, b);
+  int lo = 0, hi = num_edges();
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (std::make_pair(E(mid, 0), E(mid, 1)) < std::make_pair(a, b))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo < num_edges() && E(lo, 0) == a && E(lo, 1) == b ? lo : -1;
+}
+
 namespace {
 
 

@@ -25,6 +25,9 @@ struct EdgeTopology {
   int num_edges() const { return static_cast<int>(E.rows()); }
   /// Number of face sides on edge e: 1 on the boundary, 2 inside a manifold, more on non-manifold edges.
   int valence(int e) const { return edge_start[e + 1] - edge_start[e]; }
+  /// The row of the edge joining vertices a and b (either order), by binary search over the sorted
+  /// rows of E; -1 when they are not joined.
+  int find_edge(int a, int b) const;
 };
 
 /// Builds the unique edges of mesh.F and their half-edges (see EdgeTopology) in O(#F); 1M faces take

@@ -76,6 +76,27 @@ TEST(Topology, EdgesAreUniqueSortedAndFaceSidesPointToTheirEdge) {
   EXPECT_EQ(boundary, 4 * 5);
 }
 
+TEST(Topology, FindEdgeGivesEveryFaceSidesEdgeEitherWayAndMinusOneForUnjoinedVertices) {
+  const TriMesh m = grid_disc(5);
+  const EdgeTopology t = edge_topology(m);
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      EXPECT_EQ(t.find_edge(a, b), t.FE(f, k));
+      EXPECT_EQ(t.find_edge(b, a), t.FE(f, k));
+    }
+  std::set<std::pair<int, int>> joined;
+  for (int e = 0; e < t.num_edges(); ++e) joined.insert({t.E(e, 0), t.E(e, 1)});
+  int unjoined = 0;
+  for (int a = 0; a < m.num_vertices(); ++a)
+    for (int b = a; b < m.num_vertices() + 1; ++b)  // b = a and b past the last vertex are never joined
+      if (!joined.count({a, b})) {
+        EXPECT_EQ(t.find_edge(a, b), -1) << a << "-" << b;
+        ++unjoined;
+      }
+  EXPECT_GT(unjoined, 0);
+}
+
 TEST(Topology, RepeatedIndexSideIsNotAnEdge) {
   TriMesh m = unit_square();
   m.F.row(1) << 0, 0, 3;
