@@ -19,7 +19,8 @@ const char* const kRenderHelp =
     "\n"
     "Flattens (as `unfurl flatten`) and renders offscreen (OSMesa, OpenGL 3.3 core) to a PNG.\n"
     "\n"
-    "  --view V          split (Catmull left, flattened right; default), catmull, flat,\n"
+    "  --view V          split (Catmull left, flattened right; the default on built-in and formula\n"
+    "                    surfaces, flat elsewhere), catmull, flat,\n"
     "                    pattern (the flat pieces in 2D with a scale bar), heat:<field>\n"
     "  --heat FIELD      the heat field: of the heat view (--heat F alone is --view heat:F), or\n"
     "                    on the flat pieces with --view pattern\n"
@@ -112,6 +113,9 @@ int cmd_render(const Args& args) {
     if (!(*req.distance > 0)) throw UsageError("--camera: the distance must be positive");
   }
   FlattenRun run = run_flatten(a, "render", source_kind(surface_argument(a, "render")) == SourceKind::mesh_file ? "catmull" : "geodesic");
+  // Without --view, split where Catmull's coordinates exist (an uncut built-in or formula surface),
+  // else the flattened surface alone.
+  if (!a.value("--view") && !a.value("--heat") && !run.catmull) req.view = "flat";
   if (a.value("--sheet-width")) {  // drawn as nested on the sheet
     try {
       run.result = pattern_layout(run.result, pattern_layout_options(a)).flat;

@@ -83,7 +83,9 @@ std::string render_png(const Flattening& flat, const std::optional<TriMesh>& cat
                        const ParametricSurface* surface, const RenderRequest& req, const std::string& out_png) {
   const ViewMode mode = parse_view(req.view);
   if ((mode == ViewMode::catmull || mode == ViewMode::split) && !catmull)
-    throw UsageError("--view " + req.view + " needs Catmull's parameter coordinates (a built-in surface)");
+    throw UsageError("--view " + req.view +
+                     " needs Catmull's parameter coordinates, which only a built-in or formula surface not cut by --cuts has; "
+                     "use --view flat or pattern");
   OsmesaContext ctx(req.width, req.height);
   Renderer renderer;
   Field field;

@@ -131,6 +131,11 @@ cmp -s "$TMP/grid_smooth.json" "$TMP/file_smooth.json" && pass || fail "smoothin
 expect 0 - curve isolines --surface sphere --grid 33x33 --field distance --from v:0 --levels 3 --out "$TMP/grid_iso.json"
 expect 0 - flatten --surface sphere --grid 33x33 --cuts "$TMP/grid_iso.json" --method lscm --out "$TMP/i.obj" --report "$TMP/i.json" --strict
 [ "$(field "$TMP/i.json" "r['cuts']['pieces']")" = 4 ] && pass || fail "three isolines: $(field "$TMP/i.json" "r['cuts']['pieces']") pieces"
+# Rendered without --view: the cut surface has no Catmull coordinates, so the flat view, not an error.
+expect 0 - render --surface sphere --grid 33x33 --cuts "$TMP/grid_eq.json" --size 160x90 --out "$TMP/g.png"
+grep -q "(arap, view flat)" "$TMP/out" && [ -s "$TMP/g.png" ] && pass || fail "render of a cut surface: $(cat "$TMP/out")"
+expect 2 "--view split needs Catmull's parameter coordinates, which only a built-in or formula surface not cut by --cuts has" \
+  render --surface sphere --grid 33x33 --cuts "$TMP/grid_eq.json" --view split --size 160x90 --out "$TMP/x.png"
 # Refused: curves of another grid, grid curves and surface-only methods on a cut surface.
 expect 1 "$TMP/grid_eq.json: the curves were drawn on a mesh of 994 vertices, this mesh has" \
   flatten --surface sphere --cuts "$TMP/grid_eq.json" --out "$TMP/x.obj"
