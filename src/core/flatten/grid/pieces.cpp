@@ -10,6 +10,7 @@
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
+#include "core/flatten/charts/piece_outcome.h"
 #include "core/flatten/grid/piece_growth.h"
 #include "core/geometry/polyline_curvature.h"
 
@@ -265,21 +266,13 @@ Chart grid_chart(const SampledGrid& g, const Eigen::VectorXi& weld, const GridPi
       if ((b - a).norm() > 0) fig.curve_direction = (b - a).normalized();
     }
   }
-  fig.automatic = p.automatic;
+  copy_piece_outcome(p, fig);
   fig.i0 = p.rect.i0;
   fig.i1 = p.rect.i1;
   fig.j0 = p.rect.j0;
   fig.j1 = p.rect.j1;
-  fig.metric = p.metric;
-  fig.curve_metric = p.curve_metric;
   fig.dispersion = p.dispersion;
   fig.curve_dispersion = p.curve_dispersion;
-  fig.iterations = p.iterations;
-  fig.converged = p.converged;
-  fig.diverged = p.diverged;
-  fig.over_threshold = p.over_threshold;
-  fig.ms = p.ms;
-  fig.notes = p.notes;
   c.faces_id = IdentityHash().add(grid_id).add(p.rect.i0).add(p.rect.i1).add(p.rect.j0).add(p.rect.j1).value();
   c.id = IdentityHash()
              .add(c.faces_id)

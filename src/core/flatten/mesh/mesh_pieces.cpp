@@ -11,6 +11,7 @@
 #include "core/flatten/charts/curve_flat_direction.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
+#include "core/flatten/charts/piece_outcome.h"
 #include "core/flatten/mesh/mesh_curve.h"
 #include "core/flatten/mesh/shortest_edge_path.h"
 #include "core/flatten/mesh/vertex_uv_flattening.h"
@@ -52,7 +53,8 @@ MeshPiece lone_face_piece(const TriMesh& mesh, int f) {
   p.right_rings = 1;
   p.curve_metric = {0.0, 0.0};
   for (int k = 0; k < 3; ++k)
-    if (std::find(p.vertices.begin(), p.vertices.end(), mesh.F(f, k)) == p.vertices.end()) p.vertices.push_back(mesh.F(f, k));
+    if (std::find(p.vertices.begin(), p.vertices.end(), mesh.F(f, k)) == p.vertices.end())
+      p.vertices.push_back(mesh.F(f, k));
   p.curve = p.vertices;  // its distinct corners in face order
   if (p.curve.size() < 2) p.curve.push_back(p.curve.front());
   std::sort(p.vertices.begin(), p.vertices.end());
@@ -183,15 +185,7 @@ Flattening mesh_pieces_flattening(const TriMesh& mesh, const std::vector<MeshPie
         if (const auto it = local.find(v); it != local.end()) C.row(n++) = c.mesh.UV.row(it->second);
       fig.curve_direction = curve_flat_direction(C.topRows(n));
     }
-    fig.automatic = p.automatic;
-    fig.metric = p.metric;
-    fig.curve_metric = p.curve_metric;
-    fig.iterations = p.iterations;
-    fig.converged = p.converged;
-    fig.diverged = p.diverged;
-    fig.over_threshold = p.over_threshold;
-    fig.ms = p.ms;
-    fig.notes = p.notes;
+    copy_piece_outcome(p, fig);
     std::vector<int> sorted = p.faces;
     std::sort(sorted.begin(), sorted.end());
     c.faces_id = IdentityHash().add(mesh_id).add(sorted).value();
