@@ -56,6 +56,13 @@ nlohmann::json piece_details_json(const Flattening& f, const SeamLength& seams) 
       j["converged"] = p.converged;
     }
     j["distortion"] = distortion_json(p.distortion);
+    if (p.seam_match != ChartFigures::SeamMatch::None) {
+      static constexpr const char* kOutcome[] = {"none", "matched", "partial", "kept"};
+      j["seam_match"] = {{"outcome", kOutcome[static_cast<int>(p.seam_match)]},
+                         {"step", p.seam_match_step},
+                         {"seam_mismatch_mm", p.seam_mismatch_mm},
+                         {"seam_mismatch_relative", p.seam_mismatch_rel}};
+    }
     out.push_back(std::move(j));
   }
   return out;
@@ -74,6 +81,8 @@ nlohmann::json seam_match_json(const SeamMatchReport& r) {
   return {{"before", seam_figures_json(r.before)},
           {"after", seam_figures_json(r.after)},
           {"kept_pieces", r.kept},
+          {"partial_pieces", r.partial},
+          {"fold_free_pieces", r.fold_free},
           {"over_max_distortion", r.over_max_distortion},
           {"iterations", r.iterations},
           {"converged", r.converged},
@@ -95,21 +104,21 @@ nlohmann::json flatten_report(const Flattening& f, const std::string& input, Len
   const SeamLength seams = seam_length(f);
   const TriMesh mesh = assembled_mesh(f);
   nlohmann::json j = {{"method", f.method},
-          {"input", input},
-          {"input_units", length_unit_name(input_units)},
-          {"vertices", mesh.num_vertices()},
-          {"triangles", mesh.num_faces()},
-          {"texture_coordinates", mesh.UV.rows()},
-          {"pieces", f.num_pieces},
-          {"seam_length_mm", seams.total_mm},
-          {"uv_units", f.uv_scale_is_physical ? "mm" : "parameter"},
-          {"time_ms", time_ms},
-          {"iterations", f.iterations},
-          {"converged", f.converged},
-          {"problems", problems_json(problems)},
-          {"notes", all_notes(f)},
-          {"distortion", distortion_json(s)},
-          {"piece_details", piece_details_json(f, seams)}};
+                      {"input", input},
+                      {"input_units", length_unit_name(input_units)},
+                      {"vertices", mesh.num_vertices()},
+                      {"triangles", mesh.num_faces()},
+                      {"texture_coordinates", mesh.UV.rows()},
+                      {"pieces", f.num_pieces},
+                      {"seam_length_mm", seams.total_mm},
+                      {"uv_units", f.uv_scale_is_physical ? "mm" : "parameter"},
+                      {"time_ms", time_ms},
+                      {"iterations", f.iterations},
+                      {"converged", f.converged},
+                      {"problems", problems_json(problems)},
+                      {"notes", all_notes(f)},
+                      {"distortion", distortion_json(s)},
+                      {"piece_details", piece_details_json(f, seams)}};
   if (f.seam_match) j["seam_match"] = seam_match_json(*f.seam_match);
   return j;
 }

@@ -114,6 +114,59 @@ TEST(MatchSeams, AutomaticPiecesOfAClosedCgalMeshStayUnfoldedWithSewableSeams) {
   expect_unfolded(f, "blob-closed");
 }
 
+// A piece that the local/global re-solve folds (the elephant's automatic ARAP pieces: piece 5, whose
+// matched seams pull a thin part across itself) is never returned folded: it goes on from the largest
+// fold-free share of that re-solve with the flip-free re-solve, and says how far its seams are from
+// their matched lengths; a piece that misses the goal is a seams_unmatched problem, and only then.
+TEST(MatchSeams, APieceThatFoldsWhenMatchedIsReturnedUnfoldedWithItsSeamsReported) {
+  const TriMesh m = read_mesh(test::cgal_mesh_dir() + "/elephant.off");
+  const Flattening f = flatten_mesh(m, "arap", matched());
+  ASSERT_TRUE(f.seam_match.has_value());
+  const SeamMatchReport& r = *f.seam_match;
+  ASSERT_FALSE(r.fold_free.empty());  // the case this test is for
+  expect_unfolded(f, "elephant");
+  const std::vector<Problem> problems = check_flattening(f);
+  const SeamMatchOptions goal;
+  for (size_t k = 0; k < f.charts.size(); ++k) {
+    const ChartFigures& c = f.charts[k].figures;
+    const bool unmatched =
+        c.seam_match == ChartFigures::SeamMatch::Partial || c.seam_match == ChartFigures::SeamMatch::Kept;
+    const bool reported = std::any_of(problems.begin(), problems.end(), [&](const Problem& q) {
+      return q.kind == Problem::Kind::SeamsUnmatched && q.piece == static_cast<int>(k);
+    });
+    EXPECT_EQ(unmatched, reported) << "piece " << k;
+    if (c.seam_match == ChartFigures::SeamMatch::Matched) {
+      EXPECT_LE(c.seam_mismatch_mm, goal.goal_mm) << "piece " << k;
+      EXPECT_LE(c.seam_mismatch_rel, goal.goal_rel) << "piece " << k;
+    } else if (unmatched) {
+      EXPECT_TRUE(c.seam_mismatch_mm > goal.goal_mm || c.seam_mismatch_rel > goal.goal_rel) << "piece " << k;
+    }
+  }
+  for (const int k : r.fold_free) {
+    const ChartFigures& c = f.charts[static_cast<size_t>(k)].figures;
+    EXPECT_GT(c.seam_match_step, 0.0) << "piece " << k;
+    EXPECT_LT(c.seam_match_step, 1.0) << "piece " << k;
+  }
+  // Only a piece that folds when matched misses the goal (elephant: piece 5, 25% of its re-solve).
+  EXPECT_TRUE(r.kept.empty());
+  for (const int k : r.partial) EXPECT_NE(std::find(r.fold_free.begin(), r.fold_free.end(), k), r.fold_free.end()) << k;
+  // Every seam between two matched pieces sews: both sides within 0.2 mm of each other and 0.5% of 3D.
+  const Pattern p = make_pattern(f, {});
+  int sewn = 0;
+  for (const PatternSeam& seam : p.seams) {
+    const auto outcome = [&](int side) {
+      return f.charts[static_cast<size_t>(seam.side[side].piece)].figures.seam_match;
+    };
+    if (outcome(0) != ChartFigures::SeamMatch::Matched || outcome(1) != ChartFigures::SeamMatch::Matched) continue;
+    const double a = seam.side[0].flat_length, b = seam.side[1].flat_length, l = seam.length_3d;
+    EXPECT_LE(std::abs(a - b), 0.2) << a << " and " << b << " mm";
+    EXPECT_LE(std::abs(a / l - 1), 0.005) << a << " mm, 3D " << l << " mm";
+    EXPECT_LE(std::abs(b / l - 1), 0.005) << b << " mm, 3D " << l << " mm";
+    ++sewn;
+  }
+  EXPECT_GT(sewn, 10);
+}
+
 // --pieces auto cuts pieces under --max-distortion (1.04 by default); matching the seams moves
 // distortion into them (blob-closed: the whole result's mean isometric 1.033 -> 1.046), so pieces can
 // end above it. Each is named (seam_match.over_max_distortion, its matched_distortion) and reported
@@ -143,7 +196,8 @@ TEST(MatchSeams, MatchedAutomaticPiecesAboveMaxDistortionAreReportedAsProblems) 
     }
   }
   // Before matching every piece was under the threshold: nothing to report.
-  for (const Problem& q : check_flattening(flatten_mesh(m, "arap"))) EXPECT_NE(q.kind, Problem::Kind::OverThreshold) << q.text();
+  for (const Problem& q : check_flattening(flatten_mesh(m, "arap")))
+    EXPECT_NE(q.kind, Problem::Kind::OverThreshold) << q.text();
 }
 
 }  // namespace

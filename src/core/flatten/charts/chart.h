@@ -38,10 +38,10 @@ struct ChartPlacement {
 /// metric of every curve of the piece parallel to the initial one (Cr of eq. 1, or C(C_i.) of
 /// section 4.1 for relax), and the mean dispersion Dsp of each relaxation iterate (section 4.2).
 struct ChartFigures {
-  std::string method;                    ///< the method that made the chart
-  std::string name;                      ///< what the cut calls the piece ("sole"); empty: none
-  ChartCurve initial_curve;              ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
-  bool automatic = false;                ///< initial curve chosen by the automatic rule
+  std::string method;        ///< the method that made the chart
+  std::string name;          ///< what the cut calls the piece ("sole"); empty: none
+  ChartCurve initial_curve;  ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
+  bool automatic = false;    ///< initial curve chosen by the automatic rule
   /// Unit direction of the initial curve's flat image in the chart's own frame: the chord (first to
   /// last point) on grid pieces, the least-squares direction of its points on mesh pieces
   /// (curve_flat_direction.h); zero for a chart without one. The pattern's default grain line
@@ -62,8 +62,21 @@ struct ChartFigures {
   /// That mean after --match-seams re-solved the piece (match_seams.h) when it is above
   /// max_distortion, else 0: the match kept, and reported as an over_threshold problem.
   double matched_distortion = 0;
-  double ms = 0;                         ///< time the method spent on this chart (0: not measured)
-  std::vector<std::string> notes;        ///< the method's remarks on this chart
+  /// What --match-seams did to the piece (match_seams.h): None when it has no seam side (or matching
+  /// was off); Matched when its seams meet the goal (within SeamMatchOptions::goal_mm and goal_rel of
+  /// their matched lengths); Partial when the re-solve folded the piece and only a fold-free share of
+  /// it was taken; Kept when none could be (the method's flat coordinates). Partial and Kept pieces
+  /// whose seams miss the goal are seams_unmatched problems (check_flattening.h).
+  enum class SeamMatch { None, Matched, Partial, Kept };
+  SeamMatch seam_match = SeamMatch::None;
+  /// The share s of the re-solve taken, U = U_method + s (U_resolved - U_method) (1: all of it; a
+  /// fold-free re-solve from there may have moved the piece further: seam_mismatch says where it ended).
+  double seam_match_step = 0;
+  /// The largest | flat length - matched length | of a seam of this piece (the sum of its sides on
+  /// the seam against the sum of their targets) after matching, mm and as a share of the seam's 3D length.
+  double seam_mismatch_mm = 0, seam_mismatch_rel = 0;
+  double ms = 0;                   ///< time the method spent on this chart (0: not measured)
+  std::vector<std::string> notes;  ///< the method's remarks on this chart
   /// Azariadis and Sapidis 2005 indices of the chart's triangles, measured in the layout's units
   /// (area-normalised methods: with the whole flattening's one factor); set by measure_charts.
   DistortionSummary distortion;

@@ -18,15 +18,26 @@ std::string Problem::text() const { return piece < 0 ? what : "piece " + std::to
 
 const char* problem_kind_name(Problem::Kind kind) {
   switch (kind) {
-    case Problem::Kind::Empty: return "empty";
-    case Problem::Kind::NonFinite: return "non_finite";
-    case Problem::Kind::Flipped: return "flipped";
-    case Problem::Kind::Degenerate: return "degenerate";
-    case Problem::Kind::SelfOverlap: return "self_overlap";
-    case Problem::Kind::Overlap: return "overlap";
-    case Problem::Kind::Diverged: return "diverged";
-    case Problem::Kind::NotConverged: return "not_converged";
-    case Problem::Kind::OverThreshold: return "over_threshold";
+    case Problem::Kind::Empty:
+      return "empty";
+    case Problem::Kind::NonFinite:
+      return "non_finite";
+    case Problem::Kind::Flipped:
+      return "flipped";
+    case Problem::Kind::Degenerate:
+      return "degenerate";
+    case Problem::Kind::SelfOverlap:
+      return "self_overlap";
+    case Problem::Kind::Overlap:
+      return "overlap";
+    case Problem::Kind::Diverged:
+      return "diverged";
+    case Problem::Kind::NotConverged:
+      return "not_converged";
+    case Problem::Kind::OverThreshold:
+      return "over_threshold";
+    case Problem::Kind::SeamsUnmatched:
+      return "seams_unmatched";
   }
   return "unknown";
 }
@@ -73,7 +84,9 @@ std::vector<std::pair<int, int>> crossing_pairs(const std::vector<Segment>& segs
   while ((size.x() / h + 1) * (size.y() / h + 1) > 4 * n + 16) h *= 2;
   const long nx = static_cast<long>(size.x() / h) + 1, ny = static_cast<long>(size.y() / h) + 1;
   std::vector<std::vector<int>> cells(static_cast<size_t>(nx * ny));
-  auto cell_of = [&](double v, double lo, long cap) { return std::clamp(static_cast<long>((v - lo) / h), 0L, cap - 1); };
+  auto cell_of = [&](double v, double lo, long cap) {
+    return std::clamp(static_cast<long>((v - lo) / h), 0L, cap - 1);
+  };
   for (size_t k = 0; k < segs.size(); ++k) {
     const Segment& s = segs[k];
     const long x0 = cell_of(std::min(s.a.x(), s.b.x()), box.min().x(), nx);
@@ -108,7 +121,9 @@ bool inside(const Eigen::Vector2d& p, const std::vector<const Segment*>& outline
   return in;
 }
 
-std::string plural(long long n, const std::string& word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+std::string plural(long long n, const std::string& word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
 
 }  // namespace
 
@@ -156,7 +171,8 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
   const double ratio = f.uv_scale_is_physical ? 1.0 : (surface_total > 0 ? flat_total / surface_total : 0.0);
   for (int t = 0; t < m.num_faces(); ++t) {
     const double s = a2[static_cast<size_t>(t)], A = a3[static_cast<size_t>(t)];
-    if (!std::isfinite(s) || !(A > 0)) continue;  // non-finite corners are counted above; zero-area input is the input's
+    if (!std::isfinite(s) || !(A > 0))
+      continue;  // non-finite corners are counted above; zero-area input is the input's
     const size_t k = static_cast<size_t>(chart_of(t));
     if (std::abs(s) <= opts.degenerate_area_ratio * ratio * A || ratio == 0) {
       ++degenerate[k];
@@ -172,8 +188,8 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
   for (Eigen::Index e = 0; e < outline.rows(); ++e) {
     const int ia = outline(e, 0), ib = outline(e, 1);
     if (!finite_uv[static_cast<size_t>(ia)] || !finite_uv[static_cast<size_t>(ib)]) continue;
-    segs.push_back({m.UV.row(ia).transpose(), m.UV.row(ib).transpose(), ia, ib,
-                    std::max(0, uv_chart[static_cast<size_t>(ia)])});
+    segs.push_back(
+        {m.UV.row(ia).transpose(), m.UV.row(ib).transpose(), ia, ib, std::max(0, uv_chart[static_cast<size_t>(ia)])});
   }
   std::vector<long long> self_crossings(static_cast<size_t>(nc), 0);
   std::map<std::pair<int, int>, long long> pair_crossings;
@@ -225,8 +241,9 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
       out.push_back({Problem::Kind::Overlap, k, 1,
                      "overlaps piece " + std::to_string(it->second) + " in the layout (one lies inside the other)"});
     if (fig.diverged) {
-      out.push_back({Problem::Kind::Diverged, k, fig.iterations,
-                     "relaxation diverged at iteration " + std::to_string(fig.iterations) + " (its best iterate was kept)"});
+      out.push_back(
+          {Problem::Kind::Diverged, k, fig.iterations,
+           "relaxation diverged at iteration " + std::to_string(fig.iterations) + " (its best iterate was kept)"});
     } else if (!fig.converged) {
       out.push_back({Problem::Kind::NotConverged, k, fig.iterations,
                      "stopped after " + plural(fig.iterations, "iteration") + " without meeting its stopping rule"});
@@ -241,6 +258,21 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
                     "seams moved distortion into the piece)",
                     fig.matched_distortion, fig.max_distortion);
       out.push_back({Problem::Kind::OverThreshold, k, 1, line});
+    }
+    if (fig.seam_match == ChartFigures::SeamMatch::Partial || fig.seam_match == ChartFigures::SeamMatch::Kept) {
+      char line[260];
+      if (fig.seam_match == ChartFigures::SeamMatch::Partial) {
+        std::snprintf(line, sizeof line,
+                      "seams matched partly (--match-seams): fully matched the piece folds, so %.0f%% of the "
+                      "re-solve was taken; a seam is still %.3g mm (%.2g%% of its 3D length) off its matched length",
+                      100 * fig.seam_match_step, fig.seam_mismatch_mm, 100 * fig.seam_mismatch_rel);
+      } else {
+        std::snprintf(line, sizeof line,
+                      "seams not matched (--match-seams): no fold-free share of the re-solve, so the method's "
+                      "piece is kept; a seam is %.3g mm (%.2g%% of its 3D length) off its matched length",
+                      fig.seam_mismatch_mm, 100 * fig.seam_mismatch_rel);
+      }
+      out.push_back({Problem::Kind::SeamsUnmatched, k, 1, line});
     }
   }
   return out;

@@ -17,7 +17,9 @@
 /// - diverged / not_converged: an iterative method ran away (its best iterate was kept) or stopped at
 ///   its iteration limit before its stopping rule held;
 /// - over_threshold: a grid piece whose one strip is above the metric threshold asked for, or an
-///   automatic piece that --match-seams left above --max-distortion (ChartFigures::matched_distortion).
+///   automatic piece that --match-seams left above --max-distortion (ChartFigures::matched_distortion);
+/// - seams_unmatched: a piece whose seams --match-seams could not match without folding it (partly
+///   matched or kept as the method made it, ChartFigures::seam_match), with how far they still miss.
 #include <string>
 #include <vector>
 
@@ -26,18 +28,29 @@
 namespace unfurl {
 
 struct Problem {
-  enum class Kind { Empty, NonFinite, Flipped, Degenerate, SelfOverlap, Overlap, Diverged, NotConverged, OverThreshold };
+  enum class Kind {
+    Empty,
+    NonFinite,
+    Flipped,
+    Degenerate,
+    SelfOverlap,
+    Overlap,
+    Diverged,
+    NotConverged,
+    OverThreshold,
+    SeamsUnmatched
+  };
   Kind kind = Kind::Empty;
-  int piece = -1;     ///< chart index; -1: the whole result
+  int piece = -1;       ///< chart index; -1: the whole result
   long long count = 0;  ///< how many: triangles, coordinates, crossings, pieces, iterations
-  std::string what;   ///< one line without the location, e.g. "4 flipped triangles"
+  std::string what;     ///< one line without the location, e.g. "4 flipped triangles"
 
   /// "piece 2: 4 flipped triangles" (or just `what` for the whole result).
   std::string text() const;
 };
 
 /// The report name of a kind: "empty", "non_finite", "flipped", "degenerate", "self_overlap",
-/// "overlap", "diverged", "not_converged", "over_threshold".
+/// "overlap", "diverged", "not_converged", "over_threshold", "seams_unmatched".
 const char* problem_kind_name(Problem::Kind kind);
 
 /// Tolerances of check_flattening.

@@ -10,12 +10,15 @@
 #include <map>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/charts/layout_charts.h"
+#include "core/flatten/energy/flip_free_lbfgs.h"
+#include "core/flatten/energy/flip_free_step.h"
 #include "core/flatten/energy/local_global.h"
 #include "core/flatten/mesh/arap.h"
 
@@ -133,13 +136,15 @@ std::vector<double> seam_targets(const Flattening& f, const SeamSet& set) {
 struct HeldSide {
   int a = 0, b = 0;
   double length = 0;
+  int seam = 0;
+  double length3d = 0;
 };
 
 std::vector<std::vector<HeldSide>> held_sides(const SeamSet& set, const std::vector<double>& target, size_t charts) {
   std::vector<std::vector<HeldSide>> out(charts);
   for (size_t i = 0; i < set.edges.size(); ++i)
     for (const SeamSet::Side& s : set.edges[i].sides)
-      out[static_cast<size_t>(s.chart)].push_back({s.a, s.b, target[i]});
+      out[static_cast<size_t>(s.chart)].push_back({s.a, s.b, target[i], set.edges[i].seam, set.edges[i].length3d});
   return out;
 }
 
@@ -211,25 +216,67 @@ double fitted_rotation(const MatrixX2d& A, const MatrixX2d& B) {
   return std::atan2(S(0, 1) - S(1, 0), S(0, 0) + S(1, 1));
 }
 
+// The worst relative miss | l_s* - |u_a - u_b| | / l_s* of the sides of one chart.
+double worst_miss(const MatrixX2d& U, const std::vector<HeldSide>& sides) {
+  double worst = 0;
+  for (const HeldSide& s : sides)
+    worst = std::max(worst, std::abs(s.length - (U.row(s.a) - U.row(s.b)).norm()) / std::max(s.length, 1e-300));
+  return worst;
+}
+
+// The largest | sum of a chart's sides on a seam - sum of their targets | over its seams, mm and over
+// the seam's 3D length (those sides' 3D lengths).
+std::pair<double, double> seam_mismatch(const MatrixX2d& U, const std::vector<HeldSide>& sides) {
+  std::map<int, std::array<double, 3>> per_seam;  // flat, target, 3D
+  for (const HeldSide& s : sides) {
+    std::array<double, 3>& x = per_seam[s.seam];
+    x[0] += (U.row(s.a) - U.row(s.b)).norm();
+    x[1] += s.length;
+    x[2] += s.length3d;
+  }
+  double mm = 0, rel = 0;
+  for (const auto& [seam, x] : per_seam) {
+    const double e = std::abs(x[0] - x[1]);
+    mm = std::max(mm, e);
+    if (x[2] > 0) rel = std::max(rel, e / x[2]);
+  }
+  return {mm, rel};
+}
+
 struct Resolved {
   MatrixX2d UV;
+  LocalGlobalTerms terms;  // the chart's terms with the last round's targets
+  int n_tri = 0;           // terms before the seam sides'
+  double area = 0;
   int iterations = 0;
   bool converged = true;
   bool ok = false;
 };
 
+// Moves the seam sides' targets of `terms` by what U missed (l_s += l_s* - |u_a - u_b|); returns the worst
+// relative miss.
+double move_targets(LocalGlobalTerms& terms, int n_tri, const MatrixX2d& U, const std::vector<HeldSide>& sides) {
+  double worst = 0;
+  for (size_t k = 0; k < sides.size(); ++k) {
+    const HeldSide& s = sides[k];
+    const double miss = s.length - (U.row(s.a) - U.row(s.b)).norm();
+    worst = std::max(worst, std::abs(miss) / std::max(s.length, 1e-300));
+    terms.e[static_cast<size_t>(n_tri) + k].x() += miss;
+  }
+  return worst;
+}
+
 Resolved resolve_chart(const Chart& c, const std::vector<HeldSide>& sides, const SeamMatchOptions& o) {
   Resolved r;
   const TriMesh& m = c.mesh;
   const int n = static_cast<int>(m.UV.rows());
-  double area = 0;
-  LocalGlobalTerms terms = arap_terms(m, m.FUV, &area);
+  LocalGlobalTerms terms = arap_terms(m, m.FUV, &r.area);
   if (terms.num_terms() == 0) return r;
   double mean_w = 0;
   for (double w : terms.w) mean_w += std::abs(w);
   mean_w /= terms.num_terms();
   const double W = o.weight * mean_w;
-  const int n_tri = terms.num_terms();
+  r.n_tri = terms.num_terms();
   for (const HeldSide& s : sides) {
     terms.a.push_back(s.a);
     terms.b.push_back(s.b);
@@ -245,32 +292,113 @@ Resolved resolve_chart(const Chart& c, const std::vector<HeldSide>& sides, const
   free[static_cast<size_t>(terms.a.front())] = false;
   LocalGlobalOptions lg;
   lg.max_iterations = o.max_iterations;
-  lg.energy_tolerance = o.energy_tolerance;
-  lg.energy_floor = 2e-24 * std::max(area, 1e-300);
+  lg.energy_floor = 2e-24 * std::max(r.area, 1e-300);
   MatrixX2d U = m.UV;
   // The Laplacian depends on the weights only, the targets are the right-hand side: factored once,
   // each round only moves the seam sides' targets (set_targets).
   LocalGlobalSolver solver(terms, n, free);
   if (!solver.factored()) return r;  // a chart in several parts: kept as it is
+  double miss = worst_miss(U, sides);
   for (int round = 0; round < std::max(1, o.rounds); ++round) {
     if (round > 0) solver.set_targets(terms.e);
+    lg.energy_tolerance = o.round_tolerance > 0 ? std::clamp(o.round_tolerance * miss * miss, o.energy_tolerance,
+                                                             std::max(o.energy_tolerance, 1e-4))
+                                                : o.energy_tolerance;
     LocalGlobalResult lr = solver.solve(U, lg);
     if (lr.stop == LocalGlobalResult::Stop::SolveFailed || lr.stop == LocalGlobalResult::Stop::NonFinite) return r;
     U = std::move(lr.U);
     r.iterations += lr.iterations;
     r.converged = r.converged && lr.converged();
-    double worst = 0;
-    for (size_t k = 0; k < sides.size(); ++k) {
-      const HeldSide& s = sides[k];
-      const double miss = s.length - (U.row(s.a) - U.row(s.b)).norm();
-      worst = std::max(worst, std::abs(miss) / std::max(s.length, 1e-300));
-      terms.e[static_cast<size_t>(n_tri) + k].x() += miss;
-    }
-    if (worst <= o.tolerance) break;
+    miss = move_targets(terms, r.n_tri, U, sides);
+    if (miss <= o.tolerance) break;
   }
   r.UV = std::move(U);
+  r.terms = std::move(terms);
   r.ok = true;
   return r;
+}
+
+// Whether `after` has more of any fold count than `before`.
+bool folds_more(const std::array<long long, 4>& before, const std::array<long long, 4>& after) {
+  for (size_t i = 0; i < before.size(); ++i)
+    if (after[i] > before[i]) return true;
+  return false;
+}
+
+// E of the chart's terms and its gradient, 2 sum_t w_t (u_a - u_b - R_g e_t) at a and minus that at
+// b, with each group's best rotation (the local step; E is stationary in R there).
+double terms_energy(const LocalGlobalTerms& terms, const MatrixX2d& U, MatrixX2d& grad) {
+  std::vector<Eigen::Matrix2d> R;
+  const double E = local_global_energy(terms, U, &R);
+  grad.setZero(U.rows(), 2);
+  for (int g = 0; g < terms.num_groups(); ++g)
+    for (int t = terms.group_start[static_cast<size_t>(g)]; t < terms.group_start[static_cast<size_t>(g) + 1]; ++t) {
+      const size_t k = static_cast<size_t>(t);
+      const Eigen::RowVector2d d =
+          2 * terms.w[k] *
+          (U.row(terms.a[k]) - U.row(terms.b[k]) - (R[static_cast<size_t>(g)] * terms.e[k]).transpose());
+      grad.row(terms.a[k]) += d;
+      grad.row(terms.b[k]) -= d;
+    }
+  return E;
+}
+
+struct FoldFree {
+  MatrixX2d UV;
+  double step = 0;  // share of the local/global re-solve taken before the flip-free one
+  int iterations = 0;
+  bool converged = true;
+};
+
+// A chart whose local/global re-solve `r` folds it: the largest fold-free share of r (match_seams.h),
+// then the flip-free L-BFGS on the same energy with the same rounds, from there. Never folds more
+// than the method's chart (`before`): what fails that check is not taken.
+FoldFree fold_free_resolve(const TriMesh& m, Resolved r, const std::vector<HeldSide>& sides,
+                           const std::array<long long, 4>& before, const SeamMatchOptions& o) {
+  FoldFree out;
+  const MatrixX2d& U0 = m.UV;
+  // The re-solve turned and moved onto the method's frame (Procrustes), so the share is a deformation.
+  const double turn = fitted_rotation(U0, r.UV);
+  const Eigen::RowVector2d c0 = U0.colwise().mean(), c1 = r.UV.colwise().mean();
+  const Eigen::Matrix2d back = Eigen::Rotation2Dd(-turn).toRotationMatrix();
+  const MatrixX2d dU = ((r.UV.rowwise() - c1) * back.transpose()).rowwise() + c0 - U0;
+  double s = std::min(1.0, 0.9 * max_step_keeping_positive(m.FUV, U0, dU));
+  TriMesh trial = m;
+  for (int k = 0; k < 40 && s > 0; ++k, s *= 0.5) {
+    trial.UV = U0 + s * dU;
+    if (!folds_more(before, fold_counts(trial))) break;
+    if (s < 1e-6) s = 0;
+  }
+  out.step = std::max(0.0, s);
+  out.UV = out.step > 0 ? trial.UV : U0;
+  // The flip-free minimisation needs every triangle positive at its start.
+  const Eigen::Index nf = m.FUV.rows();
+  for (Eigen::Index t = 0; t < nf; ++t) {
+    const Eigen::RowVector2d a = out.UV.row(m.FUV(t, 0)), b = out.UV.row(m.FUV(t, 1)), c = out.UV.row(m.FUV(t, 2));
+    if (!((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() > 0)) return out;
+  }
+  FlipFreeLbfgsOptions lo;
+  lo.max_iterations = o.fold_free_iterations;
+  lo.energy_floor = 2e-24 * std::max(r.area, 1e-300);
+  MatrixX2d U = out.UV;
+  double miss = worst_miss(U, sides);
+  for (int round = 0; round < std::max(1, o.rounds); ++round) {
+    lo.tolerance = o.round_tolerance > 0 ? std::clamp(o.round_tolerance * miss * miss, o.energy_tolerance,
+                                                      std::max(o.energy_tolerance, 1e-4))
+                                         : o.energy_tolerance;
+    const LocalGlobalTerms& terms = r.terms;
+    const FlipFreeLbfgsResult res = minimise_flip_free(
+        [&terms](const MatrixX2d& X, MatrixX2d& grad) { return terms_energy(terms, X, grad); }, m.FUV, U, lo);
+    if (!res.U.allFinite()) break;
+    U = res.U;
+    out.iterations += res.iterations;
+    out.converged = out.converged && res.converged();
+    miss = move_targets(r.terms, r.n_tri, U, sides);
+    if (miss <= o.tolerance) break;
+  }
+  trial.UV = U;
+  if (!folds_more(before, fold_counts(trial))) out.UV = std::move(U);
+  return out;
 }
 
 }  // namespace
@@ -288,40 +416,63 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
   for (size_t k = 0; k < charts.size(); ++k) {
     if (sides[k].empty()) continue;
     Chart& c = charts[k];
+    ChartFigures& fig = c.figures;
     Resolved r = resolve_chart(c, sides[k], o);
-    TriMesh trial;
+    MatrixX2d UV;
+    fig.seam_match_step = 0;
     if (r.ok) {
-      trial = c.mesh;
+      TriMesh trial = c.mesh;
       trial.UV = r.UV;
+      const auto before = fold_counts(c.mesh);
+      rep.iterations = std::max(rep.iterations, r.iterations);
+      rep.converged = rep.converged && r.converged;
+      if (!folds_more(before, fold_counts(trial))) {
+        UV = std::move(r.UV);
+        fig.seam_match_step = 1;
+      } else {
+        FoldFree ff = fold_free_resolve(c.mesh, std::move(r), sides[k], before, o);
+        rep.fold_free.push_back(static_cast<int>(k));
+        rep.iterations = std::max(rep.iterations, ff.iterations);
+        rep.converged = rep.converged && ff.converged;
+        fig.seam_match_step = ff.step;
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "seams matched without folding: the local/global re-solve folds the piece, so %.0f%% of it "
+                      "was taken and a flip-free re-solve went on from there (%d iterations)",
+                      100 * ff.step, ff.iterations);
+        fig.notes.push_back(line);
+        if ((ff.UV - c.mesh.UV).cwiseAbs().maxCoeff() > 0) UV = std::move(ff.UV);
+      }
+    } else {
+      fig.notes.push_back(
+          "seams not matched: the re-solve could not be factored or solved, so the method's flat coordinates are "
+          "kept");
     }
-    if (!r.ok || [&] {
-          const auto before = fold_counts(c.mesh), after = fold_counts(trial);
-          for (size_t i = 0; i < before.size(); ++i)
-            if (after[i] > before[i]) return true;
-          return false;
-        }()) {
-      rep.kept.push_back(static_cast<int>(k));
-      c.figures.notes.push_back(
-          r.ok ? "seams not matched: re-solved with its seams matched it folds or overlaps itself, so the "
-                 "method's flat coordinates are kept"
-               : "seams not matched: the re-solve could not be factored or solved, so the method's flat coordinates "
-                 "are kept");
+    const auto [mm, rel] = seam_mismatch(UV.rows() > 0 ? UV : c.mesh.UV, sides[k]);
+    fig.seam_mismatch_mm = mm;
+    fig.seam_mismatch_rel = rel;
+    const bool goal = mm <= o.goal_mm && rel <= o.goal_rel;
+    if (UV.rows() == 0) {
+      fig.seam_match = goal ? ChartFigures::SeamMatch::Matched : ChartFigures::SeamMatch::Kept;
+      if (!goal) rep.kept.push_back(static_cast<int>(k));
       continue;
     }
-    rep.iterations = std::max(rep.iterations, r.iterations);
-    rep.converged = rep.converged && r.converged;
+    fig.seam_match = goal ? ChartFigures::SeamMatch::Matched : ChartFigures::SeamMatch::Partial;
+    if (!goal) rep.partial.push_back(static_cast<int>(k));
+    TriMesh matched = c.mesh;
+    matched.UV = UV;
     // An automatic piece was cut under --max-distortion: matching may have moved it above.
-    if (std::isfinite(c.figures.max_distortion)) {
-      const double after = summarize_distortion(trial).isometric.mean;
-      if (after > c.figures.max_distortion) {
-        c.figures.matched_distortion = after;
+    if (std::isfinite(fig.max_distortion)) {
+      const double after = summarize_distortion(matched).isometric.mean;
+      if (after > fig.max_distortion) {
+        fig.matched_distortion = after;
         rep.over_max_distortion.push_back(static_cast<int>(k));
       }
     }
     // The initial curve's chord turns with the chart (the pattern's grain line).
-    const double turn = fitted_rotation(c.mesh.UV, r.UV);
-    c.figures.curve_direction = Eigen::Rotation2Dd(turn) * c.figures.curve_direction;
-    c.mesh.UV = std::move(r.UV);
+    const double turn = fitted_rotation(c.mesh.UV, UV);
+    fig.curve_direction = Eigen::Rotation2Dd(turn) * fig.curve_direction;
+    c.mesh.UV = std::move(UV);
     std::vector<int> ids;
     for (const HeldSide& s : sides[k]) ids.insert(ids.end(), {s.a, s.b});
     c.id = IdentityHash().add(c.id).add(std::string("match-seams")).add(o.weight).add(ids).value();
@@ -330,14 +481,16 @@ Flattening match_seams(const Flattening& f, const SeamMatchOptions& o) {
   Flattening out = assemble_flattening(f.method, f.source_V, std::move(charts), f.uv_scale_is_physical, f.notes);
   rep.after = seam_figures(out, set);
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  char line[320];
+  char line[400];
   std::snprintf(line, sizeof line,
                 "seams matched: %d seams, %d sides, largest |flat - 3D| of a seam side %.3g -> %.3g mm; isometric "
                 "distortion mean %.4f -> "
-                "%.4f, max %.4f -> %.4f; %d local/global iterations at most%s",
+                "%.4f, max %.4f -> %.4f; %d iterations at most%s; %zu pieces re-solved fold-free, %zu partly "
+                "matched, %zu kept",
                 set.num_seams, rep.after.seam_sides, rep.before.max_side_error_mm, rep.after.max_side_error_mm,
                 rep.before.isometric.mean, rep.after.isometric.mean, rep.before.isometric.max, rep.after.isometric.max,
-                rep.iterations, rep.converged ? "" : " (iteration limit reached)");
+                rep.iterations, rep.converged ? "" : " (iteration limit reached)", rep.fold_free.size(),
+                rep.partial.size(), rep.kept.size());
   out.notes.push_back(line);
   out.seam_match = std::move(rep);
   return out;

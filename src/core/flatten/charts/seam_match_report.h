@@ -17,7 +17,11 @@ struct SeamFigures {
 
 struct SeamMatchReport {
   SeamFigures before, after;
-  std::vector<int> kept;  ///< charts left as the method made them (re-solved, they would fold or overlap)
+  std::vector<int> kept;  ///< charts left as the method made them (no fold-free share of the re-solve)
+  /// Charts only partly matched (ChartFigures::seam_match Partial: their seams miss the goal, mostly
+  /// because fully matched they fold); reported as seams_unmatched problems, as the kept ones.
+  std::vector<int> partial;
+  std::vector<int> fold_free;  ///< charts whose re-solve folded and that the fold-free re-solve gave (matched or not)
   /// Re-solved automatic pieces now above the --max-distortion they were cut under (their
   /// ChartFigures::matched_distortion; reported as over_threshold problems): the match is kept.
   std::vector<int> over_max_distortion;

@@ -24,4 +24,8 @@ double smallest_positive_root(double c0, double c1, double c2);
 /// Throws InvalidInput when the shapes differ or an index is outside U.
 double max_flip_free_step(const MatrixX3i& F, const MatrixX2d& U, const MatrixX2d& dU);
 
+/// The same bound over the triangles positive at U alone: those already clockwise or collapsed at U
+/// (a method's own folds) are not held. Infinity when no triangle is positive. Throws as above.
+double max_step_keeping_positive(const MatrixX3i& F, const MatrixX2d& U, const MatrixX2d& dU);
+
 }  // namespace unfurl

@@ -27,15 +27,15 @@ double min_doubled_area(const MatrixX3i& F, const MatrixX2d& U) {
 }
 
 TEST(SmallestPositiveRoot, KnownQuadratics) {
-  EXPECT_DOUBLE_EQ(smallest_positive_root(6, -5, 1), 2.0);   // (s - 2)(s - 3)
-  EXPECT_DOUBLE_EQ(smallest_positive_root(1, 0, -1), 1.0);   // 1 - s^2: one positive, one negative root
-  EXPECT_DOUBLE_EQ(smallest_positive_root(2, -1, 0), 2.0);   // linear
-  EXPECT_EQ(smallest_positive_root(1, 0, 1), kInf);          // 1 + s^2 never vanishes
-  EXPECT_EQ(smallest_positive_root(6, 5, 1), kInf);          // roots -2 and -3
-  EXPECT_EQ(smallest_positive_root(1, 1, 0), kInf);          // growing linearly
-  EXPECT_EQ(smallest_positive_root(0, -1, 1), 0.0);          // already zero
-  EXPECT_EQ(smallest_positive_root(-1, 3, 1), 0.0);          // already negative
-  EXPECT_DOUBLE_EQ(smallest_positive_root(1, -2, 1), 1.0);   // double root (1 - s)^2
+  EXPECT_DOUBLE_EQ(smallest_positive_root(6, -5, 1), 2.0);  // (s - 2)(s - 3)
+  EXPECT_DOUBLE_EQ(smallest_positive_root(1, 0, -1), 1.0);  // 1 - s^2: one positive, one negative root
+  EXPECT_DOUBLE_EQ(smallest_positive_root(2, -1, 0), 2.0);  // linear
+  EXPECT_EQ(smallest_positive_root(1, 0, 1), kInf);         // 1 + s^2 never vanishes
+  EXPECT_EQ(smallest_positive_root(6, 5, 1), kInf);         // roots -2 and -3
+  EXPECT_EQ(smallest_positive_root(1, 1, 0), kInf);         // growing linearly
+  EXPECT_EQ(smallest_positive_root(0, -1, 1), 0.0);         // already zero
+  EXPECT_EQ(smallest_positive_root(-1, 3, 1), 0.0);         // already negative
+  EXPECT_DOUBLE_EQ(smallest_positive_root(1, -2, 1), 1.0);  // double root (1 - s)^2
 }
 
 TEST(SmallestPositiveRoot, NearlyLinearQuadraticsKeepTheirSmallRoot) {
@@ -79,6 +79,24 @@ TEST(MaxFlipFreeStep, IsTightOnARandomDirectionOverAGrid) {
     EXPECT_GT(min_doubled_area(m.F, before), 0) << trial;
     EXPECT_NEAR(min_doubled_area(m.F, at), 0, 1e-12) << trial;
   }
+}
+
+// A method's own fold (a triangle clockwise at the start) does not hold the step: the bound is the
+// first zero of the triangles positive at the start, and 0 from max_flip_free_step.
+TEST(MaxStepKeepingPositive, HoldsOnlyTheTrianglesPositiveAtTheStart) {
+  MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  MatrixX2d U(4, 2), dU = MatrixX2d::Zero(4, 2);
+  U << 0, 0, 1, 0, 0, 1, 1, 1;  // triangle 0 counter-clockwise (2A = 1), triangle 1 clockwise (2A = -1)
+  dU.row(2) << 0, -0.25;        // the apex of triangle 0 moves down: 2A(s) = 1 - s / 4, zero at s = 4
+  EXPECT_EQ(max_flip_free_step(F, U, dU), 0.0);
+  EXPECT_DOUBLE_EQ(max_step_keeping_positive(F, U, dU), 4.0);
+  U.col(0) *= -1;  // mirrored: triangle 1 is the positive one, and its 2A(s) = 1 - s / 4 too
+  EXPECT_EQ(max_flip_free_step(F, U, dU), 0.0);
+  EXPECT_DOUBLE_EQ(max_step_keeping_positive(F, U, dU), 4.0);
+  dU.row(2) << 0, 0.25;  // now it grows and triangle 0, clockwise, is not held: no bound
+  EXPECT_EQ(max_step_keeping_positive(F, U, dU), kInf);
+  EXPECT_THROW(max_step_keeping_positive(F, U, MatrixX2d::Zero(3, 2)), InvalidInput);
 }
 
 TEST(MaxFlipFreeStep, RefusesMismatchedShapesAndIndices) {
