@@ -38,10 +38,10 @@ struct ChartPlacement {
 /// metric of every curve of the piece parallel to the initial one (Cr of eq. 1, or C(C_i.) of
 /// section 4.1 for relax), and the mean dispersion Dsp of each relaxation iterate (section 4.2).
 struct ChartFigures {
-  std::string method;        ///< the method that made the chart
-  std::string name;          ///< what the cut calls the piece ("sole"); empty: none
-  ChartCurve initial_curve;  ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
-  bool automatic = false;    ///< initial curve chosen by the automatic rule
+  std::string method;                    ///< the method that made the chart
+  std::string name;                      ///< what the cut calls the piece ("sole"); empty: none
+  ChartCurve initial_curve;              ///< none, an isoparametric or a vertex path (text: describe_chart_curve)
+  bool automatic = false;                ///< initial curve chosen by the automatic rule
   /// Unit direction of the initial curve's flat image in the chart's own frame: the chord (first to
   /// last point) on grid pieces, the least-squares direction of its points on mesh pieces
   /// (curve_flat_direction.h); zero for a chart without one. The pattern's default grain line
@@ -75,8 +75,8 @@ struct ChartFigures {
   /// The largest | flat length - matched length | of a seam of this piece (the sum of its sides on
   /// the seam against the sum of their targets) after matching, mm and as a share of the seam's 3D length.
   double seam_mismatch_mm = 0, seam_mismatch_rel = 0;
-  double ms = 0;                   ///< time the method spent on this chart (0: not measured)
-  std::vector<std::string> notes;  ///< the method's remarks on this chart
+  double ms = 0;                         ///< time the method spent on this chart (0: not measured)
+  std::vector<std::string> notes;        ///< the method's remarks on this chart
   /// Azariadis and Sapidis 2005 indices of the chart's triangles, measured in the layout's units
   /// (area-normalised methods: with the whole flattening's one factor); set by measure_charts.
   DistortionSummary distortion;

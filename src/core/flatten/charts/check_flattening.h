@@ -28,22 +28,12 @@
 namespace unfurl {
 
 struct Problem {
-  enum class Kind {
-    Empty,
-    NonFinite,
-    Flipped,
-    Degenerate,
-    SelfOverlap,
-    Overlap,
-    Diverged,
-    NotConverged,
-    OverThreshold,
-    SeamsUnmatched
-  };
+  enum class Kind { Empty, NonFinite, Flipped, Degenerate, SelfOverlap, Overlap, Diverged, NotConverged, OverThreshold,
+                    SeamsUnmatched };
   Kind kind = Kind::Empty;
-  int piece = -1;       ///< chart index; -1: the whole result
+  int piece = -1;     ///< chart index; -1: the whole result
   long long count = 0;  ///< how many: triangles, coordinates, crossings, pieces, iterations
-  std::string what;     ///< one line without the location, e.g. "4 flipped triangles"
+  std::string what;   ///< one line without the location, e.g. "4 flipped triangles"
 
   /// "piece 2: 4 flipped triangles" (or just `what` for the whole result).
   std::string text() const;

@@ -61,9 +61,8 @@ struct SeamMatchOptions {
 
 /// `f` with every chart that has a seam side re-solved as above, the charts laid out again
 /// (layout_charts: no overlap) and reassembled; seam_match says what changed (seams and distortion
-/// before and after, charts kept or partly matched; each chart's ChartFigures::seam_match). Charts without a seam side
-/// keep their flat coordinates. Throws InvalidInput when f's flat coordinates are not lengths (uv_scale_is_physical
-/// false).
+/// before and after, charts kept or partly matched; each chart's ChartFigures::seam_match). Charts without a seam side keep their flat coordinates. Throws
+/// InvalidInput when f's flat coordinates are not lengths (uv_scale_is_physical false).
 Flattening match_seams(const Flattening& f, const SeamMatchOptions& opts = {});
 
 }  // namespace unfurl
