@@ -219,6 +219,28 @@ TEST(CheckFlattening, FiguresOfTheMethodBecomeProblems) {
   EXPECT_EQ(kinds(check_flattening(f)), std::vector<Problem::Kind>{Problem::Kind::OverThreshold});
 }
 
+// --match-seams' outcome of a piece: a partly matched or kept piece is a seams_unmatched problem that
+// says how far its seams miss; a matched one is none.
+TEST(CheckFlattening, APieceWhoseSeamsMatchSeamsCouldNotMatchIsAProblem) {
+  Flattening f = single_chart_flattening("test", strip(4), true);
+  ChartFigures& fig = f.charts[0].figures;
+  fig.seam_match = ChartFigures::SeamMatch::Matched;
+  fig.seam_match_step = 1;
+  EXPECT_TRUE(check_flattening(f).empty());
+  fig.seam_match = ChartFigures::SeamMatch::Partial;
+  fig.seam_match_step = 0.25;
+  fig.seam_mismatch_mm = 1.5;
+  fig.seam_mismatch_rel = 0.02;
+  std::vector<Problem> p = check_flattening(f);
+  ASSERT_EQ(kinds(p), std::vector<Problem::Kind>{Problem::Kind::SeamsUnmatched});
+  EXPECT_STREQ(problem_kind_name(p[0].kind), "seams_unmatched");
+  EXPECT_EQ(p[0].piece, 0);
+  EXPECT_NE(p[0].what.find("25%"), std::string::npos) << p[0].what;
+  EXPECT_NE(p[0].what.find("1.5 mm (2%"), std::string::npos) << p[0].what;
+  fig.seam_match = ChartFigures::SeamMatch::Kept;
+  EXPECT_EQ(kinds(check_flattening(f)), std::vector<Problem::Kind>{Problem::Kind::SeamsUnmatched});
+}
+
 // The failures found by hand, on the methods' real results.
 TEST(CheckFlattening, ThePapersCentroidRuleOnTheShoeLastIsFoundOutAndTheDefaultIsClean) {
   const SampledGrid g = sample_grid(*make_builtin_surface("shoe-last"), 81, 41);
