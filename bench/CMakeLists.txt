@@ -110,16 +110,10 @@ target_include_directories(unfurl_report_bench PRIVATE ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(unfurl_report_bench PRIVATE unfurl_cli_lib benchmark::benchmark)
 target_compile_options(unfurl_report_bench PRIVATE ${UNFURL_WARNINGS})
 
-# ARAP without its LSCM start (issue 13, part 6): build/bench/unfurl_arap_start_study MESH|N [K] runs
-# arap_solve and then ARAP from a start solved with ARAP's own Laplacian factor (K conjugate-gradient
-# steps on the LSCM system preconditioned by it; K = 0: one solve), printing times, energies and flips.
-# A study, not wired into arap_solve: section "Fourth pass" of bench/README.md.
-# It factors with CHOLMOD directly: built only where the mesh solvers use it.
-if(UNFURL_USE_CHOLMOD AND UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY)
-  add_executable(unfurl_arap_start_study arap_start_study.cpp)
-  target_compile_options(unfurl_arap_start_study PRIVATE ${UNFURL_WARNINGS})
-  target_include_directories(unfurl_arap_start_study PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(unfurl_arap_start_study PRIVATE unfurl_core)
-  target_include_directories(unfurl_arap_start_study SYSTEM PRIVATE ${UNFURL_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(unfurl_arap_start_study PRIVATE ${UNFURL_CHOLMOD_LIBRARY})
-endif()
+# ARAP's starts (issue 13, part 6): build/bench/unfurl_arap_starts MESH|N ... runs arap_solve from the
+# LSCM map, from the one-factor start and by the default rule: section "ARAP's one-factor start" of
+# bench/README.md.
+add_executable(unfurl_arap_starts arap_starts.cpp)
+target_include_directories(unfurl_arap_starts PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_arap_starts PRIVATE unfurl_core)
+target_compile_options(unfurl_arap_starts PRIVATE ${UNFURL_WARNINGS})

@@ -320,7 +320,7 @@ std::vector<MethodInfo> make_methods() {
     // at 50 177 vertices, 1060 MB at 499 850 (bench/README.md, "Every mesh method").
     m.bytes_per_vertex = 2200;
     m.doc =
-        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc "
+        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor (lscm where that folds); on meshes automatic disc "
         "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options(), seam_options());

@@ -184,6 +184,18 @@ bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen:
   return factor_->ldlt.info() == Eigen::Success;
 }
 
+bool LocalGlobalSolver::solve_laplacian(const MatrixX2d& b, MatrixX2d& U) const {
+  if (!factored_ || b.rows() != num_points_ || U.rows() != num_points_) return false;
+  if (n_free_ == 0) return true;
+  Eigen::MatrixXd rhs(n_free_, 2);
+  for (int p = 0; p < num_points_; ++p)
+    if (const int c = var_[static_cast<size_t>(p)]; c >= 0) rhs.row(c) = b.row(p);
+  const Eigen::MatrixXd X = factor_->ldlt.solve(rhs);
+  if (factor_->ldlt.info() != Eigen::Success || !X.allFinite()) return false;
+  scatter(X, U);
+  return true;
+}
+
 void LocalGlobalSolver::scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const {
   for (int p = 0; p < num_points_; ++p) {
     const int c = var_[static_cast<size_t>(p)];

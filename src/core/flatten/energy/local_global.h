@@ -102,6 +102,12 @@ class LocalGlobalSolver {
   /// the last finite iterate); Stop::SolveFailed when the solve fails or gives non-finite points.
   LocalGlobalResult solve(const MatrixX2d& U0, const LocalGlobalOptions& opts = {}) const;
 
+  /// One solve with the kept factor, L X = b over the free points: each free point p's row of U
+  /// (#points x 2) becomes X's, from b's row p (#points x 2; fixed points' rows of b are not read,
+  /// their rows of U are left as they are). ARAP's one-factor start (mesh/arap.h). False, with U
+  /// unchanged, when nothing was factored, b has not #points rows, or the solve fails or is not finite.
+  bool solve_laplacian(const MatrixX2d& b, MatrixX2d& U) const;
+
  private:
   struct Factor;
   /// X (#free x 2) = the global step's solution for the rotations R (per group (cos, sin)), from

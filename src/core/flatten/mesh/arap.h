@@ -21,12 +21,30 @@
 
 namespace unfurl {
 
+/// Where ARAP's iteration starts (arap_solve).
+enum class ArapStart {
+  /// OneFactor, falling back to Lscm when its solve fails or its result has a flipped triangle
+  /// (then the result with fewer flipped triangles, ties to the lower E); Lscm for max_iterations
+  /// 0 and for intrinsically flat meshes (every interior vertex's angles sum to 2 pi within 1e-9:
+  /// LSCM is their exact development, from which ARAP stops at once).
+  Automatic,
+  /// The LSCM map (lscm.h): its own complex factor, then ARAP's real one.
+  Lscm,
+  /// LSCM's system H_ff z_f = -H_fp z_p (lscm_solver.h, the same pins) with H_ff replaced by its real
+  /// part over ARAP's unknowns, which is ARAP's own cotangent Laplacian: one solve of two right-hand
+  /// sides with the factor the iteration keeps (one preconditioned step towards LSCM; far from
+  /// conformal, often folded, but ARAP untangles it to the same minimum: bench/README.md, "Fourth
+  /// pass"). One factorisation in all instead of two.
+  OneFactor,
+};
+
 struct ArapOptions {
-  int max_iterations = 1000;       ///< 0: the LSCM start, unchanged
+  int max_iterations = 1000;       ///< 0: the start (ArapStart::Automatic: the LSCM map), unchanged
   double energy_tolerance = 1e-6;  ///< stop when E_(n-1) - E_n <= energy_tolerance * E_n
   /// Progress and cancellation (optional): fraction 0.1 once the LSCM start is solved and the
   /// Laplacian factored, then 0.1 + 0.9 n / max_iterations after iterate n; Cancelled when raised.
   Progress* progress = nullptr;
+  ArapStart start = ArapStart::Automatic;  ///< where the iteration starts
 };
 
 struct ArapResult {
@@ -36,6 +54,8 @@ struct ArapResult {
   std::vector<double> energy;  ///< E / surface area (dimensionless) of the start and every iterate
   int iterations = 0;
   bool converged = false;  ///< the tolerance was met (false: stopped at max_iterations)
+  ArapStart start = ArapStart::Lscm;  ///< the start the result came from (Lscm or OneFactor)
+  bool fell_back = false;  ///< Automatic only: OneFactor was tried and the LSCM start run after it
 };
 
 /// The terms of E above for the local/global solver (energy/local_global.h): one group per triangle of
@@ -45,9 +65,12 @@ struct ArapResult {
 /// its texture coordinates are split. `area_used` (optional) receives the area of the triangles used (mm^2).
 LocalGlobalTerms arap_terms(const TriMesh& mesh, const MatrixX3i& corners, double* area_used = nullptr);
 
-/// Local/global ARAP of `mesh` from its LSCM map; one piece per connected component, laid out as
-/// charts by flatten_arap. Preconditions and errors as flatten_lscm (a closed surface or a
-/// non-disc is refused); InvalidInput for max_iterations < 0 or a negative tolerance.
+/// Local/global ARAP of `mesh` from opts.start (by default a start solved with ARAP's own factor,
+/// the LSCM map where that fails or folds); one piece per connected component (one held vertex
+/// each, its first LSCM pin), laid out as charts by flatten_arap. Preconditions and errors as
+/// flatten_lscm (a closed surface or a non-disc is refused); InvalidInput for max_iterations < 0 or
+/// a negative tolerance; SolverError when the Laplacian cannot be factored or, from the LSCM start,
+/// a global step fails.
 ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts = {});
 
 /// arap_solve as a Flattening (`--pieces one`; the registry's arap on a mesh defaults to automatic

@@ -119,15 +119,17 @@ SparseC lscm_energy_form(const TriMesh& mesh) {
   return H;
 }
 
-LscmSolver::LscmSolver(const TriMesh& mesh) { build(mesh, nullptr); }
+LscmSolver::LscmSolver(const TriMesh& mesh, const LscmSolverOptions& opts) { build(mesh, nullptr, opts.factor); }
 
-LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned) { build(mesh, &pinned); }
+LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned, const LscmSolverOptions& opts) {
+  build(mesh, &pinned, opts.factor);
+}
 
 LscmSolver::~LscmSolver() = default;
 LscmSolver::LscmSolver(LscmSolver&&) noexcept = default;
 LscmSolver& LscmSolver::operator=(LscmSolver&&) noexcept = default;
 
-void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
+void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool factor) {
   check_lscm_input(mesh);
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   num_vertices_ = nv;
@@ -280,14 +282,14 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
 
   // H_ff (its lower triangle: what the factorisation reads) and H_fp.
   std::vector<Eigen::Triplet<Complex>> ff, fp;
-  ff.reserve(static_cast<size_t>(nf) * 6);
+  if (factor) ff.reserve(static_cast<size_t>(nf) * 6);
   for_each_form_entry(mesh, area, keep, [&](int a, int b, Complex h) {
     const int ia = var_[static_cast<size_t>(a)];
     if (ia < 0) return;
     const int ib = var_[static_cast<size_t>(b)];
     if (ib < 0) {
       fp.emplace_back(ia, pin_index[static_cast<size_t>(b)], h);
-    } else if (ia >= ib) {
+    } else if (factor && ia >= ib) {
       ff.emplace_back(ia, ib, h);
     }
   });
@@ -296,6 +298,7 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
   piece_ = std::move(piece);
   vertex_piece_ = std::move(comp);
   num_pieces_ = nc;
+  if (!factor) return;
   factor_ = std::make_unique<Factor>();
   if (n_free_ > 0) {
     SparseC H(n_free_, n_free_);
@@ -316,17 +319,31 @@ MatrixX2d LscmSolver::default_pin_uv() const {
   return uv;
 }
 
-MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
+Eigen::VectorXcd LscmSolver::pin_values(const MatrixX2d& pin_uv) const {
   if (pin_uv.rows() != static_cast<Eigen::Index>(pinned_.size()) || !pin_uv.allFinite()) {
     throw InvalidInput(error_message("lscm", "pin positions: " + std::to_string(pin_uv.rows()) +
                                                  " finite rows expected " + std::to_string(pinned_.size())));
   }
-  MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
   Eigen::VectorXcd zp(pin_uv.rows());
-  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) {
-    zp[i] = Complex(pin_uv(i, 0), pin_uv(i, 1));
-    uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
+  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) zp[i] = Complex(pin_uv(i, 0), pin_uv(i, 1));
+  return zp;
+}
+
+MatrixX2d LscmSolver::right_hand_side(const MatrixX2d& pin_uv) const {
+  const Eigen::VectorXcd rhs = -(H_fp_ * pin_values(pin_uv));
+  MatrixX2d b = MatrixX2d::Zero(num_vertices_, 2);
+  for (int v = 0; v < num_vertices_; ++v) {
+    const int i = var_[static_cast<size_t>(v)];
+    if (i >= 0) b.row(v) << rhs[i].real(), rhs[i].imag();
   }
+  return b;
+}
+
+MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
+  const Eigen::VectorXcd zp = pin_values(pin_uv);
+  if (!factor_) throw SolverError(error_message("lscm", "the system was not factored (LscmSolverOptions::factor)"));
+  MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
+  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
   if (n_free_ == 0) return uv;
   const Eigen::VectorXcd rhs = -(H_fp_ * zp);
   bool ok = false;

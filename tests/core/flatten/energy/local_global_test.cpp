@@ -147,5 +147,44 @@ TEST(LocalGlobal, NothingToMoveOrAMetFloorReturnsTheStart) {
   EXPECT_TRUE(exact.converged());
 }
 
+// solve_laplacian solves L X = b over the free points: L X, evaluated term by term with the fixed
+// points at 0, gives b back at every free point; the fixed rows of U are left alone; a wrong size or
+// a singular system is reported.
+TEST(LocalGlobal, SolveLaplacianSolvesTheGlobalStepsSystem) {
+  const Fan f = hexagon_fan();
+  std::vector<bool> free(7, true);
+  free[3] = false;
+  const LocalGlobalSolver s(f.terms, 7, free);
+  ASSERT_TRUE(s.factored());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-1, 1);
+  MatrixX2d b(7, 2);
+  for (int p = 0; p < 7; ++p) b.row(p) << d(rng), d(rng);
+  MatrixX2d U = MatrixX2d::Constant(7, 2, 5.0);
+  ASSERT_TRUE(s.solve_laplacian(b, U));
+  EXPECT_EQ(U(3, 0), 5.0);
+  EXPECT_EQ(U(3, 1), 5.0);
+  MatrixX2d X = U;
+  X.row(3).setZero();  // L acts on the free values only
+  MatrixX2d LX = MatrixX2d::Zero(7, 2);
+  for (int t = 0; t < f.terms.num_terms(); ++t) {
+    const int a = f.terms.a[static_cast<size_t>(t)], bb = f.terms.b[static_cast<size_t>(t)];
+    const Eigen::RowVector2d g = f.terms.w[static_cast<size_t>(t)] * (X.row(a) - X.row(bb));
+    LX.row(a) += g;
+    LX.row(bb) -= g;
+  }
+  for (int p = 0; p < 7; ++p) {
+    if (p == 3) continue;
+    EXPECT_NEAR(LX(p, 0), b(p, 0), 1e-12) << p;
+    EXPECT_NEAR(LX(p, 1), b(p, 1), 1e-12) << p;
+  }
+  MatrixX2d V = U;
+  EXPECT_FALSE(s.solve_laplacian(MatrixX2d::Zero(6, 2), V));
+  EXPECT_EQ(V, U);
+  const LocalGlobalSolver singular(f.terms, 7, std::vector<bool>(7, true));  // nothing held
+  EXPECT_FALSE(singular.factored());
+  EXPECT_FALSE(singular.solve_laplacian(b, V));
+}
+
 }  // namespace
 }  // namespace unfurl

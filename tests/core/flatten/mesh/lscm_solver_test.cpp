@@ -187,5 +187,37 @@ TEST(LscmSolver, BadPinsAreRefused) {
   EXPECT_THROW(s.solve(MatrixX2d::Zero(3, 2)), InvalidInput);
 }
 
+// right_hand_side is -H_fp z_p (H the whole form, z_p the pins alone): the same with and without
+// the factor; the solve's minimiser z_f satisfies H_ff z_f = b; without the factor solve refuses.
+TEST(LscmSolver, RightHandSideIsTheFreeRowsOfTheFormTimesThePins) {
+  const TriMesh m = hemisphere_mesh(11);
+  const LscmSolver full(m), bare(m, LscmSolverOptions{.factor = false});
+  ASSERT_EQ(bare.pinned(), full.pinned());
+  const MatrixX2d pin_uv = full.default_pin_uv();
+  const MatrixX2d b = bare.right_hand_side(pin_uv);
+  EXPECT_EQ(b, full.right_hand_side(pin_uv));
+  EXPECT_THROW(bare.solve(pin_uv), SolverError);
+  const Eigen::SparseMatrix<std::complex<double>> H = lscm_energy_form(m);
+  Eigen::VectorXcd zp = Eigen::VectorXcd::Zero(m.num_vertices()), z(m.num_vertices());
+  for (size_t i = 0; i < full.pinned().size(); ++i)
+    zp[full.pinned()[i]] = {pin_uv(static_cast<Eigen::Index>(i), 0), pin_uv(static_cast<Eigen::Index>(i), 1)};
+  const MatrixX2d uv = full.solve(pin_uv);
+  for (int v = 0; v < m.num_vertices(); ++v) z[v] = {uv(v, 0), uv(v, 1)};
+  const Eigen::VectorXcd Hp = H * zp, Hz = H * z - Hp;  // H_ff z_f on the free rows
+  const double scale = b.norm();
+  ASSERT_GT(scale, 0);
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    if (std::find(full.pinned().begin(), full.pinned().end(), v) != full.pinned().end()) {
+      EXPECT_EQ(b(v, 0), 0.0);
+      EXPECT_EQ(b(v, 1), 0.0);
+      continue;
+    }
+    EXPECT_NEAR(b(v, 0), -Hp[v].real(), 1e-12 * scale) << v;
+    EXPECT_NEAR(b(v, 1), -Hp[v].imag(), 1e-12 * scale) << v;
+    EXPECT_NEAR(Hz[v].real(), b(v, 0), 1e-9 * scale) << v;
+    EXPECT_NEAR(Hz[v].imag(), b(v, 1), 1e-9 * scale) << v;
+  }
+}
+
 }  // namespace
 }  // namespace unfurl
