@@ -25,9 +25,12 @@ double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 const char* name(ArapStart s) {
   switch (s) {
-    case ArapStart::Automatic: return "automatic";
-    case ArapStart::Lscm: return "lscm";
-    case ArapStart::OneFactor: return "one factor";
+    case ArapStart::Automatic:
+      return "automatic";
+    case ArapStart::Lscm:
+      return "lscm";
+    case ArapStart::OneFactor:
+      return "one factor";
   }
   return "?";
 }
@@ -58,8 +61,8 @@ int main(int argc, char** argv) {
         const double t = cpu() - t0;
         const Flattening f = flatten_arap(m, o);  // the same map as a Flattening, for its distortion
         const DistortionSummary d = summarize_distortion(assembled_mesh(f));
-        std::printf("| %s | %d | %s | %.3f | %d | %.6f | %d | %.4f | %s%s |\n", label.c_str(), m.num_faces(), name(s), t,
-                    r.iterations, r.energy.back(), d.flipped, d.isometric.mean, name(r.start),
+        std::printf("| %s | %d | %s | %.3f | %d | %.6f | %d | %.4f | %s%s |\n", label.c_str(), m.num_faces(), name(s),
+                    t, r.iterations, r.energy.back(), d.flipped, d.isometric.mean, name(r.start),
                     r.fell_back ? " (both run)" : "");
       } catch (const std::exception& e) {
         std::printf("| %s | %d | %s | - | - | - | - | - | %s |\n", label.c_str(), m.num_faces(), name(s), e.what());

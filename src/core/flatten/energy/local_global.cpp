@@ -139,7 +139,7 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
 void LocalGlobalSolver::set_targets(std::vector<Eigen::Vector2d> e) {
   if (e.size() != terms_.e.size())
     throw InvalidInput(error_message("local/global solver", std::to_string(e.size()) + " targets for " +
-                                                                 std::to_string(terms_.e.size()) + " terms"));
+                                                                std::to_string(terms_.e.size()) + " terms"));
   for (const Eigen::Vector2d& x : e)
     if (!x.allFinite()) throw InvalidInput(error_message("local/global solver", "a target edge is not finite"));
   terms_.e = std::move(e);

@@ -112,30 +112,51 @@ struct ArapRun {
 ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   if (opts.max_iterations < 0) throw InvalidInput(error_message("arap", "max_iterations must be >= 0"));
   if (!(opts.energy_tolerance >= 0)) throw InvalidInput(error_message("arap", "energy_tolerance must be >= 0"));
-  // The checks, pieces and pins of LSCM, without its factor (the LSCM start factors its own).
-  std::unique_ptr<LscmSolver> pins;
   try {
-    pins = std::make_unique<LscmSolver>(mesh, LscmSolverOptions{.factor = false});  // refuses non-discs
+    check_lscm_input(mesh);
   } catch (const InvalidInput& e) {
     throw InvalidInput(error_message("arap", e.what()));
   }
+  const auto lscm_start = [&]() {  // validates the mesh and refuses non-discs
+    try {
+      LscmResult l = lscm_solve(mesh);
+      layout_vertex_pieces(l.vertex_piece, l.num_pieces, l.uv);
+      return l;
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(error_message("arap", e.what()));
+    }
+  };
   const int nv = mesh.num_vertices();
   const std::vector<bool> keep = faces_with_area(triangle_areas(mesh));
   ArapStart start = opts.start;
   if (start == ArapStart::Automatic && (opts.max_iterations == 0 || intrinsically_flat(mesh, keep)))
     start = ArapStart::Lscm;
 
+  // From LSCM: its map (its factor freed before the Laplacian's is made, as before the one-factor
+  // start). Otherwise LSCM's checks, pieces, pins and right-hand side without its factor.
+  LscmResult lscm;
+  std::unique_ptr<LscmSolver> pins;
+  MatrixX2d pin_uv, b;
+  if (start == ArapStart::Lscm) {
+    lscm = lscm_start();
+  } else {
+    try {
+      pins = std::make_unique<LscmSolver>(LscmSolver::unfactored(mesh));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(error_message("arap", e.what()));
+    }
+    pin_uv = pins->default_pin_uv();
+    b = pins->right_hand_side(pin_uv);
+  }
+  const std::vector<int>& vertex_piece = pins ? pins->vertex_piece() : lscm.vertex_piece;
+  const int num_pieces = pins ? pins->num_pieces() : lscm.num_pieces;
+
   double total_area = 0;
   LocalGlobalTerms terms = arap_terms(mesh, mesh.F, &total_area);
   // Unknowns: every used vertex but one held vertex per piece (its first LSCM pin).
   std::vector<bool> free(static_cast<size_t>(nv), false);
-  for (int v = 0; v < nv; ++v) free[static_cast<size_t>(v)] = pins->vertex_piece()[static_cast<size_t>(v)] >= 0;
-  for (const auto& p : pins->farthest_pins()) free[static_cast<size_t>(p[0])] = false;
-
-  // The one-factor start's right-hand side, before the Laplacian's factor exists (peak memory).
-  const MatrixX2d pin_uv = pins->default_pin_uv();
-  MatrixX2d b;
-  if (start != ArapStart::Lscm) b = pins->right_hand_side(pin_uv);
+  for (int v = 0; v < nv; ++v) free[static_cast<size_t>(v)] = vertex_piece[static_cast<size_t>(v)] >= 0;
+  for (const auto& p : pins ? pins->farthest_pins() : lscm.pins) free[static_cast<size_t>(p[0])] = false;
   const LocalGlobalSolver solver(std::move(terms), nv, free);  // the cotangent Laplacian, factored once
   if (!solver.factored()) throw SolverError(error_message("arap", "the Laplacian could not be factored"));
 
@@ -157,14 +178,7 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   };
   // Each start laid out as earlier releases laid out the LSCM start (pieces side by side), so that
   // results from it stay bit-identical: ARAP's energy does not depend on where a piece lies.
-  const auto from_lscm = [&]() {
-    LscmResult l;
-    try {
-      l = lscm_solve(mesh);
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(error_message("arap", e.what()));
-    }
-    layout_vertex_pieces(l.vertex_piece, l.num_pieces, l.uv);
+  const auto from_lscm = [&](const LscmResult& l) {
     ArapRun run{solver.solve(l.uv, lg), 0};
     if (failed(run.lr)) throw SolverError(error_message("arap", "the global step could not be solved"));
     run.flipped = flipped_triangles(mesh, keep, run.lr.U);
@@ -174,15 +188,16 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   ArapResult res;
   ArapRun run;
   if (start == ArapStart::Lscm) {
-    run = from_lscm();
+    run = from_lscm(lscm);
     res.start = ArapStart::Lscm;
   } else {
     // L z = b with p1's row of b zero: one preconditioned step towards LSCM, then the pins' values.
     MatrixX2d uv = MatrixX2d::Zero(nv, 2);
     bool ok = solver.solve_laplacian(b, uv);
-    for (size_t i = 0; i < pins->pinned().size(); ++i) uv.row(pins->pinned()[i]) = pin_uv.row(static_cast<Eigen::Index>(i));
+    for (size_t i = 0; i < pins->pinned().size(); ++i)
+      uv.row(pins->pinned()[i]) = pin_uv.row(static_cast<Eigen::Index>(i));
     if (ok) {
-      layout_vertex_pieces(pins->vertex_piece(), pins->num_pieces(), uv);
+      layout_vertex_pieces(vertex_piece, num_pieces, uv);
       run.lr = solver.solve(uv, lg);
       ok = !failed(run.lr);
     }
@@ -191,7 +206,7 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
       throw SolverError(error_message("arap", "the global step could not be solved"));
     if (ok) run.flipped = flipped_triangles(mesh, keep, run.lr.U);
     if (start == ArapStart::Automatic && (!ok || run.flipped > 0)) {
-      ArapRun other = from_lscm();
+      ArapRun other = from_lscm(lscm_start());  // both factors held at once here
       res.fell_back = true;
       if (!ok || other.flipped < run.flipped ||
           (other.flipped == run.flipped && other.lr.energy.back() <= run.lr.energy.back())) {
@@ -202,8 +217,8 @@ ArapResult arap_solve(const TriMesh& mesh, const ArapOptions& opts) {
   }
   LocalGlobalResult& lr = run.lr;
   res.uv = std::move(lr.U);
-  res.piece = pins->piece();
-  res.num_pieces = pins->num_pieces();
+  res.piece = pins ? pins->piece() : lscm.piece;
+  res.num_pieces = num_pieces;
   for (double E : lr.energy) res.energy.push_back(E * scale);
   res.iterations = lr.iterations;
   res.converged = lr.converged();

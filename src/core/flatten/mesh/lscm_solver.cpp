@@ -88,7 +88,8 @@ namespace {
 // counter-clockwise frame e_k x e_(k+1) = 2 A exactly, so the imaginary part is +1 from corner k to
 // k+1, -1 back and 0 on the diagonal: kept exact, so that it cancels exactly on interior edges.
 template <class Emit>
-void for_each_form_entry(const TriMesh& m, const std::vector<double>& area, const std::vector<bool>& keep, Emit&& emit) {
+void for_each_form_entry(const TriMesh& m, const std::vector<double>& area, const std::vector<bool>& keep,
+                         Emit&& emit) {
   for (int f = 0; f < m.num_faces(); ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
     const std::array<Eigen::Vector2d, 3> x = triangle_local_frame(m, f);
@@ -119,10 +120,16 @@ SparseC lscm_energy_form(const TriMesh& mesh) {
   return H;
 }
 
-LscmSolver::LscmSolver(const TriMesh& mesh, const LscmSolverOptions& opts) { build(mesh, nullptr, opts.factor); }
+LscmSolver::LscmSolver() = default;
 
-LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned, const LscmSolverOptions& opts) {
-  build(mesh, &pinned, opts.factor);
+LscmSolver::LscmSolver(const TriMesh& mesh) { build(mesh, nullptr, true); }
+
+LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned) { build(mesh, &pinned, true); }
+
+LscmSolver LscmSolver::unfactored(const TriMesh& mesh) {
+  LscmSolver s;
+  s.build(mesh, nullptr, false);
+  return s;
 }
 
 LscmSolver::~LscmSolver() = default;
@@ -172,8 +179,7 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool
   std::vector<int> edge_start(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
-    for (int k = 0; k < 3; ++k)
-      ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
+    for (int k = 0; k < 3; ++k) ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
   }
   for (int v = 0; v < nv; ++v) edge_start[static_cast<size_t>(v) + 1] += edge_start[static_cast<size_t>(v)];
   std::vector<int> edge_end(static_cast<size_t>(edge_start.back()));
@@ -252,8 +258,8 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool
     std::vector<int> per_piece(static_cast<size_t>(nc), 0);
     for (int p : *pinned) {
       if (p < 0 || p >= nv || comp[static_cast<size_t>(p)] < 0) {
-        throw InvalidInput(error_message("lscm", "pinned vertex " + std::to_string(p) +
-                                                     " is outside the mesh or in no triangle of positive area"));
+        throw InvalidInput(error_message(
+            "lscm", "pinned vertex " + std::to_string(p) + " is outside the mesh or in no triangle of positive area"));
       }
       if (pin_index[static_cast<size_t>(p)] >= 0)
         throw InvalidInput(error_message("lscm", "vertex " + std::to_string(p) + " is pinned twice"));
@@ -304,9 +310,8 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
     std::vector<Eigen::Triplet<Complex>>().swap(ff);  // freed before the factor is made (peak memory)
-    H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
-    if (!factor_->compute(H))
-      throw SolverError(error_message("lscm", "the system could not be factored"));
+    H.prune(Complex(0, 0));                           // the cancelled couplings of interior edges
+    if (!factor_->compute(H)) throw SolverError(error_message("lscm", "the system could not be factored"));
   }
 }
 
@@ -314,7 +319,8 @@ MatrixX2d LscmSolver::default_pin_uv() const {
   MatrixX2d uv = MatrixX2d::Zero(static_cast<Eigen::Index>(pinned_.size()), 2);
   for (size_t i = 0; i < pinned_.size(); ++i) {
     const int c = vertex_piece_[static_cast<size_t>(pinned_[i])];
-    if (pinned_[i] == farthest_[static_cast<size_t>(c)][1]) uv(static_cast<Eigen::Index>(i), 0) = pin_distance_[static_cast<size_t>(c)];
+    if (pinned_[i] == farthest_[static_cast<size_t>(c)][1])
+      uv(static_cast<Eigen::Index>(i), 0) = pin_distance_[static_cast<size_t>(c)];
   }
   return uv;
 }
@@ -341,15 +347,14 @@ MatrixX2d LscmSolver::right_hand_side(const MatrixX2d& pin_uv) const {
 
 MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
   const Eigen::VectorXcd zp = pin_values(pin_uv);
-  if (!factor_) throw SolverError(error_message("lscm", "the system was not factored (LscmSolverOptions::factor)"));
+  if (!factor_) throw SolverError(error_message("lscm", "the system was not factored (LscmSolver::unfactored)"));
   MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
   for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
   if (n_free_ == 0) return uv;
   const Eigen::VectorXcd rhs = -(H_fp_ * zp);
   bool ok = false;
   const Eigen::VectorXcd z = factor_->solve(rhs, ok);
-  if (!ok || !z.allFinite())
-    throw SolverError(error_message("lscm", "the system could not be solved"));
+  if (!ok || !z.allFinite()) throw SolverError(error_message("lscm", "the system could not be solved"));
   for (int v = 0; v < num_vertices_; ++v) {
     const int i = var_[static_cast<size_t>(v)];
     if (i >= 0) uv.row(v) << z[i].real(), z[i].imag();

@@ -38,13 +38,6 @@ void check_lscm_input(const TriMesh& mesh);
 /// Throws InvalidInput as lscm_energy for an empty or broken mesh.
 Eigen::SparseMatrix<std::complex<double>> lscm_energy_form(const TriMesh& mesh);
 
-/// What LscmSolver's constructors build.
-struct LscmSolverOptions {
-  /// false: the checks, pieces, pins and H_fp only, without H_ff or its factor (right_hand_side
-  /// works, solve throws): what ARAP's one-factor start needs (arap.h).
-  bool factor = true;
-};
-
 /// The factored LSCM system of one mesh (every connected piece at once), for the pins chosen at
 /// construction; solve() places the pins anywhere and returns the minimiser of E.
 class LscmSolver {
@@ -53,11 +46,14 @@ class LscmSolver {
   /// flatten_lscm does (same InvalidInput messages: empty mesh, index outside V, non-finite vertex,
   /// degenerate component, closed piece, piece that is not a topological disc); SolverError when the
   /// system cannot be factored.
-  explicit LscmSolver(const TriMesh& mesh, const LscmSolverOptions& opts = {});
+  explicit LscmSolver(const TriMesh& mesh);
   /// The given vertices pinned instead (each in a triangle of positive area, no repeats, at least
   /// two in every piece: InvalidInput otherwise). More than two pins make the result depend on where
   /// they are placed beyond a similarity.
-  LscmSolver(const TriMesh& mesh, std::vector<int> pinned, const LscmSolverOptions& opts = {});
+  LscmSolver(const TriMesh& mesh, std::vector<int> pinned);
+  /// The checks, pieces and default pins of LscmSolver(mesh) and H_fp, without H_ff or its factor:
+  /// right_hand_side works, solve throws SolverError. What ARAP's one-factor start needs (arap.h).
+  static LscmSolver unfactored(const TriMesh& mesh);
   ~LscmSolver();
   LscmSolver(LscmSolver&&) noexcept;
   LscmSolver& operator=(LscmSolver&&) noexcept;
@@ -79,7 +75,7 @@ class LscmSolver {
   /// The minimiser of E with pinned()[i] at pin_uv.row(i): #V x 2, 0 for vertices in no kept
   /// triangle. Back-substitution with the kept factor only. InvalidInput when pin_uv has not
   /// #pinned rows or is not finite; SolverError when the solve fails or nothing was factored
-  /// (LscmSolverOptions::factor false).
+  /// (unfactored()).
   MatrixX2d solve(const MatrixX2d& pin_uv) const;
   /// The right-hand side b = -H_fp z_p of the system H_ff z_f = b for pinned()[i] at pin_uv.row(i),
   /// #V x 2: (Re b_v, Im b_v) in the row of every free vertex v, 0 in the pins' rows and unused
@@ -87,6 +83,7 @@ class LscmSolver {
   MatrixX2d right_hand_side(const MatrixX2d& pin_uv) const;
 
  private:
+  LscmSolver();
   struct Factor;
   void build(const TriMesh& mesh, const std::vector<int>* pinned, bool factor);
   Eigen::VectorXcd pin_values(const MatrixX2d& pin_uv) const;

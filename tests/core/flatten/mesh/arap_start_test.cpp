@@ -137,10 +137,9 @@ TEST(ArapStart, TheDefaultStartsFlatMeshesFromLscmAndNeverFoldsMoreThanIt) {
   for (const char* name : {"corner_with_sharp_edge.off", "corner_tris_with_hole.off", "corner_with_hole.off"}) {
     if (!std::filesystem::exists(dir + "/" + name)) continue;
     const TriMesh m = read_mesh(dir + "/" + name);
-    auto flips = [&](ArapStart s) {
-      return summarize_distortion(assembled_mesh(flatten_arap(m, from(s)))).flipped;
-    };
-    const int f_one = flips(ArapStart::OneFactor), f_lscm = flips(ArapStart::Lscm), f_auto = flips(ArapStart::Automatic);
+    auto flips = [&](ArapStart s) { return summarize_distortion(assembled_mesh(flatten_arap(m, from(s)))).flipped; };
+    const int f_one = flips(ArapStart::OneFactor), f_lscm = flips(ArapStart::Lscm),
+              f_auto = flips(ArapStart::Automatic);
     const ArapResult r = arap_solve(m);
     EXPECT_EQ(f_auto, std::min(f_one, f_lscm)) << name;
     EXPECT_EQ(r.fell_back, f_one > 0) << name;

@@ -191,7 +191,7 @@ TEST(LscmSolver, BadPinsAreRefused) {
 // the factor; the solve's minimiser z_f satisfies H_ff z_f = b; without the factor solve refuses.
 TEST(LscmSolver, RightHandSideIsTheFreeRowsOfTheFormTimesThePins) {
   const TriMesh m = hemisphere_mesh(11);
-  const LscmSolver full(m), bare(m, LscmSolverOptions{.factor = false});
+  const LscmSolver full(m), bare = LscmSolver::unfactored(m);
   ASSERT_EQ(bare.pinned(), full.pinned());
   const MatrixX2d pin_uv = full.default_pin_uv();
   const MatrixX2d b = bare.right_hand_side(pin_uv);
