@@ -328,6 +328,10 @@ std::vector<MethodInfo> make_methods() {
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       ArapOptions piece = o.arap;
       piece.progress = nullptr;  // one piece of many: the bar would run back and forth
+      // Automatic pieces are nearly developable (under --max-distortion), where LSCM is close to
+      // ARAP's answer and the one-factor start far from it: on bunny00 it took 34 s instead of 9.5 s
+      // and left 3 pieces at the 1000-iteration cap (bench/README.md, "Fifth pass").
+      if (piece.start == ArapStart::Automatic) piece.start = ArapStart::Lscm;
       return mesh_method(
           mesh, "arap", o, [&o](const TriMesh& x) { return flatten_arap(x, o.arap); },
           [piece](const TriMesh& x) {
