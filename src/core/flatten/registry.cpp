@@ -324,7 +324,14 @@ std::vector<MethodInfo> make_methods() {
         "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options(), seam_options());
-    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) {
+      // Sampled surfaces keep the LSCM start: on the torus cut open the one-factor start ends
+      // without a flipped triangle but overlapping itself where the LSCM start flips one (both
+      // reported), and Table 1's figures for ARAP on grids are the LSCM start's.
+      ArapOptions a = o.arap;
+      if (a.start == ArapStart::Automatic) a.start = ArapStart::Lscm;
+      return flatten_arap(g, a);
+    };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       ArapOptions piece = o.arap;
       piece.progress = nullptr;  // one piece of many: the bar would run back and forth
