@@ -320,14 +320,25 @@ std::vector<MethodInfo> make_methods() {
     // at 50 177 vertices, 1060 MB at 499 850 (bench/README.md, "Every mesh method").
     m.bytes_per_vertex = 2200;
     m.doc =
-        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from lscm; on meshes automatic disc "
+        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor (lscm where that folds); on meshes automatic disc "
         "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options(), seam_options());
-    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) { return flatten_arap(g, o.arap); };
+    m.on_grid = [](const SampledGrid& g, const FlattenOptions& o) {
+      // Sampled surfaces keep the LSCM start: on the torus cut open the one-factor start ends
+      // without a flipped triangle but overlapping itself where the LSCM start flips one (both
+      // reported), and Table 1's figures for ARAP on grids are the LSCM start's.
+      ArapOptions a = o.arap;
+      if (a.start == ArapStart::Automatic) a.start = ArapStart::Lscm;
+      return flatten_arap(g, a);
+    };
     m.on_mesh = [](const TriMesh& mesh, const FlattenOptions& o) {
       ArapOptions piece = o.arap;
       piece.progress = nullptr;  // one piece of many: the bar would run back and forth
+      // Automatic pieces are nearly developable (under --max-distortion), where LSCM is close to
+      // ARAP's answer and the one-factor start far from it: on bunny00 it took 34 s instead of 9.5 s
+      // and left 3 pieces at the 1000-iteration cap (bench/README.md, "Fifth pass").
+      if (piece.start == ArapStart::Automatic) piece.start = ArapStart::Lscm;
       return mesh_method(
           mesh, "arap", o, [&o](const TriMesh& x) { return flatten_arap(x, o.arap); },
           [piece](const TriMesh& x) {

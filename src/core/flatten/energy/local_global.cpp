@@ -139,7 +139,7 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
 void LocalGlobalSolver::set_targets(std::vector<Eigen::Vector2d> e) {
   if (e.size() != terms_.e.size())
     throw InvalidInput(error_message("local/global solver", std::to_string(e.size()) + " targets for " +
-                                                                 std::to_string(terms_.e.size()) + " terms"));
+                                                                std::to_string(terms_.e.size()) + " terms"));
   for (const Eigen::Vector2d& x : e)
     if (!x.allFinite()) throw InvalidInput(error_message("local/global solver", "a target edge is not finite"));
   terms_.e = std::move(e);
@@ -182,6 +182,18 @@ bool LocalGlobalSolver::global_step(const MatrixX2d& U, const std::vector<Eigen:
   }
   X = factor_->ldlt.solve(rhs);
   return factor_->ldlt.info() == Eigen::Success;
+}
+
+bool LocalGlobalSolver::solve_laplacian(const MatrixX2d& b, MatrixX2d& U) const {
+  if (!factored_ || b.rows() != num_points_ || U.rows() != num_points_) return false;
+  if (n_free_ == 0) return true;
+  Eigen::MatrixXd rhs(n_free_, 2);
+  for (int p = 0; p < num_points_; ++p)
+    if (const int c = var_[static_cast<size_t>(p)]; c >= 0) rhs.row(c) = b.row(p);
+  const Eigen::MatrixXd X = factor_->ldlt.solve(rhs);
+  if (factor_->ldlt.info() != Eigen::Success || !X.allFinite()) return false;
+  scatter(X, U);
+  return true;
 }
 
 void LocalGlobalSolver::scatter(const Eigen::MatrixXd& X, MatrixX2d& U) const {

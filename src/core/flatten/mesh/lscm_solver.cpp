@@ -88,7 +88,8 @@ namespace {
 // counter-clockwise frame e_k x e_(k+1) = 2 A exactly, so the imaginary part is +1 from corner k to
 // k+1, -1 back and 0 on the diagonal: kept exact, so that it cancels exactly on interior edges.
 template <class Emit>
-void for_each_form_entry(const TriMesh& m, const std::vector<double>& area, const std::vector<bool>& keep, Emit&& emit) {
+void for_each_form_entry(const TriMesh& m, const std::vector<double>& area, const std::vector<bool>& keep,
+                         Emit&& emit) {
   for (int f = 0; f < m.num_faces(); ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
     const std::array<Eigen::Vector2d, 3> x = triangle_local_frame(m, f);
@@ -119,15 +120,23 @@ SparseC lscm_energy_form(const TriMesh& mesh) {
   return H;
 }
 
-LscmSolver::LscmSolver(const TriMesh& mesh) { build(mesh, nullptr); }
+LscmSolver::LscmSolver() = default;
 
-LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned) { build(mesh, &pinned); }
+LscmSolver::LscmSolver(const TriMesh& mesh) { build(mesh, nullptr, true); }
+
+LscmSolver::LscmSolver(const TriMesh& mesh, std::vector<int> pinned) { build(mesh, &pinned, true); }
+
+LscmSolver LscmSolver::unfactored(const TriMesh& mesh) {
+  LscmSolver s;
+  s.build(mesh, nullptr, false);
+  return s;
+}
 
 LscmSolver::~LscmSolver() = default;
 LscmSolver::LscmSolver(LscmSolver&&) noexcept = default;
 LscmSolver& LscmSolver::operator=(LscmSolver&&) noexcept = default;
 
-void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
+void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool factor) {
   check_lscm_input(mesh);
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   num_vertices_ = nv;
@@ -170,8 +179,7 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
   std::vector<int> edge_start(static_cast<size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
-    for (int k = 0; k < 3; ++k)
-      ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
+    for (int k = 0; k < 3; ++k) ++edge_start[static_cast<size_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3))) + 1];
   }
   for (int v = 0; v < nv; ++v) edge_start[static_cast<size_t>(v) + 1] += edge_start[static_cast<size_t>(v)];
   std::vector<int> edge_end(static_cast<size_t>(edge_start.back()));
@@ -250,8 +258,8 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
     std::vector<int> per_piece(static_cast<size_t>(nc), 0);
     for (int p : *pinned) {
       if (p < 0 || p >= nv || comp[static_cast<size_t>(p)] < 0) {
-        throw InvalidInput(error_message("lscm", "pinned vertex " + std::to_string(p) +
-                                                     " is outside the mesh or in no triangle of positive area"));
+        throw InvalidInput(error_message(
+            "lscm", "pinned vertex " + std::to_string(p) + " is outside the mesh or in no triangle of positive area"));
       }
       if (pin_index[static_cast<size_t>(p)] >= 0)
         throw InvalidInput(error_message("lscm", "vertex " + std::to_string(p) + " is pinned twice"));
@@ -280,14 +288,14 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
 
   // H_ff (its lower triangle: what the factorisation reads) and H_fp.
   std::vector<Eigen::Triplet<Complex>> ff, fp;
-  ff.reserve(static_cast<size_t>(nf) * 6);
+  if (factor) ff.reserve(static_cast<size_t>(nf) * 6);
   for_each_form_entry(mesh, area, keep, [&](int a, int b, Complex h) {
     const int ia = var_[static_cast<size_t>(a)];
     if (ia < 0) return;
     const int ib = var_[static_cast<size_t>(b)];
     if (ib < 0) {
       fp.emplace_back(ia, pin_index[static_cast<size_t>(b)], h);
-    } else if (ia >= ib) {
+    } else if (factor && ia >= ib) {
       ff.emplace_back(ia, ib, h);
     }
   });
@@ -296,14 +304,14 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned) {
   piece_ = std::move(piece);
   vertex_piece_ = std::move(comp);
   num_pieces_ = nc;
+  if (!factor) return;
   factor_ = std::make_unique<Factor>();
   if (n_free_ > 0) {
     SparseC H(n_free_, n_free_);
     H.setFromTriplets(ff.begin(), ff.end());
     std::vector<Eigen::Triplet<Complex>>().swap(ff);  // freed before the factor is made (peak memory)
-    H.prune(Complex(0, 0));  // the cancelled couplings of interior edges
-    if (!factor_->compute(H))
-      throw SolverError(error_message("lscm", "the system could not be factored"));
+    H.prune(Complex(0, 0));                           // the cancelled couplings of interior edges
+    if (!factor_->compute(H)) throw SolverError(error_message("lscm", "the system could not be factored"));
   }
 }
 
@@ -311,28 +319,42 @@ MatrixX2d LscmSolver::default_pin_uv() const {
   MatrixX2d uv = MatrixX2d::Zero(static_cast<Eigen::Index>(pinned_.size()), 2);
   for (size_t i = 0; i < pinned_.size(); ++i) {
     const int c = vertex_piece_[static_cast<size_t>(pinned_[i])];
-    if (pinned_[i] == farthest_[static_cast<size_t>(c)][1]) uv(static_cast<Eigen::Index>(i), 0) = pin_distance_[static_cast<size_t>(c)];
+    if (pinned_[i] == farthest_[static_cast<size_t>(c)][1])
+      uv(static_cast<Eigen::Index>(i), 0) = pin_distance_[static_cast<size_t>(c)];
   }
   return uv;
 }
 
-MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
+Eigen::VectorXcd LscmSolver::pin_values(const MatrixX2d& pin_uv) const {
   if (pin_uv.rows() != static_cast<Eigen::Index>(pinned_.size()) || !pin_uv.allFinite()) {
     throw InvalidInput(error_message("lscm", "pin positions: " + std::to_string(pin_uv.rows()) +
                                                  " finite rows expected " + std::to_string(pinned_.size())));
   }
-  MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
   Eigen::VectorXcd zp(pin_uv.rows());
-  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) {
-    zp[i] = Complex(pin_uv(i, 0), pin_uv(i, 1));
-    uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
+  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) zp[i] = Complex(pin_uv(i, 0), pin_uv(i, 1));
+  return zp;
+}
+
+MatrixX2d LscmSolver::right_hand_side(const MatrixX2d& pin_uv) const {
+  const Eigen::VectorXcd rhs = -(H_fp_ * pin_values(pin_uv));
+  MatrixX2d b = MatrixX2d::Zero(num_vertices_, 2);
+  for (int v = 0; v < num_vertices_; ++v) {
+    const int i = var_[static_cast<size_t>(v)];
+    if (i >= 0) b.row(v) << rhs[i].real(), rhs[i].imag();
   }
+  return b;
+}
+
+MatrixX2d LscmSolver::solve(const MatrixX2d& pin_uv) const {
+  const Eigen::VectorXcd zp = pin_values(pin_uv);
+  if (!factor_) throw SolverError(error_message("lscm", "the system was not factored (LscmSolver::unfactored)"));
+  MatrixX2d uv = MatrixX2d::Zero(num_vertices_, 2);
+  for (Eigen::Index i = 0; i < pin_uv.rows(); ++i) uv.row(pinned_[static_cast<size_t>(i)]) = pin_uv.row(i);
   if (n_free_ == 0) return uv;
   const Eigen::VectorXcd rhs = -(H_fp_ * zp);
   bool ok = false;
   const Eigen::VectorXcd z = factor_->solve(rhs, ok);
-  if (!ok || !z.allFinite())
-    throw SolverError(error_message("lscm", "the system could not be solved"));
+  if (!ok || !z.allFinite()) throw SolverError(error_message("lscm", "the system could not be solved"));
   for (int v = 0; v < num_vertices_; ++v) {
     const int i = var_[static_cast<size_t>(v)];
     if (i >= 0) uv.row(v) << z[i].real(), z[i].imag();

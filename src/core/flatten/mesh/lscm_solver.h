@@ -51,6 +51,9 @@ class LscmSolver {
   /// two in every piece: InvalidInput otherwise). More than two pins make the result depend on where
   /// they are placed beyond a similarity.
   LscmSolver(const TriMesh& mesh, std::vector<int> pinned);
+  /// The checks, pieces and default pins of LscmSolver(mesh) and H_fp, without H_ff or its factor:
+  /// right_hand_side works, solve throws SolverError. What ARAP's one-factor start needs (arap.h).
+  static LscmSolver unfactored(const TriMesh& mesh);
   ~LscmSolver();
   LscmSolver(LscmSolver&&) noexcept;
   LscmSolver& operator=(LscmSolver&&) noexcept;
@@ -71,12 +74,19 @@ class LscmSolver {
 
   /// The minimiser of E with pinned()[i] at pin_uv.row(i): #V x 2, 0 for vertices in no kept
   /// triangle. Back-substitution with the kept factor only. InvalidInput when pin_uv has not
-  /// #pinned rows or is not finite; SolverError when the solve fails.
+  /// #pinned rows or is not finite; SolverError when the solve fails or nothing was factored
+  /// (unfactored()).
   MatrixX2d solve(const MatrixX2d& pin_uv) const;
+  /// The right-hand side b = -H_fp z_p of the system H_ff z_f = b for pinned()[i] at pin_uv.row(i),
+  /// #V x 2: (Re b_v, Im b_v) in the row of every free vertex v, 0 in the pins' rows and unused
+  /// ones. InvalidInput as solve.
+  MatrixX2d right_hand_side(const MatrixX2d& pin_uv) const;
 
  private:
+  LscmSolver();
   struct Factor;
-  void build(const TriMesh& mesh, const std::vector<int>* pinned);
+  void build(const TriMesh& mesh, const std::vector<int>* pinned, bool factor);
+  Eigen::VectorXcd pin_values(const MatrixX2d& pin_uv) const;
 
   int num_vertices_ = 0;
   std::vector<int> pinned_;
