@@ -7,6 +7,7 @@ target_sources(unfurl_core PRIVATE
   polyline_distance.cpp
   ray_pick.cpp
   smooth_surface_curve.cpp
+  stretch_fixpoint.cpp
   surface_curve.cpp
   surface_distance.cpp
   surface_projection.cpp

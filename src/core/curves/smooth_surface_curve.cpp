@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "core/curves/curve_local_geometry.h"
 #include "core/curves/curve_turning.h"
 #include "core/curves/polyline_distance.h"
+#include "core/curves/stretch_fixpoint.h"
 #include "core/error.h"
 
 namespace unfurl {
@@ -30,7 +32,7 @@ using namespace curve_geometry;
 // long curve die in O(n) sweeps rather than O(n^2); measured on the plane test, 1.6 halves the
 // remaining offset of 1.0 after 500 sweeps.
 constexpr double kOmega = 1.6;
-constexpr int kPatience = 30;
+static const int kPatience = std::getenv("PATIENCE") ? std::atoi(std::getenv("PATIENCE")) : 30;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
@@ -117,6 +119,7 @@ class Smoother {
   bool move_edge(const State& q) {
     const long m = static_cast<long>(q.out.size());
     const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
+    free_ = false;
     const double target = edge_target(a, b, c);
     if (std::isnan(target)) return false;
     // The over-relaxed step, then the least (1/128): a point held by the envelope, which no step
@@ -150,12 +153,42 @@ class Smoother {
         least_ = cand_;
         continue;
       }
-      if (tiny) return false;
-      if (acceptable(q, 1)) return true;
+      if (tiny) {
+        free_ = k == 0;  // already at its target
+        return false;
+      }
+      if (acceptable(q, 1)) {
+        // Free: the envelope did not hold the step (the coarse step may move it with its stretch).
+        free_ = k == 0 && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
+        if (k >= 2) refine_step(q, target, step, 2 * step);
+        return true;
+      }
     }
     if (!least_fits) return false;
     cand_ = least_;
+    refine_step(q, target, 1.0 / 128, 1.0 / 64);
     return true;
+  }
+
+  // The envelope holds edge point q.at(m): the step `lo` towards `target` fits (in cand_), `hi` does
+  // not; bisection for the largest step that fits, the result left in cand_.
+  void refine_step(const State& q, double target, double lo, double hi) {
+    static const int kBisect = std::getenv("BISECT") ? std::atoi(std::getenv("BISECT")) : 0;
+    if (kBisect <= 0 || cand_.size() != 1 || cand_[0].kind != SurfacePoint::Kind::Edge) return;
+    const SurfacePoint b = q.at(static_cast<long>(q.out.size()));
+    SurfacePoint best = cand_[0];
+    for (int it = 0; it < kBisect; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double t = b.t + mid * (target - b.t);
+      if (!(t > o_.snap && t < 1 - o_.snap)) {
+        hi = mid;
+        continue;
+      }
+      cand_.assign(1, SurfacePoint::on_edge(b.v0, b.v1, t));
+      if (acceptable(q, 1)) lo = mid, best = cand_[0];
+      else hi = mid;
+    }
+    cand_.assign(1, best);
   }
 
   // Step S2 for the vertex point b = w = q.at(m): the chord on the side of w where the neighbours make
@@ -216,7 +249,11 @@ class Smoother {
   // for a point that moved or is new.
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
     src_.clear();
+    free_out_.clear();
+    delta_prev_.swap(delta_);
+    delta_.clear();
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
+    if (delta_prev_.size() != n) delta_prev_.assign(n, 0.0);
     std::vector<SurfacePoint> out;
     std::vector<char> od;
     out.reserve(n + 16);
@@ -230,8 +267,17 @@ class Smoother {
     };
     bool changed = false;  // the last point handled moved, split, merged or was removed
     size_t at_i = 0;  // the index in cur of the point being handled
-    const auto emit = [&](const SurfacePoint& p, bool moved) {
+    const auto emit = [&](const SurfacePoint& p, bool moved, bool free = false) {
       out.push_back(p);
+      {
+        const SurfacePoint& o = cur[at_i];
+        const double d = free && p.kind == SurfacePoint::Kind::Edge && o.kind == SurfacePoint::Kind::Edge && p.v0 == o.v0 && p.v1 == o.v1
+                             ? p.t - o.t
+                             : 0.0;
+        delta_.push_back(d);
+        static const bool drift = std::getenv("DRIFT") != nullptr;
+        free_out_.push_back(free && (!drift || d * delta_prev_[at_i] > 0));
+      }
       src_.push_back(&p == &cur[at_i] ? static_cast<int>(at_i) : -1);
       od.push_back(moved || changed);
       changed = moved;
@@ -245,6 +291,8 @@ class Smoother {
       if (!od.empty()) od.back() = 1;
       for (const SurfacePoint& p : cand_) {
         out.push_back(p);
+        free_out_.push_back(0);
+        delta_.push_back(0);
         src_.push_back(-1);
         od.push_back(1);
       }
@@ -298,14 +346,14 @@ class Smoother {
         if (move_edge(q)) {
           if (cand_.size() == 1 && cand_[0].kind == b.kind && cand_[0].v0 == b.v0 && cand_[0].v1 == b.v1 &&
               std::abs(cand_[0].t - b.t) <= kStill) {
-            emit(cand_[0], false);
+            emit(cand_[0], false, free_);
           } else if (cand_.size() == 1) {
-            emit(cand_[0], true);
+            emit(cand_[0], true, free_);
           } else {
             emit_cand();
           }
         } else {
-          emit(b, false);
+          emit(b, false, free_);
         }
       } else if (b.kind == SurfacePoint::Kind::Vertex && split_vertex(q)) {
         emit_cand();
@@ -318,12 +366,129 @@ class Smoother {
       while (out.size() > 3 && same_vertex(out.back(), out.front())) {
         out.pop_back();
         src_.pop_back();
+        free_out_.pop_back();
+        delta_.pop_back();
         od.pop_back();
         od[0] = 1;
       }
     }
     dirty = std::move(od);
     return out;
+  }
+
+  // The coarse step (docs/curve_smoothing.md, "The coarse step"): every stretch of free edge points
+  // of the last sweep (those whose over-relaxed S1 step the envelope did not hold) between two held
+  // points is moved at once to the fixed point of S1 on it (stretch_fixpoint), or the largest of 1,
+  // 1/2 and 1/4 of the way there keeping its segments in the envelope. Where the straight stretch
+  // would pass beyond an end of some point's edge, the worst such point is held too and the two
+  // halves are solved. Updates dirty and src_ for the points it moves; returns how many moved.
+  int coarse(std::vector<SurfacePoint>& pts, bool closed, std::vector<char>& dirty) {
+    const size_t n = pts.size();
+    if (free_out_.size() != n || dirty.size() != n || n < 4) return 0;
+    std::vector<size_t> anchors;
+    for (size_t i = 0; i < n; ++i)
+      if (!free_out_[i] || pts[i].kind != SurfacePoint::Kind::Edge || (!closed && (i == 0 || i + 1 == n))) anchors.push_back(i);
+    if (anchors.empty()) anchors.push_back(0);
+    int moved = 0;
+    std::vector<std::pair<size_t, size_t>> todo;  // (a, b): anchors, b > a, indices mod n
+    for (size_t k = 0; k < anchors.size(); ++k) {
+      if (!closed && k + 1 == anchors.size()) break;
+      const size_t a = anchors[k], b = k + 1 < anchors.size() ? anchors[k + 1] : anchors[0] + n;
+      if (b - a >= 3) todo.emplace_back(a, b);
+    }
+    std::vector<SurfacePoint> stretch;
+    std::vector<double> ta, t_new;
+    while (!todo.empty()) {
+      const auto [a, b] = todo.back();
+      todo.pop_back();
+      stretch.clear();
+      for (size_t i = a; i <= b; ++i) stretch.push_back(pts[i % n]);
+      const size_t m = stretch.size() - 2;
+      ta.clear();
+      if (o_.balance > 0)
+        for (size_t i = 1; i <= m; ++i) {
+          const SurfacePoint& p = stretch[i];
+          const Eigen::Vector3d P0 = mesh_.V.row(p.v0), P1 = mesh_.V.row(p.v1);
+          const double L2 = (P1 - P0).squaredNorm();
+          const Eigen::Vector3d near = dist_.nearest(position(mesh_, p)).point;
+          ta.push_back(std::clamp((near - P0).dot(P1 - P0) / L2, 0.0, 1.0));
+        }
+      const std::optional<std::vector<double>> t = stretch_fixpoint(g_, stretch, o_.balance, ta);
+      if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "  run %zu..%zu m %zu: %s\n", a, b, m, t ? "ok" : "fail");
+      if (!t) continue;
+      // The point that the straight stretch would carry farthest beyond an end of its edge.
+      size_t worst = 0;
+      double over = 0;
+      for (size_t i = 0; i < m; ++i) {
+        const double v = std::max(o_.snap - (*t)[i], (*t)[i] - (1 - o_.snap));
+        if (v > over) over = v, worst = i + 1;
+      }
+      if (worst > 0) {
+        if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "    worst %zu t %g\n", worst, (*t)[worst-1]);
+        if (worst >= 3) todo.emplace_back(a, a + worst);
+        if (b - (a + worst) >= 3) todo.emplace_back(a + worst, b);
+        continue;
+      }
+      double change = 0;
+      for (size_t i = 0; i < m; ++i) change = std::max(change, std::abs((*t)[i] - stretch[i + 1].t));
+      if (!(change > kStill)) continue;
+      // The whole way when every segment stays in the envelope; else the point of the straight
+      // stretch farthest from the initial curve is held too and the two halves solved.
+      t_new = *t;
+      bool ok = true;
+      {
+        SurfacePoint prev = stretch[0];
+        for (size_t i = 1; i <= m + 1 && ok; ++i) {
+          SurfacePoint p = stretch[i];
+          if (i <= m) p.t = t_new[i - 1];
+          ok = inside(prev, p);
+          prev = p;
+        }
+      }
+      if (!ok) {
+        size_t far = 0;
+        double far_d = -1;
+        for (size_t i = 1; i <= m; ++i) {
+          SurfacePoint p = stretch[i];
+          p.t = t_new[i - 1];
+          const double d = deviation(position(mesh_, p));
+          if (d > far_d) far_d = d, far = i;
+        }
+        if (far >= 3) todo.emplace_back(a, a + far);
+        if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
+        continue;
+      }
+      // Taken only when it does not raise the turning of the points it changes (the stretch and its
+      // two ends).
+      static const bool filt = std::getenv("COARSE_FILTER") != nullptr;
+      if (filt) {
+        const auto local = [&](bool moved_in) {
+          double sum = 0;
+          for (size_t i = a; i <= b; ++i) {
+            if (!closed && (i == 0 || i + 1 == n)) continue;
+            const auto at = [&](size_t j) {
+              SurfacePoint p = pts[j % n];
+              if (moved_in && j > a && j < b) p.t = t_new[j - a - 1];
+              return p;
+            };
+            const double tt = turning_at(g_, at(i + n - 1), at(i), at(i + 1));
+            sum += std::isnan(tt) ? 0.0 : tt;
+          }
+          return sum;
+        };
+        if (local(true) > local(false)) continue;
+      }
+      for (size_t i = 1; i <= m; ++i) {
+        const size_t k = (a + i) % n;
+        if (std::abs(pts[k].t - t_new[i - 1]) <= kStill) continue;
+        pts[k].t = t_new[i - 1];
+        src_[k] = -1;
+        delta_[k] = 0;
+        dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
+        ++moved;
+      }
+    }
+    return moved;
   }
 
  private:
@@ -338,6 +503,9 @@ class Smoother {
 
  private:
   std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
+  bool free_ = false;            // move_edge: the over-relaxed step was taken (or none was needed)
+  std::vector<char> free_out_;   // sweep: per point of its result, whether it moved freely
+  std::vector<double> delta_, delta_prev_;  // per point, its free move along its edge in the last sweep (0: none)
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
@@ -438,10 +606,15 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   std::vector<char> dirty(work.points.size(), 1);
   for (int it = 1; it <= opts.max_iterations; ++it) {
     work.points = sm.sweep(work.points, initial.closed, dirty);
+    static const int every = std::getenv("COARSE_EVERY") ? std::atoi(std::getenv("COARSE_EVERY")) : 1;
+    static const int from = std::getenv("COARSE_FROM") ? std::atoi(std::getenv("COARSE_FROM")) : 0;
+    const int cm = every > 0 && it >= from && it % every == 0 ? sm.coarse(work.points, initial.closed, dirty) : 0;
+    if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "it %d n %zu coarse %d dirty %ld\n", it, work.points.size(), cm, std::count(dirty.begin(), dirty.end(), 1));
     // Only the terms of points that moved or whose neighbours did are computed again.
     const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
     std::swap(T, T_next);
     res.turning_history.push_back(total);
+    if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "   total %.9g\n", total);
     if (total < best_t * (1 - opts.min_decrease)) since = 0;
     else ++since;
     if (total < best_t) best = work, best_t = total, best_it = it;

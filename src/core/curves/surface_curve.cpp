@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/mesh/topology.h"
 
 namespace unfurl {
 
@@ -55,47 +54,54 @@ MatrixX3d positions(const TriMesh& mesh, const SurfaceCurve& curve) {
 
 namespace {
 
-// The faces a point lies in (sorted): a vertex's incident faces, an edge's one or two faces, a face.
+// The faces a point of `set` lies in (sorted): a vertex's incident faces, an edge's one or two faces,
+// a face. Built from one pass over the faces, keeping those of the vertices the curves use (cheap on a
+// large mesh with a short curve).
 class PointFaces {
  public:
-  explicit PointFaces(const TriMesh& mesh) : mesh_(mesh), topo_(edge_topology(mesh)) {
+  PointFaces(const TriMesh& mesh, const SurfaceCurveSet& set) : mesh_(mesh) {
     const int nv = mesh.num_vertices();
-    start_.assign(static_cast<size_t>(nv) + 1, 0);
+    slot_.assign(static_cast<size_t>(nv), -1);
+    int used = 0;
+    const auto use = [&](int v) {
+      if (v >= 0 && v < nv && slot_[static_cast<size_t>(v)] < 0) slot_[static_cast<size_t>(v)] = used++;
+    };
+    for (const SurfaceCurve& c : set.curves)
+      for (const SurfacePoint& p : c.points)
+        if (p.kind != SurfacePoint::Kind::Face) use(p.v0), use(p.kind == SurfacePoint::Kind::Edge ? p.v1 : -1);
+    start_.assign(static_cast<size_t>(used) + 1, 0);
     for (int f = 0; f < mesh.num_faces(); ++f)
-      for (int k = 0; k < 3; ++k) ++start_[static_cast<size_t>(mesh.F(f, k)) + 1];
-    for (int v = 0; v < nv; ++v) start_[static_cast<size_t>(v) + 1] += start_[static_cast<size_t>(v)];
+      for (int k = 0; k < 3; ++k) {
+        const int v = mesh.F(f, k);
+        if (v >= 0 && v < nv && slot_[static_cast<size_t>(v)] >= 0) ++start_[static_cast<size_t>(slot_[static_cast<size_t>(v)]) + 1];
+      }
+    for (int s = 0; s < used; ++s) start_[static_cast<size_t>(s) + 1] += start_[static_cast<size_t>(s)];
     faces_.resize(static_cast<size_t>(start_.back()));
     std::vector<int> fill(start_.begin(), start_.end() - 1);
     for (int f = 0; f < mesh.num_faces(); ++f)
-      for (int k = 0; k < 3; ++k) faces_[static_cast<size_t>(fill[static_cast<size_t>(mesh.F(f, k))]++)] = f;
+      for (int k = 0; k < 3; ++k) {
+        const int v = mesh.F(f, k);
+        if (v >= 0 && v < nv && slot_[static_cast<size_t>(v)] >= 0) faces_[static_cast<size_t>(fill[static_cast<size_t>(slot_[static_cast<size_t>(v)])]++)] = f;
+      }
   }
 
-  // The edge id of a-b, or -1 when a-b is not an edge.
-  int edge(int a, int b) const {
-    const int lo = std::min(a, b), hi = std::max(a, b);
-    int first = 0, last = topo_.num_edges();
-    while (first < last) {  // rows of E are in lexicographic order
-      const int mid = (first + last) / 2;
-      if (topo_.E(mid, 0) < lo || (topo_.E(mid, 0) == lo && topo_.E(mid, 1) < hi))
-        first = mid + 1;
-      else
-        last = mid;
-    }
-    return first < topo_.num_edges() && topo_.E(first, 0) == lo && topo_.E(first, 1) == hi ? first : -1;
+  // Whether a-b is an edge of the mesh (some face has both; a is a vertex the curves use).
+  bool edge(int a, int b) const {
+    for (int f : vertex_faces(a))
+      if (has(f, b)) return true;
+    return false;
   }
 
   std::vector<int> of(const SurfacePoint& p) const {
     std::vector<int> out;
     switch (p.kind) {
       case SurfacePoint::Kind::Vertex:
-        out.assign(faces_.begin() + start_[static_cast<size_t>(p.v0)], faces_.begin() + start_[static_cast<size_t>(p.v0) + 1]);
+        out = vertex_faces(p.v0);
         break;
-      case SurfacePoint::Kind::Edge: {
-        const int e = edge(p.v0, p.v1);
-        for (int i = topo_.edge_start[static_cast<size_t>(e)]; i < topo_.edge_start[static_cast<size_t>(e) + 1]; ++i)
-          out.push_back(topo_.edge_halfedges[static_cast<size_t>(i)] / 3);
+      case SurfacePoint::Kind::Edge:
+        for (int f : vertex_faces(p.v0))
+          if (has(f, p.v1)) out.push_back(f);
         break;
-      }
       case SurfacePoint::Kind::Face:
         out.push_back(p.face);
         break;
@@ -106,8 +112,14 @@ class PointFaces {
   }
 
  private:
+  std::vector<int> vertex_faces(int v) const {
+    const int s = slot_[static_cast<size_t>(v)];
+    return std::vector<int>(faces_.begin() + start_[static_cast<size_t>(s)], faces_.begin() + start_[static_cast<size_t>(s) + 1]);
+  }
+  bool has(int f, int v) const { return mesh_.F(f, 0) == v || mesh_.F(f, 1) == v || mesh_.F(f, 2) == v; }
+
   const TriMesh& mesh_;
-  EdgeTopology topo_;
+  std::vector<int> slot_;  // per vertex, its row in start_ (-1: no curve uses it)
   std::vector<int> start_, faces_;
 };
 
@@ -126,7 +138,7 @@ void check_surface_curves(const TriMesh& mesh, const SurfaceCurveSet& set, const
   if (set.vertex_count != nv)
     throw InvalidInput(error_message(where, "the curves were drawn on a mesh of " + std::to_string(set.vertex_count) +
                                                 " vertices, this mesh has " + std::to_string(nv)));
-  const PointFaces faces(mesh);
+  const PointFaces faces(mesh, set);
   for (size_t k = 0; k < set.curves.size(); ++k) {
     const SurfaceCurve& c = set.curves[k];
     const size_t need = c.closed ? 3 : 2;
@@ -149,7 +161,7 @@ void check_surface_curves(const TriMesh& mesh, const SurfaceCurveSet& set, const
           if (!vertex_ok(p.v0) || !vertex_ok(p.v1))
             fail("edge " + std::to_string(p.v0) + "-" + std::to_string(p.v1) + " has a vertex outside the mesh's 0.." +
                  std::to_string(nv - 1));
-          if (faces.edge(p.v0, p.v1) < 0) fail("vertices " + std::to_string(p.v0) + " and " + std::to_string(p.v1) + " are not joined by an edge");
+          if (!faces.edge(p.v0, p.v1)) fail("vertices " + std::to_string(p.v0) + " and " + std::to_string(p.v1) + " are not joined by an edge");
           if (!(p.t >= 0 && p.t <= 1)) fail("edge parameter " + std::to_string(p.t) + " is outside [0, 1]");
           break;
         case SurfacePoint::Kind::Face:
