@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <utility>
 
 #include "core/curves/curve_local_geometry.h"
@@ -32,7 +31,12 @@ using namespace curve_geometry;
 // long curve die in O(n) sweeps rather than O(n^2); measured on the plane test, 1.6 halves the
 // remaining offset of 1.0 after 500 sweeps.
 constexpr double kOmega = 1.6;
-static const int kPatience = std::getenv("PATIENCE") ? std::atoi(std::getenv("PATIENCE")) : 30;
+constexpr int kPatience = 30;
+// The coarse step (Smoother::coarse) runs after every sweep from this one on. Earlier, while the
+// jagged curve's points still split and merge at most vertices, straightening its stretches leads
+// to a stationary curve of more turning (the benchmark's sphere at 1 mm: 76.6 rad from sweep 1,
+// 74.3 from sweep 20, 74.4 without the coarse step).
+constexpr int kCoarseFrom = 20;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
@@ -160,35 +164,12 @@ class Smoother {
       if (acceptable(q, 1)) {
         // Free: the envelope did not hold the step (the coarse step may move it with its stretch).
         free_ = k == 0 && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
-        if (k >= 2) refine_step(q, target, step, 2 * step);
         return true;
       }
     }
     if (!least_fits) return false;
     cand_ = least_;
-    refine_step(q, target, 1.0 / 128, 1.0 / 64);
     return true;
-  }
-
-  // The envelope holds edge point q.at(m): the step `lo` towards `target` fits (in cand_), `hi` does
-  // not; bisection for the largest step that fits, the result left in cand_.
-  void refine_step(const State& q, double target, double lo, double hi) {
-    static const int kBisect = std::getenv("BISECT") ? std::atoi(std::getenv("BISECT")) : 0;
-    if (kBisect <= 0 || cand_.size() != 1 || cand_[0].kind != SurfacePoint::Kind::Edge) return;
-    const SurfacePoint b = q.at(static_cast<long>(q.out.size()));
-    SurfacePoint best = cand_[0];
-    for (int it = 0; it < kBisect; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      const double t = b.t + mid * (target - b.t);
-      if (!(t > o_.snap && t < 1 - o_.snap)) {
-        hi = mid;
-        continue;
-      }
-      cand_.assign(1, SurfacePoint::on_edge(b.v0, b.v1, t));
-      if (acceptable(q, 1)) lo = mid, best = cand_[0];
-      else hi = mid;
-    }
-    cand_.assign(1, best);
   }
 
   // Step S2 for the vertex point b = w = q.at(m): the chord on the side of w where the neighbours make
@@ -250,10 +231,7 @@ class Smoother {
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
     src_.clear();
     free_out_.clear();
-    delta_prev_.swap(delta_);
-    delta_.clear();
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
-    if (delta_prev_.size() != n) delta_prev_.assign(n, 0.0);
     std::vector<SurfacePoint> out;
     std::vector<char> od;
     out.reserve(n + 16);
@@ -269,15 +247,7 @@ class Smoother {
     size_t at_i = 0;  // the index in cur of the point being handled
     const auto emit = [&](const SurfacePoint& p, bool moved, bool free = false) {
       out.push_back(p);
-      {
-        const SurfacePoint& o = cur[at_i];
-        const double d = free && p.kind == SurfacePoint::Kind::Edge && o.kind == SurfacePoint::Kind::Edge && p.v0 == o.v0 && p.v1 == o.v1
-                             ? p.t - o.t
-                             : 0.0;
-        delta_.push_back(d);
-        static const bool drift = std::getenv("DRIFT") != nullptr;
-        free_out_.push_back(free && (!drift || d * delta_prev_[at_i] > 0));
-      }
+      free_out_.push_back(free);
       src_.push_back(&p == &cur[at_i] ? static_cast<int>(at_i) : -1);
       od.push_back(moved || changed);
       changed = moved;
@@ -292,7 +262,6 @@ class Smoother {
       for (const SurfacePoint& p : cand_) {
         out.push_back(p);
         free_out_.push_back(0);
-        delta_.push_back(0);
         src_.push_back(-1);
         od.push_back(1);
       }
@@ -367,7 +336,6 @@ class Smoother {
         out.pop_back();
         src_.pop_back();
         free_out_.pop_back();
-        delta_.pop_back();
         od.pop_back();
         od[0] = 1;
       }
@@ -414,7 +382,6 @@ class Smoother {
           ta.push_back(std::clamp((near - P0).dot(P1 - P0) / L2, 0.0, 1.0));
         }
       const std::optional<std::vector<double>> t = stretch_fixpoint(g_, stretch, o_.balance, ta);
-      if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "  run %zu..%zu m %zu: %s\n", a, b, m, t ? "ok" : "fail");
       if (!t) continue;
       // The point that the straight stretch would carry farthest beyond an end of its edge.
       size_t worst = 0;
@@ -424,7 +391,20 @@ class Smoother {
         if (v > over) over = v, worst = i + 1;
       }
       if (worst > 0) {
-        if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "    worst %zu t %g\n", worst, (*t)[worst-1]);
+        {
+          // That point goes to the snap margin of the end it would pass (C and S2 take it over the
+          // vertex in the next sweep), when its two segments stay in the envelope; the halves are
+          // solved with it held there.
+          const size_t k = (a + worst) % n;
+          SurfacePoint p = pts[k];
+          p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
+          if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n])) {
+            pts[k] = p;
+            src_[k] = -1;
+              dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
+            ++moved;
+          }
+        }
         if (worst >= 3) todo.emplace_back(a, a + worst);
         if (b - (a + worst) >= 3) todo.emplace_back(a + worst, b);
         continue;
@@ -458,32 +438,11 @@ class Smoother {
         if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
         continue;
       }
-      // Taken only when it does not raise the turning of the points it changes (the stretch and its
-      // two ends).
-      static const bool filt = std::getenv("COARSE_FILTER") != nullptr;
-      if (filt) {
-        const auto local = [&](bool moved_in) {
-          double sum = 0;
-          for (size_t i = a; i <= b; ++i) {
-            if (!closed && (i == 0 || i + 1 == n)) continue;
-            const auto at = [&](size_t j) {
-              SurfacePoint p = pts[j % n];
-              if (moved_in && j > a && j < b) p.t = t_new[j - a - 1];
-              return p;
-            };
-            const double tt = turning_at(g_, at(i + n - 1), at(i), at(i + 1));
-            sum += std::isnan(tt) ? 0.0 : tt;
-          }
-          return sum;
-        };
-        if (local(true) > local(false)) continue;
-      }
       for (size_t i = 1; i <= m; ++i) {
         const size_t k = (a + i) % n;
         if (std::abs(pts[k].t - t_new[i - 1]) <= kStill) continue;
         pts[k].t = t_new[i - 1];
         src_[k] = -1;
-        delta_[k] = 0;
         dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
         ++moved;
       }
@@ -505,7 +464,6 @@ class Smoother {
   std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
   bool free_ = false;            // move_edge: the over-relaxed step was taken (or none was needed)
   std::vector<char> free_out_;   // sweep: per point of its result, whether it moved freely
-  std::vector<double> delta_, delta_prev_;  // per point, its free move along its edge in the last sweep (0: none)
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
@@ -606,16 +564,12 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   std::vector<char> dirty(work.points.size(), 1);
   for (int it = 1; it <= opts.max_iterations; ++it) {
     work.points = sm.sweep(work.points, initial.closed, dirty);
-    static const int every = std::getenv("COARSE_EVERY") ? std::atoi(std::getenv("COARSE_EVERY")) : 1;
-    static const int from = std::getenv("COARSE_FROM") ? std::atoi(std::getenv("COARSE_FROM")) : 0;
-    const int cm = every > 0 && it >= from && it % every == 0 ? sm.coarse(work.points, initial.closed, dirty) : 0;
-    if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "it %d n %zu coarse %d dirty %ld\n", it, work.points.size(), cm, std::count(dirty.begin(), dirty.end(), 1));
+    if (it >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
     // Only the terms of points that moved or whose neighbours did are computed again.
     const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
     std::swap(T, T_next);
     res.turning_history.push_back(total);
-    if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, "   total %.9g\n", total);
-    if (total < best_t * (1 - opts.min_decrease)) since = 0;
+    if (total < best_t - opts.min_decrease * res.turning_history[0]) since = 0;
     else ++since;
     if (total < best_t) best = work, best_t = total, best_it = it;
     const auto mean_abs_kg = [&] {

@@ -1,9 +1,6 @@
 #include "core/curves/stretch_fixpoint.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#define DBG(...) if (std::getenv("SMOOTH_DEBUG")) std::fprintf(stderr, __VA_ARGS__)
 
 #include "core/curves/curve_local_geometry.h"
 
@@ -111,10 +108,10 @@ std::optional<std::vector<double>> stretch_fixpoint(const MeshGraph& g, std::spa
   const Eigen::Vector2d X0 = unfolded(mesh, cur, pts[0]);
   for (size_t i = 1; i <= m; ++i) {
     const SurfacePoint& p = pts[i];
-    if (p.kind != SurfacePoint::Kind::Edge || !holds(mesh, cur.f, p)) { DBG("   holds fail %zu\n", i); return std::nullopt; }
+    if (p.kind != SurfacePoint::Kind::Edge || !holds(mesh, cur.f, p)) return std::nullopt;
     const int fa = g.face(p.v0, p.v1), fb = g.face(p.v1, p.v0);
     const int next = fa == cur.f ? fb : fb == cur.f ? fa : -1;
-    if (next < 0 || !holds(mesh, next, pts[i + 1])) { DBG("   next fail %zu next %d\n", i, next); return std::nullopt; }
+    if (next < 0 || !holds(mesh, next, pts[i + 1])) return std::nullopt;
     PlacedFace nf;
     if (!place_across(mesh, cur, next, p.v0, p.v1, nf)) return std::nullopt;
     A[i - 1] = *nf.at(p.v0);

@@ -7,5 +7,6 @@ target_sources(unfurl_tests PRIVATE
   polyline_distance_test.cpp
   ray_pick_test.cpp
   smooth_surface_curve_test.cpp
+  stretch_fixpoint_test.cpp
   surface_curve_test.cpp
   surface_projection_test.cpp)
