@@ -27,8 +27,11 @@
 /// A step is taken only when every segment it makes stays inside the envelope (each of its points,
 /// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within);
 /// S1 tries the over-relaxed step and then halvings of it, S2 the chord scaled towards w, and an M
-/// or C that would leave the envelope is not taken. The result is the sweep with the least total
-/// turning.
+/// or C that would leave the envelope is not taken. From sweep 20 on, each sweep ends with the coarse
+/// step (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
+/// fixed point of S1 on its unfolded strip of faces, when all its segments stay in the envelope
+/// (else the stretch is split at its point farthest from the initial curve). The result is the sweep
+/// with the least total turning.
 #include <string>
 #include <vector>
 
@@ -46,8 +49,8 @@ struct SmoothCurveOptions {
   /// initial curve (S1, S2).
   double balance = 0;
   int max_iterations = 200;  ///< iteration bound (>= 1)
-  /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of it
-  /// (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
+  /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of the
+  /// input's total turning (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
   double min_decrease = 1e-4;
   /// Stop once the mean |k_g| (1/mm) is at or below this: the "desired curvature" of Lawonn's step 1
   /// (0: off).
