@@ -13,6 +13,7 @@ add_library(unfurl_viewer_logic STATIC
   curve_actions.cpp
   curve_overlays.cpp
   curve_script.cpp
+  curve_smoothing_worker.cpp
   curve_tool.cpp
   draft_curve.cpp
   export.cpp

@@ -193,7 +193,10 @@ bool apply_worker_result(AppState& state, int width, int height) {
       state.source_graph.reset();
       state.source_triangles.reset();
       if (out.source->mesh) {
-        state.source_graph.emplace(mesh_graph(*out.source->mesh));
+        // The graph shares ownership of the source its mesh pointer points into (aliasing).
+        const auto held = std::make_shared<const std::pair<std::shared_ptr<const LoadedSource>, MeshGraph>>(
+            out.source, mesh_graph(*out.source->mesh));
+        state.source_graph = std::shared_ptr<const MeshGraph>(held, &held->second);
         state.source_triangles.emplace(triangle_grid(*out.source->mesh));
       }
       sync_curve_tool(state, out);

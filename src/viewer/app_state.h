@@ -134,9 +134,10 @@ struct AppState {
   bool frame_on_next_result = true;
   long long result_serial = 0;  ///< results applied so far (keys the overlays)
 
-  // Mesh files: the graph clicked vertices are joined on (of uploaded_source->mesh), the curve being
-  // drawn, and the overlays.
-  std::optional<MeshGraph> source_graph;
+  // Mesh files: the graph clicked vertices are joined on (of uploaded_source->mesh; shared with the
+  // curve smoothing's jobs, and keeping that source, whose mesh it points into, alive for them), the
+  // curve being drawn, and the overlays.
+  std::shared_ptr<const MeshGraph> source_graph;
   DraftCurve draft;
   OverlayLines overlays;
   std::string isoline_field;  ///< a vertex field of scalar_fields() or "distance" ("": no isolines)
@@ -146,6 +147,7 @@ struct AppState {
   // uploaded_source->mesh), their GPU lines, and the curves the mesh is cut along (the Cut button,
   // --cuts), sent with every computation until uncut.
   CurveTool curve_tool;
+  CurveSmoothingWorker curve_smoother;  ///< smooths the tool's curves off the frame (curve_smoothing_worker.h)
   std::optional<TriangleGrid> source_triangles;
   CurveToolLines curve_lines;
   std::optional<SurfaceCurveSet> cuts;

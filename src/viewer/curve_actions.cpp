@@ -40,6 +40,23 @@ bool update_curve_preview(AppState& state, std::optional<std::pair<double, doubl
   return preview_curve_point(tool, *state.source_graph, p);
 }
 
+bool update_curve_smoothing(AppState& state) {
+  CurveTool& tool = state.curve_tool;
+  bool applied = false;
+  if (std::optional<CurveSmoothingOutcome> o = state.curve_smoother.poll()) applied = apply_curve_smoothing(tool, *o) > 0;
+  if (!state.source_graph) return applied;
+  CurveSmoothingInput job = stale_curves_job(tool, state.source_graph, state.curve_smoother);
+  if (!job.items.empty()) state.curve_smoother.request(std::move(job));
+  return applied;
+}
+
+bool curve_smoothing_busy(const AppState& state) {
+  if (state.curve_smoother.busy()) return true;
+  for (const ToolCurve& c : state.curve_tool.curves)
+    if (c.pending != 0 || (c.stale && c.smooth && c.jagged.points.size() >= 2)) return true;
+  return false;
+}
+
 bool cut_along_tool_curves(AppState& state) {
   CurveTool& tool = state.curve_tool;
   if (!state.source_graph || !state.uploaded_source || !state.uploaded_source->mesh) {

@@ -27,6 +27,15 @@ bool click_curve_point(AppState& state, double x, double y);
 /// or the curves changed since the last preview. False when the tool is off or the preview unchanged.
 bool update_curve_preview(AppState& state, std::optional<std::pair<double, double>> cursor, bool moved);
 
+/// The curve tool's smoothing off the frame, once per frame: takes the outcome of a finished job
+/// (apply_curve_smoothing: results for curves asked for again since are dropped) and sends the
+/// stale curves to state.curve_smoother (stale_curves_job), so a jagged curve shows at once and its
+/// smoothing when it is ready. True when a result was applied.
+bool update_curve_smoothing(AppState& state);
+
+/// True while the curve smoothing has a job running or queued or a curve waits for one.
+bool curve_smoothing_busy(const AppState& state);
+
 /// Cut: the tool's curves (smoothed where their smoothing is on) become state.cuts, picked pieces are
 /// dropped (their vertices are the uncut mesh's) and the result is recomputed. False (error set) when
 /// no mesh is shown or no curve has two points.

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "app_state.h"
+#include "curve_actions.h"
 
 namespace unfurl::viewer {
 
@@ -20,7 +21,7 @@ void prepare_curve_overlays(AppState& state) {
     const std::vector<render::Segment3> p = surface_curve_segments(*mesh, tool.preview);
     if (!p.empty()) o.preview.emplace(p);
   }
-  smooth_curves(tool, *state.source_graph);
+  update_curve_smoothing(state);
   if (o.serial != tool.serial || o.mesh != mesh) {
     o.jagged.reset(), o.smoothed.reset(), o.marks.reset();
     o.serial = tool.serial;

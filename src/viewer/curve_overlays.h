@@ -28,8 +28,8 @@ struct CurveToolLines {
   long long preview_serial = -1;  ///< CurveTool::preview_serial it shows
 };
 
-/// Smooths the curve tool's stale curves (smooth_curves: in the frame, timed in curve_tool.smooth_ms),
-/// rebuilds its lines when the tool changed and appends them to state.scene.overlays, with the hover
+/// Takes the curve tool's finished smoothings and sends its stale curves to the worker
+/// (update_curve_smoothing: off the frame, timed in curve_tool.smooth_ms), rebuilds its lines when the tool changed and appends them to state.scene.overlays, with the hover
 /// preview of the next leg. Nothing on a built-in surface. Needs a current context.
 void prepare_curve_overlays(AppState& state);
 

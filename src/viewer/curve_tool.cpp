@@ -16,12 +16,13 @@ void redraw(ToolCurve& c, const MeshGraph& g) {
   c.jagged = c.picks.size() >= 2 ? draw_surface_curve(g, c.picks, c.closed, c.name) : SurfaceCurve{c.name, false, {}};
   c.smoothed.reset();
   c.stale = true;
+  c.pending = 0;
 }
 
 }  // namespace
 
 const SurfaceCurve& cut_curve(const ToolCurve& c) {
-  return c.smooth && c.smoothed && !c.stale ? c.smoothed->curve : c.jagged;
+  return c.smooth && c.smoothed && !c.stale && c.pending == 0 ? c.smoothed->curve : c.jagged;
 }
 
 bool add_curve_point(CurveTool& tool, const MeshGraph& g, const SurfacePoint& p) {
@@ -152,8 +153,9 @@ int smooth_curves(CurveTool& tool, const MeshGraph& g) {
   const auto t0 = std::chrono::steady_clock::now();
   int n = 0;
   for (ToolCurve& c : tool.curves) {
-    if (!c.stale) continue;
+    if (!c.stale && c.pending == 0) continue;
     c.stale = false;
+    c.pending = 0;
     c.smoothed.reset();
     if (!c.smooth || c.jagged.points.size() < 2) continue;
     try {
@@ -171,6 +173,47 @@ int smooth_curves(CurveTool& tool, const MeshGraph& g) {
   return n;
 }
 
+CurveSmoothingInput stale_curves_job(CurveTool& tool, std::shared_ptr<const MeshGraph> g, CurveSmoothingWorker& worker) {
+  CurveSmoothingInput in;
+  in.graph = std::move(g);
+  in.options = tool.smoothing;
+  for (ToolCurve& c : tool.curves) {
+    if (!c.stale) continue;
+    c.stale = false;
+    if (!c.smooth || c.jagged.points.size() < 2) {
+      c.pending = 0;
+      if (c.smoothed) ++tool.serial;
+      c.smoothed.reset();
+      continue;
+    }
+    c.pending = worker.ticket();
+    in.items.push_back({c.pending, c.jagged});
+  }
+  return in;
+}
+
+int apply_curve_smoothing(CurveTool& tool, const CurveSmoothingOutcome& outcome) {
+  int n = 0;
+  for (const CurveSmoothingResult& r : outcome.results) {
+    ToolCurve* c = nullptr;
+    for (ToolCurve& k : tool.curves)
+      if (k.pending == r.ticket) c = &k;
+    if (!c) {
+      ++tool.dropped_results;
+      continue;
+    }
+    c->pending = 0;
+    c->smoothed = r.smoothed;
+    if (!r.error.empty()) tool.error = c->name + ": " + r.error;
+    ++n;
+  }
+  if (n > 0) {
+    tool.smooth_ms = outcome.ms;
+    tool.smoothed_count = n;
+    ++tool.serial;
+  }
+  return n;
+}
 SurfaceCurveSet tool_curve_set(const CurveTool& tool, int vertex_count) {
   SurfaceCurveSet set;
   set.vertex_count = vertex_count;

@@ -12,6 +12,7 @@
 #include "core/curves/smooth_surface_curve.h"
 #include "core/curves/surface_curve.h"
 #include "core/flatten/mesh/mesh_graph.h"
+#include "curve_smoothing_worker.h"
 #include "render/line_buffers.h"
 
 namespace unfurl::viewer {
@@ -29,7 +30,10 @@ struct ToolCurve {
   bool smooth = true;
   /// The smoothing of `jagged` at the tool's options (when `smooth` and `jagged` has points).
   std::optional<SmoothCurveResult> smoothed;
-  bool stale = true;  ///< `smoothed` is out of date
+  bool stale = true;  ///< `smoothed` is out of date and not yet asked for
+  /// The ticket of the smoothing job computing it (curve_smoothing_worker.h; 0: none): its result
+  /// replaces `smoothed` when it arrives, unless the curve was asked for again since.
+  long long pending = 0;
 };
 
 /// The tool: its curves, the one clicks extend, and the smoothing options.
@@ -41,8 +45,9 @@ struct CurveTool {
   /// The smoothing's options: max_deviation (mm, the panel's slider) and balance (the closeness
   /// parameter beta of smooth_surface_curve.h, 0 smoothest, towards 1 closest to the drawn curve).
   SmoothCurveOptions smoothing;
-  double smooth_ms = 0;      ///< wall time of the last smooth_curves call that smoothed something
-  int smoothed_count = 0;    ///< curves that call smoothed
+  double smooth_ms = 0;      ///< wall time of the last smoothing (in the frame or a job) that smoothed something
+  int smoothed_count = 0;    ///< curves that smoothing smoothed
+  int dropped_results = 0;   ///< job results dropped because their curve was asked for again (or removed) since
   long long serial = 0;      ///< bumped by every change of what is shown (keys the overlay)
   std::string path = "curves.json";  ///< the panel's file box
   std::string message;       ///< what the last save, load or cut did
@@ -56,8 +61,8 @@ struct CurveTool {
   long long preview_of = -1;               ///< the `serial` of the curves the preview was made for
 };
 
-/// The points of curve c as they are cut: its smoothing when c.smooth (and it is up to date), else
-/// c.jagged; empty when it has fewer than 2 points.
+/// The points of curve c as they are cut: its smoothing when c.smooth (and it is up to date, not
+/// waiting for a job), else c.jagged; empty when it has fewer than 2 points.
 const SurfaceCurve& cut_curve(const ToolCurve& c);
 
 /// Adds point p (on g.mesh) to the current curve, starting a new one ("curve K") when there is none,
@@ -89,9 +94,23 @@ bool remove_curve(CurveTool& tool, int k);
 /// Marks every curve for smoothing again (after the options changed).
 void restale_curves(CurveTool& tool);
 
-/// Smooths every stale curve with tool.smoothing (smooth_surface_curve), timing it in tool.smooth_ms.
-/// A curve the smoothing refuses gets tool.error and no smoothing. Returns the curves smoothed.
+/// Smooths every stale curve, and every one waiting for a job (whose result is then dropped), with
+/// tool.smoothing (smooth_surface_curve) here and now, timing it in tool.smooth_ms: what a cut or a
+/// save needs before it goes on. A curve the smoothing refuses gets tool.error and no smoothing.
+/// Returns the curves smoothed.
 int smooth_curves(CurveTool& tool, const MeshGraph& g);
+
+/// The job smoothing the stale curves off the frame (on g, shared with the job): each stale curve
+/// with smoothing on and 2 points or more goes in with a new ticket of `worker`, kept in its
+/// `pending`, and is no longer stale; a stale curve with nothing to smooth is settled here (no
+/// smoothing). No items when no curve is stale.
+CurveSmoothingInput stale_curves_job(CurveTool& tool, std::shared_ptr<const MeshGraph> g, CurveSmoothingWorker& worker);
+
+/// Applies a finished job's outcome: each result goes to the curve still waiting for its ticket (its
+/// `smoothed`, or tool.error for a refusal), timed in tool.smooth_ms; results whose curve changed,
+/// was asked for again or removed since are dropped (counted in tool.dropped_results). Returns the
+/// curves updated.
+int apply_curve_smoothing(CurveTool& tool, const CurveSmoothingOutcome& outcome);
 
 /// The curves to cut along or save: cut_curve of every curve with points, on a mesh of `vertex_count`
 /// vertices. Throws InvalidInput "curve tool: no curve ..." when there is none.

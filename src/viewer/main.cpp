@@ -281,7 +281,8 @@ int run(const viewer::ViewerOptions& opt) {
         }
       }
       ++state.stats.frames;
-      const bool ready = state.result && !state.worker.busy() && !click_pending && !reflatten_pending && !type_pending;
+      const bool ready = state.result && !state.worker.busy() && !viewer::curve_smoothing_busy(state) && !click_pending &&
+                         !reflatten_pending && !type_pending;
       if (ready) ++frames_with_result;
       const bool last = scripted && ready && frames_with_result >= opt.frames;
       if (last && !opt.screenshot.empty()) {

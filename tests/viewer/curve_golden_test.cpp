@@ -54,6 +54,11 @@ TEST(CurveToolGolden, JaggedAndSmoothedCurvesOnASphere) {
     state.curve_tool.smoothing.max_deviation = 0.6 * state.source_graph->mean_edge;
     state.scene.background = {0.97f, 0.97f, 0.97f};
     prepare_scene(state);
+    // The smoothing runs off the frame: later frames show it when it is ready.
+    while (curve_smoothing_busy(state)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      prepare_scene(state);
+    }
     ASSERT_EQ(state.curve_lines.serial, state.curve_tool.serial);
     ASSERT_TRUE(state.curve_lines.jagged && state.curve_lines.smoothed);
     std::cout << curve_tool_report(state);

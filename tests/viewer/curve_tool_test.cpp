@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app_state.h"
+#include "core/curves/draw_surface_curve.h"
 #include "core/io/mesh_file.h"
 #include "core/io/surface_curves_json.h"
 #include "curve_actions.h"
@@ -344,6 +345,109 @@ TEST(CurveTool, CutAlongAClosedCurveGivesTwoPiecesWithSeamsOnTheCurve) {
   uncut(v.state);
   v.apply_next();
   EXPECT_FALSE(v.state.result->cut);
+}
+
+// The smoothed points of two results are the same points.
+void expect_same_curve(const SurfaceCurve& a, const SurfaceCurve& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].kind, b.points[i].kind) << "point " << i;
+    EXPECT_EQ(a.points[i].v0, b.points[i].v0) << "point " << i;
+    EXPECT_EQ(a.points[i].v1, b.points[i].v1) << "point " << i;
+    EXPECT_EQ(a.points[i].t, b.points[i].t) << "point " << i;
+  }
+}
+
+TEST(CurveTool, SmoothingOffTheFrameShowsTheJaggedCurveAtOnceAndTheSmoothedOneWhenReady) {
+  SphereViewer v;
+  v.click_circle(7, 60);
+  CurveTool& tool = v.state.curve_tool;
+  ASSERT_TRUE(close_curve(tool, *v.state.source_graph)) << tool.error;
+  // The frame sends the curve to the worker and goes on: the curve shows (and cuts) as drawn.
+  EXPECT_FALSE(update_curve_smoothing(v.state));
+  const ToolCurve& c = tool.curves[0];
+  EXPECT_NE(c.pending, 0);
+  EXPECT_FALSE(c.smoothed);
+  EXPECT_EQ(&cut_curve(c), &c.jagged);
+  EXPECT_TRUE(curve_smoothing_busy(v.state));
+  // When the job is done, a later frame shows its result: the smoothing the frame used to make.
+  while (!update_curve_smoothing(v.state)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(c.smoothed);
+  EXPECT_EQ(c.pending, 0);
+  EXPECT_FALSE(curve_smoothing_busy(v.state));
+  EXPECT_EQ(&cut_curve(c), &c.smoothed->curve);
+  EXPECT_EQ(tool.smoothed_count, 1);
+  const SmoothCurveResult here = smooth_surface_curve(*v.state.source_graph, c.jagged, tool.smoothing);
+  expect_same_curve(c.smoothed->curve, here.curve);
+  EXPECT_EQ(c.smoothed->iterations, here.iterations);
+  EXPECT_LT(c.smoothed->turning_after, c.smoothed->turning_before);
+}
+
+TEST(CurveTool, AResultForAnEarlierClosenessIsDropped) {
+  SphereViewer v;
+  v.click_circle(7, 60);
+  CurveTool& tool = v.state.curve_tool;
+  ASSERT_TRUE(close_curve(tool, *v.state.source_graph)) << tool.error;
+  tool.smoothing.max_deviation = 0.4 * v.state.source_graph->mean_edge;
+  CurveSmoothingWorker& w = v.state.curve_smoother;
+  // The smoothing at closeness 0 is running when the slider moves to 0.6: the curve is asked for again.
+  w.request(stale_curves_job(tool, v.state.source_graph, w));
+  const long long first = tool.curves[0].pending;
+  tool.smoothing.balance = 0.6;
+  restale_curves(tool);
+  w.request(stale_curves_job(tool, v.state.source_graph, w));
+  const long long second = tool.curves[0].pending;
+  ASSERT_NE(first, second);
+  std::optional<CurveSmoothingOutcome> o = w.wait();
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->results.size(), 1u);
+  EXPECT_EQ(o->results[0].ticket, first);
+  EXPECT_EQ(apply_curve_smoothing(tool, *o), 0);  // out of date: dropped, nothing shown from it
+  EXPECT_EQ(tool.dropped_results, 1);
+  EXPECT_FALSE(tool.curves[0].smoothed);
+  o = w.wait();
+  ASSERT_TRUE(o);
+  EXPECT_EQ(apply_curve_smoothing(tool, *o), 1);
+  EXPECT_FALSE(w.busy());
+  const ToolCurve& c = tool.curves[0];
+  ASSERT_TRUE(c.smoothed);
+  SmoothCurveOptions closer = tool.smoothing, smoothest = tool.smoothing;
+  smoothest.balance = 0;
+  expect_same_curve(c.smoothed->curve, smooth_surface_curve(*v.state.source_graph, c.jagged, closer).curve);
+  // ... and it is not the closeness-0 curve the dropped result held.
+  const SurfaceCurve zero = smooth_surface_curve(*v.state.source_graph, c.jagged, smoothest).curve;
+  double farthest = 0;
+  for (const SurfacePoint& p : c.smoothed->curve.points)
+    farthest = std::max(farthest, polyline_distance(v.shown(), zero, position(v.shown(), p)));
+  EXPECT_GT(farthest, 0.02 * tool.smoothing.max_deviation);
+}
+
+TEST(CurveSmoothingWorker, AJobKeepsItsMeshAliveAfterTheViewerDropsIt) {
+  // A graph sharing ownership of its mesh, as AppState::source_graph holds it.
+  auto held = std::make_shared<std::pair<TriMesh, MeshGraph>>();
+  held->first = test::icosphere(3);
+  held->second = mesh_graph(held->first);
+  std::shared_ptr<const MeshGraph> g(held, &held->second);
+  const TriMesh copy = held->first;
+  held.reset();
+  // Three vertices joined by shortest edge paths: an open staircase along edges.
+  const int nv = copy.num_vertices();
+  const SurfaceCurve jagged = draw_surface_curve(
+      *g, {SurfacePoint::at_vertex(0), SurfacePoint::at_vertex(nv / 3), SurfacePoint::at_vertex(2 * nv / 3)}, false);
+  ASSERT_NO_THROW(check_surface_curves(copy, SurfaceCurveSet{copy.num_vertices(), {jagged}}, "test"));
+  CurveSmoothingWorker w;
+  CurveSmoothingInput in{g, {}, {{w.ticket(), jagged}}};
+  in.options.max_deviation = 0.2;
+  const SmoothCurveResult here = smooth_surface_curve(*g, jagged, in.options);
+  w.request(std::move(in));
+  g.reset();  // the viewer moved on to another mesh
+  const std::optional<CurveSmoothingOutcome> o = w.wait();
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->results.size(), 1u);
+  ASSERT_TRUE(o->results[0].smoothed) << o->results[0].error;
+  expect_same_curve(o->results[0].smoothed->curve, here.curve);
+  EXPECT_LT(o->results[0].smoothed->turning_after, o->results[0].smoothed->turning_before);
+  EXPECT_NO_THROW(check_surface_curves(copy, SurfaceCurveSet{copy.num_vertices(), {o->results[0].smoothed->curve}}, "result"));
 }
 
 }  // namespace

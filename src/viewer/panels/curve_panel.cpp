@@ -30,6 +30,7 @@ void draw_curve_rows(AppState& state) {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("remove")) remove = static_cast<int>(k);
+    if (c.pending != 0 || (c.stale && c.smooth && c.jagged.points.size() >= 2)) ImGui::TextDisabled("  smoothing...");
     if (c.smoothed) {
       const SmoothCurveResult& r = *c.smoothed;
       ImGui::TextDisabled("  %zu points, %d sweeps (%s), dev %.3g of %.3g mm", r.curve.points.size(), r.iterations,
