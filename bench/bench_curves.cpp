@@ -135,6 +135,9 @@ void BM_SmoothCurve(benchmark::State& state) {
   state.counters["sweeps"] = r.iterations;
   state.counters["turning_before"] = r.turning_before;
   state.counters["turning_after"] = r.turning_after;
+  state.counters["deviation"] = r.max_deviation;              // farthest point from the initial curve, mm
+  state.counters["segment_deviation"] = r.max_segment_deviation;  // farthest point of any segment, mm
+  state.counters["problems"] = static_cast<double>(r.problems.size());
   state.counters["faces"] = c.mesh.num_faces();
 }
 

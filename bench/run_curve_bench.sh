@@ -22,8 +22,8 @@ out = ["<!-- curves:begin -->",
        f"mushroom.off ({int(rows['BM_CutAndFlatten/0']['faces'])} triangles, a disc) cut along {int(rows['BM_CutAndFlatten/0']['curves'])} isolines of x (4 levels) into {int(rows['BM_CutAndFlatten/0']['pieces'])} pieces,",
        f"then flatten_cut with lscm ({int(rows['BM_CutAndFlatten/1']['charts'])} charts, {int(rows['BM_CutAndFlatten/1']['problems'])} problems from check_flattening, which the time includes).",
        "",
-       "| benchmark | CPU ms | / Dijkstra drawing (baseline) | points in -> out | sweeps | turning before -> after (rad) |",
-       "|---|---|---|---|---|---|"]
+       "| benchmark | CPU ms | / Dijkstra drawing (baseline) | points in -> out | sweeps | turning before -> after (rad) | deviation, points / segments (mm) | problems |",
+       "|---|---|---|---|---|---|---|---|"]
 for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_distances, the drawing before A*; baseline)"),
                     ("BM_DrawCurve", "draw_surface_curve (128 A* legs)"),
                     ("BM_ProjectPicks", "project_to_surface, 128 picks"),
@@ -35,8 +35,10 @@ for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_di
     pts = f"{int(b['points_in'])} -> {int(b['points_out'])}" if "points_in" in b else ""
     sw = str(int(b["sweeps"])) if "sweeps" in b else ""
     tt = f"{b['turning_before']:.1f} -> {b['turning_after']:.2f}" if "turning_before" in b else ""
+    dev = f"{b['deviation']:.4f} / {b['segment_deviation']:.4f}" if "deviation" in b else ""
+    pr = str(int(b["problems"])) if "problems" in b else ""
     t = ms(b)
-    out.append(f"| {label} | {t:.0f} | {t / base:.3f} | {pts} | {sw} | {tt} |" if t >= 10 else f"| {label} | {t:.3g} | {t / base:.2g} | {pts} | {sw} | {tt} |")
+    out.append(f"| {label} | {t:.0f} | {t / base:.3f} | {pts} | {sw} | {tt} | {dev} | {pr} |" if t >= 10 else f"| {label} | {t:.3g} | {t / base:.2g} | {pts} | {sw} | {tt} | {dev} | {pr} |")
 out.append("<!-- curves:end -->")
 text = open(sys.argv[2]).read()
 block = "\n".join(out)
