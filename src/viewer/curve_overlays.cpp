@@ -10,6 +10,8 @@ namespace unfurl::viewer {
 void prepare_curve_overlays(AppState& state) {
   CurveToolLines& o = state.curve_lines;
   CurveTool& tool = state.curve_tool;
+  // First, so a job's outcome is taken (and dropped) even when its curves are gone.
+  update_curve_smoothing(state);
   const TriMesh* mesh = state.uploaded_source && state.uploaded_source->mesh ? &*state.uploaded_source->mesh : nullptr;
   if (!mesh || !state.source_graph || tool.curves.empty()) {
     if (o.serial != -1 || o.preview_serial != -1) o = CurveToolLines{};
@@ -21,7 +23,6 @@ void prepare_curve_overlays(AppState& state) {
     const std::vector<render::Segment3> p = surface_curve_segments(*mesh, tool.preview);
     if (!p.empty()) o.preview.emplace(p);
   }
-  update_curve_smoothing(state);
   if (o.serial != tool.serial || o.mesh != mesh) {
     o.jagged.reset(), o.smoothed.reset(), o.marks.reset();
     o.serial = tool.serial;

@@ -346,10 +346,11 @@ class Smoother {
 
   // The coarse step (docs/curve_smoothing.md, "The coarse step"): every stretch of free edge points
   // of the last sweep (those whose over-relaxed S1 step the envelope did not hold) between two held
-  // points is moved at once to the fixed point of S1 on it (stretch_fixpoint), or the largest of 1,
-  // 1/2 and 1/4 of the way there keeping its segments in the envelope. Where the straight stretch
-  // would pass beyond an end of some point's edge, the worst such point is held too and the two
-  // halves are solved. Updates dirty and src_ for the points it moves; returns how many moved.
+  // points is moved at once to the fixed point of S1 on it (stretch_fixpoint) when all its segments
+  // stay in the envelope; else its point farthest from the initial curve is held too and the two
+  // halves are solved. Where the straight stretch would pass beyond an end of some point's edge, the
+  // point carried farthest out goes to that end's snap margin (if its segments allow) and is held
+  // there for the two halves. Updates dirty and src_ for the points it moves; returns how many moved.
   int coarse(std::vector<SurfacePoint>& pts, bool closed, std::vector<char>& dirty) {
     const size_t n = pts.size();
     if (free_out_.size() != n || dirty.size() != n || n < 4) return 0;
@@ -391,19 +392,17 @@ class Smoother {
         if (v > over) over = v, worst = i + 1;
       }
       if (worst > 0) {
-        {
-          // That point goes to the snap margin of the end it would pass (C and S2 take it over the
-          // vertex in the next sweep), when its two segments stay in the envelope; the halves are
-          // solved with it held there.
-          const size_t k = (a + worst) % n;
-          SurfacePoint p = pts[k];
-          p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
-          if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n])) {
-            pts[k] = p;
-            src_[k] = -1;
-              dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
-            ++moved;
-          }
+        // That point goes to the snap margin of the end it would pass (C and S2 take it over the
+        // vertex in the next sweep), when its two segments stay in the envelope; the halves are
+        // solved with it held there.
+        const size_t k = (a + worst) % n;
+        SurfacePoint p = pts[k];
+        p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
+        if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n])) {
+          pts[k] = p;
+          src_[k] = -1;
+          dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
+          ++moved;
         }
         if (worst >= 3) todo.emplace_back(a, a + worst);
         if (b - (a + worst) >= 3) todo.emplace_back(a + worst, b);
@@ -412,8 +411,8 @@ class Smoother {
       double change = 0;
       for (size_t i = 0; i < m; ++i) change = std::max(change, std::abs((*t)[i] - stretch[i + 1].t));
       if (!(change > kStill)) continue;
-      // The whole way when every segment stays in the envelope; else the point of the straight
-      // stretch farthest from the initial curve is held too and the two halves solved.
+      // The whole way when every segment stays in the envelope; else the point of the solved
+      // stretch farthest from the initial curve is held (where it is) and the two halves solved.
       t_new = *t;
       bool ok = true;
       {
