@@ -8,6 +8,7 @@
 #include "core/curves/curve_local_geometry.h"
 #include "core/curves/curve_turning.h"
 #include "core/curves/polyline_distance.h"
+#include "core/curves/stretch_fixpoint.h"
 #include "core/error.h"
 
 namespace unfurl {
@@ -31,6 +32,11 @@ using namespace curve_geometry;
 // remaining offset of 1.0 after 500 sweeps.
 constexpr double kOmega = 1.6;
 constexpr int kPatience = 30;
+// The coarse step (Smoother::coarse) runs after every sweep from this one on. Earlier, while the
+// jagged curve's points still split and merge at most vertices, straightening its stretches leads
+// to a stationary curve of more turning (the benchmark's sphere at 1 mm: 76.6 rad from sweep 1,
+// 74.3 from sweep 20, 74.4 without the coarse step).
+constexpr int kCoarseFrom = 20;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
@@ -117,6 +123,7 @@ class Smoother {
   bool move_edge(const State& q) {
     const long m = static_cast<long>(q.out.size());
     const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
+    free_ = false;
     const double target = edge_target(a, b, c);
     if (std::isnan(target)) return false;
     // The over-relaxed step, then the least (1/128): a point held by the envelope, which no step
@@ -150,8 +157,15 @@ class Smoother {
         least_ = cand_;
         continue;
       }
-      if (tiny) return false;
-      if (acceptable(q, 1)) return true;
+      if (tiny) {
+        free_ = k == 0;  // already at its target
+        return false;
+      }
+      if (acceptable(q, 1)) {
+        // Free: the envelope did not hold the step (the coarse step may move it with its stretch).
+        free_ = k == 0 && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
+        return true;
+      }
     }
     if (!least_fits) return false;
     cand_ = least_;
@@ -216,6 +230,7 @@ class Smoother {
   // for a point that moved or is new.
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
     src_.clear();
+    free_out_.clear();
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
     std::vector<SurfacePoint> out;
     std::vector<char> od;
@@ -230,8 +245,9 @@ class Smoother {
     };
     bool changed = false;  // the last point handled moved, split, merged or was removed
     size_t at_i = 0;  // the index in cur of the point being handled
-    const auto emit = [&](const SurfacePoint& p, bool moved) {
+    const auto emit = [&](const SurfacePoint& p, bool moved, bool free = false) {
       out.push_back(p);
+      free_out_.push_back(free);
       src_.push_back(&p == &cur[at_i] ? static_cast<int>(at_i) : -1);
       od.push_back(moved || changed);
       changed = moved;
@@ -245,6 +261,7 @@ class Smoother {
       if (!od.empty()) od.back() = 1;
       for (const SurfacePoint& p : cand_) {
         out.push_back(p);
+        free_out_.push_back(0);
         src_.push_back(-1);
         od.push_back(1);
       }
@@ -298,14 +315,14 @@ class Smoother {
         if (move_edge(q)) {
           if (cand_.size() == 1 && cand_[0].kind == b.kind && cand_[0].v0 == b.v0 && cand_[0].v1 == b.v1 &&
               std::abs(cand_[0].t - b.t) <= kStill) {
-            emit(cand_[0], false);
+            emit(cand_[0], false, free_);
           } else if (cand_.size() == 1) {
-            emit(cand_[0], true);
+            emit(cand_[0], true, free_);
           } else {
             emit_cand();
           }
         } else {
-          emit(b, false);
+          emit(b, false, free_);
         }
       } else if (b.kind == SurfacePoint::Kind::Vertex && split_vertex(q)) {
         emit_cand();
@@ -318,12 +335,118 @@ class Smoother {
       while (out.size() > 3 && same_vertex(out.back(), out.front())) {
         out.pop_back();
         src_.pop_back();
+        free_out_.pop_back();
         od.pop_back();
         od[0] = 1;
       }
     }
     dirty = std::move(od);
     return out;
+  }
+
+  // The coarse step (docs/curve_smoothing.md, "The coarse step"): every stretch of free edge points
+  // of the last sweep (those whose over-relaxed S1 step the envelope did not hold) between two held
+  // points is moved at once to the fixed point of S1 on it (stretch_fixpoint) when all its segments
+  // stay in the envelope; else its point farthest from the initial curve is held too and the two
+  // halves are solved. Where the straight stretch would pass beyond an end of some point's edge, the
+  // point carried farthest out goes to that end's snap margin (if its segments allow) and is held
+  // there for the two halves. Updates dirty and src_ for the points it moves; returns how many moved.
+  int coarse(std::vector<SurfacePoint>& pts, bool closed, std::vector<char>& dirty) {
+    const size_t n = pts.size();
+    if (free_out_.size() != n || dirty.size() != n || n < 4) return 0;
+    std::vector<size_t> anchors;
+    for (size_t i = 0; i < n; ++i)
+      if (!free_out_[i] || pts[i].kind != SurfacePoint::Kind::Edge || (!closed && (i == 0 || i + 1 == n))) anchors.push_back(i);
+    if (anchors.empty()) anchors.push_back(0);
+    int moved = 0;
+    std::vector<std::pair<size_t, size_t>> todo;  // (a, b): anchors, b > a, indices mod n
+    for (size_t k = 0; k < anchors.size(); ++k) {
+      if (!closed && k + 1 == anchors.size()) break;
+      const size_t a = anchors[k], b = k + 1 < anchors.size() ? anchors[k + 1] : anchors[0] + n;
+      if (b - a >= 3) todo.emplace_back(a, b);
+    }
+    std::vector<SurfacePoint> stretch;
+    std::vector<double> ta, t_new;
+    while (!todo.empty()) {
+      const auto [a, b] = todo.back();
+      todo.pop_back();
+      stretch.clear();
+      for (size_t i = a; i <= b; ++i) stretch.push_back(pts[i % n]);
+      const size_t m = stretch.size() - 2;
+      ta.clear();
+      if (o_.balance > 0)
+        for (size_t i = 1; i <= m; ++i) {
+          const SurfacePoint& p = stretch[i];
+          const Eigen::Vector3d P0 = mesh_.V.row(p.v0), P1 = mesh_.V.row(p.v1);
+          const double L2 = (P1 - P0).squaredNorm();
+          const Eigen::Vector3d near = dist_.nearest(position(mesh_, p)).point;
+          ta.push_back(std::clamp((near - P0).dot(P1 - P0) / L2, 0.0, 1.0));
+        }
+      const std::optional<std::vector<double>> t = stretch_fixpoint(g_, stretch, o_.balance, ta);
+      if (!t) continue;
+      // The point that the straight stretch would carry farthest beyond an end of its edge.
+      size_t worst = 0;
+      double over = 0;
+      for (size_t i = 0; i < m; ++i) {
+        const double v = std::max(o_.snap - (*t)[i], (*t)[i] - (1 - o_.snap));
+        if (v > over) over = v, worst = i + 1;
+      }
+      if (worst > 0) {
+        // That point goes to the snap margin of the end it would pass (C and S2 take it over the
+        // vertex in the next sweep), when its two segments stay in the envelope; the halves are
+        // solved with it held there.
+        const size_t k = (a + worst) % n;
+        SurfacePoint p = pts[k];
+        p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
+        if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n])) {
+          pts[k] = p;
+          src_[k] = -1;
+          dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
+          ++moved;
+        }
+        if (worst >= 3) todo.emplace_back(a, a + worst);
+        if (b - (a + worst) >= 3) todo.emplace_back(a + worst, b);
+        continue;
+      }
+      double change = 0;
+      for (size_t i = 0; i < m; ++i) change = std::max(change, std::abs((*t)[i] - stretch[i + 1].t));
+      if (!(change > kStill)) continue;
+      // The whole way when every segment stays in the envelope; else the point of the solved
+      // stretch farthest from the initial curve is held (where it is) and the two halves solved.
+      t_new = *t;
+      bool ok = true;
+      {
+        SurfacePoint prev = stretch[0];
+        for (size_t i = 1; i <= m + 1 && ok; ++i) {
+          SurfacePoint p = stretch[i];
+          if (i <= m) p.t = t_new[i - 1];
+          ok = inside(prev, p);
+          prev = p;
+        }
+      }
+      if (!ok) {
+        size_t far = 0;
+        double far_d = -1;
+        for (size_t i = 1; i <= m; ++i) {
+          SurfacePoint p = stretch[i];
+          p.t = t_new[i - 1];
+          const double d = deviation(position(mesh_, p));
+          if (d > far_d) far_d = d, far = i;
+        }
+        if (far >= 3) todo.emplace_back(a, a + far);
+        if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
+        continue;
+      }
+      for (size_t i = 1; i <= m; ++i) {
+        const size_t k = (a + i) % n;
+        if (std::abs(pts[k].t - t_new[i - 1]) <= kStill) continue;
+        pts[k].t = t_new[i - 1];
+        src_[k] = -1;
+        dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
+        ++moved;
+      }
+    }
+    return moved;
   }
 
  private:
@@ -338,6 +461,8 @@ class Smoother {
 
  private:
   std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
+  bool free_ = false;            // move_edge: the over-relaxed step was taken (or none was needed)
+  std::vector<char> free_out_;   // sweep: per point of its result, whether it moved freely
   std::vector<int> fa_, fc_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
@@ -438,11 +563,12 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   std::vector<char> dirty(work.points.size(), 1);
   for (int it = 1; it <= opts.max_iterations; ++it) {
     work.points = sm.sweep(work.points, initial.closed, dirty);
+    if (it >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
     // Only the terms of points that moved or whose neighbours did are computed again.
     const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
     std::swap(T, T_next);
     res.turning_history.push_back(total);
-    if (total < best_t * (1 - opts.min_decrease)) since = 0;
+    if (total < best_t - opts.min_decrease * res.turning_history[0]) since = 0;
     else ++since;
     if (total < best_t) best = work, best_t = total, best_it = it;
     const auto mean_abs_kg = [&] {
