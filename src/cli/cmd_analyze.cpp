@@ -109,7 +109,7 @@ int cmd_analyze(const Args& args) {
     if (auto g = a.value("--grid")) grid = parse_grid(*g);
     const InputSource in = load_input(file, grid, parse_params(a.list("--param")), units_flag(a), a.value("--domain"));
 #ifdef UNFURL_HAVE_CAD
-    if (in.cad) m = assembled_mesh(flatten_cad(*in.cad, "catmull", {}, {.grid = in.cad_grid, .faces = {}}).result);
+    if (in.cad) m = assembled_mesh(flatten_cad(*in.cad, "catmull", {}, {.grid = in.cad_grid, .faces = {}, .join = {}}).result);
 #endif
     if (in.grid) m = assembled_mesh(flatten_catmull(*in.grid));
   } else {

@@ -218,7 +218,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
   const auto t0 = std::chrono::steady_clock::now();
   if (run.in.cad) {
 #ifdef UNFURL_HAVE_CAD
-    CadFlattenOptions co{.grid = run.in.cad_grid, .faces = {}};
+    CadFlattenOptions co{.grid = run.in.cad_grid, .faces = {}, .join = {}};
     if (face_flag) {
       const double k = parse_number(*face_flag, "--face");
       if (k < 0 || k != std::floor(k)) throw UsageError("--face: expected a face number 0, 1, 2, ...");

@@ -5,6 +5,8 @@ add_library(unfurl_cad STATIC
   bspline_from_occt.cpp
   read_cad_model.cpp
   face_grid.cpp
+  face_mesh.cpp
+  join_faces.cpp
   clip_to_trim.cpp
   locate_on_charts.cpp
   flatten_cad.cpp)

@@ -39,12 +39,23 @@ struct CadFace {
   std::vector<MatrixX2d> trim_uv;
 };
 
-/// An edge shared by two faces of the model: a seam between their charts.
+/// The point of an edge nearest to a given point: its parameter along the edge, from 0 at its first
+/// vertex to 1 at its last (the edge curve's own parameter, rescaled), and the distance to it.
+struct CadEdgePoint {
+  double t = 0;
+  double distance_mm = 0;
+};
+
+/// An edge shared by two faces of the model: a seam between their charts, or where faces are joined
+/// (join_faces.h) the line they are welded along.
 struct CadEdge {
   int index = 0;
   std::vector<int> faces;  ///< the faces that share it (two for a seam of a closed shell)
   MatrixX3d points;        ///< samples along it, mm
   double length_mm = 0;    ///< its exact 3D length (arc length of the edge curve)
+  double tolerance_mm = 0; ///< how far the faces' boundaries may lie from it (Open CASCADE's edge tolerance)
+  /// The point of the exact edge curve nearest to a point (Open CASCADE's extrema, the ends included).
+  std::function<CadEdgePoint(const Eigen::Vector3d&)> nearest;
 };
 
 struct CadModel {

@@ -7,6 +7,7 @@
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
+#include <Extrema_ExtPC.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <Geom2d_Curve.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -153,6 +154,28 @@ CadFace read_face(const std::string& path, const TopoDS_Face& face, int index,
   return f;
 }
 
+/// The nearest point of the edge's curve to p: the extrema inside its range and its two ends.
+std::function<CadEdgePoint(const Eigen::Vector3d&)> edge_nearest(const TopoDS_Edge& e) {
+  auto c = std::make_shared<BRepAdaptor_Curve>(e);
+  return [c](const Eigen::Vector3d& p) {
+    const double t0 = c->FirstParameter(), t1 = c->LastParameter();
+    const gp_Pnt q(p.x(), p.y(), p.z());
+    double best_t = t0, best_d2 = q.SquareDistance(c->Value(t0));
+    if (const double d2 = q.SquareDistance(c->Value(t1)); d2 < best_d2) {
+      best_t = t1;
+      best_d2 = d2;
+    }
+    const Extrema_ExtPC ext(q, *c, t0, t1);
+    if (ext.IsDone())
+      for (int k = 1; k <= ext.NbExt(); ++k)
+        if (ext.IsMin(k) && ext.SquareDistance(k) < best_d2) {
+          best_d2 = ext.SquareDistance(k);
+          best_t = ext.Point(k).Parameter();
+        }
+    return CadEdgePoint{.t = (best_t - t0) / (t1 - t0), .distance_mm = std::sqrt(best_d2)};
+  };
+}
+
 std::string contents_text(const TopoDS_Shape& shape) {
   TopTools_IndexedMapOfShape edges, vertices;
   TopExp::MapShapes(shape, TopAbs_EDGE, edges);
@@ -206,6 +229,8 @@ CadModel read_cad_model(const std::string& path) {
       ce.faces = shared_faces[static_cast<size_t>(k - 1)];
       ce.points = sample_edge(e);
       ce.length_mm = GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e));
+      ce.tolerance_mm = BRep_Tool::Tolerance(e);
+      ce.nearest = edge_nearest(e);
       m.edges.push_back(std::move(ce));
     }
   } catch (const Standard_Failure& e) {

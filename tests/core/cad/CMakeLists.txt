@@ -1,5 +1,5 @@
 # The CAD faces (src/core/cad): an executable of its own, linking Open CASCADE through unfurl_cad.
-add_executable(unfurl_cad_tests cad_test.cpp cad_fixtures.cpp
+add_executable(unfurl_cad_tests cad_test.cpp join_faces_test.cpp cad_fixtures.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp ${PROJECT_SOURCE_DIR}/tests/support/flat_fit.cpp)
 target_include_directories(unfurl_cad_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(unfurl_cad_tests PRIVATE unfurl_cad GTest::gtest GTest::gtest_main)

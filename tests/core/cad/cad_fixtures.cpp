@@ -3,6 +3,7 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
@@ -128,6 +129,15 @@ TopoDS_Shape half_cylinder_with_top(double r, double h) {
   b.Add(shell, lateral);
   b.Add(shell, top);
   return shell;
+}
+
+TopoDS_Shape split_cylinder(double r, double h) {
+  const opencascade::handle<Geom_Surface> c = new Geom_CylindricalSurface(gp_Ax3(), r);
+  BRepBuilderAPI_Sewing sew(1e-6 * r);
+  sew.Add(BRepBuilderAPI_MakeFace(c, 0.0, std::numbers::pi, 0.0, h, 1e-7).Face());
+  sew.Add(BRepBuilderAPI_MakeFace(c, std::numbers::pi, 2 * std::numbers::pi, 0.0, h, 1e-7).Face());
+  sew.Perform();
+  return sew.SewedShape();
 }
 
 }  // namespace unfurl::test

@@ -35,4 +35,8 @@ TopoDS_Shape cylinder_face_trimmed_to_develop_a_circle(double R, double a);
 /// lateral face and the top half disc, as one shell.
 TopoDS_Shape half_cylinder_with_top(double r, double h);
 
+/// The lateral face of the cylinder of radius r and height h about z split into two half faces
+/// (angles 0 to pi and pi to 2 pi) sewn into one shell: they share the two lines x = +-r, y = 0.
+TopoDS_Shape split_cylinder(double r, double h);
+
 }  // namespace unfurl::test

@@ -127,7 +127,7 @@ TEST(CadCylinder, LateralFaceDevelopsIntoTheExactRectangle) {
   EXPECT_TRUE(lateral.surface->domain().periodic_u);
   const int nu = 33, nv = 9;
   const CadFlattening f =
-      flatten_cad(m, "geodesic", one_piece_around(Family::U, 16), {.grid = {nu, nv}, .faces = {lateral.index}});
+      flatten_cad(m, "geodesic", one_piece_around(Family::U, 16), {.grid = {nu, nv}, .faces = {lateral.index}, .join = {}});
   ASSERT_EQ(f.result.charts.size(), 1u);
   EXPECT_EQ(f.faces[0].outside_quads, 0);
   const Chart& c = f.result.charts[0];
@@ -150,7 +150,7 @@ TEST(CadCone, LateralFaceDevelopsIntoItsDiscSector) {
   const CadFace& lateral = face_of_kind(m, "cone");
   const int nu = 129, nv = 33;
   const CadFlattening f =
-      flatten_cad(m, "geodesic", one_piece_around(Family::U, 64), {.grid = {nu, nv}, .faces = {lateral.index}});
+      flatten_cad(m, "geodesic", one_piece_around(Family::U, 64), {.grid = {nu, nv}, .faces = {lateral.index}, .join = {}});
   ASSERT_EQ(f.result.charts.size(), 1u);
   const Chart& c = f.result.charts[0];
   std::vector<Eigen::Vector2d> rim, apex;
@@ -189,7 +189,7 @@ TEST(CadTrimmedPatch, FlatOutlineIsTheTrimCirclesDevelopment) {
   ASSERT_EQ(m.faces.size(), 1u);
   EXPECT_EQ(m.faces[0].kind, "B-spline");
   ASSERT_FALSE(m.faces[0].boundary.empty());
-  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}});
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}, .join = {}});
   const CadFaceResult& r = f.faces[0];
   EXPECT_GT(r.outside_quads, 0);
   EXPECT_EQ(r.num_charts, 1);
@@ -242,7 +242,7 @@ TEST(CadTrimmedFace, PlaneDiscFlattensToTheDiscItself) {
   ASSERT_EQ(m.faces.size(), 1u);
   EXPECT_EQ(m.faces[0].kind, "plane");
   for (const std::string method : {"arap", "geodesic"}) {
-    const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+    const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}, .join = {}});
     const CadFaceResult& fr = f.faces[0];
     EXPECT_GT(fr.outside_quads, 0) << method;
     // The inscribed polygon of the cut points: its area short of pi r^2 by (2 pi / n)^2 / 6 for n
@@ -266,7 +266,7 @@ TEST(CadTrimmedFace, CylinderFaceTrimmedByAnEllipseDevelopsIntoTheCircle) {
   const CadModel m = read_cad_model(path);
   ASSERT_EQ(m.faces.size(), 1u);
   EXPECT_EQ(m.faces[0].kind, "cylinder");
-  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}});
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 65}, .faces = {}, .join = {}});
   const CadFaceResult& fr = f.faces[0];
   EXPECT_GT(fr.outside_quads, 0);
   EXPECT_EQ(fr.num_charts, 1);
@@ -323,7 +323,7 @@ TEST(CadOrientation, EveryFaceOfASolidIsSeenFromOutside) {
     if (k.file.ends_with(".step")) {
       EXPECT_GT(reversed, 0) << k.file;
     }
-    const CadFlattening f = flatten_cad(m, k.method, {}, {.grid = {33, 33}, .faces = {}});
+    const CadFlattening f = flatten_cad(m, k.method, {}, {.grid = {33, 33}, .faces = {}, .join = {}});
     EXPECT_EQ(f.faces.size(), m.faces.size());
     const Sides s = sides(f, k.centre);
     EXPECT_EQ(s.inward, 0) << k.file << " " << k.method;
@@ -349,7 +349,7 @@ TEST(CadTrimmedFace, PieceMethodsGiveOnePieceOnADevelopableDiscLikeFace) {
                         Case{"patch.step", 0}})
     for (const std::string method : {"geodesic", "relax"}) {
       const CadModel m = read_cad_model(dir + "/" + k.file);
-      const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}});
+      const CadFlattening f = flatten_cad(m, method, {}, {.grid = {65, 65}, .faces = {}, .join = {}});
       const CadFaceResult& fr = f.faces[0];
       EXPECT_GT(fr.outside_quads, 0) << k.file;
       // A developable face grows as one piece (the metric stays below the threshold everywhere);
@@ -375,7 +375,7 @@ TEST(CadModel, TwoFacesGiveTwoChartsAndTheirSeamKeepsItsLength) {
   ASSERT_EQ(m.faces.size(), 2u);
   ASSERT_EQ(m.edges.size(), 1u);
   EXPECT_NEAR(m.edges[0].length_mm, std::numbers::pi * R, 1e-9 * R);
-  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 33}, .faces = {}});
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {65, 33}, .faces = {}, .join = {}});
   EXPECT_EQ(f.result.charts.size(), 2u);
   ASSERT_EQ(f.seams.size(), 1u);
   const CadSeam& s = f.seams[0];
@@ -393,7 +393,7 @@ TEST(CadModel, IgesCylinderIsSewnAndItsLateralFaceDevelopsIntoTheRectangle) {
   const CadFace& lateral = face_of_kind(m, "revolution");  // IGES writes the cylinder as a revolution
   EXPECT_TRUE(lateral.surface->domain().periodic_u);
   const CadFlattening f = flatten_cad(m, "geodesic", one_piece_around(Family::U, 16),
-                                      {.grid = {33, 9}, .faces = {lateral.index}});
+                                      {.grid = {33, 9}, .faces = {lateral.index}, .join = {}});
   ASSERT_EQ(f.result.charts.size(), 1u);
   const Eigen::AlignedBox2d box = own_bounds(f.result.charts[0]);
   const Eigen::Vector2d size = box.sizes();

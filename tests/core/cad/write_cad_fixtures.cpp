@@ -1,5 +1,6 @@
 // Writes the tests' CAD models into a folder for the command-line test (tests/cli/cad_test.sh):
-// cylinder.step, cone.step, half_cylinder.step, patch.step (the trimmed B-spline) and cylinder.igs.
+// cylinder.step, cone.step, half_cylinder.step, patch.step (the trimmed B-spline), cylinder.igs,
+// split_cylinder.step (two half faces) and box.step.
 // usage: unfurl_cad_fixtures <folder>
 #include <filesystem>
 #include <iostream>
@@ -19,7 +20,10 @@ int main(int argc, char** argv) {
   write_step(half_cylinder_with_top(25, 40), dir + "/half_cylinder.step");
   write_step(trimmed_bspline_patch(40, 60, 0.3), dir + "/patch.step");
   write_iges(cylinder_solid(20, 50), dir + "/cylinder.igs");
-  for (const char* f : {"cylinder.step", "cone.step", "half_cylinder.step", "patch.step", "cylinder.igs"})
+  write_step(split_cylinder(20, 50), dir + "/split_cylinder.step");
+  write_step(box_solid(30, 20, 10), dir + "/box.step");
+  for (const char* f : {"cylinder.step", "cone.step", "half_cylinder.step", "patch.step", "cylinder.igs",
+                        "split_cylinder.step", "box.step"})
     if (!std::filesystem::exists(dir + "/" + f)) {
       std::cerr << "unfurl_cad_fixtures: " << dir << "/" << f << " was not written\n";
       return 1;
