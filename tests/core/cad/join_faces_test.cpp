@@ -153,6 +153,36 @@ TEST(JoinFaces, BoxFacesJoinIntoALatinCrossWhoseAreasAddUp) {
   EXPECT_TRUE(check_flattening(f.result).empty());
 }
 
+TEST(JoinFaces, ATrimmedTopWeldsToItsLateralFaceAtEveryPointOfTheirEdge) {
+  const CadModel m = written_and_read(test::half_cylinder_with_top(25, 40), "half_cylinder.step");
+  ASSERT_EQ(m.faces.size(), 2u);
+  ASSERT_EQ(m.edges.size(), 1u);  // the top half circle
+  const CadEdge& e = m.edges[0];
+  const JoinedFaces j = join_faces(m, {0, 1}, {.grid = {33, 17}});
+  EXPECT_TRUE(j.disc());
+  EXPECT_TRUE(j.open_edges.empty());
+  // The half disc is trimmed (its (u,v) box is the square round the circle): its cut points on the
+  // circle and the lateral face's grid points there are one set, so no boundary edge of the joined
+  // mesh runs along the circle but at its two ends (where the clipped half disc cuts the corner of
+  // its trim by a chord: clip_to_trim cuts a triangle's side at one crossing).
+  const EdgeTopology topo = edge_topology(j.mesh);
+  int along = 0;
+  for (int k = 0; k < topo.num_edges(); ++k) {
+    if (topo.valence(k) != 1) continue;
+    const CadEdgePoint p = e.nearest(0.5 * (j.mesh.V.row(topo.E(k, 0)) + j.mesh.V.row(topo.E(k, 1))).transpose());
+    const CadEdgePoint p0 = e.nearest(j.mesh.V.row(topo.E(k, 0)).transpose());
+    const CadEdgePoint p1 = e.nearest(j.mesh.V.row(topo.E(k, 1)).transpose());
+    const bool at_end = std::min({p0.t, p1.t, 1 - p0.t, 1 - p1.t}) < 1e-9;
+    along += p.distance_mm < 0.1 && !at_end;
+  }
+  EXPECT_EQ(along, 0);
+  // Joined, the two faces are one piece to the method: cut only where its automatic pieces cut it.
+  const CadFlattening f = flatten_cad(m, "arap", {}, {.grid = {33, 17}, .faces = {}, .join = {{0, 1}}});
+  EXPECT_TRUE(f.seams.empty());
+  EXPECT_EQ(f.joins[0].joined_edges, std::vector<int>{0});
+  EXPECT_TRUE(check_flattening(f.result).empty());
+}
+
 TEST(JoinFaces, AClosedJoinIsNoDiscAndSaysSo) {
   const CadModel m = written_and_read(test::cylinder_solid(20, 50), "cylinder.step");
   ASSERT_EQ(m.faces.size(), 3u);
