@@ -8,8 +8,12 @@
 
 #include "cli/parse/memory_check.h"
 #include "cli/parse/did_you_mean.h"
+#include "cli/parse/face_groups.h"
 #include "cli/progress_bar.h"
 #include "core/error.h"
+#ifdef UNFURL_HAVE_CAD
+#include "core/cad/join_faces.h"
+#endif
 #include "core/flatten/grid/catmull.h"
 #include "core/flatten/grid/last_regions.h"
 #include "core/flatten/flatten_cut.h"
@@ -26,7 +30,12 @@ std::string flatten_options_help() {
       "  --method NAME     flattening method (`unfurl surfaces` lists them)\n"
       "  --grid NUxNV      grid for built-in and formula surfaces (default: per surface)\n"
       "  --param k=v       surface parameter (built-in or formula), repeatable\n"
-      "  --face K          CAD files: flatten face K only (0-based; `unfurl info FILE` lists them)\n" +
+      "  --face K          CAD files: flatten face K only (0-based; `unfurl info FILE` lists them)\n"
+      "  --join-faces G    CAD files: join faces into one piece each, welded along the edges they share\n"
+      "                    and flattened by a mesh method (lscm, arap, flipfree, lae, ...): all (every\n"
+      "                    set of faces connected by shared edges) or face numbers, groups separated by\n"
+      "                    '/' (0,1,2 or 0,1/3,4); the faces are welded along one shared edge per pair\n"
+      "                    (a spanning tree), the other shared edges stay seams and are reported\n" +
       std::string(kSurfaceHelp) + std::string(kUnitsHelp) +
       "  --curve SPEC      piece methods: initial curve of a piece, repeatable, in order: u=I (the\n"
       "                    curve C_I.), v=J (C_.J), optionally with an index range, e.g. v=5:10-40;\n"
@@ -71,7 +80,8 @@ std::string flatten_options_help() {
 
 std::vector<std::string> flatten_valued_flags() {
   std::vector<std::string> v = {"--method", "--grid",    "--units",          "--threshold", "--cut",
-                                "--cuts",   "--surface", "--region-methods", "--domain", "--face"};
+                                "--cuts",   "--surface", "--region-methods", "--domain", "--face",
+                                "--join-faces"};
   for (const std::string& n : all_option_names()) v.push_back("--" + n);
   return v;
 }
@@ -205,6 +215,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
     require_memory(estimate_flatten_bytes(run.in.mesh->num_vertices(), *info), run.in.label + ": " + method);
   const std::optional<std::string> face_flag = a.value("--face");
   if (face_flag && !run.in.cad) throw UsageError("--face applies to CAD files (.step, .stp, .iges, .igs) only, not to " + what);
+  const std::optional<std::string> join_flag = a.value("--join-faces");
+  if (join_flag && !run.in.cad)
+    throw UsageError("--join-faces applies to CAD files (.step, .stp, .iges, .igs) only, not to " + what);
+  if (join_flag && face_flag) throw UsageError("--join-faces and --face: give one (--face K flattens face K alone)");
+  const std::optional<FaceGroups> join_groups = join_flag ? std::optional(parse_face_groups(*join_flag)) : std::nullopt;
   if (run.in.cad && (cuts || a.value("--cut") || !opts.pieces.mesh_curves.empty()))
     throw UsageError(command + ": " + what + ": --cuts, --cut and vertex curves need a mesh file, not a CAD file");
   const bool cut_last = a.value("--cut").has_value();
@@ -223,6 +238,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
       const double k = parse_number(*face_flag, "--face");
       if (k < 0 || k != std::floor(k)) throw UsageError("--face: expected a face number 0, 1, 2, ...");
       co.faces = {static_cast<int>(k)};
+    }
+    if (join_groups) {
+      co.join = join_groups->all ? connected_face_groups(*run.in.cad) : join_groups->groups;
+      if (co.join.empty())
+        throw InvalidInput(error_message(what, "--join-faces all: no two faces of the model share an edge"));
     }
     run.cad = flatten_cad(*run.in.cad, method, opts, co);
     run.result = run.cad->result;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CAD files on the command line: `flatten` face by face (--face, the report's "cad" section with its
-# faces and seams), `info` and `analyze` of a STEP file, and one-line errors for missing, corrupt,
+# faces and seams), --join-faces (faces welded into one piece, the seams left), `info` and `analyze` of a STEP file, and one-line errors for missing, corrupt,
 # empty and face-less files.
 # usage: cad_test.sh <path-to-unfurl> <scratch-dir> <path-to-unfurl_cad_fixtures>
 set -u
@@ -42,6 +42,27 @@ json "$TMP/igs.json" 'len(j["cad"]["faces"]) == 3 and len(j["cad"]["seams"]) == 
 # A reversed face (the cone's base) is flattened as seen from outside: u mirrored, reported
 expect 0 - flatten "$TMP/cone.step" --method geodesic --grid 33x33 --out "$TMP/cone.obj" --report "$TMP/cone.json"
 json "$TMP/cone.json" '[f["reversed"] for f in j["cad"]["faces"]].count(True) == 1 and j["problems"] == []'
+
+# Faces joined into one piece: the split cylinder opens into one rectangle of the full circumference
+# (2 pi r x h to the grid's chords), one of its two lines welded and the other the one seam left; the
+# box's six faces into one cross with seven seams left, its area the box's
+expect 0 - flatten "$TMP/split_cylinder.step" --join-faces 0,1 --method arap --grid 33x9 --out "$TMP/split.obj" \
+  --report "$TMP/split.json"
+json "$TMP/split.json" 'j["pieces"] == 1 and j["cad"]["joins"][0]["joined_edges"] == [0] and j["cad"]["joins"][0]["open_edges"] == [1]'
+json "$TMP/split.json" 'len(j["cad"]["seams"]) == 1 and all(abs(l - 50) < 1e-6 for l in j["cad"]["seams"][0]["flat_length_mm"])'
+json "$TMP/split.json" 'abs(j["distortion"]["edge_length_error"]["max"]) < 1e-6 and j["problems"] == []'
+grep -q "join 0 (faces 0 1): 1 chart(s), welded along edge(s) 0; 1 seam(s) remain inside it: edge 1" "$TMP/out" \
+  && pass || fail "flatten prints no join line: $(cat "$TMP/out")"
+expect 0 - flatten "$TMP/box.step" --join-faces all --method lscm --grid 9x9 --out "$TMP/box.obj" --report "$TMP/box.json"
+json "$TMP/box.json" 'j["pieces"] == 1 and len(j["cad"]["joins"][0]["joined_edges"]) == 5 and len(j["cad"]["seams"]) == 7'
+json "$TMP/box.json" 'all(f["join"] == 0 for f in j["cad"]["faces"]) and j["cad"]["joins"][0]["disc"]'
+grep -q "7 seam(s) remain inside it" "$TMP/out" && pass || fail "box: $(cat "$TMP/out")"
+expect 2 "--join-faces: the group '3' has one face" flatten "$TMP/box.step" --join-faces 0,1/3 --out "$TMP/x.obj"
+expect 2 "--join-faces and --face: give one" flatten "$TMP/box.step" --join-faces all --face 0 --out "$TMP/x.obj"
+expect 2 "--join-faces applies to CAD files" flatten cone --join-faces all --out "$TMP/x.obj"
+expect 1 "joining faces 0+1: face 1 shares no edge with face(s) 0" flatten "$TMP/box.step" --join-faces 0,1 --out "$TMP/x.obj"
+expect 1 "faces 0+1: revolution needs a surface of revolution's isoparametric grid" flatten "$TMP/split_cylinder.step" --join-faces 0,1 \
+  --method revolution --out "$TMP/x.obj"
 
 # info and analyze
 expect 0 - info "$TMP/cylinder.step"

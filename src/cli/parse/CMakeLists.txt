@@ -3,6 +3,7 @@
 # refuse the same texts and never leave a truncated file.
 add_library(unfurl_cli_parse STATIC
   did_you_mean.cpp
+  face_groups.cpp
   memory_check.cpp
   output_file.cpp
   pattern_values.cpp

@@ -174,6 +174,19 @@ void insert_vertices(Weld& w, const OnEdge& self, const OnEdge& other, double to
 
 }  // namespace
 
+std::vector<std::vector<int>> connected_face_groups(const CadModel& model) {
+  DisjointSets sets(static_cast<int>(model.faces.size()));
+  for (const CadEdge& e : model.edges)
+    for (size_t k = 1; k < e.faces.size(); ++k) sets.unite(e.faces[0], e.faces[k]);
+  std::map<int, std::vector<int>> by_root;
+  for (const CadFace& f : model.faces) by_root[sets.find(f.index)].push_back(f.index);
+  std::vector<std::vector<int>> out;
+  for (auto& [root, faces] : by_root)
+    if (faces.size() >= 2) out.push_back(std::move(faces));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::string join_name(const std::vector<int>& faces) {
   std::string s = "faces ";
   for (size_t k = 0; k < faces.size(); ++k) {

@@ -45,6 +45,11 @@ struct JoinedFaces {
 /// whatever sampling a face refuses (sample_face).
 JoinedFaces join_faces(const CadModel& model, const std::vector<int>& faces, const JoinFacesOptions& opts = {});
 
+/// The sets of two or more faces of `model` connected by shared edges, each in ascending order, the
+/// sets ordered by their first face: what joining "all" faces joins (a face that shares no edge
+/// stays alone).
+std::vector<std::vector<int>> connected_face_groups(const CadModel& model);
+
 /// "faces 0+1+2": the name of a join in messages and chart names.
 std::string join_name(const std::vector<int>& faces);
 
