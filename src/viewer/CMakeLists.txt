@@ -33,6 +33,10 @@ add_library(unfurl_viewer_logic STATIC
 target_include_directories(unfurl_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cli_parse unfurl_pattern unfurl_render Threads::Threads)
 target_compile_options(unfurl_viewer_logic PRIVATE ${UNFURL_WARNINGS})
+# CAD files (STEP, IGES) where Open CASCADE was found (unfurl_cad); without it they are refused.
+if(TARGET unfurl_cad)
+  target_link_libraries(unfurl_viewer_logic PUBLIC unfurl_cad)
+endif()
 
 add_executable(unfurl-viewer
   curve_keys.cpp

@@ -140,6 +140,8 @@ void request_flatten(AppState& state) {
   if (state.use_mesh) {
     in.mesh_path = state.mesh_path;
     in.mesh_units = state.mesh_units;
+    in.cad_grid = state.cad_grid;
+    in.join_faces = state.join_faces;
   } else {
     in.surface = state.surface;
   }

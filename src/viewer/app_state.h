@@ -109,7 +109,9 @@ struct AppState {
   std::string formula_text;                 ///< what the formula box holds (may not compile)
   std::string formula_error;                ///< why formula_text does not make a surface, or ""
   std::vector<FormulaParam> formula_params;  ///< the parameters of the last good formula
-  std::string mesh_path;
+  std::string mesh_path;                     ///< a mesh file or a CAD file (STEP, IGES)
+  std::pair<int, int> cad_grid{65, 65};      ///< CAD files: every face's grid (--grid)
+  cli::FaceGroups join_faces;                ///< CAD files: faces joined into one piece each (--join-faces)
   LengthUnit mesh_units = LengthUnit::mm;  ///< the unit of the mesh file's coordinates (--units)
   std::string method = "geodesic";
   FlattenOptions options;  ///< the method options (registry); the pieces come from `pieces`

@@ -4,6 +4,12 @@
 #include <utility>
 
 #include "cli/parse/memory_check.h"
+#include "core/cad/cad_file_name.h"
+#ifdef UNFURL_HAVE_CAD
+#include "core/cad/flatten_cad.h"
+#include "core/cad/join_faces.h"
+#include "core/cad/read_cad_model.h"
+#endif
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/grid/catmull.h"
@@ -42,6 +48,7 @@ std::pair<int, int> spec_grid(const SurfaceSpec& spec, const ParametricSurface& 
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   if (in.reuse && ((in.surface && in.reuse->requested == in.surface) ||
                    (!in.surface && !in.reuse->spec && in.reuse->mesh_path == in.mesh_path &&
+                    (!in.reuse->cad || in.reuse->cad_grid == in.cad_grid) &&
                     in.reuse->mesh_units == in.mesh_units))) {
     return in.reuse;
   }
@@ -61,6 +68,21 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
     s->catmull = assembled_mesh(flatten_catmull(*s->grid));
     s->catmull_label = "Catmull";
     s->description = s->surface->name() + " " + std::to_string(nu) + " x " + std::to_string(nv);
+  } else if (is_cad_file_name(in.mesh_path)) {
+    s->mesh_path = in.mesh_path;
+#ifdef UNFURL_HAVE_CAD
+    s->cad = std::make_shared<const CadModel>(read_cad_model(in.mesh_path));
+    s->catmull = assembled_mesh(
+        flatten_cad(*s->cad, "catmull", {}, {.grid = in.cad_grid, .faces = {}, .join = {}}).result);
+    s->cad_grid = in.cad_grid;
+    s->catmull_label = "Catmull per face";
+    s->description = in.mesh_path + ": " + std::to_string(s->cad->faces.size()) + " face(s), " +
+                     std::to_string(s->cad->edges.size()) + " edge(s) shared, " + std::to_string(in.cad_grid.first) +
+                     " x " + std::to_string(in.cad_grid.second) + " per face";
+#else
+    throw InvalidInput(error_message(in.mesh_path, "this build of the viewer reads no CAD files (Open CASCADE was "
+                                                   "not found when it was built)"));
+#endif
   } else {
     if (in.mesh_path.empty()) throw InvalidInput(error_message("viewer", "no surface and no mesh file given"));
     s->mesh_path = in.mesh_path;
@@ -111,6 +133,17 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
     out.flat = flatten_cut(*cut, in.method, opts);
     out.seams = cut_seams(*cut, out.flat);
     out.cut = std::move(cut);
+  } else if (src.cad) {
+#ifdef UNFURL_HAVE_CAD
+    FlattenOptions opts = in.options;
+    if (method.pieces) opts.pieces = pieces_options(in.pieces, progress);
+    opts.relax.progress = progress;
+    opts.arap.progress = progress;
+    opts.lae.progress = progress;
+    CadFlattenOptions co{.grid = in.cad_grid, .faces = {}, .join = in.join_faces.groups};
+    if (in.join_faces.all) co.join = connected_face_groups(*src.cad);
+    out.flat = flatten_cad(*src.cad, in.method, opts, co).result;
+#endif
   } else if (!src.grid) {
     try {
       FlattenOptions opts = in.options;

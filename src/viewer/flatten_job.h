@@ -9,7 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "cli/parse/face_groups.h"
 #include "core/analysis/distortion.h"
+#include "core/cad/cad_model.h"
 #include "core/curves/cut_along_curves.h"
 #include "core/flatten/flatten_cut.h"
 #include "core/flatten/charts/check_flattening.h"
@@ -56,13 +58,19 @@ struct LoadedSource {
   TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
   std::string catmull_label;
   std::optional<TriMesh> mesh;  ///< mesh file only
+  /// A CAD file (STEP, IGES: mesh_path names it) read whole (read_cad_model); its faces are sampled
+  /// and flattened face by face (flatten_cad) as `unfurl flatten` does; catmull is each face's (u,v).
+  std::shared_ptr<const CadModel> cad;
+  std::pair<int, int> cad_grid{0, 0};  ///< the grid its catmull was sampled on
   std::string description;      ///< for the panels, e.g. "cone 61 x 41"
 };
 
 /// Everything a job needs, copied in.
 struct FlattenInput {
   std::optional<SurfaceSpec> surface;         ///< a built-in surface, or
-  std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB, STL, PLY)
+  std::string mesh_path;                      ///< a mesh file (OBJ, OFF, glTF, GLB, STL, PLY) or a CAD file (STEP, IGES)
+  std::pair<int, int> cad_grid{65, 65};       ///< CAD files: the grid of every face (as --grid)
+  cli::FaceGroups join_faces;                 ///< CAD files: the faces joined into one piece each (--join-faces)
   LengthUnit mesh_units = LengthUnit::mm;     ///< the unit of its coordinates (scaled to mm on reading)
   std::shared_ptr<const LoadedSource> reuse;  ///< the previous source, kept if it is the same one
   std::string method = "geodesic";
@@ -91,8 +99,9 @@ struct FlattenOutput {
 };
 
 /// Loads `in`'s source (or keeps in.reuse when it is the same surface spec or path). Throws what
-/// make_spec_surface, sample_grid and read_mesh throw (InvalidInput, IoError), and InvalidInput for a
-/// formula surface singular on its grid (require_regular_samples).
+/// make_spec_surface, sample_grid, read_mesh and read_cad_model throw (InvalidInput, IoError), and
+/// InvalidInput for a formula surface singular on its grid (require_regular_samples) and for a CAD
+/// file in a build without Open CASCADE.
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 
 /// Loads and flattens: built-in surfaces with flatten_grid, mesh files with flatten_mesh (piece methods
@@ -106,6 +115,8 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in);
 /// them (cut_along_curves, which refuses curves drawn on another mesh) and the pieces are flattened by
 /// flatten_cut with the automatic pieces of in.pieces (picked pieces are refused: their vertices are
 /// the uncut mesh's); a method that refuses the cut mesh throws (no projection is shown for a cut).
+/// A CAD file is flattened by flatten_cad on in.cad_grid, its faces in in.join_faces joined
+/// (join_faces.h; "all": connected_face_groups); what it refuses throws.
 FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress);
 
 /// The red note of the status line: "N problem(s) in this result:" and one line per problem.

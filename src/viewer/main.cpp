@@ -40,6 +40,8 @@ void configure(viewer::AppState& state, const viewer::ViewerOptions& opt) {
   state.use_mesh = !opt.mesh_path.empty();
   state.mesh_path = opt.mesh_path;
   state.mesh_units = opt.units.value_or(default_length_unit(opt.mesh_path));
+  if (opt.nu > 0 && opt.nv > 0) state.cad_grid = {opt.nu, opt.nv};
+  state.join_faces = opt.join_faces;
   state.surface = viewer::SurfaceSpec{opt.surface, opt.params, opt.nu, opt.nv, opt.formula, opt.domain};
   state.use_formula = !opt.formula.empty();
   state.formula_text = state.use_formula ? opt.formula : viewer::kDefaultFormula;

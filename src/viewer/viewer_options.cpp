@@ -10,6 +10,7 @@
 #include "core/analysis/scalar_fields.h"
 #include "core/error.h"
 #include "core/flatten/registry.h"
+#include "core/cad/cad_file_name.h"
 #include "core/io/mesh_file.h"
 #include "core/io/surface_curves_json.h"
 #include <fstream>
@@ -44,6 +45,7 @@ std::vector<std::string> known_flags() {
                                     "--surface",
                                     "--param",
                                     "--grid",
+                                    "--join-faces",
                                     "--method",
                                     "--units",
                                     "--pick",
@@ -96,7 +98,8 @@ bool is_method_option(const std::string& flag) {
 std::string viewer_usage() {
   std::string fields;
   for (const FieldInfo& f : scalar_fields()) fields += (fields.empty() ? "" : ", ") + f.name;
-  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply] [--units mm|cm|m|in] [--surface S]\n"
+  return "usage: unfurl-viewer [mesh.obj|.off|.gltf|.glb|.stl|.ply|part.step|.iges] [--join-faces G]\n"
+         "                     [--units mm|cm|m|in] [--surface S]\n"
          "                     [--param k=v] [--grid NUxNV] [--domain U0:U1,V0:V1] [--type-formula TEXT]\n"
          "                     [--method M] [--pick u=I|v=J|v:I,J,..|p:X,Y,Z/..]... [--no-auto] [--threshold T]\n"
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]...\n"
@@ -116,6 +119,8 @@ std::string viewer_usage() {
          "box (--type-formula TEXT types TEXT, or a .surface file's text, there once the first result is\n"
          "shown, and prints whether it compiled and how often it re-sampled). A mesh file's\n"
          "coordinates are millimetres (glTF's metres) unless --units says otherwise (mm, cm, m, in).\n"
+         "A CAD file (STEP or IGES) is flattened face by face as `unfurl flatten` does (--grid per face,\n"
+         "default 65x65); --join-faces all|0,1/3,4 joins faces that share edges into one piece each.\n"
          "--pick grows a piece around an isoparametric (as clicking it does) or, on a mesh file, around a\n"
          "vertex path v:I,J,... or points p:X,Y,Z/... joined by shortest edge paths (as `unfurl flatten\n"
          "--curve` takes them; --curve is the same flag); the rest is covered automatically unless --no-auto. --heat FIELD shows the field as a heat map, on the flat pieces\n"
@@ -158,6 +163,7 @@ std::string default_method(const ViewerOptions& o) { return o.mesh_path.empty() 
 ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
   ViewerOptions o;
   bool view_given = false;
+  bool join_given = false;
   bool spacing_given = false;
   bool gltf_layout_given = false;
   std::vector<std::string> params;
@@ -234,6 +240,9 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       o.params = cli::parse_params(params);  // as `unfurl --param`: decimal and finite, each name once
     } else if (a == "--grid") {
       std::tie(o.nu, o.nv) = cli::parse_grid(value(), a);
+    } else if (a == "--join-faces") {
+      o.join_faces = cli::parse_face_groups(value());
+      join_given = true;
     } else if (a == "--method") {
       o.method = value();
       std::vector<std::string> names;
@@ -330,6 +339,9 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     }
   }
   if (o.heat && !view_given) o.view = render::ViewMode::heat;
+  if (join_given && !is_cad_file_name(o.mesh_path))
+    bad("--join-faces", "applies to CAD files (.step, .stp, .iges, .igs) only, not to " +
+                            (o.mesh_path.empty() ? o.surface : o.mesh_path));
   if (gltf_layout_given && !(mesh_file_extension(o.export_path) == ".gltf" || mesh_file_extension(o.export_path) == ".glb"))
     throw cli::UsageError("--gltf-layout applies to glTF output: give --export FILE.glb or FILE.gltf");
   // The pattern flags' combinations, refused as `unfurl flatten` refuses them.

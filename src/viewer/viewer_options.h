@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/parse/face_groups.h"
 #include "core/curves/surface_curve.h"
 #include "core/flatten/grid/grid_piece.h"
 #include "core/flatten/mesh/mesh_curve.h"
@@ -20,7 +21,8 @@
 namespace unfurl::viewer {
 
 struct ViewerOptions {
-  std::string mesh_path;                            ///< positional: a mesh file instead of a built-in surface
+  std::string mesh_path;                            ///< positional: a mesh file (or a CAD file: STEP, IGES) instead of a built-in surface
+  cli::FaceGroups join_faces;                       ///< --join-faces G: a CAD file's faces joined into one piece each
   std::optional<LengthUnit> units;                  ///< --units mm|cm|m|in: the mesh file's unit (absent: mm)
   std::string surface = "cone";                     ///< --surface NAME (a built-in), or the formula's label
   std::string formula;  ///< --surface 'x=..;y=..;z=..' or FILE.surface: the statements (surface_formula.h)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CAD files on the command line: `flatten` face by face (--face, the report's "cad" section with its
-# faces and seams), --join-faces (faces welded into one piece, the seams left), `info` and `analyze` of a STEP file, and one-line errors for missing, corrupt,
-# empty and face-less files.
+# faces and seams), --join-faces (faces welded into one piece, the seams left), `info` and `analyze`
+# of a STEP file, and one-line errors for missing, corrupt, empty and face-less files.
 # usage: cad_test.sh <path-to-unfurl> <scratch-dir> <path-to-unfurl_cad_fixtures>
 set -u
 UNFURL="$1"

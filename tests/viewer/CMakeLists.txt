@@ -21,6 +21,10 @@ if(TARGET unfurl_viewer_logic)
     ${PROJECT_SOURCE_DIR}/tests/render/golden.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/small_meshes.cpp)
   target_link_libraries(unfurl_viewer_tests PRIVATE unfurl_viewer_logic GTest::gtest GTest::gtest_main)
+  # CAD files in the viewer: STEP models written through Open CASCADE (tests/core/cad's fixtures).
+  if(TARGET unfurl_cad)
+    target_sources(unfurl_viewer_tests PRIVATE cad_source_test.cpp ${PROJECT_SOURCE_DIR}/tests/core/cad/cad_fixtures.cpp)
+  endif()
   target_include_directories(unfurl_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/render)
   # The golden-image comparison of the renderer tests (tests/render/golden.h), for CurveToolGolden.*.
   target_compile_definitions(unfurl_viewer_tests PRIVATE
