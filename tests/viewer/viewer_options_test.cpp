@@ -145,6 +145,21 @@ TEST(ViewerOptions, UnitsApplyToMeshFilesOnly) {
             "formulas, e.g. by a parameter)");
 }
 
+TEST(ViewerOptions, JoinFacesAsUnfurlFlattenTakesItForCadFilesOnly) {
+  const ViewerOptions o = parse({"part.step", "--join-faces", "0,1/3,4,5"});
+  EXPECT_FALSE(o.join_faces.all);
+  EXPECT_EQ(o.join_faces.groups, (std::vector<std::vector<int>>{{0, 1}, {3, 4, 5}}));
+  EXPECT_TRUE(parse({"--join-faces", "all", "part.igs"}).join_faces.all);
+  EXPECT_EQ(error_of({"part.stl", "--join-faces", "all"}),
+            "--join-faces: applies to CAD files (.step, .stp, .iges, .igs) only, not to part.stl");
+  EXPECT_NE(error_of({"part.step", "--join-faces", "0,1/1,2"}).find("--join-faces: face 1 is given twice"),
+            std::string::npos);
+  EXPECT_NE(error_of({"part.step", "--join-faces", "0"}).find("has one face: a join needs two or more"),
+            std::string::npos);
+  EXPECT_NE(error_of({"part.step", "--join-faces", "0,x"}).find("'x' in '0,x' is not a face number"),
+            std::string::npos);
+}
+
 TEST(ViewerOptions, MsaaDefaultsToFourAndTakesZeroToSixteen) {
   const char* none[] = {"unfurl-viewer"};
   EXPECT_EQ(parse_viewer_options(1, none).msaa, 4);

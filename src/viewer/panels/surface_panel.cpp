@@ -124,7 +124,7 @@ void draw_surface_panel(AppState& state) {
       if (!state.mesh_path.empty()) change_source(state);
     }
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("OBJ, OFF, glTF, GLB, STL, PLY; or drop a file on the window");
+    ImGui::TextWrapped("OBJ, OFF, glTF, GLB, STL, PLY, or a CAD file (STEP, IGES: flattened face by face); or drop a file on the window");
     ImGui::PopStyleColor();
   }
   if (state.result) ImGui::TextWrapped("showing: %s", state.result->source->description.c_str());
