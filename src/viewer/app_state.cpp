@@ -147,10 +147,15 @@ void request_flatten(AppState& state) {
   in.method = state.method;
   in.options = state.options;
   in.pieces = state.pieces;
-  if (state.use_mesh) {  // a cut belongs to the mesh it was drawn on (a built-in surface is never cut)
-    in.cuts = state.cuts;
-    in.cuts_name = state.cuts_name;
-  }
+  // A cut belongs to the mesh file or sampled surface it was drawn on: sent while that source is
+  // shown (or before the first one, for --cuts), dropped when another is asked for.
+  const LoadedSource* shown = state.uploaded_source.get();
+  const bool same_source =
+      !shown || (state.use_mesh ? !shown->spec && shown->mesh_path == state.mesh_path && shown->mesh_units == state.mesh_units
+                                : shown->requested == state.surface);
+  if (!same_source) state.cuts.reset();
+  in.cuts = state.cuts;
+  in.cuts_name = state.cuts_name;
   state.worker.request(std::move(in));
   state.status = "computing";
 }
@@ -192,12 +197,12 @@ bool apply_worker_result(AppState& state, int width, int height) {
       state.draft = DraftCurve{};
       state.source_graph.reset();
       state.source_triangles.reset();
-      if (out.source->mesh) {
+      if (const TriMesh* m = out.source->curve_mesh()) {  // a mesh file, or a surface's grid mesh
         // The graph shares ownership of the source its mesh pointer points into (aliasing).
         const auto held = std::make_shared<const std::pair<std::shared_ptr<const LoadedSource>, MeshGraph>>(
-            out.source, mesh_graph(*out.source->mesh));
+            out.source, mesh_graph(*m));
         state.source_graph = std::shared_ptr<const MeshGraph>(held, &held->second);
-        state.source_triangles.emplace(triangle_grid(*out.source->mesh));
+        state.source_triangles.emplace(triangle_grid(*m));
       }
       sync_curve_tool(state, out);
     }

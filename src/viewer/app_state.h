@@ -134,7 +134,8 @@ struct AppState {
   bool frame_on_next_result = true;
   long long result_serial = 0;  ///< results applied so far (keys the overlays)
 
-  // Mesh files: the graph clicked vertices are joined on (of uploaded_source->mesh; shared with the
+  // The graph clicked vertices are joined on (of uploaded_source->curve_mesh(): a mesh file's mesh or
+  // a surface's grid mesh; shared with the
   // curve smoothing's jobs, and keeping that source, whose mesh it points into, alive for them), the
   // curve being drawn, and the overlays.
   std::shared_ptr<const MeshGraph> source_graph;
@@ -144,8 +145,8 @@ struct AppState {
   int isoline_levels = 10;
 
   // The curve tool (curve_tool.h): its curves, the triangles its clicks are cast against (of
-  // uploaded_source->mesh), their GPU lines, and the curves the mesh is cut along (the Cut button,
-  // --cuts), sent with every computation until uncut.
+  // uploaded_source->curve_mesh()), their GPU lines, and the curves the mesh is cut along (the Cut
+  // button, --cuts), sent with every computation on that source until uncut.
   CurveTool curve_tool;
   CurveSmoothingWorker curve_smoother;  ///< smooths the tool's curves off the frame (curve_smoothing_worker.h)
   std::optional<TriangleGrid> source_triangles;

@@ -10,7 +10,7 @@
 namespace unfurl::viewer {
 
 std::optional<SurfacePoint> surface_point_under(const AppState& state, double x, double y, const WindowRect& scene) {
-  if (!state.result || !state.result->source->mesh || !state.source_triangles) return std::nullopt;
+  if (!state.result || !state.result->source->curve_mesh() || !state.source_triangles) return std::nullopt;
   const std::optional<Ray> ray = scene_ray(state.scene, x, y, scene);
   if (!ray) return std::nullopt;
   const std::optional<RayHit> hit = ray_pick(*state.source_triangles, render::to_eigen(ray->origin), render::to_eigen(ray->dir));
@@ -59,14 +59,14 @@ bool curve_smoothing_busy(const AppState& state) {
 
 bool cut_along_tool_curves(AppState& state) {
   CurveTool& tool = state.curve_tool;
-  if (!state.source_graph || !state.uploaded_source || !state.uploaded_source->mesh) {
-    tool.error = "cut: the curve tool needs a mesh file";
+  if (!state.source_graph || !state.uploaded_source || !state.uploaded_source->curve_mesh()) {
+    tool.error = "cut: no surface to cut";
     return false;
   }
   finish_curve(tool);
   smooth_curves(tool, *state.source_graph);
   try {
-    state.cuts = tool_curve_set(tool, state.uploaded_source->mesh->num_vertices());
+    state.cuts = tool_curve_set(tool, state.uploaded_source->curve_mesh()->num_vertices());
   } catch (const std::exception& e) {
     tool.error = e.what();
     return false;
@@ -90,13 +90,13 @@ void uncut(AppState& state) {
 
 bool save_curves(AppState& state) {
   CurveTool& tool = state.curve_tool;
-  if (!state.uploaded_source || !state.uploaded_source->mesh || !state.source_graph) {
-    tool.error = "save: the curve tool needs a mesh file";
+  if (!state.uploaded_source || !state.uploaded_source->curve_mesh() || !state.source_graph) {
+    tool.error = "save: no surface the curves are on";
     return false;
   }
   smooth_curves(tool, *state.source_graph);
   try {
-    save_tool_curves(tool, state.uploaded_source->mesh->num_vertices(), tool.path);
+    save_tool_curves(tool, state.uploaded_source->curve_mesh()->num_vertices(), tool.path);
   } catch (const std::exception& e) {
     tool.error = e.what();
     return false;
@@ -108,13 +108,13 @@ bool save_curves(AppState& state) {
 
 bool load_curves(AppState& state) {
   CurveTool& tool = state.curve_tool;
-  if (!state.uploaded_source || !state.uploaded_source->mesh) {
-    tool.error = "load: the curve tool needs a mesh file";
+  if (!state.uploaded_source || !state.uploaded_source->curve_mesh()) {
+    tool.error = "load: no surface to load curves onto";
     return false;
   }
   const size_t before = tool.curves.size();
   try {
-    load_tool_curves(tool, *state.uploaded_source->mesh, tool.path);
+    load_tool_curves(tool, *state.uploaded_source->curve_mesh(), tool.path);
   } catch (const std::exception& e) {
     tool.error = e.what();
     return false;
@@ -126,18 +126,18 @@ bool load_curves(AppState& state) {
 
 void sync_curve_tool(AppState& state, const FlattenOutput& out) {
   CurveTool& tool = state.curve_tool;
-  if (tool.mesh_path != out.source->mesh_path) {
+  if (tool.mesh_path != out.source->curve_key()) {
     CurveTool fresh;
     fresh.active = tool.active;
     fresh.smoothing = tool.smoothing;
     fresh.path = tool.path;
-    fresh.mesh_path = out.source->mesh_path;
+    fresh.mesh_path = out.source->curve_key();
     fresh.serial = tool.serial + 1;
     tool = std::move(fresh);
   }
-  if (out.cuts && tool.curves.empty() && out.source->mesh) {
+  if (out.cuts && tool.curves.empty() && out.source->curve_mesh()) {
     try {
-      add_loaded_curves(tool, *out.source->mesh, *out.cuts, out.cuts_name);
+      add_loaded_curves(tool, *out.source->curve_mesh(), *out.cuts, out.cuts_name);
     } catch (const std::exception& e) {  // the job cut along them, so they fit: not expected
       tool.error = e.what();
     }

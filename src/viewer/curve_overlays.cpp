@@ -10,7 +10,7 @@ namespace unfurl::viewer {
 void prepare_curve_overlays(AppState& state) {
   CurveToolLines& o = state.curve_lines;
   CurveTool& tool = state.curve_tool;
-  const TriMesh* mesh = state.uploaded_source && state.uploaded_source->mesh ? &*state.uploaded_source->mesh : nullptr;
+  const TriMesh* mesh = state.uploaded_source ? state.uploaded_source->curve_mesh() : nullptr;
   if (!mesh || !state.source_graph || tool.curves.empty()) {
     if (o.serial != -1 || o.preview_serial != -1) o = CurveToolLines{};
     return;

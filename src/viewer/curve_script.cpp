@@ -43,7 +43,7 @@ void configure_curve_tool(AppState& state, const ViewerOptions& opt) {
 bool scripted_curve_click(AppState& state, const std::array<double, 2>& at, bool last, const ViewerOptions& opt) {
   if (!click_curve_point(state, at[0], at[1])) return false;
   const ToolCurve& c = state.curve_tool.curves[static_cast<size_t>(state.curve_tool.current)];
-  const Eigen::Vector3d x = position(*state.uploaded_source->mesh, c.picks.back());
+  const Eigen::Vector3d x = position(*state.uploaded_source->curve_mesh(), c.picks.back());
   std::printf("curve point %g,%g: (%.6f, %.6f, %.6f) on %s\n", at[0], at[1], x.x(), x.y(), x.z(),
               point_text(c.picks.back()).c_str());
   if (!last) return true;

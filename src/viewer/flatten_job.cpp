@@ -39,6 +39,13 @@ std::pair<int, int> spec_grid(const SurfaceSpec& spec, const ParametricSurface& 
   return {nu, nv};
 }
 
+std::string LoadedSource::curve_key() const {
+  if (!spec) return mesh_path + " in " + length_unit_name(mesh_units);
+  std::string key = description + " " + spec->formula + " " + spec->domain;
+  for (const auto& [k, v] : spec->params) key += " " + k + "=" + std::to_string(v);
+  return key;
+}
+
 std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
   if (in.reuse && ((in.surface && in.reuse->requested == in.surface) ||
                    (!in.surface && !in.reuse->spec && in.reuse->mesh_path == in.mesh_path &&
@@ -58,6 +65,7 @@ std::shared_ptr<const LoadedSource> load_source(const FlattenInput& in) {
       s->note = static_cast<const FormulaSurface&>(*s->surface).orientation_note();
     }
     s->grid = sample_grid(*s->surface, nu, nv);
+    s->grid_mesh = grid_to_mesh(*s->grid);
     s->catmull = assembled_mesh(flatten_catmull(*s->grid));
     s->catmull_label = "Catmull";
     s->description = s->surface->name() + " " + std::to_string(nu) + " x " + std::to_string(nv);
@@ -96,12 +104,12 @@ FlattenOutput run_flatten_job(const FlattenInput& in, Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   out.cuts = in.cuts;
   out.cuts_name = in.cuts_name;
-  if (in.cuts && !src.mesh)
-    throw InvalidInput(error_message(in.cuts_name, "cutting along curves needs a mesh file, not a parametric surface"));
+  if (in.cuts && !method.on_mesh)  // the pieces of a cut surface are meshes
+    throw InvalidInput(error_message(in.cuts_name, "the pieces of a cut are meshes, and " + in.method + " " + method.mesh_refusal));
   if (in.cuts) {
     if (!in.pieces.specs.empty())
       throw InvalidInput(error_message(in.cuts_name, "picked pieces are on the uncut mesh: remove them or uncut"));
-    auto cut = std::make_shared<const CutResult>(cut_along_curves(*src.mesh, *in.cuts, in.cuts_name));
+    auto cut = std::make_shared<const CutResult>(cut_along_curves(*src.curve_mesh(), *in.cuts, in.cuts_name));
     FlattenOptions opts = in.options;
     PieceList automatic = in.pieces;
     automatic.auto_cover = true;  // the pieces of the cut are covered by the automatic rule

@@ -56,7 +56,15 @@ struct LoadedSource {
   TriMesh catmull;  ///< left of the split view: Catmull's mapping (mm) or, for a mesh, a planar projection
   std::string catmull_label;
   std::optional<TriMesh> mesh;  ///< mesh file only
+  /// Surfaces only: the grid welded into a mesh (grid_to_mesh, no UVs), the one `unfurl sample --out
+  /// X.obj` writes on the same grid: what seam curves are drawn on and cut along.
+  std::optional<TriMesh> grid_mesh;
   std::string description;      ///< for the panels, e.g. "cone 61 x 41"
+  /// The mesh seam curves are drawn on and cut along: the mesh file's, or the surface's grid_mesh.
+  const TriMesh* curve_mesh() const { return mesh ? &*mesh : grid_mesh ? &*grid_mesh : nullptr; }
+  /// What the curves drawn on it belong to: the mesh file, or the surface as sampled (name, grid,
+  /// parameters); curves drawn on one source are dropped on another.
+  std::string curve_key() const;
 };
 
 /// Everything a job needs, copied in.
@@ -68,8 +76,8 @@ struct FlattenInput {
   std::string method = "geodesic";
   FlattenOptions options;  ///< the method options (registry); options.pieces is replaced by `pieces`
   PieceList pieces;
-  /// Mesh files: cut the mesh along these curves first and flatten the pieces (flatten_cut, as
-  /// `unfurl flatten --cuts`); `cuts_name` (the file, or the curve tool) starts the cut's messages.
+  /// Cut the mesh (a surface: its grid_mesh) along these curves first and flatten the pieces
+  /// (flatten_cut, as `unfurl flatten --cuts`, with a method that takes meshes); `cuts_name` (the file, or the curve tool) starts the cut's messages.
   std::optional<SurfaceCurveSet> cuts;
   std::string cuts_name;
 };

@@ -220,7 +220,7 @@ void handle_input(AppState& state, GLFWwindow* window) {
     state.hover.vertex.reset();
     state.hover.x = -1.0;
   } else if (x != state.hover.x || y != state.hover.y || dx != 0.0 || dy != 0.0 || scrolled) {
-    state.hover.curve = curve_under(state, x, y, scene);
+    state.hover.curve = state.curve_tool.active ? std::nullopt : curve_under(state, x, y, scene);
     state.hover.vertex = mesh_picks ? vertex_under(state, x, y, scene) : std::nullopt;
     state.hover.x = x;
     state.hover.y = y;
@@ -230,17 +230,19 @@ void handle_input(AppState& state, GLFWwindow* window) {
   m.clicks.clear();
   for (const auto& [cx, cy] : clicks) {
     if (!scene.contains(cx, cy) || io.WantCaptureMouse) continue;
-    if (const std::optional<InitialCurve> c = curve_under(state, cx, cy, scene)) pick_curve(state, *c);
-    if (state.use_mesh && state.curve_tool.active) {
+    if (state.curve_tool.active) {  // on a mesh file or a surface, the curve tool's clicks are its own
       click_curve_point(state, cx, cy);
-    } else if (state.use_mesh) {
+      continue;
+    }
+    if (const std::optional<InitialCurve> c = curve_under(state, cx, cy, scene)) pick_curve(state, *c);
+    if (state.use_mesh) {
       const std::optional<int> v = vertex_under(state, cx, cy, scene);
       if (v) click_mesh_vertex(state, *v);
     }
   }
-  if (!io.WantCaptureKeyboard && state.use_mesh && state.curve_tool.active) handle_curve_keys(state, window);
+  if (!io.WantCaptureKeyboard && state.curve_tool.active) handle_curve_keys(state, window);
   // The curve tool's preview of the next leg, after the clicks and keys of this frame changed the curve.
-  if (state.use_mesh && state.curve_tool.active) {
+  if (state.curve_tool.active) {
     const bool free = over_scene && !m.panning && !m.rotating;
     update_curve_preview(state, free ? std::optional(std::pair{x, y}) : std::nullopt,
                          x != m.preview_x || y != m.preview_y || dx != 0.0 || dy != 0.0 || scrolled);

@@ -172,7 +172,7 @@ int run(const viewer::ViewerOptions& opt) {
         const std::array<double, 2> at = opt.clicks[next_click++];
         click_pending = next_click < opt.clicks.size();
         bool ok = true;
-        if (state.use_mesh && state.curve_tool.active) {
+        if (state.curve_tool.active) {
           // The curve tool: each click adds a surface point; after the last, close, end or cut.
           if (!viewer::scripted_curve_click(state, at, !click_pending, opt)) {
             std::fprintf(stderr, "unfurl-viewer: --click %g,%g: %s\n", at[0], at[1], state.curve_tool.error.c_str());

@@ -122,9 +122,10 @@ std::string viewer_usage() {
          "with --view pattern.\n"
          "--isolines FIELD draws N (--isoline-levels, default 10) isolines of a vertex field on the surface,\n"
          "or of the geodesic distance from the selected (last picked) piece's initial curve.\n"
-         "--cuts CURVES.json (a mesh file) cuts the mesh along the curves of the file, as `unfurl flatten\n"
-         "--cuts` does, flattens the pieces with the method and shows the curves in the curve tool.\n"
-         "--curve-tool turns the curve tool on: the --click points draw a seam curve on the mesh (joined by\n"
+         "--cuts CURVES.json cuts the mesh (a surface: its grid's mesh, as `unfurl sample --out X.obj`\n"
+         "writes it) along the curves of the file, as `unfurl flatten --cuts` does, flattens the pieces with\n"
+         "the method (one that takes meshes) and shows the curves in the curve tool.\n"
+         "--curve-tool turns the curve tool on: the --click points draw a seam curve on the surface (joined by\n"
          "shortest paths), closed with --close-curve, smoothed within --max-deviation D mm (default 1) with\n"
          "closeness --balance B in [0, 1) (default 0), as `unfurl curve smooth` takes them; --cut-curves then\n"
          "cuts along the tool's curves and flattens the pieces, --save-curves FILE writes them at the end.\n"
@@ -146,9 +147,9 @@ std::string viewer_usage() {
          "Mouse and keys: left drag orbits (pans in the pattern view), right drag pans, the wheel zooms,\n"
          "a click picks the isoparametric under the cursor (on a mesh file: adds the vertex under it to\n"
          "the curve being drawn; the last vertex again, or Enter, grows the piece; the first one closes\n"
-         "the curve; Escape drops it; with the curve tool on, a click adds the surface point under it (a\n"
-         "pale line previews the path it adds), Backspace removes the last point, C closes the curve, Enter\n"
-         "ends it), R resets the view, Ctrl+Q quits.\n"
+         "the curve; Escape drops it); with the curve tool on, on a mesh file or a surface, a click adds\n"
+         "the surface point under it (a pale line previews the path it adds), Backspace removes the last\n"
+         "point, C closes the curve, Enter ends it; R resets the view, Ctrl+Q quits.\n"
          "Heat fields: " +
          fields + ".\n";
 }
@@ -345,9 +346,6 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
     require_regular_samples(*s, nu, nv);
     o.surface = s->name();
   }
-  // As `unfurl flatten` refuses it (cli/flatten_run.cpp).
-  if (!o.cuts_path.empty() && o.mesh_path.empty())
-    throw cli::UsageError("--cuts " + o.cuts_path + ": cutting along curves needs a mesh file, not a parametric surface");
   if (!o.cuts_path.empty()) o.cuts = read_surface_curves(o.cuts_path);  // IoError / InvalidInput naming the file
   if ((o.close_curve || o.cut_curves || !o.save_curves.empty()) && !o.curve_tool)
     bad(o.close_curve ? "--close-curve" : o.cut_curves ? "--cut-curves" : "--save-curves", "needs --curve-tool");

@@ -347,6 +347,81 @@ TEST(CurveTool, CutAlongAClosedCurveGivesTwoPiecesWithSeamsOnTheCurve) {
   EXPECT_FALSE(v.state.result->cut);
 }
 
+// The curve tool on a built-in surface: the clicks are ray-cast against its grid's welded mesh (the one
+// `unfurl sample --out X.obj` writes), not taken as isoparametric picks; a cut along a closed curve
+// flattens two mesh pieces whose areas add up to the grid mesh's; a surface-only method is refused
+// for the cut, and another surface drops the curves.
+TEST(CurveTool, OnABuiltInSurfaceClicksDrawOnItsGridMeshAndACutFlattensThePieces) {
+  render::OsmesaContext gl{kW, kH};
+  AppState state;
+  state.use_mesh = false;
+  state.surface = SurfaceSpec{"sphere", {}, 33, 33};
+  state.method = "geodesic";
+  state.scene.mode = render::ViewMode::catmull;
+  state.layout.scene = WindowRect{0, 0, kW, kH};
+  state.layout.target = render::RenderTarget{0, kW, kH, 0, 0};
+  auto apply_next = [&] {
+    while (!apply_worker_result(state, kW, kH)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  };
+  request_flatten(state);
+  apply_next();
+  ASSERT_TRUE(state.result) << state.error;
+  const LoadedSource& src = *state.uploaded_source;
+  ASSERT_TRUE(src.grid_mesh);
+  ASSERT_EQ(src.curve_mesh(), &*src.grid_mesh);
+  EXPECT_EQ(src.grid_mesh->num_vertices(), grid_to_mesh(*src.grid).num_vertices());
+  EXPECT_EQ(src.grid_mesh->num_vertices(), 33 * 33 - 33 - 2 * 31);  // the seam welded, each pole one vertex
+  ASSERT_TRUE(state.source_graph);
+  EXPECT_EQ(state.source_graph->mesh, &*src.grid_mesh);
+  EXPECT_EQ(state.curve_tool.mesh_path, src.curve_key());
+
+  CurveTool& tool = state.curve_tool;
+  tool.active = true;
+  const size_t picked = state.pieces.specs.size();
+  for (int k = 0; k < 6; ++k) {
+    const double a = 2 * M_PI * k / 6;
+    ASSERT_TRUE(click_curve_point(state, kW / 2.0 + 55 * std::cos(a), kH / 2.0 + 55 * std::sin(a))) << tool.error;
+  }
+  EXPECT_EQ(state.pieces.specs.size(), picked);  // no isoparametric was picked
+  ASSERT_TRUE(close_curve(tool, *state.source_graph));
+  // The curve's points are places on the grid mesh, every segment inside one of its triangles.
+  EXPECT_NO_THROW(check_surface_curves(*src.grid_mesh, tool_curve_set(tool, src.grid_mesh->num_vertices()), "tool"));
+  state.method = "revolution";  // grid-only: its pieces are no meshes
+  ASSERT_TRUE(cut_along_tool_curves(state)) << tool.error;
+  apply_next();
+  EXPECT_NE(state.error.find("the pieces of a cut are meshes, and revolution"), std::string::npos) << state.error;
+  state.method = "arap";
+  ASSERT_TRUE(cut_along_tool_curves(state)) << tool.error;
+  apply_next();
+  ASSERT_TRUE(state.result && state.result->cut) << state.error;
+  const FlattenOutput& r = *state.result;
+  EXPECT_EQ(r.cut->pieces.size(), 2u);
+  EXPECT_GE(r.flat.num_pieces, 2);
+  EXPECT_TRUE(r.problems.empty());
+  EXPECT_EQ(r.seams.open, r.seams.edges);
+  EXPECT_GT(r.seams.edges, 0);
+  auto area = [](const TriMesh& m, const std::vector<int>& faces) {
+    double sum = 0;
+    for (int f : faces)
+      sum += 0.5 * (m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0))).cross(m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0))).norm();
+    return sum;
+  };
+  std::vector<int> all(static_cast<size_t>(src.grid_mesh->num_faces()));
+  for (size_t f = 0; f < all.size(); ++f) all[f] = static_cast<int>(f);
+  const double whole = area(*src.grid_mesh, all);
+  EXPECT_NEAR(area(r.cut->refined, r.cut->pieces[0].faces) + area(r.cut->refined, r.cut->pieces[1].faces), whole,
+              1e-9 * whole);
+  // Another surface: the curves drawn on the sphere are dropped.
+  uncut(state);
+  state.surface = SurfaceSpec{"cone", {}, 0, 0};
+  state.method = "geodesic";
+  request_flatten(state);
+  apply_next();
+  ASSERT_TRUE(state.result) << state.error;
+  EXPECT_TRUE(state.curve_tool.curves.empty());
+  EXPECT_EQ(state.curve_tool.mesh_path, state.uploaded_source->curve_key());
+}
+
 // The smoothed points of two results are the same points.
 void expect_same_curve(const SurfaceCurve& a, const SurfaceCurve& b) {
   ASSERT_EQ(a.points.size(), b.points.size());

@@ -234,9 +234,10 @@ TEST(ViewerOptions, CutsAndTheCurveToolAsTheCommandLineTakesThem) {
   ASSERT_EQ(o.cuts->curves.size(), 1u);
   EXPECT_EQ(o.cuts->curves[0].name, "seam");
   EXPECT_EQ(o.cuts->curves[0].points[1].t, 0.25);
-  // The command line's refusal of a surface, word for word.
-  EXPECT_EQ(error_of({"--surface", "sphere", "--cuts", path.c_str()}),
-            "--cuts " + path + ": cutting along curves needs a mesh file, not a parametric surface");
+  // A surface is cut as its grid's mesh, as on the command line: the file is read the same.
+  const ViewerOptions on_surface = parse({"--surface", "sphere", "--cuts", path.c_str(), "--method", "arap"});
+  ASSERT_TRUE(on_surface.cuts);
+  EXPECT_EQ(on_surface.cuts->vertex_count, 4);
   const std::string missing = path + ".missing";
   EXPECT_NE(error_of({"mesh.off", "--cuts", missing.c_str()}).find(missing), std::string::npos);
   std::ofstream(path) << "{\"format\": \"unfurl-curves\", \"version\": 1, \"vertex_count\": 4, \"curves\": [], \"colour\": 1}";

@@ -51,8 +51,8 @@ void draw_curve_rows(AppState& state) {
 
 void draw_curve_panel(AppState& state) {
   CurveTool& tool = state.curve_tool;
-  if (!state.use_mesh || !state.source_graph) {
-    ImGui::TextDisabled("seam curves are drawn on mesh files");
+  if (!state.source_graph) {
+    ImGui::TextDisabled("no surface to draw seam curves on");
     return;
   }
   ImGui::Checkbox("draw curves", &tool.active);
