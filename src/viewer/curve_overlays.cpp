@@ -12,7 +12,7 @@ void prepare_curve_overlays(AppState& state) {
   CurveTool& tool = state.curve_tool;
   // First, so a job's outcome is taken (and dropped) even when its curves are gone.
   update_curve_smoothing(state);
-  const TriMesh* mesh = state.uploaded_source && state.uploaded_source->mesh ? &*state.uploaded_source->mesh : nullptr;
+  const TriMesh* mesh = state.uploaded_source ? state.uploaded_source->curve_mesh() : nullptr;
   if (!mesh || !state.source_graph || tool.curves.empty()) {
     if (o.serial != -1 || o.preview_serial != -1) o = CurveToolLines{};
     return;
