@@ -1,9 +1,13 @@
 #pragma once
 /// Appending binary data to a tinygltf Model being written: buffer 0 grows by 4-byte aligned
 /// bufferViews (Khronos glTF 2.0 specification, section 3.6.2.4 "Data Alignment"), each with its
-/// accessor. Shared by the writers gltf_write.cpp and gltf_flattening.cpp.
+/// accessor (triangle indices and positions with their bounds among them). Shared by the writers
+/// gltf_write.cpp and gltf_flattening.cpp.
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -38,6 +42,35 @@ int add_accessor(tinygltf::Model& model, const std::vector<T>& values, int compo
   acc.count = values.size() / static_cast<std::size_t>(per);
   model.accessors.push_back(acc);
   return static_cast<int>(model.accessors.size()) - 1;
+}
+
+/// Appends the triangle indices `indices` of a primitive with `vertex_count` vertices as an index
+/// accessor: UNSIGNED_SHORT while every index stays below the u16 primitive-restart value 65535
+/// (vertex_count <= 65535), else UNSIGNED_INT; returns the accessor's index.
+inline int add_indices(tinygltf::Model& model, const std::vector<std::uint32_t>& indices, std::size_t vertex_count) {
+  if (vertex_count <= 65535) {
+    const std::vector<std::uint16_t> small(indices.begin(), indices.end());
+    return add_accessor(model, small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
+                        TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  }
+  return add_accessor(model, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+}
+
+/// Appends the float VEC3 positions `P` (x, y, z per vertex) as a POSITION accessor with the min
+/// and max of each coordinate, which the specification requires of POSITION (section 3.7.2.1);
+/// returns the accessor's index.
+inline int add_positions(tinygltf::Model& model, const std::vector<float>& P) {
+  const int acc =
+      add_accessor(model, P, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
+  std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], static_cast<double>(P[i]));
+    hi[i % 3] = std::max(hi[i % 3], static_cast<double>(P[i]));
+  }
+  model.accessors[static_cast<std::size_t>(acc)].minValues = lo;
+  model.accessors[static_cast<std::size_t>(acc)].maxValues = hi;
+  return acc;
 }
 
 }  // namespace unfurl::detail

@@ -5,14 +5,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <sstream>
 #include <vector>
 
 #include "core/error.h"
 #include "core/flatten/charts/chart_name.h"
-#include "core/io/first_occurrence_ids.h"
 #include "core/io/gltf_buffer.h"
+#include "core/io/gltf_corners.h"
+#include "core/io/gltf_document.h"
 #include "core/io/png_encode.h"
 
 namespace unfurl {
@@ -120,29 +119,15 @@ struct Writer {
     model.materials.push_back(m);
   }
 
-  int add_positions(const std::vector<float>& P) {
-    const int acc = add_accessor(model, P, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-    std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      lo[i % 3] = std::min(lo[i % 3], static_cast<double>(P[i]));
-      hi[i % 3] = std::max(hi[i % 3], static_cast<double>(P[i]));
-    }
-    model.accessors[static_cast<std::size_t>(acc)].minValues = lo;
-    model.accessors[static_cast<std::size_t>(acc)].maxValues = hi;
-    return acc;
-  }
-
   std::string bytes(bool binary) {
     if (opts.layout != GltfLayout::flat && f.source_V.rows() == 0) invalid("the flattening has no source vertices");
     if (f.charts.empty()) invalid("cannot write a flattening without pieces to glTF");
     if (!(opts.tile_mm > 0) || !std::isfinite(opts.tile_mm))
       invalid("texture tile " + std::to_string(opts.tile_mm) + " must be positive");
-    model.asset.version = "2.0";
-    model.asset.generator = "unfurl";
+    model = detail::new_gltf_model();
     tinygltf::Value::Object extras;
     extras["unfurl_texcoord_0_mm"] = tinygltf::Value(opts.tile_mm);
     model.asset.extras = tinygltf::Value(extras);
-    model.buffers.resize(1);
     add_material();
 
     // The layout's bounding box, for TEXCOORD_1.
@@ -162,20 +147,12 @@ struct Writer {
     for (std::size_t k = 0; k < f.charts.size(); ++k) {
       const Chart& c = f.charts[k];
       const std::string piece = chart_name(c, k);
-      const int nf = static_cast<int>(c.mesh.F.rows());
       const int nt = static_cast<int>(c.mesh.UV.rows());
       // glTF vertices: the distinct (vertex, UV) corners, in corner order.
-      auto key = [&](int q) { return static_cast<long long>(c.mesh.F(q / 3, q % 3)) * nt + c.mesh.FUV(q / 3, q % 3); };
-      int ng = 0;
-      const std::vector<int> gid =
-          detail::first_occurrence_ids(3 * nf, [&](int a, int b) { return key(a) < key(b); }, ng);
-      std::vector<int> gv(static_cast<std::size_t>(ng)), gt(static_cast<std::size_t>(ng));
-      std::vector<std::uint32_t> indices(3 * static_cast<std::size_t>(nf));
-      for (int q = 0; q < 3 * nf; ++q) {
-        gv[static_cast<std::size_t>(gid[q])] = c.mesh.F(q / 3, q % 3);
-        gt[static_cast<std::size_t>(gid[q])] = c.mesh.FUV(q / 3, q % 3);
-        indices[static_cast<std::size_t>(q)] = static_cast<std::uint32_t>(gid[q]);
-      }
+      const detail::GltfCorners corners = detail::gltf_corners(c.mesh.F, c.mesh.FUV, nt);
+      const std::vector<int>& gv = corners.vertex;
+      const std::vector<int>& gt = corners.uv;
+      const std::vector<std::uint32_t>& indices = corners.indices;
       if (f.source_V.rows() > static_cast<Eigen::Index>(kMaxExactFloatInt) || uv_base + nt > kMaxExactFloatInt)
         invalid("too many vertices or UVs for glTF (at most 2^24 = 16777216)");
       const std::size_t n = gv.size();
@@ -204,16 +181,7 @@ struct Writer {
       tinygltf::Primitive prim;
       prim.mode = TINYGLTF_MODE_TRIANGLES;
       prim.material = 0;
-      const auto add_indices = [&](const std::vector<std::uint32_t>& I) {
-        if (n <= 65535) {
-          const std::vector<std::uint16_t> small(I.begin(), I.end());
-          return add_accessor(model, small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
-                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        }
-        return add_accessor(model, I, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                            TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      };
-      prim.indices = add_indices(indices);
+      prim.indices = detail::add_indices(model, indices, n);
       const auto vec2 = [&](const std::vector<float>& v) {
         return add_accessor(model, v, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER);
       };
@@ -232,7 +200,7 @@ struct Writer {
                                  int indices_accessor) {
         tinygltf::Primitive p = prim;
         p.indices = indices_accessor;
-        p.attributes["POSITION"] = add_positions(P);
+        p.attributes["POSITION"] = detail::add_positions(model, P);
         p.attributes["NORMAL"] = vec3(N);
         tinygltf::Mesh mesh;
         mesh.name = piece;
@@ -251,14 +219,11 @@ struct Writer {
         if (c.placement.mirror) {
           std::vector<std::uint32_t> turned = indices;
           for (std::size_t t = 0; t < turned.size(); t += 3) std::swap(turned[t + 1], turned[t + 2]);
-          flat_indices = add_indices(turned);
+          flat_indices = detail::add_indices(model, turned, n);
         }
         add_piece(Pf, Nf, flat_nodes, flat_indices);
       }
     }
-    std::vector<unsigned char>& bin = model.buffers[0].data;
-    bin.resize((bin.size() + 3) / 4 * 4, 0);
-
     if (!surface_nodes.empty()) {
       tinygltf::Scene s;
       s.name = "surface";
@@ -272,15 +237,7 @@ struct Writer {
       model.scenes.push_back(s);
     }
     model.defaultScene = 0;
-
-    std::ostringstream out;
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/true, /*writeBinary=*/binary) || !out)
-      throw IoError(error_message(name, "tinygltf could not serialise the glTF document"));
-    std::string result = std::move(out).str();
-    if (binary && result.size() > std::numeric_limits<std::uint32_t>::max())
-      invalid("flattening too large for a glTF binary (4 GiB)");
-    return result;
+    return detail::gltf_document_bytes(model, binary, name, "flattening");
   }
 };
 

@@ -1,18 +1,17 @@
 #include <tiny_gltf.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numeric>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
-#include "core/io/first_occurrence_ids.h"
 #include "core/io/gltf.h"
 #include "core/io/gltf_buffer.h"
+#include "core/io/gltf_corners.h"
+#include "core/io/gltf_document.h"
 #include "core/io/mesh_file.h"
 
 namespace unfurl {
@@ -57,21 +56,13 @@ std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
       }
     }
   } else {
-    const int nc = 3 * nf;
-    auto key = [&](int c) { return static_cast<long long>(mesh.F(c / 3, c % 3)) * nt + mesh.FUV(c / 3, c % 3); };
-    int ng = 0;
-    const std::vector<int> gid = detail::first_occurrence_ids(
-        nc, [&](int a, int b) { return key(a) < key(b); }, ng);
-    gv.resize(static_cast<std::size_t>(ng));
-    gt.resize(static_cast<std::size_t>(ng));
+    detail::GltfCorners corners = detail::gltf_corners(mesh.F, mesh.FUV, nt);
+    gv = std::move(corners.vertex);
+    gt = std::move(corners.uv);
+    indices = std::move(corners.indices);
     std::vector<char> vused(static_cast<std::size_t>(nv), 0), tused(static_cast<std::size_t>(nt), 0);
-    for (int c = 0; c < nc; ++c) {
-      const int v = mesh.F(c / 3, c % 3), t = mesh.FUV(c / 3, c % 3);
-      gv[gid[c]] = v;
-      gt[gid[c]] = t;
-      vused[v] = tused[t] = 1;
-      indices[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(gid[c]);
-    }
+    for (std::size_t g = 0; g < gv.size(); ++g)
+      vused[static_cast<std::size_t>(gv[g])] = tused[static_cast<std::size_t>(gt[g])] = 1;
     for (int v = 0; v < nv; ++v) {
       if (!vused[v]) {
         gv.push_back(v);
@@ -87,25 +78,12 @@ std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
   }
   const std::size_t ng = gv.size();
 
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "unfurl";
-  model.buffers.resize(1);
+  tinygltf::Model model = detail::new_gltf_model();
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
-
-  // Indices: u16 when the largest index stays below the u16 restart value 65535.
-  if (ng <= 65535) {
-    const std::vector<std::uint16_t> small(indices.begin(), indices.end());
-    prim.indices = add_accessor(model, small, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
-                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  } else {
-    prim.indices = add_accessor(model, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  }
+  prim.indices = detail::add_indices(model, indices, ng);
   {
     std::vector<float> P(3 * ng);
-    std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
     for (std::size_t g = 0; g < ng; ++g) {
       for (int c = 0; c < 3; ++c) {
         const float x = static_cast<float>(mesh.V(gv[g], c));
@@ -113,16 +91,10 @@ std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
           throw InvalidInput(
               error_message(path, "vertex " + std::to_string(gv[g]) + " coordinate exceeds the float range"));
         }
-        lo[c] = std::min(lo[c], static_cast<double>(x));
-        hi[c] = std::max(hi[c], static_cast<double>(x));
         P[3 * g + c] = x;
       }
     }
-    const int pos =
-        add_accessor(model, P, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-    model.accessors[pos].minValues = lo;
-    model.accessors[pos].maxValues = hi;
-    prim.attributes["POSITION"] = pos;
+    prim.attributes["POSITION"] = detail::add_positions(model, P);
   }
   if (uv) {
     std::vector<float> T(2 * ng);
@@ -142,8 +114,6 @@ std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
     prim.attributes["_UNFURL_UV"] = add_accessor(model, as_floats(gt), TINYGLTF_COMPONENT_TYPE_FLOAT,
                                                  TINYGLTF_TYPE_SCALAR, TINYGLTF_TARGET_ARRAY_BUFFER);
   }
-  std::vector<unsigned char>& bin = model.buffers[0].data;
-  bin.resize((bin.size() + 3) / 4 * 4, 0);
 
   model.meshes.resize(1);
   model.meshes[0].primitives.push_back(std::move(prim));
@@ -152,19 +122,7 @@ std::string gltf_bytes(const TriMesh& mesh, bool glb, const std::string& path) {
   model.scenes.resize(1);
   model.scenes[0].nodes = {0};
   model.defaultScene = 0;
-
-  // Serialised in memory and written by write_file_bytes: tinygltf 2.7's WriteGltfSceneToFile reports
-  // success for a .glb it could not open and checks no write error (see gltf.h).
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/true, /*writeBinary=*/glb) || !out) {
-    throw IoError(error_message(path, "tinygltf could not serialise the glTF document"));
-  }
-  const std::string bytes = std::move(out).str();
-  if (glb && bytes.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw InvalidInput(error_message(path, "mesh too large for a glTF binary (4 GiB)"));
-  }
-  return bytes;
+  return detail::gltf_document_bytes(model, glb, path, "mesh");
 }
 
 }  // namespace unfurl

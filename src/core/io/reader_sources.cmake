@@ -14,6 +14,8 @@ set(UNFURL_READER_SOURCES
   io/gltf_accessors.cpp
   io/glb_container.cpp
   io/gltf_write.cpp
+  io/gltf_corners.cpp
+  io/gltf_document.cpp
   io/mesh_file.cpp
   mesh/topology.cpp
   mesh/validate.cpp)

@@ -5,6 +5,9 @@ target_sources(unfurl_tests PRIVATE
   ply_test.cpp
   gltf_test.cpp
   gltf_flattening_test.cpp
+  gltf_corners_test.cpp
+  gltf_buffer_test.cpp
+  gltf_document_test.cpp
   png_encode_test.cpp
   glb_container_test.cpp
   first_occurrence_ids_test.cpp
