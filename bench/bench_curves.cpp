@@ -23,39 +23,14 @@
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/flatten/mesh/shortest_edge_path.h"
 #include "core/io/mesh_file.h"
+#include "core/mesh/sphere_mesh.h"
 
 namespace {
 
 using namespace unfurl;
 
-// Latitude-longitude sphere of radius R (rings x sectors quads, triangles at the poles).
-TriMesh uv_sphere(int rings, int sectors, double R) {
-  TriMesh mesh;
-  const int nv = 2 + (rings - 1) * sectors;
-  mesh.V.resize(nv, 3);
-  mesh.V.row(0) << 0, 0, R;
-  mesh.V.row(nv - 1) << 0, 0, -R;
-  for (int i = 1; i < rings; ++i)
-    for (int j = 0; j < sectors; ++j) {
-      const double th = M_PI * i / rings, ph = 2 * M_PI * j / sectors;
-      mesh.V.row(1 + (i - 1) * sectors + j) << R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph), R * std::cos(th);
-    }
-  std::vector<Eigen::Vector3i> F;
-  const auto id = [&](int i, int j) { return 1 + (i - 1) * sectors + (j % sectors); };
-  for (int j = 0; j < sectors; ++j) F.push_back({0, id(1, j), id(1, j + 1)});
-  for (int i = 1; i + 1 < rings; ++i)
-    for (int j = 0; j < sectors; ++j) {
-      F.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  for (int j = 0; j < sectors; ++j) F.push_back({nv - 1, id(rings - 1, j + 1), id(rings - 1, j)});
-  mesh.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t i = 0; i < F.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
-  return mesh;
-}
-
 struct Case {
-  TriMesh mesh = uv_sphere(224, 224, 100.0);  // 99 904 triangles, edges about 1.4-2.8 mm
+  TriMesh mesh = uv_sphere_mesh(224, 224, 100.0);  // 99 904 triangles, edges about 1.4-2.8 mm
   MeshGraph g = mesh_graph(mesh);
   TriangleGrid grid = triangle_grid(mesh);
   std::vector<Eigen::Vector3d> xs;

@@ -3,4 +3,5 @@ target_sources(unfurl_core PRIVATE
   validate.cpp
   uv_charts.cpp
   uv_outline.cpp
-  orientation.cpp)
+  orientation.cpp
+  sphere_mesh.cpp)

@@ -8,10 +8,11 @@
 namespace unfurl::test {
 
 /// The icosahedron subdivided `levels` times, vertices pushed onto the sphere of radius R about 0
-/// (20 * 4^levels faces, outward).
+/// (20 * 4^levels faces, outward): icosphere_mesh (core/mesh/sphere_mesh.h).
 TriMesh icosphere(int levels, double R);
 
-/// Latitude-longitude sphere of radius R: `rings` rings between the poles, `sectors` around (outward).
+/// Latitude-longitude sphere of radius R: `rings` rings between the poles, `sectors` around (outward):
+/// uv_sphere_mesh (core/mesh/sphere_mesh.h).
 TriMesh uv_sphere(int rings, int sectors, double R);
 
 /// The square [0, size]^2 at z = 0 as an n x n grid of quads, each split along a diagonal chosen by a
