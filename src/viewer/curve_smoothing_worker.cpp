@@ -23,47 +23,7 @@ CurveSmoothingOutcome run_curve_smoothing(const CurveSmoothingInput& in) {
   return out;
 }
 
-CurveSmoothingWorker::~CurveSmoothingWorker() {
-  queued_.reset();
-  if (running_.valid()) running_.wait();
-}
-
-void CurveSmoothingWorker::launch(CurveSmoothingInput input) {
-  running_ = std::async(std::launch::async, [in = std::move(input)]() { return run_curve_smoothing(in); });
-}
-
-void CurveSmoothingWorker::request(CurveSmoothingInput input) {
-  if (!running_.valid()) {
-    launch(std::move(input));
-    return;
-  }
-  queued_ = std::move(input);
-}
-
-std::optional<CurveSmoothingOutcome> CurveSmoothingWorker::poll() {
-  if (running_.valid()) {
-    if (running_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
-    CurveSmoothingOutcome o = running_.get();
-    if (queued_) {
-      CurveSmoothingInput next = std::move(*queued_);
-      queued_.reset();
-      launch(std::move(next));
-    }
-    return o;
-  }
-  if (queued_) {
-    CurveSmoothingInput next = std::move(*queued_);
-    queued_.reset();
-    launch(std::move(next));
-  }
-  return std::nullopt;
-}
-
-std::optional<CurveSmoothingOutcome> CurveSmoothingWorker::wait() {
-  if (!running_.valid() && queued_) poll();  // start the queued one
-  if (!running_.valid()) return std::nullopt;
-  running_.wait();
-  return poll();
-}
+CurveSmoothingWorker::CurveSmoothingWorker()
+    : jobs_([](const CurveSmoothingInput& in, Progress&) { return run_curve_smoothing(in); }, NewerRequest::waits) {}
 
 }  // namespace unfurl::viewer

@@ -4,15 +4,16 @@
 /// curves, the options and a shared reference to the graph, which keeps its mesh alive); a newer
 /// request while a job runs is queued, replacing any queued before (the running job, which the
 /// smoothing cannot interrupt, finishes and its outcome is still handed back: the caller drops what
-/// is out of date by its tickets). No GL, no ImGui.
-#include <future>
+/// is out of date by its tickets; latest_job_worker.h). No GL, no ImGui.
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/curves/smooth_surface_curve.h"
 #include "core/flatten/mesh/mesh_graph.h"
+#include "latest_job_worker.h"
 
 namespace unfurl::viewer {
 
@@ -47,30 +48,28 @@ CurveSmoothingOutcome run_curve_smoothing(const CurveSmoothingInput& in);
 
 class CurveSmoothingWorker {
  public:
-  CurveSmoothingWorker() = default;
+  CurveSmoothingWorker();
   CurveSmoothingWorker(const CurveSmoothingWorker&) = delete;
   CurveSmoothingWorker& operator=(const CurveSmoothingWorker&) = delete;
   /// Drops the queued job and waits for the running one.
-  ~CurveSmoothingWorker();
+  ~CurveSmoothingWorker() = default;
 
   /// A new ticket, never handed out before by this worker.
   long long ticket() { return ++tickets_; }
   /// Starts `input` now, or, while a job runs, queues it (replacing the input queued before, whose
   /// curves are then never smoothed).
-  void request(CurveSmoothingInput input);
+  void request(CurveSmoothingInput input) { jobs_.request(std::move(input)); }
   /// Non-blocking: the outcome of a job that finished since the last call, if any; starts the queued
   /// input when the running job has finished.
-  std::optional<CurveSmoothingOutcome> poll();
+  std::optional<CurveSmoothingOutcome> poll() { return jobs_.poll(); }
   /// Blocks until the running job finishes and returns its outcome (nullopt when none runs); the
   /// queued input, if any, starts then.
-  std::optional<CurveSmoothingOutcome> wait();
+  std::optional<CurveSmoothingOutcome> wait() { return jobs_.wait_for_running(); }
   /// True while a job runs or waits in the queue.
-  bool busy() const { return running_.valid() || queued_.has_value(); }
+  bool busy() const { return jobs_.busy(); }
 
  private:
-  void launch(CurveSmoothingInput input);
-  std::future<CurveSmoothingOutcome> running_;
-  std::optional<CurveSmoothingInput> queued_;
+  LatestJobWorker<CurveSmoothingInput, CurveSmoothingOutcome> jobs_;  ///< NewerRequest::waits
   long long tickets_ = 0;
 };
 

@@ -11,6 +11,7 @@ if(TARGET unfurl_viewer_logic)
     flatten_job_test.cpp
     formula_box_test.cpp
     heat_fields_test.cpp
+    latest_job_worker_test.cpp
     layout_test.cpp
     mesh_picking_test.cpp
     mesh_pieces_test.cpp
