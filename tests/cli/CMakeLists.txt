@@ -89,14 +89,19 @@ endif()
 # CAD files (STEP, IGES) on the command line: flatten face by face, --face, the report's cad
 # section and seams, info and analyze, and the one-line errors (needs Open CASCADE: UNFURL_CAD).
 if(TARGET unfurl_cad_fixtures)
+  # The CAD files of both scripts, written once by unfurl_cad_fixtures (a CTest fixture; the scripts
+  # only read them and write into their own scratch folders).
+  set(UNFURL_CLI_CAD_FILES ${PROJECT_BINARY_DIR}/test_scratch/cli_cad_files)
+  add_test(NAME cli_cad_files COMMAND $<TARGET_FILE:unfurl_cad_fixtures> ${UNFURL_CLI_CAD_FILES})
+  set_tests_properties(cli_cad_files PROPERTIES LABELS cli FIXTURES_SETUP cli_cad_files)
   add_test(NAME cli_cad
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cad_test.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/cli_cad
-                   $<TARGET_FILE:unfurl_cad_fixtures>)
-  set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300)
+                   ${UNFURL_CLI_CAD_FILES})
+  set_tests_properties(cli_cad PROPERTIES LABELS cli TIMEOUT 300 FIXTURES_REQUIRED cli_cad_files)
   # `unfurl render` of a STEP file: the flat and pattern views checked in the PNGs.
   add_test(NAME cli_render_cad
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cad_test.sh $<TARGET_FILE:unfurl>
                    ${PROJECT_BINARY_DIR}/test_scratch/render_cad $<TARGET_FILE:unfurl_png_check>
-                   $<TARGET_FILE:unfurl_cad_fixtures>)
-  set_tests_properties(cli_render_cad PROPERTIES LABELS "cli;render" TIMEOUT 300)
+                   ${UNFURL_CLI_CAD_FILES})
+  set_tests_properties(cli_render_cad PROPERTIES LABELS "cli;render" TIMEOUT 300 FIXTURES_REQUIRED cli_cad_files)
 endif()

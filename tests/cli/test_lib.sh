@@ -1,5 +1,6 @@
 # Shared by the command-line test scripts (sourced after UNFURL and TMP are set): the pass/fail
-# counters, `expect` for one run of unfurl, and `finish` for the summary and exit status.
+# counters, `expect` for one run of unfurl, `require_cad_files` for the CAD scripts, and `finish` for
+# the summary and exit status.
 fails=0
 passes=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -23,6 +24,15 @@ expect() {
   else
     pass
   fi
+}
+
+# require_cad_files <dir>: exits with a failure unless <dir> holds the CAD models unfurl_cad_fixtures
+# writes (tests/core/cad/write_cad_fixtures.cpp; the CTest fixture cli_cad_files).
+require_cad_files() {
+  local f
+  for f in cylinder.step cone.step half_cylinder.step patch.step cylinder.igs split_cylinder.step box.step; do
+    [ -s "$1/$f" ] || { echo "FAIL: $1/$f is missing (written by unfurl_cad_fixtures, the test cli_cad_files)"; exit 1; }
+  done
 }
 
 # finish: prints the counts; the script's exit status is 0 only without a failure.
