@@ -217,11 +217,11 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
     run.in.mesh = curve_mesh(run.in, "--cuts");
     run.in.grid.reset();  // the result is on the cut mesh, not on the grid: no exact fields, no Catmull view
   }
-  if (cuts && !run.in.mesh) (void)curve_mesh(run.in, "--cuts " + *cuts);  // a CAD file: refused
   if (run.in.mesh)
     for (MeshCurve& c : opts.pieces.mesh_curves)
       if (c.kind == MeshCurve::Kind::File) load_file_curve(c, *run.in.mesh);  // its places on the input
   if (cuts) {
+    refuse_curves_on_cad(run.in, "--cuts " + *cuts);  // the one CAD check of --cuts: before the cut
     const SurfaceCurveSet set = read_surface_curves(*cuts);
     run.cut = cut_along_curves(*run.in.mesh, set, *cuts);
     run.cuts_file = *cuts;
@@ -236,7 +236,7 @@ FlattenRun run_flatten(const ParsedArgs& a, const std::string& command, const st
     throw UsageError("--join-faces applies to CAD files (.step, .stp, .iges, .igs) only, not to " + what);
   if (join_flag && face_flag) throw UsageError("--join-faces and --face: give one (--face K flattens face K alone)");
   const std::optional<FaceGroups> join_groups = join_flag ? std::optional(parse_face_groups(*join_flag)) : std::nullopt;
-  if (run.in.cad && (cuts || a.value("--cut") || !opts.pieces.mesh_curves.empty()))
+  if (run.in.cad && (a.value("--cut") || !opts.pieces.mesh_curves.empty()))
     throw UsageError(command + ": " + what + ": --cuts, --cut and vertex curves need a mesh file, not a CAD file");
   const bool cut_last = a.value("--cut").has_value();
   if (cut_last && (!run.in.grid || run.in.grid->surface_name != "shoe-last"))

@@ -123,10 +123,15 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
   return in;
 }
 
+void refuse_curves_on_cad(const InputSource& in, const std::string& flag) {
+  if (!in.mesh && !in.grid)
+    throw UsageError(flag + ": " + in.label +
+                     ": curves are drawn on mesh files and sampled surfaces, not on CAD files");
+}
+
 TriMesh curve_mesh(const InputSource& in, const std::string& flag) {
-  if (in.mesh) return *in.mesh;
-  if (in.grid) return grid_to_mesh(*in.grid);
-  throw UsageError(flag + ": " + in.label + ": curves are drawn on mesh files and sampled surfaces, not on CAD files");
+  refuse_curves_on_cad(in, flag);
+  return in.mesh ? *in.mesh : grid_to_mesh(*in.grid);
 }
 
 TriMesh read_mesh_warning(const std::string& file, LengthUnit units) {

@@ -54,10 +54,15 @@ InputSource load_input(const std::string& what, const std::optional<std::pair<in
                        const std::optional<std::string>& domain = {},
                        const std::function<void(int, int)>& before_sampling = {});
 
+/// Refuses curves on a CAD file (its faces are sampled one by one, with no shared vertices):
+/// UsageError "<flag>: <label>: curves are drawn on mesh files and sampled surfaces, not on CAD
+/// files" when `in` holds neither a mesh nor a grid; nothing otherwise.
+void refuse_curves_on_cad(const InputSource& in, const std::string& flag);
+
 /// The triangle mesh that curves on `in` are drawn on and cut along: a mesh file's mesh, or a
 /// sampled surface's grid welded by grid_to_mesh (coincident samples as one vertex, no UVs): vertex
-/// for vertex the mesh `unfurl sample --out X.obj` writes on the same grid. A CAD file is a
-/// UsageError naming `flag` (its faces are sampled one by one, with no shared vertices).
+/// for vertex the mesh `unfurl sample --out X.obj` writes on the same grid. A CAD file is refused
+/// by refuse_curves_on_cad.
 TriMesh curve_mesh(const InputSource& in, const std::string& flag);
 
 /// A mesh file read by a command that shows no result notes (info, analyze, curve): read_mesh_file

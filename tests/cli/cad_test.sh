@@ -86,6 +86,10 @@ printf 'junk\n' >"$TMP/junk.igs"
 expect 1 "$TMP/junk.igs: the IGES file has no entity that makes a shape" analyze "$TMP/junk.igs"
 expect 1 "face 7 is not in the model" flatten "$CAD/cylinder.step" --face 7 --out "$TMP/x.obj"
 expect 2 "--face applies to CAD files" flatten cone --face 0 --out "$TMP/x.obj"
+# --cuts on a CAD file: refused before any cut is tried (the curves file is not even read)
+expect 2 "--cuts $TMP/none.json: $CAD/cylinder.step: curves are drawn on mesh files and sampled surfaces, not on CAD files" \
+  flatten "$CAD/cylinder.step" --cuts "$TMP/none.json" --out "$TMP/x.obj"
+expect 2 "--cut and vertex curves need a mesh file, not a CAD file" flatten "$CAD/cylinder.step" --method geodesic --curve v:0,1 --out "$TMP/x.obj"
 expect 2 "--units applies to mesh files only: the CAD file" flatten "$CAD/cylinder.step" --units cm --out "$TMP/x.obj"
 expect 2 "is a CAD file of several faces" sample "$CAD/cylinder.step" --out "$TMP/x.obj"
 finish
