@@ -54,8 +54,16 @@ LscmResult lscm_solve(const TriMesh& mesh) {
   // The conformal energy as a Hermitian form, factored and solved for the default pins
   // (lscm_solver.h); the same minimiser as the least-squares form's normal equations.
   const LscmSolver solver(mesh);
-  MatrixX2d uv = solver.solve(solver.default_pin_uv());
+  return lscm_result(mesh, solver, solver.solve(solver.default_pin_uv()));
+}
+
+LscmResult lscm_result(const TriMesh& mesh, const LscmSolver& solver, MatrixX2d uv) {
   const int nf = mesh.num_faces(), nv = mesh.num_vertices(), nc = solver.num_pieces();
+  if (uv.rows() != nv || static_cast<Eigen::Index>(solver.vertex_piece().size()) != nv || solver.piece().size() != nf) {
+    throw InvalidInput(error_message("lscm", "uv has " + std::to_string(uv.rows()) + " rows and the solver " +
+                                                 std::to_string(solver.vertex_piece().size()) + " vertices for " +
+                                                 std::to_string(nv) + " vertices"));
+  }
   const std::vector<double> area = triangle_areas(mesh);
   const std::vector<bool> keep = faces_with_area(area);
   const Eigen::VectorXi& piece = solver.piece();

@@ -39,6 +39,15 @@ struct LscmResult {
 /// LscmSolver (lscm_solver.h) keeps the factor for re-solves with the pins elsewhere.
 LscmResult lscm_solve(const TriMesh& mesh);
 
+class LscmSolver;
+
+/// The LscmResult of a minimiser `uv` of E (#V x 2) over the pieces of `solver` (built on `mesh`):
+/// each piece scaled about the origin so that its flat area equals its surface area, with the
+/// pieces, their farthest pins and the dropped triangles of `solver`. What lscm_solve returns for
+/// uv = solver.solve(solver.default_pin_uv()). Throws InvalidInput when uv or the solver does not
+/// have #V rows or #F pieces, SolverError for a piece of no positive flat area.
+LscmResult lscm_result(const TriMesh& mesh, const LscmSolver& solver, MatrixX2d uv);
+
 /// LSCM of `mesh`, one piece per connected component (triangles sharing a vertex), the pieces laid
 /// out as charts (layout_charts): `--pieces one`. The registry's lscm on a mesh (flatten_mesh)
 /// defaults to automatic pieces (charts/auto_pieces.h) with lscm_solve on each. Result: mesh.V and mesh.F as given, one UV per vertex (FUV = F; a vertex

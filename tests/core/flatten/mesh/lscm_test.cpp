@@ -18,6 +18,7 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/grid/catmull.h"
+#include "core/flatten/mesh/lscm_solver.h"
 #include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
@@ -45,6 +46,17 @@ TriMesh planar_mesh(int n, unsigned seed) {
       m.F.row(f++) << a, a + 1, a + n + 1;
       m.F.row(f++) << a, a + n + 1, a + n;
     }
+  return m;
+}
+
+// planar_mesh(4, 1) and planar_mesh(5, 2) as one mesh of two parts (the second's vertices after the first's).
+TriMesh two_planar_parts() {
+  const TriMesh a = planar_mesh(4, 1), b = planar_mesh(5, 2);
+  TriMesh m;
+  m.V.resize(a.V.rows() + b.V.rows(), 3);
+  m.V << a.V, b.V;
+  m.F.resize(a.F.rows() + b.F.rows(), 3);
+  m.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
   return m;
 }
 
@@ -158,12 +170,7 @@ TEST(Lscm, HemisphereIsConformalNotIsometricAndConvergesToConformalAtFirstOrder)
 }
 
 TEST(Lscm, SeparatePartsBecomeSeparatePiecesThatDoNotOverlap) {
-  TriMesh a = planar_mesh(4, 1), b = planar_mesh(5, 2);
-  TriMesh m;
-  m.V.resize(a.V.rows() + b.V.rows(), 3);
-  m.V << a.V, b.V;
-  m.F.resize(a.F.rows() + b.F.rows(), 3);
-  m.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
+  const TriMesh m = two_planar_parts();
   const Flattening f = flatten_mesh(m, "lscm");
   const TriMesh f_mesh = assembled_mesh(f);
   ASSERT_EQ(f.num_pieces, 2);
@@ -203,6 +210,42 @@ TEST(Lscm, ClosedAndBrokenMeshesAreRefusedWithTheReason) {
   EXPECT_THROW(flatten_lscm(TriMesh{}), InvalidInput);
   // The sampled sphere opens along its seam and poles: that flattens.
   EXPECT_NO_THROW(flatten_grid(sample_grid(*make_builtin_surface("sphere"), 17, 9), "lscm"));
+}
+
+TEST(LscmResult, ScalesEachPieceAboutTheOriginToItsSurfaceArea) {
+  // Two planar pieces; uv: each piece's plane coordinates (an isometry), the first times 3 and the
+  // second times 0.5. The result undoes both factors exactly (to rounding) and keeps the solver's pins.
+  const TriMesh m = two_planar_parts();
+  const Eigen::Index first_part = planar_mesh(4, 1).V.rows();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  MatrixX2d plane(m.V.rows(), 2), uv(m.V.rows(), 2);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    const Eigen::Vector3d p = R.transpose() * (m.V.row(v).transpose() - Eigen::Vector3d(5, -3, 40));
+    plane.row(v) << p.x(), p.y();
+    uv.row(v) = (v < first_part ? 3.0 : 0.5) * plane.row(v);
+  }
+  const LscmSolver solver = LscmSolver::unfactored(m);
+  const LscmResult r = lscm_result(m, solver, uv);
+  ASSERT_EQ(r.num_pieces, 2);
+  EXPECT_LT((r.uv - plane).cwiseAbs().maxCoeff(), 1e-12 * plane.cwiseAbs().maxCoeff());
+  EXPECT_EQ(r.pins, solver.farthest_pins());
+  EXPECT_EQ(r.vertex_piece, solver.vertex_piece());
+  EXPECT_EQ(r.piece, solver.piece());
+  EXPECT_EQ(r.dropped, 0);
+  EXPECT_THROW(lscm_result(m, solver, uv.topRows(3)), InvalidInput);
+  // A piece folded flat (zero flat area) cannot be scaled.
+  MatrixX2d line = uv;
+  line.col(1).setZero();
+  EXPECT_THROW(lscm_result(m, solver, line), SolverError);
+}
+
+TEST(LscmResult, OfTheSolversDefaultSolveIsLscmSolve) {
+  const TriMesh m = planar_mesh(6, 4);
+  const LscmSolver solver(m);
+  const LscmResult r = lscm_result(m, solver, solver.solve(solver.default_pin_uv()));
+  const LscmResult s = lscm_solve(m);
+  EXPECT_EQ(r.uv, s.uv);
+  EXPECT_EQ(r.pins, s.pins);
 }
 
 }  // namespace
