@@ -1,4 +1,4 @@
-// Curves on meshes (issue 14): smoothing a curve of about 500 points on a 100k-triangle sphere,
+// Curves on meshes (issue 14): smoothing curves of about 500 and over 1000 points on a 100k-triangle sphere,
 // drawing it (A* legs) against drawing it by one full Dijkstra per leg (the baseline of the same
 // run), projecting its picks, and cutting a real mesh along curves and flattening its pieces.
 // build/bench/unfurl_curve_bench; the table of bench/README.md comes from bench/run_curve_bench.sh,
@@ -28,6 +28,9 @@ namespace {
 
 using namespace unfurl;
 
+constexpr int kLongPicks = 384, kLongPeriods = 48;
+constexpr double kLongHeight = 8.0;
+
 // Latitude-longitude sphere of radius R (rings x sectors quads, triangles at the poles).
 TriMesh uv_sphere(int rings, int sectors, double R) {
   TriMesh mesh;
@@ -38,7 +41,8 @@ TriMesh uv_sphere(int rings, int sectors, double R) {
   for (int i = 1; i < rings; ++i)
     for (int j = 0; j < sectors; ++j) {
       const double th = M_PI * i / rings, ph = 2 * M_PI * j / sectors;
-      mesh.V.row(1 + (i - 1) * sectors + j) << R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph), R * std::cos(th);
+      mesh.V.row(1 + (i - 1) * sectors + j) << R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph),
+          R * std::cos(th);
     }
   std::vector<Eigen::Vector3i> F;
   const auto id = [&](int i, int j) { return 1 + (i - 1) * sectors + (j % sectors); };
@@ -61,20 +65,28 @@ struct Case {
   std::vector<Eigen::Vector3d> xs;
   std::vector<SurfacePoint> picks;
   SurfaceCurve curve;
-  Case() {
-    // A tilted loop with a wave of 16 periods, 8 mm high: sketched by 128 picks.
+  // A tilted loop with a wave of `periods` periods, `height` mm high, sketched by `count` picks.
+  Case(int count, int periods, double height) {
     const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
-    for (int k = 0; k < 128; ++k) {
-      const double a = 2 * M_PI * k / 128;
-      xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
+    for (int k = 0; k < count; ++k) {
+      const double a = 2 * M_PI * k / count;
+      xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + height * std::sin(periods * a) * n).normalized() *
+                   100.0);
     }
     for (const auto& x : xs) picks.push_back(project_to_surface(grid, x).point);
     curve = draw_surface_curve(g, picks, true);
   }
 };
 
+// 128 picks, 16 periods 8 mm high: a curve of 479 points.
 const Case& the_case() {
-  static const Case c;  // benchmark fixture, built once
+  static const Case c(128, 16, 8.0);  // benchmark fixture, built once
+  return c;
+}
+
+// The issue's size: 384 picks, 48 periods 8 mm high, a curve of over 1000 points on the same sphere.
+const Case& the_long_case() {
+  static const Case c(kLongPicks, kLongPeriods, kLongHeight);  // benchmark fixture, built once
   return c;
 }
 
@@ -93,7 +105,9 @@ void BM_DrawCurveDijkstra(benchmark::State& state) {
   for (const SurfacePoint& p : c.picks) {
     int k = 0;
     p.bary.maxCoeff(&k);
-    vert.push_back(p.kind == SurfacePoint::Kind::Face ? c.mesh.F(p.face, k) : p.kind == SurfacePoint::Kind::Vertex ? p.v0 : (p.t <= 0.5 ? p.v0 : p.v1));
+    vert.push_back(p.kind == SurfacePoint::Kind::Face     ? c.mesh.F(p.face, k)
+                   : p.kind == SurfacePoint::Kind::Vertex ? p.v0
+                                                          : (p.t <= 0.5 ? p.v0 : p.v1));
   }
   size_t points = 0;
   for (auto _ : state) {
@@ -121,8 +135,7 @@ void BM_ProjectPicks(benchmark::State& state) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
-void BM_SmoothCurve(benchmark::State& state) {
-  const Case& c = the_case();
+void smooth_curve(benchmark::State& state, const Case& c) {
   SmoothCurveOptions o;
   o.max_deviation = static_cast<double>(state.range(0));
   SmoothCurveResult r;
@@ -135,11 +148,15 @@ void BM_SmoothCurve(benchmark::State& state) {
   state.counters["sweeps"] = r.iterations;
   state.counters["turning_before"] = r.turning_before;
   state.counters["turning_after"] = r.turning_after;
-  state.counters["deviation"] = r.max_deviation;              // farthest point from the initial curve, mm
+  state.counters["deviation"] = r.max_deviation;                  // farthest point from the initial curve, mm
   state.counters["segment_deviation"] = r.max_segment_deviation;  // farthest point of any segment, mm
   state.counters["problems"] = static_cast<double>(r.problems.size());
   state.counters["faces"] = c.mesh.num_faces();
 }
+
+void BM_SmoothCurve(benchmark::State& state) { smooth_curve(state, the_case()); }
+
+void BM_SmoothLongCurve(benchmark::State& state) { smooth_curve(state, the_long_case()); }
 
 // A real disc (libcgal-demo's mushroom.off) cut along 4 isolines of x into 5 strips; range(0) = 0:
 // the cut alone, 1: the cut and LSCM on its pieces (flatten_cut).
@@ -197,4 +214,5 @@ BENCHMARK(BM_DrawCurveDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawCurve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProjectPicks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothLongCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CutAndFlatten)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -14,8 +14,8 @@
 #include "core/analysis/scalar_fields.h"
 #include "core/curves/draw_surface_curve.h"
 #include "core/curves/isoline_curves.h"
-#include "core/curves/surface_distance.h"
 #include "core/curves/smooth_surface_curve.h"
+#include "core/curves/surface_distance.h"
 #include "core/curves/surface_projection.h"
 #include "core/error.h"
 #include "core/flatten/mesh/mesh_curve.h"
@@ -45,14 +45,14 @@ const char* const kCurveHelp =
     "stay where picked.\n"
     "\n"
     "smooth: every curve of the file smoothed on the mesh it was drawn on (its vertex_count must match):\n"
-    "the geodesic curvature is lowered while every point stays on the surface and within\n"
-    "--max-deviation mm of the initial curve (3D distance to the initial polyline). --balance in [0, 1)\n"
-    "leans towards the initial curve (0: as smooth as the bound allows; default 0); --max-iterations\n"
-    "bounds the sweeps (default 200); --min-decrease stops once 30 sweeps lowered the least turning by\n"
-    "less than this share of the input's turning (default 1e-4; 0: until no point moves). Prints per\n"
-    "curve the sweeps, why it stopped, the total turning and mean |k_g| before and after, and the\n"
-    "deviation reached; problems (the iteration limit) are warnings. docs/curve_smoothing.md has the\n"
-    "method.\n"
+    "the geodesic curvature is lowered (the total turning never rises from sweep to sweep) while every\n"
+    "point stays on the surface and within --max-deviation mm of the initial curve (3D distance to the\n"
+    "initial polyline). --balance in [0, 1) leans towards the initial curve (0: as smooth as the bound\n"
+    "allows; default 0); --max-iterations bounds the sweeps (default 200); --min-decrease stops once 30\n"
+    "sweeps lowered the turning by less than this share of the input's turning (default 1e-4; 0: until\n"
+    "no point moves). Prints per curve the sweeps, why it stopped, the total turning and mean |k_g|\n"
+    "before and after, and the deviation reached; problems (the iteration limit) are warnings.\n"
+    "docs/curve_smoothing.md has the method.\n"
     "\n"
     "isolines: the level sets of a vertex field as curves of the file (points on edges, closed where\n"
     "they close), which --cuts, curve smooth and the viewer read. --field is distance (the geodesic\n"
@@ -96,7 +96,8 @@ CurveSurface curve_surface(const ParsedArgs& a, size_t more, const std::string& 
   out.rest.assign(a.positional.begin() + static_cast<std::ptrdiff_t>(first), a.positional.end());
   std::optional<std::pair<int, int>> grid;
   if (auto g = a.value("--grid")) grid = parse_grid(*g);
-  const InputSource in = load_input(out.label, grid, parse_params(a.list("--param")), units_flag(a), a.value("--domain"));
+  const InputSource in =
+      load_input(out.label, grid, parse_params(a.list("--param")), units_flag(a), a.value("--domain"));
   for (const std::string& n : in.read_notes) std::cerr << "unfurl: warning: " << in.label << ": " << n << "\n";
   if (!in.note.empty()) std::cerr << "unfurl: note: " << in.label << ": " << in.note << "\n";
   out.mesh = curve_mesh(in, action);
@@ -125,8 +126,8 @@ int curve_draw(const ParsedArgs& a) {
   if (mc.kind == MeshCurve::Kind::Vertices) {
     for (size_t k = 0; k < mc.vertices.size(); ++k) {
       if (mc.vertices[k] >= m.num_vertices())
-        throw InvalidInput(error_message("--points", "vertex " + std::to_string(mc.vertices[k]) + " is outside " + file + "'s 0.." +
-                                                         std::to_string(m.num_vertices() - 1)));
+        throw InvalidInput(error_message("--points", "vertex " + std::to_string(mc.vertices[k]) + " is outside " +
+                                                         file + "'s 0.." + std::to_string(m.num_vertices() - 1)));
       picks.push_back(SurfacePoint::at_vertex(mc.vertices[k]));
     }
   } else {
@@ -138,8 +139,8 @@ int curve_draw(const ParsedArgs& a) {
   set.curves.push_back(draw_surface_curve(g, picks, a.has("--closed"), a.value("--name").value_or("")));
   outputs.write(*out, surface_curves_text(set));
   outputs.commit();
-  message_stream(outputs) << "drew " << (set.curves[0].closed ? "a closed" : "an open") << " curve of " << set.curves[0].points.size()
-                          << " points on " << file << " to " << *out << "\n";
+  message_stream(outputs) << "drew " << (set.curves[0].closed ? "a closed" : "an open") << " curve of "
+                          << set.curves[0].points.size() << " points on " << file << " to " << *out << "\n";
   return 0;
 }
 
@@ -167,22 +168,24 @@ int curve_smooth(const ParsedArgs& a) {
   const TriMesh& m = surface.mesh;
   SurfaceCurveSet set = read_surface_curves(curves);
   if (set.vertex_count != m.num_vertices())
-    throw InvalidInput(error_message(curves, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " + file + " has " +
-                                                 std::to_string(m.num_vertices())));
+    throw InvalidInput(error_message(curves, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " +
+                                                 file + " has " + std::to_string(m.num_vertices())));
   check_surface_curves(m, set, curves);
   const MeshGraph g = mesh_graph(m);
   std::ostream& msg = message_stream(outputs);
   for (size_t k = 0; k < set.curves.size(); ++k) {
     const SmoothCurveResult r = smooth_surface_curve(g, set.curves[k], o);
     char line[320];
-    std::snprintf(line, sizeof line,
-                  "curve %zu%s: %d sweeps (%s), points %zu -> %zu, turning %.4g -> %.4g rad, mean |k_g| %.4g -> %.4g /mm, "
-                  "length %.4g -> %.4g mm, deviation %.4g mm of %.4g\n",
-                  k, set.curves[k].name.empty() ? "" : (" (" + set.curves[k].name + ")").c_str(), r.iterations, smooth_stop_name(r.stop),
-                  set.curves[k].points.size(), r.curve.points.size(), r.turning_before, r.turning_after, r.mean_kg_before, r.mean_kg_after,
-                  r.length_before, r.length_after, r.max_deviation, o.max_deviation);
+    std::snprintf(
+        line, sizeof line,
+        "curve %zu%s: %d sweeps (%s), points %zu -> %zu, turning %.4g -> %.4g rad, mean |k_g| %.4g -> %.4g /mm, "
+        "length %.4g -> %.4g mm, deviation %.4g mm of %.4g\n",
+        k, set.curves[k].name.empty() ? "" : (" (" + set.curves[k].name + ")").c_str(), r.iterations,
+        smooth_stop_name(r.stop), set.curves[k].points.size(), r.curve.points.size(), r.turning_before, r.turning_after,
+        r.mean_kg_before, r.mean_kg_after, r.length_before, r.length_after, r.max_deviation, o.max_deviation);
     msg << line;
-    for (const std::string& p : r.problems) std::cerr << "unfurl: warning: " << curves << ": curve " << k << ": " << p << "\n";
+    for (const std::string& p : r.problems)
+      std::cerr << "unfurl: warning: " << curves << ": curve " << k << ": " << p << "\n";
     set.curves[k] = r.curve;
   }
   outputs.write(*out, surface_curves_text(set));
@@ -196,7 +199,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   size_t start = 0;
   while (true) {
     const size_t comma = text.find(',', start);
-    out.push_back(parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), flag));
+    out.push_back(
+        parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), flag));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -227,12 +231,12 @@ std::vector<SurfacePoint> distance_sources(const std::string& text, const TriMes
   } else {
     const SurfaceCurveSet set = read_surface_curves(mc.file);
     if (set.vertex_count != m.num_vertices())
-      throw InvalidInput(error_message(mc.file, "drawn on a mesh of " + std::to_string(set.vertex_count) + " vertices, " + file +
-                                                    " has " + std::to_string(m.num_vertices())));
+      throw InvalidInput(error_message(mc.file, "drawn on a mesh of " + std::to_string(set.vertex_count) +
+                                                    " vertices, " + file + " has " + std::to_string(m.num_vertices())));
     check_surface_curves(m, set, mc.file);
     if (mc.index >= static_cast<int>(set.curves.size()))
-      throw InvalidInput(error_message(mc.file, "has no curve " + std::to_string(mc.index) + " (it has " +
-                                                    std::to_string(set.curves.size()) + ")"));
+      throw InvalidInput(error_message(
+          mc.file, "has no curve " + std::to_string(mc.index) + " (it has " + std::to_string(set.curves.size()) + ")"));
     out = set.curves[static_cast<size_t>(mc.index)].points;
   }
   return out;
@@ -287,21 +291,23 @@ int curve_isolines(const ParsedArgs& a) {
   outputs.commit();
   size_t closed = 0;
   for (const SurfaceCurve& c : set.curves) closed += c.closed;
-  message_stream(outputs) << "wrote " << set.curves.size() << " curves (" << closed << " closed) at " << wanted.size() << " levels of "
-                          << *field << (distance ? std::string(" (") + distance_method_name(method) + ")" : std::string()) << " on "
-                          << file << " to " << *out << "\n";
+  message_stream(outputs) << "wrote " << set.curves.size() << " curves (" << closed << " closed) at " << wanted.size()
+                          << " levels of " << *field
+                          << (distance ? std::string(" (") + distance_method_name(method) + ")" : std::string())
+                          << " on " << file << " to " << *out << "\n";
   return 0;
 }
 
 }  // namespace
 
 int cmd_curve(const Args& args) {
-  const ParsedArgs a = parse_args(args,
-                                  {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
-                                    "--field", "--levels", "--values", "--from", "--distance", "--surface", "--grid", "--domain"},
-                                   {"--param"},
-                                   {"--closed"}},
-                                  "curve");
+  const ParsedArgs a = parse_args(
+      args,
+      {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
+        "--field", "--levels", "--values", "--from", "--distance", "--surface", "--grid", "--domain"},
+       {"--param"},
+       {"--closed"}},
+      "curve");
   if (a.help) {
     std::cout << kCurveHelp << kCurveSurfaceHelp << kUnitsHelp;
     return 0;
@@ -311,12 +317,15 @@ int cmd_curve(const Args& args) {
   if (verb != "draw" && verb != "smooth" && verb != "isolines")
     throw UsageError("curve: unknown action '" + verb + "' (draw, smooth or isolines)");
   // A flag of another action is a mistake, not silently ignored.
-  const std::vector<std::string> own = verb == "draw"     ? std::vector<std::string>{"--points", "--name", "--closed"}
-                                       : verb == "smooth" ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease"}
-                                                          : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
-  for (const char* f : {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations", "--min-decrease", "--field",
-                        "--levels", "--values", "--from", "--distance"})
-    if (a.has(f) && std::find(own.begin(), own.end(), f) == own.end()) throw UsageError(std::string(f) + ": not an option of curve " + verb);
+  const std::vector<std::string> own =
+      verb == "draw" ? std::vector<std::string>{"--points", "--name", "--closed"}
+      : verb == "smooth"
+          ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease"}
+          : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
+  for (const char* f : {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations",
+                        "--min-decrease", "--field", "--levels", "--values", "--from", "--distance"})
+    if (a.has(f) && std::find(own.begin(), own.end(), f) == own.end())
+      throw UsageError(std::string(f) + ": not an option of curve " + verb);
   if (verb == "draw") return curve_draw(a);
   if (verb == "smooth") return curve_smooth(a);
   return curve_isolines(a);

@@ -1,6 +1,7 @@
 #include "core/curves/smooth_surface_curve.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -15,9 +16,12 @@ namespace unfurl {
 
 const char* smooth_stop_name(SmoothStop s) {
   switch (s) {
-    case SmoothStop::converged: return "converged";
-    case SmoothStop::target_reached: return "target reached";
-    case SmoothStop::iteration_limit: return "iteration limit";
+    case SmoothStop::converged:
+      return "converged";
+    case SmoothStop::target_reached:
+      return "target reached";
+    case SmoothStop::iteration_limit:
+      return "iteration limit";
   }
   return "?";
 }
@@ -25,7 +29,6 @@ const char* smooth_stop_name(SmoothStop s) {
 namespace {
 
 using namespace curve_geometry;
-
 
 // Over-relaxation of step S1 (successive over-relaxation of the Laplacian): the smooth modes of a
 // long curve die in O(n) sweeps rather than O(n^2); measured on the plane test, 1.6 halves the
@@ -40,6 +43,17 @@ constexpr int kCoarseFrom = 20;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
+// The rise of rounding size (radians per turning term compared) allowed to a step that cannot raise
+// the turning in exact arithmetic: a term computed from coordinates of size X with segments of
+// length l is off by about 2^-52 X / l, 1e-14 rad for X = 100 mm and l = 1 mm. Without it such a
+// step whose exact change is zero (a bend moved along a curve turning one way) would be taken or
+// not as the rounding falls.
+constexpr double kRounding = 1e-13;
+// An edge point within this share of its edge from an end tries to pass that vertex (step C).
+constexpr double kNear = 0.05;
+// The rise of the history (share of its first value) beyond which the result reports a problem: far
+// above the rounding of the sums (docs/curve_smoothing.md, "Monotone decrease").
+constexpr double kRiseAllowed = 1e-9;
 
 bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
   return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
@@ -79,8 +93,11 @@ class Smoother {
     }
   };
 
-  // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope.
-  bool acceptable(const State& q, size_t r) {
+  // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope and
+  // does not raise the total turning (raises_turning; `exact`: a step that cannot raise it in exact
+  // arithmetic). refused_by_turning_ says which test refused.
+  bool acceptable(const State& q, size_t r, bool exact = false) {
+    refused_by_turning_ = false;
     const long m = static_cast<long>(q.out.size()), L = static_cast<long>(q.size());
     if (L < static_cast<long>(r) + 2) return false;
     const SurfacePoint& a = q.at(m - 1);
@@ -90,12 +107,116 @@ class Smoother {
       if (!inside(*prev, p)) return false;
       prev = &p;
     }
-    return inside(*prev, c);
+    if (!inside(*prev, c)) return false;
+    if (!o_.monotone) return true;
+    refused_by_turning_ = raises_turning(q, r, exact);
+    return !refused_by_turning_;
+  }
+
+  // The sum of the turning terms of seq[1 .. size - 2], each between its neighbours in seq, as
+  // total_turning counts them (an undefined term: 0, or NaN when `strict`).
+  double inner_sum(const std::vector<SurfacePoint>& seq, bool strict) const {
+    double sum = 0;
+    for (size_t k = 1; k + 1 < seq.size(); ++k) {
+      const double t = turning_at(g_, seq[k - 1], seq[k], seq[k + 1]);
+      if (std::isnan(t)) {
+        if (strict) return NAN;
+        continue;
+      }
+      sum += t;
+    }
+    return sum;
+  }
+
+  // The length of a closed curve given as a list.
+  double cyclic_length(const std::vector<SurfacePoint>& seq) const {
+    double l = 0;
+    for (size_t k = 0; k < seq.size(); ++k)
+      l += (position(mesh_, seq[(k + 1) % seq.size()]) - position(mesh_, seq[k])).norm();
+    return l;
+  }
+
+  // The total turning of a closed curve given as a list (every point between its cyclic neighbours).
+  double cyclic_sum(std::vector<SurfacePoint>& seq, bool strict) const {
+    if (seq.size() < 3) return strict ? NAN : 0.0;
+    const SurfacePoint last = seq.back(), first = seq.front();
+    seq.insert(seq.begin(), last);
+    seq.push_back(first);
+    return inner_sum(seq, strict);
+  }
+
+  // Whether replacing the r points at m of the state's curve by cand_ raises its total turning. Only
+  // the terms of the points from a = q.at(m - 1) to c = q.at(m + r) change (a term depends on a point
+  // and its two neighbours), so those are compared, before and after; every new term must be defined.
+  // The terms are the ones total_turning sums, so a sweep changes the history by the sum of these
+  // differences. A step that cannot raise the turning in exact arithmetic (`exact`: the full S1 step
+  // and its parts, S2, M) may show a rise of rounding size, kRounding per term; any other step must
+  // show none. The sum before is kept for the next candidate of the same point (the same m, i and r
+  // in this sweep).
+  bool raises_turning(const State& q, size_t r, bool exact = false) {
+    const long m = static_cast<long>(q.out.size()), L = static_cast<long>(q.size()), R = static_cast<long>(r);
+    if (q.closed && L < R + 4) {  // a short closed curve: the whole curve before and after
+      seq_.clear();
+      for (long k = 0; k < L; ++k) seq_.push_back(q.at(k));
+      const double l0 = cyclic_length(seq_);
+      const double before = cyclic_sum(seq_, false);
+      seq_.clear();
+      for (long k = 0; k < m; ++k) seq_.push_back(q.at(k));
+      seq_.insert(seq_.end(), cand_.begin(), cand_.end());
+      for (long k = m + R; k < L; ++k) seq_.push_back(q.at(k));
+      const double l1 = cyclic_length(seq_);
+      const double after = cyclic_sum(seq_, true);
+      return !lowers(before, after, l0, l1, seq_.size(), exact);
+    }
+    const bool a_end = !q.closed && m - 1 == 0, c_end = !q.closed && m + R == L - 1;
+    const auto fill = [&](bool with_cand) {
+      seq_.clear();
+      if (!a_end) seq_.push_back(q.at(m - 2));
+      seq_.push_back(q.at(m - 1));
+      if (with_cand)
+        seq_.insert(seq_.end(), cand_.begin(), cand_.end());
+      else
+        for (long k = 0; k < R; ++k) seq_.push_back(q.at(m + k));
+      seq_.push_back(q.at(m + R));
+      if (!c_end) seq_.push_back(q.at(m + R + 1));
+    };
+    // The length of the segments from a to c.
+    const auto length = [&] {
+      double l = 0;
+      for (size_t k = a_end ? 0 : 1, last = seq_.size() - (c_end ? 1 : 2); k < last; ++k)
+        l += (position(mesh_, seq_[k + 1]) - position(mesh_, seq_[k])).norm();
+      return l;
+    };
+    const std::array<long, 4> key{sweep_id_, m, static_cast<long>(q.i), R};
+    if (key != before_key_) {
+      fill(false);
+      before_sum_ = inner_sum(seq_, false);
+      before_length_ = length();
+      before_key_ = key;
+    }
+    fill(true);
+    const double after = inner_sum(seq_, true);
+    return !lowers(before_sum_, after, before_length_, length(), seq_.size(), exact);
+  }
+
+  // Whether a step taking the turning of the terms it changes from `before` to `after` (`terms` of
+  // them) and the length of the segments it changes from l0 to l1 is taken: when it lowers the
+  // turning by more than rounding (kRounding per term), or leaves it within rounding and shortens
+  // the curve (by more than 1e-12 of l0). The second case takes the steps whose exact change is zero
+  // (a bend moved along a curve that turns one way), which the rounding would otherwise take or not
+  // at random, and the length rules out cycles among them. `exact` steps are the same.
+  static bool lowers(double before, double after, double l0, double l1, size_t terms, bool exact) {
+    (void)exact;
+    if (std::isnan(after)) return false;
+    const double tol = kRounding * static_cast<double>(terms);
+    return after <= before - tol || (after <= before + tol && l1 < l0 * (1 - 1e-12));
   }
 
   // Step S1 for the edge point b between a and c: its target on b's edge, or NaN when the faces do not
   // unfold.
-  double edge_target(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
+  // t_star: the chord's crossing itself (the target for balance 0).
+  double edge_target(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c, double& t_star) {
+    t_star = NAN;
     const int f1 = common_face(g_, a, b), f2 = common_face(g_, b, c);
     if (f1 < 0 || f2 < 0 || f1 == f2) return NAN;
     const Eigen::Vector3d P0 = mesh_.V.row(b.v0), P1 = mesh_.V.row(b.v1);
@@ -110,60 +231,91 @@ class Smoother {
     // a lies on the f1 side (y = -a2.y), c on the f2 side (y = +c2.y).
     const double da = a2.y(), dc = c2.y();
     if (!(da > 1e-12 * L && dc > 1e-12 * L)) return NAN;
-    const double t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
+    t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
     if (!(o_.balance > 0)) return t_star;
     const Eigen::Vector3d near = dist_.nearest(position(mesh_, b)).point;
     const double ta = std::clamp((near - P0).dot(e) / L, 0.0, 1.0);
     return (1 - o_.balance) * t_star + o_.balance * ta;
   }
 
+  // Puts the candidate p for the point b = q.at(m) between a and c in cand_ and says whether it is
+  // acceptable. A point landing on a vertex passes it in the same move: it is replaced at once by
+  // S2's split of that vertex (the chord in the unfolded fan of the side under pi; a landing alone
+  // can raise the turning by up to the vertex's angle defect, Gauss-Bonnet), the landing alone being
+  // tried when no split is acceptable. A p at a's or c's vertex removes b.
+  // `exact`: p lies between b and the chord's crossing on b's edge.
+  bool try_point(const State& q, const SurfacePoint& p, const SurfacePoint& a, const SurfacePoint& c, bool exact) {
+    if (same_vertex(p, a) || same_vertex(p, c)) {
+      cand_.clear();
+      return acceptable(q, 1);
+    }
+    if (o_.monotone && p.kind == SurfacePoint::Kind::Vertex && split_vertex(q, a, p.v0, c, 1, false)) return true;
+    cand_.assign(1, p);
+    return acceptable(q, 1, exact && p.kind == SurfacePoint::Kind::Edge);
+  }
+
   // Step S1 for the edge point b = q.at(m): the first acceptable of the over-relaxed, the full and the
-  // halved steps towards its target, left in cand_ (empty: b is dropped, having reached a or c's vertex).
-  // False when none is acceptable or b does not move.
+  // halved steps towards its target, left in cand_ (empty: b is dropped, having reached a or c's
+  // vertex; several points: it passed a vertex). False when none is acceptable or b does not move.
   bool move_edge(const State& q) {
     const long m = static_cast<long>(q.out.size());
     const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
     free_ = false;
-    const double target = edge_target(a, b, c);
+    double t_star = NAN;
+    const double target = edge_target(a, b, c, t_star);
     if (std::isnan(target)) return false;
-    // The over-relaxed step, then the least (1/128): a point held by the envelope, which no step
-    // towards its target keeps inside, costs two tests rather than eight (a fifth of all tests on
-    // the benchmark's sphere). Then the full step and its halvings: the first that fits, else the least.
-    static constexpr int kOrder[8] = {0, 7, 1, 2, 3, 4, 5, 6};
-    bool least_fits = false, try_all = false;
-    for (int k : kOrder) {
-      if (k == 1 && !least_fits && !try_all) return false;
-      const double step = k == 0 ? kOmega : 1.0 / static_cast<double>(1 << k);
+    // Whether the candidate lies between b and the chord's crossing: a part of the full S1 step of
+    // balance 0, which cannot raise the turning.
+    const auto exact = [&](const SurfacePoint& x) {
+      return x.kind == SurfacePoint::Kind::Edge && std::min(b.t, t_star) <= x.t && x.t <= std::max(b.t, t_star);
+    };
+    const bool removable = q.size() > (q.closed ? 3u : 2u);
+    // The candidate of step size k (0: over-relaxed, k >= 1: 2^-(k-1)); reaching an end takes the
+    // point to that vertex, short of it the point stops at the snap margin. Null when it does not move.
+    const auto candidate = [&](int k, SurfacePoint& p) {
+      const double step = k == 0 ? kOmega : 1.0 / static_cast<double>(1 << (k - 1));
       const double t = b.t + step * (target - b.t);
-      // The chord passing beyond an end takes the point to that vertex; short of it, the point stops
-      // at the snap margin.
-      const SurfacePoint cand = t <= 0   ? SurfacePoint::at_vertex(b.v0)
-                                : t >= 1 ? SurfacePoint::at_vertex(b.v1)
-                                         : SurfacePoint::on_edge(b.v0, b.v1, std::clamp(t, o_.snap, 1 - o_.snap));
-      const bool tiny = cand.kind == SurfacePoint::Kind::Edge && std::abs(cand.t - b.t) < 1e-15;
-      cand_.clear();
-      if (!same_vertex(cand, a) && !same_vertex(cand, c)) cand_.push_back(cand);
-      else if (q.size() <= (q.closed ? 3u : 2u)) {
-        try_all = try_all || k == 7;
-        continue;
+      p = t <= 0   ? SurfacePoint::at_vertex(b.v0)
+          : t >= 1 ? SurfacePoint::at_vertex(b.v1)
+                   : SurfacePoint::on_edge(b.v0, b.v1, std::clamp(t, o_.snap, 1 - o_.snap));
+      return !(p.kind == SurfacePoint::Kind::Edge && std::abs(p.t - b.t) < 1e-15);
+    };
+    SurfacePoint p;
+    const auto usable = [&](const SurfacePoint& x) { return removable || (!same_vertex(x, a) && !same_vertex(x, c)); };
+    // The over-relaxed step first.
+    if (!candidate(0, p)) {
+      free_ = true;  // already at its target
+      return false;
+    }
+    bool envelope_held = true;
+    if (usable(p)) {
+      if (try_point(q, p, a, c, exact(p))) {
+        free_ = cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
+        return true;
       }
-      if (k == 7) {
-        if (tiny) {  // no test of the least step: the others are tried in turn
-          try_all = true;
-          continue;
-        }
-        if (!acceptable(q, 1)) return false;
+      envelope_held = !refused_by_turning_;
+    }
+    // Refused for the turning only (the overshoot raises it): the full step, which moves the point
+    // onto the chord and cannot raise it (docs/curve_smoothing.md, "Monotone decrease"), then its
+    // halvings. Refused by the envelope: first the least step (1/128), so that a point the envelope
+    // holds, which no step towards its target keeps inside, costs two tests rather than eight (a
+    // fifth of all tests on the benchmark's sphere); then the half step and its halvings, the first
+    // that fits, else the least.
+    bool least_fits = false;
+    if (envelope_held) {
+      if (candidate(8, p) && usable(p)) {  // else no test of the least step: the others are tried in turn
+        if (!try_point(q, p, a, c, exact(p))) return false;
         least_fits = true;
         least_ = cand_;
-        continue;
       }
-      if (tiny) {
-        free_ = k == 0;  // already at its target
-        return false;
-      }
-      if (acceptable(q, 1)) {
-        // Free: the envelope did not hold the step (the coarse step may move it with its stretch).
-        free_ = k == 0 && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
+    }
+    for (int k = envelope_held ? 2 : 1; k <= (envelope_held ? 7 : 8); ++k) {
+      if (!candidate(k, p)) return false;
+      if (!usable(p)) continue;
+      if (try_point(q, p, a, c, exact(p))) {
+        // Free: neither the envelope nor the turning held it back from its target (the coarse step may
+        // move it with its stretch).
+        free_ = k == 1 && !envelope_held && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
         return true;
       }
     }
@@ -177,14 +329,17 @@ class Smoother {
   // or no scale of it is acceptable.
   bool split_vertex(const State& q) {
     const long m = static_cast<long>(q.out.size());
-    return split_vertex(q, q.at(m - 1), q.at(m).v0, q.at(m + 1));
+    return split_vertex(q, q.at(m - 1), q.at(m).v0, q.at(m + 1), 1, true);
   }
-  bool split_vertex(const State& q, const SurfacePoint& a, int w, const SurfacePoint& c) {
+  // The same for the r points at m replaced by the split of vertex w between a and c; `at_w`: they
+  // are the point at w (the split then cannot raise the turning where no point stops at a margin).
+  bool split_vertex(const State& q, const SurfacePoint& a, int w, const SurfacePoint& c, size_t r, bool at_w) {
     const VertexFan fan = vertex_fan(g_, w);
     if (fan.face.empty()) return false;
     faces_of(g_, a, fa_);
     faces_of(g_, c, fc_);
-    const double pa = fan_position(mesh_, w, fan, position(mesh_, a), fa_), pc = fan_position(mesh_, w, fan, position(mesh_, c), fc_);
+    const double pa = fan_position(mesh_, w, fan, position(mesh_, a), fa_),
+                 pc = fan_position(mesh_, w, fan, position(mesh_, c), fc_);
     if (std::isnan(pa) || std::isnan(pc)) return false;
     const bool ccw = wedge_angle(fan, pa, pc, true) <= wedge_angle(fan, pa, pc, false);
     const double alpha = wedge_angle(fan, pa, pc, ccw);
@@ -216,9 +371,12 @@ class Smoother {
       const double s = s_min + (s_top - s_min) / static_cast<double>(1 << k);
       cand_.clear();
       // Where the chord leaves the fan (beyond a spoke's end) its point stops at the margin.
-      for (size_t j = 0; j < spokes_.size(); ++j)
+      bool clamped = false;
+      for (size_t j = 0; j < spokes_.size(); ++j) {
+        clamped = clamped || s * r_[j] > 1 - o_.snap;
         cand_.push_back(SurfacePoint::on_edge(w, spokes_[j].second, std::min(s * r_[j], 1 - o_.snap)));
-      if (acceptable(q, 1)) return true;
+      }
+      if (acceptable(q, r, at_w && !clamped)) return true;
     }
     return false;
   }
@@ -229,6 +387,7 @@ class Smoother {
   // src_ (after a sweep): for each point of the new curve the index in cur of the identical point, -1
   // for a point that moved or is new.
   std::vector<SurfacePoint> sweep(const std::vector<SurfacePoint>& cur, bool closed, std::vector<char>& dirty) {
+    ++sweep_id_;
     src_.clear();
     free_out_.clear();
     const size_t n = cur.size(), min_count = closed ? 3 : 2;
@@ -236,15 +395,17 @@ class Smoother {
     std::vector<char> od;
     out.reserve(n + 16);
     od.reserve(n + 16);
-    // The vertex within whose snap margin an edge point sits (-1: none).
-    const auto margin_vertex = [&](const SurfacePoint& p) {
+    // The end of its edge an edge point is near (within kNear of the edge's length; -1: none).
+    // (monotone; else within the snap margin, the free iteration's C).
+    const double near = o_.monotone ? kNear : o_.snap * (1 + 1e-9);
+    const auto near_vertex = [&](const SurfacePoint& p) {
       if (p.kind != SurfacePoint::Kind::Edge) return -1;
-      if (p.t <= o_.snap * (1 + 1e-9)) return p.v0;
-      if (p.t >= 1 - o_.snap * (1 + 1e-9)) return p.v1;
+      if (p.t <= near) return p.v0;
+      if (p.t >= 1 - near) return p.v1;
       return -1;
     };
     bool changed = false;  // the last point handled moved, split, merged or was removed
-    size_t at_i = 0;  // the index in cur of the point being handled
+    size_t at_i = 0;       // the index in cur of the point being handled
     const auto emit = [&](const SurfacePoint& p, bool moved, bool free = false) {
       out.push_back(p);
       free_out_.push_back(free);
@@ -283,30 +444,42 @@ class Smoother {
       const long m = static_cast<long>(out.size());
       const SurfacePoint a = q.at(m - 1);
       const size_t remaining = out.size() + (n - i - 1);
-      // C: two or more consecutive points in the margin of one vertex become that vertex.
-      const int w = margin_vertex(b);
+      // C, the passing of a vertex: an edge point near an end w of its edge (within kNear of the
+      // edge) and the points after it on edges of w (the curve's run through w's star) are replaced
+      // by S2's split of w between the run's neighbours (the chord in the unfolded fan of the side
+      // under pi) when that is acceptable, else by w itself. One move, so a curve hugging a vertex
+      // (points creeping towards it along its edges, the chord always just beyond) passes it.
+      const int w = near_vertex(b);
       if (w >= 0) {
         size_t j = i + 1;
         const size_t end = closed ? n : n - 1;
-        while (j < end && margin_vertex(cur[j]) == w) ++j;
+        if (o_.monotone)
+          while (j < end && cur[j].kind == SurfacePoint::Kind::Edge && (cur[j].v0 == w || cur[j].v1 == w)) ++j;
+        else
+          while (j < end && near_vertex(cur[j]) == w) ++j;
         const SurfacePoint vw = SurfacePoint::at_vertex(w);
         const SurfacePoint& c = q.at(m + static_cast<long>(j - i));
-        cand_.assign(1, vw);
-        if (!same_vertex(a, vw) && !same_vertex(c, vw) && out.size() + 1 + (n - j) >= min_count && acceptable(q, j - i)) {
-          emit_cand();
-          i = j - 1;
-          continue;
+        if (!same_vertex(a, vw) && !same_vertex(c, vw) && out.size() + 1 + (n - j) >= min_count) {
+          const bool split = o_.monotone && split_vertex(q, a, w, c, j - i, false);
+          if (!split) cand_.assign(1, vw);
+          if (split || acceptable(q, j - i)) {
+            emit_cand();
+            i = j - 1;
+            continue;
+          }
         }
       }
       const SurfacePoint c = q.at(m + 1);
       if (remaining >= min_count && same_vertex(a, b)) {  // a repeated point
         cand_.clear();
-        emit_cand();
-        continue;
+        if (!o_.monotone || !raises_turning(q, 1)) {
+          emit_cand();
+          continue;
+        }
       }
       if (remaining >= min_count && share_face(g_, a, b, c)) {  // M
         cand_.clear();
-        if (acceptable(q, 1)) {
+        if (acceptable(q, 1, true)) {
           emit_cand();
           continue;
         }
@@ -344,6 +517,47 @@ class Smoother {
     return out;
   }
 
+  // The sum of the turning terms of the points lo..hi of pts (indices mod n, at most n of them; the
+  // ends of an open curve count 0). NaN when `strict` and a term is undefined.
+  double range_sum(const std::vector<SurfacePoint>& pts, bool closed, size_t lo, size_t hi, bool strict) const {
+    const size_t n = pts.size();
+    double sum = 0;
+    for (size_t s = 0, count = std::min(hi - lo + 1, n); s < count; ++s) {
+      const size_t k = (lo + s) % n;
+      if (!closed && (k == 0 || k + 1 == n)) continue;
+      const double t = turning_at(g_, pts[(k + n - 1) % n], pts[k], pts[(k + 1) % n]);
+      if (std::isnan(t)) {
+        if (strict) return NAN;
+        continue;
+      }
+      sum += t;
+    }
+    return sum;
+  }
+
+  // The length of the segments from point lo to point hi of pts (indices mod n).
+  double range_length(const std::vector<SurfacePoint>& pts, size_t lo, size_t hi) const {
+    const size_t n = pts.size();
+    double l = 0;
+    for (size_t k = lo, count = std::min(hi - lo, n); k < lo + count; ++k)
+      l += (position(mesh_, pts[(k + 1) % n]) - position(mesh_, pts[k % n])).norm();
+    return l;
+  }
+
+  // Applies `swap` (a change of the points strictly between lo and hi, undone by calling it again)
+  // when it does not raise the turning of the points lo..hi, the only terms it changes, by more than
+  // kRounding per term when `exact` (raises_turning); says whether it was kept.
+  template <class Swap>
+  bool keeps_turning(std::vector<SurfacePoint>& pts, bool closed, size_t lo, size_t hi, const Swap& swap,
+                     bool exact) const {
+    const double before = range_sum(pts, closed, lo, hi, false), l0 = range_length(pts, lo, hi);
+    swap();
+    const double after = range_sum(pts, closed, lo, hi, true), l1 = range_length(pts, lo, hi);
+    if (lowers(before, after, l0, l1, std::min(hi - lo + 1, pts.size()), exact)) return true;
+    swap();
+    return false;
+  }
+
   // The coarse step (docs/curve_smoothing.md, "The coarse step"): every stretch of free edge points
   // of the last sweep (those whose over-relaxed S1 step the envelope did not hold) between two held
   // points is moved at once to the fixed point of S1 on it (stretch_fixpoint) when all its segments
@@ -356,7 +570,8 @@ class Smoother {
     if (free_out_.size() != n || dirty.size() != n || n < 4) return 0;
     std::vector<size_t> anchors;
     for (size_t i = 0; i < n; ++i)
-      if (!free_out_[i] || pts[i].kind != SurfacePoint::Kind::Edge || (!closed && (i == 0 || i + 1 == n))) anchors.push_back(i);
+      if (!free_out_[i] || pts[i].kind != SurfacePoint::Kind::Edge || (!closed && (i == 0 || i + 1 == n)))
+        anchors.push_back(i);
     if (anchors.empty()) anchors.push_back(0);
     int moved = 0;
     std::vector<std::pair<size_t, size_t>> todo;  // (a, b): anchors, b > a, indices mod n
@@ -398,8 +613,10 @@ class Smoother {
         const size_t k = (a + worst) % n;
         SurfacePoint p = pts[k];
         p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
-        if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n])) {
-          pts[k] = p;
+        if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n]) &&
+            (o_.monotone ? keeps_turning(
+                               pts, closed, k + n - 1, k + n + 1, [&] { std::swap(pts[k], p); }, false)
+                         : (std::swap(pts[k], p), true))) {
           src_[k] = -1;
           dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
           ++moved;
@@ -437,11 +654,23 @@ class Smoother {
         if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
         continue;
       }
+      // Taken only when the turning of the anchors and the stretch does not rise (beyond rounding:
+      // for balance 0 the straight stretch cannot raise it when the directions of the segments it
+      // replaces span less than pi).
+      const auto swap_stretch = [&] {
+        for (size_t i = 1; i <= m; ++i) std::swap(pts[(a + i) % n].t, t_new[i - 1]);
+      };
+      if (o_.monotone) {
+        if (!keeps_turning(pts, closed, a, b, swap_stretch, !(o_.balance > 0))) continue;
+      } else {  // the free iteration moves only the points that change by more than kStill
+        for (size_t i = 1; i <= m; ++i)
+          if (std::abs(pts[(a + i) % n].t - t_new[i - 1]) > kStill) std::swap(pts[(a + i) % n].t, t_new[i - 1]);
+      }
       for (size_t i = 1; i <= m; ++i) {
         const size_t k = (a + i) % n;
+        if (pts[k].t == t_new[i - 1]) continue;  // t_new: the parameters before
+        src_[k] = -1;                            // its turning term is computed again
         if (std::abs(pts[k].t - t_new[i - 1]) <= kStill) continue;
-        pts[k].t = t_new[i - 1];
-        src_[k] = -1;
         dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
         ++moved;
       }
@@ -461,9 +690,14 @@ class Smoother {
 
  private:
   std::vector<SurfacePoint> cand_, least_;  // least_: the least step's candidate
-  bool free_ = false;            // move_edge: the over-relaxed step was taken (or none was needed)
-  std::vector<char> free_out_;   // sweep: per point of its result, whether it moved freely
+  bool free_ = false;                       // move_edge: the over-relaxed step was taken (or none was needed)
+  std::vector<char> free_out_;              // sweep: per point of its result, whether it moved freely
   std::vector<int> fa_, fc_;
+  bool refused_by_turning_ = false;  // acceptable: the envelope allowed the step, the turning did not
+  long sweep_id_ = 0;
+  std::array<long, 4> before_key_{-1, -1, -1, -1};  // raises_turning: the step before_sum_ belongs to
+  double before_sum_ = 0, before_length_ = 0;
+  std::vector<SurfacePoint> seq_;
   std::vector<std::pair<double, int>> spokes_;
   std::vector<double> r_;
 };
@@ -471,8 +705,8 @@ class Smoother {
 // The total turning of `points` (as surface_curve_turning, the same sum of the same terms), the term
 // of a point whose neighbours and itself are those of point src[k] of the last curve (n_old points,
 // turning T_old) taken from T_old; T becomes this curve's terms.
-double total_turning(const MeshGraph& g, const std::vector<SurfacePoint>& pts, bool closed, const Eigen::VectorXd& T_old,
-                     const std::vector<int>& src, Eigen::VectorXd& T) {
+double total_turning(const MeshGraph& g, const std::vector<SurfacePoint>& pts, bool closed,
+                     const Eigen::VectorXd& T_old, const std::vector<int>& src, Eigen::VectorXd& T) {
   const int n = static_cast<int>(pts.size()), n_old = static_cast<int>(T_old.size());
   T = Eigen::VectorXd::Zero(n);
   const bool reuse = static_cast<int>(src.size()) == n && n_old > 0;
@@ -487,7 +721,8 @@ double total_turning(const MeshGraph& g, const std::vector<SurfacePoint>& pts, b
         continue;
       }
     }
-    const double t = turning_at(g, pts[static_cast<size_t>(ip)], pts[static_cast<size_t>(i)], pts[static_cast<size_t>(in)]);
+    const double t =
+        turning_at(g, pts[static_cast<size_t>(ip)], pts[static_cast<size_t>(i)], pts[static_cast<size_t>(in)]);
     T(i) = std::isnan(t) ? 0.0 : t;
   }
   return T.sum();
@@ -507,7 +742,8 @@ void check_options(const SmoothCurveOptions& o) {
     throw InvalidInput(error_message("max_deviation", "must be a positive number of mm"));
   if (!(o.balance >= 0 && o.balance < 1)) throw InvalidInput(error_message("balance", "must be in [0, 1)"));
   if (o.max_iterations < 1) throw InvalidInput(error_message("max_iterations", "must be at least 1"));
-  if (!(o.min_decrease >= 0) || !std::isfinite(o.min_decrease)) throw InvalidInput(error_message("min_decrease", "must be >= 0"));
+  if (!(o.min_decrease >= 0) || !std::isfinite(o.min_decrease))
+    throw InvalidInput(error_message("min_decrease", "must be >= 0"));
   if (!(o.target_mean_abs_kg >= 0) || !std::isfinite(o.target_mean_abs_kg))
     throw InvalidInput(error_message("target_mean_abs_kg", "must be >= 0"));
   if (!(o.snap > 0 && o.snap < 0.5)) throw InvalidInput(error_message("snap", "must be in (0, 0.5)"));
@@ -515,7 +751,8 @@ void check_options(const SmoothCurveOptions& o) {
 
 }  // namespace
 
-SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial, const SmoothCurveOptions& opts) {
+SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial,
+                                       const SmoothCurveOptions& opts) {
   check_options(opts);
   const TriMesh& mesh = *g.mesh;
   check_surface_curves(mesh, SurfaceCurveSet{mesh.num_vertices(), {initial}}, "curve");
@@ -553,9 +790,10 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   Eigen::VectorXd T = surface_curve_turning(g, work).turning, T_next;  // the turning of each point
   const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
-  // The sweeps do not lower the turning every time (a point passing a vertex can raise it for a sweep):
-  // the best iterate is kept, and the run stops when the best has not improved by min_decrease of
-  // itself for kPatience sweeps.
+  // Every step is taken only when it does not raise the total turning (beyond the rounding of steps
+  // that cannot raise it in exact arithmetic), so the history does not rise but by rounding. The
+  // sweep returned is the one of least turning: the last, or where the last sweeps only moved the
+  // turning by rounding, the one before them with a value within that rounding.
   res.stop = SmoothStop::iteration_limit;
   SurfaceCurve best = work;
   double best_t = t_prev;
@@ -568,9 +806,11 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
     const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
     std::swap(T, T_next);
     res.turning_history.push_back(total);
-    if (total < best_t - opts.min_decrease * res.turning_history[0]) since = 0;
-    else ++since;
-    if (total < best_t) best = work, best_t = total, best_it = it;
+    if (total < best_t - opts.min_decrease * res.turning_history[0])
+      since = 0;
+    else
+      ++since;
+    if (total < best_t || (opts.monotone && total == best_t)) best = work, best_t = total, best_it = it;
     const auto mean_abs_kg = [&] {
       const double L = curve_length(mesh, work.points, initial.closed);
       return L > 0 ? total / L : 0.0;
@@ -588,14 +828,20 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   }
   res.iterations = static_cast<int>(res.turning_history.size()) - 1;
   res.best_iteration = best_it;
-  work = std::move(best);
-  res.curve = std::move(work);
+  res.curve = std::move(best);
+  // The self-check of the monotone decrease: a rise beyond rounding would be a defect of the steps.
+  double rise = 0;
+  int rise_at = 0;
+  for (size_t k = 1; k < res.turning_history.size(); ++k)
+    if (res.turning_history[k] - res.turning_history[k - 1] > rise)
+      rise = res.turning_history[k] - res.turning_history[k - 1], rise_at = static_cast<int>(k);
   const CurveTurning after = surface_curve_turning(g, res.curve);
   res.turning_after = after.total;
   res.bending_after = after.bending;
   res.mean_kg_after = after.mean_abs_kg;
   res.length_after = after.length;
-  for (const SurfacePoint& p : res.curve.points) res.max_deviation = std::max(res.max_deviation, sm.deviation(position(mesh, p)));
+  for (const SurfacePoint& p : res.curve.points)
+    res.max_deviation = std::max(res.max_deviation, sm.deviation(position(mesh, p)));
   const size_t nr = res.curve.points.size();
   for (size_t i = 0; i + 1 < nr || (res.curve.closed && i < nr); ++i)
     res.max_segment_deviation =
@@ -608,8 +854,8 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
     res.problems.push_back(std::string("left the surface: ") + e.what());
   }
   if (res.max_deviation > opts.max_deviation * (1 + 1e-9)) {
-    std::snprintf(buf, sizeof buf, "a point is %.6g mm from the initial curve, beyond max_deviation %.6g mm", res.max_deviation,
-                  opts.max_deviation);
+    std::snprintf(buf, sizeof buf, "a point is %.6g mm from the initial curve, beyond max_deviation %.6g mm",
+                  res.max_deviation, opts.max_deviation);
     res.problems.push_back(buf);
   }
   if (res.max_segment_deviation > opts.max_deviation * (1 + 1e-9)) {
@@ -617,8 +863,13 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
                   res.max_segment_deviation, opts.max_deviation);
     res.problems.push_back(buf);
   }
+  if (opts.monotone && rise > kRiseAllowed * res.turning_history[0]) {
+    std::snprintf(buf, sizeof buf, "the total turning rose by %.3g rad in sweep %d (beyond rounding)", rise, rise_at);
+    res.problems.push_back(buf);
+  }
   if (res.stop == SmoothStop::iteration_limit) {
-    std::snprintf(buf, sizeof buf, "stopped at the iteration limit (%d) while the turning still fell", opts.max_iterations);
+    std::snprintf(buf, sizeof buf, "stopped at the iteration limit (%d) while the turning still fell",
+                  opts.max_iterations);
     res.problems.push_back(buf);
   }
   return res;

@@ -25,13 +25,32 @@
 /// - C, points sitting at the snap margin of one vertex become that vertex; M, a point that shares
 ///   a face with both neighbours is removed.
 /// A step is taken only when every segment it makes stays inside the envelope (each of its points,
-/// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within);
-/// S1 tries the over-relaxed step and then halvings of it, S2 the chord scaled towards w, and an M
-/// or C that would leave the envelope is not taken. From sweep 20 on, each sweep ends with the coarse
-/// step (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
+/// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within)
+/// and it does not raise the total turning (curve_turning.h): the terms it changes, those of the
+/// points from the one before it to the one after it, must not rise in sum. S1 tries the
+/// over-relaxed step, then (refused for the turning) the full step onto the chord and its halvings
+/// or (refused by the envelope) the least step 1/128 and the halvings from 1/2; a point whose step
+/// lands on a vertex passes it in the same move (the landing and S2's split of that vertex as one
+/// step, the landing alone when no split is acceptable); S2 tries the chord scaled towards w; C is
+/// taken with S2's split of its vertex, else alone; M and C are not taken when they raise the
+/// turning or leave the envelope. From sweep 20 on, each sweep ends with the coarse step
+/// (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
 /// fixed point of S1 on its unfolded strip of faces, when all its segments stay in the envelope
-/// (else the stretch is split at its point farthest from the initial curve). The result is the sweep
-/// with the least total turning.
+/// (else the stretch is split at its point farthest from the initial curve) and the turning of the
+/// stretch and its two anchors does not rise.
+///
+/// Monotone decrease (docs/curve_smoothing.md, "Monotone decrease"): for every balance the total
+/// turning after each sweep (`turning_history`) is at most the one before, by construction. The
+/// full S1 step, its halvings, S2 at any scale s in (0, 1] and M cannot raise it in exact arithmetic
+/// (the chord's direction lies between those of the segments it replaces); the over-relaxed step, a
+/// landing on a vertex of positive angle defect, C and the coarse step can, and are then refused.
+/// Those that cannot are allowed a rise of rounding size (1e-13 rad per term compared), the others
+/// none, so the history falls but for the rounding of its terms (far below 1e-12 of the input's
+/// turning in the tests; the result reports a rise beyond 1e-9 of it as a problem). With balance > 0
+/// the targets lean towards the initial curve, and a step towards one is taken only where it does
+/// not raise the turning either: the balance holds points back, it never buys closeness with
+/// turning. The result is the sweep of least turning: the last, or one of the last sweeps whose
+/// turning differs from it by rounding only.
 #include <string>
 #include <vector>
 
@@ -49,8 +68,8 @@ struct SmoothCurveOptions {
   /// initial curve (S1, S2).
   double balance = 0;
   int max_iterations = 200;  ///< iteration bound (>= 1)
-  /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of the
-  /// input's total turning (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
+  /// Stop when 30 sweeps in a row have not lowered the total turning (the least so far) by this share
+  /// of the input's total turning (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
   double min_decrease = 1e-4;
   /// Stop once the mean |k_g| (1/mm) is at or below this: the "desired curvature" of Lawonn's step 1
   /// (0: off).
@@ -59,6 +78,12 @@ struct SmoothCurveOptions {
   /// that vertex. The spacing bound: consecutive points in a triangle T are at least snap * h_min(T)
   /// apart (h_min the smallest altitude of T) and at most the longest edge of T.
   double snap = 0.002;
+  /// Take a step only when it does not raise the total turning, so that `turning_history` never
+  /// rises (see above and docs/curve_smoothing.md, "Monotone decrease"). Off by default: on a
+  /// sphere's mesh it stops at a curve of more turning, farther from the great circle, than the free
+  /// sweeps' least (the crossings of vertices of positive angle defect it refuses), and on the plane
+  /// it needs far more sweeps without the over-relaxation.
+  bool monotone = false;
 };
 
 /// Why the iterations ended.
@@ -69,31 +94,33 @@ const char* smooth_stop_name(SmoothStop s);
 
 /// The smoothed curve and its figures.
 struct SmoothCurveResult {
-  SurfaceCurve curve;          ///< on the mesh (check_surface_curves passes), same name and closedness
-  int iterations = 0;          ///< sweeps run
-  double turning_before = 0;   ///< total turning of the input, radians (curve_turning.h)
-  double turning_after = 0;    ///< of the result
-  double bending_before = 0;   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
-  double bending_after = 0;    ///< of the result
-  double mean_kg_before = 0;   ///< mean |k_g| of the input, 1/mm
-  double mean_kg_after = 0;    ///< of the result
+  SurfaceCurve curve;                          ///< on the mesh (check_surface_curves passes), same name and closedness
+  int iterations = 0;                          ///< sweeps run
+  double turning_before = 0;                   ///< total turning of the input, radians (curve_turning.h)
+  double turning_after = 0;                    ///< of the result
+  double bending_before = 0;                   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
+  double bending_after = 0;                    ///< of the result
+  double mean_kg_before = 0;                   ///< mean |k_g| of the input, 1/mm
+  double mean_kg_after = 0;                    ///< of the result
   double length_before = 0, length_after = 0;  ///< mm
-  double max_deviation = 0;    ///< farthest point of the result from the initial curve, mm
+  double max_deviation = 0;                    ///< farthest point of the result from the initial curve, mm
   /// Farthest point of any segment of the result from the initial curve (to 1e-6 of max_deviation),
   /// mm: at least max_deviation; the steps keep it within the bound too.
   double max_segment_deviation = 0;
   SmoothStop stop = SmoothStop::converged;
-  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep. Not
-  /// monotone: a sweep in which points pass vertices can raise it, and so can the over-relaxed steps
-  /// of a nearly straight curve; the result is the sweep with the least (`best_iteration`).
+  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep:
+  /// non-increasing (each step is taken only when it does not raise it; see above).
   std::vector<double> turning_history;
-  int best_iteration = 0;      ///< the sweep returned (0: the input after snapping)
+  /// The sweep returned (0: the input after snapping): the one of least turning, the last or one whose
+  /// turning is within rounding of the last.
+  int best_iteration = 0;
   std::vector<std::string> problems;  ///< what the result's own check found (empty when none)
 };
 
 /// Smooths `initial` (a curve on g.mesh; its open ends stay where they are) as described above.
 /// Throws InvalidInput "curve: ..." when the curve is not on the mesh (check_surface_curves) or
 /// "--max-deviation"/"balance"/... for an option out of range.
-SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial, const SmoothCurveOptions& opts = {});
+SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial,
+                                       const SmoothCurveOptions& opts = {});
 
 }  // namespace unfurl

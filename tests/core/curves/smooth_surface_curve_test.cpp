@@ -3,9 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/curves/curve_meshes.h"
 #include "core/curves/curve_turning.h"
@@ -84,9 +85,11 @@ TEST(SmoothSurfaceCurve, OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows) 
   EXPECT_EQ(r.stop, SmoothStop::converged);
   const MatrixX3d X0 = positions(p.mesh, p.curve), X = positions(p.mesh, r.curve);
   const double chord = (X.row(X.rows() - 1) - X.row(0)).norm();
-  std::printf("plane: iterations %d (best %d) %s, turning %.4f -> %.4f, off the chord %.4f -> %.4f mm, length %.4f -> %.4f (chord %.4f)\n",
-              r.iterations, r.best_iteration, smooth_stop_name(r.stop), r.turning_before, r.turning_after, off_chord(X0), off_chord(X),
-              r.length_before, r.length_after, chord);
+  std::printf(
+      "plane: iterations %d (best %d) %s, turning %.4f -> %.4f, off the chord %.4f -> %.4f mm, length %.4f -> %.4f "
+      "(chord %.4f)\n",
+      r.iterations, r.best_iteration, smooth_stop_name(r.stop), r.turning_before, r.turning_after, off_chord(X0),
+      off_chord(X), r.length_before, r.length_after, chord);
   // Measured: 2.75 mm -> 0.0013 mm off the chord, turning 15.4 -> 0.0007 rad, length = chord to 1e-5.
   EXPECT_LT(off_chord(X), 0.01);
   EXPECT_LT(r.length_after, chord * (1 + 1e-4));
@@ -105,8 +108,11 @@ TEST(SmoothSurfaceCurve, OnASphereAJaggedLoopNearAGreatCircleConvergesTowardTheC
   const SmoothCurveResult r = smooth_surface_curve(g, c, o);
   expect_on_surface(m, r.curve);
   const double off0 = max_off_plane(positions(m, c), n), off = max_off_plane(positions(m, r.curve), n);
-  std::printf("sphere: iterations %d %s, points %zu -> %zu, mean |kg| %.4f -> %.4f /mm, off the great circle's plane %.4f -> %.4f mm\n",
-              r.iterations, smooth_stop_name(r.stop), c.points.size(), r.curve.points.size(), r.mean_kg_before, r.mean_kg_after, off0, off);
+  std::printf(
+      "sphere: iterations %d %s, points %zu -> %zu, mean |kg| %.4f -> %.4f /mm, off the great circle's plane %.4f -> "
+      "%.4f mm\n",
+      r.iterations, smooth_stop_name(r.stop), c.points.size(), r.curve.points.size(), r.mean_kg_before, r.mean_kg_after,
+      off0, off);
   EXPECT_LT(off, off0 / 3);
   EXPECT_LT(r.mean_kg_after, r.mean_kg_before / 5);
   EXPECT_NEAR(r.length_after, 2 * M_PI * R, 0.02 * 2 * M_PI * R);
@@ -121,8 +127,8 @@ TEST(SmoothSurfaceCurve, NoPointLeavesTheEnvelopeAndTheBoundIsReached) {
     const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
     expect_on_surface(p.mesh, r.curve);
     const double dev = max_deviation(p.mesh, r.curve, X0, false);
-    std::printf("bound %.2f: deviation reached %.4f (reported %.4f), turning %.3f -> %.3f\n", D, dev, r.max_deviation, r.turning_before,
-                r.turning_after);
+    std::printf("bound %.2f: deviation reached %.4f (reported %.4f), turning %.3f -> %.3f\n", D, dev, r.max_deviation,
+                r.turning_before, r.turning_after);
     EXPECT_LE(dev, D * (1 + 1e-12));
     EXPECT_GT(dev, 0.5 * D);  // the bound is what holds the curve: it can fail
     EXPECT_NEAR(r.max_deviation, dev, 1e-12);
@@ -136,7 +142,8 @@ double max_segment_deviation(const TriMesh& m, const SurfaceCurve& c, const Matr
   const Eigen::Index n = X.rows();
   for (Eigen::Index i = 0; i + 1 < n || (c.closed && i < n); ++i)
     for (int k = 0; k <= 200; ++k)
-      d = std::max(d, test::distance_to_polyline(X.row(i) + (k / 200.0) * (X.row((i + 1) % n) - X.row(i)), initial, closed));
+      d = std::max(
+          d, test::distance_to_polyline(X.row(i) + (k / 200.0) * (X.row((i + 1) % n) - X.row(i)), initial, closed));
   return d;
 }
 
@@ -173,7 +180,8 @@ TEST(SmoothSurfaceCurve, ALargerBalanceKeepsTheCurveCloserAndLessSmooth) {
   const SmoothCurveResult r1 = smooth_surface_curve(p.g, p.curve, o);
   expect_on_surface(p.mesh, r1.curve);
   const double d0 = max_deviation(p.mesh, r0.curve, X0, false), d1 = max_deviation(p.mesh, r1.curve, X0, false);
-  std::printf("balance 0: deviation %.4f turning %.4f; balance 0.8: deviation %.4f turning %.4f\n", d0, r0.turning_after, d1, r1.turning_after);
+  std::printf("balance 0: deviation %.4f turning %.4f; balance 0.8: deviation %.4f turning %.4f\n", d0,
+              r0.turning_after, d1, r1.turning_after);
   EXPECT_LT(d1, d0);
   EXPECT_GT(r1.turning_after, r0.turning_after);
   EXPECT_LT(r1.turning_after, r1.turning_before);
@@ -243,8 +251,8 @@ TEST(SmoothSurfaceCurve, ANoisyMeshStillSmooths) {
   expect_on_surface(m, r.curve);
   EXPECT_TRUE(r.problems.empty());
   const double off0 = max_off_plane(positions(m, c), n), off = max_off_plane(positions(m, r.curve), n);
-  std::printf("noisy sphere: %d sweeps, mean |kg| %.4f -> %.4f, off the plane %.4f -> %.4f, deviation %.4f\n", r.iterations, r.mean_kg_before,
-              r.mean_kg_after, off0, off, r.max_deviation);
+  std::printf("noisy sphere: %d sweeps, mean |kg| %.4f -> %.4f, off the plane %.4f -> %.4f, deviation %.4f\n",
+              r.iterations, r.mean_kg_before, r.mean_kg_after, off0, off, r.max_deviation);
   EXPECT_LT(r.mean_kg_after, r.mean_kg_before / 3);
   EXPECT_LT(off, off0 / 2);
   EXPECT_LE(max_deviation(m, r.curve, positions(m, c), true), o.max_deviation * (1 + 1e-12));
@@ -269,6 +277,128 @@ TEST(SmoothSurfaceCurve, TheSameSketchOnTwoTriangulationsEndsClose) {
   // circle, so they stay within 1.5 mean edge lengths of the coarser mesh of each other.
   EXPECT_LT(after, 0.4 * before);
   EXPECT_LT(after, 1.5 * std::max(ga.mean_edge, gb.mean_edge));
+}
+
+// The history of the total turning never rises: each sweep's value at most the one before plus 1e-12
+// of the first. Every step is taken only when the terms it changes do not rise in sum, so what is
+// left is the rounding of the sums: a total of n terms >= 0 is off by at most (n - 1) 2^-53 of
+// itself, under 1.2e-13 of the input's turning for the few hundred to thousand points here.
+void expect_turning_never_rises(const SmoothCurveResult& r, const std::string& what) {
+  ASSERT_EQ(r.turning_history.size(), static_cast<size_t>(r.iterations) + 1) << what;
+  const double allow = 1e-12 * r.turning_history[0];
+  int rises = 0;
+  double worst = -INFINITY;
+  for (size_t k = 1; k < r.turning_history.size(); ++k) {
+    const double d = r.turning_history[k] - r.turning_history[k - 1];
+    worst = std::max(worst, d);
+    rises += d > allow;
+  }
+  std::printf("%s: %d sweeps (%s, returned %d), turning %.4f -> %.4f rad, largest change per sweep %.3g, points %zu\n",
+              what.c_str(), r.iterations, smooth_stop_name(r.stop), r.best_iteration, r.turning_before, r.turning_after,
+              worst, r.curve.points.size());
+  EXPECT_EQ(rises, 0) << what;
+  // The result is the last sweep or one whose turning is within rounding of the last.
+  const double returned = r.turning_history[static_cast<size_t>(r.best_iteration)];
+  EXPECT_DOUBLE_EQ(r.turning_after, returned) << what;
+  EXPECT_LE(returned, r.turning_history.back() + 1e-300) << what;
+  EXPECT_LE(r.turning_history.back() - returned, allow) << what;
+  EXPECT_LE(r.turning_history[0], r.turning_before + 1e-9) << what;
+  EXPECT_TRUE(r.problems.empty()) << what;
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnThePlane) {
+  PlaneCase p;
+  for (double D : {0.1, 0.3, 1.0, 2.0}) {
+    SmoothCurveOptions o;
+    o.monotone = true;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "plane, D = " + std::to_string(D));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheMonotoneSmoothingReachesTheStraightSegmentOnThePlane) {
+  // It does not stall: run until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows,
+  // it meets the same bounds (measured: 2563 sweeps, the free sweeps 68; turning 0.0009 rad, 0.0028
+  // mm off the chord).
+  PlaneCase p;
+  SmoothCurveOptions o;
+  o.monotone = true;
+  o.max_deviation = 10;
+  o.max_iterations = 4000;
+  o.min_decrease = 0;
+  const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
+  expect_turning_never_rises(r, "plane, D = 10, until still");
+  EXPECT_EQ(r.stop, SmoothStop::converged);
+  const MatrixX3d X = positions(p.mesh, r.curve);
+  const double chord = (X.row(X.rows() - 1) - X.row(0)).norm();
+  EXPECT_LT(off_chord(X), 0.01);
+  EXPECT_LT(r.length_after, chord * (1 + 1e-4));
+  EXPECT_LT(r.turning_after, 0.01);
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheSphereLoops) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve wobbly = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
+  const SurfaceCurve tilted = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0}) {
+    SmoothCurveOptions o;
+    o.monotone = true;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(g, wobbly, o), "sphere loop, D = " + std::to_string(D));
+    expect_turning_never_rises(smooth_surface_curve(g, tilted, o), "tilted sphere loop, D = " + std::to_string(D));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheNoisySphere) {
+  const TriMesh m = test::noisy(test::icosphere(4, 10), 0.2, 0.3, 17);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0}) {
+    SmoothCurveOptions o;
+    o.monotone = true;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(g, c, o), "noisy sphere, D = " + std::to_string(D));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheBenchmarksSphere) {
+  // bench/bench_curves.cpp's case on a coarser sphere (radius 100 mm, 112 x 112 instead of 224 x 224):
+  // a tilted loop with a wave of 16 periods, 8 mm high, sketched by 128 picks.
+  const TriMesh m = test::uv_sphere(112, 112, 100.0);
+  const MeshGraph g = mesh_graph(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<Eigen::Vector3d> xs;
+  for (int k = 0; k < 128; ++k) {
+    const double a = 2 * M_PI * k / 128;
+    xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
+  }
+  const SurfaceCurve c = sketch(g, xs, true);
+  for (double D : {1.0, 3.0, 6.0}) {
+    SmoothCurveOptions o;
+    o.monotone = true;
+    o.max_deviation = D;
+    const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+    expect_turning_never_rises(r, "benchmark's sphere (112 x 112), D = " + std::to_string(D));
+    // It smooths, the bound holding it: well below the input's turning, and the bound reached.
+    EXPECT_LT(r.turning_after, 0.5 * r.turning_before);
+    EXPECT_GT(r.max_deviation, 0.5 * D);
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesWithABalance) {
+  PlaneCase p;
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double beta : {0.3, 0.8}) {
+    SmoothCurveOptions o;
+    o.monotone = true;
+    o.max_deviation = 2;
+    o.balance = beta;
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "plane, balance " + std::to_string(beta));
+    expect_turning_never_rises(smooth_surface_curve(g, c, o), "sphere loop, balance " + std::to_string(beta));
+  }
 }
 
 TEST(SmoothSurfaceCurve, RefusesOptionsOutOfRangeAndCurvesOffTheMesh) {
