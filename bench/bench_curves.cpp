@@ -135,8 +135,9 @@ void BM_ProjectPicks(benchmark::State& state) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
-void smooth_curve(benchmark::State& state, const Case& c) {
+void smooth_curve(benchmark::State& state, const Case& c, bool monotone) {
   SmoothCurveOptions o;
+  o.monotone = monotone;
   o.max_deviation = static_cast<double>(state.range(0));
   SmoothCurveResult r;
   for (auto _ : state) {
@@ -154,9 +155,10 @@ void smooth_curve(benchmark::State& state, const Case& c) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
-void BM_SmoothCurve(benchmark::State& state) { smooth_curve(state, the_case()); }
-
-void BM_SmoothLongCurve(benchmark::State& state) { smooth_curve(state, the_long_case()); }
+void BM_SmoothCurve(benchmark::State& state) { smooth_curve(state, the_case(), false); }
+void BM_SmoothCurveMonotone(benchmark::State& state) { smooth_curve(state, the_case(), true); }
+void BM_SmoothLongCurve(benchmark::State& state) { smooth_curve(state, the_long_case(), false); }
+void BM_SmoothLongCurveMonotone(benchmark::State& state) { smooth_curve(state, the_long_case(), true); }
 
 // A real disc (libcgal-demo's mushroom.off) cut along 4 isolines of x into 5 strips; range(0) = 0:
 // the cut alone, 1: the cut and LSCM on its pieces (flatten_cut).
@@ -214,5 +216,7 @@ BENCHMARK(BM_DrawCurveDijkstra)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawCurve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProjectPicks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothCurveMonotone)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothLongCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothLongCurveMonotone)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CutAndFlatten)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -28,7 +28,7 @@ const char* const kCurveHelp =
     "usage: unfurl curve draw <mesh-file> --points v:I,J,...|p:X,Y,Z/X,Y,Z/... [--closed] [--name N]\n"
     "                         [--units U] --out CURVES.json\n"
     "       unfurl curve smooth <mesh-file> <curves.json> --max-deviation D [--balance B]\n"
-    "                         [--max-iterations N] [--min-decrease X] [--units U] --out SMOOTH.json\n"
+    "                         [--max-iterations N] [--min-decrease X] [--monotone] [--units U] --out SMOOTH.json\n"
     "       unfurl curve isolines <mesh-file> --field F (--levels N | --values A,B,...)\n"
     "                         [--from v:I,J,...|p:X,Y,Z/...|CURVES.json:K] [--distance heat|edges]\n"
     "                         [--units U] --out CURVES.json\n"
@@ -45,14 +45,16 @@ const char* const kCurveHelp =
     "stay where picked.\n"
     "\n"
     "smooth: every curve of the file smoothed on the mesh it was drawn on (its vertex_count must match):\n"
-    "the geodesic curvature is lowered (the total turning never rises from sweep to sweep) while every\n"
-    "point stays on the surface and within --max-deviation mm of the initial curve (3D distance to the\n"
-    "initial polyline). --balance in [0, 1) leans towards the initial curve (0: as smooth as the bound\n"
-    "allows; default 0); --max-iterations bounds the sweeps (default 200); --min-decrease stops once 30\n"
-    "sweeps lowered the turning by less than this share of the input's turning (default 1e-4; 0: until\n"
-    "no point moves). Prints per curve the sweeps, why it stopped, the total turning and mean |k_g|\n"
-    "before and after, and the deviation reached; problems (the iteration limit) are warnings.\n"
-    "docs/curve_smoothing.md has the method.\n"
+    "the geodesic curvature is lowered while every point stays on the surface and within\n"
+    "--max-deviation mm of the initial curve (3D distance to the initial polyline). --balance in [0, 1)\n"
+    "leans towards the initial curve (0: as smooth as the bound allows; default 0); --max-iterations\n"
+    "bounds the sweeps (default 200); --min-decrease stops once 30 sweeps lowered the least turning by\n"
+    "less than this share of the input's turning (default 1e-4; 0: until no point moves). --monotone\n"
+    "takes a step only when it does not raise the total turning, which then never rises from sweep to\n"
+    "sweep (it can stop at more turning than the default, which returns the sweep of least turning).\n"
+    "Prints per curve the sweeps, why it stopped, the total turning and mean |k_g| before and after, and\n"
+    "the deviation reached; problems (the iteration limit) are warnings. docs/curve_smoothing.md has\n"
+    "the method.\n"
     "\n"
     "isolines: the level sets of a vertex field as curves of the file (points on edges, closed where\n"
     "they close), which --cuts, curve smooth and the viewer read. --field is distance (the geodesic\n"
@@ -162,6 +164,7 @@ int curve_smooth(const ParsedArgs& a) {
     o.min_decrease = parse_number(*d, "--min-decrease");
     if (!(o.min_decrease >= 0)) throw UsageError("--min-decrease: must be >= 0");
   }
+  o.monotone = a.has("--monotone");
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::json);
   const std::string &file = surface.label, &curves = surface.rest[0];
@@ -306,7 +309,7 @@ int cmd_curve(const Args& args) {
       {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
         "--field", "--levels", "--values", "--from", "--distance", "--surface", "--grid", "--domain"},
        {"--param"},
-       {"--closed"}},
+       {"--closed", "--monotone"}},
       "curve");
   if (a.help) {
     std::cout << kCurveHelp << kCurveSurfaceHelp << kUnitsHelp;
@@ -320,10 +323,10 @@ int cmd_curve(const Args& args) {
   const std::vector<std::string> own =
       verb == "draw" ? std::vector<std::string>{"--points", "--name", "--closed"}
       : verb == "smooth"
-          ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease"}
+          ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease", "--monotone"}
           : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
   for (const char* f : {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations",
-                        "--min-decrease", "--field", "--levels", "--values", "--from", "--distance"})
+                        "--min-decrease", "--monotone", "--field", "--levels", "--values", "--from", "--distance"})
     if (a.has(f) && std::find(own.begin(), own.end(), f) == own.end())
       throw UsageError(std::string(f) + ": not an option of curve " + verb);
   if (verb == "draw") return curve_draw(a);
