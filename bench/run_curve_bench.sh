@@ -18,7 +18,8 @@ base = ms(rows["BM_DrawCurveDijkstra"])
 out = ["<!-- curves:begin -->",
        f"Measured {datetime.date.today()} on one core of this machine (load average {', '.join(f'{x:.1f}' for x in data['context'].get('load_avg', []))}),",
        f"Release, CPU time per call; the mesh is a {int(rows['BM_DrawCurve']['faces'])}-triangle sphere of radius 100 mm, the curve a",
-       f"wavy loop sketched by 128 picks and drawn by shortest edge paths ({int(rows['BM_DrawCurve']['points'])} vertices). The cut: libcgal-demo's",
+       f"wavy loop sketched by 128 picks and drawn by shortest edge paths ({int(rows['BM_DrawCurve']['points'])} vertices; the long curve: 384 picks, 48 periods,",
+       f"{int(rows['BM_SmoothLongCurve/1']['points_in'])} vertices). The cut: libcgal-demo's",
        f"mushroom.off ({int(rows['BM_CutAndFlatten/0']['faces'])} triangles, a disc) cut along {int(rows['BM_CutAndFlatten/0']['curves'])} isolines of x (4 levels) into {int(rows['BM_CutAndFlatten/0']['pieces'])} pieces,",
        f"then flatten_cut with lscm ({int(rows['BM_CutAndFlatten/1']['charts'])} charts, {int(rows['BM_CutAndFlatten/1']['problems'])} problems from check_flattening, which the time includes).",
        "",
@@ -29,6 +30,12 @@ for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_di
                     ("BM_ProjectPicks", "project_to_surface, 128 picks"),
                     ("BM_SmoothCurve/1", "smooth_surface_curve, max_deviation 1 mm"),
                     ("BM_SmoothCurve/3", "smooth_surface_curve, max_deviation 3 mm"),
+                    ("BM_SmoothCurveMonotone/1", "the same, monotone, max_deviation 1 mm"),
+                    ("BM_SmoothCurveMonotone/3", "the same, monotone, max_deviation 3 mm"),
+                    ("BM_SmoothLongCurve/1", "smooth_surface_curve, the long curve (384 picks), max_deviation 1 mm"),
+                    ("BM_SmoothLongCurve/3", "smooth_surface_curve, the long curve, max_deviation 3 mm"),
+                    ("BM_SmoothLongCurveMonotone/1", "the same, monotone, max_deviation 1 mm"),
+                    ("BM_SmoothLongCurveMonotone/3", "the same, monotone, max_deviation 3 mm"),
                     ("BM_CutAndFlatten/0", "cut_along_curves alone (mushroom.off, the isolines)"),
                     ("BM_CutAndFlatten/1", "cut_along_curves + flatten_cut (lscm) of the pieces")]:
     b = rows[name]

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "core/curves/curve_local_geometry.h"
@@ -799,11 +800,34 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   double best_t = t_prev;
   int since = 0, best_it = 0;
   std::vector<char> dirty(work.points.size(), 1);
+  // monotone: each sweep is first tried free (steps unchecked, over-relaxed) and taken when its total
+  // does not exceed the last; else the checked sweep, every step of which keeps the turning, is taken.
+  SmoothCurveOptions free_opts = opts;
+  free_opts.monotone = false;
+  std::optional<Smoother> free_sm;
+  if (opts.monotone) free_sm.emplace(g, X0, initial.closed, free_opts);
+  std::vector<char> free_dirty;
+  double t_last = t_prev;
   for (int it = 1; it <= opts.max_iterations; ++it) {
-    work.points = sm.sweep(work.points, initial.closed, dirty);
-    if (it >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
-    // Only the terms of points that moved or whose neighbours did are computed again.
-    const double total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
+    double total = INFINITY;
+    if (free_sm) {
+      free_dirty = dirty;
+      std::vector<SurfacePoint> next = free_sm->sweep(work.points, initial.closed, free_dirty);
+      if (it >= kCoarseFrom) free_sm->coarse(next, initial.closed, free_dirty);
+      total = total_turning(g, next, initial.closed, T, free_sm->src_, T_next);
+      if (total <= t_last) {
+        work.points = std::move(next);
+        dirty.swap(free_dirty);
+        ++res.free_sweeps;
+      }
+    }
+    if (!(total <= t_last)) {
+      work.points = sm.sweep(work.points, initial.closed, dirty);
+      if (it >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
+      // Only the terms of points that moved or whose neighbours did are computed again.
+      total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
+    }
+    t_last = total;
     std::swap(T, T_next);
     res.turning_history.push_back(total);
     if (total < best_t - opts.min_decrease * res.turning_history[0])

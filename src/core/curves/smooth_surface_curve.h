@@ -114,6 +114,9 @@ struct SmoothCurveResult {
   /// The sweep returned (0: the input after snapping): the one of least turning, the last or one whose
   /// turning is within rounding of the last.
   int best_iteration = 0;
+  /// monotone: the sweeps taken free (unchecked steps, their total not above the last); the others
+  /// were checked step by step.
+  int free_sweeps = 0;
   std::vector<std::string> problems;  ///< what the result's own check found (empty when none)
 };
 
