@@ -44,11 +44,11 @@ constexpr int kCoarseFrom = 20;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
-// The rise of rounding size (radians per turning term compared) allowed to a step that cannot raise
-// the turning in exact arithmetic: a term computed from coordinates of size X with segments of
-// length l is off by about 2^-52 X / l, 1e-14 rad for X = 100 mm and l = 1 mm. Without it such a
-// step whose exact change is zero (a bend moved along a curve turning one way) would be taken or
-// not as the rounding falls.
+// monotone: the change of rounding size (radians per turning term compared) within which a step
+// counts as leaving the turning as it is (Smoother::lowers): a term computed from coordinates of
+// size X with segments of length l is off by about 2^-52 X / l, 1e-14 rad for X = 100 mm and l = 1
+// mm. Without it a step whose exact change is zero (a bend moved along a curve turning one way)
+// would be taken or not as the rounding falls.
 constexpr double kRounding = 1e-13;
 // An edge point within this share of its edge from an end tries to pass that vertex (step C).
 constexpr double kNear = 0.05;
@@ -94,10 +94,10 @@ class Smoother {
     }
   };
 
-  // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope and
-  // does not raise the total turning (raises_turning; `exact`: a step that cannot raise it in exact
-  // arithmetic). refused_by_turning_ says which test refused.
-  bool acceptable(const State& q, size_t r, bool exact = false) {
+  // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope and,
+  // with `monotone`, does not raise the total turning (raises_turning). refused_by_turning_ says
+  // which test refused.
+  bool acceptable(const State& q, size_t r) {
     refused_by_turning_ = false;
     const long m = static_cast<long>(q.out.size()), L = static_cast<long>(q.size());
     if (L < static_cast<long>(r) + 2) return false;
@@ -110,7 +110,7 @@ class Smoother {
     }
     if (!inside(*prev, c)) return false;
     if (!o_.monotone) return true;
-    refused_by_turning_ = raises_turning(q, r, exact);
+    refused_by_turning_ = raises_turning(q, r);
     return !refused_by_turning_;
   }
 
@@ -150,11 +150,9 @@ class Smoother {
   // the terms of the points from a = q.at(m - 1) to c = q.at(m + r) change (a term depends on a point
   // and its two neighbours), so those are compared, before and after; every new term must be defined.
   // The terms are the ones total_turning sums, so a sweep changes the history by the sum of these
-  // differences. A step that cannot raise the turning in exact arithmetic (`exact`: the full S1 step
-  // and its parts, S2, M) may show a rise of rounding size, kRounding per term; any other step must
-  // show none. The sum before is kept for the next candidate of the same point (the same m, i and r
-  // in this sweep).
-  bool raises_turning(const State& q, size_t r, bool exact = false) {
+  // differences (Smoother::lowers decides). The sum before is kept for the next candidate of the
+  // same point (the same m, i and r in this sweep).
+  bool raises_turning(const State& q, size_t r) {
     const long m = static_cast<long>(q.out.size()), L = static_cast<long>(q.size()), R = static_cast<long>(r);
     if (q.closed && L < R + 4) {  // a short closed curve: the whole curve before and after
       seq_.clear();
@@ -167,7 +165,7 @@ class Smoother {
       for (long k = m + R; k < L; ++k) seq_.push_back(q.at(k));
       const double l1 = cyclic_length(seq_);
       const double after = cyclic_sum(seq_, true);
-      return !lowers(before, after, l0, l1, seq_.size(), exact);
+      return !lowers(before, after, l0, l1, seq_.size());
     }
     const bool a_end = !q.closed && m - 1 == 0, c_end = !q.closed && m + R == L - 1;
     const auto fill = [&](bool with_cand) {
@@ -197,7 +195,7 @@ class Smoother {
     }
     fill(true);
     const double after = inner_sum(seq_, true);
-    return !lowers(before_sum_, after, before_length_, length(), seq_.size(), exact);
+    return !lowers(before_sum_, after, before_length_, length(), seq_.size());
   }
 
   // Whether a step taking the turning of the terms it changes from `before` to `after` (`terms` of
@@ -205,9 +203,8 @@ class Smoother {
   // turning by more than rounding (kRounding per term), or leaves it within rounding and shortens
   // the curve (by more than 1e-12 of l0). The second case takes the steps whose exact change is zero
   // (a bend moved along a curve that turns one way), which the rounding would otherwise take or not
-  // at random, and the length rules out cycles among them. `exact` steps are the same.
-  static bool lowers(double before, double after, double l0, double l1, size_t terms, bool exact) {
-    (void)exact;
+  // at random, and the length rules out cycles among them.
+  static bool lowers(double before, double after, double l0, double l1, size_t terms) {
     if (std::isnan(after)) return false;
     const double tol = kRounding * static_cast<double>(terms);
     return after <= before - tol || (after <= before + tol && l1 < l0 * (1 - 1e-12));
@@ -215,9 +212,7 @@ class Smoother {
 
   // Step S1 for the edge point b between a and c: its target on b's edge, or NaN when the faces do not
   // unfold.
-  // t_star: the chord's crossing itself (the target for balance 0).
-  double edge_target(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c, double& t_star) {
-    t_star = NAN;
+  double edge_target(const SurfacePoint& a, const SurfacePoint& b, const SurfacePoint& c) {
     const int f1 = common_face(g_, a, b), f2 = common_face(g_, b, c);
     if (f1 < 0 || f2 < 0 || f1 == f2) return NAN;
     const Eigen::Vector3d P0 = mesh_.V.row(b.v0), P1 = mesh_.V.row(b.v1);
@@ -232,7 +227,7 @@ class Smoother {
     // a lies on the f1 side (y = -a2.y), c on the f2 side (y = +c2.y).
     const double da = a2.y(), dc = c2.y();
     if (!(da > 1e-12 * L && dc > 1e-12 * L)) return NAN;
-    t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
+    const double t_star = (a2.x() + (c2.x() - a2.x()) * da / (da + dc)) / L;
     if (!(o_.balance > 0)) return t_star;
     const Eigen::Vector3d near = dist_.nearest(position(mesh_, b)).point;
     const double ta = std::clamp((near - P0).dot(e) / L, 0.0, 1.0);
@@ -244,15 +239,14 @@ class Smoother {
   // S2's split of that vertex (the chord in the unfolded fan of the side under pi; a landing alone
   // can raise the turning by up to the vertex's angle defect, Gauss-Bonnet), the landing alone being
   // tried when no split is acceptable. A p at a's or c's vertex removes b.
-  // `exact`: p lies between b and the chord's crossing on b's edge.
-  bool try_point(const State& q, const SurfacePoint& p, const SurfacePoint& a, const SurfacePoint& c, bool exact) {
+  bool try_point(const State& q, const SurfacePoint& p, const SurfacePoint& a, const SurfacePoint& c) {
     if (same_vertex(p, a) || same_vertex(p, c)) {
       cand_.clear();
       return acceptable(q, 1);
     }
-    if (o_.monotone && p.kind == SurfacePoint::Kind::Vertex && split_vertex(q, a, p.v0, c, 1, false)) return true;
+    if (o_.monotone && p.kind == SurfacePoint::Kind::Vertex && split_vertex(q, a, p.v0, c, 1)) return true;
     cand_.assign(1, p);
-    return acceptable(q, 1, exact && p.kind == SurfacePoint::Kind::Edge);
+    return acceptable(q, 1);
   }
 
   // Step S1 for the edge point b = q.at(m): the first acceptable of the over-relaxed, the full and the
@@ -262,14 +256,8 @@ class Smoother {
     const long m = static_cast<long>(q.out.size());
     const SurfacePoint &a = q.at(m - 1), &b = q.at(m), &c = q.at(m + 1);
     free_ = false;
-    double t_star = NAN;
-    const double target = edge_target(a, b, c, t_star);
+    const double target = edge_target(a, b, c);
     if (std::isnan(target)) return false;
-    // Whether the candidate lies between b and the chord's crossing: a part of the full S1 step of
-    // balance 0, which cannot raise the turning.
-    const auto exact = [&](const SurfacePoint& x) {
-      return x.kind == SurfacePoint::Kind::Edge && std::min(b.t, t_star) <= x.t && x.t <= std::max(b.t, t_star);
-    };
     const bool removable = q.size() > (q.closed ? 3u : 2u);
     // The candidate of step size k (0: over-relaxed, k >= 1: 2^-(k-1)); reaching an end takes the
     // point to that vertex, short of it the point stops at the snap margin. Null when it does not move.
@@ -290,7 +278,7 @@ class Smoother {
     }
     bool envelope_held = true;
     if (usable(p)) {
-      if (try_point(q, p, a, c, exact(p))) {
+      if (try_point(q, p, a, c)) {
         free_ = cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
         return true;
       }
@@ -305,7 +293,7 @@ class Smoother {
     bool least_fits = false;
     if (envelope_held) {
       if (candidate(8, p) && usable(p)) {  // else no test of the least step: the others are tried in turn
-        if (!try_point(q, p, a, c, exact(p))) return false;
+        if (!try_point(q, p, a, c)) return false;
         least_fits = true;
         least_ = cand_;
       }
@@ -313,7 +301,7 @@ class Smoother {
     for (int k = envelope_held ? 2 : 1; k <= (envelope_held ? 7 : 8); ++k) {
       if (!candidate(k, p)) return false;
       if (!usable(p)) continue;
-      if (try_point(q, p, a, c, exact(p))) {
+      if (try_point(q, p, a, c)) {
         // Free: neither the envelope nor the turning held it back from its target (the coarse step may
         // move it with its stretch).
         free_ = k == 1 && !envelope_held && cand_.size() == 1 && cand_[0].kind == SurfacePoint::Kind::Edge;
@@ -330,11 +318,10 @@ class Smoother {
   // or no scale of it is acceptable.
   bool split_vertex(const State& q) {
     const long m = static_cast<long>(q.out.size());
-    return split_vertex(q, q.at(m - 1), q.at(m).v0, q.at(m + 1), 1, true);
+    return split_vertex(q, q.at(m - 1), q.at(m).v0, q.at(m + 1), 1);
   }
-  // The same for the r points at m replaced by the split of vertex w between a and c; `at_w`: they
-  // are the point at w (the split then cannot raise the turning where no point stops at a margin).
-  bool split_vertex(const State& q, const SurfacePoint& a, int w, const SurfacePoint& c, size_t r, bool at_w) {
+  // The same for the r points at m replaced by the split of vertex w between a and c.
+  bool split_vertex(const State& q, const SurfacePoint& a, int w, const SurfacePoint& c, size_t r) {
     const VertexFan fan = vertex_fan(g_, w);
     if (fan.face.empty()) return false;
     faces_of(g_, a, fa_);
@@ -372,12 +359,9 @@ class Smoother {
       const double s = s_min + (s_top - s_min) / static_cast<double>(1 << k);
       cand_.clear();
       // Where the chord leaves the fan (beyond a spoke's end) its point stops at the margin.
-      bool clamped = false;
-      for (size_t j = 0; j < spokes_.size(); ++j) {
-        clamped = clamped || s * r_[j] > 1 - o_.snap;
+      for (size_t j = 0; j < spokes_.size(); ++j)
         cand_.push_back(SurfacePoint::on_edge(w, spokes_[j].second, std::min(s * r_[j], 1 - o_.snap)));
-      }
-      if (acceptable(q, r, at_w && !clamped)) return true;
+      if (acceptable(q, r)) return true;
     }
     return false;
   }
@@ -461,7 +445,7 @@ class Smoother {
         const SurfacePoint vw = SurfacePoint::at_vertex(w);
         const SurfacePoint& c = q.at(m + static_cast<long>(j - i));
         if (!same_vertex(a, vw) && !same_vertex(c, vw) && out.size() + 1 + (n - j) >= min_count) {
-          const bool split = o_.monotone && split_vertex(q, a, w, c, j - i, false);
+          const bool split = o_.monotone && split_vertex(q, a, w, c, j - i);
           if (!split) cand_.assign(1, vw);
           if (split || acceptable(q, j - i)) {
             emit_cand();
@@ -480,7 +464,7 @@ class Smoother {
       }
       if (remaining >= min_count && share_face(g_, a, b, c)) {  // M
         cand_.clear();
-        if (acceptable(q, 1, true)) {
+        if (acceptable(q, 1)) {
           emit_cand();
           continue;
         }
@@ -546,15 +530,14 @@ class Smoother {
   }
 
   // Applies `swap` (a change of the points strictly between lo and hi, undone by calling it again)
-  // when it does not raise the turning of the points lo..hi, the only terms it changes, by more than
-  // kRounding per term when `exact` (raises_turning); says whether it was kept.
+  // when it does not raise the turning of the points lo..hi, the only terms it changes (as lowers
+  // decides); says whether it was kept.
   template <class Swap>
-  bool keeps_turning(std::vector<SurfacePoint>& pts, bool closed, size_t lo, size_t hi, const Swap& swap,
-                     bool exact) const {
+  bool keeps_turning(std::vector<SurfacePoint>& pts, bool closed, size_t lo, size_t hi, const Swap& swap) const {
     const double before = range_sum(pts, closed, lo, hi, false), l0 = range_length(pts, lo, hi);
     swap();
     const double after = range_sum(pts, closed, lo, hi, true), l1 = range_length(pts, lo, hi);
-    if (lowers(before, after, l0, l1, std::min(hi - lo + 1, pts.size()), exact)) return true;
+    if (lowers(before, after, l0, l1, std::min(hi - lo + 1, pts.size()))) return true;
     swap();
     return false;
   }
@@ -615,8 +598,7 @@ class Smoother {
         SurfacePoint p = pts[k];
         p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
         if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n]) &&
-            (o_.monotone ? keeps_turning(
-                               pts, closed, k + n - 1, k + n + 1, [&] { std::swap(pts[k], p); }, false)
+            (o_.monotone ? keeps_turning(pts, closed, k + n - 1, k + n + 1, [&] { std::swap(pts[k], p); })
                          : (std::swap(pts[k], p), true))) {
           src_[k] = -1;
           dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
@@ -655,14 +637,14 @@ class Smoother {
         if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
         continue;
       }
-      // Taken only when the turning of the anchors and the stretch does not rise (beyond rounding:
-      // for balance 0 the straight stretch cannot raise it when the directions of the segments it
+      // monotone: taken only when the turning of the anchors and the stretch does not rise (for
+      // balance 0 the straight stretch cannot raise it when the directions of the segments it
       // replaces span less than pi).
       const auto swap_stretch = [&] {
         for (size_t i = 1; i <= m; ++i) std::swap(pts[(a + i) % n].t, t_new[i - 1]);
       };
       if (o_.monotone) {
-        if (!keeps_turning(pts, closed, a, b, swap_stretch, !(o_.balance > 0))) continue;
+        if (!keeps_turning(pts, closed, a, b, swap_stretch)) continue;
       } else {  // the free iteration moves only the points that change by more than kStill
         for (size_t i = 1; i <= m; ++i)
           if (std::abs(pts[(a + i) % n].t - t_new[i - 1]) > kStill) std::swap(pts[(a + i) % n].t, t_new[i - 1]);
@@ -791,10 +773,10 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   Eigen::VectorXd T = surface_curve_turning(g, work).turning, T_next;  // the turning of each point
   const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
-  // Every step is taken only when it does not raise the total turning (beyond the rounding of steps
-  // that cannot raise it in exact arithmetic), so the history does not rise but by rounding. The
-  // sweep returned is the one of least turning: the last, or where the last sweeps only moved the
-  // turning by rounding, the one before them with a value within that rounding.
+  // monotone: every sweep is taken only when it does not raise the total turning (a free sweep whose
+  // total does not exceed the last, else a sweep of checked steps), so the history does not rise but
+  // by rounding. The sweep returned is the one of least turning: with monotone the last, or where the
+  // last sweeps only moved the turning by rounding, one of them within that rounding.
   res.stop = SmoothStop::iteration_limit;
   SurfaceCurve best = work;
   double best_t = t_prev;

@@ -25,32 +25,34 @@
 /// - C, points sitting at the snap margin of one vertex become that vertex; M, a point that shares
 ///   a face with both neighbours is removed.
 /// A step is taken only when every segment it makes stays inside the envelope (each of its points,
-/// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within)
-/// and it does not raise the total turning (curve_turning.h): the terms it changes, those of the
-/// points from the one before it to the one after it, must not rise in sum. S1 tries the
-/// over-relaxed step, then (refused for the turning) the full step onto the chord and its halvings
-/// or (refused by the envelope) the least step 1/128 and the halvings from 1/2; a point whose step
-/// lands on a vertex passes it in the same move (the landing and S2's split of that vertex as one
-/// step, the landing alone when no split is acceptable); S2 tries the chord scaled towards w; C is
-/// taken with S2's split of its vertex, else alone; M and C are not taken when they raise the
-/// turning or leave the envelope. From sweep 20 on, each sweep ends with the coarse step
-/// (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
+/// not only its ends, within max_deviation of the initial curve: PolylineDistance::segment_within);
+/// S1 tries the over-relaxed step and then halvings of it, S2 the chord scaled towards w, and an M
+/// or C that would leave the envelope is not taken. From sweep 20 on, each sweep ends with the coarse
+/// step (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
 /// fixed point of S1 on its unfolded strip of faces, when all its segments stay in the envelope
-/// (else the stretch is split at its point farthest from the initial curve) and the turning of the
-/// stretch and its two anchors does not rise.
+/// (else the stretch is split at its point farthest from the initial curve). By default the result
+/// is the sweep with the least total turning (the history rises in sweeps where points pass
+/// vertices).
 ///
-/// Monotone decrease (docs/curve_smoothing.md, "Monotone decrease"): for every balance the total
-/// turning after each sweep (`turning_history`) is at most the one before, by construction. The
-/// full S1 step, its halvings, S2 at any scale s in (0, 1] and M cannot raise it in exact arithmetic
-/// (the chord's direction lies between those of the segments it replaces); the over-relaxed step, a
-/// landing on a vertex of positive angle defect, C and the coarse step can, and are then refused.
-/// Those that cannot are allowed a rise of rounding size (1e-13 rad per term compared), the others
-/// none, so the history falls but for the rounding of its terms (far below 1e-12 of the input's
-/// turning in the tests; the result reports a rise beyond 1e-9 of it as a problem). With balance > 0
-/// the targets lean towards the initial curve, and a step towards one is taken only where it does
-/// not raise the turning either: the balance holds points back, it never buys closeness with
-/// turning. The result is the sweep of least turning: the last, or one of the last sweeps whose
-/// turning differs from it by rounding only.
+/// With `monotone` (docs/curve_smoothing.md, "Monotone decrease") the total turning after each sweep
+/// (`turning_history`) is at most the one before, by construction, for every balance. Each sweep is
+/// first run as above and taken when its total does not exceed the last; else a checked sweep is
+/// taken, in which a step is taken only when the terms it changes (those of the points from the one
+/// before it to the one after it, or of a stretch and its two anchors) do not rise in sum: S1 tries
+/// the over-relaxed step, then the full step onto the chord and its halvings; a step landing on a
+/// vertex passes it in the same move (the landing and S2's split of that vertex together); C is the
+/// passing of a vertex by the run of points on its edges after an edge point within 5% of it. The
+/// full S1 step, its parts, S2 at any scale in (0, 1] and M cannot raise the turning in exact
+/// arithmetic (the chord's direction lies between those of the segments it replaces); the
+/// overshoot, a landing on a vertex of positive angle defect (Gauss-Bonnet), C and the coarse step
+/// can, and are then refused. A step whose change is within rounding (1e-13 rad per term) is taken
+/// when it shortens the curve, so the history rises by rounding only (a rise beyond 1e-9 of the
+/// input's turning is reported as a problem). With balance > 0 the targets lean towards the initial
+/// curve and a step is still taken only where it does not raise the turning: the balance holds
+/// points back, it never buys closeness with turning. The result is the sweep of least turning, the
+/// last or one within rounding of it. It stops at more turning than the default on the meshes of a
+/// sphere, where the crossings of positive-defect vertices it refuses are the way to the great
+/// circle, and takes more sweeps.
 #include <string>
 #include <vector>
 
@@ -78,11 +80,9 @@ struct SmoothCurveOptions {
   /// that vertex. The spacing bound: consecutive points in a triangle T are at least snap * h_min(T)
   /// apart (h_min the smallest altitude of T) and at most the longest edge of T.
   double snap = 0.002;
-  /// Take a step only when it does not raise the total turning, so that `turning_history` never
-  /// rises (see above and docs/curve_smoothing.md, "Monotone decrease"). Off by default: on a
-  /// sphere's mesh it stops at a curve of more turning, farther from the great circle, than the free
-  /// sweeps' least (the crossings of vertices of positive angle defect it refuses), and on the plane
-  /// it needs far more sweeps without the over-relaxation.
+  /// Never let the total turning rise from sweep to sweep (see above and docs/curve_smoothing.md,
+  /// "Monotone decrease"). Off by default: on a sphere's mesh it stops at a curve of more turning,
+  /// farther from the great circle, than the default's least, and it takes more sweeps.
   bool monotone = false;
 };
 
@@ -109,10 +109,10 @@ struct SmoothCurveResult {
   double max_segment_deviation = 0;
   SmoothStop stop = SmoothStop::converged;
   /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep:
-  /// non-increasing (each step is taken only when it does not raise it; see above).
+  /// non-increasing with `monotone` (up to rounding; see above); by default it can rise.
   std::vector<double> turning_history;
-  /// The sweep returned (0: the input after snapping): the one of least turning, the last or one whose
-  /// turning is within rounding of the last.
+  /// The sweep returned (0: the input after snapping): the one of least turning (with `monotone` the
+  /// last or one whose turning is within rounding of the last).
   int best_iteration = 0;
   /// monotone: the sweeps taken free (unchecked steps, their total not above the last); the others
   /// were checked step by step.
