@@ -30,8 +30,29 @@
 /// or C that would leave the envelope is not taken. From sweep 20 on, each sweep ends with the coarse
 /// step (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
 /// fixed point of S1 on its unfolded strip of faces, when all its segments stay in the envelope
-/// (else the stretch is split at its point farthest from the initial curve). The result is the sweep
-/// with the least total turning.
+/// (else the stretch is split at its point farthest from the initial curve). By default the result
+/// is the sweep with the least total turning (the history rises in sweeps where points pass
+/// vertices).
+///
+/// With `monotone` (docs/curve_smoothing.md, "Monotone decrease") the total turning after each sweep
+/// (`turning_history`) is at most the one before, by construction, for every balance. Each sweep is
+/// first run as above and taken when its total does not exceed the last; else a checked sweep is
+/// taken, in which a step is taken only when the terms it changes (those of the points from the one
+/// before it to the one after it, or of a stretch and its two anchors) do not rise in sum: S1 tries
+/// the over-relaxed step, then the full step onto the chord and its halvings; a step landing on a
+/// vertex passes it in the same move (the landing and S2's split of that vertex together); C is the
+/// passing of a vertex by the run of points on its edges after an edge point within 5% of it. The
+/// full S1 step, its parts, S2 at any scale in (0, 1] and M cannot raise the turning in exact
+/// arithmetic (the chord's direction lies between those of the segments it replaces); the
+/// overshoot, a landing on a vertex of positive angle defect (Gauss-Bonnet), C and the coarse step
+/// can, and are then refused. A step whose change is within rounding (1e-13 rad per term) is taken
+/// when it shortens the curve, so the history rises by rounding only (a rise beyond 1e-9 of the
+/// input's turning is reported as a problem). With balance > 0 the targets lean towards the initial
+/// curve and a step is still taken only where it does not raise the turning: the balance holds
+/// points back, it never buys closeness with turning. The result is the sweep of least turning, the
+/// last or one within rounding of it. It stops at more turning than the default on the meshes of a
+/// sphere, where the crossings of positive-defect vertices it refuses are the way to the great
+/// circle, and takes more sweeps.
 #include <string>
 #include <vector>
 
@@ -49,8 +70,8 @@ struct SmoothCurveOptions {
   /// initial curve (S1, S2).
   double balance = 0;
   int max_iterations = 200;  ///< iteration bound (>= 1)
-  /// Stop when 30 sweeps in a row have not lowered the least total turning seen by this share of the
-  /// input's total turning (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
+  /// Stop when 30 sweeps in a row have not lowered the total turning (the least so far) by this share
+  /// of the input's total turning (>= 0; 0: run until no point moves by 1e-6 of its edge, or max_iterations).
   double min_decrease = 1e-4;
   /// Stop once the mean |k_g| (1/mm) is at or below this: the "desired curvature" of Lawonn's step 1
   /// (0: off).
@@ -59,6 +80,10 @@ struct SmoothCurveOptions {
   /// that vertex. The spacing bound: consecutive points in a triangle T are at least snap * h_min(T)
   /// apart (h_min the smallest altitude of T) and at most the longest edge of T.
   double snap = 0.002;
+  /// Never let the total turning rise from sweep to sweep (see above and docs/curve_smoothing.md,
+  /// "Monotone decrease"). Off by default: on a sphere's mesh it stops at a curve of more turning,
+  /// farther from the great circle, than the default's least, and it takes more sweeps.
+  bool monotone = false;
 };
 
 /// Why the iterations ended.
@@ -69,31 +94,36 @@ const char* smooth_stop_name(SmoothStop s);
 
 /// The smoothed curve and its figures.
 struct SmoothCurveResult {
-  SurfaceCurve curve;          ///< on the mesh (check_surface_curves passes), same name and closedness
-  int iterations = 0;          ///< sweeps run
-  double turning_before = 0;   ///< total turning of the input, radians (curve_turning.h)
-  double turning_after = 0;    ///< of the result
-  double bending_before = 0;   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
-  double bending_after = 0;    ///< of the result
-  double mean_kg_before = 0;   ///< mean |k_g| of the input, 1/mm
-  double mean_kg_after = 0;    ///< of the result
+  SurfaceCurve curve;                          ///< on the mesh (check_surface_curves passes), same name and closedness
+  int iterations = 0;                          ///< sweeps run
+  double turning_before = 0;                   ///< total turning of the input, radians (curve_turning.h)
+  double turning_after = 0;                    ///< of the result
+  double bending_before = 0;                   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
+  double bending_after = 0;                    ///< of the result
+  double mean_kg_before = 0;                   ///< mean |k_g| of the input, 1/mm
+  double mean_kg_after = 0;                    ///< of the result
   double length_before = 0, length_after = 0;  ///< mm
-  double max_deviation = 0;    ///< farthest point of the result from the initial curve, mm
+  double max_deviation = 0;                    ///< farthest point of the result from the initial curve, mm
   /// Farthest point of any segment of the result from the initial curve (to 1e-6 of max_deviation),
   /// mm: at least max_deviation; the steps keep it within the bound too.
   double max_segment_deviation = 0;
   SmoothStop stop = SmoothStop::converged;
-  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep. Not
-  /// monotone: a sweep in which points pass vertices can raise it, and so can the over-relaxed steps
-  /// of a nearly straight curve; the result is the sweep with the least (`best_iteration`).
+  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep:
+  /// non-increasing with `monotone` (up to rounding; see above); by default it can rise.
   std::vector<double> turning_history;
-  int best_iteration = 0;      ///< the sweep returned (0: the input after snapping)
+  /// The sweep returned (0: the input after snapping): the one of least turning (with `monotone` the
+  /// last or one whose turning is within rounding of the last).
+  int best_iteration = 0;
+  /// monotone: the sweeps taken free (unchecked steps, their total not above the last); the others
+  /// were checked step by step.
+  int free_sweeps = 0;
   std::vector<std::string> problems;  ///< what the result's own check found (empty when none)
 };
 
 /// Smooths `initial` (a curve on g.mesh; its open ends stay where they are) as described above.
 /// Throws InvalidInput "curve: ..." when the curve is not on the mesh (check_surface_curves) or
 /// "--max-deviation"/"balance"/... for an option out of range.
-SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial, const SmoothCurveOptions& opts = {});
+SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& initial,
+                                       const SmoothCurveOptions& opts = {});
 
 }  // namespace unfurl
