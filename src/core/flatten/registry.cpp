@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "core/error.h"
 #include "core/flatten/charts/assemble_flattening.h"
@@ -13,11 +14,11 @@
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
 #include "core/flatten/mesh/lscm.h"
-#include "core/io/text_tokens.h"
-#include "core/mesh/orientation.h"
 #include "core/flatten/mesh/mesh_growth.h"
 #include "core/flatten/mesh/mesh_pieces.h"
 #include "core/flatten/mesh/mesh_relax.h"
+#include "core/io/text_tokens.h"
+#include "core/mesh/orientation.h"
 
 namespace unfurl {
 
@@ -69,10 +70,18 @@ std::vector<MethodOption> piece_options() {
           [](const FlattenOptions& f) { return f.pieces.grow.threshold_right; },
           [](FlattenOptions& f, double v) { f.pieces.grow.threshold_right = v; }),
       choice(
-          "auto-rule", "automatic initial curves: least mean geodesic curvature, or the largest piece (on meshes either: "
+          "auto-rule",
+          "automatic initial curves: least mean geodesic curvature, or the largest piece (on meshes either: "
           "the free region's longest shortest path)",
           {"least-kg", "largest-piece"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.rule); },
           [](FlattenOptions& f, double v) { f.pieces.rule = static_cast<AutoRule>(static_cast<int>(v)); }),
+      choice(
+          "parallels",
+          "meshes: the parallel curves, bands of the geodesic distance from the initial curve by the heat "
+          "method or by fast marching (transversals its steepest descent), or rings of the hop distance "
+          "(docs/bennis_on_meshes.md)",
+          {"heat", "hops", "marching"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.parallels); },
+          [](FlattenOptions& f, double v) { f.pieces.parallels = static_cast<ParallelsRule>(static_cast<int>(v)); }),
   };
   for (MethodOption& m : o) m.piece = true;
   return o;
@@ -142,8 +151,9 @@ std::vector<MethodOption> flipfree_options() {
           [](const FlattenOptions& f) { return f.flipfree.max_iterations; },
           [](FlattenOptions& f, double v) { f.flipfree.max_iterations = static_cast<int>(v); }),
       number(
-          "energy-tolerance", "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf, false,
-          [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
+          "energy-tolerance",
+          "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf,
+          false, [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
           [](FlattenOptions& f, double v) { f.flipfree.energy_tolerance = v; }),
   };
 }
@@ -254,18 +264,20 @@ std::vector<MethodInfo> make_methods() {
   all.back().mesh_refusal =
       "needs a surface of revolution's isoparametric grid (its transversals map onto orthogonal straight lines), "
       "which a mesh does not have; use geodesic or relax";
-  all.push_back(piece_method("geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right",
-                             {},
-                             [](const FlattenOptions&) -> DevelopFn {
-                               return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
-                                         const GrowOptions& o) { return develop_geodesic(g, c, m, o); };
-                             },
-                             {}, [](const FlattenOptions&) -> MeshDevelopFn {
-                               return [](const MeshGraph& g, const std::vector<int>& c,
-                                         const std::vector<unsigned char>& free, const GrowOptions& o) {
-                                 return grow_mesh_piece(g, c, free, o);
-                               };
-                             }));
+  all.push_back(piece_method(
+      "geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", {},
+      [](const FlattenOptions&) -> DevelopFn {
+        return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+          return develop_geodesic(g, c, m, o);
+        };
+      },
+      {},
+      [](const FlattenOptions& f) -> MeshDevelopFn {
+        // One maker per flattening: the heat method is factored once per mesh.
+        return [par = std::make_shared<ParallelsMaker>(f.pieces.parallels)](
+                   const MeshGraph& g, const std::vector<int>& c, const std::vector<unsigned char>& free,
+                   const GrowOptions& o) { return grow_mesh_piece(g, c, free, o, *par); };
+      }));
   all.push_back(piece_method(
       "relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", relax_options(),
       [](const FlattenOptions& f) -> DevelopFn {
@@ -283,10 +295,11 @@ std::vector<MethodInfo> make_methods() {
           throw InvalidInput(error_message("--relaxation centroid",
                                            "the centroid rule (Bennis 4.2) is a grid stencil with no mesh form; on "
                                            "a mesh relax uses --relaxation energy"));
-        return [relax = f.relax](const MeshGraph& g, const std::vector<int>& c, const std::vector<unsigned char>& free,
-                                 const GrowOptions& o) {
+        return [relax = f.relax, par = std::make_shared<ParallelsMaker>(f.pieces.parallels)](
+                   const MeshGraph& g, const std::vector<int>& c, const std::vector<unsigned char>& free,
+                   const GrowOptions& o) {
           const auto t0 = std::chrono::steady_clock::now();
-          MeshPiece p = relax_mesh_piece(g, grow_mesh_piece(g, c, free, o), relax);
+          MeshPiece p = relax_mesh_piece(g, grow_mesh_piece(g, c, free, o, *par), relax);
           p.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
           return p;
         };
@@ -320,7 +333,8 @@ std::vector<MethodInfo> make_methods() {
     // at 50 177 vertices, 1060 MB at 499 850 (bench/README.md, "Every mesh method").
     m.bytes_per_vertex = 2200;
     m.doc =
-        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor (lscm where that folds); on meshes automatic disc "
+        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor "
+        "(lscm where that folds); on meshes automatic disc "
         "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options(), seam_options());

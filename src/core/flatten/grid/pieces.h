@@ -19,6 +19,7 @@
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/grid_piece.h"
 #include "core/flatten/mesh/mesh_curve.h"
+#include "core/flatten/mesh/mesh_parallels.h"
 #include "core/flatten/progress.h"
 
 namespace unfurl {
@@ -35,11 +36,13 @@ struct PiecesOptions {
   bool auto_cover = true;                  ///< afterwards, cover every free quad with automatic curves
   AutoRule rule = AutoRule::LargestPiece;  ///< fewest pieces in practice (bench/README.md)
   GrowOptions grow;
+  /// On meshes: what plays the parallel curves and transversals (mesh_parallels.h).
+  ParallelsRule parallels = ParallelsRule::Marching;
   std::optional<IndexRect> part;  ///< only flatten quads inside this index rectangle
   /// Only flatten the free quads of this mask (nu x nv of the grid): a trimmed CAD face leaves the
   /// quads outside its trim out (cad/face_grid.h). Unset: every quad.
   std::optional<QuadMask> free_quads;
-  int max_candidates = 24;        ///< LargestPiece: candidates tried per family and piece
+  int max_candidates = 24;  ///< LargestPiece: candidates tried per family and piece
   /// Growth limits of each explicit curve, same length as `curves` (meshes: `mesh_curves`; empty:
   /// `grow` for every one);
   /// automatic curves use `grow`.
@@ -53,7 +56,8 @@ struct PiecesOptions {
 /// (v-family pieces transposed back). `probe`, when given, is a cheaper developer that grows the same
 /// rectangle as `develop` (e.g. the development without its relaxation); LargestPiece sizes its
 /// candidates with it. Throws InvalidInput for curves outside the grid or already flattened, for
-/// curve_grow of another length than curves, or for free_quads of another size than the grid; Cancelled when opts.progress is cancelled.
+/// curve_grow of another length than curves, or for free_quads of another size than the grid; Cancelled when
+/// opts.progress is cancelled.
 std::vector<GridPiece> flatten_pieces(const SampledGrid& g, const DevelopFn& develop, const PiecesOptions& opts = {},
                                       const DevelopFn& probe = {});
 

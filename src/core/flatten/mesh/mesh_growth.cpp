@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/flatten/grid/angle_preserver.h"
+#include "core/flatten/mesh/mesh_parallels.h"
 
 namespace unfurl {
 
@@ -55,8 +56,8 @@ Tri shrunk(const Tri& t) {
 class Grower {
  public:
   Grower(const MeshGraph& g, const std::vector<int>& curve, const std::vector<unsigned char>& free_face,
-         const GrowOptions& opts)
-      : g_(g), m_(*g.mesh), c_(curve), free_(free_face), opts_(opts) {}
+         const GrowOptions& opts, const ParallelsMaker& parallels)
+      : g_(g), m_(*g.mesh), c_(curve), free_(free_face), opts_(opts), parallels_(parallels) {}
 
   MeshPiece run();
 
@@ -76,18 +77,22 @@ class Grower {
   std::vector<std::pair<int, int>> cells_of(int f) const;
   void commit(int f, int side, int placed);
   void rollback(size_t to);
-  bool try_add(int f, int side);
+  // unfold: place by unfolding only, and refuse a face closing a fan whose new edge is off by more
+  // than `close_limit` (relative).
+  bool try_add(int f, int side, bool unfold, double close_limit);
   bool transversal(int v, Eigen::Vector2d& out) const;
   // Faces of log_ kept as one disc: the largest edge-connected part, each vertex in one fan.
   std::vector<unsigned char> disc_faces() const;
-  // Grows ring k on `side`; returns the ring's metric (NaN when it added nothing) and whether it was kept.
-  std::pair<bool, double> stage(int side, int k, bool force);
+  // Grows ring k on `side` (by unfolding only when `unfold`, see try_add); returns whether it was kept and
+  // the ring's metric (NaN when it added nothing).
+  std::pair<bool, double> stage(int side, int k, bool force, bool unfold = false);
 
   const MeshGraph& g_;
   const TriMesh& m_;
   std::vector<int> c_;
   const std::vector<unsigned char>& free_;
   GrowOptions opts_;
+  const ParallelsMaker& parallels_;
   bool closed_ = false;
   std::vector<int> hop_, parent_, curve_pos_;
   std::vector<double> d_;
@@ -197,9 +202,7 @@ bool Grower::transversal(int v, Eigen::Vector2d& out) const {
   const int p = parent_[static_cast<size_t>(v)];
   if (p < 0 || !placed_[static_cast<size_t>(p)]) return false;
   int ref = -1;
-  if (hop_[static_cast<size_t>(v)] == 1) {
-    const int cp = curve_pos_[static_cast<size_t>(p)];
-    if (cp < 0) return false;
+  if (const int cp = curve_pos_[static_cast<size_t>(p)]; cp >= 0) {  // from the curve: the cross angle
     ref = c_[static_cast<size_t>(cp > 0 ? cp - 1 : cp + 1)];
   } else {
     ref = parent_[static_cast<size_t>(p)];
@@ -210,7 +213,7 @@ bool Grower::transversal(int v, Eigen::Vector2d& out) const {
   return out.allFinite();
 }
 
-bool Grower::try_add(int f, int side) {
+bool Grower::try_add(int f, int side, bool unfold, double close_limit) {
   int glued = 0, gk = -1;
   bool own_side = false;
   for (int k = 0; k < 3; ++k) {
@@ -223,6 +226,14 @@ bool Grower::try_add(int f, int side) {
   if (!own_side) return false;
   if (glued == 2) {
     if (!face_ok(f)) return false;
+    if (unfold) {  // the side that is not glued is the one new edge: its error is the face's
+      for (int k = 0; k < 3; ++k) {
+        const int x = m_.F(f, k), y = m_.F(f, (k + 1) % 3);
+        if (B_.count(key(y, x))) continue;
+        const double l3 = (m_.V.row(x) - m_.V.row(y)).norm();
+        if (l3 > 0 && !(std::abs((P_.row(x) - P_.row(y)).norm() - l3) <= close_limit * l3)) return false;
+      }
+    }
     commit(f, side, -1);
     return true;
   }
@@ -231,7 +242,7 @@ bool Grower::try_add(int f, int side) {
   if (placed_[static_cast<size_t>(v)]) return false;  // would close a hole: the piece stays a disc
   placed_[static_cast<size_t>(v)] = 1;
   Eigen::Vector2d p;
-  if (transversal(v, p)) {
+  if (!unfold && transversal(v, p)) {
     P_.row(v) = p.transpose();
     if (face_ok(f)) {
       commit(f, side, v);
@@ -255,8 +266,9 @@ bool Grower::try_add(int f, int side) {
   return false;
 }
 
-std::pair<bool, double> Grower::stage(int side, int k, bool force) {
+std::pair<bool, double> Grower::stage(int side, int k, bool force, bool unfold) {
   const size_t log0 = log_.size();
+  const double threshold = side < 0 ? opts_.threshold_left : opts_.threshold_right;
   using Item = std::tuple<int, double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
   auto push = [&](int f) {
@@ -272,7 +284,7 @@ std::pair<bool, double> Grower::stage(int side, int k, bool force) {
   while (!q.empty()) {
     const int f = std::get<2>(q.top());
     q.pop();
-    if (!is_free(f) || !try_add(f, side)) continue;
+    if (!is_free(f) || !try_add(f, side, unfold, threshold)) continue;
     for (int j = 0; j < 3; ++j) push(g_.across(f, j));
   }
   if (log_.size() == log0) return {false, NAN};
@@ -293,8 +305,9 @@ std::pair<bool, double> Grower::stage(int side, int k, bool force) {
     }
   }
   const double metric = n > 0 ? sum / n : n_all > 0 ? sum_all / n_all : 0.0;
-  const double threshold = side < 0 ? opts_.threshold_left : opts_.threshold_right;
-  if (!force && !(metric <= threshold)) {
+  // An unfolded ring's edges are exact but for the closing ones, each within the threshold: only
+  // rounding can put its mean above it.
+  if (!force && !(metric <= threshold + (unfold ? 1e-12 : 0.0))) {
     rollback(log0);
     return {false, metric};
   }
@@ -389,44 +402,20 @@ MeshPiece Grower::run() {
   closed_ = c_.size() > 3 && c_.front() == c_.back();
   if (closed_) c_.pop_back();
 
-  // Hops over the free faces' edges, then the layered distance and the transversals' parents.
-  hop_.assign(static_cast<size_t>(nv), -1);
-  parent_.assign(static_cast<size_t>(nv), -1);
   curve_pos_.assign(static_cast<size_t>(nv), -1);
-  d_.assign(static_cast<size_t>(nv), INFINITY);
-  auto allowed = [&](int e) {
-    const int f1 = g_.face_of[static_cast<size_t>(e)], t = g_.twin[static_cast<size_t>(e)];
-    const int f2 = t >= 0 ? g_.face_of[static_cast<size_t>(t)] : -1;
-    return (f1 >= 0 && free_[static_cast<size_t>(f1)]) || (f2 >= 0 && free_[static_cast<size_t>(f2)]);
-  };
-  std::vector<int> order;
   for (size_t k = 0; k < c_.size(); ++k) {
     const int v = c_[k];
     if (curve_pos_[static_cast<size_t>(v)] >= 0)
       throw InvalidInput(error_message(where, "the path passes vertex " + std::to_string(v) + " twice"));
     curve_pos_[static_cast<size_t>(v)] = static_cast<int>(k);
-    hop_[static_cast<size_t>(v)] = 0;
-    d_[static_cast<size_t>(v)] = 0;
-    order.push_back(v);
   }
-  for (size_t q = 0; q < order.size(); ++q) {
-    const int u = order[q];
-    for (int e = g_.start[static_cast<size_t>(u)]; e < g_.start[static_cast<size_t>(u) + 1]; ++e) {
-      const int w = g_.nbr[static_cast<size_t>(e)];
-      if (hop_[static_cast<size_t>(w)] >= 0 || !allowed(e)) continue;
-      hop_[static_cast<size_t>(w)] = hop_[static_cast<size_t>(u)] + 1;
-      order.push_back(w);
-    }
-  }
-  for (int v : order) {
-    const int h = hop_[static_cast<size_t>(v)];
-    if (h == 0) continue;
-    for (int e = g_.start[static_cast<size_t>(v)]; e < g_.start[static_cast<size_t>(v) + 1]; ++e) {
-      const int u = g_.nbr[static_cast<size_t>(e)];
-      if (hop_[static_cast<size_t>(u)] != h - 1 || !allowed(e)) continue;
-      const double du = d_[static_cast<size_t>(u)] + g_.len[static_cast<size_t>(e)];
-      if (du < d_[static_cast<size_t>(v)]) d_[static_cast<size_t>(v)] = du, parent_[static_cast<size_t>(v)] = u;
-    }
+  // The parallels (bands), the distance ordering faces within a band and the transversals' parents.
+  {
+    MeshParallels par = parallels_(g_, c_, free_);
+    hop_ = std::move(par.band);
+    parent_ = std::move(par.parent);
+    d_ = std::move(par.distance);
+    for (std::string& n : par.notes) piece.notes.push_back(std::move(n));
   }
 
   // The initial curve, its geodesic curvature and chord lengths kept.
@@ -457,6 +446,27 @@ MeshPiece Grower::run() {
       if (k == 1) first[side > 0] = m;
       if (!kept) break;
       metrics.push_back(m);
+    }
+  }
+  if (log_.empty()) {
+    // Neither first ring met its threshold under the angle preserver: each is grown again by unfolding
+    // (both new edges of each face kept; a face closing a fan is refused where its one new edge is off
+    // by more than the threshold, and left to another piece), which meets the threshold by
+    // construction; the side then grows on as usual.
+    for (int side : {-1, +1}) {
+      std::vector<double>& metrics = side < 0 ? left : right;
+      const auto [kept, m1] = stage(side, 1, false, true);
+      if (!kept) continue;
+      metrics.push_back(m1);
+      std::ostringstream os;
+      os << (side < 0 ? "left" : "right") << " ring 1 developed by unfolding: under the angle preserver its Cr "
+         << first[side > 0] << " exceeded the threshold";
+      piece.notes.push_back(os.str());
+      for (int k = 2;; ++k) {
+        const auto [kept, m] = stage(side, k, false);
+        if (!kept) break;
+        metrics.push_back(m);
+      }
     }
   }
   if (log_.empty()) {
@@ -505,8 +515,14 @@ MeshPiece Grower::run() {
 }  // namespace
 
 MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve,
-                          const std::vector<unsigned char>& free_face, const GrowOptions& opts) {
-  return Grower(g, curve, free_face, opts).run();
+                          const std::vector<unsigned char>& free_face, const GrowOptions& opts,
+                          const ParallelsMaker& parallels) {
+  return Grower(g, curve, free_face, opts, parallels).run();
+}
+
+MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve,
+                          const std::vector<unsigned char>& free_face, const GrowOptions& opts, ParallelsRule rule) {
+  return grow_mesh_piece(g, curve, free_face, opts, ParallelsMaker(rule));
 }
 
 }  // namespace unfurl

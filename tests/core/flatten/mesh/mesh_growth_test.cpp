@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/mesh/mesh_relax.h"
+#include "core/flatten/registry.h"
 #include "core/surface/cone.h"
 #include "core/surface/cylinder.h"
 #include "core/surface/sampled_grid.h"
@@ -141,6 +143,44 @@ TEST(MeshGrowth, ReducesToGridGeodesicOnTheHemisphere) {
         return sample_grid(*make_hemisphere({50, 30}), 12 * r + 1, 6 * r + 1);
       },
       InitialCurve::Family::V, 4e-3);
+}
+
+// A cube, 10 mm, two triangles a side, counter-clockwise seen from outside.
+TriMesh cube_mesh() {
+  TriMesh m;
+  m.V.resize(8, 3);
+  for (int k = 0; k < 8; ++k) m.V.row(k) << 10.0 * (k & 1), 10.0 * ((k >> 1) & 1), 10.0 * ((k >> 2) & 1);
+  m.F.resize(12, 3);
+  m.F << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5;
+  return m;
+}
+
+// Where neither first ring meets its threshold under the angle preserver (on a cube, the vertex
+// normals at a sharp edge are 45 degrees off both faces, so the transversals' placements are off by
+// far more than 5%), the piece does not keep a ring above the threshold: the first ring is grown by
+// unfolding, every face keeping its two new edges and a face closing a fan only within the threshold,
+// so each ring's Cr is under the threshold, the faces refused are left to the next piece, and the
+// cover is flip-free with no piece over its threshold.
+TEST(MeshGrowth, FirstRingsOverTheThresholdAreUnfoldedNotKeptAboveIt) {
+  const TriMesh cube = cube_mesh();
+  const MeshGraph g = mesh_graph(cube);
+  const std::vector<unsigned char> all(12, 1);
+  for (ParallelsRule rule : {ParallelsRule::Heat, ParallelsRule::Hops}) {
+    const MeshPiece p = grow_mesh_piece(g, {0, 1, 3}, all, {0.05, 0.05}, rule);
+    EXPECT_FALSE(p.over_threshold);
+    ASSERT_FALSE(p.faces.empty());
+    for (double c : p.curve_metric) EXPECT_LE(c, 0.05 + 1e-12);
+  }
+  for (const char* method : {"geodesic", "relax"}) {
+    const Flattening f = flatten_mesh(cube, method);
+    EXPECT_EQ(assembled_mesh(f).num_faces(), 12) << method;
+    for (const Chart& c : f.charts) {
+      EXPECT_FALSE(c.figures.over_threshold) << method;
+      for (double m : c.figures.curve_metric) EXPECT_LE(m, 0.05 + 1e-12) << method;
+    }
+    for (const Problem& p : check_flattening(f))
+      EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << method << ": " << p.text();
+  }
 }
 
 // The relaxation in mesh form lowers its stated energy from the development, converges, and leaves the
