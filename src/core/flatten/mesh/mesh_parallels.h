@@ -1,7 +1,7 @@
 #pragma once
 /// What plays the parallel curves and the transversals of the first seed on a triangle mesh (Bennis
 /// et al. 1991, sections 2.1 and 3: the curves C_i0+-k grown from the initial curve and the curves
-/// across them; docs/bennis_on_meshes.md, "What plays the isoparametrics"). Two rules:
+/// across them; docs/bennis_on_meshes.md, "What plays the isoparametrics"). Three rules:
 ///
 /// - **marching** (the default) and **heat**: the parallels are the bands of the geodesic distance d
 ///   from the initial curve, by fast marching over the free faces (fast_marching.h: exact on the
