@@ -121,8 +121,11 @@ MeshParallels ParallelsMaker::operator()(const MeshGraph& g, const std::vector<i
                                          const std::vector<unsigned char>& free_face) const {
   if (rule_ == ParallelsRule::Hops) return hop_parallels(g, curve, free_face);
   if (distance_) return distance_parallels(g, curve, free_face, distance_(g, curve));
-  if (rule_ == ParallelsRule::Marching)
-    return distance_parallels(g, curve, free_face, fast_marching_distance(g, curve, free_face));
+  if (rule_ == ParallelsRule::Marching) {
+    MeshParallels p = distance_parallels(g, curve, free_face, fast_marching_distance(g, curve, free_face));
+    p.rule = ParallelsRule::Marching;
+    return p;
+  }
   if (mesh_ != g.mesh) {
     mesh_ = g.mesh;
     heat_.reset();

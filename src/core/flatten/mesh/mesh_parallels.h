@@ -43,7 +43,7 @@ struct MeshParallels {
   std::vector<int> band;                     ///< per vertex: 0 on the curve, k >= 1 in parallel k, -1 not reached
   std::vector<double> distance;              ///< per vertex: d, mm (0 on the curve, +inf not reached)
   std::vector<int> parent;                   ///< per vertex: its next vertex down the transversal (-1: none)
-  double spacing = 0;                        ///< heat: the band spacing h, mm; hops: 0
+  double spacing = 0;                        ///< heat and marching: the band spacing h, mm; hops: 0
   ParallelsRule rule = ParallelsRule::Hops;  ///< the rule that made them (heat falls back to hops, see notes)
   std::vector<std::string> notes;
 };
@@ -53,7 +53,8 @@ MeshParallels hop_parallels(const MeshGraph& g, const std::vector<int>& curve,
                             const std::vector<unsigned char>& free_face);
 
 /// The bands and steepest-descent transversals of the distance `d` (#V, from the curve: its values on
-/// the curve are taken as 0, non-finite values as not reached) over the free faces' edges.
+/// the curve are taken as 0, non-finite values as not reached) over the free faces' edges; `rule` of
+/// the result is Heat (ParallelsMaker sets Marching for fast-marching distances).
 MeshParallels distance_parallels(const MeshGraph& g, const std::vector<int>& curve,
                                  const std::vector<unsigned char>& free_face, const Eigen::VectorXd& d);
 

@@ -48,7 +48,7 @@ void expect_bands_are_grid_curves(const char* name, const SampledGrid& g, bool f
   const std::vector<unsigned char> all(static_cast<size_t>(mesh.num_faces()), 1);
   const MeshParallels hops = hop_parallels(graph, curve, all);
   const MeshParallels heat = ParallelsMaker(ParallelsRule::Marching)(graph, curve, all);
-  ASSERT_EQ(heat.rule, ParallelsRule::Heat) << name;  // a distance's bands
+  ASSERT_EQ(heat.rule, ParallelsRule::Marching) << name;  // the fast-marching distance's bands
   ASSERT_GT(heat.spacing, 0) << name;
   double worst = 0;  // max |d / h - hop| over the vertices
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -85,7 +85,7 @@ TEST(MeshParallels, DistanceTransversalsDescendStrictlyAndEnd) {
   const std::vector<unsigned char> all(static_cast<size_t>(mesh.num_faces()), 1);
   for (ParallelsRule rule : {ParallelsRule::Marching, ParallelsRule::Heat}) {
     const MeshParallels p = ParallelsMaker(rule)(graph, curve, all);
-    ASSERT_EQ(p.rule, ParallelsRule::Heat);
+    ASSERT_EQ(p.rule, rule);  // made by the rule asked for (heat did not fall back to hop rings)
     int orphans = 0;
     for (int v = 0; v < mesh.num_vertices(); ++v) {
       const size_t k = static_cast<size_t>(v);
