@@ -3,7 +3,9 @@
 bench/run_method_table.sh's output.
 
 usage: format_method_table.py OUT_DIR "72 225 [708]" README.md
-Replaces everything between '<!-- methods:begin -->' and '<!-- methods:end -->'.
+Replaces everything between '<!-- methods:begin -->' and '<!-- methods:end -->'. A row (method and
+pieces) with no case in OUT_DIR keeps its cells from the table already there (an earlier run, its
+own load and baseline), and the text says which rows were kept.
 """
 import json
 import os
@@ -37,8 +39,27 @@ def parse_report(path):
             "faces": r.get("triangles"), "problems": len(r.get("problems", []))}
 
 
+def old_rows(readme):
+    """Per table of the existing block (0 time, 1 baseline, 2 memory, 3 quality), row label -> line."""
+    text = open(readme).read()
+    begin, end = "<!-- methods:begin -->", "<!-- methods:end -->"
+    if begin not in text:
+        return []
+    tables, current = [], None
+    for line in text[text.index(begin):text.index(end)].splitlines():
+        if line.startswith("| method |"):
+            current = {}
+            tables.append(current)
+        elif current is not None and line.startswith("| ") and not line.startswith("|---"):
+            current[line.split("|")[1].strip()] = line
+        elif not line.startswith("|"):
+            current = None
+    return tables
+
+
 def main(out_dir, sizes, readme):
     sizes = sizes.split()
+    previous = old_rows(readme)
     cases = {}
     for tag in ("new", "base"):
         for m in METHODS:
@@ -51,9 +72,27 @@ def main(out_dir, sizes, readme):
                     rep = parse_report(stem + ".json") if "failed" not in t else None
                     cases[(tag, m, p, n)] = (t, rep)
     faces = {}
+    text = open(readme).read()
+    m_head = re.search(r"<!-- methods:begin -->.*?\n(\| method \|[^\n]*)", text, re.S)
+    if m_head:  # the face counts of the earlier run, for sizes not run now
+        old = [c.strip().split()[0] for c in m_head.group(1).split("|")[2:-1]]
+        faces.update({n: int(f) for n, f in zip(sizes, old) if f.isdigit()})
+    m_load = re.search(r"<!-- methods:begin -->\s*Load average at the start ([^(]*?) \(", text)
+    old_load = m_load.group(1) if m_load else "?"
     for (tag, m, p, n), (t, rep) in cases.items():
         if rep and rep.get("faces"):
             faces[n] = rep["faces"]
+    ran = {(m, p) for (tag, m, p, n) in cases}
+    kept = [f"{m}, {pname}" for m in METHODS for p, pname in PIECES if (m, p) not in ran
+            and len(previous) > 0 and f"{m}, {pname}" in previous[0]
+            and any(c.strip() not in ("", "-") for c in previous[0][f"{m}, {pname}"].split("|")[2:-1])]
+
+    def row(table, m, p, pname, line):
+        label = f"{m}, {pname}"
+        if (m, p) not in ran and len(previous) > table and label in previous[table]:
+            return previous[table][label]
+        return line
+
     ok_times = [t["cpu"] for (tag, *_), (t, _) in cases.items() if tag == "new" and "cpu" in t]
     smallest = min(ok_times) if ok_times else 1.0
     load = lambda f: open(os.path.join(out_dir, f)).read().strip().split("load average:")[-1].strip() \
@@ -63,7 +102,10 @@ def main(out_dir, sizes, readme):
                f"with other builds: CPU times of a shared core). Opened hemisphere meshes (radius 50 mm), one core "
                f"(`taskset -c 0`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
                f"`unfurl flatten` (reading, flattening, checks, writing), in brackets the ratio to the smallest "
-               f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand).")
+               f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand)."
+               + (f" Rows kept from the earlier run (load average at its start {old_load}; its own baseline and "
+                  f"smallest time): {'; '.join(kept)}."
+                  if kept else ""))
     out.append("")
     head = "| method | " + " | ".join(f"{faces.get(n, '?')} faces" for n in sizes) + " |"
     out.append(head)
@@ -88,8 +130,10 @@ def main(out_dir, sizes, readme):
 
     for m in METHODS:
         for p, pname in PIECES:
-            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |")
-    if any(k[0] == "base" for k in cases):
+            out.append(row(0, m, p, pname,
+                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |"))
+    row_of = row
+    if any(k[0] == "base" for k in cases) or len(previous) > 1 and any(previous[1].get(k) for k in kept):
         out.append("")
         out.append("The same cases with the main branch's build before this work (baseline, interleaved in the same "
                    "run), CPU seconds and in brackets baseline / new:")
@@ -98,16 +142,16 @@ def main(out_dir, sizes, readme):
         out.append("|---|" + "---:|" * len(sizes))
         for m in METHODS:
             for p, pname in PIECES:
-                row = []
+                cells = []
                 for n in sizes:
                     b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
                     if not b or "cpu" not in b[0]:
-                        row.append(cell(("base", m, p, n), "time") if b else "-")
+                        cells.append(cell(("base", m, p, n), "time") if b else "-")
                     elif not nw or "cpu" not in nw[0]:
-                        row.append(f"{b[0]['cpu']:.2f}")
+                        cells.append(f"{b[0]['cpu']:.2f}")
                     else:
-                        row.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
-                out.append(f"| {m}, {pname} | " + " | ".join(row) + " |")
+                        cells.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
+                out.append(row_of(1, m, p, pname, f"| {m}, {pname} | " + " | ".join(cells) + " |"))
     out.append("")
     out.append("Peak memory (maximum resident set size of the run, MB; the new build):")
     out.append("")
@@ -115,7 +159,8 @@ def main(out_dir, sizes, readme):
     out.append("|---|" + "---:|" * len(sizes))
     for m in METHODS:
         for p, pname in PIECES:
-            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |")
+            out.append(row(2, m, p, pname,
+                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |"))
     out.append("")
     out.append("Pieces / area-weighted mean isometric distortion / flipped triangles of each result (the new build):")
     out.append("")
@@ -123,7 +168,8 @@ def main(out_dir, sizes, readme):
     out.append("|---|" + "---:|" * len(sizes))
     for m in METHODS:
         for p, pname in PIECES:
-            out.append(f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |")
+            out.append(row(3, m, p, pname,
+                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |"))
     text = open(readme).read()
     begin, end = "<!-- methods:begin -->", "<!-- methods:end -->"
     block = begin + "\n" + "\n".join(out) + "\n" + end

@@ -13,11 +13,11 @@
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/revolution.h"
 #include "core/flatten/mesh/lscm.h"
-#include "core/io/text_tokens.h"
-#include "core/mesh/orientation.h"
 #include "core/flatten/mesh/mesh_growth.h"
 #include "core/flatten/mesh/mesh_pieces.h"
 #include "core/flatten/mesh/mesh_relax.h"
+#include "core/io/text_tokens.h"
+#include "core/mesh/orientation.h"
 
 namespace unfurl {
 
@@ -69,7 +69,8 @@ std::vector<MethodOption> piece_options() {
           [](const FlattenOptions& f) { return f.pieces.grow.threshold_right; },
           [](FlattenOptions& f, double v) { f.pieces.grow.threshold_right = v; }),
       choice(
-          "auto-rule", "automatic initial curves: least mean geodesic curvature, or the largest piece (on meshes either: "
+          "auto-rule",
+          "automatic initial curves: least mean geodesic curvature, or the largest piece (on meshes either: "
           "the free region's longest shortest path)",
           {"least-kg", "largest-piece"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.rule); },
           [](FlattenOptions& f, double v) { f.pieces.rule = static_cast<AutoRule>(static_cast<int>(v)); }),
@@ -142,8 +143,9 @@ std::vector<MethodOption> flipfree_options() {
           [](const FlattenOptions& f) { return f.flipfree.max_iterations; },
           [](FlattenOptions& f, double v) { f.flipfree.max_iterations = static_cast<int>(v); }),
       number(
-          "energy-tolerance", "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf, false,
-          [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
+          "energy-tolerance",
+          "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf,
+          false, [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
           [](FlattenOptions& f, double v) { f.flipfree.energy_tolerance = v; }),
   };
 }
@@ -254,18 +256,18 @@ std::vector<MethodInfo> make_methods() {
   all.back().mesh_refusal =
       "needs a surface of revolution's isoparametric grid (its transversals map onto orthogonal straight lines), "
       "which a mesh does not have; use geodesic or relax";
-  all.push_back(piece_method("geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right",
-                             {},
-                             [](const FlattenOptions&) -> DevelopFn {
-                               return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m,
-                                         const GrowOptions& o) { return develop_geodesic(g, c, m, o); };
-                             },
-                             {}, [](const FlattenOptions&) -> MeshDevelopFn {
-                               return [](const MeshGraph& g, const std::vector<int>& c,
-                                         const std::vector<unsigned char>& free, const GrowOptions& o) {
-                                 return grow_mesh_piece(g, c, free, o);
-                               };
-                             }));
+  all.push_back(piece_method(
+      "geodesic", "Bennis 3: geodesic curvature and chord lengths kept, grown left and right", {},
+      [](const FlattenOptions&) -> DevelopFn {
+        return [](const SampledGrid& g, const InitialCurve& c, const QuadMask& m, const GrowOptions& o) {
+          return develop_geodesic(g, c, m, o);
+        };
+      },
+      {},
+      [](const FlattenOptions&) -> MeshDevelopFn {
+        return [](const MeshGraph& g, const std::vector<int>& c, const std::vector<unsigned char>& free,
+                  const GrowOptions& o) { return grow_mesh_piece(g, c, free, o); };
+      }));
   all.push_back(piece_method(
       "relax", "Bennis 4: angles kept at every processed neighbour (centroid), then relaxation", relax_options(),
       [](const FlattenOptions& f) -> DevelopFn {
@@ -320,7 +322,8 @@ std::vector<MethodInfo> make_methods() {
     // at 50 177 vertices, 1060 MB at 499 850 (bench/README.md, "Every mesh method").
     m.bytes_per_vertex = 2200;
     m.doc =
-        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor (lscm where that folds); on meshes automatic disc "
+        "as-rigid-as-possible (Liu et al. 2008, as CGAL, libigl), local/global from a start solved with its own factor "
+        "(lscm where that folds); on meshes automatic disc "
         "pieces (--pieces)";
     m.grids = m.meshes = true;
     m.options = join(arap_options(), chart_options(), seam_options());
@@ -351,8 +354,9 @@ std::vector<MethodInfo> make_methods() {
   {  // The length-area energy of Azariadis and Sapidis 2005 (section 5.1), lae.h.
     MethodInfo m;
     m.name = "lae";
-    m.bytes_per_vertex = 4500;  // the LSCM start's factorisation dominates; L-BFGS keeps 2 x 10 vectors of 2 #V
-    m.doc = "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), L-BFGS without flips from tutte or lscm";
+    m.bytes_per_vertex = 6000;  // the Gauss-Newton system (2 unknowns a vertex) and its Cholesky factor
+    m.doc =
+        "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), Gauss-Newton without flips from tutte or lscm";
     m.grids = m.meshes = true;
     m.options = {
         number(
@@ -362,12 +366,12 @@ std::vector<MethodInfo> make_methods() {
             0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
             [](FlattenOptions& f, double v) { f.lae.alpha = v; }),
         integer(
-            "max-iterations", "L-BFGS iterations at most per piece (0: the start)", 0, 1000000,
+            "max-iterations", "Gauss-Newton iterations at most per piece (0: the start)", 0, 1000000,
             [](const FlattenOptions& f) { return f.lae.max_iterations; },
             [](FlattenOptions& f, double v) { f.lae.max_iterations = static_cast<int>(v); }),
         number(
-            "tolerance", "stop when 10 iterations together lower the energy by less than this share", 0, kInf, false,
-            [](const FlattenOptions& f) { return f.lae.tolerance; },
+            "tolerance", "stop when a Gauss-Newton step predicts a decrease below this share of the energy", 0, kInf,
+            false, [](const FlattenOptions& f) { return f.lae.tolerance; },
             [](FlattenOptions& f, double v) { f.lae.tolerance = v; }),
         choice(
             "start", "flip-free start: auto (lscm when it has no flip and a lower energy, else tutte), tutte, lscm",

@@ -49,6 +49,11 @@ class LengthAreaEnergy {
   const Eigen::VectorXd& face_area2() const { return face_area2_; }
   /// Their total surface area (mm^2), to make E dimensionless.
   double surface_area() const { return surface_area_; }
+  /// The edges of eq. 39 (#edges x 2, each undirected edge of a used triangle once, zero-length
+  /// ones left out) and their squared surface lengths |M_i - M_j|^2 (#edges).
+  const Eigen::MatrixX2i& edges() const { return edges_; }
+  const Eigen::VectorXd& edge_length2() const { return edge_length2_; }
+  int num_vertices() const { return num_vertices_; }  ///< rows of the U it takes
 
  private:
   double evaluate(const MatrixX2d& U, MatrixX2d* grad, double w_length, double w_area) const;

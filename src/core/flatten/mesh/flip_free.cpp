@@ -1,6 +1,5 @@
 #include "core/flatten/mesh/flip_free.h"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include "core/error.h"
 #include "core/flatten/charts/identity.h"
 #include "core/flatten/energy/flip_free_step.h"
+#include "core/flatten/energy/sparse_psd_solver.h"
 #include "core/flatten/energy/symmetric_dirichlet.h"
 #include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/mesh/tutte_embedding.h"
@@ -58,37 +58,25 @@ FlipFreeResult flip_free_solve(const TriMesh& disc, const FlipFreeOptions& opts)
   const Eigen::Index n = 2 * U.rows();
   MatrixX2d G, P(U.rows(), 2);
   Eigen::SparseMatrix<double> H;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  SparsePsdSolver solver;
   // A small multiple of the identity keeps the system definite: translations (and, where the
-  // clamping removed them, rotations) are null directions of the projected Hessian. `diag`: where
-  // the diagonal lies in H's values (the pattern never changes).
-  std::vector<Eigen::Index> diag;
+  // clamping removed them, rotations) are null directions of the projected Hessian.
+  bool analyzed = false;
   for (int it = 0; it < opts.max_iterations; ++it) {
     check_cancel(opts.progress, kWhere);
     energy.derivatives(U, G, H);
-    if (diag.empty()) {
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const int* begin = H.innerIndexPtr() + H.outerIndexPtr()[i];
-        const int* end = H.innerIndexPtr() + H.outerIndexPtr()[i + 1];
-        diag.push_back(std::lower_bound(begin, end, static_cast<int>(i)) - H.innerIndexPtr());
-      }
-      solver.analyzePattern(H);
+    if (!analyzed) {
+      solver.analyze(H);  // the pattern never changes
+      analyzed = true;
     }
     const Eigen::Map<const Eigen::VectorXd> g(G.data(), n);
     Eigen::Map<Eigen::VectorXd> p(P.data(), n);
-    double mean_diag = 0;
-    for (const Eigen::Index k : diag) mean_diag += H.valuePtr()[k];
-    mean_diag /= static_cast<double>(n);
+    const double mean_diag = mean_diagonal(H);
     bool solved = false;
-    double added = 0;
-    for (double eps = 1e-10; eps < 1e-1 && !solved; eps *= 100) {
-      for (const Eigen::Index k : diag) H.valuePtr()[k] += (eps - added) * mean_diag;
-      added = eps;
-      solver.factorize(H);
-      if (solver.info() != Eigen::Success) continue;
-      p = -solver.solve(g);
-      solved = solver.info() == Eigen::Success && p.allFinite();
-    }
+    Eigen::VectorXd x;
+    for (double eps = 1e-10; eps < 1e-1 && !solved; eps *= 100)
+      solved = solver.factorize(H, eps * mean_diag) && solver.solve(-g, x);
+    if (solved) p = x;
     if (!solved) throw SolverError(error_message(kWhere, "the Newton system could not be factored"));
     double slope = g.dot(p);
     if (!(slope < 0)) {  // not a descent direction in floating point: take the gradient

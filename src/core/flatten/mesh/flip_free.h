@@ -1,11 +1,11 @@
 #pragma once
 /// A flip-free one-piece flattening of a disc: the symmetric Dirichlet energy (energy/symmetric_dirichlet.h;
 /// Smith and Schaefer 2015) minimised from Tutte's embedding (tutte_embedding.h, mean-value weights on
-/// a circle, scaled to the size that minimises the energy) by projected Newton steps (Teran et al. 2005): each step solves the
-/// per-triangle positive semi-definite Hessian system (a sparse Cholesky factorisation whose symbolic
-/// analysis is made once) and searches along it below 0.8 times the flip-free bound of
-/// flip_free_step.h, with Armijo backtracking. The start has no flipped triangle (Floater 2003) and
-/// no step reaches one, so neither does the result: flip-free by construction, where LSCM and ARAP
+/// a circle, scaled to the size that minimises the energy) by projected Newton steps (Teran et al. 2005): each step
+/// solves the per-triangle positive semi-definite Hessian system (a sparse Cholesky factorisation whose symbolic
+/// analysis is made once: sparse_psd_solver.h, CHOLMOD's supernodal factor on large meshes) and searches along it below
+/// 0.8 times the flip-free bound of flip_free_step.h, with Armijo backtracking. The start has no flipped triangle
+/// (Floater 2003) and no step reaches one, so neither does the result: flip-free by construction, where LSCM and ARAP
 /// fold on real scans. The energy is scale-aware (its minimum is an isometry), so the UVs are in mm.
 /// libigl's SLIM (Rabinovich et al. 2017) minimises the same energy from the
 /// same kind of start by a reweighted local/global proxy; projected Newton takes fewer, dearer steps.
@@ -19,7 +19,7 @@
 namespace unfurl {
 
 struct FlipFreeOptions {
-  int max_iterations = 200;        ///< Newton steps at most (0: the scaled Tutte start)
+  int max_iterations = 200;  ///< Newton steps at most (0: the scaled Tutte start)
   /// Stop when E_(n-1) - E_n <= energy_tolerance (E_n - 4 A): relative to the excess over an
   /// isometry's energy 4 A (A the surface area), so that a developable disc converges to its development.
   double energy_tolerance = 1e-6;

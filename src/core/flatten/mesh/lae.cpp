@@ -7,9 +7,10 @@
 
 #include "core/error.h"
 #include "core/flatten/charts/identity.h"
-#include "core/flatten/energy/flip_free_lbfgs.h"
+#include "core/flatten/energy/flip_free_newton.h"
 #include "core/flatten/energy/fold_barrier.h"
 #include "core/flatten/energy/length_area_energy.h"
+#include "core/flatten/energy/length_area_hessian.h"
 #include "core/flatten/mesh/lscm.h"
 #include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/mesh/tutte_embedding.h"
@@ -100,18 +101,20 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
       }
     }
     if (opts.start == LaeOptions::Start::Lscm && !lscm_ok) start_name = "tutte (lscm flips)";
-    FlipFreeLbfgsOptions lo;
-    lo.max_iterations = opts.max_iterations;
-    lo.tolerance = opts.tolerance;
-    lo.energy_floor = 1e-18 * area;
-    lo.progress = opts.progress;
+    FlipFreeNewtonOptions no;
+    no.max_iterations = opts.max_iterations;
+    no.tolerance = opts.tolerance;
+    no.energy_floor = 1e-18 * area;
+    no.progress = opts.progress;
     const FoldBarrier barrier{E.faces(), E.face_area2()};
-    const FlipFreeLbfgsResult r = minimise_flip_free(
-        [&E, &barrier](const MatrixX2d& U, MatrixX2d& G) {
-          const double e = E.value_and_gradient(U, G);
-          return e + barrier.value(U, &G);
+    const LengthAreaHessian hessian(E);
+    const FlipFreeNewtonResult r = minimise_flip_free_newton(
+        [&E, &barrier, &hessian](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
+          const double e = G ? E.value_and_gradient(U, *G) : E.value(U);
+          if (H) hessian.assemble(U, barrier.x0, *H);
+          return e + barrier.value(U, G);
         },
-        E.faces(), std::move(start), lo);
+        E.faces(), std::move(start), no);
     for (size_t l = 0; l < p.source.size(); ++l) res.uv.row(p.source[l]) = r.U.row(static_cast<Eigen::Index>(l));
     res.start.push_back(start_name);
     std::vector<double> e;
@@ -120,6 +123,7 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     res.iterations = std::max(res.iterations, r.iterations);
     res.converged = res.converged && r.converged();
     res.capped_steps += r.capped_steps;
+    res.factorizations += r.factorizations;
     res.piece_iterations.push_back(r.iterations);
     res.piece_converged.push_back(r.converged());
     res.piece_held.push_back(barrier.held(r.U));
@@ -133,9 +137,11 @@ Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
   const LaeResult r = lae_solve(mesh, opts);
   char line[320];
   std::snprintf(line, sizeof line,
-                "lae (Azariadis and Sapidis 2005, eq. 38, a = %g): %d iterations at most per piece%s, %d steps cut "
-                "short of a flip, %d triangle(s) held by the fold barrier (under a tenth of their area)",
-                opts.alpha, r.iterations, r.converged ? "" : " (max iterations reached)", r.capped_steps, r.held);
+                "lae (Azariadis and Sapidis 2005, eq. 38, a = %g): %d Gauss-Newton iterations at most per piece%s, "
+                "%d factorisations, %d steps cut short of a flip, %d triangle(s) held by the fold barrier (under a "
+                "tenth of their area)",
+                opts.alpha, r.iterations, r.converged ? "" : " (not converged)", r.factorizations, r.capped_steps,
+                r.held);
   const std::uint64_t options_id = IdentityHash()
                                        .add(opts.alpha)
                                        .add(opts.max_iterations)
@@ -151,7 +157,7 @@ Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
     fig.converged = r.piece_converged[k];
     std::snprintf(line, sizeof line, "lae from %s: E / area %.4g -> %.4g in %d iterations%s, %d held",
                   r.start[k].c_str(), r.energy[k].front(), r.energy[k].back(), r.piece_iterations[k],
-                  r.piece_converged[k] ? "" : " (max iterations reached)", r.piece_held[k]);
+                  r.piece_converged[k] ? "" : " (not converged)", r.piece_held[k]);
     fig.notes.emplace_back(line);
   }
   return f;

@@ -1,4 +1,5 @@
 target_sources(unfurl_tests PRIVATE local_global_test.cpp)
 target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp)
 target_sources(unfurl_tests PRIVATE length_area_energy_test.cpp flip_free_lbfgs_test.cpp)
+target_sources(unfurl_tests PRIVATE length_area_hessian_test.cpp flip_free_newton_test.cpp)
 target_sources(unfurl_tests PRIVATE symmetric_dirichlet_test.cpp)

@@ -14,6 +14,8 @@
 #include "core/analysis/distortion.h"
 #include "core/error.h"
 #include "core/flatten/charts/check_flattening.h"
+#include "core/flatten/energy/flip_free_lbfgs.h"
+#include "core/flatten/energy/fold_barrier.h"
 #include "core/flatten/energy/length_area_energy.h"
 #include "core/flatten/mesh/open_grid.h"
 #include "core/flatten/mesh/tutte_embedding.h"
@@ -59,6 +61,51 @@ TEST(Lae, DevelopableStripsReachZeroEnergyAndAnIsometryFromTutte) {
     EXPECT_NE(f.charts[0].figures.notes[0].find("from tutte"), std::string::npos);
     EXPECT_LT(max_isometric_error(f), 1e-5) << name;
     EXPECT_TRUE(check_flattening(f).empty()) << name;
+  }
+}
+
+TEST(Lae, GaussNewtonConvergesQuadraticallyToTheDevelopmentOfTheConeAndCylinder) {
+  // Every residual vanishes at the development, where the Gauss-Newton matrix is E's Hessian: the
+  // steps become Newton's, and the last ones square the energy's ratio to its start (quadratic
+  // convergence), where L-BFGS (superlinear at best) took hundreds of iterations.
+  for (const char* name : {"cylinder", "cone"}) {
+    const SampledGrid g = sample_grid(*make_builtin_surface(name, {{"sweep", 90}}), 13, 7);
+    const LaeResult r = lae_solve(open_grid_mesh(g), {.start = LaeOptions::Start::Tutte});
+    const std::vector<double>& e = r.energy[0];
+    ASSERT_GE(e.size(), 3u);
+    EXPECT_LT(e.back(), 1e-18) << name;
+    EXPECT_LT(r.iterations, 40) << name;
+    // Somewhere below E / area 1e-6 one step lowers E by a factor of at least 1e4.
+    bool fast = false;
+    for (size_t k = 0; k + 1 < e.size(); ++k) fast = fast || (e[k] < 1e-6 && e[k + 1] < 1e-4 * e[k]);
+    EXPECT_TRUE(fast) << name;
+  }
+}
+
+TEST(Lae, GaussNewtonReachesTheLbfgsMinimumOrALowerOneWithoutFlips) {
+  // The same energy (E plus the fold barrier) from the same Tutte start, minimised by the flip-free
+  // L-BFGS that lae used before, run to a tight tolerance.
+  struct Case {
+    const char* surface;
+    int nu, nv;
+    double alpha;
+  };
+  for (const Case& c : {Case{"landscape", 21, 21, 0.2}, Case{"hemisphere", 13, 13, 0.5}}) {
+    const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface(c.surface), c.nu, c.nv));
+    const LaeResult r = lae_solve(m, {.alpha = c.alpha, .start = LaeOptions::Start::Tutte});
+    EXPECT_TRUE(r.converged) << c.surface;
+    const LengthAreaEnergy E(m, c.alpha);
+    const FoldBarrier barrier{E.faces(), E.face_area2()};
+    const FlipFreeLbfgsResult l = minimise_flip_free(
+        [&E, &barrier](const MatrixX2d& U, MatrixX2d& G) { return E.value_and_gradient(U, G) + barrier.value(U, &G); },
+        E.faces(), tutte_embedding(m), {.max_iterations = 100000, .tolerance = 1e-12});
+    const double area = E.surface_area();
+    const double lbfgs = (E.value(l.U) + barrier.value(l.U)) / area;
+    const double gn = (E.value(r.uv) + barrier.value(r.uv)) / area;
+    EXPECT_LE(gn, lbfgs * (1 + 1e-6)) << c.surface;
+    EXPECT_NEAR(gn, lbfgs, 1e-4 * lbfgs) << c.surface;  // one minimum
+    EXPECT_TRUE((signed_double_areas(E.faces(), r.uv).array() > 0).all()) << c.surface;
+    EXPECT_LT(r.iterations, l.iterations / 10) << c.surface;
   }
 }
 
