@@ -26,8 +26,9 @@
 /// minimum unchanged; elsewhere the triangles the barrier holds are counted in a note
 /// (LaeResult::held) and the energies reported are E's alone. Lengths are kept where they can be, so
 /// the UVs are in mm; E = 0 exactly for an isometric development of a developable mesh. (Until issue
-/// 13 the minimiser was flip_free_lbfgs.h's L-BFGS: the same minima, tens to hundreds of times more
-/// iterations; bench/README.md, "Table 1 of the second seed".)
+/// 13 the minimiser was flip_free_lbfgs.h's L-BFGS: ten to a hundred times more iterations, to the
+/// same or a higher E on the shoe last and corpus discs, a neighbouring minimum 0.1-0.2 % lower on
+/// Table 1's landscape; bench/README.md, "Table 1 of the second seed".)
 #include <string>
 #include <vector>
 
