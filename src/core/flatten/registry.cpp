@@ -365,8 +365,9 @@ std::vector<MethodInfo> make_methods() {
   {  // The length-area energy of Azariadis and Sapidis 2005 (section 5.1), lae.h.
     MethodInfo m;
     m.name = "lae";
-    m.bytes_per_vertex = 4500;  // the LSCM start's factorisation dominates; L-BFGS keeps 2 x 10 vectors of 2 #V
-    m.doc = "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), L-BFGS without flips from tutte or lscm";
+    m.bytes_per_vertex = 6000;  // the Gauss-Newton system (2 unknowns a vertex) and its Cholesky factor
+    m.doc =
+        "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), Gauss-Newton without flips from tutte or lscm";
     m.grids = m.meshes = true;
     m.options = {
         number(
@@ -376,12 +377,12 @@ std::vector<MethodInfo> make_methods() {
             0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
             [](FlattenOptions& f, double v) { f.lae.alpha = v; }),
         integer(
-            "max-iterations", "L-BFGS iterations at most per piece (0: the start)", 0, 1000000,
+            "max-iterations", "Gauss-Newton iterations at most per piece (0: the start)", 0, 1000000,
             [](const FlattenOptions& f) { return f.lae.max_iterations; },
             [](FlattenOptions& f, double v) { f.lae.max_iterations = static_cast<int>(v); }),
         number(
-            "tolerance", "stop when 10 iterations together lower the energy by less than this share", 0, kInf, false,
-            [](const FlattenOptions& f) { return f.lae.tolerance; },
+            "tolerance", "stop when a Gauss-Newton step predicts a decrease below this share of the energy", 0, kInf,
+            false, [](const FlattenOptions& f) { return f.lae.tolerance; },
             [](FlattenOptions& f, double v) { f.lae.tolerance = v; }),
         choice(
             "start", "flip-free start: auto (lscm when it has no flip and a lower energy, else tutte), tutte, lscm",
