@@ -93,7 +93,7 @@ expect 1 "$TMP/empty.obj: lscm: empty mesh" flatten "$TMP/empty.obj" --method ls
 
 # Progress: a bar on a terminal's stderr for work over a second, none with --quiet or off a terminal
 if command -v script >/dev/null; then
-  run="$UNFURL flatten hemisphere --method arap --grid 220x220 --out $TMP/p.obj"
+  run="$UNFURL flatten hemisphere --method arap --grid 400x400 --out $TMP/p.obj"  # well over the bar's one-second delay (220x220 took about 1 s once ARAP got faster)
   script -qec "$run" /dev/null >"$TMP/tty" 2>&1
   grep -qE 'flatten arap \[[#-]+\] +[0-9]+%' "$TMP/tty" && pass || fail "no progress bar on a terminal: $(tr '\r' '\n' <"$TMP/tty" | tail -3)"
   grep -qE '\[#+-*\] +[1-9][0-9]*%' "$TMP/tty" && pass || fail "the bar stayed at 0% during arap"

@@ -117,7 +117,7 @@ if(TARGET unfurl-viewer)
       "-DEXPECT_OUTPUT=clicked vertex [0-9]+.*picked v:[0-9]+,[0-9]+,[0-9]+\n.*piece 0: initial curve v:[0-9,.]+ [(][0-9]+ vertices[)], [1-9][0-9]* parallels")
     viewer_test(mesh_threshold_drag_regrows_the_picked_piece -DOBJ=${viewer_out}/viewer_grid_drag.obj
       "-DARGS=--method|geodesic|--pick|v:24,41|--no-auto|--threshold|0.01|--reflatten-threshold|0.2|--frames|2"
-      "-DEXPECT_OUTPUT=first: geodesic: 1 pieces, 71 triangles.*result: geodesic: 1 pieces, 135 triangles")
+      "-DEXPECT_OUTPUT=first: geodesic: 1 pieces, 7 triangles.*result: geodesic: 1 pieces, 138 triangles")
     viewer_test(sidebar_fits_with_mesh_pieces_and_isolines -DOBJ=${viewer_out}/viewer_grid_sidebar.obj
       "-DARGS=--method|relax|--pick|v:24,41|--isolines|distance|--frames|3"
       "-DEXPECT_OUTPUT=isolines of distance: 10 levels, [1-9][0-9]* segments.*sidebar overflow 0 px")

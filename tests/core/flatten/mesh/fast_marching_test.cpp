@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.h"
@@ -70,7 +71,8 @@ TEST(FastMarching, APointSourceIsFirstOrderAccurate) {
       EXPECT_GE(d[v], e - 1e-12) << v;
       worst_rel = std::max(worst_rel, (d[v] - e) / e);
     }
-    EXPECT_LT(worst_rel, 0.08) << n;  // Dijkstra along edges alone would be up to 8.2% (sqrt(2)... paths)
+    std::printf("point source, %d x %d grid: largest (d - |v - c|) / |v - c| = %.4f\n", n, n, worst_rel);
+    EXPECT_LT(worst_rel, 0.08) << n;
   }
 }
 
