@@ -2,10 +2,12 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <vector>
+
+#include "core/mesh/mesh_from_lists.h"
 
 namespace unfurl::test {
 
@@ -186,12 +188,7 @@ TriMesh icosphere(int levels) {
     }
     F = G;
   }
-  TriMesh m;
-  m.V.resize(static_cast<Eigen::Index>(V.size()), 3);
-  for (size_t i = 0; i < V.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
-  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t i = 0; i < F.size(); ++i) m.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
-  return m;
+  return mesh_from_lists(V, F);
 }
 
 }  // namespace unfurl::test

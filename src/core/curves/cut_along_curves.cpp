@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/mesh/disjoint_sets.h"
+#include "core/mesh/mesh_from_lists.h"
 #include "core/mesh/topology.h"
 
 namespace unfurl {
@@ -28,7 +29,7 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 // An original face laid isometrically in the plane: corner k at C[k], counter-clockwise.
 struct Frame {
   Eigen::Vector2d C[3];
-  double h = 0;         // longest edge
+  double h = 0;  // longest edge
   bool degenerate = false;
 };
 
@@ -206,14 +207,7 @@ class Refiner {
     return fr;
   }
 
-  TriMesh mesh() const {
-    TriMesh m;
-    m.V.resize(static_cast<Eigen::Index>(V_.size()), 3);
-    for (size_t v = 0; v < V_.size(); ++v) m.V.row(static_cast<Eigen::Index>(v)) = V_[v].transpose();
-    m.F.resize(static_cast<Eigen::Index>(F_.size()), 3);
-    for (size_t f = 0; f < F_.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = F_[f].transpose();
-    return m;
-  }
+  TriMesh mesh() const { return mesh_from_lists(V_, F_); }
   const std::vector<SurfacePoint>& origins() const { return origin_; }
   const std::map<Key, std::vector<CurveSegmentRef>>& seams() const { return seams_; }
   const std::vector<std::vector<int>>& vertex_faces() const { return vfaces_; }
@@ -263,7 +257,8 @@ class Refiner {
 
   std::vector<std::pair<double, int>>& edge_points(int lo, int hi) {
     auto it = edge_points_.find(key(lo, hi));
-    if (it == edge_points_.end()) it = edge_points_.emplace(key(lo, hi), std::vector<std::pair<double, int>>{{0.0, lo}, {1.0, hi}}).first;
+    if (it == edge_points_.end())
+      it = edge_points_.emplace(key(lo, hi), std::vector<std::pair<double, int>>{{0.0, lo}, {1.0, hi}}).first;
     return it->second;
   }
 
@@ -315,7 +310,8 @@ class Refiner {
         inside = fi;
       }
     }
-    if (inside < 0) throw SolverError("cut_along_curves: no sub-triangle of face " + std::to_string(f) + " holds the point");
+    if (inside < 0)
+      throw SolverError("cut_along_curves: no sub-triangle of face " + std::to_string(f) + " holds the point");
     const Eigen::Vector3i t = F_[static_cast<size_t>(inside)];
     int ea = -1, eb = -1;
     double ed = INFINITY, eu = 0;
@@ -440,10 +436,10 @@ class Refiner {
   double snap_;
   std::vector<Eigen::Vector3d> V_;
   std::vector<Eigen::Vector3i> F_;
-  std::vector<int> parent_;                   // per face: the input face it lies in
-  std::vector<std::vector<int>> children_;    // per input face: the faces inside it
-  std::vector<std::vector<int>> vfaces_;      // per vertex: its faces
-  std::vector<std::vector<int>> orig_vfaces_; // per input vertex: its input faces
+  std::vector<int> parent_;                    // per face: the input face it lies in
+  std::vector<std::vector<int>> children_;     // per input face: the faces inside it
+  std::vector<std::vector<int>> vfaces_;       // per vertex: its faces
+  std::vector<std::vector<int>> orig_vfaces_;  // per input vertex: its input faces
   std::vector<SurfacePoint> origin_;
   std::unordered_map<Key, std::vector<std::pair<double, int>>> edge_points_;  // input edge: (t, vertex), sorted
   std::map<Key, std::vector<CurveSegmentRef>> seams_;
@@ -523,7 +519,8 @@ CutResult cut_along_curves(const TriMesh& mesh, const SurfaceCurveSet& set, cons
   for (const SeamEdge& s : out.seams) {
     const int e = topo.find_edge(s.v0, s.v1);  // a seam is an edge of R: it is found
     for (int i = topo.edge_start[static_cast<size_t>(e)]; i < topo.edge_start[static_cast<size_t>(e) + 1]; ++i)
-      out.pieces[static_cast<size_t>(out.piece_of_face[static_cast<size_t>(topo.edge_halfedges[static_cast<size_t>(i)] / 3)])]
+      out.pieces[static_cast<size_t>(
+                     out.piece_of_face[static_cast<size_t>(topo.edge_halfedges[static_cast<size_t>(i)] / 3)])]
           .bounds.push_back(s.on);
   }
   for (CutPiece& p : out.pieces) {

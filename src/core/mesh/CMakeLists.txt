@@ -4,4 +4,5 @@ target_sources(unfurl_core PRIVATE
   uv_charts.cpp
   uv_outline.cpp
   orientation.cpp
-  sphere_mesh.cpp)
+  sphere_mesh.cpp
+  mesh_from_lists.cpp)

@@ -8,20 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/mesh/mesh_from_lists.h"
+
 namespace unfurl {
-
-namespace {
-
-TriMesh from_lists(const std::vector<Eigen::Vector3d>& V, const std::vector<Eigen::Vector3i>& F) {
-  TriMesh mesh;
-  mesh.V.resize(static_cast<Eigen::Index>(V.size()), 3);
-  for (size_t i = 0; i < V.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
-  mesh.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t i = 0; i < F.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = F[i].transpose();
-  return mesh;
-}
-
-}  // namespace
 
 TriMesh icosphere_mesh(int levels, double R) {
   const double t = (1 + std::sqrt(5.0)) / 2;
@@ -51,7 +40,7 @@ TriMesh icosphere_mesh(int levels, double R) {
     F = std::move(G);
   }
   for (auto& v : V) v *= R;
-  return from_lists(V, F);
+  return mesh_from_lists(V, F);
 }
 
 TriMesh uv_sphere_mesh(int rings, int sectors, double R) {
@@ -75,7 +64,7 @@ TriMesh uv_sphere_mesh(int rings, int sectors, double R) {
       F.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
   for (int j = 0; j < sectors; ++j) F.push_back({nv - 1, id(rings - 1, j + 1), id(rings - 1, j)});
-  return from_lists(V, F);
+  return mesh_from_lists(V, F);
 }
 
 }  // namespace unfurl
