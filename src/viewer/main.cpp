@@ -106,6 +106,9 @@ void scale_ui(GLFWwindow* window) {
 
 int run(const viewer::ViewerOptions& opt) {
   viewer::GlfwContext context(opt.width, opt.height, "Unfurl viewer");
+  // Sanitizer builds only (see keep_libraries_loaded.h): libGL and the Mesa driver are loaded now,
+  // so an error before the loop (a missing --texture image) exits with them resident too.
+  viewer::keep_libraries_loaded();
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
   const bool scripted = opt.frames > 0;
   int exit_code = 0;
@@ -126,7 +129,7 @@ int run(const viewer::ViewerOptions& opt) {
     scale_ui(context.window());
     ImGui_ImplGlfw_InitForOpenGL(context.window(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
-    viewer::keep_libraries_loaded();  // sanitizer builds only: see keep_libraries_loaded.h
+    viewer::keep_libraries_loaded();  // again, for what ImGui's GL loader opened
 
     viewer::request_flatten(state);
     bool click_pending = !opt.clicks.empty();
