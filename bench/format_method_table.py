@@ -12,8 +12,12 @@ import os
 import re
 import sys
 
-METHODS = ["lscm", "arap", "flipfree", "lae"]
+METHODS = ["lscm", "arap", "flipfree", "lae", "geodesic", "relax"]
 PIECES = [("one", "one piece"), ("auto", "automatic pieces")]
+# The first seed's mesh methods have no one-piece mode: their pieces grow around initial curves
+# (mesh_pieces.h) until every face is covered, so they have the automatic row only.
+PIECE_METHODS = {"geodesic", "relax"}
+ROWS = [(m, p, pname) for m in METHODS for p, pname in PIECES if not (m in PIECE_METHODS and p == "one")]
 
 
 def parse_time(path):
@@ -83,7 +87,7 @@ def main(out_dir, sizes, readme):
         if rep and rep.get("faces"):
             faces[n] = rep["faces"]
     ran = {(m, p) for (tag, m, p, n) in cases}
-    kept = [f"{m}, {pname}" for m in METHODS for p, pname in PIECES if (m, p) not in ran
+    kept = [f"{m}, {pname}" for m, p, pname in ROWS if (m, p) not in ran
             and len(previous) > 0 and f"{m}, {pname}" in previous[0]
             and any(c.strip() not in ("", "-") for c in previous[0][f"{m}, {pname}"].split("|")[2:-1])]
 
@@ -128,10 +132,9 @@ def main(out_dir, sizes, readme):
             return f"{rep['pieces']} / {iso:.4f} / {rep['flipped']}" if iso is not None else f"{rep['pieces']} / - / {rep['flipped']}"
         return "-"
 
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(0, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(0, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |"))
     row_of = row
     if any(k[0] == "base" for k in cases) or len(previous) > 1 and any(previous[1].get(k) for k in kept):
         out.append("")
@@ -140,36 +143,33 @@ def main(out_dir, sizes, readme):
         out.append("")
         out.append(head)
         out.append("|---|" + "---:|" * len(sizes))
-        for m in METHODS:
-            for p, pname in PIECES:
-                cells = []
-                for n in sizes:
-                    b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
-                    if not b or "cpu" not in b[0]:
-                        cells.append(cell(("base", m, p, n), "time") if b else "-")
-                    elif not nw or "cpu" not in nw[0]:
-                        cells.append(f"{b[0]['cpu']:.2f}")
-                    else:
-                        cells.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
-                out.append(row_of(1, m, p, pname, f"| {m}, {pname} | " + " | ".join(cells) + " |"))
+        for m, p, pname in ROWS:
+            cells = []
+            for n in sizes:
+                b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
+                if not b or "cpu" not in b[0]:
+                    cells.append(cell(("base", m, p, n), "time") if b else "-")
+                elif not nw or "cpu" not in nw[0]:
+                    cells.append(f"{b[0]['cpu']:.2f}")
+                else:
+                    cells.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
+            out.append(row_of(1, m, p, pname, f"| {m}, {pname} | " + " | ".join(cells) + " |"))
     out.append("")
     out.append("Peak memory (maximum resident set size of the run, MB; the new build):")
     out.append("")
     out.append(head)
     out.append("|---|" + "---:|" * len(sizes))
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(2, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(2, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |"))
     out.append("")
     out.append("Pieces / area-weighted mean isometric distortion / flipped triangles of each result (the new build):")
     out.append("")
     out.append(head)
     out.append("|---|" + "---:|" * len(sizes))
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(3, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(3, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |"))
     text = open(readme).read()
     begin, end = "<!-- methods:begin -->", "<!-- methods:end -->"
     block = begin + "\n" + "\n".join(out) + "\n" + end

@@ -4,6 +4,8 @@
 # 708 x 708 samples: 9940, 99904 and 998284 triangles) by every mesh method, one piece
 # (--pieces one) and automatic pieces (--pieces auto), each run once under /usr/bin/time -v on one
 # core (taskset -c 0, OMP_NUM_THREADS=1): CPU time (user + sys) and peak memory (maximum resident set).
+# The first seed's mesh methods (geodesic, relax) have automatic pieces only (pieces grown around
+# initial curves, mesh_pieces.h; no --pieces option): their case is METHOD:auto, run with defaults.
 # usage: bench/run_method_table.sh [build-dir] [--1m | --sizes "72 225 708"] [--cases "lscm:one arap:auto ..."]
 #                                  [--baseline OTHER-BUILD-DIR] [--limit SECONDS]
 #        --1m adds the 1M-face cases (minutes); --sizes and --cases run a subset (results of earlier
@@ -17,6 +19,7 @@ shift || true
 SIZES="72 225"
 CASES=""
 for m in lscm arap flipfree lae; do for p in one auto; do CASES="$CASES $m:$p"; done; done
+CASES="$CASES geodesic:auto relax:auto"
 BASE=""
 LIMIT=300
 while [[ $# -gt 0 ]]; do
@@ -40,7 +43,13 @@ done
 run() {  # tag unfurl-binary n method pieces
   local tag=$1 bin=$2 n=$3 m=$4 p=$5
   local stem="$OUT/${tag}_${m}_${p}_$n"
-  timeout "$LIMIT" /usr/bin/time -v taskset -c 0 "$bin" flatten "$OUT/hemi_$n.off" --method "$m" --pieces "$p" \
+  local pieces=(--pieces "$p")
+  case "$m" in
+    geodesic | relax)
+      if [[ "$p" != auto ]]; then echo "$m has automatic pieces only (case $m:auto)" >&2; exit 2; fi
+      pieces=() ;;
+  esac
+  timeout "$LIMIT" /usr/bin/time -v taskset -c 0 "$bin" flatten "$OUT/hemi_$n.off" --method "$m" "${pieces[@]}" \
     --quiet --out "$stem.obj" --report "$stem.json" >/dev/null 2>"$stem.time" || echo "exit $?" >>"$stem.time"
   rm -f "$stem.obj"
 }

@@ -1,7 +1,6 @@
 #include "core/mesh/uv_outline.h"
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -13,30 +12,51 @@ MatrixX2i uv_outline(const TriMesh& mesh) {
   if (!mesh.has_uv()) return MatrixX2i(0, 2);
   const int nf = mesh.num_faces();
   const int nuv = static_cast<int>(mesh.UV.rows());
-  std::vector<std::array<int, 2>> sides;
-  sides.reserve(static_cast<std::size_t>(3) * nf);
-  for (int f = 0; f < nf; ++f) {
+  for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
-      const int a = mesh.FUV(f, k), b = mesh.FUV(f, (k + 1) % 3);
+      const int a = mesh.FUV(f, k);
       if (a < 0 || a >= nuv)
         throw InvalidInput(error_message("uv_outline", "FUV(" + std::to_string(f) + ", " + std::to_string(k) +
                                                            ") = " + std::to_string(a) + " outside 0.." +
                                                            std::to_string(nuv - 1)));
-      if (a != b) sides.push_back({std::min(a, b), std::max(a, b)});
+    }
+  // Sides bucketed by their smaller UV index (a counting sort), each bucket sorted by the larger:
+  // lexicographic order in O(#F) for bounded valence, where one sort of all sides cost O(#F log #F)
+  // (5% of automatic pieces at 100k faces, which check every piece they try).
+  std::vector<int> start(static_cast<size_t>(nuv) + 1, 0);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.FUV(f, k), b = mesh.FUV(f, (k + 1) % 3);
+      if (a != b) ++start[static_cast<size_t>(std::min(a, b)) + 1];
+    }
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<int> larger(static_cast<size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.FUV(f, k), b = mesh.FUV(f, (k + 1) % 3);
+      if (a != b) larger[static_cast<size_t>(fill[static_cast<size_t>(std::min(a, b))]++)] = std::max(a, b);
+    }
+  std::vector<int> outline;  // pairs, flattened
+  for (int a = 0; a < nuv; ++a) {
+    const auto lo = larger.begin() + start[static_cast<size_t>(a)],
+               hi = larger.begin() + start[static_cast<size_t>(a) + 1];
+    std::sort(lo, hi);
+    for (auto i = lo; i != hi;) {
+      auto j = i + 1;
+      while (j != hi && *j == *i) ++j;
+      if (j - i == 1) {
+        outline.push_back(a);
+        outline.push_back(*i);
+      }
+      i = j;
     }
   }
-  std::sort(sides.begin(), sides.end());
-  std::vector<std::array<int, 2>> outline;
-  for (std::size_t i = 0; i < sides.size();) {
-    std::size_t j = i + 1;
-    while (j < sides.size() && sides[j] == sides[i]) ++j;
-    if (j - i == 1) outline.push_back(sides[i]);
-    i = j;
-  }
-  MatrixX2i out(static_cast<Eigen::Index>(outline.size()), 2);
-  for (std::size_t i = 0; i < outline.size(); ++i) {
-    out(static_cast<Eigen::Index>(i), 0) = outline[i][0];
-    out(static_cast<Eigen::Index>(i), 1) = outline[i][1];
+  const Eigen::Index n = static_cast<Eigen::Index>(outline.size() / 2);
+  MatrixX2i out(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out(i, 0) = outline[static_cast<size_t>(2 * i)];
+    out(i, 1) = outline[static_cast<size_t>(2 * i + 1)];
   }
   return out;
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -53,6 +56,39 @@ TEST(UvOutline, BothSidesOfACutAreOutlineAndRepeatedCornersAreNoEdge) {
   MatrixX2i first(3, 2);
   first << 0, 1, 0, 2, 1, 2;
   EXPECT_EQ(uv_outline(m), first);
+}
+
+TEST(UvOutline, EqualsTheSidesUsedOnceInLexicographicOrderOnRandomLayouts) {
+  // The definition counted directly (an ordered map of every side) against uv_outline, on random
+  // face lists over few UV indices: sides used once, twice, three times and more, and repeated corners.
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int nuv = 3 + trial % 17, nf = 1 + trial * 3;
+    std::uniform_int_distribution<int> pick(0, nuv - 1);
+    TriMesh m;
+    m.V = MatrixX3d::Zero(3, 3);
+    m.F.resize(nf, 3);
+    m.UV = MatrixX2d::Zero(nuv, 2);
+    m.FUV.resize(nf, 3);
+    std::map<std::pair<int, int>, int> uses;
+    for (int f = 0; f < nf; ++f) {
+      m.F.row(f) << 0, 1, 2;
+      m.FUV.row(f) << pick(rng), pick(rng), pick(rng);
+      for (int k = 0; k < 3; ++k) {
+        const int a = m.FUV(f, k), b = m.FUV(f, (k + 1) % 3);
+        if (a != b) ++uses[{std::min(a, b), std::max(a, b)}];
+      }
+    }
+    std::vector<std::pair<int, int>> expected;
+    for (const auto& [side, n] : uses)
+      if (n == 1) expected.push_back(side);
+    const MatrixX2i o = uv_outline(m);
+    ASSERT_EQ(o.rows(), static_cast<Eigen::Index>(expected.size())) << "trial " << trial;
+    for (Eigen::Index e = 0; e < o.rows(); ++e) {
+      EXPECT_EQ(o(e, 0), expected[static_cast<size_t>(e)].first);
+      EXPECT_EQ(o(e, 1), expected[static_cast<size_t>(e)].second);
+    }
+  }
 }
 
 TEST(UvOutline, WithoutUvsEmptyAndBadIndicesRejected) {

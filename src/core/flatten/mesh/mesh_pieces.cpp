@@ -13,28 +13,11 @@
 #include "core/flatten/charts/layout_charts.h"
 #include "core/flatten/charts/piece_outcome.h"
 #include "core/flatten/mesh/mesh_curve.h"
-#include "core/flatten/mesh/shortest_edge_path.h"
 #include "core/flatten/mesh/vertex_uv_flattening.h"
 
 namespace unfurl {
 
 namespace {
-
-std::vector<unsigned char> free_entries(const MeshGraph& g, const std::vector<unsigned char>& free_face) {
-  std::vector<unsigned char> ok(g.nbr.size(), 0);
-  for (size_t e = 0; e < g.nbr.size(); ++e) {
-    const int f1 = g.face_of[e], t = g.twin[e], f2 = t >= 0 ? g.face_of[static_cast<size_t>(t)] : -1;
-    ok[e] = (f1 >= 0 && free_face[static_cast<size_t>(f1)]) || (f2 >= 0 && free_face[static_cast<size_t>(f2)]);
-  }
-  return ok;
-}
-
-int farthest(const std::vector<double>& d) {
-  int best = -1;
-  for (size_t v = 0; v < d.size(); ++v)
-    if (std::isfinite(d[v]) && (best < 0 || d[v] > d[static_cast<size_t>(best)])) best = static_cast<int>(v);
-  return best;
-}
 
 // Face f alone as a piece, laid out exactly (exact_triangle_uv: a collinear or repeated corner on a
 // line, lengths kept): the rule for a degenerate face that no growth takes, as automatic pieces use.
@@ -71,14 +54,16 @@ MeshPiece lone_face_piece(const TriMesh& mesh, int f) {
 std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsigned char>& free_face) {
   const auto it = std::find(free_face.begin(), free_face.end(), 1);
   if (it == free_face.end()) return {};
-  const int f0 = static_cast<int>(it - free_face.begin());
-  const std::vector<unsigned char> ok = free_entries(g, free_face);
-  const int a = farthest(edge_distances(g, {g.mesh->F(f0, 0)}, ok));
-  std::vector<int> parent;
-  const std::vector<double> d = edge_distances(g, {a}, ok, &parent);
-  const int b = farthest(d);
+  FreeRegionSweep sweep(g);
+  return automatic_mesh_curve(g, free_face, static_cast<int>(it - free_face.begin()), sweep);
+}
+
+std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsigned char>& free_face, int f0,
+                                      FreeRegionSweep& sweep) {
+  const int a = sweep.sweep(g.mesh->F(f0, 0), free_face);
+  const int b = sweep.sweep(a, free_face);
   std::vector<int> path;
-  for (int v = b; v != -1; v = parent[static_cast<size_t>(v)]) path.push_back(v);
+  for (int v = b; v != -1; v = sweep.parent(v)) path.push_back(v);
   std::reverse(path.begin(), path.end());
   if (path.size() < 2) return {g.mesh->F(f0, 0), g.mesh->F(f0, 1)};
   return path;
@@ -122,16 +107,22 @@ std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelop
                                        "touches no face that is still free (already flattened)"));
     add(std::move(p), false, ms);
   }
+  // Faces only leave the free set, so the first free face is found by a cursor that only moves on,
+  // and the sweeps reuse their buffers: each piece costs what its free region holds, not #F + #V.
+  FreeRegionSweep sweep(g);
+  int first_free = 0;
   while (opts.auto_cover && free_count > 0) {
     check_cancel(opts.progress, "pieces");
-    std::vector<int> path = automatic_mesh_curve(g, free_face);
+    while (first_free < nf && !free_face[static_cast<size_t>(first_free)]) ++first_free;
+    if (first_free == nf) break;  // every face taken (free_count counts a face once per piece)
+    std::vector<int> path = automatic_mesh_curve(g, free_face, first_free, sweep);
     double ms = 0;
     MeshPiece p;  // a curve of one repeated vertex (a degenerate face's) grows nothing
     if (path.size() >= 2 && path[0] != path[1]) p = timed(path, opts.grow, ms);
     if (p.faces.empty()) {
       // The free region's diameter grew nothing: a side of its first free face grows that face, unless
       // the face is degenerate (a repeated corner or zero area), which then becomes a piece of its own.
-      const int f0 = static_cast<int>(std::find(free_face.begin(), free_face.end(), 1) - free_face.begin());
+      const int f0 = first_free;
       const auto t0 = std::chrono::steady_clock::now();
       const int a = g.mesh->F(f0, 0), b = g.mesh->F(f0, 1);
       if (a != b && b != g.mesh->F(f0, 2) && a != g.mesh->F(f0, 2)) {

@@ -17,6 +17,7 @@
 
 #include "core/flatten/flattening.h"
 #include "core/flatten/grid/pieces.h"
+#include "core/flatten/mesh/free_region_sweep.h"
 #include "core/flatten/mesh/mesh_graph.h"
 #include "core/flatten/mesh/mesh_piece.h"
 
@@ -28,6 +29,11 @@ using MeshDevelopFn = std::function<MeshPiece(const MeshGraph&, const std::vecto
 
 /// The automatic initial curve of the free faces (see above); empty when no face is free.
 std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsigned char>& free_face);
+
+/// The same curve from free face f0 (the first free face), the sweeps on `sweep`'s buffers: what the
+/// driver calls once per piece, at the cost of the free region reached rather than #V.
+std::vector<int> automatic_mesh_curve(const MeshGraph& g, const std::vector<unsigned char>& free_face, int f0,
+                                      FreeRegionSweep& sweep);
 
 /// Pieces covering every face: opts.mesh_curves first (with opts.curve_grow when given), then, when
 /// opts.auto_cover, automatic curves. Throws InvalidInput for a curve that does not resolve on the mesh
