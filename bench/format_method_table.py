@@ -5,7 +5,9 @@ bench/run_method_table.sh's output.
 usage: format_method_table.py OUT_DIR "72 225 [708]" README.md
 Replaces everything between '<!-- methods:begin -->' and '<!-- methods:end -->'. A row (method and
 pieces) with no case in OUT_DIR keeps its cells from the table already there (an earlier run, its
-own load and baseline), and the text says which rows were kept.
+own load and baseline), and the text says which rows were kept and at what load each was made (a
+row kept by the earlier table keeps the load that table gave it; a row newly kept gets the earlier
+table's own load). geodesic and relax have automatic pieces only (no one-piece row).
 """
 import json
 import os
@@ -83,6 +85,14 @@ def main(out_dir, sizes, readme):
         faces.update({n: int(f) for n, f in zip(sizes, old) if f.isdigit()})
     m_load = re.search(r"<!-- methods:begin -->\s*Load average at the start ([^(]*?) \(", text)
     old_load = m_load.group(1) if m_load else "?"
+    # Rows kept already by the earlier table keep the load of the run that made them (so that after
+    # several partial runs each kept row still names its own run's load, not the last run's).
+    kept_load = {}
+    m_kept = re.search(r"Rows kept from earlier runs, each with its own baseline and smallest time: (.*?)\.\n", text)
+    if m_kept:
+        for rows, kept_run_load in re.findall(r"\s*([^()]+?) \(load average at the start ([^()]*)\);?", m_kept.group(1)):
+            for label in rows.split("; "):
+                kept_load[label.strip()] = kept_run_load
     for (tag, m, p, n), (t, rep) in cases.items():
         if rep and rep.get("faces"):
             faces[n] = rep["faces"]
@@ -107,8 +117,9 @@ def main(out_dir, sizes, readme):
                f"(`taskset -c 0`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
                f"`unfurl flatten` (reading, flattening, checks, writing), in brackets the ratio to the smallest "
                f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand)."
-               + (f" Rows kept from the earlier run (load average at its start {old_load}; its own baseline and "
-                  f"smallest time): {'; '.join(kept)}."
+               + (" Rows kept from earlier runs, each with its own baseline and smallest time: " + "; ".join(
+                   f"{'; '.join(k for k in kept if kept_load.get(k, old_load) == load)} (load average at the start {load})"
+                   for load in dict.fromkeys(kept_load.get(k, old_load) for k in kept)) + "."
                   if kept else ""))
     out.append("")
     head = "| method | " + " | ".join(f"{faces.get(n, '?')} faces" for n in sizes) + " |"
