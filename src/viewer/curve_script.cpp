@@ -32,6 +32,7 @@ void configure_curve_tool(AppState& state, const ViewerOptions& opt) {
   tool.mesh_path = opt.mesh_path;
   if (opt.max_deviation) tool.smoothing.max_deviation = *opt.max_deviation;
   if (opt.balance) tool.smoothing.balance = *opt.balance;
+  if (opt.monotone) tool.smoothing.monotone = true;
   if (!opt.cuts_path.empty()) tool.path = opt.cuts_path;  // the panel's file box starts at the file
   if (!opt.save_curves.empty()) tool.path = opt.save_curves;
   if (opt.cuts) {
@@ -67,9 +68,10 @@ std::string curve_tool_report(const AppState& state) {
     if (c.smoothed) {
       const SmoothCurveResult& r = *c.smoothed;
       std::snprintf(line, sizeof line,
-                    ", smoothed %zu points in %d sweeps (%s), deviation %.4g of %.4g mm, turning %.4g -> %.4g rad",
+                    ", smoothed %zu points in %d sweeps (%s), deviation %.4g of %.4g mm, turning %.4g -> %.4g rad, "
+                    "rose in %d of %d sweeps",
                     r.curve.points.size(), r.iterations, smooth_stop_name(r.stop), r.max_deviation,
-                    tool.smoothing.max_deviation, r.turning_before, r.turning_after);
+                    tool.smoothing.max_deviation, r.turning_before, r.turning_after, turning_rises(r), r.iterations);
       out += line;
     } else {
       out += c.smooth ? ", not smoothed" : ", cut as loaded";
@@ -77,8 +79,9 @@ std::string curve_tool_report(const AppState& state) {
     out += "\n";
   }
   if (tool.smoothed_count > 0) {
-    std::snprintf(line, sizeof line, "curve tool: last smoothing %d curve(s) in %.2f ms (balance %.3g)\n",
-                  tool.smoothed_count, tool.smooth_ms, tool.smoothing.balance);
+    std::snprintf(line, sizeof line, "curve tool: last smoothing %d curve(s) in %.2f ms (balance %.3g%s)\n",
+                  tool.smoothed_count, tool.smooth_ms, tool.smoothing.balance,
+                  tool.smoothing.monotone ? ", monotone" : "");
     out += line;
   }
   if (!tool.error.empty()) out += "curve tool error: " + tool.error + "\n";

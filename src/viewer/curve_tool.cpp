@@ -145,6 +145,14 @@ bool remove_curve(CurveTool& tool, int k) {
   return true;
 }
 
+int turning_rises(const SmoothCurveResult& r) {
+  int rises = 0;
+  const std::vector<double>& h = r.turning_history;
+  for (size_t k = 1; k < h.size(); ++k)
+    if (h[k] - h[k - 1] > 1e-9 * h[0]) ++rises;
+  return rises;
+}
+
 void restale_curves(CurveTool& tool) {
   for (ToolCurve& c : tool.curves) c.stale = true;
 }

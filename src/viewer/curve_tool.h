@@ -91,6 +91,11 @@ void finish_curve(CurveTool& tool);
 /// Removes curve k (false when out of range).
 bool remove_curve(CurveTool& tool, int k);
 
+/// The sweeps of r whose total turning rose above the sweep before's (turning_history) by more than
+/// 1e-9 of the input's: the rounding the monotone mode allows (smooth_surface_curve.h), so 0 with
+/// `monotone` unless the result also reports the rise as a problem.
+int turning_rises(const SmoothCurveResult& r);
+
 /// Marks every curve for smoothing again (after the options changed).
 void restale_curves(CurveTool& tool);
 

@@ -2,6 +2,8 @@
 // cast against the triangles place points joined by shortest paths, the smoothing follows the
 // closeness and stays within the max deviation, the curves file round-trips, and a cut along a closed
 // curve (through the flatten worker) gives two pieces whose seams lie on the curve.
+#include "curve_tool.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -15,7 +17,7 @@
 #include "core/io/mesh_file.h"
 #include "core/io/surface_curves_json.h"
 #include "curve_actions.h"
-#include "curve_tool.h"
+#include "curve_script.h"
 #include "mesh_picking.h"
 #include "render/osmesa_context.h"
 #include "render/renderer.h"
@@ -495,6 +497,64 @@ TEST(CurveTool, AResultForAnEarlierClosenessIsDropped) {
   for (const SurfacePoint& p : c.smoothed->curve.points)
     farthest = std::max(farthest, polyline_distance(v.shown(), zero, position(v.shown(), p)));
   EXPECT_GT(farthest, 0.02 * tool.smoothing.max_deviation);
+}
+
+// The panel's "monotone" checkbox sets tool.smoothing.monotone and restales the curves (as --monotone
+// does through configure_curve_tool); the live smoothing (the worker job a frame sends) then runs the
+// monotone mode: its turning history never rises beyond rounding, and it is the result
+// smooth_surface_curve gives with `monotone` (the default never takes the monotone mode's free
+// sweeps, nor reaches this curve).
+TEST(CurveTool, TheMonotoneCheckboxMakesTheLiveSmoothingsTurningNeverRise) {
+  SphereViewer v;
+  v.click_circle(9, 55);
+  CurveTool& tool = v.state.curve_tool;
+  ASSERT_TRUE(close_curve(tool, *v.state.source_graph)) << tool.error;
+  tool.smoothing.max_deviation = 0.6 * v.state.source_graph->mean_edge;
+  const ToolCurve& c = tool.curves[0];
+  const auto smooth_live = [&] {
+    restale_curves(tool);  // what the panel does when the checkbox changes
+    while (!update_curve_smoothing(v.state)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_TRUE(c.smoothed);
+    EXPECT_TRUE(c.smoothed->problems.empty());
+  };
+  smooth_live();
+  const SmoothCurveResult free_result = *c.smoothed;
+  EXPECT_EQ(free_result.free_sweeps, 0);
+
+  tool.smoothing.monotone = true;  // the checkbox
+  smooth_live();
+  const SmoothCurveResult& r = *c.smoothed;
+  ASSERT_GE(r.turning_history.size(), 2u);
+  for (size_t k = 1; k < r.turning_history.size(); ++k)
+    EXPECT_LE(r.turning_history[k], r.turning_history[k - 1] + 1e-12 * r.turning_history[0]) << "sweep " << k;
+  EXPECT_EQ(turning_rises(r), 0);
+  EXPECT_LT(r.turning_after, r.turning_before);
+  EXPECT_GT(r.free_sweeps, 0);
+  SmoothCurveOptions monotone = tool.smoothing;
+  const SmoothCurveResult here = smooth_surface_curve(*v.state.source_graph, c.jagged, monotone);
+  expect_same_curve(r.curve, here.curve);
+  EXPECT_EQ(r.iterations, here.iterations);
+  // Unticked again: the default smoothing comes back.
+  tool.smoothing.monotone = false;
+  smooth_live();
+  expect_same_curve(c.smoothed->curve, free_result.curve);
+  EXPECT_EQ(c.smoothed->free_sweeps, 0);
+
+  // --monotone on the command line sets the same option.
+  ViewerOptions opt;
+  opt.curve_tool = true;
+  opt.monotone = true;
+  configure_curve_tool(v.state, opt);
+  EXPECT_TRUE(tool.smoothing.monotone);
+}
+
+// turning_rises counts the sweeps whose total rose beyond 1e-9 of the input's turning.
+TEST(CurveTool, TurningRisesCountsTheSweepsWhoseTurningRose) {
+  SmoothCurveResult r;
+  r.turning_history = {10.0, 8.0, 9.0, 9.0 + 5e-9, 7.0, 7.5};
+  EXPECT_EQ(turning_rises(r), 2);
+  r.turning_history = {10.0, 8.0, 8.0 + 1e-9, 6.0};
+  EXPECT_EQ(turning_rises(r), 0);
 }
 
 TEST(CurveSmoothingWorker, AJobKeepsItsMeshAliveAfterTheViewerDropsIt) {

@@ -269,6 +269,9 @@ TEST(ViewerOptions, CutsAndTheCurveToolAsTheCommandLineTakesThem) {
   EXPECT_EQ(*t.max_deviation, 2.5);
   EXPECT_EQ(*t.balance, 0.3);
   EXPECT_EQ(t.save_curves, "out.json");
+  EXPECT_FALSE(t.monotone);  // as `unfurl curve smooth`: off unless asked
+  EXPECT_TRUE(parse({"mesh.off", "--curve-tool", "--monotone"}).monotone);
+  EXPECT_NE(viewer_usage().find("[--monotone]"), std::string::npos);
   for (const auto& args : std::vector<std::vector<const char*>>{{"--max-deviation", "0"},
                                                                 {"--max-deviation", "nan"},
                                                                 {"--balance", "1"},

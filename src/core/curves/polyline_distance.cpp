@@ -10,9 +10,9 @@ namespace unfurl {
 
 namespace {
 
-Eigen::Vector3d nearest_on_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double l2 = ab.squaredNorm();
+// The point of segment a -> a + ab (l2 = |ab|^2) nearest to x.
+Eigen::Vector3d nearest_on_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& ab,
+                                   double l2) {
   const double s = l2 > 0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
   return a + s * ab;
 }
@@ -42,6 +42,22 @@ bool cover_unit(std::pair<double, double>* iv, size_t n, double eps) {
 }
 
 constexpr double kCoverEps = 1e-12;
+// segment_within: how far along the polyline from the hint an end outside the hint's window is
+// looked for before the grid.
+constexpr int kWalk = 32;
+
+// A parameter in [0, 1] that the sorted intervals (as cover_unit leaves them) do not cover, past a
+// gap wider than eps: the middle of the first such gap. NaN when they cover [0, 1].
+double first_gap(const std::pair<double, double>* iv, size_t n, double eps) {
+  double reach = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (iv[k].first > iv[k].second) continue;
+    if (iv[k].first > reach + eps) return 0.5 * (reach + iv[k].first);
+    reach = std::max(reach, iv[k].second);
+    if (reach >= 1 - eps) return NAN;
+  }
+  return reach >= 1 - eps ? NAN : 0.5 * (reach + 1);
+}
 
 }  // namespace
 
@@ -54,6 +70,16 @@ PolylineDistance::PolylineDistance(const MatrixX3d& P, bool closed, double cell_
   if (closed && n > 2) seg_.push_back({n - 1, 0});
   double total = 0;
   for (const auto& s : seg_) total += (P.row(s(1)) - P.row(s(0))).norm();
+  sd_.reserve(seg_.size());
+  for (const auto& s : seg_) {
+    SegmentData d;
+    d.a = P.row(s(0)), d.b = P.row(s(1));
+    d.ab = d.b - d.a;
+    d.l2 = d.ab.squaredNorm();
+    d.L = (d.b - d.a).norm();
+    d.u = d.L > 0 ? Eigen::Vector3d((d.b - d.a) / d.L) : Eigen::Vector3d::Zero();
+    sd_.push_back(d);
+  }
   const Eigen::Vector3d lo = P.colwise().minCoeff().transpose(), hi = P.colwise().maxCoeff().transpose();
   const double extent = (hi - lo).maxCoeff();
   h_ = std::max({total / static_cast<double>(seg_.size()), std::isfinite(cell_size) ? cell_size : 0.0, 1e-9});
@@ -105,8 +131,7 @@ bool PolylineDistance::within(const Eigen::Vector3d& x, double radius) const {
       if (found) return;
       const size_t ci = static_cast<size_t>(index(c));
       for (int j = start_[ci]; j < start_[ci + 1] && !found; ++j) {
-        const Eigen::Vector2i s = seg_[static_cast<size_t>(items_[static_cast<size_t>(j)])];
-        found = (nearest_on_segment(x, P_.row(s(0)), P_.row(s(1))) - x).squaredNorm() <= r2;
+        found = segment_dist2(items_[static_cast<size_t>(j)], x) <= r2;
       }
     });
   return found;
@@ -123,8 +148,8 @@ PolylineNearest PolylineDistance::nearest(const Eigen::Vector3d& x, double radiu
     const size_t ci = static_cast<size_t>(index(c));
     for (int j = start_[ci]; j < start_[ci + 1]; ++j) {
       const int k = items_[static_cast<size_t>(j)];
-      const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
-      const Eigen::Vector3d q = nearest_on_segment(x, P_.row(s(0)), P_.row(s(1)));
+      const SegmentData& sd = sd_[static_cast<size_t>(k)];
+      const Eigen::Vector3d q = nearest_on_segment(x, sd.a, sd.ab, sd.l2);
       const double d2 = (q - x).squaredNorm();
       if (d2 < best2) best2 = d2, best.point = q, best.segment = k;
     }
@@ -158,9 +183,27 @@ std::vector<int> PolylineDistance::segments_near(const Eigen::Vector3d& x0, cons
   return ks;
 }
 
+bool PolylineDistance::outside(const Eigen::Vector3d& x, double radius) const {
+  const double r2 = radius * radius;
+  const Eigen::Vector3i clo = cell(x - Eigen::Vector3d::Constant(radius)),
+                        chi = cell(x + Eigen::Vector3d::Constant(radius));
+  for (int z = clo.z(); z <= chi.z(); ++z)
+    for (int y = clo.y(); y <= chi.y(); ++y)
+      for (int c = clo.x(); c <= chi.x(); ++c) {
+        const size_t ci = static_cast<size_t>(index({c, y, z}));
+        for (int j = start_[ci]; j < start_[ci + 1]; ++j)
+          if (segment_near(items_[static_cast<size_t>(j)], x, r2)) return false;
+      }
+  return true;
+}
+
+double PolylineDistance::segment_dist2(int k, const Eigen::Vector3d& x) const {
+  const SegmentData& sd = sd_[static_cast<size_t>(k)];
+  return (nearest_on_segment(x, sd.a, sd.ab, sd.l2) - x).squaredNorm();
+}
+
 bool PolylineDistance::segment_near(int k, const Eigen::Vector3d& x, double r2) const {
-  const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
-  return (nearest_on_segment(x, P_.row(s(0)), P_.row(s(1))) - x).squaredNorm() <= r2;
+  return segment_dist2(k, x) <= r2;
 }
 
 bool PolylineDistance::within(const Eigen::Vector3d& x, double radius, int& hint) const {
@@ -182,20 +225,20 @@ bool PolylineDistance::within(const Eigen::Vector3d& x, double radius, int& hint
 }
 
 std::pair<double, double> PolylineDistance::capsule_interval(int k, const Eigen::Vector3d& x0, const Eigen::Vector3d& d,
-                                                              double r) const {
-  const Eigen::Vector2i s = seg_[static_cast<size_t>(k)];
-  const Eigen::Vector3d a = P_.row(s(0)), b = P_.row(s(1));
+                                                             double r) const {
+  const SegmentData& sd = sd_[static_cast<size_t>(k)];
+  const Eigen::Vector3d &a = sd.a, &b = sd.b;
   std::pair<double, double> out = ball_interval(x0, d, a, r);
   const auto join = [&](std::pair<double, double> iv) {
     if (iv.first > iv.second) return;
     if (out.first > out.second) out = iv;
     else out = {std::min(out.first, iv.first), std::max(out.second, iv.second)};
   };
-  const double L = (b - a).norm();
+  const double L = sd.L;
   if (L > 0) {
     join(ball_interval(x0, d, b, r));
     // The cylinder: distance from the axis at most r and the projection inside [0, L].
-    const Eigen::Vector3d u = (b - a) / L, w = x0 - a;
+    const Eigen::Vector3d &u = sd.u, w = x0 - a;
     const Eigen::Vector3d wp = w - w.dot(u) * u, dp = d - d.dot(u) * u;
     std::pair<double, double> cyl;
     const double A = dp.squaredNorm(), B = wp.dot(dp), C = wp.squaredNorm() - r * r;
@@ -226,27 +269,93 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
   const double r2 = radius * radius;
   // near0 / near1: an end is known to be within the radius of some polyline segment.
   bool near0 = false, near1 = false;
-  if (hint >= 0 && hint < m) {
+  // A capsule can hold a point of the segment only when the distances of its polyline segment from
+  // the two ends add up to at most 2 radius + |d| (the distance is 1-Lipschitz); the others' intervals
+  // are empty and are not computed (the margin keeps rounding out of it).
+  const double L = std::sqrt(d.squaredNorm()), reach = (2 * radius + L) * (1 + 1e-9);
+  const auto may_hold = [&](double d0_2, double d1_2) { return std::sqrt(d0_2) + std::sqrt(d1_2) <= reach; };
+  // The polyline segments out to kWalk on each side of the hint, the nearest in the polyline's order
+  // first, searched for one within the radius of x (-1: none).
+  const auto walk = [&](const Eigen::Vector3d& x) {
+    for (int step = 5; step <= kWalk; ++step)
+      for (int k : {hint + step, hint - step})
+        if (k >= 0 && k < m && segment_dist2(k, x) <= r2) return k;
+    return -1;
+  };
+  for (int pass = 0; pass < 2 && hint >= 0 && hint < m; ++pass) {
     // A capsule is convex: one holding both ends holds the segment. The hint's, then its neighbours'
     // out to 4 on each side (most segments of a curve walking along the polyline are answered here).
     const int lo = std::max(0, hint - 4), hi = std::min(m - 1, hint + 4);
+    double e0[9], e1[9];            // the squared distances of the ends from segments lo..hi
     for (int j = 0; j <= 8; ++j) {  // hint, hint + 1, hint - 1, hint + 2, ...
       const int k = hint + (j % 2 ? (j + 1) / 2 : -(j / 2));
       if (k < lo || k > hi) continue;
-      const bool n0 = segment_near(k, x0, r2), n1 = segment_near(k, x1, r2);
+      e0[k - lo] = segment_dist2(k, x0), e1[k - lo] = segment_dist2(k, x1);
+      const bool n0 = e0[k - lo] <= r2, n1 = e1[k - lo] <= r2;
       near0 = near0 || n0, near1 = near1 || n1;
       if (n0 && n1) {
         hint = k;
         return true;
       }
     }
-    // The union of the capsules of those segments (a segment crossing from one to the next).
-    if (near0 && near1) {
-      std::pair<double, double> local[9];
-      size_t n = 0;
-      for (int k = lo; k <= hi; ++k) local[n++] = capsule_interval(k, x0, d, radius);
-      if (cover_unit(local, n, kCoverEps)) return true;
+    if (!near0 && !near1) {
+      // The hint is stale (the segment is far along the polyline from the last one tested): the
+      // window moves to a segment near x0, once.
+      if (pass > 0) break;
+      const int k0 = walk(x0);
+      if (k0 < 0) {
+        if (outside(x0, radius * (1 + 1e-9))) return false;
+        break;
+      }
+      hint = k0;
+      continue;
     }
+    // The union of the capsules of those segments (a segment crossing from one to the next). Any
+    // capsules covering the segment prove it inside, so a cover by a few of them is the answer the
+    // cover of all of them below would give.
+    std::pair<double, double> local[18];
+    size_t n = 0;
+    const auto add_window = [&](int from, int to, const double* f0, const double* f1) {
+      for (int k = from; k <= to; ++k) {
+        const double a0 = f0 ? f0[k - from] : segment_dist2(k, x0), a1 = f1 ? f1[k - from] : segment_dist2(k, x1);
+        if (may_hold(a0, a1)) local[n++] = capsule_interval(k, x0, d, radius);
+      }
+    };
+    if (near0 && near1) {
+      add_window(lo, hi, e0, e1);
+    } else if (near0 != near1) {
+      // The end that no capsule of the window holds: the polyline segments out to kWalk on each side
+      // of the hint are searched for one holding it (the curve crossing a bend of the polyline), and
+      // the capsules about it join the window's.
+      const Eigen::Vector3d& xm = near0 ? x1 : x0;
+      const int k1 = walk(xm);
+      if (k1 < 0) {
+        // Then xm is beyond the radius of every segment near it (by more than rounding), or the
+        // cover below decides.
+        if (outside(xm, radius * (1 + 1e-9))) return false;
+      } else {
+        add_window(lo, hi, e0, e1);
+        const int lo1 = std::max(0, k1 - 4), hi1 = std::min(m - 1, k1 + 4);
+        if (lo1 > hi || hi1 < lo) {
+          add_window(lo1, hi1, nullptr, nullptr);
+        } else if (lo1 < lo) {
+          add_window(lo1, lo - 1, nullptr, nullptr);
+        } else if (hi1 > hi) {
+          add_window(hi + 1, hi1, nullptr, nullptr);
+        }
+        near0 = near1 = true;
+      }
+    }
+    if (near0 && near1) {
+      if (cover_unit(local, n, kCoverEps)) return true;
+      // A point of the segment that these capsules miss (most refusals: a step cutting across a
+      // bend of the envelope) is tested against every polyline segment near it: beyond the radius
+      // (by more than rounding), the segment leaves the envelope, and the cover below would find the
+      // same gap (it is wider than its tolerance there: the distance is 1-Lipschitz).
+      const double s = first_gap(local, n, kCoverEps);
+      if (std::isfinite(s) && outside(x0 + s * d, radius * (1 + 1e-9))) return false;
+    }
+    break;
   }
   // Every segment in the cells the segment's box (grown by the radius) meets: all those within the
   // radius of any point of it.
@@ -254,30 +363,40 @@ bool PolylineDistance::segment_within(const Eigen::Vector3d& x0, const Eigen::Ve
   const size_t nk = ks.size();
   // An end outside the envelope (the common rejection of a step that goes too far) is found by the
   // point distances alone.
+  constexpr size_t kStack = 64;
+  double d0_stack[kStack], d1_stack[kStack];
+  std::vector<double> d_heap;
+  if (nk > kStack) d_heap.resize(2 * nk);
+  double* D0 = nk > kStack ? d_heap.data() : d0_stack;
+  double* D1 = nk > kStack ? d_heap.data() + nk : d1_stack;
   int best = -1;
   double best_d = INFINITY;
   for (size_t j = 0; j < nk; ++j) {
-    const Eigen::Vector2i s = seg_[static_cast<size_t>(ks[j])];
-    const double d0 = (nearest_on_segment(x0, P_.row(s(0)), P_.row(s(1))) - x0).squaredNorm();
-    if (d0 < best_d) best_d = d0, best = ks[j];
-    if (!near1) near1 = (nearest_on_segment(x1, P_.row(s(0)), P_.row(s(1))) - x1).squaredNorm() <= r2;
+    D0[j] = segment_dist2(ks[j], x0), D1[j] = segment_dist2(ks[j], x1);
+    if (D0[j] < best_d) best_d = D0[j], best = ks[j];
+    near1 = near1 || D1[j] <= r2;
   }
   if (!(best_d <= r2) || !near1) return false;
-  constexpr size_t kStackIv = 64;
-  std::pair<double, double> iv_stack[kStackIv];
+  std::pair<double, double> iv_stack[kStack];
   std::vector<std::pair<double, double>> iv_heap;
-  if (nk > kStackIv) iv_heap.resize(nk);
-  std::pair<double, double>* iv = nk > kStackIv ? iv_heap.data() : iv_stack;
-  for (size_t j = 0; j < nk; ++j) iv[j] = capsule_interval(ks[j], x0, d, radius);
-  if (!cover_unit(iv, nk, kCoverEps)) return false;
+  if (nk > kStack) iv_heap.resize(nk);
+  std::pair<double, double>* iv = nk > kStack ? iv_heap.data() : iv_stack;
+  size_t n = 0;
+  for (size_t j = 0; j < nk; ++j)
+    if (may_hold(D0[j], D1[j])) iv[n++] = capsule_interval(ks[j], x0, d, radius);
+  if (!cover_unit(iv, n, kCoverEps)) return false;
   hint = best;
   return true;
 }
 
 double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol) const {
+  return segment_deviation(x0, x1, tol, nearest(x0).distance, nearest(x1).distance);
+}
+
+double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, double tol, double e0,
+                                           double e1) const {
   const Eigen::Vector3d d = x1 - x0;
   const double L = d.norm();
-  const double e0 = nearest(x0).distance, e1 = nearest(x1).distance;
   // No point of the segment is farther than R (the distance is 1-Lipschitz), so a polyline segment that
   // is the nearest one anywhere along it comes within R of it: the candidates are in the cells of the
   // segment's box grown by R.
@@ -293,8 +412,7 @@ double PolylineDistance::segment_deviation(const Eigen::Vector3d& x0, const Eige
     const Eigen::Vector3d x = x0 + s * d;
     double m = INFINITY;
     for (size_t j = 0; j < nk; ++j) {
-      const Eigen::Vector2i sg = seg_[static_cast<size_t>(ks[j])];
-      out[j] = (nearest_on_segment(x, P_.row(sg(0)), P_.row(sg(1))) - x).norm();
+      out[j] = std::sqrt(segment_dist2(ks[j], x));
       m = std::min(m, out[j]);
     }
     return m;

@@ -73,8 +73,10 @@ class Smoother {
   bool inside(const SurfacePoint& p, const SurfacePoint& q) {
     return dist_.segment_within(position(mesh_, p), position(mesh_, q), o_.max_deviation, hint_);
   }
-  double segment_deviation(const SurfacePoint& p, const SurfacePoint& q) const {
-    return dist_.segment_deviation(position(mesh_, p), position(mesh_, q), 1e-6 * o_.max_deviation);
+  // The farthest point of the segment from p to q from the initial curve, the distances e_p and e_q
+  // of its ends given.
+  double segment_deviation(const SurfacePoint& p, const SurfacePoint& q, double e_p, double e_q) const {
+    return dist_.segment_deviation(position(mesh_, p), position(mesh_, q), 1e-6 * o_.max_deviation, e_p, e_q);
   }
 
   // The curve a sweep works on: the points already swept (out_) followed by those still to come
@@ -751,6 +753,7 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   // Points near an end of their edge go to that vertex, so every edge point keeps the snap margin.
   std::vector<SurfacePoint> cur;
   const size_t n0 = initial.points.size();
+  bool snapped = false;  // some point was snapped or dropped
   for (size_t i = 0; i < n0; ++i) {
     SurfacePoint p = initial.points[i];
     const bool end = !initial.closed && (i == 0 || i + 1 == n0);
@@ -759,18 +762,22 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
       const SurfacePoint v = SurfacePoint::at_vertex(p.t < 0.5 ? p.v0 : p.v1);
       const SurfacePoint& before = cur.empty() ? initial.points[n0 - 1] : cur.back();
       const SurfacePoint& after = initial.points[(i + 1) % n0];
-      if (sm.inside(before, v) && sm.inside(v, after)) p = v;
+      if (sm.inside(before, v) && sm.inside(v, after)) p = v, snapped = true;
     }
-    if (!cur.empty() && same_vertex(cur.back(), p)) continue;
+    if (!cur.empty() && same_vertex(cur.back(), p)) {
+      snapped = true;
+      continue;
+    }
     cur.push_back(p);
   }
   if (initial.closed)
-    while (cur.size() > 3 && same_vertex(cur.back(), cur.front())) cur.pop_back();
-  if (cur.size() < (initial.closed ? 3u : 2u)) cur = initial.points;
+    while (cur.size() > 3 && same_vertex(cur.back(), cur.front())) cur.pop_back(), snapped = true;
+  if (cur.size() < (initial.closed ? 3u : 2u)) cur = initial.points, snapped = false;
 
   SurfaceCurve work = initial;
   work.points = cur;
-  Eigen::VectorXd T = surface_curve_turning(g, work).turning, T_next;  // the turning of each point
+  // The turning of each point (the input's when nothing was snapped).
+  Eigen::VectorXd T = snapped ? surface_curve_turning(g, work).turning : before.turning, T_next;
   const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
   // monotone: every sweep is taken only when it does not raise the total turning (a free sweep whose
@@ -846,12 +853,17 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   res.bending_after = after.bending;
   res.mean_kg_after = after.mean_abs_kg;
   res.length_after = after.length;
-  for (const SurfacePoint& p : res.curve.points)
-    res.max_deviation = std::max(res.max_deviation, sm.deviation(position(mesh, p)));
   const size_t nr = res.curve.points.size();
-  for (size_t i = 0; i + 1 < nr || (res.curve.closed && i < nr); ++i)
+  std::vector<double> e(nr);  // each point's distance from the initial curve
+  for (size_t i = 0; i < nr; ++i) {
+    e[i] = sm.deviation(position(mesh, res.curve.points[i]));
+    res.max_deviation = std::max(res.max_deviation, e[i]);
+  }
+  for (size_t i = 0; i + 1 < nr || (res.curve.closed && i < nr); ++i) {
+    const size_t j = (i + 1) % nr;
     res.max_segment_deviation =
-        std::max(res.max_segment_deviation, sm.segment_deviation(res.curve.points[i], res.curve.points[(i + 1) % nr]));
+        std::max(res.max_segment_deviation, sm.segment_deviation(res.curve.points[i], res.curve.points[j], e[i], e[j]));
+  }
 
   char buf[160];
   try {

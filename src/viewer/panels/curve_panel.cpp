@@ -35,7 +35,8 @@ void draw_curve_rows(AppState& state) {
       const SmoothCurveResult& r = *c.smoothed;
       ImGui::TextDisabled("  %zu points, %d sweeps (%s), dev %.3g of %.3g mm", r.curve.points.size(), r.iterations,
                           smooth_stop_name(r.stop), r.max_deviation, tool.smoothing.max_deviation);
-      ImGui::TextDisabled("  turning %.3g -> %.3g rad", r.turning_before, r.turning_after);
+      ImGui::TextDisabled("  turning %.3g -> %.3g rad, rose in %d of %d sweeps", r.turning_before, r.turning_after,
+                          turning_rises(r), r.iterations);
       if (!r.problems.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kRed);
         for (const std::string& p : r.problems) ImGui::TextWrapped("  %s", p.c_str());
@@ -64,7 +65,8 @@ void draw_curve_panel(AppState& state) {
   ImGui::SameLine();
   if (ImGui::Button("end")) finish_curve(tool);
 
-  // The smoothing's two parameters (smooth_surface_curve.h); every curve is smoothed again in the frame.
+  // The smoothing's parameters (smooth_surface_curve.h): max deviation, closeness and the monotone
+  // mode; every curve is smoothed again when one changes.
   const double edge = state.source_graph->mean_edge;
   const double dev_lo = 0.05 * edge, dev_hi = 20.0 * edge;
   bool changed = ImGui::SliderScalar("max deviation", ImGuiDataType_Double, &tool.smoothing.max_deviation, &dev_lo,
@@ -72,6 +74,10 @@ void draw_curve_panel(AppState& state) {
   const double b_lo = 0.0, b_hi = 0.95;
   changed |= ImGui::SliderScalar("closeness", ImGuiDataType_Double, &tool.smoothing.balance, &b_lo, &b_hi, "%.2f");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as smooth as the deviation allows; towards 1: close to the drawn curve");
+  changed |= ImGui::Checkbox("monotone", &tool.smoothing.monotone);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "take a sweep only when it does not raise the total turning (slower; it can stop at more turning)");
   if (changed) restale_curves(tool);
   if (tool.smoothed_count > 0)
     ImGui::TextDisabled("smoothed %d curve(s) in %.1f ms", tool.smoothed_count, tool.smooth_ms);

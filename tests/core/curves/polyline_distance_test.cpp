@@ -85,6 +85,51 @@ TEST(PolylineDistance, ASegmentIsWithinExactlyWhenItsFarthestPointIs) {
   EXPECT_GT(outside, 10);
 }
 
+// The shortcuts of segment_within (a cover by the capsules about the hint or about a segment found
+// along the polyline from it, a point beyond the radius) give the answer of the cover by every capsule
+// (no hint: the grid's candidates only), whatever the hint: near the segment, stale, far along the
+// polyline. The loop is wavy (30 waves, 3 high on a radius of 40) so that segments crossing between
+// its flanks need capsules far apart along it.
+TEST(PolylineDistance, ASegmentsAnswerIsTheFullCoversWhateverTheHint) {
+  const int n = 900;
+  MatrixX3d P(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    const double r = 40 + 3 * std::sin(30 * t);
+    P.row(i) << r * std::cos(t), r * std::sin(t), 0.3 * std::sin(7 * t);
+  }
+  for (const double radius : {1.0, 3.0}) {
+    const PolylineDistance d(P, true, radius);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-1, 1), ang(0, 2 * M_PI);
+    int inside = 0, outside = 0;
+    for (int k = 0; k < 200; ++k) {
+      const double t = ang(rng);
+      const double r = 40 + 3 * std::sin(30 * t);
+      const Eigen::Vector3d x0 = Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0) +
+                                 radius * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng));
+      const Eigen::Vector3d x1 = x0 + 2.5 * Eigen::Vector3d(u(rng), u(rng), 0.2 * u(rng));
+      int none = -1;
+      const bool full = d.segment_within(x0, x1, radius, none);
+      const int i0 = static_cast<int>(std::lround(t / (2 * M_PI) * n)) % n;  // the segment near x0
+      for (const int hint : {i0, (i0 + 3) % n, (i0 + 20) % n, (i0 + n - 31) % n, (i0 + 300) % n, 0}) {
+        int h = hint;
+        EXPECT_EQ(d.segment_within(x0, x1, radius, h), full) << "segment " << k << ", hint " << hint;
+      }
+      // Against 400 samples (off by at most 1/800 of the length, under 0.01 mm).
+      double sampled = 0;
+      for (int j = 0; j <= 400; ++j)
+        sampled = std::max(sampled, test::distance_to_polyline(x0 + (j / 400.0) * (x1 - x0), P, true));
+      if (std::abs(sampled - radius) > 1e-2) {
+        EXPECT_EQ(full, sampled < radius) << "segment " << k << " deviation " << sampled;
+        (sampled < radius ? inside : outside) += 1;
+      }
+    }
+    EXPECT_GT(inside, 20) << radius;
+    EXPECT_GT(outside, 20) << radius;
+  }
+}
+
 TEST(PolylineDistance, ASegmentAlongThePolylineIsSettledExactly) {
   // A smoothed curve lies against its envelope: segments parallel to the initial polyline at nearly the
   // full distance. Bounding by the Lipschitz constant alone halves such a segment down to the tolerance

@@ -11,9 +11,16 @@
 namespace unfurl {
 
 int MeshGraph::entry(int u, int w) const {
-  const auto b = nbr.begin() + start[static_cast<size_t>(u)], e = nbr.begin() + start[static_cast<size_t>(u) + 1];
-  const auto it = std::lower_bound(b, e, w);
-  return it != e && *it == w ? static_cast<int>(it - nbr.begin()) : -1;
+  const int b = start[static_cast<size_t>(u)], e = start[static_cast<size_t>(u) + 1];
+  if (e - b <= 16) {  // a short list (most vertices): scanned in order
+    for (int k = b; k < e; ++k) {
+      const int x = nbr[static_cast<size_t>(k)];
+      if (x >= w) return x == w ? k : -1;
+    }
+    return -1;
+  }
+  const auto it = std::lower_bound(nbr.begin() + b, nbr.begin() + e, w);
+  return it != nbr.begin() + e && *it == w ? static_cast<int>(it - nbr.begin()) : -1;
 }
 
 MeshGraph mesh_graph(const TriMesh& mesh) {
