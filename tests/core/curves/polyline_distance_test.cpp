@@ -106,8 +106,8 @@ TEST(PolylineDistance, ASegmentsAnswerIsTheFullCoversWhateverTheHint) {
     for (int k = 0; k < 200; ++k) {
       const double t = ang(rng);
       const double r = 40 + 3 * std::sin(30 * t);
-      const Eigen::Vector3d x0 = Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0) +
-                                 radius * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng));
+      const Eigen::Vector3d x0 =
+          Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0) + radius * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng));
       const Eigen::Vector3d x1 = x0 + 2.5 * Eigen::Vector3d(u(rng), u(rng), 0.2 * u(rng));
       int none = -1;
       const bool full = d.segment_within(x0, x1, radius, none);
