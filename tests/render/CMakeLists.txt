@@ -138,9 +138,9 @@ if(TARGET unfurl-viewer)
       "-DEXPECT_OUTPUT=curve point 380,300: [(][-0-9., ]+[)] on (vertex|edge|face) .*saved 1 curve[(]s[)] to .*curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open")
     set_tests_properties(viewer.curve_tool_clicks_smooths_and_cuts_under_xvfb PROPERTIES FIXTURES_SETUP viewer_curves)
     # --monotone (the curve panel's checkbox) reaches the smoothing: the same four clicks, the curve
-    # smoothed in the monotone mode, whose turning rose in none of its sweeps.
+    # smoothed in the monotone mode, whose turning rose in none of its sweeps (without it, 13 of 28).
     viewer_test(curve_tool_monotone_turning_never_rises -DOBJ=${viewer_out}/viewer_grid_monotone.obj
-      "-DARGS=--method|lscm|--curve-tool|--click|380,300|--click|520,290|--click|600,350|--click|470,370|--close-curve|--max-deviation|4|--monotone|--save-curves|${viewer_out}/viewer_curve_monotone.json|--size|1000x600|--frames|2"
+      "-DARGS=--method|lscm|--curve-tool|--click|380,300|--click|520,290|--click|600,350|--click|470,370|--close-curve|--max-deviation|4|--monotone|--save-curves|${viewer_out}/viewer_curve_monotone.json|--view|flat|--size|1000x600|--hide-panels|--frames|2"
       "-DEXPECT_OUTPUT=curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm, turning [0-9.e+-]+ -> [0-9.e+-]+ rad, rose in 0 of [1-9][0-9]* sweeps.*balance 0, monotone")
     viewer_test(cuts_flag_cuts_along_the_saved_curves -DOBJ=${viewer_out}/viewer_grid_curves.obj
       "-DARGS=--method|lscm|--cuts|${viewer_curves}|--frames|2"
