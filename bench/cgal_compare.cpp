@@ -7,7 +7,8 @@
 // the peers". Built only with -DUNFURL_BUILD_CGAL_COMPARE=ON (CGAL is heavy to compile).
 //
 // usage: unfurl_cgal_compare MESH METHOD
-//   METHOD: an Unfurl mesh method with its pieces, NAME/one or NAME/auto (lscm/auto, flipfree/one, ...),
+//   METHOD: an Unfurl mesh method with its pieces, NAME/one or NAME/auto (lscm/auto, flipfree/one, ...;
+//           geodesic and relax, which grow their own pieces from automatic initial curves, only NAME/auto),
 //           or cgal-lscm, cgal-arap (ARAP_parameterizer_3, lambda 1000, 50 iterations),
 //           cgal-dcm (discrete conformal map, Eck et al. 1995), cgal-dap (discrete authalic, Desbrun et
 //           al. 2002), cgal-iap (iterative authalic, Jin et al. 2021, 15 iterations), cgal-mvc (Floater's mean
@@ -91,7 +92,8 @@ void print_result(const std::string& mesh, const std::string& method, const unfu
   long long overlaps = 0;
   std::string other;
   for (const Problem& p : unfurl::check_flattening(f)) {
-    if (p.kind == Problem::Kind::Overlap || p.kind == Problem::Kind::SelfOverlap) overlaps += p.count;
+    if (p.kind == Problem::Kind::Overlap || p.kind == Problem::Kind::SelfOverlap)
+      overlaps += p.count;
     else if (p.kind != Problem::Kind::Flipped && other.find(unfurl::problem_kind_name(p.kind)) == std::string::npos)
       other += std::string(other.empty() ? "" : ", ") + unfurl::problem_kind_name(p.kind);
   }
@@ -117,8 +119,7 @@ std::string cgal_mesh(const unfurl::TriMesh& m, bool fixed_border, SurfaceMesh& 
   const auto [h, length] = CGAL::Polygon_mesh_processing::longest_border(sm);
   if (h == SurfaceMesh::null_halfedge()) return "closed: CGAL needs a border, it cuts no seam itself";
   const size_t borders = unfurl::boundary_loops(m).size();
-  if (fixed_border && borders != 1)
-    return std::to_string(borders) + " borders: a fixed-border method needs a disc";
+  if (fixed_border && borders != 1) return std::to_string(borders) + " borders: a fixed-border method needs a disc";
   border = h;
   return "";
 }
@@ -140,8 +141,7 @@ void run_cgal(const std::string& mesh, const std::string& method, const unfurl::
   unfurl::MatrixX2d out(m.V.rows(), 2);
   for (vertex_descriptor v : sm.vertices()) out.row(static_cast<Eigen::Index>(v.idx())) << uv[v].x(), uv[v].y();
   // One chart in CGAL's frame (its scale is arbitrary: measured area-normalised).
-  unfurl::Flattening f =
-      unfurl::vertex_uv_flattening(method, m, out, Eigen::VectorXi::Zero(m.F.rows()), 1);
+  unfurl::Flattening f = unfurl::vertex_uv_flattening(method, m, out, Eigen::VectorXi::Zero(m.F.rows()), 1);
   f.uv_scale_is_physical = false;
   print_result(mesh, method, f, wall, cpu);
 }
@@ -161,13 +161,20 @@ int main(int argc, char** argv) {
     using Circle = SMP::Circular_border_arc_length_parameterizer_3<SM>;
     using UvMap = SM::Property_map<vertex_descriptor, Kernel::Point_2>;
     auto with = [](auto parameterizer) {
-      return [parameterizer](SM& sm, halfedge_descriptor b, UvMap uv) { return SMP::parameterize(sm, parameterizer, b, uv); };
+      return [parameterizer](SM& sm, halfedge_descriptor b, UvMap uv) {
+        return SMP::parameterize(sm, parameterizer, b, uv);
+      };
     };
-    if (method == "cgal-lscm") run_cgal(mesh, method, m, false, with(SMP::LSCM_parameterizer_3<SM>()));
-    else if (method == "cgal-arap") run_cgal(mesh, method, m, false, with(SMP::ARAP_parameterizer_3<SM>()));
-    else if (method == "cgal-dcm") run_cgal(mesh, method, m, true, with(SMP::Discrete_conformal_map_parameterizer_3<SM, Circle>()));
-    else if (method == "cgal-dap") run_cgal(mesh, method, m, true, with(SMP::Discrete_authalic_parameterizer_3<SM, Circle>()));
-    else if (method == "cgal-mvc") run_cgal(mesh, method, m, true, with(SMP::Mean_value_coordinates_parameterizer_3<SM, Circle>()));
+    if (method == "cgal-lscm")
+      run_cgal(mesh, method, m, false, with(SMP::LSCM_parameterizer_3<SM>()));
+    else if (method == "cgal-arap")
+      run_cgal(mesh, method, m, false, with(SMP::ARAP_parameterizer_3<SM>()));
+    else if (method == "cgal-dcm")
+      run_cgal(mesh, method, m, true, with(SMP::Discrete_conformal_map_parameterizer_3<SM, Circle>()));
+    else if (method == "cgal-dap")
+      run_cgal(mesh, method, m, true, with(SMP::Discrete_authalic_parameterizer_3<SM, Circle>()));
+    else if (method == "cgal-mvc")
+      run_cgal(mesh, method, m, true, with(SMP::Mean_value_coordinates_parameterizer_3<SM, Circle>()));
     else if (method == "cgal-iap")
       run_cgal(mesh, method, m, true, [](SM& sm, halfedge_descriptor b, UvMap uv) {
         SMP::Iterative_authalic_parameterizer_3<SM, Circle> p;
@@ -175,11 +182,18 @@ int main(int argc, char** argv) {
       });
     else {
       const auto slash = method.find('/');
-      if (slash == std::string::npos) throw unfurl::InvalidInput("method '" + method + "': expected NAME/one or NAME/auto");
+      if (slash == std::string::npos)
+        throw unfurl::InvalidInput("method '" + method + "': expected NAME/one or NAME/auto");
       unfurl::FlattenOptions opts;
       const std::string pieces = method.substr(slash + 1);
-      if (pieces != "one" && pieces != "auto") throw unfurl::InvalidInput("method '" + method + "': pieces one or auto");
-      opts.charts.mode = pieces == "one" ? unfurl::AutoPiecesOptions::Mode::One : unfurl::AutoPiecesOptions::Mode::Automatic;
+      if (pieces != "one" && pieces != "auto")
+        throw unfurl::InvalidInput("method '" + method + "': pieces one or auto");
+      // geodesic and relax grow their own pieces from automatic initial curves: they have no one-piece form.
+      if (pieces == "one" && unfurl::find_method(method.substr(0, slash)).pieces)
+        throw unfurl::InvalidInput("method '" + method + "': it grows its own pieces, use " + method.substr(0, slash) +
+                                   "/auto");
+      opts.charts.mode =
+          pieces == "one" ? unfurl::AutoPiecesOptions::Mode::One : unfurl::AutoPiecesOptions::Mode::Automatic;
       const Clock c;
       const unfurl::Flattening f = unfurl::flatten_mesh(m, method.substr(0, slash), opts);
       print_result(mesh, method, f, c.wall_ms(), c.cpu_ms());

@@ -4,13 +4,17 @@ automatic pieces) beside CGAL 5.5's parameterizations on meshes of libcgal-demo 
 holes, higher genus, several parts) and of assimp-testmodels (OBJ, STL, PLY), each run of
 build/bench/unfurl_cgal_compare (bench/cgal_compare.cpp) in its own process under a timeout.
 
-    bench/run_cgal_compare.py [--build build] [--timeout 120] [--jobs 1] [--no-readme] [MESH ...]
+    bench/run_cgal_compare.py [--build build] [--timeout 120] [--jobs 1] [--no-readme]
+                              [--cache FILE.jsonl [--rerun METHOD ...]] [MESH ...]
 
 Configures BUILD with -DUNFURL_BUILD_CGAL_COMPARE=ON and builds unfurl_cgal_compare (minutes the first
 time), extracts libcgal-demo's meshes under BUILD/cgal_data when they are missing, prints the tables
 and, unless --no-readme, writes them between the cgal markers of bench/README.md. Times are wall and
 process CPU seconds of the flattening alone; the ratio column is CPU time over CGAL's LSCM on the same
-mesh in the same run. --timeout is in CPU seconds per run."""
+mesh in the same run. --timeout is in CPU seconds per run. --cache keeps every result (JSON lines, one per
+mesh and method): results already there are reused, new ones appended; --rerun METHOD runs that method
+again on every mesh (its new result replaces the cached one), so one method can be remeasured after a
+change without redoing the rest (rerun cgal-lscm with it, for the ratio column)."""
 import argparse
 import concurrent.futures
 import json
@@ -25,8 +29,8 @@ CGAL_MESHES = ["nefertiti.off", "mushroom.off", "three_peaks.off", "patch-01.off
                "double-torus-example.off", "blobby_3cc.off"]
 ASSIMP_MESHES = ["OBJ/WusonOBJ.obj", "OBJ/spider.obj", "STL/sphereWithHole.stl", "STL/Spider_binary.stl",
                  "PLY/Wuson.ply", "PLY/pond.0.ply"]
-METHODS = ["lscm/one", "arap/one", "flipfree/one", "lae/one", "lscm/auto", "flipfree/auto",
-           "cgal-lscm", "cgal-arap", "cgal-dcm", "cgal-dap", "cgal-iap", "cgal-mvc"]
+METHODS = ["lscm/one", "arap/one", "flipfree/one", "lae/one", "lscm/auto", "arap/auto", "flipfree/auto",
+           "lae/auto", "geodesic/auto", "relax/auto", "cgal-lscm", "cgal-arap", "cgal-dcm", "cgal-dap", "cgal-iap", "cgal-mvc"]
 
 
 def run(exe, path, method, timeout):
@@ -54,6 +58,9 @@ def main():
     ap.add_argument("--timeout", type=float, default=120, help="CPU seconds per run (the wall cap is ten times it)")
     ap.add_argument("--jobs", type=int, default=1, help="meshes run at once")
     ap.add_argument("--no-readme", action="store_true")
+    ap.add_argument("--cache", help="JSON lines of results: those already there are reused, new ones appended")
+    ap.add_argument("--rerun", action="append", default=[], choices=METHODS,
+                    help="run this method again even where the cache has it")
     ap.add_argument("meshes", nargs="*")
     a = ap.parse_args()
     os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -73,8 +80,24 @@ def main():
     out = ["| mesh | method | pieces | seam | flips | overlaps | isometric | conformal | wall s | CPU s | CPU / CGAL LSCM |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     totals = {m: {"flattened": 0, "clean": 0, "refused": 0, "timeout": 0, "crash": 0} for m in METHODS}
+    cached = {}
+    if a.cache and os.path.exists(a.cache):
+        for line in open(a.cache):
+            r = json.loads(line)
+            cached[(r.pop("path"), r.pop("run_method"))] = r  # a later line replaces an earlier one
+    cache = open(a.cache, "a") if a.cache else None
+
     def run_all(path):
-        return {m: run(exe, path, m, a.timeout) for m in METHODS}
+        out = {}
+        for m in METHODS:
+            if (path, m) in cached and m not in a.rerun:
+                out[m] = cached[(path, m)]
+                continue
+            out[m] = run(exe, path, m, a.timeout)
+            if cache:
+                cache.write(json.dumps({"path": path, "run_method": m, **out[m]}) + "\n")
+                cache.flush()
+        return out
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         results = dict(zip(paths, pool.map(run_all, paths)))

@@ -152,8 +152,9 @@ std::vector<MethodOption> flipfree_options() {
           [](FlattenOptions& f, double v) { f.flipfree.max_iterations = static_cast<int>(v); }),
       number(
           "energy-tolerance",
-          "stop when the energy falls by less than this share of its excess over an isometry (4 x area)", 0, kInf,
-          false, [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
+          "stop when, two steps in a row, neither the energy's decrease nor the decrease still to come (the "
+          "geometric series of the last two) exceeds this share of its excess over an isometry (4 x area)",
+          0, kInf, false, [](const FlattenOptions& f) { return f.flipfree.energy_tolerance; },
           [](FlattenOptions& f, double v) { f.flipfree.energy_tolerance = v; }),
   };
 }

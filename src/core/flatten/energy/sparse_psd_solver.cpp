@@ -18,7 +18,8 @@ struct SparsePsdSolver::Factor {
   bool factored = false;
 };
 
-SparsePsdSolver::SparsePsdSolver() : factor_(std::make_unique<Factor>()) {}
+SparsePsdSolver::SparsePsdSolver(Eigen::Index supernodal_from)
+    : factor_(std::make_unique<Factor>()), supernodal_from_(supernodal_from) {}
 SparsePsdSolver::~SparsePsdSolver() = default;
 SparsePsdSolver::SparsePsdSolver(SparsePsdSolver&&) noexcept = default;
 SparsePsdSolver& SparsePsdSolver::operator=(SparsePsdSolver&&) noexcept = default;
@@ -27,7 +28,7 @@ void SparsePsdSolver::analyze(const Eigen::SparseMatrix<double>& H) {
   Factor& f = *factor_;
   f.factored = false;
 #ifdef UNFURL_HAVE_CHOLMOD
-  f.use_super = H.rows() >= kSupernodalFrom;
+  f.use_super = H.rows() >= supernodal_from_;
   if (f.use_super) {
     f.super.cholmod().print = 0;  // failures are reported through factorize()'s value
     f.super.analyzePattern(H);

@@ -5,6 +5,10 @@
 /// factorize() redoes only the numbers, of H + shift I. CHOLMOD's supernodal LL^T (Chen, Davis, Hager
 /// and Rajamanickam 2008) from kSupernodalFrom unknowns when the build has CHOLMOD
 /// (UNFURL_HAVE_CHOLMOD), Eigen's SimplicialLLT below and otherwise: the same factor up to round-off.
+/// The threshold: flipfree's Newton systems factored both ways on one core (OpenBLAS, serial), the
+/// supernodal factor 0.6-0.8 times the simplicial one's CPU time from about 8 000 unknowns (the 8k-vertex
+/// head scan's 16.7k included), 0.8-1.5 times it between 1 000 and 5 000 (bench/README.md, "The 8k-vertex
+/// head scan against SLIM").
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
@@ -13,9 +17,11 @@ namespace unfurl {
 
 class SparsePsdSolver {
  public:
-  /// Unknowns from which the supernodal factor is used (when the build has CHOLMOD).
-  static constexpr Eigen::Index kSupernodalFrom = 20000;
-  SparsePsdSolver();
+  /// Unknowns from which the supernodal factor is used by default (when the build has CHOLMOD).
+  static constexpr Eigen::Index kSupernodalFrom = 8000;
+  /// A solver that takes the supernodal factor from `supernodal_from` unknowns (a benchmark's choice:
+  /// 0 always, a huge value never).
+  explicit SparsePsdSolver(Eigen::Index supernodal_from = kSupernodalFrom);
   ~SparsePsdSolver();
   SparsePsdSolver(SparsePsdSolver&&) noexcept;
   SparsePsdSolver& operator=(SparsePsdSolver&&) noexcept;
@@ -35,6 +41,7 @@ class SparsePsdSolver {
  private:
   struct Factor;
   std::unique_ptr<Factor> factor_;
+  [[maybe_unused]] Eigen::Index supernodal_from_ = kSupernodalFrom;  // read only with CHOLMOD
 };
 
 /// The mean of the diagonal of `H` (0 for an empty matrix): the scale of a relative shift.

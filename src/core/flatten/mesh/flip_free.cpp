@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -62,6 +63,8 @@ FlipFreeResult flip_free_solve(const TriMesh& disc, const FlipFreeOptions& opts)
   // A small multiple of the identity keeps the system definite: translations (and, where the
   // clamping removed them, rotations) are null directions of the projected Hessian.
   bool analyzed = false;
+  double last_drop = 0;  // E's decrease in the previous step (0 before the first)
+  int calm = 0;          // steps in a row within the tolerance
   for (int it = 0; it < opts.max_iterations; ++it) {
     check_cancel(opts.progress, kWhere);
     energy.derivatives(U, G, H);
@@ -121,7 +124,13 @@ FlipFreeResult flip_free_solve(const TriMesh& disc, const FlipFreeOptions& opts)
     res.energy.push_back(E / area);
     res.iterations = it + 1;
     if (opts.progress) opts.progress->fraction = 0.1 + 0.9 * (it + 1) / opts.max_iterations;
-    if (drop <= opts.energy_tolerance * (E - 4 * area)) {
+    // The decreases still to come as a geometric series of ratio r (linear convergence): r / (1 - r) d;
+    // none is estimated (infinite) after the first step or where the decreases do not shrink.
+    const double r = last_drop > 0 ? drop / last_drop : 1;
+    const double rest = r < 1 ? drop * r / (1 - r) : std::numeric_limits<double>::infinity();
+    last_drop = drop;
+    calm = std::max(drop, rest) <= opts.energy_tolerance * (E - 4 * area) ? calm + 1 : 0;
+    if (calm == 2) {
       res.converged = true;
       break;
     }

@@ -20,9 +20,18 @@ namespace unfurl {
 
 struct FlipFreeOptions {
   int max_iterations = 200;  ///< Newton steps at most (0: the scaled Tutte start)
-  /// Stop when E_(n-1) - E_n <= energy_tolerance (E_n - 4 A): relative to the excess over an
-  /// isometry's energy 4 A (A the surface area), so that a developable disc converges to its development.
-  double energy_tolerance = 1e-6;
+  /// Stop when, on two steps in a row, neither the step's decrease d_n = E_(n-1) - E_n nor the decrease
+  /// still to come, estimated as the rest of a geometric series, d_n r / (1 - r) with r = d_n / d_(n-1)
+  /// (Aitken's extrapolation of a linearly converging sequence; none after the first step or where
+  /// r >= 1), exceeds energy_tolerance (E_n - 4 A): relative to the excess over an isometry's energy
+  /// 4 A (A the surface area), so that a developable disc converges to its development. Projected
+  /// Newton converges linearly near the minimum (the clamped Hessian is not E's), where the estimate
+  /// follows the true remainder; the decrease itself, and the second step, keep a run going across a
+  /// slow stretch that two fast steps before it hide from the estimate. Measured against runs to the
+  /// end (tolerance 0) on 15 discs: the energy left at the stop was at most 0.8 times the tolerance's
+  /// share of the excess (a cone tip; 0.01 on the 8k-vertex head scan);
+  /// tests/core/flatten/mesh/flip_free_stop_test.cpp.
+  double energy_tolerance = 1e-4;
   TutteWeights start = TutteWeights::mean_value;  ///< the weights of the Tutte start (tutte_embedding.h)
   bool extrapolate = true;  ///< after an accepted full step, try doubling it while E falls (below the bound)
   /// Progress and cancellation (optional): fraction 0.1 once the start is made, then
