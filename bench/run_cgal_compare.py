@@ -33,11 +33,12 @@ METHODS = ["lscm/one", "arap/one", "flipfree/one", "lae/one", "lscm/auto", "arap
            "lae/auto", "geodesic/auto", "relax/auto", "cgal-lscm", "cgal-arap", "cgal-dcm", "cgal-dap", "cgal-iap", "cgal-mvc"]
 
 
-def run(exe, path, method, timeout):
+def run(exe, path, method, timeout, scratch):
     limit = lambda: resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 5))
     try:  # the wall cap, ten times the CPU limit, for a process stuck without using CPU
-        p = subprocess.run([exe, path, method], capture_output=True, text=True, timeout=10 * timeout,
-                           preexec_fn=limit)
+        # In a scratch folder: CGAL's iterative authalic method writes last_solve.off where it runs.
+        p = subprocess.run([os.path.abspath(exe), os.path.abspath(path), method], capture_output=True, text=True,
+                           timeout=10 * timeout, preexec_fn=limit, cwd=scratch)
     except subprocess.TimeoutExpired:
         return {"status": "timeout", "reason": f"not finished in {10 * timeout:.0f} s wall"}
     if p.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
@@ -76,6 +77,8 @@ def main():
     paths = a.meshes or ([os.path.join(data, m) for m in CGAL_MESHES] +
                          [os.path.join("/usr/share/assimp/models", m) for m in ASSIMP_MESHES])
     exe = os.path.join(a.build, "bench", "unfurl_cgal_compare")
+    scratch = os.path.join(a.build, "cgal_scratch")
+    os.makedirs(scratch, exist_ok=True)
 
     out = ["| mesh | method | pieces | seam | flips | overlaps | isometric | conformal | wall s | CPU s | CPU / CGAL LSCM |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -93,7 +96,7 @@ def main():
             if (path, m) in cached and m not in a.rerun:
                 out[m] = cached[(path, m)]
                 continue
-            out[m] = run(exe, path, m, a.timeout)
+            out[m] = run(exe, path, m, a.timeout, scratch)
             if cache:
                 cache.write(json.dumps({"path": path, "run_method": m, **out[m]}) + "\n")
                 cache.flush()
