@@ -250,6 +250,42 @@ void LscmSolver::build(const TriMesh& mesh, const std::vector<int>* pinned, bool
     farthest_[static_cast<size_t>(c)] = {p0, p1};
     pin_distance_[static_cast<size_t>(c)] = (mesh.V.row(p1) - mesh.V.row(p0)).norm();
   }
+  // Past the Euler characteristic: a disc's boundary is one loop through vertices of two boundary edges each. A vertex
+  // of more (the fans of a bowtie meeting there) or a second loop (two discs joined at a vertex, whose Euler
+  // characteristic is 1 too) would leave a part free to turn about that vertex: a singular system.
+  {
+    std::vector<int> degree(static_cast<size_t>(nv), 0);
+    DisjointSets loops(nv);
+    for (int c = 0; c < nc; ++c) {
+      const std::vector<int>& b = boundary[static_cast<size_t>(c)];
+      for (size_t k = 0; k + 1 < b.size(); k += 2) {
+        ++degree[static_cast<size_t>(b[k])];
+        ++degree[static_cast<size_t>(b[k + 1])];
+        loops.unite(b[k], b[k + 1]);
+      }
+    }
+    for (int v = 0; v < nv; ++v) {
+      if (degree[static_cast<size_t>(v)] > 2) {
+        throw InvalidInput(error_message(
+            "lscm", "vertex " + std::to_string(v) + " is pinched (" + std::to_string(degree[static_cast<size_t>(v)]) +
+                        " boundary edges meet there: fans of triangles joined only at it), so piece " +
+                        std::to_string(comp[static_cast<size_t>(v)]) +
+                        " is not a topological disc: cut it first (automatic pieces do)"));
+      }
+    }
+    for (int c = 0; c < nc; ++c) {
+      const std::vector<int>& b = boundary[static_cast<size_t>(c)];
+      for (size_t k = 2; k < b.size(); k += 2) {
+        if (loops.find(b[k]) != loops.find(b[0])) {
+          throw InvalidInput(
+              error_message("lscm", "piece " + std::to_string(c) + " has more than one boundary loop (vertices " +
+                                        std::to_string(b[0]) + " and " + std::to_string(b[k]) +
+                                        " lie on different ones: a hole, or parts joined at a vertex), so it is not a "
+                                        "topological disc: cut it first (automatic pieces do)"));
+        }
+      }
+    }
+  }
 
   // The pinned vertices and the unknowns (every other used vertex).
   std::vector<int> pin_index(static_cast<size_t>(nv), -1);

@@ -212,6 +212,46 @@ TEST(Lscm, ClosedAndBrokenMeshesAreRefusedWithTheReason) {
   EXPECT_NO_THROW(flatten_grid(sample_grid(*make_builtin_surface("sphere"), 17, 9), "lscm"));
 }
 
+// Parts joined only at a vertex have Euler characteristic 1 like a disc, but a part could turn about
+// that vertex: the system is singular. They are refused naming the vertex or the second loop, before
+// any factorisation (Wuson.ply of assimp-testmodels holds such bowties).
+TEST(Lscm, PartsJoinedOnlyAtAVertexAreRefusedAsNoDisc) {
+  // A bowtie: two triangles sharing vertex 0, four boundary edges meeting there.
+  TriMesh bowtie;
+  bowtie.V.resize(5, 3);
+  bowtie.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0;
+  bowtie.F.resize(2, 3);
+  bowtie.F << 0, 1, 2, 0, 3, 4;
+  try {
+    flatten_lscm(bowtie);
+    ADD_FAILURE() << "a bowtie was flattened in one piece";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 0 is pinched (4 boundary edges"), std::string::npos) << e.what();
+  }
+  // A hexagonal fan around vertex 0 and a triangle touching it there: vertex 0 is interior to the fan
+  // and on the triangle's boundary, so two boundary edges meet at it, but the boundary has two loops.
+  TriMesh fan;
+  fan.V.resize(9, 3);
+  fan.V.row(0) << 0, 0, 0;
+  for (int k = 0; k < 6; ++k)
+    fan.V.row(1 + k) << std::cos(k * std::numbers::pi / 3), std::sin(k * std::numbers::pi / 3), 0.3;
+  fan.V.row(7) << 0.5, 0.2, -1;
+  fan.V.row(8) << -0.5, 0.2, -1;
+  fan.F.resize(7, 3);
+  for (int k = 0; k < 6; ++k) fan.F.row(k) << 0, 1 + k, 1 + (k + 1) % 6;
+  fan.F.row(6) << 0, 7, 8;
+  try {
+    flatten_lscm(fan);
+    ADD_FAILURE() << "a fan with a triangle hanging at its centre was flattened in one piece";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("has more than one boundary loop"), std::string::npos) << e.what();
+  }
+  // Each part alone is a disc and flattens.
+  TriMesh one_fan = fan;
+  one_fan.F.conservativeResize(6, 3);
+  EXPECT_NO_THROW(flatten_lscm(one_fan));
+}
+
 TEST(LscmResult, ScalesEachPieceAboutTheOriginToItsSurfaceArea) {
   // Two planar pieces; uv: each piece's plane coordinates (an isometry), the first times 3 and the
   // second times 0.5. The result undoes both factors exactly (to rounding) and keeps the solver's pins.
