@@ -191,4 +191,30 @@ TriMesh icosphere(int levels) {
   return mesh_from_lists(V, F);
 }
 
+TriMesh cone_disc(double half_angle, int rings, int segments) {
+  TriMesh m;
+  m.V.resize(1 + rings * segments, 3);
+  m.V.row(0).setZero();
+  for (int r = 1; r <= rings; ++r) {
+    const double s = static_cast<double>(r) / rings;
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * std::numbers::pi * k / segments;
+      m.V.row(1 + (r - 1) * segments + k) << s * std::sin(half_angle) * std::cos(a),
+          s * std::sin(half_angle) * std::sin(a), s * std::cos(half_angle);
+    }
+  }
+  std::vector<Eigen::RowVector3i> F;
+  auto id = [&](int r, int k) { return r == 0 ? 0 : 1 + (r - 1) * segments + (k % segments); };
+  for (int k = 0; k < segments; ++k) F.emplace_back(0, id(1, k), id(1, k + 1));
+  for (int r = 1; r < rings; ++r) {
+    for (int k = 0; k < segments; ++k) {
+      F.emplace_back(id(r, k), id(r + 1, k), id(r + 1, k + 1));
+      F.emplace_back(id(r, k), id(r + 1, k + 1), id(r, k + 1));
+    }
+  }
+  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
+  for (size_t f = 0; f < F.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = F[f];
+  return m;
+}
+
 }  // namespace unfurl::test

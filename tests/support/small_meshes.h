@@ -40,4 +40,8 @@ TriMesh moebius_strip();
 /// 4^(levels+1) + 2 vertices, 8 * 4^levels outward faces, closed, genus 0. The equator z = 0 runs along edges.
 TriMesh icosphere(int levels);
 
+/// A cone of half-angle `half_angle` (radians) around the z axis, apex at the origin, as a disc: the
+/// apex (vertex 0), then `rings` rings of `segments` vertices out to slant length 1.
+TriMesh cone_disc(double half_angle, int rings, int segments);
+
 }  // namespace unfurl::test

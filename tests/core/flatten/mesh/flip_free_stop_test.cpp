@@ -18,36 +18,11 @@
 #include "core/io/off.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/sampled_grid.h"
+#include "support/small_meshes.h"
 #include "support/test_paths.h"
 
 namespace unfurl {
 namespace {
-
-// A cone of half-angle `half_angle` around the z axis, apex at the origin, slant length 1, as a disc.
-TriMesh cone(double half_angle, int rings, int segments) {
-  TriMesh m;
-  m.V.resize(1 + rings * segments, 3);
-  m.V.row(0).setZero();
-  for (int r = 1; r <= rings; ++r) {
-    for (int k = 0; k < segments; ++k) {
-      const double s = static_cast<double>(r) / rings, a = 2 * std::numbers::pi * k / segments;
-      m.V.row(1 + (r - 1) * segments + k) << s * std::sin(half_angle) * std::cos(a),
-          s * std::sin(half_angle) * std::sin(a), s * std::cos(half_angle);
-    }
-  }
-  auto id = [&](int r, int k) { return r == 0 ? 0 : 1 + (r - 1) * segments + (k % segments); };
-  std::vector<Eigen::RowVector3i> F;
-  for (int k = 0; k < segments; ++k) F.emplace_back(0, id(1, k), id(1, k + 1));
-  for (int r = 1; r < rings; ++r) {
-    for (int k = 0; k < segments; ++k) {
-      F.emplace_back(id(r, k), id(r + 1, k), id(r + 1, k + 1));
-      F.emplace_back(id(r, k), id(r + 1, k + 1), id(r, k + 1));
-    }
-  }
-  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t f = 0; f < F.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = F[f];
-  return m;
-}
 
 // The default stop against the run to the end (tolerance 0): converged, fewer steps, and the energy
 // (per unit area) left to lose at most the tolerance's share of the excess over 4.
@@ -68,7 +43,7 @@ void expect_stop_within_tolerance(const TriMesh& m, const std::string& name) {
 TEST(FlipFreeStop, TheDefaultStopsWithinItsToleranceOfTheMinimumOnCurvedDiscs) {
   expect_stop_within_tolerance(open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 33, 33)), "hemisphere");
   expect_stop_within_tolerance(open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 97, 4)), "needles");
-  expect_stop_within_tolerance(cone(8 * std::numbers::pi / 180, 12, 48), "cone tip");
+  expect_stop_within_tolerance(test::cone_disc(8 * std::numbers::pi / 180, 12, 48), "cone tip");
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
   for (const char* name : {"three_peaks.off", "corner_with_sharp_edge.off", "blob.off"})

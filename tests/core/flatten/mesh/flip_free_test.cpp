@@ -54,34 +54,6 @@ double max_isometric_error(const Flattening& f) {
   return e;
 }
 
-// A cone of half-angle `half_angle` (radians) around the z axis, apex at the origin, as a disc:
-// the apex, then `rings` rings of `segments` vertices out to slant length 1.
-TriMesh cone_tip(double half_angle, int rings, int segments) {
-  TriMesh m;
-  m.V.resize(1 + rings * segments, 3);
-  m.V.row(0).setZero();
-  for (int r = 1; r <= rings; ++r) {
-    const double s = static_cast<double>(r) / rings;
-    for (int k = 0; k < segments; ++k) {
-      const double a = 2 * std::numbers::pi * k / segments;
-      m.V.row(1 + (r - 1) * segments + k) << s * std::sin(half_angle) * std::cos(a),
-          s * std::sin(half_angle) * std::sin(a), s * std::cos(half_angle);
-    }
-  }
-  std::vector<Eigen::RowVector3i> F;
-  auto id = [&](int r, int k) { return r == 0 ? 0 : 1 + (r - 1) * segments + (k % segments); };
-  for (int k = 0; k < segments; ++k) F.emplace_back(0, id(1, k), id(1, k + 1));
-  for (int r = 1; r < rings; ++r) {
-    for (int k = 0; k < segments; ++k) {
-      F.emplace_back(id(r, k), id(r + 1, k), id(r + 1, k + 1));
-      F.emplace_back(id(r, k), id(r + 1, k + 1), id(r, k + 1));
-    }
-  }
-  m.F.resize(static_cast<Eigen::Index>(F.size()), 3);
-  for (size_t f = 0; f < F.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = F[f];
-  return m;
-}
-
 TEST(FlipFree, APlanarDiscMapsToItselfUpToARigidMotionWithEnergyFourTimesItsArea) {
   TriMesh m = test::grid_disc(6);
   std::mt19937 rng(4);
@@ -118,7 +90,7 @@ TEST(FlipFree, NeedlesAConeTipAndADeepCapDoNotFlip) {
   const TriMesh needles = open_grid_mesh(cap);
   expect_flip_free(needles, flip_free_solve(needles), "needles");
   // A sharp cone tip: total angle 2 pi sin(8 deg) = 0.28 pi around the apex.
-  const TriMesh tip = cone_tip(8 * std::numbers::pi / 180, 12, 48);
+  const TriMesh tip = test::cone_disc(8 * std::numbers::pi / 180, 12, 48);
   const FlipFreeResult rt = flip_free_solve(tip);
   expect_flip_free(tip, rt, "cone tip");
   // A deep cap: the hemisphere to its equator, finely sampled.

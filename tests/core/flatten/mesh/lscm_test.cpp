@@ -22,6 +22,7 @@
 #include "core/flatten/registry.h"
 #include "core/surface/builtin_surfaces.h"
 #include "core/surface/cone.h"
+#include "support/small_meshes.h"
 
 namespace unfurl {
 namespace {
@@ -216,12 +217,8 @@ TEST(Lscm, ClosedAndBrokenMeshesAreRefusedWithTheReason) {
 // that vertex: the system is singular. They are refused naming the vertex or the second loop, before
 // any factorisation (Wuson.ply of assimp-testmodels holds such bowties).
 TEST(Lscm, PartsJoinedOnlyAtAVertexAreRefusedAsNoDisc) {
-  // A bowtie: two triangles sharing vertex 0, four boundary edges meeting there.
-  TriMesh bowtie;
-  bowtie.V.resize(5, 3);
-  bowtie.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0;
-  bowtie.F.resize(2, 3);
-  bowtie.F << 0, 1, 2, 0, 3, 4;
+  // Two fans sharing only vertex 0: four boundary edges meet there.
+  const TriMesh bowtie = test::pinched_fans();
   try {
     flatten_lscm(bowtie);
     ADD_FAILURE() << "a bowtie was flattened in one piece";
