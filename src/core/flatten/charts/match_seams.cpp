@@ -387,7 +387,7 @@ FoldFree fold_free_resolve(const TriMesh& m, Resolved r, const std::vector<HeldS
                                                       std::max(o.energy_tolerance, 1e-4))
                                          : o.energy_tolerance;
     const LocalGlobalTerms& terms = r.terms;
-    const FlipFreeLbfgsResult res = minimise_flip_free(
+    const FlipFreeMinimiserResult res = minimise_flip_free(
         [&terms](const MatrixX2d& X, MatrixX2d& grad) { return terms_energy(terms, X, grad); }, m.FUV, U, lo);
     if (!res.U.allFinite()) break;
     U = res.U;

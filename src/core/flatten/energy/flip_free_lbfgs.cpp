@@ -21,8 +21,8 @@ Vec flat(MatrixX2d& M) { return Vec(M.data(), M.size()); }
 
 constexpr size_t kWindow = FlipFreeLbfgsOptions::kWindow;
 
-FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const MatrixX3i& F, MatrixX2d U0,
-                                       const FlipFreeLbfgsOptions& opts) {
+FlipFreeMinimiserResult minimise_flip_free(const EnergyWithGradient& energy, const MatrixX3i& F, MatrixX2d U0,
+                                           const FlipFreeLbfgsOptions& opts) {
   const char* where = "lbfgs";
   if (opts.max_iterations < 0) throw InvalidInput(error_message(where, "max_iterations must be >= 0"));
   if (!(opts.tolerance >= 0)) throw InvalidInput(error_message(where, "tolerance must be >= 0"));
@@ -36,7 +36,7 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
           error_message(where, "the start has a flipped or degenerate triangle (face row " + std::to_string(t) + ")"));
   }
 
-  FlipFreeLbfgsResult res;
+  FlipFreeMinimiserResult res;
   MatrixX2d U = std::move(U0), G, Utrial, Gtrial, D(U.rows(), 2);
   double E = energy(U, G);
   res.energy.push_back(E);
@@ -51,12 +51,12 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
   Eigen::VectorXd q(n), alpha_k(opts.memory);
   auto stop_by_value = [&](const std::vector<double>& e) {
     const size_t n = e.size() - 1;
-    if (e[n] <= opts.energy_floor) return FlipFreeLbfgsResult::Stop::Floor;
-    if (n >= kWindow && e[n - kWindow] - e[n] <= opts.tolerance * e[n]) return FlipFreeLbfgsResult::Stop::Tolerance;
-    return FlipFreeLbfgsResult::Stop::MaxIterations;  // not stopped
+    if (e[n] <= opts.energy_floor) return FlipFreeMinimiserResult::Stop::Floor;
+    if (n >= kWindow && e[n - kWindow] - e[n] <= opts.tolerance * e[n]) return FlipFreeMinimiserResult::Stop::Tolerance;
+    return FlipFreeMinimiserResult::Stop::MaxIterations;  // not stopped
   };
   if (E <= opts.energy_floor) {
-    res.stop = FlipFreeLbfgsResult::Stop::Floor;
+    res.stop = FlipFreeMinimiserResult::Stop::Floor;
     res.U = std::move(U);
     return res;
   }
@@ -121,10 +121,10 @@ FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const M
       if (!accepted && steepest) break;
     }
     if (!accepted) {
-      res.stop = FlipFreeLbfgsResult::Stop::Stalled;
+      res.stop = FlipFreeMinimiserResult::Stop::Stationary;
       break;
     }
-    if (res.stop != FlipFreeLbfgsResult::Stop::MaxIterations) break;
+    if (res.stop != FlipFreeMinimiserResult::Stop::MaxIterations) break;
   }
   res.U = std::move(U);
   return res;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/flatten/energy/flip_free_minimiser_result.h"
 #include "core/flatten/progress.h"
 #include "core/mesh/tri_mesh.h"
 
@@ -32,18 +33,6 @@ struct FlipFreeLbfgsOptions {
   Progress* progress = nullptr;
 };
 
-struct FlipFreeLbfgsResult {
-  enum class Stop { Tolerance, Floor, Stalled, MaxIterations };
-  MatrixX2d U;                 ///< the last iterate (every triangle of F positive)
-  std::vector<double> energy;  ///< E of the start and of every iterate
-  int iterations = 0;
-  Stop stop = Stop::MaxIterations;
-  int capped_steps = 0;  ///< iterations whose first trial step was cut by the flip-free bound
-  /// Tolerance, floor, or stalled: no decrease along the steepest descent at any step down to 2^-60
-  /// of the first trial (stationary to rounding). False at max_iterations.
-  bool converged() const { return stop != Stop::MaxIterations; }
-};
-
 /// E(U) with its gradient written to the second argument (#V x 2).
 using EnergyWithGradient = std::function<double(const MatrixX2d& U, MatrixX2d& grad)>;
 
@@ -51,7 +40,8 @@ using EnergyWithGradient = std::function<double(const MatrixX2d& U, MatrixX2d& g
 /// oriented. Rows of U0 that no triangle uses and whose gradient is zero do not move. Throws
 /// InvalidInput naming the first triangle when U0 has a triangle of signed area <= 0, or for options
 /// out of range (max_iterations < 0, tolerance < 0, memory < 1, step_fraction outside (0, 1)).
-FlipFreeLbfgsResult minimise_flip_free(const EnergyWithGradient& energy, const MatrixX3i& F, MatrixX2d U0,
-                                       const FlipFreeLbfgsOptions& opts = {});
+/// Stops as FlipFreeMinimiserResult says (Tolerance, Floor, Stationary or MaxIterations; factorizations 0).
+FlipFreeMinimiserResult minimise_flip_free(const EnergyWithGradient& energy, const MatrixX3i& F, MatrixX2d U0,
+                                           const FlipFreeLbfgsOptions& opts = {});
 
 }  // namespace unfurl

@@ -10,12 +10,18 @@
 /// area reaches zero (max_flip_free_step, flip_free_step.h; Smith and Schaefer 2015). A start with
 /// every triangle positive keeps every triangle positive at every iterate (a trial step is also
 /// refused where rounding left a triangle without positive area); a step the bound shrinks to
-/// rounding size stops the run (Stalled: pressed against a fold).
+/// rounding size stops the run (Stalled: pressed against a fold). Optionally (fold_weight) the
+/// system also gets the fold damping nu sum_t w_t grad D_t grad D_t^T / D_t^2, the Gauss-Newton part
+/// of the log barrier -nu sum_t w_t log D_t of interior-point methods (Nocedal and Wright, chapter
+/// 19), in the model only: a triangle whose signed area D_t the step would crush is stiff in the
+/// model, so the step slides along the fold instead of being cut short by the bound; nu grows after
+/// a cut step and shrinks after a full one (the energy and its minimum are never changed).
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <functional>
 #include <vector>
 
+#include "core/flatten/energy/flip_free_minimiser_result.h"
 #include "core/flatten/progress.h"
 #include "core/mesh/tri_mesh.h"
 
@@ -29,21 +35,19 @@ struct FlipFreeNewtonOptions {
   double energy_floor = 0;     ///< absolute: E at or below it is converged (roundoff of an exact solution)
   double step_fraction = 0.9;  ///< share of the flip-free step a trial step may take, in (0, 1)
   double lambda = 1e-8;        ///< the first damping, relative to the mean diagonal of H (> 0)
+  /// Per triangle of F (#F, >= 0; empty: none), the weights w_t of the fold damping: the system's
+  /// matrix gains nu sum_t w_t grad D_t grad D_t^T / D_t^2 (D_t the doubled signed flat area; the
+  /// Gauss-Newton part of the log barrier -nu sum_t w_t log D_t), which only shapes the steps (the
+  /// energy and its minimum are unchanged): a triangle the step would crush is stiff in the model.
+  /// The Hessian's pattern must then hold every triangle's unknowns.
+  Eigen::VectorXd fold_weight{};
+  /// The first nu (>= 0), multiplied by 10 (up to 1e6 times the first) after an iteration whose
+  /// step the flip-free bound cut and divided by 10 after one it did not (zero once under 1e-8 of
+  /// the first). The stopping rules are judged with nu = 0: a step that would meet the tolerance
+  /// with the damping is solved again without it.
+  double fold_damping = 1;
   /// Progress and cancellation (optional): checked before each iteration, fraction n / max_iterations.
   Progress* progress = nullptr;
-};
-
-struct FlipFreeNewtonResult {
-  enum class Stop { Tolerance, Floor, Stalled, MaxIterations };
-  MatrixX2d U;                 ///< the last iterate (every triangle of F positive)
-  std::vector<double> energy;  ///< E of the start and of every iterate
-  int iterations = 0;
-  int factorizations = 0;  ///< numeric factorisations (more than iterations where mu had to grow)
-  int capped_steps = 0;    ///< iterations whose first trial step was cut by the flip-free bound
-  Stop stop = Stop::MaxIterations;
-  /// Tolerance or floor met. Stalled (no decrease even with the heaviest damping) and
-  /// MaxIterations are not converged.
-  bool converged() const { return stop == Stop::Tolerance || stop == Stop::Floor; }
 };
 
 /// E(U); with `grad` given, dE/dU written to it (#V x 2); with `hessian` given, the positive
@@ -56,7 +60,8 @@ using EnergyWithHessian =
 /// oriented. Throws InvalidInput naming the first triangle when U0 has one of signed area <= 0, or
 /// for options out of range (max_iterations < 0, tolerance < 0, step_fraction outside (0, 1),
 /// lambda <= 0); SolverError when the damped system cannot be factored at any damping.
-FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
-                                               const FlipFreeNewtonOptions& opts = {});
+/// Stops as FlipFreeMinimiserResult says (Tolerance, Floor, Stalled or MaxIterations; never Stationary).
+FlipFreeMinimiserResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
+                                                  const FlipFreeNewtonOptions& opts = {});
 
 }  // namespace unfurl

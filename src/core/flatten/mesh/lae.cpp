@@ -106,9 +106,10 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     no.tolerance = opts.tolerance;
     no.energy_floor = 1e-18 * area;
     no.progress = opts.progress;
+    no.fold_weight = 0.5 * E.face_area2();  // A_t: nu = 1 is the area term's scale
     const FoldBarrier barrier{E.faces(), E.face_area2()};
     const LengthAreaHessian hessian(E);
-    const FlipFreeNewtonResult r = minimise_flip_free_newton(
+    const FlipFreeMinimiserResult r = minimise_flip_free_newton(
         [&E, &barrier, &hessian](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
           const double e = G ? E.value_and_gradient(U, *G) : E.value(U);
           if (H) hessian.assemble(U, barrier.x0, *H);

@@ -28,8 +28,8 @@ TEST(FlipFreeLbfgs, FindsTheMinimumOfAConvexEnergyWithoutFolds) {
   MatrixX2d T = xy(m);
   T.col(0) *= 2.0;                                                             // a stretch: no fold
   const MatrixX2d U0 = xy(m) + MatrixX2d::Constant(m.num_vertices(), 2, 0.3);  // moved, no fold
-  const FlipFreeLbfgsResult r = minimise_flip_free(pull_to(T), m.F, U0, {.tolerance = 0, .energy_floor = 1e-24});
-  EXPECT_EQ(r.stop, FlipFreeLbfgsResult::Stop::Floor);
+  const FlipFreeMinimiserResult r = minimise_flip_free(pull_to(T), m.F, U0, {.tolerance = 0, .energy_floor = 1e-24});
+  EXPECT_EQ(r.stop, FlipFreeMinimiserResult::Stop::Floor);
   EXPECT_LT((r.U - T).cwiseAbs().maxCoeff(), 1e-11);
   EXPECT_LT(r.iterations, 20);  // a quadratic with identity Hessian: L-BFGS needs a few steps
   for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LT(r.energy[k], r.energy[k - 1]);
@@ -39,7 +39,7 @@ TEST(FlipFreeLbfgs, NeverCrossesAFoldEvenWhenTheMinimumIsTheMirrorImage) {
   const TriMesh m = test::grid_disc(5);
   MatrixX2d T = xy(m);
   T.col(1) *= -1;  // every triangle flipped at the minimum
-  const FlipFreeLbfgsResult r = minimise_flip_free(pull_to(T), m.F, xy(m), {.max_iterations = 200});
+  const FlipFreeMinimiserResult r = minimise_flip_free(pull_to(T), m.F, xy(m), {.max_iterations = 200});
   EXPECT_TRUE((signed_double_areas(m.F, r.U).array() > 0).all());
   EXPECT_LT(r.energy.back(), 0.8 * r.energy.front());  // it moved towards T as far as a fold allows
   EXPECT_GT(r.capped_steps, 0);                        // and the bound is what stopped it going further

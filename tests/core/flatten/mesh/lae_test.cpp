@@ -1,7 +1,8 @@
 // The length-area energy method (lae.h, Azariadis and Sapidis 2005 section 5.1): developable strips
 // reach E = 0 and an isometric development from the Tutte disc; the automatic start takes LSCM when
 // it is flip-free and lower; the landscape at the paper's a = 0.2 and the shoe last at its 0.5 come
-// out with no flipped or degenerate triangle, and so does a scan whose LSCM map folds; a trades
+// out with no flipped or degenerate triangle, and so does a scan whose LSCM map folds; the
+// hemisphere at a = 0.8, pressed against the fold barrier, still stops converged; a trades
 // lengths for areas; options out of range and non-discs are refused.
 #include "core/flatten/mesh/lae.h"
 
@@ -96,7 +97,7 @@ TEST(Lae, GaussNewtonReachesTheLbfgsMinimumOrALowerOneWithoutFlips) {
     EXPECT_TRUE(r.converged) << c.surface;
     const LengthAreaEnergy E(m, c.alpha);
     const FoldBarrier barrier{E.faces(), E.face_area2()};
-    const FlipFreeLbfgsResult l = minimise_flip_free(
+    const FlipFreeMinimiserResult l = minimise_flip_free(
         [&E, &barrier](const MatrixX2d& U, MatrixX2d& G) { return E.value_and_gradient(U, G) + barrier.value(U, &G); },
         E.faces(), tutte_embedding(m), {.max_iterations = 100000, .tolerance = 1e-12});
     const double area = E.surface_area();
@@ -171,6 +172,21 @@ TEST(Lae, NoFlipOnAScanWhoseLscmMapFolds) {
   const Flattening f = flatten_mesh(m, "lae", o);
   EXPECT_EQ(count(check_flattening(f), Problem::Kind::Flipped), 0);
   EXPECT_EQ(summarize_distortion(assembled_mesh(f)).flipped, 0);
+}
+
+TEST(Lae, PressedAgainstTheFoldBarrierItStopsConvergedFlipFreeAndFarBelowItsStart) {
+  // At a = 0.8 the energy's own minimum folds the hemisphere: the result holds triangles at the
+  // barrier, and still meets the tolerance (not an iteration limit), with every triangle positive
+  // and with few of its steps cut short by the flip-free bound (the fold damping).
+  const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 25, 25));
+  const LaeResult r = lae_solve(m, {.alpha = 0.8, .start = LaeOptions::Start::Tutte});
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.iterations, LaeOptions{}.max_iterations);
+  EXPECT_GT(r.held, 0);
+  const LengthAreaEnergy E(m, 0.8);
+  EXPECT_TRUE((signed_double_areas(E.faces(), r.uv).array() > 0).all());
+  EXPECT_LT(r.energy[0].back(), 0.5 * r.energy[0].front());
+  EXPECT_LT(4 * r.capped_steps, r.iterations);
 }
 
 TEST(Lae, AlphaTradesLengthsForAreas) {
