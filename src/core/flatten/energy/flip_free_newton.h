@@ -10,12 +10,7 @@
 /// area reaches zero (max_flip_free_step, flip_free_step.h; Smith and Schaefer 2015). A start with
 /// every triangle positive keeps every triangle positive at every iterate (a trial step is also
 /// refused where rounding left a triangle without positive area); a step the bound shrinks to
-/// rounding size stops the run (Stalled: pressed against a fold). Optionally (fold_weight) the
-/// system also gets the fold damping nu sum_t w_t grad D_t grad D_t^T / D_t^2, the Gauss-Newton part
-/// of the log barrier -nu sum_t w_t log D_t of interior-point methods (Nocedal and Wright, chapter
-/// 19), in the model only: a triangle whose signed area D_t the step would crush is stiff in the
-/// model, so the step slides along the fold instead of being cut short by the bound; nu grows after
-/// a cut step and shrinks after a full one (the energy and its minimum are never changed).
+/// rounding size stops the run (Stalled: pressed against a fold).
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <functional>
@@ -35,17 +30,6 @@ struct FlipFreeNewtonOptions {
   double energy_floor = 0;     ///< absolute: E at or below it is converged (roundoff of an exact solution)
   double step_fraction = 0.9;  ///< share of the flip-free step a trial step may take, in (0, 1)
   double lambda = 1e-8;        ///< the first damping, relative to the mean diagonal of H (> 0)
-  /// Per triangle of F (#F, >= 0; empty: none), the weights w_t of the fold damping: the system's
-  /// matrix gains nu sum_t w_t grad D_t grad D_t^T / D_t^2 (D_t the doubled signed flat area; the
-  /// Gauss-Newton part of the log barrier -nu sum_t w_t log D_t), which only shapes the steps (the
-  /// energy and its minimum are unchanged): a triangle the step would crush is stiff in the model.
-  /// The Hessian's pattern must then hold every triangle's unknowns.
-  Eigen::VectorXd fold_weight{};
-  /// The first nu (>= 0), multiplied by 10 (up to 1e6 times the first) after an iteration whose
-  /// step the flip-free bound cut and divided by 10 after one it did not (zero once under 1e-8 of
-  /// the first). The stopping rules are judged with nu = 0: a step that would meet the tolerance
-  /// with the damping is solved again without it.
-  double fold_damping = 1;
   /// Progress and cancellation (optional): checked before each iteration, fraction n / max_iterations.
   Progress* progress = nullptr;
 };

@@ -106,7 +106,6 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     no.tolerance = opts.tolerance;
     no.energy_floor = 1e-18 * area;
     no.progress = opts.progress;
-    no.fold_weight = 0.5 * E.face_area2();  // A_t: nu = 1 is the area term's scale
     const FoldBarrier barrier{E.faces(), E.face_area2()};
     const LengthAreaHessian hessian(E);
     const FlipFreeMinimiserResult r = minimise_flip_free_newton(

@@ -24,15 +24,7 @@
 /// Hessian taken along the gradient of the triangle's area (positive, as the Gauss-Newton terms).
 /// Where E's minimum keeps every triangle above that (the landscape at a = 0.2), the result is E's
 /// minimum unchanged; elsewhere the triangles the barrier holds are counted in a note
-/// (LaeResult::held) and the energies reported are E's alone. Pressed against the barrier, a
-/// Gauss-Newton step of E alone would crush the triangles still above a tenth of their area (the
-/// barrier is zero there, so the model does not see it) and the flip-free bound cut almost every
-/// step to a few per cent of its length (at 100k faces: 56 of 60 steps); the steps are therefore
-/// solved with the fold damping of flip_free_newton.h (weights A_t, first nu 1: the area term's
-/// scale), which stiffens a triangle in the model as its area falls, grows after a cut step and
-/// vanishes after full ones, and never changes E, the barrier or the minimum. The run stops
-/// converged only on the tolerance below, judged without the damping; on the iteration limit it is
-/// not converged (LaeResult::converged, the report's not_converged). Lengths are kept where they can be, so
+/// (LaeResult::held) and the energies reported are E's alone. Lengths are kept where they can be, so
 /// the UVs are in mm; E = 0 exactly for an isometric development of a developable mesh. (Until issue
 /// 13 the minimiser was flip_free_lbfgs.h's L-BFGS: ten to a hundred times more iterations, to the
 /// same or a higher E on the shoe last and corpus discs, a neighbouring minimum 0.1-0.2 % lower on

@@ -1,18 +1,12 @@
 // The flip-free damped Newton minimiser (flip_free_newton.h): a quadratic with its exact Hessian is
 // minimised in one step (then rounding); it keeps every triangle positive when the energy's own
-// minimum is the mirror image; with the fold damping, a run pressed against the fold barrier stops
-// converged at the same minimum; a folded start and bad options are refused.
+// minimum is the mirror image; a folded start and bad options are refused.
 #include "core/flatten/energy/flip_free_newton.h"
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "core/flatten/energy/fold_barrier.h"
 #include "core/flatten/energy/length_area_energy.h"
-#include "core/flatten/energy/length_area_hessian.h"
-#include "core/flatten/mesh/open_grid.h"
-#include "core/flatten/mesh/tutte_embedding.h"
-#include "core/surface/builtin_surfaces.h"
 #include "support/small_meshes.h"
 
 namespace unfurl {
@@ -61,34 +55,6 @@ TEST(FlipFreeNewton, NeverCrossesAFoldEvenWhenTheMinimumIsTheMirrorImage) {
   for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LT(r.energy[k], r.energy[k - 1]);
 }
 
-TEST(FlipFreeNewton, FoldDampingStopsConvergedAgainstTheFoldBarrierAtTheSameMinimum) {
-  // The length-area energy at a = 0.8 folds the hemisphere at its own minimum, so the minimum of E
-  // plus the fold barrier holds triangles under a tenth of their area: every run presses against
-  // the barrier. Damped or not, it must stop on the tolerance (judged without the damping),
-  // flip-free, far below the start; the damping only shapes the steps, so the minimum is the same.
-  const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 25, 25));
-  const LengthAreaEnergy E(m, 0.8);
-  const FoldBarrier barrier{E.faces(), E.face_area2()};
-  const LengthAreaHessian hessian(E);
-  const EnergyWithHessian f = [&](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
-    const double e = G ? E.value_and_gradient(U, *G) : E.value(U);
-    if (H) hessian.assemble(U, barrier.x0, *H);
-    return e + barrier.value(U, G);
-  };
-  const MatrixX2d start = tutte_embedding(m);
-  const FlipFreeMinimiserResult plain = minimise_flip_free_newton(f, E.faces(), start);
-  const FlipFreeMinimiserResult damped =
-      minimise_flip_free_newton(f, E.faces(), start, {.fold_weight = 0.5 * E.face_area2()});
-  for (const FlipFreeMinimiserResult* r : {&plain, &damped}) {
-    EXPECT_EQ(r->stop, FlipFreeMinimiserResult::Stop::Tolerance);
-    EXPECT_TRUE((signed_double_areas(E.faces(), r->U).array() > 0).all());
-    EXPECT_GT(barrier.held(r->U), 0);  // pressed against the barrier
-    EXPECT_LT(r->energy.back(), 0.5 * r->energy.front());
-    for (size_t k = 1; k < r->energy.size(); ++k) EXPECT_LE(r->energy[k], r->energy[k - 1]);
-  }
-  EXPECT_NEAR(damped.energy.back(), plain.energy.back(), 1e-5 * plain.energy.back());  // one minimum
-}
-
 TEST(FlipFreeNewton, RefusesAFoldedStartAndBadOptions) {
   const TriMesh m = test::grid_disc(2);
   MatrixX2d folded = xy(m);
@@ -98,13 +64,6 @@ TEST(FlipFreeNewton, RefusesAFoldedStartAndBadOptions) {
   EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.tolerance = -1}), InvalidInput);
   EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.step_fraction = 1}), InvalidInput);
   EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.lambda = 0}), InvalidInput);
-  const Eigen::VectorXd w = Eigen::VectorXd::Ones(m.F.rows());
-  EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.fold_weight = w.head(1)}), InvalidInput);
-  EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.fold_weight = -w}), InvalidInput);
-  EXPECT_THROW(minimise_flip_free_newton(pull_to(xy(m)), m.F, xy(m), {.fold_weight = w, .fold_damping = -1}),
-               InvalidInput);
-  // pull_to's Hessian is diagonal: it has no room for a triangle's coupling.
-  EXPECT_THROW(minimise_flip_free_newton(pull_to(2 * xy(m)), m.F, xy(m), {.fold_weight = w}), InvalidInput);
 }
 
 }  // namespace

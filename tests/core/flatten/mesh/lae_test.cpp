@@ -176,8 +176,7 @@ TEST(Lae, NoFlipOnAScanWhoseLscmMapFolds) {
 
 TEST(Lae, PressedAgainstTheFoldBarrierItStopsConvergedFlipFreeAndFarBelowItsStart) {
   // At a = 0.8 the energy's own minimum folds the hemisphere: the result holds triangles at the
-  // barrier, and still meets the tolerance (not an iteration limit), with every triangle positive
-  // and with few of its steps cut short by the flip-free bound (the fold damping).
+  // barrier, and still meets the tolerance (not an iteration limit), with every triangle positive.
   const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 25, 25));
   const LaeResult r = lae_solve(m, {.alpha = 0.8, .start = LaeOptions::Start::Tutte});
   EXPECT_TRUE(r.converged);
@@ -186,7 +185,8 @@ TEST(Lae, PressedAgainstTheFoldBarrierItStopsConvergedFlipFreeAndFarBelowItsStar
   const LengthAreaEnergy E(m, 0.8);
   EXPECT_TRUE((signed_double_areas(E.faces(), r.uv).array() > 0).all());
   EXPECT_LT(r.energy[0].back(), 0.5 * r.energy[0].front());
-  EXPECT_LT(4 * r.capped_steps, r.iterations);
+  ASSERT_EQ(r.piece_converged.size(), 1u);
+  EXPECT_TRUE(r.piece_converged[0]);
 }
 
 TEST(Lae, AlphaTradesLengthsForAreas) {
