@@ -5,15 +5,21 @@ bench/run_method_table.sh's output.
 usage: format_method_table.py OUT_DIR "72 225 [708]" README.md
 Replaces everything between '<!-- methods:begin -->' and '<!-- methods:end -->'. A row (method and
 pieces) with no case in OUT_DIR keeps its cells from the table already there (an earlier run, its
-own load and baseline), and the text says which rows were kept.
+own load and baseline), and the text says which rows were kept and at what load each was made (a
+row kept by the earlier table keeps the load that table gave it; a row newly kept gets the earlier
+table's own load). geodesic and relax have automatic pieces only (no one-piece row).
 """
 import json
 import os
 import re
 import sys
 
-METHODS = ["lscm", "arap", "flipfree", "lae"]
+METHODS = ["lscm", "arap", "flipfree", "lae", "geodesic", "relax"]
 PIECES = [("one", "one piece"), ("auto", "automatic pieces")]
+# The first seed's mesh methods have no one-piece mode: their pieces grow around initial curves
+# (mesh_pieces.h) until every face is covered, so they have the automatic row only.
+PIECE_METHODS = {"geodesic", "relax"}
+ROWS = [(m, p, pname) for m in METHODS for p, pname in PIECES if not (m in PIECE_METHODS and p == "one")]
 
 
 def parse_time(path):
@@ -79,11 +85,19 @@ def main(out_dir, sizes, readme):
         faces.update({n: int(f) for n, f in zip(sizes, old) if f.isdigit()})
     m_load = re.search(r"<!-- methods:begin -->\s*Load average at the start ([^(]*?) \(", text)
     old_load = m_load.group(1) if m_load else "?"
+    # Rows kept already by the earlier table keep the load of the run that made them (so that after
+    # several partial runs each kept row still names its own run's load, not the last run's).
+    kept_load = {}
+    m_kept = re.search(r"Rows kept from earlier runs, each with its own baseline and smallest time: (.*?)\.\n", text)
+    if m_kept:
+        for rows, kept_run_load in re.findall(r"\s*([^()]+?) \(load average at the start ([^()]*)\);?", m_kept.group(1)):
+            for label in rows.split("; "):
+                kept_load[label.strip()] = kept_run_load
     for (tag, m, p, n), (t, rep) in cases.items():
         if rep and rep.get("faces"):
             faces[n] = rep["faces"]
     ran = {(m, p) for (tag, m, p, n) in cases}
-    kept = [f"{m}, {pname}" for m in METHODS for p, pname in PIECES if (m, p) not in ran
+    kept = [f"{m}, {pname}" for m, p, pname in ROWS if (m, p) not in ran
             and len(previous) > 0 and f"{m}, {pname}" in previous[0]
             and any(c.strip() not in ("", "-") for c in previous[0][f"{m}, {pname}"].split("|")[2:-1])]
 
@@ -103,8 +117,9 @@ def main(out_dir, sizes, readme):
                f"(`taskset -c 0`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
                f"`unfurl flatten` (reading, flattening, checks, writing), in brackets the ratio to the smallest "
                f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand)."
-               + (f" Rows kept from the earlier run (load average at its start {old_load}; its own baseline and "
-                  f"smallest time): {'; '.join(kept)}."
+               + (" Rows kept from earlier runs, each with its own baseline and smallest time: " + "; ".join(
+                   f"{'; '.join(k for k in kept if kept_load.get(k, old_load) == load)} (load average at the start {load})"
+                   for load in dict.fromkeys(kept_load.get(k, old_load) for k in kept)) + "."
                   if kept else ""))
     out.append("")
     head = "| method | " + " | ".join(f"{faces.get(n, '?')} faces" for n in sizes) + " |"
@@ -128,10 +143,9 @@ def main(out_dir, sizes, readme):
             return f"{rep['pieces']} / {iso:.4f} / {rep['flipped']}" if iso is not None else f"{rep['pieces']} / - / {rep['flipped']}"
         return "-"
 
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(0, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(0, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "time") for n in sizes) + " |"))
     row_of = row
     if any(k[0] == "base" for k in cases) or len(previous) > 1 and any(previous[1].get(k) for k in kept):
         out.append("")
@@ -140,36 +154,33 @@ def main(out_dir, sizes, readme):
         out.append("")
         out.append(head)
         out.append("|---|" + "---:|" * len(sizes))
-        for m in METHODS:
-            for p, pname in PIECES:
-                cells = []
-                for n in sizes:
-                    b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
-                    if not b or "cpu" not in b[0]:
-                        cells.append(cell(("base", m, p, n), "time") if b else "-")
-                    elif not nw or "cpu" not in nw[0]:
-                        cells.append(f"{b[0]['cpu']:.2f}")
-                    else:
-                        cells.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
-                out.append(row_of(1, m, p, pname, f"| {m}, {pname} | " + " | ".join(cells) + " |"))
+        for m, p, pname in ROWS:
+            cells = []
+            for n in sizes:
+                b, nw = cases.get(("base", m, p, n)), cases.get(("new", m, p, n))
+                if not b or "cpu" not in b[0]:
+                    cells.append(cell(("base", m, p, n), "time") if b else "-")
+                elif not nw or "cpu" not in nw[0]:
+                    cells.append(f"{b[0]['cpu']:.2f}")
+                else:
+                    cells.append(f"{b[0]['cpu']:.2f} ({b[0]['cpu'] / nw[0]['cpu']:.2f})")
+            out.append(row_of(1, m, p, pname, f"| {m}, {pname} | " + " | ".join(cells) + " |"))
     out.append("")
     out.append("Peak memory (maximum resident set size of the run, MB; the new build):")
     out.append("")
     out.append(head)
     out.append("|---|" + "---:|" * len(sizes))
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(2, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(2, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "rss") for n in sizes) + " |"))
     out.append("")
     out.append("Pieces / area-weighted mean isometric distortion / flipped triangles of each result (the new build):")
     out.append("")
     out.append(head)
     out.append("|---|" + "---:|" * len(sizes))
-    for m in METHODS:
-        for p, pname in PIECES:
-            out.append(row(3, m, p, pname,
-                           f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |"))
+    for m, p, pname in ROWS:
+        out.append(row(3, m, p, pname,
+                       f"| {m}, {pname} | " + " | ".join(cell(("new", m, p, n), "quality") for n in sizes) + " |"))
     text = open(readme).read()
     begin, end = "<!-- methods:begin -->", "<!-- methods:end -->"
     block = begin + "\n" + "\n".join(out) + "\n" + end
