@@ -26,8 +26,8 @@ bool all_positive(const MatrixX3i& F, const MatrixX2d& U) {
 
 }  // namespace
 
-FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
-                                               const FlipFreeNewtonOptions& opts) {
+FlipFreeMinimiserResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
+                                                  const FlipFreeNewtonOptions& opts) {
   if (opts.max_iterations < 0) throw InvalidInput(error_message(kWhere, "max_iterations must be >= 0"));
   if (!(opts.tolerance >= 0)) throw InvalidInput(error_message(kWhere, "tolerance must be >= 0"));
   if (!(opts.step_fraction > 0 && opts.step_fraction < 1))
@@ -39,13 +39,13 @@ FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, 
       throw InvalidInput(
           error_message(kWhere, "the start has a flipped or degenerate triangle (face row " + std::to_string(t) + ")"));
   }
-  FlipFreeNewtonResult res;
+  FlipFreeMinimiserResult res;
   MatrixX2d U = std::move(U0), G, P(U.rows(), 2), Utrial;
   Eigen::SparseMatrix<double> H;
   double E = energy(U, &G, &H);
   res.energy.push_back(E);
   if (E <= opts.energy_floor) {
-    res.stop = FlipFreeNewtonResult::Stop::Floor;
+    res.stop = FlipFreeMinimiserResult::Stop::Floor;
     res.U = std::move(U);
     return res;
   }
@@ -69,20 +69,20 @@ FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, 
       if (!solved) throw SolverError(error_message(kWhere, "the damped Newton system could not be factored"));
       const double slope = g.dot(p);
       if (!(slope < 0)) {  // no descent left in floating point
-        res.stop = -slope <= 2 * opts.tolerance * E ? FlipFreeNewtonResult::Stop::Tolerance
-                                                    : FlipFreeNewtonResult::Stop::Stalled;
+        res.stop = -slope <= 2 * opts.tolerance * E ? FlipFreeMinimiserResult::Stop::Tolerance
+                                                    : FlipFreeMinimiserResult::Stop::Stalled;
         stop = true;
         break;
       }
       if (-0.5 * slope <= opts.tolerance * E) {
-        res.stop = FlipFreeNewtonResult::Stop::Tolerance;
+        res.stop = FlipFreeMinimiserResult::Stop::Tolerance;
         stop = true;
         break;
       }
       Eigen::Map<Eigen::VectorXd>(P.data(), n) = p;
       const double cap = opts.step_fraction * max_flip_free_step(F, U, P);
       if (!(cap * P.cwiseAbs().maxCoeff() > 1e-14 * U.cwiseAbs().maxCoeff())) {  // pressed against a fold
-        res.stop = FlipFreeNewtonResult::Stop::Stalled;
+        res.stop = FlipFreeMinimiserResult::Stop::Stalled;
         stop = true;
         break;
       }
@@ -119,7 +119,7 @@ FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, 
       } else if (lambda * 100 <= kLambdaMax) {
         lambda *= 100;  // the model was wrong far out: a shorter, steeper step
       } else {
-        res.stop = FlipFreeNewtonResult::Stop::Stalled;
+        res.stop = FlipFreeMinimiserResult::Stop::Stalled;
         stop = true;
       }
       if (accepted) {
@@ -128,7 +128,7 @@ FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, 
         res.energy.push_back(E);
         res.iterations = it + 1;
         if (E <= opts.energy_floor) {
-          res.stop = FlipFreeNewtonResult::Stop::Floor;
+          res.stop = FlipFreeMinimiserResult::Stop::Floor;
           stop = true;
         }
       }

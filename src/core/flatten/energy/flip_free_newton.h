@@ -16,6 +16,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/flatten/energy/flip_free_minimiser_result.h"
 #include "core/flatten/progress.h"
 #include "core/mesh/tri_mesh.h"
 
@@ -33,19 +34,6 @@ struct FlipFreeNewtonOptions {
   Progress* progress = nullptr;
 };
 
-struct FlipFreeNewtonResult {
-  enum class Stop { Tolerance, Floor, Stalled, MaxIterations };
-  MatrixX2d U;                 ///< the last iterate (every triangle of F positive)
-  std::vector<double> energy;  ///< E of the start and of every iterate
-  int iterations = 0;
-  int factorizations = 0;  ///< numeric factorisations (more than iterations where mu had to grow)
-  int capped_steps = 0;    ///< iterations whose first trial step was cut by the flip-free bound
-  Stop stop = Stop::MaxIterations;
-  /// Tolerance or floor met. Stalled (no decrease even with the heaviest damping) and
-  /// MaxIterations are not converged.
-  bool converged() const { return stop == Stop::Tolerance || stop == Stop::Floor; }
-};
-
 /// E(U); with `grad` given, dE/dU written to it (#V x 2); with `hessian` given, the positive
 /// semi-definite matrix (2 #V x 2 #V, unknown 2v + c, at least its lower triangle with every
 /// diagonal entry; the same pattern on every call).
@@ -56,7 +44,8 @@ using EnergyWithHessian =
 /// oriented. Throws InvalidInput naming the first triangle when U0 has one of signed area <= 0, or
 /// for options out of range (max_iterations < 0, tolerance < 0, step_fraction outside (0, 1),
 /// lambda <= 0); SolverError when the damped system cannot be factored at any damping.
-FlipFreeNewtonResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
-                                               const FlipFreeNewtonOptions& opts = {});
+/// Stops as FlipFreeMinimiserResult says (Tolerance, Floor, Stalled or MaxIterations; never Stationary).
+FlipFreeMinimiserResult minimise_flip_free_newton(const EnergyWithHessian& energy, const MatrixX3i& F, MatrixX2d U0,
+                                                  const FlipFreeNewtonOptions& opts = {});
 
 }  // namespace unfurl

@@ -108,7 +108,7 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     no.progress = opts.progress;
     const FoldBarrier barrier{E.faces(), E.face_area2()};
     const LengthAreaHessian hessian(E);
-    const FlipFreeNewtonResult r = minimise_flip_free_newton(
+    const FlipFreeMinimiserResult r = minimise_flip_free_newton(
         [&E, &barrier, &hessian](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
           const double e = G ? E.value_and_gradient(U, *G) : E.value(U);
           if (H) hessian.assemble(U, barrier.x0, *H);

@@ -32,9 +32,9 @@ TEST(FlipFreeNewton, MinimisesAQuadraticInOneStepUpToTheDamping) {
   MatrixX2d T = xy(m);
   T.col(0) *= 2.0;                                                             // a stretch: no fold on the way
   const MatrixX2d U0 = xy(m) + MatrixX2d::Constant(m.num_vertices(), 2, 0.3);  // moved, no fold
-  const FlipFreeNewtonResult r =
+  const FlipFreeMinimiserResult r =
       minimise_flip_free_newton(pull_to(T), m.F, U0, {.tolerance = 0, .energy_floor = 1e-24});
-  EXPECT_EQ(r.stop, FlipFreeNewtonResult::Stop::Floor);
+  EXPECT_EQ(r.stop, FlipFreeMinimiserResult::Stop::Floor);
   EXPECT_TRUE(r.converged());
   EXPECT_LT((r.U - T).cwiseAbs().maxCoeff(), 1e-12);
   // The first step leaves lambda / (1 + lambda) = 1e-8 of the error, E 1e-16 of the start's.
@@ -48,7 +48,7 @@ TEST(FlipFreeNewton, NeverCrossesAFoldEvenWhenTheMinimumIsTheMirrorImage) {
   const TriMesh m = test::grid_disc(5);
   MatrixX2d T = xy(m);
   T.col(1) *= -1;  // every triangle flipped at the minimum
-  const FlipFreeNewtonResult r = minimise_flip_free_newton(pull_to(T), m.F, xy(m), {.max_iterations = 100});
+  const FlipFreeMinimiserResult r = minimise_flip_free_newton(pull_to(T), m.F, xy(m), {.max_iterations = 100});
   EXPECT_TRUE((signed_double_areas(m.F, r.U).array() > 0).all());
   EXPECT_LT(r.energy.back(), 0.8 * r.energy.front());  // it moved towards T as far as a fold allows
   EXPECT_GT(r.capped_steps, 0);                        // and the bound is what stopped it going further
