@@ -13,6 +13,7 @@
 #endif
 
 #include "core/error.h"
+#include "core/flatten/energy/factor_threads.h"
 #include "core/mesh/disjoint_sets.h"
 
 namespace unfurl {
@@ -131,6 +132,7 @@ LocalGlobalSolver::LocalGlobalSolver(LocalGlobalTerms terms, int num_points, con
 #ifdef UNFURL_HAVE_CHOLMOD
   factor_->ldlt.setMode(n_free_ >= Factor::kSupernodalFrom ? Eigen::CholmodSupernodalLLt : Eigen::CholmodLDLt);
   factor_->ldlt.cholmod().print = 0;  // failures are reported through factored()
+  limit_factor_threads();
 #endif
   factor_->ldlt.compute(L);
   factored_ = factor_->ldlt.info() == Eigen::Success;

@@ -2,6 +2,8 @@
 
 #include <Eigen/SparseCholesky>
 
+#include "core/flatten/energy/factor_threads.h"
+
 #ifdef UNFURL_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
@@ -47,6 +49,7 @@ bool SparsePsdSolver::factorize(const Eigen::SparseMatrix<double>& H, double shi
 #ifdef UNFURL_HAVE_CHOLMOD
   if (f.use_super) {
     f.super.setShift(shift);
+    limit_factor_threads();
     f.super.factorize(H);
     f.factored = f.super.info() == Eigen::Success;
     return f.factored;

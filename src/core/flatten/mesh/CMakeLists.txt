@@ -12,10 +12,11 @@ if(UNFURL_USE_CHOLMOD)
   find_library(UNFURL_CHOLMOD_LIBRARY cholmod)
   if(UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY)
     message(STATUS "Mesh solvers: CHOLMOD (${UNFURL_CHOLMOD_LIBRARY})")
-    set_source_files_properties(lscm_solver.cpp ../energy/local_global.cpp ../energy/sparse_psd_solver.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/src/core
+    set_source_files_properties(lscm_solver.cpp ../energy/local_global.cpp ../energy/sparse_psd_solver.cpp ../energy/factor_threads.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/src/core
                                 PROPERTIES COMPILE_DEFINITIONS UNFURL_HAVE_CHOLMOD=1)
     target_include_directories(unfurl_core SYSTEM PRIVATE ${UNFURL_CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(unfurl_core PRIVATE ${UNFURL_CHOLMOD_LIBRARY})
+    # libgomp (which CHOLMOD links) for energy/factor_threads.h: its API only, no -fopenmp.
+    target_link_libraries(unfurl_core PRIVATE ${UNFURL_CHOLMOD_LIBRARY} gomp)
   else()
     message(STATUS "Mesh solvers: Eigen SimplicialLDLT (CHOLMOD not found)")
   endif()

@@ -12,6 +12,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.h"
+#include "core/flatten/energy/factor_threads.h"
 #include "core/flatten/mesh/triangle_frame.h"
 #include "core/mesh/disjoint_sets.h"
 
@@ -51,6 +52,7 @@ struct LscmSolver::Factor {
     supernodal = H.rows() >= kSupernodalFrom;
     if (supernodal) {
       llt.cholmod().print = 0;  // failures are reported by the caller's SolverError
+      limit_factor_threads();
       llt.compute(H);
       return llt.info() == Eigen::Success;
     }

@@ -3,3 +3,8 @@ target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp)
 target_sources(unfurl_tests PRIVATE length_area_energy_test.cpp flip_free_lbfgs_test.cpp)
 target_sources(unfurl_tests PRIVATE length_area_hessian_test.cpp flip_free_newton_test.cpp)
 target_sources(unfurl_tests PRIVATE symmetric_dirichlet_test.cpp sparse_psd_solver_test.cpp)
+target_sources(unfurl_tests PRIVATE factor_threads_test.cpp)
+if(UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY AND UNFURL_USE_CHOLMOD)
+  # The test reads OpenMP's setting through libgomp, as factor_threads.cpp sets it.
+  set_source_files_properties(factor_threads_test.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/tests PROPERTIES COMPILE_DEFINITIONS UNFURL_HAVE_CHOLMOD=1)
+endif()
