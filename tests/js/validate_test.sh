@@ -10,7 +10,13 @@ unfurl=$1 work=$2 cgal=$3
 meshes=$cgal/data/meshes
 if [ ! -f "$meshes/mushroom.off" ]; then
   [ -f /usr/share/doc/libcgal-dev/data.tar.gz ] || { echo "SKIP: libcgal-demo's meshes are not installed (setup.sh)"; exit 77; }
-  mkdir -p "$cgal" && tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$cgal" data/meshes
+  # Into a folder of its own, then renamed into place (atomic; fails harmlessly once another test
+  # process has done it), so the tests reading these files in parallel never see half of them.
+  tmp="$cgal/extracting-$$"
+  mkdir -p "$tmp" && tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$tmp" data/meshes
+  mv -T "$tmp/data" "$cgal/data" 2>/dev/null || true
+  rm -rf "$tmp"
+  [ -f "$meshes/mushroom.off" ] || { echo "libcgal-demo's meshes could not be extracted into $cgal" >&2; exit 1; }
 fi
 here=$(cd "$(dirname "$0")" && pwd)
 command -v node >/dev/null || { echo "SKIP: node is not installed (setup.sh)"; exit 77; }
