@@ -1,9 +1,8 @@
 #include "core/flatten/mesh/free_region_sweep.h"
 
 #include <cmath>
-#include <functional>
-#include <queue>
-#include <utility>
+
+#include "core/flatten/mesh/edge_dijkstra.h"
 
 namespace unfurl {
 
@@ -22,29 +21,12 @@ int FreeRegionSweep::sweep(int source, const std::vector<unsigned char>& free_fa
     parent_[static_cast<size_t>(v)] = -1;
   }
   touched_.clear();
-  // The loop of edge_distances, step for step (same queue, same order of relaxations): the same
-  // distances and parents.
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  d_[static_cast<size_t>(source)] = 0;
+  // The loop of edge_distances (edge_dijkstra.h): the same distances and parents.
   touched_.push_back(source);
-  q.push({0.0, source});
-  while (!q.empty()) {
-    const auto [du, u] = q.top();
-    q.pop();
-    if (du > d_[static_cast<size_t>(u)]) continue;
-    for (int e = g_.start[static_cast<size_t>(u)]; e < g_.start[static_cast<size_t>(u) + 1]; ++e) {
-      if (!entry_borders_free_face(g_, free_face, e)) continue;
-      const int w = g_.nbr[static_cast<size_t>(e)];
-      const double dw = du + g_.len[static_cast<size_t>(e)];
-      if (dw < d_[static_cast<size_t>(w)]) {
-        if (std::isinf(d_[static_cast<size_t>(w)])) touched_.push_back(w);
-        d_[static_cast<size_t>(w)] = dw;
-        parent_[static_cast<size_t>(w)] = u;
-        q.push({dw, w});
-      }
-    }
-  }
+  const int sources[] = {source};
+  detail::edge_dijkstra(
+      g_, sources, d_, &parent_, [&](int e) { return entry_borders_free_face(g_, free_face, e); },
+      [&](int w) { touched_.push_back(w); });
   int best = source;
   for (int v : touched_) {
     const double dv = d_[static_cast<size_t>(v)], db = d_[static_cast<size_t>(best)];
