@@ -149,7 +149,7 @@ int turning_rises(const SmoothCurveResult& r) {
   int rises = 0;
   const std::vector<double>& h = r.turning_history;
   for (size_t k = 1; k < h.size(); ++k)
-    if (h[k] - h[k - 1] > 1e-9 * h[0]) ++rises;
+    if (h[k] - h[k - 1] > kTurningRiseAllowed * h[0]) ++rises;
   return rises;
 }
 

@@ -52,9 +52,6 @@ constexpr double kStill = 1e-6;
 constexpr double kRounding = 1e-13;
 // An edge point within this share of its edge from an end tries to pass that vertex (step C).
 constexpr double kNear = 0.05;
-// The rise of the history (share of its first value) beyond which the result reports a problem: far
-// above the rounding of the sums (docs/curve_smoothing.md, "Monotone decrease").
-constexpr double kRiseAllowed = 1e-9;
 
 bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
   return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
@@ -881,7 +878,7 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
                   res.max_segment_deviation, opts.max_deviation);
     res.problems.push_back(buf);
   }
-  if (opts.monotone && rise > kRiseAllowed * res.turning_history[0]) {
+  if (opts.monotone && rise > kTurningRiseAllowed * res.turning_history[0]) {
     std::snprintf(buf, sizeof buf, "the total turning rose by %.3g rad in sweep %d (beyond rounding)", rise, rise_at);
     res.problems.push_back(buf);
   }

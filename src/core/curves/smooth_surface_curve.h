@@ -93,6 +93,11 @@ enum class SmoothStop { converged, target_reached, iteration_limit };
 const char* smooth_stop_name(SmoothStop s);
 
 /// The smoothed curve and its figures.
+/// The rise of the turning history from one sweep to the next, as a share of its first value, beyond
+/// which a rise is not rounding: the monotone mode reports a larger one as a problem, and the viewer
+/// counts the rises above it (docs/curve_smoothing.md, "Monotone decrease").
+inline constexpr double kTurningRiseAllowed = 1e-9;
+
 struct SmoothCurveResult {
   SurfaceCurve curve;                          ///< on the mesh (check_surface_curves passes), same name and closedness
   int iterations = 0;                          ///< sweeps run
