@@ -109,9 +109,12 @@ void BM_ProjectPicks(benchmark::State& state) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
-void smooth_curve(benchmark::State& state, const Case& c, bool monotone) {
+enum class Mode { standard, monotone, free };
+
+void smooth_curve(benchmark::State& state, const Case& c, Mode mode) {
   SmoothCurveOptions o;
-  o.monotone = monotone;
+  o.monotone = mode == Mode::monotone;
+  o.free = mode == Mode::free;
   o.max_deviation = static_cast<double>(state.range(0));
   SmoothCurveResult r;
   for (auto _ : state) {
@@ -121,6 +124,7 @@ void smooth_curve(benchmark::State& state, const Case& c, bool monotone) {
   state.counters["points_in"] = static_cast<double>(c.curve.points.size());
   state.counters["points_out"] = static_cast<double>(r.curve.points.size());
   state.counters["sweeps"] = r.iterations;
+  state.counters["sweeps_run"] = r.sweeps;
   state.counters["turning_before"] = r.turning_before;
   state.counters["turning_after"] = r.turning_after;
   state.counters["deviation"] = r.max_deviation;                  // farthest point from the initial curve, mm
@@ -129,10 +133,12 @@ void smooth_curve(benchmark::State& state, const Case& c, bool monotone) {
   state.counters["faces"] = c.mesh.num_faces();
 }
 
-void BM_SmoothCurve(benchmark::State& state) { smooth_curve(state, the_case(), false); }
-void BM_SmoothCurveMonotone(benchmark::State& state) { smooth_curve(state, the_case(), true); }
-void BM_SmoothLongCurve(benchmark::State& state) { smooth_curve(state, the_long_case(), false); }
-void BM_SmoothLongCurveMonotone(benchmark::State& state) { smooth_curve(state, the_long_case(), true); }
+void BM_SmoothCurve(benchmark::State& state) { smooth_curve(state, the_case(), Mode::standard); }
+void BM_SmoothCurveMonotone(benchmark::State& state) { smooth_curve(state, the_case(), Mode::monotone); }
+void BM_SmoothCurveFree(benchmark::State& state) { smooth_curve(state, the_case(), Mode::free); }
+void BM_SmoothLongCurve(benchmark::State& state) { smooth_curve(state, the_long_case(), Mode::standard); }
+void BM_SmoothLongCurveMonotone(benchmark::State& state) { smooth_curve(state, the_long_case(), Mode::monotone); }
+void BM_SmoothLongCurveFree(benchmark::State& state) { smooth_curve(state, the_long_case(), Mode::free); }
 
 // A real disc (libcgal-demo's mushroom.off) cut along 4 isolines of x into 5 strips; range(0) = 0:
 // the cut alone, 1: the cut and LSCM on its pieces (flatten_cut).
@@ -191,6 +197,8 @@ BENCHMARK(BM_DrawCurve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProjectPicks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothCurveMonotone)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothCurveFree)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothLongCurve)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothLongCurveMonotone)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmoothLongCurveFree)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CutAndFlatten)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

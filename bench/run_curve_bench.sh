@@ -23,7 +23,7 @@ out = ["<!-- curves:begin -->",
        f"mushroom.off ({int(rows['BM_CutAndFlatten/0']['faces'])} triangles, a disc) cut along {int(rows['BM_CutAndFlatten/0']['curves'])} isolines of x (4 levels) into {int(rows['BM_CutAndFlatten/0']['pieces'])} pieces,",
        f"then flatten_cut with lscm ({int(rows['BM_CutAndFlatten/1']['charts'])} charts, {int(rows['BM_CutAndFlatten/1']['problems'])} problems from check_flattening, which the time includes).",
        "",
-       "| benchmark | CPU ms | / Dijkstra drawing (baseline) | points in -> out | sweeps | turning before -> after (rad) | deviation, points / segments (mm) | problems |",
+       "| benchmark | CPU ms | / Dijkstra drawing (baseline) | points in -> out | steps (sweeps run) | turning before -> after (rad) | deviation, points / segments (mm) | problems |",
        "|---|---|---|---|---|---|---|---|"]
 for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_distances, the drawing before A*; baseline)"),
                     ("BM_DrawCurve", "draw_surface_curve (128 A* legs)"),
@@ -32,15 +32,19 @@ for name, label in [("BM_DrawCurveDijkstra", "128 legs by full Dijkstra (edge_di
                     ("BM_SmoothCurve/3", "smooth_surface_curve, max_deviation 3 mm"),
                     ("BM_SmoothCurveMonotone/1", "the same, monotone, max_deviation 1 mm"),
                     ("BM_SmoothCurveMonotone/3", "the same, monotone, max_deviation 3 mm"),
+                    ("BM_SmoothCurveFree/1", "the same, free, max_deviation 1 mm"),
+                    ("BM_SmoothCurveFree/3", "the same, free, max_deviation 3 mm"),
                     ("BM_SmoothLongCurve/1", "smooth_surface_curve, the long curve (384 picks), max_deviation 1 mm"),
                     ("BM_SmoothLongCurve/3", "smooth_surface_curve, the long curve, max_deviation 3 mm"),
                     ("BM_SmoothLongCurveMonotone/1", "the same, monotone, max_deviation 1 mm"),
                     ("BM_SmoothLongCurveMonotone/3", "the same, monotone, max_deviation 3 mm"),
+                    ("BM_SmoothLongCurveFree/1", "the same, free, max_deviation 1 mm"),
+                    ("BM_SmoothLongCurveFree/3", "the same, free, max_deviation 3 mm"),
                     ("BM_CutAndFlatten/0", "cut_along_curves alone (mushroom.off, the isolines)"),
                     ("BM_CutAndFlatten/1", "cut_along_curves + flatten_cut (lscm) of the pieces")]:
     b = rows[name]
     pts = f"{int(b['points_in'])} -> {int(b['points_out'])}" if "points_in" in b else ""
-    sw = str(int(b["sweeps"])) if "sweeps" in b else ""
+    sw = (str(int(b["sweeps"])) + (f" ({int(b['sweeps_run'])})" if "sweeps_run" in b else "")) if "sweeps" in b else ""
     tt = f"{b['turning_before']:.1f} -> {b['turning_after']:.2f}" if "turning_before" in b else ""
     dev = f"{b['deviation']:.4f} / {b['segment_deviation']:.4f}" if "deviation" in b else ""
     pr = str(int(b["problems"])) if "problems" in b else ""

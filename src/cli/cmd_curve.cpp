@@ -28,7 +28,8 @@ const char* const kCurveHelp =
     "usage: unfurl curve draw <mesh-file> --points v:I,J,...|p:X,Y,Z/X,Y,Z/... [--closed] [--name N]\n"
     "                         [--units U] --out CURVES.json\n"
     "       unfurl curve smooth <mesh-file> <curves.json> --max-deviation D [--balance B]\n"
-    "                         [--max-iterations N] [--min-decrease X] [--monotone] [--units U] --out SMOOTH.json\n"
+    "                         [--max-iterations N] [--min-decrease X] [--monotone] [--free] [--units U]\n"
+    "                         --out SMOOTH.json\n"
     "       unfurl curve isolines <mesh-file> --field F (--levels N | --values A,B,...)\n"
     "                         [--from v:I,J,...|p:X,Y,Z/...|CURVES.json:K] [--distance heat|edges]\n"
     "                         [--units U] --out CURVES.json\n"
@@ -48,14 +49,16 @@ const char* const kCurveHelp =
     "the geodesic curvature is lowered while every point stays on the surface and within\n"
     "--max-deviation mm of the initial curve (3D distance to the initial polyline). --balance in [0, 1)\n"
     "leans towards the initial curve (0: as smooth as the bound allows; default 0); --max-iterations\n"
-    "bounds the sweeps (default 200); --min-decrease stops once 30 sweeps lowered the least turning by\n"
-    "less than this share of the input's turning (default 1e-4; 0: until no point moves). --monotone\n"
-    "takes a sweep only when it does not raise the total turning (else one of steps that each do not),\n"
-    "so it never rises from sweep to sweep (it can stop at more turning than the default, which\n"
-    "returns the sweep of least turning).\n"
-    "Prints per curve the sweeps, why it stopped, the total turning and mean |k_g| before and after, and\n"
-    "the deviation reached; problems (the iteration limit) are warnings. docs/curve_smoothing.md has\n"
-    "the method.\n"
+    "bounds the steps (default 200); --min-decrease stops once 30 sweeps lowered the least turning by\n"
+    "less than this share of the input's turning (default 1e-4; 0: until no point moves). The total\n"
+    "turning never rises from step to step: a step is the first of up to 10 free sweeps whose total\n"
+    "does not exceed the last step's, else a sweep of checked steps that each do not raise it.\n"
+    "--monotone makes every step one sweep (one free sweep, else the checked one: slower, and it can\n"
+    "stop at more turning); --free takes every sweep unchecked (the turning can rise; the sweep of\n"
+    "least turning is returned).\n"
+    "Prints per curve the sweeps run (and the steps they made), why it stopped, the total turning and\n"
+    "mean |k_g| before and after, and the deviation reached; problems (the iteration limit) are\n"
+    "warnings. docs/curve_smoothing.md has the method.\n"
     "\n"
     "isolines: the level sets of a vertex field as curves of the file (points on edges, closed where\n"
     "they close), which --cuts, curve smooth and the viewer read. --field is distance (the geodesic\n"
@@ -166,6 +169,8 @@ int curve_smooth(const ParsedArgs& a) {
     if (!(o.min_decrease >= 0)) throw UsageError("--min-decrease: must be >= 0");
   }
   o.monotone = a.has("--monotone");
+  o.free = a.has("--free");
+  if (o.monotone && o.free) throw UsageError("--monotone, --free: choose one");
   OutputSet outputs;
   outputs.declare("--out", *out, OutputKind::json);
   const std::string &file = surface.label, &curves = surface.rest[0];
@@ -183,10 +188,11 @@ int curve_smooth(const ParsedArgs& a) {
     std::snprintf(
         line, sizeof line,
         "curve %zu%s: %d sweeps (%s), points %zu -> %zu, turning %.4g -> %.4g rad, mean |k_g| %.4g -> %.4g /mm, "
-        "length %.4g -> %.4g mm, deviation %.4g mm of %.4g\n",
-        k, set.curves[k].name.empty() ? "" : (" (" + set.curves[k].name + ")").c_str(), r.iterations,
+        "length %.4g -> %.4g mm, deviation %.4g mm of %.4g%s\n",
+        k, set.curves[k].name.empty() ? "" : (" (" + set.curves[k].name + ")").c_str(), r.sweeps,
         smooth_stop_name(r.stop), set.curves[k].points.size(), r.curve.points.size(), r.turning_before, r.turning_after,
-        r.mean_kg_before, r.mean_kg_after, r.length_before, r.length_after, r.max_deviation, o.max_deviation);
+        r.mean_kg_before, r.mean_kg_after, r.length_before, r.length_after, r.max_deviation, o.max_deviation,
+        r.sweeps != r.iterations ? (", in " + std::to_string(r.iterations) + " steps").c_str() : "");
     msg << line;
     for (const std::string& p : r.problems)
       std::cerr << "unfurl: warning: " << curves << ": curve " << k << ": " << p << "\n";
@@ -310,7 +316,7 @@ int cmd_curve(const Args& args) {
       {{"--points", "--name", "--units", "--out", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
         "--field", "--levels", "--values", "--from", "--distance", "--surface", "--grid", "--domain"},
        {"--param"},
-       {"--closed", "--monotone"}},
+       {"--closed", "--monotone", "--free"}},
       "curve");
   if (a.help) {
     std::cout << kCurveHelp << kCurveSurfaceHelp << kUnitsHelp;
@@ -322,12 +328,13 @@ int cmd_curve(const Args& args) {
     throw UsageError("curve: unknown action '" + verb + "' (draw, smooth or isolines)");
   // A flag of another action is a mistake, not silently ignored.
   const std::vector<std::string> own =
-      verb == "draw" ? std::vector<std::string>{"--points", "--name", "--closed"}
-      : verb == "smooth"
-          ? std::vector<std::string>{"--max-deviation", "--balance", "--max-iterations", "--min-decrease", "--monotone"}
-          : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
-  for (const char* f : {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations",
-                        "--min-decrease", "--monotone", "--field", "--levels", "--values", "--from", "--distance"})
+      verb == "draw"     ? std::vector<std::string>{"--points", "--name", "--closed"}
+      : verb == "smooth" ? std::vector<std::string>{"--max-deviation", "--balance",  "--max-iterations",
+                                                    "--min-decrease",  "--monotone", "--free"}
+                         : std::vector<std::string>{"--field", "--levels", "--values", "--from", "--distance"};
+  for (const char* f :
+       {"--points", "--name", "--closed", "--max-deviation", "--balance", "--max-iterations", "--min-decrease",
+        "--monotone", "--free", "--field", "--levels", "--values", "--from", "--distance"})
     if (a.has(f) && std::find(own.begin(), own.end(), f) == own.end())
       throw UsageError(std::string(f) + ": not an option of curve " + verb);
   if (verb == "draw") return curve_draw(a);

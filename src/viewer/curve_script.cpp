@@ -33,6 +33,7 @@ void configure_curve_tool(AppState& state, const ViewerOptions& opt) {
   if (opt.max_deviation) tool.smoothing.max_deviation = *opt.max_deviation;
   if (opt.balance) tool.smoothing.balance = *opt.balance;
   if (opt.monotone) tool.smoothing.monotone = true;
+  if (opt.free) tool.smoothing.free = true;
   if (!opt.cuts_path.empty()) tool.path = opt.cuts_path;  // the panel's file box starts at the file
   if (!opt.save_curves.empty()) tool.path = opt.save_curves;
   if (opt.cuts) {
@@ -81,7 +82,9 @@ std::string curve_tool_report(const AppState& state) {
   if (tool.smoothed_count > 0) {
     std::snprintf(line, sizeof line, "curve tool: last smoothing %d curve(s) in %.2f ms (balance %.3g%s)\n",
                   tool.smoothed_count, tool.smooth_ms, tool.smoothing.balance,
-                  tool.smoothing.monotone ? ", monotone" : "");
+                  tool.smoothing.monotone ? ", monotone"
+                  : tool.smoothing.free   ? ", free"
+                                          : "");
     out += line;
   }
   if (!tool.error.empty()) out += "curve tool error: " + tool.error + "\n";

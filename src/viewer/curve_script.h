@@ -11,7 +11,7 @@
 namespace unfurl::viewer {
 
 /// The curve tool's settings from the command line (--curve-tool, --max-deviation, --balance,
-/// --monotone, --cuts).
+/// --monotone, --free, --cuts).
 void configure_curve_tool(AppState& state, const ViewerOptions& opt);
 
 /// A scripted click at window position `at` with the curve tool on: adds the surface point under it
@@ -23,7 +23,7 @@ bool scripted_curve_click(AppState& state, const std::array<double, 2>& at, bool
 /// The lines a scripted run prints about the curve tool at the end: one per curve ("curve K (name):
 /// closed, P picks, jagged N points, smoothed M points in S sweeps (stop), deviation X of D mm,
 /// turning A -> B rad, rose in K of S sweeps"), how long the last smoothing took (with the balance
-/// and ", monotone" when on), and the cut of the shown result.
+/// and ", monotone" or ", free" when on), and the cut of the shown result.
 std::string curve_tool_report(const AppState& state);
 
 }  // namespace unfurl::viewer

@@ -92,8 +92,8 @@ void finish_curve(CurveTool& tool);
 bool remove_curve(CurveTool& tool, int k);
 
 /// The sweeps of r whose total turning rose above the sweep before's (turning_history) by more than
-/// kTurningRiseAllowed of the input's: the rounding the monotone mode allows (smooth_surface_curve.h),
-/// so 0 with `monotone` unless the result also reports the rise as a problem.
+/// kTurningRiseAllowed of the input's: the rounding the smoothing allows (smooth_surface_curve.h),
+/// so 0 unless `free` or the result also reports the rise as a problem.
 int turning_rises(const SmoothCurveResult& r);
 
 /// Marks every curve for smoothing again (after the options changed).

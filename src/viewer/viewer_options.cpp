@@ -57,6 +57,7 @@ std::vector<std::string> known_flags() {
                                     "--max-deviation",
                                     "--balance",
                                     "--monotone",
+                                    "--free",
                                     "--save-curves",
                                     "--isolines",
                                     "--isoline-levels",
@@ -106,7 +107,7 @@ std::string viewer_usage() {
          "                     [--view catmull|flat|split|pattern|heat] [--heat FIELD] [--click X,Y]...\n"
          "                     [--isolines FIELD|distance] [--isoline-levels N] [--cuts CURVES.json]\n"
          "                     [--curve-tool [--close-curve] [--cut-curves] [--save-curves FILE]]\n"
-         "                     [--max-deviation D] [--balance B] [--monotone]\n"
+         "                     [--max-deviation D] [--balance B] [--monotone] [--free]\n"
          "                     [--frames N] [--screenshot out.png] [--export out.gltf [--gltf-layout 3d|flat|both]]\n"
          "                     [--size WxH]\n"
          "                     [--reflatten-threshold T] [--reflatten-iterations N]\n"
@@ -133,8 +134,9 @@ std::string viewer_usage() {
          "the method (one that takes meshes) and shows the curves in the curve tool.\n"
          "--curve-tool turns the curve tool on: the --click points draw a seam curve on the surface (joined by\n"
          "shortest paths), closed with --close-curve, smoothed within --max-deviation D mm (default 1) with\n"
-         "closeness --balance B in [0, 1) (default 0), --monotone keeping the turning from rising sweep to\n"
-         "sweep, as `unfurl curve smooth` takes them; --cut-curves then\n"
+         "closeness --balance B in [0, 1) (default 0), the turning never rising from step to step (--monotone:\n"
+         "every step one sweep; --free: the free iteration, whose turning can rise), as `unfurl curve smooth`\n"
+         "takes them; --cut-curves then\n"
          "cuts along the tool's curves and flattens the pieces, --save-curves FILE writes them at the end.\n"
          "--click X,Y clicks window position (X, Y) once the first result is ready (repeatable: on a mesh\n"
          "file the clicked vertices make one curve, which grows a piece after the last click); then\n"
@@ -281,6 +283,10 @@ ViewerOptions parse_viewer_options(int argc, const char* const* argv) {
       if (!(*o.balance >= 0 && *o.balance < 1)) bad(a, "must be in [0, 1)");
     } else if (a == "--monotone") {
       o.monotone = true;
+      if (o.free) bad(a, "--free is given too: choose one");
+    } else if (a == "--free") {
+      o.free = true;
+      if (o.monotone) bad(a, "--monotone is given too: choose one");
     } else if (a == "--save-curves") {
       o.save_curves = value();
     } else if (a == "--isolines") {

@@ -48,14 +48,15 @@ struct ViewerOptions {
   /// The curve tool, scripted: --curve-tool turns it on (the --click points then draw a seam curve,
   /// joined by shortest paths, instead of growing a piece); --close-curve closes that curve after the
   /// last click and --cut-curves then cuts along the tool's curves (as the panel's buttons do);
-  /// --max-deviation D, --balance B and --monotone set its smoothing (as `unfurl curve smooth` takes
+  /// --max-deviation D, --balance B, --monotone and --free set its smoothing (as `unfurl curve smooth` takes
   /// them);
   /// --save-curves FILE writes its curves at the end (as the panel's save).
   bool curve_tool = false;
   bool close_curve = false;
   bool cut_curves = false;
   std::optional<double> max_deviation, balance;
-  bool monotone = false;  ///< --monotone: SmoothCurveOptions::monotone (the turning never rises sweep to sweep)
+  bool monotone = false;  ///< --monotone: SmoothCurveOptions::monotone (every step one sweep)
+  bool free = false;      ///< --free: SmoothCurveOptions::free (the free iteration; the turning can rise)
   std::string save_curves;
   std::string isolines;                             ///< --isolines FIELD: a vertex field or "distance" ("": none)
   int isoline_levels = 10;                          ///< --isoline-levels N

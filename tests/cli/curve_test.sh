@@ -106,6 +106,17 @@ expect 2 "curve isolines: give one of --levels N and --values A,B,..." \
 expect 2 "--max-deviation: not an option of curve isolines" \
   curve isolines "$TMP/plane.obj" --field gauss --levels 2 --max-deviation 1 --out "$TMP/x.json"
 
+# The modes: --monotone (one sweep per step) and --free (the free iteration, every sweep taken: as
+# many sweeps as steps, so no "in N steps"); not both.
+expect 0 - curve smooth "$TMP/plane.obj" "$TMP/c.json" --max-deviation 0.5 --monotone --out "$TMP/sm.json"
+grep -qE "^curve 0 \(cut\): [0-9]+ sweeps \((converged|iteration limit)\), points" "$TMP/out" && pass ||
+  fail "monotone figures: $(cat "$TMP/out")"
+expect 0 - curve smooth "$TMP/plane.obj" "$TMP/c.json" --max-deviation 0.5 --free --out "$TMP/sf.json"
+grep -qE "^curve 0 \(cut\): [0-9]+ sweeps \((converged|iteration limit)\), points [0-9]+ -> [0-9]+, .*of 0.5$" "$TMP/out" &&
+  pass || fail "free figures: $(cat "$TMP/out")"
+expect 2 "--monotone, --free: choose one" \
+  curve smooth "$TMP/plane.obj" "$TMP/c.json" --max-deviation 0.5 --monotone --free --out "$TMP/x.json"
+
 # Errors: one line each.
 expect 1 "$TMP/c.json: drawn on a mesh of 441 vertices, $TMP/small.obj has 3" \
   curve smooth "$TMP/small.obj" "$TMP/c.json" --max-deviation 1 --out "$TMP/x.json"

@@ -502,8 +502,8 @@ TEST(CurveTool, AResultForAnEarlierClosenessIsDropped) {
 // The panel's "monotone" checkbox sets tool.smoothing.monotone and restales the curves (as --monotone
 // does through configure_curve_tool); the live smoothing (the worker job a frame sends) then runs the
 // monotone mode: its turning history never rises beyond rounding, and it is the result
-// smooth_surface_curve gives with `monotone` (the default never takes the monotone mode's free
-// sweeps, nor reaches this curve).
+// smooth_surface_curve gives with `monotone` (one sweep per step: no compound step, which the
+// default takes, nor the default's curve). The default's history never rises either.
 TEST(CurveTool, TheMonotoneCheckboxMakesTheLiveSmoothingsTurningNeverRise) {
   SphereViewer v;
   v.click_circle(9, 55);
@@ -518,8 +518,9 @@ TEST(CurveTool, TheMonotoneCheckboxMakesTheLiveSmoothingsTurningNeverRise) {
     EXPECT_TRUE(c.smoothed->problems.empty());
   };
   smooth_live();
-  const SmoothCurveResult free_result = *c.smoothed;
-  EXPECT_EQ(free_result.free_sweeps, 0);
+  const SmoothCurveResult free_result = *c.smoothed;  // the default's
+  EXPECT_GT(free_result.compound_steps, 0);
+  EXPECT_EQ(turning_rises(free_result), 0);
 
   tool.smoothing.monotone = true;  // the checkbox
   smooth_live();
@@ -530,6 +531,7 @@ TEST(CurveTool, TheMonotoneCheckboxMakesTheLiveSmoothingsTurningNeverRise) {
   EXPECT_EQ(turning_rises(r), 0);
   EXPECT_LT(r.turning_after, r.turning_before);
   EXPECT_GT(r.free_sweeps, 0);
+  EXPECT_EQ(r.compound_steps, 0);
   SmoothCurveOptions monotone = tool.smoothing;
   const SmoothCurveResult here = smooth_surface_curve(*v.state.source_graph, c.jagged, monotone);
   expect_same_curve(r.curve, here.curve);
@@ -538,7 +540,7 @@ TEST(CurveTool, TheMonotoneCheckboxMakesTheLiveSmoothingsTurningNeverRise) {
   tool.smoothing.monotone = false;
   smooth_live();
   expect_same_curve(c.smoothed->curve, free_result.curve);
-  EXPECT_EQ(c.smoothed->free_sweeps, 0);
+  EXPECT_EQ(c.smoothed->compound_steps, free_result.compound_steps);
 
   // --monotone on the command line sets the same option.
   ViewerOptions opt;

@@ -289,6 +289,24 @@ TEST(ViewerOptions, CutsAndTheCurveToolAsTheCommandLineTakesThem) {
 namespace unfurl::viewer {
 namespace {
 
+// --free sets the free iteration (as `unfurl curve smooth --free`), off unless asked, and excludes
+// --monotone in either order.
+TEST(ViewerOptions, FreeSetsTheFreeIterationAndExcludesMonotone) {
+  EXPECT_FALSE(parse({"mesh.off", "--curve-tool"}).free);
+  const ViewerOptions f = parse({"mesh.off", "--curve-tool", "--free"});
+  EXPECT_TRUE(f.free);
+  EXPECT_FALSE(f.monotone);
+  EXPECT_NE(viewer_usage().find("[--free]"), std::string::npos);
+  EXPECT_EQ(error_of({"mesh.off", "--curve-tool", "--monotone", "--free"}).find("--free"), 0u);
+  EXPECT_EQ(error_of({"mesh.off", "--curve-tool", "--free", "--monotone"}).find("--monotone"), 0u);
+}
+
+}  // namespace
+}  // namespace unfurl::viewer
+
+namespace unfurl::viewer {
+namespace {
+
 // The pattern flags (issue 15, part 4) as `unfurl flatten` takes them, through the parsers they
 // share (cli/parse/pattern_values.h): the same values set, the same texts refused with the same line.
 TEST(ViewerOptions, PatternFlagsAreParsedAsUnfurlFlattenParsesThem) {

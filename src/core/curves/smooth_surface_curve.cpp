@@ -36,6 +36,10 @@ using namespace curve_geometry;
 // remaining offset of 1.0 after 500 sweeps.
 constexpr double kOmega = 1.6;
 constexpr int kPatience = 30;
+// The most free sweeps of one compound step (smooth_surface_curve below): the free iteration's
+// rises are repaid within this many sweeps on the tests and benchmarks before it reaches its least
+// turning (docs/curve_smoothing.md, "Monotone decrease").
+constexpr int kLookahead = 10;
 // The coarse step (Smoother::coarse) runs after every sweep from this one on. Earlier, while the
 // jagged curve's points still split and merge at most vertices, straightening its stretches leads
 // to a stationary curve of more turning (the benchmark's sphere at 1 mm: 76.6 rad from sweep 1,
@@ -44,7 +48,7 @@ constexpr int kCoarseFrom = 20;
 // An edge point that moved less than this share of its edge counts as still: its neighbours are not
 // revisited for its sake in the next sweep.
 constexpr double kStill = 1e-6;
-// monotone: the change of rounding size (radians per turning term compared) within which a step
+// Checked steps: the change of rounding size (radians per turning term compared) within which a step
 // counts as leaving the turning as it is (Smoother::lowers): a term computed from coordinates of
 // size X with segments of length l is off by about 2^-52 X / l, 1e-14 rad for X = 100 mm and l = 1
 // mm. Without it a step whose exact change is zero (a bend moved along a curve turning one way)
@@ -62,7 +66,7 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 class Smoother {
  public:
   Smoother(const MeshGraph& g, const MatrixX3d& initial, bool closed, const SmoothCurveOptions& o)
-      : g_(g), mesh_(*g.mesh), o_(o), dist_(initial, closed, o.max_deviation) {}
+      : g_(g), mesh_(*g.mesh), o_(o), checked_(!o.free), dist_(initial, closed, o.max_deviation) {}
 
   double deviation(const Eigen::Vector3d& x) const { return dist_.nearest(x).distance; }
   bool inside(const Eigen::Vector3d& x) { return dist_.within(x, o_.max_deviation, hint_); }
@@ -94,7 +98,7 @@ class Smoother {
   };
 
   // Whether replacing the r points at m by cand_ keeps every segment it makes inside the envelope and,
-  // with `monotone`, does not raise the total turning (raises_turning). refused_by_turning_ says
+  // in a checked sweep (checked_), does not raise the total turning (raises_turning). refused_by_turning_ says
   // which test refused.
   bool acceptable(const State& q, size_t r) {
     refused_by_turning_ = false;
@@ -108,7 +112,7 @@ class Smoother {
       prev = &p;
     }
     if (!inside(*prev, c)) return false;
-    if (!o_.monotone) return true;
+    if (!checked_) return true;
     refused_by_turning_ = raises_turning(q, r);
     return !refused_by_turning_;
   }
@@ -243,7 +247,7 @@ class Smoother {
       cand_.clear();
       return acceptable(q, 1);
     }
-    if (o_.monotone && p.kind == SurfacePoint::Kind::Vertex && split_vertex(q, a, p.v0, c, 1)) return true;
+    if (checked_ && p.kind == SurfacePoint::Kind::Vertex && split_vertex(q, a, p.v0, c, 1)) return true;
     cand_.assign(1, p);
     return acceptable(q, 1);
   }
@@ -380,8 +384,8 @@ class Smoother {
     out.reserve(n + 16);
     od.reserve(n + 16);
     // The end of its edge an edge point is near (within kNear of the edge's length; -1: none).
-    // (monotone; else within the snap margin, the free iteration's C).
-    const double near = o_.monotone ? kNear : o_.snap * (1 + 1e-9);
+    // (checked sweeps; in free sweeps within the snap margin, the free iteration's C).
+    const double near = checked_ ? kNear : o_.snap * (1 + 1e-9);
     const auto near_vertex = [&](const SurfacePoint& p) {
       if (p.kind != SurfacePoint::Kind::Edge) return -1;
       if (p.t <= near) return p.v0;
@@ -437,14 +441,14 @@ class Smoother {
       if (w >= 0) {
         size_t j = i + 1;
         const size_t end = closed ? n : n - 1;
-        if (o_.monotone)
+        if (checked_)
           while (j < end && cur[j].kind == SurfacePoint::Kind::Edge && (cur[j].v0 == w || cur[j].v1 == w)) ++j;
         else
           while (j < end && near_vertex(cur[j]) == w) ++j;
         const SurfacePoint vw = SurfacePoint::at_vertex(w);
         const SurfacePoint& c = q.at(m + static_cast<long>(j - i));
         if (!same_vertex(a, vw) && !same_vertex(c, vw) && out.size() + 1 + (n - j) >= min_count) {
-          const bool split = o_.monotone && split_vertex(q, a, w, c, j - i);
+          const bool split = checked_ && split_vertex(q, a, w, c, j - i);
           if (!split) cand_.assign(1, vw);
           if (split || acceptable(q, j - i)) {
             emit_cand();
@@ -456,7 +460,7 @@ class Smoother {
       const SurfacePoint c = q.at(m + 1);
       if (remaining >= min_count && same_vertex(a, b)) {  // a repeated point
         cand_.clear();
-        if (!o_.monotone || !raises_turning(q, 1)) {
+        if (!checked_ || !raises_turning(q, 1)) {
           emit_cand();
           continue;
         }
@@ -597,8 +601,8 @@ class Smoother {
         SurfacePoint p = pts[k];
         p.t = std::clamp((*t)[worst - 1], o_.snap, 1 - o_.snap);
         if (std::abs(p.t - pts[k].t) > kStill && inside(pts[(k + n - 1) % n], p) && inside(p, pts[(k + 1) % n]) &&
-            (o_.monotone ? keeps_turning(pts, closed, k + n - 1, k + n + 1, [&] { std::swap(pts[k], p); })
-                         : (std::swap(pts[k], p), true))) {
+            (checked_ ? keeps_turning(pts, closed, k + n - 1, k + n + 1, [&] { std::swap(pts[k], p); })
+                      : (std::swap(pts[k], p), true))) {
           src_[k] = -1;
           dirty[k] = dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = 1;
           ++moved;
@@ -636,13 +640,13 @@ class Smoother {
         if (b - (a + far) >= 3) todo.emplace_back(a + far, b);
         continue;
       }
-      // monotone: taken only when the turning of the anchors and the stretch does not rise (for
+      // Checked: taken only when the turning of the anchors and the stretch does not rise (for
       // balance 0 the straight stretch cannot raise it when the directions of the segments it
       // replaces span less than pi).
       const auto swap_stretch = [&] {
         for (size_t i = 1; i <= m; ++i) std::swap(pts[(a + i) % n].t, t_new[i - 1]);
       };
-      if (o_.monotone) {
+      if (checked_) {
         if (!keeps_turning(pts, closed, a, b, swap_stretch)) continue;
       } else {  // the free iteration moves only the points that change by more than kStill
         for (size_t i = 1; i <= m; ++i)
@@ -664,6 +668,7 @@ class Smoother {
   const MeshGraph& g_;
   const TriMesh& mesh_;
   const SmoothCurveOptions& o_;
+  const bool checked_;  // every step is taken only when it does not raise the turning (not `free`)
   PolylineDistance dist_;
   int hint_ = -1;  // the initial segment of the last envelope query (the sweep walks along the curve)
 
@@ -729,6 +734,7 @@ void check_options(const SmoothCurveOptions& o) {
   if (!(o.target_mean_abs_kg >= 0) || !std::isfinite(o.target_mean_abs_kg))
     throw InvalidInput(error_message("target_mean_abs_kg", "must be >= 0"));
   if (!(o.snap > 0 && o.snap < 0.5)) throw InvalidInput(error_message("snap", "must be in (0, 0.5)"));
+  if (o.monotone && o.free) throw InvalidInput(error_message("monotone, free", "choose one"));
 }
 
 }  // namespace
@@ -777,50 +783,77 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   Eigen::VectorXd T = snapped ? surface_curve_turning(g, work).turning : before.turning, T_next;
   const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
-  // monotone: every sweep is taken only when it does not raise the total turning (a free sweep whose
-  // total does not exceed the last, else a sweep of checked steps), so the history does not rise but
-  // by rounding. The sweep returned is the one of least turning: with monotone the last, or where the
-  // last sweeps only moved the turning by rounding, one of them within that rounding.
+  // Every step is taken only when it does not raise the total turning, so the history does not rise
+  // but by rounding (with `free`: every sweep is taken). A step is a compound step (up to kLookahead
+  // free sweeps, the first whose total does not exceed the last step's; with `monotone` one free
+  // sweep) or, when none of them does, a checked sweep from the last step's curve, every step of
+  // which keeps the turning. The sweep returned is the one of least turning: the last, or where the
+  // last steps only moved the turning by rounding, one of them within that rounding.
   res.stop = SmoothStop::iteration_limit;
   SurfaceCurve best = work;
   double best_t = t_prev;
   int since = 0, best_it = 0;
   std::vector<char> dirty(work.points.size(), 1);
-  // monotone: each sweep is first tried free (steps unchecked, over-relaxed) and taken when its total
-  // does not exceed the last; else the checked sweep, every step of which keeps the turning, is taken.
   SmoothCurveOptions free_opts = opts;
   free_opts.monotone = false;
+  free_opts.free = true;
   std::optional<Smoother> free_sm;
-  if (opts.monotone) free_sm.emplace(g, X0, initial.closed, free_opts);
-  std::vector<char> free_dirty;
+  if (!opts.free) free_sm.emplace(g, X0, initial.closed, free_opts);
+  const int lookahead = opts.monotone ? 1 : kLookahead;
+  // The free sweeps' curve, its flags and turning terms; pos: the index of the last step's curve on
+  // the free sweeps' path (the sweep count that starts the coarse step: the free iteration's, as long
+  // as no window of free sweeps failed).
+  std::vector<SurfacePoint> trial;
+  std::vector<char> trial_dirty;
+  Eigen::VectorXd T_trial;
+  int pos = 0;
   double t_last = t_prev;
   for (int it = 1; it <= opts.max_iterations; ++it) {
     double total = INFINITY;
+    int spent = 0;  // sweeps run for this step
     if (free_sm) {
-      free_dirty = dirty;
-      std::vector<SurfacePoint> next = free_sm->sweep(work.points, initial.closed, free_dirty);
-      if (it >= kCoarseFrom) free_sm->coarse(next, initial.closed, free_dirty);
-      total = total_turning(g, next, initial.closed, T, free_sm->src_, T_next);
-      if (total <= t_last) {
-        work.points = std::move(next);
-        dirty.swap(free_dirty);
-        ++res.free_sweeps;
+      trial = work.points;
+      trial_dirty = dirty;
+      T_trial = T;
+      for (int k = 1; k <= lookahead; ++k) {
+        std::vector<SurfacePoint> next = free_sm->sweep(trial, initial.closed, trial_dirty);
+        if (pos + k >= kCoarseFrom) free_sm->coarse(next, initial.closed, trial_dirty);
+        const double t = total_turning(g, next, initial.closed, T_trial, free_sm->src_, T_next);
+        ++spent;
+        trial.swap(next);
+        std::swap(T_trial, T_next);
+        if (t <= t_last) {
+          work.points.swap(trial);
+          dirty.swap(trial_dirty);
+          std::swap(T, T_trial);
+          total = t;
+          pos += k;
+          res.free_sweeps += k;
+          if (k > 1) ++res.compound_steps;
+          break;
+        }
+        if (std::none_of(trial_dirty.begin(), trial_dirty.end(), [](char d) { return d != 0; })) break;
       }
+      if (!(total <= t_last)) res.discarded_sweeps += spent;
     }
     if (!(total <= t_last)) {
       work.points = sm.sweep(work.points, initial.closed, dirty);
-      if (it >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
+      if (pos + 1 >= kCoarseFrom) sm.coarse(work.points, initial.closed, dirty);
       // Only the terms of points that moved or whose neighbours did are computed again.
       total = total_turning(g, work.points, initial.closed, T, sm.src_, T_next);
+      std::swap(T, T_next);
+      ++pos;
+      ++spent;
+      if (!opts.free) ++res.checked_sweeps;
     }
+    res.sweeps += spent;
     t_last = total;
-    std::swap(T, T_next);
     res.turning_history.push_back(total);
     if (total < best_t - opts.min_decrease * res.turning_history[0])
       since = 0;
     else
-      ++since;
-    if (total < best_t || (opts.monotone && total == best_t)) best = work, best_t = total, best_it = it;
+      since += opts.monotone ? 1 : spent;
+    if (total < best_t || (!opts.free && total == best_t)) best = work, best_t = total, best_it = it;
     const auto mean_abs_kg = [&] {
       const double L = curve_length(mesh, work.points, initial.closed);
       return L > 0 ? total / L : 0.0;
@@ -878,7 +911,7 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
                   res.max_segment_deviation, opts.max_deviation);
     res.problems.push_back(buf);
   }
-  if (opts.monotone && rise > kTurningRiseAllowed * res.turning_history[0]) {
+  if (!opts.free && rise > kTurningRiseAllowed * res.turning_history[0]) {
     std::snprintf(buf, sizeof buf, "the total turning rose by %.3g rad in sweep %d (beyond rounding)", rise, rise_at);
     res.problems.push_back(buf);
   }

@@ -30,29 +30,35 @@
 /// or C that would leave the envelope is not taken. From sweep 20 on, each sweep ends with the coarse
 /// step (stretch_fixpoint.h): every stretch of points the envelope did not hold moves at once to the
 /// fixed point of S1 on its unfolded strip of faces, when all its segments stay in the envelope
-/// (else the stretch is split at its point farthest from the initial curve). By default the result
-/// is the sweep with the least total turning (the history rises in sweeps where points pass
-/// vertices).
+/// (else the stretch is split at its point farthest from the initial curve). Such sweeps, taken as
+/// they come, are the free iteration (`free`): its total turning rises in sweeps where points pass
+/// vertices (a crossing of a vertex of positive angle defect costs turning, Gauss-Bonnet) and the
+/// result is its sweep of least turning.
 ///
-/// With `monotone` (docs/curve_smoothing.md, "Monotone decrease") the total turning after each sweep
-/// (`turning_history`) is at most the one before, by construction, for every balance. Each sweep is
-/// first run as above and taken when its total does not exceed the last; else a checked sweep is
-/// taken, in which a step is taken only when the terms it changes (those of the points from the one
-/// before it to the one after it, or of a stretch and its two anchors) do not rise in sum: S1 tries
-/// the over-relaxed step, then the full step onto the chord and its halvings; a step landing on a
-/// vertex passes it in the same move (the landing and S2's split of that vertex together); C is the
-/// passing of a vertex by the run of points on its edges after an edge point within 5% of it. The
-/// full S1 step, its parts, S2 at any scale in (0, 1] and M cannot raise the turning in exact
-/// arithmetic (the chord's direction lies between those of the segments it replaces); the
-/// overshoot, a landing on a vertex of positive angle defect (Gauss-Bonnet), C and the coarse step
-/// can, and are then refused. A step whose change is within rounding (1e-13 rad per term) is taken
-/// when it shortens the curve, so the history rises by rounding only (a rise beyond 1e-9 of the
-/// input's turning is reported as a problem). With balance > 0 the targets lean towards the initial
-/// curve and a step is still taken only where it does not raise the turning: the balance holds
-/// points back, it never buys closeness with turning. The result is the sweep of least turning, the
-/// last or one within rounding of it. It stops at more turning than the default on the meshes of a
-/// sphere, where the crossings of positive-defect vertices it refuses are the way to the great
-/// circle, and takes more sweeps.
+/// By default (docs/curve_smoothing.md, "Monotone decrease") the total turning after each step
+/// (`turning_history`) is at most the one before, by construction, for every balance. A step is
+///   - a compound step: free sweeps are run from the last step's curve, up to 10 of them, and the
+///     first whose total does not exceed the last step's is taken (the sweeps before it, which rose,
+///     are intermediate states of the one step, never results), so the descent crosses the turning
+///     barriers of vertices as the free iteration does (a safeguard of the kind of the watchdog
+///     technique, Chamberlain et al. 1982, on the total turning);
+///   - else a checked sweep from the last step's curve (the free sweeps discarded), in which a step is
+///     taken only when the terms it changes (those of the points from the one before it to the one
+///     after it, or of a stretch and its two anchors) do not rise in sum: S1 tries the over-relaxed
+///     step, then the full step onto the chord and its halvings; a step landing on a vertex passes it
+///     in the same move (the landing and S2's split of that vertex together); C is the passing of a
+///     vertex by the run of points on its edges after an edge point within 5% of it. The full S1 step,
+///     its parts, S2 at any scale in (0, 1] and M cannot raise the turning in exact arithmetic (the
+///     chord's direction lies between those of the segments it replaces); the overshoot, a landing on
+///     a vertex of positive angle defect, C and the coarse step can, and are then refused.
+/// `monotone` makes every step one sweep (one free sweep, else the checked sweep): slower, and on
+/// the meshes of a sphere it stops at more turning, where the crossings of positive-defect vertices
+/// it refuses are the way to the great circle. A step whose change is within rounding (1e-13 rad per
+/// term) is taken when it shortens the curve, so the history rises by rounding only (a rise beyond
+/// kTurningRiseAllowed of the input's turning is reported as a problem). With balance > 0 the targets
+/// lean towards the initial curve and a checked step is still taken only where it does not raise the
+/// turning: the balance holds points back, it never buys closeness with turning. The result is the
+/// step of least turning, the last or one within rounding of it.
 #include <string>
 #include <vector>
 
@@ -80,10 +86,14 @@ struct SmoothCurveOptions {
   /// that vertex. The spacing bound: consecutive points in a triangle T are at least snap * h_min(T)
   /// apart (h_min the smallest altitude of T) and at most the longest edge of T.
   double snap = 0.002;
-  /// Never let the total turning rise from sweep to sweep (see above and docs/curve_smoothing.md,
-  /// "Monotone decrease"). Off by default: on a sphere's mesh it stops at a curve of more turning,
-  /// farther from the great circle, than the default's least, and it takes more sweeps.
+  /// Every step one sweep (one free sweep, else the checked sweep; no compound steps): the turning
+  /// never rises from sweep to sweep, as by default from step to step. Off by default: on a sphere's
+  /// mesh it stops at a curve of more turning, farther from the great circle, and takes more sweeps.
   bool monotone = false;
+  /// The free iteration: every sweep taken unchecked, so the turning history can rise (points passing
+  /// vertices, the over-relaxation); the result is its sweep of least turning. Off by default (not
+  /// with `monotone`); it reaches at most the default's quality, in about the same time.
+  bool free = false;
 };
 
 /// Why the iterations ended.
@@ -94,13 +104,13 @@ const char* smooth_stop_name(SmoothStop s);
 
 /// The smoothed curve and its figures.
 /// The rise of the turning history from one sweep to the next, as a share of its first value, beyond
-/// which a rise is not rounding: the monotone mode reports a larger one as a problem, and the viewer
+/// which a rise is not rounding: the smoothing (but `free`) reports a larger one as a problem, and the viewer
 /// counts the rises above it (docs/curve_smoothing.md, "Monotone decrease").
 inline constexpr double kTurningRiseAllowed = 1e-9;
 
 struct SmoothCurveResult {
   SurfaceCurve curve;                          ///< on the mesh (check_surface_curves passes), same name and closedness
-  int iterations = 0;                          ///< sweeps run
+  int iterations = 0;                          ///< steps taken (a sweep or a compound step of sweeps; `sweeps` below)
   double turning_before = 0;                   ///< total turning of the input, radians (curve_turning.h)
   double turning_after = 0;                    ///< of the result
   double bending_before = 0;                   ///< bending energy of the input (the integral of k_g^2 ds), 1/mm
@@ -113,15 +123,25 @@ struct SmoothCurveResult {
   /// mm: at least max_deviation; the steps keep it within the bound too.
   double max_segment_deviation = 0;
   SmoothStop stop = SmoothStop::converged;
-  /// Total turning after the input's near-vertex points are snapped ([0]) and after each sweep:
-  /// non-increasing with `monotone` (up to rounding; see above); by default it can rise.
+  /// Total turning after the input's near-vertex points are snapped ([0]) and after each step:
+  /// non-increasing (up to rounding; see above) but with `free`, where it can rise.
   std::vector<double> turning_history;
-  /// The sweep returned (0: the input after snapping): the one of least turning (with `monotone` the
-  /// last or one whose turning is within rounding of the last).
+  /// The step returned (0: the input after snapping): the one of least turning, the last or one whose
+  /// turning is within rounding of the last (with `free` any sweep).
   int best_iteration = 0;
-  /// monotone: the sweeps taken free (unchecked steps, their total not above the last); the others
-  /// were checked step by step.
+  /// The free sweeps taken (unchecked steps, their total not above the last step's: alone or ending a
+  /// compound step; 0 with `free`, where no sweep is checked).
   int free_sweeps = 0;
+  /// The steps made of more than one free sweep (the default's compound steps).
+  int compound_steps = 0;
+  /// The free sweeps run and not taken (a window whose sweeps all ended above the last step's
+  /// turning, followed by a checked sweep).
+  int discarded_sweeps = 0;
+  /// The steps taken as a checked sweep (every step in it keeping the turning), each after the free
+  /// sweeps it discarded.
+  int checked_sweeps = 0;
+  /// All the sweeps run: free_sweeps + discarded_sweeps + checked_sweeps (with `free`: iterations).
+  int sweeps = 0;
   std::vector<std::string> problems;  ///< what the result's own check found (empty when none)
 };
 

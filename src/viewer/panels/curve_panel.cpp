@@ -65,8 +65,9 @@ void draw_curve_panel(AppState& state) {
   ImGui::SameLine();
   if (ImGui::Button("end")) finish_curve(tool);
 
-  // The smoothing's parameters (smooth_surface_curve.h): max deviation, closeness and the monotone
-  // mode; every curve is smoothed again when one changes.
+  // The smoothing's parameters (smooth_surface_curve.h): max deviation, closeness and the mode (the
+  // default's compound steps, monotone's one sweep per step, the free iteration); every curve is
+  // smoothed again when one changes.
   const double edge = state.source_graph->mean_edge;
   const double dev_lo = 0.05 * edge, dev_hi = 20.0 * edge;
   bool changed = ImGui::SliderScalar("max deviation", ImGuiDataType_Double, &tool.smoothing.max_deviation, &dev_lo,
@@ -74,10 +75,15 @@ void draw_curve_panel(AppState& state) {
   const double b_lo = 0.0, b_hi = 0.95;
   changed |= ImGui::SliderScalar("closeness", ImGuiDataType_Double, &tool.smoothing.balance, &b_lo, &b_hi, "%.2f");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as smooth as the deviation allows; towards 1: close to the drawn curve");
-  changed |= ImGui::Checkbox("monotone", &tool.smoothing.monotone);
+  if (ImGui::Checkbox("monotone", &tool.smoothing.monotone)) changed = true, tool.smoothing.free = false;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
-        "take a sweep only when it does not raise the total turning (slower; it can stop at more turning)");
+        "every step one sweep, taken only when it does not raise the total turning\n"
+        "(slower; it can stop at more turning than the default's steps of up to 10 sweeps)");
+  ImGui::SameLine();
+  if (ImGui::Checkbox("free", &tool.smoothing.free)) changed = true, tool.smoothing.monotone = false;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the free iteration: every sweep taken, the turning can rise; the sweep of least turning");
   if (changed) restale_curves(tool);
   if (tool.smoothed_count > 0)
     ImGui::TextDisabled("smoothed %d curve(s) in %.1f ms", tool.smoothed_count, tool.smooth_ms);

@@ -401,6 +401,130 @@ TEST(SmoothSurfaceCurve, TheTurningNeverRisesWithABalance) {
   }
 }
 
+// The same checks for the default options (compound steps of free sweeps, else a checked sweep):
+// the history never rises there either, on every case above.
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnThePlane) {
+  PlaneCase p;
+  for (double D : {0.1, 0.3, 1.0, 2.0}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "default, plane, D = " + std::to_string(D));
+  }
+  SmoothCurveOptions o;  // until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows
+  o.max_deviation = 10;
+  o.max_iterations = 3000;
+  o.min_decrease = 0;
+  const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
+  expect_turning_never_rises(r, "default, plane, D = 10, until still");
+  EXPECT_EQ(r.stop, SmoothStop::converged);
+  EXPECT_LT(r.turning_after, 0.01);
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheSphereLoops) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve wobbly = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
+  const SurfaceCurve tilted = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(g, wobbly, o), "default, sphere loop, D = " + std::to_string(D));
+    expect_turning_never_rises(smooth_surface_curve(g, tilted, o),
+                               "default, tilted sphere loop, D = " + std::to_string(D));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheNoisySphere) {
+  const TriMesh m = test::noisy(test::icosphere(4, 10), 0.2, 0.3, 17);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    expect_turning_never_rises(smooth_surface_curve(g, c, o), "default, noisy sphere, D = " + std::to_string(D));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheBenchmarksSphere) {
+  // The case of TheTurningNeverRisesOnTheBenchmarksSphere, with the default options.
+  const TriMesh m = test::uv_sphere(112, 112, 100.0);
+  const MeshGraph g = mesh_graph(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<Eigen::Vector3d> xs;
+  for (int k = 0; k < 128; ++k) {
+    const double a = 2 * M_PI * k / 128;
+    xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
+  }
+  const SurfaceCurve c = sketch(g, xs, true);
+  for (double D : {1.0, 3.0, 6.0}) {
+    SmoothCurveOptions o;
+    o.max_deviation = D;
+    const SmoothCurveResult r = smooth_surface_curve(g, c, o);
+    expect_turning_never_rises(r, "default, benchmark's sphere (112 x 112), D = " + std::to_string(D));
+    EXPECT_LT(r.turning_after, 0.5 * r.turning_before);
+    EXPECT_GT(r.max_deviation, 0.5 * D);
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultWithABalance) {
+  PlaneCase p;
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double beta : {0.3, 0.8}) {
+    SmoothCurveOptions o;
+    o.max_deviation = 2;
+    o.balance = beta;
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o),
+                               "default, plane, balance " + std::to_string(beta));
+    expect_turning_never_rises(smooth_surface_curve(g, c, o), "default, sphere loop, balance " + std::to_string(beta));
+  }
+}
+
+// The sweeps' account: every sweep run is taken (free, alone or in a compound step of 2 to 10, or
+// checked) or discarded (at most 10 before each checked sweep), and each step of the history is
+// one free sweep, one compound step or one checked sweep; `monotone` makes no compound step, `free`
+// takes every sweep as it comes. Here (the loop of ReturnsTheIterateOfLeastTurningBelowTheInputs,
+// whose free history rises in 25 of 52 sweeps) the default ends below the free iteration's least.
+TEST(SmoothSurfaceCurve, EverySweepRunIsTakenOrDiscarded) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
+  SmoothCurveOptions o;
+  o.max_deviation = 2;
+  SmoothCurveOptions mono = o, f = o;
+  mono.monotone = true;
+  f.free = true;
+  const SmoothCurveResult r = smooth_surface_curve(g, c, o), rm = smooth_surface_curve(g, c, mono),
+                          rf = smooth_surface_curve(g, c, f);
+  for (const SmoothCurveResult* x : {&r, &rm}) {
+    EXPECT_EQ(x->sweeps, x->free_sweeps + x->discarded_sweeps + x->checked_sweeps);
+    const int free_steps = x->iterations - x->checked_sweeps;
+    EXPECT_GE(free_steps, x->compound_steps);
+    EXPECT_GE(x->free_sweeps, free_steps + x->compound_steps);  // a compound step has 2 sweeps or more
+    EXPECT_LE(x->free_sweeps, free_steps + 9 * x->compound_steps);
+    EXPECT_LE(x->discarded_sweeps, 10 * x->checked_sweeps);
+  }
+  EXPECT_GT(r.compound_steps, 0);
+  EXPECT_EQ(rm.compound_steps, 0);
+  EXPECT_LE(rm.discarded_sweeps, rm.checked_sweeps);
+  EXPECT_EQ(rf.sweeps, rf.iterations);
+  EXPECT_EQ(rf.free_sweeps + rf.discarded_sweeps + rf.checked_sweeps + rf.compound_steps, 0);
+  int rises = 0;
+  for (size_t k = 1; k < rf.turning_history.size(); ++k) rises += rf.turning_history[k] > rf.turning_history[k - 1];
+  std::printf(
+      "free: %d sweeps, %d rises, least %.4f at %d; default: %d steps, %d sweeps run (%d free in %d steps, %d "
+      "of them compound; %d discarded, %d checked), %.4f; monotone: %d steps, %.4f\n",
+      rf.iterations, rises, rf.turning_after, rf.best_iteration, r.iterations, r.sweeps, r.free_sweeps,
+      r.iterations - r.checked_sweeps, r.compound_steps, r.discarded_sweeps, r.checked_sweeps, r.turning_after,
+      rm.iterations, rm.turning_after);
+  EXPECT_GT(rises, 0);
+  EXPECT_LT(r.turning_after, rf.turning_after);
+  SmoothCurveOptions both = mono;
+  both.free = true;
+  EXPECT_THROW(smooth_surface_curve(g, c, both), InvalidInput);
+}
+
 TEST(SmoothSurfaceCurve, RefusesOptionsOutOfRangeAndCurvesOffTheMesh) {
   PlaneCase p;
   SmoothCurveOptions o;
