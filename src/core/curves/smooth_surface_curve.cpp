@@ -38,8 +38,12 @@ constexpr double kOmega = 1.6;
 constexpr int kPatience = 30;
 // The most free sweeps of one compound step (smooth_surface_curve below): the free iteration's
 // rises are repaid within this many sweeps on the tests and benchmarks before it reaches its least
-// turning (docs/curve_smoothing.md, "Monotone decrease").
+// turning (docs/curve_smoothing.md, "Monotone decrease"). After a window whose sweeps were all
+// discarded the next one is half as long, down to kLookaheadLeast, and back to kLookahead once a
+// free sweep is taken: where the free sweeps do not descend (a balance > 0 pulls them back towards
+// the initial curve) fewer are run for nothing.
 constexpr int kLookahead = 10;
+constexpr int kLookaheadLeast = 3;
 // The coarse step (Smoother::coarse) runs after every sweep from this one on. Earlier, while the
 // jagged curve's points still split and merge at most vertices, straightening its stretches leads
 // to a stationary curve of more turning (the benchmark's sphere at 1 mm: 76.6 rad from sweep 1,
@@ -784,7 +788,7 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   const double t_prev = T.sum();
   res.turning_history.push_back(t_prev);
   // Every step is taken only when it does not raise the total turning, so the history does not rise
-  // but by rounding (with `free`: every sweep is taken). A step is a compound step (up to kLookahead
+  // but by rounding (with `free`: every sweep is taken). A step is a compound step (up to lookahead
   // free sweeps, the first whose total does not exceed the last step's; with `monotone` one free
   // sweep) or, when none of them does, a checked sweep from the last step's curve, every step of
   // which keeps the turning. The sweep returned is the one of least turning: the last, or where the
@@ -799,7 +803,8 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
   free_opts.free = true;
   std::optional<Smoother> free_sm;
   if (!opts.free) free_sm.emplace(g, X0, initial.closed, free_opts);
-  const int lookahead = opts.monotone ? 1 : kLookahead;
+  const int max_lookahead = opts.monotone ? 1 : kLookahead;
+  int lookahead = max_lookahead;
   // The free sweeps' curve, its flags and turning terms; pos: the index of the last step's curve on
   // the free sweeps' path (the sweep count that starts the coarse step: the free iteration's, as long
   // as no window of free sweeps failed).
@@ -830,11 +835,15 @@ SmoothCurveResult smooth_surface_curve(const MeshGraph& g, const SurfaceCurve& i
           pos += k;
           res.free_sweeps += k;
           if (k > 1) ++res.compound_steps;
+          lookahead = max_lookahead;
           break;
         }
         if (std::none_of(trial_dirty.begin(), trial_dirty.end(), [](char d) { return d != 0; })) break;
       }
-      if (!(total <= t_last)) res.discarded_sweeps += spent;
+      if (!(total <= t_last)) {
+        res.discarded_sweeps += spent;
+        lookahead = std::min(max_lookahead, std::max(kLookaheadLeast, lookahead / 2));
+      }
     }
     if (!(total <= t_last)) {
       work.points = sm.sweep(work.points, initial.closed, dirty);

@@ -37,11 +37,12 @@
 ///
 /// By default (docs/curve_smoothing.md, "Monotone decrease") the total turning after each step
 /// (`turning_history`) is at most the one before, by construction, for every balance. A step is
-///   - a compound step: free sweeps are run from the last step's curve, up to 10 of them, and the
-///     first whose total does not exceed the last step's is taken (the sweeps before it, which rose,
-///     are intermediate states of the one step, never results), so the descent crosses the turning
-///     barriers of vertices as the free iteration does (a safeguard of the kind of the watchdog
-///     technique, Chamberlain et al. 1982, on the total turning);
+///   - a compound step: free sweeps are run from the last step's curve, up to 10 of them (after a
+///     window of discarded sweeps the next is half as long, down to 3; back to 10 once one is taken),
+///     and the first whose total does not exceed the last step's is taken (the sweeps before it,
+///     which rose, are intermediate states of the one step, never results), so the descent crosses
+///     the turning barriers of vertices as the free iteration does (a safeguard of the kind of the
+///     watchdog technique, Chamberlain et al. 1982, on the total turning);
 ///   - else a checked sweep from the last step's curve (the free sweeps discarded), in which a step is
 ///     taken only when the terms it changes (those of the points from the one before it to the one
 ///     after it, or of a stretch and its two anchors) do not rise in sum: S1 tries the over-relaxed

@@ -293,9 +293,11 @@ void expect_turning_never_rises(const SmoothCurveResult& r, const std::string& w
     worst = std::max(worst, d);
     rises += d > allow;
   }
-  std::printf("%s: %d sweeps (%s, returned %d), turning %.4f -> %.4f rad, largest change per sweep %.3g, points %zu\n",
-              what.c_str(), r.iterations, smooth_stop_name(r.stop), r.best_iteration, r.turning_before, r.turning_after,
-              worst, r.curve.points.size());
+  std::printf(
+      "%s: %d steps of %d sweeps (%s, returned %d), turning %.4f -> %.4f rad, largest change per step %.3g, points "
+      "%zu\n",
+      what.c_str(), r.iterations, r.sweeps, smooth_stop_name(r.stop), r.best_iteration, r.turning_before,
+      r.turning_after, worst, r.curve.points.size());
   EXPECT_EQ(rises, 0) << what;
   // The result is the last sweep or one whose turning is within rounding of the last.
   const double returned = r.turning_history[static_cast<size_t>(r.best_iteration)];
