@@ -68,11 +68,12 @@ std::string curve_tool_report(const AppState& state) {
     out += line;
     if (c.smoothed) {
       const SmoothCurveResult& r = *c.smoothed;
-      std::snprintf(line, sizeof line,
-                    ", smoothed %zu points in %d sweeps (%s), deviation %.4g of %.4g mm, turning %.4g -> %.4g rad, "
-                    "rose in %d of %d sweeps",
-                    r.curve.points.size(), r.iterations, smooth_stop_name(r.stop), r.max_deviation,
-                    tool.smoothing.max_deviation, r.turning_before, r.turning_after, turning_rises(r), r.iterations);
+      std::snprintf(
+          line, sizeof line,
+          ", smoothed %zu points in %d steps of %d sweeps (%s), deviation %.4g of %.4g mm, turning %.4g -> %.4g "
+          "rad, rose in %d of %d steps",
+          r.curve.points.size(), r.iterations, r.sweeps, smooth_stop_name(r.stop), r.max_deviation,
+          tool.smoothing.max_deviation, r.turning_before, r.turning_after, turning_rises(r), r.iterations);
       out += line;
     } else {
       out += c.smooth ? ", not smoothed" : ", cut as loaded";

@@ -21,8 +21,8 @@ void configure_curve_tool(AppState& state, const ViewerOptions& opt);
 bool scripted_curve_click(AppState& state, const std::array<double, 2>& at, bool last, const ViewerOptions& opt);
 
 /// The lines a scripted run prints about the curve tool at the end: one per curve ("curve K (name):
-/// closed, P picks, jagged N points, smoothed M points in S sweeps (stop), deviation X of D mm,
-/// turning A -> B rad, rose in K of S sweeps"), how long the last smoothing took (with the balance
+/// closed, P picks, jagged N points, smoothed M points in S steps of W sweeps (stop), deviation X of D
+/// mm, turning A -> B rad, rose in K of S steps"), how long the last smoothing took (with the balance
 /// and ", monotone" or ", free" when on), and the cut of the shown result.
 std::string curve_tool_report(const AppState& state);
 

@@ -91,7 +91,7 @@ void finish_curve(CurveTool& tool);
 /// Removes curve k (false when out of range).
 bool remove_curve(CurveTool& tool, int k);
 
-/// The sweeps of r whose total turning rose above the sweep before's (turning_history) by more than
+/// The steps of r whose total turning rose above the step before's (turning_history) by more than
 /// kTurningRiseAllowed of the input's: the rounding the smoothing allows (smooth_surface_curve.h),
 /// so 0 unless `free` or the result also reports the rise as a problem.
 int turning_rises(const SmoothCurveResult& r);

@@ -135,13 +135,13 @@ if(TARGET unfurl-viewer)
       -DOBJ=${viewer_out}/viewer_grid_curves.obj
       "-DARGS=--method|lscm|--curve-tool|--click|380,300|--click|520,290|--click|600,350|--click|470,370|--close-curve|--cut-curves|--max-deviation|4|--save-curves|${viewer_curves}|--view|flat|--size|1000x600|--hide-panels"
       "-DCHECK_ARGS=16|--colour|F2BF00|0.0003|--colour|00A64D|0.0001|--colour|DB1F1A|0.001"
-      "-DEXPECT_OUTPUT=curve point 380,300: [(][-0-9., ]+[)] on (vertex|edge|face) .*saved 1 curve[(]s[)] to .*curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open")
+      "-DEXPECT_OUTPUT=curve point 380,300: [(][-0-9., ]+[)] on (vertex|edge|face) .*saved 1 curve[(]s[)] to .*curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ steps of [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open")
     set_tests_properties(viewer.curve_tool_clicks_smooths_and_cuts_under_xvfb PROPERTIES FIXTURES_SETUP viewer_curves)
     # --monotone (the curve panel's checkbox) reaches the smoothing: the same four clicks, the curve
-    # smoothed in the monotone mode, whose turning rose in none of its sweeps (without it, 13 of 28).
+    # smoothed in the monotone mode (one sweep per step), whose turning rose in none of its steps.
     viewer_test(curve_tool_monotone_turning_never_rises -DOBJ=${viewer_out}/viewer_grid_monotone.obj
       "-DARGS=--method|lscm|--curve-tool|--click|380,300|--click|520,290|--click|600,350|--click|470,370|--close-curve|--max-deviation|4|--monotone|--save-curves|${viewer_out}/viewer_curve_monotone.json|--view|flat|--size|1000x600|--hide-panels|--frames|2"
-      "-DEXPECT_OUTPUT=curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm, turning [0-9.e+-]+ -> [0-9.e+-]+ rad, rose in 0 of [1-9][0-9]* sweeps.*balance 0, monotone")
+      "-DEXPECT_OUTPUT=curve 0 [(]curve 0[)]: closed, 4 picks, jagged [0-9]+ points, smoothed [0-9]+ points in [0-9]+ steps of [0-9]+ sweeps [(]converged[)], deviation [0-9.]+ of 4 mm, turning [0-9.e+-]+ -> [0-9.e+-]+ rad, rose in 0 of [1-9][0-9]* steps.*balance 0, monotone")
     viewer_test(cuts_flag_cuts_along_the_saved_curves -DOBJ=${viewer_out}/viewer_grid_curves.obj
       "-DARGS=--method|lscm|--cuts|${viewer_curves}|--frames|2"
       "-DEXPECT_OUTPUT=curve 0 [(]curve 0[)]: closed, 0 picks, jagged [0-9]+ points, cut as loaded.*cut along 1 curve[(]s[)] into 2 piece[(]s[)]: [1-9][0-9]* seam edges, all open.*sidebar overflow 0 px")

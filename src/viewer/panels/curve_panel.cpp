@@ -33,9 +33,10 @@ void draw_curve_rows(AppState& state) {
     if (c.pending != 0 || (c.stale && c.smooth && c.jagged.points.size() >= 2)) ImGui::TextDisabled("  smoothing...");
     if (c.smoothed) {
       const SmoothCurveResult& r = *c.smoothed;
-      ImGui::TextDisabled("  %zu points, %d sweeps (%s), dev %.3g of %.3g mm", r.curve.points.size(), r.iterations,
-                          smooth_stop_name(r.stop), r.max_deviation, tool.smoothing.max_deviation);
-      ImGui::TextDisabled("  turning %.3g -> %.3g rad, rose in %d of %d sweeps", r.turning_before, r.turning_after,
+      ImGui::TextDisabled("  %zu points, %d steps of %d sweeps (%s), dev %.3g of %.3g mm", r.curve.points.size(),
+                          r.iterations, r.sweeps, smooth_stop_name(r.stop), r.max_deviation,
+                          tool.smoothing.max_deviation);
+      ImGui::TextDisabled("  turning %.3g -> %.3g rad, rose in %d of %d steps", r.turning_before, r.turning_after,
                           turning_rises(r), r.iterations);
       if (!r.problems.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kRed);
@@ -74,7 +75,8 @@ void draw_curve_panel(AppState& state) {
                                      &dev_hi, "%.3g mm", ImGuiSliderFlags_Logarithmic);
   const double b_lo = 0.0, b_hi = 0.95;
   changed |= ImGui::SliderScalar("closeness", ImGuiDataType_Double, &tool.smoothing.balance, &b_lo, &b_hi, "%.2f");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as smooth as the deviation allows; towards 1: close to the drawn curve");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("0: as smooth as the deviation allows; towards 1: close to the drawn curve");
   if (ImGui::Checkbox("monotone", &tool.smoothing.monotone)) changed = true, tool.smoothing.free = false;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
@@ -91,7 +93,8 @@ void draw_curve_panel(AppState& state) {
 
   ImGui::Separator();
   if (ImGui::Button("cut and flatten")) cut_along_tool_curves(state);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("cut the mesh along the curves, flatten the pieces with %s", state.method.c_str());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("cut the mesh along the curves, flatten the pieces with %s", state.method.c_str());
   if (state.cuts) {
     ImGui::SameLine();
     if (ImGui::Button("uncut")) uncut(state);
