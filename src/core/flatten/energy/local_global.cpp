@@ -259,13 +259,27 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
         accelerated = true;
       }
     }
-    double E_try = energy_of(X_try, U_try, R_try);
+    bool shortened = false;
+    // E of the candidate X, shortened first to what opts.step_bound admits from U.
+    auto bounded_energy = [&](Eigen::MatrixXd& X) {
+      double e = energy_of(X, U_try, R_try);
+      shortened = false;
+      if (!opts.step_bound) return e;
+      const double t = opts.step_bound(U, U_try);
+      if (t >= 1) return e;
+      X = Xk + std::max(0.0, t) * (X - Xk);
+      shortened = true;
+      return energy_of(X, U_try, R_try);
+    };
+    double E_try = bounded_energy(X_try);
     const double E_prev = E;
     auto take_plain = [&]() {
       X_try = G;
-      E_try = energy_of(X_try, U_try, R_try);
-      hist = 0;  // restart the history from the current pair
-      next_col = 0;
+      E_try = bounded_energy(X_try);
+      if (opts.restart_on_reject) {
+        hist = 0;  // restart the history from the current pair
+        next_col = 0;
+      }
       accelerated = false;
     };
     if (accelerated && !(E_try < E_prev)) take_plain();  // the mix did not lower E: the plain step
@@ -276,6 +290,7 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
       const MatrixX2d U_acc = U_try;
       const std::vector<Eigen::Vector2d> R_acc = R_try;
       const double E_acc = E_try;
+      const bool shortened_acc = shortened;
       take_plain();
       small = E_prev - E_try <= opts.energy_tolerance * E_try;
       if (E_acc < E_try) {
@@ -283,6 +298,7 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
         U_try = U_acc;
         R_try = R_acc;
         E_try = E_acc;
+        shortened = shortened_acc;
       }
     }
     res.energy.push_back(E_try);
@@ -297,6 +313,8 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
     E = E_try;
     res.U = U;
     res.iterations = it;
+    res.bounded_steps += shortened ? 1 : 0;
+    res.last_bounded = shortened;
     if (E <= opts.energy_floor || small) return res;
     if (it == opts.max_iterations) {
       res.stop = LocalGlobalResult::Stop::MaxIterations;

@@ -56,6 +56,20 @@ struct LocalGlobalOptions {
   /// Anderson window m (previous differences mixed); 0: plain alternation. The stopping rule is
   /// always tested on a plain step, so acceleration changes how fast, not where, it stops.
   int anderson_window = 6;
+  /// What a rejected mix does to the history: true (the default) restarts it from the current pair;
+  /// false keeps it, as Peng et al. 2018's safeguard does (the plain step replaces the rejected one,
+  /// the differences already seen stay valid secants of the map). Restarting leaves only one
+  /// difference for the next mix, which on the mesh relaxation's pieces is rejected again and again
+  /// (930 of 1000 mixes on an anchor_dense piece that then stopped at its iteration limit); keeping
+  /// the history there halves the iterations and no piece of 5 corpus meshes reaches 1000
+  /// (docs/bennis_on_meshes.md).
+  bool restart_on_reject = true;
+  /// Optional bound on each step: given the current iterate U and the candidate U_try (all points),
+  /// the largest t in [0, 1] for which U + s (U_try - U), 0 <= s <= t, stays admissible (e.g. no
+  /// triangle falls under an area floor). A step with t < 1 is shortened to U + t (U_try - U). The
+  /// plain step's surrogate is convex along that segment, so a shortened plain step still never
+  /// raises E. Empty: every step is taken whole.
+  std::function<double(const MatrixX2d&, const MatrixX2d&)> step_bound = {};
   /// Called before iteration n >= 1 starts; may throw (cancellation). Empty: nothing.
   std::function<void(int)> before_iterate = {};
   /// Called after every iterate n >= 1 with (n, U_n, E_n), before its stopping test. Empty: nothing.
@@ -68,6 +82,8 @@ struct LocalGlobalResult {
   std::vector<double> energy;  ///< E of the start and of every iterate done (as E(U) above)
   int iterations = 0;          ///< iterates done
   Stop stop = Stop::Converged;
+  int bounded_steps = 0;      ///< steps step_bound shortened
+  bool last_bounded = false;  ///< the last step was shortened: a stop there is the bound's, not E's
   bool converged() const { return stop == Stop::Converged; }
 };
 
@@ -120,7 +136,7 @@ class LocalGlobalSolver {
   LocalGlobalTerms terms_;
   int num_points_ = 0;
   int n_free_ = 0;
-  std::vector<int> var_;  ///< #points: column of a free point, -1 for a fixed one
+  std::vector<int> var_;            ///< #points: column of a free point, -1 for a fixed one
   std::vector<int> var_a_, var_b_;  ///< #terms: var_ of each term's a and b
   std::unique_ptr<Factor> factor_;  ///< the Cholesky factor of the Laplacian over the free points
   bool factored_ = false;

@@ -27,5 +27,5 @@ target_sources(unfurl_core PRIVATE tutte_embedding.cpp)
 target_sources(unfurl_core PRIVATE lae.cpp)
 target_sources(unfurl_core PRIVATE flip_free.cpp)
 # The first seed on meshes (graph, curves, growth, relaxation, piece driver).
-target_sources(unfurl_core PRIVATE mesh_graph.cpp shortest_edge_path.cpp free_region_sweep.cpp mesh_curve.cpp fast_marching.cpp mesh_parallels.cpp mesh_growth.cpp mesh_relax.cpp
+target_sources(unfurl_core PRIVATE mesh_graph.cpp shortest_edge_path.cpp free_region_sweep.cpp mesh_curve.cpp fast_marching.cpp mesh_parallels.cpp mesh_growth.cpp mesh_relax.cpp relax_step_bound.cpp
                                    mesh_pieces.cpp)

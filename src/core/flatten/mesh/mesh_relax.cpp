@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <unordered_map>
 
@@ -10,6 +12,7 @@
 #include "core/flatten/charts/assemble_flattening.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/energy/local_global.h"
+#include "core/flatten/mesh/relax_step_bound.h"
 #include "core/flatten/mesh/triangle_frame.h"
 
 namespace unfurl {
@@ -45,6 +48,13 @@ LocalGlobalTerms mesh_terms(const MeshGraph& g, const MeshPiece& piece, const Pi
     s.group_start[t + 1] = s.num_terms();
   }
   return s;
+}
+
+std::string bound_note(const std::string& reason, double e0, double e1) {
+  char line[240];
+  std::snprintf(line, sizeof line, " where the fold bound holds it (%s); E %.4g -> %.4g kept",
+                reason == "area" ? "a triangle at a tenth of its area" : "its outline about to cross itself", e0, e1);
+  return line;
 }
 
 }  // namespace
@@ -83,6 +93,18 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   lg.max_iterations = opts.max_iterations;
   lg.energy_tolerance = opts.energy_tolerance;
   lg.energy_floor = floor;
+  lg.restart_on_reject = false;
+  // The fold bound (relax_step_bound.h): no step flips a face or pulls the outline across itself.
+  std::vector<std::array<int, 3>> corners(piece.faces.size());
+  std::vector<double> area3d(piece.faces.size());
+  for (size_t t = 0; t < piece.faces.size(); ++t) {
+    for (int j = 0; j < 3; ++j) corners[t][static_cast<size_t>(j)] = adj.local.at(g.mesh->F(piece.faces[t], j));
+    const std::array<Eigen::Vector2d, 3> q = triangle_local_frame(*g.mesh, piece.faces[t]);
+    const Eigen::Vector2d u = q[1] - q[0], v = q[2] - q[0];
+    area3d[t] = 0.5 * std::abs(u.x() * v.y() - u.y() * v.x());
+  }
+  RelaxStepBound bound(corners, area3d, piece.P);
+  lg.step_bound = [&bound](const MatrixX2d& U, const MatrixX2d& U_try) { return bound(U, U_try); };
   lg.before_iterate = [&](int) { check_cancel(opts.progress, "relax energy"); };
   std::vector<std::pair<int, MatrixX2d>> checkpoints;  // iterates 1, 2, 4, 8, ...
   lg.on_iterate = [&](int it, const MatrixX2d& U, double) {
@@ -132,9 +154,13 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   }
   out.P = lr.U;
   out.iterations = lr.iterations;
-  out.converged = lr.converged();
+  out.converged = lr.converged() && !lr.last_bounded;
   if (lr.stop == LocalGlobalResult::Stop::MaxIterations)
     out.notes.push_back("energy relaxation: max iterations reached (" + std::to_string(lr.iterations) + ")");
+  else if (lr.last_bounded)
+    out.notes.push_back("energy relaxation: its minimum folds the piece; stopped at iteration " +
+                        std::to_string(lr.iterations) +
+                        bound_note(bound.last_reason(), lr.energy.front(), lr.energy.back()));
   return out;
 }
 

@@ -23,8 +23,11 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 
 /// Relaxes piece.P by local/global minimisation of E (opts.energy_tolerance, opts.max_iterations;
 /// the centroid rule of section 4.2 is a grid stencil and has no mesh form: InvalidInput when
-/// opts.relaxation is Centroid). The relaxed points are kept only when the piece stays flip-free and
-/// free of self-overlap (check_flattening); otherwise the last iterate 2^k that is, or else the
+/// opts.relaxation is Centroid). Every step is shortened where it would take a face under its fold
+/// bound or pull the outline across itself (relax_step_bound.h), so the iterates do neither; a stop on a shortened step
+/// is the bound's, not the energy's (its minimum folds the piece): converged = false with a note. Anderson's history is
+/// kept across rejected mixes (LocalGlobalOptions::restart_on_reject). The relaxed points are kept only when the piece
+/// stays flip-free and free of self-overlap (check_flattening); otherwise the last iterate 2^k that is, or else the
 /// development, with converged = false and a note. Sets iterations and converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
 

@@ -72,6 +72,55 @@ TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
     EXPECT_NEAR((r.U.row(f.terms.a[t]) - r.U.row(f.terms.b[t])).norm(), f.terms.e[t].norm(), 1e-5);
 }
 
+// Keeping Anderson's history across rejected mixes changes the path, not the fixed point: from the
+// same noisy start both rules reach the exact target with energy that never rises.
+TEST(LocalGlobal, KeepingTheHistoryOnRejectReachesTheSameMinimumMonotonically) {
+  const Fan f = hexagon_fan();
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0, 0.2);
+  MatrixX2d U0 = f.X;
+  for (Eigen::Index i = 1; i < U0.rows(); ++i) U0.row(i) += Eigen::RowVector2d(noise(rng), noise(rng));
+  std::vector<bool> free(7, true);
+  free[0] = false;
+  const LocalGlobalSolver solver(f.terms, 7, free);
+  for (const bool restart : {true, false}) {
+    SCOPED_TRACE(restart);
+    LocalGlobalOptions o{.max_iterations = 500, .energy_tolerance = 1e-14, .energy_floor = 1e-20};
+    o.restart_on_reject = restart;
+    const LocalGlobalResult r = solver.solve(U0, o);
+    ASSERT_TRUE(r.converged());
+    for (size_t k = 1; k < r.energy.size(); ++k) EXPECT_LE(r.energy[k], r.energy[k - 1] * (1 + 1e-12)) << k;
+    EXPECT_LT(r.energy.back(), 1e-10);
+    EXPECT_EQ(r.bounded_steps, 0);
+  }
+}
+
+// A step bound that admits a quarter of every step: each iterate is the start moved a quarter of the
+// way to the unbounded one, E still never rises, and the result says every step was shortened.
+TEST(LocalGlobal, AStepBoundShortensEveryStepAndEnergyStillFalls) {
+  const Fan f = hexagon_fan();
+  MatrixX2d U0 = f.X;
+  U0.row(2) += Eigen::RowVector2d(0.3, -0.2);
+  std::vector<bool> free(7, true);
+  free[0] = false;
+  const LocalGlobalSolver solver(f.terms, 7, free);
+  LocalGlobalOptions plain{.max_iterations = 1, .energy_tolerance = 0};
+  plain.anderson_window = 0;
+  const LocalGlobalResult whole = solver.solve(U0, plain);
+  LocalGlobalOptions quarter = plain;
+  quarter.step_bound = [](const MatrixX2d&, const MatrixX2d&) { return 0.25; };
+  const LocalGlobalResult part = solver.solve(U0, quarter);
+  EXPECT_EQ(part.bounded_steps, 1);
+  EXPECT_TRUE(part.last_bounded);
+  EXPECT_LT((part.U - (U0 + 0.25 * (whole.U - U0))).cwiseAbs().maxCoeff(), 1e-14);
+  quarter.max_iterations = 50;
+  quarter.anderson_window = 6;
+  const LocalGlobalResult many = solver.solve(U0, quarter);
+  EXPECT_EQ(many.bounded_steps, many.iterations);
+  for (size_t k = 1; k < many.energy.size(); ++k) EXPECT_LE(many.energy[k], many.energy[k - 1] * (1 + 1e-12)) << k;
+  EXPECT_LT(many.energy.back(), many.energy.front());
+}
+
 TEST(LocalGlobal, TheFactorIsReusedForANewStartAndAnotherRule) {
   const Fan f = hexagon_fan();
   std::vector<bool> free(7, true);
