@@ -282,7 +282,8 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
       }
       accelerated = false;
     };
-    if (accelerated && !(E_try < E_prev)) take_plain();  // the mix did not lower E: the plain step
+    // The mix did not lower E, or went where the bound would not let it: the plain step.
+    if (accelerated && (!(E_try < E_prev) || shortened)) take_plain();
     bool small = E_prev - E_try <= opts.energy_tolerance * E_try;
     if (small && accelerated) {
       // The stopping rule is the plain step's: test it, and keep whichever is lower.
@@ -290,7 +291,6 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
       const MatrixX2d U_acc = U_try;
       const std::vector<Eigen::Vector2d> R_acc = R_try;
       const double E_acc = E_try;
-      const bool shortened_acc = shortened;
       take_plain();
       small = E_prev - E_try <= opts.energy_tolerance * E_try;
       if (E_acc < E_try) {
@@ -298,7 +298,7 @@ LocalGlobalResult LocalGlobalSolver::solve(const MatrixX2d& U0, const LocalGloba
         U_try = U_acc;
         R_try = R_acc;
         E_try = E_acc;
-        shortened = shortened_acc;
+        shortened = false;  // an accepted mix is a whole step
       }
     }
     res.energy.push_back(E_try);

@@ -66,9 +66,10 @@ struct LocalGlobalOptions {
   bool restart_on_reject = true;
   /// Optional bound on each step: given the current iterate U and the candidate U_try (all points),
   /// the largest t in [0, 1] for which U + s (U_try - U), 0 <= s <= t, stays admissible (e.g. no
-  /// triangle falls under an area floor). A step with t < 1 is shortened to U + t (U_try - U). The
-  /// plain step's surrogate is convex along that segment, so a shortened plain step still never
-  /// raises E. Empty: every step is taken whole.
+  /// triangle falls under an area floor). A mix the bound would shorten is rejected for the plain
+  /// step; a plain step with t < 1 is shortened to U + t (U_try - U). The plain step's surrogate is
+  /// convex along that segment, so a shortened plain step still never raises E. Empty: every step is
+  /// taken whole.
   std::function<double(const MatrixX2d&, const MatrixX2d&)> step_bound = {};
   /// Called before iteration n >= 1 starts; may throw (cancellation). Empty: nothing.
   std::function<void(int)> before_iterate = {};

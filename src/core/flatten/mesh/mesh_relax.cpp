@@ -94,7 +94,7 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   lg.energy_tolerance = opts.energy_tolerance;
   lg.energy_floor = floor;
   lg.restart_on_reject = false;
-  // The fold bound (relax_step_bound.h): no step flips a face or pulls the outline across itself.
+  // The faces and 3D areas of the fold bound, if the relaxation needs it.
   std::vector<std::array<int, 3>> corners(piece.faces.size());
   std::vector<double> area3d(piece.faces.size());
   for (size_t t = 0; t < piece.faces.size(); ++t) {
@@ -103,23 +103,20 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
     const Eigen::Vector2d u = q[1] - q[0], v = q[2] - q[0];
     area3d[t] = 0.5 * std::abs(u.x() * v.y() - u.y() * v.x());
   }
-  RelaxStepBound bound(corners, area3d, piece.P);
-  lg.step_bound = [&bound](const MatrixX2d& U, const MatrixX2d& U_try) { return bound(U, U_try); };
   lg.before_iterate = [&](int) { check_cancel(opts.progress, "relax energy"); };
   std::vector<std::pair<int, MatrixX2d>> checkpoints;  // iterates 1, 2, 4, 8, ...
   lg.on_iterate = [&](int it, const MatrixX2d& U, double) {
     if ((it & (it - 1)) == 0) checkpoints.push_back({it, U});
   };
-  const LocalGlobalResult lr = solver.solve(piece.P, lg);
-  if (lr.stop == LocalGlobalResult::Stop::NonFinite || lr.stop == LocalGlobalResult::Stop::SolveFailed) {
+  auto non_finite = [&](const LocalGlobalResult& lr) {
+    if (lr.stop != LocalGlobalResult::Stop::NonFinite && lr.stop != LocalGlobalResult::Stop::SolveFailed) return false;
     out.converged = false;
     out.diverged = true;
     out.notes.push_back("energy relaxation: non-finite at iteration " + std::to_string(lr.iterations + 1) +
                         "; the development is kept");
-    return out;
-  }
-  // Keep the relaxed points only if the piece stays flip-free and free of self-overlap; else the last
-  // checkpoint that does (iterates 2^k), else the development.
+    return true;
+  };
+  // The relaxed points are kept only if the piece stays flip-free and free of self-overlap.
   TriMesh cm;
   cm.V.resize(n, 3);
   for (int i = 0; i < n; ++i) cm.V.row(i) = g.mesh->V.row(piece.vertices[static_cast<size_t>(i)]);
@@ -127,40 +124,69 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   for (size_t k = 0; k < piece.faces.size(); ++k)
     for (int j = 0; j < 3; ++j) cm.F(static_cast<Eigen::Index>(k), j) = adj.local.at(g.mesh->F(piece.faces[k], j));
   cm.FUV = cm.F;
+  std::string fold_text;  // what the last folds() call found, e.g. "overlaps itself (2 outline crossings)"
   auto folds = [&](const MatrixX2d& U) {
     cm.UV = U;
     long long bad = 0;
+    fold_text.clear();
     for (const Problem& p : check_flattening(single_chart_flattening("relax", cm, true)))
       if (p.kind == Problem::Kind::Flipped || p.kind == Problem::Kind::Degenerate ||
-          p.kind == Problem::Kind::SelfOverlap || p.kind == Problem::Kind::NonFinite)
+          p.kind == Problem::Kind::SelfOverlap || p.kind == Problem::Kind::NonFinite) {
         bad += std::max(1LL, p.count);
+        fold_text += (fold_text.empty() ? "" : ", ") + p.what;
+      }
     return bad;
   };
-  if (const long long bad = folds(lr.U); bad > 0) {
+  auto max_iterations_note = [&](const LocalGlobalResult& lr) {
+    if (lr.stop == LocalGlobalResult::Stop::MaxIterations)
+      out.notes.push_back("energy relaxation: max iterations reached (" + std::to_string(lr.iterations) + ")");
+  };
+  // First the free relaxation: its minimum, where that does not fold the piece.
+  const LocalGlobalResult lr = solver.solve(piece.P, lg);
+  if (non_finite(lr)) return out;
+  const long long bad = folds(lr.U);
+  if (bad == 0) {
+    out.P = lr.U;
+    out.iterations = lr.iterations;
+    out.converged = lr.converged();
+    max_iterations_note(lr);
+    return out;
+  }
+  // It folds: again from the development with every step held by the fold bound (relax_step_bound.h:
+  // no step flips a face or pulls the outline across itself), so the relaxation keeps what it gained
+  // up to the fold instead of falling back to an early iterate.
+  const std::string folded = "energy relaxation: its minimum folds the piece (at iteration " +
+                             std::to_string(lr.iterations) + " it " + fold_text + ")";
+  RelaxStepBound bound(corners, area3d, piece.P);
+  lg.step_bound = [&bound](const MatrixX2d& U, const MatrixX2d& U_try) { return bound(U, U_try); };
+  checkpoints.clear();
+  const LocalGlobalResult held = solver.solve(piece.P, lg);
+  if (non_finite(held)) return out;
+  if (const long long still = folds(held.U); still > 0) {
+    // The bound checks the outline at the ends of steps only: a step can still carry it across.
     out.iterations = 0;
     out.converged = false;
     for (auto it = checkpoints.rbegin(); it != checkpoints.rend(); ++it)
-      if (it->first < lr.iterations && folds(it->second) == 0) {
+      if (it->first < held.iterations && folds(it->second) == 0) {
         out.P = it->second;
         out.iterations = it->first;
         break;
       }
-    out.notes.push_back("energy relaxation folded the piece (" + std::to_string(bad) +
-                        " flipped, degenerate or overlapping at iteration " + std::to_string(lr.iterations) + "); " +
+    out.notes.push_back(folded + "; held by the fold bound it still folds (" + fold_text + "); " +
                         (out.iterations > 0 ? "iterate " + std::to_string(out.iterations) + ", the last fold-free one,"
                                             : std::string("the development")) +
                         " is kept");
     return out;
   }
-  out.P = lr.U;
-  out.iterations = lr.iterations;
-  out.converged = lr.converged() && !lr.last_bounded;
-  if (lr.stop == LocalGlobalResult::Stop::MaxIterations)
-    out.notes.push_back("energy relaxation: max iterations reached (" + std::to_string(lr.iterations) + ")");
-  else if (lr.last_bounded)
-    out.notes.push_back("energy relaxation: its minimum folds the piece; stopped at iteration " +
-                        std::to_string(lr.iterations) +
-                        bound_note(bound.last_reason(), lr.energy.front(), lr.energy.back()));
+  out.P = held.U;
+  out.iterations = held.iterations;
+  out.converged = held.converged() && !held.last_bounded;
+  max_iterations_note(held);
+  if (held.last_bounded)
+    out.notes.push_back(folded + "; stopped at iteration " + std::to_string(held.iterations) +
+                        bound_note(bound.last_reason(), held.energy.front(), held.energy.back()));
+  else
+    out.notes.push_back(folded + "; relaxed again under the fold bound, it met its stopping rule without folding");
   return out;
 }
 
