@@ -57,6 +57,12 @@ std::string bound_note(const std::string& reason, double e0, double e1) {
   return line;
 }
 
+std::string energy_note(double e0, double e1) {
+  char line[80];
+  std::snprintf(line, sizeof line, " (E %.4g -> %.4g)", e0, e1);
+  return line;
+}
+
 }  // namespace
 
 double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece) {
@@ -160,14 +166,43 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   RelaxStepBound bound(corners, area3d, piece.P);
   lg.step_bound = [&bound](const MatrixX2d& U, const MatrixX2d& U_try) { return bound(U, U_try); };
   checkpoints.clear();
-  const LocalGlobalResult held = solver.solve(piece.P, lg);
-  if (non_finite(held)) return out;
+  int done = 0;  // iterations of the held runs before the current one
+  lg.on_iterate = [&](int it, const MatrixX2d& U, double) {
+    if ((it & (it - 1)) == 0) checkpoints.push_back({done + it, U});
+  };
+  LocalGlobalResult held = solver.solve(piece.P, lg);
+  const double e_start = held.energy.front();
+  // Where the outline is about to meet itself, the ends of the two segments in contact are held
+  // where they are (fixed points of a new factorisation) and the relaxation goes on from there:
+  // an active set of contacts, each a vertex pair kept apart, until a whole step meets the stopping
+  // rule, the iteration budget is spent, or kMaxContacts contacts are held.
+  std::vector<bool> held_free = free;
+  int contacts = 0;
+  while (held.stop == LocalGlobalResult::Stop::Converged && held.last_bounded &&
+         std::string(bound.last_reason()) == "outline" && contacts < kMaxContacts) {
+    bool added = false;
+    for (const int v : bound.last_crossing())
+      if (v >= 0 && v < n && held_free[static_cast<size_t>(v)]) {
+        held_free[static_cast<size_t>(v)] = false;
+        added = true;
+      }
+    done += held.iterations;
+    if (!added || done >= opts.max_iterations) break;
+    const LocalGlobalSolver contact(solver.terms(), n, held_free);
+    if (!contact.factored()) break;
+    ++contacts;
+    lg.max_iterations = opts.max_iterations - done;
+    const MatrixX2d from = held.U;
+    held = contact.solve(from, lg);
+    if (non_finite(held)) return out;
+  }
+  const int total = done + held.iterations;
   if (const long long still = folds(held.U); still > 0) {
     // The bound checks the outline at the ends of steps only: a step can still carry it across.
     out.iterations = 0;
     out.converged = false;
     for (auto it = checkpoints.rbegin(); it != checkpoints.rend(); ++it)
-      if (it->first < held.iterations && folds(it->second) == 0) {
+      if (it->first < total && folds(it->second) == 0) {
         out.P = it->second;
         out.iterations = it->first;
         break;
@@ -179,14 +214,18 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
     return out;
   }
   out.P = held.U;
-  out.iterations = held.iterations;
+  out.iterations = total;
   out.converged = held.converged() && !held.last_bounded;
   max_iterations_note(held);
-  if (held.last_bounded)
-    out.notes.push_back(folded + "; stopped at iteration " + std::to_string(held.iterations) +
-                        bound_note(bound.last_reason(), held.energy.front(), held.energy.back()));
-  else
-    out.notes.push_back(folded + "; relaxed again under the fold bound, it met its stopping rule without folding");
+  const std::string held_at = contacts > 0 ? "; " + std::to_string(contacts) +
+                                                 " contact(s) of the outline with itself held (their vertices fixed)"
+                                           : std::string();
+  if (!out.converged && held.stop != LocalGlobalResult::Stop::MaxIterations)
+    out.notes.push_back(folded + held_at + "; stopped at iteration " + std::to_string(total) +
+                        bound_note(bound.last_reason(), e_start, held.energy.back()));
+  else if (out.converged)
+    out.notes.push_back(folded + held_at + "; relaxed under the fold bound, it met its stopping rule without folding" +
+                        energy_note(e_start, held.energy.back()));
   return out;
 }
 

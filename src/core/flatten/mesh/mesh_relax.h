@@ -18,6 +18,10 @@
 
 namespace unfurl {
 
+/// The most contacts of a piece's outline with itself that relax_mesh_piece holds (each a new
+/// factorisation) before it stops at the fold bound.
+inline constexpr int kMaxContacts = 32;
+
 /// E(P) above for the piece's current points.
 double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 

@@ -47,7 +47,7 @@ double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vec
   return t < 1 ? 0.9 * t : 1.0;
 }
 
-bool outline_crosses(const MatrixX2d& U, const std::vector<std::array<int, 2>>& outline) {
+bool outline_crosses(const MatrixX2d& U, const std::vector<std::array<int, 2>>& outline, std::array<int, 4>* pair) {
   const size_t n = outline.size();
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), size_t{0});
@@ -74,7 +74,10 @@ bool outline_crosses(const MatrixX2d& U, const std::vector<std::array<int, 2>>& 
       const double d1 = orient(p[0], p[1], q[0]), d2 = orient(p[0], p[1], q[1]);
       if (!((d1 > e && d2 < -e) || (d1 < -e && d2 > e))) continue;
       const double d3 = orient(q[0], q[1], p[0]), d4 = orient(q[0], q[1], p[1]);
-      if ((d3 > e && d4 < -e) || (d3 < -e && d4 > e)) return true;
+      if ((d3 > e && d4 < -e) || (d3 < -e && d4 > e)) {
+        if (pair) *pair = {p[0], p[1], q[0], q[1]};
+        return true;
+      }
     }
     active.push_back(s);
   }
@@ -105,7 +108,7 @@ double RelaxStepBound::operator()(const MatrixX2d& U, const MatrixX2d& U_try) {
   if (!(t > 0)) return 0;
   for (int halving = 0; halving <= 10; ++halving, t *= 0.5) {
     trial_ = U + t * (U_try - U);
-    if (!outline_crosses(trial_, outline_)) return t;
+    if (!outline_crosses(trial_, outline_, &crossing_)) return t;
     reason_ = "outline";
   }
   return 0;

@@ -24,8 +24,10 @@ double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vec
 
 /// Whether two segments of `outline` (pairs of rows of U) that share no end cross properly (interiors
 /// crossing, as check_flattening counts self-overlap: beyond 1e-12 of the product of their lengths).
-/// A sweep over the segments sorted by their smallest x.
-bool outline_crosses(const MatrixX2d& U, const std::vector<std::array<int, 2>>& outline);
+/// A sweep over the segments sorted by their smallest x. The first crossing found fills `pair` (the
+/// two segments' ends) when given.
+bool outline_crosses(const MatrixX2d& U, const std::vector<std::array<int, 2>>& outline,
+                     std::array<int, 4>* pair = nullptr);
 
 /// The bound for one piece: its faces (rows of the piece's points), the area floors (kFoldBoundShare
 /// of min(3D area, area in U0)) and its outline (edges of one face of the piece).
@@ -41,6 +43,9 @@ class RelaxStepBound {
 
   /// What shortened the last shortened step: "area" or "outline"; empty before any.
   const char* last_reason() const { return reason_; }
+  /// The ends of the two outline segments that crossed at the shortest step tried last (when
+  /// last_reason() is "outline"): the contact that holds the relaxation.
+  const std::array<int, 4>& last_crossing() const { return crossing_; }
 
  private:
   std::vector<std::array<int, 3>> faces_;
@@ -48,6 +53,7 @@ class RelaxStepBound {
   std::vector<std::array<int, 2>> outline_;
   MatrixX2d trial_;
   const char* reason_ = "";
+  std::array<int, 4> crossing_{-1, -1, -1, -1};
 };
 
 }  // namespace unfurl

@@ -73,33 +73,27 @@ TEST(RelaxStepBound, BoundHalvesAStepThatWouldCrossTheOutline) {
 
 // On corpus meshes the relaxation converges by its stopping rule: before the history was kept across
 // rejected Anderson mixes, anchor_dense had three pieces stopped at the 1000-iteration limit and
-// blade one, and pieces whose relaxed minimum pulled the outline across itself fell back to an early
-// iterate 2^k or the development. Now no piece reaches the limit, blade's every piece meets the rule,
-// and a piece that does not says that the fold bound holds it, with 0 flips and 0 overlaps.
-TEST(MeshRelaxCorpus, PiecesOfCorpusMeshesConvergeOrAreHeldByTheFoldBound) {
+// blade one, and anchor_dense's piece whose relaxed minimum pulled its outline across itself fell back
+// to iterate 4. Now every piece of both meets the rule (the folding one with its outline's contact
+// held), with no flip, overlap or other problem; the folding piece says so in its note.
+TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseAndBladeMeetsItsStoppingRule) {
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
   for (const char* file : {"anchor_dense.off", "blade.off"}) {
     SCOPED_TRACE(file);
     const Flattening f = flatten_mesh(read_mesh(dir + "/" + file), "relax");
-    int held = 0;
     for (const Chart& c : f.charts) {
+      EXPECT_TRUE(c.figures.converged);
       EXPECT_LT(c.figures.iterations, 1000);
-      if (!c.figures.converged) ++held;
-    }
-    int noted = 0;
-    for (const Chart& c : f.charts)
       for (const std::string& n : c.figures.notes) {
         EXPECT_EQ(n.find("max iterations"), std::string::npos) << n;
-        EXPECT_EQ(n.find("the last fold-free one"), std::string::npos) << n;
-        EXPECT_EQ(n.find("the development is kept"), std::string::npos) << n;
-        if (n.find("the fold bound holds it") != std::string::npos) ++noted;
+        EXPECT_EQ(n.find("is kept"), std::string::npos) << n;
+        if (n.find("its minimum folds") != std::string::npos) {
+          EXPECT_NE(n.find("it met its stopping rule without folding"), std::string::npos) << n;
+        }
       }
-    EXPECT_EQ(noted, held);
-    if (std::string(file) == "blade.off") {
-      EXPECT_EQ(held, 0);
     }
-    for (const Problem& p : check_flattening(f)) EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << p.text();
+    EXPECT_TRUE(check_flattening(f).empty());
   }
 }
 
