@@ -216,14 +216,16 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   out.P = held.U;
   out.iterations = total;
   out.converged = held.converged() && !held.last_bounded;
-  max_iterations_note(held);
   const std::string held_at = contacts > 0 ? "; " + std::to_string(contacts) +
                                                  " contact(s) of the outline with itself held (their vertices fixed)"
                                            : std::string();
-  if (!out.converged && held.stop != LocalGlobalResult::Stop::MaxIterations)
+  if (held.stop == LocalGlobalResult::Stop::MaxIterations)
+    out.notes.push_back(folded + held_at + "; relaxed under the fold bound, it reached max iterations (" +
+                        std::to_string(opts.max_iterations) + ")" + energy_note(e_start, held.energy.back()));
+  else if (!out.converged)
     out.notes.push_back(folded + held_at + "; stopped at iteration " + std::to_string(total) +
                         bound_note(bound.last_reason(), e_start, held.energy.back()));
-  else if (out.converged)
+  else
     out.notes.push_back(folded + held_at + "; relaxed under the fold bound, it met its stopping rule without folding" +
                         energy_note(e_start, held.energy.back()));
   return out;

@@ -27,12 +27,17 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 
 /// Relaxes piece.P by local/global minimisation of E (opts.energy_tolerance, opts.max_iterations;
 /// the centroid rule of section 4.2 is a grid stencil and has no mesh form: InvalidInput when
-/// opts.relaxation is Centroid). Every step is shortened where it would take a face under its fold
-/// bound or pull the outline across itself (relax_step_bound.h), so the iterates do neither; a stop on a shortened step
-/// is the bound's, not the energy's (its minimum folds the piece): converged = false with a note. Anderson's history is
-/// kept across rejected mixes (LocalGlobalOptions::restart_on_reject). The relaxed points are kept only when the piece
-/// stays flip-free and free of self-overlap (check_flattening); otherwise the last iterate 2^k that is, or else the
-/// development, with converged = false and a note. Sets iterations and converged.
+/// opts.relaxation is Centroid), Anderson's history kept across rejected mixes
+/// (LocalGlobalOptions::restart_on_reject = false). The relaxed points are kept when the piece stays
+/// flip-free and free of self-overlap (check_flattening). Where they do not (the minimum folds the
+/// piece), the relaxation is run again from the development with every step held by the fold bound
+/// (relax_step_bound.h: no face under its area floor, no outline crossing); where the outline holds
+/// a step, the ends of the two segments in contact are fixed and the relaxation goes on (at most
+/// kMaxContacts contacts, in the same iteration budget) until a whole step meets the stopping rule
+/// (converged, with a note naming the contacts). A stop the bound makes (an area floor, contacts or
+/// budget spent) is converged = false with a note; a held run that still folds keeps the last fold-free
+/// iterate 2^k, or the development. Sets iterations (of the run kept, its contact rounds summed) and
+/// converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
 
 }  // namespace unfurl
