@@ -61,8 +61,8 @@ struct LocalGlobalOptions {
   /// the differences already seen stay valid secants of the map). Restarting leaves only one
   /// difference for the next mix, which on the mesh relaxation's pieces is rejected again and again
   /// (930 of 1000 mixes on an anchor_dense piece that then stopped at its iteration limit); keeping
-  /// the history there halves the iterations and no piece of 5 corpus meshes reaches 1000
-  /// (docs/bennis_on_meshes.md).
+  /// the history there cuts the iterations by a third to a half and no piece of the corpus walk
+  /// reaches 1000 (docs/bennis_on_meshes.md, bench/README.md "The corpus table").
   bool restart_on_reject = true;
   /// Optional bound on each step: given the current iterate U and the candidate U_try (all points),
   /// the largest t in [0, 1] for which U + s (U_try - U), 0 <= s <= t, stays admissible (e.g. no
