@@ -117,3 +117,9 @@ add_executable(unfurl_arap_starts arap_starts.cpp)
 target_include_directories(unfurl_arap_starts PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(unfurl_arap_starts PRIVATE unfurl_core)
 target_compile_options(unfurl_arap_starts PRIVATE ${UNFURL_WARNINGS})
+
+# lae's way down on one mesh (issue 13): build/bench/unfurl_lae_trace.
+add_executable(unfurl_lae_trace lae_trace.cpp)
+target_include_directories(unfurl_lae_trace PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(unfurl_lae_trace PRIVATE unfurl_core)
+target_compile_options(unfurl_lae_trace PRIVATE ${UNFURL_WARNINGS})

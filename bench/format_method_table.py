@@ -111,10 +111,12 @@ def main(out_dir, sizes, readme):
     smallest = min(ok_times) if ok_times else 1.0
     load = lambda f: open(os.path.join(out_dir, f)).read().strip().split("load average:")[-1].strip() \
         if os.path.exists(os.path.join(out_dir, f)) else "?"
+    core = open(os.path.join(out_dir, "core.txt")).read().strip() \
+        if os.path.exists(os.path.join(out_dir, "core.txt")) else "0"
     out = []
     out.append(f"Load average at the start {load('load_start.txt')}, at the end {load('load_end.txt')} (2 CPUs shared "
                f"with other builds: CPU times of a shared core). Opened hemisphere meshes (radius 50 mm), one core "
-               f"(`taskset -c 0`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
+               f"(`taskset -c {core}`, OMP_NUM_THREADS=1), one run per case. CPU seconds (user + sys) of the whole "
                f"`unfurl flatten` (reading, flattening, checks, writing), in brackets the ratio to the smallest "
                f"time of the table ({smallest:.2f} s); `-` not run; stopped: given up at the limit (or by hand)."
                + (" Rows kept from earlier runs, each with its own baseline and smallest time: " + "; ".join(

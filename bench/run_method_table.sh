@@ -7,11 +7,12 @@
 # The first seed's mesh methods (geodesic, relax) have automatic pieces only (pieces grown around
 # initial curves, mesh_pieces.h; no --pieces option): their case is METHOD:auto, run with defaults.
 # usage: bench/run_method_table.sh [build-dir] [--1m | --sizes "72 225 708"] [--cases "lscm:one arap:auto ..."]
-#                                  [--baseline OTHER-BUILD-DIR] [--limit SECONDS]
+#                                  [--baseline OTHER-BUILD-DIR] [--limit SECONDS] [--core N]
 #        --1m adds the 1M-face cases (minutes); --sizes and --cases run a subset (results of earlier
 #        runs stay in the output folder and in the table); --baseline runs the same cases with
 #        another build's unfurl in the same run (e.g. the main branch), for ratios measured under the
-#        same load; --limit (default 300) gives up a case after that many seconds (the table says so).
+#        same load; --limit (default 300) gives up a case after that many seconds (the table says so);
+#        --core (default 0) is the core every run is pinned to (taskset -c N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
@@ -22,6 +23,7 @@ for m in lscm arap flipfree lae; do for p in one auto; do CASES="$CASES $m:$p"; 
 CASES="$CASES geodesic:auto relax:auto"
 BASE=""
 LIMIT=300
+CORE=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --1m) SIZES="72 225 708" ;;
@@ -29,6 +31,7 @@ while [[ $# -gt 0 ]]; do
     --cases) CASES="$2"; shift ;;
     --baseline) BASE="$2"; shift ;;
     --limit) LIMIT="$2"; shift ;;
+    --core) CORE="$2"; shift ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -37,6 +40,7 @@ export OMP_NUM_THREADS=1
 OUT="$BUILD/bench/method_table"
 mkdir -p "$OUT"
 uptime >"$OUT/load_start.txt"
+echo "$CORE" >"$OUT/core.txt"
 for n in $SIZES; do
   [[ -f "$OUT/hemi_$n.off" ]] || "$BUILD/unfurl" sample hemisphere --grid "${n}x${n}" --out "$OUT/hemi_$n.off" >/dev/null
 done
@@ -49,7 +53,7 @@ run() {  # tag unfurl-binary n method pieces
       if [[ "$p" != auto ]]; then echo "$m has automatic pieces only (case $m:auto)" >&2; exit 2; fi
       pieces=() ;;
   esac
-  timeout "$LIMIT" /usr/bin/time -v taskset -c 0 "$bin" flatten "$OUT/hemi_$n.off" --method "$m" "${pieces[@]}" \
+  timeout "$LIMIT" /usr/bin/time -v taskset -c "$CORE" "$bin" flatten "$OUT/hemi_$n.off" --method "$m" "${pieces[@]}" \
     --quiet --out "$stem.obj" --report "$stem.json" >/dev/null 2>"$stem.time" || echo "exit $?" >>"$stem.time"
   rm -f "$stem.obj"
 }

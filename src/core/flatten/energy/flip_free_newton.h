@@ -1,7 +1,8 @@
 #pragma once
 /// Damped Newton (Levenberg-Marquardt) minimisation over flat coordinates U that never reaches a
 /// fold. Each iteration solves (H + mu I) p = -g with H a positive semi-definite stand-in for the
-/// Hessian (Gauss-Newton's J^T W J for a sum of squares, a projected Hessian otherwise) factored by
+/// Hessian (Gauss-Newton's J^T W J for a sum of squares, a projected Hessian otherwise) or the
+/// exact Hessian (then mu grows until H + mu I has a Cholesky factor, below), factored by
 /// SparsePsdSolver (sparse_psd_solver.h: symbolic analysis once, numbers each iteration), mu =
 /// lambda times the mean diagonal of H (lambda lowered after a full step, raised after a failed
 /// one: Nocedal and Wright, Numerical Optimization, 2nd ed., section 10.3), then searches along p
@@ -34,9 +35,10 @@ struct FlipFreeNewtonOptions {
   Progress* progress = nullptr;
 };
 
-/// E(U); with `grad` given, dE/dU written to it (#V x 2); with `hessian` given, the positive
-/// semi-definite matrix (2 #V x 2 #V, unknown 2v + c, at least its lower triangle with every
-/// diagonal entry; the same pattern on every call).
+/// E(U); with `grad` given, dE/dU written to it (#V x 2); with `hessian` given, the symmetric model
+/// matrix (2 #V x 2 #V, unknown 2v + c, at least its lower triangle with every diagonal entry; the
+/// same pattern on every call), positive semi-definite or not. The minimiser asks for `hessian` at
+/// the start and at each accepted iterate only (line-search trials pass neither `grad` nor it).
 using EnergyWithHessian =
     std::function<double(const MatrixX2d& U, MatrixX2d* grad, Eigen::SparseMatrix<double>* hessian)>;
 

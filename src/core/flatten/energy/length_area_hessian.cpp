@@ -79,7 +79,9 @@ LengthAreaHessian::LengthAreaHessian(const LengthAreaEnergy& E) : E_(E) {
   }
 }
 
-void LengthAreaHessian::assemble(const MatrixX2d& U, double barrier_x0, Eigen::SparseMatrix<double>& H) const {
+void LengthAreaHessian::assemble(const MatrixX2d& U, double barrier_x0, FoldBarrier::Shape shape, Curvature curvature,
+                                 Eigen::SparseMatrix<double>& H) const {
+  const bool exact = curvature == Curvature::Exact;
   H = pattern_;
   double* h = H.valuePtr();
   const double* u = U.data();  // row-major: u[2 v], u[2 v + 1]
@@ -90,7 +92,7 @@ void LengthAreaHessian::assemble(const MatrixX2d& U, double barrier_x0, Eigen::S
     for (Eigen::Index e = 0; e < edges.rows(); ++e) {
       const int i = edges(e, 0), j = edges(e, 1);
       const double dx = u[2 * i] - u[2 * j], dy = u[2 * i + 1] - u[2 * j + 1];
-      const double c = 4 * alpha / L2[e], s = std::max(dx * dx + dy * dy - L2[e], 0.0);
+      const double c = 4 * alpha / L2[e], s0 = dx * dx + dy * dy - L2[e], s = exact ? s0 : std::max(s0, 0.0);
       const double K[2][2] = {{c * (8 * dx * dx + 4 * s), c * 8 * dx * dy},
                               {c * 8 * dx * dy, c * (8 * dy * dy + 4 * s)}};
       const int* slot = &edge_slot_[static_cast<size_t>(e) * num_lower<4>];
@@ -124,21 +126,23 @@ void LengthAreaHessian::assemble(const MatrixX2d& U, double barrier_x0, Eigen::S
     const double ct = 3 * (1 - alpha) / A2[t];
     const double D = ax * by - ay * bx, x = D / A2[t];
     // f(D) = ct (D - 2A)^2 (+ the barrier): f'' grad D grad D^T + f' times the determinant's Hessian,
-    // of which only the positive part |f'| P_sign(f') is kept.
+    // of which only the positive part |f'| P_sign(f') is kept (Projected), or all of it, f' (P+ - P-)
+    // (Exact).
     double w = 2 * ct, kappa = 2 * ct * (D - A2[t]);
     if (barrier_x0 > 0 && x < barrier_x0 && x > 0) {
-      const double l = std::log(x / barrier_x0);
-      w += A2[t] * (1 - l) / (D * D);
-      kappa += A2[t] * l / D;
+      const FoldBarrier::Term phi = FoldBarrier::term(D, A2[t], barrier_x0, shape);
+      w += phi.d2;
+      kappa += phi.d1;
     }
     if (w == 0 && kappa == 0) continue;
     const double g[6] = {-by + ay, bx - ax, by, -bx, -ay, ax};  // grad D in (i, j, k)
     const Eigen::Matrix<double, 6, 6>& q = Q[kappa >= 0 ? 0 : 1];
-    const double ak = std::abs(kappa);
+    const Eigen::Matrix<double, 6, 6>& other = Q[kappa >= 0 ? 1 : 0];
+    const double ak = std::abs(kappa), ao = exact ? ak : 0.0;
     const int* slot = &face_slot_[static_cast<size_t>(t) * num_lower<6>];
     for (int r = 0; r < 6; ++r) {
       const double wr = w * g[r];
-      for (int c = 0; c <= r; ++c) h[*slot++] += wr * g[c] + ak * q(r, c);
+      for (int c = 0; c <= r; ++c) h[*slot++] += wr * g[c] + ak * q(r, c) - ao * other(r, c);
     }
   }
 }

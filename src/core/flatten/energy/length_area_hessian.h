@@ -17,6 +17,11 @@
 ///   the barrier's 2A_t (1 - log(x / x0)) / D^2, both positive) and the positive part of f' H_det,
 ///   |f'| P_sign(f'); its negative part is dropped (Gauss-Newton keeps neither).
 ///
+/// With Curvature::Exact nothing is dropped: the matrix is the exact Hessian of E + B (compressed
+/// edges' c_e 4 s I and all of f' H_det kept), indefinite wherever E curves down; for the damped
+/// Newton steps of flip_free_newton.h near a minimum, where the dropped parts keep the projected
+/// model stiffer than E + B and its steps short (a linear tail).
+///
 /// At an isometric development (every s = 0 and D = 2A, so the barrier is zero) the matrix is E's
 /// exact Hessian. Stored as the lower triangle (diagonal included) of the 2 #V x 2 #V matrix,
 /// unknown 2v + c for coordinate c of vertex v, with the pattern of the used triangles' vertex
@@ -24,6 +29,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "core/flatten/energy/fold_barrier.h"
 #include "core/flatten/energy/length_area_energy.h"
 
 namespace unfurl {
@@ -34,10 +40,18 @@ class LengthAreaHessian {
   /// reference: it must outlive this object).
   explicit LengthAreaHessian(const LengthAreaEnergy& E);
 
+  /// Projected (positive semi-definite, the parts above dropped) or the exact Hessian.
+  enum class Curvature { Projected, Exact };
+
   /// The matrix above at `U` (#V x 2), the barrier term over E.faces() with their areas
-  /// E.face_area2() and share `barrier_x0` (0: no barrier; a triangle with D <= 0 adds nothing).
-  /// `H` gets the pattern (lower triangle) and the values.
-  void assemble(const MatrixX2d& U, double barrier_x0, Eigen::SparseMatrix<double>& H) const;
+  /// E.face_area2(), share `barrier_x0` (0: no barrier; a triangle with D <= 0 adds nothing) and
+  /// `shape` (fold_barrier.h). `H` gets the pattern (lower triangle) and the values.
+  void assemble(const MatrixX2d& U, double barrier_x0, FoldBarrier::Shape shape, Curvature curvature,
+                Eigen::SparseMatrix<double>& H) const;
+  /// The projected matrix with the log-squared barrier of share `barrier_x0`.
+  void assemble(const MatrixX2d& U, double barrier_x0, Eigen::SparseMatrix<double>& H) const {
+    assemble(U, barrier_x0, FoldBarrier::Shape::LogSquared, Curvature::Projected, H);
+  }
 
  private:
   const LengthAreaEnergy& E_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -53,6 +54,9 @@ std::vector<PieceMesh> split_pieces(const TriMesh& mesh, const Eigen::VectorXi& 
 }
 
 bool all_positive(const MatrixX3i& F, const MatrixX2d& U) { return (signed_double_areas(F, U).array() > 0).all(); }
+
+// The relative decrease of E + B per accepted step below which the Newton model turns exact.
+constexpr double kExactFrom = 1e-4;
 
 }  // namespace
 
@@ -108,11 +112,22 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     no.progress = opts.progress;
     const FoldBarrier barrier{E.faces(), E.face_area2()};
     const LengthAreaHessian hessian(E);
+    // The model: projected until an accepted step lowers E + B by less than kExactFrom of it, exact
+    // from then on (the minimiser asks for H at the start and at each accepted iterate only).
+    double previous = std::numeric_limits<double>::infinity();
+    int hessians = 0, exact_from = -1;
     const FlipFreeMinimiserResult r = minimise_flip_free_newton(
-        [&E, &barrier, &hessian](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
-          const double e = G ? E.value_and_gradient(U, *G) : E.value(U);
-          if (H) hessian.assemble(U, barrier.x0, *H);
-          return e + barrier.value(U, G);
+        [&](const MatrixX2d& U, MatrixX2d* G, Eigen::SparseMatrix<double>* H) {
+          const double e = (G ? E.value_and_gradient(U, *G) : E.value(U)) + barrier.value(U, G);
+          if (H) {
+            if (exact_from < 0 && previous - e < kExactFrom * e) exact_from = hessians;
+            previous = e;
+            ++hessians;
+            hessian.assemble(
+                U, barrier.x0, barrier.shape,
+                exact_from >= 0 ? LengthAreaHessian::Curvature::Exact : LengthAreaHessian::Curvature::Projected, *H);
+          }
+          return e;
         },
         E.faces(), std::move(start), no);
     for (size_t l = 0; l < p.source.size(); ++l) res.uv.row(p.source[l]) = r.U.row(static_cast<Eigen::Index>(l));
@@ -127,6 +142,7 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
     res.piece_iterations.push_back(r.iterations);
     res.piece_converged.push_back(r.converged());
     res.piece_held.push_back(barrier.held(r.U));
+    res.piece_exact_from.push_back(exact_from);
     res.held += res.piece_held.back();
   }
   if (opts.progress) opts.progress->fraction = 1.0;
@@ -155,9 +171,12 @@ Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
     ChartFigures& fig = f.charts[k].figures;
     fig.iterations = r.piece_iterations[k];
     fig.converged = r.piece_converged[k];
-    std::snprintf(line, sizeof line, "lae from %s: E / area %.4g -> %.4g in %d iterations%s, %d held",
+    char exact[64] = "";
+    if (r.piece_exact_from[k] >= 0)
+      std::snprintf(exact, sizeof exact, ", exact Hessian from iteration %d", r.piece_exact_from[k]);
+    std::snprintf(line, sizeof line, "lae from %s: E / area %.4g -> %.4g in %d iterations%s, %d held%s",
                   r.start[k].c_str(), r.energy[k].front(), r.energy[k].back(), r.piece_iterations[k],
-                  r.piece_converged[k] ? "" : " (not converged)", r.piece_held[k]);
+                  r.piece_converged[k] ? "" : " (not converged)", r.piece_held[k], exact);
     fig.notes.emplace_back(line);
   }
   return f;

@@ -20,11 +20,18 @@
 /// whatever a. E itself charges a collapsed triangle only a finite amount, so where E's own minimum
 /// would fold (the reason the paper tunes a: 0.2 on its landscape, 0.5 by default) a flip-free line
 /// search alone stalls against the fold with ever shorter steps; the minimisation therefore adds the
-/// fold barrier of fold_barrier.h, zero on every triangle keeping at least a tenth of its area, its
-/// Hessian taken along the gradient of the triangle's area (positive, as the Gauss-Newton terms).
-/// Where E's minimum keeps every triangle above that (the landscape at a = 0.2), the result is E's
-/// minimum unchanged; elsewhere the triangles the barrier holds are counted in a note
-/// (LaeResult::held) and the energies reported are E's alone. Lengths are kept where they can be, so
+/// fold barrier of fold_barrier.h, zero on every triangle keeping at least a tenth of its area (its
+/// C^2 shape, FoldBarrier::Shape::Smooth). Where E's minimum keeps every triangle above that (the
+/// landscape at a = 0.2), the result is E's minimum unchanged; elsewhere the triangles the barrier
+/// holds are counted in a note (LaeResult::held) and the energies reported are E's alone.
+///
+/// The Newton model (length_area_hessian.h) is the projected one (positive semi-definite) while the
+/// steps still lower E + B by at least 1e-4 of it each, then E + B's exact Hessian (its negative
+/// curvature included; the damping mu grows until it factors): pressed against the barrier, E + B
+/// curves down along the slides of held triangles, which the projected model, stiffer there, turns
+/// into a long linear tail of short steps (issue 13: 300 steps at 100k faces with the projected
+/// model and the log-squared barrier, 140 with this; bench/README.md, "Every mesh method at 10k,
+/// 100k and 1M faces"). The stopping rule is the same throughout. Lengths are kept where they can be, so
 /// the UVs are in mm; E = 0 exactly for an isometric development of a developable mesh. (Until issue
 /// 13 the minimiser was flip_free_lbfgs.h's L-BFGS: ten to a hundred times more iterations, to the
 /// same or a higher E on the shoe last and corpus discs, a neighbouring minimum 0.1-0.2 % lower on
@@ -66,6 +73,8 @@ struct LaeResult {
   int held = 0;            ///< triangles keeping under a tenth of their area, held by the fold barrier
   std::vector<int> piece_iterations, piece_held;  ///< per piece: iterations, triangles held
   std::vector<bool> piece_converged;              ///< per piece: the tolerance was met
+  /// Per piece: the iteration from which the Newton model was E + B's exact Hessian (-1: never).
+  std::vector<int> piece_exact_from;
 };
 
 /// LAE of `mesh`, one piece per connected component. Preconditions and errors as flatten_lscm (empty

@@ -1,7 +1,7 @@
 target_sources(unfurl_tests PRIVATE local_global_test.cpp)
 target_sources(unfurl_tests PRIVATE flip_free_step_test.cpp)
 target_sources(unfurl_tests PRIVATE length_area_energy_test.cpp flip_free_lbfgs_test.cpp)
-target_sources(unfurl_tests PRIVATE length_area_hessian_test.cpp flip_free_newton_test.cpp)
+target_sources(unfurl_tests PRIVATE length_area_hessian_test.cpp flip_free_newton_test.cpp fold_barrier_test.cpp)
 target_sources(unfurl_tests PRIVATE symmetric_dirichlet_test.cpp sparse_psd_solver_test.cpp)
 target_sources(unfurl_tests PRIVATE factor_threads_test.cpp)
 if(UNFURL_CHOLMOD_INCLUDE_DIR AND UNFURL_CHOLMOD_LIBRARY AND UNFURL_USE_CHOLMOD)

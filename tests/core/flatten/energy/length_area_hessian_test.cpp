@@ -3,7 +3,9 @@
 // analytic gradient); on random meshes and flat points it is positive semi-definite and its
 // quadratic form is the sum over edges and triangles written term by term (Gauss-Newton's, the
 // stretched edges' exact curvature, the barrier's along the area gradient, and the positive part of
-// each triangle's determinant curvature).
+// each triangle's determinant curvature); its exact variant is E + B's Hessian (central differences)
+// wherever edges are compressed and triangles held, the projected one that plus a positive
+// semi-definite remainder.
 #include "core/flatten/energy/length_area_hessian.h"
 
 #include <gtest/gtest.h>
@@ -130,6 +132,52 @@ TEST(LengthAreaHessian, IsPositiveSemiDefiniteAndTheGaussNewtonSumTermByTerm) {
     const Eigen::Map<const Eigen::VectorXd> du(dU.data(), dU.size());
     EXPECT_NEAR(du.dot(ours * du), expected, 1e-9 * expected) << "alpha " << alpha;
   }
+}
+
+TEST(LengthAreaHessian, ExactCurvatureIsTheHessianOfEnergyPlusBarrierByCentralDifferences) {
+  // Compressed and stretched edges and triangles held by the barrier, where the projected matrix
+  // drops curvature: the exact one keeps it all, for either barrier shape.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25), height(-0.4, 0.4);
+  for (const FoldBarrier::Shape shape : {FoldBarrier::Shape::Smooth, FoldBarrier::Shape::LogSquared})
+    for (double alpha : {0.0, 0.3, 1.0}) {
+      TriMesh m = test::grid_disc(4);
+      MatrixX2d U(m.num_vertices(), 2);
+      for (int v = 0; v < m.num_vertices(); ++v) {
+        m.V(v, 2) = height(rng) / 4;
+        U(v, 0) = 0.8 * m.V(v, 0) + jitter(rng) / 4;
+        U(v, 1) = 1.2 * m.V(v, 1) + jitter(rng) / 4;
+      }
+      const LengthAreaEnergy E(m, alpha);
+      const FoldBarrier B{E.faces(), E.face_area2(), 0.9, shape};
+      ASSERT_GT(B.held(U), 0);
+      ASSERT_TRUE((signed_double_areas(E.faces(), U).array() > 0).all());
+      const Eigen::Index n = U.size();
+      Eigen::MatrixXd fd(n, n);
+      const double h = 1e-6;
+      for (Eigen::Index k = 0; k < n; ++k) {
+        MatrixX2d Up = U, Um = U, Gp, Gm;
+        Up(k / 2, k % 2) += h;
+        Um(k / 2, k % 2) -= h;
+        E.value_and_gradient(Up, Gp);
+        B.value(Up, &Gp);
+        E.value_and_gradient(Um, Gm);
+        B.value(Um, &Gm);
+        const Eigen::Map<const Eigen::VectorXd> gp(Gp.data(), n), gm(Gm.data(), n);
+        fd.col(k) = (gp - gm) / (2 * h);
+      }
+      fd = 0.5 * (fd + fd.transpose()).eval();
+      const LengthAreaHessian H(E);
+      Eigen::SparseMatrix<double> S, P;
+      H.assemble(U, B.x0, shape, LengthAreaHessian::Curvature::Exact, S);
+      H.assemble(U, B.x0, shape, LengthAreaHessian::Curvature::Projected, P);
+      const Eigen::MatrixXd exact = dense_symmetric(S), projected = dense_symmetric(P);
+      EXPECT_LT((exact - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff()) << "alpha " << alpha;
+      // What the projection dropped is positive semi-definite and not zero here.
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dropped(projected - exact);
+      EXPECT_GT(dropped.eigenvalues().minCoeff(), -1e-9 * dropped.eigenvalues().cwiseAbs().maxCoeff());
+      EXPECT_GT(dropped.eigenvalues().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
+    }
 }
 
 }  // namespace

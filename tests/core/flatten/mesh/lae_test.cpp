@@ -2,7 +2,8 @@
 // reach E = 0 and an isometric development from the Tutte disc; the automatic start takes LSCM when
 // it is flip-free and lower; the landscape at the paper's a = 0.2 and the shoe last at its 0.5 come
 // out with no flipped or degenerate triangle, and so does a scan whose LSCM map folds; the
-// hemisphere at a = 0.8, pressed against the fold barrier, still stops converged; a trades
+// hemisphere at a = 0.8, pressed against the fold barrier, still stops converged, its Newton model
+// turned exact, at a stationary point of E + B; a trades
 // lengths for areas; options out of range and non-discs are refused.
 #include "core/flatten/mesh/lae.h"
 
@@ -187,6 +188,34 @@ TEST(Lae, PressedAgainstTheFoldBarrierItStopsConvergedFlipFreeAndFarBelowItsStar
   EXPECT_LT(r.energy[0].back(), 0.5 * r.energy[0].front());
   ASSERT_EQ(r.piece_converged.size(), 1u);
   EXPECT_TRUE(r.piece_converged[0]);
+}
+
+TEST(Lae, PressedAgainstTheBarrierTheModelTurnsExactAndStopsAtAStationaryPointOfEPlusB) {
+  // The hemisphere at a = 0.8 holds triangles at the barrier: once the steps lower E + B by less
+  // than 1e-4 of it, the Newton model is E + B's exact Hessian, and the run ends where the gradient
+  // of E + B has all but vanished (relative to the Tutte start's).
+  const TriMesh m = open_grid_mesh(sample_grid(*make_builtin_surface("hemisphere"), 25, 25));
+  const LaeResult r = lae_solve(m, {.alpha = 0.8, .start = LaeOptions::Start::Tutte});
+  ASSERT_EQ(r.piece_exact_from.size(), 1u);
+  EXPECT_GT(r.piece_exact_from[0], 0);
+  EXPECT_LE(r.piece_exact_from[0], r.iterations);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.held, 0);
+  const LengthAreaEnergy E(m, 0.8);
+  const FoldBarrier B{E.faces(), E.face_area2()};
+  MatrixX2d G0, G;
+  const MatrixX2d start = tutte_embedding(m);
+  E.value_and_gradient(start, G0);
+  B.value(start, &G0);
+  E.value_and_gradient(r.uv, G);
+  B.value(r.uv, &G);
+  EXPECT_LT(G.cwiseAbs().maxCoeff(), 1e-4 * G0.cwiseAbs().maxCoeff());
+  const Flattening f = flatten_lae(m, {.alpha = 0.8, .start = LaeOptions::Start::Tutte});
+  ASSERT_EQ(f.charts.size(), 1u);
+  EXPECT_NE(f.charts[0].figures.notes[0].find("exact Hessian from iteration"), std::string::npos);
+  // A development needs no exact model: LSCM's start of the cone is already the minimum.
+  const LaeResult cone = lae_solve(open_grid_mesh(sample_grid(*make_builtin_surface("cone"), 33, 9)));
+  EXPECT_EQ(cone.piece_exact_from[0], -1);
 }
 
 TEST(Lae, AlphaTradesLengthsForAreas) {
