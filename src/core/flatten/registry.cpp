@@ -368,7 +368,8 @@ std::vector<MethodInfo> make_methods() {
     m.name = "lae";
     m.bytes_per_vertex = 6000;  // the Gauss-Newton system (2 unknowns a vertex) and its Cholesky factor
     m.doc =
-        "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), Gauss-Newton without flips from tutte or lscm";
+        "length-area energy (Azariadis and Sapidis 2005, eqs. 38-40), Gauss-Newton then exact Newton steps without "
+        "flips from tutte or lscm";
     m.grids = m.meshes = true;
     m.options = {
         number(
@@ -378,12 +379,12 @@ std::vector<MethodInfo> make_methods() {
             0, 1, true, [](const FlattenOptions& f) { return f.lae.alpha; },
             [](FlattenOptions& f, double v) { f.lae.alpha = v; }),
         integer(
-            "max-iterations", "Gauss-Newton iterations at most per piece (0: the start)", 0, 1000000,
+            "max-iterations", "Newton iterations at most per piece (0: the start)", 0, 1000000,
             [](const FlattenOptions& f) { return f.lae.max_iterations; },
             [](FlattenOptions& f, double v) { f.lae.max_iterations = static_cast<int>(v); }),
         number(
-            "tolerance", "stop when a Gauss-Newton step predicts a decrease below this share of the energy", 0, kInf,
-            false, [](const FlattenOptions& f) { return f.lae.tolerance; },
+            "tolerance", "stop when a Newton step predicts a decrease below this share of the energy", 0, kInf, false,
+            [](const FlattenOptions& f) { return f.lae.tolerance; },
             [](FlattenOptions& f, double v) { f.lae.tolerance = v; }),
         choice(
             "start", "flip-free start: auto (lscm when it has no flip and a lower energy, else tutte), tutte, lscm",

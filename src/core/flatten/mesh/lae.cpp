@@ -152,12 +152,13 @@ LaeResult lae_solve(const TriMesh& mesh, const LaeOptions& opts) {
 Flattening flatten_lae(const TriMesh& mesh, const LaeOptions& opts) {
   const LaeResult r = lae_solve(mesh, opts);
   char line[320];
-  std::snprintf(line, sizeof line,
-                "lae (Azariadis and Sapidis 2005, eq. 38, a = %g): %d Gauss-Newton iterations at most per piece%s, "
-                "%d factorisations, %d steps cut short of a flip, %d triangle(s) held by the fold barrier (under a "
-                "tenth of their area)",
-                opts.alpha, r.iterations, r.converged ? "" : " (not converged)", r.factorizations, r.capped_steps,
-                r.held);
+  std::snprintf(
+      line, sizeof line,
+      "lae (Azariadis and Sapidis 2005, eq. 38, a = %g): %d Newton iterations (Gauss-Newton, then exact) at most "
+      "per piece%s, "
+      "%d factorisations, %d steps cut short of a flip, %d triangle(s) held by the fold barrier (under a "
+      "tenth of their area)",
+      opts.alpha, r.iterations, r.converged ? "" : " (not converged)", r.factorizations, r.capped_steps, r.held);
   const std::uint64_t options_id = IdentityHash()
                                        .add(opts.alpha)
                                        .add(opts.max_iterations)

@@ -1,7 +1,8 @@
 #pragma once
 /// Flattening by the modified length-area energy (LAE) of Azariadis and Sapidis 2005, section 5.1
 /// (eqs. 38-40; length_area_energy.h): E = a E_length + (1 - a) E_area, minimised over the flat
-/// vertices of each piece by Gauss-Newton / Levenberg-Marquardt steps (flip_free_newton.h): E is a
+/// vertices of each piece by Gauss-Newton / Levenberg-Marquardt steps (flip_free_newton.h), exact
+/// Newton steps in the tail (below): E is a
 /// sum of weighted squared residuals, l^2 - L^2 per edge and 2a_t - 2A_t per triangle, each
 /// quadratic in the flat points, so its Gauss-Newton matrix J^T W J is positive semi-definite and
 /// has the sparsity of the vertex adjacency (length_area_hessian.h, with the exact Hessian of
@@ -48,8 +49,8 @@ namespace unfurl {
 struct LaeOptions {
   enum class Start { Automatic, Tutte, Lscm };
   double alpha = 0.5;         ///< a of eq. 38, in (0, 1]: the weight of the length term
-  int max_iterations = 1000;  ///< Gauss-Newton iterations at most per piece (0: the start, unchanged)
-  /// Stop when the Gauss-Newton step predicts a decrease of at most tolerance * E (or E / area
+  int max_iterations = 1000;  ///< Newton iterations at most per piece (0: the start, unchanged)
+  /// Stop when the Newton step predicts a decrease of at most tolerance * E (or E / area
   /// reaches 1e-18).
   double tolerance = 1e-8;
   /// Automatic: LSCM when flip-free and lower in E, else Tutte; Tutte: always Tutte; Lscm: LSCM when
