@@ -308,15 +308,85 @@ void expect_turning_never_rises(const SmoothCurveResult& r, const std::string& w
   EXPECT_TRUE(r.problems.empty()) << what;
 }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnThePlane) {
+// The never-rises checks, each run in two modes: `monotone` (one sweep a step) and the default
+// (compound steps of free sweeps, else a checked sweep). `what` is prefixed with "default, " for the
+// default.
+SmoothCurveOptions never_rises_options(bool monotone, double D) {
+  SmoothCurveOptions o;
+  o.monotone = monotone;
+  o.max_deviation = D;
+  return o;
+}
+
+std::string mode_label(bool monotone, const std::string& what) { return (monotone ? "" : "default, ") + what; }
+
+void plane_never_rises(bool monotone) {
   PlaneCase p;
-  for (double D : {0.1, 0.3, 1.0, 2.0}) {
-    SmoothCurveOptions o;
-    o.monotone = true;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "plane, D = " + std::to_string(D));
+  for (double D : {0.1, 0.3, 1.0, 2.0})
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, never_rises_options(monotone, D)),
+                               mode_label(monotone, "plane, D = " + std::to_string(D)));
+}
+
+void sphere_loops_never_rise(bool monotone) {
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve wobbly = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
+  const SurfaceCurve tilted = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0}) {
+    const SmoothCurveOptions o = never_rises_options(monotone, D);
+    expect_turning_never_rises(smooth_surface_curve(g, wobbly, o),
+                               mode_label(monotone, "sphere loop, D = " + std::to_string(D)));
+    expect_turning_never_rises(smooth_surface_curve(g, tilted, o),
+                               mode_label(monotone, "tilted sphere loop, D = " + std::to_string(D)));
   }
 }
+
+void noisy_sphere_never_rises(bool monotone) {
+  const TriMesh m = test::noisy(test::icosphere(4, 10), 0.2, 0.3, 17);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double D : {0.5, 1.0, 2.0, 3.0})
+    expect_turning_never_rises(smooth_surface_curve(g, c, never_rises_options(monotone, D)),
+                               mode_label(monotone, "noisy sphere, D = " + std::to_string(D)));
+}
+
+void benchmarks_sphere_never_rises(bool monotone) {
+  // bench/bench_curves.cpp's case on a coarser sphere (radius 100 mm, 112 x 112 instead of 224 x 224):
+  // a tilted loop with a wave of 16 periods, 8 mm high, sketched by 128 picks.
+  const TriMesh m = test::uv_sphere(112, 112, 100.0);
+  const MeshGraph g = mesh_graph(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<Eigen::Vector3d> xs;
+  for (int k = 0; k < 128; ++k) {
+    const double a = 2 * M_PI * k / 128;
+    xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
+  }
+  const SurfaceCurve c = sketch(g, xs, true);
+  for (double D : {1.0, 3.0, 6.0}) {
+    const SmoothCurveResult r = smooth_surface_curve(g, c, never_rises_options(monotone, D));
+    expect_turning_never_rises(r, mode_label(monotone, "benchmark's sphere (112 x 112), D = " + std::to_string(D)));
+    // It smooths, the bound holding it: well below the input's turning, and the bound reached.
+    EXPECT_LT(r.turning_after, 0.5 * r.turning_before);
+    EXPECT_GT(r.max_deviation, 0.5 * D);
+  }
+}
+
+void balance_never_rises(bool monotone) {
+  PlaneCase p;
+  const TriMesh m = test::icosphere(4, 10);
+  const MeshGraph g = mesh_graph(m);
+  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
+  for (double beta : {0.3, 0.8}) {
+    SmoothCurveOptions o = never_rises_options(monotone, 2);
+    o.balance = beta;
+    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o),
+                               mode_label(monotone, "plane, balance " + std::to_string(beta)));
+    expect_turning_never_rises(smooth_surface_curve(g, c, o),
+                               mode_label(monotone, "sphere loop, balance " + std::to_string(beta)));
+  }
+}
+
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnThePlane) { plane_never_rises(true); }
 
 TEST(SmoothSurfaceCurve, TheMonotoneSmoothingReachesTheStraightSegmentOnThePlane) {
   // It does not stall: run until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows,
@@ -338,80 +408,19 @@ TEST(SmoothSurfaceCurve, TheMonotoneSmoothingReachesTheStraightSegmentOnThePlane
   EXPECT_LT(r.turning_after, 0.01);
 }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheSphereLoops) {
-  const TriMesh m = test::icosphere(4, 10);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve wobbly = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
-  const SurfaceCurve tilted = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double D : {0.5, 1.0, 2.0, 3.0}) {
-    SmoothCurveOptions o;
-    o.monotone = true;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(g, wobbly, o), "sphere loop, D = " + std::to_string(D));
-    expect_turning_never_rises(smooth_surface_curve(g, tilted, o), "tilted sphere loop, D = " + std::to_string(D));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheSphereLoops) { sphere_loops_never_rise(true); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheNoisySphere) {
-  const TriMesh m = test::noisy(test::icosphere(4, 10), 0.2, 0.3, 17);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double D : {0.5, 1.0, 2.0, 3.0}) {
-    SmoothCurveOptions o;
-    o.monotone = true;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(g, c, o), "noisy sphere, D = " + std::to_string(D));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheNoisySphere) { noisy_sphere_never_rises(true); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheBenchmarksSphere) {
-  // bench/bench_curves.cpp's case on a coarser sphere (radius 100 mm, 112 x 112 instead of 224 x 224):
-  // a tilted loop with a wave of 16 periods, 8 mm high, sketched by 128 picks.
-  const TriMesh m = test::uv_sphere(112, 112, 100.0);
-  const MeshGraph g = mesh_graph(m);
-  const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
-  std::vector<Eigen::Vector3d> xs;
-  for (int k = 0; k < 128; ++k) {
-    const double a = 2 * M_PI * k / 128;
-    xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
-  }
-  const SurfaceCurve c = sketch(g, xs, true);
-  for (double D : {1.0, 3.0, 6.0}) {
-    SmoothCurveOptions o;
-    o.monotone = true;
-    o.max_deviation = D;
-    const SmoothCurveResult r = smooth_surface_curve(g, c, o);
-    expect_turning_never_rises(r, "benchmark's sphere (112 x 112), D = " + std::to_string(D));
-    // It smooths, the bound holding it: well below the input's turning, and the bound reached.
-    EXPECT_LT(r.turning_after, 0.5 * r.turning_before);
-    EXPECT_GT(r.max_deviation, 0.5 * D);
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheBenchmarksSphere) { benchmarks_sphere_never_rises(true); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesWithABalance) {
-  PlaneCase p;
-  const TriMesh m = test::icosphere(4, 10);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double beta : {0.3, 0.8}) {
-    SmoothCurveOptions o;
-    o.monotone = true;
-    o.max_deviation = 2;
-    o.balance = beta;
-    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "plane, balance " + std::to_string(beta));
-    expect_turning_never_rises(smooth_surface_curve(g, c, o), "sphere loop, balance " + std::to_string(beta));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesWithABalance) { balance_never_rises(true); }
 
 // The same checks for the default options (compound steps of free sweeps, else a checked sweep):
 // the history never rises there either, on every case above.
 TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnThePlane) {
+  plane_never_rises(false);
   PlaneCase p;
-  for (double D : {0.1, 0.3, 1.0, 2.0}) {
-    SmoothCurveOptions o;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o), "default, plane, D = " + std::to_string(D));
-  }
   SmoothCurveOptions o;  // until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows
   o.max_deviation = 10;
   o.max_iterations = 3000;
@@ -422,66 +431,13 @@ TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnThePlane) {
   EXPECT_LT(r.turning_after, 0.01);
 }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheSphereLoops) {
-  const TriMesh m = test::icosphere(4, 10);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve wobbly = sketch(g, wobbly_loop(10, Eigen::Vector3d::UnitZ(), 1.0), true);
-  const SurfaceCurve tilted = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double D : {0.5, 1.0, 2.0, 3.0}) {
-    SmoothCurveOptions o;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(g, wobbly, o), "default, sphere loop, D = " + std::to_string(D));
-    expect_turning_never_rises(smooth_surface_curve(g, tilted, o),
-                               "default, tilted sphere loop, D = " + std::to_string(D));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheSphereLoops) { sphere_loops_never_rise(false); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheNoisySphere) {
-  const TriMesh m = test::noisy(test::icosphere(4, 10), 0.2, 0.3, 17);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double D : {0.5, 1.0, 2.0, 3.0}) {
-    SmoothCurveOptions o;
-    o.max_deviation = D;
-    expect_turning_never_rises(smooth_surface_curve(g, c, o), "default, noisy sphere, D = " + std::to_string(D));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheNoisySphere) { noisy_sphere_never_rises(false); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheBenchmarksSphere) {
-  // The case of TheTurningNeverRisesOnTheBenchmarksSphere, with the default options.
-  const TriMesh m = test::uv_sphere(112, 112, 100.0);
-  const MeshGraph g = mesh_graph(m);
-  const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.3, 1).normalized(), u = n.unitOrthogonal(), v = n.cross(u);
-  std::vector<Eigen::Vector3d> xs;
-  for (int k = 0; k < 128; ++k) {
-    const double a = 2 * M_PI * k / 128;
-    xs.push_back((100 * (std::cos(a) * u + std::sin(a) * v) + 8 * std::sin(16 * a) * n).normalized() * 100.0);
-  }
-  const SurfaceCurve c = sketch(g, xs, true);
-  for (double D : {1.0, 3.0, 6.0}) {
-    SmoothCurveOptions o;
-    o.max_deviation = D;
-    const SmoothCurveResult r = smooth_surface_curve(g, c, o);
-    expect_turning_never_rises(r, "default, benchmark's sphere (112 x 112), D = " + std::to_string(D));
-    EXPECT_LT(r.turning_after, 0.5 * r.turning_before);
-    EXPECT_GT(r.max_deviation, 0.5 * D);
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheBenchmarksSphere) { benchmarks_sphere_never_rises(false); }
 
-TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultWithABalance) {
-  PlaneCase p;
-  const TriMesh m = test::icosphere(4, 10);
-  const MeshGraph g = mesh_graph(m);
-  const SurfaceCurve c = sketch(g, wobbly_loop(10, Eigen::Vector3d(0.3, -0.2, 1).normalized(), 0.8), true);
-  for (double beta : {0.3, 0.8}) {
-    SmoothCurveOptions o;
-    o.max_deviation = 2;
-    o.balance = beta;
-    expect_turning_never_rises(smooth_surface_curve(p.g, p.curve, o),
-                               "default, plane, balance " + std::to_string(beta));
-    expect_turning_never_rises(smooth_surface_curve(g, c, o), "default, sphere loop, balance " + std::to_string(beta));
-  }
-}
+TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultWithABalance) { balance_never_rises(false); }
 
 // The sweeps' account: every sweep run is taken (free, alone or in a compound step of 2 to 10, or
 // checked) or discarded (at most 10 before each checked sweep), and each step of the history is
