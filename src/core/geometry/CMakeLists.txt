@@ -10,4 +10,5 @@ target_sources(unfurl_core PRIVATE
   mesh_divergence.cpp
   heat_geodesic.cpp
   polyline_curvature.cpp
-  overlapping_boxes.cpp)
+  overlapping_boxes.cpp
+  flat_triangles_meet.cpp)

@@ -8,4 +8,5 @@ target_sources(unfurl_tests PRIVATE
   heat_geodesic_test.cpp
   polyline_curvature_test.cpp
   vertex_normals_test.cpp
-  overlapping_boxes_test.cpp)
+  overlapping_boxes_test.cpp
+  flat_triangles_meet_test.cpp)

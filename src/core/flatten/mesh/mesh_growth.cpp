@@ -14,16 +14,16 @@
 #include "core/error.h"
 #include "core/flatten/grid/angle_preserver.h"
 #include "core/flatten/mesh/mesh_parallels.h"
+#include "core/geometry/flat_triangles_meet.h"
 
 namespace unfurl {
 
 namespace {
 
 constexpr double kMaxStretch = 0.5;  // a face whose flat edge is off by more than half is refused
-constexpr double kShrink = 1e-6;     // triangles shrunk by this share before the overlap test
 constexpr int kNoRing = std::numeric_limits<int>::max();
 
-using Tri = std::array<Eigen::Vector2d, 3>;
+using Tri = FlatTriangle;
 
 std::uint64_t key(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
@@ -44,13 +44,6 @@ bool separated(const Tri& p, const Tri& q) {
     if (p1 < q0 || q1 < p0) return true;
   }
   return false;
-}
-
-Tri shrunk(const Tri& t) {
-  const Eigen::Vector2d c = (t[0] + t[1] + t[2]) / 3;
-  Tri s;
-  for (size_t k = 0; k < 3; ++k) s[k] = c + (1 - kShrink) * (t[k] - c);
-  return s;
 }
 
 class Grower {
@@ -153,7 +146,7 @@ bool Grower::face_ok(int f) const {
   const bool degenerate = !(A3 > 1e-12 * l2);
   if (degenerate) return A2 >= -1e-12 * l2;
   if (!(A2 > 1e-8 * A3)) return false;
-  const Tri s = shrunk(t);
+  const std::array<int, 3> ti{m_.F(f, 0), m_.F(f, 1), m_.F(f, 2)};
   ++stamp_now_;
   for (const auto& [x, y] : cells_of(f)) {
     const auto it = cells_.find(key(x, y));
@@ -161,8 +154,9 @@ bool Grower::face_ok(int f) const {
     for (int o : it->second) {
       if (stamp_[static_cast<size_t>(o)] == stamp_now_) continue;
       stamp_[static_cast<size_t>(o)] = stamp_now_;
-      const Tri so = shrunk(flat(o));
-      if (!separated(s, so) && !separated(so, s)) return false;
+      const Tri to = flat(o);
+      if (separated(t, to) || separated(to, t)) continue;
+      if (flat_triangles_meet(t, ti, to, {m_.F(o, 0), m_.F(o, 1), m_.F(o, 2)})) return false;
     }
   }
   return true;

@@ -245,5 +245,36 @@ TEST(MeshPieces, DegenerateFacesBecomePiecesOfTheirOwn) {
   }
 }
 
+// A flat 10 x 10 mm sheet slit from its left side to its middle, the slit's upper side moved 1e-7 mm
+// down and left, so that the sides overlap by a sliver (as CAD exports leave unwelded seams:
+// 2CylinderEngine.glb of assimp-testmodels had 21 pieces so grown under geodesic). A piece grown
+// round the slit's end must refuse the faces that would overlap, not only those overlapping by more
+// than a rounding share of their size: the sliver crosses the outline by 1e-7 of an edge, far above
+// check_flattening's 1e-12.
+TEST(MeshPieces, ASlitWhoseSidesOverlapByASliverIsNotGrownOverItself) {
+  constexpr int n = 11, slit_row = 5, tip = 5;
+  constexpr double sliver = 1e-7;
+  TriMesh m;
+  m.V.resize(n * n + tip, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m.V.row(j * n + i) << i, j, 0;
+  for (int i = 0; i < tip; ++i) m.V.row(n * n + i) << i - sliver, slit_row - sliver, 0;  // the slit's upper side
+  auto at = [&](int i, int j, bool upper) { return upper && j == slit_row && i < tip ? n * n + i : j * n + i; };
+  m.F.resize(2 * (n - 1) * (n - 1), 3);
+  int f = 0;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const bool upper = j >= slit_row;  // the faces above the slit hold its upper side
+      const int a = at(i, j, upper), b = at(i + 1, j, upper), c = at(i + 1, j + 1, upper), d = at(i, j + 1, upper);
+      m.F.row(f++) << a, b, c;
+      m.F.row(f++) << a, c, d;
+    }
+  for (const char* method : {"geodesic", "relax"}) {
+    SCOPED_TRACE(method);
+    const Flattening fl = flatten_mesh(m, method);
+    expect_clean_disc_cover(m, fl);
+  }
+}
+
 }  // namespace
 }  // namespace unfurl
