@@ -173,15 +173,17 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   LocalGlobalResult held = solver.solve(piece.P, lg);
   const double e_start = held.energy.front();
   // Where the outline is about to meet itself, the ends of the two segments in contact are held
-  // where they are (fixed points of a new factorisation) and the relaxation goes on from there:
-  // an active set of contacts, each a vertex pair kept apart, until a whole step meets the stopping
-  // rule, the iteration budget is spent, or kMaxContacts contacts are held.
+  // where they are (fixed points of a new factorisation) and the relaxation goes on from there; where
+  // a triangle is at its area floor, its three corners are held so (it can shrink no further): an
+  // active set of contacts, until a whole step meets the stopping rule, the iteration budget is
+  // spent, or kMaxContacts contacts are held.
   std::vector<bool> held_free = free;
-  int contacts = 0;
-  while (held.stop == LocalGlobalResult::Stop::Converged && held.last_bounded &&
-         std::string(bound.last_reason()) == "outline" && contacts < kMaxContacts) {
+  int contacts = 0, outline_contacts = 0;
+  while (held.stop == LocalGlobalResult::Stop::Converged && held.last_bounded && contacts < kMaxContacts) {
+    const std::string reason = bound.last_reason();
+    if (reason != "outline" && reason != "area") break;
     bool added = false;
-    for (const int v : bound.last_crossing())
+    for (const int v : bound.last_contact())
       if (v >= 0 && v < n && held_free[static_cast<size_t>(v)]) {
         held_free[static_cast<size_t>(v)] = false;
         added = true;
@@ -191,6 +193,7 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
     const LocalGlobalSolver contact(solver.terms(), n, held_free);
     if (!contact.factored()) break;
     ++contacts;
+    outline_contacts += reason == "outline";
     lg.max_iterations = opts.max_iterations - done;
     const MatrixX2d from = held.U;
     held = contact.solve(from, lg);
@@ -216,9 +219,13 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   out.P = held.U;
   out.iterations = total;
   out.converged = held.converged() && !held.last_bounded;
-  const std::string held_at = contacts > 0 ? "; " + std::to_string(contacts) +
-                                                 " contact(s) of the outline with itself held (their vertices fixed)"
-                                           : std::string();
+  std::string held_at;
+  if (outline_contacts > 0)
+    held_at += "; " + std::to_string(outline_contacts) +
+               " contact(s) of the outline with itself held (their vertices fixed)";
+  if (contacts > outline_contacts)
+    held_at += "; " + std::to_string(contacts - outline_contacts) +
+               " triangle(s) at a tenth of their area held (their corners fixed)";
   if (held.stop == LocalGlobalResult::Stop::MaxIterations)
     out.notes.push_back(folded + held_at + "; relaxed under the fold bound, it reached max iterations (" +
                         std::to_string(opts.max_iterations) + ")" + energy_note(e_start, held.energy.back()));

@@ -18,8 +18,8 @@
 
 namespace unfurl {
 
-/// The most contacts of a piece's outline with itself that relax_mesh_piece holds (each a new
-/// factorisation) before it stops at the fold bound.
+/// The most contacts (of a piece's outline with itself, or of a triangle with its area floor) that
+/// relax_mesh_piece holds (each a new factorisation) before it stops at the fold bound.
 inline constexpr int kMaxContacts = 32;
 
 /// E(P) above for the piece's current points.
@@ -32,10 +32,10 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 /// flip-free and free of self-overlap (check_flattening). Where they do not (the minimum folds the
 /// piece), the relaxation is run again from the development with every step held by the fold bound
 /// (relax_step_bound.h: no face under its area floor, no outline crossing); where the outline holds
-/// a step, the ends of the two segments in contact are fixed and the relaxation goes on (at most
-/// kMaxContacts contacts, in the same iteration budget) until a whole step meets the stopping rule
-/// (converged, with a note naming the contacts). A stop the bound makes (an area floor, contacts or
-/// budget spent) is converged = false with a note; a held run that still folds keeps the last fold-free
+/// a step, the ends of the two segments in contact are fixed, where a face's area floor holds it,
+/// that face's corners are, and the relaxation goes on (at most kMaxContacts contacts, in the same
+/// iteration budget) until a whole step meets the stopping rule (converged, with a note naming the
+/// contacts). A stop the bound makes (contacts or budget spent) is converged = false with a note; a held run that still folds keeps the last fold-free
 /// iterate 2^k, or the development. Sets iterations (of the run kept, its contact rounds summed) and
 /// converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});

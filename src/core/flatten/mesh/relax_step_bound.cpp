@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <string>
 #include <utility>
 
 namespace unfurl {
@@ -20,8 +21,9 @@ double signed_area(const MatrixX2d& U, const std::array<int, 3>& c) {
 }  // namespace
 
 double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vector<std::array<int, 3>>& faces,
-                      const std::vector<double>& area_floor) {
+                      const std::vector<double>& area_floor, int* limiting) {
   double t = 1;
+  if (limiting) *limiting = -1;
   for (size_t k = 0; k < faces.size(); ++k) {
     const std::array<int, 3>& c = faces[k];
     const Eigen::Vector2d p0 = U.row(c[0]);
@@ -32,9 +34,16 @@ double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vec
     // A(s) - floor = a s^2 + b s + c0, A the signed area along the segment.
     const double a = 0.5 * cross2(f1, f2), b = 0.5 * (cross2(e1, f2) + cross2(f1, e2));
     const double c0 = 0.5 * cross2(e1, e2) - area_floor[k];
-    if (!(c0 > 0)) return 0;  // at its floor already: this face may not shrink further
-    double root = t;          // the smallest root in (0, t), if any
-    if (std::abs(a) <= 1e-14 * (std::abs(b) + std::abs(c0))) {
+    double root = t;  // the smallest root in (0, t), if any
+    if (!(c0 > 0)) {
+      // At its floor already (a face degenerate in the start, whose floor is its own zero area): it
+      // may not shrink further, A(s) - A(0) = a s^2 + b s >= 0, but may move as a whole or grow.
+      if (b < 0 || (b == 0 && a < 0)) {
+        if (limiting) *limiting = static_cast<int>(k);
+        return 0;
+      }
+      if (a < 0 && -b / a < root) root = -b / a;
+    } else if (std::abs(a) <= 1e-14 * (std::abs(b) + std::abs(c0))) {
       if (b < 0) root = std::min(root, -c0 / b);
     } else if (const double disc = b * b - 4 * a * c0; disc >= 0) {
       // The stable pair of roots q / a and c0 / q.
@@ -42,7 +51,10 @@ double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vec
       for (const double r : {q / a, q != 0 ? c0 / q : t})
         if (r > 0 && r < root) root = r;
     }
-    t = std::min(t, root);
+    if (root < t) {
+      t = root;
+      if (limiting) *limiting = static_cast<int>(k);
+    }
   }
   return t < 1 ? 0.9 * t : 1.0;
 }
@@ -103,8 +115,12 @@ RelaxStepBound::RelaxStepBound(const std::vector<std::array<int, 3>>& faces, con
 }
 
 double RelaxStepBound::operator()(const MatrixX2d& U, const MatrixX2d& U_try) {
-  double t = fold_free_step(U, U_try, faces_, floor_);
-  if (t < 1) reason_ = "area";
+  int limiting = -1;
+  double t = fold_free_step(U, U_try, faces_, floor_, &limiting);
+  if (t < 1) {
+    reason_ = "area";
+    floor_face_ = faces_[static_cast<size_t>(limiting)];
+  }
   if (!(t > 0)) return 0;
   for (int halving = 0; halving <= 10; ++halving, t *= 0.5) {
     trial_ = U + t * (U_try - U);
@@ -112,6 +128,12 @@ double RelaxStepBound::operator()(const MatrixX2d& U, const MatrixX2d& U_try) {
     reason_ = "outline";
   }
   return 0;
+}
+
+std::array<int, 4> RelaxStepBound::last_contact() const {
+  if (std::string(reason_) == "outline") return crossing_;
+  if (std::string(reason_) == "area") return {floor_face_[0], floor_face_[1], floor_face_[2], -1};
+  return {-1, -1, -1, -1};
 }
 
 }  // namespace unfurl

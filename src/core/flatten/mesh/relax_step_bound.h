@@ -18,9 +18,12 @@ inline constexpr double kFoldBoundShare = 0.1;
 /// The step length t in [0, 1] that keeps every face of `faces` (rows of U, counter-clockwise in U)
 /// above its area floor along U + s (U_try - U), 0 <= s <= t: the smallest root in (0, 1] of each
 /// face's signed area minus its floor, a quadratic in s, times 0.9 (so that faces stay strictly
-/// above their floors), or 1 where no face reaches its floor; 0 where a face is already at it.
+/// above their floors), or 1 where no face reaches its floor. A face already at or under its floor
+/// (degenerate in the start) may not shrink further: 0 where the step shrinks it at once, else the
+/// root where its area comes back to what it is at U.
+/// `limiting`, when given, is set to the face (index into faces) whose root or floor set a t < 1, or -1.
 double fold_free_step(const MatrixX2d& U, const MatrixX2d& U_try, const std::vector<std::array<int, 3>>& faces,
-                      const std::vector<double>& area_floor);
+                      const std::vector<double>& area_floor, int* limiting = nullptr);
 
 /// Whether two segments of `outline` (pairs of rows of U) that share no end cross properly (interiors
 /// crossing, as check_flattening counts self-overlap: beyond 1e-12 of the product of their lengths).
@@ -46,6 +49,12 @@ class RelaxStepBound {
   /// The ends of the two outline segments that crossed at the shortest step tried last (when
   /// last_reason() is "outline"): the contact that holds the relaxation.
   const std::array<int, 4>& last_crossing() const { return crossing_; }
+  /// The corners of the face whose area floor shortened the last step shortened by area (when
+  /// last_reason() is "area"): the triangle that holds the relaxation.
+  const std::array<int, 3>& last_floor_face() const { return floor_face_; }
+  /// The rows that hold the relaxation at the last shortened step: last_crossing() for "outline",
+  /// last_floor_face() for "area" (-1 entries are none).
+  std::array<int, 4> last_contact() const;
 
  private:
   std::vector<std::array<int, 3>> faces_;
@@ -54,6 +63,7 @@ class RelaxStepBound {
   MatrixX2d trial_;
   const char* reason_ = "";
   std::array<int, 4> crossing_{-1, -1, -1, -1};
+  std::array<int, 3> floor_face_{-1, -1, -1};
 };
 
 }  // namespace unfurl

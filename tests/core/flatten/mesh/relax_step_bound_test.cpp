@@ -36,6 +36,26 @@ TEST(RelaxStepBound, AreaBoundIsTheExactRootOfTheAreaAlongTheStep) {
   EXPECT_NEAR(fold_free_step(U, Q, f, {0.08}), 0.9 * 0.6, 1e-15);
   // Already at its floor: no step that shrinks it.
   EXPECT_EQ(fold_free_step(U, T, f, {0.5}), 0.0);
+  // Of two faces the one whose floor comes first limits the step, and is named.
+  MatrixX2d U2(4, 2), T2(4, 2);
+  U2 << 0, 0, 1, 0, 0, 1, 1, 1;
+  T2 << 0, 0, 1, 0, 0, -1, 1, 1;  // corner 2 moves down: face {1, 3, 2} grows, face {0, 1, 2} shrinks
+  int limiting = -2;
+  EXPECT_NEAR(fold_free_step(U2, T2, {{1, 3, 2}, {0, 1, 2}}, {0.05, 0.05}, &limiting), 0.9 * 0.45, 1e-15);
+  EXPECT_EQ(limiting, 1);
+  EXPECT_EQ(fold_free_step(U2, U2, {{0, 1, 2}}, {0.05}, &limiting), 1.0);
+  EXPECT_EQ(limiting, -1);  // a whole step: no face limits it
+  // A face degenerate in the start (collinear corners, a floor of its own zero area) does not stop a
+  // step that leaves it be or opens it; it stops one that would turn it over.
+  MatrixX2d D(3, 2), Open(3, 2), Over(3, 2);
+  D << 0, 0, 1, 0, 2, 0;
+  Open << 0, 0, 1, 1, 2, 0;
+  Over << 0, 0, 1, -1, 2, 0;
+  const std::vector<std::array<int, 3>> flat{{0, 2, 1}};  // counter-clockwise once opened upwards
+  EXPECT_EQ(fold_free_step(D, D, flat, {0.0}), 1.0);
+  EXPECT_EQ(fold_free_step(D, Open, flat, {0.0}), 1.0);
+  EXPECT_EQ(fold_free_step(D, Over, flat, {0.0}, &limiting), 0.0);
+  EXPECT_EQ(limiting, 0);
 }
 
 // The outline test: a square's outline does not cross itself, a bow tie's does; segments that share
@@ -69,6 +89,9 @@ TEST(RelaxStepBound, BoundHalvesAStepThatWouldCrossTheOutline) {
   F.row(5) << 3, -1;  // apex of the second through its base: area (1 - 2 s) / 2, floor 0.05
   EXPECT_NEAR(bound(U, F), 0.9 * 0.45, 1e-15);
   EXPECT_STREQ(bound.last_reason(), "area");
+  // The face that held it is the contact the relaxation holds next (its corners fixed).
+  EXPECT_EQ(bound.last_floor_face(), (std::array<int, 3>{3, 4, 5}));
+  EXPECT_EQ(bound.last_contact(), (std::array<int, 4>{3, 4, 5, -1}));
 }
 
 // On corpus meshes the relaxation converges by its stopping rule: before the history was kept across
@@ -95,6 +118,27 @@ TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseAndBladeMeetsItsStoppingRule) {
     }
     EXPECT_TRUE(check_flattening(f).empty());
   }
+}
+
+// camel.off (libcgal-demo): piece 20's relaxed minimum pulls its outline across itself, and under the
+// fold bound a triangle then reaches a tenth of its area, where the relaxation stopped short of its
+// rule (not_converged) while only the outline's contacts were held. With the triangle's corners held
+// as well, every piece meets its stopping rule, and the note says what was held.
+TEST(MeshRelaxCorpus, ATriangleAtItsAreaFloorIsHeldAndTheRelaxationGoesOn) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const Flattening f = flatten_mesh(read_mesh(dir + "/camel.off"), "relax");
+  int held = 0;
+  for (const Chart& c : f.charts) {
+    EXPECT_TRUE(c.figures.converged);
+    for (const std::string& n : c.figures.notes)
+      if (n.find("at a tenth of their area held") != std::string::npos) {
+        ++held;
+        EXPECT_NE(n.find("it met its stopping rule without folding"), std::string::npos) << n;
+      }
+  }
+  EXPECT_GE(held, 1);
+  EXPECT_TRUE(check_flattening(f).empty());
 }
 
 }  // namespace
