@@ -388,24 +388,26 @@ void balance_never_rises(bool monotone) {
 
 TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnThePlane) { plane_never_rises(true); }
 
-TEST(SmoothSurfaceCurve, TheMonotoneSmoothingReachesTheStraightSegmentOnThePlane) {
-  // It does not stall: run until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows,
-  // it meets the same bounds (measured: 2563 sweeps, the free sweeps 68; turning 0.0009 rad, 0.0028
-  // mm off the chord).
+// It does not stall: run until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows, it
+// meets the same bounds (measured, monotone: 2563 sweeps, the free sweeps 68; turning 0.0009 rad,
+// 0.0028 mm off the chord; default: 35 steps of 88 sweeps, 0.0000 rad, 0.0000 mm).
+void plane_reaches_the_straight_segment(bool monotone) {
   PlaneCase p;
-  SmoothCurveOptions o;
-  o.monotone = true;
-  o.max_deviation = 10;
+  SmoothCurveOptions o = never_rises_options(monotone, 10);
   o.max_iterations = 4000;
   o.min_decrease = 0;
   const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
-  expect_turning_never_rises(r, "plane, D = 10, until still");
+  expect_turning_never_rises(r, mode_label(monotone, "plane, D = 10, until still"));
   EXPECT_EQ(r.stop, SmoothStop::converged);
   const MatrixX3d X = positions(p.mesh, r.curve);
   const double chord = (X.row(X.rows() - 1) - X.row(0)).norm();
   EXPECT_LT(off_chord(X), 0.01);
   EXPECT_LT(r.length_after, chord * (1 + 1e-4));
   EXPECT_LT(r.turning_after, 0.01);
+}
+
+TEST(SmoothSurfaceCurve, TheMonotoneSmoothingReachesTheStraightSegmentOnThePlane) {
+  plane_reaches_the_straight_segment(true);
 }
 
 TEST(SmoothSurfaceCurve, TheTurningNeverRisesOnTheSphereLoops) { sphere_loops_never_rise(true); }
@@ -420,15 +422,7 @@ TEST(SmoothSurfaceCurve, TheTurningNeverRisesWithABalance) { balance_never_rises
 // the history never rises there either, on every case above.
 TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnThePlane) {
   plane_never_rises(false);
-  PlaneCase p;
-  SmoothCurveOptions o;  // until still, as OnAPlaneSmoothsToTheStraightSegmentWhenTheBoundAllows
-  o.max_deviation = 10;
-  o.max_iterations = 3000;
-  o.min_decrease = 0;
-  const SmoothCurveResult r = smooth_surface_curve(p.g, p.curve, o);
-  expect_turning_never_rises(r, "default, plane, D = 10, until still");
-  EXPECT_EQ(r.stop, SmoothStop::converged);
-  EXPECT_LT(r.turning_after, 0.01);
+  plane_reaches_the_straight_segment(false);
 }
 
 TEST(SmoothSurfaceCurve, TheTurningNeverRisesByDefaultOnTheSphereLoops) { sphere_loops_never_rise(false); }

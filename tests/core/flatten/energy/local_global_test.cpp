@@ -49,15 +49,26 @@ TEST(LocalGlobal, EnergyIsZeroForAnyRigidMotionOfTheTarget) {
   EXPECT_GT(local_global_energy(f.terms, 1.1 * f.X), 1e-3);
 }
 
-TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
-  const Fan f = hexagon_fan();
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0, 0.15);
+// The fan's target with every corner but the centre moved by Gaussian noise (standard deviation sigma).
+MatrixX2d noisy_start(const Fan& f, unsigned seed, double sigma) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, sigma);
   MatrixX2d U0 = f.X;
   for (Eigen::Index i = 1; i < U0.rows(); ++i) U0.row(i) += Eigen::RowVector2d(noise(rng), noise(rng));
+  return U0;
+}
+
+// The fan's seven points free but the centre, which holds the translation.
+std::vector<bool> centre_fixed() {
   std::vector<bool> free(7, true);
-  free[0] = false;  // the centre holds the translation
-  const LocalGlobalSolver solver(f.terms, 7, free);
+  free[0] = false;
+  return free;
+}
+
+TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
+  const Fan f = hexagon_fan();
+  const MatrixX2d U0 = noisy_start(f, 7, 0.15);
+  const LocalGlobalSolver solver(f.terms, 7, centre_fixed());
   ASSERT_TRUE(solver.factored());
   EXPECT_EQ(solver.num_free(), 6);
   const LocalGlobalResult r =
@@ -76,13 +87,8 @@ TEST(LocalGlobal, RecoversTheTargetFromANoisyStartWithMonotoneEnergy) {
 // same noisy start both rules reach the exact target with energy that never rises.
 TEST(LocalGlobal, KeepingTheHistoryOnRejectReachesTheSameMinimumMonotonically) {
   const Fan f = hexagon_fan();
-  std::mt19937 rng(11);
-  std::normal_distribution<double> noise(0, 0.2);
-  MatrixX2d U0 = f.X;
-  for (Eigen::Index i = 1; i < U0.rows(); ++i) U0.row(i) += Eigen::RowVector2d(noise(rng), noise(rng));
-  std::vector<bool> free(7, true);
-  free[0] = false;
-  const LocalGlobalSolver solver(f.terms, 7, free);
+  const MatrixX2d U0 = noisy_start(f, 11, 0.2);
+  const LocalGlobalSolver solver(f.terms, 7, centre_fixed());
   for (const bool restart : {true, false}) {
     SCOPED_TRACE(restart);
     LocalGlobalOptions o{.max_iterations = 500, .energy_tolerance = 1e-14, .energy_floor = 1e-20};
@@ -101,9 +107,7 @@ TEST(LocalGlobal, AStepBoundShortensEveryStepAndEnergyStillFalls) {
   const Fan f = hexagon_fan();
   MatrixX2d U0 = f.X;
   U0.row(2) += Eigen::RowVector2d(0.3, -0.2);
-  std::vector<bool> free(7, true);
-  free[0] = false;
-  const LocalGlobalSolver solver(f.terms, 7, free);
+  const LocalGlobalSolver solver(f.terms, 7, centre_fixed());
   LocalGlobalOptions plain{.max_iterations = 1, .energy_tolerance = 0};
   plain.anderson_window = 0;
   const LocalGlobalResult whole = solver.solve(U0, plain);
@@ -123,9 +127,7 @@ TEST(LocalGlobal, AStepBoundShortensEveryStepAndEnergyStillFalls) {
 
 TEST(LocalGlobal, TheFactorIsReusedForANewStartAndAnotherRule) {
   const Fan f = hexagon_fan();
-  std::vector<bool> free(7, true);
-  free[0] = false;
-  const LocalGlobalSolver solver(f.terms, 7, free);
+  const LocalGlobalSolver solver(f.terms, 7, centre_fixed());
   MatrixX2d U0 = f.X;
   U0.row(2) += Eigen::RowVector2d(0.3, -0.2);
   U0.row(5) += Eigen::RowVector2d(-0.25, 0.1);
@@ -141,9 +143,7 @@ TEST(LocalGlobal, TheFactorIsReusedForANewStartAndAnotherRule) {
 
 TEST(LocalGlobal, HooksSeeEveryIterateAndMayCancel) {
   const Fan f = hexagon_fan();
-  std::vector<bool> free(7, true);
-  free[0] = false;
-  const LocalGlobalSolver solver(f.terms, 7, free);
+  const LocalGlobalSolver solver(f.terms, 7, centre_fixed());
   int before = 0, after = 0;
   LocalGlobalOptions o{.max_iterations = 4, .energy_tolerance = 0};
   o.before_iterate = [&](int n) { EXPECT_EQ(n, ++before); };
