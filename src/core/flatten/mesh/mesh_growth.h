@@ -17,9 +17,11 @@
 ///    glued edge (both new edge lengths kept).
 /// 4. A face joins the piece only if the piece stays a topological disc (it is glued to the piece's
 ///    boundary along one edge with a new third vertex, or along two consecutive edges), keeps its
-///    orientation (no flip), overlaps no face already placed (separating axes on a hashed grid) and
-///    stretches no edge by more than half. Faces refused stay free for another piece; so a band around
-///    a closed curve or a cylinder stops before it closes on itself.
+///    orientation (no flip), meets no face already placed but at shared corners (exactly:
+///    geometry/flat_triangles_meet.h, on a hashed grid), stretches no edge by more than half, and
+///    keeps its isometric distortion max(d_p, 1/d_q) (Azariadis and Sapidis 2005, eqs. 33-34) within
+///    kMaxFaceIsometric. Faces refused stay free for another piece; so a band around a closed curve or
+///    a cylinder stops before it closes on itself.
 /// 5. The piece grows ring by ring on the left of C (the side of the faces that hold c_k -> c_k+1),
 ///    then on the right, until the ring's Cr (eq. 1 in ring form: the mean relative error of the flat
 ///    length of the ring's edges joining two of its vertices, in band k at both ends) passes that side's
@@ -40,6 +42,12 @@
 #include "core/flatten/mesh/mesh_piece.h"
 
 namespace unfurl {
+
+/// The most isometric distortion max(d_p, 1/d_q) a face may take in a growing piece; a face placed
+/// beyond it by the angle preserver is unfolded instead, and one beyond it either way is refused.
+/// The edge bound (no edge off by more than half) alone lets a sliver shear or collapse without
+/// limit: libcgal-demo's mpi.off kept a face of 1.3e6 under geodesic, man.off one of 834, cow.off 167.
+inline constexpr double kMaxFaceIsometric = 4;
 
 /// Grows one piece around the vertex path `curve` (consecutive vertices neighbours; closed when its
 /// last vertex is its first) over the faces with free_face[f] != 0, with the thresholds of `opts` and

@@ -10,15 +10,18 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/analysis/affine_distortion.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/pieces.h"
 #include "core/flatten/mesh/mesh_relax.h"
 #include "core/flatten/registry.h"
+#include "core/io/mesh_file.h"
 #include "core/surface/cone.h"
 #include "core/surface/cylinder.h"
 #include "core/surface/sampled_grid.h"
 #include "core/surface/sphere.h"
+#include "support/test_paths.h"
 
 namespace unfurl {
 namespace {
@@ -180,6 +183,30 @@ TEST(MeshGrowth, FirstRingsOverTheThresholdAreUnfoldedNotKeptAboveIt) {
     }
     for (const Problem& p : check_flattening(f))
       EXPECT_EQ(p.kind, Problem::Kind::NotConverged) << method << ": " << p.text();
+  }
+}
+
+// No face of a grown piece is distorted beyond kMaxFaceIsometric: on libcgal-demo's mpi.off (slivers
+// of a CAD part) geodesic kept a face of isometric distortion 1.3e6 and a mean of 1317 over the mesh,
+// on cow.off a face of 167 (each within the edge bound: no edge off by more than half). The faces
+// that would be are unfolded or left to another piece, and the cover stays clean.
+TEST(MeshGrowth, NoFaceIsKeptBeyondTheIsometricBound) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  for (const char* file : {"mpi.off", "cow.off"}) {
+    SCOPED_TRACE(file);
+    const TriMesh m = read_mesh(dir + "/" + file);
+    const Flattening f = flatten_mesh(m, "geodesic");
+    const TriMesh a = assembled_mesh(f);
+    EXPECT_EQ(a.num_faces(), m.num_faces());
+    const AffineDistortion d = affine_distortion(a);
+    double worst = 0;
+    for (Eigen::Index t = 0; t < a.num_faces(); ++t)
+      if (d.flag[t] == 0) worst = std::max(worst, std::max(d.dp[t], 1 / d.dq[t]));
+    std::printf("%s: largest isometric distortion of a face %.3f\n", file, worst);
+    EXPECT_LE(worst, kMaxFaceIsometric * (1 + 1e-9));
+    for (const Problem& p : check_flattening(f))
+      EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
   }
 }
 

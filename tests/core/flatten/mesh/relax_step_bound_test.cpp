@@ -120,25 +120,29 @@ TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseAndBladeMeetsItsStoppingRule) {
   }
 }
 
-// camel.off (libcgal-demo): piece 20's relaxed minimum pulls its outline across itself, and under the
-// fold bound a triangle then reaches a tenth of its area, where the relaxation stopped short of its
-// rule (not_converged) while only the outline's contacts were held. With the triangle's corners held
-// as well, every piece meets its stopping rule, and the note says what was held.
+// mpi.off and u.off (libcgal-demo): a piece's relaxed minimum folds, and under the fold bound a
+// triangle reaches a tenth of its area, where the relaxation stopped short of its rule
+// (not_converged) while only the outline's contacts were held (and on mpi.off a face degenerate in
+// the development stopped every step). With the triangle's corners held as well, every piece meets
+// its stopping rule, and the note says what was held.
 TEST(MeshRelaxCorpus, ATriangleAtItsAreaFloorIsHeldAndTheRelaxationGoesOn) {
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
-  const Flattening f = flatten_mesh(read_mesh(dir + "/camel.off"), "relax");
-  int held = 0;
-  for (const Chart& c : f.charts) {
-    EXPECT_TRUE(c.figures.converged);
-    for (const std::string& n : c.figures.notes)
-      if (n.find("at a tenth of their area held") != std::string::npos) {
-        ++held;
-        EXPECT_NE(n.find("it met its stopping rule without folding"), std::string::npos) << n;
-      }
+  for (const char* file : {"mpi.off", "u.off"}) {
+    SCOPED_TRACE(file);
+    const Flattening f = flatten_mesh(read_mesh(dir + "/" + file), "relax");
+    int held = 0;
+    for (const Chart& c : f.charts) {
+      EXPECT_TRUE(c.figures.converged);
+      for (const std::string& n : c.figures.notes)
+        if (n.find("at a tenth of their area held") != std::string::npos) {
+          ++held;
+          EXPECT_NE(n.find("it met its stopping rule without folding"), std::string::npos) << n;
+        }
+    }
+    EXPECT_GE(held, 1);
+    EXPECT_TRUE(check_flattening(f).empty());
   }
-  EXPECT_GE(held, 1);
-  EXPECT_TRUE(check_flattening(f).empty());
 }
 
 }  // namespace
