@@ -26,7 +26,7 @@ TEST(FlatTrianglesMeet, ApartTrianglesDoNotMeetAndASliverOverlapDoes) {
 
 TEST(FlatTrianglesMeet, ASharedEdgeMeetsOnlyWhenTheThirdCornersAreOnOneSide) {
   const FlatTriangle t = tri(0, 0, 1, 0, 0, 1);
-  EXPECT_FALSE(flat_triangles_meet(t, {0, 1, 2}, tri(1, 0, 0, 0, 0.5, -1), {1, 0, 3}));  // glued across
+  EXPECT_FALSE(flat_triangles_meet(t, {0, 1, 2}, tri(1, 0, 0, 0, 0.5, -1), {1, 0, 3}));   // glued across
   EXPECT_TRUE(flat_triangles_meet(t, {0, 1, 2}, tri(1, 0, 0, 0, 0.5, 1e-9), {1, 0, 3}));  // folded over
   EXPECT_TRUE(flat_triangles_meet(t, {0, 1, 2}, tri(1, 0, 0, 0, 0.5, 0), {1, 0, 3}));     // on the edge
   EXPECT_TRUE(flat_triangles_meet(t, {0, 1, 2}, tri(0, 0, 1, 0, 0, 1), {0, 1, 2}));       // the same face

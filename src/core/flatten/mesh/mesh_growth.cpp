@@ -148,7 +148,7 @@ bool Grower::face_ok(int f) const {
   if (degenerate) return A2 >= -1e-12 * l2;
   if (!(A2 > 1e-8 * A3)) return false;
   if (Eigen::Matrix2d J; triangle_affine_map(m_.V.row(m_.F(f, 0)).transpose(), m_.V.row(m_.F(f, 1)).transpose(),
-                                              m_.V.row(m_.F(f, 2)).transpose(), t[0], t[1], t[2], J)) {
+                                             m_.V.row(m_.F(f, 2)).transpose(), t[0], t[1], t[2], J)) {
     const Svd2 sv = svd2(J);  // d_p = s1, d_q = |s2| (A2 > 0 above: not mirrored)
     if (!(std::max(sv.s1, 1 / std::abs(sv.s2)) <= kMaxFaceIsometric)) return false;
   }

@@ -221,8 +221,8 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   out.converged = held.converged() && !held.last_bounded;
   std::string held_at;
   if (outline_contacts > 0)
-    held_at += "; " + std::to_string(outline_contacts) +
-               " contact(s) of the outline with itself held (their vertices fixed)";
+    held_at +=
+        "; " + std::to_string(outline_contacts) + " contact(s) of the outline with itself held (their vertices fixed)";
   if (contacts > outline_contacts)
     held_at += "; " + std::to_string(contacts - outline_contacts) +
                " triangle(s) at a tenth of their area held (their corners fixed)";

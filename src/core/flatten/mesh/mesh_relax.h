@@ -35,9 +35,9 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 /// a step, the ends of the two segments in contact are fixed, where a face's area floor holds it,
 /// that face's corners are, and the relaxation goes on (at most kMaxContacts contacts, in the same
 /// iteration budget) until a whole step meets the stopping rule (converged, with a note naming the
-/// contacts). A stop the bound makes (contacts or budget spent) is converged = false with a note; a held run that still folds keeps the last fold-free
-/// iterate 2^k, or the development. Sets iterations (of the run kept, its contact rounds summed) and
-/// converged.
+/// contacts). A stop the bound makes (contacts or budget spent) is converged = false with a note; a
+/// held run that still folds keeps the last fold-free iterate 2^k, or the development. Sets
+/// iterations (of the run kept, its contact rounds summed) and converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
 
 }  // namespace unfurl

@@ -149,7 +149,9 @@ TEST(MeshPieces, GrainFollowsTheInitialCurveNotThePrincipalAxis) {
   ASSERT_EQ(ch.mesh.num_faces(), m.num_faces());
   std::map<int, int> local;
   for (size_t l = 0; l < ch.source_vertex.size(); ++l) local[ch.source_vertex[l]] = static_cast<int>(l);
-  auto flat = [&](int i, int j) -> Eigen::Vector2d { return ch.mesh.UV.row(local.at(weld[g.index(i, j)])).transpose(); };
+  auto flat = [&](int i, int j) -> Eigen::Vector2d {
+    return ch.mesh.UV.row(local.at(weld[g.index(i, j)])).transpose();
+  };
   const Eigen::Vector2d d = ch.figures.curve_direction;
   EXPECT_NEAR(d.norm(), 1.0, 1e-12);
   const Eigen::Vector2d chord = (flat(16, g.nv - 1) - flat(16, 0)).normalized();
