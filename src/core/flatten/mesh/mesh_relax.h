@@ -19,8 +19,10 @@
 namespace unfurl {
 
 /// The most contacts (of a piece's outline with itself, or of a triangle with its area floor) that
-/// relax_mesh_piece holds (each a new factorisation) before it stops at the fold bound.
-inline constexpr int kMaxContacts = 32;
+/// relax_mesh_piece holds (each a new factorisation) before it stops at the fold bound. At 32,
+/// libcgal-demo's fandisk_large kept a piece of 12 015 faces stopped (its free minimum crosses its
+/// outline 98 times; it meets the rule after 66 contacts, E 62.7 -> 13.5, 0.8 s more).
+inline constexpr int kMaxContacts = 128;
 
 /// E(P) above for the piece's current points.
 double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);

@@ -98,11 +98,13 @@ TEST(RelaxStepBound, BoundHalvesAStepThatWouldCrossTheOutline) {
 // rejected Anderson mixes, anchor_dense had three pieces stopped at the 1000-iteration limit and
 // blade one, and anchor_dense's piece whose relaxed minimum pulled its outline across itself fell back
 // to iterate 4. Now every piece of both meets the rule (the folding one with its outline's contact
-// held), with no flip, overlap or other problem; the folding piece says so in its note.
-TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseAndBladeMeetsItsStoppingRule) {
+// held), with no flip, overlap or other problem; the folding piece says so in its note. fandisk_large
+// has a piece whose free minimum crosses its outline 98 times: it meets the rule after 66 contacts
+// (kMaxContacts), where at 32 it stopped.
+TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseBladeAndFandiskLargeMeetsItsStoppingRule) {
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
-  for (const char* file : {"anchor_dense.off", "blade.off"}) {
+  for (const char* file : {"anchor_dense.off", "blade.off", "fandisk_large.off"}) {
     SCOPED_TRACE(file);
     const Flattening f = flatten_mesh(read_mesh(dir + "/" + file), "relax");
     for (const Chart& c : f.charts) {
