@@ -258,7 +258,10 @@ bool Grower::try_add(int f, int side, bool unfold, double close_limit) {
   const double x = c3 > 0 ? (la * la - lb * lb + c3 * c3) / (2 * c3) : 0;
   const double y = std::sqrt(std::max(0.0, la * la - x * x));
   P_.row(v) = (Pa + x * e + y * Eigen::Vector2d(-e.y(), e.x())).transpose();
-  if (face_ok(f)) {
+  // Across a glued edge that is itself off (one closing a fan), the new edge to b is off too: in an
+  // unfolded ring it is held to `close_limit` like a closing edge, so the whole ring meets it.
+  const bool close_ok = !unfold || !(lb > 0) || std::abs((P_.row(v) - P_.row(b)).norm() - lb) <= close_limit * lb;
+  if (close_ok && face_ok(f)) {
     commit(f, side, v);
     return true;
   }

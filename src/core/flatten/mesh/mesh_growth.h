@@ -27,8 +27,9 @@
 ///    length of the ring's edges joining two of its vertices, in band k at both ends) passes that side's
 ///    threshold: that ring is taken back and the side ends. If neither first ring passes, each is grown
 ///    again by unfolding alone, refusing a face that closes a fan with its new edge off by more than the
-///    threshold: every edge of such a ring is exact but those closing edges, so it meets the threshold,
-///    and its side grows on as usual. Only where that adds nothing either (every face refused) is the
+///    threshold, and a face unfolded across such a closing edge whose new edge to its far end is off by
+///    more: every edge of such a ring is exact or within the threshold, so it meets the threshold, and
+///    its side grows on as usual. Only where that adds nothing either (every face refused) is the
 ///    better first ring kept above the threshold (over_threshold), as on grids.
 ///
 /// On a triangulated grid with C a grid curve, the bands (and the hops) are the grid rows, the parents the grid

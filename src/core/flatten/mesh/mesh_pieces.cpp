@@ -116,26 +116,33 @@ std::vector<MeshPiece> flatten_mesh_pieces(const MeshGraph& g, const MeshDevelop
     while (first_free < nf && !free_face[static_cast<size_t>(first_free)]) ++first_free;
     if (first_free == nf) break;  // every face taken (free_count counts a face once per piece)
     std::vector<int> path = automatic_mesh_curve(g, free_face, first_free, sweep);
+    const auto t0 = std::chrono::steady_clock::now();
     double ms = 0;
-    MeshPiece p;  // a curve of one repeated vertex (a degenerate face's) grows nothing
-    if (path.size() >= 2 && path[0] != path[1]) p = timed(path, opts.grow, ms);
-    if (p.faces.empty()) {
-      // The free region's diameter grew nothing: a side of its first free face grows that face, unless
-      // the face is degenerate (a repeated corner or zero area), which then becomes a piece of its own.
-      const int f0 = first_free;
-      const auto t0 = std::chrono::steady_clock::now();
-      const int a = g.mesh->F(f0, 0), b = g.mesh->F(f0, 1);
+    // A piece is taken only under its thresholds. The free region's diameter comes first; where it grows
+    // nothing, or only a ring above the threshold (a short path whose developed corners close the fans
+    // around it badly: a lone triangle or a fan of three, left between pieces), its first edge alone
+    // (whose rings unfold exactly); then a side of the region's first free face; and a face that none of
+    // these grows (a degenerate one: a repeated corner or zero area) becomes a piece of its own.
+    auto grow = [&](const std::vector<int>& c) {
+      MeshPiece q;  // a curve of one repeated vertex (a degenerate face's) grows nothing
+      if (c.size() >= 2 && c[0] != c[1]) q = timed(c, opts.grow, ms);
+      return q;
+    };
+    auto taken = [](const MeshPiece& q) { return !q.faces.empty() && !q.over_threshold; };
+    MeshPiece p = grow(path);
+    if (!taken(p) && path.size() > 2) p = grow({path[0], path[1]});
+    if (!taken(p)) {
+      const int f0 = first_free, a = g.mesh->F(f0, 0), b = g.mesh->F(f0, 1);
       if (a != b && b != g.mesh->F(f0, 2) && a != g.mesh->F(f0, 2)) {
-        path = {a, b};
         try {
-          p = timed(path, opts.grow, ms);
+          p = grow({a, b});
         } catch (const InvalidInput&) {  // a zero-area face's side: no development through it
           p = MeshPiece{};
         }
       }
-      if (p.faces.empty()) p = lone_face_piece(*g.mesh, f0);
-      ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!taken(p)) p = lone_face_piece(*g.mesh, f0);
     }
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     add(std::move(p), true, ms);
   }
   if (opts.progress) opts.progress->fraction = 1.0;

@@ -10,7 +10,11 @@
 /// vertex farthest from a free face's corner, then the vertex farthest from that one). A shortest path
 /// is a discrete geodesic, k_g = 0, so it develops onto a straight line without error (section 3.1),
 /// the choice of least geodesic curvature; the longest one lets the piece reach along the whole
-/// region, as the grid driver's largest-piece rule prefers.
+/// region, as the grid driver's largest-piece rule prefers. An automatic piece is kept only under its
+/// thresholds: where that curve grows nothing or only a ring above them (over_threshold: a region of a
+/// few faces whose diameter of two edges closes their fan badly), the region is grown from the curve's
+/// first edge alone, else from a side of its first free face, else that face is laid out alone. A piece
+/// around a curve the user gave may stay above its threshold, and reports it.
 #include <functional>
 #include <string>
 #include <vector>

@@ -186,6 +186,25 @@ TEST(MeshGrowth, FirstRingsOverTheThresholdAreUnfoldedNotKeptAboveIt) {
   }
 }
 
+// An unfolded first ring meets its threshold even where a face is unfolded across an edge that closed
+// a fan (that edge is off, so the face's new edge to it is off too): on libcgal-demo's bones.off the
+// curve 1528-1486-1487 with the three faces left free beside it (2893 and 2938, the fan around 1486,
+// and 2939 across 2938's closing edge 1488-1528, off by 3.8%) was kept above the threshold, since 2939's
+// edge 1488-1529 came out 5.2% off. That face is now refused like a closing face off by too much.
+TEST(MeshGrowth, AFaceUnfoldedAcrossAClosingEdgeIsHeldToTheThreshold) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const TriMesh m = read_mesh(dir + "/bones.off");
+  const MeshGraph g = mesh_graph(m);
+  std::vector<unsigned char> free_face(static_cast<size_t>(m.num_faces()), 0);
+  for (int f : {2893, 2938, 2939}) free_face[static_cast<size_t>(f)] = 1;
+  const MeshPiece p = grow_mesh_piece(g, {1528, 1486, 1487}, free_face, {0.05, 0.05});
+  EXPECT_FALSE(p.over_threshold);
+  ASSERT_FALSE(p.faces.empty());
+  for (double c : p.curve_metric) EXPECT_LE(c, 0.05 + 1e-12);
+  EXPECT_LE(max_edge_error(m, p), 0.05 + 1e-12);
+}
+
 // No face of a grown piece is distorted beyond kMaxFaceIsometric: on libcgal-demo's mpi.off (slivers
 // of a CAD part) geodesic kept a face of isometric distortion 1.3e6 and a mean of 1317 over the mesh,
 // on cow.off a face of 167 (each within the edge bound: no edge off by more than half). The faces
@@ -205,8 +224,7 @@ TEST(MeshGrowth, NoFaceIsKeptBeyondTheIsometricBound) {
       if (d.flag[t] == 0) worst = std::max(worst, std::max(d.dp[t], 1 / d.dq[t]));
     std::printf("%s: largest isometric distortion of a face %.3f\n", file, worst);
     EXPECT_LE(worst, kMaxFaceIsometric * (1 + 1e-9));
-    for (const Problem& p : check_flattening(f))
-      EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
+    for (const Problem& p : check_flattening(f)) ADD_FAILURE() << p.text();
   }
 }
 

@@ -38,8 +38,13 @@ void expect_clean_disc_cover(const TriMesh& m, const Flattening& f) {
     EXPECT_EQ(c.curve_error.size(), c.mesh.num_faces());
   }
   EXPECT_EQ(assembled_mesh(f).num_faces(), m.num_faces());
+  // A piece grown around a curve given by the user may stay above its threshold (reported); an
+  // automatic piece may not (mesh_pieces.h).
   for (const Problem& p : check_flattening(f))
-    EXPECT_TRUE(p.kind == Problem::Kind::OverThreshold || p.kind == Problem::Kind::NotConverged) << p.text();
+    EXPECT_TRUE((p.kind == Problem::Kind::OverThreshold && p.piece >= 0 &&
+                 !f.charts[static_cast<size_t>(p.piece)].figures.automatic) ||
+                p.kind == Problem::Kind::NotConverged)
+        << p.text();
 }
 
 TriMesh closed_mesh(const ParametricSurface& s, int nu, int nv) { return grid_to_mesh(sample_grid(s, nu, nv)); }
@@ -127,6 +132,30 @@ TEST(MeshPieces, RealScanIsCoveredCleanly) {
   const Flattening g = flatten_mesh(m, "geodesic", o);
   EXPECT_FALSE(g.charts.front().figures.automatic);
   expect_clean_disc_cover(m, g);
+}
+
+// No automatic piece is kept above its threshold. On these meshes the free regions left between
+// pieces include lone triangles and fans of two or three faces whose diameter is a path of two edges:
+// its development (the angle preserver at the middle vertex) closes the faces around it far off, so
+// every ring was above the threshold and the best was kept, reported as over_threshold (under both
+// methods on each of these meshes). Such a region is now grown from the path's first edge alone,
+// whose faces unfold exactly, or from a side of its first face, or laid out face by face.
+TEST(MeshPieces, NoAutomaticPieceIsKeptAboveItsThreshold) {
+  const std::string cgal = test::cgal_mesh_dir(), assimp = test::assimp_models_dir();
+  if (cgal.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  std::vector<std::string> files = {cgal + "/bones.off", cgal + "/turbine.off"};
+  if (!assimp.empty()) files.push_back(assimp + "/STL/3DSMaxExport.STL");
+  for (const std::string& file : files)
+    for (const char* method : {"geodesic", "relax"}) {
+      SCOPED_TRACE(file + " " + method);
+      const TriMesh m = read_mesh(file);
+      const Flattening f = flatten_mesh(m, method);
+      expect_clean_disc_cover(m, f);
+      for (const Chart& c : f.charts) {
+        EXPECT_FALSE(c.figures.over_threshold);
+        for (double cr : c.figures.curve_metric) EXPECT_LE(cr, 0.05 + 1e-12);
+      }
+    }
 }
 
 // A mesh piece's grain (ChartFigures::curve_direction, the pattern's default grain line) follows its
