@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/geometry/cross2.h"
 #include "core/mesh/disjoint_sets.h"
 #include "core/mesh/mesh_from_lists.h"
 #include "core/mesh/topology.h"
@@ -24,7 +25,6 @@ Key key(int a, int b) {
   return lo << 32 | hi;
 }
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // An original face laid isometrically in the plane: corner k at C[k], counter-clockwise.
 struct Frame {

@@ -12,6 +12,7 @@
 #include "core/curves/polyline_distance.h"
 #include "core/curves/stretch_fixpoint.h"
 #include "core/error.h"
+#include "core/geometry/cross2.h"
 
 namespace unfurl {
 
@@ -65,7 +66,6 @@ bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
   return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
 }
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 class Smoother {
  public:

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/curves/curve_local_geometry.h"
+#include "core/geometry/cross2.h"
 
 namespace unfurl {
 
@@ -11,7 +12,6 @@ namespace {
 using curve_geometry::common_face;
 using curve_geometry::holds;
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // One face of the strip laid in the plane: its corners and their unfolded positions.
 struct PlacedFace {

@@ -2,19 +2,16 @@
 
 #include <algorithm>
 
+#include "core/geometry/cross2.h"
+
 namespace unfurl {
 
 namespace {
 
-double orient(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-  const Eigen::Vector2d a = q - p, b = r - p;
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // Whether the closed segments pq and rs have a point in common.
 bool segments_meet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r,
                    const Eigen::Vector2d& s) {
-  const double d1 = orient(p, q, r), d2 = orient(p, q, s), d3 = orient(r, s, p), d4 = orient(r, s, q);
+  const double d1 = orient2(p, q, r), d2 = orient2(p, q, s), d3 = orient2(r, s, p), d4 = orient2(r, s, q);
   if ((d1 > 0 && d2 > 0) || (d1 < 0 && d2 < 0) || (d3 > 0 && d4 > 0) || (d3 < 0 && d4 < 0)) return false;
   if (d1 == 0 && d2 == 0) {  // collinear: their boxes decide
     const Eigen::Vector2d lo1 = p.cwiseMin(q), hi1 = p.cwiseMax(q), lo2 = r.cwiseMin(s), hi2 = r.cwiseMax(s);
@@ -25,7 +22,7 @@ bool segments_meet(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eig
 
 // Whether p lies in the closed counter-clockwise triangle t.
 bool in_closed(const FlatTriangle& t, const Eigen::Vector2d& p) {
-  return orient(t[0], t[1], p) >= 0 && orient(t[1], t[2], p) >= 0 && orient(t[2], t[0], p) >= 0;
+  return orient2(t[0], t[1], p) >= 0 && orient2(t[1], t[2], p) >= 0 && orient2(t[2], t[0], p) >= 0;
 }
 
 bool shared(const std::array<int, 3>& idx, int v) { return std::find(idx.begin(), idx.end(), v) != idx.end(); }
@@ -45,8 +42,8 @@ bool flat_triangles_meet(const FlatTriangle& t, const std::array<int, 3>& ti, co
     while (shared(ui, ti[static_cast<size_t>(xt)])) ++xt;
     while (shared(ti, ui[static_cast<size_t>(xu)])) ++xu;
     const int a = (xt + 1) % 3, b = (xt + 2) % 3;  // the shared corners, in t's order
-    const double ot = orient(t[static_cast<size_t>(a)], t[static_cast<size_t>(b)], t[static_cast<size_t>(xt)]);
-    const double ou = orient(t[static_cast<size_t>(a)], t[static_cast<size_t>(b)], u[static_cast<size_t>(xu)]);
+    const double ot = orient2(t[static_cast<size_t>(a)], t[static_cast<size_t>(b)], t[static_cast<size_t>(xt)]);
+    const double ou = orient2(t[static_cast<size_t>(a)], t[static_cast<size_t>(b)], u[static_cast<size_t>(xu)]);
     return !((ot > 0 && ou < 0) || (ot < 0 && ou > 0));
   }
   // Two edges with four distinct corners (by index) must not meet at all.

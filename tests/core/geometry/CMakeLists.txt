@@ -9,4 +9,5 @@ target_sources(unfurl_tests PRIVATE
   polyline_curvature_test.cpp
   vertex_normals_test.cpp
   overlapping_boxes_test.cpp
-  flat_triangles_meet_test.cpp)
+  flat_triangles_meet_test.cpp
+  cross2_test.cpp)

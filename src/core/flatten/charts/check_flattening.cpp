@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "core/geometry/cross2.h"
 #include "core/geometry/overlapping_boxes.h"
 #include "core/mesh/uv_outline.h"
 
@@ -50,18 +51,13 @@ struct Segment {
   int chart = 0;
 };
 
-double orient(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-  const Eigen::Vector2d u = q - p, v = r - p;
-  return u.x() * v.y() - u.y() * v.x();
-}
-
 // The interiors of s and t cross at one point (touching at an end or running along each other does
 // not count: outlines of a layout meet at shared corners only through shared UV rows).
 bool cross_properly(const Segment& s, const Segment& t) {
   const double e = 1e-12 * (s.b - s.a).norm() * (t.b - t.a).norm();
-  const double d1 = orient(s.a, s.b, t.a), d2 = orient(s.a, s.b, t.b);
+  const double d1 = orient2(s.a, s.b, t.a), d2 = orient2(s.a, s.b, t.b);
   if (!((d1 > e && d2 < -e) || (d1 < -e && d2 > e))) return false;
-  const double d3 = orient(t.a, t.b, s.a), d4 = orient(t.a, t.b, s.b);
+  const double d3 = orient2(t.a, t.b, s.a), d4 = orient2(t.a, t.b, s.b);
   return (d3 > e && d4 < -e) || (d3 < -e && d4 > e);
 }
 
@@ -164,7 +160,7 @@ std::vector<Problem> check_flattening(const Flattening& f, const CheckOptions& o
       continue;
     }
     const Eigen::Vector2d a = m.UV.row(m.FUV(t, 0)), b = m.UV.row(m.FUV(t, 1)), c = m.UV.row(m.FUV(t, 2));
-    a2[static_cast<size_t>(t)] = 0.5 * orient(a, b, c);
+    a2[static_cast<size_t>(t)] = 0.5 * orient2(a, b, c);
     flat_total += std::abs(a2[static_cast<size_t>(t)]);
     surface_total += a3[static_cast<size_t>(t)];
   }

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/flatten/grid/angle_preserver.h"
 #include "core/flatten/mesh/mesh_parallels.h"
+#include "core/geometry/cross2.h"
 #include "core/geometry/flat_triangles_meet.h"
 
 namespace unfurl {
@@ -30,7 +31,6 @@ std::uint64_t key(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Whether one of p's sides separates p from q (separating axis theorem for convex polygons).
 bool separated(const Tri& p, const Tri& q) {

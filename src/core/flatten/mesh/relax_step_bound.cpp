@@ -7,11 +7,12 @@
 #include <string>
 #include <utility>
 
+#include "core/geometry/cross2.h"
+
 namespace unfurl {
 
 namespace {
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double signed_area(const MatrixX2d& U, const std::array<int, 3>& c) {
   const Eigen::Vector2d p0 = U.row(c[0]), p1 = U.row(c[1]), p2 = U.row(c[2]);
