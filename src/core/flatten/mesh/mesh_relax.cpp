@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -89,8 +90,8 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   const int mid = piece.curve[piece.curve.size() / 2];
   if (auto it = adj.local.find(mid); it != adj.local.end()) pin = it->second;
   free[static_cast<size_t>(pin)] = false;
-  const LocalGlobalSolver solver(std::move(terms), n, free);
-  if (!solver.factored()) {
+  std::optional<LocalGlobalSolver> solver(std::in_place, std::move(terms), n, free);
+  if (!solver->factored()) {
     out.converged = false;
     out.notes.push_back("energy relaxation: the Laplacian could not be factored (piece not connected)");
     return out;
@@ -148,7 +149,7 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
       out.notes.push_back("energy relaxation: max iterations reached (" + std::to_string(lr.iterations) + ")");
   };
   // First the free relaxation: its minimum, where that does not fold the piece.
-  const LocalGlobalResult lr = solver.solve(piece.P, lg);
+  const LocalGlobalResult lr = solver->solve(piece.P, lg);
   if (non_finite(lr)) return out;
   const long long bad = folds(lr.U);
   if (bad == 0) {
@@ -158,20 +159,34 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
     max_iterations_note(lr);
     return out;
   }
-  // It folds: again from the development with every step held by the fold bound (relax_step_bound.h:
-  // no step flips a face or pulls the outline across itself), so the relaxation keeps what it gained
-  // up to the fold instead of falling back to an early iterate.
-  const std::string folded = "energy relaxation: its minimum folds the piece (at iteration " +
-                             std::to_string(lr.iterations) + " it " + fold_text + ")";
+  // It folds: again with every step held by the fold bound (relax_step_bound.h: no step flips a face
+  // or pulls the outline across itself), so the relaxation keeps what it gained up to the fold instead
+  // of falling back to an early iterate. The held run starts from the free run's last fold-free
+  // checkpoint (iterate 1, 2, 4, ...; else the development): up to there the bound would not have
+  // held a step, so the iterations before it need not be run again. The area floors stay the
+  // development's.
+  std::string folded = "energy relaxation: its minimum folds the piece (at iteration " +
+                       std::to_string(lr.iterations) + " it " + fold_text + ")";
+  const double e_start = lr.energy.front();
+  int done = 0;  // iterations before the current held run: the free run's up to its start, then the held runs'
+  MatrixX2d start = piece.P;
+  for (auto it = checkpoints.rbegin(); it != checkpoints.rend(); ++it)
+    if (folds(it->second) == 0) {
+      done = it->first;
+      start = std::move(it->second);
+      break;
+    }
+  folded += done > 0 ? "; held from iterate " + std::to_string(done) + ", its last fold-free one"
+                     : std::string("; held from the development");
   RelaxStepBound bound(corners, area3d, piece.P);
   lg.step_bound = [&bound](const MatrixX2d& U, const MatrixX2d& U_try) { return bound(U, U_try); };
   checkpoints.clear();
-  int done = 0;  // iterations of the held runs before the current one
+  if (done > 0) checkpoints.push_back({done, start});
   lg.on_iterate = [&](int it, const MatrixX2d& U, double) {
     if ((it & (it - 1)) == 0) checkpoints.push_back({done + it, U});
   };
-  LocalGlobalResult held = solver.solve(piece.P, lg);
-  const double e_start = held.energy.front();
+  lg.max_iterations = opts.max_iterations - done;
+  LocalGlobalResult held = solver->solve(start, lg);
   // Where the outline is about to meet itself, the ends of the two segments in contact are held
   // where they are (fixed points of a new factorisation) and the relaxation goes on from there; where
   // a triangle is at its area floor, its three corners are held so (it can shrink no further): an
@@ -179,6 +194,7 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   // spent, or kMaxContacts contacts are held.
   std::vector<bool> held_free = free;
   int contacts = 0, outline_contacts = 0;
+  std::optional<LocalGlobalTerms> contact_terms;  // the first factor is released before the first contact's
   while (held.stop == LocalGlobalResult::Stop::Converged && held.last_bounded && contacts < kMaxContacts) {
     const std::string reason = bound.last_reason();
     if (reason != "outline" && reason != "area") break;
@@ -190,7 +206,11 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
       }
     done += held.iterations;
     if (!added || done >= opts.max_iterations) break;
-    const LocalGlobalSolver contact(solver.terms(), n, held_free);
+    if (!contact_terms) {
+      contact_terms = solver->terms();
+      solver.reset();
+    }
+    const LocalGlobalSolver contact(*contact_terms, n, held_free);
     if (!contact.factored()) break;
     ++contacts;
     outline_contacts += reason == "outline";

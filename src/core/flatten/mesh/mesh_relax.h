@@ -32,13 +32,15 @@ double mesh_relax_energy(const MeshGraph& g, const MeshPiece& piece);
 /// opts.relaxation is Centroid), Anderson's history kept across rejected mixes
 /// (LocalGlobalOptions::restart_on_reject = false). The relaxed points are kept when the piece stays
 /// flip-free and free of self-overlap (check_flattening). Where they do not (the minimum folds the
-/// piece), the relaxation is run again from the development with every step held by the fold bound
-/// (relax_step_bound.h: no face under its area floor, no outline crossing); where the outline holds
-/// a step, the ends of the two segments in contact are fixed, where a face's area floor holds it,
-/// that face's corners are, and the relaxation goes on (at most kMaxContacts contacts, in the same
-/// iteration budget) until a whole step meets the stopping rule (converged, with a note naming the
-/// contacts). A stop the bound makes (contacts or budget spent) is converged = false with a note; a
-/// held run that still folds keeps the last fold-free iterate 2^k, or the development. Sets
+/// piece), the relaxation is run again, from the free run's last fold-free iterate 2^k (else the
+/// development), with every step held by the fold bound (relax_step_bound.h: no face under its area
+/// floor, which is the development's, no outline crossing); where the outline holds a step, the
+/// ends of the two segments in contact are fixed, where a face's area floor holds it, that face's
+/// corners are, and the relaxation goes on (at most kMaxContacts contacts, in the same iteration
+/// budget, the first factorisation released before the first contact's) until a whole step meets
+/// the stopping rule (converged, with a note naming the contacts). A stop the bound makes (contacts
+/// or budget spent) is converged = false with a note; a held run that still folds keeps the last
+/// fold-free iterate 2^k, or the development. Sets
 /// iterations (of the run kept, its contact rounds summed) and converged.
 MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const RelaxOptions& opts = {});
 

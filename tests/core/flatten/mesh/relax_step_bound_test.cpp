@@ -100,10 +100,13 @@ TEST(RelaxStepBound, BoundHalvesAStepThatWouldCrossTheOutline) {
 // to iterate 4. Now every piece of both meets the rule (the folding one with its outline's contact
 // held), with no flip, overlap or other problem; the folding piece says so in its note. fandisk_large
 // has a piece whose free minimum crosses its outline 98 times: it meets the rule after 66 contacts
-// (kMaxContacts), where at 32 it stopped.
+// (kMaxContacts), where at 32 it stopped. A folding piece's held run starts from the free run's last
+// fold-free iterate 2^k (whose iterations count in the piece's), or from the development when even
+// iterate 1 folds.
 TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseBladeAndFandiskLargeMeetsItsStoppingRule) {
   const std::string dir = test::cgal_mesh_dir();
   if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  int from_iterate = 0;
   for (const char* file : {"anchor_dense.off", "blade.off", "fandisk_large.off"}) {
     SCOPED_TRACE(file);
     const Flattening f = flatten_mesh(read_mesh(dir + "/" + file), "relax");
@@ -115,11 +118,20 @@ TEST(MeshRelaxCorpus, EveryPieceOfAnchorDenseBladeAndFandiskLargeMeetsItsStoppin
         EXPECT_EQ(n.find("is kept"), std::string::npos) << n;
         if (n.find("its minimum folds") != std::string::npos) {
           EXPECT_NE(n.find("it met its stopping rule without folding"), std::string::npos) << n;
+          // The held run starts where the free run was last fold-free (its iterations counted), or
+          // from the development when even iterate 1 folds.
+          if (const size_t at = n.find("held from iterate "); at != std::string::npos) {
+            ++from_iterate;
+            EXPECT_GE(c.figures.iterations, std::stoi(n.substr(at + 18))) << n;
+          } else {
+            EXPECT_NE(n.find("held from the development"), std::string::npos) << n;
+          }
         }
       }
     }
     EXPECT_TRUE(check_flattening(f).empty());
   }
+  EXPECT_GE(from_iterate, 1);
 }
 
 // mpi.off and u.off (libcgal-demo): a piece's relaxed minimum folds, and under the fold bound a
