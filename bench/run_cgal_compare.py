@@ -5,7 +5,7 @@ holes, higher genus, several parts) and of assimp-testmodels (OBJ, STL, PLY), ea
 build/bench/unfurl_cgal_compare (bench/cgal_compare.cpp) in its own process under a timeout.
 
     bench/run_cgal_compare.py [--build build] [--timeout 120] [--jobs 1] [--no-readme]
-                              [--cache FILE.jsonl [--rerun METHOD ...]] [MESH ...]
+                              [--cache FILE.jsonl [--rerun METHOD ...]] [--rows METHOD ...] [MESH ...]
 
 Configures BUILD with -DUNFURL_BUILD_CGAL_COMPARE=ON and builds unfurl_cgal_compare (minutes the first
 time), extracts libcgal-demo's meshes under BUILD/cgal_data when they are missing, prints the tables
@@ -14,7 +14,10 @@ process CPU seconds of the flattening alone; the ratio column is CPU time over C
 mesh in the same run. --timeout is in CPU seconds per run. --cache keeps every result (JSON lines, one per
 mesh and method): results already there are reused, new ones appended; --rerun METHOD runs that method
 again on every mesh (its new result replaces the cached one), so one method can be remeasured after a
-change without redoing the rest (rerun cgal-lscm with it, for the ratio column)."""
+change without redoing the rest (rerun cgal-lscm with it, for the ratio column). --rows METHOD (repeatable)
+runs only those methods and cgal-lscm (for the ratio column) and replaces only those methods' rows of
+the README's table, leaving every other row and the totals as they are: a method remeasured without
+a cache of the rest."""
 import argparse
 import concurrent.futures
 import json
@@ -53,6 +56,48 @@ def f3(v):
     return "" if v is None else f"{v:.3f}" if v < 1000 else f"{v:.2g}"
 
 
+def row(label, m, r, base):
+    ratio = f"{r['cpu_ms'] / base:.2f}" if base else ""
+    other = f" ({r['other']})" if r["other"] else ""
+    return (f"| {label} | {m} | {r['pieces']} | {r['seam']:.1f} | {r['flips']} | {r['overlaps']} | "
+            f"{f3(r['iso'])}{other} | {f3(r['conf'])} | {r['wall_ms'] / 1000:.2f} | {r['cpu_ms'] / 1000:.2f} | {ratio} |")
+
+
+def mesh_name(path):
+    return os.path.relpath(path, "/usr/share/assimp/models") if path.startswith("/usr/share/assimp") else os.path.basename(path)
+
+
+def replace_rows(paths, results, rows, no_readme):
+    """--rows: the flattened rows of `rows` printed and put in place of the README's rows of the same mesh
+    and method (a mesh or method without a row there, or not flattened now, is left as it is)."""
+    new = {}
+    for path in paths:
+        rs = results[path]
+        base = rs["cgal-lscm"].get("cpu_ms") if rs["cgal-lscm"]["status"] == "flattened" else None
+        for m in rows:
+            r = rs[m]
+            if r["status"] == "flattened":
+                new[(mesh_name(path), m)] = row(f"{mesh_name(path)} ({r['faces']} faces)", m, r, base)
+                print(new[(mesh_name(path), m)])
+            else:
+                print(f"{mesh_name(path)} {m}: {r['status']}: {r['reason']} (its row left as it is)")
+    if no_readme:
+        return 0
+    readme = "bench/README.md"
+    lines = open(readme).read().split("\n")
+    begin, end = lines.index("<!-- cgal:begin -->"), lines.index("<!-- cgal:end -->")
+    replaced = 0
+    for i in range(begin + 1, end):
+        c = [x.strip() for x in lines[i].strip().strip("|").split("|")]
+        key = (c[0].split(" (")[0], c[1]) if len(c) > 2 else None
+        if key in new:
+            lines[i] = new[key]
+            replaced += 1
+    open(readme, "w").write("\n".join(lines))
+    print(f"replaced {replaced} rows of bench/README.md (Against the peers)", file=sys.stderr)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default="build")
@@ -62,6 +107,8 @@ def main():
     ap.add_argument("--cache", help="JSON lines of results: those already there are reused, new ones appended")
     ap.add_argument("--rerun", action="append", default=[], choices=METHODS,
                     help="run this method again even where the cache has it")
+    ap.add_argument("--rows", action="append", default=[], choices=METHODS,
+                    help="run only this method (and cgal-lscm) and replace only its rows in the README")
     ap.add_argument("meshes", nargs="*")
     a = ap.parse_args()
     os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -90,9 +137,11 @@ def main():
             cached[(r.pop("path"), r.pop("run_method"))] = r  # a later line replaces an earlier one
     cache = open(a.cache, "a") if a.cache else None
 
+    methods = [m for m in METHODS if m in a.rows or m == "cgal-lscm"] if a.rows else METHODS
+
     def run_all(path):
         out = {}
-        for m in METHODS:
+        for m in methods:
             if (path, m) in cached and m not in a.rerun:
                 out[m] = cached[(path, m)]
                 continue
@@ -104,8 +153,10 @@ def main():
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         results = dict(zip(paths, pool.map(run_all, paths)))
+    if a.rows:
+        return replace_rows(paths, results, a.rows, a.no_readme)
     for path in paths:
-        name = os.path.relpath(path, "/usr/share/assimp/models") if path.startswith("/usr/share/assimp") else os.path.basename(path)
+        name = mesh_name(path)
         rs = results[path]
         base = rs["cgal-lscm"].get("cpu_ms") if rs["cgal-lscm"]["status"] == "flattened" else None
         faces = next((r["faces"] for r in rs.values() if r["status"] == "flattened"), None)
@@ -128,10 +179,7 @@ def main():
                 continue
             t["flattened"] += 1
             t["clean"] += not (r["flips"] or r["overlaps"])
-            ratio = f"{r['cpu_ms'] / base:.2f}" if base else ""
-            other = f" ({r['other']})" if r["other"] else ""
-            out.append(f"| {label} | {m} | {r['pieces']} | {r['seam']:.1f} | {r['flips']} | {r['overlaps']} | "
-                       f"{f3(r['iso'])}{other} | {f3(r['conf'])} | {r['wall_ms'] / 1000:.2f} | {r['cpu_ms'] / 1000:.2f} | {ratio} |")
+            out.append(row(label, m, r, base))
     out += ["", f"| method | of {len(paths)} meshes: flattened | without flips or overlaps | refused | not finished | crashed |",
             "|---|---|---|---|---|---|"]
     for m in METHODS:

@@ -25,7 +25,6 @@ Key key(int a, int b) {
   return lo << 32 | hi;
 }
 
-
 // An original face laid isometrically in the plane: corner k at C[k], counter-clockwise.
 struct Frame {
   Eigen::Vector2d C[3];

@@ -66,7 +66,6 @@ bool same_vertex(const SurfacePoint& a, const SurfacePoint& b) {
   return a.kind == SurfacePoint::Kind::Vertex && b.kind == SurfacePoint::Kind::Vertex && a.v0 == b.v0;
 }
 
-
 class Smoother {
  public:
   Smoother(const MeshGraph& g, const MatrixX3d& initial, bool closed, const SmoothCurveOptions& o)

@@ -12,7 +12,6 @@ namespace {
 using curve_geometry::common_face;
 using curve_geometry::holds;
 
-
 // One face of the strip laid in the plane: its corners and their unfolded positions.
 struct PlacedFace {
   int f = -1;

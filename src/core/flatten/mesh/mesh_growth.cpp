@@ -31,7 +31,6 @@ std::uint64_t key(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
-
 // Whether one of p's sides separates p from q (separating axis theorem for convex polygons).
 bool separated(const Tri& p, const Tri& q) {
   for (int k = 0; k < 3; ++k) {

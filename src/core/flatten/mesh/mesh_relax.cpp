@@ -165,8 +165,8 @@ MeshPiece relax_mesh_piece(const MeshGraph& g, const MeshPiece& piece, const Rel
   // checkpoint (iterate 1, 2, 4, ...; else the development): up to there the bound would not have
   // held a step, so the iterations before it need not be run again. The area floors stay the
   // development's.
-  std::string folded = "energy relaxation: its minimum folds the piece (at iteration " +
-                       std::to_string(lr.iterations) + " it " + fold_text + ")";
+  std::string folded = "energy relaxation: its minimum folds the piece (at iteration " + std::to_string(lr.iterations) +
+                       " it " + fold_text + ")";
   const double e_start = lr.energy.front();
   int done = 0;  // iterations before the current held run: the free run's up to its start, then the held runs'
   MatrixX2d start = piece.P;

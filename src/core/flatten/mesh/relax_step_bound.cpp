@@ -13,7 +13,6 @@ namespace unfurl {
 
 namespace {
 
-
 double signed_area(const MatrixX2d& U, const std::array<int, 3>& c) {
   const Eigen::Vector2d p0 = U.row(c[0]), p1 = U.row(c[1]), p2 = U.row(c[2]);
   return 0.5 * cross2(p1 - p0, p2 - p0);
