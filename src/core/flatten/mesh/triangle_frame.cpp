@@ -8,6 +8,17 @@ namespace unfurl {
 
 std::array<Eigen::Vector2d, 3> triangle_local_frame(const TriMesh& m, int f) {
   const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  if (!((b - a).cross(c - a).norm() > 0)) {
+    // No plane (a repeated corner, or three collinear ones): the corners on the line of the longest
+    // side, their distances along it kept. (The plane's frame of such a face was all zeros, which
+    // made every side a target of length 0.)
+    Eigen::Vector3d d = b - a;
+    if ((c - a).squaredNorm() > d.squaredNorm()) d = c - a;
+    if ((c - b).squaredNorm() > d.squaredNorm()) d = c - b;
+    if (!(d.norm() > 0)) return {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    d.normalize();
+    return {Eigen::Vector2d::Zero(), Eigen::Vector2d((b - a).dot(d), 0), Eigen::Vector2d((c - a).dot(d), 0)};
+  }
   const Eigen::Vector3d e1 = (b - a).normalized();
   const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d e2 = n.cross(e1);

@@ -10,7 +10,9 @@
 
 namespace unfurl {
 
-/// The three corners of face f in its plane (mm).
+/// The three corners of face f in its plane (mm). A face without a plane (a repeated corner, or
+/// collinear corners) is laid on the line of its longest side, each corner's distance along it kept
+/// (so every side keeps its length); all three at the origin when its corners coincide.
 std::array<Eigen::Vector2d, 3> triangle_local_frame(const TriMesh& mesh, int f);
 
 /// The area of every face (mm^2); F must index V.

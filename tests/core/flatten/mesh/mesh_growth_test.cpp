@@ -259,5 +259,33 @@ TEST(MeshRelax, LowersTheEnergyOfANonDevelopablePieceWithoutFolding) {
   EXPECT_EQ(relax_mesh_piece(cg, cp).iterations, 0);
 }
 
+// A face without a plane (here a repeated corner: its first side of length 0) keeps its sides' lengths as the
+// relaxation's targets. Its frame was all zeros, so every side of it was pulled towards length 0: on
+// assimp-testmodels' 2CylinderEngine.glb relax turned two-face pieces developed exactly (isometric
+// distortion 1.00006) into ones of 718, a 233 m side of the good face coming out 0.33 m long.
+TEST(MeshRelax, AFaceWithoutAPlaneKeepsItsSidesLengths) {
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 100, 0, 0, 0, 100, 0, 0, 100, 0;  // vertex 3 where vertex 2 is
+  m.F.resize(2, 3);
+  m.F << 0, 1, 2, 2, 3, 0;  // the second face's first side has length 0
+  const MeshGraph g = mesh_graph(m);
+  MeshPiece p;
+  p.faces = {0, 1};
+  p.vertices = {0, 1, 2, 3};
+  p.curve = {0, 2};
+  p.P.resize(4, 2);
+  p.P << 0, 0, 90, 5, 0, 100, 0, 100;  // corner 1 off its place: something to relax
+  const MeshPiece r = relax_mesh_piece(g, p);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.iterations, 0);
+  for (int f = 0; f < 2; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      const double l3 = (m.V.row(a) - m.V.row(b)).norm(), lf = (r.P.row(a) - r.P.row(b)).norm();
+      EXPECT_NEAR(lf, l3, 1e-6 * std::max(l3, 1.0)) << "face " << f << " side " << a << "-" << b;
+    }
+}
+
 }  // namespace
 }  // namespace unfurl
