@@ -45,6 +45,12 @@ expect 2 "--curve u=1: isoparametric curves need a built-in surface" \
 expect 2 "--curve v:0,1: vertex and point curves need a mesh file" \
   flatten cone --method geodesic --curve v:0,1 --out "$TMP/c.obj"
 expect 2 "--curve: method lscm grows no pieces" flatten "$TMP/sheet.obj" --method lscm --curve v:0,1 --out "$TMP/c.obj"
+# The growth's bound on each face's isometric distortion (docs/bennis_on_meshes.md, step 4).
+expect 0 - flatten "$TMP/sheet.obj" --method geodesic --max-face-distortion 1.5 --out "$TMP/e.obj" --strict
+expect 0 - flatten "$TMP/sheet.obj" --method relax --max-face-distortion inf --out "$TMP/e.obj" --strict
+expect 2 "--max-face-distortion" flatten "$TMP/sheet.obj" --method geodesic --max-face-distortion 0.5 --out "$TMP/e.obj"
+expect 2 "--max-face-distortion: not an option of method lscm" \
+  flatten "$TMP/sheet.obj" --method lscm --max-face-distortion 2 --out "$TMP/e.obj"
 # The grid syntax keeps working on built-in surfaces.
 expect 0 - flatten cone --method geodesic --curve u=3 --curve auto --out "$TMP/d.obj" --strict
 # revolution refuses meshes with its reason.

@@ -60,6 +60,14 @@ MethodOption choice(std::string name, std::string help, std::vector<std::string>
 }
 
 std::vector<MethodOption> piece_options() {
+  MethodOption face_bound = number(
+      "max-face-distortion",
+      "meshes: the most isometric distortion max(d_p, 1/d_q) a face of a grown piece may take; a face the "
+      "angle preserver places beyond it is unfolded, one beyond it either way is left to another piece "
+      "(inf: no bound)",
+      1, kInf, false, [](const FlattenOptions& f) { return f.pieces.grow.max_face_isometric; },
+      [](FlattenOptions& f, double v) { f.pieces.grow.max_face_isometric = v; });
+  face_bound.infinity = true;
   std::vector<MethodOption> o = {
       number(
           "threshold-left", "growth threshold on the left of the initial curve (Bennis' metric)", 0, kInf, false,
@@ -82,6 +90,7 @@ std::vector<MethodOption> piece_options() {
           "(docs/bennis_on_meshes.md)",
           {"heat", "hops", "marching"}, [](const FlattenOptions& f) { return static_cast<double>(f.pieces.parallels); },
           [](FlattenOptions& f, double v) { f.pieces.parallels = static_cast<ParallelsRule>(static_cast<int>(v)); }),
+      face_bound,
   };
   for (MethodOption& m : o) m.piece = true;
   return o;

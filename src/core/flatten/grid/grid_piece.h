@@ -49,6 +49,9 @@ struct QuadMask {
 struct GrowOptions {
   double threshold_left = 0.05;
   double threshold_right = 0.05;
+  /// Meshes only (mesh_growth.h, step 4): the most isometric distortion max(d_p, 1/d_q) a face of a
+  /// grown piece may take, >= 1 (infinity: no bound). The grid methods do not read it.
+  double max_face_isometric = 4;
 };
 
 /// A flattened piece: P has one row per grid point of `rect`, local row (i - i0) * nj + (j - j0).

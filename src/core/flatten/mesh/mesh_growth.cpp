@@ -149,7 +149,7 @@ bool Grower::face_ok(int f) const {
   if (Eigen::Matrix2d J; triangle_affine_map(m_.V.row(m_.F(f, 0)).transpose(), m_.V.row(m_.F(f, 1)).transpose(),
                                              m_.V.row(m_.F(f, 2)).transpose(), t[0], t[1], t[2], J)) {
     const Svd2 sv = svd2(J);  // d_p = s1, d_q = |s2| (A2 > 0 above: not mirrored)
-    if (!(std::max(sv.s1, 1 / std::abs(sv.s2)) <= kMaxFaceIsometric)) return false;
+    if (!(std::max(sv.s1, 1 / std::abs(sv.s2)) <= opts_.max_face_isometric)) return false;
   }
   const std::array<int, 3> ti{m_.F(f, 0), m_.F(f, 1), m_.F(f, 2)};
   ++stamp_now_;
@@ -391,6 +391,8 @@ MeshPiece Grower::run() {
   const int nv = m_.num_vertices(), nf = m_.num_faces();
   if (!(opts_.threshold_left >= 0) || !(opts_.threshold_right >= 0))
     throw InvalidInput(error_message("threshold", "must be a non-negative number"));
+  if (!(opts_.max_face_isometric >= 1))
+    throw InvalidInput(error_message("max_face_isometric", "must be a number >= 1 (inf: no bound)"));
   const std::string where = "curve " + std::to_string(c_.empty() ? -1 : c_.front()) + "..";
   if (c_.size() < 2) throw InvalidInput(error_message(where, "needs two vertices or more"));
   for (size_t k = 0; k < c_.size(); ++k) {

@@ -20,8 +20,9 @@
 ///    orientation (no flip), meets no face already placed but at shared corners (exactly:
 ///    geometry/flat_triangles_meet.h, on a hashed grid), stretches no edge by more than half, and
 ///    keeps its isometric distortion max(d_p, 1/d_q) (Azariadis and Sapidis 2005, eqs. 33-34) within
-///    kMaxFaceIsometric. Faces refused stay free for another piece; so a band around a closed curve or
-///    a cylinder stops before it closes on itself.
+///    GrowOptions::max_face_isometric (kMaxFaceIsometric by default; `--max-face-distortion`). Faces
+///    refused stay free for another piece; so a band around a closed curve or a cylinder stops before
+///    it closes on itself.
 /// 5. The piece grows ring by ring on the left of C (the side of the faces that hold c_k -> c_k+1),
 ///    then on the right, until the ring's Cr (eq. 1 in ring form: the mean relative error of the flat
 ///    length of the ring's edges joining two of its vertices, in band k at both ends) passes that side's
@@ -44,18 +45,20 @@
 
 namespace unfurl {
 
-/// The most isometric distortion max(d_p, 1/d_q) a face may take in a growing piece; a face placed
-/// beyond it by the angle preserver is unfolded instead, and one beyond it either way is refused.
-/// The edge bound (no edge off by more than half) alone lets a sliver shear or collapse without
-/// limit: libcgal-demo's mpi.off kept a face of 1.3e6 under geodesic, man.off one of 834, cow.off 167.
-inline constexpr double kMaxFaceIsometric = 4;
+/// The default of GrowOptions::max_face_isometric: the most isometric distortion max(d_p, 1/d_q) a
+/// face may take in a growing piece; a face placed beyond it by the angle preserver is unfolded
+/// instead, and one beyond it either way is refused. The edge bound (no edge off by more than half)
+/// alone lets a sliver shear or collapse without limit: libcgal-demo's mpi.off kept a face of 1.3e6
+/// under geodesic, man.off one of 834, cow.off 167. (4 and 20 gave similar piece counts on cow, man
+/// and lion-head, 4 the lowest distortion.)
+inline constexpr double kMaxFaceIsometric = GrowOptions{}.max_face_isometric;
 
 /// Grows one piece around the vertex path `curve` (consecutive vertices neighbours; closed when its
 /// last vertex is its first) over the faces with free_face[f] != 0, with the thresholds of `opts` and
 /// the parallels `parallels` makes (it keeps the heat method's factorisation for the next curves on
 /// the same mesh). The piece is empty when no free face touches the curve. Throws InvalidInput for a
 /// vertex outside the mesh, consecutive vertices that are not neighbours, a path shorter than two
-/// vertices, or negative or NaN thresholds.
+/// vertices, negative or NaN thresholds, or a max_face_isometric under 1 or NaN.
 MeshPiece grow_mesh_piece(const MeshGraph& g, const std::vector<int>& curve,
                           const std::vector<unsigned char>& free_face, const GrowOptions& opts,
                           const ParallelsMaker& parallels);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "core/analysis/affine_distortion.h"
+#include "core/error.h"
 #include "core/flatten/charts/check_flattening.h"
 #include "core/flatten/grid/geodesic.h"
 #include "core/flatten/grid/pieces.h"
@@ -225,6 +226,43 @@ TEST(MeshGrowth, NoFaceIsKeptBeyondTheIsometricBound) {
     std::printf("%s: largest isometric distortion of a face %.3f\n", file, worst);
     EXPECT_LE(worst, kMaxFaceIsometric * (1 + 1e-9));
     for (const Problem& p : check_flattening(f)) ADD_FAILURE() << p.text();
+  }
+}
+
+// The bound is GrowOptions::max_face_isometric (`--max-face-distortion`): on cow.off a tighter bound
+// keeps every face within it (1.5: 309 pieces, against 359 at 4), and without a bound (infinity) the
+// growth keeps the face of 167 it kept before the bound; a bound under 1 or NaN is refused.
+TEST(MeshGrowth, TheFaceBoundIsAnOption) {
+  const std::string dir = test::cgal_mesh_dir();
+  if (dir.empty()) GTEST_SKIP() << "libcgal-demo data not installed";
+  const TriMesh m = read_mesh(dir + "/cow.off");
+  auto worst_face = [&](double bound, size_t& pieces) {
+    FlattenOptions o;
+    o.pieces.grow.max_face_isometric = bound;
+    const Flattening f = flatten_mesh(m, "geodesic", o);
+    pieces = f.charts.size();
+    const TriMesh a = assembled_mesh(f);
+    EXPECT_EQ(a.num_faces(), m.num_faces());
+    EXPECT_TRUE(check_flattening(f).empty());
+    const AffineDistortion d = affine_distortion(a);
+    double worst = 0;
+    for (Eigen::Index t = 0; t < a.num_faces(); ++t)
+      if (d.flag[t] == 0) worst = std::max(worst, std::max(d.dp[t], 1 / d.dq[t]));
+    return worst;
+  };
+  size_t p4 = 0, p15 = 0, pinf = 0;
+  const double w4 = worst_face(kMaxFaceIsometric, p4), w15 = worst_face(1.5, p15), winf = worst_face(INFINITY, pinf);
+  std::printf("cow.off: largest face %.3f (%zu pieces) at 4, %.3f (%zu) at 1.5, %.3f (%zu) unbounded\n", w4, p4, w15,
+              p15, winf, pinf);
+  EXPECT_LE(w4, 4 * (1 + 1e-9));
+  EXPECT_LE(w15, 1.5 * (1 + 1e-9));
+  EXPECT_GT(winf, 4);
+  const MeshGraph g = mesh_graph(m);
+  const std::vector<unsigned char> all(static_cast<size_t>(m.num_faces()), 1);
+  for (double bad : {0.5, std::nan("")}) {
+    GrowOptions o;
+    o.max_face_isometric = bad;
+    EXPECT_THROW(grow_mesh_piece(g, {0, g.nbr[static_cast<size_t>(g.start[0])]}, all, o), InvalidInput) << bad;
   }
 }
 
