@@ -67,6 +67,8 @@ class Grower {
   double dmax(int f) const;
   Tri flat(int f) const;
   bool face_ok(int f) const;
+  // Whether the flat edge x-y is within `limit` (relative) of its 3D length (always, for a 3D length 0).
+  bool edge_within(int x, int y, double limit) const;
   std::vector<std::pair<int, int>> cells_of(int f) const;
   void commit(int f, int side, int placed);
   void rollback(size_t to);
@@ -167,6 +169,11 @@ bool Grower::face_ok(int f) const {
   return true;
 }
 
+bool Grower::edge_within(int x, int y, double limit) const {
+  const double l3 = (m_.V.row(x) - m_.V.row(y)).norm();
+  return !(l3 > 0) || std::abs((P_.row(x) - P_.row(y)).norm() - l3) <= limit * l3;
+}
+
 void Grower::commit(int f, int side, int placed) {
   Commit c{f, placed, {}, {}};
   for (int k = 0; k < 3; ++k) {
@@ -228,9 +235,7 @@ bool Grower::try_add(int f, int side, bool unfold, double close_limit) {
     if (unfold) {  // the side that is not glued is the one new edge: its error is the face's
       for (int k = 0; k < 3; ++k) {
         const int x = m_.F(f, k), y = m_.F(f, (k + 1) % 3);
-        if (B_.count(key(y, x))) continue;
-        const double l3 = (m_.V.row(x) - m_.V.row(y)).norm();
-        if (l3 > 0 && !(std::abs((P_.row(x) - P_.row(y)).norm() - l3) <= close_limit * l3)) return false;
+        if (!B_.count(key(y, x)) && !edge_within(x, y, close_limit)) return false;
       }
     }
     commit(f, side, -1);
@@ -259,8 +264,7 @@ bool Grower::try_add(int f, int side, bool unfold, double close_limit) {
   P_.row(v) = (Pa + x * e + y * Eigen::Vector2d(-e.y(), e.x())).transpose();
   // Across a glued edge that is itself off (one closing a fan), the new edge to b is off too: in an
   // unfolded ring it is held to `close_limit` like a closing edge, so the whole ring meets it.
-  const bool close_ok = !unfold || !(lb > 0) || std::abs((P_.row(v) - P_.row(b)).norm() - lb) <= close_limit * lb;
-  if (close_ok && face_ok(f)) {
+  if ((!unfold || edge_within(v, b, close_limit)) && face_ok(f)) {
     commit(f, side, v);
     return true;
   }
